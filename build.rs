@@ -1,0 +1,396 @@
+//! Turns the one variable table (`modelDescription/variables.toml`) into everything that
+//! must agree with it: `modelDescription.xml` (with Outputs and InitialUnknowns computed by
+//! the FMI 2.0 rules), the Rust get/set dispatch and start values, the GUID (a v5 UUID of the
+//! description's content) and the variable table of `documentation/index.html`. All output
+//! goes to OUT_DIR; a test compares it with the checked-in copies.
+
+use serde::Deserialize;
+use std::collections::BTreeMap;
+use std::fmt::Write as _;
+use std::path::Path;
+
+#[derive(Deserialize)]
+struct Table {
+    model: Model,
+    variables: Vec<Var>,
+}
+
+#[derive(Deserialize)]
+struct Model {
+    name: String,
+    model_identifier: String,
+    description: String,
+    author: String,
+    version: String,
+    copyright: String,
+    license: String,
+    generation_tool: String,
+    generation_date: String,
+    start_time: f64,
+    stop_time: f64,
+    tolerance: f64,
+    step_size: f64,
+    log_categories: Vec<Category>,
+    units: Vec<Unit>,
+}
+
+#[derive(Deserialize)]
+struct Category {
+    name: String,
+    desc: String,
+}
+
+#[derive(Deserialize)]
+struct Unit {
+    name: String,
+    #[serde(default)]
+    kg: i32,
+    #[serde(default)]
+    m: i32,
+    #[serde(default)]
+    s: i32,
+    #[serde(default)]
+    rad: i32,
+    #[serde(default)]
+    display: Vec<DisplayUnit>,
+}
+
+#[derive(Deserialize)]
+struct DisplayUnit {
+    name: String,
+    factor: f64,
+}
+
+#[derive(Deserialize)]
+struct Var {
+    name: String,
+    #[serde(rename = "type")]
+    base: String,
+    causality: String,
+    variability: String,
+    initial: Option<String>,
+    start: Option<toml::Value>,
+    min: Option<toml::Value>,
+    max: Option<toml::Value>,
+    unit: Option<String>,
+    display: Option<String>,
+    field: String,
+    desc: String,
+    src: Option<String>,
+}
+
+fn num(v: &toml::Value) -> f64 {
+    match v {
+        toml::Value::Float(f) => *f,
+        toml::Value::Integer(i) => *i as f64,
+        toml::Value::Boolean(b) => f64::from(u8::from(*b)),
+        other => panic!("not a number: {other}"),
+    }
+}
+
+/// Shortest round-trip text of a real, valid both in XML (xs:double) and in Rust.
+fn real(x: f64) -> String {
+    let s = format!("{x:?}");
+    if s.contains('.') || s.contains('e') || s.contains("inf") || s.contains("NaN") {
+        s
+    } else {
+        format!("{s}.0")
+    }
+}
+
+fn esc(s: &str) -> String {
+    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
+}
+
+/// The `initial` that applies (explicit, or the default of the causality/variability pair).
+fn initial_of(v: &Var) -> &str {
+    if let Some(i) = &v.initial {
+        return i;
+    }
+    match (v.causality.as_str(), v.variability.as_str()) {
+        ("parameter", _) => "exact",
+        ("calculatedParameter", _) => "calculated",
+        ("output", "constant") | ("local", "constant") => "exact",
+        ("output", _) | ("local", _) => "calculated",
+        _ => "none",
+    }
+}
+
+struct Assigned<'a> {
+    var: &'a Var,
+    vr: u32,
+    index: usize,
+}
+
+fn main() {
+    let table_path = Path::new("modelDescription/variables.toml");
+    let template_path = Path::new("modelDescription/index.html.in");
+    println!("cargo:rerun-if-changed={}", table_path.display());
+    println!("cargo:rerun-if-changed={}", template_path.display());
+    println!("cargo:rerun-if-changed=build.rs");
+    let text = std::fs::read_to_string(table_path).expect("read modelDescription/variables.toml");
+    let table: Table = toml::from_str(&text).unwrap_or_else(|e| panic!("modelDescription/variables.toml: {e}"));
+
+    let mut counters: BTreeMap<&str, u32> = BTreeMap::new();
+    let mut vars = Vec::new();
+    let mut names = std::collections::HashSet::new();
+    for (k, var) in table.variables.iter().enumerate() {
+        assert!(names.insert(var.name.as_str()), "duplicate variable name {}", var.name);
+        let key = match var.base.as_str() {
+            "Real" => "Real",
+            "Integer" => "Integer",
+            "Boolean" => "Boolean",
+            other => panic!("{}: unsupported type {other}", var.name),
+        };
+        if var.base != "Real" {
+            assert!(var.variability != "continuous", "{}: a non-Real variable cannot be continuous", var.name);
+        }
+        let c = counters.entry(key).or_insert(0);
+        vars.push(Assigned { var, vr: *c, index: k + 1 });
+        *c += 1;
+    }
+
+    let xml_without_guid = model_description(&table, &vars, "@GUID@");
+    let guid = format!("{{{}}}", uuid::Uuid::new_v5(&uuid::Uuid::NAMESPACE_OID, xml_without_guid.as_bytes()));
+    let xml = xml_without_guid.replace("@GUID@", &guid);
+    let out = std::env::var("OUT_DIR").expect("OUT_DIR");
+    let out = Path::new(&out);
+    std::fs::write(out.join("modelDescription.xml"), &xml).unwrap();
+    std::fs::write(out.join("variables.rs"), rust_glue(&table, &vars, &guid)).unwrap();
+    let template = std::fs::read_to_string(template_path).expect("read modelDescription/index.html.in");
+    std::fs::write(out.join("index.html"), documentation(&template, &table, &vars, &guid)).unwrap();
+}
+
+fn model_description(t: &Table, vars: &[Assigned], guid: &str) -> String {
+    let m = &t.model;
+    let mut x = String::new();
+    writeln!(x, r#"<?xml version="1.0" encoding="UTF-8"?>"#).unwrap();
+    writeln!(
+        x,
+        r#"<fmiModelDescription fmiVersion="2.0" modelName="{}" guid="{}" description="{}" author="{}" version="{}" copyright="{}" license="{}" generationTool="{}" generationDateAndTime="{}" variableNamingConvention="structured">"#,
+        esc(&m.name),
+        guid,
+        esc(&m.description),
+        esc(&m.author),
+        esc(&m.version),
+        esc(&m.copyright),
+        esc(&m.license),
+        esc(&m.generation_tool),
+        m.generation_date
+    )
+    .unwrap();
+    writeln!(
+        x,
+        r#"  <CoSimulation modelIdentifier="{}" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>"#,
+        m.model_identifier
+    )
+    .unwrap();
+    let used: std::collections::HashSet<&str> = vars.iter().filter_map(|a| a.var.unit.as_deref()).collect();
+    writeln!(x, "  <UnitDefinitions>").unwrap();
+    for u in m.units.iter().filter(|u| used.contains(u.name.as_str())) {
+        let mut base = String::new();
+        for (k, e) in [("kg", u.kg), ("m", u.m), ("s", u.s), ("rad", u.rad)] {
+            if e != 0 {
+                write!(base, r#" {k}="{e}""#).unwrap();
+            }
+        }
+        writeln!(x, r#"    <Unit name="{}">"#, esc(&u.name)).unwrap();
+        writeln!(x, "      <BaseUnit{base}/>").unwrap();
+        for d in &u.display {
+            writeln!(x, r#"      <DisplayUnit name="{}" factor="{}"/>"#, esc(&d.name), real(d.factor)).unwrap();
+        }
+        writeln!(x, "    </Unit>").unwrap();
+    }
+    writeln!(x, "  </UnitDefinitions>").unwrap();
+    writeln!(x, "  <LogCategories>").unwrap();
+    for c in &m.log_categories {
+        writeln!(x, r#"    <Category name="{}" description="{}"/>"#, c.name, esc(&c.desc)).unwrap();
+    }
+    writeln!(x, "  </LogCategories>").unwrap();
+    writeln!(
+        x,
+        r#"  <DefaultExperiment startTime="{}" stopTime="{}" tolerance="{}" stepSize="{}"/>"#,
+        real(m.start_time),
+        real(m.stop_time),
+        real(m.tolerance),
+        real(m.step_size)
+    )
+    .unwrap();
+    writeln!(x, "  <ModelVariables>").unwrap();
+    for a in vars {
+        let v = a.var;
+        writeln!(x, "    <!-- index {} -->", a.index).unwrap();
+        let mut attrs = format!(r#"name="{}" valueReference="{}" description="{}" causality="{}" variability="{}""#, esc(&v.name), a.vr, esc(&v.desc), v.causality, v.variability);
+        if let Some(i) = &v.initial {
+            write!(attrs, r#" initial="{i}""#).unwrap();
+        }
+        let mut inner = String::new();
+        if let Some(u) = &v.unit {
+            write!(inner, r#" unit="{}""#, esc(u)).unwrap();
+        }
+        if let Some(d) = &v.display {
+            write!(inner, r#" displayUnit="{}""#, esc(d)).unwrap();
+        }
+        let fmt_val = |val: &toml::Value| match v.base.as_str() {
+            "Real" => real(num(val)),
+            "Integer" => format!("{}", num(val) as i64),
+            _ => (if num(val) != 0.0 { "true" } else { "false" }).to_string(),
+        };
+        if v.base != "Boolean" {
+            if let Some(mn) = &v.min {
+                write!(inner, r#" min="{}""#, fmt_val(mn)).unwrap();
+            }
+            if let Some(mx) = &v.max {
+                write!(inner, r#" max="{}""#, fmt_val(mx)).unwrap();
+            }
+        }
+        let init = initial_of(v);
+        let needs_start = init == "exact" || init == "approx" || v.causality == "input";
+        match (&v.start, needs_start) {
+            (Some(s), true) => write!(inner, r#" start="{}""#, fmt_val(s)).unwrap(),
+            (None, true) => panic!("{}: a start value is required", v.name),
+            (Some(_), false) => panic!("{}: a start value is not allowed (initial = {init})", v.name),
+            (None, false) => {}
+        }
+        writeln!(x, "    <ScalarVariable {attrs}>").unwrap();
+        writeln!(x, "      <{}{inner}/>", v.base).unwrap();
+        writeln!(x, "    </ScalarVariable>").unwrap();
+    }
+    writeln!(x, "  </ModelVariables>").unwrap();
+    writeln!(x, "  <ModelStructure>").unwrap();
+    writeln!(x, "    <Outputs>").unwrap();
+    for a in vars.iter().filter(|a| a.var.causality == "output") {
+        // Outputs are values at the end of a step with the inputs held over the step: no
+        // direct feed-through from inputs, hence no dependencies among the knowns.
+        writeln!(x, r#"      <Unknown index="{}" dependencies=""/>"#, a.index).unwrap();
+    }
+    writeln!(x, "    </Outputs>").unwrap();
+    let initial_unknowns: Vec<&Assigned> = vars
+        .iter()
+        .filter(|a| {
+            let init = initial_of(a.var);
+            (a.var.causality == "output" && (init == "approx" || init == "calculated")) || a.var.causality == "calculatedParameter"
+        })
+        .collect();
+    if !initial_unknowns.is_empty() {
+        writeln!(x, "    <InitialUnknowns>").unwrap();
+        for a in initial_unknowns {
+            writeln!(x, r#"      <Unknown index="{}" dependencies=""/>"#, a.index).unwrap();
+        }
+        writeln!(x, "    </InitialUnknowns>").unwrap();
+    }
+    writeln!(x, "  </ModelStructure>").unwrap();
+    writeln!(x, "</fmiModelDescription>").unwrap();
+    x
+}
+
+fn rust_glue(t: &Table, vars: &[Assigned], guid: &str) -> String {
+    let mut r = String::new();
+    writeln!(r, "// Generated by build.rs from modelDescription/variables.toml. Do not edit.").unwrap();
+    writeln!(r, "pub const GUID: &str = {guid:?};").unwrap();
+    writeln!(r, "pub const MODEL_IDENTIFIER: &str = {:?};", t.model.model_identifier).unwrap();
+    writeln!(r, "pub const DEFAULT_STOP_TIME: f64 = {};", real(t.model.stop_time)).unwrap();
+    let cats: Vec<String> = t.model.log_categories.iter().map(|c| format!("{:?}", c.name)).collect();
+    writeln!(r, "pub const LOG_CATEGORIES: &[&str] = &[{}];", cats.join(", ")).unwrap();
+    writeln!(r, "pub static VARIABLES: &[VarInfo] = &[").unwrap();
+    for a in vars {
+        let v = a.var;
+        let base = &v.base;
+        let caus = match v.causality.as_str() {
+            "parameter" => "Parameter",
+            "calculatedParameter" => "CalculatedParameter",
+            "input" => "Input",
+            "output" => "Output",
+            "local" => "Local",
+            "independent" => "Independent",
+            o => panic!("{}: unknown causality {o}", v.name),
+        };
+        let vari = match v.variability.as_str() {
+            "constant" => "Constant",
+            "fixed" => "Fixed",
+            "tunable" => "Tunable",
+            "discrete" => "Discrete",
+            "continuous" => "Continuous",
+            o => panic!("{}: unknown variability {o}", v.name),
+        };
+        let init = match initial_of(v) {
+            "exact" => "Exact",
+            "approx" => "Approx",
+            "calculated" => "Calculated",
+            _ => "None",
+        };
+        let min = v.min.as_ref().map(|x| real(num(x))).unwrap_or_else(|| "f64::NEG_INFINITY".into());
+        let max = v.max.as_ref().map(|x| real(num(x))).unwrap_or_else(|| "f64::INFINITY".into());
+        let start = v.start.as_ref().map(|x| real(num(x))).unwrap_or_else(|| "0.0".into());
+        writeln!(
+            r,
+            "    VarInfo {{ name: {:?}, vr: {}, index: {}, base: BaseType::{base}, causality: Causality::{caus}, variability: Variability::{vari}, initial: Initial::{init}, min: {min}, max: {max}, start: {start}, unit: {:?} }},",
+            v.name,
+            a.vr,
+            a.index,
+            v.unit.clone().unwrap_or_default()
+        )
+        .unwrap();
+    }
+    writeln!(r, "];").unwrap();
+    for base in ["Real", "Integer", "Boolean"] {
+        let idx: Vec<String> = vars.iter().filter(|a| a.var.base == base).map(|a| (a.index - 1).to_string()).collect();
+        writeln!(r, "pub static {}_BY_VR: &[usize] = &[{}];", base.to_uppercase(), idx.join(", ")).unwrap();
+    }
+    // Getters and setters.
+    for (base, ty, conv_get, conv_set) in [("Real", "f64", "", ""), ("Integer", "i32", "", ""), ("Boolean", "bool", "", "")] {
+        let lower = base.to_lowercase();
+        writeln!(r, "#[allow(clippy::match_single_binding)]\npub fn get_{lower}(v: &Variables, vr: u32) -> Option<{ty}> {{\n    match vr {{").unwrap();
+        for a in vars.iter().filter(|a| a.var.base == base) {
+            writeln!(r, "        {} => Some({conv_get}v.{}),", a.vr, a.var.field).unwrap();
+        }
+        writeln!(r, "        _ => None,\n    }}\n}}").unwrap();
+        writeln!(r, "#[allow(clippy::match_single_binding, unused_variables)]\npub fn set_{lower}(v: &mut Variables, vr: u32, x: {ty}) -> bool {{\n    match vr {{").unwrap();
+        for a in vars.iter().filter(|a| a.var.base == base && (a.var.causality == "parameter" || a.var.causality == "input")) {
+            writeln!(r, "        {} => {{ v.{} = {conv_set}x; true }}", a.vr, a.var.field).unwrap();
+        }
+        writeln!(r, "        _ => false,\n    }}\n}}").unwrap();
+    }
+    writeln!(r, "/// Sets every parameter and input to its start value (set0 and the hopa scenario).").unwrap();
+    writeln!(r, "pub fn apply_start_values(v: &mut Variables) {{").unwrap();
+    for a in vars.iter().filter(|a| a.var.causality == "parameter" || a.var.causality == "input") {
+        let s = a.var.start.as_ref().expect("start");
+        let lit = match a.var.base.as_str() {
+            "Real" => real(num(s)),
+            "Integer" => format!("{}", num(s) as i64),
+            _ => format!("{}", num(s) != 0.0),
+        };
+        writeln!(r, "    v.{} = {lit};", a.var.field).unwrap();
+    }
+    writeln!(r, "}}").unwrap();
+    r
+}
+
+fn documentation(template: &str, t: &Table, vars: &[Assigned], guid: &str) -> String {
+    let mut rows = String::new();
+    for a in vars {
+        let v = a.var;
+        let val = |x: &Option<toml::Value>| x.as_ref().map(|x| if v.base == "Real" { real(num(x)) } else { format!("{}", x) }).unwrap_or_default();
+        writeln!(
+            rows,
+            "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
+            esc(&v.name),
+            v.base,
+            a.vr,
+            v.causality,
+            v.variability,
+            esc(v.unit.as_deref().unwrap_or("")),
+            esc(&val(&v.start)),
+            esc(&val(&v.min)),
+            esc(&val(&v.max)),
+            esc(&v.desc),
+            esc(v.src.as_deref().unwrap_or(""))
+        )
+        .unwrap();
+    }
+    template
+        .replace("{{VARIABLE_ROWS}}", &rows)
+        .replace("{{GUID}}", guid)
+        .replace("{{MODEL_NAME}}", &esc(&t.model.name))
+        .replace("{{VERSION}}", &esc(&t.model.version))
+}

@@ -1,0 +1,2 @@
+//! orca-opt command-line entry point.
+fn main() {}

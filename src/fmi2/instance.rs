@@ -1,0 +1,424 @@
+//! One FMU instance as safe Rust: the state machine, argument and value checks, logging
+//! through the importer's callback, status escalation and FMU-state snapshots. The C exports
+//! in `exports.rs` only convert pointers and call these methods.
+
+use super::slave::{Slave, StepOutcome};
+use super::snapshot::{read_header, write_header, Reader, SnapshotError, Writer};
+use super::state::{is_legal, Func, State};
+use super::types::{Fmi2ComponentEnvironment, Logger, Status};
+use super::vars::{BaseType, Causality, VarInfo};
+use std::collections::HashSet;
+use std::ffi::CString;
+
+/// Communication points closer than this (relative to max(1, |t|)) are the same point.
+pub const TIME_TOLERANCE: f64 = 1e-8;
+
+/// Experiment settings from fmi2SetupExperiment.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Experiment {
+    pub start_time: f64,
+    pub stop_time: Option<f64>,
+    pub done: bool,
+}
+
+/// What an FMU-state snapshot holds: the layer's part and the model's.
+#[derive(Clone, Debug)]
+pub struct Snapshot<S: Slave> {
+    pub state: State,
+    pub experiment: Experiment,
+    pub last_successful_time: f64,
+    pub terminated: bool,
+    pub slave: S,
+}
+
+/// Receives log messages; the C logger in production, a closure in tests.
+pub enum LogSink {
+    C { logger: Logger, env: Fmi2ComponentEnvironment },
+    Rust(Box<dyn FnMut(Status, &str, &str)>),
+}
+
+pub struct Instance<S: Slave> {
+    pub name: CString,
+    sink: LogSink,
+    enabled: Vec<bool>,
+    pub state: State,
+    pub slave: S,
+    pub experiment: Experiment,
+    pub last_successful_time: f64,
+    pub terminated: bool,
+    /// Addresses of the live snapshots handed to the importer; freed with the instance.
+    snapshots: HashSet<usize>,
+    /// Keeps returned strings alive until the next call.
+    pub string_cache: Vec<CString>,
+    pub resource_path: Option<std::path::PathBuf>,
+}
+
+fn category_for(status: Status) -> &'static str {
+    match status {
+        Status::Ok | Status::Pending => "logEvents",
+        Status::Warning => "logStatusWarning",
+        Status::Discard => "logStatusDiscard",
+        Status::Error => "logStatusError",
+        Status::Fatal => "logStatusFatal",
+    }
+}
+
+impl<S: Slave> Instance<S> {
+    pub fn new(name: CString, sink: LogSink, logging_on: bool) -> Self {
+        let mut inst = Instance {
+            name,
+            sink,
+            enabled: Vec::new(),
+            state: State::Instantiated,
+            slave: S::new(),
+            experiment: Experiment { start_time: 0.0, stop_time: None, done: false },
+            last_successful_time: 0.0,
+            terminated: false,
+            snapshots: HashSet::new(),
+            string_cache: Vec::new(),
+            resource_path: None,
+        };
+        inst.enabled = S::LOG_CATEGORIES.iter().map(|c| logging_on || Self::on_by_default(c)).collect();
+        inst
+    }
+
+    fn on_by_default(category: &str) -> bool {
+        matches!(category, "logStatusWarning" | "logStatusDiscard" | "logStatusError" | "logStatusFatal")
+    }
+
+    fn category_enabled(&self, category: &str) -> bool {
+        if matches!(category, "logStatusError" | "logStatusFatal") {
+            return true;
+        }
+        let on = |name: &str| S::LOG_CATEGORIES.iter().position(|c| *c == name).is_some_and(|k| self.enabled[k]);
+        on(category) || on("logAll")
+    }
+
+    /// Sends a message to the importer if its category is enabled. `#` is escaped as `##`
+    /// (a single `#` would start a variable reference) and the text is passed through "%s".
+    pub fn log(&mut self, status: Status, message: &str) {
+        let category = category_for(status);
+        if !self.category_enabled(category) {
+            return;
+        }
+        let text = message.replace('\0', " ").replace('#', "##");
+        match &mut self.sink {
+            LogSink::C { logger, env } => {
+                let text = CString::new(text).unwrap_or_default();
+                let cat = CString::new(category).unwrap_or_default();
+                // SAFETY: the logger was supplied by the importer and stays valid while the
+                // instance lives; every pointer passed is a live NUL-terminated string.
+                unsafe { logger(*env, self.name.as_ptr(), status as i32, cat.as_ptr(), c"%s".as_ptr(), text.as_ptr()) };
+            }
+            LogSink::Rust(f) => f(status, category, &text),
+        }
+    }
+
+    /// Applies the state transition of a returned status.
+    pub fn finish(&mut self, status: Status) -> Status {
+        match status {
+            Status::Error => self.state = State::Error,
+            Status::Fatal => self.state = State::Fatal,
+            _ => {}
+        }
+        status
+    }
+
+    fn error(&mut self, message: &str) -> Status {
+        self.log(Status::Error, message);
+        self.finish(Status::Error)
+    }
+
+    /// Checks that `func` is legal in the current state.
+    pub fn check(&mut self, func: Func, fname: &str) -> Result<(), Status> {
+        if is_legal(func, self.state) {
+            Ok(())
+        } else {
+            let msg = format!("{fname}: illegal call sequence (not allowed in state {:?})", self.state);
+            Err(self.error(&msg))
+        }
+    }
+
+    pub fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> Status {
+        if let Err(s) = self.check(Func::SetDebugLogging, "fmi2SetDebugLogging") {
+            return s;
+        }
+        if categories.is_empty() {
+            self.enabled.iter_mut().for_each(|e| *e = on);
+            return Status::Ok;
+        }
+        for c in categories {
+            match S::LOG_CATEGORIES.iter().position(|k| k == c) {
+                Some(k) => self.enabled[k] = on,
+                None => {
+                    let msg = format!("fmi2SetDebugLogging: unknown log category \"{c}\" (declared: {})", S::LOG_CATEGORIES.join(", "));
+                    return self.error(&msg);
+                }
+            }
+        }
+        Status::Ok
+    }
+
+    pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Status {
+        if let Err(s) = self.check(Func::SetupExperiment, "fmi2SetupExperiment") {
+            return s;
+        }
+        if !start.is_finite() {
+            return self.error(&format!("fmi2SetupExperiment: startTime = {start} is not finite"));
+        }
+        if let Some(t) = stop {
+            if !t.is_finite() || t < start {
+                return self.error(&format!("fmi2SetupExperiment: stopTime = {t} must be finite and not before startTime = {start}"));
+            }
+        }
+        self.experiment = Experiment { start_time: start, stop_time: stop, done: true };
+        self.slave.setup_experiment(start, stop);
+        Status::Ok
+    }
+
+    pub fn enter_initialization_mode(&mut self) -> Status {
+        if let Err(s) = self.check(Func::EnterInitializationMode, "fmi2EnterInitializationMode") {
+            return s;
+        }
+        if !self.experiment.done {
+            self.log(Status::Ok, "fmi2EnterInitializationMode: fmi2SetupExperiment was not called; starting at t = 0 without a stop time");
+            self.experiment = Experiment { start_time: 0.0, stop_time: None, done: true };
+            self.slave.setup_experiment(0.0, None);
+        }
+        self.state = State::InitializationMode;
+        Status::Ok
+    }
+
+    pub fn exit_initialization_mode(&mut self) -> Status {
+        if let Err(s) = self.check(Func::ExitInitializationMode, "fmi2ExitInitializationMode") {
+            return s;
+        }
+        if let Err(msg) = self.slave.compute_initial_values() {
+            return self.error(&format!("fmi2ExitInitializationMode: {msg}"));
+        }
+        self.state = State::StepComplete;
+        self.last_successful_time = self.slave.time();
+        self.log(Status::Ok, &format!("initialised at t = {}", self.slave.time()));
+        Status::Ok
+    }
+
+    pub fn terminate(&mut self) -> Status {
+        if let Err(s) = self.check(Func::Terminate, "fmi2Terminate") {
+            return s;
+        }
+        let stats = self.slave.statistics();
+        self.log(Status::Ok, &format!("terminated at t = {}; {stats}", self.slave.time()));
+        self.state = State::Terminated;
+        Status::Ok
+    }
+
+    pub fn reset(&mut self) -> Status {
+        if let Err(s) = self.check(Func::Reset, "fmi2Reset") {
+            return s;
+        }
+        self.slave = S::new();
+        self.state = State::Instantiated;
+        self.experiment = Experiment { start_time: 0.0, stop_time: None, done: false };
+        self.last_successful_time = 0.0;
+        self.terminated = false;
+        self.string_cache.clear();
+        self.log(Status::Ok, "reset to the freshly instantiated state");
+        Status::Ok
+    }
+
+    fn lookup(&mut self, base: BaseType, vr: u32, fname: &str) -> Result<&'static VarInfo, Status> {
+        match S::info(base, vr) {
+            Some(v) => Ok(v),
+            None => Err(self.error(&format!("{fname}: unknown value reference {vr} for type {base:?}"))),
+        }
+    }
+
+    /// Common part of the getters: state check and initial values in initialization mode.
+    fn begin_get(&mut self, fname: &str) -> Result<(), Status> {
+        self.check(Func::Get, fname)?;
+        if self.state == State::InitializationMode {
+            if let Err(msg) = self.slave.compute_initial_values() {
+                return Err(self.error(&format!("{fname}: initial values cannot be computed: {msg}")));
+            }
+        }
+        Ok(())
+    }
+
+    /// Reads variables of one base type through `read`.
+    pub fn get_values<T>(&mut self, base: BaseType, vrs: &[u32], out: &mut [T], fname: &str, read: impl Fn(&S, u32) -> Option<T>) -> Status {
+        if let Err(s) = self.begin_get(fname) {
+            return s;
+        }
+        for (k, &vr) in vrs.iter().enumerate() {
+            if let Err(s) = self.lookup(base, vr, fname) {
+                return s;
+            }
+            match read(&self.slave, vr) {
+                Some(v) => out[k] = v,
+                None => return self.error(&format!("{fname}: value reference {vr} cannot be read")),
+            }
+        }
+        Status::Ok
+    }
+
+    /// Whether the variable may be set in the current state (conditions 1, 3, 6).
+    fn settable_now(&self, v: &VarInfo) -> bool {
+        match self.state {
+            State::Instantiated => v.settable_in_instantiated(),
+            State::InitializationMode => v.settable_in_initialization(),
+            State::StepComplete => v.settable_in_step(),
+            _ => false,
+        }
+    }
+
+    /// Sets variables of one base type; `as_f64` gives the value for the range check.
+    pub fn set_values<T: Copy + std::fmt::Display>(
+        &mut self,
+        base: BaseType,
+        vrs: &[u32],
+        values: &[T],
+        fname: &str,
+        as_f64: impl Fn(T) -> f64,
+        mut write: impl FnMut(&mut S, u32, T) -> bool,
+    ) -> Status {
+        if let Err(s) = self.check(Func::Set, fname) {
+            return s;
+        }
+        let mut status = Status::Ok;
+        for (k, &vr) in vrs.iter().enumerate() {
+            let info = match self.lookup(base, vr, fname) {
+                Ok(i) => i,
+                Err(s) => return s,
+            };
+            if !self.settable_now(info) {
+                let why = match info.causality {
+                    Causality::Output | Causality::CalculatedParameter | Causality::Local => "it is computed by the model".to_string(),
+                    Causality::Independent => "it is the independent variable".to_string(),
+                    _ => format!("a {:?} {:?} variable cannot be set in state {:?}", info.variability, info.causality, self.state),
+                };
+                return self.error(&format!("{fname}: variable \"{}\" (vr {vr}) cannot be set: {why}", info.name));
+            }
+            let value = values[k];
+            let x = as_f64(value);
+            if !x.is_finite() || x < info.min || x > info.max {
+                let msg = format!(
+                    "{fname}: value {value} for \"{}\" rejected (allowed range [{}, {}] {}); the previous value is kept",
+                    info.name, info.min, info.max, info.unit
+                );
+                self.log(Status::Discard, &msg);
+                status = status.max(Status::Discard);
+                continue;
+            }
+            if !write(&mut self.slave, vr, value) {
+                return self.error(&format!("{fname}: variable \"{}\" (vr {vr}) is not settable", info.name));
+            }
+        }
+        status
+    }
+
+    pub fn do_step(&mut self, tc: f64, h: f64) -> Status {
+        if let Err(s) = self.check(Func::DoStep, "fmi2DoStep") {
+            return s;
+        }
+        if !(h > 0.0) || !h.is_finite() || !tc.is_finite() {
+            return self.error(&format!("fmi2DoStep: communicationStepSize = {h} must be positive and finite (currentCommunicationPoint = {tc})"));
+        }
+        let t = self.slave.time();
+        if (tc - t).abs() > TIME_TOLERANCE * t.abs().max(1.0) {
+            return self.error(&format!("fmi2DoStep: currentCommunicationPoint = {tc} does not match the FMU's time {t}"));
+        }
+        let target = tc + h;
+        if let Some(stop) = self.experiment.stop_time {
+            if target > stop + TIME_TOLERANCE * stop.abs().max(1.0) {
+                return self.error(&format!("fmi2DoStep: the step to {target} would pass the stop time {stop}"));
+            }
+        }
+        match self.slave.do_step(target) {
+            StepOutcome::Completed => {
+                self.last_successful_time = target;
+                Status::Ok
+            }
+            StepOutcome::Failed { t_reached, message } => {
+                self.last_successful_time = t_reached;
+                self.terminated = true;
+                self.state = State::StepFailed;
+                self.log(Status::Discard, &format!("fmi2DoStep: {message}; the model stands at t = {t_reached}"));
+                Status::Discard
+            }
+        }
+    }
+
+    pub fn take_snapshot(&self) -> Snapshot<S> {
+        Snapshot {
+            state: self.state,
+            experiment: self.experiment,
+            last_successful_time: self.last_successful_time,
+            terminated: self.terminated,
+            slave: self.slave.clone(),
+        }
+    }
+
+    pub fn restore(&mut self, s: &Snapshot<S>) {
+        self.state = s.state;
+        self.experiment = s.experiment;
+        self.last_successful_time = s.last_successful_time;
+        self.terminated = s.terminated;
+        self.slave = s.slave.clone();
+    }
+
+    /// Registers a snapshot handed out to the importer.
+    pub fn track(&mut self, p: *mut Snapshot<S>) {
+        self.snapshots.insert(p as usize);
+    }
+
+    pub fn owns(&self, p: *mut Snapshot<S>) -> bool {
+        self.snapshots.contains(&(p as usize))
+    }
+
+    pub fn untrack(&mut self, p: *mut Snapshot<S>) -> bool {
+        self.snapshots.remove(&(p as usize))
+    }
+
+    /// The live snapshots (freed together with the instance).
+    pub fn live_snapshots(&mut self) -> Vec<*mut Snapshot<S>> {
+        self.snapshots.drain().map(|a| a as *mut Snapshot<S>).collect()
+    }
+}
+
+/// Serialises a snapshot: header, the layer's fields, the model's encoding.
+pub fn serialize<S: Slave>(s: &Snapshot<S>) -> Vec<u8> {
+    let mut w = Writer::default();
+    write_header(&mut w, S::GUID);
+    w.u8(s.state as u8);
+    w.bool(s.experiment.done);
+    w.f64(s.experiment.start_time);
+    w.bool(s.experiment.stop_time.is_some());
+    w.f64(s.experiment.stop_time.unwrap_or(0.0));
+    w.f64(s.last_successful_time);
+    w.bool(s.terminated);
+    s.slave.encode(&mut w);
+    w.buf
+}
+
+pub fn deserialize<S: Slave>(bytes: &[u8]) -> Result<Snapshot<S>, SnapshotError> {
+    let mut r = Reader::new(bytes);
+    read_header(&mut r, S::GUID)?;
+    let state = State::from_u8(r.u8()?).ok_or_else(|| SnapshotError::Invalid("unknown instance state".into()))?;
+    let done = r.bool()?;
+    let start_time = r.f64()?;
+    let has_stop = r.bool()?;
+    let stop = r.f64()?;
+    let last_successful_time = r.f64()?;
+    let terminated = r.bool()?;
+    let slave = S::decode(&mut r)?;
+    if r.remaining() != 0 {
+        return Err(SnapshotError::TrailingBytes(r.remaining()));
+    }
+    Ok(Snapshot {
+        state,
+        experiment: Experiment { start_time, stop_time: has_stop.then_some(stop), done },
+        last_successful_time,
+        terminated,
+        slave,
+    })
+}

@@ -1,0 +1,49 @@
+//! The one small trait between the generic FMI 2.0 layer and a model: values by value
+//! reference, the initialization steps, one communication step, and a byte encoding of its
+//! state for snapshots. The layer owns everything FMI (states, checks, logging, snapshots).
+
+use super::snapshot::{Reader, SnapshotError, Writer};
+use super::vars::VarInfo;
+
+/// Result of one communication step.
+#[derive(Clone, Debug, PartialEq)]
+pub enum StepOutcome {
+    Completed,
+    /// The step could not be completed; the model stands at `t_reached`.
+    Failed { t_reached: f64, message: String },
+}
+
+pub trait Slave: Clone + Send + Sized {
+    const GUID: &'static str;
+    const LOG_CATEGORIES: &'static [&'static str];
+    /// All variables in ModelVariables order.
+    const VARIABLES: &'static [VarInfo];
+
+    /// A fresh model with every variable at its start value.
+    fn new() -> Self;
+
+    /// Metadata of a value reference of a base type.
+    fn info(base: super::vars::BaseType, vr: u32) -> Option<&'static VarInfo>;
+
+    fn get_real(&self, vr: u32) -> Option<f64>;
+    fn get_integer(&self, vr: u32) -> Option<i32>;
+    fn get_boolean(&self, vr: u32) -> Option<bool>;
+    /// Stores an already validated value; returns false if the variable is not settable.
+    fn set_real(&mut self, vr: u32, value: f64) -> bool;
+    fn set_integer(&mut self, vr: u32, value: i32) -> bool;
+    fn set_boolean(&mut self, vr: u32, value: bool) -> bool;
+
+    /// Start time and (if defined) stop time of the experiment.
+    fn setup_experiment(&mut self, start_time: f64, stop_time: Option<f64>);
+    /// Makes the initial values available (initialization mode); errors name the parameters.
+    fn compute_initial_values(&mut self) -> Result<(), String>;
+    /// Current model time.
+    fn time(&self) -> f64;
+    /// Advances to `t_target`.
+    fn do_step(&mut self, t_target: f64) -> StepOutcome;
+    /// A one-line summary for event logging (solver statistics and such).
+    fn statistics(&self) -> String;
+
+    fn encode(&self, w: &mut Writer);
+    fn decode(r: &mut Reader) -> Result<Self, SnapshotError>;
+}

@@ -1,0 +1,110 @@
+//! Road profiles r(X) with analytic slope and curvature: flat, the single 1-cos bump ("hopa")
+//! and 1-cos waves. The contact search needs all three derivatives.
+
+use super::params::{RoadParams, ROAD_HOPA, ROAD_WAVY};
+use std::f64::consts::TAU;
+
+/// Height, slope and second derivative of the road at one X.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RoadPoint {
+    pub r: f64,
+    pub dr: f64,
+    pub ddr: f64,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Road {
+    Flat,
+    /// One period of (h/2)(1 - cos(2 pi (X - x0)/L)) between x0 and x0 + L.
+    Bump { x0: f64, height: f64, length: f64 },
+    /// The same shape repeated for every X >= x0.
+    Waves { x0: f64, height: f64, length: f64 },
+    /// A circular arc of radius `radius` centred at (cx, cz), bulging up; used to verify
+    /// the contact geometry. Outside |X - cx| < radius it is flat at cz.
+    Arc { cx: f64, cz: f64, radius: f64 },
+}
+
+impl Road {
+    /// Builds the road from its parameters; `x_front_wheel` is the front wheel centre's X at
+    /// t = 0, from which `start` is measured.
+    pub fn from_params(p: &RoadParams, x_front_wheel: f64) -> Road {
+        let x0 = x_front_wheel + p.start;
+        match p.profile {
+            ROAD_HOPA => Road::Bump { x0, height: p.height, length: p.length },
+            ROAD_WAVY => Road::Waves { x0, height: p.height, length: p.length },
+            _ => Road::Flat,
+        }
+    }
+
+    #[inline]
+    pub fn at(&self, x: f64) -> RoadPoint {
+        match *self {
+            Road::Flat => RoadPoint { r: 0.0, dr: 0.0, ddr: 0.0 },
+            Road::Bump { x0, height, length } => {
+                if x < x0 || x > x0 + length {
+                    RoadPoint { r: 0.0, dr: 0.0, ddr: 0.0 }
+                } else {
+                    one_minus_cos(x - x0, height, length)
+                }
+            }
+            Road::Waves { x0, height, length } => {
+                if x < x0 {
+                    RoadPoint { r: 0.0, dr: 0.0, ddr: 0.0 }
+                } else {
+                    one_minus_cos(x - x0, height, length)
+                }
+            }
+            Road::Arc { cx, cz, radius } => {
+                let u = x - cx;
+                if u.abs() >= radius {
+                    RoadPoint { r: cz, dr: 0.0, ddr: 0.0 }
+                } else {
+                    let w = (radius * radius - u * u).sqrt();
+                    RoadPoint { r: cz + w, dr: -u / w, ddr: -(radius * radius) / (w * w * w) }
+                }
+            }
+        }
+    }
+}
+
+#[inline]
+fn one_minus_cos(u: f64, h: f64, l: f64) -> RoadPoint {
+    let k = TAU / l;
+    let (s, c) = (k * u).sin_cos();
+    RoadPoint { r: 0.5 * h * (1.0 - c), dr: 0.5 * h * k * s, ddr: 0.5 * h * k * k * c }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn bump_is_c1_with_analytic_derivatives() {
+        let road = Road::Bump { x0: 2.0, height: 0.14, length: 2.5 };
+        assert_eq!(road.at(1.999).r, 0.0);
+        let crest = road.at(3.25);
+        assert!((crest.r - 0.14).abs() < 1e-12);
+        assert!(crest.dr.abs() < 1e-12);
+        // Crest radius of curvature 2.26 m, as the spec states.
+        assert!((1.0 / crest.ddr.abs() - 2.2613).abs() < 1e-3);
+        // Finite-difference derivatives.
+        for x in [2.3, 2.9, 3.6, 4.2] {
+            let e = 1e-6;
+            let fd = (road.at(x + e).r - road.at(x - e).r) / (2.0 * e);
+            let fdd = (road.at(x + e).dr - road.at(x - e).dr) / (2.0 * e);
+            assert!((fd - road.at(x).dr).abs() < 1e-8);
+            assert!((fdd - road.at(x).ddr).abs() < 1e-6);
+        }
+        // Max slope pi h / L = 0.176.
+        assert!((road.at(2.0 + 2.5 / 4.0).dr - std::f64::consts::PI * 0.14 / 2.5).abs() < 1e-12);
+    }
+
+    #[test]
+    fn waves_repeat() {
+        let road = Road::Waves { x0: 1.0, height: 0.05, length: 2.0 };
+        for x in [1.3, 2.7] {
+            assert!((road.at(x).r - road.at(x + 4.0).r).abs() < 1e-12);
+        }
+        assert_eq!(road.at(0.5).r, 0.0);
+    }
+}

@@ -1,0 +1,254 @@
+//! A running simulation of the car: the vehicle, the integrator that keeps going across
+//! communication points (stepping past them and reading them off its dense output), the
+//! objective accumulators on their fixed 1 kHz grid, and the outputs at the current time.
+
+use super::equilibrium::{static_equilibrium, EquilibriumError};
+use super::objectives::Objectives;
+use super::params::{ParamError, Params};
+use super::vehicle::{ix, Evaluation, RhsError, State, Vehicle, N_STATES};
+use crate::solver::dopri5::{Dopri5, StepError, Tolerances};
+use std::fmt;
+
+/// Sampling interval of the objectives [s] (spec section 13).
+pub const SAMPLE_DT: f64 = 1e-3;
+
+/// Values the model reports at the current time.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Outputs {
+    pub body_x: f64,
+    pub body_z: f64,
+    pub body_pitch: f64,
+    pub body_vx: f64,
+    pub body_vz: f64,
+    pub body_pitch_rate: f64,
+    pub seat_az: f64,
+    pub stroke: [f64; 2],
+    pub stroke_rate: [f64; 2],
+    pub tyre_fz: [f64; 2],
+    pub tyre_fx: [f64; 2],
+    pub tyre_deflection: [f64; 2],
+    pub wheel_spin_rate: [f64; 2],
+    pub damper_force: [f64; 2],
+    pub spring_force: [f64; 2],
+    pub gas_force: [f64; 2],
+    pub bumpstop_force: [f64; 2],
+    pub wheel_torque: [f64; 2],
+    pub road_height: [f64; 2],
+    pub objective_peak_pitch: f64,
+    pub objective_peak_az: f64,
+    pub objective_std_az: f64,
+    pub objective_std_fz: [f64; 2],
+    pub objective_max_std_fz: f64,
+    /// Spring preloads at s = 0 [N] (derived from the static loads).
+    pub spring_preload: [f64; 2],
+    pub objective_samples: i32,
+    pub rhs_evaluations: i32,
+    pub steps_accepted: i32,
+    pub steps_rejected: i32,
+}
+
+/// Why the simulation could not continue.
+#[derive(Clone, Debug, PartialEq)]
+pub enum SimError {
+    Param(ParamError),
+    Equilibrium(EquilibriumError),
+    /// The integration failed; the simulation stands at `t_reached`, the last good time.
+    Step { t_reached: f64, reason: String },
+}
+
+impl fmt::Display for SimError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            SimError::Param(e) => write!(f, "invalid parameters: {e}"),
+            SimError::Equilibrium(EquilibriumError::Rhs(e)) => write!(f, "static equilibrium: the model cannot be evaluated ({e:?})"),
+            SimError::Equilibrium(EquilibriumError::NoConvergence(r)) => {
+                write!(f, "static equilibrium not found (residual {r:e}); check masses, springs and tyre stiffness")
+            }
+            SimError::Step { t_reached, reason } => write!(f, "integration failed after t = {t_reached}: {reason}"),
+        }
+    }
+}
+
+fn describe(e: &RhsError) -> String {
+    match e {
+        RhsError::Contact(c) => format!("tyre contact search failed near X = {:.3} m (road too sharp for the tyre)", c.x_wheel),
+        RhsError::Geometry => "suspension geometry became singular".into(),
+        RhsError::NonFinite => "the state became non-finite".into(),
+    }
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Simulation {
+    pub vehicle: Vehicle,
+    pub solver: Dopri5<N_STATES>,
+    pub objectives: Objectives,
+    pub t_start: f64,
+    /// Current (communication) time and the state there.
+    pub t: f64,
+    pub y: State,
+    /// Integration bound (a defined stop time), infinity otherwise.
+    pub t_bound: f64,
+    /// Index k of the next objective sample at t_start + k * SAMPLE_DT.
+    pub next_sample: u64,
+    pub outputs: Outputs,
+    /// Set when inputs changed after the solver stepped past `t`.
+    pub inputs_changed: bool,
+}
+
+pub fn tolerances(p: &Params) -> Tolerances<N_STATES> {
+    let s = &p.solver;
+    let mut atol = [s.atol_position; N_STATES];
+    for a in atol.iter_mut().take(14).skip(7) {
+        *a = s.atol_velocity;
+    }
+    atol[ix::FD_F] = s.atol_force;
+    atol[ix::FD_R] = s.atol_force;
+    Tolerances { rtol: s.rtol, atol, h_max: s.h_max, h_min: s.h_min }
+}
+
+impl Simulation {
+    /// Validates the parameters, finds the static equilibrium and starts at `t_start`.
+    pub fn start(p: &Params, torque_input: [f64; 2], t_start: f64, t_stop: Option<f64>) -> Result<Simulation, SimError> {
+        let mut vehicle = Vehicle::new(p).map_err(SimError::Param)?;
+        vehicle.torque_input = torque_input;
+        let y0 = static_equilibrium(&vehicle).map_err(SimError::Equilibrium)?;
+        let solver = Dopri5::new(&vehicle, t_start, y0, tolerances(p))
+            .map_err(|e| SimError::Step { t_reached: t_start, reason: describe(&e) })?;
+        let mut sim = Simulation {
+            vehicle,
+            solver,
+            objectives: Objectives::default(),
+            t_start,
+            t: t_start,
+            y: y0,
+            t_bound: t_stop.unwrap_or(f64::INFINITY),
+            next_sample: 0,
+            outputs: Outputs::default(),
+            inputs_changed: false,
+        };
+        sim.take_samples(t_start).map_err(|e| SimError::Step { t_reached: t_start, reason: describe(&e) })?;
+        sim.update_outputs().map_err(|e| SimError::Step { t_reached: t_start, reason: describe(&e) })?;
+        Ok(sim)
+    }
+
+    /// Changes the wheel-torque inputs; takes effect from the current time on.
+    pub fn set_torque_input(&mut self, torque: [f64; 2]) {
+        if torque != self.vehicle.torque_input {
+            self.vehicle.torque_input = torque;
+            self.inputs_changed = true;
+        }
+    }
+
+    fn sample_time(&self, k: u64) -> f64 {
+        self.t_start + k as f64 * SAMPLE_DT
+    }
+
+    /// Accumulates every grid sample up to `until` from the last step's dense output.
+    fn take_samples(&mut self, until: f64) -> Result<(), RhsError> {
+        let limit = until.min(self.solver.t) + 1e-9;
+        loop {
+            let ts = self.sample_time(self.next_sample);
+            if ts > limit {
+                return Ok(());
+            }
+            let ts = ts.min(self.solver.t);
+            let y = self.solver.dense(ts);
+            let ev = self.vehicle.evaluate(ts, &y)?;
+            if !(ev.seat_az.is_finite() && y[ix::PHI].is_finite()) {
+                return Err(RhsError::NonFinite);
+            }
+            self.objectives.push(y[ix::PHI], ev.seat_az, ev.tyre[0].normal_force, ev.tyre[1].normal_force);
+            self.next_sample += 1;
+        }
+    }
+
+    /// Advances the simulation to `t_target`. On failure the simulation stands at the last
+    /// good time, with outputs for that time.
+    pub fn advance_to(&mut self, t_target: f64) -> Result<(), SimError> {
+        let fail = |sim: &mut Simulation, reason: String| {
+            let t_reached = sim.solver.t.min(t_target).max(sim.t);
+            sim.t = t_reached;
+            sim.y = sim.solver.dense(t_reached);
+            let _ = sim.update_outputs();
+            SimError::Step { t_reached, reason }
+        };
+        if self.inputs_changed {
+            self.inputs_changed = false;
+            if self.solver.t > self.t {
+                let (t, y) = (self.t, self.y);
+                if let Err(e) = self.solver.reseat(&self.vehicle, t, y) {
+                    return Err(fail(self, describe(&e)));
+                }
+            }
+        }
+        let bound = self.t_bound.max(t_target);
+        let eps = 1e-13 * t_target.abs().max(1.0);
+        loop {
+            if let Err(e) = self.take_samples(t_target) {
+                return Err(fail(self, describe(&e)));
+            }
+            if self.solver.t >= t_target - eps {
+                break;
+            }
+            match self.solver.step(&self.vehicle, bound) {
+                Ok(()) => {}
+                Err(StepError::StepTooSmall { t, h }) => {
+                    return Err(fail(self, format!("step size {h:e} s fell below the floor at t = {t}")));
+                }
+                Err(StepError::Rhs { error, .. }) => return Err(fail(self, describe(&error))),
+            }
+        }
+        self.t = t_target;
+        self.y = self.solver.dense(t_target);
+        if let Err(e) = self.update_outputs() {
+            return Err(fail(self, describe(&e)));
+        }
+        Ok(())
+    }
+
+    /// Recomputes the outputs at (t, y).
+    pub fn update_outputs(&mut self) -> Result<(), RhsError> {
+        let ev: Evaluation = self.vehicle.evaluate(self.t, &self.y)?;
+        let y = &self.y;
+        let o = &mut self.outputs;
+        o.body_x = y[ix::X];
+        o.body_z = y[ix::Z];
+        o.body_pitch = y[ix::PHI];
+        o.body_vx = y[ix::VEL + ix::X];
+        o.body_vz = y[ix::VEL + ix::Z];
+        o.body_pitch_rate = y[ix::VEL + ix::PHI];
+        o.seat_az = ev.seat_az;
+        for i in 0..2 {
+            o.stroke[i] = y[ix::S_F + i];
+            o.stroke_rate[i] = y[ix::VEL + ix::S_F + i];
+            o.tyre_fz[i] = ev.tyre[i].normal_force;
+            o.tyre_fx[i] = ev.tyre[i].long_force;
+            o.tyre_deflection[i] = ev.tyre[i].deflection;
+            o.wheel_spin_rate[i] = y[ix::VEL + ix::TH_F + i];
+            o.damper_force[i] = ev.damper_force[i];
+            o.spring_force[i] = ev.spring_force[i];
+            o.gas_force[i] = ev.gas_force[i];
+            o.bumpstop_force[i] = ev.stops[i].bump + ev.stops[i].metal + ev.stops[i].rebound;
+            o.wheel_torque[i] = ev.torque[i];
+            o.road_height[i] = self.vehicle.road.at(ev.wheel_centre[i][0]).r;
+            o.spring_preload[i] = self.vehicle.springs[i].preload;
+        }
+        let ob = &self.objectives;
+        o.objective_peak_pitch = ob.peak_pitch;
+        o.objective_peak_az = ob.peak_az;
+        o.objective_std_az = ob.az.std();
+        o.objective_std_fz = [ob.fz_front.std(), ob.fz_rear.std()];
+        o.objective_max_std_fz = ob.max_std_fz();
+        let clamp = |n: u64| n.min(i32::MAX as u64) as i32;
+        o.objective_samples = clamp(ob.samples);
+        o.rhs_evaluations = clamp(self.solver.rhs_evals);
+        o.steps_accepted = clamp(self.solver.accepted);
+        o.steps_rejected = clamp(self.solver.rejected);
+        let finite = y.iter().all(|v| v.is_finite()) && ev.seat_az.is_finite();
+        if finite {
+            Ok(())
+        } else {
+            Err(RhsError::NonFinite)
+        }
+    }
+}

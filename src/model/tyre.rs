@@ -1,0 +1,160 @@
+//! The tyre: nearest-point (adaptive) contact on a smooth road, the one-sided radial force
+//! that lets the wheel lift off, and the longitudinal Magic-Formula force from slip.
+
+use super::params::TyreParams;
+use super::road::Road;
+
+/// Where the tyre touches the road and how deeply, for one wheel centre.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Contact {
+    /// X of the nearest road point.
+    pub xi: f64,
+    /// Unit normal (world X, Z) and tangent at the contact point.
+    pub normal: [f64; 2],
+    pub tangent: [f64; 2],
+    /// Signed distance from the road to the wheel centre along the normal.
+    pub distance: f64,
+}
+
+/// The contact search failed: the road is too sharp for a single-point contact.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ContactError {
+    pub x_wheel: f64,
+}
+
+const NEWTON_TOL: f64 = 1e-12;
+const NEWTON_MAX_ITER: usize = 30;
+
+/// Finds the road point nearest to the wheel centre (xw, zw) by Newton iteration on
+/// f(xi) = (xi - xw) + (r(xi) - zw) r'(xi), clamped to [xw - R0, xw + R0], falling back to
+/// bisection where f' <= 0.
+pub fn find_contact(road: &Road, xw: f64, zw: f64, radius: f64) -> Result<Contact, ContactError> {
+    let (lo, hi) = (xw - radius, xw + radius);
+    let f = |xi: f64| {
+        let p = road.at(xi);
+        ((xi - xw) + (p.r - zw) * p.dr, 1.0 + p.dr * p.dr + (p.r - zw) * p.ddr)
+    };
+    let mut xi = xw;
+    let mut converged = false;
+    for _ in 0..NEWTON_MAX_ITER {
+        let (fx, dfx) = f(xi);
+        if dfx <= 0.0 || !dfx.is_finite() {
+            break;
+        }
+        let step = fx / dfx;
+        let next = (xi - step).clamp(lo, hi);
+        let moved = (next - xi).abs();
+        xi = next;
+        if moved < NEWTON_TOL {
+            converged = true;
+            break;
+        }
+    }
+    if !converged {
+        xi = bisect(&f, lo, hi).ok_or(ContactError { x_wheel: xw })?;
+    }
+    let p = road.at(xi);
+    let norm = (1.0 + p.dr * p.dr).sqrt();
+    let normal = [-p.dr / norm, 1.0 / norm];
+    let tangent = [1.0 / norm, p.dr / norm];
+    let distance = (xw - xi) * normal[0] + (zw - p.r) * normal[1];
+    Ok(Contact { xi, normal, tangent, distance })
+}
+
+fn bisect(f: &impl Fn(f64) -> (f64, f64), mut lo: f64, mut hi: f64) -> Option<f64> {
+    let (mut flo, fhi) = (f(lo).0, f(hi).0);
+    if flo * fhi > 0.0 {
+        return None;
+    }
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        let fm = f(mid).0;
+        if (fm < 0.0) == (flo < 0.0) {
+            lo = mid;
+            flo = fm;
+        } else {
+            hi = mid;
+        }
+        if hi - lo < NEWTON_TOL {
+            break;
+        }
+    }
+    Some(0.5 * (lo + hi))
+}
+
+/// Tyre forces of one axle at one instant.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct TyreForces {
+    pub contact: Contact,
+    /// Radial deflection R0 - d (negative when airborne).
+    pub deflection: f64,
+    pub normal_force: f64,
+    pub long_force: f64,
+    /// Loaded radius R0 - delta, the lever arm of the longitudinal force.
+    pub loaded_radius: f64,
+    pub slip: f64,
+}
+
+/// Normal and longitudinal forces of a tyre whose centre is at `w` moving with `w_dot`,
+/// spinning at `spin_rate`.
+pub fn tyre_forces(p: &TyreParams, contact: Contact, w_dot: [f64; 2], spin_rate: f64) -> TyreForces {
+    let n = contact.normal;
+    let t = contact.tangent;
+    let deflection = p.radius - contact.distance;
+    let mut out = TyreForces { contact, deflection, loaded_radius: p.radius - deflection, ..Default::default() };
+    if deflection <= 0.0 {
+        return out;
+    }
+    let deflection_rate = -(n[0] * w_dot[0] + n[1] * w_dot[1]);
+    let fn_ = (p.kt * deflection + p.ct * deflection_rate).max(0.0);
+    let v_t = t[0] * w_dot[0] + t[1] * w_dot[1];
+    let r_e = p.radius - deflection / 3.0;
+    let slip = (r_e * spin_rate - v_t) / v_t.abs().max(p.v_eps);
+    let bk = p.b * slip;
+    let fx = fn_ * p.mu * (p.c * (bk - p.e * (bk - bk.atan())).atan()).sin();
+    out.normal_force = fn_;
+    out.long_force = fx;
+    out.slip = slip;
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn flat_road_contact_is_below_the_wheel() {
+        let c = find_contact(&Road::Flat, 3.7, 0.34, 0.36).unwrap();
+        assert_eq!(c.xi, 3.7);
+        assert!((c.distance - 0.34).abs() < 1e-15);
+        assert_eq!(c.normal, [0.0, 1.0]);
+    }
+
+    #[test]
+    fn circular_arc_distance_is_radial() {
+        let (cx, cz, rc) = (5.0, -3.0, 3.2);
+        let road = Road::Arc { cx, cz, radius: rc };
+        for (xw, zw) in [(5.0, 0.5), (4.3, 0.4), (5.9, 0.3), (6.4, -0.2)] {
+            let c = find_contact(&road, xw, zw, 0.36).unwrap();
+            let expect = ((xw - cx).powi(2) + (zw - cz).powi(2)).sqrt() - rc;
+            assert!((c.distance - expect).abs() < 1e-10, "{xw},{zw}: {} vs {expect}", c.distance);
+            // The normal points from the arc centre to the wheel.
+            let d = ((xw - cx).powi(2) + (zw - cz).powi(2)).sqrt();
+            assert!((c.normal[0] - (xw - cx) / d).abs() < 1e-9);
+        }
+    }
+
+    #[test]
+    fn force_is_one_sided() {
+        let p = TyreParams { radius: 0.36, kt: 480e3, ct: 1000.0, mu: 0.9, b: 10.0, c: 1.65, e: 0.0, v_eps: 1.0 };
+        let c = find_contact(&Road::Flat, 0.0, 0.35, 0.36).unwrap();
+        // Moving up fast: damping would pull, so the force is clipped to zero.
+        let f = tyre_forces(&p, c, [25.0, 10.0], 25.0 / 0.3567);
+        assert_eq!(f.normal_force, 0.0);
+        let f = tyre_forces(&p, c, [25.0, 0.0], 25.0 / (0.36 - 0.01 / 3.0));
+        assert!((f.normal_force - 4800.0).abs() < 1e-9);
+        assert!(f.long_force.abs() < 1e-9);
+        let air = find_contact(&Road::Flat, 0.0, 0.5, 0.36).unwrap();
+        assert_eq!(tyre_forces(&p, air, [25.0, 0.0], 0.0).normal_force, 0.0);
+    }
+}

@@ -1,0 +1,344 @@
+//! The 7-DOF planar half car: leading/trailing-arm axle kinematics, the mass matrix and
+//! velocity terms of Lagrange's equations, the generalised forces, and the right-hand side
+//! y' = f(t, y) with y = [q, q', F_df, F_dr] (16 states).
+
+use super::damper::{maxwell_rate, Backbone};
+use super::driver::axle_torques;
+use super::params::{ParamError, Params};
+use super::road::Road;
+use super::suspension::{gas_energy, gas_force, stop_energy, stop_forces, SpringStack, StopForces};
+use super::tyre::{find_contact, tyre_forces, ContactError, TyreForces};
+use crate::solver::dopri5::OdeSystem;
+use nalgebra::{Matrix5, Vector5};
+
+/// Number of states.
+pub const N_STATES: usize = 16;
+pub type State = [f64; N_STATES];
+
+/// Indices into the state vector.
+pub mod ix {
+    pub const X: usize = 0;
+    pub const Z: usize = 1;
+    pub const PHI: usize = 2;
+    pub const TH_F: usize = 3;
+    pub const TH_R: usize = 4;
+    pub const S_F: usize = 5;
+    pub const S_R: usize = 6;
+    /// Velocities follow the positions in the same order.
+    pub const VEL: usize = 7;
+    pub const FD_F: usize = 14;
+    pub const FD_R: usize = 15;
+}
+
+/// Why the right-hand side could not be evaluated.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum RhsError {
+    Contact(ContactError),
+    /// The arm reached its singular position or the mass matrix lost definiteness.
+    Geometry,
+    NonFinite,
+}
+
+/// Geometry of one axle at one stroke (body frame).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct AxleGeometry {
+    /// Axle centre x (a) and z (zb = -h0 - s) in the body frame.
+    pub a: f64,
+    pub zb: f64,
+    /// da/ds and d2a/ds2.
+    pub da: f64,
+    pub dda: f64,
+    pub cos_b: f64,
+}
+
+/// Everything computed in one evaluation: accelerations and the forces behind them.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Evaluation {
+    pub qdd: [f64; 7],
+    pub tyre: [TyreForces; 2],
+    pub wheel_centre: [[f64; 2]; 2],
+    pub spring_force: [f64; 2],
+    pub gas_force: [f64; 2],
+    pub stops: [StopForces; 2],
+    pub damper_force: [f64; 2],
+    pub coil_force: [f64; 2],
+    pub torque: [f64; 2],
+    /// Seat vertical acceleration in the world frame, gravity excluded [m/s^2].
+    pub seat_az: f64,
+    pub damper_rate: [f64; 2],
+}
+
+/// The vehicle with all derived constants, ready to evaluate the right-hand side.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Vehicle {
+    pub p: Params,
+    pub road: Road,
+    pub mass_axle: [f64; 2],
+    pub wheel_inertia: [f64; 2],
+    /// Arm pivot x in the body frame, and +1 (front, leading arm) / -1 (rear, trailing arm).
+    pub pivot_x: [f64; 2],
+    pub side: [f64; 2],
+    pub sin_alpha: f64,
+    pub springs: [SpringStack; 2],
+    pub backbone: [Backbone; 2],
+    /// Additional torques from the FMU inputs, added to the driver's time functions.
+    pub torque_input: [f64; 2],
+}
+
+impl Vehicle {
+    /// Derives the model constants from the parameters; the road is placed relative to the
+    /// front wheel centre at the design position.
+    pub fn new(p: &Params) -> Result<Vehicle, ParamError> {
+        p.validate()?;
+        let v = &p.vehicle;
+        let lw = v.arm_length;
+        let reach = lw * v.arm_angle.cos();
+        let pivot_x = [v.l1 - reach, -(v.wheelbase - v.l1) + reach];
+        let g = v.gravity;
+        let static_load = [v.mass_body * g * (v.wheelbase - v.l1) / v.wheelbase, v.mass_body * g * v.l1 / v.wheelbase];
+        let gas0 = gas_force(&p.gas, 0.0);
+        let springs = [
+            SpringStack::new(&p.spring.front, p.spring.crossover, static_load[0] - gas0),
+            SpringStack::new(&p.spring.rear, p.spring.crossover, static_load[1] - gas0),
+        ];
+        let d = &p.damper;
+        let backbone = [Backbone::new(&d.front, d.v_knee_comp, d.v_knee_reb), Backbone::new(&d.rear, d.v_knee_comp, d.v_knee_reb)];
+        let mut vehicle = Vehicle {
+            p: p.clone(),
+            road: Road::Flat,
+            mass_axle: [v.mass_front, v.mass_rear],
+            wheel_inertia: [v.wheel_inertia_front, v.wheel_inertia_rear],
+            pivot_x,
+            side: [1.0, -1.0],
+            sin_alpha: v.arm_angle.sin(),
+            springs,
+            backbone,
+            torque_input: [0.0; 2],
+        };
+        vehicle.road = Road::from_params(&p.road, vehicle.axle(0, 0.0).a);
+        Ok(vehicle)
+    }
+
+    /// Axle-centre position and its stroke derivatives in the body frame.
+    #[inline]
+    pub fn axle(&self, i: usize, s: f64) -> AxleGeometry {
+        let lw = self.p.vehicle.arm_length;
+        let sin_b = self.sin_alpha + s / lw;
+        let cos_b = (1.0 - sin_b * sin_b).max(0.0).sqrt();
+        let sg = self.side[i];
+        let tan_b = sin_b / cos_b;
+        AxleGeometry {
+            a: self.pivot_x[i] + sg * lw * cos_b,
+            zb: -self.p.vehicle.h0 - s,
+            da: -sg * tan_b,
+            dda: -sg / (lw * cos_b * cos_b * cos_b),
+            cos_b,
+        }
+    }
+
+    /// Spring, gas and stop forces of axle i (everything but the damper).
+    #[inline]
+    fn elastic_forces(&self, i: usize, s: f64, s_dot: f64) -> (f64, f64, StopForces) {
+        (self.springs[i].force(s), gas_force(&self.p.gas, s), stop_forces(&self.p.stop, s, s_dot))
+    }
+
+    /// Evaluates accelerations and forces at (t, y).
+    pub fn evaluate(&self, t: f64, y: &State) -> Result<Evaluation, RhsError> {
+        let p = &self.p;
+        let g = p.vehicle.gravity;
+        let (phi, phid) = (y[ix::PHI], y[ix::VEL + ix::PHI]);
+        let (xd, zd) = (y[ix::VEL + ix::X], y[ix::VEL + ix::Z]);
+        let (sp, cp) = phi.sin_cos();
+        let m_b = p.vehicle.mass_body;
+        let m_tot = m_b + self.mass_axle[0] + self.mass_axle[1];
+
+        let mut ev = Evaluation::default();
+        let driver = axle_torques(&p.driver, t);
+        let torque = [driver[0] + self.torque_input[0], driver[1] + self.torque_input[1]];
+        ev.torque = torque;
+
+        let mut m = Matrix5::<f64>::zeros();
+        let mut rhs = Vector5::<f64>::zeros();
+        m[(0, 0)] = m_tot;
+        m[(1, 1)] = m_tot;
+        m[(2, 2)] = p.vehicle.pitch_inertia;
+        rhs[1] = -m_tot * g;
+        rhs[2] = -(torque[0] + torque[1]);
+
+        for i in 0..2 {
+            let s = y[ix::S_F + i];
+            let sd = y[ix::VEL + ix::S_F + i];
+            let geo = self.axle(i, s);
+            if !(geo.cos_b > 1e-3) {
+                return Err(RhsError::Geometry);
+            }
+            let mi = self.mass_axle[i];
+            let (a, zb, da, dda) = (geo.a, geo.zb, geo.da, geo.dda);
+            // R p, R' p (= w), R p_s (= u), R' p_s, R p_ss.
+            let rp = [cp * a + sp * zb, -sp * a + cp * zb];
+            let w = [-sp * a + cp * zb, -cp * a - sp * zb];
+            let u = [cp * da - sp, -sp * da - cp];
+            let dps = [-sp * da - cp, -cp * da + sp];
+            let rpss = [cp * dda, -sp * dda];
+            let gamma = [
+                -rp[0] * phid * phid + 2.0 * dps[0] * phid * sd + rpss[0] * sd * sd,
+                -rp[1] * phid * phid + 2.0 * dps[1] * phid * sd + rpss[1] * sd * sd,
+            ];
+            let wc = [y[ix::X] + rp[0], y[ix::Z] + rp[1]];
+            let wc_dot = [xd + w[0] * phid + u[0] * sd, zd + w[1] * phid + u[1] * sd];
+            ev.wheel_centre[i] = wc;
+
+            let contact = find_contact(&self.road, wc[0], wc[1], p.tyre.radius).map_err(RhsError::Contact)?;
+            let tf = tyre_forces(&p.tyre, contact, wc_dot, y[ix::VEL + ix::TH_F + i]);
+            ev.tyre[i] = tf;
+            let n = contact.normal;
+            let tg = contact.tangent;
+            let f = [tf.normal_force * n[0] + tf.long_force * tg[0], tf.normal_force * n[1] + tf.long_force * tg[1]];
+
+            let (spring, gas, stops) = self.elastic_forces(i, s, sd);
+            let fd_state = y[ix::FD_F + i];
+            let (damper, damper_rate) = if p.damper.hysteresis {
+                (fd_state, maxwell_rate(&self.backbone[i], p.damper.k_h, sd, fd_state))
+            } else {
+                (self.backbone[i].force(sd), 0.0)
+            };
+            let coil = spring + gas + stops.bump + stops.metal + stops.rebound - damper;
+            ev.spring_force[i] = spring;
+            ev.gas_force[i] = gas;
+            ev.stops[i] = stops;
+            ev.damper_force[i] = damper;
+            ev.damper_rate[i] = damper_rate;
+            ev.coil_force[i] = coil;
+
+            let k = 3 + i;
+            m[(0, 2)] += mi * w[0];
+            m[(1, 2)] += mi * w[1];
+            m[(2, 2)] += mi * (a * a + zb * zb);
+            m[(0, k)] = mi * u[0];
+            m[(1, k)] = mi * u[1];
+            m[(2, k)] = mi * (a + zb * da);
+            m[(k, k)] = mi * (1.0 + da * da);
+
+            let dot = |p: [f64; 2], q: [f64; 2]| p[0] * q[0] + p[1] * q[1];
+            rhs[0] += f[0] - mi * gamma[0];
+            rhs[1] += f[1] - mi * gamma[1];
+            rhs[2] += dot(w, f) - g * mi * w[1] - mi * dot(w, gamma);
+            rhs[k] = dot(u, f) - g * mi * u[1] + coil - self.side[i] * torque[i] / (p.vehicle.arm_length * geo.cos_b) - mi * dot(u, gamma);
+
+            ev.qdd[ix::TH_F + i] = (torque[i] - tf.loaded_radius * tf.long_force) / self.wheel_inertia[i];
+        }
+        for r in 0..5 {
+            for c in 0..r {
+                m[(r, c)] = m[(c, r)];
+            }
+        }
+        let chol = m.cholesky().ok_or(RhsError::Geometry)?;
+        let acc = chol.solve(&rhs);
+        ev.qdd[ix::X] = acc[0];
+        ev.qdd[ix::Z] = acc[1];
+        ev.qdd[ix::PHI] = acc[2];
+        ev.qdd[ix::S_F] = acc[3];
+        ev.qdd[ix::S_R] = acc[4];
+
+        let (xs, zs) = (p.seat.x, p.seat.z);
+        ev.seat_az = acc[1] + (-xs * cp - zs * sp) * acc[2] + (xs * sp - zs * cp) * phid * phid;
+        Ok(ev)
+    }
+
+    /// Fills dy from an evaluation.
+    #[inline]
+    pub fn derivative(y: &State, ev: &Evaluation, dy: &mut State) {
+        dy[..7].copy_from_slice(&y[7..14]);
+        dy[7..14].copy_from_slice(&ev.qdd);
+        dy[ix::FD_F] = ev.damper_rate[0];
+        dy[ix::FD_R] = ev.damper_rate[1];
+    }
+
+    /// Full 7x7 mass matrix (for checks and the energy).
+    pub fn mass_matrix(&self, y: &State) -> [[f64; 7]; 7] {
+        let mut mm = [[0.0; 7]; 7];
+        let jac = self.jacobians(y);
+        mm[0][0] = self.p.vehicle.mass_body;
+        mm[1][1] = self.p.vehicle.mass_body;
+        mm[2][2] = self.p.vehicle.pitch_inertia;
+        mm[3][3] = self.wheel_inertia[0];
+        mm[4][4] = self.wheel_inertia[1];
+        for (i, j) in jac.iter().enumerate() {
+            for r in 0..7 {
+                for c in 0..7 {
+                    mm[r][c] += self.mass_axle[i] * (j[0][r] * j[0][c] + j[1][r] * j[1][c]);
+                }
+            }
+        }
+        mm
+    }
+
+    /// Jacobians dr_i/dq (2 x 7) of both wheel centres.
+    pub fn jacobians(&self, y: &State) -> [[[f64; 7]; 2]; 2] {
+        let (sp, cp) = y[ix::PHI].sin_cos();
+        let mut out = [[[0.0; 7]; 2]; 2];
+        for (i, jac) in out.iter_mut().enumerate() {
+            let geo = self.axle(i, y[ix::S_F + i]);
+            jac[0][ix::X] = 1.0;
+            jac[1][ix::Z] = 1.0;
+            jac[0][ix::PHI] = -sp * geo.a + cp * geo.zb;
+            jac[1][ix::PHI] = -cp * geo.a - sp * geo.zb;
+            jac[0][ix::S_F + i] = cp * geo.da - sp;
+            jac[1][ix::S_F + i] = -sp * geo.da - cp;
+        }
+        out
+    }
+
+    /// Wheel-centre world positions.
+    pub fn wheel_centres(&self, y: &State) -> [[f64; 2]; 2] {
+        let (sp, cp) = y[ix::PHI].sin_cos();
+        let mut out = [[0.0; 2]; 2];
+        for (i, w) in out.iter_mut().enumerate() {
+            let geo = self.axle(i, y[ix::S_F + i]);
+            *w = [y[ix::X] + cp * geo.a + sp * geo.zb, y[ix::Z] - sp * geo.a + cp * geo.zb];
+        }
+        out
+    }
+
+    /// Mechanical energy: kinetic + gravity + tyre + spring, gas and stop potentials. It is
+    /// conserved when every dissipative term is switched off (a verification check).
+    pub fn energy(&self, y: &State) -> Result<f64, RhsError> {
+        let mm = self.mass_matrix(y);
+        let qd = &y[7..14];
+        let mut kin = 0.0;
+        for r in 0..7 {
+            for c in 0..7 {
+                kin += 0.5 * qd[r] * mm[r][c] * qd[c];
+            }
+        }
+        let g = self.p.vehicle.gravity;
+        let wc = self.wheel_centres(y);
+        let mut pot = self.p.vehicle.mass_body * g * y[ix::Z];
+        for (i, w) in wc.iter().enumerate() {
+            pot += self.mass_axle[i] * g * w[1];
+            let c = find_contact(&self.road, w[0], w[1], self.p.tyre.radius).map_err(RhsError::Contact)?;
+            let delta = self.p.tyre.radius - c.distance;
+            if delta > 0.0 {
+                pot += 0.5 * self.p.tyre.kt * delta * delta;
+            }
+            let s = y[ix::S_F + i];
+            pot += self.springs[i].energy(s) + gas_energy(&self.p.gas, s) + stop_energy(&self.p.stop, s);
+        }
+        Ok(kin + pot)
+    }
+}
+
+impl OdeSystem<N_STATES> for Vehicle {
+    type Error = RhsError;
+
+    #[inline]
+    fn rhs(&self, t: f64, y: &State, dy: &mut State) -> Result<(), RhsError> {
+        let ev = self.evaluate(t, y)?;
+        Vehicle::derivative(y, &ev, dy);
+        if dy.iter().all(|v| v.is_finite()) {
+            Ok(())
+        } else {
+            Err(RhsError::NonFinite)
+        }
+    }
+}

@@ -1,0 +1,3 @@
+//! Numerical integration of the model's ODE.
+
+pub mod dopri5;

@@ -1,0 +1,111 @@
+//! The values behind the FMU's variables (time, parameters, inputs, outputs) and the code
+//! build.rs generates from `modelDescription/variables.toml`: the variable table, value
+//! reference dispatch, start values and GUID.
+
+use crate::fmi2::vars::{BaseType, Causality, Initial, VarInfo, Variability};
+use crate::model::params::Params;
+use crate::model::simulation::Outputs;
+
+/// The FMU's inputs.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Inputs {
+    /// Extra wheel torques [N m], front and rear.
+    pub torque: [f64; 2],
+}
+
+/// Every value an FMI variable refers to.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Variables {
+    pub time: f64,
+    pub params: Params,
+    pub inputs: Inputs,
+    pub outputs: Outputs,
+}
+
+include!(concat!(env!("OUT_DIR"), "/variables.rs"));
+
+impl Variables {
+    /// Start values: set0 and the hopa scenario.
+    pub fn start_values() -> Variables {
+        let mut v = Variables::default();
+        apply_start_values(&mut v);
+        v
+    }
+}
+
+impl Params {
+    /// The calibrated initial setup "set0" with the hopa scenario (the FMU's start values).
+    pub fn set0() -> Params {
+        Variables::start_values().params
+    }
+}
+
+/// Metadata by base type and value reference.
+pub fn info(base: BaseType, vr: u32) -> Option<&'static VarInfo> {
+    let by_vr = match base {
+        BaseType::Real => REAL_BY_VR,
+        BaseType::Integer => INTEGER_BY_VR,
+        BaseType::Boolean => BOOLEAN_BY_VR,
+    };
+    by_vr.get(vr as usize).map(|&k| &VARIABLES[k])
+}
+
+/// Metadata by name.
+pub fn by_name(name: &str) -> Option<&'static VarInfo> {
+    VARIABLES.iter().find(|v| v.name == name)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_variable_round_trips_through_its_value_reference() {
+        let mut v = Variables::start_values();
+        for info in VARIABLES {
+            let settable = matches!(info.causality, Causality::Parameter | Causality::Input);
+            match info.base {
+                BaseType::Real => {
+                    let x = get_real(&v, info.vr).expect(info.name);
+                    if settable {
+                        assert_eq!(x, info.start, "{}", info.name);
+                        assert!(set_real(&mut v, info.vr, x + 0.25));
+                        assert_eq!(get_real(&v, info.vr), Some(x + 0.25), "{}", info.name);
+                    } else {
+                        assert!(!set_real(&mut v, info.vr, 1.0), "{} must not be settable", info.name);
+                    }
+                }
+                BaseType::Integer => {
+                    let x = get_integer(&v, info.vr).expect(info.name);
+                    if settable {
+                        assert_eq!(f64::from(x), info.start);
+                        assert!(set_integer(&mut v, info.vr, x + 1));
+                        assert_eq!(get_integer(&v, info.vr), Some(x + 1));
+                    }
+                }
+                BaseType::Boolean => {
+                    let x = get_boolean(&v, info.vr).expect(info.name);
+                    if settable {
+                        assert_eq!(f64::from(u8::from(x)), info.start);
+                        assert!(set_boolean(&mut v, info.vr, !x));
+                        assert_eq!(get_boolean(&v, info.vr), Some(!x));
+                    }
+                }
+            }
+        }
+        assert_eq!(get_real(&v, REAL_BY_VR.len() as u32), None);
+    }
+
+    #[test]
+    fn value_references_are_dense_and_unique_per_type() {
+        for (base, table) in [(BaseType::Real, REAL_BY_VR), (BaseType::Integer, INTEGER_BY_VR), (BaseType::Boolean, BOOLEAN_BY_VR)] {
+            for (vr, &k) in table.iter().enumerate() {
+                assert_eq!(VARIABLES[k].vr as usize, vr);
+                assert_eq!(VARIABLES[k].base, base);
+                assert_eq!(VARIABLES[k].index, k + 1);
+            }
+        }
+        assert!(by_name("seat.az").is_some());
+        let _ = (Causality::Local, Initial::Approx, Variability::Tunable);
+    }
+}
