@@ -1,2 +1,117 @@
-//! orca-opt command-line entry point.
-fn main() {}
+//! orca-opt: the command line of the optimiser — simulate a scenario, optimise dampers,
+//! replicate the paper's study, benchmark the algorithms, export the bundled FMU. Errors
+//! print their cause chain and exit with a documented code; a panic never reaches the user.
+
+mod commands;
+mod plot;
+
+use clap::{Parser, Subcommand};
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+/// Exit codes (also in the README).
+pub mod exit {
+    /// The run failed (a simulation diverged, an internal error).
+    pub const FAILURE: u8 = 1;
+    /// Bad arguments: unknown scenario, variable or output names, bounds, budgets, files.
+    pub const USAGE: u8 = 2;
+    /// The FMU cannot be used (not a zip, broken description, missing binary, GUID...).
+    pub const FMU: u8 = 3;
+    /// Output cannot be written (read-only folder, full disk).
+    pub const OUTPUT: u8 = 4;
+}
+
+/// A bad argument (exit code 2).
+#[derive(Debug, thiserror::Error)]
+#[error("{0}")]
+pub struct UsageError(pub String);
+
+/// Output could not be written (exit code 4).
+#[derive(Debug, thiserror::Error)]
+#[error("{0}")]
+pub struct OutputError(pub String);
+
+#[derive(Parser)]
+#[command(name = "orca-opt", version, about = "Pareto-optimal damper setups for the ORCA T1 rally car (or any FMI 2.0 CS FMU)")]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Simulate one scenario and write the time series, plots and objectives.
+    Simulate(commands::SimulateArgs),
+    /// Search for the Pareto-optimal designs of a problem.
+    #[command(alias = "optimize")]
+    Optimise(commands::OptimiseArgs),
+    /// Replicate a published study.
+    Study {
+        #[command(subcommand)]
+        which: StudyKind,
+    },
+    /// Measure the algorithms on test problems with known Pareto fronts.
+    Benchmark(commands::BenchmarkArgs),
+    /// Write the bundled FMU (OrcaRallyCar.fmu).
+    ExportFmu {
+        /// Where to write it.
+        #[arg(long, default_value = "fmu/OrcaRallyCar.fmu")]
+        out: PathBuf,
+    },
+}
+
+#[derive(Subcommand)]
+enum StudyKind {
+    /// Maniowski 2014: hopa with 1-, 2- and 4-way dampers, wavy with 1- and 4-way.
+    Paper(commands::StudyArgs),
+}
+
+fn exit_code(err: &anyhow::Error) -> u8 {
+    for cause in err.chain() {
+        if cause.downcast_ref::<UsageError>().is_some() {
+            return exit::USAGE;
+        }
+        if cause.downcast_ref::<OutputError>().is_some() {
+            return exit::OUTPUT;
+        }
+        if let Some(f) = cause.downcast_ref::<orca_optimiser::fmu::FmuError>() {
+            return match f {
+                orca_optimiser::fmu::FmuError::UnknownVariable { .. } => exit::USAGE,
+                orca_optimiser::fmu::FmuError::Call { .. } => exit::FAILURE,
+                _ => exit::FMU,
+            };
+        }
+    }
+    exit::FAILURE
+}
+
+fn main() -> ExitCode {
+    let cli = match Cli::try_parse() {
+        Ok(c) => c,
+        Err(e) => {
+            let _ = e.print();
+            return ExitCode::from(if e.use_stderr() { exit::USAGE } else { 0 });
+        }
+    };
+    let result = std::panic::catch_unwind(|| match cli.command {
+        Command::Simulate(a) => commands::simulate(a),
+        Command::Optimise(a) => commands::optimise(a),
+        Command::Study { which: StudyKind::Paper(a) } => commands::study_paper(a),
+        Command::Benchmark(a) => commands::benchmark(a),
+        Command::ExportFmu { out } => commands::export_fmu(&out),
+    });
+    match result {
+        Ok(Ok(())) => ExitCode::SUCCESS,
+        Ok(Err(err)) => {
+            eprintln!("error: {err}");
+            for cause in err.chain().skip(1) {
+                eprintln!("  caused by: {cause}");
+            }
+            ExitCode::from(exit_code(&err))
+        }
+        Err(_) => {
+            eprintln!("error: internal error (a bug in orca-opt); please report it with the command line used");
+            ExitCode::from(exit::FAILURE)
+        }
+    }
+}

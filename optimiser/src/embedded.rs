@@ -1,0 +1,87 @@
+//! The FMU of this workspace, carried inside orca-opt (built by build.rs), and its packaging
+//! into an `.fmu` archive: modelDescription.xml, binaries/linux64/OrcaRallyCar.so and
+//! documentation/index.html (+ licence).
+
+use anyhow::{Context, Result};
+use std::io::Write;
+use std::path::Path;
+
+pub const MODEL_IDENTIFIER: &str = "OrcaRallyCar";
+pub static SHARED_LIBRARY: &[u8] = include_bytes!(concat!(env!("OUT_DIR"), "/OrcaRallyCar.so"));
+pub static MODEL_DESCRIPTION: &str = include_str!(concat!(env!("OUT_DIR"), "/modelDescription.xml"));
+pub static DOCUMENTATION: &str = include_str!(concat!(env!("OUT_DIR"), "/index.html"));
+pub static LICENSE: &str = include_str!("../../LICENSE");
+
+/// The GUID of the embedded FMU.
+pub fn guid() -> Option<String> {
+    let start = MODEL_DESCRIPTION.find(" guid=\"")? + 7;
+    let end = MODEL_DESCRIPTION[start..].find('"')? + start;
+    Some(MODEL_DESCRIPTION[start..end].to_string())
+}
+
+/// Writes the `.fmu` archive to `path` (atomically: temporary file, then rename).
+pub fn write_fmu(path: &Path) -> Result<()> {
+    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
+    }
+    let tmp = path.with_extension("fmu.partial");
+    {
+        let file = std::fs::File::create(&tmp).with_context(|| format!("creating {}", tmp.display()))?;
+        let mut zip = zip::ZipWriter::new(file);
+        let opts = zip::write::SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated).unix_permissions(0o644);
+        let exe = opts.unix_permissions(0o755);
+        for dir in ["binaries/", "binaries/linux64/", "documentation/", "documentation/licenses/"] {
+            zip.add_directory(dir, opts)?;
+        }
+        zip.start_file("modelDescription.xml", opts)?;
+        zip.write_all(MODEL_DESCRIPTION.as_bytes())?;
+        zip.start_file(format!("binaries/linux64/{MODEL_IDENTIFIER}.so"), exe)?;
+        zip.write_all(SHARED_LIBRARY)?;
+        zip.start_file("documentation/index.html", opts)?;
+        zip.write_all(DOCUMENTATION.as_bytes())?;
+        zip.start_file("documentation/licenses/license.txt", opts)?;
+        zip.write_all(LICENSE.as_bytes())?;
+        let file = zip.finish()?;
+        file.sync_all()?;
+    }
+    std::fs::rename(&tmp, path).with_context(|| format!("moving {} to {}", tmp.display(), path.display()))?;
+    Ok(())
+}
+
+/// Writes the embedded FMU to a private temporary file and returns its path (for runs
+/// without `--fmu`).
+pub fn temporary_fmu() -> Result<tempfile_path::TempFmu> {
+    tempfile_path::TempFmu::new()
+}
+
+pub mod tempfile_path {
+    //! A temporary copy of the embedded FMU, removed when dropped.
+    use anyhow::Result;
+    use std::path::{Path, PathBuf};
+
+    pub struct TempFmu {
+        dir: PathBuf,
+        path: PathBuf,
+    }
+
+    impl TempFmu {
+        pub fn new() -> Result<TempFmu> {
+            let nanos = std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map(|d| d.as_nanos()).unwrap_or(0);
+            let dir = std::env::temp_dir().join(format!("orca-embedded-{}-{nanos}", std::process::id()));
+            std::fs::create_dir_all(&dir)?;
+            let path = dir.join(format!("{}.fmu", super::MODEL_IDENTIFIER));
+            super::write_fmu(&path)?;
+            Ok(TempFmu { dir, path })
+        }
+
+        pub fn path(&self) -> &Path {
+            &self.path
+        }
+    }
+
+    impl Drop for TempFmu {
+        fn drop(&mut self) {
+            let _ = std::fs::remove_dir_all(&self.dir);
+        }
+    }
+}

@@ -1,0 +1,11 @@
+//! orca-optimiser: imports FMI 2.0 Co-Simulation FMUs through the C ABI (never linking a
+//! model's code) and searches for Pareto-optimal designs with NSGA-II or the paper's
+//! gamultiobj settings, in parallel, with checkpoints.
+
+pub mod algorithm;
+pub mod embedded;
+pub mod fmu;
+pub mod pareto;
+pub mod problem;
+pub mod report;
+pub mod run;

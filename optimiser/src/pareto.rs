@@ -1,0 +1,225 @@
+//! Pareto bookkeeping shared by the algorithms and reports: constrained dominance
+//! (feasibility first), fast non-dominated sorting, crowding distance, the archive of
+//! non-dominated designs, 2-D hypervolume and IGD.
+
+use serde::{Deserialize, Serialize};
+
+/// One evaluated design.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Individual {
+    pub x: Vec<f64>,
+    /// Objectives to minimise (infinite for failed evaluations).
+    pub f: Vec<f64>,
+    /// Raw values reported next to the objectives (e.g. un-normalised FMU outputs).
+    pub raw: Vec<f64>,
+    /// Total constraint violation; 0 when feasible.
+    pub violation: f64,
+    /// Why the evaluation failed, if it did (a failed design is infeasible).
+    pub failure: Option<String>,
+    /// Sequence number of the evaluation (0-based), for reports.
+    pub id: u64,
+}
+
+impl Individual {
+    pub fn feasible(&self) -> bool {
+        self.violation <= 0.0 && self.failure.is_none()
+    }
+}
+
+/// Pareto dominance of objective vectors (minimisation).
+pub fn dominates(a: &[f64], b: &[f64]) -> bool {
+    let mut better = false;
+    for (x, y) in a.iter().zip(b) {
+        if x > y {
+            return false;
+        }
+        if x < y {
+            better = true;
+        }
+    }
+    better
+}
+
+/// Deb's constrained dominance: feasible beats infeasible, lower violation beats higher,
+/// and among feasible designs ordinary dominance decides.
+pub fn constrained_dominates(a: &Individual, b: &Individual) -> bool {
+    match (a.feasible(), b.feasible()) {
+        (true, false) => true,
+        (false, true) => false,
+        (false, false) => violation_key(a) < violation_key(b),
+        (true, true) => dominates(&a.f, &b.f),
+    }
+}
+
+fn violation_key(a: &Individual) -> f64 {
+    if a.failure.is_some() {
+        f64::INFINITY
+    } else {
+        a.violation
+    }
+}
+
+/// Fast non-dominated sort; returns fronts of indices, best first.
+pub fn non_dominated_sort(pop: &[Individual]) -> Vec<Vec<usize>> {
+    let n = pop.len();
+    let mut dominated_by: Vec<Vec<usize>> = vec![Vec::new(); n];
+    let mut count = vec![0usize; n];
+    let mut fronts: Vec<Vec<usize>> = vec![Vec::new()];
+    for p in 0..n {
+        for q in 0..n {
+            if p == q {
+                continue;
+            }
+            if constrained_dominates(&pop[p], &pop[q]) {
+                dominated_by[p].push(q);
+            } else if constrained_dominates(&pop[q], &pop[p]) {
+                count[p] += 1;
+            }
+        }
+        if count[p] == 0 {
+            fronts[0].push(p);
+        }
+    }
+    let mut k = 0;
+    while !fronts[k].is_empty() {
+        let mut next = Vec::new();
+        for &p in &fronts[k] {
+            for &q in &dominated_by[p] {
+                count[q] -= 1;
+                if count[q] == 0 {
+                    next.push(q);
+                }
+            }
+        }
+        k += 1;
+        fronts.push(next);
+    }
+    fronts.pop();
+    fronts
+}
+
+/// Crowding distance of the members of one front (infinite at the extremes).
+pub fn crowding_distance(pop: &[Individual], front: &[usize]) -> Vec<f64> {
+    let m = front.len();
+    let mut dist = vec![0.0; m];
+    if m <= 2 {
+        return vec![f64::INFINITY; m];
+    }
+    let n_obj = pop[front[0]].f.len();
+    for o in 0..n_obj {
+        let mut order: Vec<usize> = (0..m).collect();
+        order.sort_by(|&a, &b| pop[front[a]].f[o].total_cmp(&pop[front[b]].f[o]).then(a.cmp(&b)));
+        let lo = pop[front[order[0]]].f[o];
+        let hi = pop[front[order[m - 1]]].f[o];
+        dist[order[0]] = f64::INFINITY;
+        dist[order[m - 1]] = f64::INFINITY;
+        let span = hi - lo;
+        if !(span > 0.0) || !span.is_finite() {
+            continue;
+        }
+        for k in 1..m - 1 {
+            dist[order[k]] += (pop[front[order[k + 1]]].f[o] - pop[front[order[k - 1]]].f[o]) / span;
+        }
+    }
+    dist
+}
+
+/// Every feasible non-dominated design seen so far.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Archive {
+    pub members: Vec<Individual>,
+}
+
+impl Archive {
+    pub fn insert(&mut self, ind: &Individual) {
+        if !ind.feasible() || ind.f.iter().any(|v| !v.is_finite()) {
+            return;
+        }
+        if self.members.iter().any(|m| dominates(&m.f, &ind.f) || m.f == ind.f) {
+            return;
+        }
+        self.members.retain(|m| !dominates(&ind.f, &m.f));
+        self.members.push(ind.clone());
+    }
+
+    /// Members sorted by the first objective (then the second).
+    pub fn sorted(&self) -> Vec<Individual> {
+        let mut v = self.members.clone();
+        v.sort_by(|a, b| a.f[0].total_cmp(&b.f[0]).then(a.f.get(1).unwrap_or(&0.0).total_cmp(b.f.get(1).unwrap_or(&0.0))).then(a.id.cmp(&b.id)));
+        v
+    }
+}
+
+/// Hypervolume of a set of 2-objective points with respect to `reference` (minimisation).
+pub fn hypervolume_2d(points: &[[f64; 2]], reference: [f64; 2]) -> f64 {
+    let mut pts: Vec<[f64; 2]> = points.iter().copied().filter(|p| p[0] < reference[0] && p[1] < reference[1]).collect();
+    pts.sort_by(|a, b| a[0].total_cmp(&b[0]).then(a[1].total_cmp(&b[1])));
+    let mut hv = 0.0;
+    let mut best_f2 = reference[1];
+    for p in pts {
+        if p[1] < best_f2 {
+            hv += (reference[0] - p[0]) * (best_f2 - p[1]);
+            best_f2 = p[1];
+        }
+    }
+    hv
+}
+
+/// Inverted generational distance of `points` to a sampled true front.
+pub fn igd(points: &[[f64; 2]], true_front: &[[f64; 2]]) -> f64 {
+    if points.is_empty() {
+        return f64::INFINITY;
+    }
+    let sum: f64 = true_front
+        .iter()
+        .map(|t| points.iter().map(|p| ((p[0] - t[0]).powi(2) + (p[1] - t[1]).powi(2)).sqrt()).fold(f64::INFINITY, f64::min))
+        .sum();
+    sum / true_front.len() as f64
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn ind(f: [f64; 2], violation: f64) -> Individual {
+        Individual { x: vec![], f: f.to_vec(), raw: vec![], violation, failure: None, id: 0 }
+    }
+
+    #[test]
+    fn sorting_and_crowding() {
+        let pop = vec![ind([1.0, 4.0], 0.0), ind([2.0, 2.0], 0.0), ind([4.0, 1.0], 0.0), ind([3.0, 3.0], 0.0), ind([0.5, 0.5], 1.0)];
+        let fronts = non_dominated_sort(&pop);
+        assert_eq!(fronts[0], vec![0, 1, 2]);
+        assert_eq!(fronts[1], vec![3]);
+        assert_eq!(fronts[2], vec![4], "infeasible comes last despite better objectives");
+        let cd = crowding_distance(&pop, &fronts[0]);
+        assert!(cd[0].is_infinite() && cd[2].is_infinite());
+        assert!((cd[1] - (3.0 / 3.0 + 3.0 / 3.0)).abs() < 1e-12);
+    }
+
+    #[test]
+    fn hypervolume_of_known_sets() {
+        assert!((hypervolume_2d(&[[0.0, 0.0]], [1.0, 1.0]) - 1.0).abs() < 1e-12);
+        let hv = hypervolume_2d(&[[0.0, 0.5], [0.5, 0.0], [0.6, 0.6]], [1.0, 1.0]);
+        assert!((hv - 0.75).abs() < 1e-12);
+        // ZDT1's exact front has hypervolume 2/3 + 0.21 - ... w.r.t. (1.1, 1.1): 1.21 - 1/3.
+        let front: Vec<[f64; 2]> = (0..=20000).map(|k| {
+            let f1 = k as f64 / 20000.0;
+            [f1, 1.0 - f1.sqrt()]
+        }).collect();
+        assert!((hypervolume_2d(&front, [1.1, 1.1]) - (1.21 - 1.0 / 3.0)).abs() < 1e-4);
+        assert!(igd(&front, &front) == 0.0);
+    }
+
+    #[test]
+    fn archive_keeps_only_non_dominated() {
+        let mut a = Archive::default();
+        a.insert(&ind([2.0, 2.0], 0.0));
+        a.insert(&ind([1.0, 3.0], 0.0));
+        a.insert(&ind([1.5, 1.5], 0.0));
+        a.insert(&ind([3.0, 3.0], 0.0));
+        a.insert(&ind([0.1, 0.1], 2.0));
+        let f: Vec<Vec<f64>> = a.sorted().iter().map(|i| i.f.clone()).collect();
+        assert_eq!(f, vec![vec![1.0, 3.0], vec![1.5, 1.5]]);
+    }
+}

@@ -1,0 +1,337 @@
+//! A problem evaluated on an FMU: each design is simulated in every scenario on the worker's
+//! own instance (reused through fmi2Reset), the outputs reduced over the communication grid,
+//! aggregated over scenarios and normalised by the baseline design.
+
+use super::spec::{Aggregate, ProblemSpec, Reduction, ScenarioSpec};
+use super::{Evaluation, Problem};
+use crate::fmu::{Fmu, FmuError, FmuInstance, VarType};
+use anyhow::{anyhow, bail, Result};
+use std::sync::Arc;
+
+#[derive(Clone, Debug)]
+struct Var {
+    name: String,
+    vr: u32,
+    ty: VarType,
+}
+
+#[derive(Clone, Debug)]
+struct Quantity {
+    var: Var,
+    reduce: Reduction,
+    aggregate: Aggregate,
+}
+
+#[derive(Clone, Debug)]
+struct Scenario {
+    spec: ScenarioSpec,
+    settings: Vec<(Var, f64)>,
+}
+
+pub struct FmuProblem {
+    pub fmu: Arc<Fmu>,
+    pub spec: ProblemSpec,
+    design: Vec<Var>,
+    fixed: Vec<(Var, f64)>,
+    scenarios: Vec<Scenario>,
+    objectives: Vec<Quantity>,
+    constraints: Vec<(Quantity, Option<f64>, Option<f64>)>,
+    /// Baseline values of the objectives (raw), once computed.
+    normalisers: Vec<f64>,
+    /// Output value references read at every communication point.
+    watched: Vec<u32>,
+}
+
+/// One FMU instance per worker thread.
+pub struct FmuWorker {
+    instance: Option<FmuInstance>,
+}
+
+fn settable(fmu: &Fmu, name: &str) -> Result<Var, FmuError> {
+    let v = fmu.description.variable(name)?;
+    Ok(Var { name: v.name.clone(), vr: v.value_reference, ty: v.var_type })
+}
+
+impl FmuProblem {
+    pub fn new(fmu: Arc<Fmu>, spec: ProblemSpec) -> Result<FmuProblem> {
+        super::spec::validate(&spec).map_err(|e| anyhow!(e))?;
+        let md = &fmu.description;
+        let param = |name: &str| -> Result<Var> {
+            let v = settable(&fmu, name)?;
+            let sv = md.variable(name)?;
+            if !matches!(sv.causality.as_str(), "parameter" | "input") {
+                bail!("variable \"{name}\" has causality {} and cannot be set; choose a parameter or input", sv.causality);
+            }
+            if v.ty == VarType::String {
+                bail!("variable \"{name}\" is a String; only Real, Integer and Boolean values can be set");
+            }
+            Ok(v)
+        };
+        let output = |name: &str| -> Result<Var> {
+            let v = settable(&fmu, name)?;
+            if !matches!(v.ty, VarType::Real | VarType::Integer) {
+                bail!("output \"{name}\" is not numeric");
+            }
+            Ok(v)
+        };
+        let mut design = Vec::new();
+        for d in &spec.design {
+            let v = param(&d.name)?;
+            if v.ty != VarType::Real {
+                bail!("design variable \"{}\" must be Real", d.name);
+            }
+            let sv = md.variable(&d.name)?;
+            if let (Some(mn), true) = (sv.min, d.lower < sv.min.unwrap_or(f64::NEG_INFINITY)) {
+                bail!("design variable \"{}\": lower bound {} is below the FMU's minimum {mn}", d.name, d.lower);
+            }
+            if let (Some(mx), true) = (sv.max, d.upper > sv.max.unwrap_or(f64::INFINITY)) {
+                bail!("design variable \"{}\": upper bound {} is above the FMU's maximum {mx}", d.name, d.upper);
+            }
+            design.push(v);
+        }
+        let mut fixed = Vec::new();
+        for (k, val) in &spec.fixed {
+            fixed.push((param(k)?, val.as_f64()));
+        }
+        let mut scenarios = Vec::new();
+        for s in &spec.scenario {
+            let mut settings = Vec::new();
+            for (k, val) in &s.set {
+                settings.push((param(k)?, val.as_f64()));
+            }
+            scenarios.push(Scenario { spec: s.clone(), settings });
+        }
+        let objectives = spec
+            .objective
+            .iter()
+            .map(|o| Ok(Quantity { var: output(&o.output)?, reduce: o.reduce, aggregate: o.aggregate }))
+            .collect::<Result<Vec<_>>>()?;
+        let constraints = spec
+            .constraint
+            .iter()
+            .map(|c| Ok((Quantity { var: output(&c.output)?, reduce: c.reduce, aggregate: c.aggregate }, c.lower, c.upper)))
+            .collect::<Result<Vec<_>>>()?;
+        let mut watched: Vec<u32> = objectives
+            .iter()
+            .chain(constraints.iter().map(|c| &c.0))
+            .filter(|q| q.reduce != Reduction::Final && q.var.ty == VarType::Real)
+            .map(|q| q.var.vr)
+            .collect();
+        watched.sort_unstable();
+        watched.dedup();
+        let n = objectives.len();
+        Ok(FmuProblem { fmu, spec, design, fixed, scenarios, objectives, constraints, normalisers: vec![1.0; n], watched })
+    }
+
+    /// The baseline design (set0): each variable's baseline, or the middle of its bounds.
+    pub fn baseline_design(&self) -> Vec<f64> {
+        self.spec.design.iter().map(|d| d.baseline.unwrap_or(0.5 * (d.lower + d.upper))).collect()
+    }
+
+    /// Simulates the baseline and uses its objective values to normalise (paper eq. 5, 6).
+    pub fn calibrate(&mut self) -> Result<Vec<f64>> {
+        let mut w = self.make_worker()?;
+        let raw = self.raw_objectives(&mut w, &self.baseline_design()).map_err(|e| anyhow!("the baseline design (set0) failed to simulate: {e}"))?;
+        for (k, o) in self.spec.objective.iter().enumerate() {
+            if o.normalise {
+                if !(raw[k].abs() > 0.0) || !raw[k].is_finite() {
+                    bail!("objective {}: the baseline value {} cannot normalise", o.name, raw[k]);
+                }
+                self.normalisers[k] = raw[k].abs();
+            }
+        }
+        Ok(raw)
+    }
+
+    fn set_values(inst: &mut FmuInstance, vals: &[(Var, f64)]) -> Result<(), FmuError> {
+        for (v, x) in vals {
+            match v.ty {
+                VarType::Real => inst.set_real(&[v.vr], &[*x])?,
+                VarType::Integer => inst.set_integer(&[v.vr], &[*x as i32])?,
+                VarType::Boolean => inst.set_boolean(&[v.vr], &[i32::from(*x != 0.0)])?,
+                VarType::String => {}
+            }
+        }
+        Ok(())
+    }
+
+    fn read(inst: &mut FmuInstance, v: &Var) -> Result<f64, FmuError> {
+        match v.ty {
+            VarType::Integer => {
+                let mut out = [0];
+                inst.get_integer(&[v.vr], &mut out)?;
+                Ok(f64::from(out[0]))
+            }
+            _ => {
+                let mut out = [0.0];
+                inst.get_real(&[v.vr], &mut out)?;
+                Ok(out[0])
+            }
+        }
+    }
+
+    /// Runs one scenario; returns the reduced value of each objective and constraint.
+    fn run_scenario(&self, inst: &mut FmuInstance, sc: &Scenario, x: &[f64]) -> Result<Vec<f64>, String> {
+        let e = |e: FmuError| e.to_string();
+        inst.reset().map_err(e)?;
+        let s = &sc.spec;
+        inst.setup_experiment(None, s.start, Some(s.stop)).map_err(e)?;
+        Self::set_values(inst, &self.fixed).map_err(e)?;
+        Self::set_values(inst, &sc.settings).map_err(e)?;
+        let design: Vec<(Var, f64)> = self.design.iter().cloned().zip(x.iter().copied()).collect();
+        Self::set_values(inst, &design).map_err(e)?;
+        inst.enter_initialization_mode().map_err(e)?;
+        inst.exit_initialization_mode().map_err(e)?;
+        let quantities: Vec<&Quantity> = self.objectives.iter().chain(self.constraints.iter().map(|c| &c.0)).collect();
+        let mut series: Vec<Vec<f64>> = vec![Vec::new(); self.watched.len()];
+        let mut buf = vec![0.0; self.watched.len()];
+        let mut sample = |inst: &mut FmuInstance, series: &mut Vec<Vec<f64>>| -> Result<(), String> {
+            if !self.watched.is_empty() {
+                inst.get_real(&self.watched, &mut buf).map_err(|e| e.to_string())?;
+                for (k, v) in buf.iter().enumerate() {
+                    series[k].push(*v);
+                }
+            }
+            Ok(())
+        };
+        sample(inst, &mut series)?;
+        let h = s.step.unwrap_or(s.stop - s.start);
+        let n = ((s.stop - s.start) / h - 1e-9).ceil().max(1.0) as u64;
+        let mut t = s.start;
+        for k in 1..=n {
+            let next = if k == n { s.stop } else { s.start + k as f64 * h };
+            if let Err(err) = inst.do_step(t, next - t) {
+                let at = inst.last_successful_time().map(|t| format!(" (last successful time {t})")).unwrap_or_default();
+                return Err(format!("scenario {}: {err}{at}", s.name));
+            }
+            t = next;
+            sample(inst, &mut series)?;
+        }
+        let mut out = Vec::with_capacity(quantities.len());
+        for q in quantities {
+            let v = if q.reduce == Reduction::Final {
+                Self::read(inst, &q.var).map_err(e)?
+            } else {
+                let k = self.watched.binary_search(&q.var.vr).expect("watched");
+                reduce(&series[k], q.reduce)
+            };
+            if !v.is_finite() {
+                return Err(format!("scenario {}: output {} is {v}", s.name, q.var.name));
+            }
+            out.push(v);
+        }
+        let _ = inst.terminate();
+        Ok(out)
+    }
+
+    /// Aggregated raw objective values, then constraint values, over all scenarios.
+    fn raw_all(&self, w: &mut FmuWorker, x: &[f64]) -> Result<Vec<f64>, String> {
+        let quantities: Vec<Aggregate> = self.objectives.iter().map(|q| q.aggregate).chain(self.constraints.iter().map(|c| c.0.aggregate)).collect();
+        let mut acc: Vec<Vec<f64>> = vec![Vec::new(); quantities.len()];
+        for sc in &self.scenarios {
+            if w.instance.is_none() {
+                w.instance = Some(self.fmu.instantiate("orca-opt", false).map_err(|e| e.to_string())?);
+            }
+            let inst = w.instance.as_mut().expect("instance");
+            match self.run_scenario(inst, sc, x) {
+                Ok(vals) => vals.into_iter().enumerate().for_each(|(k, v)| acc[k].push(v)),
+                Err(msg) => {
+                    // A failed instance may be unusable: make a new one for the next design.
+                    if inst.reset().is_err() {
+                        w.instance = None;
+                    }
+                    return Err(msg);
+                }
+            }
+        }
+        Ok(acc
+            .iter()
+            .zip(&quantities)
+            .map(|(v, a)| match a {
+                Aggregate::Worst => v.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+                Aggregate::Mean => v.iter().sum::<f64>() / v.len() as f64,
+            })
+            .collect())
+    }
+
+    fn raw_objectives(&self, w: &mut FmuWorker, x: &[f64]) -> Result<Vec<f64>, String> {
+        self.raw_all(w, x).map(|v| v[..self.objectives.len()].to_vec())
+    }
+}
+
+fn reduce(v: &[f64], r: Reduction) -> f64 {
+    let n = v.len() as f64;
+    match r {
+        Reduction::Final => *v.last().unwrap_or(&f64::NAN),
+        Reduction::Max => v.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+        Reduction::Min => v.iter().copied().fold(f64::INFINITY, f64::min),
+        Reduction::MaxAbs => v.iter().map(|x| x.abs()).fold(0.0, f64::max),
+        Reduction::Mean => v.iter().sum::<f64>() / n,
+        Reduction::Std => {
+            let m = v.iter().sum::<f64>() / n;
+            (v.iter().map(|x| (x - m).powi(2)).sum::<f64>() / n).sqrt()
+        }
+    }
+}
+
+impl Problem for FmuProblem {
+    type Worker = FmuWorker;
+
+    fn variable_names(&self) -> Vec<String> {
+        self.design.iter().map(|d| d.name.clone()).collect()
+    }
+    fn bounds(&self) -> Vec<(f64, f64)> {
+        self.spec.design.iter().map(|d| (d.lower, d.upper)).collect()
+    }
+    fn objective_names(&self) -> Vec<String> {
+        self.spec.objective.iter().map(|o| o.name.clone()).collect()
+    }
+    fn raw_names(&self) -> Vec<String> {
+        self.spec.objective.iter().map(|o| o.output.clone()).collect()
+    }
+    fn make_worker(&self) -> Result<FmuWorker> {
+        Ok(FmuWorker { instance: Some(self.fmu.instantiate("orca-opt", false)?) })
+    }
+    fn evaluate(&self, w: &mut FmuWorker, x: &[f64]) -> Evaluation {
+        let n_obj = self.objectives.len();
+        match self.raw_all(w, x) {
+            Ok(vals) => {
+                let raw = vals[..n_obj].to_vec();
+                let objectives = raw.iter().zip(&self.normalisers).map(|(v, n)| v / n).collect();
+                let constraints = self.constraints.iter().zip(&vals[n_obj..]).map(|((_, lo, hi), v)| {
+                    let mut g = f64::NEG_INFINITY;
+                    if let Some(lo) = lo {
+                        g = g.max(lo - v);
+                    }
+                    if let Some(hi) = hi {
+                        g = g.max(v - hi);
+                    }
+                    g
+                }).collect();
+                Evaluation { objectives, constraints, raw, failure: None }
+            }
+            Err(why) => Evaluation::failed(n_obj, n_obj, why),
+        }
+    }
+    fn seed_designs(&self) -> Vec<Vec<f64>> {
+        if self.spec.design.iter().all(|d| d.baseline.is_some()) {
+            vec![self.baseline_design()]
+        } else {
+            Vec::new()
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn reductions() {
+        let v = [1.0, -3.0, 2.0];
+        assert_eq!(reduce(&v, Reduction::MaxAbs), 3.0);
+        assert_eq!(reduce(&v, Reduction::Min), -3.0);
+        assert_eq!(reduce(&v, Reduction::Final), 2.0);
+        assert!((reduce(&v, Reduction::Std) - (14.0f64 / 3.0 - 0.0).sqrt()).abs() < 1e-12);
+    }
+}

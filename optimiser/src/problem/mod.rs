@@ -1,0 +1,47 @@
+//! What an optimiser optimises: a problem is a struct implementing `Problem`, whether it is a
+//! scenario run on an FMU or one of the ZDT/DTLZ test problems.
+
+pub mod fmu_problem;
+pub mod spec;
+pub mod test_problems;
+
+/// The result of evaluating one design.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Evaluation {
+    pub objectives: Vec<f64>,
+    /// Constraint values g(x) <= 0 when satisfied.
+    pub constraints: Vec<f64>,
+    /// Extra values reported next to the objectives.
+    pub raw: Vec<f64>,
+    pub failure: Option<String>,
+}
+
+impl Evaluation {
+    pub fn failed(n_obj: usize, n_raw: usize, why: String) -> Evaluation {
+        Evaluation { objectives: vec![f64::INFINITY; n_obj], constraints: vec![], raw: vec![f64::NAN; n_raw], failure: Some(why) }
+    }
+
+    pub fn violation(&self) -> f64 {
+        self.constraints.iter().map(|g| g.max(0.0)).sum()
+    }
+}
+
+/// A multi-objective minimisation problem with box bounds.
+pub trait Problem: Sync {
+    /// Per-thread evaluation context (an FMU instance, or nothing).
+    type Worker: Send;
+
+    fn variable_names(&self) -> Vec<String>;
+    fn bounds(&self) -> Vec<(f64, f64)>;
+    fn objective_names(&self) -> Vec<String>;
+    /// Names of the raw values.
+    fn raw_names(&self) -> Vec<String> {
+        Vec::new()
+    }
+    fn make_worker(&self) -> anyhow::Result<Self::Worker>;
+    fn evaluate(&self, worker: &mut Self::Worker, x: &[f64]) -> Evaluation;
+    /// Designs to put into the initial population (e.g. the baseline setup).
+    fn seed_designs(&self) -> Vec<Vec<f64>> {
+        Vec::new()
+    }
+}

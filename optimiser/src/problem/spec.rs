@@ -1,0 +1,273 @@
+//! Problem specifications: the paper's two scenarios with the 1- to 4-way valve systems
+//! (Table 1 of the paper), and TOML problem files that name any FMU parameters as design
+//! variables, any outputs as objectives or constraints, and several scenarios per design.
+
+use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DesignVar {
+    /// FMU parameter name.
+    pub name: String,
+    pub lower: f64,
+    pub upper: f64,
+    /// Value of the reference design ("set0"), used to normalise and to seed the search.
+    #[serde(default)]
+    pub baseline: Option<f64>,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Reduction {
+    /// The value at the stop time.
+    Final,
+    Max,
+    Min,
+    MaxAbs,
+    Mean,
+    Std,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum Aggregate {
+    /// The largest value over the scenarios (objectives are minimised).
+    #[default]
+    Worst,
+    Mean,
+}
+
+fn default_true() -> bool {
+    true
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ObjectiveSpec {
+    pub name: String,
+    /// FMU output name.
+    pub output: String,
+    #[serde(default = "final_reduction")]
+    pub reduce: Reduction,
+    #[serde(default)]
+    pub aggregate: Aggregate,
+    /// Divide by the baseline design's value (as the paper does).
+    #[serde(default = "default_true")]
+    pub normalise: bool,
+}
+
+fn final_reduction() -> Reduction {
+    Reduction::Final
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ConstraintSpec {
+    pub output: String,
+    #[serde(default = "final_reduction")]
+    pub reduce: Reduction,
+    #[serde(default)]
+    pub aggregate: Aggregate,
+    #[serde(default)]
+    pub lower: Option<f64>,
+    #[serde(default)]
+    pub upper: Option<f64>,
+}
+
+/// A value given to an FMU variable before initialisation.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(untagged)]
+pub enum SetValue {
+    Bool(bool),
+    Int(i64),
+    Real(f64),
+}
+
+impl SetValue {
+    pub fn as_f64(&self) -> f64 {
+        match self {
+            SetValue::Bool(b) => f64::from(u8::from(*b)),
+            SetValue::Int(i) => *i as f64,
+            SetValue::Real(r) => *r,
+        }
+    }
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ScenarioSpec {
+    pub name: String,
+    #[serde(default)]
+    pub start: f64,
+    pub stop: f64,
+    /// Communication step; the whole run when absent.
+    #[serde(default)]
+    pub step: Option<f64>,
+    #[serde(default)]
+    pub set: BTreeMap<String, SetValue>,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ProblemSpec {
+    #[serde(default)]
+    pub title: Option<String>,
+    pub design: Vec<DesignVar>,
+    pub scenario: Vec<ScenarioSpec>,
+    pub objective: Vec<ObjectiveSpec>,
+    #[serde(default)]
+    pub constraint: Vec<ConstraintSpec>,
+    /// Values set in every scenario.
+    #[serde(default)]
+    pub fixed: BTreeMap<String, SetValue>,
+}
+
+/// The paper's two scenarios (MODEL_SPEC section 12).
+pub const SCENARIOS: [&str; 2] = ["hopa", "wavy"];
+
+pub fn paper_scenario(name: &str) -> Option<ScenarioSpec> {
+    let (profile, height, length, start, v0) = match name {
+        "hopa" => (1, 0.14, 2.5, 1.5, 25.0),
+        "wavy" => (2, 0.05, 2.0, 1.0, 15.0),
+        _ => return None,
+    };
+    let mut set = BTreeMap::new();
+    set.insert("road.profile".to_string(), SetValue::Int(profile));
+    set.insert("road.height".to_string(), SetValue::Real(height));
+    set.insert("road.length".to_string(), SetValue::Real(length));
+    set.insert("road.start".to_string(), SetValue::Real(start));
+    set.insert("vehicle.v0".to_string(), SetValue::Real(v0));
+    Some(ScenarioSpec { name: name.to_string(), start: 0.0, stop: 1.6, step: None, set })
+}
+
+/// Adjusters of each valve system (paper Table 1): d1 low-speed compression, d2 high-speed
+/// compression, d3 low-speed rebound, d4 high-speed rebound.
+pub fn valve_adjusters(valves: u8) -> Option<&'static [&'static str]> {
+    match valves {
+        1 => Some(&["d4"]),
+        2 => Some(&["d2", "d4"]),
+        3 => Some(&["d2", "d3", "d4"]),
+        4 => Some(&["d1", "d2", "d3", "d4"]),
+        _ => None,
+    }
+}
+
+/// The paper's problem: one scenario, a valve system per axle bounded to +-50 % of set0,
+/// objectives normalised by set0.
+pub fn paper_problem(scenario: &str, valves: u8) -> Option<ProblemSpec> {
+    let sc = paper_scenario(scenario)?;
+    let mut design = Vec::new();
+    for axle in ["front", "rear"] {
+        for d in valve_adjusters(valves)? {
+            design.push(DesignVar { name: format!("damper.{axle}.{d}"), lower: 0.5, upper: 1.5, baseline: Some(1.0) });
+        }
+    }
+    let (o1, o2) = match scenario {
+        "hopa" => ("objective.peak_pitch", "objective.peak_az"),
+        _ => ("objective.std_az", "objective.max_std_Fz"),
+    };
+    let obj = |name: &str, output: &str| ObjectiveSpec { name: name.into(), output: output.into(), reduce: Reduction::Final, aggregate: Aggregate::Worst, normalise: true };
+    Some(ProblemSpec {
+        title: Some(format!("{scenario}, {valves}-way dampers")),
+        design,
+        scenario: vec![sc],
+        objective: vec![obj("w1", o1), obj("w2", o2)],
+        constraint: vec![],
+        fixed: BTreeMap::new(),
+    })
+}
+
+/// Structural checks that need no FMU: bounds, counts, names.
+pub fn validate(spec: &ProblemSpec) -> Result<(), String> {
+    if spec.design.is_empty() {
+        return Err("the problem has no design variables".into());
+    }
+    for d in &spec.design {
+        if !(d.lower.is_finite() && d.upper.is_finite()) {
+            return Err(format!("design variable {}: bounds must be finite", d.name));
+        }
+        if d.lower >= d.upper {
+            return Err(format!("design variable {}: lower bound {} is not below upper bound {} (inverted or empty bounds)", d.name, d.lower, d.upper));
+        }
+        if let Some(b) = d.baseline {
+            if b < d.lower || b > d.upper {
+                return Err(format!("design variable {}: baseline {b} lies outside [{}, {}]", d.name, d.lower, d.upper));
+            }
+        }
+    }
+    if spec.objective.len() != 2 {
+        return Err(format!("exactly two objectives are supported, {} given", spec.objective.len()));
+    }
+    if spec.scenario.is_empty() {
+        return Err("the problem has no scenario".into());
+    }
+    for s in &spec.scenario {
+        if !(s.stop > s.start) || !s.stop.is_finite() || !s.start.is_finite() {
+            return Err(format!("scenario {}: stop ({}) must be after start ({})", s.name, s.stop, s.start));
+        }
+        if let Some(h) = s.step {
+            if !(h > 0.0) || !h.is_finite() {
+                return Err(format!("scenario {}: step must be positive, got {h}", s.name));
+            }
+        }
+    }
+    for c in &spec.constraint {
+        if c.lower.is_none() && c.upper.is_none() {
+            return Err(format!("constraint on {}: give lower and/or upper", c.output));
+        }
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn paper_valve_systems_follow_table_1() {
+        let counts: Vec<usize> = (1..=4).map(|v| paper_problem("hopa", v).unwrap().design.len()).collect();
+        assert_eq!(counts, vec![2, 4, 6, 8]);
+        let one = paper_problem("wavy", 1).unwrap();
+        assert_eq!(one.design[0].name, "damper.front.d4");
+        assert_eq!(one.design[1].name, "damper.rear.d4");
+        assert_eq!(one.objective[1].output, "objective.max_std_Fz");
+        assert!(paper_problem("moon", 4).is_none());
+        assert!(paper_problem("hopa", 5).is_none());
+    }
+
+    #[test]
+    fn toml_problem_files_parse_and_validate() {
+        let text = r#"
+            title = "two bumps"
+            [[design]]
+            name = "damper.rear.d2"
+            lower = 0.5
+            upper = 1.5
+            baseline = 1.0
+            [[scenario]]
+            name = "small"
+            stop = 1.0
+            set = { "road.height" = 0.1, "road.profile" = 1, "damper.hysteresis" = true }
+            [[objective]]
+            name = "w1"
+            output = "seat.az"
+            reduce = "max_abs"
+            [[objective]]
+            name = "w2"
+            output = "objective.peak_pitch"
+            aggregate = "mean"
+            [[constraint]]
+            output = "suspension.rear.stroke"
+            reduce = "min"
+            lower = -0.16
+        "#;
+        let spec: ProblemSpec = toml::from_str(text).unwrap();
+        validate(&spec).unwrap();
+        assert_eq!(spec.objective[0].reduce, Reduction::MaxAbs);
+        assert_eq!(spec.scenario[0].set["road.profile"], SetValue::Int(1));
+        let mut bad = spec.clone();
+        bad.design[0].lower = 2.0;
+        assert!(validate(&bad).unwrap_err().contains("inverted"));
+    }
+}
