@@ -37,7 +37,9 @@ unsafe fn guard(c: Fmi2Component, f: impl FnOnce(&mut Inst) -> Status) -> Fmi2St
     // SAFETY: the caller guarantees `c` came from fmi2Instantiate.
     let inst = unsafe { &mut *(c as *mut Inst) };
     if inst.state == State::Fatal {
-        return Status::Fatal as i32;
+        // Nothing is callable after fmi2Fatal; say so without leaving the fatal state.
+        let _ = catch_unwind(AssertUnwindSafe(|| inst.log(Status::Error, "illegal call sequence: the instance is in state Fatal")));
+        return Status::Error as i32;
     }
     inst.string_cache.clear();
     match catch_unwind(AssertUnwindSafe(|| f(inst))) {

@@ -134,7 +134,7 @@ mod tests {
         assert!((f1 - (4182.0 + 34666.666_666_7 * 0.04)).abs() < 1e-3);
         // Continuous at the crossover, main rate after.
         assert!((st.force(-0.05 - 1e-12) - st.force(-0.05)).abs() < 1e-6);
-        let slope = (st.force(-0.10) - st.force(-0.09)) / -0.01;
+        let slope = (st.force(-0.10) - st.force(-0.09)) / 0.01;
         assert!((slope - 52e3).abs() < 1e-6);
         // Cannot pull.
         assert_eq!(st.force(0.5), 0.0);

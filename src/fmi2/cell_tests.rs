@@ -1,0 +1,175 @@
+//! Walks every cell of the FMI 2.0 Co-Simulation state table through the real exported
+//! functions: each instance is brought into the state (by legal calls where the state is
+//! reachable), one function is called, and the result is checked against the table.
+
+use super::exports::*;
+use super::instance::{Instance, LogSink};
+use super::state::{is_legal, Func, State};
+use super::types::*;
+use crate::orca::Orca;
+use crate::variables;
+use std::cell::RefCell;
+use std::ffi::CString;
+use std::ptr;
+use std::rc::Rc;
+
+type Log = Rc<RefCell<Vec<String>>>;
+
+fn instance(log: &Log) -> Fmi2Component {
+    let sink = log.clone();
+    let inst: Instance<Orca> = Instance::new(CString::new("cells").unwrap(), LogSink::Rust(Box::new(move |_, _, m| sink.borrow_mut().push(m.to_string()))), true);
+    Box::into_raw(Box::new(inst)) as Fmi2Component
+}
+
+fn inst(c: Fmi2Component) -> &'static mut Instance<Orca> {
+    unsafe { &mut *(c as *mut Instance<Orca>) }
+}
+
+fn vr(name: &str) -> u32 {
+    variables::by_name(name).unwrap().vr
+}
+
+/// Brings a new instance into `state`.
+fn reach(state: State, log: &Log) -> Fmi2Component {
+    let c = instance(log);
+    unsafe {
+        if state == State::Instantiated {
+            return c;
+        }
+        if state == State::StepFailed {
+            // A step-size floor the hopa impact cannot meet ends a step in fmi2Discard.
+            assert_eq!(fmi2SetReal(c, &vr("solver.h_min"), 1, &1e-3), 0);
+        }
+        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 1, 1.6), 0);
+        assert_eq!(fmi2EnterInitializationMode(c), 0);
+        if state == State::InitializationMode {
+            return c;
+        }
+        assert_eq!(fmi2ExitInitializationMode(c), 0);
+        match state {
+            State::StepComplete => {}
+            State::StepInProgress | State::StepCanceled | State::Fatal => inst(c).state = state,
+            State::StepFailed => {
+                let mut t = 0.0;
+                loop {
+                    let s = fmi2DoStep(c, t, 0.01, 1);
+                    if s == Status::Discard as i32 {
+                        break;
+                    }
+                    assert_eq!(s, 0);
+                    t += 0.01;
+                    assert!(t < 1.6, "no discard");
+                }
+            }
+            State::Terminated => assert_eq!(fmi2Terminate(c), 0),
+            State::Error => assert_eq!(fmi2ExitInitializationMode(c), Status::Error as i32),
+            _ => unreachable!(),
+        }
+        assert_eq!(inst(c).state, state);
+        c
+    }
+}
+
+/// Calls one function of the row `f` with valid arguments.
+fn call(f: Func, c: Fmi2Component) -> Option<i32> {
+    unsafe {
+        let mut x = [0.0];
+        let mut snap: Fmi2FmuState = ptr::null_mut();
+        Some(match f {
+            Func::SetDebugLogging => fmi2SetDebugLogging(c, 1, 0, ptr::null()),
+            Func::FreeInstance => {
+                fmi2FreeInstance(c);
+                return None;
+            }
+            Func::SetupExperiment => fmi2SetupExperiment(c, 0, 0.0, 0.0, 1, 1.6),
+            Func::EnterInitializationMode => fmi2EnterInitializationMode(c),
+            Func::ExitInitializationMode => fmi2ExitInitializationMode(c),
+            Func::Terminate => fmi2Terminate(c),
+            Func::Reset => fmi2Reset(c),
+            Func::Get => fmi2GetReal(c, &vr("body.x"), 1, x.as_mut_ptr()),
+            Func::Set => fmi2SetReal(c, &vr("driver.torque_front"), 1, &10.0),
+            Func::GetFmuState => fmi2GetFMUstate(c, &mut snap),
+            Func::FmuStateOther => fmi2FreeFMUstate(c, &mut snap),
+            Func::GetDirectionalDerivative => fmi2GetDirectionalDerivative(c, ptr::null(), 0, ptr::null(), 0, ptr::null(), ptr::null_mut()),
+            Func::SetRealInputDerivatives => fmi2SetRealInputDerivatives(c, ptr::null(), 0, ptr::null(), ptr::null()),
+            Func::GetRealOutputDerivatives => fmi2GetRealOutputDerivatives(c, ptr::null(), 0, ptr::null(), ptr::null_mut()),
+            Func::DoStep => {
+                let t = inst(c).last_successful_time;
+                fmi2DoStep(c, t, 1e-3, 1)
+            }
+            Func::CancelStep => fmi2CancelStep(c),
+            Func::GetStatus => fmi2GetRealStatus(c, FMI2_LAST_SUCCESSFUL_TIME, x.as_mut_ptr()),
+        })
+    }
+}
+
+#[test]
+fn every_cell_of_the_state_table() {
+    let mut cells = 0;
+    for f in Func::ALL {
+        for s in State::ALL {
+            let log: Log = Rc::new(RefCell::new(Vec::new()));
+            let c = reach(s, &log);
+            log.borrow_mut().clear();
+            let status = call(f, c);
+            let illegal_logged = log.borrow().iter().any(|m| m.contains("illegal call sequence"));
+            if is_legal(f, s) {
+                assert!(!illegal_logged, "{f:?} in {s:?} is legal but was refused: {:?}", log.borrow());
+            } else {
+                assert!(illegal_logged, "{f:?} in {s:?} is illegal but logged {:?}", log.borrow());
+                if let Some(st) = status {
+                    assert_eq!(st, Status::Error as i32, "{f:?} in {s:?}");
+                }
+                if s != State::Fatal && f != Func::FreeInstance {
+                    assert_eq!(inst(c).state, State::Error, "an illegal call moves {s:?} to Error");
+                }
+            }
+            if f != Func::FreeInstance {
+                unsafe { fmi2FreeInstance(c) };
+            }
+            cells += 1;
+        }
+    }
+    assert_eq!(cells, 17 * 9);
+}
+
+#[test]
+fn legal_calls_move_through_the_states() {
+    let log: Log = Rc::new(RefCell::new(Vec::new()));
+    let c = reach(State::StepComplete, &log);
+    unsafe {
+        assert_eq!(fmi2DoStep(c, 0.0, 0.5, 1), 0);
+        assert_eq!(inst(c).state, State::StepComplete);
+        let mut t = 0.0;
+        assert_eq!(fmi2GetRealStatus(c, FMI2_LAST_SUCCESSFUL_TIME, &mut t), 0);
+        assert_eq!(t, 0.5);
+        let mut b = 7;
+        assert_eq!(fmi2GetBooleanStatus(c, FMI2_TERMINATED, &mut b), 0);
+        assert_eq!(b, FMI2_FALSE);
+        let mut st = 0;
+        assert_eq!(fmi2GetStatus(c, FMI2_DO_STEP_STATUS, &mut st), Status::Discard as i32);
+        assert_eq!(fmi2Terminate(c), 0);
+        assert_eq!(inst(c).state, State::Terminated);
+        assert_eq!(fmi2Reset(c), 0);
+        assert_eq!(inst(c).state, State::Instantiated);
+        fmi2FreeInstance(c);
+    }
+    // A failed step: Discard, LastSuccessfulTime, Terminated, finite outputs.
+    let c = reach(State::StepFailed, &log);
+    unsafe {
+        let mut t = -1.0;
+        assert_eq!(fmi2GetRealStatus(c, FMI2_LAST_SUCCESSFUL_TIME, &mut t), 0);
+        assert!(t > 0.0 && t < 1.6);
+        let mut b = 0;
+        assert_eq!(fmi2GetBooleanStatus(c, FMI2_TERMINATED, &mut b), 0);
+        assert_eq!(b, FMI2_TRUE);
+        let vrs: Vec<u32> = variables::VARIABLES.iter().filter(|v| v.base == super::vars::BaseType::Real).map(|v| v.vr).collect();
+        let mut out = vec![0.0; vrs.len()];
+        assert_eq!(fmi2GetReal(c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()), 0);
+        assert!(out.iter().all(|v| v.is_finite()), "no NaN after a discard");
+        assert_eq!(out[0], t, "time is the last successful time");
+        assert_eq!(fmi2DoStep(c, t, 0.01, 1), Status::Error as i32, "no DoStep after a failed step");
+        fmi2FreeInstance(c);
+    }
+    assert!(log.borrow().iter().any(|m| m.contains("fell below the floor")));
+}
