@@ -99,7 +99,10 @@ fn real(x: f64) -> String {
 }
 
 fn esc(s: &str) -> String {
-    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
 }
 
 /// The `initial` that applies (explicit, or the default of the causality/variability pair).
@@ -129,13 +132,18 @@ fn main() {
     println!("cargo:rerun-if-changed={}", template_path.display());
     println!("cargo:rerun-if-changed=build.rs");
     let text = std::fs::read_to_string(table_path).expect("read modelDescription/variables.toml");
-    let table: Table = toml::from_str(&text).unwrap_or_else(|e| panic!("modelDescription/variables.toml: {e}"));
+    let table: Table =
+        toml::from_str(&text).unwrap_or_else(|e| panic!("modelDescription/variables.toml: {e}"));
 
     let mut counters: BTreeMap<&str, u32> = BTreeMap::new();
     let mut vars = Vec::new();
     let mut names = std::collections::HashSet::new();
     for (k, var) in table.variables.iter().enumerate() {
-        assert!(names.insert(var.name.as_str()), "duplicate variable name {}", var.name);
+        assert!(
+            names.insert(var.name.as_str()),
+            "duplicate variable name {}",
+            var.name
+        );
         let key = match var.base.as_str() {
             "Real" => "Real",
             "Integer" => "Integer",
@@ -143,22 +151,38 @@ fn main() {
             other => panic!("{}: unsupported type {other}", var.name),
         };
         if var.base != "Real" {
-            assert!(var.variability != "continuous", "{}: a non-Real variable cannot be continuous", var.name);
+            assert!(
+                var.variability != "continuous",
+                "{}: a non-Real variable cannot be continuous",
+                var.name
+            );
         }
         let c = counters.entry(key).or_insert(0);
-        vars.push(Assigned { var, vr: *c, index: k + 1 });
+        vars.push(Assigned {
+            var,
+            vr: *c,
+            index: k + 1,
+        });
         *c += 1;
     }
 
     let xml_without_guid = model_description(&table, &vars, "@GUID@");
-    let guid = format!("{{{}}}", uuid::Uuid::new_v5(&uuid::Uuid::NAMESPACE_OID, xml_without_guid.as_bytes()));
+    let guid = format!(
+        "{{{}}}",
+        uuid::Uuid::new_v5(&uuid::Uuid::NAMESPACE_OID, xml_without_guid.as_bytes())
+    );
     let xml = xml_without_guid.replace("@GUID@", &guid);
     let out = std::env::var("OUT_DIR").expect("OUT_DIR");
     let out = Path::new(&out);
     std::fs::write(out.join("modelDescription.xml"), &xml).unwrap();
     std::fs::write(out.join("variables.rs"), rust_glue(&table, &vars, &guid)).unwrap();
-    let template = std::fs::read_to_string(template_path).expect("read modelDescription/index.html.in");
-    std::fs::write(out.join("index.html"), documentation(&template, &table, &vars, &guid)).unwrap();
+    let template =
+        std::fs::read_to_string(template_path).expect("read modelDescription/index.html.in");
+    std::fs::write(
+        out.join("index.html"),
+        documentation(&template, &table, &vars, &guid),
+    )
+    .unwrap();
 }
 
 fn model_description(t: &Table, vars: &[Assigned], guid: &str) -> String {
@@ -185,7 +209,8 @@ fn model_description(t: &Table, vars: &[Assigned], guid: &str) -> String {
         m.model_identifier
     )
     .unwrap();
-    let used: std::collections::HashSet<&str> = vars.iter().filter_map(|a| a.var.unit.as_deref()).collect();
+    let used: std::collections::HashSet<&str> =
+        vars.iter().filter_map(|a| a.var.unit.as_deref()).collect();
     writeln!(x, "  <UnitDefinitions>").unwrap();
     for u in m.units.iter().filter(|u| used.contains(u.name.as_str())) {
         let mut base = String::new();
@@ -197,14 +222,26 @@ fn model_description(t: &Table, vars: &[Assigned], guid: &str) -> String {
         writeln!(x, r#"    <Unit name="{}">"#, esc(&u.name)).unwrap();
         writeln!(x, "      <BaseUnit{base}/>").unwrap();
         for d in &u.display {
-            writeln!(x, r#"      <DisplayUnit name="{}" factor="{}"/>"#, esc(&d.name), real(d.factor)).unwrap();
+            writeln!(
+                x,
+                r#"      <DisplayUnit name="{}" factor="{}"/>"#,
+                esc(&d.name),
+                real(d.factor)
+            )
+            .unwrap();
         }
         writeln!(x, "    </Unit>").unwrap();
     }
     writeln!(x, "  </UnitDefinitions>").unwrap();
     writeln!(x, "  <LogCategories>").unwrap();
     for c in &m.log_categories {
-        writeln!(x, r#"    <Category name="{}" description="{}"/>"#, c.name, esc(&c.desc)).unwrap();
+        writeln!(
+            x,
+            r#"    <Category name="{}" description="{}"/>"#,
+            c.name,
+            esc(&c.desc)
+        )
+        .unwrap();
     }
     writeln!(x, "  </LogCategories>").unwrap();
     writeln!(
@@ -220,7 +257,14 @@ fn model_description(t: &Table, vars: &[Assigned], guid: &str) -> String {
     for a in vars {
         let v = a.var;
         writeln!(x, "    <!-- index {} -->", a.index).unwrap();
-        let mut attrs = format!(r#"name="{}" valueReference="{}" description="{}" causality="{}" variability="{}""#, esc(&v.name), a.vr, esc(&v.desc), v.causality, v.variability);
+        let mut attrs = format!(
+            r#"name="{}" valueReference="{}" description="{}" causality="{}" variability="{}""#,
+            esc(&v.name),
+            a.vr,
+            esc(&v.desc),
+            v.causality,
+            v.variability
+        );
         if let Some(i) = &v.initial {
             write!(attrs, r#" initial="{i}""#).unwrap();
         }
@@ -249,7 +293,10 @@ fn model_description(t: &Table, vars: &[Assigned], guid: &str) -> String {
         match (&v.start, needs_start) {
             (Some(s), true) => write!(inner, r#" start="{}""#, fmt_val(s)).unwrap(),
             (None, true) => panic!("{}: a start value is required", v.name),
-            (Some(_), false) => panic!("{}: a start value is not allowed (initial = {init})", v.name),
+            (Some(_), false) => panic!(
+                "{}: a start value is not allowed (initial = {init})",
+                v.name
+            ),
             (None, false) => {}
         }
         writeln!(x, "    <ScalarVariable {attrs}>").unwrap();
@@ -269,7 +316,8 @@ fn model_description(t: &Table, vars: &[Assigned], guid: &str) -> String {
         .iter()
         .filter(|a| {
             let init = initial_of(a.var);
-            (a.var.causality == "output" && (init == "approx" || init == "calculated")) || a.var.causality == "calculatedParameter"
+            (a.var.causality == "output" && (init == "approx" || init == "calculated"))
+                || a.var.causality == "calculatedParameter"
         })
         .collect();
     if !initial_unknowns.is_empty() {
@@ -286,12 +334,36 @@ fn model_description(t: &Table, vars: &[Assigned], guid: &str) -> String {
 
 fn rust_glue(t: &Table, vars: &[Assigned], guid: &str) -> String {
     let mut r = String::new();
-    writeln!(r, "// Generated by build.rs from modelDescription/variables.toml. Do not edit.").unwrap();
+    writeln!(
+        r,
+        "// Generated by build.rs from modelDescription/variables.toml. Do not edit."
+    )
+    .unwrap();
     writeln!(r, "pub const GUID: &str = {guid:?};").unwrap();
-    writeln!(r, "pub const MODEL_IDENTIFIER: &str = {:?};", t.model.model_identifier).unwrap();
-    writeln!(r, "pub const DEFAULT_STOP_TIME: f64 = {};", real(t.model.stop_time)).unwrap();
-    let cats: Vec<String> = t.model.log_categories.iter().map(|c| format!("{:?}", c.name)).collect();
-    writeln!(r, "pub const LOG_CATEGORIES: &[&str] = &[{}];", cats.join(", ")).unwrap();
+    writeln!(
+        r,
+        "pub const MODEL_IDENTIFIER: &str = {:?};",
+        t.model.model_identifier
+    )
+    .unwrap();
+    writeln!(
+        r,
+        "pub const DEFAULT_STOP_TIME: f64 = {};",
+        real(t.model.stop_time)
+    )
+    .unwrap();
+    let cats: Vec<String> = t
+        .model
+        .log_categories
+        .iter()
+        .map(|c| format!("{:?}", c.name))
+        .collect();
+    writeln!(
+        r,
+        "pub const LOG_CATEGORIES: &[&str] = &[{}];",
+        cats.join(", ")
+    )
+    .unwrap();
     writeln!(r, "pub static VARIABLES: &[VarInfo] = &[").unwrap();
     for a in vars {
         let v = a.var;
@@ -319,9 +391,21 @@ fn rust_glue(t: &Table, vars: &[Assigned], guid: &str) -> String {
             "calculated" => "Calculated",
             _ => "None",
         };
-        let min = v.min.as_ref().map(|x| real(num(x))).unwrap_or_else(|| "f64::NEG_INFINITY".into());
-        let max = v.max.as_ref().map(|x| real(num(x))).unwrap_or_else(|| "f64::INFINITY".into());
-        let start = v.start.as_ref().map(|x| real(num(x))).unwrap_or_else(|| "0.0".into());
+        let min = v
+            .min
+            .as_ref()
+            .map(|x| real(num(x)))
+            .unwrap_or_else(|| "f64::NEG_INFINITY".into());
+        let max = v
+            .max
+            .as_ref()
+            .map(|x| real(num(x)))
+            .unwrap_or_else(|| "f64::INFINITY".into());
+        let start = v
+            .start
+            .as_ref()
+            .map(|x| real(num(x)))
+            .unwrap_or_else(|| "0.0".into());
         writeln!(
             r,
             "    VarInfo {{ name: {:?}, vr: {}, index: {}, base: BaseType::{base}, causality: Causality::{caus}, variability: Variability::{vari}, initial: Initial::{init}, min: {min}, max: {max}, start: {start}, unit: {:?} }},",
@@ -334,11 +418,25 @@ fn rust_glue(t: &Table, vars: &[Assigned], guid: &str) -> String {
     }
     writeln!(r, "];").unwrap();
     for base in ["Real", "Integer", "Boolean"] {
-        let idx: Vec<String> = vars.iter().filter(|a| a.var.base == base).map(|a| (a.index - 1).to_string()).collect();
-        writeln!(r, "pub static {}_BY_VR: &[usize] = &[{}];", base.to_uppercase(), idx.join(", ")).unwrap();
+        let idx: Vec<String> = vars
+            .iter()
+            .filter(|a| a.var.base == base)
+            .map(|a| (a.index - 1).to_string())
+            .collect();
+        writeln!(
+            r,
+            "pub static {}_BY_VR: &[usize] = &[{}];",
+            base.to_uppercase(),
+            idx.join(", ")
+        )
+        .unwrap();
     }
     // Getters and setters.
-    for (base, ty, conv_get, conv_set) in [("Real", "f64", "", ""), ("Integer", "i32", "", ""), ("Boolean", "bool", "", "")] {
+    for (base, ty, conv_get, conv_set) in [
+        ("Real", "f64", "", ""),
+        ("Integer", "i32", "", ""),
+        ("Boolean", "bool", "", ""),
+    ] {
         let lower = base.to_lowercase();
         writeln!(r, "#[allow(clippy::match_single_binding)]\npub fn get_{lower}(v: &Variables, vr: u32) -> Option<{ty}> {{\n    match vr {{").unwrap();
         for a in vars.iter().filter(|a| a.var.base == base) {
@@ -346,14 +444,28 @@ fn rust_glue(t: &Table, vars: &[Assigned], guid: &str) -> String {
         }
         writeln!(r, "        _ => None,\n    }}\n}}").unwrap();
         writeln!(r, "#[allow(clippy::match_single_binding, unused_variables)]\npub fn set_{lower}(v: &mut Variables, vr: u32, x: {ty}) -> bool {{\n    match vr {{").unwrap();
-        for a in vars.iter().filter(|a| a.var.base == base && (a.var.causality == "parameter" || a.var.causality == "input")) {
-            writeln!(r, "        {} => {{ v.{} = {conv_set}x; true }}", a.vr, a.var.field).unwrap();
+        for a in vars.iter().filter(|a| {
+            a.var.base == base && (a.var.causality == "parameter" || a.var.causality == "input")
+        }) {
+            writeln!(
+                r,
+                "        {} => {{ v.{} = {conv_set}x; true }}",
+                a.vr, a.var.field
+            )
+            .unwrap();
         }
         writeln!(r, "        _ => false,\n    }}\n}}").unwrap();
     }
-    writeln!(r, "/// Sets every parameter and input to its start value (set0 and the hopa scenario).").unwrap();
+    writeln!(
+        r,
+        "/// Sets every parameter and input to its start value (set0 and the hopa scenario)."
+    )
+    .unwrap();
     writeln!(r, "pub fn apply_start_values(v: &mut Variables) {{").unwrap();
-    for a in vars.iter().filter(|a| a.var.causality == "parameter" || a.var.causality == "input") {
+    for a in vars
+        .iter()
+        .filter(|a| a.var.causality == "parameter" || a.var.causality == "input")
+    {
         let s = a.var.start.as_ref().expect("start");
         let lit = match a.var.base.as_str() {
             "Real" => real(num(s)),
@@ -370,7 +482,17 @@ fn documentation(template: &str, t: &Table, vars: &[Assigned], guid: &str) -> St
     let mut rows = String::new();
     for a in vars {
         let v = a.var;
-        let val = |x: &Option<toml::Value>| x.as_ref().map(|x| if v.base == "Real" { real(num(x)) } else { format!("{}", x) }).unwrap_or_default();
+        let val = |x: &Option<toml::Value>| {
+            x.as_ref()
+                .map(|x| {
+                    if v.base == "Real" {
+                        real(num(x))
+                    } else {
+                        format!("{}", x)
+                    }
+                })
+                .unwrap_or_default()
+        };
         writeln!(
             rows,
             "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",

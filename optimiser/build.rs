@@ -21,7 +21,10 @@ fn newest(dir: &Path, file: &str) -> Option<PathBuf> {
 
 fn main() {
     println!("cargo:rerun-if-changed=csrc/logger.c");
-    cc::Build::new().file("csrc/logger.c").warnings(true).compile("orca_fmi_logger");
+    cc::Build::new()
+        .file("csrc/logger.c")
+        .warnings(true)
+        .compile("orca_fmi_logger");
 
     let manifest = PathBuf::from(std::env::var("CARGO_MANIFEST_DIR").unwrap());
     let root = manifest.parent().unwrap().to_path_buf();
@@ -35,7 +38,14 @@ fn main() {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     let mut cmd = Command::new(cargo);
     cmd.current_dir(&root)
-        .args(["build", "--release", "-p", "orca-rally-car", "--lib", "--target-dir"])
+        .args([
+            "build",
+            "--release",
+            "-p",
+            "orca-rally-car",
+            "--lib",
+            "--target-dir",
+        ])
         .arg(&fmu_target)
         .env_remove("RUSTC_WORKSPACE_WRAPPER")
         .env_remove("RUSTC_WRAPPER")
@@ -43,8 +53,13 @@ fn main() {
         .env_remove("CARGO_BUILD_TARGET_DIR")
         .env_remove("CARGO_ENCODED_RUSTFLAGS")
         .env_remove("RUSTFLAGS");
-    let status = cmd.status().expect("run the nested cargo build of the FMU crate");
-    assert!(status.success(), "building the FMU crate (orca-rally-car) failed");
+    let status = cmd
+        .status()
+        .expect("run the nested cargo build of the FMU crate");
+    assert!(
+        status.success(),
+        "building the FMU crate (orca-rally-car) failed"
+    );
     let so = fmu_target.join("release").join("liborca_rally_car.so");
     assert!(so.exists(), "{} was not produced", so.display());
     std::fs::copy(&so, out.join("OrcaRallyCar.so")).unwrap();

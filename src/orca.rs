@@ -48,7 +48,11 @@ fn encode_welford(w: &mut Writer, x: &Welford) {
 }
 
 fn decode_welford(r: &mut Reader) -> Result<Welford, SnapshotError> {
-    Ok(Welford { n: r.u64()?, mean: r.f64()?, m2: r.f64()? })
+    Ok(Welford {
+        n: r.u64()?,
+        mean: r.f64()?,
+        m2: r.f64()?,
+    })
 }
 
 fn settable() -> impl Iterator<Item = &'static VarInfo> {
@@ -61,7 +65,13 @@ impl Slave for Orca {
     const VARIABLES: &'static [VarInfo] = variables::VARIABLES;
 
     fn new() -> Self {
-        Orca { vars: Variables::start_values(), sim: None, start_time: 0.0, stop_time: None, dirty: true }
+        Orca {
+            vars: Variables::start_values(),
+            sim: None,
+            start_time: 0.0,
+            stop_time: None,
+            dirty: true,
+        }
     }
 
     fn info(base: BaseType, vr: u32) -> Option<&'static VarInfo> {
@@ -109,7 +119,13 @@ impl Slave for Orca {
 
     fn compute_initial_values(&mut self) -> Result<(), String> {
         if self.sim.is_none() || self.dirty {
-            let sim = Simulation::start(&self.vars.params, self.vars.inputs.torque, self.start_time, self.stop_time).map_err(|e| e.to_string())?;
+            let sim = Simulation::start(
+                &self.vars.params,
+                self.vars.inputs.torque,
+                self.start_time,
+                self.stop_time,
+            )
+            .map_err(|e| e.to_string())?;
             self.sim = Some(sim);
             self.dirty = false;
             self.sync_outputs();
@@ -123,7 +139,10 @@ impl Slave for Orca {
 
     fn do_step(&mut self, t_target: f64) -> StepOutcome {
         let Some(sim) = &mut self.sim else {
-            return StepOutcome::Failed { t_reached: self.start_time, message: "the model was not initialised".into() };
+            return StepOutcome::Failed {
+                t_reached: self.start_time,
+                message: "the model was not initialised".into(),
+            };
         };
         let result = sim.advance_to(t_target);
         self.sync_outputs();
@@ -131,7 +150,10 @@ impl Slave for Orca {
             Ok(()) => StepOutcome::Completed,
             Err(e) => {
                 let t_reached = self.time();
-                StepOutcome::Failed { t_reached, message: e.to_string() }
+                StepOutcome::Failed {
+                    t_reached,
+                    message: e.to_string(),
+                }
             }
         }
     }
@@ -198,7 +220,10 @@ impl Slave for Orca {
         for v in settable() {
             let x = r.f64()?;
             if !x.is_finite() || x < v.min || x > v.max {
-                return Err(SnapshotError::Invalid(format!("{} = {x} is out of range", v.name)));
+                return Err(SnapshotError::Invalid(format!(
+                    "{} = {x} is out of range",
+                    v.name
+                )));
             }
             let ok = match v.base {
                 BaseType::Real => variables::set_real(&mut m.vars, v.vr, x),
@@ -206,7 +231,10 @@ impl Slave for Orca {
                 BaseType::Boolean => variables::set_boolean(&mut m.vars, v.vr, x != 0.0),
             };
             if !ok {
-                return Err(SnapshotError::Invalid(format!("{} cannot be restored", v.name)));
+                return Err(SnapshotError::Invalid(format!(
+                    "{} cannot be restored",
+                    v.name
+                )));
             }
         }
         m.start_time = r.f64()?;
@@ -219,7 +247,8 @@ impl Slave for Orca {
             return Ok(m);
         }
         let params = &m.vars.params;
-        let mut vehicle = Vehicle::new(params).map_err(|e| SnapshotError::Invalid(e.to_string()))?;
+        let mut vehicle =
+            Vehicle::new(params).map_err(|e| SnapshotError::Invalid(e.to_string()))?;
         vehicle.torque_input = m.vars.inputs.torque;
         let t_start = r.f64()?;
         let t = r.f64()?;
@@ -268,7 +297,9 @@ impl Slave for Orca {
         };
         // Outputs are a function of (t, y); a state that cannot be evaluated is refused.
         if sim.update_outputs().is_err() && y.iter().all(|v| v.is_finite()) {
-            return Err(SnapshotError::Invalid("the stored state cannot be evaluated".into()));
+            return Err(SnapshotError::Invalid(
+                "the stored state cannot be evaluated".into(),
+            ));
         }
         m.sim = Some(sim);
         m.sync_outputs();

@@ -72,7 +72,11 @@ mod tests {
                         assert!(set_real(&mut v, info.vr, x + 0.25));
                         assert_eq!(get_real(&v, info.vr), Some(x + 0.25), "{}", info.name);
                     } else {
-                        assert!(!set_real(&mut v, info.vr, 1.0), "{} must not be settable", info.name);
+                        assert!(
+                            !set_real(&mut v, info.vr, 1.0),
+                            "{} must not be settable",
+                            info.name
+                        );
                     }
                 }
                 BaseType::Integer => {
@@ -98,7 +102,11 @@ mod tests {
 
     #[test]
     fn value_references_are_dense_and_unique_per_type() {
-        for (base, table) in [(BaseType::Real, REAL_BY_VR), (BaseType::Integer, INTEGER_BY_VR), (BaseType::Boolean, BOOLEAN_BY_VR)] {
+        for (base, table) in [
+            (BaseType::Real, REAL_BY_VR),
+            (BaseType::Integer, INTEGER_BY_VR),
+            (BaseType::Boolean, BOOLEAN_BY_VR),
+        ] {
             for (vr, &k) in table.iter().enumerate() {
                 assert_eq!(VARIABLES[k].vr as usize, vr);
                 assert_eq!(VARIABLES[k].base, base);

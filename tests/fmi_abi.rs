@@ -16,29 +16,58 @@ type Comp = *mut c_void;
 
 #[repr(C)]
 struct Callbacks {
-    logger: Option<unsafe extern "C" fn(*mut c_void, *const c_char, i32, *const c_char, *const c_char, *const c_char)>,
+    logger: Option<
+        unsafe extern "C" fn(
+            *mut c_void,
+            *const c_char,
+            i32,
+            *const c_char,
+            *const c_char,
+            *const c_char,
+        ),
+    >,
     alloc: Option<unsafe extern "C" fn(usize, usize) -> *mut c_void>,
     free: Option<unsafe extern "C" fn(*mut c_void)>,
     step_finished: Option<unsafe extern "C" fn(*mut c_void, i32)>,
     env: *mut c_void,
 }
 
+/// One logger call: instance name, status, category, format, text, name pointer.
+type LogLine = (String, i32, String, String, String, usize);
+
 /// What the logger received.
 #[derive(Default)]
 struct LogRecord {
-    lines: Mutex<Vec<(String, i32, String, String, String, usize)>>,
+    lines: Mutex<Vec<LogLine>>,
 }
 
-unsafe extern "C" fn logger(env: *mut c_void, name: *const c_char, status: i32, category: *const c_char, format: *const c_char, arg: *const c_char) {
+unsafe extern "C" fn logger(
+    env: *mut c_void,
+    name: *const c_char,
+    status: i32,
+    category: *const c_char,
+    format: *const c_char,
+    arg: *const c_char,
+) {
     let rec = unsafe { &*(env as *const LogRecord) };
     let s = |p: *const c_char| unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned();
-    rec.lines.lock().unwrap().push((s(name), status, s(category), s(format), s(arg), name as usize));
+    rec.lines.lock().unwrap().push((
+        s(name),
+        status,
+        s(category),
+        s(format),
+        s(arg),
+        name as usize,
+    ));
 }
 
 fn library_path() -> PathBuf {
     let exe = std::env::current_exe().unwrap();
     let dir = exe.parent().unwrap();
-    for cand in [dir.join("liborca_rally_car.so"), dir.parent().unwrap().join("liborca_rally_car.so")] {
+    for cand in [
+        dir.join("liborca_rally_car.so"),
+        dir.parent().unwrap().join("liborca_rally_car.so"),
+    ] {
         if cand.exists() {
             return cand;
         }
@@ -51,14 +80,28 @@ struct Fmu {
     guid: CString,
 }
 
-macro_rules! f {
-    ($fmu:expr, $name:literal, $ty:ty) => {{
-        let s: Symbol<$ty> = unsafe { $fmu.lib.get($name.as_bytes()) }.unwrap();
-        *s
-    }};
+/// Resolves one exported function.
+fn sym<T: Copy>(fmu: &Fmu, name: &str) -> T {
+    // SAFETY: the caller names the type of the FMI 2.0 function.
+    let s: Symbol<T> = unsafe { fmu.lib.get(name.as_bytes()) }.unwrap();
+    *s
 }
 
-type InstantiateFn = unsafe extern "C" fn(*const c_char, i32, *const c_char, *const c_char, *const Callbacks, i32, i32) -> Comp;
+macro_rules! f {
+    ($fmu:expr, $name:literal, $ty:ty) => {
+        sym::<$ty>(&$fmu, $name)
+    };
+}
+
+type InstantiateFn = unsafe extern "C" fn(
+    *const c_char,
+    i32,
+    *const c_char,
+    *const c_char,
+    *const Callbacks,
+    i32,
+    i32,
+) -> Comp;
 type CompFn = unsafe extern "C" fn(Comp) -> i32;
 type SetupFn = unsafe extern "C" fn(Comp, i32, f64, f64, i32, f64) -> i32;
 type GetRealFn = unsafe extern "C" fn(Comp, *const u32, usize, *mut f64) -> i32;
@@ -81,13 +124,18 @@ const ERROR: i32 = 3;
 
 /// Value references from the generated table (the same numbers as modelDescription.xml).
 fn vr(name: &str) -> u32 {
-    orca_rally_car::variables::by_name(name).unwrap_or_else(|| panic!("{name}")).vr
+    orca_rally_car::variables::by_name(name)
+        .unwrap_or_else(|| panic!("{name}"))
+        .vr
 }
 
 impl Fmu {
     fn load() -> Fmu {
         let lib = unsafe { Library::new(library_path()) }.unwrap();
-        Fmu { lib, guid: CString::new(orca_rally_car::variables::GUID).unwrap() }
+        Fmu {
+            lib,
+            guid: CString::new(orca_rally_car::variables::GUID).unwrap(),
+        }
     }
 }
 
@@ -101,17 +149,51 @@ struct Inst<'a> {
 impl<'a> Inst<'a> {
     fn new(fmu: &'a Fmu, resource: Option<&str>) -> Inst<'a> {
         let log = Box::new(LogRecord::default());
-        let cb = Box::new(Callbacks { logger: Some(logger), alloc: None, free: None, step_finished: None, env: &*log as *const LogRecord as *mut c_void });
+        let cb = Box::new(Callbacks {
+            logger: Some(logger),
+            alloc: None,
+            free: None,
+            step_finished: None,
+            env: &*log as *const LogRecord as *mut c_void,
+        });
         let name = CString::new("test instance").unwrap();
         let res = resource.map(|r| CString::new(r).unwrap());
         let inst = f!(fmu, "fmi2Instantiate", InstantiateFn);
-        let c = unsafe { inst(name.as_ptr(), 1, fmu.guid.as_ptr(), res.as_ref().map_or(ptr::null(), |r| r.as_ptr()), &*cb, 0, 0) };
-        assert!(!c.is_null(), "instantiate failed: {:?}", log.lines.lock().unwrap());
-        Inst { fmu, c, _cb: cb, log }
+        let c = unsafe {
+            inst(
+                name.as_ptr(),
+                1,
+                fmu.guid.as_ptr(),
+                res.as_ref().map_or(ptr::null(), |r| r.as_ptr()),
+                &*cb,
+                0,
+                0,
+            )
+        };
+        assert!(
+            !c.is_null(),
+            "instantiate failed: {:?}",
+            log.lines.lock().unwrap()
+        );
+        Inst {
+            fmu,
+            c,
+            _cb: cb,
+            log,
+        }
     }
 
     fn setup(&self, stop: Option<f64>) -> i32 {
-        unsafe { f!(self.fmu, "fmi2SetupExperiment", SetupFn)(self.c, 0, 0.0, 0.0, i32::from(stop.is_some()), stop.unwrap_or(0.0)) }
+        unsafe {
+            f!(self.fmu, "fmi2SetupExperiment", SetupFn)(
+                self.c,
+                0,
+                0.0,
+                0.0,
+                i32::from(stop.is_some()),
+                stop.unwrap_or(0.0),
+            )
+        }
     }
     fn call(&self, name: &str) -> i32 {
         let s: Symbol<CompFn> = unsafe { self.fmu.lib.get(name.as_bytes()) }.unwrap();
@@ -130,7 +212,11 @@ impl<'a> Inst<'a> {
     }
     fn get(&self, name: &str) -> f64 {
         let mut v = f64::NAN;
-        assert_eq!(unsafe { f!(self.fmu, "fmi2GetReal", GetRealFn)(self.c, &vr(name), 1, &mut v) }, OK, "get {name}");
+        assert_eq!(
+            unsafe { f!(self.fmu, "fmi2GetReal", GetRealFn)(self.c, &vr(name), 1, &mut v) },
+            OK,
+            "get {name}"
+        );
         v
     }
     fn step(&self, t: f64, h: f64) -> i32 {
@@ -146,10 +232,24 @@ impl<'a> Inst<'a> {
         }
     }
     fn objectives(&self) -> [f64; 6] {
-        ["objective.peak_pitch", "objective.peak_az", "objective.std_az", "objective.std_Fz_front", "objective.std_Fz_rear", "body.z"].map(|n| self.get(n))
+        [
+            "objective.peak_pitch",
+            "objective.peak_az",
+            "objective.std_az",
+            "objective.std_Fz_front",
+            "objective.std_Fz_rear",
+            "body.z",
+        ]
+        .map(|n| self.get(n))
     }
     fn messages(&self) -> Vec<String> {
-        self.log.lines.lock().unwrap().iter().map(|l| l.4.clone()).collect()
+        self.log
+            .lines
+            .lock()
+            .unwrap()
+            .iter()
+            .map(|l| l.4.clone())
+            .collect()
     }
 }
 
@@ -164,19 +264,49 @@ fn instantiate_checks_its_arguments() {
     let fmu = Fmu::load();
     let inst = f!(fmu, "fmi2Instantiate", InstantiateFn);
     let log = Box::new(LogRecord::default());
-    let cb = Callbacks { logger: Some(logger), alloc: None, free: None, step_finished: None, env: &*log as *const LogRecord as *mut c_void };
+    let cb = Callbacks {
+        logger: Some(logger),
+        alloc: None,
+        free: None,
+        step_finished: None,
+        env: &*log as *const LogRecord as *mut c_void,
+    };
     let name = CString::new("x").unwrap();
     let bad = CString::new("{00000000-0000-0000-0000-000000000000}").unwrap();
     unsafe {
         assert!(inst(name.as_ptr(), 1, bad.as_ptr(), ptr::null(), &cb, 0, 0).is_null());
-        assert!(log.lines.lock().unwrap().last().unwrap().4.contains("wrong GUID"));
-        assert!(inst(name.as_ptr(), 0, fmu.guid.as_ptr(), ptr::null(), &cb, 0, 0).is_null(), "Model Exchange is not offered");
+        assert!(log
+            .lines
+            .lock()
+            .unwrap()
+            .last()
+            .unwrap()
+            .4
+            .contains("wrong GUID"));
+        assert!(
+            inst(name.as_ptr(), 0, fmu.guid.as_ptr(), ptr::null(), &cb, 0, 0).is_null(),
+            "Model Exchange is not offered"
+        );
         let empty = CString::new("  ").unwrap();
         assert!(inst(empty.as_ptr(), 1, fmu.guid.as_ptr(), ptr::null(), &cb, 0, 0).is_null());
-        assert!(inst(name.as_ptr(), 1, fmu.guid.as_ptr(), ptr::null(), ptr::null(), 0, 0).is_null());
+        assert!(inst(
+            name.as_ptr(),
+            1,
+            fmu.guid.as_ptr(),
+            ptr::null(),
+            ptr::null(),
+            0,
+            0
+        )
+        .is_null());
         assert!(inst(name.as_ptr(), 1, ptr::null(), ptr::null(), &cb, 0, 0).is_null());
     }
-    for uri in ["file:///tmp/some%20dir/resources", "file:/tmp/resources", "file://localhost/tmp/res%C3%A9", "http://example.invalid/x"] {
+    for uri in [
+        "file:///tmp/some%20dir/resources",
+        "file:/tmp/resources",
+        "file://localhost/tmp/res%C3%A9",
+        "http://example.invalid/x",
+    ] {
         let i = Inst::new(&fmu, Some(uri));
         i.init(Some(0.01));
     }
@@ -185,7 +315,10 @@ fn instantiate_checks_its_arguments() {
     assert_eq!(i.setup(Some(-1.0)), ERROR);
     let lines = i.log.lines.lock().unwrap();
     let (n, status, cat, format, _, ptr) = lines.last().unwrap().clone();
-    assert_eq!((n.as_str(), status, cat.as_str(), format.as_str()), ("test instance", ERROR, "logStatusError", "%s"));
+    assert_eq!(
+        (n.as_str(), status, cat.as_str(), format.as_str()),
+        ("test instance", ERROR, "logStatusError", "%s")
+    );
     assert_ne!(ptr, 0);
 }
 
@@ -199,12 +332,21 @@ fn hopa_run_gives_the_model_figures_and_does_not_depend_on_the_step() {
         i.run(h, 1.6);
         assert_eq!(i.get("time"), 1.6);
         let o = i.objectives();
-        assert!((o[0].to_degrees() - 11.90).abs() < 0.12, "peak pitch {}", o[0].to_degrees());
+        assert!(
+            (o[0].to_degrees() - 11.90).abs() < 0.12,
+            "peak pitch {}",
+            o[0].to_degrees()
+        );
         match &reference {
             None => reference = Some(o),
             Some(r) => {
                 for k in 0..5 {
-                    assert!((o[k] - r[k]).abs() <= 1e-3 * r[k].abs(), "h = {h}: objective {k}: {} vs {}", o[k], r[k]);
+                    assert!(
+                        (o[k] - r[k]).abs() <= 1e-3 * r[k].abs(),
+                        "h = {h}: objective {k}: {} vs {}",
+                        o[k],
+                        r[k]
+                    );
                 }
             }
         }
@@ -238,7 +380,11 @@ fn steps_land_exactly_and_time_is_checked() {
     let i = Inst::new(&fmu, None);
     i.init(Some(1.6));
     assert_eq!(i.step(0.0, 0.7), OK);
-    assert_eq!(i.step(0.7, 0.900_000_000_000_000_1), OK, "an irregular last step within tolerance");
+    assert_eq!(
+        i.step(0.7, 0.900_000_000_000_000_1),
+        OK,
+        "an irregular last step within tolerance"
+    );
 }
 
 #[test]
@@ -282,16 +428,27 @@ fn reset_restores_a_fresh_instance() {
     i.init(Some(1.6));
     i.run(0.01, 1.6);
     assert_eq!(i.call("fmi2Reset"), OK);
-    assert_eq!(i.call("fmi2Terminate"), ERROR, "reset leads to instantiated");
+    assert_eq!(
+        i.call("fmi2Terminate"),
+        ERROR,
+        "reset leads to instantiated"
+    );
     assert_eq!(i.call("fmi2Reset"), OK);
     i.init(Some(1.6));
-    assert_eq!(i.get("vehicle.v0"), 25.0, "parameters back to their start values");
+    assert_eq!(
+        i.get("vehicle.v0"),
+        25.0,
+        "parameters back to their start values"
+    );
     assert_eq!(i.get("time"), 0.0);
     i.run(0.01, 1.6);
     let fresh = Inst::new(&fmu, None);
     fresh.init(Some(1.6));
     fresh.run(0.01, 1.6);
-    assert_eq!(i.objectives().map(f64::to_bits), fresh.objectives().map(f64::to_bits));
+    assert_eq!(
+        i.objectives().map(f64::to_bits),
+        fresh.objectives().map(f64::to_bits)
+    );
     let mut n = [0];
     let get_int = f!(fmu, "fmi2GetInteger", GetIntFn);
     unsafe { get_int(i.c, &vr("solver.rhs_evaluations"), 1, n.as_mut_ptr()) };
@@ -302,9 +459,17 @@ fn reset_restores_a_fresh_instance() {
 
 fn serialize(i: &Inst, s: *mut c_void) -> Vec<u8> {
     let mut size = 0usize;
-    assert_eq!(unsafe { f!(i.fmu, "fmi2SerializedFMUstateSize", SizeFn)(i.c, s, &mut size) }, OK);
+    assert_eq!(
+        unsafe { f!(i.fmu, "fmi2SerializedFMUstateSize", SizeFn)(i.c, s, &mut size) },
+        OK
+    );
     let mut buf = vec![0u8; size];
-    assert_eq!(unsafe { f!(i.fmu, "fmi2SerializeFMUstate", SerFn)(i.c, s, buf.as_mut_ptr() as *mut c_char, size) }, OK);
+    assert_eq!(
+        unsafe {
+            f!(i.fmu, "fmi2SerializeFMUstate", SerFn)(i.c, s, buf.as_mut_ptr() as *mut c_char, size)
+        },
+        OK
+    );
     buf
 }
 
@@ -316,57 +481,140 @@ fn snapshots_restore_exactly() {
     i.init(Some(1.6));
     i.run(0.01, 0.3);
     let mut s: *mut c_void = ptr::null_mut();
-    assert_eq!(unsafe { f!(fmu, "fmi2GetFMUstate", GetStateFn)(i.c, &mut s) }, OK);
+    assert_eq!(
+        unsafe { f!(fmu, "fmi2GetFMUstate", GetStateFn)(i.c, &mut s) },
+        OK
+    );
     let bytes = serialize(&i, s);
     for k in 30..160 {
         assert_eq!(i.step(k as f64 * 0.01, 0.01), OK);
     }
     let first = i.objectives();
-    assert_eq!(unsafe { f!(fmu, "fmi2SetFMUstate", SetStateFn)(i.c, s) }, OK);
+    assert_eq!(
+        unsafe { f!(fmu, "fmi2SetFMUstate", SetStateFn)(i.c, s) },
+        OK
+    );
     assert_eq!(i.get("time"), 0.3);
     for k in 30..160 {
         assert_eq!(i.step(k as f64 * 0.01, 0.01), OK);
     }
-    assert_eq!(first.map(f64::to_bits), i.objectives().map(f64::to_bits), "get, step, set, step gives the same");
+    assert_eq!(
+        first.map(f64::to_bits),
+        i.objectives().map(f64::to_bits),
+        "get, step, set, step gives the same"
+    );
     // Into a fresh, uninitialised instance (as fmpy's simulate_fmu(fmu_state=...) does).
     let fresh = Inst::new(&fmu, None);
     let mut s2: *mut c_void = ptr::null_mut();
-    assert_eq!(unsafe { f!(fmu, "fmi2DeSerializeFMUstate", DeserFn)(fresh.c, bytes.as_ptr() as *const c_char, bytes.len(), &mut s2) }, OK);
-    assert_eq!(unsafe { f!(fmu, "fmi2SetFMUstate", SetStateFn)(fresh.c, s2) }, OK);
+    assert_eq!(
+        unsafe {
+            f!(fmu, "fmi2DeSerializeFMUstate", DeserFn)(
+                fresh.c,
+                bytes.as_ptr() as *const c_char,
+                bytes.len(),
+                &mut s2,
+            )
+        },
+        OK
+    );
+    assert_eq!(
+        unsafe { f!(fmu, "fmi2SetFMUstate", SetStateFn)(fresh.c, s2) },
+        OK
+    );
     assert_eq!(fresh.get("damper.rear.d2"), 1.2);
     for k in 30..160 {
         assert_eq!(fresh.step(k as f64 * 0.01, 0.01), OK);
     }
-    assert_eq!(first.map(f64::to_bits), fresh.objectives().map(f64::to_bits));
+    assert_eq!(
+        first.map(f64::to_bits),
+        fresh.objectives().map(f64::to_bits)
+    );
     // Foreign or broken states are refused.
     let deser = f!(fmu, "fmi2DeSerializeFMUstate", DeserFn);
     let mut s3: *mut c_void = ptr::null_mut();
     let other = Inst::new(&fmu, None);
-    assert_eq!(unsafe { deser(other.c, bytes.as_ptr() as *const c_char, bytes.len() - 8, &mut s3) }, ERROR);
+    assert_eq!(
+        unsafe {
+            deser(
+                other.c,
+                bytes.as_ptr() as *const c_char,
+                bytes.len() - 8,
+                &mut s3,
+            )
+        },
+        ERROR
+    );
     let other = Inst::new(&fmu, None);
     let mut wrong = bytes.clone();
     wrong[20] ^= 0xff;
-    assert_eq!(unsafe { deser(other.c, wrong.as_ptr() as *const c_char, wrong.len(), &mut s3) }, ERROR, "GUID mismatch");
+    assert_eq!(
+        unsafe {
+            deser(
+                other.c,
+                wrong.as_ptr() as *const c_char,
+                wrong.len(),
+                &mut s3,
+            )
+        },
+        ERROR,
+        "GUID mismatch"
+    );
     let mut short = vec![0u8; bytes.len() - 1];
-    assert_eq!(unsafe { f!(fmu, "fmi2SerializeFMUstate", SerFn)(i.c, s, short.as_mut_ptr() as *mut c_char, short.len()) }, ERROR, "short buffer");
+    assert_eq!(
+        unsafe {
+            f!(fmu, "fmi2SerializeFMUstate", SerFn)(
+                i.c,
+                s,
+                short.as_mut_ptr() as *mut c_char,
+                short.len(),
+            )
+        },
+        ERROR,
+        "short buffer"
+    );
     let other = Inst::new(&fmu, None);
     let mut junk = 0u64;
-    assert_eq!(unsafe { f!(fmu, "fmi2SetFMUstate", SetStateFn)(other.c, &mut junk as *mut u64 as *mut c_void) }, ERROR, "foreign pointer");
+    assert_eq!(
+        unsafe {
+            f!(fmu, "fmi2SetFMUstate", SetStateFn)(other.c, &mut junk as *mut u64 as *mut c_void)
+        },
+        ERROR,
+        "foreign pointer"
+    );
     // Snapshot file for the cross-process test.
-    std::fs::write(std::env::temp_dir().join(format!("orca-snapshot-{}.bin", std::process::id())), &bytes).unwrap();
+    std::fs::write(
+        std::env::temp_dir().join(format!("orca-snapshot-{}.bin", std::process::id())),
+        &bytes,
+    )
+    .unwrap();
 }
 
 /// Child half of the cross-process test: restores the snapshot named by the environment and
 /// prints the objectives' bits.
 #[test]
 fn child_restore_from_file() {
-    let Ok(path) = std::env::var("ORCA_SNAPSHOT_FILE") else { return };
+    let Ok(path) = std::env::var("ORCA_SNAPSHOT_FILE") else {
+        return;
+    };
     let bytes = std::fs::read(path).unwrap();
     let fmu = Fmu::load();
     let i = Inst::new(&fmu, None);
     let mut s: *mut c_void = ptr::null_mut();
-    assert_eq!(unsafe { f!(fmu, "fmi2DeSerializeFMUstate", DeserFn)(i.c, bytes.as_ptr() as *const c_char, bytes.len(), &mut s) }, OK);
-    assert_eq!(unsafe { f!(fmu, "fmi2SetFMUstate", SetStateFn)(i.c, s) }, OK);
+    assert_eq!(
+        unsafe {
+            f!(fmu, "fmi2DeSerializeFMUstate", DeserFn)(
+                i.c,
+                bytes.as_ptr() as *const c_char,
+                bytes.len(),
+                &mut s,
+            )
+        },
+        OK
+    );
+    assert_eq!(
+        unsafe { f!(fmu, "fmi2SetFMUstate", SetStateFn)(i.c, s) },
+        OK
+    );
     for k in 30..160 {
         assert_eq!(i.step(k as f64 * 0.01, 0.01), OK);
     }
@@ -380,7 +628,10 @@ fn snapshot_restores_in_another_process() {
     i.init(Some(1.6));
     i.run(0.01, 0.3);
     let mut s: *mut c_void = ptr::null_mut();
-    assert_eq!(unsafe { f!(fmu, "fmi2GetFMUstate", GetStateFn)(i.c, &mut s) }, OK);
+    assert_eq!(
+        unsafe { f!(fmu, "fmi2GetFMUstate", GetStateFn)(i.c, &mut s) },
+        OK
+    );
     let bytes = serialize(&i, s);
     for k in 30..160 {
         assert_eq!(i.step(k as f64 * 0.01, 0.01), OK);
@@ -389,31 +640,58 @@ fn snapshot_restores_in_another_process() {
     let file = std::env::temp_dir().join(format!("orca-xproc-{}.bin", std::process::id()));
     std::fs::write(&file, &bytes).unwrap();
     let out = std::process::Command::new(std::env::current_exe().unwrap())
-        .args(["--exact", "child_restore_from_file", "--nocapture", "--test-threads", "1"])
+        .args([
+            "--exact",
+            "child_restore_from_file",
+            "--nocapture",
+            "--test-threads",
+            "1",
+        ])
         .env("ORCA_SNAPSHOT_FILE", &file)
         .output()
         .unwrap();
     let _ = std::fs::remove_file(&file);
     let stdout = String::from_utf8_lossy(&out.stdout);
-    assert!(out.status.success(), "child failed: {stdout} {}", String::from_utf8_lossy(&out.stderr));
-    assert!(stdout.contains(&expect), "child printed {stdout}, expected {expect}");
+    assert!(
+        out.status.success(),
+        "child failed: {stdout} {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(
+        stdout.contains(&expect),
+        "child printed {stdout}, expected {expect}"
+    );
 }
 
 #[test]
 fn bad_values_are_rejected_and_the_old_value_kept() {
     let fmu = Fmu::load();
     let i = Inst::new(&fmu, None);
-    for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY, 1e300, -1e300, -1.0] {
+    for bad in [
+        f64::NAN,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        1e300,
+        -1e300,
+        -1.0,
+    ] {
         assert_eq!(i.set("vehicle.mass_body", bad), DISCARD, "{bad}");
         let last = i.messages().last().unwrap().clone();
-        assert!(last.contains("vehicle.mass_body") && last.contains(&format!("{bad}")), "{last}");
+        assert!(
+            last.contains("vehicle.mass_body") && last.contains(&format!("{bad}")),
+            "{last}"
+        );
     }
     assert_eq!(i.set("road.height", 0.6), DISCARD, "just above max");
     assert_eq!(i.set_int("road.profile", 3), DISCARD);
     assert_eq!(i.set("vehicle.mass_body", 1200.0), OK);
     assert_eq!(i.setup(Some(1.6)), OK);
     assert_eq!(i.call("fmi2EnterInitializationMode"), OK);
-    assert_eq!(i.get("vehicle.mass_body"), 1200.0, "old value kept after each rejection");
+    assert_eq!(
+        i.get("vehicle.mass_body"),
+        1200.0,
+        "old value kept after each rejection"
+    );
     assert_eq!(i.call("fmi2ExitInitializationMode"), OK);
     // In step mode: outputs, parameters and time cannot be set; inputs can.
     assert_eq!(i.set("driver.torque_front", 100.0), OK);
@@ -424,7 +702,11 @@ fn bad_values_are_rejected_and_the_old_value_kept() {
     assert_eq!(j.set("body.pitch", 0.1), ERROR);
     let j = Inst::new(&fmu, None);
     j.init(Some(1.6));
-    assert_eq!(j.set("vehicle.v0", 20.0), ERROR, "fixed parameter after initialisation");
+    assert_eq!(
+        j.set("vehicle.v0", 20.0),
+        ERROR,
+        "fixed parameter after initialisation"
+    );
     let j = Inst::new(&fmu, None);
     j.init(Some(1.6));
     assert_eq!(j.set("time", 0.1), ERROR);
@@ -432,20 +714,40 @@ fn bad_values_are_rejected_and_the_old_value_kept() {
     let j = Inst::new(&fmu, None);
     j.init(Some(1.6));
     let mut v = 0.0;
-    assert_eq!(unsafe { f!(fmu, "fmi2GetReal", GetRealFn)(j.c, &100_000, 1, &mut v) }, ERROR);
+    assert_eq!(
+        unsafe { f!(fmu, "fmi2GetReal", GetRealFn)(j.c, &100_000, 1, &mut v) },
+        ERROR
+    );
     let j = Inst::new(&fmu, None);
     j.init(Some(1.6));
     let mut n = 0;
-    assert_eq!(unsafe { f!(fmu, "fmi2GetInteger", GetIntFn)(j.c, &vr("body.pitch"), 1, &mut n) }, ERROR, "a Real VR is not an Integer");
+    assert_eq!(
+        unsafe { f!(fmu, "fmi2GetInteger", GetIntFn)(j.c, &vr("body.pitch"), 1, &mut n) },
+        ERROR,
+        "a Real VR is not an Integer"
+    );
     let j = Inst::new(&fmu, None);
     j.init(Some(1.6));
-    assert_eq!(unsafe { f!(fmu, "fmi2GetReal", GetRealFn)(j.c, ptr::null(), 0, ptr::null_mut()) }, OK, "nvr = 0 with NULL arrays");
-    assert_eq!(unsafe { f!(fmu, "fmi2GetReal", GetRealFn)(j.c, ptr::null(), 2, ptr::null_mut()) }, ERROR);
+    assert_eq!(
+        unsafe { f!(fmu, "fmi2GetReal", GetRealFn)(j.c, ptr::null(), 0, ptr::null_mut()) },
+        OK,
+        "nvr = 0 with NULL arrays"
+    );
+    assert_eq!(
+        unsafe { f!(fmu, "fmi2GetReal", GetRealFn)(j.c, ptr::null(), 2, ptr::null_mut()) },
+        ERROR
+    );
     let j = Inst::new(&fmu, None);
     j.init(Some(1.6));
     let mut sv: *const c_char = ptr::null();
-    assert_eq!(unsafe { f!(fmu, "fmi2GetString", GetStringFn)(j.c, ptr::null(), 0, &mut sv) }, OK);
-    assert_eq!(unsafe { f!(fmu, "fmi2GetString", GetStringFn)(j.c, &0, 1, &mut sv) }, ERROR);
+    assert_eq!(
+        unsafe { f!(fmu, "fmi2GetString", GetStringFn)(j.c, ptr::null(), 0, &mut sv) },
+        OK
+    );
+    assert_eq!(
+        unsafe { f!(fmu, "fmi2GetString", GetStringFn)(j.c, &0, 1, &mut sv) },
+        ERROR
+    );
 }
 
 #[test]
@@ -482,9 +784,20 @@ fn solver_failure_is_a_discard_with_finite_outputs() {
     };
     assert_eq!(status, DISCARD);
     let mut last = 0.0;
-    assert_eq!(unsafe { f!(fmu, "fmi2GetRealStatus", RealStatusFn)(i.c, 2, &mut last) }, OK);
-    assert!(last >= t && last < t + 0.01, "last successful time {last} within the failed step from {t}");
-    for n in ["body.pitch", "seat.az", "tyre.front.Fz", "objective.peak_az"] {
+    assert_eq!(
+        unsafe { f!(fmu, "fmi2GetRealStatus", RealStatusFn)(i.c, 2, &mut last) },
+        OK
+    );
+    assert!(
+        last >= t && last < t + 0.01,
+        "last successful time {last} within the failed step from {t}"
+    );
+    for n in [
+        "body.pitch",
+        "seat.az",
+        "tyre.front.Fz",
+        "objective.peak_az",
+    ] {
         assert!(i.get(n).is_finite(), "{n}");
     }
 }
@@ -495,7 +808,10 @@ fn logging_categories_and_special_characters() {
     let i = Inst::new(&fmu, None);
     let dbg = f!(fmu, "fmi2SetDebugLogging", DebugFn);
     assert_eq!(unsafe { dbg(i.c, 1, 0, ptr::null()) }, OK);
-    let cats = [CString::new("logStatusDiscard").unwrap(), CString::new("logAll").unwrap()];
+    let cats = [
+        CString::new("logStatusDiscard").unwrap(),
+        CString::new("logAll").unwrap(),
+    ];
     let ptrs: Vec<*const c_char> = cats.iter().map(|c| c.as_ptr()).collect();
     assert_eq!(unsafe { dbg(i.c, 0, 2, ptrs.as_ptr()) }, OK);
     assert_eq!(i.set("vehicle.mass_body", f64::NAN), DISCARD);
@@ -506,5 +822,8 @@ fn logging_categories_and_special_characters() {
     let last = lines.last().unwrap();
     assert_eq!(last.3, "%s", "the text is passed through a %s format");
     assert!(last.4.contains("%s%n##x"), "{}", last.4);
-    assert!(lines.iter().take(n_before).all(|l| !l.4.contains("NaN")), "discard logging was switched off");
+    assert!(
+        lines.iter().take(n_before).all(|l| !l.4.contains("NaN")),
+        "discard logging was switched off"
+    );
 }

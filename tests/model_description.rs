@@ -48,15 +48,27 @@ struct Parsed {
 }
 
 fn attrs(e: &quick_xml::events::BytesStart) -> BTreeMap<String, String> {
-    e.attributes().map(|a| {
-        let a = a.unwrap();
-        (a.key.into_inner().to_string(), quick_xml::escape::unescape(&a.value).unwrap().into_owned())
-    }).collect()
+    e.attributes()
+        .map(|a| {
+            let a = a.unwrap();
+            (
+                a.key.into_inner().to_string(),
+                quick_xml::escape::unescape(&a.value).unwrap().into_owned(),
+            )
+        })
+        .collect()
 }
 
 fn parse() -> Parsed {
     let mut r = Reader::from_str(GENERATED_XML);
-    let mut p = Parsed { vars: vec![], units: BTreeMap::new(), outputs: vec![], initial_unknowns: vec![], root: BTreeMap::new(), cosim: BTreeMap::new() };
+    let mut p = Parsed {
+        vars: vec![],
+        units: BTreeMap::new(),
+        outputs: vec![],
+        initial_unknowns: vec![],
+        root: BTreeMap::new(),
+        cosim: BTreeMap::new(),
+    };
     let mut section = String::new();
     let mut unit = String::new();
     loop {
@@ -82,7 +94,9 @@ fn parse() -> Parsed {
                         initial: a.get("initial").cloned(),
                         ..Default::default()
                     }),
-                    "Real" | "Integer" | "Boolean" | "String" if !p.vars.is_empty() && section.is_empty() => {
+                    "Real" | "Integer" | "Boolean" | "String"
+                        if !p.vars.is_empty() && section.is_empty() =>
+                    {
                         let v = p.vars.last_mut().unwrap();
                         v.base = name.clone();
                         v.attrs = a;
@@ -90,8 +104,16 @@ fn parse() -> Parsed {
                     "Outputs" | "InitialUnknowns" => section = name.clone(),
                     "Unknown" => {
                         let idx: usize = a["index"].parse().unwrap();
-                        assert_eq!(a.get("dependencies").map(String::as_str), Some(""), "outputs declare no dependencies");
-                        if section == "Outputs" { p.outputs.push(idx) } else { p.initial_unknowns.push(idx) }
+                        assert_eq!(
+                            a.get("dependencies").map(String::as_str),
+                            Some(""),
+                            "outputs declare no dependencies"
+                        );
+                        if section == "Outputs" {
+                            p.outputs.push(idx)
+                        } else {
+                            p.initial_unknowns.push(idx)
+                        }
                     }
                     _ => {}
                 }
@@ -115,11 +137,22 @@ fn xml_follows_the_fmi2_rules() {
     assert!(p.root["generationDateAndTime"].ends_with('Z'));
     assert_eq!(p.root["guid"], orca_rally_car::variables::GUID);
     assert_eq!(p.cosim["modelIdentifier"], "OrcaRallyCar");
-    for flag in ["canHandleVariableCommunicationStepSize", "canGetAndSetFMUstate", "canSerializeFMUstate", "canNotUseMemoryManagementFunctions"] {
+    for flag in [
+        "canHandleVariableCommunicationStepSize",
+        "canGetAndSetFMUstate",
+        "canSerializeFMUstate",
+        "canNotUseMemoryManagementFunctions",
+    ] {
         assert_eq!(p.cosim[flag], "true", "{flag}");
     }
     // Outputs: exactly the causality=output variables, in index order.
-    let expect_outputs: Vec<usize> = p.vars.iter().enumerate().filter(|(_, v)| v.causality == "output").map(|(k, _)| k + 1).collect();
+    let expect_outputs: Vec<usize> = p
+        .vars
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| v.causality == "output")
+        .map(|(k, _)| k + 1)
+        .collect();
     assert_eq!(p.outputs, expect_outputs);
     // InitialUnknowns: outputs with initial approx/calculated (the default for non-constant
     // outputs) and every calculatedParameter; sorted, no duplicates.
@@ -128,36 +161,73 @@ fn xml_follows_the_fmi2_rules() {
         .iter()
         .enumerate()
         .filter(|(_, v)| {
-            let init = v.initial.clone().unwrap_or_else(|| if v.variability == "constant" { "exact".into() } else { "calculated".into() });
+            let init = v.initial.clone().unwrap_or_else(|| {
+                if v.variability == "constant" {
+                    "exact".into()
+                } else {
+                    "calculated".into()
+                }
+            });
             (v.causality == "output" && init != "exact") || v.causality == "calculatedParameter"
         })
         .map(|(k, _)| k + 1)
         .collect();
     assert_eq!(p.initial_unknowns, expect_iu);
-    assert!(expect_iu.iter().any(|&k| p.vars[k - 1].causality == "calculatedParameter"));
+    assert!(expect_iu
+        .iter()
+        .any(|&k| p.vars[k - 1].causality == "calculatedParameter"));
     let mut names = BTreeSet::new();
     let mut vrs = BTreeSet::new();
     for v in &p.vars {
         assert!(names.insert(v.name.clone()), "duplicate name {}", v.name);
-        assert!(vrs.insert((v.base.clone(), v.attrs.get("valueReference").cloned(), v.name.clone())));
+        assert!(vrs.insert((
+            v.base.clone(),
+            v.attrs.get("valueReference").cloned(),
+            v.name.clone()
+        )));
         if v.base != "Real" {
-            assert_ne!(v.variability, "continuous", "{} is not Real and cannot be continuous", v.name);
+            assert_ne!(
+                v.variability, "continuous",
+                "{} is not Real and cannot be continuous",
+                v.name
+            );
         }
         if let Some(u) = v.attrs.get("unit") {
-            assert!(p.units.contains_key(u), "{}: unit {u} is not defined", v.name);
+            assert!(
+                p.units.contains_key(u),
+                "{}: unit {u} is not defined",
+                v.name
+            );
             if let Some(d) = v.attrs.get("displayUnit") {
-                assert!(p.units[u].contains(d), "{}: display unit {d} is not defined for {u}", v.name);
+                assert!(
+                    p.units[u].contains(d),
+                    "{}: display unit {d} is not defined for {u}",
+                    v.name
+                );
             }
         }
         let needs_start = matches!(v.causality.as_str(), "parameter" | "input");
-        assert_eq!(v.attrs.contains_key("start"), needs_start, "{}: start attribute", v.name);
-        if let (Some(s), Some(mn), Some(mx)) = (v.attrs.get("start"), v.attrs.get("min"), v.attrs.get("max")) {
-            let (s, mn, mx): (f64, f64, f64) = (s.parse().unwrap(), mn.parse().unwrap(), mx.parse().unwrap());
+        assert_eq!(
+            v.attrs.contains_key("start"),
+            needs_start,
+            "{}: start attribute",
+            v.name
+        );
+        if let (Some(s), Some(mn), Some(mx)) =
+            (v.attrs.get("start"), v.attrs.get("min"), v.attrs.get("max"))
+        {
+            let (s, mn, mx): (f64, f64, f64) =
+                (s.parse().unwrap(), mn.parse().unwrap(), mx.parse().unwrap());
             assert!(mn <= s && s <= mx, "{}: start outside [min, max]", v.name);
         }
         assert!(!GENERATED_XML.contains("NaN") && !GENERATED_XML.contains("inf\""));
     }
-    let find = |n: &str| p.vars.iter().find(|v| v.name == n).unwrap_or_else(|| panic!("variable {n} missing"));
+    let find = |n: &str| {
+        p.vars
+            .iter()
+            .find(|v| v.name == n)
+            .unwrap_or_else(|| panic!("variable {n} missing"))
+    };
     assert_eq!(find("body.pitch").attrs["unit"], "rad");
     assert_eq!(find("body.pitch").attrs["displayUnit"], "deg");
     assert_eq!(find("seat.az").attrs["unit"], "m/s2");
@@ -167,10 +237,29 @@ fn xml_follows_the_fmi2_rules() {
     assert_eq!(find("road.profile").base, "Integer");
     assert_eq!(find("driver.torque_front").causality, "input");
     for required in [
-        "road.height", "road.length", "road.start", "vehicle.v0", "damper.front.d1", "damper.rear.d4", "solver.rtol", "tyre.Ct", "seat.x",
-        "driver.torque_rear", "body.x", "body.z", "body.vx", "suspension.front.stroke", "suspension.rear.velocity", "tyre.front.Fz",
-        "damper.rear.force", "objective.peak_pitch", "objective.peak_az", "objective.std_az", "objective.std_Fz_front",
-        "objective.std_Fz_rear", "objective.max_std_Fz",
+        "road.height",
+        "road.length",
+        "road.start",
+        "vehicle.v0",
+        "damper.front.d1",
+        "damper.rear.d4",
+        "solver.rtol",
+        "tyre.Ct",
+        "seat.x",
+        "driver.torque_rear",
+        "body.x",
+        "body.z",
+        "body.vx",
+        "suspension.front.stroke",
+        "suspension.rear.velocity",
+        "tyre.front.Fz",
+        "damper.rear.force",
+        "objective.peak_pitch",
+        "objective.peak_az",
+        "objective.std_az",
+        "objective.std_Fz_front",
+        "objective.std_Fz_rear",
+        "objective.max_std_Fz",
     ] {
         find(required);
     }

@@ -38,7 +38,10 @@ fn static_equilibrium_residual() {
     let y = static_equilibrium(&veh).unwrap();
     let ev = veh.evaluate(0.0, &y).unwrap();
     assert!(max_abs(&ev.qdd) < 1e-8, "Newton residual {:?}", ev.qdd);
-    assert!(y[ix::S_F].abs() < 1e-4 && y[ix::S_R].abs() < 1e-4, "equilibrium stays at the design position");
+    assert!(
+        y[ix::S_F].abs() < 1e-4 && y[ix::S_R].abs() < 1e-4,
+        "equilibrium stays at the design position"
+    );
     // Static tyre deflections N/Kt = 17.2 mm and 14.7 mm.
     assert!((ev.tyre[0].deflection - 0.0172).abs() < 2e-4);
     assert!((ev.tyre[1].deflection - 0.0147).abs() < 2e-4);
@@ -91,15 +94,28 @@ fn cg_and_momentum(veh: &Vehicle, y: &State) -> ([f64; 2], [f64; 2], f64) {
     let wc = veh.wheel_centres(y);
     let jac = veh.jacobians(y);
     let qd = &y[7..14];
-    let vel = |j: &[[f64; 7]; 2]| [(0..7).map(|k| j[0][k] * qd[k]).sum::<f64>(), (0..7).map(|k| j[1][k] * qd[k]).sum::<f64>()];
+    let vel = |j: &[[f64; 7]; 2]| {
+        [
+            (0..7).map(|k| j[0][k] * qd[k]).sum::<f64>(),
+            (0..7).map(|k| j[1][k] * qd[k]).sum::<f64>(),
+        ]
+    };
     let w_dot = [vel(&jac[0]), vel(&jac[1])];
     let m = [m_b, veh.mass_axle[0], veh.mass_axle[1]];
     let pos = [[y[ix::X], y[ix::Z]], wc[0], wc[1]];
     let v = [[qd[ix::X], qd[ix::Z]], w_dot[0], w_dot[1]];
     let mt: f64 = m.iter().sum();
-    let cg = [(0..3).map(|k| m[k] * pos[k][0]).sum::<f64>() / mt, (0..3).map(|k| m[k] * pos[k][1]).sum::<f64>() / mt];
-    let vcg = [(0..3).map(|k| m[k] * v[k][0]).sum::<f64>() / mt, (0..3).map(|k| m[k] * v[k][1]).sum::<f64>() / mt];
-    let mut l = veh.p.vehicle.pitch_inertia * qd[ix::PHI] + veh.wheel_inertia[0] * qd[ix::TH_F] + veh.wheel_inertia[1] * qd[ix::TH_R];
+    let cg = [
+        (0..3).map(|k| m[k] * pos[k][0]).sum::<f64>() / mt,
+        (0..3).map(|k| m[k] * pos[k][1]).sum::<f64>() / mt,
+    ];
+    let vcg = [
+        (0..3).map(|k| m[k] * v[k][0]).sum::<f64>() / mt,
+        (0..3).map(|k| m[k] * v[k][1]).sum::<f64>() / mt,
+    ];
+    let mut l = veh.p.vehicle.pitch_inertia * qd[ix::PHI]
+        + veh.wheel_inertia[0] * qd[ix::TH_F]
+        + veh.wheel_inertia[1] * qd[ix::TH_R];
     for k in 0..3 {
         let (rx, rz) = (pos[k][0] - cg[0], pos[k][1] - cg[1]);
         let (vx, vz) = (v[k][0] - vcg[0], v[k][1] - vcg[1]);
@@ -120,7 +136,12 @@ fn free_flight_follows_a_parabola() {
     y[ix::Z] += 1.0;
     y[ix::VEL + ix::PHI] = 0.3;
     y[ix::VEL + ix::S_F] = -0.4;
-    let tol = Tolerances { rtol: 1e-10, atol: [1e-10; 16], h_max: 0.01, h_min: 1e-14 };
+    let tol = Tolerances {
+        rtol: 1e-10,
+        atol: [1e-10; 16],
+        h_max: 0.01,
+        h_min: 1e-14,
+    };
     let mut s = Dopri5::new(&veh, 0.0, y, tol).unwrap();
     let (cg0, vcg0, l0) = cg_and_momentum(&veh, &y);
     let spin0 = [y[ix::VEL + ix::TH_F], y[ix::VEL + ix::TH_R]];
@@ -130,10 +151,20 @@ fn free_flight_follows_a_parabola() {
         let (cg, _, l) = cg_and_momentum(&veh, &s.y);
         let t = s.t;
         assert!((cg[0] - (cg0[0] + vcg0[0] * t)).abs() < 1e-7, "x at {t}");
-        assert!((cg[1] - (cg0[1] + vcg0[1] * t - 0.5 * g * t * t)).abs() < 1e-7, "z at {t}");
-        assert!((l - l0).abs() < 1e-7 * l0.abs().max(1.0), "angular momentum at {t}: {l} vs {l0}");
+        assert!(
+            (cg[1] - (cg0[1] + vcg0[1] * t - 0.5 * g * t * t)).abs() < 1e-7,
+            "z at {t}"
+        );
+        assert!(
+            (l - l0).abs() < 1e-7 * l0.abs().max(1.0),
+            "angular momentum at {t}: {l} vs {l0}"
+        );
         assert_eq!(veh.evaluate(t, &s.y).unwrap().tyre[0].normal_force, 0.0);
-        assert!((s.y[ix::VEL + ix::TH_F] - spin0[0]).abs() < 1e-12 && (s.y[ix::VEL + ix::TH_R] - spin0[1]).abs() < 1e-12, "free wheels spin at constant speed");
+        assert!(
+            (s.y[ix::VEL + ix::TH_F] - spin0[0]).abs() < 1e-12
+                && (s.y[ix::VEL + ix::TH_R] - spin0[1]).abs() < 1e-12,
+            "free wheels spin at constant speed"
+        );
     }
     // The strokes move under spring and damper only and stay inside their travel.
     assert!(s.y[ix::S_F].abs() < 0.17 && s.y[ix::S_R].abs() < 0.17);
@@ -151,16 +182,23 @@ fn kinetic_fd(veh: &Vehicle, y: &State) -> f64 {
     }
     let (wp, wm) = (veh.wheel_centres(&yp), veh.wheel_centres(&ym));
     let v = &y[7..14];
-    let mut t = 0.5 * veh.p.vehicle.mass_body * (v[ix::X].powi(2) + v[ix::Z].powi(2)) + 0.5 * veh.p.vehicle.pitch_inertia * v[ix::PHI].powi(2);
+    let mut t = 0.5 * veh.p.vehicle.mass_body * (v[ix::X].powi(2) + v[ix::Z].powi(2))
+        + 0.5 * veh.p.vehicle.pitch_inertia * v[ix::PHI].powi(2);
     for i in 0..2 {
-        let wd = [(wp[i][0] - wm[i][0]) / (2.0 * e), (wp[i][1] - wm[i][1]) / (2.0 * e)];
-        t += 0.5 * veh.mass_axle[i] * (wd[0] * wd[0] + wd[1] * wd[1]) + 0.5 * veh.wheel_inertia[i] * v[ix::TH_F + i].powi(2);
+        let wd = [
+            (wp[i][0] - wm[i][0]) / (2.0 * e),
+            (wp[i][1] - wm[i][1]) / (2.0 * e),
+        ];
+        t += 0.5 * veh.mass_axle[i] * (wd[0] * wd[0] + wd[1] * wd[1])
+            + 0.5 * veh.wheel_inertia[i] * v[ix::TH_F + i].powi(2);
     }
     t
 }
 
 fn lcg(seed: &mut u64) -> f64 {
-    *seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+    *seed = seed
+        .wrapping_mul(6364136223846793005)
+        .wrapping_add(1442695040888963407);
     ((*seed >> 11) as f64) / ((1u64 << 53) as f64) - 0.5
 }
 
@@ -208,7 +246,11 @@ fn mass_matrix_and_velocity_terms_match_a_finite_difference_lagrangian() {
                     kinetic_fd(&veh, &z)
                 };
                 let fd = (t(e, e) - t(e, -e) - t(-e, e) + t(-e, -e)) / (4.0 * e * e);
-                assert!((fd - m[r][c]).abs() < 1e-4 * (1.0 + m[r][c].abs()), "M[{r}][{c}] = {} vs FD {fd}", m[r][c]);
+                assert!(
+                    (fd - m[r][c]).abs() < 1e-4 * (1.0 + m[r][c].abs()),
+                    "M[{r}][{c}] = {} vs FD {fd}",
+                    m[r][c]
+                );
             }
         }
         // Velocity terms: h_i = (dM_ij/dq_k) qd_k qd_j - 1/2 qd^T (dM/dq_i) qd; then
@@ -234,7 +276,9 @@ fn mass_matrix_and_velocity_terms_match_a_finite_difference_lagrangian() {
         let g = p.vehicle.gravity;
         let potential = |z: &State| {
             let wc = veh.wheel_centres(z);
-            g * (p.vehicle.mass_body * z[ix::Z] + veh.mass_axle[0] * wc[0][1] + veh.mass_axle[1] * wc[1][1])
+            g * (p.vehicle.mass_body * z[ix::Z]
+                + veh.mass_axle[0] * wc[0][1]
+                + veh.mass_axle[1] * wc[1][1])
         };
         let mut rhs = nalgebra::SVector::<f64, 7>::zeros();
         for i in 0..7 {
@@ -259,7 +303,12 @@ fn mass_matrix_and_velocity_terms_match_a_finite_difference_lagrangian() {
         }
         let qdd = a.lu().solve(&rhs).unwrap();
         for i in 0..7 {
-            assert!((qdd[i] - ev.qdd[i]).abs() < 1e-4 * (1.0 + qdd[i].abs()), "qdd[{i}] model {} vs Lagrangian {}", ev.qdd[i], qdd[i]);
+            assert!(
+                (qdd[i] - ev.qdd[i]).abs() < 1e-4 * (1.0 + qdd[i].abs()),
+                "qdd[{i}] model {} vs Lagrangian {}",
+                ev.qdd[i],
+                qdd[i]
+            );
         }
     }
 }
@@ -277,7 +326,15 @@ struct Run {
 
 fn run(p: &Params) -> Run {
     let mut sim = Simulation::start(p, [0.0; 2], 0.0, Some(1.6)).unwrap();
-    let mut r = Run { t: vec![], pitch: vec![], az: vec![], s_r: vec![], sd_r: vec![], fz_f: vec![], sim: sim.clone() };
+    let mut r = Run {
+        t: vec![],
+        pitch: vec![],
+        az: vec![],
+        s_r: vec![],
+        sd_r: vec![],
+        fz_f: vec![],
+        sim: sim.clone(),
+    };
     for k in 1..=1600 {
         let t = k as f64 * 1e-3;
         sim.advance_to(t).unwrap();
@@ -294,11 +351,21 @@ fn run(p: &Params) -> Run {
 }
 
 fn peak(t: &[f64], v: &[f64], lo: f64, hi: f64) -> (f64, f64) {
-    t.iter().zip(v).filter(|(t, _)| **t >= lo && **t < hi).fold((0.0, 0.0), |m, (t, v)| if v.abs() > m.0 { (v.abs(), *t) } else { m })
+    t.iter()
+        .zip(v)
+        .filter(|(t, _)| **t >= lo && **t < hi)
+        .fold(
+            (0.0, 0.0),
+            |m, (t, v)| if v.abs() > m.0 { (v.abs(), *t) } else { m },
+        )
 }
 
 fn near(value: f64, expect: f64, rel: f64, what: &str) {
-    assert!((value - expect).abs() <= rel * expect.abs(), "{what}: {value} vs prototype {expect} (tolerance {:.1} %)", rel * 100.0);
+    assert!(
+        (value - expect).abs() <= rel * expect.abs(),
+        "{what}: {value} vs prototype {expect} (tolerance {:.1} %)",
+        rel * 100.0
+    );
 }
 
 #[test]
@@ -311,15 +378,46 @@ fn set0_hopa_reproduces_the_prototype() {
     let (az2, t2) = peak(&r.t, &r.az, 0.5, 1.6);
     near(az1, 3.91, 0.01, "first a_z peak [g]");
     near(az2, 3.63, 0.01, "second a_z peak [g]");
-    assert!((t1 - 0.220).abs() < 0.003 && (t2 - 0.784).abs() < 0.003, "a_z peaks at {t1}, {t2}");
-    near(r.s_r.iter().cloned().fold(0.0, f64::min), -0.143, 0.01, "rear stroke min [m]");
-    near(r.sd_r.iter().cloned().fold(0.0, f64::min), -2.99, 0.01, "rear stroke velocity min [m/s]");
-    let off = r.t.iter().zip(&r.fz_f).find(|(_, f)| **f == 0.0).map(|(t, _)| *t).unwrap();
-    let on = r.t.iter().zip(&r.fz_f).find(|(t, f)| **t > off && **f > 0.0).map(|(t, _)| *t).unwrap();
-    assert!((off - 0.123).abs() <= 0.002 && (on - 0.450).abs() <= 0.002, "front airborne {off} to {on}");
+    assert!(
+        (t1 - 0.220).abs() < 0.003 && (t2 - 0.784).abs() < 0.003,
+        "a_z peaks at {t1}, {t2}"
+    );
+    near(
+        r.s_r.iter().cloned().fold(0.0, f64::min),
+        -0.143,
+        0.01,
+        "rear stroke min [m]",
+    );
+    near(
+        r.sd_r.iter().cloned().fold(0.0, f64::min),
+        -2.99,
+        0.01,
+        "rear stroke velocity min [m/s]",
+    );
+    let off =
+        r.t.iter()
+            .zip(&r.fz_f)
+            .find(|(_, f)| **f == 0.0)
+            .map(|(t, _)| *t)
+            .unwrap();
+    let on =
+        r.t.iter()
+            .zip(&r.fz_f)
+            .find(|(t, f)| **t > off && **f > 0.0)
+            .map(|(t, _)| *t)
+            .unwrap();
+    assert!(
+        (off - 0.123).abs() <= 0.002 && (on - 0.450).abs() <= 0.002,
+        "front airborne {off} to {on}"
+    );
     // The paper's objective figures from inside the FMU (1 kHz grid).
     let o = &r.sim.outputs;
-    near(o.objective_peak_pitch, 0.2076, 0.01, "objective.peak_pitch [rad]");
+    near(
+        o.objective_peak_pitch,
+        0.2076,
+        0.01,
+        "objective.peak_pitch [rad]",
+    );
     near(o.objective_peak_az, 38.4, 0.01, "objective.peak_az [m/s2]");
     assert_eq!(o.objective_samples, 1601);
     // Cost: within 20 % of the prototype's 2504 right-hand-side evaluations.
@@ -346,14 +444,21 @@ fn set0_wavy_reproduces_the_prototype() {
 fn objectives_do_not_depend_on_the_communication_step() {
     for p in [hopa(), wavy()] {
         let mut reference = None;
-        for h in [1e-3, 1e-2, 0.1, 1.6] {
+        for h in [1e-3f64, 1e-2, 0.1, 1.6] {
             let mut sim = Simulation::start(&p, [0.0; 2], 0.0, Some(1.6)).unwrap();
-            let n = (1.6 / h as f64).round() as u64;
+            let n = (1.6 / h).round() as u64;
             for k in 1..=n {
-                sim.advance_to(if k == n { 1.6 } else { k as f64 * h }).unwrap();
+                sim.advance_to(if k == n { 1.6 } else { k as f64 * h })
+                    .unwrap();
             }
             let o = sim.outputs;
-            let v = [o.objective_peak_pitch, o.objective_peak_az, o.objective_std_az, o.objective_std_fz[0], o.objective_std_fz[1]];
+            let v = [
+                o.objective_peak_pitch,
+                o.objective_peak_az,
+                o.objective_std_az,
+                o.objective_std_fz[0],
+                o.objective_std_fz[1],
+            ];
             match &reference {
                 None => reference = Some(v),
                 Some(r) => {
@@ -370,16 +475,25 @@ fn objectives_do_not_depend_on_the_communication_step() {
 fn meaningless_parameters_are_refused_with_names() {
     let mut p = hopa();
     p.vehicle.l1 = 3.0;
-    let e = Simulation::start(&p, [0.0; 2], 0.0, None).unwrap_err().to_string();
+    let e = Simulation::start(&p, [0.0; 2], 0.0, None)
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("vehicle.l1"), "{e}");
     let mut p = hopa();
     p.road.height = 0.5;
     p.road.length = 1.0;
-    let e = Simulation::start(&p, [0.0; 2], 0.0, None).unwrap_err().to_string();
-    assert!(e.contains("road.height") && e.contains("contact search"), "{e}");
+    let e = Simulation::start(&p, [0.0; 2], 0.0, None)
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("road.height") && e.contains("contact search"),
+        "{e}"
+    );
     let mut p = hopa();
     p.stop.bump_s = -0.2;
-    let e = Simulation::start(&p, [0.0; 2], 0.0, None).unwrap_err().to_string();
+    let e = Simulation::start(&p, [0.0; 2], 0.0, None)
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("stop.bump.s"), "{e}");
     let mut p = hopa();
     p.road.profile = ROAD_HOPA;
@@ -391,9 +505,13 @@ fn meaningless_parameters_are_refused_with_names() {
 fn driver_torque_changes_the_landing_as_the_prototype() {
     // Spec 17.4: +2000 N m lowers the peak pitch to about 9.8 deg, -2000 raises it to 13.6.
     for (torque, expect) in [(2000.0, 9.80), (-2000.0, 13.57)] {
-        let mut sim = Simulation::start(&hopa(), [0.5 * torque, 0.5 * torque], 0.0, Some(1.6)).unwrap();
+        let mut sim =
+            Simulation::start(&hopa(), [0.5 * torque, 0.5 * torque], 0.0, Some(1.6)).unwrap();
         sim.advance_to(1.6).unwrap();
         let pitch = sim.outputs.objective_peak_pitch.to_degrees();
-        assert!((pitch - expect).abs() < 0.03 * expect, "torque {torque}: pitch {pitch} vs {expect}");
+        assert!(
+            (pitch - expect).abs() < 0.03 * expect,
+            "torque {torque}: pitch {pitch} vs {expect}"
+        );
     }
 }

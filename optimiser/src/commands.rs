@@ -25,9 +25,19 @@ fn usage(msg: impl Into<String>) -> anyhow::Error {
 }
 
 fn create_dir(dir: &Path) -> Result<()> {
-    std::fs::create_dir_all(dir).map_err(|e| OutputError(format!("cannot create output folder {}: {e}", dir.display())))?;
+    std::fs::create_dir_all(dir).map_err(|e| {
+        OutputError(format!(
+            "cannot create output folder {}: {e}",
+            dir.display()
+        ))
+    })?;
     let probe = dir.join(".orca-write-test");
-    std::fs::write(&probe, b"x").map_err(|e| OutputError(format!("output folder {} is not writable: {e}", dir.display())))?;
+    std::fs::write(&probe, b"x").map_err(|e| {
+        OutputError(format!(
+            "output folder {} is not writable: {e}",
+            dir.display()
+        ))
+    })?;
     let _ = std::fs::remove_file(probe);
     Ok(())
 }
@@ -51,23 +61,36 @@ pub fn open_fmu(path: Option<&Path>) -> Result<FmuSource> {
                 return Err(usage(format!("FMU file {} does not exist", p.display())));
             }
             let fmu = Fmu::open(p).with_context(|| format!("cannot use FMU {}", p.display()))?;
-            Ok(FmuSource { _temp: None, fmu: Arc::new(fmu), bundled: false })
+            Ok(FmuSource {
+                _temp: None,
+                fmu: Arc::new(fmu),
+                bundled: false,
+            })
         }
         None => {
             let temp = embedded::temporary_fmu().context("unpacking the bundled FMU")?;
             let fmu = Fmu::open(temp.path()).context("opening the bundled FMU")?;
-            Ok(FmuSource { _temp: Some(temp), fmu: Arc::new(fmu), bundled: true })
+            Ok(FmuSource {
+                _temp: Some(temp),
+                fmu: Arc::new(fmu),
+                bundled: true,
+            })
         }
     }
 }
 
 fn default_threads() -> usize {
-    std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1)
+    std::thread::available_parallelism()
+        .map(|n| n.get())
+        .unwrap_or(1)
 }
 
 fn check_scenario(name: &str) -> Result<()> {
     if spec::paper_scenario(name).is_none() {
-        return Err(usage(format!("unknown scenario \"{name}\" (choose one of: {})", spec::SCENARIOS.join(", "))));
+        return Err(usage(format!(
+            "unknown scenario \"{name}\" (choose one of: {})",
+            spec::SCENARIOS.join(", ")
+        )));
     }
     Ok(())
 }
@@ -105,16 +128,23 @@ fn parse_assignments(fmu: &Fmu, list: &[String]) -> Result<Vec<(String, f64)>> {
         let name = name.trim();
         let v = fmu.description.variable(name)?;
         if !matches!(v.causality.as_str(), "parameter" | "input") {
-            return Err(usage(format!("--set {name}: the variable has causality {} and cannot be set", v.causality)));
+            return Err(usage(format!(
+                "--set {name}: the variable has causality {} and cannot be set",
+                v.causality
+            )));
         }
         let value = value.trim();
         let x = match (v.var_type, value) {
             (VarType::Boolean, "true") => 1.0,
             (VarType::Boolean, "false") => 0.0,
-            _ => value.parse::<f64>().map_err(|_| usage(format!("--set {name}={value}: not a number")))?,
+            _ => value
+                .parse::<f64>()
+                .map_err(|_| usage(format!("--set {name}={value}: not a number")))?,
         };
         if v.var_type == VarType::String {
-            return Err(usage(format!("--set {name}: String variables are not supported")));
+            return Err(usage(format!(
+                "--set {name}: String variables are not supported"
+            )));
         }
         out.push((name.to_string(), x));
     }
@@ -140,7 +170,9 @@ pub fn simulate(a: SimulateArgs) -> Result<()> {
     let stop = a.stop.unwrap_or(stop);
     let start = md.default_experiment.start_time.unwrap_or(0.0);
     if !(stop > start) {
-        return Err(usage(format!("--stop {stop} must be after the start time {start}")));
+        return Err(usage(format!(
+            "--stop {stop} must be after the start time {start}"
+        )));
     }
     create_dir(&a.out)?;
     let mut inst = fmu.instantiate("orca-opt simulate", false)?;
@@ -155,9 +187,21 @@ pub fn simulate(a: SimulateArgs) -> Result<()> {
     }
     inst.enter_initialization_mode()?;
     inst.exit_initialization_mode()?;
-    let outputs: Vec<_> = md.outputs().filter(|v| matches!(v.var_type, VarType::Real | VarType::Integer)).cloned().collect();
-    let real_vrs: Vec<u32> = outputs.iter().filter(|v| v.var_type == VarType::Real).map(|v| v.value_reference).collect();
-    let int_vrs: Vec<u32> = outputs.iter().filter(|v| v.var_type == VarType::Integer).map(|v| v.value_reference).collect();
+    let outputs: Vec<_> = md
+        .outputs()
+        .filter(|v| matches!(v.var_type, VarType::Real | VarType::Integer))
+        .cloned()
+        .collect();
+    let real_vrs: Vec<u32> = outputs
+        .iter()
+        .filter(|v| v.var_type == VarType::Real)
+        .map(|v| v.value_reference)
+        .collect();
+    let int_vrs: Vec<u32> = outputs
+        .iter()
+        .filter(|v| v.var_type == VarType::Integer)
+        .map(|v| v.value_reference)
+        .collect();
     let mut rows: Vec<Vec<f64>> = Vec::new();
     let mut sample = |inst: &mut orca_optimiser::fmu::FmuInstance, t: f64| -> Result<()> {
         let mut r = vec![0.0; real_vrs.len()];
@@ -167,7 +211,11 @@ pub fn simulate(a: SimulateArgs) -> Result<()> {
         let (mut ri, mut ii) = (r.into_iter(), i.into_iter());
         let mut row = vec![t];
         for v in &outputs {
-            row.push(if v.var_type == VarType::Real { ri.next().unwrap_or(f64::NAN) } else { f64::from(ii.next().unwrap_or(0)) });
+            row.push(if v.var_type == VarType::Real {
+                ri.next().unwrap_or(f64::NAN)
+            } else {
+                f64::from(ii.next().unwrap_or(0))
+            });
         }
         rows.push(row);
         Ok(())
@@ -177,10 +225,17 @@ pub fn simulate(a: SimulateArgs) -> Result<()> {
     let mut t = start;
     let mut failure = None;
     for k in 1..=n {
-        let next = if k == n { stop } else { start + k as f64 * a.step };
+        let next = if k == n {
+            stop
+        } else {
+            start + k as f64 * a.step
+        };
         if let Err(e) = inst.do_step(t, next - t) {
             let at = inst.last_successful_time();
-            failure = Some(anyhow::Error::new(e).context(format!("the simulation stopped at t = {}", at.unwrap_or(t))));
+            failure = Some(
+                anyhow::Error::new(e)
+                    .context(format!("the simulation stopped at t = {}", at.unwrap_or(t))),
+            );
             break;
         }
         t = next;
@@ -188,14 +243,22 @@ pub fn simulate(a: SimulateArgs) -> Result<()> {
     }
     let mut header = vec!["time".to_string()];
     header.extend(outputs.iter().map(|v| v.name.clone()));
-    let text_rows: Vec<Vec<String>> = rows.iter().map(|r| r.iter().map(|v| num(*v)).collect()).collect();
+    let text_rows: Vec<Vec<String>> = rows
+        .iter()
+        .map(|r| r.iter().map(|v| num(*v)).collect())
+        .collect();
     report::write_csv(&a.out.join("timeseries.csv"), &header, &text_rows).map_err(out_err)?;
     let col = |name: &str| header.iter().position(|h| h == name);
     let mut html = Html::new(&format!("{} — {} scenario", md.model_name, a.scenario));
     for (stem, title, ylabel, names, scale) in plot::TIME_PLOTS {
         let series: Vec<Series> = names
             .iter()
-            .filter_map(|n| col(n).map(|c| Series { label: n.to_string(), points: rows.iter().map(|r| (r[0], r[c] * scale)).collect() }))
+            .filter_map(|n| {
+                col(n).map(|c| Series {
+                    label: n.to_string(),
+                    points: rows.iter().map(|r| (r[0], r[c] * scale)).collect(),
+                })
+            })
             .collect();
         if series.is_empty() {
             continue;
@@ -209,14 +272,27 @@ pub fn simulate(a: SimulateArgs) -> Result<()> {
     for (k, v) in outputs.iter().enumerate() {
         if v.name.starts_with("objective.") {
             let val = last[k + 1];
-            println!("{:<24} {:>14} {}", v.name, num(val), v.unit.clone().unwrap_or_default());
-            obj_rows.push(vec![v.name.clone(), num(val), v.unit.clone().unwrap_or_default()]);
+            println!(
+                "{:<24} {:>14} {}",
+                v.name,
+                num(val),
+                v.unit.clone().unwrap_or_default()
+            );
+            obj_rows.push(vec![
+                v.name.clone(),
+                num(val),
+                v.unit.clone().unwrap_or_default(),
+            ]);
         }
     }
     html.heading("Objectives at the stop time");
     html.table(&["output".into(), "value".into(), "unit".into()], &obj_rows);
     html.write(&a.out.join("report.html")).map_err(out_err)?;
-    eprintln!("wrote {} rows to {}", rows.len(), a.out.join("timeseries.csv").display());
+    eprintln!(
+        "wrote {} rows to {}",
+        rows.len(),
+        a.out.join("timeseries.csv").display()
+    );
     match failure {
         Some(e) => Err(e),
         None => Ok(()),
@@ -274,14 +350,18 @@ pub struct OptimiseOutcome {
 fn load_problem(a: &OptimiseArgs) -> Result<ProblemSpec> {
     match &a.problem {
         Some(path) => {
-            let text = std::fs::read_to_string(path).map_err(|e| usage(format!("cannot read problem file {}: {e}", path.display())))?;
-            let spec: ProblemSpec = toml::from_str(&text).map_err(|e| usage(format!("problem file {}: {e}", path.display())))?;
-            spec::validate(&spec).map_err(|e| usage(format!("problem file {}: {e}", path.display())))?;
+            let text = std::fs::read_to_string(path)
+                .map_err(|e| usage(format!("cannot read problem file {}: {e}", path.display())))?;
+            let spec: ProblemSpec = toml::from_str(&text)
+                .map_err(|e| usage(format!("problem file {}: {e}", path.display())))?;
+            spec::validate(&spec)
+                .map_err(|e| usage(format!("problem file {}: {e}", path.display())))?;
             Ok(spec)
         }
         None => {
             check_scenario(&a.scenario)?;
-            spec::paper_problem(&a.scenario, a.valves).ok_or_else(|| usage(format!("--valves must be 1, 2, 3 or 4, got {}", a.valves)))
+            spec::paper_problem(&a.scenario, a.valves)
+                .ok_or_else(|| usage(format!("--valves must be 1, 2, 3 or 4, got {}", a.valves)))
         }
     }
 }
@@ -290,7 +370,10 @@ fn progress_reporter(total: u64, label: &str) -> (Option<ProgressBar>, Instant) 
     let start = Instant::now();
     if std::io::stderr().is_terminal() {
         let pb = ProgressBar::new(total);
-        pb.set_style(ProgressStyle::with_template("{prefix} [{bar:30}] {pos}/{len} evals  {per_sec}  {msg}").unwrap_or_else(|_| ProgressStyle::default_bar()));
+        pb.set_style(
+            ProgressStyle::with_template("{prefix} [{bar:30}] {pos}/{len} evals  {per_sec}  {msg}")
+                .unwrap_or_else(|_| ProgressStyle::default_bar()),
+        );
         pb.set_prefix(label.to_string());
         (Some(pb), start)
     } else {
@@ -319,13 +402,23 @@ pub fn optimise_with(a: &OptimiseArgs, src: &FmuSource, quiet: bool) -> Result<O
     })?;
     create_dir(&a.out)?;
     let baseline_raw = problem.calibrate()?;
-    let settings = RunSettings { algorithm: a.algorithm.clone(), evaluations: a.evals as u64, population: a.pop as usize, seed: a.seed, reference: [1.1, 1.1] };
+    let settings = RunSettings {
+        algorithm: a.algorithm.clone(),
+        evaluations: a.evals as u64,
+        population: a.pop as usize,
+        seed: a.seed,
+        reference: [1.1, 1.1],
+    };
     let checkpoint = a.out.join("checkpoint.json");
     let mut state = if a.resume {
         if !checkpoint.exists() {
-            return Err(usage(format!("--resume: no checkpoint at {}", checkpoint.display())));
+            return Err(usage(format!(
+                "--resume: no checkpoint at {}",
+                checkpoint.display()
+            )));
         }
-        run::load_checkpoint(&checkpoint, &problem, &settings).map_err(|e| usage(format!("{e:#}")))?
+        run::load_checkpoint(&checkpoint, &problem, &settings)
+            .map_err(|e| usage(format!("{e:#}")))?
     } else {
         RunState::new(&problem, settings).map_err(|e| usage(format!("{e:#}")))?
     };
@@ -351,7 +444,14 @@ pub fn optimise_with(a: &OptimiseArgs, src: &FmuSource, quiet: bool) -> Result<O
             None => {}
         }
     };
-    run::run(&problem, &mut state, &mut evaluator, Some(&checkpoint), &mut progress).map_err(out_err)?;
+    run::run(
+        &problem,
+        &mut state,
+        &mut evaluator,
+        Some(&checkpoint),
+        &mut progress,
+    )
+    .map_err(out_err)?;
     if let Some(b) = bar {
         b.finish_and_clear();
     }
@@ -360,8 +460,28 @@ pub fn optimise_with(a: &OptimiseArgs, src: &FmuSource, quiet: bool) -> Result<O
     run::save_checkpoint(&checkpoint, &state).map_err(out_err)?;
     let front = state.archive.sorted();
     let (set1, set2) = report::pick_sets(&front);
-    write_optimisation(a, &problem, &state, &front, &baseline_raw, &set1, &set2, wall, threads, &title).map_err(out_err)?;
-    Ok(OptimiseOutcome { front, baseline_raw, set1, set2, variable_names: problem.variable_names(), evaluations: state.evaluations, wall })
+    write_optimisation(
+        a,
+        &problem,
+        &state,
+        &front,
+        &baseline_raw,
+        &set1,
+        &set2,
+        wall,
+        threads,
+        &title,
+    )
+    .map_err(out_err)?;
+    Ok(OptimiseOutcome {
+        front,
+        baseline_raw,
+        set1,
+        set2,
+        variable_names: problem.variable_names(),
+        evaluations: state.evaluations,
+        wall,
+    })
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -380,7 +500,11 @@ fn write_optimisation(
     let mut header = problem.variable_names();
     header.extend(problem.objective_names());
     header.extend(problem.raw_names());
-    report::write_csv(&a.out.join("pareto.csv"), &header, &report::design_rows(front))?;
+    report::write_csv(
+        &a.out.join("pareto.csv"),
+        &header,
+        &report::design_rows(front),
+    )?;
     let mut arch_header = vec!["id".to_string(), "feasible".to_string()];
     arch_header.extend(header.iter().cloned());
     arch_header.push("violation".into());
@@ -423,20 +547,49 @@ fn write_optimisation(
         "set1": describe(set1),
         "set2": describe(set2),
     });
-    run::write_atomic(&a.out.join("summary.json"), serde_json::to_string_pretty(&summary)?.as_bytes())?;
+    run::write_atomic(
+        &a.out.join("summary.json"),
+        serde_json::to_string_pretty(&summary)?.as_bytes(),
+    )?;
     let mut html = Html::new(title);
     let pts: Vec<(f64, f64)> = front.iter().map(|d| (d.f[0], d.f[1])).collect();
-    let mut series = vec![Series { label: "Pareto front".into(), points: pts }, Series { label: "set0".into(), points: vec![(1.0, 1.0)] }];
+    let mut series = vec![
+        Series {
+            label: "Pareto front".into(),
+            points: pts,
+        },
+        Series {
+            label: "set0".into(),
+            points: vec![(1.0, 1.0)],
+        },
+    ];
     for (name, s) in [("set1", set1), ("set2", set2)] {
         if let Some(d) = s {
-            series.push(Series { label: name.into(), points: vec![(d.f[0], d.f[1])] });
+            series.push(Series {
+                label: name.into(),
+                points: vec![(d.f[0], d.f[1])],
+            });
         }
     }
     let names = problem.objective_names();
     plot::scatter(&a.out.join("pareto"), title, &names[0], &names[1], &series)?;
     html.svg(&a.out.join("pareto.svg"));
-    let hv: Vec<(f64, f64)> = state.hypervolume.iter().enumerate().map(|(k, h)| ((k + 1) as f64, *h)).collect();
-    plot::lines(&a.out.join("hypervolume"), "hypervolume by generation", "generation", "hypervolume", &[Series { label: "hv".into(), points: hv }])?;
+    let hv: Vec<(f64, f64)> = state
+        .hypervolume
+        .iter()
+        .enumerate()
+        .map(|(k, h)| ((k + 1) as f64, *h))
+        .collect();
+    plot::lines(
+        &a.out.join("hypervolume"),
+        "hypervolume by generation",
+        "generation",
+        "hypervolume",
+        &[Series {
+            label: "hv".into(),
+            points: hv,
+        }],
+    )?;
     html.svg(&a.out.join("hypervolume.svg"));
     html.heading("Summary");
     html.paragraph(&format!(
@@ -455,8 +608,17 @@ fn write_optimisation(
 pub fn optimise(a: OptimiseArgs) -> Result<()> {
     let src = open_fmu(a.fmu.as_deref())?;
     let o = optimise_with(&a, &src, false)?;
-    println!("{} evaluations in {:.2} s ({:.0}/s); {} Pareto-optimal designs", o.evaluations, o.wall, o.evaluations as f64 / o.wall.max(1e-9), o.front.len());
-    for (name, s) in [("set1 (best w1 with w2 <= 1)", &o.set1), ("set2 (best w2 with w1 <= 1)", &o.set2)] {
+    println!(
+        "{} evaluations in {:.2} s ({:.0}/s); {} Pareto-optimal designs",
+        o.evaluations,
+        o.wall,
+        o.evaluations as f64 / o.wall.max(1e-9),
+        o.front.len()
+    );
+    for (name, s) in [
+        ("set1 (best w1 with w2 <= 1)", &o.set1),
+        ("set2 (best w2 with w1 <= 1)", &o.set2),
+    ] {
         match s {
             Some(d) => println!("{name}: w1 = {:.4}, w2 = {:.4}", d.f[0], d.f[1]),
             None => println!("{name}: none found"),
@@ -500,7 +662,11 @@ mod study {
         ("hopa", 2, "-"),
         ("hopa", 4, "set1: pitch -18 %; set2: seat acceleration -8 %"),
         ("wavy", 1, "poor improvement"),
-        ("wavy", 4, "set1: w1 0.91 at w2 0.99; set2: w2 0.95 at w1 0.98"),
+        (
+            "wavy",
+            4,
+            "set1: w1 0.91 at w2 0.99; set2: w2 0.95 at w1 0.98",
+        ),
     ];
 
     pub fn run(a: StudyArgs) -> Result<()> {
@@ -526,9 +692,31 @@ mod study {
             };
             eprintln!("study: {scenario}, {valves}-way dampers");
             let o = optimise_with(&args, &src, false)?;
-            let fmt = |s: &Option<Individual>| s.as_ref().map(|d| format!("{:.3} / {:.3}", d.f[0], d.f[1])).unwrap_or_else(|| "none".into());
-            rows.push(vec![scenario.to_string(), format!("{valves}-way"), fmt(&o.set1), fmt(&o.set2), o.front.len().to_string(), paper.to_string()]);
-            fronts.push((scenario.to_string(), format!("{valves}-way"), o.front.clone()));
+            let fmt = |s: &Option<Individual>| {
+                s.as_ref()
+                    .map(|d| format!("{:.3} / {:.3}", d.f[0], d.f[1]))
+                    .unwrap_or_else(|| "none".into())
+            };
+            let set0 = o
+                .baseline_raw
+                .iter()
+                .map(|v| format!("{v:.4}"))
+                .collect::<Vec<_>>()
+                .join(" / ");
+            rows.push(vec![
+                scenario.to_string(),
+                format!("{valves}-way"),
+                set0,
+                fmt(&o.set1),
+                fmt(&o.set2),
+                o.front.len().to_string(),
+                paper.to_string(),
+            ]);
+            fronts.push((
+                scenario.to_string(),
+                format!("{valves}-way"),
+                o.front.clone(),
+            ));
             time_responses(&src, scenario, valves, &o, &out)?;
             damper_curves(&src, &o, &out)?;
         }
@@ -536,25 +724,56 @@ mod study {
             let series: Vec<Series> = fronts
                 .iter()
                 .filter(|(s, _, _)| s == scenario)
-                .map(|(_, v, f)| Series { label: v.clone(), points: f.iter().map(|d| (d.f[0], d.f[1])).collect() })
-                .chain(std::iter::once(Series { label: "set0".into(), points: vec![(1.0, 1.0)] }))
+                .map(|(_, v, f)| Series {
+                    label: v.clone(),
+                    points: f.iter().map(|d| (d.f[0], d.f[1])).collect(),
+                })
+                .chain(std::iter::once(Series {
+                    label: "set0".into(),
+                    points: vec![(1.0, 1.0)],
+                }))
                 .collect();
             let stem = a.out.join(format!("fronts-{scenario}"));
-            plot::scatter(&stem, &format!("{scenario}: Pareto fronts ({fig})"), "w1", "w2", &series).map_err(out_err)?;
+            plot::scatter(
+                &stem,
+                &format!("{scenario}: Pareto fronts ({fig})"),
+                "w1",
+                "w2",
+                &series,
+            )
+            .map_err(out_err)?;
             html.svg(&stem.with_extension("svg"));
         }
-        let header: Vec<String> = ["scenario", "valves", "set1 w1 / w2", "set2 w1 / w2", "Pareto size", "paper"].iter().map(|s| s.to_string()).collect();
+        let header: Vec<String> = [
+            "scenario",
+            "valves",
+            "set0 W1 / W2 (raw)",
+            "set1 w1 / w2",
+            "set2 w1 / w2",
+            "Pareto size",
+            "paper",
+        ]
+        .iter()
+        .map(|s| s.to_string())
+        .collect();
         report::write_csv(&a.out.join("comparison.csv"), &header, &rows).map_err(out_err)?;
         html.heading("Comparison with the paper");
         html.table(&header, &rows);
         for (scenario, valves, _) in PAPER {
             for f in ["responses", "dampers"] {
-                html.svg(&a.out.join(format!("{scenario}-{valves}way")).join(format!("{f}.svg")));
+                html.svg(
+                    &a.out
+                        .join(format!("{scenario}-{valves}way"))
+                        .join(format!("{f}.svg")),
+                );
             }
         }
         html.write(&a.out.join("report.html")).map_err(out_err)?;
         for r in &rows {
-            println!("{:<5} {:<6} set1 {:<15} set2 {:<15} | paper: {}", r[0], r[1], r[2], r[3], r[5]);
+            println!(
+                "{:<5} {:<6} set0 {:<20} set1 {:<15} set2 {:<15} | paper: {}",
+                r[0], r[1], r[2], r[3], r[4], r[6]
+            );
         }
         println!("study written to {}", a.out.display());
         Ok(())
@@ -564,24 +783,50 @@ mod study {
         let mut v = vec![("set0".to_string(), vec![])];
         for (name, s) in [("set1", &o.set1), ("set2", &o.set2)] {
             if let Some(d) = s {
-                v.push((name.to_string(), o.variable_names.iter().cloned().zip(d.x.iter().copied()).collect()));
+                v.push((
+                    name.to_string(),
+                    o.variable_names
+                        .iter()
+                        .cloned()
+                        .zip(d.x.iter().copied())
+                        .collect(),
+                ));
             }
         }
         v
     }
 
     /// Fig. 6/9: pitch, seat acceleration and strokes of set0, set1 and set2.
-    fn time_responses(src: &FmuSource, scenario: &str, _valves: u8, o: &OptimiseOutcome, out: &Path) -> Result<()> {
+    fn time_responses(
+        src: &FmuSource,
+        scenario: &str,
+        _valves: u8,
+        o: &OptimiseOutcome,
+        out: &Path,
+    ) -> Result<()> {
         let fmu = &src.fmu;
         let md = &fmu.description;
         let sc = spec::paper_scenario(scenario).expect("known");
-        let names = ["body.pitch", "seat.az", "suspension.rear.stroke", "tyre.front.Fz"];
-        let vrs: Vec<u32> = names.iter().map(|n| md.variable(n).map(|v| v.value_reference)).collect::<Result<_, _>>()?;
+        let names = [
+            "body.pitch",
+            "seat.az",
+            "suspension.rear.stroke",
+            "tyre.front.Fz",
+        ];
+        let vrs: Vec<u32> = names
+            .iter()
+            .map(|n| md.variable(n).map(|v| v.value_reference))
+            .collect::<Result<_, _>>()?;
         let mut per_quantity: Vec<Vec<Series>> = vec![Vec::new(); names.len()];
         for (label, design) in designs(o) {
             let mut inst = fmu.instantiate("study", false)?;
             inst.setup_experiment(None, 0.0, Some(sc.stop))?;
-            for (k, v) in sc.set.iter().map(|(k, v)| (k.clone(), v.as_f64())).chain(design) {
+            for (k, v) in sc
+                .set
+                .iter()
+                .map(|(k, v)| (k.clone(), v.as_f64()))
+                .chain(design)
+            {
                 let var = md.variable(&k)?;
                 match var.var_type {
                     VarType::Integer => inst.set_integer(&[var.value_reference], &[v as i32])?,
@@ -605,33 +850,69 @@ mod study {
                 }
             }
             for (q, s) in series.into_iter().enumerate() {
-                per_quantity[q].push(Series { label: label.clone(), points: s });
+                per_quantity[q].push(Series {
+                    label: label.clone(),
+                    points: s,
+                });
             }
         }
         let mut all = Vec::new();
-        for (q, (name, scale)) in [("pitch [deg]", 180.0 / std::f64::consts::PI), ("seat a_z [g]", 1.0 / 9.81), ("rear stroke [m]", 1.0), ("front F_z [kN]", 1e-3)].iter().enumerate() {
-            let s: Vec<Series> = per_quantity[q].iter().map(|s| Series { label: s.label.clone(), points: s.points.iter().map(|(t, v)| (*t, v * scale)).collect() }).collect();
+        for (q, (name, scale)) in [
+            ("pitch [deg]", 180.0 / std::f64::consts::PI),
+            ("seat a_z [g]", 1.0 / 9.81),
+            ("rear stroke [m]", 1.0),
+            ("front F_z [kN]", 1e-3),
+        ]
+        .iter()
+        .enumerate()
+        {
+            let s: Vec<Series> = per_quantity[q]
+                .iter()
+                .map(|s| Series {
+                    label: s.label.clone(),
+                    points: s.points.iter().map(|(t, v)| (*t, v * scale)).collect(),
+                })
+                .collect();
             all.push((name.to_string(), s));
         }
-        plot::panels(&out.join("responses"), &format!("{scenario}: set0, set1, set2 (Fig. 6)"), "time [s]", &all).map_err(out_err)
+        plot::panels(
+            &out.join("responses"),
+            &format!("{scenario}: set0, set1, set2 (Fig. 6)"),
+            "time [s]",
+            &all,
+        )
+        .map_err(out_err)
     }
 
     /// Fig. 8/11: backbone force-velocity curves of set0, set1 and set2 (per damper).
     fn damper_curves(src: &FmuSource, o: &OptimiseOutcome, out: &Path) -> Result<()> {
         let md = &src.fmu.description;
-        let get = |name: &str| md.variable(name).ok().and_then(|v| v.start).unwrap_or(f64::NAN);
+        let get = |name: &str| {
+            md.variable(name)
+                .ok()
+                .and_then(|v| v.start)
+                .unwrap_or(f64::NAN)
+        };
         let vk_c = get("damper.v_knee_comp");
         let vk_r = get("damper.v_knee_reb");
         let mut panels = Vec::new();
         for axle in ["front", "rear"] {
             let mut series = Vec::new();
             for (label, design) in designs(o) {
-                let d = |k: &str| design.iter().find(|(n, _)| n == &format!("damper.{axle}.{k}")).map(|x| x.1).unwrap_or(1.0);
+                let d = |k: &str| {
+                    design
+                        .iter()
+                        .find(|(n, _)| n == &format!("damper.{axle}.{k}"))
+                        .map(|x| x.1)
+                        .unwrap_or(1.0)
+                };
                 let c = |k: &str| get(&format!("damper.{axle}.{k}"));
                 let branch = |c_ls: f64, c_hs: f64, vk: f64, v: f64| {
                     // Forward backbone F(v) of the inverse form v = F/c_hs + (1/c_ls - 1/c_hs) F / sqrt(1 + (F/F_k)^2).
                     let fk = c_ls * vk;
-                    let g = |f: f64| f / c_hs + (1.0 / c_ls - 1.0 / c_hs) * f / (1.0 + (f / fk).powi(2)).sqrt();
+                    let g = |f: f64| {
+                        f / c_hs + (1.0 / c_ls - 1.0 / c_hs) * f / (1.0 + (f / fk).powi(2)).sqrt()
+                    };
                     let (mut lo, mut hi) = (0.0, c_ls.max(c_hs) * v.abs());
                     for _ in 0..100 {
                         let mid = 0.5 * (lo + hi);
@@ -658,7 +939,13 @@ mod study {
             }
             panels.push((format!("{axle} damper force [kN]"), series));
         }
-        plot::panels(&out.join("dampers"), "damper characteristics (Fig. 8)", "stroke velocity [m/s]", &panels).map_err(out_err)
+        plot::panels(
+            &out.join("dampers"),
+            "damper characteristics (Fig. 8)",
+            "stroke velocity [m/s]",
+            &panels,
+        )
+        .map_err(out_err)
     }
 }
 
@@ -686,7 +973,8 @@ pub struct BenchmarkArgs {
 }
 
 pub fn benchmark(a: BenchmarkArgs) -> Result<()> {
-    let kind = TestProblem::parse(&a.problem).ok_or_else(|| usage(format!("unknown problem {}", a.problem)))?;
+    let kind = TestProblem::parse(&a.problem)
+        .ok_or_else(|| usage(format!("unknown problem {}", a.problem)))?;
     let n_var = a.vars.unwrap_or(kind.default_vars());
     if n_var < 2 {
         return Err(usage("--vars must be at least 2"));
@@ -699,31 +987,58 @@ pub fn benchmark(a: BenchmarkArgs) -> Result<()> {
     }
     create_dir(&a.out)?;
     let problem = Benchmark { kind, n_var };
-    let settings = RunSettings { algorithm: a.algorithm.clone(), evaluations: a.evals as u64, population: a.pop.max(0) as usize, seed: a.seed, reference: [1.1, 1.1] };
+    let settings = RunSettings {
+        algorithm: a.algorithm.clone(),
+        evaluations: a.evals as u64,
+        population: a.pop.max(0) as usize,
+        seed: a.seed,
+        reference: [1.1, 1.1],
+    };
     let mut state = RunState::new(&problem, settings).map_err(|e| usage(format!("{e:#}")))?;
     let mut evaluator = Evaluator::new(&problem, a.threads)?;
     let t0 = Instant::now();
     run::run(&problem, &mut state, &mut evaluator, None, &mut |_| {})?;
     let wall = t0.elapsed().as_secs_f64();
-    let front: Vec<[f64; 2]> = state.archive.sorted().iter().map(|d| [d.f[0], d.f[1]]).collect();
+    let front: Vec<[f64; 2]> = state
+        .archive
+        .sorted()
+        .iter()
+        .map(|d| [d.f[0], d.f[1]])
+        .collect();
     let hv = hypervolume_2d(&front, [1.1, 1.1]);
     let igd_v = igd(&front, &problem.true_front(1000));
     let rows: Vec<Vec<String>> = front.iter().map(|p| vec![num(p[0]), num(p[1])]).collect();
-    report::write_csv(&a.out.join("front.csv"), &["f1".into(), "f2".into()], &rows).map_err(out_err)?;
+    report::write_csv(&a.out.join("front.csv"), &["f1".into(), "f2".into()], &rows)
+        .map_err(out_err)?;
     let summary = json!({
         "problem": a.problem, "variables": n_var, "algorithm": a.algorithm, "evaluations": state.evaluations,
         "population": a.pop, "seed": a.seed, "hypervolume": hv, "hypervolume_reference": [1.1, 1.1], "igd": igd_v,
         "front_size": front.len(), "wall_time_s": wall,
     });
-    run::write_atomic(&a.out.join("summary.json"), serde_json::to_string_pretty(&summary)?.as_bytes()).map_err(out_err)?;
-    println!("{} ({} vars), {}: hypervolume {hv:.6}, IGD {igd_v:.6}, {} points, {wall:.2} s", a.problem, n_var, a.algorithm, front.len());
+    run::write_atomic(
+        &a.out.join("summary.json"),
+        serde_json::to_string_pretty(&summary)?.as_bytes(),
+    )
+    .map_err(out_err)?;
+    println!(
+        "{} ({} vars), {}: hypervolume {hv:.6}, IGD {igd_v:.6}, {} points, {wall:.2} s",
+        a.problem,
+        n_var,
+        a.algorithm,
+        front.len()
+    );
     Ok(())
 }
 
 // ------------------------------------------------------------------------------ export-fmu
 
 pub fn export_fmu(out: &Path) -> Result<()> {
-    embedded::write_fmu(out).map_err(|e| e.context(OutputError(format!("cannot write {}", out.display()))))?;
-    println!("wrote {} (GUID {})", out.display(), embedded::guid().unwrap_or_default());
+    embedded::write_fmu(out)
+        .map_err(|e| e.context(OutputError(format!("cannot write {}", out.display()))))?;
+    println!(
+        "wrote {} (GUID {})",
+        out.display(),
+        embedded::guid().unwrap_or_default()
+    );
     Ok(())
 }

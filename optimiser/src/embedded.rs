@@ -8,7 +8,8 @@ use std::path::Path;
 
 pub const MODEL_IDENTIFIER: &str = "OrcaRallyCar";
 pub static SHARED_LIBRARY: &[u8] = include_bytes!(concat!(env!("OUT_DIR"), "/OrcaRallyCar.so"));
-pub static MODEL_DESCRIPTION: &str = include_str!(concat!(env!("OUT_DIR"), "/modelDescription.xml"));
+pub static MODEL_DESCRIPTION: &str =
+    include_str!(concat!(env!("OUT_DIR"), "/modelDescription.xml"));
 pub static DOCUMENTATION: &str = include_str!(concat!(env!("OUT_DIR"), "/index.html"));
 pub static LICENSE: &str = include_str!("../../LICENSE");
 
@@ -26,11 +27,19 @@ pub fn write_fmu(path: &Path) -> Result<()> {
     }
     let tmp = path.with_extension("fmu.partial");
     {
-        let file = std::fs::File::create(&tmp).with_context(|| format!("creating {}", tmp.display()))?;
+        let file =
+            std::fs::File::create(&tmp).with_context(|| format!("creating {}", tmp.display()))?;
         let mut zip = zip::ZipWriter::new(file);
-        let opts = zip::write::SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated).unix_permissions(0o644);
+        let opts = zip::write::SimpleFileOptions::default()
+            .compression_method(zip::CompressionMethod::Deflated)
+            .unix_permissions(0o644);
         let exe = opts.unix_permissions(0o755);
-        for dir in ["binaries/", "binaries/linux64/", "documentation/", "documentation/licenses/"] {
+        for dir in [
+            "binaries/",
+            "binaries/linux64/",
+            "documentation/",
+            "documentation/licenses/",
+        ] {
             zip.add_directory(dir, opts)?;
         }
         zip.start_file("modelDescription.xml", opts)?;
@@ -44,7 +53,8 @@ pub fn write_fmu(path: &Path) -> Result<()> {
         let file = zip.finish()?;
         file.sync_all()?;
     }
-    std::fs::rename(&tmp, path).with_context(|| format!("moving {} to {}", tmp.display(), path.display()))?;
+    std::fs::rename(&tmp, path)
+        .with_context(|| format!("moving {} to {}", tmp.display(), path.display()))?;
     Ok(())
 }
 
@@ -66,8 +76,12 @@ pub mod tempfile_path {
 
     impl TempFmu {
         pub fn new() -> Result<TempFmu> {
-            let nanos = std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map(|d| d.as_nanos()).unwrap_or(0);
-            let dir = std::env::temp_dir().join(format!("orca-embedded-{}-{nanos}", std::process::id()));
+            let nanos = std::time::SystemTime::now()
+                .duration_since(std::time::UNIX_EPOCH)
+                .map(|d| d.as_nanos())
+                .unwrap_or(0);
+            let dir =
+                std::env::temp_dir().join(format!("orca-embedded-{}-{nanos}", std::process::id()));
             std::fs::create_dir_all(&dir)?;
             let path = dir.join(format!("{}.fmu", super::MODEL_IDENTIFIER));
             super::write_fmu(&path)?;

@@ -32,7 +32,11 @@ pub struct UsageError(pub String);
 pub struct OutputError(pub String);
 
 #[derive(Parser)]
-#[command(name = "orca-opt", version, about = "Pareto-optimal damper setups for the ORCA T1 rally car (or any FMI 2.0 CS FMU)")]
+#[command(
+    name = "orca-opt",
+    version,
+    about = "Pareto-optimal damper setups for the ORCA T1 rally car (or any FMI 2.0 CS FMU)"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -96,7 +100,9 @@ fn main() -> ExitCode {
     let result = std::panic::catch_unwind(|| match cli.command {
         Command::Simulate(a) => commands::simulate(a),
         Command::Optimise(a) => commands::optimise(a),
-        Command::Study { which: StudyKind::Paper(a) } => commands::study_paper(a),
+        Command::Study {
+            which: StudyKind::Paper(a),
+        } => commands::study_paper(a),
         Command::Benchmark(a) => commands::benchmark(a),
         Command::ExportFmu { out } => commands::export_fmu(&out),
     });

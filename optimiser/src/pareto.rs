@@ -108,7 +108,11 @@ pub fn crowding_distance(pop: &[Individual], front: &[usize]) -> Vec<f64> {
     let n_obj = pop[front[0]].f.len();
     for o in 0..n_obj {
         let mut order: Vec<usize> = (0..m).collect();
-        order.sort_by(|&a, &b| pop[front[a]].f[o].total_cmp(&pop[front[b]].f[o]).then(a.cmp(&b)));
+        order.sort_by(|&a, &b| {
+            pop[front[a]].f[o]
+                .total_cmp(&pop[front[b]].f[o])
+                .then(a.cmp(&b))
+        });
         let lo = pop[front[order[0]]].f[o];
         let hi = pop[front[order[m - 1]]].f[o];
         dist[order[0]] = f64::INFINITY;
@@ -118,7 +122,8 @@ pub fn crowding_distance(pop: &[Individual], front: &[usize]) -> Vec<f64> {
             continue;
         }
         for k in 1..m - 1 {
-            dist[order[k]] += (pop[front[order[k + 1]]].f[o] - pop[front[order[k - 1]]].f[o]) / span;
+            dist[order[k]] +=
+                (pop[front[order[k + 1]]].f[o] - pop[front[order[k - 1]]].f[o]) / span;
         }
     }
     dist
@@ -135,7 +140,11 @@ impl Archive {
         if !ind.feasible() || ind.f.iter().any(|v| !v.is_finite()) {
             return;
         }
-        if self.members.iter().any(|m| dominates(&m.f, &ind.f) || m.f == ind.f) {
+        if self
+            .members
+            .iter()
+            .any(|m| dominates(&m.f, &ind.f) || m.f == ind.f)
+        {
             return;
         }
         self.members.retain(|m| !dominates(&ind.f, &m.f));
@@ -145,14 +154,27 @@ impl Archive {
     /// Members sorted by the first objective (then the second).
     pub fn sorted(&self) -> Vec<Individual> {
         let mut v = self.members.clone();
-        v.sort_by(|a, b| a.f[0].total_cmp(&b.f[0]).then(a.f.get(1).unwrap_or(&0.0).total_cmp(b.f.get(1).unwrap_or(&0.0))).then(a.id.cmp(&b.id)));
+        v.sort_by(|a, b| {
+            a.f[0]
+                .total_cmp(&b.f[0])
+                .then(
+                    a.f.get(1)
+                        .unwrap_or(&0.0)
+                        .total_cmp(b.f.get(1).unwrap_or(&0.0)),
+                )
+                .then(a.id.cmp(&b.id))
+        });
         v
     }
 }
 
 /// Hypervolume of a set of 2-objective points with respect to `reference` (minimisation).
 pub fn hypervolume_2d(points: &[[f64; 2]], reference: [f64; 2]) -> f64 {
-    let mut pts: Vec<[f64; 2]> = points.iter().copied().filter(|p| p[0] < reference[0] && p[1] < reference[1]).collect();
+    let mut pts: Vec<[f64; 2]> = points
+        .iter()
+        .copied()
+        .filter(|p| p[0] < reference[0] && p[1] < reference[1])
+        .collect();
     pts.sort_by(|a, b| a[0].total_cmp(&b[0]).then(a[1].total_cmp(&b[1])));
     let mut hv = 0.0;
     let mut best_f2 = reference[1];
@@ -172,7 +194,12 @@ pub fn igd(points: &[[f64; 2]], true_front: &[[f64; 2]]) -> f64 {
     }
     let sum: f64 = true_front
         .iter()
-        .map(|t| points.iter().map(|p| ((p[0] - t[0]).powi(2) + (p[1] - t[1]).powi(2)).sqrt()).fold(f64::INFINITY, f64::min))
+        .map(|t| {
+            points
+                .iter()
+                .map(|p| ((p[0] - t[0]).powi(2) + (p[1] - t[1]).powi(2)).sqrt())
+                .fold(f64::INFINITY, f64::min)
+        })
         .sum();
     sum / true_front.len() as f64
 }
@@ -182,16 +209,33 @@ mod tests {
     use super::*;
 
     fn ind(f: [f64; 2], violation: f64) -> Individual {
-        Individual { x: vec![], f: f.to_vec(), raw: vec![], violation, failure: None, id: 0 }
+        Individual {
+            x: vec![],
+            f: f.to_vec(),
+            raw: vec![],
+            violation,
+            failure: None,
+            id: 0,
+        }
     }
 
     #[test]
     fn sorting_and_crowding() {
-        let pop = vec![ind([1.0, 4.0], 0.0), ind([2.0, 2.0], 0.0), ind([4.0, 1.0], 0.0), ind([3.0, 3.0], 0.0), ind([0.5, 0.5], 1.0)];
+        let pop = vec![
+            ind([1.0, 4.0], 0.0),
+            ind([2.0, 2.0], 0.0),
+            ind([4.0, 1.0], 0.0),
+            ind([3.0, 3.0], 0.0),
+            ind([0.5, 0.5], 1.0),
+        ];
         let fronts = non_dominated_sort(&pop);
         assert_eq!(fronts[0], vec![0, 1, 2]);
         assert_eq!(fronts[1], vec![3]);
-        assert_eq!(fronts[2], vec![4], "infeasible comes last despite better objectives");
+        assert_eq!(
+            fronts[2],
+            vec![4],
+            "infeasible comes last despite better objectives"
+        );
         let cd = crowding_distance(&pop, &fronts[0]);
         assert!(cd[0].is_infinite() && cd[2].is_infinite());
         assert!((cd[1] - (3.0 / 3.0 + 3.0 / 3.0)).abs() < 1e-12);
@@ -203,10 +247,12 @@ mod tests {
         let hv = hypervolume_2d(&[[0.0, 0.5], [0.5, 0.0], [0.6, 0.6]], [1.0, 1.0]);
         assert!((hv - 0.75).abs() < 1e-12);
         // ZDT1's exact front has hypervolume 2/3 + 0.21 - ... w.r.t. (1.1, 1.1): 1.21 - 1/3.
-        let front: Vec<[f64; 2]> = (0..=20000).map(|k| {
-            let f1 = k as f64 / 20000.0;
-            [f1, 1.0 - f1.sqrt()]
-        }).collect();
+        let front: Vec<[f64; 2]> = (0..=20000)
+            .map(|k| {
+                let f1 = k as f64 / 20000.0;
+                [f1, 1.0 - f1.sqrt()]
+            })
+            .collect();
         assert!((hypervolume_2d(&front, [1.1, 1.1]) - (1.21 - 1.0 / 3.0)).abs() < 1e-4);
         assert!(igd(&front, &front) == 0.0);
     }

@@ -17,22 +17,63 @@ pub struct Series {
 
 /// The time-response plots of `simulate`: file stem, title, y label, outputs, scale.
 pub const TIME_PLOTS: [(&str, &str, &str, &[&str], f64); 5] = [
-    ("pitch", "body pitch (positive nose down)", "pitch [deg]", &["body.pitch"], 180.0 / std::f64::consts::PI),
-    ("seat_acceleration", "driver seat vertical acceleration", "a_z [g]", &["seat.az"], 1.0 / 9.81),
-    ("strokes", "suspension strokes (negative in compression)", "stroke [m]", &["suspension.front.stroke", "suspension.rear.stroke"], 1.0),
-    ("stroke_velocities", "suspension stroke velocities", "velocity [m/s]", &["suspension.front.velocity", "suspension.rear.velocity"], 1.0),
-    ("normal_loads", "tyre normal loads", "F_z [kN]", &["tyre.front.Fz", "tyre.rear.Fz"], 1e-3),
+    (
+        "pitch",
+        "body pitch (positive nose down)",
+        "pitch [deg]",
+        &["body.pitch"],
+        180.0 / std::f64::consts::PI,
+    ),
+    (
+        "seat_acceleration",
+        "driver seat vertical acceleration",
+        "a_z [g]",
+        &["seat.az"],
+        1.0 / 9.81,
+    ),
+    (
+        "strokes",
+        "suspension strokes (negative in compression)",
+        "stroke [m]",
+        &["suspension.front.stroke", "suspension.rear.stroke"],
+        1.0,
+    ),
+    (
+        "stroke_velocities",
+        "suspension stroke velocities",
+        "velocity [m/s]",
+        &["suspension.front.velocity", "suspension.rear.velocity"],
+        1.0,
+    ),
+    (
+        "normal_loads",
+        "tyre normal loads",
+        "F_z [kN]",
+        &["tyre.front.Fz", "tyre.rear.Fz"],
+        1e-3,
+    ),
 ];
 
 static FONT: Once = Once::new();
 
 fn register_font() {
     FONT.call_once(|| {
-        let _ = plotters::style::register_font("sans-serif", FontStyle::Normal, epaint_default_fonts::UBUNTU_LIGHT);
+        let _ = plotters::style::register_font(
+            "sans-serif",
+            FontStyle::Normal,
+            epaint_default_fonts::UBUNTU_LIGHT,
+        );
     });
 }
 
-const COLOURS: [RGBColor; 6] = [RGBColor(31, 119, 180), RGBColor(255, 127, 14), RGBColor(44, 160, 44), RGBColor(214, 39, 40), RGBColor(148, 103, 189), RGBColor(140, 86, 75)];
+const COLOURS: [RGBColor; 6] = [
+    RGBColor(31, 119, 180),
+    RGBColor(255, 127, 14),
+    RGBColor(44, 160, 44),
+    RGBColor(214, 39, 40),
+    RGBColor(148, 103, 189),
+    RGBColor(140, 86, 75),
+];
 
 fn range(series: &[Series], axis: usize) -> (f64, f64) {
     let mut lo = f64::INFINITY;
@@ -56,7 +97,14 @@ fn range(series: &[Series], axis: usize) -> (f64, f64) {
     (lo - pad, hi + pad)
 }
 
-fn draw<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, title: &str, xlabel: &str, ylabel: &str, series: &[Series], points: bool) -> Result<()>
+fn draw<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    title: &str,
+    xlabel: &str,
+    ylabel: &str,
+    series: &[Series],
+    points: bool,
+) -> Result<()>
 where
     DB::ErrorType: 'static,
 {
@@ -69,18 +117,39 @@ where
         .y_label_area_size(60)
         .build_cartesian_2d(x0..x1, y0..y1)
         .map_err(|e| anyhow!("plot: {e}"))?;
-    chart.configure_mesh().x_desc(xlabel).y_desc(ylabel).label_style(("sans-serif", 14)).draw().map_err(|e| anyhow!("plot: {e}"))?;
+    chart
+        .configure_mesh()
+        .x_desc(xlabel)
+        .y_desc(ylabel)
+        .label_style(("sans-serif", 14))
+        .draw()
+        .map_err(|e| anyhow!("plot: {e}"))?;
     for (k, s) in series.iter().enumerate() {
         let colour = COLOURS[k % COLOURS.len()];
-        let finite: Vec<(f64, f64)> = s.points.iter().copied().filter(|p| p.0.is_finite() && p.1.is_finite()).collect();
+        let finite: Vec<(f64, f64)> = s
+            .points
+            .iter()
+            .copied()
+            .filter(|p| p.0.is_finite() && p.1.is_finite())
+            .collect();
         let single = finite.len() <= 3;
         let drawn = if points || single {
             let size = if single { 6 } else { 3 };
-            chart.draw_series(finite.iter().map(|&p| Circle::new(p, size, colour.filled()))).map_err(|e| anyhow!("plot: {e}"))?
+            chart
+                .draw_series(
+                    finite
+                        .iter()
+                        .map(|&p| Circle::new(p, size, colour.filled())),
+                )
+                .map_err(|e| anyhow!("plot: {e}"))?
         } else {
-            chart.draw_series(LineSeries::new(finite, colour.stroke_width(2))).map_err(|e| anyhow!("plot: {e}"))?
+            chart
+                .draw_series(LineSeries::new(finite, colour.stroke_width(2)))
+                .map_err(|e| anyhow!("plot: {e}"))?
         };
-        drawn.label(s.label.clone()).legend(move |(x, y)| Rectangle::new([(x, y - 4), (x + 14, y + 4)], colour.filled()));
+        drawn
+            .label(s.label.clone())
+            .legend(move |(x, y)| Rectangle::new([(x, y - 4), (x + 14, y + 4)], colour.filled()));
     }
     chart
         .configure_series_labels()
@@ -92,7 +161,15 @@ where
     Ok(())
 }
 
-fn render(stem: &Path, size: (u32, u32), mut body: impl FnMut(&mut dyn FnMut(&str, &str, &str, &[Series], bool, usize) -> Result<()>, usize) -> Result<()>, panels: usize) -> Result<()> {
+fn render(
+    stem: &Path,
+    size: (u32, u32),
+    mut body: impl FnMut(
+        &mut dyn FnMut(&str, &str, &str, &[Series], bool, usize) -> Result<()>,
+        usize,
+    ) -> Result<()>,
+    panels: usize,
+) -> Result<()> {
     register_font();
     let svg_path = stem.with_extension("svg");
     let png_path = stem.with_extension("png");
@@ -100,31 +177,66 @@ fn render(stem: &Path, size: (u32, u32), mut body: impl FnMut(&mut dyn FnMut(&st
         let root = SVGBackend::new(&svg_path, size).into_drawing_area();
         root.fill(&WHITE).map_err(|e| anyhow!("plot: {e}"))?;
         let areas = root.split_evenly((panels, 1));
-        body(&mut |t, xl, yl, s, p, k| draw(&areas[k], t, xl, yl, s, p), panels)?;
-        root.present().map_err(|e| anyhow!("writing {}: {e}", svg_path.display()))?;
+        body(
+            &mut |t, xl, yl, s, p, k| draw(&areas[k], t, xl, yl, s, p),
+            panels,
+        )?;
+        root.present()
+            .map_err(|e| anyhow!("writing {}: {e}", svg_path.display()))?;
     }
     {
         let root = BitMapBackend::new(&png_path, size).into_drawing_area();
         root.fill(&WHITE).map_err(|e| anyhow!("plot: {e}"))?;
         let areas = root.split_evenly((panels, 1));
-        body(&mut |t, xl, yl, s, p, k| draw(&areas[k], t, xl, yl, s, p), panels)?;
-        root.present().map_err(|e| anyhow!("writing {}: {e}", png_path.display()))?;
+        body(
+            &mut |t, xl, yl, s, p, k| draw(&areas[k], t, xl, yl, s, p),
+            panels,
+        )?;
+        root.present()
+            .map_err(|e| anyhow!("writing {}: {e}", png_path.display()))?;
     }
     Ok(())
 }
 
 /// Line chart written to `stem`.svg and `stem`.png.
-pub fn lines(stem: &Path, title: &str, xlabel: &str, ylabel: &str, series: &[Series]) -> Result<()> {
-    render(stem, (800, 450), |d, _| d(title, xlabel, ylabel, series, false, 0), 1)
+pub fn lines(
+    stem: &Path,
+    title: &str,
+    xlabel: &str,
+    ylabel: &str,
+    series: &[Series],
+) -> Result<()> {
+    render(
+        stem,
+        (800, 450),
+        |d, _| d(title, xlabel, ylabel, series, false, 0),
+        1,
+    )
 }
 
 /// Scatter chart (Pareto fronts).
-pub fn scatter(stem: &Path, title: &str, xlabel: &str, ylabel: &str, series: &[Series]) -> Result<()> {
-    render(stem, (700, 550), |d, _| d(title, xlabel, ylabel, series, true, 0), 1)
+pub fn scatter(
+    stem: &Path,
+    title: &str,
+    xlabel: &str,
+    ylabel: &str,
+    series: &[Series],
+) -> Result<()> {
+    render(
+        stem,
+        (700, 550),
+        |d, _| d(title, xlabel, ylabel, series, true, 0),
+        1,
+    )
 }
 
 /// Stacked line charts sharing the x label.
-pub fn panels(stem: &Path, title: &str, xlabel: &str, panels: &[(String, Vec<Series>)]) -> Result<()> {
+pub fn panels(
+    stem: &Path,
+    title: &str,
+    xlabel: &str,
+    panels: &[(String, Vec<Series>)],
+) -> Result<()> {
     let n = panels.len().max(1);
     render(
         stem,

@@ -9,13 +9,20 @@ use std::path::Path;
 /// Writes a CSV file with a header row.
 pub fn write_csv(path: &Path, header: &[String], rows: &[Vec<String>]) -> Result<()> {
     let mut s = String::new();
-    s.push_str(&header.iter().map(|h| quote(h)).collect::<Vec<_>>().join(","));
+    s.push_str(
+        &header
+            .iter()
+            .map(|h| quote(h))
+            .collect::<Vec<_>>()
+            .join(","),
+    );
     s.push('\n');
     for r in rows {
         s.push_str(&r.iter().map(|c| quote(c)).collect::<Vec<_>>().join(","));
         s.push('\n');
     }
-    crate::run::write_atomic(path, s.as_bytes()).with_context(|| format!("writing {}", path.display()))
+    crate::run::write_atomic(path, s.as_bytes())
+        .with_context(|| format!("writing {}", path.display()))
 }
 
 fn quote(s: &str) -> String {
@@ -33,7 +40,16 @@ pub fn num(x: f64) -> String {
 
 /// Rows of a Pareto table: design variables, the objectives, then the raw values.
 pub fn design_rows(designs: &[Individual]) -> Vec<Vec<String>> {
-    designs.iter().map(|d| d.x.iter().chain(&d.f).chain(&d.raw).map(|v| num(*v)).collect()).collect()
+    designs
+        .iter()
+        .map(|d| {
+            d.x.iter()
+                .chain(&d.f)
+                .chain(&d.raw)
+                .map(|v| num(*v))
+                .collect()
+        })
+        .collect()
 }
 
 /// set1: best w1 with w2 <= 1; set2: best w2 with w1 <= 1 (the paper's choice).
@@ -56,7 +72,10 @@ pub struct Html {
 
 impl Html {
     pub fn new(title: &str) -> Html {
-        Html { body: String::new(), title: title.to_string() }
+        Html {
+            body: String::new(),
+            title: title.to_string(),
+        }
     }
 
     pub fn heading(&mut self, text: &str) {
@@ -102,7 +121,9 @@ impl Html {
 }
 
 fn esc(s: &str) -> String {
-    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
 }
 
 #[cfg(test)]
@@ -110,12 +131,24 @@ mod tests {
     use super::*;
 
     fn ind(f: [f64; 2], id: u64) -> Individual {
-        Individual { x: vec![], f: f.to_vec(), raw: vec![], violation: 0.0, failure: None, id }
+        Individual {
+            x: vec![],
+            f: f.to_vec(),
+            raw: vec![],
+            violation: 0.0,
+            failure: None,
+            id,
+        }
     }
 
     #[test]
     fn sets_follow_the_paper_rule() {
-        let front = vec![ind([0.7, 1.3], 0), ind([0.82, 0.99], 1), ind([0.95, 0.9], 2), ind([1.05, 0.85], 3)];
+        let front = vec![
+            ind([0.7, 1.3], 0),
+            ind([0.82, 0.99], 1),
+            ind([0.95, 0.9], 2),
+            ind([1.05, 0.85], 3),
+        ];
         let (s1, s2) = pick_sets(&front);
         assert_eq!(s1.unwrap().id, 1);
         assert_eq!(s2.unwrap().id, 2);

@@ -46,7 +46,12 @@ pub struct RunState {
 const FORMAT: u32 = 1;
 
 pub fn problem_fingerprint<P: Problem>(p: &P) -> String {
-    format!("{:?}|{:?}|{:?}", p.variable_names(), p.bounds(), p.objective_names())
+    format!(
+        "{:?}|{:?}|{:?}",
+        p.variable_names(),
+        p.bounds(),
+        p.objective_names()
+    )
 }
 
 impl RunState {
@@ -55,7 +60,10 @@ impl RunState {
             bail!("the evaluation budget must be positive");
         }
         if settings.population < 4 {
-            bail!("the population must have at least 4 members, got {}", settings.population);
+            bail!(
+                "the population must have at least 4 members, got {}",
+                settings.population
+            );
         }
         let bounds = problem.bounds();
         let algorithm = match settings.algorithm.as_str() {
@@ -84,18 +92,33 @@ impl RunState {
     }
 
     pub fn current_hypervolume(&self) -> f64 {
-        let pts: Vec<[f64; 2]> = self.archive.members.iter().filter(|m| m.f.len() == 2).map(|m| [m.f[0], m.f[1]]).collect();
+        let pts: Vec<[f64; 2]> = self
+            .archive
+            .members
+            .iter()
+            .filter(|m| m.f.len() == 2)
+            .map(|m| [m.f[0], m.f[1]])
+            .collect();
         hypervolume_2d(&pts, self.settings.reference)
     }
 }
 
 /// Writes `bytes` to `path` atomically: temporary file, fsync, rename, fsync of the folder.
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
-    let dir = path.parent().filter(|d| !d.as_os_str().is_empty()).unwrap_or(Path::new("."));
-    let tmp = dir.join(format!(".{}.tmp", path.file_name().and_then(|n| n.to_str()).unwrap_or("file")));
-    let mut f = std::fs::File::create(&tmp).with_context(|| format!("cannot write {}", tmp.display()))?;
-    f.write_all(bytes).with_context(|| format!("cannot write {} (disk full?)", tmp.display()))?;
-    f.sync_all().with_context(|| format!("cannot flush {}", tmp.display()))?;
+    let dir = path
+        .parent()
+        .filter(|d| !d.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
+    let tmp = dir.join(format!(
+        ".{}.tmp",
+        path.file_name().and_then(|n| n.to_str()).unwrap_or("file")
+    ));
+    let mut f =
+        std::fs::File::create(&tmp).with_context(|| format!("cannot write {}", tmp.display()))?;
+    f.write_all(bytes)
+        .with_context(|| format!("cannot write {} (disk full?)", tmp.display()))?;
+    f.sync_all()
+        .with_context(|| format!("cannot flush {}", tmp.display()))?;
     drop(f);
     std::fs::rename(&tmp, path).with_context(|| format!("cannot replace {}", path.display()))?;
     if let Ok(d) = std::fs::File::open(dir) {
@@ -109,11 +132,21 @@ pub fn save_checkpoint(path: &Path, state: &RunState) -> Result<()> {
     write_atomic(path, &json)
 }
 
-pub fn load_checkpoint<P: Problem>(path: &Path, problem: &P, settings: &RunSettings) -> Result<RunState> {
-    let bytes = std::fs::read(path).with_context(|| format!("cannot read checkpoint {}", path.display()))?;
-    let state: RunState = serde_json::from_slice(&bytes).with_context(|| format!("checkpoint {} is corrupt", path.display()))?;
+pub fn load_checkpoint<P: Problem>(
+    path: &Path,
+    problem: &P,
+    settings: &RunSettings,
+) -> Result<RunState> {
+    let bytes = std::fs::read(path)
+        .with_context(|| format!("cannot read checkpoint {}", path.display()))?;
+    let state: RunState = serde_json::from_slice(&bytes)
+        .with_context(|| format!("checkpoint {} is corrupt", path.display()))?;
     if state.format != FORMAT {
-        bail!("checkpoint {} has format {}, expected {FORMAT}", path.display(), state.format);
+        bail!(
+            "checkpoint {} has format {}, expected {FORMAT}",
+            path.display(),
+            state.format
+        );
     }
     if state.problem != problem_fingerprint(problem) {
         bail!("checkpoint {} belongs to a different problem (design variables, bounds or objectives differ)", path.display());
@@ -133,7 +166,9 @@ pub struct Evaluator<'p, P: Problem> {
 
 impl<'p, P: Problem> Evaluator<'p, P> {
     pub fn new(problem: &'p P, threads: usize) -> Result<Self> {
-        let workers = (0..threads.max(1)).map(|_| problem.make_worker()).collect::<Result<Vec<_>>>()?;
+        let workers = (0..threads.max(1))
+            .map(|_| problem.make_worker())
+            .collect::<Result<Vec<_>>>()?;
         Ok(Evaluator { problem, workers })
     }
 
@@ -143,7 +178,8 @@ impl<'p, P: Problem> Evaluator<'p, P> {
 
     pub fn evaluate(&mut self, designs: &[Vec<f64>]) -> Vec<crate::problem::Evaluation> {
         let next = AtomicUsize::new(0);
-        let results: Mutex<Vec<Option<crate::problem::Evaluation>>> = Mutex::new(vec![None; designs.len()]);
+        let results: Mutex<Vec<Option<crate::problem::Evaluation>>> =
+            Mutex::new(vec![None; designs.len()]);
         let problem = self.problem;
         std::thread::scope(|s| {
             for w in self.workers.iter_mut() {
@@ -158,7 +194,12 @@ impl<'p, P: Problem> Evaluator<'p, P> {
                 });
             }
         });
-        results.into_inner().expect("results lock").into_iter().map(|e| e.expect("every design evaluated")).collect()
+        results
+            .into_inner()
+            .expect("results lock")
+            .into_iter()
+            .map(|e| e.expect("every design evaluated"))
+            .collect()
     }
 }
 
@@ -166,7 +207,13 @@ impl<'p, P: Problem> Evaluator<'p, P> {
 pub type Progress<'a> = dyn FnMut(&RunState) + 'a;
 
 /// Runs generations until the budget is spent, checkpointing after each.
-pub fn run<P: Problem>(problem: &P, state: &mut RunState, evaluator: &mut Evaluator<P>, checkpoint: Option<&Path>, progress: &mut Progress) -> Result<()> {
+pub fn run<P: Problem>(
+    problem: &P,
+    state: &mut RunState,
+    evaluator: &mut Evaluator<P>,
+    checkpoint: Option<&Path>,
+    progress: &mut Progress,
+) -> Result<()> {
     let seeds = problem.seed_designs();
     while !state.done() {
         let remaining = (state.settings.evaluations - state.evaluations) as usize;
@@ -178,7 +225,14 @@ pub fn run<P: Problem>(problem: &P, state: &mut RunState, evaluator: &mut Evalua
             if e.failure.is_some() {
                 state.failures += 1;
             }
-            let ind = Individual { x, f: e.objectives, raw: e.raw, violation, failure: e.failure, id: state.evaluations };
+            let ind = Individual {
+                x,
+                f: e.objectives,
+                raw: e.raw,
+                violation,
+                failure: e.failure,
+                id: state.evaluations,
+            };
             state.evaluations += 1;
             state.archive.insert(&ind);
             state.history.push(ind.clone());

@@ -17,7 +17,13 @@ type Log = Rc<RefCell<Vec<String>>>;
 
 fn instance(log: &Log) -> Fmi2Component {
     let sink = log.clone();
-    let inst: Instance<Orca> = Instance::new(CString::new("cells").unwrap(), LogSink::Rust(Box::new(move |_, _, m| sink.borrow_mut().push(m.to_string()))), true);
+    let inst: Instance<Orca> = Instance::new(
+        CString::new("cells").unwrap(),
+        LogSink::Rust(Box::new(move |_, _, m| {
+            sink.borrow_mut().push(m.to_string())
+        })),
+        true,
+    );
     Box::into_raw(Box::new(inst)) as Fmi2Component
 }
 
@@ -90,9 +96,21 @@ fn call(f: Func, c: Fmi2Component) -> Option<i32> {
             Func::Set => fmi2SetReal(c, &vr("driver.torque_front"), 1, &10.0),
             Func::GetFmuState => fmi2GetFMUstate(c, &mut snap),
             Func::FmuStateOther => fmi2FreeFMUstate(c, &mut snap),
-            Func::GetDirectionalDerivative => fmi2GetDirectionalDerivative(c, ptr::null(), 0, ptr::null(), 0, ptr::null(), ptr::null_mut()),
-            Func::SetRealInputDerivatives => fmi2SetRealInputDerivatives(c, ptr::null(), 0, ptr::null(), ptr::null()),
-            Func::GetRealOutputDerivatives => fmi2GetRealOutputDerivatives(c, ptr::null(), 0, ptr::null(), ptr::null_mut()),
+            Func::GetDirectionalDerivative => fmi2GetDirectionalDerivative(
+                c,
+                ptr::null(),
+                0,
+                ptr::null(),
+                0,
+                ptr::null(),
+                ptr::null_mut(),
+            ),
+            Func::SetRealInputDerivatives => {
+                fmi2SetRealInputDerivatives(c, ptr::null(), 0, ptr::null(), ptr::null())
+            }
+            Func::GetRealOutputDerivatives => {
+                fmi2GetRealOutputDerivatives(c, ptr::null(), 0, ptr::null(), ptr::null_mut())
+            }
             Func::DoStep => {
                 let t = inst(c).last_successful_time;
                 fmi2DoStep(c, t, 1e-3, 1)
@@ -112,16 +130,31 @@ fn every_cell_of_the_state_table() {
             let c = reach(s, &log);
             log.borrow_mut().clear();
             let status = call(f, c);
-            let illegal_logged = log.borrow().iter().any(|m| m.contains("illegal call sequence"));
+            let illegal_logged = log
+                .borrow()
+                .iter()
+                .any(|m| m.contains("illegal call sequence"));
             if is_legal(f, s) {
-                assert!(!illegal_logged, "{f:?} in {s:?} is legal but was refused: {:?}", log.borrow());
+                assert!(
+                    !illegal_logged,
+                    "{f:?} in {s:?} is legal but was refused: {:?}",
+                    log.borrow()
+                );
             } else {
-                assert!(illegal_logged, "{f:?} in {s:?} is illegal but logged {:?}", log.borrow());
+                assert!(
+                    illegal_logged,
+                    "{f:?} in {s:?} is illegal but logged {:?}",
+                    log.borrow()
+                );
                 if let Some(st) = status {
                     assert_eq!(st, Status::Error as i32, "{f:?} in {s:?}");
                 }
                 if s != State::Fatal && f != Func::FreeInstance {
-                    assert_eq!(inst(c).state, State::Error, "an illegal call moves {s:?} to Error");
+                    assert_eq!(
+                        inst(c).state,
+                        State::Error,
+                        "an illegal call moves {s:?} to Error"
+                    );
                 }
             }
             if f != Func::FreeInstance {
@@ -147,7 +180,10 @@ fn legal_calls_move_through_the_states() {
         assert_eq!(fmi2GetBooleanStatus(c, FMI2_TERMINATED, &mut b), 0);
         assert_eq!(b, FMI2_FALSE);
         let mut st = 0;
-        assert_eq!(fmi2GetStatus(c, FMI2_DO_STEP_STATUS, &mut st), Status::Discard as i32);
+        assert_eq!(
+            fmi2GetStatus(c, FMI2_DO_STEP_STATUS, &mut st),
+            Status::Discard as i32
+        );
         assert_eq!(fmi2Terminate(c), 0);
         assert_eq!(inst(c).state, State::Terminated);
         assert_eq!(fmi2Reset(c), 0);
@@ -163,13 +199,24 @@ fn legal_calls_move_through_the_states() {
         let mut b = 0;
         assert_eq!(fmi2GetBooleanStatus(c, FMI2_TERMINATED, &mut b), 0);
         assert_eq!(b, FMI2_TRUE);
-        let vrs: Vec<u32> = variables::VARIABLES.iter().filter(|v| v.base == super::vars::BaseType::Real).map(|v| v.vr).collect();
+        let vrs: Vec<u32> = variables::VARIABLES
+            .iter()
+            .filter(|v| v.base == super::vars::BaseType::Real)
+            .map(|v| v.vr)
+            .collect();
         let mut out = vec![0.0; vrs.len()];
         assert_eq!(fmi2GetReal(c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()), 0);
         assert!(out.iter().all(|v| v.is_finite()), "no NaN after a discard");
         assert_eq!(out[0], t, "time is the last successful time");
-        assert_eq!(fmi2DoStep(c, t, 0.01, 1), Status::Error as i32, "no DoStep after a failed step");
+        assert_eq!(
+            fmi2DoStep(c, t, 0.01, 1),
+            Status::Error as i32,
+            "no DoStep after a failed step"
+        );
         fmi2FreeInstance(c);
     }
-    assert!(log.borrow().iter().any(|m| m.contains("fell below the floor")));
+    assert!(log
+        .borrow()
+        .iter()
+        .any(|m| m.contains("fell below the floor")));
 }

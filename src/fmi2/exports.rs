@@ -38,7 +38,12 @@ unsafe fn guard(c: Fmi2Component, f: impl FnOnce(&mut Inst) -> Status) -> Fmi2St
     let inst = unsafe { &mut *(c as *mut Inst) };
     if inst.state == State::Fatal {
         // Nothing is callable after fmi2Fatal; say so without leaving the fatal state.
-        let _ = catch_unwind(AssertUnwindSafe(|| inst.log(Status::Error, "illegal call sequence: the instance is in state Fatal")));
+        let _ = catch_unwind(AssertUnwindSafe(|| {
+            inst.log(
+                Status::Error,
+                "illegal call sequence: the instance is in state Fatal",
+            )
+        }));
         return Status::Error as i32;
     }
     inst.string_cache.clear();
@@ -46,7 +51,9 @@ unsafe fn guard(c: Fmi2Component, f: impl FnOnce(&mut Inst) -> Status) -> Fmi2St
         Ok(status) => inst.finish(status) as i32,
         Err(p) => {
             let text = panic_text(p.as_ref());
-            let _ = catch_unwind(AssertUnwindSafe(|| inst.log(Status::Error, &format!("internal error (caught): {text}"))));
+            let _ = catch_unwind(AssertUnwindSafe(|| {
+                inst.log(Status::Error, &format!("internal error (caught): {text}"))
+            }));
             inst.state = State::Error;
             Status::Error as i32
         }
@@ -110,7 +117,9 @@ pub fn resource_path_from_uri(uri: &str) -> Option<std::path::PathBuf> {
     } else {
         return None;
     };
-    let decoded = percent_encoding::percent_decode_str(path).decode_utf8().ok()?;
+    let decoded = percent_encoding::percent_decode_str(path)
+        .decode_utf8()
+        .ok()?;
     Some(std::path::PathBuf::from(decoded.into_owned()))
 }
 
@@ -133,7 +142,9 @@ pub unsafe extern "C" fn fmi2Instantiate(
         }
         // SAFETY: non-NULL and valid during the call; copied by value.
         let cb = unsafe { *functions };
-        let Some(logger) = cb.logger else { return ptr::null_mut() };
+        let Some(logger) = cb.logger else {
+            return ptr::null_mut();
+        };
         let env = cb.component_environment;
         // SAFETY: NULL or NUL-terminated.
         let name = unsafe { cstr(instance_name) };
@@ -141,12 +152,26 @@ pub unsafe extern "C" fn fmi2Instantiate(
             let n = CString::new(name).unwrap_or_default();
             let m = CString::new(msg.replace('#', "##")).unwrap_or_default();
             // SAFETY: the importer's logger with live NUL-terminated strings.
-            unsafe { logger(env, n.as_ptr(), Status::Error as i32, c"logStatusError".as_ptr(), c"%s".as_ptr(), m.as_ptr()) };
+            unsafe {
+                logger(
+                    env,
+                    n.as_ptr(),
+                    Status::Error as i32,
+                    c"logStatusError".as_ptr(),
+                    c"%s".as_ptr(),
+                    m.as_ptr(),
+                )
+            };
             ptr::null_mut()
         };
         let name = match name {
             Some(n) if !n.trim().is_empty() => n,
-            _ => return fail("", "fmi2Instantiate: instanceName must be a non-empty string"),
+            _ => {
+                return fail(
+                    "",
+                    "fmi2Instantiate: instanceName must be a non-empty string",
+                )
+            }
         };
         if fmu_type != FMI2_CO_SIMULATION {
             return fail(&name, &format!("fmi2Instantiate: fmuType {fmu_type} is not supported; this FMU offers Co-Simulation (1) only"));
@@ -154,7 +179,12 @@ pub unsafe extern "C" fn fmi2Instantiate(
         // SAFETY: NULL or NUL-terminated.
         match unsafe { cstr(fmu_guid) } {
             Some(g) if g == Orca::GUID => {}
-            Some(g) => return fail(&name, &format!("fmi2Instantiate: wrong GUID {g} (expected {})", Orca::GUID)),
+            Some(g) => {
+                return fail(
+                    &name,
+                    &format!("fmi2Instantiate: wrong GUID {g} (expected {})", Orca::GUID),
+                )
+            }
             None => return fail(&name, "fmi2Instantiate: fmuGUID is NULL"),
         }
         let cname = CString::new(name).unwrap_or_default();
@@ -163,7 +193,10 @@ pub unsafe extern "C" fn fmi2Instantiate(
         if let Some(uri) = unsafe { cstr(fmu_resource_location) } {
             inst.resource_path = resource_path_from_uri(&uri);
             if inst.resource_path.is_none() {
-                inst.log(Status::Ok, &format!("resource location {uri} is not a local file URI; it is not needed"));
+                inst.log(
+                    Status::Ok,
+                    &format!("resource location {uri} is not a local file URI; it is not needed"),
+                );
             }
         }
         Box::into_raw(Box::new(inst)) as Fmi2Component
@@ -192,15 +225,27 @@ pub unsafe extern "C" fn fmi2FreeInstance(c: Fmi2Component) {
 /// # Safety
 /// `categories` holds `n` NUL-terminated strings when `n > 0`.
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SetDebugLogging(c: Fmi2Component, logging_on: Fmi2Boolean, n: usize, categories: *const Fmi2String) -> Fmi2Status {
+pub unsafe extern "C" fn fmi2SetDebugLogging(
+    c: Fmi2Component,
+    logging_on: Fmi2Boolean,
+    n: usize,
+    categories: *const Fmi2String,
+) -> Fmi2Status {
     // SAFETY: see the function contract.
     let cats = unsafe { slice(categories, n) };
-    let names: Option<Vec<String>> = cats.map(|cs| cs.iter().map(|&p| unsafe { cstr(p) }.unwrap_or_else(|| "(NULL)".into())).collect());
+    let names: Option<Vec<String>> = cats.map(|cs| {
+        cs.iter()
+            .map(|&p| unsafe { cstr(p) }.unwrap_or_else(|| "(NULL)".into()))
+            .collect()
+    });
     unsafe {
         guard(c, |inst| match names {
             Some(names) => inst.set_debug_logging(logging_on != 0, &names),
             None => {
-                inst.log(Status::Error, "fmi2SetDebugLogging: categories is NULL but nCategories > 0");
+                inst.log(
+                    Status::Error,
+                    "fmi2SetDebugLogging: categories is NULL but nCategories > 0",
+                );
                 Status::Error
             }
         })
@@ -218,7 +263,11 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
     stop_time_defined: Fmi2Boolean,
     stop_time: Fmi2Real,
 ) -> Fmi2Status {
-    unsafe { guard(c, |inst| inst.setup_experiment(start_time, (stop_time_defined != 0).then_some(stop_time))) }
+    unsafe {
+        guard(c, |inst| {
+            inst.setup_experiment(start_time, (stop_time_defined != 0).then_some(stop_time))
+        })
+    }
 }
 
 /// # Safety
@@ -250,17 +299,27 @@ pub unsafe extern "C" fn fmi2Reset(c: Fmi2Component) -> Fmi2Status {
 }
 
 fn null_arrays(inst: &mut Inst, fname: &str) -> Status {
-    inst.log(Status::Error, &format!("{fname}: vr or value is NULL with nvr > 0"));
+    inst.log(
+        Status::Error,
+        &format!("{fname}: vr or value is NULL with nvr > 0"),
+    );
     Status::Error
 }
 
 /// # Safety
 /// `vr` and `value` hold `nvr` elements.
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetReal(c: Fmi2Component, vr: *const u32, nvr: usize, value: *mut Fmi2Real) -> Fmi2Status {
+pub unsafe extern "C" fn fmi2GetReal(
+    c: Fmi2Component,
+    vr: *const u32,
+    nvr: usize,
+    value: *mut Fmi2Real,
+) -> Fmi2Status {
     unsafe {
         guard(c, |inst| match (slice(vr, nvr), slice_mut(value, nvr)) {
-            (Some(v), Some(out)) => inst.get_values(BaseType::Real, v, out, "fmi2GetReal", |s, r| s.get_real(r)),
+            (Some(v), Some(out)) => {
+                inst.get_values(BaseType::Real, v, out, "fmi2GetReal", |s, r| s.get_real(r))
+            }
             _ => null_arrays(inst, "fmi2GetReal"),
         })
     }
@@ -269,10 +328,19 @@ pub unsafe extern "C" fn fmi2GetReal(c: Fmi2Component, vr: *const u32, nvr: usiz
 /// # Safety
 /// `vr` and `value` hold `nvr` elements.
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetInteger(c: Fmi2Component, vr: *const u32, nvr: usize, value: *mut Fmi2Integer) -> Fmi2Status {
+pub unsafe extern "C" fn fmi2GetInteger(
+    c: Fmi2Component,
+    vr: *const u32,
+    nvr: usize,
+    value: *mut Fmi2Integer,
+) -> Fmi2Status {
     unsafe {
         guard(c, |inst| match (slice(vr, nvr), slice_mut(value, nvr)) {
-            (Some(v), Some(out)) => inst.get_values(BaseType::Integer, v, out, "fmi2GetInteger", |s, r| s.get_integer(r)),
+            (Some(v), Some(out)) => {
+                inst.get_values(BaseType::Integer, v, out, "fmi2GetInteger", |s, r| {
+                    s.get_integer(r)
+                })
+            }
             _ => null_arrays(inst, "fmi2GetInteger"),
         })
     }
@@ -281,10 +349,19 @@ pub unsafe extern "C" fn fmi2GetInteger(c: Fmi2Component, vr: *const u32, nvr: u
 /// # Safety
 /// `vr` and `value` hold `nvr` elements.
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetBoolean(c: Fmi2Component, vr: *const u32, nvr: usize, value: *mut Fmi2Boolean) -> Fmi2Status {
+pub unsafe extern "C" fn fmi2GetBoolean(
+    c: Fmi2Component,
+    vr: *const u32,
+    nvr: usize,
+    value: *mut Fmi2Boolean,
+) -> Fmi2Status {
     unsafe {
         guard(c, |inst| match (slice(vr, nvr), slice_mut(value, nvr)) {
-            (Some(v), Some(out)) => inst.get_values(BaseType::Boolean, v, out, "fmi2GetBoolean", |s, r| s.get_boolean(r).map(i32::from)),
+            (Some(v), Some(out)) => {
+                inst.get_values(BaseType::Boolean, v, out, "fmi2GetBoolean", |s, r| {
+                    s.get_boolean(r).map(i32::from)
+                })
+            }
             _ => null_arrays(inst, "fmi2GetBoolean"),
         })
     }
@@ -295,7 +372,12 @@ pub unsafe extern "C" fn fmi2GetBoolean(c: Fmi2Component, vr: *const u32, nvr: u
 /// # Safety
 /// `vr` and `value` hold `nvr` elements.
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetString(c: Fmi2Component, vr: *const u32, nvr: usize, value: *mut Fmi2String) -> Fmi2Status {
+pub unsafe extern "C" fn fmi2GetString(
+    c: Fmi2Component,
+    vr: *const u32,
+    nvr: usize,
+    value: *mut Fmi2String,
+) -> Fmi2Status {
     unsafe {
         guard(c, |inst| {
             if let Err(s) = inst.check(Func::Get, "fmi2GetString") {
@@ -316,10 +398,22 @@ pub unsafe extern "C" fn fmi2GetString(c: Fmi2Component, vr: *const u32, nvr: us
 /// # Safety
 /// `vr` and `value` hold `nvr` elements.
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SetReal(c: Fmi2Component, vr: *const u32, nvr: usize, value: *const Fmi2Real) -> Fmi2Status {
+pub unsafe extern "C" fn fmi2SetReal(
+    c: Fmi2Component,
+    vr: *const u32,
+    nvr: usize,
+    value: *const Fmi2Real,
+) -> Fmi2Status {
     unsafe {
         guard(c, |inst| match (slice(vr, nvr), slice(value, nvr)) {
-            (Some(v), Some(x)) => inst.set_values(BaseType::Real, v, x, "fmi2SetReal", |x| x, |s, r, x| s.set_real(r, x)),
+            (Some(v), Some(x)) => inst.set_values(
+                BaseType::Real,
+                v,
+                x,
+                "fmi2SetReal",
+                |x| x,
+                |s, r, x| s.set_real(r, x),
+            ),
             _ => null_arrays(inst, "fmi2SetReal"),
         })
     }
@@ -328,10 +422,22 @@ pub unsafe extern "C" fn fmi2SetReal(c: Fmi2Component, vr: *const u32, nvr: usiz
 /// # Safety
 /// `vr` and `value` hold `nvr` elements.
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SetInteger(c: Fmi2Component, vr: *const u32, nvr: usize, value: *const Fmi2Integer) -> Fmi2Status {
+pub unsafe extern "C" fn fmi2SetInteger(
+    c: Fmi2Component,
+    vr: *const u32,
+    nvr: usize,
+    value: *const Fmi2Integer,
+) -> Fmi2Status {
     unsafe {
         guard(c, |inst| match (slice(vr, nvr), slice(value, nvr)) {
-            (Some(v), Some(x)) => inst.set_values(BaseType::Integer, v, x, "fmi2SetInteger", f64::from, |s, r, x| s.set_integer(r, x)),
+            (Some(v), Some(x)) => inst.set_values(
+                BaseType::Integer,
+                v,
+                x,
+                "fmi2SetInteger",
+                f64::from,
+                |s, r, x| s.set_integer(r, x),
+            ),
             _ => null_arrays(inst, "fmi2SetInteger"),
         })
     }
@@ -340,10 +446,22 @@ pub unsafe extern "C" fn fmi2SetInteger(c: Fmi2Component, vr: *const u32, nvr: u
 /// # Safety
 /// `vr` and `value` hold `nvr` elements.
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SetBoolean(c: Fmi2Component, vr: *const u32, nvr: usize, value: *const Fmi2Boolean) -> Fmi2Status {
+pub unsafe extern "C" fn fmi2SetBoolean(
+    c: Fmi2Component,
+    vr: *const u32,
+    nvr: usize,
+    value: *const Fmi2Boolean,
+) -> Fmi2Status {
     unsafe {
         guard(c, |inst| match (slice(vr, nvr), slice(value, nvr)) {
-            (Some(v), Some(x)) => inst.set_values(BaseType::Boolean, v, x, "fmi2SetBoolean", |_| 0.0, |s, r, x| s.set_boolean(r, x != 0)),
+            (Some(v), Some(x)) => inst.set_values(
+                BaseType::Boolean,
+                v,
+                x,
+                "fmi2SetBoolean",
+                |_| 0.0,
+                |s, r, x| s.set_boolean(r, x != 0),
+            ),
             _ => null_arrays(inst, "fmi2SetBoolean"),
         })
     }
@@ -352,7 +470,12 @@ pub unsafe extern "C" fn fmi2SetBoolean(c: Fmi2Component, vr: *const u32, nvr: u
 /// # Safety
 /// `vr` and `value` hold `nvr` elements.
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SetString(c: Fmi2Component, vr: *const u32, nvr: usize, value: *const Fmi2String) -> Fmi2Status {
+pub unsafe extern "C" fn fmi2SetString(
+    c: Fmi2Component,
+    vr: *const u32,
+    nvr: usize,
+    value: *const Fmi2String,
+) -> Fmi2Status {
     unsafe {
         guard(c, |inst| {
             if let Err(s) = inst.check(Func::Set, "fmi2SetString") {
@@ -387,7 +510,10 @@ pub unsafe extern "C" fn fmi2GetFMUstate(c: Fmi2Component, state: *mut Fmi2FmuSt
             let snap = inst.take_snapshot();
             if !existing.is_null() {
                 if !inst.owns(existing) {
-                    inst.log(Status::Error, "fmi2GetFMUstate: *FMUstate is not a live snapshot of this instance");
+                    inst.log(
+                        Status::Error,
+                        "fmi2GetFMUstate: *FMUstate is not a live snapshot of this instance",
+                    );
                     return Status::Error;
                 }
                 // SAFETY: tracked snapshots are live boxes owned by this instance.
@@ -405,7 +531,10 @@ pub unsafe extern "C" fn fmi2GetFMUstate(c: Fmi2Component, state: *mut Fmi2FmuSt
 fn check_snapshot(inst: &mut Inst, s: Fmi2FmuState, fname: &str) -> Result<*mut Snap, Status> {
     let p = s as *mut Snap;
     if p.is_null() || !inst.owns(p) {
-        inst.log(Status::Error, &format!("{fname}: FMUstate is NULL or not a live snapshot of this instance"));
+        inst.log(
+            Status::Error,
+            &format!("{fname}: FMUstate is NULL or not a live snapshot of this instance"),
+        );
         return Err(Status::Error);
     }
     Ok(p)
@@ -436,7 +565,10 @@ pub unsafe extern "C" fn fmi2SetFMUstate(c: Fmi2Component, state: Fmi2FmuState) 
 /// # Safety
 /// `state` points to NULL or to a snapshot of this instance.
 #[no_mangle]
-pub unsafe extern "C" fn fmi2FreeFMUstate(c: Fmi2Component, state: *mut Fmi2FmuState) -> Fmi2Status {
+pub unsafe extern "C" fn fmi2FreeFMUstate(
+    c: Fmi2Component,
+    state: *mut Fmi2FmuState,
+) -> Fmi2Status {
     unsafe {
         guard(c, |inst| {
             if let Err(s) = inst.check(Func::FmuStateOther, "fmi2FreeFMUstate") {
@@ -447,7 +579,10 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(c: Fmi2Component, state: *mut Fmi2FmuS
             }
             let p = *state as *mut Snap;
             if !inst.untrack(p) {
-                inst.log(Status::Error, "fmi2FreeFMUstate: not a live snapshot of this instance");
+                inst.log(
+                    Status::Error,
+                    "fmi2FreeFMUstate: not a live snapshot of this instance",
+                );
                 return Status::Error;
             }
             // SAFETY: it was tracked, so it is a live box of ours.
@@ -461,7 +596,11 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(c: Fmi2Component, state: *mut Fmi2FmuS
 /// # Safety
 /// `state` is a snapshot of this instance and `size` is writable.
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: Fmi2Component, state: Fmi2FmuState, size: *mut usize) -> Fmi2Status {
+pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+    c: Fmi2Component,
+    state: Fmi2FmuState,
+    size: *mut usize,
+) -> Fmi2Status {
     unsafe {
         guard(c, |inst| {
             if let Err(s) = inst.check(Func::FmuStateOther, "fmi2SerializedFMUstateSize") {
@@ -484,7 +623,12 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: Fmi2Component, state: Fmi
 /// # Safety
 /// `bytes` holds `size` writable bytes.
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SerializeFMUstate(c: Fmi2Component, state: Fmi2FmuState, bytes: *mut Fmi2Byte, size: usize) -> Fmi2Status {
+pub unsafe extern "C" fn fmi2SerializeFMUstate(
+    c: Fmi2Component,
+    state: Fmi2FmuState,
+    bytes: *mut Fmi2Byte,
+    size: usize,
+) -> Fmi2Status {
     unsafe {
         guard(c, |inst| {
             if let Err(s) = inst.check(Func::FmuStateOther, "fmi2SerializeFMUstate") {
@@ -496,7 +640,13 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(c: Fmi2Component, state: Fmi2FmuS
             };
             let data = serialize(&*p);
             if data.len() != size || bytes.is_null() {
-                inst.log(Status::Error, &format!("fmi2SerializeFMUstate: buffer of {size} bytes given, {} needed", data.len()));
+                inst.log(
+                    Status::Error,
+                    &format!(
+                        "fmi2SerializeFMUstate: buffer of {size} bytes given, {} needed",
+                        data.len()
+                    ),
+                );
                 return Status::Error;
             }
             ptr::copy_nonoverlapping(data.as_ptr(), bytes as *mut u8, size);
@@ -508,7 +658,12 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(c: Fmi2Component, state: Fmi2FmuS
 /// # Safety
 /// `bytes` holds `size` readable bytes; `state` points to NULL or to a snapshot of this instance.
 #[no_mangle]
-pub unsafe extern "C" fn fmi2DeSerializeFMUstate(c: Fmi2Component, bytes: *const Fmi2Byte, size: usize, state: *mut Fmi2FmuState) -> Fmi2Status {
+pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+    c: Fmi2Component,
+    bytes: *const Fmi2Byte,
+    size: usize,
+    state: *mut Fmi2FmuState,
+) -> Fmi2Status {
     unsafe {
         guard(c, |inst| {
             if let Err(s) = inst.check(Func::FmuStateOther, "fmi2DeSerializeFMUstate") {
@@ -553,10 +708,16 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
 ) -> Fmi2Status {
     unsafe {
         guard(c, |inst| {
-            if let Err(s) = inst.check(Func::GetDirectionalDerivative, "fmi2GetDirectionalDerivative") {
+            if let Err(s) = inst.check(
+                Func::GetDirectionalDerivative,
+                "fmi2GetDirectionalDerivative",
+            ) {
                 return s;
             }
-            inst.log(Status::Error, "fmi2GetDirectionalDerivative: not provided (providesDirectionalDerivative=false)");
+            inst.log(
+                Status::Error,
+                "fmi2GetDirectionalDerivative: not provided (providesDirectionalDerivative=false)",
+            );
             Status::Error
         })
     }
@@ -565,10 +726,17 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
 /// # Safety
 /// `c` is a live instance.
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SetRealInputDerivatives(c: Fmi2Component, _vr: *const u32, _nvr: usize, _order: *const Fmi2Integer, _value: *const Fmi2Real) -> Fmi2Status {
+pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
+    c: Fmi2Component,
+    _vr: *const u32,
+    _nvr: usize,
+    _order: *const Fmi2Integer,
+    _value: *const Fmi2Real,
+) -> Fmi2Status {
     unsafe {
         guard(c, |inst| {
-            if let Err(s) = inst.check(Func::SetRealInputDerivatives, "fmi2SetRealInputDerivatives") {
+            if let Err(s) = inst.check(Func::SetRealInputDerivatives, "fmi2SetRealInputDerivatives")
+            {
                 return s;
             }
             inst.log(Status::Error, "fmi2SetRealInputDerivatives: inputs are not interpolated (canInterpolateInputs=false)");
@@ -580,13 +748,25 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(c: Fmi2Component, _vr: *con
 /// # Safety
 /// `c` is a live instance.
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(c: Fmi2Component, _vr: *const u32, _nvr: usize, _order: *const Fmi2Integer, _value: *mut Fmi2Real) -> Fmi2Status {
+pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
+    c: Fmi2Component,
+    _vr: *const u32,
+    _nvr: usize,
+    _order: *const Fmi2Integer,
+    _value: *mut Fmi2Real,
+) -> Fmi2Status {
     unsafe {
         guard(c, |inst| {
-            if let Err(s) = inst.check(Func::GetRealOutputDerivatives, "fmi2GetRealOutputDerivatives") {
+            if let Err(s) = inst.check(
+                Func::GetRealOutputDerivatives,
+                "fmi2GetRealOutputDerivatives",
+            ) {
                 return s;
             }
-            inst.log(Status::Error, "fmi2GetRealOutputDerivatives: maxOutputDerivativeOrder is 0");
+            inst.log(
+                Status::Error,
+                "fmi2GetRealOutputDerivatives: maxOutputDerivativeOrder is 0",
+            );
             Status::Error
         })
     }
@@ -595,7 +775,12 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(c: Fmi2Component, _vr: *co
 /// # Safety
 /// `c` is a live instance.
 #[no_mangle]
-pub unsafe extern "C" fn fmi2DoStep(c: Fmi2Component, tc: Fmi2Real, h: Fmi2Real, _no_set_prior: Fmi2Boolean) -> Fmi2Status {
+pub unsafe extern "C" fn fmi2DoStep(
+    c: Fmi2Component,
+    tc: Fmi2Real,
+    h: Fmi2Real,
+    _no_set_prior: Fmi2Boolean,
+) -> Fmi2Status {
     unsafe { guard(c, |inst| inst.do_step(tc, h)) }
 }
 
@@ -608,7 +793,10 @@ pub unsafe extern "C" fn fmi2CancelStep(c: Fmi2Component) -> Fmi2Status {
             if let Err(s) = inst.check(Func::CancelStep, "fmi2CancelStep") {
                 return s;
             }
-            inst.log(Status::Error, "fmi2CancelStep: steps are never asynchronous");
+            inst.log(
+                Status::Error,
+                "fmi2CancelStep: steps are never asynchronous",
+            );
             Status::Error
         })
     }
@@ -616,7 +804,11 @@ pub unsafe extern "C" fn fmi2CancelStep(c: Fmi2Component) -> Fmi2Status {
 
 /// Status queries: `answer` writes the value, or returns None when the kind cannot be
 /// answered by this getter (fmi2Discard, as the standard says).
-unsafe fn status_query(c: Fmi2Component, fname: &str, answer: impl FnOnce(&Inst) -> Option<()>) -> Fmi2Status {
+unsafe fn status_query(
+    c: Fmi2Component,
+    fname: &str,
+    answer: impl FnOnce(&Inst) -> Option<()>,
+) -> Fmi2Status {
     unsafe {
         guard(c, |inst| {
             if let Err(s) = inst.check(Func::GetStatus, fname) {
@@ -625,7 +817,10 @@ unsafe fn status_query(c: Fmi2Component, fname: &str, answer: impl FnOnce(&Inst)
             match answer(inst) {
                 Some(()) => Status::Ok,
                 None => {
-                    inst.log(Status::Discard, &format!("{fname}: this status kind is not available"));
+                    inst.log(
+                        Status::Discard,
+                        &format!("{fname}: this status kind is not available"),
+                    );
                     Status::Discard
                 }
             }
@@ -636,14 +831,22 @@ unsafe fn status_query(c: Fmi2Component, fname: &str, answer: impl FnOnce(&Inst)
 /// # Safety
 /// `value` is writable.
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetStatus(c: Fmi2Component, _kind: i32, _value: *mut Fmi2Status) -> Fmi2Status {
+pub unsafe extern "C" fn fmi2GetStatus(
+    c: Fmi2Component,
+    _kind: i32,
+    _value: *mut Fmi2Status,
+) -> Fmi2Status {
     unsafe { status_query(c, "fmi2GetStatus", |_| None) }
 }
 
 /// # Safety
 /// `value` is writable.
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetRealStatus(c: Fmi2Component, kind: i32, value: *mut Fmi2Real) -> Fmi2Status {
+pub unsafe extern "C" fn fmi2GetRealStatus(
+    c: Fmi2Component,
+    kind: i32,
+    value: *mut Fmi2Real,
+) -> Fmi2Status {
     unsafe {
         status_query(c, "fmi2GetRealStatus", |inst| {
             if kind != FMI2_LAST_SUCCESSFUL_TIME || value.is_null() {
@@ -658,20 +861,32 @@ pub unsafe extern "C" fn fmi2GetRealStatus(c: Fmi2Component, kind: i32, value: *
 /// # Safety
 /// `value` is writable.
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetIntegerStatus(c: Fmi2Component, _kind: i32, _value: *mut Fmi2Integer) -> Fmi2Status {
+pub unsafe extern "C" fn fmi2GetIntegerStatus(
+    c: Fmi2Component,
+    _kind: i32,
+    _value: *mut Fmi2Integer,
+) -> Fmi2Status {
     unsafe { status_query(c, "fmi2GetIntegerStatus", |_| None) }
 }
 
 /// # Safety
 /// `value` is writable.
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetBooleanStatus(c: Fmi2Component, kind: i32, value: *mut Fmi2Boolean) -> Fmi2Status {
+pub unsafe extern "C" fn fmi2GetBooleanStatus(
+    c: Fmi2Component,
+    kind: i32,
+    value: *mut Fmi2Boolean,
+) -> Fmi2Status {
     unsafe {
         status_query(c, "fmi2GetBooleanStatus", |inst| {
             if kind != FMI2_TERMINATED || value.is_null() {
                 return None;
             }
-            *value = if inst.terminated { FMI2_TRUE } else { FMI2_FALSE };
+            *value = if inst.terminated {
+                FMI2_TRUE
+            } else {
+                FMI2_FALSE
+            };
             Some(())
         })
     }
@@ -680,6 +895,10 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(c: Fmi2Component, kind: i32, value
 /// # Safety
 /// `value` is writable.
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetStringStatus(c: Fmi2Component, _kind: i32, _value: *mut Fmi2String) -> Fmi2Status {
+pub unsafe extern "C" fn fmi2GetStringStatus(
+    c: Fmi2Component,
+    _kind: i32,
+    _value: *mut Fmi2String,
+) -> Fmi2Status {
     unsafe { status_query(c, "fmi2GetStringStatus", |_| None) }
 }

@@ -31,10 +31,16 @@ pub struct Snapshot<S: Slave> {
     pub slave: S,
 }
 
+/// A Rust closure receiving (status, category, message).
+pub type RustLogger = Box<dyn FnMut(Status, &str, &str)>;
+
 /// Receives log messages; the C logger in production, a closure in tests.
 pub enum LogSink {
-    C { logger: Logger, env: Fmi2ComponentEnvironment },
-    Rust(Box<dyn FnMut(Status, &str, &str)>),
+    C {
+        logger: Logger,
+        env: Fmi2ComponentEnvironment,
+    },
+    Rust(RustLogger),
 }
 
 pub struct Instance<S: Slave> {
@@ -71,26 +77,41 @@ impl<S: Slave> Instance<S> {
             enabled: Vec::new(),
             state: State::Instantiated,
             slave: S::new(),
-            experiment: Experiment { start_time: 0.0, stop_time: None, done: false },
+            experiment: Experiment {
+                start_time: 0.0,
+                stop_time: None,
+                done: false,
+            },
             last_successful_time: 0.0,
             terminated: false,
             snapshots: HashSet::new(),
             string_cache: Vec::new(),
             resource_path: None,
         };
-        inst.enabled = S::LOG_CATEGORIES.iter().map(|c| logging_on || Self::on_by_default(c)).collect();
+        inst.enabled = S::LOG_CATEGORIES
+            .iter()
+            .map(|c| logging_on || Self::on_by_default(c))
+            .collect();
         inst
     }
 
     fn on_by_default(category: &str) -> bool {
-        matches!(category, "logStatusWarning" | "logStatusDiscard" | "logStatusError" | "logStatusFatal")
+        matches!(
+            category,
+            "logStatusWarning" | "logStatusDiscard" | "logStatusError" | "logStatusFatal"
+        )
     }
 
     fn category_enabled(&self, category: &str) -> bool {
         if matches!(category, "logStatusError" | "logStatusFatal") {
             return true;
         }
-        let on = |name: &str| S::LOG_CATEGORIES.iter().position(|c| *c == name).is_some_and(|k| self.enabled[k]);
+        let on = |name: &str| {
+            S::LOG_CATEGORIES
+                .iter()
+                .position(|c| *c == name)
+                .is_some_and(|k| self.enabled[k])
+        };
         on(category) || on("logAll")
     }
 
@@ -108,7 +129,16 @@ impl<S: Slave> Instance<S> {
                 let cat = CString::new(category).unwrap_or_default();
                 // SAFETY: the logger was supplied by the importer and stays valid while the
                 // instance lives; every pointer passed is a live NUL-terminated string.
-                unsafe { logger(*env, self.name.as_ptr(), status as i32, cat.as_ptr(), c"%s".as_ptr(), text.as_ptr()) };
+                unsafe {
+                    logger(
+                        *env,
+                        self.name.as_ptr(),
+                        status as i32,
+                        cat.as_ptr(),
+                        c"%s".as_ptr(),
+                        text.as_ptr(),
+                    )
+                };
             }
             LogSink::Rust(f) => f(status, category, &text),
         }
@@ -134,7 +164,10 @@ impl<S: Slave> Instance<S> {
         if is_legal(func, self.state) {
             Ok(())
         } else {
-            let msg = format!("{fname}: illegal call sequence (not allowed in state {:?})", self.state);
+            let msg = format!(
+                "{fname}: illegal call sequence (not allowed in state {:?})",
+                self.state
+            );
             Err(self.error(&msg))
         }
     }
@@ -151,7 +184,10 @@ impl<S: Slave> Instance<S> {
             match S::LOG_CATEGORIES.iter().position(|k| k == c) {
                 Some(k) => self.enabled[k] = on,
                 None => {
-                    let msg = format!("fmi2SetDebugLogging: unknown log category \"{c}\" (declared: {})", S::LOG_CATEGORIES.join(", "));
+                    let msg = format!(
+                        "fmi2SetDebugLogging: unknown log category \"{c}\" (declared: {})",
+                        S::LOG_CATEGORIES.join(", ")
+                    );
                     return self.error(&msg);
                 }
             }
@@ -164,14 +200,20 @@ impl<S: Slave> Instance<S> {
             return s;
         }
         if !start.is_finite() {
-            return self.error(&format!("fmi2SetupExperiment: startTime = {start} is not finite"));
+            return self.error(&format!(
+                "fmi2SetupExperiment: startTime = {start} is not finite"
+            ));
         }
         if let Some(t) = stop {
             if !t.is_finite() || t < start {
                 return self.error(&format!("fmi2SetupExperiment: stopTime = {t} must be finite and not before startTime = {start}"));
             }
         }
-        self.experiment = Experiment { start_time: start, stop_time: stop, done: true };
+        self.experiment = Experiment {
+            start_time: start,
+            stop_time: stop,
+            done: true,
+        };
         self.slave.setup_experiment(start, stop);
         Status::Ok
     }
@@ -182,7 +224,11 @@ impl<S: Slave> Instance<S> {
         }
         if !self.experiment.done {
             self.log(Status::Ok, "fmi2EnterInitializationMode: fmi2SetupExperiment was not called; starting at t = 0 without a stop time");
-            self.experiment = Experiment { start_time: 0.0, stop_time: None, done: true };
+            self.experiment = Experiment {
+                start_time: 0.0,
+                stop_time: None,
+                done: true,
+            };
             self.slave.setup_experiment(0.0, None);
         }
         self.state = State::InitializationMode;
@@ -198,7 +244,10 @@ impl<S: Slave> Instance<S> {
         }
         self.state = State::StepComplete;
         self.last_successful_time = self.slave.time();
-        self.log(Status::Ok, &format!("initialised at t = {}", self.slave.time()));
+        self.log(
+            Status::Ok,
+            &format!("initialised at t = {}", self.slave.time()),
+        );
         Status::Ok
     }
 
@@ -207,7 +256,10 @@ impl<S: Slave> Instance<S> {
             return s;
         }
         let stats = self.slave.statistics();
-        self.log(Status::Ok, &format!("terminated at t = {}; {stats}", self.slave.time()));
+        self.log(
+            Status::Ok,
+            &format!("terminated at t = {}; {stats}", self.slave.time()),
+        );
         self.state = State::Terminated;
         Status::Ok
     }
@@ -218,7 +270,11 @@ impl<S: Slave> Instance<S> {
         }
         self.slave = S::new();
         self.state = State::Instantiated;
-        self.experiment = Experiment { start_time: 0.0, stop_time: None, done: false };
+        self.experiment = Experiment {
+            start_time: 0.0,
+            stop_time: None,
+            done: false,
+        };
         self.last_successful_time = 0.0;
         self.terminated = false;
         self.string_cache.clear();
@@ -229,7 +285,9 @@ impl<S: Slave> Instance<S> {
     fn lookup(&mut self, base: BaseType, vr: u32, fname: &str) -> Result<&'static VarInfo, Status> {
         match S::info(base, vr) {
             Some(v) => Ok(v),
-            None => Err(self.error(&format!("{fname}: unknown value reference {vr} for type {base:?}"))),
+            None => Err(self.error(&format!(
+                "{fname}: unknown value reference {vr} for type {base:?}"
+            ))),
         }
     }
 
@@ -238,14 +296,23 @@ impl<S: Slave> Instance<S> {
         self.check(Func::Get, fname)?;
         if self.state == State::InitializationMode {
             if let Err(msg) = self.slave.compute_initial_values() {
-                return Err(self.error(&format!("{fname}: initial values cannot be computed: {msg}")));
+                return Err(self.error(&format!(
+                    "{fname}: initial values cannot be computed: {msg}"
+                )));
             }
         }
         Ok(())
     }
 
     /// Reads variables of one base type through `read`.
-    pub fn get_values<T>(&mut self, base: BaseType, vrs: &[u32], out: &mut [T], fname: &str, read: impl Fn(&S, u32) -> Option<T>) -> Status {
+    pub fn get_values<T>(
+        &mut self,
+        base: BaseType,
+        vrs: &[u32],
+        out: &mut [T],
+        fname: &str,
+        read: impl Fn(&S, u32) -> Option<T>,
+    ) -> Status {
         if let Err(s) = self.begin_get(fname) {
             return s;
         }
@@ -255,7 +322,9 @@ impl<S: Slave> Instance<S> {
             }
             match read(&self.slave, vr) {
                 Some(v) => out[k] = v,
-                None => return self.error(&format!("{fname}: value reference {vr} cannot be read")),
+                None => {
+                    return self.error(&format!("{fname}: value reference {vr} cannot be read"))
+                }
             }
         }
         Status::Ok
@@ -292,11 +361,19 @@ impl<S: Slave> Instance<S> {
             };
             if !self.settable_now(info) {
                 let why = match info.causality {
-                    Causality::Output | Causality::CalculatedParameter | Causality::Local => "it is computed by the model".to_string(),
+                    Causality::Output | Causality::CalculatedParameter | Causality::Local => {
+                        "it is computed by the model".to_string()
+                    }
                     Causality::Independent => "it is the independent variable".to_string(),
-                    _ => format!("a {:?} {:?} variable cannot be set in state {:?}", info.variability, info.causality, self.state),
+                    _ => format!(
+                        "a {:?} {:?} variable cannot be set in state {:?}",
+                        info.variability, info.causality, self.state
+                    ),
                 };
-                return self.error(&format!("{fname}: variable \"{}\" (vr {vr}) cannot be set: {why}", info.name));
+                return self.error(&format!(
+                    "{fname}: variable \"{}\" (vr {vr}) cannot be set: {why}",
+                    info.name
+                ));
             }
             let value = values[k];
             let x = as_f64(value);
@@ -310,7 +387,10 @@ impl<S: Slave> Instance<S> {
                 continue;
             }
             if !write(&mut self.slave, vr, value) {
-                return self.error(&format!("{fname}: variable \"{}\" (vr {vr}) is not settable", info.name));
+                return self.error(&format!(
+                    "{fname}: variable \"{}\" (vr {vr}) is not settable",
+                    info.name
+                ));
             }
         }
         status
@@ -320,17 +400,21 @@ impl<S: Slave> Instance<S> {
         if let Err(s) = self.check(Func::DoStep, "fmi2DoStep") {
             return s;
         }
-        if !(h > 0.0) || !h.is_finite() || !tc.is_finite() {
+        if h.is_nan() || h <= 0.0 || !h.is_finite() || !tc.is_finite() {
             return self.error(&format!("fmi2DoStep: communicationStepSize = {h} must be positive and finite (currentCommunicationPoint = {tc})"));
         }
         let t = self.slave.time();
         if (tc - t).abs() > TIME_TOLERANCE * t.abs().max(1.0) {
-            return self.error(&format!("fmi2DoStep: currentCommunicationPoint = {tc} does not match the FMU's time {t}"));
+            return self.error(&format!(
+                "fmi2DoStep: currentCommunicationPoint = {tc} does not match the FMU's time {t}"
+            ));
         }
         let target = tc + h;
         if let Some(stop) = self.experiment.stop_time {
             if target > stop + TIME_TOLERANCE * stop.abs().max(1.0) {
-                return self.error(&format!("fmi2DoStep: the step to {target} would pass the stop time {stop}"));
+                return self.error(&format!(
+                    "fmi2DoStep: the step to {target} would pass the stop time {stop}"
+                ));
             }
         }
         match self.slave.do_step(target) {
@@ -342,7 +426,10 @@ impl<S: Slave> Instance<S> {
                 self.last_successful_time = t_reached;
                 self.terminated = true;
                 self.state = State::StepFailed;
-                self.log(Status::Discard, &format!("fmi2DoStep: {message}; the model stands at t = {t_reached}"));
+                self.log(
+                    Status::Discard,
+                    &format!("fmi2DoStep: {message}; the model stands at t = {t_reached}"),
+                );
                 Status::Discard
             }
         }
@@ -381,7 +468,10 @@ impl<S: Slave> Instance<S> {
 
     /// The live snapshots (freed together with the instance).
     pub fn live_snapshots(&mut self) -> Vec<*mut Snapshot<S>> {
-        self.snapshots.drain().map(|a| a as *mut Snapshot<S>).collect()
+        self.snapshots
+            .drain()
+            .map(|a| a as *mut Snapshot<S>)
+            .collect()
     }
 }
 
@@ -403,7 +493,8 @@ pub fn serialize<S: Slave>(s: &Snapshot<S>) -> Vec<u8> {
 pub fn deserialize<S: Slave>(bytes: &[u8]) -> Result<Snapshot<S>, SnapshotError> {
     let mut r = Reader::new(bytes);
     read_header(&mut r, S::GUID)?;
-    let state = State::from_u8(r.u8()?).ok_or_else(|| SnapshotError::Invalid("unknown instance state".into()))?;
+    let state = State::from_u8(r.u8()?)
+        .ok_or_else(|| SnapshotError::Invalid("unknown instance state".into()))?;
     let done = r.bool()?;
     let start_time = r.f64()?;
     let has_stop = r.bool()?;
@@ -416,7 +507,11 @@ pub fn deserialize<S: Slave>(bytes: &[u8]) -> Result<Snapshot<S>, SnapshotError>
     }
     Ok(Snapshot {
         state,
-        experiment: Experiment { start_time, stop_time: has_stop.then_some(stop), done },
+        experiment: Experiment {
+            start_time,
+            stop_time: has_stop.then_some(stop),
+            done,
+        },
         last_successful_time,
         terminated,
         slave,

@@ -10,7 +10,10 @@ use super::vars::VarInfo;
 pub enum StepOutcome {
     Completed,
     /// The step could not be completed; the model stands at `t_reached`.
-    Failed { t_reached: f64, message: String },
+    Failed {
+        t_reached: f64,
+        message: String,
+    },
 }
 
 pub trait Slave: Clone + Send + Sized {

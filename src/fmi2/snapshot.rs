@@ -21,11 +21,20 @@ impl fmt::Display for SnapshotError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             SnapshotError::Truncated => write!(f, "the serialized FMU state is truncated"),
-            SnapshotError::BadMagic => write!(f, "the bytes are not a serialized state of this FMU"),
-            SnapshotError::Version(v) => write!(f, "serialized state format version {v} is not supported (expected {FORMAT_VERSION})"),
-            SnapshotError::Guid(g) => write!(f, "the serialized state belongs to another FMU (GUID {g})"),
+            SnapshotError::BadMagic => {
+                write!(f, "the bytes are not a serialized state of this FMU")
+            }
+            SnapshotError::Version(v) => write!(
+                f,
+                "serialized state format version {v} is not supported (expected {FORMAT_VERSION})"
+            ),
+            SnapshotError::Guid(g) => {
+                write!(f, "the serialized state belongs to another FMU (GUID {g})")
+            }
             SnapshotError::Invalid(m) => write!(f, "invalid serialized state: {m}"),
-            SnapshotError::TrailingBytes(n) => write!(f, "{n} unexpected bytes after the serialized state"),
+            SnapshotError::TrailingBytes(n) => {
+                write!(f, "{n} unexpected bytes after the serialized state")
+            }
         }
     }
 }
@@ -73,7 +82,10 @@ impl<'a> Reader<'a> {
     }
     fn take(&mut self, n: usize) -> Result<&'a [u8], SnapshotError> {
         let end = self.pos.checked_add(n).ok_or(SnapshotError::Truncated)?;
-        let s = self.data.get(self.pos..end).ok_or(SnapshotError::Truncated)?;
+        let s = self
+            .data
+            .get(self.pos..end)
+            .ok_or(SnapshotError::Truncated)?;
         self.pos = end;
         Ok(s)
     }
@@ -81,10 +93,14 @@ impl<'a> Reader<'a> {
         Ok(self.take(1)?[0])
     }
     pub fn u32(&mut self) -> Result<u32, SnapshotError> {
-        Ok(u32::from_le_bytes(self.take(4)?.try_into().expect("4 bytes")))
+        Ok(u32::from_le_bytes(
+            self.take(4)?.try_into().expect("4 bytes"),
+        ))
     }
     pub fn u64(&mut self) -> Result<u64, SnapshotError> {
-        Ok(u64::from_le_bytes(self.take(8)?.try_into().expect("8 bytes")))
+        Ok(u64::from_le_bytes(
+            self.take(8)?.try_into().expect("8 bytes"),
+        ))
     }
     pub fn f64(&mut self) -> Result<f64, SnapshotError> {
         Ok(f64::from_bits(self.u64()?))
@@ -154,14 +170,23 @@ mod tests {
         assert_eq!(r.u64().unwrap(), 7);
         assert!(r.bool().unwrap());
         assert_eq!(r.remaining(), 0);
-        assert_eq!(read_header(&mut Reader::new(&bytes), "{xyz}"), Err(SnapshotError::Guid("{abc}".into())));
-        assert_eq!(read_header(&mut Reader::new(&bytes[..5]), "{abc}"), Err(SnapshotError::BadMagic));
+        assert_eq!(
+            read_header(&mut Reader::new(&bytes), "{xyz}"),
+            Err(SnapshotError::Guid("{abc}".into()))
+        );
+        assert_eq!(
+            read_header(&mut Reader::new(&bytes[..5]), "{abc}"),
+            Err(SnapshotError::BadMagic)
+        );
         let mut r = Reader::new(&bytes[..bytes.len() - 3]);
         read_header(&mut r, "{abc}").unwrap();
         r.f64().unwrap();
         assert_eq!(r.u64(), Err(SnapshotError::Truncated));
         let mut bad = bytes.clone();
         bad[8] = 9;
-        assert_eq!(read_header(&mut Reader::new(&bad), "{abc}"), Err(SnapshotError::Version(9)));
+        assert_eq!(
+            read_header(&mut Reader::new(&bad), "{abc}"),
+            Err(SnapshotError::Version(9))
+        );
     }
 }

@@ -150,7 +150,12 @@ mod tests {
         let mut cells = 0;
         for (f, row) in TABLE {
             for (k, ch) in row.chars().enumerate() {
-                assert_eq!(is_legal(f, State::ALL[k]), ch == 'x', "{f:?} in {:?}", State::ALL[k]);
+                assert_eq!(
+                    is_legal(f, State::ALL[k]),
+                    ch == 'x',
+                    "{f:?} in {:?}",
+                    State::ALL[k]
+                );
                 cells += 1;
             }
         }

@@ -40,7 +40,14 @@ pub const FMI2_LAST_SUCCESSFUL_TIME: i32 = 2;
 pub const FMI2_TERMINATED: i32 = 3;
 
 /// The importer's logger; C-variadic, always called here with the format "%s".
-pub type Logger = unsafe extern "C" fn(Fmi2ComponentEnvironment, Fmi2String, Fmi2Status, Fmi2String, Fmi2String, ...);
+pub type Logger = unsafe extern "C" fn(
+    Fmi2ComponentEnvironment,
+    Fmi2String,
+    Fmi2Status,
+    Fmi2String,
+    Fmi2String,
+    ...
+);
 pub type AllocateMemory = unsafe extern "C" fn(usize, usize) -> *mut c_void;
 pub type FreeMemory = unsafe extern "C" fn(*mut c_void);
 pub type StepFinished = unsafe extern "C" fn(Fmi2ComponentEnvironment, Fmi2Status);

@@ -60,16 +60,20 @@ impl VarInfo {
     /// Condition (1) of the FMI 2.0 CS state table, plus inputs (importers set them in
     /// *instantiated*; the checklist asks to accept that).
     pub fn settable_in_instantiated(&self) -> bool {
-        self.variability != Variability::Constant && matches!(self.initial, Initial::Exact | Initial::Approx) || self.causality == Causality::Input
+        self.variability != Variability::Constant
+            && matches!(self.initial, Initial::Exact | Initial::Approx)
+            || self.causality == Causality::Input
     }
 
     /// Condition (3): initialization mode.
     pub fn settable_in_initialization(&self) -> bool {
-        self.variability != Variability::Constant && self.initial == Initial::Exact || self.causality == Causality::Input
+        self.variability != Variability::Constant && self.initial == Initial::Exact
+            || self.causality == Causality::Input
     }
 
     /// Condition (6): step complete.
     pub fn settable_in_step(&self) -> bool {
-        self.causality == Causality::Input || self.causality == Causality::Parameter && self.variability == Variability::Tunable
+        self.causality == Causality::Input
+            || self.causality == Causality::Parameter && self.variability == Variability::Tunable
     }
 }

@@ -22,7 +22,9 @@ impl Backbone {
         let c_hs_comp = p.c_hs_comp * p.d2;
         let c_ls_reb = p.c_ls_reb * p.d3;
         let c_hs_reb = p.c_hs_reb * p.d4;
-        let branch = |c_ls: f64, c_hs: f64, v_k: f64| [1.0 / c_hs, 1.0 / c_ls - 1.0 / c_hs, 1.0 / (c_ls * v_k)];
+        let branch = |c_ls: f64, c_hs: f64, v_k: f64| {
+            [1.0 / c_hs, 1.0 / c_ls - 1.0 / c_hs, 1.0 / (c_ls * v_k)]
+        };
         Backbone {
             comp: branch(c_ls_comp, c_hs_comp, v_knee_comp),
             reb: branch(c_ls_reb, c_hs_reb, v_knee_reb),
@@ -55,9 +57,22 @@ impl Backbone {
             return 0.0;
         }
         // g is monotone and |g(F)| >= |F|/c_hs_max, so the root lies in [0, c_max |v|] (signed).
-        let c_max = self.c_ls_comp.max(self.c_hs_comp).max(self.c_ls_reb).max(self.c_hs_reb);
-        let (mut lo, mut hi) = if v > 0.0 { (0.0, c_max * v) } else { (c_max * v, 0.0) };
-        let mut f = if v > 0.0 { self.c_ls_reb * v } else { self.c_ls_comp * v }.clamp(lo, hi);
+        let c_max = self
+            .c_ls_comp
+            .max(self.c_hs_comp)
+            .max(self.c_ls_reb)
+            .max(self.c_hs_reb);
+        let (mut lo, mut hi) = if v > 0.0 {
+            (0.0, c_max * v)
+        } else {
+            (c_max * v, 0.0)
+        };
+        let mut f = if v > 0.0 {
+            self.c_ls_reb * v
+        } else {
+            self.c_ls_comp * v
+        }
+        .clamp(lo, hi);
         for _ in 0..100 {
             let r = self.velocity(f) - v;
             if r > 0.0 {
@@ -89,12 +104,30 @@ mod tests {
     use super::*;
 
     fn front() -> Backbone {
-        let p = DamperAxleParams { c_ls_comp: 15400.0, c_hs_comp: 2440.0, c_ls_reb: 90000.0, c_hs_reb: 8400.0, d1: 1.0, d2: 1.0, d3: 1.0, d4: 1.0 };
+        let p = DamperAxleParams {
+            c_ls_comp: 15400.0,
+            c_hs_comp: 2440.0,
+            c_ls_reb: 90000.0,
+            c_hs_reb: 8400.0,
+            d1: 1.0,
+            d2: 1.0,
+            d3: 1.0,
+            d4: 1.0,
+        };
         Backbone::new(&p, 0.12, 0.10)
     }
 
     fn rear() -> Backbone {
-        let p = DamperAxleParams { c_ls_comp: 10800.0, c_hs_comp: 4700.0, c_ls_reb: 45000.0, c_hs_reb: 10400.0, d1: 1.0, d2: 1.0, d3: 1.0, d4: 1.0 };
+        let p = DamperAxleParams {
+            c_ls_comp: 10800.0,
+            c_hs_comp: 4700.0,
+            c_ls_reb: 45000.0,
+            c_hs_reb: 10400.0,
+            d1: 1.0,
+            d2: 1.0,
+            d3: 1.0,
+            d4: 1.0,
+        };
         Backbone::new(&p, 0.12, 0.10)
     }
 
@@ -107,11 +140,17 @@ mod tests {
         let rear_reb = [453.0, 732.0, 1305.0, 2059.0, 3422.0, 6050.0, 8658.0];
         let rear_comp = [124.0, 220.0, 441.0, 756.0, 1353.0, 2532.0, 3707.0];
         for (k, &vk) in v.iter().enumerate() {
-            for (bb, reb, comp) in [(front(), front_reb[k], front_comp[k]), (rear(), rear_reb[k], rear_comp[k])] {
+            for (bb, reb, comp) in [
+                (front(), front_reb[k], front_comp[k]),
+                (rear(), rear_reb[k], rear_comp[k]),
+            ] {
                 let fr = bb.force(vk) / 4.0;
                 let fc = -bb.force(-vk) / 4.0;
                 assert!((fr - reb).abs() < 1.0, "rebound at {vk}: {fr} vs {reb}");
-                assert!((fc - comp).abs() < 1.0, "compression at {vk}: {fc} vs {comp}");
+                assert!(
+                    (fc - comp).abs() < 1.0,
+                    "compression at {vk}: {fc} vs {comp}"
+                );
             }
         }
     }
@@ -128,7 +167,16 @@ mod tests {
         assert!(((bb.force(e) / e) - 90000.0).abs() / 90000.0 < 1e-4);
         assert!(((bb.force(-e) / -e) - 15400.0).abs() / 15400.0 < 1e-4);
         // Adjusters scale the slopes.
-        let p = DamperAxleParams { c_ls_comp: 15400.0, c_hs_comp: 2440.0, c_ls_reb: 90000.0, c_hs_reb: 8400.0, d1: 0.5, d2: 1.5, d3: 1.2, d4: 0.7 };
+        let p = DamperAxleParams {
+            c_ls_comp: 15400.0,
+            c_hs_comp: 2440.0,
+            c_ls_reb: 90000.0,
+            c_hs_reb: 8400.0,
+            d1: 0.5,
+            d2: 1.5,
+            d3: 1.2,
+            d4: 0.7,
+        };
         let b2 = Backbone::new(&p, 0.12, 0.10);
         assert_eq!(b2.c_ls_comp, 7700.0);
         assert_eq!(b2.c_hs_reb, 8400.0 * 0.7);

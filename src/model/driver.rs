@@ -26,7 +26,10 @@ fn pulse(p: &TorquePulse, t: f64) -> f64 {
 pub fn axle_torques(p: &DriverParams, t: f64) -> [f64; 2] {
     let drive = pulse(&p.acc, t);
     let brake = -pulse(&p.brake, t);
-    [p.split_drive * drive + p.split_brake * brake, (1.0 - p.split_drive) * drive + (1.0 - p.split_brake) * brake]
+    [
+        p.split_drive * drive + p.split_brake * brake,
+        (1.0 - p.split_drive) * drive + (1.0 - p.split_brake) * brake,
+    ]
 }
 
 #[cfg(test)]
@@ -36,8 +39,20 @@ mod tests {
     #[test]
     fn trapezoid_and_split() {
         let p = DriverParams {
-            acc: TorquePulse { torque: 2000.0, t0: 0.0, t1: 0.1, t2: 0.5, t3: 0.6 },
-            brake: TorquePulse { torque: 1000.0, t0: 1.0, t1: 1.0, t2: 1.2, t3: 1.2 },
+            acc: TorquePulse {
+                torque: 2000.0,
+                t0: 0.0,
+                t1: 0.1,
+                t2: 0.5,
+                t3: 0.6,
+            },
+            brake: TorquePulse {
+                torque: 1000.0,
+                t0: 1.0,
+                t1: 1.0,
+                t2: 1.2,
+                t3: 1.2,
+            },
             split_drive: 0.5,
             split_brake: 0.6,
         };

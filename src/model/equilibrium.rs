@@ -49,7 +49,12 @@ const UNKNOWNS: [usize; 4] = [ix::Z, ix::PHI, ix::S_F, ix::S_R];
 
 fn residual(veh: &Vehicle, y: &State) -> Result<Vector4<f64>, RhsError> {
     let ev = veh.evaluate(0.0, y)?;
-    Ok(Vector4::new(ev.qdd[ix::Z], ev.qdd[ix::PHI], ev.qdd[ix::S_F], ev.qdd[ix::S_R]))
+    Ok(Vector4::new(
+        ev.qdd[ix::Z],
+        ev.qdd[ix::PHI],
+        ev.qdd[ix::S_F],
+        ev.qdd[ix::S_R],
+    ))
 }
 
 /// Static equilibrium with velocities zero except the forward speed and the rolling wheels.
@@ -67,10 +72,15 @@ pub fn static_equilibrium(veh: &Vehicle) -> Result<State, EquilibriumError> {
             yp[k] += e;
             let mut ym = y;
             ym[k] -= e;
-            let d = (residual(veh, &yp).map_err(EquilibriumError::Rhs)? - residual(veh, &ym).map_err(EquilibriumError::Rhs)?) / (2.0 * e);
+            let d = (residual(veh, &yp).map_err(EquilibriumError::Rhs)?
+                - residual(veh, &ym).map_err(EquilibriumError::Rhs)?)
+                / (2.0 * e);
             jac.set_column(c, &d);
         }
-        let dx = jac.lu().solve(&(-r)).ok_or(EquilibriumError::NoConvergence(r.amax()))?;
+        let dx = jac
+            .lu()
+            .solve(&(-r))
+            .ok_or(EquilibriumError::NoConvergence(r.amax()))?;
         for (c, &k) in UNKNOWNS.iter().enumerate() {
             y[k] += dx[c];
         }

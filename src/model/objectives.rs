@@ -61,7 +61,9 @@ mod tests {
 
     #[test]
     fn welford_matches_two_pass_population_std() {
-        let xs: Vec<f64> = (0..1601).map(|k| (k as f64 * 0.37).sin() * 10.0 + 3.0).collect();
+        let xs: Vec<f64> = (0..1601)
+            .map(|k| (k as f64 * 0.37).sin() * 10.0 + 3.0)
+            .collect();
         let mut w = Welford::default();
         xs.iter().for_each(|&x| w.push(x));
         let mean = xs.iter().sum::<f64>() / xs.len() as f64;

@@ -190,7 +190,10 @@ fn check(ok: bool, names: &[&'static str], reason: impl Into<String>) -> Result<
     if ok {
         Ok(())
     } else {
-        Err(ParamError { names: names.to_vec(), reason: reason.into() })
+        Err(ParamError {
+            names: names.to_vec(),
+            reason: reason.into(),
+        })
     }
 }
 
@@ -202,14 +205,19 @@ impl Params {
         check(
             v.l1 > 0.0 && v.l1 < v.wheelbase,
             &["vehicle.l1", "vehicle.wheelbase"],
-            format!("the CG must lie between the axles (0 < l1 = {} < wheelbase = {})", v.l1, v.wheelbase),
+            format!(
+                "the CG must lie between the axles (0 < l1 = {} < wheelbase = {})",
+                v.l1, v.wheelbase
+            ),
         )?;
         let lw = v.arm_length;
         let reach = lw * v.arm_angle.cos();
         check(
             reach < v.l1 && reach < v.wheelbase - v.l1,
             &["vehicle.arm_length", "vehicle.arm_angle", "vehicle.l1"],
-            format!("the arm pivots must stay between the axles and the CG (arm reach {reach:.3} m)"),
+            format!(
+                "the arm pivots must stay between the axles and the CG (arm reach {reach:.3} m)"
+            ),
         )?;
         let st = &self.stop;
         check(
@@ -250,10 +258,17 @@ impl Params {
                 ),
             )?;
         }
-        for (name, p) in [("driver.acc", &self.driver.acc), ("driver.brake", &self.driver.brake)] {
+        for (name, p) in [
+            ("driver.acc", &self.driver.acc),
+            ("driver.brake", &self.driver.brake),
+        ] {
             check(
                 p.t0 <= p.t1 && p.t1 <= p.t2 && p.t2 <= p.t3,
-                &[if name == "driver.acc" { "driver.acc.t0..t3" } else { "driver.brake.t0..t3" }],
+                &[if name == "driver.acc" {
+                    "driver.acc.t0..t3"
+                } else {
+                    "driver.brake.t0..t3"
+                }],
                 format!("{name}: the ramp times must satisfy t0 <= t1 <= t2 <= t3"),
             )?;
         }
@@ -266,7 +281,10 @@ impl Params {
         let d = &self.damper;
         for (axle, a) in [("front", &d.front), ("rear", &d.rear)] {
             check(
-                a.c_ls_comp * a.d1 > 0.0 && a.c_hs_comp * a.d2 > 0.0 && a.c_ls_reb * a.d3 > 0.0 && a.c_hs_reb * a.d4 > 0.0,
+                a.c_ls_comp * a.d1 > 0.0
+                    && a.c_hs_comp * a.d2 > 0.0
+                    && a.c_ls_reb * a.d3 > 0.0
+                    && a.c_hs_reb * a.d4 > 0.0,
                 &["damper.*.c_*", "damper.*.d1..d4"],
                 format!("damper.{axle}: every effective damping slope must be positive"),
             )?;

@@ -16,12 +16,24 @@ pub struct RoadPoint {
 pub enum Road {
     Flat,
     /// One period of (h/2)(1 - cos(2 pi (X - x0)/L)) between x0 and x0 + L.
-    Bump { x0: f64, height: f64, length: f64 },
+    Bump {
+        x0: f64,
+        height: f64,
+        length: f64,
+    },
     /// The same shape repeated for every X >= x0.
-    Waves { x0: f64, height: f64, length: f64 },
+    Waves {
+        x0: f64,
+        height: f64,
+        length: f64,
+    },
     /// A circular arc of radius `radius` centred at (cx, cz), bulging up; used to verify
     /// the contact geometry. Outside |X - cx| < radius it is flat at cz.
-    Arc { cx: f64, cz: f64, radius: f64 },
+    Arc {
+        cx: f64,
+        cz: f64,
+        radius: f64,
+    },
 }
 
 impl Road {
@@ -30,8 +42,16 @@ impl Road {
     pub fn from_params(p: &RoadParams, x_front_wheel: f64) -> Road {
         let x0 = x_front_wheel + p.start;
         match p.profile {
-            ROAD_HOPA => Road::Bump { x0, height: p.height, length: p.length },
-            ROAD_WAVY => Road::Waves { x0, height: p.height, length: p.length },
+            ROAD_HOPA => Road::Bump {
+                x0,
+                height: p.height,
+                length: p.length,
+            },
+            ROAD_WAVY => Road::Waves {
+                x0,
+                height: p.height,
+                length: p.length,
+            },
             _ => Road::Flat,
         }
     }
@@ -39,17 +59,29 @@ impl Road {
     #[inline]
     pub fn at(&self, x: f64) -> RoadPoint {
         match *self {
-            Road::Flat => RoadPoint { r: 0.0, dr: 0.0, ddr: 0.0 },
+            Road::Flat => RoadPoint {
+                r: 0.0,
+                dr: 0.0,
+                ddr: 0.0,
+            },
             Road::Bump { x0, height, length } => {
                 if x < x0 || x > x0 + length {
-                    RoadPoint { r: 0.0, dr: 0.0, ddr: 0.0 }
+                    RoadPoint {
+                        r: 0.0,
+                        dr: 0.0,
+                        ddr: 0.0,
+                    }
                 } else {
                     one_minus_cos(x - x0, height, length)
                 }
             }
             Road::Waves { x0, height, length } => {
                 if x < x0 {
-                    RoadPoint { r: 0.0, dr: 0.0, ddr: 0.0 }
+                    RoadPoint {
+                        r: 0.0,
+                        dr: 0.0,
+                        ddr: 0.0,
+                    }
                 } else {
                     one_minus_cos(x - x0, height, length)
                 }
@@ -57,10 +89,18 @@ impl Road {
             Road::Arc { cx, cz, radius } => {
                 let u = x - cx;
                 if u.abs() >= radius {
-                    RoadPoint { r: cz, dr: 0.0, ddr: 0.0 }
+                    RoadPoint {
+                        r: cz,
+                        dr: 0.0,
+                        ddr: 0.0,
+                    }
                 } else {
                     let w = (radius * radius - u * u).sqrt();
-                    RoadPoint { r: cz + w, dr: -u / w, ddr: -(radius * radius) / (w * w * w) }
+                    RoadPoint {
+                        r: cz + w,
+                        dr: -u / w,
+                        ddr: -(radius * radius) / (w * w * w),
+                    }
                 }
             }
         }
@@ -71,7 +111,11 @@ impl Road {
 fn one_minus_cos(u: f64, h: f64, l: f64) -> RoadPoint {
     let k = TAU / l;
     let (s, c) = (k * u).sin_cos();
-    RoadPoint { r: 0.5 * h * (1.0 - c), dr: 0.5 * h * k * s, ddr: 0.5 * h * k * k * c }
+    RoadPoint {
+        r: 0.5 * h * (1.0 - c),
+        dr: 0.5 * h * k * s,
+        ddr: 0.5 * h * k * k * c,
+    }
 }
 
 #[cfg(test)]
@@ -80,7 +124,11 @@ mod tests {
 
     #[test]
     fn bump_is_c1_with_analytic_derivatives() {
-        let road = Road::Bump { x0: 2.0, height: 0.14, length: 2.5 };
+        let road = Road::Bump {
+            x0: 2.0,
+            height: 0.14,
+            length: 2.5,
+        };
         assert_eq!(road.at(1.999).r, 0.0);
         let crest = road.at(3.25);
         assert!((crest.r - 0.14).abs() < 1e-12);
@@ -101,7 +149,11 @@ mod tests {
 
     #[test]
     fn waves_repeat() {
-        let road = Road::Waves { x0: 1.0, height: 0.05, length: 2.0 };
+        let road = Road::Waves {
+            x0: 1.0,
+            height: 0.05,
+            length: 2.0,
+        };
         for x in [1.3, 2.7] {
             assert!((road.at(x).r - road.at(x + 4.0).r).abs() < 1e-12);
         }

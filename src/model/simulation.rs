@@ -53,25 +53,36 @@ pub enum SimError {
     Param(ParamError),
     Equilibrium(EquilibriumError),
     /// The integration failed; the simulation stands at `t_reached`, the last good time.
-    Step { t_reached: f64, reason: String },
+    Step {
+        t_reached: f64,
+        reason: String,
+    },
 }
 
 impl fmt::Display for SimError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             SimError::Param(e) => write!(f, "invalid parameters: {e}"),
-            SimError::Equilibrium(EquilibriumError::Rhs(e)) => write!(f, "static equilibrium: the model cannot be evaluated ({e:?})"),
+            SimError::Equilibrium(EquilibriumError::Rhs(e)) => write!(
+                f,
+                "static equilibrium: the model cannot be evaluated ({e:?})"
+            ),
             SimError::Equilibrium(EquilibriumError::NoConvergence(r)) => {
                 write!(f, "static equilibrium not found (residual {r:e}); check masses, springs and tyre stiffness")
             }
-            SimError::Step { t_reached, reason } => write!(f, "integration failed after t = {t_reached}: {reason}"),
+            SimError::Step { t_reached, reason } => {
+                write!(f, "integration failed after t = {t_reached}: {reason}")
+            }
         }
     }
 }
 
 fn describe(e: &RhsError) -> String {
     match e {
-        RhsError::Contact(c) => format!("tyre contact search failed near X = {:.3} m (road too sharp for the tyre)", c.x_wheel),
+        RhsError::Contact(c) => format!(
+            "tyre contact search failed near X = {:.3} m (road too sharp for the tyre)",
+            c.x_wheel
+        ),
         RhsError::Geometry => "suspension geometry became singular".into(),
         RhsError::NonFinite => "the state became non-finite".into(),
     }
@@ -103,17 +114,30 @@ pub fn tolerances(p: &Params) -> Tolerances<N_STATES> {
     }
     atol[ix::FD_F] = s.atol_force;
     atol[ix::FD_R] = s.atol_force;
-    Tolerances { rtol: s.rtol, atol, h_max: s.h_max, h_min: s.h_min }
+    Tolerances {
+        rtol: s.rtol,
+        atol,
+        h_max: s.h_max,
+        h_min: s.h_min,
+    }
 }
 
 impl Simulation {
     /// Validates the parameters, finds the static equilibrium and starts at `t_start`.
-    pub fn start(p: &Params, torque_input: [f64; 2], t_start: f64, t_stop: Option<f64>) -> Result<Simulation, SimError> {
+    pub fn start(
+        p: &Params,
+        torque_input: [f64; 2],
+        t_start: f64,
+        t_stop: Option<f64>,
+    ) -> Result<Simulation, SimError> {
         let mut vehicle = Vehicle::new(p).map_err(SimError::Param)?;
         vehicle.torque_input = torque_input;
         let y0 = static_equilibrium(&vehicle).map_err(SimError::Equilibrium)?;
-        let solver = Dopri5::new(&vehicle, t_start, y0, tolerances(p))
-            .map_err(|e| SimError::Step { t_reached: t_start, reason: describe(&e) })?;
+        let solver =
+            Dopri5::new(&vehicle, t_start, y0, tolerances(p)).map_err(|e| SimError::Step {
+                t_reached: t_start,
+                reason: describe(&e),
+            })?;
         let mut sim = Simulation {
             vehicle,
             solver,
@@ -126,8 +150,14 @@ impl Simulation {
             outputs: Outputs::default(),
             inputs_changed: false,
         };
-        sim.take_samples(t_start).map_err(|e| SimError::Step { t_reached: t_start, reason: describe(&e) })?;
-        sim.update_outputs().map_err(|e| SimError::Step { t_reached: t_start, reason: describe(&e) })?;
+        sim.take_samples(t_start).map_err(|e| SimError::Step {
+            t_reached: t_start,
+            reason: describe(&e),
+        })?;
+        sim.update_outputs().map_err(|e| SimError::Step {
+            t_reached: t_start,
+            reason: describe(&e),
+        })?;
         Ok(sim)
     }
 
@@ -157,7 +187,12 @@ impl Simulation {
             if !(ev.seat_az.is_finite() && y[ix::PHI].is_finite()) {
                 return Err(RhsError::NonFinite);
             }
-            self.objectives.push(y[ix::PHI], ev.seat_az, ev.tyre[0].normal_force, ev.tyre[1].normal_force);
+            self.objectives.push(
+                y[ix::PHI],
+                ev.seat_az,
+                ev.tyre[0].normal_force,
+                ev.tyre[1].normal_force,
+            );
             self.next_sample += 1;
         }
     }
@@ -193,7 +228,10 @@ impl Simulation {
             match self.solver.step(&self.vehicle, bound) {
                 Ok(()) => {}
                 Err(StepError::StepTooSmall { t, h }) => {
-                    return Err(fail(self, format!("step size {h:e} s fell below the floor at t = {t}")));
+                    return Err(fail(
+                        self,
+                        format!("step size {h:e} s fell below the floor at t = {t}"),
+                    ));
                 }
                 Err(StepError::Rhs { error, .. }) => return Err(fail(self, describe(&error))),
             }

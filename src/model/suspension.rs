@@ -18,7 +18,12 @@ pub struct SpringStack {
 impl SpringStack {
     pub fn new(p: &SpringParams, crossover: f64, preload: f64) -> Self {
         let k_series = p.k_main * p.k_tender / (p.k_main + p.k_tender);
-        SpringStack { k_main: p.k_main, k_series, crossover, preload }
+        SpringStack {
+            k_main: p.k_main,
+            k_series,
+            crossover,
+            preload,
+        }
     }
 
     /// Spring force pushing body and axle apart [N]; the stack cannot pull.
@@ -59,7 +64,10 @@ pub fn stop_forces(p: &StopParams, s: f64, s_dot: f64) -> StopForces {
     let mut out = StopForces::default();
     let e = p.bump_s - s;
     if e > 0.0 {
-        out.bump = (p.bump_k * e + p.bump_k3 * e * e * e + p.bump_c * (e / p.bump_ramp).min(1.0) * (-s_dot).max(0.0)).max(0.0);
+        out.bump = (p.bump_k * e
+            + p.bump_k3 * e * e * e
+            + p.bump_c * (e / p.bump_ramp).min(1.0) * (-s_dot).max(0.0))
+        .max(0.0);
     }
     let e = p.metal_s - s;
     if e > 0.0 {
@@ -67,7 +75,9 @@ pub fn stop_forces(p: &StopParams, s: f64, s_dot: f64) -> StopForces {
     }
     let e = s - p.rebound_s;
     if e > 0.0 {
-        out.rebound = -(p.rebound_k * e + p.rebound_c * (e / p.rebound_ramp).min(1.0) * s_dot.max(0.0)).max(0.0);
+        out.rebound = -(p.rebound_k * e
+            + p.rebound_c * (e / p.rebound_ramp).min(1.0) * s_dot.max(0.0))
+        .max(0.0);
     }
     out
 }
@@ -115,7 +125,14 @@ mod tests {
     use super::*;
 
     fn gas() -> GasParams {
-        GasParams { rod_area: std::f64::consts::PI / 4.0 * 0.02 * 0.02, p0: 13e5, volume: 2e-4, n: 1.3, p_atm: 1e5, dampers_per_axle: 4 }
+        GasParams {
+            rod_area: std::f64::consts::PI / 4.0 * 0.02 * 0.02,
+            p0: 13e5,
+            volume: 2e-4,
+            n: 1.3,
+            p_atm: 1e5,
+            dampers_per_axle: 4,
+        }
     }
 
     #[test]
@@ -128,10 +145,17 @@ mod tests {
 
     #[test]
     fn springs_in_series_then_tender_solid() {
-        let st = SpringStack::new(&SpringParams { k_main: 52e3, k_tender: 104e3 }, -0.05, 4182.0);
+        let st = SpringStack::new(
+            &SpringParams {
+                k_main: 52e3,
+                k_tender: 104e3,
+            },
+            -0.05,
+            4182.0,
+        );
         assert!((st.k_series - 34666.67).abs() < 0.01);
         let f1 = st.force(-0.04);
-        assert!((f1 - (4182.0 + 34666.666_666_7 * 0.04)).abs() < 1e-3);
+        assert!((f1 - (4182.0 + 34_666.666_666_7 * 0.04)).abs() < 1e-3);
         // Continuous at the crossover, main rate after.
         assert!((st.force(-0.05 - 1e-12) - st.force(-0.05)).abs() < 1e-6);
         let slope = (st.force(-0.10) - st.force(-0.09)) / 0.01;
@@ -143,8 +167,18 @@ mod tests {
     #[test]
     fn stops_engage_only_beyond_their_points() {
         let p = StopParams {
-            bump_s: -0.13, bump_k: 1e5, bump_k3: 2e7, bump_c: 4400.0, bump_ramp: 0.01,
-            metal_s: -0.17, metal_k: 5e6, metal_c: 2e4, rebound_s: 0.08, rebound_k: 5e5, rebound_c: 5e3, rebound_ramp: 0.005,
+            bump_s: -0.13,
+            bump_k: 1e5,
+            bump_k3: 2e7,
+            bump_c: 4400.0,
+            bump_ramp: 0.01,
+            metal_s: -0.17,
+            metal_k: 5e6,
+            metal_c: 2e4,
+            rebound_s: 0.08,
+            rebound_k: 5e5,
+            rebound_c: 5e3,
+            rebound_ramp: 0.005,
         };
         assert_eq!(stop_forces(&p, -0.1, -3.0), StopForces::default());
         let f = stop_forces(&p, -0.14, -2.0);

@@ -32,7 +32,10 @@ pub fn find_contact(road: &Road, xw: f64, zw: f64, radius: f64) -> Result<Contac
     let (lo, hi) = (xw - radius, xw + radius);
     let f = |xi: f64| {
         let p = road.at(xi);
-        ((xi - xw) + (p.r - zw) * p.dr, 1.0 + p.dr * p.dr + (p.r - zw) * p.ddr)
+        (
+            (xi - xw) + (p.r - zw) * p.dr,
+            1.0 + p.dr * p.dr + (p.r - zw) * p.ddr,
+        )
     };
     let mut xi = xw;
     let mut converged = false;
@@ -58,7 +61,12 @@ pub fn find_contact(road: &Road, xw: f64, zw: f64, radius: f64) -> Result<Contac
     let normal = [-p.dr / norm, 1.0 / norm];
     let tangent = [1.0 / norm, p.dr / norm];
     let distance = (xw - xi) * normal[0] + (zw - p.r) * normal[1];
-    Ok(Contact { xi, normal, tangent, distance })
+    Ok(Contact {
+        xi,
+        normal,
+        tangent,
+        distance,
+    })
 }
 
 fn bisect(f: &impl Fn(f64) -> (f64, f64), mut lo: f64, mut hi: f64) -> Option<f64> {
@@ -97,11 +105,21 @@ pub struct TyreForces {
 
 /// Normal and longitudinal forces of a tyre whose centre is at `w` moving with `w_dot`,
 /// spinning at `spin_rate`.
-pub fn tyre_forces(p: &TyreParams, contact: Contact, w_dot: [f64; 2], spin_rate: f64) -> TyreForces {
+pub fn tyre_forces(
+    p: &TyreParams,
+    contact: Contact,
+    w_dot: [f64; 2],
+    spin_rate: f64,
+) -> TyreForces {
     let n = contact.normal;
     let t = contact.tangent;
     let deflection = p.radius - contact.distance;
-    let mut out = TyreForces { contact, deflection, loaded_radius: p.radius - deflection, ..Default::default() };
+    let mut out = TyreForces {
+        contact,
+        deflection,
+        loaded_radius: p.radius - deflection,
+        ..Default::default()
+    };
     if deflection <= 0.0 {
         return out;
     }
@@ -137,7 +155,11 @@ mod tests {
         for (xw, zw) in [(5.0, 0.5), (4.3, 0.4), (5.9, 0.3), (6.4, -0.2)] {
             let c = find_contact(&road, xw, zw, 0.36).unwrap();
             let expect = ((xw - cx).powi(2) + (zw - cz).powi(2)).sqrt() - rc;
-            assert!((c.distance - expect).abs() < 1e-10, "{xw},{zw}: {} vs {expect}", c.distance);
+            assert!(
+                (c.distance - expect).abs() < 1e-10,
+                "{xw},{zw}: {} vs {expect}",
+                c.distance
+            );
             // The normal points from the arc centre to the wheel.
             let d = ((xw - cx).powi(2) + (zw - cz).powi(2)).sqrt();
             assert!((c.normal[0] - (xw - cx) / d).abs() < 1e-9);
@@ -146,7 +168,16 @@ mod tests {
 
     #[test]
     fn force_is_one_sided() {
-        let p = TyreParams { radius: 0.36, kt: 480e3, ct: 1000.0, mu: 0.9, b: 10.0, c: 1.65, e: 0.0, v_eps: 1.0 };
+        let p = TyreParams {
+            radius: 0.36,
+            kt: 480e3,
+            ct: 1000.0,
+            mu: 0.9,
+            b: 10.0,
+            c: 1.65,
+            e: 0.0,
+            v_eps: 1.0,
+        };
         let c = find_contact(&Road::Flat, 0.0, 0.35, 0.36).unwrap();
         // Moving up fast: damping would pull, so the force is clipped to zero.
         let f = tyre_forces(&p, c, [25.0, 10.0], 25.0 / 0.3567);

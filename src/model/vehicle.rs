@@ -95,14 +95,20 @@ impl Vehicle {
         let reach = lw * v.arm_angle.cos();
         let pivot_x = [v.l1 - reach, -(v.wheelbase - v.l1) + reach];
         let g = v.gravity;
-        let static_load = [v.mass_body * g * (v.wheelbase - v.l1) / v.wheelbase, v.mass_body * g * v.l1 / v.wheelbase];
+        let static_load = [
+            v.mass_body * g * (v.wheelbase - v.l1) / v.wheelbase,
+            v.mass_body * g * v.l1 / v.wheelbase,
+        ];
         let gas0 = gas_force(&p.gas, 0.0);
         let springs = [
             SpringStack::new(&p.spring.front, p.spring.crossover, static_load[0] - gas0),
             SpringStack::new(&p.spring.rear, p.spring.crossover, static_load[1] - gas0),
         ];
         let d = &p.damper;
-        let backbone = [Backbone::new(&d.front, d.v_knee_comp, d.v_knee_reb), Backbone::new(&d.rear, d.v_knee_comp, d.v_knee_reb)];
+        let backbone = [
+            Backbone::new(&d.front, d.v_knee_comp, d.v_knee_reb),
+            Backbone::new(&d.rear, d.v_knee_comp, d.v_knee_reb),
+        ];
         let mut vehicle = Vehicle {
             p: p.clone(),
             road: Road::Flat,
@@ -139,7 +145,11 @@ impl Vehicle {
     /// Spring, gas and stop forces of axle i (everything but the damper).
     #[inline]
     fn elastic_forces(&self, i: usize, s: f64, s_dot: f64) -> (f64, f64, StopForces) {
-        (self.springs[i].force(s), gas_force(&self.p.gas, s), stop_forces(&self.p.stop, s, s_dot))
+        (
+            self.springs[i].force(s),
+            gas_force(&self.p.gas, s),
+            stop_forces(&self.p.stop, s, s_dot),
+        )
     }
 
     /// Evaluates accelerations and forces at (t, y).
@@ -154,7 +164,10 @@ impl Vehicle {
 
         let mut ev = Evaluation::default();
         let driver = axle_torques(&p.driver, t);
-        let torque = [driver[0] + self.torque_input[0], driver[1] + self.torque_input[1]];
+        let torque = [
+            driver[0] + self.torque_input[0],
+            driver[1] + self.torque_input[1],
+        ];
         ev.torque = torque;
 
         let mut m = Matrix5::<f64>::zeros();
@@ -169,7 +182,7 @@ impl Vehicle {
             let s = y[ix::S_F + i];
             let sd = y[ix::VEL + ix::S_F + i];
             let geo = self.axle(i, s);
-            if !(geo.cos_b > 1e-3) {
+            if geo.cos_b.is_nan() || geo.cos_b <= 1e-3 {
                 return Err(RhsError::Geometry);
             }
             let mi = self.mass_axle[i];
@@ -188,17 +201,24 @@ impl Vehicle {
             let wc_dot = [xd + w[0] * phid + u[0] * sd, zd + w[1] * phid + u[1] * sd];
             ev.wheel_centre[i] = wc;
 
-            let contact = find_contact(&self.road, wc[0], wc[1], p.tyre.radius).map_err(RhsError::Contact)?;
+            let contact =
+                find_contact(&self.road, wc[0], wc[1], p.tyre.radius).map_err(RhsError::Contact)?;
             let tf = tyre_forces(&p.tyre, contact, wc_dot, y[ix::VEL + ix::TH_F + i]);
             ev.tyre[i] = tf;
             let n = contact.normal;
             let tg = contact.tangent;
-            let f = [tf.normal_force * n[0] + tf.long_force * tg[0], tf.normal_force * n[1] + tf.long_force * tg[1]];
+            let f = [
+                tf.normal_force * n[0] + tf.long_force * tg[0],
+                tf.normal_force * n[1] + tf.long_force * tg[1],
+            ];
 
             let (spring, gas, stops) = self.elastic_forces(i, s, sd);
             let fd_state = y[ix::FD_F + i];
             let (damper, damper_rate) = if p.damper.hysteresis {
-                (fd_state, maxwell_rate(&self.backbone[i], p.damper.k_h, sd, fd_state))
+                (
+                    fd_state,
+                    maxwell_rate(&self.backbone[i], p.damper.k_h, sd, fd_state),
+                )
             } else {
                 (self.backbone[i].force(sd), 0.0)
             };
@@ -223,9 +243,12 @@ impl Vehicle {
             rhs[0] += f[0] - mi * gamma[0];
             rhs[1] += f[1] - mi * gamma[1];
             rhs[2] += dot(w, f) - g * mi * w[1] - mi * dot(w, gamma);
-            rhs[k] = dot(u, f) - g * mi * u[1] + coil - self.side[i] * torque[i] / (p.vehicle.arm_length * geo.cos_b) - mi * dot(u, gamma);
+            rhs[k] = dot(u, f) - g * mi * u[1] + coil
+                - self.side[i] * torque[i] / (p.vehicle.arm_length * geo.cos_b)
+                - mi * dot(u, gamma);
 
-            ev.qdd[ix::TH_F + i] = (torque[i] - tf.loaded_radius * tf.long_force) / self.wheel_inertia[i];
+            ev.qdd[ix::TH_F + i] =
+                (torque[i] - tf.loaded_radius * tf.long_force) / self.wheel_inertia[i];
         }
         for r in 0..5 {
             for c in 0..r {
@@ -295,7 +318,10 @@ impl Vehicle {
         let mut out = [[0.0; 2]; 2];
         for (i, w) in out.iter_mut().enumerate() {
             let geo = self.axle(i, y[ix::S_F + i]);
-            *w = [y[ix::X] + cp * geo.a + sp * geo.zb, y[ix::Z] - sp * geo.a + cp * geo.zb];
+            *w = [
+                y[ix::X] + cp * geo.a + sp * geo.zb,
+                y[ix::Z] - sp * geo.a + cp * geo.zb,
+            ];
         }
         out
     }
@@ -316,13 +342,16 @@ impl Vehicle {
         let mut pot = self.p.vehicle.mass_body * g * y[ix::Z];
         for (i, w) in wc.iter().enumerate() {
             pot += self.mass_axle[i] * g * w[1];
-            let c = find_contact(&self.road, w[0], w[1], self.p.tyre.radius).map_err(RhsError::Contact)?;
+            let c = find_contact(&self.road, w[0], w[1], self.p.tyre.radius)
+                .map_err(RhsError::Contact)?;
             let delta = self.p.tyre.radius - c.distance;
             if delta > 0.0 {
                 pot += 0.5 * self.p.tyre.kt * delta * delta;
             }
             let s = y[ix::S_F + i];
-            pot += self.springs[i].energy(s) + gas_energy(&self.p.gas, s) + stop_energy(&self.p.stop, s);
+            pot += self.springs[i].energy(s)
+                + gas_energy(&self.p.gas, s)
+                + stop_energy(&self.p.stop, s);
         }
         Ok(kin + pot)
     }

@@ -18,21 +18,80 @@ const A: [[f64; 6]; 7] = [
     [1.0 / 5.0, 0.0, 0.0, 0.0, 0.0, 0.0],
     [3.0 / 40.0, 9.0 / 40.0, 0.0, 0.0, 0.0, 0.0],
     [44.0 / 45.0, -56.0 / 15.0, 32.0 / 9.0, 0.0, 0.0, 0.0],
-    [19372.0 / 6561.0, -25360.0 / 2187.0, 64448.0 / 6561.0, -212.0 / 729.0, 0.0, 0.0],
-    [9017.0 / 3168.0, -355.0 / 33.0, 46732.0 / 5247.0, 49.0 / 176.0, -5103.0 / 18656.0, 0.0],
-    [35.0 / 384.0, 0.0, 500.0 / 1113.0, 125.0 / 192.0, -2187.0 / 6784.0, 11.0 / 84.0],
+    [
+        19372.0 / 6561.0,
+        -25360.0 / 2187.0,
+        64448.0 / 6561.0,
+        -212.0 / 729.0,
+        0.0,
+        0.0,
+    ],
+    [
+        9017.0 / 3168.0,
+        -355.0 / 33.0,
+        46732.0 / 5247.0,
+        49.0 / 176.0,
+        -5103.0 / 18656.0,
+        0.0,
+    ],
+    [
+        35.0 / 384.0,
+        0.0,
+        500.0 / 1113.0,
+        125.0 / 192.0,
+        -2187.0 / 6784.0,
+        11.0 / 84.0,
+    ],
 ];
 /// Difference between the 5th- and 4th-order weights (the error estimator), incl. the FSAL stage.
-const E: [f64; 7] = [-71.0 / 57600.0, 0.0, 71.0 / 16695.0, -71.0 / 1920.0, 17253.0 / 339200.0, -22.0 / 525.0, 1.0 / 40.0];
+const E: [f64; 7] = [
+    -71.0 / 57600.0,
+    0.0,
+    71.0 / 16695.0,
+    -71.0 / 1920.0,
+    17253.0 / 339200.0,
+    -22.0 / 525.0,
+    1.0 / 40.0,
+];
 /// Dense-output polynomial coefficients (Shampine's 4th-order interpolant, as scipy RK45).
 const P: [[f64; 4]; 7] = [
-    [1.0, -8048581381.0 / 2820520608.0, 8663915743.0 / 2820520608.0, -12715105075.0 / 11282082432.0],
+    [
+        1.0,
+        -8048581381.0 / 2820520608.0,
+        8663915743.0 / 2820520608.0,
+        -12715105075.0 / 11282082432.0,
+    ],
     [0.0, 0.0, 0.0, 0.0],
-    [0.0, 131558114200.0 / 32700410799.0, -68118460800.0 / 10900136933.0, 87487479700.0 / 32700410799.0],
-    [0.0, -1754552775.0 / 470086768.0, 14199869525.0 / 1410260304.0, -10690763975.0 / 1880347072.0],
-    [0.0, 127303824393.0 / 49829197408.0, -318862633887.0 / 49829197408.0, 701980252875.0 / 199316789632.0],
-    [0.0, -282668133.0 / 205662961.0, 2019193451.0 / 616988883.0, -1453857185.0 / 822651844.0],
-    [0.0, 40617522.0 / 29380423.0, -110615467.0 / 29380423.0, 69997945.0 / 29380423.0],
+    [
+        0.0,
+        131558114200.0 / 32700410799.0,
+        -68118460800.0 / 10900136933.0,
+        87487479700.0 / 32700410799.0,
+    ],
+    [
+        0.0,
+        -1754552775.0 / 470086768.0,
+        14199869525.0 / 1410260304.0,
+        -10690763975.0 / 1880347072.0,
+    ],
+    [
+        0.0,
+        127303824393.0 / 49829197408.0,
+        -318862633887.0 / 49829197408.0,
+        701980252875.0 / 199316789632.0,
+    ],
+    [
+        0.0,
+        -282668133.0 / 205662961.0,
+        2019193451.0 / 616988883.0,
+        -1453857185.0 / 822651844.0,
+    ],
+    [
+        0.0,
+        40617522.0 / 29380423.0,
+        -110615467.0 / 29380423.0,
+        69997945.0 / 29380423.0,
+    ],
 ];
 
 const SAFETY: f64 = 0.9;
@@ -89,15 +148,37 @@ fn rms_norm<const N: usize>(v: &[f64; N], scale: &[f64; N]) -> f64 {
 
 impl<const N: usize> Dopri5<N> {
     /// Starts at (t0, y0); evaluates f(t0, y0) once.
-    pub fn new<S: OdeSystem<N>>(sys: &S, t0: f64, y0: [f64; N], tol: Tolerances<N>) -> Result<Self, S::Error> {
+    pub fn new<S: OdeSystem<N>>(
+        sys: &S,
+        t0: f64,
+        y0: [f64; N],
+        tol: Tolerances<N>,
+    ) -> Result<Self, S::Error> {
         let mut f = [0.0; N];
         sys.rhs(t0, &y0, &mut f)?;
-        Ok(Dopri5 { tol, t: t0, y: y0, f, h_abs: 0.0, t_old: t0, y_old: y0, k: [[0.0; N]; 7], rhs_evals: 1, accepted: 0, rejected: 0 })
+        Ok(Dopri5 {
+            tol,
+            t: t0,
+            y: y0,
+            f,
+            h_abs: 0.0,
+            t_old: t0,
+            y_old: y0,
+            k: [[0.0; N]; 7],
+            rhs_evals: 1,
+            accepted: 0,
+            rejected: 0,
+        })
     }
 
     /// Restarts the solution at (t, y) keeping the step-size memory, e.g. after an input
     /// changed at a communication point the last step had already passed.
-    pub fn reseat<S: OdeSystem<N>>(&mut self, sys: &S, t: f64, y: [f64; N]) -> Result<(), S::Error> {
+    pub fn reseat<S: OdeSystem<N>>(
+        &mut self,
+        sys: &S,
+        t: f64,
+        y: [f64; N],
+    ) -> Result<(), S::Error> {
         sys.rhs(t, &y, &mut self.f)?;
         self.rhs_evals += 1;
         self.t = t;
@@ -117,7 +198,11 @@ impl<const N: usize> Dopri5<N> {
         }
         let d0 = rms_norm(&self.y, &scale);
         let d1 = rms_norm(&self.f, &scale);
-        let mut h0 = if d0 < 1e-5 || d1 < 1e-5 { 1e-6 } else { 0.01 * d0 / d1 };
+        let mut h0 = if d0 < 1e-5 || d1 < 1e-5 {
+            1e-6
+        } else {
+            0.01 * d0 / d1
+        };
         h0 = h0.min(interval);
         let mut y1 = [0.0; N];
         for i in 0..N {
@@ -131,23 +216,36 @@ impl<const N: usize> Dopri5<N> {
             df[i] = f1[i] - self.f[i];
         }
         let d2 = rms_norm(&df, &scale) / h0;
-        let h1 = if d1 <= 1e-15 && d2 <= 1e-15 { (h0 * 1e-3).max(1e-6) } else { (0.01 / d1.max(d2)).powf(1.0 / 5.0) };
+        let h1 = if d1 <= 1e-15 && d2 <= 1e-15 {
+            (h0 * 1e-3).max(1e-6)
+        } else {
+            (0.01 / d1.max(d2)).powf(1.0 / 5.0)
+        };
         Ok((100.0 * h0).min(h1).min(interval))
     }
 
     /// Takes one accepted step towards `t_bound` (never past it). Rejected attempts are
     /// retried with a smaller step; a step below `h_min`, or a non-finite solution that
     /// cannot be cured by shrinking, is an error.
-    pub fn step<S: OdeSystem<N>>(&mut self, sys: &S, t_bound: f64) -> Result<(), StepError<S::Error>> {
+    pub fn step<S: OdeSystem<N>>(
+        &mut self,
+        sys: &S,
+        t_bound: f64,
+    ) -> Result<(), StepError<S::Error>> {
         if self.h_abs == 0.0 {
-            self.h_abs = self.initial_step(sys, t_bound).map_err(|error| StepError::Rhs { t: self.t, error })?;
+            self.h_abs = self
+                .initial_step(sys, t_bound)
+                .map_err(|error| StepError::Rhs { t: self.t, error })?;
         }
         let mut h_abs = self.h_abs.min(self.tol.h_max);
         let mut rejected = false;
         let min_step = self.tol.h_min.max(10.0 * (next_up(self.t) - self.t));
         loop {
             if h_abs < min_step {
-                return Err(StepError::StepTooSmall { t: self.t, h: h_abs });
+                return Err(StepError::StepTooSmall {
+                    t: self.t,
+                    h: h_abs,
+                });
             }
             let mut h = h_abs;
             let mut t_new = self.t + h;
@@ -187,7 +285,8 @@ impl<const N: usize> Dopri5<N> {
                         e += E[j] * kj[i];
                     }
                     err[i] = h * e;
-                    scale[i] = self.tol.atol[i] + self.y[i].abs().max(y_new[i].abs()) * self.tol.rtol;
+                    scale[i] =
+                        self.tol.atol[i] + self.y[i].abs().max(y_new[i].abs()) * self.tol.rtol;
                 }
                 let n = rms_norm(&err, &scale);
                 if n.is_finite() {
@@ -199,7 +298,11 @@ impl<const N: usize> Dopri5<N> {
                 f64::INFINITY
             };
             if error_norm < 1.0 {
-                let mut factor = if error_norm == 0.0 { MAX_FACTOR } else { MAX_FACTOR.min(SAFETY * error_norm.powf(-0.2)) };
+                let mut factor = if error_norm == 0.0 {
+                    MAX_FACTOR
+                } else {
+                    MAX_FACTOR.min(SAFETY * error_norm.powf(-0.2))
+                };
                 if rejected {
                     factor = factor.min(1.0);
                 }
@@ -213,7 +316,11 @@ impl<const N: usize> Dopri5<N> {
                 self.accepted += 1;
                 return Ok(());
             }
-            let shrink = if error_norm.is_finite() { MIN_FACTOR.max(SAFETY * error_norm.powf(-0.2)) } else { MIN_FACTOR };
+            let shrink = if error_norm.is_finite() {
+                MIN_FACTOR.max(SAFETY * error_norm.powf(-0.2))
+            } else {
+                MIN_FACTOR
+            };
             h_abs *= shrink;
             rejected = true;
             self.rejected += 1;
@@ -268,7 +375,12 @@ mod tests {
     }
 
     fn tol(rtol: f64) -> Tolerances<2> {
-        Tolerances { rtol, atol: [rtol * 1e-3; 2], h_max: 1.0, h_min: 1e-12 }
+        Tolerances {
+            rtol,
+            atol: [rtol * 1e-3; 2],
+            h_max: 1.0,
+            h_min: 1e-12,
+        }
     }
 
     #[test]
@@ -322,7 +434,12 @@ mod tests {
 
     #[test]
     fn non_finite_rhs_ends_in_step_too_small() {
-        let tol = Tolerances { rtol: 1e-6, atol: [1e-6], h_max: 0.1, h_min: 1e-8 };
+        let tol = Tolerances {
+            rtol: 1e-6,
+            atol: [1e-6],
+            h_max: 0.1,
+            h_min: 1e-8,
+        };
         let mut s = Dopri5::new(&Blowup, 0.0, [0.0], tol).unwrap();
         let mut res = Ok(());
         for _ in 0..1000 {

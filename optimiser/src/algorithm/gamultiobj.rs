@@ -3,7 +3,9 @@
 //! mutation for the other children, binary tournament, and forward migration of a fraction
 //! 0.2 between subpopulations every 20 generations.
 
-use super::operators::{adaptive_feasible, intermediate, random_design, rank_and_crowd, tournament};
+use super::operators::{
+    adaptive_feasible, intermediate, random_design, rank_and_crowd, tournament,
+};
 use crate::pareto::{crowding_distance, hypervolume_2d, non_dominated_sort, Individual};
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
@@ -54,9 +56,19 @@ impl GaMultiObj {
             let a = tournament(rng, &rank, &crowd);
             if k < n_cross {
                 let b = tournament(rng, &rank, &crowd);
-                out.push(intermediate(rng, &pop[a].x, &pop[b].x, self.crossover_ratio));
+                out.push(intermediate(
+                    rng,
+                    &pop[a].x,
+                    &pop[b].x,
+                    self.crossover_ratio,
+                ));
             } else {
-                out.push(adaptive_feasible(rng, &pop[a].x, &self.bounds, self.step[sub]));
+                out.push(adaptive_feasible(
+                    rng,
+                    &pop[a].x,
+                    &self.bounds,
+                    self.step[sub],
+                ));
             }
         }
         out
@@ -74,7 +86,12 @@ impl GaMultiObj {
         for (s, &c) in counts.iter().enumerate() {
             if self.subpopulations[s].is_empty() {
                 for _ in 0..c {
-                    out.push(seeds.next().cloned().unwrap_or_else(|| random_design(rng, &self.bounds)));
+                    out.push(
+                        seeds
+                            .next()
+                            .cloned()
+                            .unwrap_or_else(|| random_design(rng, &self.bounds)),
+                    );
                 }
             } else {
                 out.extend(self.children(rng, s, c));
@@ -94,7 +111,11 @@ impl GaMultiObj {
         let by_crowding = |front: &[usize]| {
             let cd = crowding_distance(&combined, front);
             let mut order: Vec<usize> = (0..front.len()).collect();
-            order.sort_by(|&a, &b| cd[b].total_cmp(&cd[a]).then(combined[front[a]].id.cmp(&combined[front[b]].id)));
+            order.sort_by(|&a, &b| {
+                cd[b]
+                    .total_cmp(&cd[a])
+                    .then(combined[front[a]].id.cmp(&combined[front[b]].id))
+            });
             order.into_iter().map(|k| front[k]).collect::<Vec<usize>>()
         };
         let limit = ((self.pareto_fraction * n as f64).ceil() as usize).max(1);
@@ -116,27 +137,43 @@ impl GaMultiObj {
             chosen.push(i);
         }
         let mut slots: Vec<Option<Individual>> = combined.into_iter().map(Some).collect();
-        chosen.into_iter().map(|i| slots[i].take().expect("chosen once")).collect()
+        chosen
+            .into_iter()
+            .map(|i| slots[i].take().expect("chosen once"))
+            .collect()
     }
 
     fn front_quality(pop: &[Individual]) -> f64 {
-        let pts: Vec<[f64; 2]> = pop.iter().filter(|i| i.feasible() && i.f.len() == 2).map(|i| [i.f[0], i.f[1]]).collect();
+        let pts: Vec<[f64; 2]> = pop
+            .iter()
+            .filter(|i| i.feasible() && i.f.len() == 2)
+            .map(|i| [i.f[0], i.f[1]])
+            .collect();
         if pts.is_empty() {
             return f64::NEG_INFINITY;
         }
-        let worst = pts.iter().fold([f64::NEG_INFINITY; 2], |m, p| [m[0].max(p[0]), m[1].max(p[1])]);
+        let worst = pts.iter().fold([f64::NEG_INFINITY; 2], |m, p| {
+            [m[0].max(p[0]), m[1].max(p[1])]
+        });
         hypervolume_2d(&pts, [worst[0] + 1.0, worst[1] + 1.0])
     }
 
     pub fn tell(&mut self, evaluated: Vec<Individual>) {
         let mut it = evaluated.into_iter();
         for s in 0..self.subpopulations.len() {
-            let take: Vec<Individual> = it.by_ref().take(self.pending.get(s).copied().unwrap_or(0)).collect();
+            let take: Vec<Individual> = it
+                .by_ref()
+                .take(self.pending.get(s).copied().unwrap_or(0))
+                .collect();
             let mut combined = std::mem::take(&mut self.subpopulations[s]);
             combined.extend(take);
             self.subpopulations[s] = self.select(combined);
             let q = Self::front_quality(&self.subpopulations[s]);
-            self.step[s] = if q > self.quality[s] { (self.step[s] * 2.0).min(1.0) } else { (self.step[s] * 0.5).max(1e-4) };
+            self.step[s] = if q > self.quality[s] {
+                (self.step[s] * 2.0).min(1.0)
+            } else {
+                (self.step[s] * 0.5).max(1e-4)
+            };
             self.quality[s] = q;
         }
         self.generation += 1;
@@ -154,15 +191,31 @@ impl GaMultiObj {
             let pop = &self.subpopulations[s];
             let (rank, crowd) = rank_and_crowd(pop);
             let mut order: Vec<usize> = (0..pop.len()).collect();
-            order.sort_by(|&a, &b| rank[a].cmp(&rank[b]).then(crowd[b].total_cmp(&crowd[a])).then(a.cmp(&b)));
-            emigrants.push(order.iter().take(n_mig).map(|&i| pop[i].clone()).collect::<Vec<_>>());
+            order.sort_by(|&a, &b| {
+                rank[a]
+                    .cmp(&rank[b])
+                    .then(crowd[b].total_cmp(&crowd[a]))
+                    .then(a.cmp(&b))
+            });
+            emigrants.push(
+                order
+                    .iter()
+                    .take(n_mig)
+                    .map(|&i| pop[i].clone())
+                    .collect::<Vec<_>>(),
+            );
         }
         for s in 0..subs {
             let to = (s + 1) % subs;
             let pop = &mut self.subpopulations[to];
             let (rank, crowd) = rank_and_crowd(pop);
             let mut order: Vec<usize> = (0..pop.len()).collect();
-            order.sort_by(|&a, &b| rank[b].cmp(&rank[a]).then(crowd[a].total_cmp(&crowd[b])).then(a.cmp(&b)));
+            order.sort_by(|&a, &b| {
+                rank[b]
+                    .cmp(&rank[a])
+                    .then(crowd[a].total_cmp(&crowd[b]))
+                    .then(a.cmp(&b))
+            });
             for (slot, ind) in order.into_iter().zip(emigrants[s].iter()) {
                 pop[slot] = ind.clone();
             }

@@ -26,7 +26,17 @@ impl Nsga2 {
     /// probability 1/n per variable.
     pub fn new(pop_size: usize, bounds: Vec<(f64, f64)>) -> Nsga2 {
         let n = bounds.len().max(1) as f64;
-        Nsga2 { pop_size, bounds, eta_crossover: 15.0, prob_crossover: 0.9, eta_mutation: 20.0, prob_mutation: 1.0 / n, population: vec![], rank: vec![], crowd: vec![] }
+        Nsga2 {
+            pop_size,
+            bounds,
+            eta_crossover: 15.0,
+            prob_crossover: 0.9,
+            eta_mutation: 20.0,
+            prob_mutation: 1.0 / n,
+            population: vec![],
+            rank: vec![],
+            crowd: vec![],
+        }
     }
 
     pub fn ask(&mut self, rng: &mut ChaCha8Rng, n: usize, seeds: &[Vec<f64>]) -> Vec<Vec<f64>> {
@@ -42,9 +52,28 @@ impl Nsga2 {
         while out.len() < want {
             let a = tournament(rng, &self.rank, &self.crowd);
             let b = tournament(rng, &self.rank, &self.crowd);
-            let (mut c1, mut c2) = sbx(rng, &self.population[a].x, &self.population[b].x, &self.bounds, self.eta_crossover, self.prob_crossover);
-            polynomial_mutation(rng, &mut c1, &self.bounds, self.eta_mutation, self.prob_mutation);
-            polynomial_mutation(rng, &mut c2, &self.bounds, self.eta_mutation, self.prob_mutation);
+            let (mut c1, mut c2) = sbx(
+                rng,
+                &self.population[a].x,
+                &self.population[b].x,
+                &self.bounds,
+                self.eta_crossover,
+                self.prob_crossover,
+            );
+            polynomial_mutation(
+                rng,
+                &mut c1,
+                &self.bounds,
+                self.eta_mutation,
+                self.prob_mutation,
+            );
+            polynomial_mutation(
+                rng,
+                &mut c2,
+                &self.bounds,
+                self.eta_mutation,
+                self.prob_mutation,
+            );
             out.push(c1);
             if out.len() < want {
                 out.push(c2);
@@ -77,12 +106,19 @@ pub fn survive(combined: Vec<Individual>, n: usize) -> Vec<Individual> {
         }
         let cd = crate::pareto::crowding_distance(&combined, &front);
         let mut order: Vec<usize> = (0..front.len()).collect();
-        order.sort_by(|&a, &b| cd[b].total_cmp(&cd[a]).then(combined[front[a]].id.cmp(&combined[front[b]].id)));
+        order.sort_by(|&a, &b| {
+            cd[b]
+                .total_cmp(&cd[a])
+                .then(combined[front[a]].id.cmp(&combined[front[b]].id))
+        });
         for k in order.into_iter().take(n - chosen.len()) {
             chosen.push(front[k]);
         }
         break;
     }
     let mut slots: Vec<Option<Individual>> = combined.into_iter().map(Some).collect();
-    chosen.into_iter().map(|i| slots[i].take().expect("chosen once")).collect()
+    chosen
+        .into_iter()
+        .map(|i| slots[i].take().expect("chosen once"))
+        .collect()
 }

@@ -38,7 +38,14 @@ pub fn tournament(rng: &mut ChaCha8Rng, rank: &[usize], crowd: &[f64]) -> usize 
 }
 
 /// Bounded simulated binary crossover (Deb & Agrawal 1995, as in NSGA-II's reference code).
-pub fn sbx(rng: &mut ChaCha8Rng, p1: &[f64], p2: &[f64], bounds: &[(f64, f64)], eta: f64, prob: f64) -> (Vec<f64>, Vec<f64>) {
+pub fn sbx(
+    rng: &mut ChaCha8Rng,
+    p1: &[f64],
+    p2: &[f64],
+    bounds: &[(f64, f64)],
+    eta: f64,
+    prob: f64,
+) -> (Vec<f64>, Vec<f64>) {
     let mut c1 = p1.to_vec();
     let mut c2 = p2.to_vec();
     if !rng.random_bool(prob) {
@@ -49,7 +56,11 @@ pub fn sbx(rng: &mut ChaCha8Rng, p1: &[f64], p2: &[f64], bounds: &[(f64, f64)], 
         if !rng.random_bool(0.5) || (p1[i] - p2[i]).abs() <= 1e-14 {
             continue;
         }
-        let (y1, y2) = if p1[i] < p2[i] { (p1[i], p2[i]) } else { (p2[i], p1[i]) };
+        let (y1, y2) = if p1[i] < p2[i] {
+            (p1[i], p2[i])
+        } else {
+            (p2[i], p1[i])
+        };
         let u: f64 = rng.random();
         let betaq = |beta: f64| {
             let alpha = 2.0 - beta.powf(-(eta + 1.0));
@@ -73,7 +84,13 @@ pub fn sbx(rng: &mut ChaCha8Rng, p1: &[f64], p2: &[f64], bounds: &[(f64, f64)], 
 }
 
 /// Bounded polynomial mutation (Deb & Goyal 1996), each variable with probability `prob`.
-pub fn polynomial_mutation(rng: &mut ChaCha8Rng, x: &mut [f64], bounds: &[(f64, f64)], eta: f64, prob: f64) {
+pub fn polynomial_mutation(
+    rng: &mut ChaCha8Rng,
+    x: &mut [f64],
+    bounds: &[(f64, f64)],
+    eta: f64,
+    prob: f64,
+) {
     for i in 0..x.len() {
         if !rng.random_bool(prob) {
             continue;
@@ -97,18 +114,37 @@ pub fn polynomial_mutation(rng: &mut ChaCha8Rng, x: &mut [f64], bounds: &[(f64, 
 
 /// Intermediate crossover: child = p1 + r * ratio * (p2 - p1), r uniform per variable.
 pub fn intermediate(rng: &mut ChaCha8Rng, p1: &[f64], p2: &[f64], ratio: f64) -> Vec<f64> {
-    p1.iter().zip(p2).map(|(a, b)| a + rng.random::<f64>() * ratio * (b - a)).collect()
+    p1.iter()
+        .zip(p2)
+        .map(|(a, b)| a + rng.random::<f64>() * ratio * (b - a))
+        .collect()
 }
 
 /// Adaptive feasible mutation: a random direction, a step of `scale` times the bound range,
 /// shortened until the child stays inside the bounds.
-pub fn adaptive_feasible(rng: &mut ChaCha8Rng, x: &[f64], bounds: &[(f64, f64)], scale: f64) -> Vec<f64> {
-    let dir: Vec<f64> = (0..x.len()).map(|_| rng.random::<f64>() * 2.0 - 1.0).collect();
+pub fn adaptive_feasible(
+    rng: &mut ChaCha8Rng,
+    x: &[f64],
+    bounds: &[(f64, f64)],
+    scale: f64,
+) -> Vec<f64> {
+    let dir: Vec<f64> = (0..x.len())
+        .map(|_| rng.random::<f64>() * 2.0 - 1.0)
+        .collect();
     let norm = dir.iter().map(|d| d * d).sum::<f64>().sqrt().max(1e-300);
     let mut step = scale;
     for _ in 0..60 {
-        let child: Vec<f64> = x.iter().zip(&dir).zip(bounds).map(|((xi, d), (lo, hi))| xi + step * (hi - lo) * d / norm).collect();
-        if child.iter().zip(bounds).all(|(c, (lo, hi))| c >= lo && c <= hi) {
+        let child: Vec<f64> = x
+            .iter()
+            .zip(&dir)
+            .zip(bounds)
+            .map(|((xi, d), (lo, hi))| xi + step * (hi - lo) * d / norm)
+            .collect();
+        if child
+            .iter()
+            .zip(bounds)
+            .all(|(c, (lo, hi))| c >= lo && c <= hi)
+        {
             return child;
         }
         step *= 0.5;
@@ -118,7 +154,10 @@ pub fn adaptive_feasible(rng: &mut ChaCha8Rng, x: &[f64], bounds: &[(f64, f64)],
 
 /// Uniform random design within the bounds.
 pub fn random_design(rng: &mut ChaCha8Rng, bounds: &[(f64, f64)]) -> Vec<f64> {
-    bounds.iter().map(|(lo, hi)| lo + rng.random::<f64>() * (hi - lo)).collect()
+    bounds
+        .iter()
+        .map(|(lo, hi)| lo + rng.random::<f64>() * (hi - lo))
+        .collect()
 }
 
 #[cfg(test)]

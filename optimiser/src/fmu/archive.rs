@@ -28,7 +28,10 @@ impl UnpackedFmu {
     }
 
     pub fn binary_path(&self, model_identifier: &str) -> PathBuf {
-        self.dir.join("binaries").join("linux64").join(format!("{model_identifier}.so"))
+        self.dir
+            .join("binaries")
+            .join("linux64")
+            .join(format!("{model_identifier}.so"))
     }
 
     /// `file:` URI of the resources folder, as importers pass it to fmi2Instantiate.
@@ -49,7 +52,10 @@ impl UnpackedFmu {
 fn unique_dir() -> PathBuf {
     static COUNTER: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
     let n = COUNTER.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-    let nanos = std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map(|d| d.as_nanos()).unwrap_or(0);
+    let nanos = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map(|d| d.as_nanos())
+        .unwrap_or(0);
     std::env::temp_dir().join(format!("orca-fmu-{}-{nanos}-{n}", std::process::id()))
 }
 
@@ -73,34 +79,80 @@ fn safe_relative(name: &str) -> Option<PathBuf> {
 /// Unpacks `path` into a fresh temporary folder.
 pub fn unpack(path: &Path) -> Result<UnpackedFmu, FmuError> {
     let shown = path.display().to_string();
-    let file = fs::File::open(path).map_err(|source| FmuError::Io { path: shown.clone(), source })?;
-    let mut zip = zip::ZipArchive::new(file).map_err(|source| FmuError::NotZip { path: shown.clone(), source })?;
+    let file = fs::File::open(path).map_err(|source| FmuError::Io {
+        path: shown.clone(),
+        source,
+    })?;
+    let mut zip = zip::ZipArchive::new(file).map_err(|source| FmuError::NotZip {
+        path: shown.clone(),
+        source,
+    })?;
     // Refuse the whole archive before writing anything.
     for i in 0..zip.len() {
-        let e = zip.by_index_raw(i).map_err(|source| FmuError::NotZip { path: shown.clone(), source })?;
-        let name = e.name().map_err(|source| FmuError::NotZip { path: shown.clone(), source })?.into_owned();
+        let e = zip.by_index_raw(i).map_err(|source| FmuError::NotZip {
+            path: shown.clone(),
+            source,
+        })?;
+        let name = e
+            .name()
+            .map_err(|source| FmuError::NotZip {
+                path: shown.clone(),
+                source,
+            })?
+            .into_owned();
         if safe_relative(&name).is_none() {
-            return Err(FmuError::UnsafeEntry { path: shown, entry: name });
+            return Err(FmuError::UnsafeEntry {
+                path: shown,
+                entry: name,
+            });
         }
     }
     let dir = unique_dir();
-    fs::create_dir_all(&dir).map_err(|source| FmuError::Io { path: dir.display().to_string(), source })?;
-    let unpacked = UnpackedFmu { dir: dir.clone(), source: path.to_path_buf(), remove_on_drop: true };
+    fs::create_dir_all(&dir).map_err(|source| FmuError::Io {
+        path: dir.display().to_string(),
+        source,
+    })?;
+    let unpacked = UnpackedFmu {
+        dir: dir.clone(),
+        source: path.to_path_buf(),
+        remove_on_drop: true,
+    };
     for i in 0..zip.len() {
-        let mut e = zip.by_index(i).map_err(|source| FmuError::NotZip { path: shown.clone(), source })?;
-        let name = e.name().map_err(|source| FmuError::NotZip { path: shown.clone(), source })?.into_owned();
-        let rel = safe_relative(&name).ok_or_else(|| FmuError::UnsafeEntry { path: shown.clone(), entry: name.clone() })?;
+        let mut e = zip.by_index(i).map_err(|source| FmuError::NotZip {
+            path: shown.clone(),
+            source,
+        })?;
+        let name = e
+            .name()
+            .map_err(|source| FmuError::NotZip {
+                path: shown.clone(),
+                source,
+            })?
+            .into_owned();
+        let rel = safe_relative(&name).ok_or_else(|| FmuError::UnsafeEntry {
+            path: shown.clone(),
+            entry: name.clone(),
+        })?;
         let target = dir.join(rel);
-        let io_err = |source| FmuError::Io { path: target.display().to_string(), source };
+        let io_err = |source| FmuError::Io {
+            path: target.display().to_string(),
+            source,
+        };
         if e.is_dir() {
             fs::create_dir_all(&target).map_err(io_err)?;
             continue;
         }
         if let Some(parent) = target.parent() {
-            fs::create_dir_all(parent).map_err(|source| FmuError::Io { path: parent.display().to_string(), source })?;
+            fs::create_dir_all(parent).map_err(|source| FmuError::Io {
+                path: parent.display().to_string(),
+                source,
+            })?;
         }
         let mut out = fs::File::create(&target).map_err(io_err)?;
-        io::copy(&mut e, &mut out).map_err(|source| FmuError::Io { path: target.display().to_string(), source })?;
+        io::copy(&mut e, &mut out).map_err(|source| FmuError::Io {
+            path: target.display().to_string(),
+            source,
+        })?;
     }
     if !unpacked.model_description_path().exists() {
         return Err(FmuError::NoModelDescription { path: shown });

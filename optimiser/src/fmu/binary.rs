@@ -10,14 +10,24 @@ pub type Status = i32;
 /// fmi2CallbackFunctions as passed to fmi2Instantiate.
 #[repr(C)]
 pub struct CallbackFunctions {
-    pub logger: Option<unsafe extern "C" fn(*mut c_void, *const c_char, i32, *const c_char, *const c_char, ...)>,
+    pub logger: Option<
+        unsafe extern "C" fn(*mut c_void, *const c_char, i32, *const c_char, *const c_char, ...),
+    >,
     pub allocate_memory: Option<unsafe extern "C" fn(usize, usize) -> *mut c_void>,
     pub free_memory: Option<unsafe extern "C" fn(*mut c_void)>,
     pub step_finished: Option<unsafe extern "C" fn(*mut c_void, i32)>,
     pub component_environment: *mut c_void,
 }
 
-pub type InstantiateFn = unsafe extern "C" fn(*const c_char, i32, *const c_char, *const c_char, *const CallbackFunctions, i32, i32) -> Component;
+pub type InstantiateFn = unsafe extern "C" fn(
+    *const c_char,
+    i32,
+    *const c_char,
+    *const c_char,
+    *const CallbackFunctions,
+    i32,
+    i32,
+) -> Component;
 pub type FreeInstanceFn = unsafe extern "C" fn(Component);
 pub type SetupExperimentFn = unsafe extern "C" fn(Component, i32, f64, f64, i32, f64) -> Status;
 pub type ComponentFn = unsafe extern "C" fn(Component) -> Status;
@@ -28,7 +38,8 @@ pub type SetIntegerFn = unsafe extern "C" fn(Component, *const u32, usize, *cons
 pub type DoStepFn = unsafe extern "C" fn(Component, f64, f64, i32) -> Status;
 pub type GetRealStatusFn = unsafe extern "C" fn(Component, i32, *mut f64) -> Status;
 pub type GetBooleanStatusFn = unsafe extern "C" fn(Component, i32, *mut i32) -> Status;
-pub type SetDebugLoggingFn = unsafe extern "C" fn(Component, i32, usize, *const *const c_char) -> Status;
+pub type SetDebugLoggingFn =
+    unsafe extern "C" fn(Component, i32, usize, *const *const c_char) -> Status;
 
 /// The loaded library with its function table.
 pub struct FmuLibrary {
@@ -55,13 +66,40 @@ pub struct FmuLibrary {
 
 /// All 34 functions a Co-Simulation FMU must export; a missing one means a broken FMU.
 pub const REQUIRED: [&str; 34] = [
-    "fmi2GetTypesPlatform", "fmi2GetVersion", "fmi2SetDebugLogging", "fmi2Instantiate", "fmi2FreeInstance",
-    "fmi2SetupExperiment", "fmi2EnterInitializationMode", "fmi2ExitInitializationMode", "fmi2Terminate", "fmi2Reset",
-    "fmi2GetReal", "fmi2GetInteger", "fmi2GetBoolean", "fmi2GetString", "fmi2SetReal", "fmi2SetInteger",
-    "fmi2SetBoolean", "fmi2SetString", "fmi2GetFMUstate", "fmi2SetFMUstate", "fmi2FreeFMUstate",
-    "fmi2SerializedFMUstateSize", "fmi2SerializeFMUstate", "fmi2DeSerializeFMUstate", "fmi2GetDirectionalDerivative",
-    "fmi2SetRealInputDerivatives", "fmi2GetRealOutputDerivatives", "fmi2DoStep", "fmi2CancelStep", "fmi2GetStatus",
-    "fmi2GetRealStatus", "fmi2GetIntegerStatus", "fmi2GetBooleanStatus", "fmi2GetStringStatus",
+    "fmi2GetTypesPlatform",
+    "fmi2GetVersion",
+    "fmi2SetDebugLogging",
+    "fmi2Instantiate",
+    "fmi2FreeInstance",
+    "fmi2SetupExperiment",
+    "fmi2EnterInitializationMode",
+    "fmi2ExitInitializationMode",
+    "fmi2Terminate",
+    "fmi2Reset",
+    "fmi2GetReal",
+    "fmi2GetInteger",
+    "fmi2GetBoolean",
+    "fmi2GetString",
+    "fmi2SetReal",
+    "fmi2SetInteger",
+    "fmi2SetBoolean",
+    "fmi2SetString",
+    "fmi2GetFMUstate",
+    "fmi2SetFMUstate",
+    "fmi2FreeFMUstate",
+    "fmi2SerializedFMUstateSize",
+    "fmi2SerializeFMUstate",
+    "fmi2DeSerializeFMUstate",
+    "fmi2GetDirectionalDerivative",
+    "fmi2SetRealInputDerivatives",
+    "fmi2GetRealOutputDerivatives",
+    "fmi2DoStep",
+    "fmi2CancelStep",
+    "fmi2GetStatus",
+    "fmi2GetRealStatus",
+    "fmi2GetIntegerStatus",
+    "fmi2GetBooleanStatus",
+    "fmi2GetStringStatus",
 ];
 
 impl FmuLibrary {
@@ -72,17 +110,26 @@ impl FmuLibrary {
         }
         // SAFETY: loading a shared library runs its initialisers; that is what importing an
         // FMU means. The library stays loaded as long as this value lives.
-        let lib = unsafe { libloading::Library::new(path) }.map_err(|source| FmuError::Load { path: shown.clone(), source })?;
+        let lib = unsafe { libloading::Library::new(path) }.map_err(|source| FmuError::Load {
+            path: shown.clone(),
+            source,
+        })?;
         for name in REQUIRED {
             // SAFETY: only checks that the symbol exists.
             if unsafe { lib.get::<*const c_void>(name.as_bytes()) }.is_err() {
-                return Err(FmuError::MissingFunction { path: shown, name: name.to_string() });
+                return Err(FmuError::MissingFunction {
+                    path: shown,
+                    name: name.to_string(),
+                });
             }
         }
         macro_rules! sym {
             ($name:literal) => {
                 // SAFETY: the symbol exists (checked above) and has the FMI 2.0 signature.
-                *unsafe { lib.get($name.as_bytes()) }.map_err(|_| FmuError::MissingFunction { path: shown.clone(), name: $name.into() })?
+                *unsafe { lib.get($name.as_bytes()) }.map_err(|_| FmuError::MissingFunction {
+                    path: shown.clone(),
+                    name: $name.into(),
+                })?
             };
         }
         Ok(FmuLibrary {

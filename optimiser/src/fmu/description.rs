@@ -128,42 +128,75 @@ fn parse_num(v: &Option<String>, what: &str, var: &str) -> Result<Option<f64>, F
         Some(s) => match s.trim() {
             "true" => Ok(Some(1.0)),
             "false" => Ok(Some(0.0)),
-            t => t.parse::<f64>().map(Some).map_err(|_| FmuError::InvalidDescription(format!("variable {var}: {what}=\"{s}\" is not a number"))),
+            t => t.parse::<f64>().map(Some).map_err(|_| {
+                FmuError::InvalidDescription(format!(
+                    "variable {var}: {what}=\"{s}\" is not a number"
+                ))
+            }),
         },
     }
 }
 
 impl ModelDescription {
     pub fn parse(xml: &str) -> Result<ModelDescription, FmuError> {
-        let root: Root = quick_xml::de::from_str(xml).map_err(|e| FmuError::MalformedXml(e.to_string()))?;
+        let root: Root =
+            quick_xml::de::from_str(xml).map_err(|e| FmuError::MalformedXml(e.to_string()))?;
         if root.fmi_version.trim() != "2.0" {
-            return Err(FmuError::InvalidDescription(format!("fmiVersion is \"{}\"; only FMI 2.0 is supported", root.fmi_version)));
+            return Err(FmuError::InvalidDescription(format!(
+                "fmiVersion is \"{}\"; only FMI 2.0 is supported",
+                root.fmi_version
+            )));
         }
         let Some(cs) = root.co_simulation else {
             let _ = root.model_exchange;
             return Err(FmuError::NotCoSimulation);
         };
-        if cs.model_identifier.is_empty() || !cs.model_identifier.chars().all(|c| c.is_ascii_alphanumeric() || c == '_') {
-            return Err(FmuError::InvalidDescription(format!("modelIdentifier \"{}\" is not a C identifier", cs.model_identifier)));
+        if cs.model_identifier.is_empty()
+            || !cs
+                .model_identifier
+                .chars()
+                .all(|c| c.is_ascii_alphanumeric() || c == '_')
+        {
+            return Err(FmuError::InvalidDescription(format!(
+                "modelIdentifier \"{}\" is not a C identifier",
+                cs.model_identifier
+            )));
         }
         let mut variables = Vec::new();
         let mut by_name = HashMap::new();
         for raw in root.model_variables.variables {
-            let (var_type, attrs) = match (&raw.real, &raw.integer, &raw.boolean, &raw.string, &raw.enumeration) {
+            let (var_type, attrs) = match (
+                &raw.real,
+                &raw.integer,
+                &raw.boolean,
+                &raw.string,
+                &raw.enumeration,
+            ) {
                 (Some(a), None, None, None, None) => (VarType::Real, a),
                 (None, Some(a), None, None, None) => (VarType::Integer, a),
                 (None, None, Some(a), None, None) => (VarType::Boolean, a),
                 (None, None, None, Some(a), None) => (VarType::String, a),
                 (None, None, None, None, Some(a)) => (VarType::Integer, a),
-                _ => return Err(FmuError::InvalidDescription(format!("variable {} must have exactly one type element", raw.name))),
+                _ => {
+                    return Err(FmuError::InvalidDescription(format!(
+                        "variable {} must have exactly one type element",
+                        raw.name
+                    )))
+                }
             };
             if raw.name.is_empty() {
-                return Err(FmuError::InvalidDescription("a variable has an empty name".into()));
+                return Err(FmuError::InvalidDescription(
+                    "a variable has an empty name".into(),
+                ));
             }
             let (start, min, max) = if var_type == VarType::String {
                 (None, None, None)
             } else {
-                (parse_num(&attrs.start, "start", &raw.name)?, parse_num(&attrs.min, "min", &raw.name)?, parse_num(&attrs.max, "max", &raw.name)?)
+                (
+                    parse_num(&attrs.start, "start", &raw.name)?,
+                    parse_num(&attrs.min, "min", &raw.name)?,
+                    parse_num(&attrs.max, "max", &raw.name)?,
+                )
             };
             let v = ScalarVariable {
                 name: raw.name.clone(),
@@ -178,7 +211,10 @@ impl ModelDescription {
                 unit: attrs.unit.clone(),
             };
             if by_name.insert(v.name.clone(), variables.len()).is_some() {
-                return Err(FmuError::InvalidDescription(format!("variable name {} is not unique", v.name)));
+                return Err(FmuError::InvalidDescription(format!(
+                    "variable name {} is not unique",
+                    v.name
+                )));
             }
             variables.push(v);
         }
@@ -200,8 +236,15 @@ impl ModelDescription {
             Some(&k) => Ok(&self.variables[k]),
             None => {
                 let near = near_matches(name, self.variables.iter().map(|v| v.name.as_str()));
-                let hint = if near.is_empty() { String::new() } else { format!("; did you mean: {}?", near.join(", ")) };
-                Err(FmuError::UnknownVariable { name: name.to_string(), hint })
+                let hint = if near.is_empty() {
+                    String::new()
+                } else {
+                    format!("; did you mean: {}?", near.join(", "))
+                };
+                Err(FmuError::UnknownVariable {
+                    name: name.to_string(),
+                    hint,
+                })
             }
         }
     }
@@ -234,7 +277,10 @@ mod tests {
         assert!(md.can_handle_variable_step);
         assert_eq!(md.default_experiment.stop_time, Some(2.0));
         let k = md.variable("k").unwrap();
-        assert_eq!((k.value_reference, k.start, k.max), (1, Some(2.5), Some(10.0)));
+        assert_eq!(
+            (k.value_reference, k.start, k.max),
+            (1, Some(2.5), Some(10.0))
+        );
         assert_eq!(md.variable("n").unwrap().var_type, VarType::Integer);
         assert_eq!(md.outputs().count(), 1);
         let err = md.variable("kk").unwrap_err().to_string();
@@ -244,11 +290,23 @@ mod tests {
     #[test]
     fn rejects_model_exchange_only_and_garbage() {
         let me = XML.replace(r#"<CoSimulation modelIdentifier="M_1" canHandleVariableCommunicationStepSize="true"/>"#, r#"<ModelExchange modelIdentifier="M_1"/>"#);
-        assert!(matches!(ModelDescription::parse(&me), Err(FmuError::NotCoSimulation)));
-        assert!(matches!(ModelDescription::parse("<fmiModelDescription"), Err(FmuError::MalformedXml(_))));
+        assert!(matches!(
+            ModelDescription::parse(&me),
+            Err(FmuError::NotCoSimulation)
+        ));
+        assert!(matches!(
+            ModelDescription::parse("<fmiModelDescription"),
+            Err(FmuError::MalformedXml(_))
+        ));
         let no_guid = XML.replace(r#" guid="{1}""#, "");
-        assert!(matches!(ModelDescription::parse(&no_guid), Err(FmuError::MalformedXml(_))));
+        assert!(matches!(
+            ModelDescription::parse(&no_guid),
+            Err(FmuError::MalformedXml(_))
+        ));
         let v1 = XML.replace(r#"fmiVersion="2.0""#, r#"fmiVersion="1.0""#);
-        assert!(matches!(ModelDescription::parse(&v1), Err(FmuError::InvalidDescription(_))));
+        assert!(matches!(
+            ModelDescription::parse(&v1),
+            Err(FmuError::InvalidDescription(_))
+        ));
     }
 }

@@ -44,7 +44,14 @@ pub struct LogBuffer {
 const KEEP_LINES: usize = 20;
 
 extern "C" {
-    fn orca_fmi2_logger(env: *mut c_void, instance: *const c_char, status: i32, category: *const c_char, message: *const c_char, ...);
+    fn orca_fmi2_logger(
+        env: *mut c_void,
+        instance: *const c_char,
+        status: i32,
+        category: *const c_char,
+        message: *const c_char,
+        ...
+    );
 }
 
 /// Called by the C shim with the formatted text.
@@ -52,15 +59,33 @@ extern "C" {
 /// # Safety
 /// `env` is the `LogBuffer` registered at instantiation; strings are NULL or NUL-terminated.
 #[no_mangle]
-pub unsafe extern "C" fn orca_fmi_log_sink(env: *mut c_void, instance: *const c_char, status: i32, category: *const c_char, text: *const c_char) {
+pub unsafe extern "C" fn orca_fmi_log_sink(
+    env: *mut c_void,
+    instance: *const c_char,
+    status: i32,
+    category: *const c_char,
+    text: *const c_char,
+) {
     let _ = std::panic::catch_unwind(|| {
         if env.is_null() {
             return;
         }
         // SAFETY: env points to the LogBuffer owned by the live FmuInstance.
         let buf = unsafe { &*(env as *const LogBuffer) };
-        let s = |p: *const c_char| if p.is_null() { String::new() } else { unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned() };
-        let line = format!("[{}] {:?} {}: {}", s(instance), FmiStatus::from_raw(status), s(category), s(text));
+        let s = |p: *const c_char| {
+            if p.is_null() {
+                String::new()
+            } else {
+                unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()
+            }
+        };
+        let line = format!(
+            "[{}] {:?} {}: {}",
+            s(instance),
+            FmiStatus::from_raw(status),
+            s(category),
+            s(text)
+        );
         if buf.echo {
             eprintln!("{line}");
         }
@@ -95,7 +120,11 @@ fn check(call: &'static str, raw: i32, log: &LogBuffer) -> Result<FmiStatus, Fmu
     let status = FmiStatus::from_raw(raw);
     match status {
         FmiStatus::Ok | FmiStatus::Warning => Ok(status),
-        _ => Err(FmuError::Call { call, status, log: tail(log) }),
+        _ => Err(FmuError::Call {
+            call,
+            status,
+            log: tail(log),
+        }),
     }
 }
 
@@ -109,8 +138,17 @@ fn tail(log: &LogBuffer) -> String {
 
 impl FmuInstance {
     /// Instantiates a Co-Simulation instance.
-    pub fn new(lib: Arc<FmuLibrary>, md: &ModelDescription, name: &str, resource_uri: &str, echo_log: bool) -> Result<FmuInstance, FmuError> {
-        let log = Box::new(LogBuffer { lines: Mutex::new(Vec::new()), echo: echo_log });
+    pub fn new(
+        lib: Arc<FmuLibrary>,
+        md: &ModelDescription,
+        name: &str,
+        resource_uri: &str,
+        echo_log: bool,
+    ) -> Result<FmuInstance, FmuError> {
+        let log = Box::new(LogBuffer {
+            lines: Mutex::new(Vec::new()),
+            echo: echo_log,
+        });
         let cb = CallbackFunctions {
             logger: Some(orca_fmi2_logger),
             allocate_memory: Some(libc_calloc),
@@ -118,19 +156,30 @@ impl FmuInstance {
             step_finished: None,
             component_environment: &*log as *const LogBuffer as *mut c_void,
         };
-        let cname = CString::new(name).map_err(|_| FmuError::Instantiate(": instance name contains NUL".into()))?;
-        let guid = CString::new(md.guid.clone()).map_err(|_| FmuError::InvalidDescription("GUID contains NUL".into()))?;
+        let cname = CString::new(name)
+            .map_err(|_| FmuError::Instantiate(": instance name contains NUL".into()))?;
+        let guid = CString::new(md.guid.clone())
+            .map_err(|_| FmuError::InvalidDescription("GUID contains NUL".into()))?;
         let res = CString::new(resource_uri).unwrap_or_default();
         // SAFETY: all pointers are live for the call; the callbacks and log buffer outlive the instance.
-        let comp = unsafe { (lib.instantiate)(cname.as_ptr(), 1, guid.as_ptr(), res.as_ptr(), &cb, 0, 0) };
+        let comp =
+            unsafe { (lib.instantiate)(cname.as_ptr(), 1, guid.as_ptr(), res.as_ptr(), &cb, 0, 0) };
         if comp.is_null() {
             let t = tail(&log);
             if t.to_lowercase().contains("guid") {
-                return Err(FmuError::GuidMismatch { expected: md.guid.clone(), log: t });
+                return Err(FmuError::GuidMismatch {
+                    expected: md.guid.clone(),
+                    log: t,
+                });
             }
             return Err(FmuError::Instantiate(t));
         }
-        Ok(FmuInstance { lib, comp, log, _name: cname })
+        Ok(FmuInstance {
+            lib,
+            comp,
+            log,
+            _name: cname,
+        })
     }
 
     pub fn log_lines(&self) -> Vec<String> {
@@ -139,70 +188,139 @@ impl FmuInstance {
 
     pub fn reset(&mut self) -> Result<(), FmuError> {
         // SAFETY: live instance.
-        check("fmi2Reset", unsafe { (self.lib.reset)(self.comp) }, &self.log).map(|_| ())
+        check(
+            "fmi2Reset",
+            unsafe { (self.lib.reset)(self.comp) },
+            &self.log,
+        )
+        .map(|_| ())
     }
 
-    pub fn setup_experiment(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> Result<(), FmuError> {
+    pub fn setup_experiment(
+        &mut self,
+        tolerance: Option<f64>,
+        start: f64,
+        stop: Option<f64>,
+    ) -> Result<(), FmuError> {
         // SAFETY: live instance.
-        let raw = unsafe { (self.lib.setup_experiment)(self.comp, i32::from(tolerance.is_some()), tolerance.unwrap_or(0.0), start, i32::from(stop.is_some()), stop.unwrap_or(0.0)) };
+        let raw = unsafe {
+            (self.lib.setup_experiment)(
+                self.comp,
+                i32::from(tolerance.is_some()),
+                tolerance.unwrap_or(0.0),
+                start,
+                i32::from(stop.is_some()),
+                stop.unwrap_or(0.0),
+            )
+        };
         check("fmi2SetupExperiment", raw, &self.log).map(|_| ())
     }
 
     pub fn enter_initialization_mode(&mut self) -> Result<(), FmuError> {
         // SAFETY: live instance.
-        check("fmi2EnterInitializationMode", unsafe { (self.lib.enter_initialization_mode)(self.comp) }, &self.log).map(|_| ())
+        check(
+            "fmi2EnterInitializationMode",
+            unsafe { (self.lib.enter_initialization_mode)(self.comp) },
+            &self.log,
+        )
+        .map(|_| ())
     }
 
     pub fn exit_initialization_mode(&mut self) -> Result<(), FmuError> {
         // SAFETY: live instance.
-        check("fmi2ExitInitializationMode", unsafe { (self.lib.exit_initialization_mode)(self.comp) }, &self.log).map(|_| ())
+        check(
+            "fmi2ExitInitializationMode",
+            unsafe { (self.lib.exit_initialization_mode)(self.comp) },
+            &self.log,
+        )
+        .map(|_| ())
     }
 
     pub fn terminate(&mut self) -> Result<(), FmuError> {
         // SAFETY: live instance.
-        check("fmi2Terminate", unsafe { (self.lib.terminate)(self.comp) }, &self.log).map(|_| ())
+        check(
+            "fmi2Terminate",
+            unsafe { (self.lib.terminate)(self.comp) },
+            &self.log,
+        )
+        .map(|_| ())
     }
 
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), FmuError> {
         assert_eq!(vrs.len(), values.len());
         // SAFETY: arrays of equal length.
-        check("fmi2SetReal", unsafe { (self.lib.set_real)(self.comp, vrs.as_ptr(), vrs.len(), values.as_ptr()) }, &self.log).map(|_| ())
+        check(
+            "fmi2SetReal",
+            unsafe { (self.lib.set_real)(self.comp, vrs.as_ptr(), vrs.len(), values.as_ptr()) },
+            &self.log,
+        )
+        .map(|_| ())
     }
 
     pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), FmuError> {
         assert_eq!(vrs.len(), values.len());
         // SAFETY: arrays of equal length.
-        check("fmi2SetInteger", unsafe { (self.lib.set_integer)(self.comp, vrs.as_ptr(), vrs.len(), values.as_ptr()) }, &self.log).map(|_| ())
+        check(
+            "fmi2SetInteger",
+            unsafe { (self.lib.set_integer)(self.comp, vrs.as_ptr(), vrs.len(), values.as_ptr()) },
+            &self.log,
+        )
+        .map(|_| ())
     }
 
     pub fn set_boolean(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), FmuError> {
         assert_eq!(vrs.len(), values.len());
         // SAFETY: arrays of equal length.
-        check("fmi2SetBoolean", unsafe { (self.lib.set_boolean)(self.comp, vrs.as_ptr(), vrs.len(), values.as_ptr()) }, &self.log).map(|_| ())
+        check(
+            "fmi2SetBoolean",
+            unsafe { (self.lib.set_boolean)(self.comp, vrs.as_ptr(), vrs.len(), values.as_ptr()) },
+            &self.log,
+        )
+        .map(|_| ())
     }
 
     pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), FmuError> {
         assert_eq!(vrs.len(), out.len());
         // SAFETY: arrays of equal length.
-        check("fmi2GetReal", unsafe { (self.lib.get_real)(self.comp, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) }, &self.log).map(|_| ())
+        check(
+            "fmi2GetReal",
+            unsafe { (self.lib.get_real)(self.comp, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) },
+            &self.log,
+        )
+        .map(|_| ())
     }
 
     pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Result<(), FmuError> {
         assert_eq!(vrs.len(), out.len());
         // SAFETY: arrays of equal length.
-        check("fmi2GetInteger", unsafe { (self.lib.get_integer)(self.comp, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) }, &self.log).map(|_| ())
+        check(
+            "fmi2GetInteger",
+            unsafe { (self.lib.get_integer)(self.comp, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) },
+            &self.log,
+        )
+        .map(|_| ())
     }
 
     pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [i32]) -> Result<(), FmuError> {
         assert_eq!(vrs.len(), out.len());
         // SAFETY: arrays of equal length.
-        check("fmi2GetBoolean", unsafe { (self.lib.get_boolean)(self.comp, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) }, &self.log).map(|_| ())
+        check(
+            "fmi2GetBoolean",
+            unsafe { (self.lib.get_boolean)(self.comp, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) },
+            &self.log,
+        )
+        .map(|_| ())
     }
 
     /// One communication step; Discard is an error carrying the last successful time.
     pub fn do_step(&mut self, tc: f64, h: f64) -> Result<(), FmuError> {
         // SAFETY: live instance.
-        check("fmi2DoStep", unsafe { (self.lib.do_step)(self.comp, tc, h, 1) }, &self.log).map(|_| ())
+        check(
+            "fmi2DoStep",
+            unsafe { (self.lib.do_step)(self.comp, tc, h, 1) },
+            &self.log,
+        )
+        .map(|_| ())
     }
 
     pub fn last_successful_time(&mut self) -> Option<f64> {

@@ -49,7 +49,11 @@ pub struct FmuWorker {
 
 fn settable(fmu: &Fmu, name: &str) -> Result<Var, FmuError> {
     let v = fmu.description.variable(name)?;
-    Ok(Var { name: v.name.clone(), vr: v.value_reference, ty: v.var_type })
+    Ok(Var {
+        name: v.name.clone(),
+        vr: v.value_reference,
+        ty: v.var_type,
+    })
 }
 
 impl FmuProblem {
@@ -82,10 +86,18 @@ impl FmuProblem {
             }
             let sv = md.variable(&d.name)?;
             if let (Some(mn), true) = (sv.min, d.lower < sv.min.unwrap_or(f64::NEG_INFINITY)) {
-                bail!("design variable \"{}\": lower bound {} is below the FMU's minimum {mn}", d.name, d.lower);
+                bail!(
+                    "design variable \"{}\": lower bound {} is below the FMU's minimum {mn}",
+                    d.name,
+                    d.lower
+                );
             }
             if let (Some(mx), true) = (sv.max, d.upper > sv.max.unwrap_or(f64::INFINITY)) {
-                bail!("design variable \"{}\": upper bound {} is above the FMU's maximum {mx}", d.name, d.upper);
+                bail!(
+                    "design variable \"{}\": upper bound {} is above the FMU's maximum {mx}",
+                    d.name,
+                    d.upper
+                );
             }
             design.push(v);
         }
@@ -99,17 +111,36 @@ impl FmuProblem {
             for (k, val) in &s.set {
                 settings.push((param(k)?, val.as_f64()));
             }
-            scenarios.push(Scenario { spec: s.clone(), settings });
+            scenarios.push(Scenario {
+                spec: s.clone(),
+                settings,
+            });
         }
         let objectives = spec
             .objective
             .iter()
-            .map(|o| Ok(Quantity { var: output(&o.output)?, reduce: o.reduce, aggregate: o.aggregate }))
+            .map(|o| {
+                Ok(Quantity {
+                    var: output(&o.output)?,
+                    reduce: o.reduce,
+                    aggregate: o.aggregate,
+                })
+            })
             .collect::<Result<Vec<_>>>()?;
         let constraints = spec
             .constraint
             .iter()
-            .map(|c| Ok((Quantity { var: output(&c.output)?, reduce: c.reduce, aggregate: c.aggregate }, c.lower, c.upper)))
+            .map(|c| {
+                Ok((
+                    Quantity {
+                        var: output(&c.output)?,
+                        reduce: c.reduce,
+                        aggregate: c.aggregate,
+                    },
+                    c.lower,
+                    c.upper,
+                ))
+            })
             .collect::<Result<Vec<_>>>()?;
         let mut watched: Vec<u32> = objectives
             .iter()
@@ -120,22 +151,42 @@ impl FmuProblem {
         watched.sort_unstable();
         watched.dedup();
         let n = objectives.len();
-        Ok(FmuProblem { fmu, spec, design, fixed, scenarios, objectives, constraints, normalisers: vec![1.0; n], watched })
+        Ok(FmuProblem {
+            fmu,
+            spec,
+            design,
+            fixed,
+            scenarios,
+            objectives,
+            constraints,
+            normalisers: vec![1.0; n],
+            watched,
+        })
     }
 
     /// The baseline design (set0): each variable's baseline, or the middle of its bounds.
     pub fn baseline_design(&self) -> Vec<f64> {
-        self.spec.design.iter().map(|d| d.baseline.unwrap_or(0.5 * (d.lower + d.upper))).collect()
+        self.spec
+            .design
+            .iter()
+            .map(|d| d.baseline.unwrap_or(0.5 * (d.lower + d.upper)))
+            .collect()
     }
 
     /// Simulates the baseline and uses its objective values to normalise (paper eq. 5, 6).
     pub fn calibrate(&mut self) -> Result<Vec<f64>> {
         let mut w = self.make_worker()?;
-        let raw = self.raw_objectives(&mut w, &self.baseline_design()).map_err(|e| anyhow!("the baseline design (set0) failed to simulate: {e}"))?;
+        let raw = self
+            .raw_objectives(&mut w, &self.baseline_design())
+            .map_err(|e| anyhow!("the baseline design (set0) failed to simulate: {e}"))?;
         for (k, o) in self.spec.objective.iter().enumerate() {
             if o.normalise {
                 if !(raw[k].abs() > 0.0) || !raw[k].is_finite() {
-                    bail!("objective {}: the baseline value {} cannot normalise", o.name, raw[k]);
+                    bail!(
+                        "objective {}: the baseline value {} cannot normalise",
+                        o.name,
+                        raw[k]
+                    );
                 }
                 self.normalisers[k] = raw[k].abs();
             }
@@ -171,37 +222,56 @@ impl FmuProblem {
     }
 
     /// Runs one scenario; returns the reduced value of each objective and constraint.
-    fn run_scenario(&self, inst: &mut FmuInstance, sc: &Scenario, x: &[f64]) -> Result<Vec<f64>, String> {
+    fn run_scenario(
+        &self,
+        inst: &mut FmuInstance,
+        sc: &Scenario,
+        x: &[f64],
+    ) -> Result<Vec<f64>, String> {
         let e = |e: FmuError| e.to_string();
         inst.reset().map_err(e)?;
         let s = &sc.spec;
-        inst.setup_experiment(None, s.start, Some(s.stop)).map_err(e)?;
+        inst.setup_experiment(None, s.start, Some(s.stop))
+            .map_err(e)?;
         Self::set_values(inst, &self.fixed).map_err(e)?;
         Self::set_values(inst, &sc.settings).map_err(e)?;
         let design: Vec<(Var, f64)> = self.design.iter().cloned().zip(x.iter().copied()).collect();
         Self::set_values(inst, &design).map_err(e)?;
         inst.enter_initialization_mode().map_err(e)?;
         inst.exit_initialization_mode().map_err(e)?;
-        let quantities: Vec<&Quantity> = self.objectives.iter().chain(self.constraints.iter().map(|c| &c.0)).collect();
+        let quantities: Vec<&Quantity> = self
+            .objectives
+            .iter()
+            .chain(self.constraints.iter().map(|c| &c.0))
+            .collect();
         let mut series: Vec<Vec<f64>> = vec![Vec::new(); self.watched.len()];
         let mut buf = vec![0.0; self.watched.len()];
-        let mut sample = |inst: &mut FmuInstance, series: &mut Vec<Vec<f64>>| -> Result<(), String> {
-            if !self.watched.is_empty() {
-                inst.get_real(&self.watched, &mut buf).map_err(|e| e.to_string())?;
-                for (k, v) in buf.iter().enumerate() {
-                    series[k].push(*v);
+        let mut sample =
+            |inst: &mut FmuInstance, series: &mut Vec<Vec<f64>>| -> Result<(), String> {
+                if !self.watched.is_empty() {
+                    inst.get_real(&self.watched, &mut buf)
+                        .map_err(|e| e.to_string())?;
+                    for (k, v) in buf.iter().enumerate() {
+                        series[k].push(*v);
+                    }
                 }
-            }
-            Ok(())
-        };
+                Ok(())
+            };
         sample(inst, &mut series)?;
         let h = s.step.unwrap_or(s.stop - s.start);
         let n = ((s.stop - s.start) / h - 1e-9).ceil().max(1.0) as u64;
         let mut t = s.start;
         for k in 1..=n {
-            let next = if k == n { s.stop } else { s.start + k as f64 * h };
+            let next = if k == n {
+                s.stop
+            } else {
+                s.start + k as f64 * h
+            };
             if let Err(err) = inst.do_step(t, next - t) {
-                let at = inst.last_successful_time().map(|t| format!(" (last successful time {t})")).unwrap_or_default();
+                let at = inst
+                    .last_successful_time()
+                    .map(|t| format!(" (last successful time {t})"))
+                    .unwrap_or_default();
                 return Err(format!("scenario {}: {err}{at}", s.name));
             }
             t = next;
@@ -226,15 +296,27 @@ impl FmuProblem {
 
     /// Aggregated raw objective values, then constraint values, over all scenarios.
     fn raw_all(&self, w: &mut FmuWorker, x: &[f64]) -> Result<Vec<f64>, String> {
-        let quantities: Vec<Aggregate> = self.objectives.iter().map(|q| q.aggregate).chain(self.constraints.iter().map(|c| c.0.aggregate)).collect();
+        let quantities: Vec<Aggregate> = self
+            .objectives
+            .iter()
+            .map(|q| q.aggregate)
+            .chain(self.constraints.iter().map(|c| c.0.aggregate))
+            .collect();
         let mut acc: Vec<Vec<f64>> = vec![Vec::new(); quantities.len()];
         for sc in &self.scenarios {
             if w.instance.is_none() {
-                w.instance = Some(self.fmu.instantiate("orca-opt", false).map_err(|e| e.to_string())?);
+                w.instance = Some(
+                    self.fmu
+                        .instantiate("orca-opt", false)
+                        .map_err(|e| e.to_string())?,
+                );
             }
             let inst = w.instance.as_mut().expect("instance");
             match self.run_scenario(inst, sc, x) {
-                Ok(vals) => vals.into_iter().enumerate().for_each(|(k, v)| acc[k].push(v)),
+                Ok(vals) => vals
+                    .into_iter()
+                    .enumerate()
+                    .for_each(|(k, v)| acc[k].push(v)),
                 Err(msg) => {
                     // A failed instance may be unusable: make a new one for the next design.
                     if inst.reset().is_err() {
@@ -255,7 +337,8 @@ impl FmuProblem {
     }
 
     fn raw_objectives(&self, w: &mut FmuWorker, x: &[f64]) -> Result<Vec<f64>, String> {
-        self.raw_all(w, x).map(|v| v[..self.objectives.len()].to_vec())
+        self.raw_all(w, x)
+            .map(|v| v[..self.objectives.len()].to_vec())
     }
 }
 
@@ -281,34 +364,58 @@ impl Problem for FmuProblem {
         self.design.iter().map(|d| d.name.clone()).collect()
     }
     fn bounds(&self) -> Vec<(f64, f64)> {
-        self.spec.design.iter().map(|d| (d.lower, d.upper)).collect()
+        self.spec
+            .design
+            .iter()
+            .map(|d| (d.lower, d.upper))
+            .collect()
     }
     fn objective_names(&self) -> Vec<String> {
         self.spec.objective.iter().map(|o| o.name.clone()).collect()
     }
     fn raw_names(&self) -> Vec<String> {
-        self.spec.objective.iter().map(|o| o.output.clone()).collect()
+        self.spec
+            .objective
+            .iter()
+            .map(|o| o.output.clone())
+            .collect()
     }
     fn make_worker(&self) -> Result<FmuWorker> {
-        Ok(FmuWorker { instance: Some(self.fmu.instantiate("orca-opt", false)?) })
+        Ok(FmuWorker {
+            instance: Some(self.fmu.instantiate("orca-opt", false)?),
+        })
     }
     fn evaluate(&self, w: &mut FmuWorker, x: &[f64]) -> Evaluation {
         let n_obj = self.objectives.len();
         match self.raw_all(w, x) {
             Ok(vals) => {
                 let raw = vals[..n_obj].to_vec();
-                let objectives = raw.iter().zip(&self.normalisers).map(|(v, n)| v / n).collect();
-                let constraints = self.constraints.iter().zip(&vals[n_obj..]).map(|((_, lo, hi), v)| {
-                    let mut g = f64::NEG_INFINITY;
-                    if let Some(lo) = lo {
-                        g = g.max(lo - v);
-                    }
-                    if let Some(hi) = hi {
-                        g = g.max(v - hi);
-                    }
-                    g
-                }).collect();
-                Evaluation { objectives, constraints, raw, failure: None }
+                let objectives = raw
+                    .iter()
+                    .zip(&self.normalisers)
+                    .map(|(v, n)| v / n)
+                    .collect();
+                let constraints = self
+                    .constraints
+                    .iter()
+                    .zip(&vals[n_obj..])
+                    .map(|((_, lo, hi), v)| {
+                        let mut g = f64::NEG_INFINITY;
+                        if let Some(lo) = lo {
+                            g = g.max(lo - v);
+                        }
+                        if let Some(hi) = hi {
+                            g = g.max(v - hi);
+                        }
+                        g
+                    })
+                    .collect();
+                Evaluation {
+                    objectives,
+                    constraints,
+                    raw,
+                    failure: None,
+                }
             }
             Err(why) => Evaluation::failed(n_obj, n_obj, why),
         }

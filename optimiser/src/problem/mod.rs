@@ -18,7 +18,12 @@ pub struct Evaluation {
 
 impl Evaluation {
     pub fn failed(n_obj: usize, n_raw: usize, why: String) -> Evaluation {
-        Evaluation { objectives: vec![f64::INFINITY; n_obj], constraints: vec![], raw: vec![f64::NAN; n_raw], failure: Some(why) }
+        Evaluation {
+            objectives: vec![f64::INFINITY; n_obj],
+            constraints: vec![],
+            raw: vec![f64::NAN; n_raw],
+            failure: Some(why),
+        }
     }
 
     pub fn violation(&self) -> f64 {

@@ -138,7 +138,13 @@ pub fn paper_scenario(name: &str) -> Option<ScenarioSpec> {
     set.insert("road.length".to_string(), SetValue::Real(length));
     set.insert("road.start".to_string(), SetValue::Real(start));
     set.insert("vehicle.v0".to_string(), SetValue::Real(v0));
-    Some(ScenarioSpec { name: name.to_string(), start: 0.0, stop: 1.6, step: None, set })
+    Some(ScenarioSpec {
+        name: name.to_string(),
+        start: 0.0,
+        stop: 1.6,
+        step: None,
+        set,
+    })
 }
 
 /// Adjusters of each valve system (paper Table 1): d1 low-speed compression, d2 high-speed
@@ -160,14 +166,25 @@ pub fn paper_problem(scenario: &str, valves: u8) -> Option<ProblemSpec> {
     let mut design = Vec::new();
     for axle in ["front", "rear"] {
         for d in valve_adjusters(valves)? {
-            design.push(DesignVar { name: format!("damper.{axle}.{d}"), lower: 0.5, upper: 1.5, baseline: Some(1.0) });
+            design.push(DesignVar {
+                name: format!("damper.{axle}.{d}"),
+                lower: 0.5,
+                upper: 1.5,
+                baseline: Some(1.0),
+            });
         }
     }
     let (o1, o2) = match scenario {
         "hopa" => ("objective.peak_pitch", "objective.peak_az"),
         _ => ("objective.std_az", "objective.max_std_Fz"),
     };
-    let obj = |name: &str, output: &str| ObjectiveSpec { name: name.into(), output: output.into(), reduce: Reduction::Final, aggregate: Aggregate::Worst, normalise: true };
+    let obj = |name: &str, output: &str| ObjectiveSpec {
+        name: name.into(),
+        output: output.into(),
+        reduce: Reduction::Final,
+        aggregate: Aggregate::Worst,
+        normalise: true,
+    };
     Some(ProblemSpec {
         title: Some(format!("{scenario}, {valves}-way dampers")),
         design,
@@ -192,29 +209,44 @@ pub fn validate(spec: &ProblemSpec) -> Result<(), String> {
         }
         if let Some(b) = d.baseline {
             if b < d.lower || b > d.upper {
-                return Err(format!("design variable {}: baseline {b} lies outside [{}, {}]", d.name, d.lower, d.upper));
+                return Err(format!(
+                    "design variable {}: baseline {b} lies outside [{}, {}]",
+                    d.name, d.lower, d.upper
+                ));
             }
         }
     }
     if spec.objective.len() != 2 {
-        return Err(format!("exactly two objectives are supported, {} given", spec.objective.len()));
+        return Err(format!(
+            "exactly two objectives are supported, {} given",
+            spec.objective.len()
+        ));
     }
     if spec.scenario.is_empty() {
         return Err("the problem has no scenario".into());
     }
     for s in &spec.scenario {
         if !(s.stop > s.start) || !s.stop.is_finite() || !s.start.is_finite() {
-            return Err(format!("scenario {}: stop ({}) must be after start ({})", s.name, s.stop, s.start));
+            return Err(format!(
+                "scenario {}: stop ({}) must be after start ({})",
+                s.name, s.stop, s.start
+            ));
         }
         if let Some(h) = s.step {
             if !(h > 0.0) || !h.is_finite() {
-                return Err(format!("scenario {}: step must be positive, got {h}", s.name));
+                return Err(format!(
+                    "scenario {}: step must be positive, got {h}",
+                    s.name
+                ));
             }
         }
     }
     for c in &spec.constraint {
         if c.lower.is_none() && c.upper.is_none() {
-            return Err(format!("constraint on {}: give lower and/or upper", c.output));
+            return Err(format!(
+                "constraint on {}: give lower and/or upper",
+                c.output
+            ));
         }
     }
     Ok(())
@@ -226,7 +258,9 @@ mod tests {
 
     #[test]
     fn paper_valve_systems_follow_table_1() {
-        let counts: Vec<usize> = (1..=4).map(|v| paper_problem("hopa", v).unwrap().design.len()).collect();
+        let counts: Vec<usize> = (1..=4)
+            .map(|v| paper_problem("hopa", v).unwrap().design.len())
+            .collect();
         assert_eq!(counts, vec![2, 4, 6, 8]);
         let one = paper_problem("wavy", 1).unwrap();
         assert_eq!(one.design[0].name, "damper.front.d4");

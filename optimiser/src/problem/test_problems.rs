@@ -75,7 +75,10 @@ impl Benchmark {
         if self.kind != TestProblem::Zdt3 {
             return pts;
         }
-        pts.iter().copied().filter(|p| !pts.iter().any(|q| crate::pareto::dominates(q, p))).collect()
+        pts.iter()
+            .copied()
+            .filter(|p| !pts.iter().any(|q| crate::pareto::dominates(q, p)))
+            .collect()
     }
 }
 
@@ -95,7 +98,12 @@ impl Problem for Benchmark {
         Ok(())
     }
     fn evaluate(&self, _w: &mut (), x: &[f64]) -> Evaluation {
-        Evaluation { objectives: self.f(x).to_vec(), constraints: vec![], raw: vec![], failure: None }
+        Evaluation {
+            objectives: self.f(x).to_vec(),
+            constraints: vec![],
+            raw: vec![],
+            failure: None,
+        }
     }
 }
 
@@ -117,12 +125,19 @@ mod tests {
             };
             assert!((f[1] - expect).abs() < 1e-12);
         }
-        let d = Benchmark { kind: TestProblem::Dtlz2, n_var: 12 };
+        let d = Benchmark {
+            kind: TestProblem::Dtlz2,
+            n_var: 12,
+        };
         let mut x = vec![0.5; 12];
         x[0] = 0.37;
         let f = d.f(&x);
         assert!((f[0].hypot(f[1]) - 1.0).abs() < 1e-12);
-        let zdt3 = Benchmark { kind: TestProblem::Zdt3, n_var: 30 }.true_front(2000);
+        let zdt3 = Benchmark {
+            kind: TestProblem::Zdt3,
+            n_var: 30,
+        }
+        .true_front(2000);
         assert!(zdt3.len() < 2000 && zdt3.len() > 200);
     }
 }

@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Runs every test of the project, installing what a fresh machine lacks: formatting and
+# lint checks, the Rust unit and integration tests (model physics, FMI layer through the C
+# ABI, optimiser), the packaging of the FMU, and the fmpy tests in a local virtualenv with
+# pinned packages.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+need_apt=()
+command -v nm >/dev/null 2>&1 || need_apt+=(binutils)
+command -v cc >/dev/null 2>&1 || need_apt+=(gcc)
+python3 -c "import venv, ensurepip" >/dev/null 2>&1 || need_apt+=(python3-venv)
+if [ ${#need_apt[@]} -gt 0 ]; then
+  apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${need_apt[@]}"
+fi
+rustup component add rustfmt clippy >/dev/null 2>&1 || true
+
+echo "== cargo fmt --check"
+cargo fmt --all -- --check
+echo "== cargo clippy"
+cargo clippy --workspace --all-targets --release -- -D warnings
+echo "== cargo test"
+cargo test --workspace --release
+echo "== package the FMU"
+cargo run --release -q -- export-fmu
+echo "== fmpy tests"
+if [ ! -x .venv/bin/python ]; then
+  python3 -m venv .venv
+fi
+.venv/bin/python -m pip install -q --disable-pip-version-check -r tests/python/requirements.txt
+.venv/bin/python -m pytest -q tests/python
