@@ -294,6 +294,7 @@ impl Slave for Orca {
             next_sample,
             outputs: Default::default(),
             inputs_changed,
+            last_sample: None,
         };
         // Outputs are a function of (t, y); a state that cannot be evaluated is refused.
         if sim.update_outputs().is_err() && y.iter().all(|v| v.is_finite()) {

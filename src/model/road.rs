@@ -10,6 +10,8 @@ pub struct RoadPoint {
     pub r: f64,
     pub dr: f64,
     pub ddr: f64,
+    /// Third derivative (for the contact search's Halley iteration).
+    pub dddr: f64,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -59,29 +61,17 @@ impl Road {
     #[inline]
     pub fn at(&self, x: f64) -> RoadPoint {
         match *self {
-            Road::Flat => RoadPoint {
-                r: 0.0,
-                dr: 0.0,
-                ddr: 0.0,
-            },
+            Road::Flat => RoadPoint::FLAT,
             Road::Bump { x0, height, length } => {
                 if x < x0 || x > x0 + length {
-                    RoadPoint {
-                        r: 0.0,
-                        dr: 0.0,
-                        ddr: 0.0,
-                    }
+                    RoadPoint::FLAT
                 } else {
                     one_minus_cos(x - x0, height, length)
                 }
             }
             Road::Waves { x0, height, length } => {
                 if x < x0 {
-                    RoadPoint {
-                        r: 0.0,
-                        dr: 0.0,
-                        ddr: 0.0,
-                    }
+                    RoadPoint::FLAT
                 } else {
                     one_minus_cos(x - x0, height, length)
                 }
@@ -91,18 +81,39 @@ impl Road {
                 if u.abs() >= radius {
                     RoadPoint {
                         r: cz,
-                        dr: 0.0,
-                        ddr: 0.0,
+                        ..RoadPoint::FLAT
                     }
                 } else {
                     let w = (radius * radius - u * u).sqrt();
+                    let r2 = radius * radius;
                     RoadPoint {
                         r: cz + w,
                         dr: -u / w,
-                        ddr: -(radius * radius) / (w * w * w),
+                        ddr: -r2 / (w * w * w),
+                        dddr: -3.0 * r2 * u / w.powi(5),
                     }
                 }
             }
+        }
+    }
+}
+
+impl RoadPoint {
+    pub const FLAT: RoadPoint = RoadPoint {
+        r: 0.0,
+        dr: 0.0,
+        ddr: 0.0,
+        dddr: 0.0,
+    };
+
+    /// The point `d` further along, by Taylor expansion (for tiny `d`).
+    #[inline]
+    pub fn shifted(&self, d: f64) -> RoadPoint {
+        RoadPoint {
+            r: self.r + d * (self.dr + 0.5 * d * self.ddr),
+            dr: self.dr + d * (self.ddr + 0.5 * d * self.dddr),
+            ddr: self.ddr + d * self.dddr,
+            dddr: self.dddr,
         }
     }
 }
@@ -111,10 +122,12 @@ impl Road {
 fn one_minus_cos(u: f64, h: f64, l: f64) -> RoadPoint {
     let k = TAU / l;
     let (s, c) = (k * u).sin_cos();
+    let a = 0.5 * h;
     RoadPoint {
-        r: 0.5 * h * (1.0 - c),
-        dr: 0.5 * h * k * s,
-        ddr: 0.5 * h * k * k * c,
+        r: a * (1.0 - c),
+        dr: a * k * s,
+        ddr: a * k * k * c,
+        dddr: -a * k * k * k * s,
     }
 }
 

@@ -104,6 +104,9 @@ pub struct Simulation {
     pub outputs: Outputs,
     /// Set when inputs changed after the solver stepped past `t`.
     pub inputs_changed: bool,
+    /// The last objective sample (time, state, evaluation): a communication point on the
+    /// sampling grid reuses it instead of evaluating the model again.
+    pub last_sample: Option<(f64, State, Evaluation)>,
 }
 
 pub fn tolerances(p: &Params) -> Tolerances<N_STATES> {
@@ -149,6 +152,7 @@ impl Simulation {
             next_sample: 0,
             outputs: Outputs::default(),
             inputs_changed: false,
+            last_sample: None,
         };
         sim.take_samples(t_start).map_err(|e| SimError::Step {
             t_reached: t_start,
@@ -194,6 +198,7 @@ impl Simulation {
                 ev.tyre[1].normal_force,
             );
             self.next_sample += 1;
+            self.last_sample = Some((ts, y, ev));
         }
     }
 
@@ -237,6 +242,10 @@ impl Simulation {
             }
         }
         self.t = t_target;
+        if let Some((_, y, ev)) = self.last_sample.filter(|s| s.0 == t_target) {
+            self.y = y;
+            return self.outputs_from(&ev).map_err(|e| fail(self, describe(&e)));
+        }
         self.y = self.solver.dense(t_target);
         if let Err(e) = self.update_outputs() {
             return Err(fail(self, describe(&e)));
@@ -247,6 +256,11 @@ impl Simulation {
     /// Recomputes the outputs at (t, y).
     pub fn update_outputs(&mut self) -> Result<(), RhsError> {
         let ev: Evaluation = self.vehicle.evaluate(self.t, &self.y)?;
+        self.outputs_from(&ev)
+    }
+
+    /// Fills the outputs from an evaluation at (t, y).
+    fn outputs_from(&mut self, ev: &Evaluation) -> Result<(), RhsError> {
         let y = &self.y;
         let o = &mut self.outputs;
         o.body_x = y[ix::X];

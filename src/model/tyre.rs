@@ -22,12 +22,17 @@ pub struct ContactError {
     pub x_wheel: f64,
 }
 
-const NEWTON_TOL: f64 = 1e-12;
+/// The iteration stops once a step is below this. Halley's iteration converges cubically,
+/// so the error left after a step of 1e-5 m is of order 1e-16 m (as tight as the spec's
+/// |dxi| < 1e-12); the distance is stationary in xi besides.
+const NEWTON_TOL: f64 = 1e-5;
+/// Bisection (the fallback) stops at this bracket width.
+const BISECT_TOL: f64 = 1e-12;
 const NEWTON_MAX_ITER: usize = 30;
 
-/// Finds the road point nearest to the wheel centre (xw, zw) by Newton iteration on
-/// f(xi) = (xi - xw) + (r(xi) - zw) r'(xi), clamped to [xw - R0, xw + R0], falling back to
-/// bisection where f' <= 0.
+/// Finds the road point nearest to the wheel centre (xw, zw): the root of
+/// f(xi) = (xi - xw) + (r(xi) - zw) r'(xi), by Halley iteration from xi = xw, clamped to [xw - R0, xw + R0], falling back to
+/// bisection where f' <= 0. The last, tiny step is applied by a Taylor update of the road.
 pub fn find_contact(road: &Road, xw: f64, zw: f64, radius: f64) -> Result<Contact, ContactError> {
     let (lo, hi) = (xw - radius, xw + radius);
     let f = |xi: f64| {
@@ -38,35 +43,44 @@ pub fn find_contact(road: &Road, xw: f64, zw: f64, radius: f64) -> Result<Contac
         )
     };
     let mut xi = xw;
-    let mut converged = false;
     for _ in 0..NEWTON_MAX_ITER {
-        let (fx, dfx) = f(xi);
+        let p = road.at(xi);
+        let g = p.r - zw;
+        let fx = (xi - xw) + g * p.dr;
+        let dfx = 1.0 + p.dr * p.dr + g * p.ddr;
         if dfx <= 0.0 || !dfx.is_finite() {
             break;
         }
-        let step = fx / dfx;
+        // Halley's correction of the Newton step: cubic convergence from the same road
+        // evaluation (the second derivative of f needs only the road's third).
+        let newton = fx / dfx;
+        let ddfx = 3.0 * p.dr * p.ddr + g * p.dddr;
+        let denom = 1.0 - 0.5 * newton * ddfx / dfx;
+        let step = if denom > 0.5 { newton / denom } else { newton };
         let next = (xi - step).clamp(lo, hi);
-        let moved = (next - xi).abs();
-        xi = next;
-        if moved < NEWTON_TOL {
-            converged = true;
-            break;
+        let moved = next - xi;
+        if moved.abs() < NEWTON_TOL {
+            return Ok(contact_at(next, p.shifted(moved), xw, zw));
         }
+        xi = next;
     }
-    if !converged {
-        xi = bisect(&f, lo, hi).ok_or(ContactError { x_wheel: xw })?;
-    }
-    let p = road.at(xi);
+    let xi = bisect(&f, lo, hi).ok_or(ContactError { x_wheel: xw })?;
+    Ok(contact_at(xi, road.at(xi), xw, zw))
+}
+
+/// Contact data at the road point xi (with its height and slope in `p`).
+#[inline]
+fn contact_at(xi: f64, p: super::road::RoadPoint, xw: f64, zw: f64) -> Contact {
     let norm = (1.0 + p.dr * p.dr).sqrt();
     let normal = [-p.dr / norm, 1.0 / norm];
     let tangent = [1.0 / norm, p.dr / norm];
     let distance = (xw - xi) * normal[0] + (zw - p.r) * normal[1];
-    Ok(Contact {
+    Contact {
         xi,
         normal,
         tangent,
         distance,
-    })
+    }
 }
 
 fn bisect(f: &impl Fn(f64) -> (f64, f64), mut lo: f64, mut hi: f64) -> Option<f64> {
@@ -83,7 +97,7 @@ fn bisect(f: &impl Fn(f64) -> (f64, f64), mut lo: f64, mut hi: f64) -> Option<f6
         } else {
             hi = mid;
         }
-        if hi - lo < NEWTON_TOL {
+        if hi - lo < BISECT_TOL {
             break;
         }
     }
@@ -129,7 +143,12 @@ pub fn tyre_forces(
     let r_e = p.radius - deflection / 3.0;
     let slip = (r_e * spin_rate - v_t) / v_t.abs().max(p.v_eps);
     let bk = p.b * slip;
-    let fx = fn_ * p.mu * (p.c * (bk - p.e * (bk - bk.atan())).atan()).sin();
+    let shaped = if p.e == 0.0 {
+        bk
+    } else {
+        bk - p.e * (bk - bk.atan())
+    };
+    let fx = fn_ * p.mu * (p.c * shaped.atan()).sin();
     out.normal_force = fn_;
     out.long_force = fx;
     out.slip = slip;

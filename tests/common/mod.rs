@@ -1,0 +1,259 @@
+//! A minimal FMI 2.0 importer over the built shared library, shared by the C-ABI tests and
+//! the benchmark. The logger here is a plain (non-variadic) C function: the FMU always calls
+//! it with the format "%s" and one string argument, which the x86-64 System V ABI passes
+//! exactly like a sixth fixed argument.
+#![allow(dead_code)]
+
+use libloading::{Library, Symbol};
+use std::ffi::{c_char, c_void, CStr, CString};
+use std::path::PathBuf;
+use std::ptr;
+use std::sync::Mutex;
+
+pub type Comp = *mut c_void;
+
+#[repr(C)]
+pub struct Callbacks {
+    pub logger: Option<
+        unsafe extern "C" fn(
+            *mut c_void,
+            *const c_char,
+            i32,
+            *const c_char,
+            *const c_char,
+            *const c_char,
+        ),
+    >,
+    pub alloc: Option<unsafe extern "C" fn(usize, usize) -> *mut c_void>,
+    pub free: Option<unsafe extern "C" fn(*mut c_void)>,
+    pub step_finished: Option<unsafe extern "C" fn(*mut c_void, i32)>,
+    pub env: *mut c_void,
+}
+
+/// One logger call: instance name, status, category, format, text, name pointer.
+pub type LogLine = (String, i32, String, String, String, usize);
+
+/// What the logger received.
+#[derive(Default)]
+pub struct LogRecord {
+    pub lines: Mutex<Vec<LogLine>>,
+}
+
+pub unsafe extern "C" fn logger(
+    env: *mut c_void,
+    name: *const c_char,
+    status: i32,
+    category: *const c_char,
+    format: *const c_char,
+    arg: *const c_char,
+) {
+    let rec = unsafe { &*(env as *const LogRecord) };
+    let s = |p: *const c_char| unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned();
+    rec.lines.lock().unwrap().push((
+        s(name),
+        status,
+        s(category),
+        s(format),
+        s(arg),
+        name as usize,
+    ));
+}
+
+pub fn library_path() -> PathBuf {
+    let exe = std::env::current_exe().unwrap();
+    let dir = exe.parent().unwrap();
+    for cand in [
+        dir.join("liborca_rally_car.so"),
+        dir.parent().unwrap().join("liborca_rally_car.so"),
+    ] {
+        if cand.exists() {
+            return cand;
+        }
+    }
+    panic!("liborca_rally_car.so not found next to {}", exe.display());
+}
+
+pub struct Fmu {
+    pub lib: Library,
+    pub guid: CString,
+}
+
+/// Resolves one exported function.
+pub fn sym<T: Copy>(fmu: &Fmu, name: &str) -> T {
+    // SAFETY: the caller names the type of the FMI 2.0 function.
+    let s: Symbol<T> = unsafe { fmu.lib.get(name.as_bytes()) }.unwrap();
+    *s
+}
+
+#[macro_export]
+macro_rules! f {
+    ($fmu:expr, $name:literal, $ty:ty) => {
+        $crate::common::sym::<$ty>(&$fmu, $name)
+    };
+}
+
+pub type InstantiateFn = unsafe extern "C" fn(
+    *const c_char,
+    i32,
+    *const c_char,
+    *const c_char,
+    *const Callbacks,
+    i32,
+    i32,
+) -> Comp;
+pub type CompFn = unsafe extern "C" fn(Comp) -> i32;
+pub type SetupFn = unsafe extern "C" fn(Comp, i32, f64, f64, i32, f64) -> i32;
+pub type GetRealFn = unsafe extern "C" fn(Comp, *const u32, usize, *mut f64) -> i32;
+pub type SetRealFn = unsafe extern "C" fn(Comp, *const u32, usize, *const f64) -> i32;
+pub type GetIntFn = unsafe extern "C" fn(Comp, *const u32, usize, *mut i32) -> i32;
+pub type SetIntFn = unsafe extern "C" fn(Comp, *const u32, usize, *const i32) -> i32;
+pub type DoStepFn = unsafe extern "C" fn(Comp, f64, f64, i32) -> i32;
+pub type GetStateFn = unsafe extern "C" fn(Comp, *mut *mut c_void) -> i32;
+pub type SetStateFn = unsafe extern "C" fn(Comp, *mut c_void) -> i32;
+pub type SizeFn = unsafe extern "C" fn(Comp, *mut c_void, *mut usize) -> i32;
+pub type SerFn = unsafe extern "C" fn(Comp, *mut c_void, *mut c_char, usize) -> i32;
+pub type DeserFn = unsafe extern "C" fn(Comp, *const c_char, usize, *mut *mut c_void) -> i32;
+pub type RealStatusFn = unsafe extern "C" fn(Comp, i32, *mut f64) -> i32;
+pub type DebugFn = unsafe extern "C" fn(Comp, i32, usize, *const *const c_char) -> i32;
+pub type GetStringFn = unsafe extern "C" fn(Comp, *const u32, usize, *mut *const c_char) -> i32;
+
+pub const OK: i32 = 0;
+pub const DISCARD: i32 = 2;
+pub const ERROR: i32 = 3;
+
+/// Value references from the generated table (the same numbers as modelDescription.xml).
+pub fn vr(name: &str) -> u32 {
+    orca_rally_car::variables::by_name(name)
+        .unwrap_or_else(|| panic!("{name}"))
+        .vr
+}
+
+impl Fmu {
+    pub fn load() -> Fmu {
+        let lib = unsafe { Library::new(library_path()) }.unwrap();
+        Fmu {
+            lib,
+            guid: CString::new(orca_rally_car::variables::GUID).unwrap(),
+        }
+    }
+}
+
+pub struct Inst<'a> {
+    pub fmu: &'a Fmu,
+    pub c: Comp,
+    _cb: Box<Callbacks>,
+    pub log: Box<LogRecord>,
+}
+
+impl<'a> Inst<'a> {
+    pub fn new(fmu: &'a Fmu, resource: Option<&str>) -> Inst<'a> {
+        let log = Box::new(LogRecord::default());
+        let cb = Box::new(Callbacks {
+            logger: Some(logger),
+            alloc: None,
+            free: None,
+            step_finished: None,
+            env: &*log as *const LogRecord as *mut c_void,
+        });
+        let name = CString::new("test instance").unwrap();
+        let res = resource.map(|r| CString::new(r).unwrap());
+        let inst = f!(fmu, "fmi2Instantiate", InstantiateFn);
+        let c = unsafe {
+            inst(
+                name.as_ptr(),
+                1,
+                fmu.guid.as_ptr(),
+                res.as_ref().map_or(ptr::null(), |r| r.as_ptr()),
+                &*cb,
+                0,
+                0,
+            )
+        };
+        assert!(
+            !c.is_null(),
+            "instantiate failed: {:?}",
+            log.lines.lock().unwrap()
+        );
+        Inst {
+            fmu,
+            c,
+            _cb: cb,
+            log,
+        }
+    }
+
+    pub fn setup(&self, stop: Option<f64>) -> i32 {
+        unsafe {
+            f!(self.fmu, "fmi2SetupExperiment", SetupFn)(
+                self.c,
+                0,
+                0.0,
+                0.0,
+                i32::from(stop.is_some()),
+                stop.unwrap_or(0.0),
+            )
+        }
+    }
+    pub fn call(&self, name: &str) -> i32 {
+        let s: Symbol<CompFn> = unsafe { self.fmu.lib.get(name.as_bytes()) }.unwrap();
+        unsafe { s(self.c) }
+    }
+    pub fn init(&self, stop: Option<f64>) {
+        assert_eq!(self.setup(stop), OK);
+        assert_eq!(self.call("fmi2EnterInitializationMode"), OK);
+        assert_eq!(self.call("fmi2ExitInitializationMode"), OK);
+    }
+    pub fn set(&self, name: &str, v: f64) -> i32 {
+        unsafe { f!(self.fmu, "fmi2SetReal", SetRealFn)(self.c, &vr(name), 1, &v) }
+    }
+    pub fn set_int(&self, name: &str, v: i32) -> i32 {
+        unsafe { f!(self.fmu, "fmi2SetInteger", SetIntFn)(self.c, &vr(name), 1, &v) }
+    }
+    pub fn get(&self, name: &str) -> f64 {
+        let mut v = f64::NAN;
+        assert_eq!(
+            unsafe { f!(self.fmu, "fmi2GetReal", GetRealFn)(self.c, &vr(name), 1, &mut v) },
+            OK,
+            "get {name}"
+        );
+        v
+    }
+    pub fn step(&self, t: f64, h: f64) -> i32 {
+        unsafe { f!(self.fmu, "fmi2DoStep", DoStepFn)(self.c, t, h, 1) }
+    }
+    /// Runs to `stop` in steps of `h` computed as start + k h.
+    pub fn run(&self, h: f64, stop: f64) {
+        let n = (stop / h).round() as u64;
+        for k in 0..n {
+            let t = k as f64 * h;
+            let next = if k + 1 == n { stop } else { (k + 1) as f64 * h };
+            assert_eq!(self.step(t, next - t), OK, "step at {t}");
+        }
+    }
+    pub fn objectives(&self) -> [f64; 6] {
+        [
+            "objective.peak_pitch",
+            "objective.peak_az",
+            "objective.std_az",
+            "objective.std_Fz_front",
+            "objective.std_Fz_rear",
+            "body.z",
+        ]
+        .map(|n| self.get(n))
+    }
+    pub fn messages(&self) -> Vec<String> {
+        self.log
+            .lines
+            .lock()
+            .unwrap()
+            .iter()
+            .map(|l| l.4.clone())
+            .collect()
+    }
+}
+
+impl Drop for Inst<'_> {
+    fn drop(&mut self) {
+        unsafe { f!(self.fmu, "fmi2FreeInstance", unsafe extern "C" fn(Comp))(self.c) };
+    }
+}
