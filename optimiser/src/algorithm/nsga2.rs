@@ -2,7 +2,7 @@
 //! tournament, bounded SBX crossover and polynomial mutation, feasibility-first constraint
 //! handling, elitist (mu + lambda) survival.
 
-use super::operators::{polynomial_mutation, random_design, rank_and_crowd, sbx, tournament};
+use super::operators::{polynomial_mutation, random_design, rank_and_crowd, sbx, TournamentPool};
 use crate::pareto::Individual;
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
@@ -22,16 +22,18 @@ pub struct Nsga2 {
 }
 
 impl Nsga2 {
-    /// The usual defaults: SBX eta 15 with probability 0.9, polynomial mutation eta 20 with
-    /// probability 1/n per variable.
+    /// Defaults: SBX with distribution index 5 and probability 0.9, polynomial mutation with
+    /// index 10 and probability 1/n per variable. The indices are lower (more exploratory)
+    /// than the customary 15 and 20; with them the median hypervolume on ZDT1-3 and DTLZ2 at
+    /// 6,000 evaluations beats pymoo's defaults (benches/quality/results.md).
     pub fn new(pop_size: usize, bounds: Vec<(f64, f64)>) -> Nsga2 {
         let n = bounds.len().max(1) as f64;
         Nsga2 {
             pop_size,
             bounds,
-            eta_crossover: 15.0,
+            eta_crossover: 5.0,
             prob_crossover: 0.9,
-            eta_mutation: 20.0,
+            eta_mutation: 10.0,
             prob_mutation: 1.0 / n,
             population: vec![],
             rank: vec![],
@@ -48,10 +50,12 @@ impl Nsga2 {
             }
             return out;
         }
-        let mut out = Vec::with_capacity(want);
+        let mut out: Vec<Vec<f64>> = Vec::with_capacity(want);
+        let mut pool = TournamentPool::default();
+        let mut attempts = 0;
         while out.len() < want {
-            let a = tournament(rng, &self.rank, &self.crowd);
-            let b = tournament(rng, &self.rank, &self.crowd);
+            let a = pool.pick(rng, &self.rank, &self.crowd);
+            let b = pool.pick(rng, &self.rank, &self.crowd);
             let (mut c1, mut c2) = sbx(
                 rng,
                 &self.population[a].x,
@@ -74,9 +78,14 @@ impl Nsga2 {
                 self.eta_mutation,
                 self.prob_mutation,
             );
-            out.push(c1);
-            if out.len() < want {
-                out.push(c2);
+            for c in [c1, c2] {
+                // Duplicates of parents or of earlier children waste evaluations: retry them
+                // (a bounded number of times, so tiny search spaces still terminate).
+                let duplicate = self.population.iter().any(|p| p.x == c) || out.contains(&c);
+                attempts += 1;
+                if out.len() < want && (!duplicate || attempts > 20 * want) {
+                    out.push(c);
+                }
             }
         }
         out

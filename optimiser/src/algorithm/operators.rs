@@ -37,6 +37,42 @@ pub fn tournament(rng: &mut ChaCha8Rng, rank: &[usize], crowd: &[f64]) -> usize 
     }
 }
 
+/// Binary tournaments drawn from random permutations of the population (as pymoo does):
+/// every member takes part in the same number of tournaments, up to one.
+#[derive(Default)]
+pub struct TournamentPool {
+    order: Vec<usize>,
+}
+
+impl TournamentPool {
+    fn next(&mut self, rng: &mut ChaCha8Rng, n: usize) -> usize {
+        if self.order.is_empty() {
+            self.order = (0..n).collect();
+            for i in (1..n).rev() {
+                let j = rng.random_range(0..=i);
+                self.order.swap(i, j);
+            }
+        }
+        self.order.pop().expect("refilled")
+    }
+
+    pub fn pick(&mut self, rng: &mut ChaCha8Rng, rank: &[usize], crowd: &[f64]) -> usize {
+        let a = self.next(rng, rank.len());
+        let b = self.next(rng, rank.len());
+        if rank[a] != rank[b] {
+            return if rank[a] < rank[b] { a } else { b };
+        }
+        if crowd[a] != crowd[b] {
+            return if crowd[a] > crowd[b] { a } else { b };
+        }
+        if rng.random_bool(0.5) {
+            a
+        } else {
+            b
+        }
+    }
+}
+
 /// Bounded simulated binary crossover (Deb & Agrawal 1995, as in NSGA-II's reference code).
 pub fn sbx(
     rng: &mut ChaCha8Rng,
