@@ -334,6 +334,10 @@ pub struct OptimiseArgs {
     /// Continue from DIR/checkpoint.json.
     #[arg(long)]
     pub resume: bool,
+    /// Communication step [s] for every scenario (default: the scenario's own; the paper's
+    /// scenarios run in one step, as their objectives are computed inside the FMU).
+    #[arg(long)]
+    pub step: Option<f64>,
 }
 
 /// What an optimisation produced (for the study's tables).
@@ -348,6 +352,17 @@ pub struct OptimiseOutcome {
 }
 
 fn load_problem(a: &OptimiseArgs) -> Result<ProblemSpec> {
+    let mut spec = load_problem_file(a)?;
+    if let Some(h) = a.step {
+        if !(h > 0.0) || !h.is_finite() {
+            return Err(usage(format!("--step must be positive, got {h}")));
+        }
+        spec.scenario.iter_mut().for_each(|s| s.step = Some(h));
+    }
+    Ok(spec)
+}
+
+fn load_problem_file(a: &OptimiseArgs) -> Result<ProblemSpec> {
     match &a.problem {
         Some(path) => {
             let text = std::fs::read_to_string(path)
@@ -689,6 +704,7 @@ mod study {
                 problem: None,
                 out: out.clone(),
                 resume: false,
+                step: None,
             };
             eprintln!("study: {scenario}, {valves}-way dampers");
             let o = optimise_with(&args, &src, false)?;
