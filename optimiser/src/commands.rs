@@ -313,10 +313,10 @@ pub struct OptimiseArgs {
     #[arg(long, default_value_t = 4)]
     pub valves: u8,
     /// Evaluation budget.
-    #[arg(long, default_value_t = 6000)]
+    #[arg(long, default_value_t = 6000, allow_negative_numbers = true)]
     pub evals: i64,
     /// Population size.
-    #[arg(long, default_value_t = 100)]
+    #[arg(long, default_value_t = 100, allow_negative_numbers = true)]
     pub pop: i64,
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
@@ -331,7 +331,7 @@ pub struct OptimiseArgs {
     /// Output folder.
     #[arg(long, default_value = "out")]
     pub out: PathBuf,
-    /// Continue from DIR/checkpoint.json.
+    /// Continue from DIR/checkpoint.bin.
     #[arg(long)]
     pub resume: bool,
     /// Communication step [s] for every scenario (default: the scenario's own; the paper's
@@ -424,7 +424,7 @@ pub fn optimise_with(a: &OptimiseArgs, src: &FmuSource, quiet: bool) -> Result<O
         seed: a.seed,
         reference: [1.1, 1.1],
     };
-    let checkpoint = a.out.join("checkpoint.json");
+    let checkpoint = a.out.join("checkpoint.bin");
     let mut state = if a.resume {
         if !checkpoint.exists() {
             return Err(usage(format!(
@@ -648,9 +648,9 @@ pub fn optimise(a: OptimiseArgs) -> Result<()> {
 #[derive(Args)]
 pub struct StudyArgs {
     /// Evaluation budget of each optimisation.
-    #[arg(long, default_value_t = 6000)]
+    #[arg(long, default_value_t = 6000, allow_negative_numbers = true)]
     evals: i64,
-    #[arg(long, default_value_t = 100)]
+    #[arg(long, default_value_t = 100, allow_negative_numbers = true)]
     pop: i64,
     #[arg(long, default_value_t = 1)]
     seed: u64,

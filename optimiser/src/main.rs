@@ -70,7 +70,26 @@ enum StudyKind {
     Paper(commands::StudyArgs),
 }
 
+fn fmu_code(f: &orca_optimiser::fmu::FmuError) -> u8 {
+    match f {
+        orca_optimiser::fmu::FmuError::UnknownVariable { .. } => exit::USAGE,
+        orca_optimiser::fmu::FmuError::Call { .. } => exit::FAILURE,
+        _ => exit::FMU,
+    }
+}
+
+/// The documented exit code of an error: the marker types may sit anywhere in the chain,
+/// as context layers (found by `downcast_ref`) or as sources (found by walking the chain).
 fn exit_code(err: &anyhow::Error) -> u8 {
+    if err.downcast_ref::<UsageError>().is_some() {
+        return exit::USAGE;
+    }
+    if err.downcast_ref::<OutputError>().is_some() {
+        return exit::OUTPUT;
+    }
+    if let Some(f) = err.downcast_ref::<orca_optimiser::fmu::FmuError>() {
+        return fmu_code(f);
+    }
     for cause in err.chain() {
         if cause.downcast_ref::<UsageError>().is_some() {
             return exit::USAGE;
@@ -79,11 +98,7 @@ fn exit_code(err: &anyhow::Error) -> u8 {
             return exit::OUTPUT;
         }
         if let Some(f) = cause.downcast_ref::<orca_optimiser::fmu::FmuError>() {
-            return match f {
-                orca_optimiser::fmu::FmuError::UnknownVariable { .. } => exit::USAGE,
-                orca_optimiser::fmu::FmuError::Call { .. } => exit::FAILURE,
-                _ => exit::FMU,
-            };
+            return fmu_code(f);
         }
     }
     exit::FAILURE

@@ -127,9 +127,11 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
     Ok(())
 }
 
+/// Checkpoints are postcard-encoded: binary, exact for every f64 (infinite crowding
+/// distances and failed designs' objectives included), compact.
 pub fn save_checkpoint(path: &Path, state: &RunState) -> Result<()> {
-    let json = serde_json::to_vec(state).context("encoding the checkpoint")?;
-    write_atomic(path, &json)
+    let bytes = postcard::to_stdvec(state).context("encoding the checkpoint")?;
+    write_atomic(path, &bytes)
 }
 
 pub fn load_checkpoint<P: Problem>(
@@ -139,7 +141,7 @@ pub fn load_checkpoint<P: Problem>(
 ) -> Result<RunState> {
     let bytes = std::fs::read(path)
         .with_context(|| format!("cannot read checkpoint {}", path.display()))?;
-    let state: RunState = serde_json::from_slice(&bytes)
+    let state: RunState = postcard::from_bytes(&bytes)
         .with_context(|| format!("checkpoint {} is corrupt", path.display()))?;
     if state.format != FORMAT {
         bail!(

@@ -165,16 +165,24 @@ impl GaMultiObj {
                 .by_ref()
                 .take(self.pending.get(s).copied().unwrap_or(0))
                 .collect();
+            let newest = take.iter().map(|i| i.id).max();
             let mut combined = std::mem::take(&mut self.subpopulations[s]);
             combined.extend(take);
             self.subpopulations[s] = self.select(combined);
-            let q = Self::front_quality(&self.subpopulations[s]);
-            self.step[s] = if q > self.quality[s] {
+            // Adaptive step: grow it while this generation's children reach the first front,
+            // shrink it when none does.
+            let (rank, _) = rank_and_crowd(&self.subpopulations[s]);
+            let oldest_new = newest.map(|n| n + 1 - self.pending[s] as u64);
+            let success = self.subpopulations[s]
+                .iter()
+                .zip(&rank)
+                .any(|(i, &r)| r == 0 && oldest_new.is_some_and(|o| i.id >= o));
+            self.step[s] = if success {
                 (self.step[s] * 2.0).min(1.0)
             } else {
-                (self.step[s] * 0.5).max(1e-4)
+                (self.step[s] * 0.5).max(1e-3)
             };
-            self.quality[s] = q;
+            self.quality[s] = Self::front_quality(&self.subpopulations[s]);
         }
         self.generation += 1;
         if self.subpopulations.len() > 1 && self.generation % self.migration_interval == 0 {

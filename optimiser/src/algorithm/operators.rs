@@ -156,8 +156,8 @@ pub fn intermediate(rng: &mut ChaCha8Rng, p1: &[f64], p2: &[f64], ratio: f64) ->
         .collect()
 }
 
-/// Adaptive feasible mutation: a random direction, a step of `scale` times the bound range,
-/// shortened until the child stays inside the bounds.
+/// Adaptive feasible mutation: a random direction (uniform in [-1, 1] per variable), a step
+/// of `scale` times the bound range, shortened until the child stays inside the bounds.
 pub fn adaptive_feasible(
     rng: &mut ChaCha8Rng,
     x: &[f64],
@@ -167,14 +167,13 @@ pub fn adaptive_feasible(
     let dir: Vec<f64> = (0..x.len())
         .map(|_| rng.random::<f64>() * 2.0 - 1.0)
         .collect();
-    let norm = dir.iter().map(|d| d * d).sum::<f64>().sqrt().max(1e-300);
     let mut step = scale;
     for _ in 0..60 {
         let child: Vec<f64> = x
             .iter()
             .zip(&dir)
             .zip(bounds)
-            .map(|((xi, d), (lo, hi))| xi + step * (hi - lo) * d / norm)
+            .map(|((xi, d), (lo, hi))| xi + step * (hi - lo) * d)
             .collect();
         if child
             .iter()

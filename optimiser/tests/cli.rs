@@ -1,0 +1,454 @@
+//! orca-opt as its users run it: the exported FMU, simulate, optimise with a problem file,
+//! determinism across thread counts, resume after SIGKILL, and the documented errors and
+//! exit codes for bad arguments, broken FMUs and unwritable output.
+
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn bin() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_orca-opt"))
+}
+
+fn run(args: &[&str]) -> Output {
+    bin().args(args).output().expect("run orca-opt")
+}
+
+fn tmp(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("orca-cli-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+fn assert_exit(o: &Output, code: i32, needle: &str) {
+    let err = stderr(o);
+    assert_eq!(
+        o.status.code(),
+        Some(code),
+        "expected exit {code}, stderr: {err}"
+    );
+    assert!(err.starts_with("error: "), "one-line error first: {err}");
+    assert!(err.contains(needle), "stderr lacks {needle:?}: {err}");
+    assert!(!err.contains("panicked"), "{err}");
+}
+
+fn export(dir: &Path) -> PathBuf {
+    let fmu = dir.join("OrcaRallyCar.fmu");
+    let o = run(&["export-fmu", "--out", fmu.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    fmu
+}
+
+#[test]
+fn exported_fmu_imports_and_simulates() {
+    let d = tmp("export");
+    let fmu_path = export(&d);
+    let fmu = orca_optimiser::fmu::Fmu::open(&fmu_path).unwrap();
+    assert_eq!(fmu.description.model_identifier, "OrcaRallyCar");
+    assert_eq!(
+        Some(fmu.description.guid.clone()),
+        orca_optimiser::embedded::guid()
+    );
+    let out = d.join("sim");
+    let o = run(&[
+        "simulate",
+        "--fmu",
+        fmu_path.to_str().unwrap(),
+        "--scenario",
+        "hopa",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let csv = std::fs::read_to_string(out.join("timeseries.csv")).unwrap();
+    let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
+    assert_eq!(header[0], "time");
+    assert!(header.contains(&"body.pitch") && header.contains(&"seat.az"));
+    assert_eq!(csv.lines().count(), 1 + 1601);
+    for f in [
+        "pitch.svg",
+        "pitch.png",
+        "seat_acceleration.png",
+        "strokes.svg",
+        "normal_loads.png",
+        "report.html",
+    ] {
+        assert!(out.join(f).exists(), "{f}");
+    }
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    let pitch: f64 = stdout
+        .lines()
+        .find(|l| l.starts_with("objective.peak_pitch"))
+        .unwrap()
+        .split_whitespace()
+        .nth(1)
+        .unwrap()
+        .parse()
+        .unwrap();
+    assert!((pitch.to_degrees() - 11.90).abs() < 0.12, "{pitch}");
+}
+
+fn optimise(out: &Path, extra: &[&str]) -> Output {
+    let mut args = vec![
+        "optimise",
+        "--evals",
+        "240",
+        "--pop",
+        "24",
+        "--seed",
+        "7",
+        "--out",
+        out.to_str().unwrap(),
+    ];
+    args.extend_from_slice(extra);
+    run(&args)
+}
+
+#[test]
+fn results_do_not_depend_on_the_thread_count() {
+    let d = tmp("threads");
+    let mut pareto = Vec::new();
+    for threads in ["1", "2", "8"] {
+        let out = d.join(threads);
+        let o = optimise(&out, &["--threads", threads]);
+        assert!(o.status.success(), "{}", stderr(&o));
+        pareto.push((
+            std::fs::read(out.join("pareto.csv")).unwrap(),
+            std::fs::read(out.join("archive.csv")).unwrap(),
+        ));
+    }
+    assert_eq!(pareto[0], pareto[1]);
+    assert_eq!(pareto[0], pareto[2]);
+    let text = String::from_utf8(pareto[0].0.clone()).unwrap();
+    let header = text.lines().next().unwrap();
+    assert_eq!(
+        header,
+        "damper.front.d1,damper.front.d2,damper.front.d3,damper.front.d4,damper.rear.d1,damper.rear.d2,damper.rear.d3,damper.rear.d4,w1,w2,objective.peak_pitch,objective.peak_az"
+    );
+    let summary: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(d.join("1").join("summary.json")).unwrap()).unwrap();
+    assert_eq!(summary["evaluations"], 240);
+    assert!(summary["hypervolume"].as_f64().unwrap() > 0.0);
+    assert!(summary["set1"]["w"][0].as_f64().unwrap() < 1.0);
+}
+
+#[test]
+fn resume_after_sigkill_gives_the_same_front() {
+    let d = tmp("kill");
+    let reference = d.join("reference");
+    let args = [
+        "--evals",
+        "1200",
+        "--pop",
+        "40",
+        "--threads",
+        "1",
+        "--seed",
+        "3",
+    ];
+    let o = run(&[
+        &["optimise", "--out", reference.to_str().unwrap()][..],
+        &args[..],
+    ]
+    .concat());
+    assert!(o.status.success(), "{}", stderr(&o));
+    let expected = std::fs::read(reference.join("pareto.csv")).unwrap();
+    let mut survived = 0;
+    for (k, delay_ms) in [150u64, 400, 700, 1000, 1300, 1700].iter().enumerate() {
+        let out = d.join(format!("run{k}"));
+        std::fs::create_dir_all(&out).unwrap();
+        let mut child = bin()
+            .args([&["optimise", "--out", out.to_str().unwrap()][..], &args[..]].concat())
+            .stderr(std::process::Stdio::null())
+            .spawn()
+            .unwrap();
+        std::thread::sleep(std::time::Duration::from_millis(*delay_ms));
+        let finished = child.try_wait().unwrap().is_some();
+        unsafe { libc_kill(child.id() as i32, 9) };
+        let _ = child.wait();
+        let resumed = if out.join("checkpoint.bin").exists() && !finished {
+            survived += 1;
+            run(&[
+                &["optimise", "--resume", "--out", out.to_str().unwrap()][..],
+                &args[..],
+            ]
+            .concat())
+        } else {
+            run(&[&["optimise", "--out", out.to_str().unwrap()][..], &args[..]].concat())
+        };
+        assert!(resumed.status.success(), "{}", stderr(&resumed));
+        assert_eq!(
+            std::fs::read(out.join("pareto.csv")).unwrap(),
+            expected,
+            "kill after {delay_ms} ms"
+        );
+    }
+    assert!(
+        survived >= 5,
+        "only {survived} kills hit a running optimisation with a checkpoint"
+    );
+}
+
+extern "C" {
+    #[link_name = "kill"]
+    fn libc_kill(pid: i32, sig: i32) -> i32;
+}
+
+#[test]
+fn problem_files_with_scenarios_and_constraints_run() {
+    let d = tmp("problem");
+    let example = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("examples")
+        .join("two-bumps.toml");
+    let o = run(&[
+        "optimise",
+        "--problem",
+        example.to_str().unwrap(),
+        "--evals",
+        "60",
+        "--pop",
+        "12",
+        "--out",
+        d.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let pareto = std::fs::read_to_string(d.join("pareto.csv")).unwrap();
+    assert!(
+        pareto.starts_with("damper.rear.d2,w1,w2,objective.peak_pitch,seat.az\n"),
+        "{pareto}"
+    );
+    assert!(pareto.lines().count() >= 2);
+    let o = run(&[
+        "optimise",
+        "--algorithm",
+        "gamultiobj",
+        "--valves",
+        "2",
+        "--evals",
+        "200",
+        "--pop",
+        "20",
+        "--out",
+        d.join("ga").to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+}
+
+#[test]
+fn bad_arguments_exit_2_with_one_line() {
+    let d = tmp("args");
+    let out = d.to_str().unwrap();
+    assert_exit(
+        &run(&["optimise", "--scenario", "moon", "--out", out]),
+        2,
+        "unknown scenario \"moon\"",
+    );
+    assert_exit(
+        &run(&["optimise", "--evals", "0", "--out", out]),
+        2,
+        "--evals must be positive",
+    );
+    assert_exit(
+        &run(&["optimise", "--evals", "-5", "--out", out]),
+        2,
+        "--evals must be positive",
+    );
+    assert_exit(
+        &run(&["optimise", "--valves", "7", "--out", out]),
+        2,
+        "--valves",
+    );
+    assert_exit(&run(&["optimise", "--pop", "2", "--out", out]), 2, "--pop");
+    assert_exit(
+        &run(&["optimise", "--problem", "/nonexistent/p.toml", "--out", out]),
+        2,
+        "cannot read problem file",
+    );
+    assert_exit(
+        &run(&["simulate", "--set", "damper.frnt.d4=1.2", "--out", out]),
+        2,
+        "did you mean: damper.front.d4",
+    );
+    assert_exit(
+        &run(&["simulate", "--set", "body.pitch=1", "--out", out]),
+        2,
+        "cannot be set",
+    );
+    assert_exit(
+        &run(&["simulate", "--fmu", "/nonexistent.fmu", "--out", out]),
+        2,
+        "does not exist",
+    );
+    let write = |name: &str, text: &str| {
+        let p = d.join(name);
+        std::fs::write(&p, text).unwrap();
+        p.to_str().unwrap().to_string()
+    };
+    let inverted = write("inverted.toml", "[[design]]\nname = \"damper.rear.d2\"\nlower = 1.5\nupper = 0.5\n[[scenario]]\nname = \"s\"\nstop = 1.0\n[[objective]]\nname = \"a\"\noutput = \"seat.az\"\n[[objective]]\nname = \"b\"\noutput = \"body.pitch\"\n");
+    assert_exit(
+        &run(&["optimise", "--problem", &inverted, "--out", out]),
+        2,
+        "inverted or empty bounds",
+    );
+    let unknown = write("unknown.toml", "[[design]]\nname = \"damper.rear.d2\"\nlower = 0.5\nupper = 1.5\n[[scenario]]\nname = \"s\"\nstop = 1.0\n[[objective]]\nname = \"a\"\noutput = \"seat.ax\"\n[[objective]]\nname = \"b\"\noutput = \"body.pitch\"\n");
+    assert_exit(
+        &run(&["optimise", "--problem", &unknown, "--out", out]),
+        2,
+        "did you mean: seat.az",
+    );
+    let garbage = write("garbage.toml", "[[design]\nname = ");
+    assert_exit(
+        &run(&["optimise", "--problem", &garbage, "--out", out]),
+        2,
+        "problem file",
+    );
+    let o = run(&["optimise", "--bogus"]);
+    assert_eq!(o.status.code(), Some(2));
+}
+
+#[test]
+fn unwritable_output_exits_4() {
+    let d = tmp("ro");
+    let file = d.join("a-file");
+    std::fs::write(&file, "x").unwrap();
+    let o = run(&[
+        "optimise",
+        "--evals",
+        "20",
+        "--pop",
+        "10",
+        "--out",
+        file.join("sub").to_str().unwrap(),
+    ]);
+    assert_exit(&o, 4, "cannot create output folder");
+    let o = run(&["export-fmu", "--out", file.join("x.fmu").to_str().unwrap()]);
+    assert_exit(&o, 4, "cannot write");
+}
+
+/// Writes a zip with the given entries.
+fn zip_with(path: &Path, entries: &[(&str, &[u8])]) {
+    let f = std::fs::File::create(path).unwrap();
+    let mut z = zip::ZipWriter::new(f);
+    for (name, data) in entries {
+        z.start_file(*name, zip::write::SimpleFileOptions::default())
+            .unwrap();
+        z.write_all(data).unwrap();
+    }
+    z.finish().unwrap();
+}
+
+#[test]
+fn broken_fmus_exit_3_with_the_reason() {
+    let d = tmp("broken");
+    let good = export(&d);
+    let mut archive = zip::ZipArchive::new(std::fs::File::open(&good).unwrap()).unwrap();
+    let mut read = |name: &str| {
+        let mut e = archive.by_name(name).unwrap();
+        let mut v = Vec::new();
+        std::io::Read::read_to_end(&mut e, &mut v).unwrap();
+        v
+    };
+    let xml = String::from_utf8(read("modelDescription.xml")).unwrap();
+    let so = read("binaries/linux64/OrcaRallyCar.so");
+    let cases: Vec<(&str, Vec<(String, Vec<u8>)>, &str)> = vec![
+        (
+            "dotdot",
+            vec![
+                ("modelDescription.xml".into(), xml.clone().into_bytes()),
+                ("../evil.txt".into(), b"x".to_vec()),
+            ],
+            "outside the target folder",
+        ),
+        (
+            "absolute",
+            vec![("/tmp/evil.txt".into(), b"x".to_vec())],
+            "outside the target folder",
+        ),
+        (
+            "nodesc",
+            vec![("binaries/linux64/OrcaRallyCar.so".into(), so.clone())],
+            "no modelDescription.xml",
+        ),
+        (
+            "malformed",
+            vec![(
+                "modelDescription.xml".into(),
+                b"<fmiModelDescription fmiVersion=\"2.0\"".to_vec(),
+            )],
+            "malformed modelDescription.xml",
+        ),
+        (
+            "schema",
+            vec![(
+                "modelDescription.xml".into(),
+                xml.replace(" guid=\"", " gid=\"").into_bytes(),
+            )],
+            "malformed modelDescription.xml",
+        ),
+        (
+            "me-only",
+            vec![(
+                "modelDescription.xml".into(),
+                xml.replacen("<CoSimulation ", "<ModelExchange ", 1)
+                    .into_bytes(),
+            )],
+            "not for Co-Simulation",
+        ),
+        (
+            "nobinary",
+            vec![("modelDescription.xml".into(), xml.clone().into_bytes())],
+            "missing binary",
+        ),
+        (
+            "guid",
+            vec![
+                (
+                    "modelDescription.xml".into(),
+                    xml.replacen("guid=\"{", "guid=\"{0", 1).into_bytes(),
+                ),
+                ("binaries/linux64/OrcaRallyCar.so".into(), so.clone()),
+            ],
+            "GUID mismatch",
+        ),
+    ];
+    for (name, entries, needle) in cases {
+        let path = d.join(format!("{name}.fmu"));
+        let refs: Vec<(&str, &[u8])> = entries
+            .iter()
+            .map(|(n, v)| (n.as_str(), v.as_slice()))
+            .collect();
+        zip_with(&path, &refs);
+        let o = run(&[
+            "optimise",
+            "--fmu",
+            path.to_str().unwrap(),
+            "--evals",
+            "10",
+            "--out",
+            d.join("o").to_str().unwrap(),
+        ]);
+        assert_exit(&o, 3, needle);
+    }
+    let not_zip = d.join("plain.fmu");
+    std::fs::write(&not_zip, b"this is not a zip").unwrap();
+    assert_exit(
+        &run(&[
+            "simulate",
+            "--fmu",
+            not_zip.to_str().unwrap(),
+            "--out",
+            d.join("o").to_str().unwrap(),
+        ]),
+        3,
+        "not a zip archive",
+    );
+    assert!(
+        !std::env::temp_dir().join("evil.txt").exists()
+            || std::fs::read(std::env::temp_dir().join("evil.txt")).unwrap() != b"x"
+    );
+}
