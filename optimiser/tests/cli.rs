@@ -330,6 +330,9 @@ fn unwritable_output_exits_4() {
     assert_exit(&o, 4, "cannot write");
 }
 
+/// Archive entries: name and content.
+type Entries = Vec<(String, Vec<u8>)>;
+
 /// Writes a zip with the given entries.
 fn zip_with(path: &Path, entries: &[(&str, &[u8])]) {
     let f = std::fs::File::create(path).unwrap();
@@ -355,7 +358,7 @@ fn broken_fmus_exit_3_with_the_reason() {
     };
     let xml = String::from_utf8(read("modelDescription.xml")).unwrap();
     let so = read("binaries/linux64/OrcaRallyCar.so");
-    let cases: Vec<(&str, Vec<(String, Vec<u8>)>, &str)> = vec![
+    let cases: Vec<(&str, Entries, &str)> = vec![
         (
             "dotdot",
             vec![
