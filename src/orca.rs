@@ -6,7 +6,7 @@ use crate::fmi2::slave::{Slave, StepOutcome};
 use crate::fmi2::snapshot::{Reader, SnapshotError, Writer};
 use crate::fmi2::vars::{BaseType, Causality, VarInfo};
 use crate::model::objectives::{Objectives, Welford};
-use crate::model::simulation::{tolerances, Simulation};
+use crate::model::simulation::{tolerances, Simulation, MAX_TIME};
 use crate::model::vehicle::Vehicle;
 use crate::solver::dopri5::Dopri5;
 use crate::variables::{self, Variables};
@@ -243,6 +243,14 @@ impl Slave for Orca {
         m.stop_time = has_stop.then_some(stop);
         m.dirty = r.bool()?;
         m.vars.time = r.f64()?;
+        let times_ok = [m.start_time, m.vars.time, stop]
+            .iter()
+            .all(|t| t.is_finite() && t.abs() <= MAX_TIME);
+        if !times_ok || (has_stop && stop < m.start_time) {
+            return Err(SnapshotError::Invalid(
+                "the stored experiment times are invalid".into(),
+            ));
+        }
         if !r.bool()? {
             return Ok(m);
         }
@@ -296,8 +304,9 @@ impl Slave for Orca {
             inputs_changed,
             last_sample: None,
         };
+        sim.check_consistent().map_err(SnapshotError::Invalid)?;
         // Outputs are a function of (t, y); a state that cannot be evaluated is refused.
-        if sim.update_outputs().is_err() && y.iter().all(|v| v.is_finite()) {
+        if sim.update_outputs().is_err() {
             return Err(SnapshotError::Invalid(
                 "the stored state cannot be evaluated".into(),
             ));

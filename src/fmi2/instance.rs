@@ -501,6 +501,23 @@ pub fn deserialize<S: Slave>(bytes: &[u8]) -> Result<Snapshot<S>, SnapshotError>
     let stop = r.f64()?;
     let last_successful_time = r.f64()?;
     let terminated = r.bool()?;
+    if matches!(
+        state,
+        State::StepInProgress | State::StepCanceled | State::Fatal
+    ) {
+        return Err(SnapshotError::Invalid(format!(
+            "a snapshot cannot hold the state {state:?}"
+        )));
+    }
+    if ![start_time, stop, last_successful_time]
+        .iter()
+        .all(|t| t.is_finite())
+        || (has_stop && stop < start_time)
+    {
+        return Err(SnapshotError::Invalid(
+            "the stored experiment times are invalid".into(),
+        ));
+    }
     let slave = S::decode(&mut r)?;
     if r.remaining() != 0 {
         return Err(SnapshotError::TrailingBytes(r.remaining()));

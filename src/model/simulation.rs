@@ -12,6 +12,9 @@ use std::fmt;
 /// Sampling interval of the objectives [s] (spec section 13).
 pub const SAMPLE_DT: f64 = 1e-3;
 
+/// Largest start or stop time [s]: beyond it the 1 kHz sampling grid loses its resolution.
+pub const MAX_TIME: f64 = 1e9;
+
 /// Values the model reports at the current time.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Outputs {
@@ -127,12 +130,66 @@ pub fn tolerances(p: &Params) -> Tolerances<N_STATES> {
 
 impl Simulation {
     /// Validates the parameters, finds the static equilibrium and starts at `t_start`.
+    /// Checks that a state restored from outside (a snapshot) is one the simulation itself
+    /// could have produced: finite, ordered times and states, consistent counters.
+    pub fn check_consistent(&self) -> Result<(), String> {
+        let s = &self.solver;
+        let times = [self.t_start, self.t, s.t, s.t_old];
+        if !times.iter().all(|t| t.is_finite() && t.abs() <= MAX_TIME) {
+            return Err("a stored time is not finite or out of range".into());
+        }
+        if !(self.t_start <= self.t && s.t_old <= s.t && self.t <= s.t + 1e-9 * s.t.abs().max(1.0))
+        {
+            return Err("the stored times are out of order".into());
+        }
+        if self.t_bound.is_nan() || !(s.h_abs >= 0.0 && s.h_abs.is_finite()) {
+            return Err("the stored step size or bound is invalid".into());
+        }
+        let arrays = self
+            .y
+            .iter()
+            .chain(&s.y)
+            .chain(&s.f)
+            .chain(&s.y_old)
+            .chain(s.k.iter().flatten());
+        if !arrays.clone().all(|v| v.is_finite()) {
+            return Err("the stored state is not finite".into());
+        }
+        let o = &self.objectives;
+        let w = [o.az, o.fz_front, o.fz_rear];
+        if o.samples != self.next_sample
+            || w.iter()
+                .any(|w| w.n != o.samples || !(w.m2 >= 0.0) || !w.mean.is_finite())
+        {
+            return Err("the stored objective accumulators are inconsistent".into());
+        }
+        if !(o.peak_pitch >= 0.0
+            && o.peak_pitch.is_finite()
+            && o.peak_az >= 0.0
+            && o.peak_az.is_finite())
+        {
+            return Err("the stored objective peaks are invalid".into());
+        }
+        if (self.next_sample as f64 - 2.0) * SAMPLE_DT > s.t - self.t_start {
+            return Err("the stored sample count runs ahead of the time".into());
+        }
+        Ok(())
+    }
+
     pub fn start(
         p: &Params,
         torque_input: [f64; 2],
         t_start: f64,
         t_stop: Option<f64>,
     ) -> Result<Simulation, SimError> {
+        if !(t_start.is_finite() && t_start.abs() <= MAX_TIME)
+            || t_stop.is_some_and(|t| !(t.is_finite() && t <= MAX_TIME))
+        {
+            return Err(SimError::Step {
+                t_reached: t_start,
+                reason: format!("start and stop times must be finite and at most {MAX_TIME:e} s"),
+            });
+        }
         let mut vehicle = Vehicle::new(p).map_err(SimError::Param)?;
         vehicle.torque_input = torque_input;
         let y0 = static_equilibrium(&vehicle).map_err(SimError::Equilibrium)?;
@@ -182,6 +239,11 @@ impl Simulation {
         let limit = until.min(self.solver.t) + 1e-9;
         loop {
             let ts = self.sample_time(self.next_sample);
+            if !(ts.is_finite() && limit.is_finite())
+                || (self.next_sample > 0 && ts <= self.sample_time(self.next_sample - 1))
+            {
+                return Err(RhsError::NonFinite);
+            }
             if ts > limit {
                 return Ok(());
             }
