@@ -213,7 +213,7 @@ impl<'a> Fuzz<'a> {
                     self.time = self.inst.get("time");
                 }
             }
-            3 | 4 | 5 => {
+            3..=5 => {
                 let h = rng.pick(&[1e-4, 1e-3, 1e-3, 0.01, 0.05, 0.1, 0.0, -1.0, f64::NAN]);
                 let tc = if rng.below(10) == 0 {
                     self.time + 0.5
