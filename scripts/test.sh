@@ -1,14 +1,15 @@
 #!/usr/bin/env bash
 # Runs every test of the project, installing what a fresh machine lacks: formatting and
 # lint checks, the Rust unit and integration tests (model physics, FMI layer through the C
-# ABI, optimiser), the packaging of the FMU, and the fmpy tests in a local virtualenv with
-# pinned packages.
+# ABI, optimiser), a valgrind memcheck of the FMU's life cycle, the packaging of the FMU,
+# and the fmpy tests in a local virtualenv with pinned packages.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 need_apt=()
 command -v nm >/dev/null 2>&1 || need_apt+=(binutils)
 command -v cc >/dev/null 2>&1 || need_apt+=(gcc)
+command -v valgrind >/dev/null 2>&1 || need_apt+=(valgrind)
 python3 -c "import venv, ensurepip" >/dev/null 2>&1 || need_apt+=(python3-venv)
 if [ ${#need_apt[@]} -gt 0 ]; then
   apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${need_apt[@]}"
@@ -21,6 +22,9 @@ echo "== cargo clippy"
 cargo clippy --workspace --all-targets --release -- -D warnings
 echo "== cargo test"
 cargo test --workspace --release
+echo "== memcheck: 1000 FMU life cycles on 2 threads under valgrind"
+CARGO_TARGET_X86_64_UNKNOWN_LINUX_GNU_RUNNER="valgrind -q --error-exitcode=9 --leak-check=full --show-leak-kinds=definite,indirect --errors-for-leak-kinds=definite,indirect" \
+  cargo test --release -q -p orca-rally-car --test memory_cycles -- --test-threads 1 --nocapture
 echo "== package the FMU"
 cargo run --release -q -- export-fmu
 echo "== fmpy tests"
