@@ -7,6 +7,7 @@ use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
 use orca_optimiser::embedded;
 use orca_optimiser::fmu::{Fmu, FmuError, VarType};
+use orca_optimiser::isolate::IsolatedProblem;
 use orca_optimiser::pareto::{hypervolume_2d, igd, Individual};
 use orca_optimiser::problem::fmu_problem::FmuProblem;
 use orca_optimiser::problem::spec::{self, ProblemSpec};
@@ -18,7 +19,7 @@ use serde_json::json;
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
-use std::time::Instant;
+use std::time::{Duration, Instant};
 
 fn usage(msg: impl Into<String>) -> anyhow::Error {
     UsageError(msg.into()).into()
@@ -50,6 +51,8 @@ fn out_err(e: anyhow::Error) -> anyhow::Error {
 /// The FMU to drive: a file given with --fmu, or the bundled one.
 pub struct FmuSource {
     _temp: Option<embedded::tempfile_path::TempFmu>,
+    /// Where the .fmu file is (worker processes open it themselves).
+    pub path: PathBuf,
     pub fmu: Arc<Fmu>,
     pub bundled: bool,
 }
@@ -63,6 +66,7 @@ pub fn open_fmu(path: Option<&Path>) -> Result<FmuSource> {
             let fmu = Fmu::open(p).with_context(|| format!("cannot use FMU {}", p.display()))?;
             Ok(FmuSource {
                 _temp: None,
+                path: p.to_path_buf(),
                 fmu: Arc::new(fmu),
                 bundled: false,
             })
@@ -71,6 +75,7 @@ pub fn open_fmu(path: Option<&Path>) -> Result<FmuSource> {
             let temp = embedded::temporary_fmu().context("unpacking the bundled FMU")?;
             let fmu = Fmu::open(temp.path()).context("opening the bundled FMU")?;
             Ok(FmuSource {
+                path: temp.path().to_path_buf(),
                 _temp: Some(temp),
                 fmu: Arc::new(fmu),
                 bundled: true,
@@ -334,6 +339,16 @@ pub struct OptimiseArgs {
     /// Continue from DIR/checkpoint.bin.
     #[arg(long)]
     pub resume: bool,
+    /// Run each evaluation in a worker process (the default for FMUs other than the bundled
+    /// one): a crash or a hang of the FMU then costs one evaluation.
+    #[arg(long, conflicts_with = "no_isolate")]
+    pub isolate: bool,
+    /// Evaluate in this process even for third-party FMUs.
+    #[arg(long)]
+    pub no_isolate: bool,
+    /// Per-evaluation timeout with isolation [s].
+    #[arg(long, default_value_t = 60.0)]
+    pub timeout: f64,
     /// Communication step [s] for every scenario (default: the scenario's own; the paper's
     /// scenarios run in one step, as their objectives are computed inside the FMU).
     #[arg(long)]
@@ -406,9 +421,15 @@ pub fn optimise_with(a: &OptimiseArgs, src: &FmuSource, quiet: bool) -> Result<O
     if a.threads == Some(0) {
         return Err(usage("--threads must be at least 1"));
     }
+    if !(a.timeout > 0.0) || !a.timeout.is_finite() {
+        return Err(usage(format!(
+            "--timeout must be positive, got {}",
+            a.timeout
+        )));
+    }
     let spec = load_problem(a)?;
     let title = spec.title.clone().unwrap_or_else(|| "optimisation".into());
-    let mut problem = FmuProblem::new(src.fmu.clone(), spec.clone()).map_err(|e| {
+    let problem = FmuProblem::new(src.fmu.clone(), spec.clone()).map_err(|e| {
         if e.downcast_ref::<FmuError>().is_some() {
             e
         } else {
@@ -416,7 +437,55 @@ pub fn optimise_with(a: &OptimiseArgs, src: &FmuSource, quiet: bool) -> Result<O
         }
     })?;
     create_dir(&a.out)?;
-    let baseline_raw = problem.calibrate()?;
+    // Third-party FMUs run in worker processes by default: a crash or a hang then costs one
+    // evaluation. The bundled FMU is trusted and runs in-process unless --isolate is given.
+    let isolate = if a.no_isolate {
+        false
+    } else {
+        a.isolate || !src.bundled
+    };
+    let (state, baseline_raw, wall) = if isolate {
+        let exe = std::env::current_exe().context("locating orca-opt for its worker processes")?;
+        let mut iso = IsolatedProblem::new(
+            problem,
+            exe,
+            src.path.clone(),
+            Duration::from_secs_f64(a.timeout),
+        )?;
+        let baseline = iso.calibrate()?;
+        let (state, wall, threads) = drive(a, &iso, &title, quiet)?;
+        write_optimisation(a, &iso.inner, &state, &baseline, wall, threads, &title)
+            .map_err(out_err)?;
+        (state, baseline, wall)
+    } else {
+        let mut problem = problem;
+        let baseline = problem.calibrate()?;
+        let (state, wall, threads) = drive(a, &problem, &title, quiet)?;
+        write_optimisation(a, &problem, &state, &baseline, wall, threads, &title)
+            .map_err(out_err)?;
+        (state, baseline, wall)
+    };
+    let front = state.archive.sorted();
+    let (set1, set2) = report::pick_sets(&front);
+    Ok(OptimiseOutcome {
+        front,
+        baseline_raw,
+        set1,
+        set2,
+        variable_names: spec.design.iter().map(|d| d.name.clone()).collect(),
+        evaluations: state.evaluations,
+        wall,
+    })
+}
+
+/// Runs (or resumes) the search on `problem`; returns the final state, the wall time and the
+/// thread count.
+fn drive<P: Problem>(
+    a: &OptimiseArgs,
+    problem: &P,
+    title: &str,
+    quiet: bool,
+) -> Result<(RunState, f64, usize)> {
     let settings = RunSettings {
         algorithm: a.algorithm.clone(),
         evaluations: a.evals as u64,
@@ -432,14 +501,14 @@ pub fn optimise_with(a: &OptimiseArgs, src: &FmuSource, quiet: bool) -> Result<O
                 checkpoint.display()
             )));
         }
-        run::load_checkpoint(&checkpoint, &problem, &settings)
+        run::load_checkpoint(&checkpoint, problem, &settings)
             .map_err(|e| usage(format!("{e:#}")))?
     } else {
-        RunState::new(&problem, settings).map_err(|e| usage(format!("{e:#}")))?
+        RunState::new(problem, settings).map_err(|e| usage(format!("{e:#}")))?
     };
     let threads = a.threads.unwrap_or_else(default_threads);
-    let mut evaluator = Evaluator::new(&problem, threads)?;
-    let (bar, started) = progress_reporter(state.settings.evaluations, &title);
+    let mut evaluator = Evaluator::new(problem, threads)?;
+    let (bar, started) = progress_reporter(state.settings.evaluations, title);
     if let Some(b) = &bar {
         b.set_position(state.evaluations);
     }
@@ -450,7 +519,7 @@ pub fn optimise_with(a: &OptimiseArgs, src: &FmuSource, quiet: bool) -> Result<O
         match &bar {
             Some(b) => {
                 b.set_position(s.evaluations);
-                b.set_message(format!("hv {hv:.5}"));
+                b.set_message(format!("hv {hv:.5}, {} failed", s.failures));
             }
             None if !quiet && (last_line.elapsed().as_secs_f64() > 1.0 || s.done()) => {
                 eprintln!("{title}: generation {}, {}/{} evaluations, {rate:.0} eval/s, hypervolume {hv:.5}, {} failed", s.generation, s.evaluations, s.settings.evaluations, s.failures);
@@ -460,7 +529,7 @@ pub fn optimise_with(a: &OptimiseArgs, src: &FmuSource, quiet: bool) -> Result<O
         }
     };
     run::run(
-        &problem,
+        problem,
         &mut state,
         &mut evaluator,
         Some(&checkpoint),
@@ -473,45 +542,21 @@ pub fn optimise_with(a: &OptimiseArgs, src: &FmuSource, quiet: bool) -> Result<O
     let wall = state.elapsed_before + started.elapsed().as_secs_f64();
     state.elapsed_before = wall;
     run::save_checkpoint(&checkpoint, &state).map_err(out_err)?;
-    let front = state.archive.sorted();
-    let (set1, set2) = report::pick_sets(&front);
-    write_optimisation(
-        a,
-        &problem,
-        &state,
-        &front,
-        &baseline_raw,
-        &set1,
-        &set2,
-        wall,
-        threads,
-        &title,
-    )
-    .map_err(out_err)?;
-    Ok(OptimiseOutcome {
-        front,
-        baseline_raw,
-        set1,
-        set2,
-        variable_names: problem.variable_names(),
-        evaluations: state.evaluations,
-        wall,
-    })
+    Ok((state, wall, threads))
 }
 
-#[allow(clippy::too_many_arguments)]
 fn write_optimisation(
     a: &OptimiseArgs,
     problem: &FmuProblem,
     state: &RunState,
-    front: &[Individual],
     baseline_raw: &[f64],
-    set1: &Option<Individual>,
-    set2: &Option<Individual>,
     wall: f64,
     threads: usize,
     title: &str,
 ) -> Result<()> {
+    let front = &state.archive.sorted()[..];
+    let (set1, set2) = report::pick_sets(front);
+    let (set1, set2) = (&set1, &set2);
     let mut header = problem.variable_names();
     header.extend(problem.objective_names());
     header.extend(problem.raw_names());
@@ -705,6 +750,9 @@ mod study {
                 out: out.clone(),
                 resume: false,
                 step: None,
+                isolate: false,
+                no_isolate: false,
+                timeout: 60.0,
             };
             eprintln!("study: {scenario}, {valves}-way dampers");
             let o = optimise_with(&args, &src, false)?;
@@ -1057,4 +1105,16 @@ pub fn export_fmu(out: &Path) -> Result<()> {
         embedded::guid().unwrap_or_default()
     );
     Ok(())
+}
+
+// ------------------------------------------------------------------------------ worker
+
+/// The worker process of `--isolate`: loads the FMU, rebuilds the problem and serves
+/// evaluations on stdin/stdout.
+pub fn worker(fmu: &Path, spec: &Path) -> Result<()> {
+    let fmu = Arc::new(Fmu::open(fmu)?);
+    let text = std::fs::read(spec).with_context(|| format!("reading {}", spec.display()))?;
+    let spec: ProblemSpec = serde_json::from_slice(&text).context("decoding the problem")?;
+    let problem = FmuProblem::new(fmu, spec)?;
+    orca_optimiser::isolate::serve(&problem)
 }

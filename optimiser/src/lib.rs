@@ -5,6 +5,7 @@
 pub mod algorithm;
 pub mod embedded;
 pub mod fmu;
+pub mod isolate;
 pub mod pareto;
 pub mod problem;
 pub mod report;

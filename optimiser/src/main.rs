@@ -56,6 +56,14 @@ enum Command {
     },
     /// Measure the algorithms on test problems with known Pareto fronts.
     Benchmark(commands::BenchmarkArgs),
+    /// Worker process of --isolate (internal).
+    #[command(hide = true)]
+    Worker {
+        #[arg(long)]
+        fmu: PathBuf,
+        #[arg(long)]
+        spec: PathBuf,
+    },
     /// Write the bundled FMU (OrcaRallyCar.fmu).
     ExportFmu {
         /// Where to write it.
@@ -120,6 +128,7 @@ fn main() -> ExitCode {
         } => commands::study_paper(a),
         Command::Benchmark(a) => commands::benchmark(a),
         Command::ExportFmu { out } => commands::export_fmu(&out),
+        Command::Worker { fmu, spec } => commands::worker(&fmu, &spec),
     });
     match result {
         Ok(Ok(())) => ExitCode::SUCCESS,

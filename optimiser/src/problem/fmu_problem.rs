@@ -179,18 +179,7 @@ impl FmuProblem {
         let raw = self
             .raw_objectives(&mut w, &self.baseline_design())
             .map_err(|e| anyhow!("the baseline design (set0) failed to simulate: {e}"))?;
-        for (k, o) in self.spec.objective.iter().enumerate() {
-            if o.normalise {
-                if !(raw[k].abs() > 0.0) || !raw[k].is_finite() {
-                    bail!(
-                        "objective {}: the baseline value {} cannot normalise",
-                        o.name,
-                        raw[k]
-                    );
-                }
-                self.normalisers[k] = raw[k].abs();
-            }
-        }
+        self.set_normalisers(&raw)?;
         Ok(raw)
     }
 
@@ -295,7 +284,9 @@ impl FmuProblem {
     }
 
     /// Aggregated raw objective values, then constraint values, over all scenarios.
-    fn raw_all(&self, w: &mut FmuWorker, x: &[f64]) -> Result<Vec<f64>, String> {
+    /// Simulates one design in every scenario: the aggregated raw objective values, then the
+    /// constraint quantities (what an isolated worker process sends back).
+    pub fn raw_all(&self, w: &mut FmuWorker, x: &[f64]) -> Result<Vec<f64>, String> {
         let quantities: Vec<Aggregate> = self
             .objectives
             .iter()
@@ -334,6 +325,71 @@ impl FmuProblem {
                 Aggregate::Mean => v.iter().sum::<f64>() / v.len() as f64,
             })
             .collect())
+    }
+
+    /// Turns raw values into an evaluation: objectives normalised by the baseline, constraint
+    /// values g <= 0 when satisfied.
+    pub fn finish(&self, raw: Result<Vec<f64>, String>) -> Evaluation {
+        let n_obj = self.objectives.len();
+        let vals = match raw {
+            Ok(v) if v.len() == n_obj + self.constraints.len() => v,
+            Ok(v) => {
+                return Evaluation::failed(
+                    n_obj,
+                    n_obj,
+                    format!(
+                        "expected {} values, got {}",
+                        n_obj + self.constraints.len(),
+                        v.len()
+                    ),
+                )
+            }
+            Err(why) => return Evaluation::failed(n_obj, n_obj, why),
+        };
+        let raw = vals[..n_obj].to_vec();
+        let objectives = raw
+            .iter()
+            .zip(&self.normalisers)
+            .map(|(v, n)| v / n)
+            .collect();
+        let constraints = self
+            .constraints
+            .iter()
+            .zip(&vals[n_obj..])
+            .map(|((_, lo, hi), v)| {
+                let mut g = f64::NEG_INFINITY;
+                if let Some(lo) = lo {
+                    g = g.max(lo - v);
+                }
+                if let Some(hi) = hi {
+                    g = g.max(v - hi);
+                }
+                g
+            })
+            .collect();
+        Evaluation {
+            objectives,
+            constraints,
+            raw,
+            failure: None,
+        }
+    }
+
+    /// Uses the given baseline values to normalise (when the baseline was simulated elsewhere).
+    pub fn set_normalisers(&mut self, raw_baseline: &[f64]) -> Result<()> {
+        for (k, o) in self.spec.objective.iter().enumerate() {
+            if o.normalise {
+                let v = raw_baseline.get(k).copied().unwrap_or(f64::NAN);
+                if !(v.abs() > 0.0) || !v.is_finite() {
+                    bail!(
+                        "objective {}: the baseline value {v} cannot normalise",
+                        o.name
+                    );
+                }
+                self.normalisers[k] = v.abs();
+            }
+        }
+        Ok(())
     }
 
     fn raw_objectives(&self, w: &mut FmuWorker, x: &[f64]) -> Result<Vec<f64>, String> {
@@ -386,39 +442,7 @@ impl Problem for FmuProblem {
         })
     }
     fn evaluate(&self, w: &mut FmuWorker, x: &[f64]) -> Evaluation {
-        let n_obj = self.objectives.len();
-        match self.raw_all(w, x) {
-            Ok(vals) => {
-                let raw = vals[..n_obj].to_vec();
-                let objectives = raw
-                    .iter()
-                    .zip(&self.normalisers)
-                    .map(|(v, n)| v / n)
-                    .collect();
-                let constraints = self
-                    .constraints
-                    .iter()
-                    .zip(&vals[n_obj..])
-                    .map(|((_, lo, hi), v)| {
-                        let mut g = f64::NEG_INFINITY;
-                        if let Some(lo) = lo {
-                            g = g.max(lo - v);
-                        }
-                        if let Some(hi) = hi {
-                            g = g.max(v - hi);
-                        }
-                        g
-                    })
-                    .collect();
-                Evaluation {
-                    objectives,
-                    constraints,
-                    raw,
-                    failure: None,
-                }
-            }
-            Err(why) => Evaluation::failed(n_obj, n_obj, why),
-        }
+        self.finish(self.raw_all(w, x))
     }
     fn seed_designs(&self) -> Vec<Vec<f64>> {
         if self.spec.design.iter().all(|d| d.baseline.is_some()) {

@@ -1,0 +1,261 @@
+//! Evaluation in worker processes, so that an FMU that crashes or hangs costs one evaluation
+//! and not the run. Each worker thread owns a child process (`orca-opt worker`) that loads
+//! the FMU and simulates the designs it is sent; a child that dies or misses the
+//! per-evaluation timeout is killed and replaced. The child returns raw values as exact f64
+//! bits and the parent normalises them, so results are bit-identical with isolation on or off.
+
+use crate::problem::fmu_problem::FmuProblem;
+use crate::problem::{Evaluation, Problem};
+use anyhow::{anyhow, Context, Result};
+use std::io::{BufRead, BufReader, Write};
+use std::path::PathBuf;
+use std::process::{Child, ChildStdin, Command, Stdio};
+use std::sync::mpsc::{self, Receiver, RecvTimeoutError};
+use std::time::Duration;
+
+/// Encodes f64 values as their bit patterns in hex (exact, NaN and infinities included).
+pub fn encode_values(v: &[f64]) -> String {
+    v.iter()
+        .map(|x| format!("{:016x}", x.to_bits()))
+        .collect::<Vec<_>>()
+        .join(" ")
+}
+
+pub fn decode_values(s: &str) -> Result<Vec<f64>, String> {
+    s.split_whitespace()
+        .map(|h| {
+            u64::from_str_radix(h, 16)
+                .map(f64::from_bits)
+                .map_err(|_| format!("bad value {h:?} from the worker"))
+        })
+        .collect()
+}
+
+/// An FMU problem whose evaluations run in worker processes.
+pub struct IsolatedProblem {
+    pub inner: FmuProblem,
+    exe: PathBuf,
+    fmu_path: PathBuf,
+    spec_path: PathBuf,
+    timeout: Duration,
+}
+
+struct Running {
+    child: Child,
+    stdin: ChildStdin,
+    lines: Receiver<Option<String>>,
+}
+
+impl Drop for Running {
+    fn drop(&mut self) {
+        let _ = self.child.kill();
+        let _ = self.child.wait();
+    }
+}
+
+/// One worker thread's child process, started when first needed and after a crash.
+#[derive(Default)]
+pub struct ProcessWorker {
+    running: Option<Running>,
+}
+
+impl IsolatedProblem {
+    /// `exe` is the orca-opt binary; the worker rebuilds the problem from its specification.
+    pub fn new(
+        inner: FmuProblem,
+        exe: PathBuf,
+        fmu_path: PathBuf,
+        timeout: Duration,
+    ) -> Result<IsolatedProblem> {
+        let spec_path = std::env::temp_dir().join(format!(
+            "orca-worker-spec-{}-{}.json",
+            std::process::id(),
+            unique()
+        ));
+        std::fs::write(&spec_path, serde_json::to_vec(&inner.spec)?)
+            .with_context(|| format!("writing {}", spec_path.display()))?;
+        Ok(IsolatedProblem {
+            inner,
+            exe,
+            fmu_path,
+            spec_path,
+            timeout,
+        })
+    }
+
+    /// Simulates the baseline in a worker and normalises by it.
+    pub fn calibrate(&mut self) -> Result<Vec<f64>> {
+        let mut w = ProcessWorker::default();
+        let n = self.inner.spec.objective.len();
+        let raw = self
+            .raw_in_worker(&mut w, &self.inner.baseline_design())
+            .map_err(|e| anyhow!("the baseline design (set0) failed to simulate: {e}"))?;
+        let raw = raw[..n.min(raw.len())].to_vec();
+        self.inner.set_normalisers(&raw)?;
+        Ok(raw)
+    }
+
+    fn spawn(&self) -> Result<Running, String> {
+        let mut child = Command::new(&self.exe)
+            .arg("worker")
+            .arg("--fmu")
+            .arg(&self.fmu_path)
+            .arg("--spec")
+            .arg(&self.spec_path)
+            .stdin(Stdio::piped())
+            .stdout(Stdio::piped())
+            .stderr(Stdio::null())
+            .spawn()
+            .map_err(|e| format!("cannot start a worker process: {e}"))?;
+        let stdin = child.stdin.take().ok_or("worker stdin")?;
+        let stdout = child.stdout.take().ok_or("worker stdout")?;
+        let (tx, rx) = mpsc::channel();
+        std::thread::spawn(move || {
+            for line in BufReader::new(stdout).lines() {
+                match line {
+                    Ok(l) => {
+                        if tx.send(Some(l)).is_err() {
+                            return;
+                        }
+                    }
+                    Err(_) => break,
+                }
+            }
+            let _ = tx.send(None);
+        });
+        Ok(Running {
+            child,
+            stdin,
+            lines: rx,
+        })
+    }
+
+    fn died(w: &mut ProcessWorker) -> String {
+        let status = w.running.as_mut().and_then(|r| r.child.wait().ok());
+        w.running = None;
+        match status {
+            Some(s) => format!("the FMU crashed the worker process ({s})"),
+            None => "the worker process was lost".into(),
+        }
+    }
+
+    /// Raw values of one design, computed in the worker.
+    pub fn raw_in_worker(&self, w: &mut ProcessWorker, x: &[f64]) -> Result<Vec<f64>, String> {
+        if w.running.is_none() {
+            w.running = Some(self.spawn()?);
+        }
+        let r = w.running.as_mut().expect("running");
+        if writeln!(r.stdin, "{}", encode_values(x))
+            .and_then(|_| r.stdin.flush())
+            .is_err()
+        {
+            return Err(Self::died(w));
+        }
+        match r.lines.recv_timeout(self.timeout) {
+            Ok(Some(line)) => {
+                if let Some(v) =
+                    line.strip_prefix("ok ")
+                        .or(if line == "ok" { Some("") } else { None })
+                {
+                    decode_values(v)
+                } else if let Some(msg) = line.strip_prefix("err ") {
+                    Err(msg.to_string())
+                } else {
+                    w.running = None;
+                    Err(format!("unexpected reply from the worker: {line:?}"))
+                }
+            }
+            Ok(None) | Err(RecvTimeoutError::Disconnected) => Err(Self::died(w)),
+            Err(RecvTimeoutError::Timeout) => {
+                w.running = None; // dropping kills the child
+                Err(format!(
+                    "the evaluation did not finish within {:.1} s; its worker process was stopped",
+                    self.timeout.as_secs_f64()
+                ))
+            }
+        }
+    }
+}
+
+impl Drop for IsolatedProblem {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_file(&self.spec_path);
+    }
+}
+
+fn unique() -> u128 {
+    std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map(|d| d.as_nanos())
+        .unwrap_or(0)
+}
+
+impl Problem for IsolatedProblem {
+    type Worker = ProcessWorker;
+
+    fn variable_names(&self) -> Vec<String> {
+        self.inner.variable_names()
+    }
+    fn bounds(&self) -> Vec<(f64, f64)> {
+        self.inner.bounds()
+    }
+    fn objective_names(&self) -> Vec<String> {
+        self.inner.objective_names()
+    }
+    fn raw_names(&self) -> Vec<String> {
+        self.inner.raw_names()
+    }
+    fn make_worker(&self) -> Result<ProcessWorker> {
+        Ok(ProcessWorker::default())
+    }
+    fn evaluate(&self, w: &mut ProcessWorker, x: &[f64]) -> Evaluation {
+        self.inner.finish(self.raw_in_worker(w, x))
+    }
+    fn seed_designs(&self) -> Vec<Vec<f64>> {
+        self.inner.seed_designs()
+    }
+}
+
+/// The worker side: reads designs from stdin, answers with raw values on stdout.
+pub fn serve(problem: &FmuProblem) -> Result<()> {
+    let mut worker = problem.make_worker()?;
+    let stdin = std::io::stdin();
+    let mut out = std::io::stdout().lock();
+    for line in stdin.lock().lines() {
+        let line = line?;
+        let reply = match decode_values(&line) {
+            Ok(x) if x.len() == problem.variable_names().len() => {
+                match problem.raw_all(&mut worker, &x) {
+                    Ok(v) => format!("ok {}", encode_values(&v)),
+                    Err(e) => format!("err {}", e.replace(['\n', '\r'], " ")),
+                }
+            }
+            Ok(x) => format!(
+                "err expected {} design values, got {}",
+                problem.variable_names().len(),
+                x.len()
+            ),
+            Err(e) => format!("err {e}"),
+        };
+        writeln!(out, "{reply}")?;
+        out.flush()?;
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn values_round_trip_exactly() {
+        let v = [0.1, -0.0, f64::INFINITY, f64::MIN_POSITIVE, 1e300];
+        let d = decode_values(&encode_values(&v)).unwrap();
+        assert_eq!(
+            v.map(f64::to_bits).to_vec(),
+            d.iter().map(|x| x.to_bits()).collect::<Vec<_>>()
+        );
+        assert!(decode_values(&encode_values(&[f64::NAN])).unwrap()[0].is_nan());
+        assert!(decode_values("zz").is_err());
+    }
+}

@@ -1,0 +1,168 @@
+//! FMUs whose binaries misbehave for some designs (fmi2DoStep returning fmi2Error, NaN
+//! outputs with fmi2OK, a process abort, a step that never returns), built here from a tiny
+//! C FMU: each bad design is a failed evaluation that the run reports and survives, with
+//! worker-process isolation and a per-evaluation timeout where the FMU kills or blocks its
+//! process.
+
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+const XML: &str = r#"<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="Tiny" guid="{tiny-fmu-0001}">
+  <CoSimulation modelIdentifier="Tiny" canHandleVariableCommunicationStepSize="true"/>
+  <DefaultExperiment startTime="0" stopTime="1"/>
+  <ModelVariables>
+    <ScalarVariable name="x" valueReference="0" causality="parameter" variability="fixed"><Real start="0.5" min="0" max="1"/></ScalarVariable>
+    <ScalarVariable name="f1" valueReference="1" causality="output"><Real/></ScalarVariable>
+    <ScalarVariable name="f2" valueReference="2" causality="output"><Real/></ScalarVariable>
+  </ModelVariables>
+  <ModelStructure><Outputs><Unknown index="2" dependencies=""/><Unknown index="3" dependencies=""/></Outputs></ModelStructure>
+</fmiModelDescription>
+"#;
+
+const PROBLEM: &str = r#"
+[[design]]
+name = "x"
+lower = 0.0
+upper = 1.0
+baseline = 0.5
+[[scenario]]
+name = "one"
+stop = 1.0
+step = 0.25
+[[objective]]
+name = "w1"
+output = "f1"
+normalise = false
+[[objective]]
+name = "w2"
+output = "f2"
+normalise = false
+"#;
+
+fn dir(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("orca-bad-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+/// Compiles the tiny FMU in `mode` and packs it.
+fn build(mode: u32, d: &Path) -> PathBuf {
+    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/tiny_fmu.c");
+    let so = d.join("Tiny.so");
+    let st = Command::new("cc")
+        .args(["-shared", "-fPIC", "-O1", &format!("-DMODE={mode}")])
+        .arg(&src)
+        .arg("-o")
+        .arg(&so)
+        .arg("-lm")
+        .status()
+        .expect("cc");
+    assert!(st.success());
+    let fmu = d.join(format!("tiny-{mode}.fmu"));
+    let mut z = zip::ZipWriter::new(std::fs::File::create(&fmu).unwrap());
+    let o = zip::write::SimpleFileOptions::default();
+    z.start_file("modelDescription.xml", o).unwrap();
+    z.write_all(XML.as_bytes()).unwrap();
+    z.start_file("binaries/linux64/Tiny.so", o).unwrap();
+    z.write_all(&std::fs::read(&so).unwrap()).unwrap();
+    z.finish().unwrap();
+    fmu
+}
+
+fn optimise(fmu: &Path, d: &Path, extra: &[&str]) -> (std::process::Output, serde_json::Value) {
+    let problem = d.join("tiny.toml");
+    std::fs::write(&problem, PROBLEM).unwrap();
+    let out = d.join("out");
+    let o = Command::new(env!("CARGO_BIN_EXE_orca-opt"))
+        .args([
+            "optimise",
+            "--fmu",
+            fmu.to_str().unwrap(),
+            "--problem",
+            problem.to_str().unwrap(),
+            "--evals",
+            "40",
+            "--pop",
+            "8",
+            "--threads",
+            "2",
+            "--timeout",
+            "0.5",
+            "--out",
+            out.to_str().unwrap(),
+        ])
+        .args(extra)
+        .output()
+        .unwrap();
+    let summary = std::fs::read(out.join("summary.json"))
+        .ok()
+        .and_then(|b| serde_json::from_slice(&b).ok())
+        .unwrap_or(serde_json::Value::Null);
+    (o, summary)
+}
+
+fn check_survived(mode: u32, extra: &[&str], needle: &str) {
+    let d = dir(&format!("{mode}{}", extra.join("")));
+    let fmu = build(mode, &d);
+    let (o, summary) = optimise(&fmu, &d, extra);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success(), "mode {mode}: {err}");
+    let failures = summary["failures"].as_u64().unwrap();
+    assert!(
+        failures > 0 && failures < 40,
+        "mode {mode}: {failures} failures"
+    );
+    assert_eq!(summary["evaluations"], 40);
+    let archive = std::fs::read_to_string(d.join("out/archive.csv")).unwrap();
+    assert!(
+        archive.contains(needle),
+        "mode {mode}: failure reason {needle:?} not in archive.csv"
+    );
+    // The front only holds designs that ran: x <= 0.7.
+    let pareto = std::fs::read_to_string(d.join("out/pareto.csv")).unwrap();
+    for line in pareto.lines().skip(1) {
+        let x: f64 = line.split(',').next().unwrap().parse().unwrap();
+        assert!(x <= 0.7, "mode {mode}: failed design {x} on the front");
+    }
+}
+
+#[test]
+fn a_step_error_is_a_failed_evaluation() {
+    check_survived(1, &[], "fmi2DoStep returned Error");
+    check_survived(1, &["--no-isolate"], "fmi2DoStep returned Error");
+}
+
+#[test]
+fn nan_outputs_are_a_failed_evaluation() {
+    check_survived(2, &[], "is NaN");
+    check_survived(2, &["--no-isolate"], "is NaN");
+}
+
+#[test]
+fn an_aborting_fmu_costs_one_evaluation() {
+    check_survived(3, &[], "crashed the worker process");
+}
+
+#[test]
+fn a_hanging_fmu_costs_one_evaluation() {
+    check_survived(4, &[], "did not finish within 0.5 s");
+}
+
+#[test]
+fn a_good_tiny_fmu_gives_its_known_front() {
+    let d = dir("good");
+    let fmu = build(0, &d);
+    let (o, summary) = optimise(&fmu, &d, &[]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert_eq!(summary["failures"], 0);
+    // Every x is Pareto-optimal for (x, 1 - sqrt(x)): the front is the curve itself.
+    let pareto = std::fs::read_to_string(d.join("out/pareto.csv")).unwrap();
+    for line in pareto.lines().skip(1) {
+        let v: Vec<f64> = line.split(',').map(|c| c.parse().unwrap()).collect();
+        assert!((v[2] - (1.0 - v[0].sqrt())).abs() < 1e-12 && v[1] == v[0]);
+    }
+    assert!(pareto.lines().count() > 10);
+}
