@@ -1112,9 +1112,17 @@ pub fn export_fmu(out: &Path) -> Result<()> {
 /// The worker process of `--isolate`: loads the FMU, rebuilds the problem and serves
 /// evaluations on stdin/stdout.
 pub fn worker(fmu: &Path, spec: &Path) -> Result<()> {
-    let fmu = Arc::new(Fmu::open(fmu)?);
-    let text = std::fs::read(spec).with_context(|| format!("reading {}", spec.display()))?;
-    let spec: ProblemSpec = serde_json::from_slice(&text).context("decoding the problem")?;
-    let problem = FmuProblem::new(fmu, spec)?;
-    orca_optimiser::isolate::serve(&problem)
+    let problem = (|| -> Result<FmuProblem> {
+        let fmu = Arc::new(Fmu::open(fmu)?);
+        let text = std::fs::read(spec).with_context(|| format!("reading {}", spec.display()))?;
+        let spec: ProblemSpec = serde_json::from_slice(&text).context("decoding the problem")?;
+        FmuProblem::new(fmu, spec)
+    })();
+    match problem {
+        Ok(p) => orca_optimiser::isolate::serve(&p),
+        Err(e) => {
+            println!("fail {}", format!("{e:#}").replace(['\n', '\r'], " "));
+            Ok(())
+        }
+    }
 }

@@ -40,6 +40,14 @@ pub struct IsolatedProblem {
     timeout: Duration,
 }
 
+/// Why a worker could not be started.
+enum Spawn {
+    /// The worker ran and reported that the FMU cannot be used.
+    Refused(String),
+    /// The process could not be started or died while starting.
+    Failed(String),
+}
+
 struct Running {
     child: Child,
     stdin: ChildStdin,
@@ -83,9 +91,15 @@ impl IsolatedProblem {
         })
     }
 
-    /// Simulates the baseline in a worker and normalises by it.
+    /// Simulates the baseline in a worker and normalises by it. A worker that cannot even
+    /// start (the FMU cannot be loaded or instantiated) is an error about the FMU.
     pub fn calibrate(&mut self) -> Result<Vec<f64>> {
-        let mut w = ProcessWorker::default();
+        let mut w = ProcessWorker {
+            running: Some(self.spawn().map_err(|e| match e {
+                Spawn::Refused(msg) => anyhow::Error::new(crate::fmu::FmuError::Worker(msg)),
+                Spawn::Failed(msg) => anyhow!(msg),
+            })?),
+        };
         let n = self.inner.spec.objective.len();
         let raw = self
             .raw_in_worker(&mut w, &self.inner.baseline_design())
@@ -95,7 +109,7 @@ impl IsolatedProblem {
         Ok(raw)
     }
 
-    fn spawn(&self) -> Result<Running, String> {
+    fn spawn(&self) -> Result<Running, Spawn> {
         let mut child = Command::new(&self.exe)
             .arg("worker")
             .arg("--fmu")
@@ -106,9 +120,15 @@ impl IsolatedProblem {
             .stdout(Stdio::piped())
             .stderr(Stdio::null())
             .spawn()
-            .map_err(|e| format!("cannot start a worker process: {e}"))?;
-        let stdin = child.stdin.take().ok_or("worker stdin")?;
-        let stdout = child.stdout.take().ok_or("worker stdout")?;
+            .map_err(|e| Spawn::Failed(format!("cannot start a worker process: {e}")))?;
+        let stdin = child
+            .stdin
+            .take()
+            .ok_or(Spawn::Failed("worker stdin".into()))?;
+        let stdout = child
+            .stdout
+            .take()
+            .ok_or(Spawn::Failed("worker stdout".into()))?;
         let (tx, rx) = mpsc::channel();
         std::thread::spawn(move || {
             for line in BufReader::new(stdout).lines() {
@@ -123,11 +143,30 @@ impl IsolatedProblem {
             }
             let _ = tx.send(None);
         });
-        Ok(Running {
+        let mut running = Running {
             child,
             stdin,
             lines: rx,
-        })
+        };
+        match running.lines.recv_timeout(self.timeout) {
+            Ok(Some(l)) if l == "ready" => Ok(running),
+            Ok(Some(l)) => Err(Spawn::Refused(
+                l.strip_prefix("fail ").unwrap_or(&l).to_string(),
+            )),
+            Ok(None) | Err(RecvTimeoutError::Disconnected) => {
+                let status = running
+                    .child
+                    .wait()
+                    .map(|s| s.to_string())
+                    .unwrap_or_default();
+                Err(Spawn::Failed(format!(
+                    "the worker process died while loading the FMU ({status})"
+                )))
+            }
+            Err(RecvTimeoutError::Timeout) => Err(Spawn::Failed(
+                "the worker process did not start in time".into(),
+            )),
+        }
     }
 
     fn died(w: &mut ProcessWorker) -> String {
@@ -142,7 +181,9 @@ impl IsolatedProblem {
     /// Raw values of one design, computed in the worker.
     pub fn raw_in_worker(&self, w: &mut ProcessWorker, x: &[f64]) -> Result<Vec<f64>, String> {
         if w.running.is_none() {
-            w.running = Some(self.spawn()?);
+            w.running = Some(self.spawn().map_err(|e| match e {
+                Spawn::Refused(m) | Spawn::Failed(m) => m,
+            })?);
         }
         let r = w.running.as_mut().expect("running");
         if writeln!(r.stdin, "{}", encode_values(x))
@@ -216,11 +257,20 @@ impl Problem for IsolatedProblem {
     }
 }
 
-/// The worker side: reads designs from stdin, answers with raw values on stdout.
+/// The worker side: says "ready" (or "fail <reason>" if the FMU cannot be instantiated),
+/// then reads designs from stdin and answers with raw values on stdout.
 pub fn serve(problem: &FmuProblem) -> Result<()> {
-    let mut worker = problem.make_worker()?;
-    let stdin = std::io::stdin();
     let mut out = std::io::stdout().lock();
+    let mut worker = match problem.make_worker() {
+        Ok(w) => w,
+        Err(e) => {
+            writeln!(out, "fail {}", format!("{e:#}").replace(['\n', '\r'], " "))?;
+            return Ok(());
+        }
+    };
+    writeln!(out, "ready")?;
+    out.flush()?;
+    let stdin = std::io::stdin();
     for line in stdin.lock().lines() {
         let line = line?;
         let reply = match decode_values(&line) {

@@ -122,8 +122,24 @@ fn results_do_not_depend_on_the_thread_count() {
             std::fs::read(out.join("archive.csv")).unwrap(),
         ));
     }
-    assert_eq!(pareto[0], pareto[1]);
-    assert_eq!(pareto[0], pareto[2]);
+    for (name, flags) in [
+        ("iso1", ["--isolate", "--threads", "1"]),
+        ("iso8", ["--isolate", "--threads", "8"]),
+    ] {
+        let out = d.join(name);
+        let o = optimise(&out, &flags);
+        assert!(o.status.success(), "{}", stderr(&o));
+        pareto.push((
+            std::fs::read(out.join("pareto.csv")).unwrap(),
+            std::fs::read(out.join("archive.csv")).unwrap(),
+        ));
+    }
+    for k in 1..pareto.len() {
+        assert_eq!(
+            pareto[0], pareto[k],
+            "run {k} differs (threads 1, 2, 8; isolated 1, 8)"
+        );
+    }
     let text = String::from_utf8(pareto[0].0.clone()).unwrap();
     let header = text.lines().next().unwrap();
     assert_eq!(

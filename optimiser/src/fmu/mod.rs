@@ -53,6 +53,8 @@ pub enum FmuError {
         status: FmiStatus,
         log: String,
     },
+    #[error("{0}")]
+    Worker(String),
     #[error("I/O error on {path}: {source}")]
     Io {
         path: String,
