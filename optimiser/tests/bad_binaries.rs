@@ -166,3 +166,91 @@ fn a_good_tiny_fmu_gives_its_known_front() {
     }
     assert!(pareto.lines().count() > 10);
 }
+
+#[repr(C)]
+struct RLimit {
+    cur: u64,
+    max: u64,
+}
+
+extern "C" {
+    fn setrlimit(resource: i32, rlim: *const RLimit) -> i32;
+    fn signal(sig: i32, handler: usize) -> usize;
+}
+
+const RLIMIT_FSIZE: i32 = 1;
+const SIGXFSZ: i32 = 25;
+const SIG_IGN: usize = 1;
+
+#[test]
+fn a_full_disk_is_a_clear_error_and_the_last_checkpoint_survives() {
+    use std::os::unix::process::CommandExt;
+    let d = dir("full");
+    let fmu = build(0, &d);
+    let problem = d.join("tiny.toml");
+    std::fs::write(&problem, PROBLEM).unwrap();
+    let args = [
+        "optimise",
+        "--fmu",
+        fmu.to_str().unwrap(),
+        "--problem",
+        problem.to_str().unwrap(),
+        "--evals",
+        "3000",
+        "--pop",
+        "30",
+        "--threads",
+        "1",
+        "--seed",
+        "5",
+    ];
+    let run = |extra: &[&str]| {
+        Command::new(env!("CARGO_BIN_EXE_orca-opt"))
+            .args(args)
+            .args(extra)
+            .output()
+            .unwrap()
+    };
+    let reference = d.join("reference");
+    assert!(run(&["--out", reference.to_str().unwrap()])
+        .status
+        .success());
+    let out = d.join("limited");
+    let mut cmd = Command::new(env!("CARGO_BIN_EXE_orca-opt"));
+    cmd.args(args).args(["--out", out.to_str().unwrap()]);
+    // Files may not grow beyond 60 kB: the checkpoint outgrows that part-way through the run,
+    // exactly as on a full disk (the write fails with EFBIG instead of ENOSPC).
+    unsafe {
+        cmd.pre_exec(|| {
+            signal(SIGXFSZ, SIG_IGN);
+            let lim = RLimit {
+                cur: 60_000,
+                max: 60_000,
+            };
+            if setrlimit(RLIMIT_FSIZE, &lim) != 0 {
+                return Err(std::io::Error::last_os_error());
+            }
+            Ok(())
+        });
+    }
+    let o = cmd.output().unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(4), "{err}");
+    assert!(
+        err.starts_with("error: writing results failed") && err.contains("File too large"),
+        "{err}"
+    );
+    let checkpoint = out.join("checkpoint.bin");
+    assert!(checkpoint.exists(), "the last good checkpoint must survive");
+    let size = std::fs::metadata(&checkpoint).unwrap().len();
+    assert!(
+        size > 10_000 && size <= 60_000,
+        "checkpoint of {size} bytes"
+    );
+    let o = run(&["--resume", "--out", out.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert_eq!(
+        std::fs::read(out.join("pareto.csv")).unwrap(),
+        std::fs::read(reference.join("pareto.csv")).unwrap()
+    );
+}
