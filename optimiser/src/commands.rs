@@ -5,6 +5,7 @@ use crate::{OutputError, UsageError};
 use anyhow::{Context, Result};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
+use orca_optimiser::distributed::Cluster;
 use orca_optimiser::embedded;
 use orca_optimiser::fmu::{Fmu, FmuError, VarType};
 use orca_optimiser::isolate::IsolatedProblem;
@@ -13,8 +14,9 @@ use orca_optimiser::problem::fmu_problem::FmuProblem;
 use orca_optimiser::problem::spec::{self, ProblemSpec};
 use orca_optimiser::problem::test_problems::{Benchmark, TestProblem};
 use orca_optimiser::problem::Problem;
+use orca_optimiser::problem::RawSource;
 use orca_optimiser::report::{self, num, Html};
-use orca_optimiser::run::{self, Evaluator, RunSettings, RunState};
+use orca_optimiser::run::{self, Evaluate, Evaluator, RunSettings, RunState};
 use serde_json::json;
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
@@ -349,6 +351,10 @@ pub struct OptimiseArgs {
     /// Per-evaluation timeout with isolation [s].
     #[arg(long, default_value_t = 60.0)]
     pub timeout: f64,
+    /// Distribute the evaluations over an MPI job (run under mpiexec; needs the `mpi` build
+    /// feature). Rank 0 runs the search and writes the output.
+    #[arg(long)]
+    pub mpi: bool,
     /// Communication step [s] for every scenario (default: the scenario's own; the paper's
     /// scenarios run in one step, as their objectives are computed inside the FMU).
     #[arg(long)]
@@ -411,7 +417,12 @@ fn progress_reporter(total: u64, label: &str) -> (Option<ProgressBar>, Instant) 
     }
 }
 
-pub fn optimise_with(a: &OptimiseArgs, src: &FmuSource, quiet: bool) -> Result<OptimiseOutcome> {
+pub fn optimise_with(
+    a: &OptimiseArgs,
+    src: &FmuSource,
+    quiet: bool,
+    cluster: Option<&Cluster>,
+) -> Result<OptimiseOutcome> {
     if a.evals <= 0 {
         return Err(usage(format!("--evals must be positive, got {}", a.evals)));
     }
@@ -453,14 +464,14 @@ pub fn optimise_with(a: &OptimiseArgs, src: &FmuSource, quiet: bool) -> Result<O
             Duration::from_secs_f64(a.timeout),
         )?;
         let baseline = iso.calibrate()?;
-        let (state, wall, threads) = drive(a, &iso, &title, quiet)?;
+        let (state, wall, threads) = drive(a, &iso, &title, quiet, cluster)?;
         write_optimisation(a, &iso.inner, &state, &baseline, wall, threads, &title)
             .map_err(out_err)?;
         (state, baseline, wall)
     } else {
         let mut problem = problem;
         let baseline = problem.calibrate()?;
-        let (state, wall, threads) = drive(a, &problem, &title, quiet)?;
+        let (state, wall, threads) = drive(a, &problem, &title, quiet, cluster)?;
         write_optimisation(a, &problem, &state, &baseline, wall, threads, &title)
             .map_err(out_err)?;
         (state, baseline, wall)
@@ -480,11 +491,12 @@ pub fn optimise_with(a: &OptimiseArgs, src: &FmuSource, quiet: bool) -> Result<O
 
 /// Runs (or resumes) the search on `problem`; returns the final state, the wall time and the
 /// thread count.
-fn drive<P: Problem>(
+fn drive<P: Problem + RawSource>(
     a: &OptimiseArgs,
     problem: &P,
     title: &str,
     quiet: bool,
+    cluster: Option<&Cluster>,
 ) -> Result<(RunState, f64, usize)> {
     let settings = RunSettings {
         algorithm: a.algorithm.clone(),
@@ -507,7 +519,10 @@ fn drive<P: Problem>(
         RunState::new(problem, settings).map_err(|e| usage(format!("{e:#}")))?
     };
     let threads = a.threads.unwrap_or_else(default_threads);
-    let mut evaluator = Evaluator::new(problem, threads)?;
+    let mut evaluator: Box<dyn Evaluate + '_> = match cluster {
+        Some(c) if c.size() > 1 => c.evaluator(problem),
+        _ => Box::new(Evaluator::new(problem, threads)?),
+    };
     let (bar, started) = progress_reporter(state.settings.evaluations, title);
     if let Some(b) = &bar {
         b.set_position(state.evaluations);
@@ -531,7 +546,7 @@ fn drive<P: Problem>(
     run::run(
         problem,
         &mut state,
-        &mut evaluator,
+        evaluator.as_mut(),
         Some(&checkpoint),
         &mut progress,
     )
@@ -666,8 +681,38 @@ fn write_optimisation(
 }
 
 pub fn optimise(a: OptimiseArgs) -> Result<()> {
-    let src = open_fmu(a.fmu.as_deref())?;
-    let o = optimise_with(&a, &src, false)?;
+    let cluster = if a.mpi {
+        Some(Cluster::init().map_err(|e| usage(format!("--mpi: {e:#}")))?)
+    } else {
+        None
+    };
+    if let Some(c) = &cluster {
+        if c.rank() != 0 {
+            // A worker rank: rank 0 reports errors; a worker that cannot serve ends the job.
+            if let Err(e) = worker_rank(&a, c) {
+                eprintln!("error on MPI rank {}: {e:#}", c.rank());
+                c.abort(i32::from(crate::exit_code(&e)));
+            }
+            return Ok(());
+        }
+    }
+    let result = open_fmu(a.fmu.as_deref())
+        .and_then(|src| optimise_with(&a, &src, false, cluster.as_ref()).map(|o| (src, o)));
+    let (_src, o) = match (result, &cluster) {
+        (Ok(r), Some(c)) => {
+            c.stop_workers();
+            r
+        }
+        (Ok(r), None) => r,
+        (Err(e), Some(c)) if c.size() > 1 => {
+            eprintln!("error: {e}");
+            for cause in e.chain().skip(1) {
+                eprintln!("  caused by: {cause}");
+            }
+            c.abort(i32::from(crate::exit_code(&e)));
+        }
+        (Err(e), _) => return Err(e),
+    };
     println!(
         "{} evaluations in {:.2} s ({:.0}/s); {} Pareto-optimal designs",
         o.evaluations,
@@ -753,9 +798,10 @@ mod study {
                 isolate: false,
                 no_isolate: false,
                 timeout: 60.0,
+                mpi: false,
             };
             eprintln!("study: {scenario}, {valves}-way dampers");
-            let o = optimise_with(&args, &src, false)?;
+            let o = optimise_with(&args, &src, false, None)?;
             let fmt = |s: &Option<Individual>| {
                 s.as_ref()
                     .map(|d| format!("{:.3} / {:.3}", d.f[0], d.f[1]))
@@ -1124,5 +1170,31 @@ pub fn worker(fmu: &Path, spec: &Path) -> Result<()> {
             println!("fail {}", format!("{e:#}").replace(['\n', '\r'], " "));
             Ok(())
         }
+    }
+}
+
+/// An MPI worker rank: builds the same problem as rank 0 (same arguments) and evaluates the
+/// designs it is sent, in worker processes when isolation applies.
+fn worker_rank(a: &OptimiseArgs, c: &Cluster) -> Result<()> {
+    let src = open_fmu(a.fmu.as_deref())?;
+    let spec = load_problem(a)?;
+    let problem = FmuProblem::new(src.fmu.clone(), spec)?;
+    let threads = a.threads.unwrap_or_else(default_threads);
+    let isolate = if a.no_isolate {
+        false
+    } else {
+        a.isolate || !src.bundled
+    };
+    if isolate {
+        let exe = std::env::current_exe()?;
+        let iso = IsolatedProblem::new(
+            problem,
+            exe,
+            src.path.clone(),
+            Duration::from_secs_f64(a.timeout),
+        )?;
+        c.serve(&iso, threads)
+    } else {
+        c.serve(&problem, threads)
     }
 }

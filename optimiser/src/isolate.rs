@@ -5,7 +5,7 @@
 //! bits and the parent normalises them, so results are bit-identical with isolation on or off.
 
 use crate::problem::fmu_problem::FmuProblem;
-use crate::problem::{Evaluation, Problem};
+use crate::problem::{Evaluation, Problem, RawSource};
 use anyhow::{anyhow, Context, Result};
 use std::io::{BufRead, BufReader, Write};
 use std::path::PathBuf;
@@ -254,6 +254,19 @@ impl Problem for IsolatedProblem {
     }
     fn seed_designs(&self) -> Vec<Vec<f64>> {
         self.inner.seed_designs()
+    }
+}
+
+impl RawSource for IsolatedProblem {
+    type W = ProcessWorker;
+    fn new_worker(&self) -> Result<ProcessWorker> {
+        Ok(ProcessWorker::default())
+    }
+    fn raw(&self, w: &mut ProcessWorker, x: &[f64]) -> Result<Vec<f64>, String> {
+        self.raw_in_worker(w, x)
+    }
+    fn finish_raw(&self, raw: Result<Vec<f64>, String>) -> Evaluation {
+        self.inner.finish(raw)
     }
 }
 

@@ -88,7 +88,7 @@ fn fmu_code(f: &orca_optimiser::fmu::FmuError) -> u8 {
 
 /// The documented exit code of an error: the marker types may sit anywhere in the chain,
 /// as context layers (found by `downcast_ref`) or as sources (found by walking the chain).
-fn exit_code(err: &anyhow::Error) -> u8 {
+pub(crate) fn exit_code(err: &anyhow::Error) -> u8 {
     if err.downcast_ref::<UsageError>().is_some() {
         return exit::USAGE;
     }

@@ -178,7 +178,7 @@ impl<'p, P: Problem> Evaluator<'p, P> {
         self.workers.len()
     }
 
-    pub fn evaluate(&mut self, designs: &[Vec<f64>]) -> Vec<crate::problem::Evaluation> {
+    fn evaluate_batch(&mut self, designs: &[Vec<f64>]) -> Vec<crate::problem::Evaluation> {
         let next = AtomicUsize::new(0);
         let results: Mutex<Vec<Option<crate::problem::Evaluation>>> =
             Mutex::new(vec![None; designs.len()]);
@@ -205,6 +205,17 @@ impl<'p, P: Problem> Evaluator<'p, P> {
     }
 }
 
+/// Evaluates a batch of designs, returning the results in design order.
+pub trait Evaluate {
+    fn evaluate(&mut self, designs: &[Vec<f64>]) -> Vec<crate::problem::Evaluation>;
+}
+
+impl<P: Problem> Evaluate for Evaluator<'_, P> {
+    fn evaluate(&mut self, designs: &[Vec<f64>]) -> Vec<crate::problem::Evaluation> {
+        self.evaluate_batch(designs)
+    }
+}
+
 /// Progress callback: called after each generation.
 pub type Progress<'a> = dyn FnMut(&RunState) + 'a;
 
@@ -212,7 +223,7 @@ pub type Progress<'a> = dyn FnMut(&RunState) + 'a;
 pub fn run<P: Problem>(
     problem: &P,
     state: &mut RunState,
-    evaluator: &mut Evaluator<P>,
+    evaluator: &mut dyn Evaluate,
     checkpoint: Option<&Path>,
     progress: &mut Progress,
 ) -> Result<()> {

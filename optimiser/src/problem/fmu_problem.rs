@@ -3,7 +3,7 @@
 //! aggregated over scenarios and normalised by the baseline design.
 
 use super::spec::{Aggregate, ProblemSpec, Reduction, ScenarioSpec};
-use super::{Evaluation, Problem};
+use super::{Evaluation, Problem, RawSource};
 use crate::fmu::{Fmu, FmuError, FmuInstance, VarType};
 use anyhow::{anyhow, bail, Result};
 use std::sync::Arc;
@@ -450,6 +450,19 @@ impl Problem for FmuProblem {
         } else {
             Vec::new()
         }
+    }
+}
+
+impl RawSource for FmuProblem {
+    type W = FmuWorker;
+    fn new_worker(&self) -> Result<FmuWorker> {
+        self.make_worker()
+    }
+    fn raw(&self, w: &mut FmuWorker, x: &[f64]) -> Result<Vec<f64>, String> {
+        self.raw_all(w, x)
+    }
+    fn finish_raw(&self, raw: Result<Vec<f64>, String>) -> Evaluation {
+        self.finish(raw)
     }
 }
 

@@ -50,3 +50,13 @@ pub trait Problem: Sync {
         Vec::new()
     }
 }
+
+/// Turns designs into raw values on per-thread workers, and raw values into evaluations.
+/// Splitting the two lets the simulation happen elsewhere (a worker process, an MPI rank)
+/// while the arithmetic that follows stays in one place, so results are bit-identical.
+pub trait RawSource: Sync {
+    type W: Send;
+    fn new_worker(&self) -> anyhow::Result<Self::W>;
+    fn raw(&self, w: &mut Self::W, x: &[f64]) -> Result<Vec<f64>, String>;
+    fn finish_raw(&self, raw: Result<Vec<f64>, String>) -> Evaluation;
+}
