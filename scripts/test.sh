@@ -10,6 +10,10 @@ need_apt=()
 command -v nm >/dev/null 2>&1 || need_apt+=(binutils)
 command -v cc >/dev/null 2>&1 || need_apt+=(gcc)
 command -v valgrind >/dev/null 2>&1 || need_apt+=(valgrind)
+# The optional MPI feature is built against MPICH (bindgen needs libclang).
+command -v mpiexec.mpich >/dev/null 2>&1 || need_apt+=(mpich)
+dpkg -s libmpich-dev >/dev/null 2>&1 || need_apt+=(libmpich-dev)
+dpkg -s libclang-dev >/dev/null 2>&1 || need_apt+=(libclang-dev)
 python3 -c "import venv, ensurepip" >/dev/null 2>&1 || need_apt+=(python3-venv)
 if [ ${#need_apt[@]} -gt 0 ]; then
   apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${need_apt[@]}"
@@ -27,6 +31,11 @@ CARGO_TARGET_X86_64_UNKNOWN_LINUX_GNU_RUNNER="valgrind -q --error-exitcode=9 --l
   cargo test --release -q -p orca-rally-car --test memory_cycles -- --test-threads 1 --nocapture
 echo "== package the FMU"
 cargo run --release -q -- export-fmu
+echo "== MPI: feature mpi against MPICH, mpiexec.mpich -iface lo -n 3 and -n 1"
+export MPICC=mpicc.mpich
+cargo clippy --release -q -p orca-optimiser --features mpi --all-targets --target-dir target/mpi -- -D warnings
+cargo test --release -p orca-optimiser --features mpi --target-dir target/mpi --test mpi
+unset MPICC
 echo "== fmpy tests"
 if [ ! -x .venv/bin/python ]; then
   python3 -m venv .venv

@@ -108,7 +108,8 @@ mod imp {
         /// A worker rank: evaluates what rank 0 sends until it says stop.
         pub fn serve<R: RawSource>(&self, source: &R, threads: usize) -> Result<()> {
             let root = self.world.process_at_rank(0);
-            root.send_with_tag(&[threads as u64][..], TAG_HELLO);
+            // Two designs per thread in flight, so no thread waits for the next one to arrive.
+            root.send_with_tag(&[2 * threads.max(1) as u64][..], TAG_HELLO);
             let (job_tx, job_rx) = mpsc::channel::<(u64, Vec<f64>)>();
             let job_rx = Arc::new(Mutex::new(job_rx));
             let (res_tx, res_rx) = mpsc::channel::<(u64, Result<Vec<f64>, String>)>();
@@ -140,7 +141,7 @@ mod imp {
                                 root.receive_vec_with_tag(TAG_DESIGN);
                             let _ = job_tx.send((msg[0] as u64, msg[1..].to_vec()));
                         }
-                        None => std::thread::sleep(Duration::from_micros(50)),
+                        None => std::thread::sleep(Duration::from_micros(200)),
                     }
                 }
                 drop(job_tx);
@@ -187,8 +188,17 @@ mod imp {
                 }
             }
             while outstanding > 0 {
-                let (msg, status): (Vec<u8>, Status) =
-                    world.any_process().receive_vec_with_tag(TAG_RESULT);
+                // Probe and sleep rather than block: MPICH's blocking receive spins, which
+                // would take a core away from the evaluations.
+                let source = loop {
+                    match world.any_process().immediate_probe_with_tag(TAG_RESULT) {
+                        Some(st) => break st.source_rank(),
+                        None => std::thread::sleep(Duration::from_micros(100)),
+                    }
+                };
+                let (msg, status): (Vec<u8>, Status) = world
+                    .process_at_rank(source)
+                    .receive_vec_with_tag(TAG_RESULT);
                 let (k, raw) = decode(&msg);
                 results[k] = Some(self.source.finish_raw(raw));
                 outstanding -= 1;

@@ -4,73 +4,12 @@
 //! worker-process isolation and a per-evaluation timeout where the FMU kills or blocks its
 //! process.
 
-use std::io::Write;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::Command;
 
-const XML: &str = r#"<?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Tiny" guid="{tiny-fmu-0001}">
-  <CoSimulation modelIdentifier="Tiny" canHandleVariableCommunicationStepSize="true"/>
-  <DefaultExperiment startTime="0" stopTime="1"/>
-  <ModelVariables>
-    <ScalarVariable name="x" valueReference="0" causality="parameter" variability="fixed"><Real start="0.5" min="0" max="1"/></ScalarVariable>
-    <ScalarVariable name="f1" valueReference="1" causality="output"><Real/></ScalarVariable>
-    <ScalarVariable name="f2" valueReference="2" causality="output"><Real/></ScalarVariable>
-  </ModelVariables>
-  <ModelStructure><Outputs><Unknown index="2" dependencies=""/><Unknown index="3" dependencies=""/></Outputs></ModelStructure>
-</fmiModelDescription>
-"#;
+mod common;
 
-const PROBLEM: &str = r#"
-[[design]]
-name = "x"
-lower = 0.0
-upper = 1.0
-baseline = 0.5
-[[scenario]]
-name = "one"
-stop = 1.0
-step = 0.25
-[[objective]]
-name = "w1"
-output = "f1"
-normalise = false
-[[objective]]
-name = "w2"
-output = "f2"
-normalise = false
-"#;
-
-fn dir(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("orca-bad-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
-
-/// Compiles the tiny FMU in `mode` and packs it.
-fn build(mode: u32, d: &Path) -> PathBuf {
-    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/tiny_fmu.c");
-    let so = d.join("Tiny.so");
-    let st = Command::new("cc")
-        .args(["-shared", "-fPIC", "-O1", &format!("-DMODE={mode}")])
-        .arg(&src)
-        .arg("-o")
-        .arg(&so)
-        .arg("-lm")
-        .status()
-        .expect("cc");
-    assert!(st.success());
-    let fmu = d.join(format!("tiny-{mode}.fmu"));
-    let mut z = zip::ZipWriter::new(std::fs::File::create(&fmu).unwrap());
-    let o = zip::write::SimpleFileOptions::default();
-    z.start_file("modelDescription.xml", o).unwrap();
-    z.write_all(XML.as_bytes()).unwrap();
-    z.start_file("binaries/linux64/Tiny.so", o).unwrap();
-    z.write_all(&std::fs::read(&so).unwrap()).unwrap();
-    z.finish().unwrap();
-    fmu
-}
+use common::{build, dir, PROBLEM};
 
 fn optimise(fmu: &Path, d: &Path, extra: &[&str]) -> (std::process::Output, serde_json::Value) {
     let problem = d.join("tiny.toml");

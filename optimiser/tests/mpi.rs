@@ -1,0 +1,189 @@
+//! Distributed evaluation over MPI (built with `--features mpi`, run under MPICH's
+//! `mpiexec.mpich -iface lo`): the results of 3 ranks and of 1 rank are byte-identical to a
+//! single-process run; a crashing FMU under isolation costs failed evaluations, not the job;
+//! a lost rank aborts the job with MPICH's report, and `--resume` from the last checkpoint
+//! finishes with the same front as an uninterrupted run.
+#![cfg(feature = "mpi")]
+
+mod common;
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn opt() -> &'static str {
+    env!("CARGO_BIN_EXE_orca-opt")
+}
+
+fn mpiexec(n: u32, args: &[&str]) -> Output {
+    Command::new("mpiexec.mpich")
+        .args(["-iface", "lo", "-n", &n.to_string(), opt()])
+        .args(args)
+        .output()
+        .expect("mpiexec.mpich")
+}
+
+fn single(args: &[&str]) -> Output {
+    Command::new(opt()).args(args).output().unwrap()
+}
+
+fn read(p: &Path) -> Vec<u8> {
+    std::fs::read(p).unwrap_or_else(|e| panic!("{}: {e}", p.display()))
+}
+
+fn with_out<'a>(args: &[&'a str], out: &'a Path) -> Vec<&'a str> {
+    let mut v = args.to_vec();
+    v.extend(["--out", out.to_str().unwrap()]);
+    v
+}
+
+#[test]
+fn ranks_give_the_single_process_result() {
+    let d = common::dir("mpi-same");
+    let args = [
+        "optimise",
+        "--evals",
+        "500",
+        "--pop",
+        "25",
+        "--seed",
+        "4",
+        "--threads",
+        "2",
+    ];
+    let reference = d.join("single");
+    assert!(single(&with_out(&args, &reference)).status.success());
+    for n in [3, 1] {
+        let out = d.join(format!("ranks{n}"));
+        let mut a = with_out(&args, &out);
+        a.push("--mpi");
+        let o = mpiexec(n, &a);
+        assert!(
+            o.status.success(),
+            "{n} ranks: {}",
+            String::from_utf8_lossy(&o.stderr)
+        );
+        assert_eq!(
+            read(&out.join("pareto.csv")),
+            read(&reference.join("pareto.csv")),
+            "{n} ranks"
+        );
+        assert_eq!(
+            read(&out.join("archive.csv")),
+            read(&reference.join("archive.csv")),
+            "{n} ranks"
+        );
+    }
+}
+
+#[test]
+fn a_crashing_fmu_costs_evaluations_not_the_job() {
+    let d = common::dir("mpi-crash");
+    let fmu = common::build(3, &d);
+    let problem = d.join("tiny.toml");
+    std::fs::write(&problem, common::PROBLEM).unwrap();
+    let out = d.join("out");
+    let o = mpiexec(
+        3,
+        &[
+            "optimise",
+            "--mpi",
+            "--fmu",
+            fmu.to_str().unwrap(),
+            "--problem",
+            problem.to_str().unwrap(),
+            "--evals",
+            "40",
+            "--pop",
+            "8",
+            "--threads",
+            "1",
+            "--out",
+            out.to_str().unwrap(),
+        ],
+    );
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let summary: serde_json::Value =
+        serde_json::from_slice(&read(&out.join("summary.json"))).unwrap();
+    let failures = summary["failures"].as_u64().unwrap();
+    assert!(failures > 0 && failures < 40, "{failures}");
+    assert!(String::from_utf8_lossy(&read(&out.join("archive.csv")))
+        .contains("crashed the worker process"));
+}
+
+/// PIDs of the processes of rank `rank` of a job writing to `out`.
+fn rank_pids(rank: u32, out: &Path) -> Vec<i32> {
+    let mut pids = Vec::new();
+    for e in std::fs::read_dir("/proc").unwrap().flatten() {
+        let Ok(pid) = e.file_name().to_string_lossy().parse::<i32>() else {
+            continue;
+        };
+        let cmd = std::fs::read(e.path().join("cmdline")).unwrap_or_default();
+        let env = std::fs::read(e.path().join("environ")).unwrap_or_default();
+        let has = |hay: &[u8], needle: &[u8]| hay.split(|b| *b == 0).any(|part| part == needle);
+        let cmd_s = String::from_utf8_lossy(&cmd);
+        if cmd_s.contains("orca-opt")
+            && cmd_s.contains(out.to_str().unwrap())
+            && has(&env, format!("PMI_RANK={rank}").as_bytes())
+        {
+            pids.push(pid);
+        }
+    }
+    pids
+}
+
+extern "C" {
+    fn kill(pid: i32, sig: i32) -> i32;
+}
+
+#[test]
+fn a_lost_rank_aborts_the_job_and_resume_finishes_it() {
+    let d = common::dir("mpi-lost");
+    let args = [
+        "optimise",
+        "--evals",
+        "3000",
+        "--pop",
+        "40",
+        "--seed",
+        "6",
+        "--threads",
+        "1",
+    ];
+    let reference = d.join("single");
+    assert!(single(&with_out(&args, &reference)).status.success());
+    let out: PathBuf = d.join("job");
+    let mut a = with_out(&args, &out);
+    a.push("--mpi");
+    let mut job = Command::new("mpiexec.mpich")
+        .args(["-iface", "lo", "-n", "3", opt()])
+        .args(&a)
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    let t0 = std::time::Instant::now();
+    while !out.join("checkpoint.bin").exists() {
+        assert!(t0.elapsed().as_secs() < 60, "no checkpoint appeared");
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    std::thread::sleep(std::time::Duration::from_millis(300));
+    let victims = rank_pids(1, &out);
+    assert!(!victims.is_empty(), "rank 1 not found");
+    for p in victims {
+        unsafe { kill(p, 9) };
+    }
+    let o = job.wait_with_output().unwrap();
+    assert!(
+        !o.status.success(),
+        "the job must abort when a rank is lost"
+    );
+    let text =
+        String::from_utf8_lossy(&o.stdout).into_owned() + &String::from_utf8_lossy(&o.stderr);
+    assert!(text.contains("BAD TERMINATION"), "{text}");
+    let r = single(&[&args[..], &["--resume", "--out", out.to_str().unwrap()]].concat());
+    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    assert_eq!(
+        read(&out.join("pareto.csv")),
+        read(&reference.join("pareto.csv"))
+    );
+}
