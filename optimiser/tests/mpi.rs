@@ -154,7 +154,7 @@ fn a_lost_rank_aborts_the_job_and_resume_finishes_it() {
     let out: PathBuf = d.join("job");
     let mut a = with_out(&args, &out);
     a.push("--mpi");
-    let mut job = Command::new("mpiexec.mpich")
+    let job = Command::new("mpiexec.mpich")
         .args(["-iface", "lo", "-n", "3", opt()])
         .args(&a)
         .stdout(std::process::Stdio::piped())
