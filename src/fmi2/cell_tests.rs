@@ -220,3 +220,28 @@ fn legal_calls_move_through_the_states() {
         .iter()
         .any(|m| m.contains("fell below the floor")));
 }
+
+#[test]
+fn resource_uris_in_all_three_spellings() {
+    use std::path::PathBuf;
+    let p = |s: &str| resource_path_from_uri(s);
+    assert_eq!(
+        p("file:///tmp/a%20b/resources"),
+        Some(PathBuf::from("/tmp/a b/resources"))
+    );
+    assert_eq!(
+        p("file:/tmp/a%20b/resources"),
+        Some(PathBuf::from("/tmp/a b/resources"))
+    );
+    assert_eq!(
+        p("file://localhost/tmp/r%C3%A9s"),
+        Some(PathBuf::from("/tmp/rés"))
+    );
+    assert_eq!(
+        p("file://otherhost/tmp"),
+        None,
+        "a remote authority is not a local file"
+    );
+    assert_eq!(p("http://example.invalid/x"), None);
+    assert_eq!(p("file:relative/path"), None);
+}

@@ -24,6 +24,11 @@ pub fn rank_and_crowd(pop: &[Individual]) -> (Vec<usize>, Vec<f64>) {
 pub fn tournament(rng: &mut ChaCha8Rng, rank: &[usize], crowd: &[f64]) -> usize {
     let a = rng.random_range(0..rank.len());
     let b = rng.random_range(0..rank.len());
+    winner(rng, a, b, rank, crowd)
+}
+
+/// The better of two members by rank, then crowding distance, then a coin flip.
+fn winner(rng: &mut ChaCha8Rng, a: usize, b: usize, rank: &[usize], crowd: &[f64]) -> usize {
     if rank[a] != rank[b] {
         return if rank[a] < rank[b] { a } else { b };
     }
@@ -59,17 +64,7 @@ impl TournamentPool {
     pub fn pick(&mut self, rng: &mut ChaCha8Rng, rank: &[usize], crowd: &[f64]) -> usize {
         let a = self.next(rng, rank.len());
         let b = self.next(rng, rank.len());
-        if rank[a] != rank[b] {
-            return if rank[a] < rank[b] { a } else { b };
-        }
-        if crowd[a] != crowd[b] {
-            return if crowd[a] > crowd[b] { a } else { b };
-        }
-        if rng.random_bool(0.5) {
-            a
-        } else {
-            b
-        }
+        winner(rng, a, b, rank, crowd)
     }
 }
 
