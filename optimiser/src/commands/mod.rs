@@ -1,0 +1,125 @@
+//! The subcommands of orca-opt, one file each; this file holds what they share: opening
+//! the FMU (a given file or the bundled one), output folders and error classes.
+
+use crate::plot::{self, Series};
+use crate::{OutputError, UsageError};
+use anyhow::{Context, Result};
+use clap::Args;
+use indicatif::{ProgressBar, ProgressStyle};
+use orca_optimiser::distributed::Cluster;
+use orca_optimiser::embedded;
+use orca_optimiser::fmu::{Fmu, FmuError, VarType};
+use orca_optimiser::isolate::IsolatedProblem;
+use orca_optimiser::pareto::{hypervolume_2d, igd, Individual};
+use orca_optimiser::problem::fmu_problem::FmuProblem;
+use orca_optimiser::problem::spec::{self, ProblemSpec};
+use orca_optimiser::problem::test_problems::{Benchmark, TestProblem};
+use orca_optimiser::problem::Problem;
+use orca_optimiser::problem::RawSource;
+use orca_optimiser::report::{self, num, Html};
+use orca_optimiser::run::{self, Evaluate, Evaluator, RunSettings, RunState};
+use serde_json::json;
+use std::io::IsTerminal;
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+use std::time::{Duration, Instant};
+
+mod benchmark;
+mod optimise;
+mod simulate;
+mod study;
+
+pub use benchmark::{benchmark, BenchmarkArgs};
+pub use optimise::{optimise, optimise_with, worker, OptimiseArgs, OptimiseOutcome};
+pub use simulate::{simulate, SimulateArgs};
+pub use study::{study_paper, StudyArgs};
+
+pub(crate) fn usage(msg: impl Into<String>) -> anyhow::Error {
+    UsageError(msg.into()).into()
+}
+
+pub(crate) fn create_dir(dir: &Path) -> Result<()> {
+    std::fs::create_dir_all(dir).map_err(|e| {
+        OutputError(format!(
+            "cannot create output folder {}: {e}",
+            dir.display()
+        ))
+    })?;
+    let probe = dir.join(".orca-write-test");
+    std::fs::write(&probe, b"x").map_err(|e| {
+        OutputError(format!(
+            "output folder {} is not writable: {e}",
+            dir.display()
+        ))
+    })?;
+    let _ = std::fs::remove_file(probe);
+    Ok(())
+}
+
+pub(crate) fn out_err(e: anyhow::Error) -> anyhow::Error {
+    let msg = format!("{e:#}");
+    e.context(OutputError(format!("writing results failed: {msg}")))
+}
+
+/// The FMU to drive: a file given with --fmu, or the bundled one.
+pub struct FmuSource {
+    _temp: Option<embedded::tempfile_path::TempFmu>,
+    /// Where the .fmu file is (worker processes open it themselves).
+    pub path: PathBuf,
+    pub fmu: Arc<Fmu>,
+    pub bundled: bool,
+}
+
+pub fn open_fmu(path: Option<&Path>) -> Result<FmuSource> {
+    match path {
+        Some(p) => {
+            if !p.exists() {
+                return Err(usage(format!("FMU file {} does not exist", p.display())));
+            }
+            let fmu = Fmu::open(p).with_context(|| format!("cannot use FMU {}", p.display()))?;
+            Ok(FmuSource {
+                _temp: None,
+                path: p.to_path_buf(),
+                fmu: Arc::new(fmu),
+                bundled: false,
+            })
+        }
+        None => {
+            let temp = embedded::temporary_fmu().context("unpacking the bundled FMU")?;
+            let fmu = Fmu::open(temp.path()).context("opening the bundled FMU")?;
+            Ok(FmuSource {
+                path: temp.path().to_path_buf(),
+                _temp: Some(temp),
+                fmu: Arc::new(fmu),
+                bundled: true,
+            })
+        }
+    }
+}
+
+pub(crate) fn default_threads() -> usize {
+    std::thread::available_parallelism()
+        .map(|n| n.get())
+        .unwrap_or(1)
+}
+
+pub(crate) fn check_scenario(name: &str) -> Result<()> {
+    if spec::paper_scenario(name).is_none() {
+        return Err(usage(format!(
+            "unknown scenario \"{name}\" (choose one of: {})",
+            spec::SCENARIOS.join(", ")
+        )));
+    }
+    Ok(())
+}
+
+pub fn export_fmu(out: &Path) -> Result<()> {
+    embedded::write_fmu(out)
+        .map_err(|e| e.context(OutputError(format!("cannot write {}", out.display()))))?;
+    println!(
+        "wrote {} (GUID {})",
+        out.display(),
+        embedded::guid().unwrap_or_default()
+    );
+    Ok(())
+}

@@ -1,0 +1,475 @@
+//! `orca-opt optimise`: the search, in-process, in worker processes or over MPI, and the
+//! files it leaves (pareto.csv, archive.csv, summary.json, plots, report, checkpoint).
+
+use super::*;
+
+#[derive(Args, Clone)]
+pub struct OptimiseArgs {
+    /// FMU to optimise (default: the bundled OrcaRallyCar).
+    #[arg(long)]
+    pub fmu: Option<PathBuf>,
+    /// Paper scenario (ignored with --problem).
+    #[arg(long, default_value = "hopa")]
+    pub scenario: String,
+    /// Valve system: 1, 2, 3 or 4-way adjustable dampers (ignored with --problem).
+    #[arg(long, default_value_t = 4)]
+    pub valves: u8,
+    /// Evaluation budget.
+    #[arg(long, default_value_t = 6000, allow_negative_numbers = true)]
+    pub evals: i64,
+    /// Population size.
+    #[arg(long, default_value_t = 100, allow_negative_numbers = true)]
+    pub pop: i64,
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Worker threads (default: all cores).
+    #[arg(long)]
+    pub threads: Option<usize>,
+    #[arg(long, default_value = "nsga2", value_parser = ["nsga2", "gamultiobj"])]
+    pub algorithm: String,
+    /// TOML problem file: design variables, scenarios, objectives, constraints.
+    #[arg(long)]
+    pub problem: Option<PathBuf>,
+    /// Output folder.
+    #[arg(long, default_value = "out")]
+    pub out: PathBuf,
+    /// Continue from DIR/checkpoint.bin.
+    #[arg(long)]
+    pub resume: bool,
+    /// Run each evaluation in a worker process (the default for FMUs other than the bundled
+    /// one): a crash or a hang of the FMU then costs one evaluation.
+    #[arg(long, conflicts_with = "no_isolate")]
+    pub isolate: bool,
+    /// Evaluate in this process even for third-party FMUs.
+    #[arg(long)]
+    pub no_isolate: bool,
+    /// Per-evaluation timeout with isolation [s].
+    #[arg(long, default_value_t = 60.0)]
+    pub timeout: f64,
+    /// Distribute the evaluations over an MPI job (run under mpiexec; needs the `mpi` build
+    /// feature). Rank 0 runs the search and writes the output.
+    #[arg(long)]
+    pub mpi: bool,
+    /// Communication step [s] for every scenario (default: the scenario's own; the paper's
+    /// scenarios run in one step, as their objectives are computed inside the FMU).
+    #[arg(long)]
+    pub step: Option<f64>,
+}
+
+/// What an optimisation produced (for the study's tables).
+pub struct OptimiseOutcome {
+    pub front: Vec<Individual>,
+    pub baseline_raw: Vec<f64>,
+    pub set1: Option<Individual>,
+    pub set2: Option<Individual>,
+    pub variable_names: Vec<String>,
+    pub evaluations: u64,
+    pub wall: f64,
+}
+
+fn load_problem(a: &OptimiseArgs) -> Result<ProblemSpec> {
+    let mut spec = load_problem_file(a)?;
+    if let Some(h) = a.step {
+        if !(h > 0.0) || !h.is_finite() {
+            return Err(usage(format!("--step must be positive, got {h}")));
+        }
+        spec.scenario.iter_mut().for_each(|s| s.step = Some(h));
+    }
+    Ok(spec)
+}
+
+fn load_problem_file(a: &OptimiseArgs) -> Result<ProblemSpec> {
+    match &a.problem {
+        Some(path) => {
+            let text = std::fs::read_to_string(path)
+                .map_err(|e| usage(format!("cannot read problem file {}: {e}", path.display())))?;
+            let spec: ProblemSpec = toml::from_str(&text)
+                .map_err(|e| usage(format!("problem file {}: {e}", path.display())))?;
+            spec::validate(&spec)
+                .map_err(|e| usage(format!("problem file {}: {e}", path.display())))?;
+            Ok(spec)
+        }
+        None => {
+            check_scenario(&a.scenario)?;
+            spec::paper_problem(&a.scenario, a.valves)
+                .ok_or_else(|| usage(format!("--valves must be 1, 2, 3 or 4, got {}", a.valves)))
+        }
+    }
+}
+
+fn progress_reporter(total: u64, label: &str) -> (Option<ProgressBar>, Instant) {
+    let start = Instant::now();
+    if std::io::stderr().is_terminal() {
+        let pb = ProgressBar::new(total);
+        pb.set_style(
+            ProgressStyle::with_template("{prefix} [{bar:30}] {pos}/{len} evals  {per_sec}  {msg}")
+                .unwrap_or_else(|_| ProgressStyle::default_bar()),
+        );
+        pb.set_prefix(label.to_string());
+        (Some(pb), start)
+    } else {
+        (None, start)
+    }
+}
+
+pub fn optimise_with(
+    a: &OptimiseArgs,
+    src: &FmuSource,
+    quiet: bool,
+    cluster: Option<&Cluster>,
+) -> Result<OptimiseOutcome> {
+    if a.evals <= 0 {
+        return Err(usage(format!("--evals must be positive, got {}", a.evals)));
+    }
+    if a.pop < 4 {
+        return Err(usage(format!("--pop must be at least 4, got {}", a.pop)));
+    }
+    if a.threads == Some(0) {
+        return Err(usage("--threads must be at least 1"));
+    }
+    if !(a.timeout > 0.0) || !a.timeout.is_finite() {
+        return Err(usage(format!(
+            "--timeout must be positive, got {}",
+            a.timeout
+        )));
+    }
+    let spec = load_problem(a)?;
+    let title = spec.title.clone().unwrap_or_else(|| "optimisation".into());
+    let problem = FmuProblem::new(src.fmu.clone(), spec.clone()).map_err(|e| {
+        if e.downcast_ref::<FmuError>().is_some() {
+            e
+        } else {
+            usage(format!("{e:#}"))
+        }
+    })?;
+    create_dir(&a.out)?;
+    // Third-party FMUs run in worker processes by default: a crash or a hang then costs one
+    // evaluation. The bundled FMU is trusted and runs in-process unless --isolate is given.
+    let isolate = if a.no_isolate {
+        false
+    } else {
+        a.isolate || !src.bundled
+    };
+    let (state, baseline_raw, wall) = if isolate {
+        let exe = std::env::current_exe().context("locating orca-opt for its worker processes")?;
+        let mut iso = IsolatedProblem::new(
+            problem,
+            exe,
+            src.path.clone(),
+            Duration::from_secs_f64(a.timeout),
+        )?;
+        let baseline = iso.calibrate()?;
+        let (state, wall, threads) = drive(a, &iso, &title, quiet, cluster)?;
+        write_optimisation(a, &iso.inner, &state, &baseline, wall, threads, &title)
+            .map_err(out_err)?;
+        (state, baseline, wall)
+    } else {
+        let mut problem = problem;
+        let baseline = problem.calibrate()?;
+        let (state, wall, threads) = drive(a, &problem, &title, quiet, cluster)?;
+        write_optimisation(a, &problem, &state, &baseline, wall, threads, &title)
+            .map_err(out_err)?;
+        (state, baseline, wall)
+    };
+    let front = state.archive.sorted();
+    let (set1, set2) = report::pick_sets(&front);
+    Ok(OptimiseOutcome {
+        front,
+        baseline_raw,
+        set1,
+        set2,
+        variable_names: spec.design.iter().map(|d| d.name.clone()).collect(),
+        evaluations: state.evaluations,
+        wall,
+    })
+}
+
+/// Runs (or resumes) the search on `problem`; returns the final state, the wall time and the
+/// thread count.
+fn drive<P: Problem + RawSource>(
+    a: &OptimiseArgs,
+    problem: &P,
+    title: &str,
+    quiet: bool,
+    cluster: Option<&Cluster>,
+) -> Result<(RunState, f64, usize)> {
+    let settings = RunSettings {
+        algorithm: a.algorithm.clone(),
+        evaluations: a.evals as u64,
+        population: a.pop as usize,
+        seed: a.seed,
+        reference: [1.1, 1.1],
+    };
+    let checkpoint = a.out.join("checkpoint.bin");
+    let mut state = if a.resume {
+        if !checkpoint.exists() {
+            return Err(usage(format!(
+                "--resume: no checkpoint at {}",
+                checkpoint.display()
+            )));
+        }
+        run::load_checkpoint(&checkpoint, problem, &settings)
+            .map_err(|e| usage(format!("{e:#}")))?
+    } else {
+        RunState::new(problem, settings).map_err(|e| usage(format!("{e:#}")))?
+    };
+    let threads = a.threads.unwrap_or_else(default_threads);
+    let mut evaluator: Box<dyn Evaluate + '_> = match cluster {
+        Some(c) if c.size() > 1 => c.evaluator(problem),
+        _ => Box::new(Evaluator::new(problem, threads)?),
+    };
+    let (bar, started) = progress_reporter(state.settings.evaluations, title);
+    if let Some(b) = &bar {
+        b.set_position(state.evaluations);
+    }
+    let mut last_line = Instant::now();
+    let mut progress = |s: &RunState| {
+        let rate = (s.evaluations as f64) / started.elapsed().as_secs_f64().max(1e-9);
+        let hv = s.hypervolume.last().copied().unwrap_or(0.0);
+        match &bar {
+            Some(b) => {
+                b.set_position(s.evaluations);
+                b.set_message(format!("hv {hv:.5}, {} failed", s.failures));
+            }
+            None if !quiet && (last_line.elapsed().as_secs_f64() > 1.0 || s.done()) => {
+                eprintln!("{title}: generation {}, {}/{} evaluations, {rate:.0} eval/s, hypervolume {hv:.5}, {} failed", s.generation, s.evaluations, s.settings.evaluations, s.failures);
+                last_line = Instant::now();
+            }
+            None => {}
+        }
+    };
+    run::run(
+        problem,
+        &mut state,
+        evaluator.as_mut(),
+        Some(&checkpoint),
+        &mut progress,
+    )
+    .map_err(out_err)?;
+    if let Some(b) = bar {
+        b.finish_and_clear();
+    }
+    let wall = state.elapsed_before + started.elapsed().as_secs_f64();
+    state.elapsed_before = wall;
+    run::save_checkpoint(&checkpoint, &state).map_err(out_err)?;
+    Ok((state, wall, threads))
+}
+
+fn write_optimisation(
+    a: &OptimiseArgs,
+    problem: &FmuProblem,
+    state: &RunState,
+    baseline_raw: &[f64],
+    wall: f64,
+    threads: usize,
+    title: &str,
+) -> Result<()> {
+    let front = &state.archive.sorted()[..];
+    let (set1, set2) = report::pick_sets(front);
+    let (set1, set2) = (&set1, &set2);
+    let mut header = problem.variable_names();
+    header.extend(problem.objective_names());
+    header.extend(problem.raw_names());
+    report::write_csv(
+        &a.out.join("pareto.csv"),
+        &header,
+        &report::design_rows(front),
+    )?;
+    let mut arch_header = vec!["id".to_string(), "feasible".to_string()];
+    arch_header.extend(header.iter().cloned());
+    arch_header.push("violation".into());
+    arch_header.push("failure".into());
+    let arch_rows: Vec<Vec<String>> = state
+        .history
+        .iter()
+        .map(|d| {
+            let mut r = vec![d.id.to_string(), d.feasible().to_string()];
+            r.extend(d.x.iter().chain(&d.f).chain(&d.raw).map(|v| num(*v)));
+            r.push(num(d.violation));
+            r.push(d.failure.clone().unwrap_or_default());
+            r
+        })
+        .collect();
+    report::write_csv(&a.out.join("archive.csv"), &arch_header, &arch_rows)?;
+    let describe = |s: &Option<Individual>| {
+        s.as_ref().map(|d| {
+            json!({
+                "design": problem.variable_names().iter().zip(&d.x).map(|(n, v)| (n.clone(), json!(v))).collect::<serde_json::Map<_, _>>(),
+                "w": d.f, "raw": d.raw, "id": d.id,
+            })
+        })
+    };
+    let summary = json!({
+        "title": title,
+        "algorithm": state.settings.algorithm,
+        "evaluations": state.evaluations,
+        "failures": state.failures,
+        "generations": state.generation,
+        "population": state.settings.population,
+        "seed": state.settings.seed,
+        "threads": threads,
+        "hypervolume": state.current_hypervolume(),
+        "hypervolume_reference": state.settings.reference,
+        "wall_time_s": wall,
+        "evaluations_per_s": state.evaluations as f64 / wall.max(1e-9),
+        "pareto_size": front.len(),
+        "baseline": { "design": problem.baseline_design(), "raw": baseline_raw, "raw_names": problem.raw_names() },
+        "set1": describe(set1),
+        "set2": describe(set2),
+    });
+    run::write_atomic(
+        &a.out.join("summary.json"),
+        serde_json::to_string_pretty(&summary)?.as_bytes(),
+    )?;
+    let mut html = Html::new(title);
+    let pts: Vec<(f64, f64)> = front.iter().map(|d| (d.f[0], d.f[1])).collect();
+    let mut series = vec![
+        Series {
+            label: "Pareto front".into(),
+            points: pts,
+        },
+        Series {
+            label: "set0".into(),
+            points: vec![(1.0, 1.0)],
+        },
+    ];
+    for (name, s) in [("set1", set1), ("set2", set2)] {
+        if let Some(d) = s {
+            series.push(Series {
+                label: name.into(),
+                points: vec![(d.f[0], d.f[1])],
+            });
+        }
+    }
+    let names = problem.objective_names();
+    plot::scatter(&a.out.join("pareto"), title, &names[0], &names[1], &series)?;
+    html.svg(&a.out.join("pareto.svg"));
+    let hv: Vec<(f64, f64)> = state
+        .hypervolume
+        .iter()
+        .enumerate()
+        .map(|(k, h)| ((k + 1) as f64, *h))
+        .collect();
+    plot::lines(
+        &a.out.join("hypervolume"),
+        "hypervolume by generation",
+        "generation",
+        "hypervolume",
+        &[Series {
+            label: "hv".into(),
+            points: hv,
+        }],
+    )?;
+    html.svg(&a.out.join("hypervolume.svg"));
+    html.heading("Summary");
+    html.paragraph(&format!(
+        "{} evaluations ({} failed) in {wall:.2} s on {threads} threads; hypervolume {:.5} (reference 1.1, 1.1); {} Pareto-optimal designs.",
+        state.evaluations,
+        state.failures,
+        state.current_hypervolume(),
+        front.len()
+    ));
+    html.heading("Pareto front");
+    html.table(&header, &report::design_rows(front));
+    html.write(&a.out.join("report.html"))?;
+    Ok(())
+}
+
+pub fn optimise(a: OptimiseArgs) -> Result<()> {
+    let cluster = if a.mpi {
+        Some(Cluster::init().map_err(|e| usage(format!("--mpi: {e:#}")))?)
+    } else {
+        None
+    };
+    if let Some(c) = &cluster {
+        if c.rank() != 0 {
+            // A worker rank: rank 0 reports errors; a worker that cannot serve ends the job.
+            if let Err(e) = worker_rank(&a, c) {
+                eprintln!("error on MPI rank {}: {e:#}", c.rank());
+                c.abort(i32::from(crate::exit_code(&e)));
+            }
+            return Ok(());
+        }
+    }
+    let result = open_fmu(a.fmu.as_deref())
+        .and_then(|src| optimise_with(&a, &src, false, cluster.as_ref()).map(|o| (src, o)));
+    let (_src, o) = match (result, &cluster) {
+        (Ok(r), Some(c)) => {
+            c.stop_workers();
+            r
+        }
+        (Ok(r), None) => r,
+        (Err(e), Some(c)) if c.size() > 1 => {
+            eprintln!("error: {e}");
+            for cause in e.chain().skip(1) {
+                eprintln!("  caused by: {cause}");
+            }
+            c.abort(i32::from(crate::exit_code(&e)));
+        }
+        (Err(e), _) => return Err(e),
+    };
+    println!(
+        "{} evaluations in {:.2} s ({:.0}/s); {} Pareto-optimal designs",
+        o.evaluations,
+        o.wall,
+        o.evaluations as f64 / o.wall.max(1e-9),
+        o.front.len()
+    );
+    for (name, s) in [
+        ("set1 (best w1 with w2 <= 1)", &o.set1),
+        ("set2 (best w2 with w1 <= 1)", &o.set2),
+    ] {
+        match s {
+            Some(d) => println!("{name}: w1 = {:.4}, w2 = {:.4}", d.f[0], d.f[1]),
+            None => println!("{name}: none found"),
+        }
+    }
+    println!("results in {}", a.out.display());
+    Ok(())
+}
+
+// ------------------------------------------------------------------------------ worker
+
+/// The worker process of `--isolate`: loads the FMU, rebuilds the problem and serves
+/// evaluations on stdin/stdout.
+pub fn worker(fmu: &Path, spec: &Path) -> Result<()> {
+    let problem = (|| -> Result<FmuProblem> {
+        let fmu = Arc::new(Fmu::open(fmu)?);
+        let text = std::fs::read(spec).with_context(|| format!("reading {}", spec.display()))?;
+        let spec: ProblemSpec = serde_json::from_slice(&text).context("decoding the problem")?;
+        FmuProblem::new(fmu, spec)
+    })();
+    match problem {
+        Ok(p) => orca_optimiser::isolate::serve(&p),
+        Err(e) => {
+            println!("fail {}", format!("{e:#}").replace(['\n', '\r'], " "));
+            Ok(())
+        }
+    }
+}
+
+/// An MPI worker rank: builds the same problem as rank 0 (same arguments) and evaluates the
+/// designs it is sent, in worker processes when isolation applies.
+fn worker_rank(a: &OptimiseArgs, c: &Cluster) -> Result<()> {
+    let src = open_fmu(a.fmu.as_deref())?;
+    let spec = load_problem(a)?;
+    let problem = FmuProblem::new(src.fmu.clone(), spec)?;
+    let threads = a.threads.unwrap_or_else(default_threads);
+    let isolate = if a.no_isolate {
+        false
+    } else {
+        a.isolate || !src.bundled
+    };
+    if isolate {
+        let exe = std::env::current_exe()?;
+        let iso = IsolatedProblem::new(
+            problem,
+            exe,
+            src.path.clone(),
+            Duration::from_secs_f64(a.timeout),
+        )?;
+        c.serve(&iso, threads)
+    } else {
+        c.serve(&problem, threads)
+    }
+}

@@ -1,0 +1,205 @@
+//! `orca-opt simulate`: one scenario, its time series, plots and objectives.
+
+use super::*;
+
+#[derive(Args)]
+pub struct SimulateArgs {
+    /// FMU to simulate (default: the bundled OrcaRallyCar).
+    #[arg(long)]
+    fmu: Option<PathBuf>,
+    /// Paper scenario whose road and speed are set (bundled FMU only).
+    #[arg(long, default_value = "hopa")]
+    scenario: String,
+    /// Set a parameter, e.g. --set damper.front.d4=1.2 (repeatable).
+    #[arg(long = "set", value_name = "NAME=VALUE")]
+    set: Vec<String>,
+    /// Communication step [s].
+    #[arg(long, default_value_t = 1e-3)]
+    step: f64,
+    /// Stop time [s] (default: the scenario's 1.6 s, or the FMU's DefaultExperiment).
+    #[arg(long)]
+    stop: Option<f64>,
+    /// Output folder.
+    #[arg(long)]
+    out: PathBuf,
+}
+
+fn parse_assignments(fmu: &Fmu, list: &[String]) -> Result<Vec<(String, f64)>> {
+    let mut out = Vec::new();
+    for item in list {
+        let Some((name, value)) = item.split_once('=') else {
+            return Err(usage(format!("--set {item}: expected NAME=VALUE")));
+        };
+        let name = name.trim();
+        let v = fmu.description.variable(name)?;
+        if !matches!(v.causality.as_str(), "parameter" | "input") {
+            return Err(usage(format!(
+                "--set {name}: the variable has causality {} and cannot be set",
+                v.causality
+            )));
+        }
+        let value = value.trim();
+        let x = match (v.var_type, value) {
+            (VarType::Boolean, "true") => 1.0,
+            (VarType::Boolean, "false") => 0.0,
+            _ => value
+                .parse::<f64>()
+                .map_err(|_| usage(format!("--set {name}={value}: not a number")))?,
+        };
+        if v.var_type == VarType::String {
+            return Err(usage(format!(
+                "--set {name}: String variables are not supported"
+            )));
+        }
+        out.push((name.to_string(), x));
+    }
+    Ok(out)
+}
+
+pub fn simulate(a: SimulateArgs) -> Result<()> {
+    if !(a.step > 0.0) || !a.step.is_finite() {
+        return Err(usage(format!("--step must be positive, got {}", a.step)));
+    }
+    let src = open_fmu(a.fmu.as_deref())?;
+    let fmu = &src.fmu;
+    let md = &fmu.description;
+    let mut assignments = Vec::new();
+    let mut stop = md.default_experiment.stop_time.unwrap_or(1.0);
+    if src.bundled || md.variable("road.profile").is_ok() {
+        check_scenario(&a.scenario)?;
+        let sc = spec::paper_scenario(&a.scenario).expect("checked");
+        stop = sc.stop;
+        assignments.extend(sc.set.iter().map(|(k, v)| (k.clone(), v.as_f64())));
+    }
+    assignments.extend(parse_assignments(fmu, &a.set)?);
+    let stop = a.stop.unwrap_or(stop);
+    let start = md.default_experiment.start_time.unwrap_or(0.0);
+    if !(stop > start) {
+        return Err(usage(format!(
+            "--stop {stop} must be after the start time {start}"
+        )));
+    }
+    create_dir(&a.out)?;
+    let mut inst = fmu.instantiate("orca-opt simulate", false)?;
+    inst.setup_experiment(None, start, Some(stop))?;
+    for (name, x) in &assignments {
+        let v = md.variable(name)?;
+        match v.var_type {
+            VarType::Real => inst.set_real(&[v.value_reference], &[*x])?,
+            VarType::Integer => inst.set_integer(&[v.value_reference], &[*x as i32])?,
+            _ => inst.set_boolean(&[v.value_reference], &[i32::from(*x != 0.0)])?,
+        }
+    }
+    inst.enter_initialization_mode()?;
+    inst.exit_initialization_mode()?;
+    let outputs: Vec<_> = md
+        .outputs()
+        .filter(|v| matches!(v.var_type, VarType::Real | VarType::Integer))
+        .cloned()
+        .collect();
+    let real_vrs: Vec<u32> = outputs
+        .iter()
+        .filter(|v| v.var_type == VarType::Real)
+        .map(|v| v.value_reference)
+        .collect();
+    let int_vrs: Vec<u32> = outputs
+        .iter()
+        .filter(|v| v.var_type == VarType::Integer)
+        .map(|v| v.value_reference)
+        .collect();
+    let mut rows: Vec<Vec<f64>> = Vec::new();
+    let mut sample = |inst: &mut orca_optimiser::fmu::FmuInstance, t: f64| -> Result<()> {
+        let mut r = vec![0.0; real_vrs.len()];
+        let mut i = vec![0; int_vrs.len()];
+        inst.get_real(&real_vrs, &mut r)?;
+        inst.get_integer(&int_vrs, &mut i)?;
+        let (mut ri, mut ii) = (r.into_iter(), i.into_iter());
+        let mut row = vec![t];
+        for v in &outputs {
+            row.push(if v.var_type == VarType::Real {
+                ri.next().unwrap_or(f64::NAN)
+            } else {
+                f64::from(ii.next().unwrap_or(0))
+            });
+        }
+        rows.push(row);
+        Ok(())
+    };
+    sample(&mut inst, start)?;
+    let n = ((stop - start) / a.step - 1e-9).ceil().max(1.0) as u64;
+    let mut t = start;
+    let mut failure = None;
+    for k in 1..=n {
+        let next = if k == n {
+            stop
+        } else {
+            start + k as f64 * a.step
+        };
+        if let Err(e) = inst.do_step(t, next - t) {
+            let at = inst.last_successful_time();
+            failure = Some(
+                anyhow::Error::new(e)
+                    .context(format!("the simulation stopped at t = {}", at.unwrap_or(t))),
+            );
+            break;
+        }
+        t = next;
+        sample(&mut inst, t)?;
+    }
+    let mut header = vec!["time".to_string()];
+    header.extend(outputs.iter().map(|v| v.name.clone()));
+    let text_rows: Vec<Vec<String>> = rows
+        .iter()
+        .map(|r| r.iter().map(|v| num(*v)).collect())
+        .collect();
+    report::write_csv(&a.out.join("timeseries.csv"), &header, &text_rows).map_err(out_err)?;
+    let col = |name: &str| header.iter().position(|h| h == name);
+    let mut html = Html::new(&format!("{} — {} scenario", md.model_name, a.scenario));
+    for (stem, title, ylabel, names, scale) in plot::TIME_PLOTS {
+        let series: Vec<Series> = names
+            .iter()
+            .filter_map(|n| {
+                col(n).map(|c| Series {
+                    label: n.to_string(),
+                    points: rows.iter().map(|r| (r[0], r[c] * scale)).collect(),
+                })
+            })
+            .collect();
+        if series.is_empty() {
+            continue;
+        }
+        let stem_path = a.out.join(stem);
+        plot::lines(&stem_path, title, "time [s]", ylabel, &series).map_err(out_err)?;
+        html.svg(&stem_path.with_extension("svg"));
+    }
+    let last = rows.last().cloned().unwrap_or_default();
+    let mut obj_rows = Vec::new();
+    for (k, v) in outputs.iter().enumerate() {
+        if v.name.starts_with("objective.") {
+            let val = last[k + 1];
+            println!(
+                "{:<24} {:>14} {}",
+                v.name,
+                num(val),
+                v.unit.clone().unwrap_or_default()
+            );
+            obj_rows.push(vec![
+                v.name.clone(),
+                num(val),
+                v.unit.clone().unwrap_or_default(),
+            ]);
+        }
+    }
+    html.heading("Objectives at the stop time");
+    html.table(&["output".into(), "value".into(), "unit".into()], &obj_rows);
+    html.write(&a.out.join("report.html")).map_err(out_err)?;
+    eprintln!(
+        "wrote {} rows to {}",
+        rows.len(),
+        a.out.join("timeseries.csv").display()
+    );
+    match failure {
+        Some(e) => Err(e),
+        None => Ok(()),
+    }
+}

@@ -1,0 +1,328 @@
+//! `orca-opt study paper`: the paper's five optimisations, Figs. 6-11 and the comparison
+//! table against the published numbers.
+
+use super::*;
+
+#[derive(Args)]
+pub struct StudyArgs {
+    /// Evaluation budget of each optimisation.
+    #[arg(long, default_value_t = 6000, allow_negative_numbers = true)]
+    evals: i64,
+    #[arg(long, default_value_t = 100, allow_negative_numbers = true)]
+    pop: i64,
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    #[arg(long)]
+    threads: Option<usize>,
+    #[arg(long, default_value = "nsga2", value_parser = ["nsga2", "gamultiobj"])]
+    algorithm: String,
+    /// Output folder.
+    #[arg(long, default_value = "out/study")]
+    out: PathBuf,
+}
+
+pub fn study_paper(a: StudyArgs) -> Result<()> {
+    paper::run(a)
+}
+
+mod paper {
+    //! The paper's study: five optimisations, the figures 6-11 and the comparison table.
+    use super::*;
+
+    /// The paper's published numbers for the comparison table.
+    const PAPER: [(&str, u8, &str); 5] = [
+        ("hopa", 1, "poor improvement"),
+        ("hopa", 2, "-"),
+        ("hopa", 4, "set1: pitch -18 %; set2: seat acceleration -8 %"),
+        ("wavy", 1, "poor improvement"),
+        (
+            "wavy",
+            4,
+            "set1: w1 0.91 at w2 0.99; set2: w2 0.95 at w1 0.98",
+        ),
+    ];
+
+    pub fn run(a: StudyArgs) -> Result<()> {
+        create_dir(&a.out)?;
+        let src = open_fmu(None)?;
+        let mut rows = Vec::new();
+        let mut html = Html::new("Maniowski 2014 study replicated with orca-opt");
+        let mut fronts: Vec<(String, String, Vec<Individual>)> = Vec::new();
+        for (scenario, valves, paper) in PAPER {
+            let out = a.out.join(format!("{scenario}-{valves}way"));
+            let args = OptimiseArgs {
+                fmu: None,
+                scenario: scenario.into(),
+                valves,
+                evals: a.evals,
+                pop: a.pop,
+                seed: a.seed,
+                threads: a.threads,
+                algorithm: a.algorithm.clone(),
+                problem: None,
+                out: out.clone(),
+                resume: false,
+                step: None,
+                isolate: false,
+                no_isolate: false,
+                timeout: 60.0,
+                mpi: false,
+            };
+            eprintln!("study: {scenario}, {valves}-way dampers");
+            let o = optimise_with(&args, &src, false, None)?;
+            let fmt = |s: &Option<Individual>| {
+                s.as_ref()
+                    .map(|d| format!("{:.3} / {:.3}", d.f[0], d.f[1]))
+                    .unwrap_or_else(|| "none".into())
+            };
+            let set0 = o
+                .baseline_raw
+                .iter()
+                .map(|v| format!("{v:.4}"))
+                .collect::<Vec<_>>()
+                .join(" / ");
+            rows.push(vec![
+                scenario.to_string(),
+                format!("{valves}-way"),
+                set0,
+                fmt(&o.set1),
+                fmt(&o.set2),
+                o.front.len().to_string(),
+                paper.to_string(),
+            ]);
+            fronts.push((
+                scenario.to_string(),
+                format!("{valves}-way"),
+                o.front.clone(),
+            ));
+            time_responses(&src, scenario, valves, &o, &out)?;
+            damper_curves(&src, &o, &out)?;
+        }
+        for (scenario, fig) in [("hopa", "Fig. 7"), ("wavy", "Fig. 10")] {
+            let series: Vec<Series> = fronts
+                .iter()
+                .filter(|(s, _, _)| s == scenario)
+                .map(|(_, v, f)| Series {
+                    label: v.clone(),
+                    points: f.iter().map(|d| (d.f[0], d.f[1])).collect(),
+                })
+                .chain(std::iter::once(Series {
+                    label: "set0".into(),
+                    points: vec![(1.0, 1.0)],
+                }))
+                .collect();
+            let stem = a.out.join(format!("fronts-{scenario}"));
+            plot::scatter(
+                &stem,
+                &format!("{scenario}: Pareto fronts ({fig})"),
+                "w1",
+                "w2",
+                &series,
+            )
+            .map_err(out_err)?;
+            html.svg(&stem.with_extension("svg"));
+        }
+        let header: Vec<String> = [
+            "scenario",
+            "valves",
+            "set0 W1 / W2 (raw)",
+            "set1 w1 / w2",
+            "set2 w1 / w2",
+            "Pareto size",
+            "paper",
+        ]
+        .iter()
+        .map(|s| s.to_string())
+        .collect();
+        report::write_csv(&a.out.join("comparison.csv"), &header, &rows).map_err(out_err)?;
+        html.heading("Comparison with the paper");
+        html.table(&header, &rows);
+        for (scenario, valves, _) in PAPER {
+            for f in ["responses", "dampers"] {
+                html.svg(
+                    &a.out
+                        .join(format!("{scenario}-{valves}way"))
+                        .join(format!("{f}.svg")),
+                );
+            }
+        }
+        html.write(&a.out.join("report.html")).map_err(out_err)?;
+        for r in &rows {
+            println!(
+                "{:<5} {:<6} set0 {:<20} set1 {:<15} set2 {:<15} | paper: {}",
+                r[0], r[1], r[2], r[3], r[4], r[6]
+            );
+        }
+        println!("study written to {}", a.out.display());
+        Ok(())
+    }
+
+    fn designs(o: &OptimiseOutcome) -> Vec<(String, Vec<(String, f64)>)> {
+        let mut v = vec![("set0".to_string(), vec![])];
+        for (name, s) in [("set1", &o.set1), ("set2", &o.set2)] {
+            if let Some(d) = s {
+                v.push((
+                    name.to_string(),
+                    o.variable_names
+                        .iter()
+                        .cloned()
+                        .zip(d.x.iter().copied())
+                        .collect(),
+                ));
+            }
+        }
+        v
+    }
+
+    /// Fig. 6/9: pitch, seat acceleration and strokes of set0, set1 and set2.
+    fn time_responses(
+        src: &FmuSource,
+        scenario: &str,
+        _valves: u8,
+        o: &OptimiseOutcome,
+        out: &Path,
+    ) -> Result<()> {
+        let fmu = &src.fmu;
+        let md = &fmu.description;
+        let sc = spec::paper_scenario(scenario).expect("known");
+        let names = [
+            "body.pitch",
+            "seat.az",
+            "suspension.rear.stroke",
+            "tyre.front.Fz",
+        ];
+        let vrs: Vec<u32> = names
+            .iter()
+            .map(|n| md.variable(n).map(|v| v.value_reference))
+            .collect::<Result<_, _>>()?;
+        let mut per_quantity: Vec<Vec<Series>> = vec![Vec::new(); names.len()];
+        for (label, design) in designs(o) {
+            let mut inst = fmu.instantiate("study", false)?;
+            inst.setup_experiment(None, 0.0, Some(sc.stop))?;
+            for (k, v) in sc
+                .set
+                .iter()
+                .map(|(k, v)| (k.clone(), v.as_f64()))
+                .chain(design)
+            {
+                let var = md.variable(&k)?;
+                match var.var_type {
+                    VarType::Integer => inst.set_integer(&[var.value_reference], &[v as i32])?,
+                    _ => inst.set_real(&[var.value_reference], &[v])?,
+                }
+            }
+            inst.enter_initialization_mode()?;
+            inst.exit_initialization_mode()?;
+            let mut series: Vec<Vec<(f64, f64)>> = vec![Vec::new(); names.len()];
+            let h = 2e-3;
+            let n = (sc.stop / h).round() as u64;
+            for k in 0..=n {
+                let t = k as f64 * h;
+                if k > 0 {
+                    inst.do_step((k - 1) as f64 * h, h)?;
+                }
+                let mut vals = vec![0.0; vrs.len()];
+                inst.get_real(&vrs, &mut vals)?;
+                for (q, v) in vals.iter().enumerate() {
+                    series[q].push((t, *v));
+                }
+            }
+            for (q, s) in series.into_iter().enumerate() {
+                per_quantity[q].push(Series {
+                    label: label.clone(),
+                    points: s,
+                });
+            }
+        }
+        let mut all = Vec::new();
+        for (q, (name, scale)) in [
+            ("pitch [deg]", 180.0 / std::f64::consts::PI),
+            ("seat a_z [g]", 1.0 / 9.81),
+            ("rear stroke [m]", 1.0),
+            ("front F_z [kN]", 1e-3),
+        ]
+        .iter()
+        .enumerate()
+        {
+            let s: Vec<Series> = per_quantity[q]
+                .iter()
+                .map(|s| Series {
+                    label: s.label.clone(),
+                    points: s.points.iter().map(|(t, v)| (*t, v * scale)).collect(),
+                })
+                .collect();
+            all.push((name.to_string(), s));
+        }
+        plot::panels(
+            &out.join("responses"),
+            &format!("{scenario}: set0, set1, set2 (Fig. 6)"),
+            "time [s]",
+            &all,
+        )
+        .map_err(out_err)
+    }
+
+    /// Fig. 8/11: backbone force-velocity curves of set0, set1 and set2 (per damper).
+    fn damper_curves(src: &FmuSource, o: &OptimiseOutcome, out: &Path) -> Result<()> {
+        let md = &src.fmu.description;
+        let get = |name: &str| {
+            md.variable(name)
+                .ok()
+                .and_then(|v| v.start)
+                .unwrap_or(f64::NAN)
+        };
+        let vk_c = get("damper.v_knee_comp");
+        let vk_r = get("damper.v_knee_reb");
+        let mut panels = Vec::new();
+        for axle in ["front", "rear"] {
+            let mut series = Vec::new();
+            for (label, design) in designs(o) {
+                let d = |k: &str| {
+                    design
+                        .iter()
+                        .find(|(n, _)| n == &format!("damper.{axle}.{k}"))
+                        .map(|x| x.1)
+                        .unwrap_or(1.0)
+                };
+                let c = |k: &str| get(&format!("damper.{axle}.{k}"));
+                let branch = |c_ls: f64, c_hs: f64, vk: f64, v: f64| {
+                    // Forward backbone F(v) of the inverse form v = F/c_hs + (1/c_ls - 1/c_hs) F / sqrt(1 + (F/F_k)^2).
+                    let fk = c_ls * vk;
+                    let g = |f: f64| {
+                        f / c_hs + (1.0 / c_ls - 1.0 / c_hs) * f / (1.0 + (f / fk).powi(2)).sqrt()
+                    };
+                    let (mut lo, mut hi) = (0.0, c_ls.max(c_hs) * v.abs());
+                    for _ in 0..100 {
+                        let mid = 0.5 * (lo + hi);
+                        if g(mid) < v.abs() {
+                            lo = mid;
+                        } else {
+                            hi = mid;
+                        }
+                    }
+                    0.5 * (lo + hi) * v.signum()
+                };
+                let pts: Vec<(f64, f64)> = (-60..=60)
+                    .map(|k| {
+                        let v = k as f64 * 0.05;
+                        let f = if v >= 0.0 {
+                            branch(c("c_ls_reb") * d("d3"), c("c_hs_reb") * d("d4"), vk_r, v)
+                        } else {
+                            branch(c("c_ls_comp") * d("d1"), c("c_hs_comp") * d("d2"), vk_c, v)
+                        };
+                        (v, f / 4.0 / 1000.0)
+                    })
+                    .collect();
+                series.push(Series { label, points: pts });
+            }
+            panels.push((format!("{axle} damper force [kN]"), series));
+        }
+        plot::panels(
+            &out.join("dampers"),
+            "damper characteristics (Fig. 8)",
+            "stroke velocity [m/s]",
+            &panels,
+        )
+        .map_err(out_err)
+    }
+}
