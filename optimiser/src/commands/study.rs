@@ -96,7 +96,7 @@ mod paper {
                 o.front.clone(),
             ));
             time_responses(&src, scenario, valves, &o, &out)?;
-            damper_curves(&src, &o, &out)?;
+            damper_curves(&src, scenario, &o, &out)?;
         }
         for (scenario, fig) in [("hopa", "Fig. 7"), ("wavy", "Fig. 10")] {
             let series: Vec<Series> = fronts
@@ -255,7 +255,10 @@ mod paper {
         }
         plot::panels(
             &out.join("responses"),
-            &format!("{scenario}: set0, set1, set2 (Fig. 6)"),
+            &format!(
+                "{scenario}: set0, set1, set2 (Fig. {})",
+                if scenario == "hopa" { 6 } else { 9 }
+            ),
             "time [s]",
             &all,
         )
@@ -263,7 +266,12 @@ mod paper {
     }
 
     /// Fig. 8/11: backbone force-velocity curves of set0, set1 and set2 (per damper).
-    fn damper_curves(src: &FmuSource, o: &OptimiseOutcome, out: &Path) -> Result<()> {
+    fn damper_curves(
+        src: &FmuSource,
+        scenario: &str,
+        o: &OptimiseOutcome,
+        out: &Path,
+    ) -> Result<()> {
         let md = &src.fmu.description;
         let get = |name: &str| {
             md.variable(name)
@@ -319,7 +327,10 @@ mod paper {
         }
         plot::panels(
             &out.join("dampers"),
-            "damper characteristics (Fig. 8)",
+            &format!(
+                "{scenario}: damper characteristics per damper (Fig. {})",
+                if scenario == "hopa" { 8 } else { 11 }
+            ),
             "stroke velocity [m/s]",
             &panels,
         )
