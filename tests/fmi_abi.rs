@@ -206,22 +206,6 @@ fn reset_restores_a_fresh_instance() {
     assert_eq!(n, m, "solver memory is reset too");
 }
 
-fn serialize(i: &Inst, s: *mut c_void) -> Vec<u8> {
-    let mut size = 0usize;
-    assert_eq!(
-        unsafe { f!(i.fmu, "fmi2SerializedFMUstateSize", SizeFn)(i.c, s, &mut size) },
-        OK
-    );
-    let mut buf = vec![0u8; size];
-    assert_eq!(
-        unsafe {
-            f!(i.fmu, "fmi2SerializeFMUstate", SerFn)(i.c, s, buf.as_mut_ptr() as *mut c_char, size)
-        },
-        OK
-    );
-    buf
-}
-
 #[test]
 fn snapshots_restore_exactly() {
     let fmu = Fmu::load();
@@ -234,7 +218,7 @@ fn snapshots_restore_exactly() {
         unsafe { f!(fmu, "fmi2GetFMUstate", GetStateFn)(i.c, &mut s) },
         OK
     );
-    let bytes = serialize(&i, s);
+    let bytes = i.serialize(s);
     for k in 30..160 {
         assert_eq!(i.step(k as f64 * 0.01, 0.01), OK);
     }
@@ -254,22 +238,7 @@ fn snapshots_restore_exactly() {
     );
     // Into a fresh, uninitialised instance (as fmpy's simulate_fmu(fmu_state=...) does).
     let fresh = Inst::new(&fmu, None);
-    let mut s2: *mut c_void = ptr::null_mut();
-    assert_eq!(
-        unsafe {
-            f!(fmu, "fmi2DeSerializeFMUstate", DeserFn)(
-                fresh.c,
-                bytes.as_ptr() as *const c_char,
-                bytes.len(),
-                &mut s2,
-            )
-        },
-        OK
-    );
-    assert_eq!(
-        unsafe { f!(fmu, "fmi2SetFMUstate", SetStateFn)(fresh.c, s2) },
-        OK
-    );
+    fresh.restore(&bytes);
     assert_eq!(fresh.get("damper.rear.d2"), 1.2);
     for k in 30..160 {
         assert_eq!(fresh.step(k as f64 * 0.01, 0.01), OK);
@@ -348,22 +317,7 @@ fn child_restore_from_file() {
     let bytes = std::fs::read(path).unwrap();
     let fmu = Fmu::load();
     let i = Inst::new(&fmu, None);
-    let mut s: *mut c_void = ptr::null_mut();
-    assert_eq!(
-        unsafe {
-            f!(fmu, "fmi2DeSerializeFMUstate", DeserFn)(
-                i.c,
-                bytes.as_ptr() as *const c_char,
-                bytes.len(),
-                &mut s,
-            )
-        },
-        OK
-    );
-    assert_eq!(
-        unsafe { f!(fmu, "fmi2SetFMUstate", SetStateFn)(i.c, s) },
-        OK
-    );
+    i.restore(&bytes);
     for k in 30..160 {
         assert_eq!(i.step(k as f64 * 0.01, 0.01), OK);
     }
@@ -381,7 +335,7 @@ fn snapshot_restores_in_another_process() {
         unsafe { f!(fmu, "fmi2GetFMUstate", GetStateFn)(i.c, &mut s) },
         OK
     );
-    let bytes = serialize(&i, s);
+    let bytes = i.serialize(s);
     for k in 30..160 {
         assert_eq!(i.step(k as f64 * 0.01, 0.01), OK);
     }

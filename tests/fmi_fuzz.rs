@@ -62,24 +62,6 @@ impl Rng {
     }
 }
 
-type SetRealFn = unsafe extern "C" fn(Comp, *const u32, usize, *const f64) -> i32;
-type GetRealFn = unsafe extern "C" fn(Comp, *const u32, usize, *mut f64) -> i32;
-type IntFn = unsafe extern "C" fn(Comp, *const u32, usize, *const i32) -> i32;
-type GetIntFn = unsafe extern "C" fn(Comp, *const u32, usize, *mut i32) -> i32;
-type GetStateFn = unsafe extern "C" fn(Comp, *mut *mut c_void) -> i32;
-type SetStateFn = unsafe extern "C" fn(Comp, *mut c_void) -> i32;
-type FreeStateFn = unsafe extern "C" fn(Comp, *mut *mut c_void) -> i32;
-type SizeFn = unsafe extern "C" fn(Comp, *mut c_void, *mut usize) -> i32;
-type SerFn = unsafe extern "C" fn(Comp, *mut c_void, *mut c_char, usize) -> i32;
-type DeserFn = unsafe extern "C" fn(Comp, *const c_char, usize, *mut *mut c_void) -> i32;
-type RealStatusFn = unsafe extern "C" fn(Comp, i32, *mut f64) -> i32;
-type BoolStatusFn = unsafe extern "C" fn(Comp, i32, *mut i32) -> i32;
-type DebugFn = unsafe extern "C" fn(Comp, i32, usize, *const *const c_char) -> i32;
-type DirFn =
-    unsafe extern "C" fn(Comp, *const u32, usize, *const u32, usize, *const f64, *mut f64) -> i32;
-type InDerFn = unsafe extern "C" fn(Comp, *const u32, usize, *const i32, *const f64) -> i32;
-type OutDerFn = unsafe extern "C" fn(Comp, *const u32, usize, *const i32, *mut f64) -> i32;
-
 struct Fuzz<'a> {
     fmu: &'a Fmu,
     inst: Inst<'a>,

@@ -6,15 +6,6 @@
 mod common;
 
 use common::*;
-use std::ffi::{c_char, c_void};
-use std::ptr;
-
-type GetStateFn = unsafe extern "C" fn(Comp, *mut *mut c_void) -> i32;
-type SetStateFn = unsafe extern "C" fn(Comp, *mut c_void) -> i32;
-type FreeStateFn = unsafe extern "C" fn(Comp, *mut *mut c_void) -> i32;
-type SizeFn = unsafe extern "C" fn(Comp, *mut c_void, *mut usize) -> i32;
-type SerFn = unsafe extern "C" fn(Comp, *mut c_void, *mut c_char, usize) -> i32;
-type DeserFn = unsafe extern "C" fn(Comp, *const c_char, usize, *mut *mut c_void) -> i32;
 
 fn cycle(fmu: &Fmu) -> u64 {
     let i = Inst::new(fmu, Some("file:///tmp/resources"));
@@ -22,40 +13,17 @@ fn cycle(fmu: &Fmu) -> u64 {
     for k in 0..3 {
         assert_eq!(i.step(k as f64 * 0.01, 0.01), 0);
     }
-    let mut s: *mut c_void = ptr::null_mut();
-    unsafe {
-        assert_eq!(sym::<GetStateFn>(fmu, "fmi2GetFMUstate")(i.c, &mut s), 0);
-        let mut size = 0usize;
-        assert_eq!(
-            sym::<SizeFn>(fmu, "fmi2SerializedFMUstateSize")(i.c, s, &mut size),
-            0
-        );
-        let mut buf = vec![0u8; size];
-        assert_eq!(
-            sym::<SerFn>(fmu, "fmi2SerializeFMUstate")(
-                i.c,
-                s,
-                buf.as_mut_ptr() as *mut c_char,
-                size
-            ),
-            0
-        );
-        let mut s2: *mut c_void = ptr::null_mut();
-        assert_eq!(
-            sym::<DeserFn>(fmu, "fmi2DeSerializeFMUstate")(
-                i.c,
-                buf.as_ptr() as *const c_char,
-                size,
-                &mut s2
-            ),
-            0
-        );
-        assert_eq!(i.step(0.03, 0.01), 0);
-        assert_eq!(sym::<SetStateFn>(fmu, "fmi2SetFMUstate")(i.c, s2), 0);
-        assert_eq!(i.step(0.03, 0.01), 0);
-        assert_eq!(sym::<FreeStateFn>(fmu, "fmi2FreeFMUstate")(i.c, &mut s2), 0);
-        // `s` is deliberately left for fmi2FreeInstance to release.
-    }
+    let s = i.get_state();
+    let bytes = i.serialize(s);
+    assert_eq!(i.step(0.03, 0.01), 0);
+    let mut s2 = i.restore(&bytes);
+    assert_eq!(i.step(0.03, 0.01), 0);
+    assert_eq!(
+        unsafe { sym::<FreeStateFn>(fmu, "fmi2FreeFMUstate")(i.c, &mut s2) },
+        0
+    );
+    // `s` is deliberately left for fmi2FreeInstance to release.
+    let _ = s;
     let z = i.get("body.z").to_bits();
     assert_eq!(i.call("fmi2Reset"), 0);
     i.init(Some(1.6));

@@ -116,6 +116,13 @@ pub type DeserFn = unsafe extern "C" fn(Comp, *const c_char, usize, *mut *mut c_
 pub type RealStatusFn = unsafe extern "C" fn(Comp, i32, *mut f64) -> i32;
 pub type DebugFn = unsafe extern "C" fn(Comp, i32, usize, *const *const c_char) -> i32;
 pub type GetStringFn = unsafe extern "C" fn(Comp, *const u32, usize, *mut *const c_char) -> i32;
+pub type FreeStateFn = unsafe extern "C" fn(Comp, *mut *mut c_void) -> i32;
+pub type IntFn = unsafe extern "C" fn(Comp, *const u32, usize, *const i32) -> i32;
+pub type BoolStatusFn = unsafe extern "C" fn(Comp, i32, *mut i32) -> i32;
+pub type DirFn =
+    unsafe extern "C" fn(Comp, *const u32, usize, *const u32, usize, *const f64, *mut f64) -> i32;
+pub type InDerFn = unsafe extern "C" fn(Comp, *const u32, usize, *const i32, *const f64) -> i32;
+pub type OutDerFn = unsafe extern "C" fn(Comp, *const u32, usize, *const i32, *mut f64) -> i32;
 
 pub const OK: i32 = 0;
 pub const DISCARD: i32 = 2;
@@ -241,6 +248,59 @@ impl<'a> Inst<'a> {
         ]
         .map(|n| self.get(n))
     }
+    /// fmi2GetFMUstate into a new snapshot.
+    pub fn get_state(&self) -> *mut c_void {
+        let mut s: *mut c_void = ptr::null_mut();
+        assert_eq!(
+            unsafe { sym::<GetStateFn>(self.fmu, "fmi2GetFMUstate")(self.c, &mut s) },
+            0
+        );
+        s
+    }
+
+    /// fmi2SerializedFMUstateSize then fmi2SerializeFMUstate.
+    pub fn serialize(&self, s: *mut c_void) -> Vec<u8> {
+        let mut size = 0usize;
+        assert_eq!(
+            unsafe { sym::<SizeFn>(self.fmu, "fmi2SerializedFMUstateSize")(self.c, s, &mut size) },
+            0
+        );
+        let mut buf = vec![0u8; size];
+        assert_eq!(
+            unsafe {
+                sym::<SerFn>(self.fmu, "fmi2SerializeFMUstate")(
+                    self.c,
+                    s,
+                    buf.as_mut_ptr() as *mut c_char,
+                    size,
+                )
+            },
+            0
+        );
+        buf
+    }
+
+    /// fmi2DeSerializeFMUstate into a new snapshot, then fmi2SetFMUstate; returns the snapshot.
+    pub fn restore(&self, bytes: &[u8]) -> *mut c_void {
+        let mut s: *mut c_void = ptr::null_mut();
+        assert_eq!(
+            unsafe {
+                sym::<DeserFn>(self.fmu, "fmi2DeSerializeFMUstate")(
+                    self.c,
+                    bytes.as_ptr() as *const c_char,
+                    bytes.len(),
+                    &mut s,
+                )
+            },
+            0
+        );
+        assert_eq!(
+            unsafe { sym::<SetStateFn>(self.fmu, "fmi2SetFMUstate")(self.c, s) },
+            0
+        );
+        s
+    }
+
     pub fn messages(&self) -> Vec<String> {
         self.log
             .lines
