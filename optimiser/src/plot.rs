@@ -161,41 +161,48 @@ where
     Ok(())
 }
 
-fn render(
-    stem: &Path,
-    size: (u32, u32),
-    mut body: impl FnMut(
-        &mut dyn FnMut(&str, &str, &str, &[Series], bool, usize) -> Result<()>,
-        usize,
-    ) -> Result<()>,
-    panels: usize,
-) -> Result<()> {
+/// One chart of a figure.
+struct Panel<'a> {
+    title: &'a str,
+    xlabel: &'a str,
+    ylabel: &'a str,
+    series: &'a [Series],
+    points: bool,
+}
+
+/// Draws the panels, stacked, on one backend and writes the file.
+fn draw_panels<DB: DrawingBackend>(
+    root: DrawingArea<DB, Shift>,
+    panels: &[Panel],
+    path: &Path,
+) -> Result<()>
+where
+    DB::ErrorType: 'static,
+{
+    root.fill(&WHITE).map_err(|e| anyhow!("plot: {e}"))?;
+    let areas = root.split_evenly((panels.len().max(1), 1));
+    for (area, p) in areas.iter().zip(panels) {
+        draw(area, p.title, p.xlabel, p.ylabel, p.series, p.points)?;
+    }
+    root.present()
+        .map_err(|e| anyhow!("writing {}: {e}", path.display()))
+}
+
+/// Writes the figure as `stem`.svg and `stem`.png.
+fn render(stem: &Path, size: (u32, u32), panels: &[Panel]) -> Result<()> {
     register_font();
-    let svg_path = stem.with_extension("svg");
-    let png_path = stem.with_extension("png");
-    {
-        let root = SVGBackend::new(&svg_path, size).into_drawing_area();
-        root.fill(&WHITE).map_err(|e| anyhow!("plot: {e}"))?;
-        let areas = root.split_evenly((panels, 1));
-        body(
-            &mut |t, xl, yl, s, p, k| draw(&areas[k], t, xl, yl, s, p),
-            panels,
-        )?;
-        root.present()
-            .map_err(|e| anyhow!("writing {}: {e}", svg_path.display()))?;
-    }
-    {
-        let root = BitMapBackend::new(&png_path, size).into_drawing_area();
-        root.fill(&WHITE).map_err(|e| anyhow!("plot: {e}"))?;
-        let areas = root.split_evenly((panels, 1));
-        body(
-            &mut |t, xl, yl, s, p, k| draw(&areas[k], t, xl, yl, s, p),
-            panels,
-        )?;
-        root.present()
-            .map_err(|e| anyhow!("writing {}: {e}", png_path.display()))?;
-    }
-    Ok(())
+    let svg = stem.with_extension("svg");
+    let png = stem.with_extension("png");
+    draw_panels(
+        SVGBackend::new(&svg, size).into_drawing_area(),
+        panels,
+        &svg,
+    )?;
+    draw_panels(
+        BitMapBackend::new(&png, size).into_drawing_area(),
+        panels,
+        &png,
+    )
 }
 
 /// Line chart written to `stem`.svg and `stem`.png.
@@ -209,8 +216,13 @@ pub fn lines(
     render(
         stem,
         (800, 450),
-        |d, _| d(title, xlabel, ylabel, series, false, 0),
-        1,
+        &[Panel {
+            title,
+            xlabel,
+            ylabel,
+            series,
+            points: false,
+        }],
     )
 }
 
@@ -225,29 +237,33 @@ pub fn scatter(
     render(
         stem,
         (700, 550),
-        |d, _| d(title, xlabel, ylabel, series, true, 0),
-        1,
+        &[Panel {
+            title,
+            xlabel,
+            ylabel,
+            series,
+            points: true,
+        }],
     )
 }
 
-/// Stacked line charts sharing the x label.
+/// Stacked line charts sharing the x label; the title goes on the first.
 pub fn panels(
     stem: &Path,
     title: &str,
     xlabel: &str,
     panels: &[(String, Vec<Series>)],
 ) -> Result<()> {
-    let n = panels.len().max(1);
-    render(
-        stem,
-        (800, 300 * n as u32),
-        |d, _| {
-            for (k, (ylabel, s)) in panels.iter().enumerate() {
-                let t = if k == 0 { title } else { "" };
-                d(t, xlabel, ylabel, s, false, k)?;
-            }
-            Ok(())
-        },
-        n,
-    )
+    let list: Vec<Panel> = panels
+        .iter()
+        .enumerate()
+        .map(|(k, (ylabel, series))| Panel {
+            title: if k == 0 { title } else { "" },
+            xlabel,
+            ylabel,
+            series,
+            points: false,
+        })
+        .collect();
+    render(stem, (800, 300 * panels.len().max(1) as u32), &list)
 }
