@@ -22,6 +22,29 @@ pub struct RunSettings {
     pub seed: u64,
     /// Reference point of the reported hypervolume.
     pub reference: [f64; 2],
+    /// Variation operators of NSGA-II (gamultiobj keeps the paper's).
+    pub operators: Operators,
+}
+
+/// NSGA-II's SBX crossover and polynomial mutation settings.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Operators {
+    pub eta_crossover: f64,
+    pub eta_mutation: f64,
+    pub prob_crossover: f64,
+    /// Per-variable mutation probability; 1/n when absent.
+    pub prob_mutation: Option<f64>,
+}
+
+impl Default for Operators {
+    fn default() -> Self {
+        Operators {
+            eta_crossover: 5.0,
+            eta_mutation: 10.0,
+            prob_crossover: 0.9,
+            prob_mutation: None,
+        }
+    }
 }
 
 /// Everything a run has done so far; this is what the checkpoint holds.
@@ -67,7 +90,17 @@ impl RunState {
         }
         let bounds = problem.bounds();
         let algorithm = match settings.algorithm.as_str() {
-            "nsga2" => Algorithm::Nsga2(Nsga2::new(settings.population, bounds)),
+            "nsga2" => {
+                let mut a = Nsga2::new(settings.population, bounds);
+                let o = settings.operators;
+                a.eta_crossover = o.eta_crossover;
+                a.eta_mutation = o.eta_mutation;
+                a.prob_crossover = o.prob_crossover;
+                if let Some(p) = o.prob_mutation {
+                    a.prob_mutation = p;
+                }
+                Algorithm::Nsga2(a)
+            }
             "gamultiobj" => Algorithm::GaMultiObj(GaMultiObj::new(settings.population, bounds)),
             other => bail!("unknown algorithm \"{other}\" (choose nsga2 or gamultiobj)"),
         };

@@ -323,6 +323,24 @@ fn bad_arguments_exit_2_with_one_line() {
         2,
         "problem file",
     );
+    assert_exit(
+        &run(&["optimise", "--p-mutation", "2", "--out", out]),
+        2,
+        "--p-mutation must lie in [0, 1]",
+    );
+    assert_exit(
+        &run(&[
+            "benchmark",
+            "--problem",
+            "zdt1",
+            "--eta-m",
+            "NaN",
+            "--out",
+            out,
+        ]),
+        2,
+        "--eta-m must be a finite number",
+    );
     let o = run(&["optimise", "--bogus"]);
     assert_eq!(o.status.code(), Some(2));
 }

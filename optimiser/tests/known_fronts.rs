@@ -17,6 +17,7 @@ fn solve(kind: TestProblem, algorithm: &str, seed: u64, threads: usize) -> Vec<[
         population: 100,
         seed,
         reference: [1.1, 1.1],
+        operators: Default::default(),
     };
     let mut state = RunState::new(&problem, settings).unwrap();
     let mut ev = Evaluator::new(&problem, threads).unwrap();

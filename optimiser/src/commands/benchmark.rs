@@ -15,6 +15,8 @@ pub struct BenchmarkArgs {
     pop: i64,
     #[arg(long, default_value_t = 1)]
     seed: u64,
+    #[command(flatten)]
+    pub operators: OperatorArgs,
     #[arg(long, default_value = "nsga2", value_parser = ["nsga2", "gamultiobj"])]
     algorithm: String,
     #[arg(long, default_value_t = 1)]
@@ -44,6 +46,7 @@ pub fn benchmark(a: BenchmarkArgs) -> Result<()> {
         population: a.pop.max(0) as usize,
         seed: a.seed,
         reference: [1.1, 1.1],
+        operators: a.operators.to_operators()?,
     };
     let mut state = RunState::new(&problem, settings).map_err(|e| usage(format!("{e:#}")))?;
     let mut evaluator = Evaluator::new(&problem, a.threads)?;

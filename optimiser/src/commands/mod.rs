@@ -123,3 +123,48 @@ pub fn export_fmu(out: &Path) -> Result<()> {
     );
     Ok(())
 }
+
+/// NSGA-II's operator settings on the command line.
+#[derive(clap::Args, Clone, Debug)]
+pub struct OperatorArgs {
+    /// SBX distribution index (nsga2).
+    #[arg(long, default_value_t = 5.0)]
+    pub eta_c: f64,
+    /// Polynomial-mutation distribution index (nsga2).
+    #[arg(long, default_value_t = 10.0)]
+    pub eta_m: f64,
+    /// Crossover probability per pair (nsga2).
+    #[arg(long, default_value_t = 0.9)]
+    pub p_crossover: f64,
+    /// Mutation probability per variable (nsga2; default 1/number of variables).
+    #[arg(long)]
+    pub p_mutation: Option<f64>,
+}
+
+impl OperatorArgs {
+    pub fn to_operators(&self) -> Result<orca_optimiser::run::Operators> {
+        for (name, v) in [("--eta-c", self.eta_c), ("--eta-m", self.eta_m)] {
+            if !(v >= 0.0) || !v.is_finite() {
+                return Err(usage(format!(
+                    "{name} must be a finite number >= 0, got {v}"
+                )));
+            }
+        }
+        for (name, v) in [
+            ("--p-crossover", Some(self.p_crossover)),
+            ("--p-mutation", self.p_mutation),
+        ] {
+            if let Some(v) = v {
+                if !(0.0..=1.0).contains(&v) {
+                    return Err(usage(format!("{name} must lie in [0, 1], got {v}")));
+                }
+            }
+        }
+        Ok(orca_optimiser::run::Operators {
+            eta_crossover: self.eta_c,
+            eta_mutation: self.eta_m,
+            prob_crossover: self.p_crossover,
+            prob_mutation: self.p_mutation,
+        })
+    }
+}

@@ -25,6 +25,8 @@ pub struct OptimiseArgs {
     /// Worker threads (default: all cores).
     #[arg(long)]
     pub threads: Option<usize>,
+    #[command(flatten)]
+    pub operators: OperatorArgs,
     #[arg(long, default_value = "nsga2", value_parser = ["nsga2", "gamultiobj"])]
     pub algorithm: String,
     /// TOML problem file: design variables, scenarios, objectives, constraints.
@@ -199,6 +201,7 @@ fn drive<P: Problem + RawSource>(
         population: a.pop as usize,
         seed: a.seed,
         reference: [1.1, 1.1],
+        operators: a.operators.to_operators()?,
     };
     let checkpoint = a.out.join("checkpoint.bin");
     let mut state = if a.resume {

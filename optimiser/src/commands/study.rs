@@ -14,6 +14,8 @@ pub struct StudyArgs {
     seed: u64,
     #[arg(long)]
     threads: Option<usize>,
+    #[command(flatten)]
+    operators: OperatorArgs,
     #[arg(long, default_value = "nsga2", value_parser = ["nsga2", "gamultiobj"])]
     algorithm: String,
     /// Output folder.
@@ -51,6 +53,7 @@ mod paper {
         for (scenario, valves, paper) in PAPER {
             let out = a.out.join(format!("{scenario}-{valves}way"));
             let args = OptimiseArgs {
+                operators: a.operators.clone(),
                 fmu: None,
                 scenario: scenario.into(),
                 valves,
