@@ -206,6 +206,13 @@ fn reset_restores_a_fresh_instance() {
     assert_eq!(n, m, "solver memory is reset too");
 }
 
+/// Steps an instance standing at 0.3 s on to 1.6 s in 0.01 s steps.
+fn finish_run(i: &Inst) {
+    for k in 30..160 {
+        assert_eq!(i.step(k as f64 * 0.01, 0.01), OK);
+    }
+}
+
 #[test]
 fn snapshots_restore_exactly() {
     let fmu = Fmu::load();
@@ -213,24 +220,16 @@ fn snapshots_restore_exactly() {
     assert_eq!(i.set("damper.rear.d2", 1.2), OK);
     i.init(Some(1.6));
     i.run(0.01, 0.3);
-    let mut s: *mut c_void = ptr::null_mut();
-    assert_eq!(
-        unsafe { f!(fmu, "fmi2GetFMUstate", GetStateFn)(i.c, &mut s) },
-        OK
-    );
+    let s = i.get_state();
     let bytes = i.serialize(s);
-    for k in 30..160 {
-        assert_eq!(i.step(k as f64 * 0.01, 0.01), OK);
-    }
+    finish_run(&i);
     let first = i.objectives();
     assert_eq!(
         unsafe { f!(fmu, "fmi2SetFMUstate", SetStateFn)(i.c, s) },
         OK
     );
     assert_eq!(i.get("time"), 0.3);
-    for k in 30..160 {
-        assert_eq!(i.step(k as f64 * 0.01, 0.01), OK);
-    }
+    finish_run(&i);
     assert_eq!(
         first.map(f64::to_bits),
         i.objectives().map(f64::to_bits),
@@ -240,9 +239,7 @@ fn snapshots_restore_exactly() {
     let fresh = Inst::new(&fmu, None);
     fresh.restore(&bytes);
     assert_eq!(fresh.get("damper.rear.d2"), 1.2);
-    for k in 30..160 {
-        assert_eq!(fresh.step(k as f64 * 0.01, 0.01), OK);
-    }
+    finish_run(&fresh);
     assert_eq!(
         first.map(f64::to_bits),
         fresh.objectives().map(f64::to_bits)
@@ -318,9 +315,7 @@ fn child_restore_from_file() {
     let fmu = Fmu::load();
     let i = Inst::new(&fmu, None);
     i.restore(&bytes);
-    for k in 30..160 {
-        assert_eq!(i.step(k as f64 * 0.01, 0.01), OK);
-    }
+    finish_run(&i);
     println!("OBJECTIVES {:?}", i.objectives().map(f64::to_bits));
 }
 
@@ -330,15 +325,9 @@ fn snapshot_restores_in_another_process() {
     let i = Inst::new(&fmu, None);
     i.init(Some(1.6));
     i.run(0.01, 0.3);
-    let mut s: *mut c_void = ptr::null_mut();
-    assert_eq!(
-        unsafe { f!(fmu, "fmi2GetFMUstate", GetStateFn)(i.c, &mut s) },
-        OK
-    );
+    let s = i.get_state();
     let bytes = i.serialize(s);
-    for k in 30..160 {
-        assert_eq!(i.step(k as f64 * 0.01, 0.01), OK);
-    }
+    finish_run(&i);
     let expect = format!("OBJECTIVES {:?}", i.objectives().map(f64::to_bits));
     let file = std::env::temp_dir().join(format!("orca-xproc-{}.bin", std::process::id()));
     std::fs::write(&file, &bytes).unwrap();

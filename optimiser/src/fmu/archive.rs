@@ -76,6 +76,19 @@ fn safe_relative(name: &str) -> Option<PathBuf> {
     Some(out)
 }
 
+/// An entry's name, which must be valid UTF-8.
+fn entry_name<R: std::io::Read>(
+    e: &zip::read::ZipFile<'_, R>,
+    shown: &str,
+) -> Result<String, FmuError> {
+    e.name()
+        .map(|n| n.into_owned())
+        .map_err(|source| FmuError::NotZip {
+            path: shown.to_string(),
+            source,
+        })
+}
+
 /// Unpacks `path` into a fresh temporary folder.
 pub fn unpack(path: &Path) -> Result<UnpackedFmu, FmuError> {
     let shown = path.display().to_string();
@@ -93,13 +106,7 @@ pub fn unpack(path: &Path) -> Result<UnpackedFmu, FmuError> {
             path: shown.clone(),
             source,
         })?;
-        let name = e
-            .name()
-            .map_err(|source| FmuError::NotZip {
-                path: shown.clone(),
-                source,
-            })?
-            .into_owned();
+        let name = entry_name(&e, &shown)?;
         if safe_relative(&name).is_none() {
             return Err(FmuError::UnsafeEntry {
                 path: shown,
@@ -122,13 +129,7 @@ pub fn unpack(path: &Path) -> Result<UnpackedFmu, FmuError> {
             path: shown.clone(),
             source,
         })?;
-        let name = e
-            .name()
-            .map_err(|source| FmuError::NotZip {
-                path: shown.clone(),
-                source,
-            })?
-            .into_owned();
+        let name = entry_name(&e, &shown)?;
         let rel = safe_relative(&name).ok_or_else(|| FmuError::UnsafeEntry {
             path: shown.clone(),
             entry: name.clone(),
