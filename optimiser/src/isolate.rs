@@ -246,6 +246,9 @@ impl Problem for IsolatedProblem {
     fn raw_names(&self) -> Vec<String> {
         self.inner.raw_names()
     }
+    fn fingerprint_details(&self) -> Vec<(String, String)> {
+        self.inner.fingerprint_details()
+    }
     fn make_worker(&self) -> Result<ProcessWorker> {
         Ok(ProcessWorker::default())
     }

@@ -52,8 +52,8 @@ impl Default for Operators {
 pub struct RunState {
     pub format: u32,
     pub settings: RunSettings,
-    /// Fingerprint of the problem (variable names and bounds, objective names).
-    pub problem: String,
+    /// Fingerprint of the problem (variables and bounds, objectives, scenarios...).
+    pub problem: Fingerprint,
     pub algorithm: Algorithm,
     pub rng: ChaCha8Rng,
     pub archive: Archive,
@@ -66,15 +66,117 @@ pub struct RunState {
     pub elapsed_before: f64,
 }
 
-const FORMAT: u32 = 1;
+/// The checkpoint file's version. A checkpoint is `MAGIC`, this version (u32 LE), the CRC-32
+/// of the payload (u32 LE) and the postcard-encoded `RunState`. Version 1 had no header.
+pub const FORMAT: u32 = 2;
+const MAGIC: &[u8; 8] = b"ORCACKPT";
+const HEADER: usize = MAGIC.len() + 8;
 
-pub fn problem_fingerprint<P: Problem>(p: &P) -> String {
-    format!(
-        "{:?}|{:?}|{:?}",
-        p.variable_names(),
-        p.bounds(),
-        p.objective_names()
-    )
+/// What identifies a problem, so that a checkpoint is resumed only on the problem it was
+/// made for: its variables, bounds and objectives, and named sections of everything else
+/// that changes the results (scenarios, fixed values, outputs, constraints).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Fingerprint {
+    pub variables: Vec<String>,
+    pub bounds: Vec<(f64, f64)>,
+    pub objectives: Vec<String>,
+    pub details: Vec<(String, String)>,
+}
+
+impl Fingerprint {
+    pub fn of<P: Problem>(p: &P) -> Fingerprint {
+        Fingerprint {
+            variables: p.variable_names(),
+            bounds: p.bounds(),
+            objectives: p.objective_names(),
+            details: p.fingerprint_details(),
+        }
+    }
+
+    /// What differs between this (the checkpoint's) and `now`, in words; empty when equal.
+    pub fn differences(&self, now: &Fingerprint) -> Vec<String> {
+        let mut d = Vec::new();
+        if self.variables != now.variables {
+            d.push(format!(
+                "design variables: checkpoint [{}], now [{}]",
+                self.variables.join(", "),
+                now.variables.join(", ")
+            ));
+        } else if self.bounds != now.bounds {
+            for ((name, a), b) in self.variables.iter().zip(&self.bounds).zip(&now.bounds) {
+                if a != b {
+                    d.push(format!(
+                        "bounds of {name}: checkpoint [{}, {}], now [{}, {}]",
+                        a.0, a.1, b.0, b.1
+                    ));
+                }
+            }
+        }
+        if self.objectives != now.objectives {
+            d.push(format!(
+                "objectives: checkpoint [{}], now [{}]",
+                self.objectives.join(", "),
+                now.objectives.join(", ")
+            ));
+        }
+        for (name, value) in &self.details {
+            match now.details.iter().find(|(n, _)| n == name) {
+                Some((_, v)) if v == value => {}
+                Some((_, v)) => d.push(format!("{name}: checkpoint {value}, now {v}")),
+                None => d.push(format!("{name}: in the checkpoint only")),
+            }
+        }
+        for (name, _) in &now.details {
+            if !self.details.iter().any(|(n, _)| n == name) {
+                d.push(format!("{name}: not in the checkpoint"));
+            }
+        }
+        d
+    }
+}
+
+impl RunSettings {
+    /// The settings that differ between this (the checkpoint's) and `now`, named by their
+    /// command-line flags; empty when equal. The budget (`--evals`) may differ.
+    pub fn differences(&self, now: &RunSettings) -> Vec<String> {
+        let mut d = Vec::new();
+        let mut cmp = |flag: &str, a: String, b: String| {
+            if a != b {
+                d.push(format!("{flag} was {a}, now {b}"));
+            }
+        };
+        cmp("--algorithm", self.algorithm.clone(), now.algorithm.clone());
+        cmp(
+            "--pop",
+            self.population.to_string(),
+            now.population.to_string(),
+        );
+        cmp("--seed", self.seed.to_string(), now.seed.to_string());
+        cmp(
+            "the hypervolume reference point",
+            format!("{:?}", self.reference),
+            format!("{:?}", now.reference),
+        );
+        let (a, b) = (self.operators, now.operators);
+        cmp(
+            "--eta-c",
+            a.eta_crossover.to_string(),
+            b.eta_crossover.to_string(),
+        );
+        cmp(
+            "--eta-m",
+            a.eta_mutation.to_string(),
+            b.eta_mutation.to_string(),
+        );
+        cmp(
+            "--p-crossover",
+            a.prob_crossover.to_string(),
+            b.prob_crossover.to_string(),
+        );
+        let pm = |p: Option<f64>| p.map_or("1/n".to_string(), |p| p.to_string());
+        cmp("--p-mutation", pm(a.prob_mutation), pm(b.prob_mutation));
+        d
+    }
 }
 
 impl RunState {
@@ -108,7 +210,7 @@ impl RunState {
             format: FORMAT,
             rng: ChaCha8Rng::seed_from_u64(settings.seed),
             settings,
-            problem: problem_fingerprint(problem),
+            problem: Fingerprint::of(problem),
             algorithm,
             archive: Archive::default(),
             history: Vec::new(),
@@ -160,35 +262,92 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
     Ok(())
 }
 
-/// Checkpoints are postcard-encoded: binary, exact for every f64 (infinite crowding
-/// distances and failed designs' objectives included), compact.
-pub fn save_checkpoint(path: &Path, state: &RunState) -> Result<()> {
-    let bytes = postcard::to_stdvec(state).context("encoding the checkpoint")?;
-    write_atomic(path, &bytes)
+/// Checkpoints are postcard-encoded (binary, exact for every f64: infinite crowding
+/// distances and failed designs' objectives included, compact) behind a header with the
+/// format version and a CRC-32, so that a corrupt file is refused, never half-read.
+pub fn encode_checkpoint(state: &RunState) -> Result<Vec<u8>> {
+    let payload = postcard::to_stdvec(state).context("encoding the checkpoint")?;
+    let mut bytes = Vec::with_capacity(HEADER + payload.len());
+    bytes.extend_from_slice(MAGIC);
+    bytes.extend_from_slice(&FORMAT.to_le_bytes());
+    bytes.extend_from_slice(&crc32fast::hash(&payload).to_le_bytes());
+    bytes.extend_from_slice(&payload);
+    Ok(bytes)
 }
 
+pub fn save_checkpoint(path: &Path, state: &RunState) -> Result<()> {
+    write_atomic(path, &encode_checkpoint(state)?)
+}
+
+/// Decodes a checkpoint file's bytes, checking the header, version and checksum.
+pub fn decode_checkpoint(bytes: &[u8]) -> Result<RunState> {
+    if !bytes.starts_with(MAGIC) {
+        if bytes.first() == Some(&1) {
+            bail!("it has format version 1 (an older orca-opt); this orca-opt reads version {FORMAT}: start the run again without --resume");
+        }
+        bail!("it is not an orca-opt checkpoint (no ORCACKPT header)");
+    }
+    if bytes.len() < HEADER {
+        bail!("it is corrupt: truncated to {} bytes", bytes.len());
+    }
+    let word = |k: usize| u32::from_le_bytes(bytes[k..k + 4].try_into().expect("4 bytes"));
+    let version = word(MAGIC.len());
+    if version != FORMAT {
+        bail!("it has format version {version}; this orca-opt reads version {FORMAT}: start the run again without --resume");
+    }
+    let payload = &bytes[HEADER..];
+    let (stored, actual) = (word(MAGIC.len() + 4), crc32fast::hash(payload));
+    if stored != actual {
+        bail!("it is corrupt: checksum {actual:08x} does not match the stored {stored:08x}");
+    }
+    let state: RunState =
+        postcard::from_bytes(payload).map_err(|e| anyhow::anyhow!("it is corrupt: {e}"))?;
+    if state.format != FORMAT {
+        bail!("it is corrupt: the payload says format {}", state.format);
+    }
+    Ok(state)
+}
+
+/// Reads a checkpoint without checking what it belongs to (to inspect a run's progress).
+pub fn read_checkpoint(path: &Path) -> Result<RunState> {
+    let bytes = std::fs::read(path)
+        .with_context(|| format!("cannot read checkpoint {}", path.display()))?;
+    decode_checkpoint(&bytes).with_context(|| format!("checkpoint {} refused", path.display()))
+}
+
+/// Reads the checkpoint of a run and checks that it belongs to `problem` and `settings`;
+/// the budget may be changed (raised, or lowered to no less than what was spent).
 pub fn load_checkpoint<P: Problem>(
     path: &Path,
     problem: &P,
     settings: &RunSettings,
 ) -> Result<RunState> {
-    let bytes = std::fs::read(path)
-        .with_context(|| format!("cannot read checkpoint {}", path.display()))?;
-    let state: RunState = postcard::from_bytes(&bytes)
-        .with_context(|| format!("checkpoint {} is corrupt", path.display()))?;
-    if state.format != FORMAT {
+    let mut state = read_checkpoint(path)?;
+    let problem_diff = state.problem.differences(&Fingerprint::of(problem));
+    if !problem_diff.is_empty() {
         bail!(
-            "checkpoint {} has format {}, expected {FORMAT}",
+            "checkpoint {} belongs to a different problem: {}",
             path.display(),
-            state.format
+            problem_diff.join("; ")
         );
     }
-    if state.problem != problem_fingerprint(problem) {
-        bail!("checkpoint {} belongs to a different problem (design variables, bounds or objectives differ)", path.display());
+    let diff = state.settings.differences(settings);
+    if !diff.is_empty() {
+        bail!(
+            "checkpoint {} was made with other settings: {}; resume with the checkpoint's settings",
+            path.display(),
+            diff.join("; ")
+        );
     }
-    if state.settings != *settings {
-        bail!("checkpoint {} was made with other settings ({:?}); resume with the same --algorithm, --evals, --pop and --seed", path.display(), state.settings);
+    if settings.evaluations < state.evaluations {
+        bail!(
+            "checkpoint {} has already spent {} evaluations, more than --evals {}",
+            path.display(),
+            state.evaluations,
+            settings.evaluations
+        );
     }
+    state.settings.evaluations = settings.evaluations;
     Ok(state)
 }
 

@@ -28,8 +28,6 @@ fn optimise(fmu: &Path, d: &Path, extra: &[&str]) -> (std::process::Output, serd
             "8",
             "--threads",
             "2",
-            "--timeout",
-            "0.5",
             "--out",
             out.to_str().unwrap(),
         ])
@@ -55,11 +53,29 @@ fn check_survived(mode: u32, extra: &[&str], needle: &str) {
         "mode {mode}: {failures} failures"
     );
     assert_eq!(summary["evaluations"], 40);
+    // Exactly the designs with x > 0.7 fail, each for the expected reason: a good design
+    // never fails (no timeout trips on a slow machine), a bad one never passes.
     let archive = std::fs::read_to_string(d.join("out/archive.csv")).unwrap();
-    assert!(
-        archive.contains(needle),
-        "mode {mode}: failure reason {needle:?} not in archive.csv"
-    );
+    let mut failed = 0;
+    for line in archive.lines().skip(1) {
+        // id,feasible,x,w1,w2,f1,f2,violation,failure
+        let cells: Vec<&str> = line.splitn(9, ',').collect();
+        let x: f64 = cells[2].parse().unwrap();
+        let failure = cells[8];
+        if x > 0.7 {
+            failed += 1;
+            assert!(
+                failure.contains(needle),
+                "mode {mode}: design {x} failed with {failure:?}, expected {needle:?}"
+            );
+        } else {
+            assert!(
+                failure.is_empty(),
+                "mode {mode}: good design {x} failed: {failure}"
+            );
+        }
+    }
+    assert_eq!(failed, failures, "mode {mode}: failures in archive.csv");
     // The front only holds designs that ran: x <= 0.7.
     let pareto = std::fs::read_to_string(d.join("out/pareto.csv")).unwrap();
     for line in pareto.lines().skip(1) {
@@ -87,7 +103,9 @@ fn an_aborting_fmu_costs_one_evaluation() {
 
 #[test]
 fn a_hanging_fmu_costs_one_evaluation() {
-    check_survived(4, &[], "did not finish within 0.5 s");
+    // The only test whose timeout must trip: 2 s, which a good design (microseconds) and a
+    // worker's start (milliseconds) stay far below even on a loaded machine.
+    check_survived(4, &["--timeout", "2"], "did not finish within 2.0 s");
 }
 
 #[test]
@@ -186,8 +204,21 @@ fn a_full_disk_is_a_clear_error_and_the_last_checkpoint_survives() {
         size > 10_000 && size <= 60_000,
         "checkpoint of {size} bytes"
     );
+    let saved = orca_optimiser::run::read_checkpoint(&checkpoint).unwrap();
+    assert!(saved.evaluations > 0 && saved.evaluations < 3000);
     let o = run(&["--resume", "--out", out.to_str().unwrap()]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let said = format!(
+        "resuming after {} evaluations (generation {}); {} remaining",
+        saved.evaluations,
+        saved.generation,
+        3000 - saved.evaluations
+    );
+    assert!(
+        String::from_utf8_lossy(&o.stderr).contains(&said),
+        "expected {said:?}: {}",
+        String::from_utf8_lossy(&o.stderr)
+    );
     assert_eq!(
         std::fs::read(out.join("pareto.csv")).unwrap(),
         std::fs::read(reference.join("pareto.csv")).unwrap()

@@ -174,40 +174,72 @@ fn resume_after_sigkill_gives_the_same_front() {
     .concat());
     assert!(o.status.success(), "{}", stderr(&o));
     let expected = std::fs::read(reference.join("pareto.csv")).unwrap();
-    let mut survived = 0;
-    for (k, delay_ms) in [150u64, 400, 700, 1000, 1300, 1700].iter().enumerate() {
-        let out = d.join(format!("run{k}"));
+    // 1200 evaluations of 40 are 30 generations: kill as soon as the checkpoint reports
+    // generation k (polled, so the moment does not depend on the machine's speed), anywhere
+    // in the generation that follows, then resume.
+    for k in [1u64, 3, 6, 10, 15, 21] {
+        let out = d.join(format!("gen{k}"));
         std::fs::create_dir_all(&out).unwrap();
         let mut child = bin()
             .args([&["optimise", "--out", out.to_str().unwrap()][..], &args[..]].concat())
             .stderr(std::process::Stdio::null())
             .spawn()
             .unwrap();
-        std::thread::sleep(std::time::Duration::from_millis(*delay_ms));
-        let finished = child.try_wait().unwrap().is_some();
+        let checkpoint = out.join("checkpoint.bin");
+        let t0 = std::time::Instant::now();
+        loop {
+            let generation = orca_optimiser::run::read_checkpoint(&checkpoint)
+                .map(|s| s.generation)
+                .unwrap_or(0);
+            if generation >= k {
+                break;
+            }
+            assert!(
+                child.try_wait().unwrap().is_none(),
+                "the run ended before its checkpoint reported generation {k}"
+            );
+            assert!(
+                t0.elapsed().as_secs() < 120,
+                "no checkpoint of generation {k}"
+            );
+            std::thread::sleep(std::time::Duration::from_millis(1));
+        }
         unsafe { libc_kill(child.id() as i32, 9) };
-        let _ = child.wait();
-        let resumed = if out.join("checkpoint.bin").exists() && !finished {
-            survived += 1;
-            run(&[
-                &["optimise", "--resume", "--out", out.to_str().unwrap()][..],
-                &args[..],
-            ]
-            .concat())
-        } else {
-            run(&[&["optimise", "--out", out.to_str().unwrap()][..], &args[..]].concat())
-        };
+        let status = child.wait().unwrap();
+        assert_eq!(
+            std::os::unix::process::ExitStatusExt::signal(&status),
+            Some(9),
+            "generation {k}: the run must have been killed, not have finished"
+        );
+        let saved = orca_optimiser::run::read_checkpoint(&checkpoint).unwrap();
+        assert!(saved.generation >= k && saved.evaluations >= 40 * k);
+        assert!(saved.evaluations < 1200, "killed after the last generation");
+        let resumed = run(&[
+            &["optimise", "--resume", "--out", out.to_str().unwrap()][..],
+            &args[..],
+        ]
+        .concat());
         assert!(resumed.status.success(), "{}", stderr(&resumed));
+        let said = format!(
+            "resuming after {} evaluations (generation {}); {} remaining",
+            saved.evaluations,
+            saved.generation,
+            1200 - saved.evaluations
+        );
+        assert!(
+            stderr(&resumed).contains(&said),
+            "generation {k}: expected {said:?} in {}",
+            stderr(&resumed)
+        );
+        let summary: serde_json::Value =
+            serde_json::from_slice(&std::fs::read(out.join("summary.json")).unwrap()).unwrap();
+        assert_eq!(summary["evaluations"], 1200);
         assert_eq!(
             std::fs::read(out.join("pareto.csv")).unwrap(),
             expected,
-            "kill after {delay_ms} ms"
+            "killed after generation {k}"
         );
     }
-    assert!(
-        survived >= 5,
-        "only {survived} kills hit a running optimisation with a checkpoint"
-    );
 }
 
 extern "C" {
@@ -487,5 +519,111 @@ fn broken_fmus_exit_3_with_the_reason() {
     assert!(
         !std::env::temp_dir().join("evil.txt").exists()
             || std::fs::read(std::env::temp_dir().join("evil.txt")).unwrap() != b"x"
+    );
+}
+
+#[test]
+fn resume_refuses_checkpoints_that_do_not_belong_and_says_why() {
+    let d = tmp("refuse");
+    let base = d.join("base");
+    let args = [
+        "--evals",
+        "80",
+        "--pop",
+        "20",
+        "--seed",
+        "3",
+        "--threads",
+        "1",
+    ];
+    let o = run(&[
+        &["optimise", "--out", base.to_str().unwrap()][..],
+        &args[..],
+    ]
+    .concat());
+    assert!(o.status.success(), "{}", stderr(&o));
+    let good = std::fs::read(base.join("checkpoint.bin")).unwrap();
+    let state = orca_optimiser::run::decode_checkpoint(&good).unwrap();
+    assert_eq!(state.evaluations, 80);
+    // The header: magic, format version (u32 LE), CRC-32 of the payload.
+    assert_eq!(&good[..8], b"ORCACKPT");
+    assert_eq!(
+        u32::from_le_bytes(good[8..12].try_into().unwrap()),
+        orca_optimiser::run::FORMAT
+    );
+    let resume_with = |name: &str, bytes: &[u8], extra: &[&str]| {
+        let out = d.join(name);
+        std::fs::create_dir_all(&out).unwrap();
+        std::fs::write(out.join("checkpoint.bin"), bytes).unwrap();
+        let mut a = vec!["optimise", "--resume", "--out", out.to_str().unwrap()];
+        // The run's own arguments, less those that `extra` gives anew.
+        for pair in args.chunks(2) {
+            if !extra.contains(&pair[0]) {
+                a.extend_from_slice(pair);
+            }
+        }
+        a.extend_from_slice(extra);
+        let o = run(&a);
+        // Nothing is lost: a refused checkpoint stays as it was.
+        assert!(
+            o.status.success() || std::fs::read(out.join("checkpoint.bin")).unwrap() == bytes,
+            "{name}: a refused checkpoint was changed"
+        );
+        o
+    };
+    // The same checkpoint resumes (and has nothing left to do).
+    let o = resume_with("same", &good, &[]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stderr(&o).contains("resuming after 80 evaluations"));
+
+    let mut version = good.clone();
+    version[8..12].copy_from_slice(&7u32.to_le_bytes());
+    assert_exit(
+        &resume_with("version", &version, &[]),
+        2,
+        "format version 7; this orca-opt reads version 2",
+    );
+    let mut old = good[16..].to_vec();
+    old[0] = 1; // a headerless version-1 checkpoint starts with its format, 1
+    assert_exit(&resume_with("v1", &old, &[]), 2, "format version 1");
+    let mut flipped = good.clone();
+    let mid = 16 + (good.len() - 16) / 2;
+    flipped[mid] ^= 0x10;
+    assert_exit(
+        &resume_with("flipped", &flipped, &[]),
+        2,
+        "is corrupt: checksum",
+    );
+    assert_exit(
+        &resume_with("truncated", &good[..12], &[]),
+        2,
+        "is corrupt: truncated",
+    );
+    assert_exit(
+        &resume_with("junk", b"not a checkpoint at all", &[]),
+        2,
+        "not an orca-opt checkpoint",
+    );
+    assert_exit(
+        &resume_with("scenario", &good, &["--scenario", "wavy"]),
+        2,
+        "belongs to a different problem: scenarios: checkpoint",
+    );
+    assert_exit(
+        &resume_with("valves", &good, &["--valves", "2"]),
+        2,
+        "belongs to a different problem: design variables: checkpoint [damper.front.d1",
+    );
+    assert_exit(
+        &resume_with("seed", &good, &["--seed", "4"]),
+        2,
+        "other settings: --seed was 3, now 4",
+    );
+    let o = resume_with("eta", &good, &["--eta-c", "7", "--eta-m", "12"]);
+    assert_exit(&o, 2, "--eta-c was 5, now 7; --eta-m was 10, now 12");
+    assert_exit(
+        &resume_with("lower", &good, &["--evals", "40"]),
+        2,
+        "already spent 80 evaluations, more than --evals 40",
     );
 }

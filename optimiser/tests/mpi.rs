@@ -162,11 +162,15 @@ fn a_lost_rank_aborts_the_job_and_resume_finishes_it() {
         .spawn()
         .unwrap();
     let t0 = std::time::Instant::now();
-    while !out.join("checkpoint.bin").exists() {
-        assert!(t0.elapsed().as_secs() < 60, "no checkpoint appeared");
-        std::thread::sleep(std::time::Duration::from_millis(20));
+    // Kill when the checkpoint reports generation 3 of 75 (polled: no fixed delay).
+    let checkpoint = out.join("checkpoint.bin");
+    while orca_optimiser::run::read_checkpoint(&checkpoint).map_or(0, |s| s.generation) < 3 {
+        assert!(
+            t0.elapsed().as_secs() < 120,
+            "no checkpoint of generation 3"
+        );
+        std::thread::sleep(std::time::Duration::from_millis(2));
     }
-    std::thread::sleep(std::time::Duration::from_millis(300));
     let victims = rank_pids(1, &out);
     assert!(!victims.is_empty(), "rank 1 not found");
     for p in victims {
@@ -180,8 +184,21 @@ fn a_lost_rank_aborts_the_job_and_resume_finishes_it() {
     let text =
         String::from_utf8_lossy(&o.stdout).into_owned() + &String::from_utf8_lossy(&o.stderr);
     assert!(text.contains("BAD TERMINATION"), "{text}");
+    let saved = orca_optimiser::run::read_checkpoint(&checkpoint).unwrap();
+    assert!(saved.evaluations >= 120 && saved.evaluations < 3000);
     let r = single(&[&args[..], &["--resume", "--out", out.to_str().unwrap()]].concat());
     assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    let said = format!(
+        "resuming after {} evaluations (generation {}); {} remaining",
+        saved.evaluations,
+        saved.generation,
+        3000 - saved.evaluations
+    );
+    assert!(
+        String::from_utf8_lossy(&r.stderr).contains(&said),
+        "expected {said:?}: {}",
+        String::from_utf8_lossy(&r.stderr)
+    );
     assert_eq!(
         read(&out.join("pareto.csv")),
         read(&reference.join("pareto.csv"))

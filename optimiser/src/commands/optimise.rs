@@ -211,8 +211,17 @@ fn drive<P: Problem + RawSource>(
                 checkpoint.display()
             )));
         }
-        run::load_checkpoint(&checkpoint, problem, &settings)
-            .map_err(|e| usage(format!("{e:#}")))?
+        let state = run::load_checkpoint(&checkpoint, problem, &settings)
+            .map_err(|e| usage(format!("{e:#}")))?;
+        if !quiet {
+            eprintln!(
+                "{title}: resuming after {} evaluations (generation {}); {} remaining",
+                state.evaluations,
+                state.generation,
+                state.settings.evaluations - state.evaluations
+            );
+        }
+        state
     } else {
         RunState::new(problem, settings).map_err(|e| usage(format!("{e:#}")))?
     };

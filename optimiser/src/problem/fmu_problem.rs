@@ -436,6 +436,32 @@ impl Problem for FmuProblem {
             .map(|o| o.output.clone())
             .collect()
     }
+    fn fingerprint_details(&self) -> Vec<(String, String)> {
+        let json = |v: serde_json::Result<String>| v.unwrap_or_default();
+        let baselines: Vec<Option<f64>> = self.spec.design.iter().map(|d| d.baseline).collect();
+        vec![
+            (
+                "scenarios".into(),
+                json(serde_json::to_string(&self.spec.scenario)),
+            ),
+            (
+                "fixed values".into(),
+                json(serde_json::to_string(&self.spec.fixed)),
+            ),
+            (
+                "objective outputs".into(),
+                json(serde_json::to_string(&self.spec.objective)),
+            ),
+            (
+                "constraints".into(),
+                json(serde_json::to_string(&self.spec.constraint)),
+            ),
+            (
+                "baseline design".into(),
+                json(serde_json::to_string(&baselines)),
+            ),
+        ]
+    }
     fn make_worker(&self) -> Result<FmuWorker> {
         Ok(FmuWorker {
             instance: Some(self.fmu.instantiate("orca-opt", false)?),

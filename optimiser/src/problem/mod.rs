@@ -45,6 +45,11 @@ pub trait Problem: Sync {
     }
     fn make_worker(&self) -> anyhow::Result<Self::Worker>;
     fn evaluate(&self, worker: &mut Self::Worker, x: &[f64]) -> Evaluation;
+    /// Named descriptions of whatever else decides the results (scenarios, fixed values,
+    /// outputs, constraints), compared when a checkpoint is resumed.
+    fn fingerprint_details(&self) -> Vec<(String, String)> {
+        Vec::new()
+    }
     /// Designs to put into the initial population (e.g. the baseline setup).
     fn seed_designs(&self) -> Vec<Vec<f64>> {
         Vec::new()
