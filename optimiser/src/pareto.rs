@@ -258,6 +258,18 @@ mod tests {
     }
 
     #[test]
+    fn igd_of_a_known_pair() {
+        // The mean, over the true front's points, of the distance to the nearest point found:
+        // (3, 4) is 5 from (0, 0); (0, 1) is 1 from (0, 0) and sqrt(2) from (1, 2).
+        assert_eq!(igd(&[[0.0, 0.0]], &[[3.0, 4.0], [0.0, 1.0]]), 3.0);
+        let two = igd(&[[0.0, 0.0], [3.0, 3.0]], &[[3.0, 4.0], [0.0, 1.0]]);
+        assert!((two - 1.0).abs() < 1e-15, "{two}");
+        // Not symmetric: IGD measures from the true front.
+        assert_eq!(igd(&[[3.0, 4.0], [0.0, 1.0]], &[[0.0, 0.0]]), 1.0);
+        assert!(igd(&[], &[[0.0, 0.0]]).is_infinite());
+    }
+
+    #[test]
     fn archive_keeps_only_non_dominated() {
         let mut a = Archive::default();
         a.insert(&ind([2.0, 2.0], 0.0));

@@ -230,3 +230,193 @@ impl GaMultiObj {
         }
     }
 }
+
+/// gamultiobj's documented behaviour (MATLAB's "gamultiobj Algorithm" and option pages),
+/// checked on hand-built populations.
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::algorithm::operators::intermediate;
+    use rand::SeedableRng;
+
+    fn ind(id: u64, x: Vec<f64>, f: [f64; 2]) -> Individual {
+        Individual {
+            x,
+            f: f.to_vec(),
+            raw: vec![],
+            violation: 0.0,
+            failure: None,
+            id,
+        }
+    }
+
+    fn first_front_count(pop: &[Individual]) -> usize {
+        let (rank, _) = rank_and_crowd(pop);
+        rank.iter().filter(|&&r| r == 0).count()
+    }
+
+    #[test]
+    fn the_pareto_fraction_caps_the_first_front() {
+        // sub_size 10: at most ceil(0.35 * 10) = 4 places for the first front while the
+        // higher fronts can fill the rest.
+        let g = GaMultiObj::new(10, vec![(0.0, 1.0)]);
+        assert_eq!(g.subpopulations.len(), 1);
+        let mut combined: Vec<Individual> = (0..10)
+            .map(|i| ind(i, vec![0.5], [i as f64, 9.0 - i as f64]))
+            .collect();
+        combined.extend((10..20).map(|i| ind(i, vec![0.5], [20.0 + i as f64, 20.0 + i as f64])));
+        let chosen = g.select(combined.clone());
+        assert_eq!(chosen.len(), 10);
+        let first = chosen.iter().filter(|i| i.id < 10).count();
+        assert_eq!(first, 4, "first-front members kept");
+        // The front's extremes (infinite crowding distance) are among the kept four.
+        assert!(chosen.iter().any(|i| i.id == 0) && chosen.iter().any(|i| i.id == 9));
+        // With too few dominated designs the first front tops the population up.
+        let few: Vec<Individual> = combined[..13].to_vec();
+        let chosen = g.select(few);
+        assert_eq!(chosen.len(), 10);
+        assert_eq!(chosen.iter().filter(|i| i.id < 10).count(), 7);
+        // A fraction of 1 is plain NSGA-II elitism: the first front alone.
+        let mut all = g.clone();
+        all.pareto_fraction = 1.0;
+        assert_eq!(first_front_count(&all.select(combined)), 10);
+    }
+
+    #[test]
+    fn the_crossover_fraction_makes_eight_of_ten_children_by_crossover() {
+        // Identical parents: intermediate crossover reproduces them exactly, mutation
+        // moves away; so the children equal to the parent are the crossover children.
+        let mut g = GaMultiObj::new(10, vec![(0.0, 1.0), (0.0, 1.0)]);
+        g.subpopulations[0] = (0..10)
+            .map(|i| ind(i, vec![0.5, 0.5], [i as f64, 9.0 - i as f64]))
+            .collect();
+        let mut rng = ChaCha8Rng::seed_from_u64(1);
+        for n in [10usize, 5, 20] {
+            let kids = g.children(&mut rng, 0, n);
+            let same: Vec<bool> = kids.iter().map(|k| k == &vec![0.5, 0.5]).collect();
+            let expect = (0.8 * n as f64).round() as usize;
+            assert_eq!(same.iter().filter(|&&s| s).count(), expect, "n = {n}");
+            assert!(
+                same[..expect].iter().all(|&s| s),
+                "crossover children come first"
+            );
+        }
+    }
+
+    #[test]
+    fn intermediate_crossover_follows_matlabs_formula() {
+        // child = parent1 + rand * Ratio * (parent2 - parent1), a random number per variable.
+        let (p1, p2) = ([0.2, 0.9, 0.5], [0.6, 0.1, 0.5]);
+        let mut rng = ChaCha8Rng::seed_from_u64(9);
+        for ratio in [1.0, 0.5] {
+            let n = 20_000;
+            let mut mean = [0.0; 3];
+            let mut lo = [f64::INFINITY; 3];
+            let mut hi = [f64::NEG_INFINITY; 3];
+            let mut independent = 0;
+            for _ in 0..n {
+                let c = intermediate(&mut rng, &p1, &p2, ratio);
+                let r: Vec<f64> = (0..2)
+                    .map(|k| (c[k] - p1[k]) / (ratio * (p2[k] - p1[k])))
+                    .collect();
+                if (r[0] - r[1]).abs() > 1e-9 {
+                    independent += 1;
+                }
+                for k in 0..3 {
+                    mean[k] += c[k] / n as f64;
+                    lo[k] = lo[k].min(c[k]);
+                    hi[k] = hi[k].max(c[k]);
+                }
+                assert_eq!(c[2], 0.5, "equal parents give the parent");
+            }
+            for k in 0..2 {
+                let end = p1[k] + ratio * (p2[k] - p1[k]);
+                let (a, b) = (p1[k].min(end), p1[k].max(end));
+                assert!(
+                    lo[k] >= a - 1e-12 && hi[k] <= b + 1e-12,
+                    "inside the segment"
+                );
+                assert!(
+                    (lo[k] - a).abs() < 1e-3 && (hi[k] - b).abs() < 1e-3,
+                    "fills it"
+                );
+                let m = p1[k] + 0.5 * ratio * (p2[k] - p1[k]);
+                assert!(
+                    (mean[k] - m).abs() < 0.01,
+                    "uniform rand: mean {} vs {m}",
+                    mean[k]
+                );
+            }
+            assert!(independent > n * 9 / 10, "one random number per variable");
+        }
+    }
+
+    /// Two subpopulations of 10 with ids 0..10 and 100..110, each a front (i, 9 - i) in
+    /// its own objective range plus dominated members.
+    fn two_islands() -> GaMultiObj {
+        let mut g = GaMultiObj::new(20, vec![(0.0, 1.0)]);
+        assert_eq!(g.subpopulations.len(), 2);
+        assert_eq!(g.sub_size, 10);
+        for (s, base) in [(0usize, 0u64), (1, 100)] {
+            g.subpopulations[s] = (0..10)
+                .map(|i| {
+                    let f = if i < 5 {
+                        [i as f64, 4.0 - i as f64]
+                    } else {
+                        [10.0 + i as f64, 10.0 + i as f64]
+                    };
+                    ind(base + i, vec![(base + i) as f64 / 1000.0], f)
+                })
+                .collect();
+        }
+        g
+    }
+
+    fn ids(pop: &[Individual]) -> Vec<u64> {
+        let mut v: Vec<u64> = pop.iter().map(|i| i.id).collect();
+        v.sort();
+        v
+    }
+
+    #[test]
+    fn migration_moves_the_best_fifth_forward_and_replaces_the_worst() {
+        let mut g = two_islands();
+        g.migrate();
+        // round(0.2 * 10) = 2 migrants: the front's two extremes (infinite crowding) of
+        // each island replace the two worst (highest rank, then least crowded) of the next;
+        // with two islands "forward" wraps, so island 1 also sends to island 0.
+        assert_eq!(
+            ids(&g.subpopulations[1]),
+            vec![0, 4, 100, 101, 102, 103, 104, 105, 106, 107]
+        );
+        assert_eq!(
+            ids(&g.subpopulations[0]),
+            vec![0, 1, 2, 3, 4, 5, 6, 7, 100, 104]
+        );
+    }
+
+    #[test]
+    fn migration_happens_every_twentieth_generation_only() {
+        let mut g = two_islands();
+        let mut rng = ChaCha8Rng::seed_from_u64(4);
+        let dominated = |asked: &[Vec<f64>], first: u64| -> Vec<Individual> {
+            asked
+                .iter()
+                .enumerate()
+                .map(|(k, x)| ind(first + k as u64, x.clone(), [1e3, 1e3]))
+                .collect()
+        };
+        for generation in 1..=25u64 {
+            let asked = g.ask(&mut rng, 20, &[]);
+            assert_eq!(asked.len(), 20);
+            g.tell(dominated(&asked, 1000 + 20 * generation));
+            // Island 0's members (ids < 100) reach island 1 at generation 20, not before.
+            let crossed = g.subpopulations[1].iter().any(|i| i.id < 100);
+            assert_eq!(crossed, generation >= 20, "generation {generation}");
+            let back = g.subpopulations[0]
+                .iter()
+                .any(|i| (100..1000).contains(&i.id));
+            assert_eq!(back, generation >= 20, "generation {generation}");
+        }
+    }
+}

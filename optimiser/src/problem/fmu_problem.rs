@@ -287,11 +287,18 @@ impl FmuProblem {
     /// Simulates one design in every scenario: the aggregated raw objective values, then the
     /// constraint quantities (what an isolated worker process sends back).
     pub fn raw_all(&self, w: &mut FmuWorker, x: &[f64]) -> Result<Vec<f64>, String> {
-        let quantities: Vec<Aggregate> = self
+        // "worst" is the largest value of an objective (minimised), and the value of a
+        // constraint quantity that violates (or comes closest to violating) its bounds most.
+        type Worst = Option<(Option<f64>, Option<f64>)>;
+        let quantities: Vec<(Aggregate, Worst)> = self
             .objectives
             .iter()
-            .map(|q| q.aggregate)
-            .chain(self.constraints.iter().map(|c| c.0.aggregate))
+            .map(|q| (q.aggregate, None))
+            .chain(
+                self.constraints
+                    .iter()
+                    .map(|(q, lo, hi)| (q.aggregate, Some((*lo, *hi)))),
+            )
             .collect();
         let mut acc: Vec<Vec<f64>> = vec![Vec::new(); quantities.len()];
         for sc in &self.scenarios {
@@ -321,8 +328,18 @@ impl FmuProblem {
             .iter()
             .zip(&quantities)
             .map(|(v, a)| match a {
-                Aggregate::Worst => v.iter().copied().fold(f64::NEG_INFINITY, f64::max),
-                Aggregate::Mean => v.iter().sum::<f64>() / v.len() as f64,
+                (Aggregate::Worst, None) => v.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+                (Aggregate::Worst, Some((lo, hi))) => {
+                    let g = |x: f64| constraint_value(x, *lo, *hi);
+                    v.iter()
+                        .copied()
+                        .fold(None, |w: Option<f64>, x| match w {
+                            Some(w) if g(w) >= g(x) => Some(w),
+                            _ => Some(x),
+                        })
+                        .unwrap_or(f64::NAN)
+                }
+                (Aggregate::Mean, _) => v.iter().sum::<f64>() / v.len() as f64,
             })
             .collect())
     }
@@ -356,16 +373,7 @@ impl FmuProblem {
             .constraints
             .iter()
             .zip(&vals[n_obj..])
-            .map(|((_, lo, hi), v)| {
-                let mut g = f64::NEG_INFINITY;
-                if let Some(lo) = lo {
-                    g = g.max(lo - v);
-                }
-                if let Some(hi) = hi {
-                    g = g.max(v - hi);
-                }
-                g
-            })
+            .map(|((_, lo, hi), v)| constraint_value(*v, *lo, *hi))
             .collect();
         Evaluation {
             objectives,
@@ -396,6 +404,19 @@ impl FmuProblem {
         self.raw_all(w, x)
             .map(|v| v[..self.objectives.len()].to_vec())
     }
+}
+
+/// g(v) of a bounded quantity: positive by how much `v` violates its bounds, negative by how
+/// far it stays inside them.
+fn constraint_value(v: f64, lo: Option<f64>, hi: Option<f64>) -> f64 {
+    let mut g = f64::NEG_INFINITY;
+    if let Some(lo) = lo {
+        g = g.max(lo - v);
+    }
+    if let Some(hi) = hi {
+        g = g.max(v - hi);
+    }
+    g
 }
 
 fn reduce(v: &[f64], r: Reduction) -> f64 {
@@ -503,5 +524,20 @@ mod tests {
         assert_eq!(reduce(&v, Reduction::Min), -3.0);
         assert_eq!(reduce(&v, Reduction::Final), 2.0);
         assert!((reduce(&v, Reduction::Std) - (14.0f64 / 3.0 - 0.0).sqrt()).abs() < 1e-12);
+        assert_eq!(reduce(&v, Reduction::Max), 2.0);
+        assert_eq!(reduce(&v, Reduction::Mean), 0.0);
+        let w = [0.5, 4.0, -1.5, 3.0];
+        assert_eq!(reduce(&w, Reduction::Mean), 1.5);
+        assert_eq!(reduce(&w, Reduction::Max), 4.0);
+        assert_eq!(reduce(&[-2.0, -0.5], Reduction::Max), -0.5);
+    }
+
+    #[test]
+    fn constraint_values_measure_the_violation() {
+        assert_eq!(constraint_value(-0.2, Some(-0.16), None), -0.16 + 0.2);
+        assert_eq!(constraint_value(-0.1, Some(-0.16), None), -0.16 + 0.1);
+        assert_eq!(constraint_value(3.0, None, Some(2.0)), 1.0);
+        assert_eq!(constraint_value(1.5, Some(1.0), Some(2.0)), -0.5);
+        assert_eq!(constraint_value(0.0, Some(1.0), Some(2.0)), 1.0);
     }
 }
