@@ -61,8 +61,15 @@ fn worst_and_mean_aggregate_the_scenarios_simulated_alone() {
         for k in 0..2 {
             assert_eq!(worst[k], alone[0][k].max(alone[1][k]), "x {x}, value {k}");
         }
-        assert_eq!(worst[2], alone[0][2].min(alone[1][2]), "x {x}: worst stroke");
-        assert!((alone[0][2] - alone[1][2]).abs() > 1e-4, "the bumps' strokes differ");
+        assert_eq!(
+            worst[2],
+            alone[0][2].min(alone[1][2]),
+            "x {x}: worst stroke"
+        );
+        assert!(
+            (alone[0][2] - alone[1][2]).abs() > 1e-4,
+            "the bumps' strokes differ"
+        );
         for k in 0..worst.len() {
             let m = 0.5 * (alone[0][k] + alone[1][k]);
             assert!((mean[k] - m).abs() <= 1e-15 * m.abs(), "x {x}, value {k}");
@@ -96,7 +103,10 @@ fn objectives_are_raw_over_baseline_and_the_front_meets_the_constraint() {
     let stroke = |x: f64| raw(&fmu, original.clone(), x)[2];
     let mut spec = original.clone();
     let (soft, stiff) = (stroke(0.5), stroke(1.5));
-    assert!(soft < stiff, "softer compression damping, deeper stroke: {soft} {stiff}");
+    assert!(
+        soft < stiff,
+        "softer compression damping, deeper stroke: {soft} {stiff}"
+    );
     let bound = 0.5 * (soft + stiff);
     spec.constraint[0].lower = Some(bound);
     let d = tmp("front");
@@ -105,7 +115,16 @@ fn objectives_are_raw_over_baseline_and_the_front_meets_the_constraint() {
     let out = d.join("out");
     let o = Command::new(env!("CARGO_BIN_EXE_orca-opt"))
         .args(["optimise", "--problem", problem.to_str().unwrap()])
-        .args(["--evals", "48", "--pop", "12", "--threads", "2", "--seed", "2"])
+        .args([
+            "--evals",
+            "48",
+            "--pop",
+            "12",
+            "--threads",
+            "2",
+            "--seed",
+            "2",
+        ])
         .args(["--out", out.to_str().unwrap()])
         .output()
         .unwrap();
@@ -155,6 +174,9 @@ fn objectives_are_raw_over_baseline_and_the_front_meets_the_constraint() {
     assert!(!front.is_empty());
     for r in &front {
         let x: f64 = r[0].parse().unwrap();
-        assert!(stroke(x) >= bound, "Pareto design {x} violates the constraint");
+        assert!(
+            stroke(x) >= bound,
+            "Pareto design {x} violates the constraint"
+        );
     }
 }

@@ -326,6 +326,11 @@ fn write_optimisation(
         "evaluations_per_s": state.evaluations as f64 / wall.max(1e-9),
         "pareto_size": front.len(),
         "baseline": { "design": problem.baseline_design(), "raw": baseline_raw, "raw_names": problem.raw_names() },
+        "set0": {
+            "design": problem.variable_names().iter().zip(problem.baseline_design()).map(|(n, v)| (n.clone(), json!(v))).collect::<serde_json::Map<_, _>>(),
+            "w": problem.spec.objective.iter().map(|o| if o.normalise { 1.0 } else { f64::NAN }).zip(baseline_raw).map(|(w, r)| if w.is_nan() { *r } else { w }).collect::<Vec<f64>>(),
+            "raw": baseline_raw,
+        },
         "set1": describe(set1),
         "set2": describe(set2),
     });

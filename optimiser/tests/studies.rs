@@ -1,0 +1,179 @@
+//! Smoke tests of `orca-opt study paper` and `orca-opt benchmark` with small budgets: the
+//! files they write, read back and checked against each other and against the problems'
+//! known properties.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn tmp(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("orca-studies-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn json(path: &Path) -> serde_json::Value {
+    serde_json::from_slice(&std::fs::read(path).unwrap()).unwrap()
+}
+
+fn csv(path: &Path) -> Vec<Vec<String>> {
+    // The study's cells hold no commas but may be quoted.
+    std::fs::read_to_string(path)
+        .unwrap()
+        .lines()
+        .map(|l| {
+            l.split(',')
+                .map(|c| c.trim_matches('"').to_string())
+                .collect()
+        })
+        .collect()
+}
+
+fn pair(cell: &str) -> (f64, f64) {
+    let (a, b) = cell.split_once(" / ").unwrap_or_else(|| panic!("{cell:?}"));
+    (a.parse().unwrap(), b.parse().unwrap())
+}
+
+#[test]
+fn study_paper_writes_its_table_figures_and_report() {
+    let d = tmp("study");
+    let o = Command::new(env!("CARGO_BIN_EXE_orca-opt"))
+        .args([
+            "study", "paper", "--evals", "40", "--pop", "20", "--seed", "2",
+        ])
+        .args(["--out", d.to_str().unwrap()])
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let table = csv(&d.join("comparison.csv"));
+    assert_eq!(
+        table[0],
+        [
+            "scenario",
+            "valves",
+            "set0 W1 / W2 (raw)",
+            "set1 w1 / w2",
+            "set2 w1 / w2",
+            "Pareto size",
+            "paper"
+        ]
+    );
+    let cases: Vec<(String, String)> = table[1..]
+        .iter()
+        .map(|r| (r[0].clone(), r[1].clone()))
+        .collect();
+    let expect = [
+        ("hopa", "1-way"),
+        ("hopa", "2-way"),
+        ("hopa", "4-way"),
+        ("wavy", "1-way"),
+        ("wavy", "4-way"),
+    ];
+    assert_eq!(
+        cases,
+        expect.map(|(a, b)| (a.to_string(), b.to_string())).to_vec()
+    );
+    for row in &table[1..] {
+        let folder = d.join(format!("{}-{}", row[0], row[1].replace("-way", "way")));
+        let s = json(&folder.join("summary.json"));
+        assert_eq!(s["evaluations"], 40);
+        // set0 is the baseline: w = 1 by definition, its raw values those in the table.
+        assert_eq!(s["set0"]["w"], serde_json::json!([1.0, 1.0]));
+        let raw: Vec<f64> = s["set0"]["raw"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|v| v.as_f64().unwrap())
+            .collect();
+        let (r1, r2) = pair(&row[2]);
+        assert!(
+            (r1 - raw[0]).abs() <= 5e-5 && (r2 - raw[1]).abs() <= 5e-5,
+            "{row:?}"
+        );
+        let design = s["set0"]["design"].as_object().unwrap();
+        assert!(!design.is_empty() && design.values().all(|v| v == 1.0));
+        // set1 and set2 follow the paper's rule, and the table shows them.
+        for (col, name, other) in [(3, "set1", 1), (4, "set2", 0)] {
+            if row[col] == "none" {
+                assert!(s[name].is_null());
+                continue;
+            }
+            let w = s[name]["w"].as_array().unwrap();
+            let w: Vec<f64> = w.iter().map(|v| v.as_f64().unwrap()).collect();
+            assert!(w[other] <= 1.0, "{name}: {w:?}");
+            let (a, b) = pair(&row[col]);
+            assert!(
+                (a - w[0]).abs() <= 5e-4 && (b - w[1]).abs() <= 5e-4,
+                "{row:?}"
+            );
+        }
+        assert!(row[5].parse::<usize>().unwrap() >= 1);
+        for f in ["responses.svg", "dampers.svg", "pareto.svg", "pareto.csv"] {
+            assert!(folder.join(f).exists(), "{}", folder.join(f).display());
+        }
+    }
+    let html = std::fs::read_to_string(d.join("report.html")).unwrap();
+    assert!(html.contains("Comparison with the paper"));
+    assert!(html.contains("hopa: Pareto fronts (Fig. 7)"));
+    assert!(html.contains("wavy: Pareto fronts (Fig. 10)"));
+    // Two front figures and a response and damper figure per case, inline.
+    assert!(
+        html.matches("<svg").count() >= 12,
+        "{}",
+        html.matches("<svg").count()
+    );
+    // The report's table is the CSV's, row for row.
+    assert!(html.contains("<th>set1 w1 / w2</th>"));
+    for row in &table[1..] {
+        let cells: String = row.iter().map(|c| format!("<td>{c}</td>")).collect();
+        assert!(html.contains(&format!("<tr>{cells}</tr>")), "{cells}");
+    }
+}
+
+#[test]
+fn benchmark_writes_a_front_that_respects_zdt1() {
+    let d = tmp("bench");
+    let o = Command::new(env!("CARGO_BIN_EXE_orca-opt"))
+        .args([
+            "benchmark",
+            "--problem",
+            "zdt1",
+            "--evals",
+            "3000",
+            "--pop",
+            "40",
+        ])
+        .args(["--seed", "3", "--out", d.to_str().unwrap()])
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let rows = csv(&d.join("front.csv"));
+    assert_eq!(rows[0], ["f1", "f2"]);
+    let mut front: Vec<(f64, f64)> = rows[1..]
+        .iter()
+        .map(|r| (r[0].parse().unwrap(), r[1].parse().unwrap()))
+        .collect();
+    assert!(front.len() >= 5);
+    for &(f1, f2) in &front {
+        // ZDT1: f2 = g (1 - sqrt(f1 / g)) with g >= 1, so f2 >= 1 - sqrt(f1).
+        assert!((0.0..=1.0).contains(&f1) && f2 >= 1.0 - f1.sqrt() - 1e-12);
+    }
+    // The reported hypervolume (reference 1.1, 1.1), recomputed here from the front.
+    front.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let mut hv = 0.0;
+    let mut last = 1.1;
+    for &(f1, f2) in &front {
+        if f2 < last && f1 < 1.1 {
+            hv += (1.1 - f1) * (last - f2);
+            last = f2;
+        }
+    }
+    let s = json(&d.join("summary.json"));
+    assert_eq!(s["evaluations"], 3000);
+    assert_eq!(s["front_size"], front.len());
+    let reported = s["hypervolume"].as_f64().unwrap();
+    assert!((reported - hv).abs() < 1e-12, "{reported} vs {hv}");
+    // Below the true front's 1.21 - 1/3, above nothing; IGD positive at this budget.
+    assert!(hv > 0.0 && hv < 1.21 - 1.0 / 3.0);
+    assert!(s["igd"].as_f64().unwrap() > 0.0);
+}
