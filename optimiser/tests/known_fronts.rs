@@ -31,35 +31,65 @@ fn solve(kind: TestProblem, algorithm: &str, seed: u64, threads: usize) -> Vec<[
         .collect()
 }
 
+fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(f64::total_cmp);
+    v[v.len() / 2]
+}
+
+/// Length of a sampled front (a polyline; the gaps between ZDT3's pieces left out).
+fn length(front: &[[f64; 2]]) -> f64 {
+    front
+        .windows(2)
+        .map(|w| ((w[1][0] - w[0][0]).powi(2) + (w[1][1] - w[0][1]).powi(2)).sqrt())
+        .filter(|d| *d < 0.05)
+        .sum()
+}
+
 #[test]
 fn nsga2_approaches_the_analytical_fronts() {
-    // Exact hypervolumes w.r.t. (1.1, 1.1): ZDT1 1.21 - 1/3 = 0.8767, DTLZ2 1.21 - pi/4 = 0.4246.
-    for (kind, min_hv, max_igd) in [
-        (TestProblem::Zdt1, 0.77, 0.06),
-        (TestProblem::Dtlz2, 0.418, 0.005),
-        (TestProblem::Zdt3, 1.15, 0.08),
+    // Thresholds from benches/quality/results.md (pymoo 0.6.2's NSGA-II, same budget, seeds
+    // 1-5): the median hypervolume over seeds 1-5 must reach pymoo's median, the claim the
+    // README makes; every seed must reach the low end of pymoo's range; and the median IGD
+    // must not exceed the mean distance at which a front would lose pymoo's median
+    // hypervolume gap (HV gap / front length).
+    for (kind, pymoo_median, pymoo_low) in [
+        (TestProblem::Zdt1, 0.7661, 0.7124),
+        (TestProblem::Zdt3, 1.2014, 1.0993),
+        (TestProblem::Dtlz2, 0.4180, 0.4169),
     ] {
-        let front = solve(kind, "nsga2", 1, 2);
-        let hv = hypervolume_2d(&front, [1.1, 1.1]);
         let exact = Benchmark {
             kind,
             n_var: kind.default_vars(),
         }
         .true_front(2000);
-        let d = igd(&front, &exact);
-        assert!(hv >= min_hv, "{kind:?}: hypervolume {hv}");
-        assert!(d <= max_igd, "{kind:?}: IGD {d}");
-        assert!(
-            hv <= hypervolume_2d(&exact, [1.1, 1.1]) + 1e-9,
-            "cannot beat the exact front"
-        );
+        let exact_hv = hypervolume_2d(&exact, [1.1, 1.1]);
+        let max_igd = (exact_hv - pymoo_median) / length(&exact);
+        let (mut hvs, mut igds) = (Vec::new(), Vec::new());
+        for seed in 1..=5 {
+            let front = solve(kind, "nsga2", seed, 2);
+            let hv = hypervolume_2d(&front, [1.1, 1.1]);
+            assert!(hv <= exact_hv + 1e-9, "{kind:?}: cannot beat the exact front");
+            assert!(hv >= pymoo_low, "{kind:?} seed {seed}: hypervolume {hv}");
+            hvs.push(hv);
+            igds.push(igd(&front, &exact));
+        }
+        println!("{kind:?}: hypervolumes {hvs:?}, IGD {igds:?} (bound {max_igd:.4})");
+        let (hv, d) = (median(hvs), median(igds));
+        assert!(hv >= pymoo_median, "{kind:?}: median hypervolume {hv}");
+        assert!(d <= max_igd, "{kind:?}: median IGD {d} above {max_igd}");
     }
 }
 
 #[test]
 fn gamultiobj_converges_too() {
-    let front = solve(TestProblem::Dtlz2, "gamultiobj", 1, 1);
-    assert!(hypervolume_2d(&front, [1.1, 1.1]) > 0.39);
+    // No outside reference for gamultiobj: its median over seeds 1-3 must come within 8 %
+    // of DTLZ2's exact hypervolume 1.21 - pi/4 = 0.4246 (MATLAB's own documentation shows it
+    // covering such a front; the paper's figures use it).
+    let hvs: Vec<f64> = (1..=3)
+        .map(|seed| hypervolume_2d(&solve(TestProblem::Dtlz2, "gamultiobj", seed, 1), [1.1, 1.1]))
+        .collect();
+    let exact = 1.21 - std::f64::consts::FRAC_PI_4;
+    assert!(median(hvs.clone()) >= 0.92 * exact, "{hvs:?}");
 }
 
 #[test]
