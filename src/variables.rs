@@ -113,7 +113,60 @@ mod tests {
                 assert_eq!(VARIABLES[k].index, k + 1);
             }
         }
-        assert!(by_name("seat.az").is_some());
-        let _ = (Causality::Local, Initial::Approx, Variability::Tunable);
+        let az = by_name("seat.az").expect("seat.az");
+        assert_eq!(
+            (az.base, az.causality, az.variability),
+            (BaseType::Real, Causality::Output, Variability::Continuous)
+        );
+        assert_eq!(by_name("seat.ax"), None);
+    }
+
+    /// FMI 2.0 section 2.2.7: the combinations of causality, variability and initial that
+    /// the standard allows (table of combinations, and the table of initial per case).
+    #[test]
+    fn causality_variability_and_initial_are_legal_combinations() {
+        use Causality as C;
+        use Initial as I;
+        use Variability as V;
+        for v in VARIABLES {
+            let legal_variability = match v.causality {
+                C::Parameter | C::CalculatedParameter => {
+                    matches!(v.variability, V::Fixed | V::Tunable)
+                }
+                C::Input => matches!(v.variability, V::Discrete | V::Continuous),
+                C::Output => matches!(v.variability, V::Constant | V::Discrete | V::Continuous),
+                C::Local => true,
+                C::Independent => v.variability == V::Continuous,
+            };
+            assert!(
+                legal_variability,
+                "{}: {:?} {:?}",
+                v.name, v.causality, v.variability
+            );
+            let legal_initial = match v.causality {
+                C::Parameter => v.initial == I::Exact,
+                C::CalculatedParameter => matches!(v.initial, I::Approx | I::Calculated),
+                C::Input | C::Independent => v.initial == I::None,
+                C::Output if v.variability == V::Constant => v.initial == I::Exact,
+                C::Output => matches!(v.initial, I::Exact | I::Approx | I::Calculated),
+                C::Local => v.initial != I::None || v.variability == V::Constant,
+            };
+            assert!(
+                legal_initial,
+                "{}: {:?} with initial {:?}",
+                v.name, v.causality, v.initial
+            );
+            if v.base != BaseType::Real {
+                assert_ne!(v.variability, V::Continuous, "{}", v.name);
+            }
+        }
+        assert_eq!(
+            VARIABLES
+                .iter()
+                .filter(|v| v.causality == C::Independent)
+                .map(|v| v.name)
+                .collect::<Vec<_>>(),
+            ["time"]
+        );
     }
 }

@@ -59,16 +59,42 @@ fn instantiate_checks_its_arguments() {
         let i = Inst::new(&fmu, Some(uri));
         i.init(Some(0.01));
     }
-    let i = Inst::new(&fmu, None);
-    // The logger gets the FMU's own copy of the instance name and our environment back.
-    assert_eq!(i.setup(Some(-1.0)), ERROR);
-    let lines = i.log.lines.lock().unwrap();
-    let (n, status, cat, format, _, ptr) = lines.last().unwrap().clone();
+    // The logger gets the FMU's own copy of the instance name and our environment back:
+    // the caller's name buffer is overwritten and freed right after fmi2Instantiate, and
+    // later log messages still carry the name, from another address.
+    let log = Box::new(LogRecord::default());
+    let cb = Callbacks {
+        logger: Some(logger),
+        alloc: None,
+        free: None,
+        step_finished: None,
+        env: &*log as *const LogRecord as *mut c_void,
+    };
+    let mut buffer = b"copied name\0".to_vec();
+    let address = buffer.as_ptr() as usize;
+    let c = unsafe {
+        inst(
+            buffer.as_ptr() as *const c_char,
+            1,
+            fmu.guid.as_ptr(),
+            ptr::null(),
+            &cb,
+            0,
+            0,
+        )
+    };
+    assert!(!c.is_null());
+    buffer.iter_mut().take(11).for_each(|b| *b = b'X');
+    drop(buffer);
+    let setup = f!(fmu, "fmi2SetupExperiment", SetupFn);
+    assert_eq!(unsafe { setup(c, 0, 0.0, 0.0, 1, -1.0) }, ERROR);
+    let (n, status, cat, format, _, ptr) = log.lines.lock().unwrap().last().unwrap().clone();
     assert_eq!(
         (n.as_str(), status, cat.as_str(), format.as_str()),
-        ("test instance", ERROR, "logStatusError", "%s")
+        ("copied name", ERROR, "logStatusError", "%s")
     );
-    assert_ne!(ptr, 0);
+    assert_ne!(ptr, address, "the FMU must log its own copy of the name");
+    unsafe { f!(fmu, "fmi2FreeInstance", unsafe extern "C" fn(Comp))(c) };
 }
 
 #[test]
@@ -296,17 +322,13 @@ fn snapshots_restore_exactly() {
         ERROR,
         "foreign pointer"
     );
-    // Snapshot file for the cross-process test.
-    std::fs::write(
-        std::env::temp_dir().join(format!("orca-snapshot-{}.bin", std::process::id())),
-        &bytes,
-    )
-    .unwrap();
 }
 
 /// Child half of the cross-process test: restores the snapshot named by the environment and
-/// prints the objectives' bits.
+/// prints the objectives' bits. Ignored, so that it is not reported as a test of its own:
+/// `snapshot_restores_in_another_process` runs it with `--ignored`.
 #[test]
+#[ignore = "the child half of snapshot_restores_in_another_process"]
 fn child_restore_from_file() {
     let Ok(path) = std::env::var("ORCA_SNAPSHOT_FILE") else {
         return;
@@ -335,6 +357,7 @@ fn snapshot_restores_in_another_process() {
         .args([
             "--exact",
             "child_restore_from_file",
+            "--ignored",
             "--nocapture",
             "--test-threads",
             "1",

@@ -71,6 +71,12 @@ struct Fuzz<'a> {
     history: VecDeque<String>,
     seed: u64,
     calls: u64,
+    /// Set before a call whose arguments are all valid: if the call is legal in the model
+    /// state, fmi2Error is a failure (the FMU refused a correct call).
+    well_formed: bool,
+    /// Recovery runs checked, and the model states they started from.
+    recoveries: u64,
+    recovered_from: std::collections::BTreeSet<String>,
 }
 
 const OK: i32 = 0;
@@ -126,6 +132,13 @@ impl<'a> Fuzz<'a> {
             self.fail("status out of range");
         }
         let was_legal = legal(op, self.state);
+        if std::mem::take(&mut self.well_formed) && was_legal && status == ERROR {
+            self.fail(&format!(
+                "legal, well-formed {op} in {:?} returned fmi2Error: {}",
+                self.state,
+                self.last_log()
+            ));
+        }
         if !was_legal {
             if status != ERROR {
                 self.fail(&format!(
@@ -180,11 +193,13 @@ impl<'a> Fuzz<'a> {
         match op {
             0 => {
                 let stop = rng.pick(&[None, Some(1.6), Some(0.2)]);
+                self.well_formed = true;
                 let s = self.inst.setup(stop);
                 self.account("setup", format!("setup({stop:?})"), s, before, |_, st| st);
                 self.time = 0.0;
             }
             1 => {
+                self.well_formed = true;
                 let s = self.inst.call("fmi2EnterInitializationMode");
                 self.account("enter", "enter".into(), s, before, |_, _| St::Im);
             }
@@ -202,6 +217,10 @@ impl<'a> Fuzz<'a> {
                 } else {
                     self.time
                 };
+                // Within every stop time in use (none, 0.2 s, 1.6 s): a correct step.
+                // (The FMU's own time is read, not the model's: a snapshot restores its time.)
+                self.well_formed =
+                    self.state == St::Sc && tc == self.inst.get("time") && h > 0.0 && tc + h <= 0.2;
                 let s = self.inst.step(tc, h);
                 let mut t_new = self.time;
                 self.account(
@@ -230,6 +249,8 @@ impl<'a> Fuzz<'a> {
                 // A legal step, to get deep into a run.
                 let h = rng.pick(&[1e-3, 0.01, 0.05, 0.1]);
                 let tc = self.time;
+                self.well_formed =
+                    self.state == St::Sc && tc == self.inst.get("time") && tc + h <= 0.2;
                 let s = self.inst.step(tc, h);
                 self.account(
                     "dostep",
@@ -271,10 +292,12 @@ impl<'a> Fuzz<'a> {
                 );
             }
             6 => {
+                self.well_formed = true;
                 let s = self.inst.call("fmi2Terminate");
                 self.account("terminate", "terminate".into(), s, before, |_, _| St::T);
             }
             7 => {
+                self.well_formed = true;
                 let s = self.inst.call("fmi2Reset");
                 self.account("reset", "reset".into(), s, before, |_, _| St::I);
                 self.time = 0.0;
@@ -342,6 +365,9 @@ impl<'a> Fuzz<'a> {
                     vrs.push(77_777);
                 }
                 let mut out = vec![f64::NAN; vrs.len()];
+                // In Initialization Mode a get may rightly fail: the parameters set so far
+                // may not let the initial values be computed.
+                self.well_formed = vrs.iter().all(|&v| (v as usize) < n) && self.state != St::Im;
                 let s = unsafe {
                     sym::<GetRealFn>(fmu, "fmi2GetReal")(
                         c,
@@ -358,6 +384,8 @@ impl<'a> Fuzz<'a> {
             14 => {
                 let vr = rng.pick(&[0u32, 1, 2, 3, 4, 1000]);
                 let mut out = 0;
+                self.well_formed = (vr as usize) < orca_rally_car::variables::INTEGER_BY_VR.len()
+                    && self.state != St::Im;
                 let s = unsafe { sym::<GetIntFn>(fmu, "fmi2GetInteger")(c, &vr, 1, &mut out) };
                 self.account("get", format!("get_integer({vr})"), s, before, |_, st| st);
             }
@@ -368,6 +396,7 @@ impl<'a> Fuzz<'a> {
                 } else {
                     ptr::null_mut()
                 };
+                self.well_formed = true;
                 let s = unsafe { sym::<GetStateFn>(fmu, "fmi2GetFMUstate")(c, &mut p) };
                 let (st0, t0) = (self.state, self.time);
                 self.account(
@@ -396,7 +425,16 @@ impl<'a> Fuzz<'a> {
                     }
                     _ => (ptr::null_mut(), St::E, 0.0),
                 };
+                // A snapshot of this instance is a correct argument; null or junk is not,
+                // and must be refused (with fmi2Error) wherever the call is legal.
+                let junk = choice < 2 || self.snapshots.is_empty();
+                self.well_formed = !junk;
                 let s = unsafe { sym::<SetStateFn>(fmu, "fmi2SetFMUstate")(c, p) };
+                if junk && legal("state", self.state) && s != ERROR {
+                    self.fail(&format!(
+                        "set_fmu_state({p:?}) accepted a junk pointer: {s}"
+                    ));
+                }
                 self.account(
                     "state",
                     format!("set_fmu_state({p:?})"),
@@ -414,6 +452,7 @@ impl<'a> Fuzz<'a> {
                 }
                 let k = rng.below(self.snapshots.len() as u64) as usize;
                 let mut p = self.snapshots[k].0;
+                self.well_formed = true;
                 let s = unsafe { sym::<FreeStateFn>(fmu, "fmi2FreeFMUstate")(c, &mut p) };
                 self.account("state", "free_fmu_state".into(), s, before, |_, st| st);
                 if s == OK {
@@ -554,6 +593,7 @@ impl<'a> Fuzz<'a> {
 
     /// Reset, then a legal run that must reproduce `reference`.
     fn check_recovery(&mut self, reference: [u64; 6]) {
+        let from = format!("{:?}", self.state);
         let s = self.inst.call("fmi2Reset");
         if s != OK {
             self.fail(&format!("reset for the recovery run returned {s}"));
@@ -564,6 +604,8 @@ impl<'a> Fuzz<'a> {
         if got != reference {
             self.fail("a legal run after the fuzzing gave a different result");
         }
+        self.recoveries += 1;
+        self.recovered_from.insert(from);
         self.state = St::Sc;
         self.time = 0.4;
     }
@@ -596,16 +638,17 @@ fn random_call_sequences_never_break_the_fmu() {
         history: VecDeque::new(),
         seed,
         calls: 0,
+        well_formed: false,
+        recoveries: 0,
+        recovered_from: Default::default(),
     };
     let mut next_check = 5_000;
-    let mut recoveries = 0;
     let mut visits = std::collections::BTreeMap::new();
     while fuzz.calls < calls {
         *visits.entry(format!("{:?}", fuzz.state)).or_insert(0u64) += 1;
         fuzz.step(&mut rng);
         if fuzz.calls >= next_check {
             fuzz.check_recovery(reference);
-            recoveries += 1;
             next_check += 5_000;
             if rng.below(4) == 0 {
                 // A new instance now and then (the old one's snapshots go with it).
@@ -617,8 +660,17 @@ fn random_call_sequences_never_break_the_fmu() {
         }
     }
     fuzz.check_recovery(reference);
-    assert!(recoveries >= calls / 5_000 - 1);
-    println!("{} FMI calls fuzzed (seed {seed}), {} recoveries checked; calls by model state: {visits:?}", fuzz.calls, recoveries + 1);
+    // Recovery was checked (the legal run compared bit for bit) every 5,000 calls and at the
+    // end, and from more than one kind of state, the error state among them.
+    assert_eq!(fuzz.recoveries, calls / 5_000 + 1);
+    println!("{} FMI calls fuzzed (seed {seed}), {} recoveries checked from states {:?}; calls by model state: {visits:?}", fuzz.calls, fuzz.recoveries, fuzz.recovered_from);
+    if calls >= 50_000 {
+        assert!(
+            fuzz.recovered_from.contains("E") && fuzz.recovered_from.len() >= 3,
+            "recoveries only from {:?}",
+            fuzz.recovered_from
+        );
+    }
     // Every reachable state is exercised; stepFailed needs a whole failing run each time.
     for (s, min) in [
         ("I", calls / 1000),

@@ -36,6 +36,8 @@ struct Var {
     initial: Option<String>,
     base: String,
     attrs: BTreeMap<String, String>,
+    /// The ScalarVariable's valueReference attribute.
+    vr: Option<String>,
 }
 
 struct Parsed {
@@ -92,6 +94,7 @@ fn parse() -> Parsed {
                         causality: a.get("causality").cloned().unwrap_or("local".into()),
                         variability: a.get("variability").cloned().unwrap_or("continuous".into()),
                         initial: a.get("initial").cloned(),
+                        vr: a.get("valueReference").cloned(),
                         ..Default::default()
                     }),
                     "Real" | "Integer" | "Boolean" | "String"
@@ -180,11 +183,17 @@ fn xml_follows_the_fmi2_rules() {
     let mut vrs = BTreeSet::new();
     for v in &p.vars {
         assert!(names.insert(v.name.clone()), "duplicate name {}", v.name);
-        assert!(vrs.insert((
-            v.base.clone(),
-            v.attrs.get("valueReference").cloned(),
-            v.name.clone()
-        )));
+        // FMI 2.0: a value reference identifies a variable within its base type (the FMU
+        // declares no aliases, so no two variables share one).
+        let vr = v.vr.clone();
+        assert!(vr.is_some(), "{} has no valueReference", v.name);
+        assert!(
+            vrs.insert((v.base.clone(), vr.clone())),
+            "{} reuses the {} value reference {:?}",
+            v.name,
+            v.base,
+            vr
+        );
         if v.base != "Real" {
             assert_ne!(
                 v.variability, "continuous",

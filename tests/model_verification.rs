@@ -321,6 +321,7 @@ struct Run {
     s_r: Vec<f64>,
     sd_r: Vec<f64>,
     fz_f: Vec<f64>,
+    fz_r: Vec<f64>,
     sim: Simulation,
 }
 
@@ -333,6 +334,7 @@ fn run(p: &Params) -> Run {
         s_r: vec![],
         sd_r: vec![],
         fz_f: vec![],
+        fz_r: vec![],
         sim: sim.clone(),
     };
     for k in 1..=1600 {
@@ -345,6 +347,7 @@ fn run(p: &Params) -> Run {
         r.s_r.push(o.stroke[1]);
         r.sd_r.push(o.stroke_rate[1]);
         r.fz_f.push(o.tyre_fz[0]);
+        r.fz_r.push(o.tyre_fz[1]);
     }
     r.sim = sim;
     r
@@ -438,6 +441,8 @@ fn set0_wavy_reproduces_the_prototype() {
     // Fig. 9 snapshot: at 0.40 s the front is heavily loaded and the rear fully unloaded.
     let k = 399;
     assert!(r.fz_f[k] > 20e3, "front load at 0.40 s: {}", r.fz_f[k]);
+    assert_eq!(r.t[k], 0.4);
+    assert_eq!(r.fz_r[k], 0.0, "rear load at 0.40 s: {}", r.fz_r[k]);
 }
 
 #[test]

@@ -68,7 +68,10 @@ fn nsga2_approaches_the_analytical_fronts() {
         for seed in 1..=5 {
             let front = solve(kind, "nsga2", seed, 2);
             let hv = hypervolume_2d(&front, [1.1, 1.1]);
-            assert!(hv <= exact_hv + 1e-9, "{kind:?}: cannot beat the exact front");
+            assert!(
+                hv <= exact_hv + 1e-9,
+                "{kind:?}: cannot beat the exact front"
+            );
             assert!(hv >= pymoo_low, "{kind:?} seed {seed}: hypervolume {hv}");
             hvs.push(hv);
             igds.push(igd(&front, &exact));
@@ -86,7 +89,12 @@ fn gamultiobj_converges_too() {
     // of DTLZ2's exact hypervolume 1.21 - pi/4 = 0.4246 (MATLAB's own documentation shows it
     // covering such a front; the paper's figures use it).
     let hvs: Vec<f64> = (1..=3)
-        .map(|seed| hypervolume_2d(&solve(TestProblem::Dtlz2, "gamultiobj", seed, 1), [1.1, 1.1]))
+        .map(|seed| {
+            hypervolume_2d(
+                &solve(TestProblem::Dtlz2, "gamultiobj", seed, 1),
+                [1.1, 1.1],
+            )
+        })
         .collect();
     let exact = 1.21 - std::f64::consts::FRAC_PI_4;
     assert!(median(hvs.clone()) >= 0.92 * exact, "{hvs:?}");

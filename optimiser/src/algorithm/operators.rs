@@ -199,7 +199,6 @@ mod tests {
     fn operators_respect_bounds_and_are_seeded() {
         let bounds = vec![(0.5, 1.5); 8];
         let mut rng = ChaCha8Rng::seed_from_u64(3);
-        let mut rng2 = ChaCha8Rng::seed_from_u64(3);
         for _ in 0..2000 {
             let p1 = random_design(&mut rng, &bounds);
             let p2 = random_design(&mut rng, &bounds);
@@ -211,9 +210,28 @@ mod tests {
                 assert!(c.iter().all(|v| (0.5..=1.5).contains(v)));
             }
         }
-        let a = random_design(&mut rng2, &bounds);
-        let mut rng3 = ChaCha8Rng::seed_from_u64(3);
-        assert_eq!(a, random_design(&mut rng3, &bounds));
+        // Seeded: the same seed replays the same sequence of operator results, another seed
+        // gives another, and each operator consumes the stream (so results depend on order).
+        let sequence = |seed: u64| {
+            let mut rng = ChaCha8Rng::seed_from_u64(seed);
+            let mut out = Vec::new();
+            for _ in 0..50 {
+                let p1 = random_design(&mut rng, &bounds);
+                let p2 = random_design(&mut rng, &bounds);
+                let (mut c1, c2) = sbx(&mut rng, &p1, &p2, &bounds, 15.0, 0.9);
+                polynomial_mutation(&mut rng, &mut c1, &bounds, 20.0, 1.0);
+                out.extend([c1, c2, intermediate(&mut rng, &p1, &p2, 1.0)]);
+                out.push(adaptive_feasible(&mut rng, &p1, &bounds, 1.0));
+            }
+            out
+        };
+        let a = sequence(3);
+        assert_eq!(a, sequence(3));
+        assert_ne!(a, sequence(4));
+        assert_ne!(a[..4], a[4..8], "successive draws differ");
+        let mut r = ChaCha8Rng::seed_from_u64(3);
+        let first = random_design(&mut r, &bounds);
+        assert_ne!(first, random_design(&mut r, &bounds));
     }
 
     #[test]
