@@ -1,6 +1,6 @@
 //! Pareto bookkeeping shared by the algorithms and reports: constrained dominance
 //! (feasibility first), fast non-dominated sorting, crowding distance, the archive of
-//! non-dominated designs, 2-D hypervolume and IGD.
+//! non-dominated designs, exact hypervolume (2-D sweep, WFG for more objectives) and IGD.
 
 use serde::{Deserialize, Serialize};
 
@@ -187,6 +187,108 @@ pub fn hypervolume_2d(points: &[[f64; 2]], reference: [f64; 2]) -> f64 {
     hv
 }
 
+/// Exact hypervolume of points with any number of objectives with respect to `reference`
+/// (minimisation): the measure of the region they dominate inside the reference box. This is
+/// the WFG algorithm (While, Bradstreet & Barone, IEEE TEVC 16(1), 2012): the volume is the
+/// sum of each point's exclusive contribution, computed as its box less the hypervolume of
+/// the "limit set" of the points after it, with the 2-D case swept directly. Points outside
+/// the reference box and dominated or duplicate points do not count.
+///
+/// ```
+/// use orca_optimiser::pareto::hypervolume;
+/// let pts = vec![vec![0.0, 0.5, 0.5], vec![0.5, 0.0, 0.5], vec![0.5, 0.5, 0.0]];
+/// // Three boxes of 1 x 0.5 x 0.5 (0.25 each), overlapping pairwise in 0.125, all in 0.125.
+/// assert!((hypervolume(&pts, &[1.0, 1.0, 1.0]) - (0.75 - 0.375 + 0.125)).abs() < 1e-12);
+/// ```
+pub fn hypervolume(points: &[Vec<f64>], reference: &[f64]) -> f64 {
+    let d = reference.len();
+    let inside: Vec<Vec<f64>> = points
+        .iter()
+        .filter(|p| p.len() == d && p.iter().zip(reference).all(|(a, r)| a < r))
+        .cloned()
+        .collect();
+    match d {
+        0 => 0.0,
+        1 => inside
+            .iter()
+            .map(|p| reference[0] - p[0])
+            .fold(0.0, f64::max),
+        _ => wfg(non_dominated_points(inside), reference),
+    }
+}
+
+/// The non-dominated, distinct points of a set, sorted by the last objective descending
+/// (WFG's order: the limit sets of early points are then small).
+fn non_dominated_points(mut pts: Vec<Vec<f64>>) -> Vec<Vec<f64>> {
+    let d = pts.first().map_or(0, Vec::len);
+    pts.sort_by(|a, b| {
+        for k in (0..d).rev() {
+            match b[k].total_cmp(&a[k]) {
+                std::cmp::Ordering::Equal => continue,
+                o => return o,
+            }
+        }
+        std::cmp::Ordering::Equal
+    });
+    pts.dedup();
+    let keep: Vec<bool> = (0..pts.len())
+        .map(|i| !pts.iter().any(|q| dominates(q, &pts[i])))
+        .collect();
+    pts.into_iter()
+        .zip(keep)
+        .filter_map(|(p, k)| k.then_some(p))
+        .collect()
+}
+
+fn wfg(pts: Vec<Vec<f64>>, reference: &[f64]) -> f64 {
+    if reference.len() == 2 {
+        let flat: Vec<[f64; 2]> = pts.iter().map(|p| [p[0], p[1]]).collect();
+        return hypervolume_2d(&flat, [reference[0], reference[1]]);
+    }
+    let mut hv = 0.0;
+    for k in 0..pts.len() {
+        hv += exclusive(&pts, k, reference);
+    }
+    hv
+}
+
+fn exclusive(pts: &[Vec<f64>], k: usize, reference: &[f64]) -> f64 {
+    let p = &pts[k];
+    let own: f64 = p.iter().zip(reference).map(|(a, r)| r - a).product();
+    if k + 1 == pts.len() {
+        return own;
+    }
+    let limit: Vec<Vec<f64>> = pts[k + 1..]
+        .iter()
+        .map(|q| q.iter().zip(p).map(|(a, b)| a.max(*b)).collect())
+        .collect();
+    own - wfg(non_dominated_points(limit), reference)
+}
+
+/// Inverted generational distance with any number of objectives: the mean, over a sampled
+/// true front, of the distance to the nearest of `points`.
+pub fn igd_n(points: &[Vec<f64>], true_front: &[Vec<f64>]) -> f64 {
+    if points.is_empty() {
+        return f64::INFINITY;
+    }
+    let sum: f64 = true_front
+        .iter()
+        .map(|t| {
+            points
+                .iter()
+                .map(|p| {
+                    p.iter()
+                        .zip(t)
+                        .map(|(a, b)| (a - b).powi(2))
+                        .sum::<f64>()
+                        .sqrt()
+                })
+                .fold(f64::INFINITY, f64::min)
+        })
+        .sum();
+    sum / true_front.len() as f64
+}
+
 /// Inverted generational distance of `points` to a sampled true front.
 pub fn igd(points: &[[f64; 2]], true_front: &[[f64; 2]]) -> f64 {
     if points.is_empty() {
@@ -255,6 +357,120 @@ mod tests {
             .collect();
         assert!((hypervolume_2d(&front, [1.1, 1.1]) - (1.21 - 1.0 / 3.0)).abs() < 1e-4);
         assert!(igd(&front, &front) == 0.0);
+    }
+
+    /// Points on the unit sphere's positive orthant (DTLZ2's front), a grid in angles.
+    fn sphere_front(dims: usize, per_angle: usize) -> Vec<Vec<f64>> {
+        let mut out = Vec::new();
+        let angles = dims - 1;
+        let total = per_angle.pow(angles as u32);
+        for k in 0..total {
+            let mut idx = k;
+            let theta: Vec<f64> = (0..angles)
+                .map(|_| {
+                    let i = idx % per_angle;
+                    idx /= per_angle;
+                    (i as f64 + 0.5) / per_angle as f64 * std::f64::consts::FRAC_PI_2
+                })
+                .collect();
+            let mut f = vec![1.0; dims];
+            for (m, fm) in f.iter_mut().enumerate() {
+                for t in theta.iter().take(dims - 1 - m) {
+                    *fm *= t.cos();
+                }
+                if m > 0 {
+                    *fm *= theta[dims - 1 - m].sin();
+                }
+            }
+            out.push(f);
+        }
+        out
+    }
+
+    #[test]
+    fn hypervolume_agrees_with_the_2d_sweep_and_with_boxes() {
+        let pts = [[0.1, 0.8], [0.4, 0.3], [0.7, 0.2], [0.5, 0.5], [1.2, 0.0]];
+        let v: Vec<Vec<f64>> = pts.iter().map(|p| p.to_vec()).collect();
+        assert_eq!(
+            hypervolume(&v, &[1.1, 1.1]),
+            hypervolume_2d(&pts, [1.1, 1.1])
+        );
+        // One point: its box. Two nested points: the better one's box.
+        assert!((hypervolume(&[vec![0.5; 4]], &[1.0; 4]) - 0.0625).abs() < 1e-15);
+        let nested = vec![
+            vec![0.2, 0.2, 0.2],
+            vec![0.5, 0.5, 0.5],
+            vec![0.2, 0.2, 0.2],
+        ];
+        assert!((hypervolume(&nested, &[1.0; 3]) - 0.512).abs() < 1e-12);
+        // Two boxes in 3-D by inclusion-exclusion.
+        let two = vec![vec![0.0, 0.6, 0.2], vec![0.6, 0.0, 0.4]];
+        let (a, b) = (1.0 * 0.4 * 0.8, 0.4 * 1.0 * 0.6);
+        let both = 0.4 * 0.4 * 0.6;
+        assert!((hypervolume(&two, &[1.0; 3]) - (a + b - both)).abs() < 1e-12);
+        assert_eq!(hypervolume(&[vec![1.5, 0.0, 0.0]], &[1.0; 3]), 0.0);
+    }
+
+    #[test]
+    fn hypervolume_of_sphere_fronts_approaches_the_analytic_value() {
+        // DTLZ2's front is the unit sphere's positive orthant: the region it dominates in the
+        // box [0, r]^M is the box less the ball's orthant, r^M - pi/6 (M = 3), r^M - pi^2/32
+        // (M = 4). A sample covers slightly less; the gap shrinks as the sample grows.
+        let r = 1.1f64;
+        for (dims, exact, grids) in [
+            (3, r.powi(3) - std::f64::consts::PI / 6.0, [8usize, 16, 32]),
+            (
+                4,
+                r.powi(4) - std::f64::consts::PI.powi(2) / 32.0,
+                [4, 6, 8],
+            ),
+        ] {
+            let mut last_gap = f64::INFINITY;
+            let mut hvs = Vec::new();
+            for n in grids {
+                let hv = hypervolume(&sphere_front(dims, n), &vec![r; dims]);
+                let gap = exact - hv;
+                assert!(
+                    gap > 0.0 && gap < last_gap,
+                    "M = {dims}, grid {n}: {hv} vs {exact}"
+                );
+                last_gap = gap;
+                hvs.push(hv);
+            }
+            // The gap of an angle grid falls as a/n + b/n^2: fitting hv(n) = E - a/n - b/n^2
+            // to the three grids extrapolates to E, which must be the analytic value.
+            let rows: Vec<[f64; 4]> = grids
+                .iter()
+                .zip(&hvs)
+                .map(|(&n, &h)| [1.0, -1.0 / n as f64, -1.0 / (n * n) as f64, h])
+                .collect();
+            let extrapolated = solve3(rows);
+            println!("M = {dims}: {hvs:?}, extrapolated {extrapolated}, exact {exact}");
+            let tol = if dims == 3 { 1e-3 } else { 5e-3 };
+            assert!(
+                (extrapolated - exact).abs() < tol * exact,
+                "M = {dims}: extrapolated {extrapolated} vs {exact}"
+            );
+        }
+    }
+
+    /// The first unknown of a 3 x 3 linear system (augmented rows), by elimination.
+    fn solve3(mut m: Vec<[f64; 4]>) -> f64 {
+        for c in 0..3 {
+            let p = (c..3)
+                .max_by(|&a, &b| m[a][c].abs().total_cmp(&m[b][c].abs()))
+                .unwrap();
+            m.swap(c, p);
+            for r in 0..3 {
+                if r != c {
+                    let f = m[r][c] / m[c][c];
+                    for k in c..4 {
+                        m[r][k] -= f * m[c][k];
+                    }
+                }
+            }
+        }
+        m[0][3] / m[0][0]
     }
 
     #[test]
