@@ -180,7 +180,14 @@ where
     DB::ErrorType: 'static,
 {
     root.fill(&WHITE).map_err(|e| anyhow!("plot: {e}"))?;
-    let areas = root.split_evenly((panels.len().max(1), 1));
+    // Scatter matrices go in rows of three; everything else is stacked.
+    let cols = if panels.len() > 1 && panels.iter().all(|p| p.points) {
+        panels.len().min(3)
+    } else {
+        1
+    };
+    let rows = panels.len().div_ceil(cols).max(1);
+    let areas = root.split_evenly((rows, cols));
     for (area, p) in areas.iter().zip(panels) {
         draw(area, p.title, p.xlabel, p.ylabel, p.series, p.points)?;
     }
@@ -266,4 +273,178 @@ pub fn panels(
         })
         .collect();
     render(stem, (800, 300 * panels.len().max(1) as u32), &list)
+}
+
+/// Pairwise scatter plots of every two objectives (a scatter matrix's upper triangle), for
+/// fronts of more than two objectives: `series` holds labelled sets of objective vectors.
+pub fn scatter_matrix(
+    stem: &Path,
+    title: &str,
+    names: &[String],
+    series: &[(String, Vec<Vec<f64>>)],
+) -> Result<()> {
+    let mut pairs = Vec::new();
+    for i in 0..names.len() {
+        for j in i + 1..names.len() {
+            let s: Vec<Series> = series
+                .iter()
+                .map(|(label, pts)| Series {
+                    label: label.clone(),
+                    points: pts.iter().map(|p| (p[i], p[j])).collect(),
+                })
+                .collect();
+            pairs.push((i, j, s));
+        }
+    }
+    let titles: Vec<String> = pairs
+        .iter()
+        .enumerate()
+        .map(|(k, (i, j, _))| {
+            if k == 0 {
+                format!("{title}: {} vs {}", names[*j], names[*i])
+            } else {
+                format!("{} vs {}", names[*j], names[*i])
+            }
+        })
+        .collect();
+    let list: Vec<Panel> = pairs
+        .iter()
+        .zip(&titles)
+        .map(|((i, j, s), t)| Panel {
+            title: t,
+            xlabel: &names[*i],
+            ylabel: &names[*j],
+            series: s,
+            points: true,
+        })
+        .collect();
+    let cols = if list.len() >= 3 {
+        3
+    } else {
+        list.len().max(1)
+    };
+    let rows = list.len().div_ceil(cols).max(1) as u32;
+    render(stem, (420 * cols as u32, 380 * rows), &list)
+}
+
+/// Parallel coordinates: one polyline per design across `axes`, each axis scaled to the
+/// range of its values ([min, max] printed under it); `highlight` designs are drawn thick
+/// and labelled.
+pub fn parallel(
+    stem: &Path,
+    title: &str,
+    axes: &[String],
+    designs: &[Vec<f64>],
+    highlight: &[(String, Vec<f64>)],
+) -> Result<()> {
+    let m = axes.len();
+    let all = designs.iter().chain(highlight.iter().map(|(_, v)| v));
+    let mut lo = vec![f64::INFINITY; m];
+    let mut hi = vec![f64::NEG_INFINITY; m];
+    for v in all {
+        for k in 0..m {
+            if v[k].is_finite() {
+                lo[k] = lo[k].min(v[k]);
+                hi[k] = hi[k].max(v[k]);
+            }
+        }
+    }
+    let scale = |k: usize, v: f64| {
+        let span = hi[k] - lo[k];
+        if span > 0.0 {
+            (v - lo[k]) / span
+        } else {
+            0.5
+        }
+    };
+    let line =
+        |v: &[f64]| -> Vec<(f64, f64)> { (0..m).map(|k| (k as f64, scale(k, v[k]))).collect() };
+    let captions: Vec<String> = (0..m)
+        .map(|k| format!("{} [{:.3}, {:.3}]", axes[k], lo[k], hi[k]))
+        .collect();
+    register_font();
+    for (path, svg) in [
+        (stem.with_extension("svg"), true),
+        (stem.with_extension("png"), false),
+    ] {
+        let size = ((160 * m as u32).max(700), 480);
+        if svg {
+            let root = SVGBackend::new(&path, size).into_drawing_area();
+            draw_parallel(&root, title, &captions, designs, highlight, &line)?;
+            root.present()
+                .map_err(|e| anyhow!("writing {}: {e}", path.display()))?;
+        } else {
+            let root = BitMapBackend::new(&path, size).into_drawing_area();
+            draw_parallel(&root, title, &captions, designs, highlight, &line)?;
+            root.present()
+                .map_err(|e| anyhow!("writing {}: {e}", path.display()))?;
+        }
+    }
+    Ok(())
+}
+
+/// Maps a design's values to the points of its parallel-coordinates line.
+type Polyline<'a> = dyn Fn(&[f64]) -> Vec<(f64, f64)> + 'a;
+
+fn draw_parallel<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    title: &str,
+    captions: &[String],
+    designs: &[Vec<f64>],
+    highlight: &[(String, Vec<f64>)],
+    line: &Polyline,
+) -> Result<()>
+where
+    DB::ErrorType: 'static,
+{
+    root.fill(&WHITE).map_err(|e| anyhow!("plot: {e}"))?;
+    let m = captions.len();
+    let mut chart = ChartBuilder::on(root)
+        .caption(title, ("sans-serif", 20))
+        .margin(20)
+        .x_label_area_size(40)
+        .y_label_area_size(50)
+        .build_cartesian_2d(-0.2..(m as f64 - 0.8), -0.05..1.05)
+        .map_err(|e| anyhow!("plot: {e}"))?;
+    let labels: Vec<String> = captions.to_vec();
+    chart
+        .configure_mesh()
+        .x_labels(m)
+        .x_label_formatter(&|x| {
+            let k = x.round();
+            if (x - k).abs() < 1e-6 && k >= 0.0 && (k as usize) < labels.len() {
+                labels[k as usize].clone()
+            } else {
+                String::new()
+            }
+        })
+        .y_desc("scaled to each axis' range")
+        .label_style(("sans-serif", 13))
+        .disable_x_mesh()
+        .draw()
+        .map_err(|e| anyhow!("plot: {e}"))?;
+    let grey = RGBColor(150, 150, 150).mix(0.5);
+    for d in designs {
+        chart
+            .draw_series(LineSeries::new(line(d), grey.stroke_width(1)))
+            .map_err(|e| anyhow!("plot: {e}"))?;
+    }
+    for (k, (label, v)) in highlight.iter().enumerate() {
+        let colour = COLOURS[(k + 1) % COLOURS.len()];
+        chart
+            .draw_series(LineSeries::new(line(v), colour.stroke_width(3)))
+            .map_err(|e| anyhow!("plot: {e}"))?
+            .label(label.clone())
+            .legend(move |(x, y)| Rectangle::new([(x, y - 4), (x + 14, y + 4)], colour.filled()));
+    }
+    if !highlight.is_empty() {
+        chart
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK)
+            .label_font(("sans-serif", 14))
+            .draw()
+            .map_err(|e| anyhow!("plot: {e}"))?;
+    }
+    Ok(())
 }

@@ -52,19 +52,77 @@ pub fn design_rows(designs: &[Individual]) -> Vec<Vec<String>> {
         .collect()
 }
 
-/// set1: best w1 with w2 <= 1; set2: best w2 with w1 <= 1 (the paper's choice).
-pub fn pick_sets(front: &[Individual]) -> (Option<Individual>, Option<Individual>) {
-    let best = |k: usize, other: usize| {
-        front
-            .iter()
-            .filter(|d| d.f.len() == 2 && d.f[other] <= 1.0)
-            .min_by(|a, b| a.f[k].total_cmp(&b.f[k]).then(a.id.cmp(&b.id)))
-            .cloned()
-    };
-    (best(0, 1), best(1, 0))
+/// The named setups of a front of N objectives: set_k is the design with the best w_k among
+/// those with every other w <= 1 (no worse than the baseline set0, whose w are all 1), as the
+/// paper chose set1 and set2 for N = 2; `None` where no design qualifies.
+///
+/// ```
+/// use orca_optimiser::pareto::Individual;
+/// use orca_optimiser::report::pick_sets;
+/// let ind = |id: u64, f: [f64; 3]| Individual {
+///     x: vec![], f: f.to_vec(), raw: vec![], violation: 0.0, failure: None, id,
+/// };
+/// let front = vec![ind(0, [0.5, 1.2, 0.9]), ind(1, [0.8, 0.9, 1.0]), ind(2, [1.0, 0.7, 0.6])];
+/// let sets = pick_sets(&front);
+/// assert_eq!(sets.iter().map(|s| s.as_ref().map(|d| d.id)).collect::<Vec<_>>(),
+///            [Some(1), Some(2), Some(2)]);
+/// ```
+pub fn pick_sets(front: &[Individual]) -> Vec<Option<Individual>> {
+    let n = front.first().map_or(0, |d| d.f.len());
+    (0..n)
+        .map(|k| {
+            front
+                .iter()
+                .filter(|d| d.f.len() == n && (0..n).all(|j| j == k || d.f[j] <= 1.0))
+                .min_by(|a, b| a.f[k].total_cmp(&b.f[k]).then(a.id.cmp(&b.id)))
+                .cloned()
+        })
+        .collect()
 }
 
-/// A small HTML page showing figures and tables, self-contained (SVGs inlined).
+/// The knee (best compromise) of a front: with each objective scaled to [0, 1] over the
+/// front, the design nearest to the ideal point (0, ..., 0); ties by evaluation order.
+///
+/// ```
+/// use orca_optimiser::pareto::Individual;
+/// use orca_optimiser::report::knee;
+/// let ind = |id: u64, f: [f64; 2]| Individual {
+///     x: vec![], f: f.to_vec(), raw: vec![], violation: 0.0, failure: None, id,
+/// };
+/// let front = vec![ind(0, [0.0, 1.0]), ind(1, [0.2, 0.3]), ind(2, [1.0, 0.0])];
+/// assert_eq!(knee(&front).unwrap().id, 1);
+/// ```
+pub fn knee(front: &[Individual]) -> Option<Individual> {
+    let n = front.first()?.f.len();
+    let lo: Vec<f64> = (0..n)
+        .map(|k| front.iter().map(|d| d.f[k]).fold(f64::INFINITY, f64::min))
+        .collect();
+    let hi: Vec<f64> = (0..n)
+        .map(|k| {
+            front
+                .iter()
+                .map(|d| d.f[k])
+                .fold(f64::NEG_INFINITY, f64::max)
+        })
+        .collect();
+    let dist = |d: &Individual| -> f64 {
+        (0..n)
+            .map(|k| {
+                let span = hi[k] - lo[k];
+                if span > 0.0 {
+                    ((d.f[k] - lo[k]) / span).powi(2)
+                } else {
+                    0.0
+                }
+            })
+            .sum()
+    };
+    front
+        .iter()
+        .min_by(|a, b| dist(a).total_cmp(&dist(b)).then(a.id.cmp(&b.id)))
+        .cloned()
+}
+
 pub struct Html {
     body: String,
     title: String,
@@ -149,9 +207,17 @@ mod tests {
             ind([0.95, 0.9], 2),
             ind([1.05, 0.85], 3),
         ];
-        let (s1, s2) = pick_sets(&front);
-        assert_eq!(s1.unwrap().id, 1);
-        assert_eq!(s2.unwrap().id, 2);
+        let sets = pick_sets(&front);
+        assert_eq!(sets.len(), 2);
+        assert_eq!(sets[0].as_ref().unwrap().id, 1);
+        assert_eq!(sets[1].as_ref().unwrap().id, 2);
+        // set_k needs every other objective <= 1, whatever w_k itself is.
+        let far = pick_sets(&[ind([0.5, 1.1], 0), ind([1.2, 1.3], 1)]);
+        assert_eq!(far[0], None);
+        assert_eq!(far[1].as_ref().unwrap().id, 0);
+        // The knee: the design nearest the ideal point on the [0, 1]-scaled front.
+        assert_eq!(knee(&front).unwrap().id, 1);
+        assert_eq!(knee(&[]), None);
         assert_eq!(quote("a,b"), "\"a,b\"");
         assert_eq!(num(0.1), "0.1");
     }

@@ -2,8 +2,9 @@
 //! thread, the archive of non-dominated designs, progress reporting, and an atomic
 //! checkpoint each generation from which `--resume` continues bit for bit.
 
-use crate::algorithm::{gamultiobj::GaMultiObj, nsga2::Nsga2, Algorithm};
-use crate::pareto::{hypervolume_2d, Archive, Individual};
+pub use crate::algorithm::Operators;
+use crate::algorithm::{Algorithm, Config};
+use crate::pareto::{hypervolume, Archive, Individual};
 use crate::problem::Problem;
 use anyhow::{bail, Context, Result};
 use rand::SeedableRng;
@@ -16,34 +17,23 @@ use std::sync::Mutex;
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct RunSettings {
+    /// A name from `algorithm::ALGORITHMS`.
     pub algorithm: String,
     pub evaluations: u64,
     pub population: usize,
     pub seed: u64,
-    /// Reference point of the reported hypervolume.
-    pub reference: [f64; 2],
-    /// Variation operators of NSGA-II (gamultiobj keeps the paper's).
+    /// Reference point of the reported hypervolume, one value per objective.
+    pub reference: Vec<f64>,
+    /// Variation operators of NSGA-II and NSGA-III (gamultiobj keeps the paper's).
     pub operators: Operators,
+    /// Das-Dennis partitions of NSGA-III's reference directions (None: from --pop).
+    pub partitions: Option<usize>,
 }
 
-/// NSGA-II's SBX crossover and polynomial mutation settings.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-pub struct Operators {
-    pub eta_crossover: f64,
-    pub eta_mutation: f64,
-    pub prob_crossover: f64,
-    /// Per-variable mutation probability; 1/n when absent.
-    pub prob_mutation: Option<f64>,
-}
-
-impl Default for Operators {
-    fn default() -> Self {
-        Operators {
-            eta_crossover: 5.0,
-            eta_mutation: 10.0,
-            prob_crossover: 0.9,
-            prob_mutation: None,
-        }
+impl RunSettings {
+    /// The usual reference point: 1.1 in each of `objectives` normalised objectives.
+    pub fn reference_for(objectives: usize) -> Vec<f64> {
+        vec![1.1; objectives]
     }
 }
 
@@ -175,6 +165,8 @@ impl RunSettings {
         );
         let pm = |p: Option<f64>| p.map_or("1/n".to_string(), |p| p.to_string());
         cmp("--p-mutation", pm(a.prob_mutation), pm(b.prob_mutation));
+        let pp = |p: Option<usize>| p.map_or("automatic".to_string(), |p| p.to_string());
+        cmp("--partitions", pp(self.partitions), pp(now.partitions));
         d
     }
 }
@@ -190,22 +182,23 @@ impl RunState {
                 settings.population
             );
         }
-        let bounds = problem.bounds();
-        let algorithm = match settings.algorithm.as_str() {
-            "nsga2" => {
-                let mut a = Nsga2::new(settings.population, bounds);
-                let o = settings.operators;
-                a.eta_crossover = o.eta_crossover;
-                a.eta_mutation = o.eta_mutation;
-                a.prob_crossover = o.prob_crossover;
-                if let Some(p) = o.prob_mutation {
-                    a.prob_mutation = p;
-                }
-                Algorithm::Nsga2(a)
-            }
-            "gamultiobj" => Algorithm::GaMultiObj(GaMultiObj::new(settings.population, bounds)),
-            other => bail!("unknown algorithm \"{other}\" (choose nsga2 or gamultiobj)"),
-        };
+        let objectives = problem.objective_names().len();
+        if settings.reference.len() != objectives {
+            bail!(
+                "the hypervolume reference point has {} values for {objectives} objectives",
+                settings.reference.len()
+            );
+        }
+        let algorithm = Algorithm::new(
+            &settings.algorithm,
+            &Config {
+                population: settings.population,
+                bounds: problem.bounds(),
+                objectives,
+                operators: settings.operators,
+                partitions: settings.partitions,
+            },
+        )?;
         Ok(RunState {
             format: FORMAT,
             rng: ChaCha8Rng::seed_from_u64(settings.seed),
@@ -227,14 +220,8 @@ impl RunState {
     }
 
     pub fn current_hypervolume(&self) -> f64 {
-        let pts: Vec<[f64; 2]> = self
-            .archive
-            .members
-            .iter()
-            .filter(|m| m.f.len() == 2)
-            .map(|m| [m.f[0], m.f[1]])
-            .collect();
-        hypervolume_2d(&pts, self.settings.reference)
+        let pts: Vec<Vec<f64>> = self.archive.members.iter().map(|m| m.f.clone()).collect();
+        hypervolume(&pts, &self.settings.reference)
     }
 }
 

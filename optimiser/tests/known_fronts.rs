@@ -2,33 +2,26 @@
 //! must come close to the analytical one (hypervolume and IGD), and one seed must give one
 //! result whatever the thread count.
 
-use orca_optimiser::pareto::{hypervolume_2d, igd};
+use orca_optimiser::pareto::{hypervolume, igd_n};
 use orca_optimiser::problem::test_problems::{Benchmark, TestProblem};
 use orca_optimiser::run::{run, Evaluator, RunSettings, RunState};
 
-fn solve(kind: TestProblem, algorithm: &str, seed: u64, threads: usize) -> Vec<[f64; 2]> {
-    let problem = Benchmark {
-        kind,
-        n_var: kind.default_vars(),
-    };
+fn solve(kind: TestProblem, algorithm: &str, seed: u64, threads: usize) -> Vec<Vec<f64>> {
+    let problem = Benchmark::new(kind);
     let settings = RunSettings {
         algorithm: algorithm.into(),
         evaluations: 6000,
         population: 100,
         seed,
-        reference: [1.1, 1.1],
+        reference: vec![1.1, 1.1],
         operators: Default::default(),
+        partitions: None,
     };
     let mut state = RunState::new(&problem, settings).unwrap();
     let mut ev = Evaluator::new(&problem, threads).unwrap();
     run(&problem, &mut state, &mut ev, None, &mut |_| {}).unwrap();
     assert_eq!(state.evaluations, 6000);
-    state
-        .archive
-        .sorted()
-        .iter()
-        .map(|d| [d.f[0], d.f[1]])
-        .collect()
+    state.archive.sorted().iter().map(|d| d.f.clone()).collect()
 }
 
 fn median(mut v: Vec<f64>) -> f64 {
@@ -37,7 +30,7 @@ fn median(mut v: Vec<f64>) -> f64 {
 }
 
 /// Length of a sampled front (a polyline; the gaps between ZDT3's pieces left out).
-fn length(front: &[[f64; 2]]) -> f64 {
+fn length(front: &[Vec<f64>]) -> f64 {
     front
         .windows(2)
         .map(|w| ((w[1][0] - w[0][0]).powi(2) + (w[1][1] - w[0][1]).powi(2)).sqrt())
@@ -57,24 +50,20 @@ fn nsga2_approaches_the_analytical_fronts() {
         (TestProblem::Zdt3, 1.2014, 1.0993),
         (TestProblem::Dtlz2, 0.4180, 0.4169),
     ] {
-        let exact = Benchmark {
-            kind,
-            n_var: kind.default_vars(),
-        }
-        .true_front(2000);
-        let exact_hv = hypervolume_2d(&exact, [1.1, 1.1]);
+        let exact = Benchmark::new(kind).true_front(2000);
+        let exact_hv = hypervolume(&exact, &[1.1, 1.1]);
         let max_igd = (exact_hv - pymoo_median) / length(&exact);
         let (mut hvs, mut igds) = (Vec::new(), Vec::new());
         for seed in 1..=5 {
             let front = solve(kind, "nsga2", seed, 2);
-            let hv = hypervolume_2d(&front, [1.1, 1.1]);
+            let hv = hypervolume(&front, &[1.1, 1.1]);
             assert!(
                 hv <= exact_hv + 1e-9,
                 "{kind:?}: cannot beat the exact front"
             );
             assert!(hv >= pymoo_low, "{kind:?} seed {seed}: hypervolume {hv}");
             hvs.push(hv);
-            igds.push(igd(&front, &exact));
+            igds.push(igd_n(&front, &exact));
         }
         println!("{kind:?}: hypervolumes {hvs:?}, IGD {igds:?} (bound {max_igd:.4})");
         let (hv, d) = (median(hvs), median(igds));
@@ -90,9 +79,9 @@ fn gamultiobj_converges_too() {
     // covering such a front; the paper's figures use it).
     let hvs: Vec<f64> = (1..=3)
         .map(|seed| {
-            hypervolume_2d(
+            hypervolume(
                 &solve(TestProblem::Dtlz2, "gamultiobj", seed, 1),
-                [1.1, 1.1],
+                &[1.1, 1.1],
             )
         })
         .collect();

@@ -6,9 +6,18 @@
 use super::operators::{
     adaptive_feasible, intermediate, random_design, rank_and_crowd, tournament,
 };
-use crate::pareto::{crowding_distance, hypervolume_2d, non_dominated_sort, Individual};
+use super::{decode, encode, Config, Optimiser, Registration};
+use crate::pareto::{hypervolume, Individual};
+use anyhow::Result;
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
+
+pub const REGISTRATION: Registration = Registration {
+    name: "gamultiobj",
+    summary: "the paper's MATLAB gamultiobj settings (controlled elitism, migration)",
+    build: |c: &Config| Ok(Box::new(GaMultiObj::new(c.population, c.bounds.clone()))),
+    restore: |b: &[u8]| Ok(Box::new(decode::<GaMultiObj>(b)?)),
+};
 
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct GaMultiObj {
@@ -103,59 +112,23 @@ impl GaMultiObj {
 
     /// Controlled elitism: at most `pareto_fraction` of the places go to the first front.
     fn select(&self, combined: Vec<Individual>) -> Vec<Individual> {
-        let n = self.sub_size;
-        if combined.len() <= n {
-            return combined;
-        }
-        let fronts = non_dominated_sort(&combined);
-        let by_crowding = |front: &[usize]| {
-            let cd = crowding_distance(&combined, front);
-            let mut order: Vec<usize> = (0..front.len()).collect();
-            order.sort_by(|&a, &b| {
-                cd[b]
-                    .total_cmp(&cd[a])
-                    .then(combined[front[a]].id.cmp(&combined[front[b]].id))
-            });
-            order.into_iter().map(|k| front[k]).collect::<Vec<usize>>()
-        };
-        let limit = ((self.pareto_fraction * n as f64).ceil() as usize).max(1);
-        let first = by_crowding(&fronts[0]);
-        let mut chosen: Vec<usize> = first.iter().copied().take(limit).collect();
-        for front in fronts.iter().skip(1) {
-            if chosen.len() >= n {
-                break;
-            }
-            for i in by_crowding(front).into_iter().take(n - chosen.len()) {
-                chosen.push(i);
-            }
-        }
-        // Too few dominated designs: top up with the rest of the first front.
-        for &i in first.iter().skip(limit) {
-            if chosen.len() >= n {
-                break;
-            }
-            chosen.push(i);
-        }
-        let mut slots: Vec<Option<Individual>> = combined.into_iter().map(Some).collect();
-        chosen
-            .into_iter()
-            .map(|i| slots[i].take().expect("chosen once"))
-            .collect()
+        let limit = ((self.pareto_fraction * self.sub_size as f64).ceil() as usize).max(1);
+        super::survival::truncate(combined, self.sub_size, Some(limit))
     }
 
     fn front_quality(pop: &[Individual]) -> f64 {
-        let pts: Vec<[f64; 2]> = pop
+        let pts: Vec<Vec<f64>> = pop
             .iter()
-            .filter(|i| i.feasible() && i.f.len() == 2)
-            .map(|i| [i.f[0], i.f[1]])
+            .filter(|i| i.feasible())
+            .map(|i| i.f.clone())
             .collect();
-        if pts.is_empty() {
+        let Some(m) = pts.first().map(Vec::len) else {
             return f64::NEG_INFINITY;
-        }
-        let worst = pts.iter().fold([f64::NEG_INFINITY; 2], |m, p| {
-            [m[0].max(p[0]), m[1].max(p[1])]
-        });
-        hypervolume_2d(&pts, [worst[0] + 1.0, worst[1] + 1.0])
+        };
+        let worst: Vec<f64> = (0..m)
+            .map(|k| pts.iter().map(|p| p[k]).fold(f64::NEG_INFINITY, f64::max) + 1.0)
+            .collect();
+        hypervolume(&pts, &worst)
     }
 
     pub fn tell(&mut self, evaluated: Vec<Individual>) {
@@ -228,6 +201,24 @@ impl GaMultiObj {
                 pop[slot] = ind.clone();
             }
         }
+    }
+}
+
+impl Optimiser for GaMultiObj {
+    fn name(&self) -> &'static str {
+        REGISTRATION.name
+    }
+    fn ask(&mut self, rng: &mut ChaCha8Rng, n: usize, seeds: &[Vec<f64>]) -> Vec<Vec<f64>> {
+        GaMultiObj::ask(self, rng, n, seeds)
+    }
+    fn tell(&mut self, evaluated: Vec<Individual>) {
+        GaMultiObj::tell(self, evaluated)
+    }
+    fn population(&self) -> Vec<Individual> {
+        self.subpopulations.concat()
+    }
+    fn save(&self) -> Result<Vec<u8>> {
+        encode(self)
     }
 }
 

@@ -1,49 +1,198 @@
-//! Multi-objective genetic algorithms in ask/tell form, so that evaluation (parallel,
-//! isolated, distributed) and checkpointing stay outside them.
+//! Multi-objective algorithms in ask/tell form, so that evaluation (parallel, isolated,
+//! distributed) and checkpointing stay outside them. An algorithm is one file: a type that
+//! implements [`Optimiser`] and a [`Registration`] listed in [`ALGORITHMS`]; the command
+//! line, checkpoints and reports find it there by name.
 
 pub mod gamultiobj;
 pub mod nsga2;
+pub mod nsga3;
 pub mod operators;
+pub mod survival;
 
 use crate::pareto::Individual;
+use anyhow::{anyhow, Result};
 use rand_chacha::ChaCha8Rng;
-use serde::{Deserialize, Serialize};
+use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
-/// The algorithms on offer, with all their state (serialisable for checkpoints).
-#[derive(Clone, Debug, Serialize, Deserialize)]
-pub enum Algorithm {
-    Nsga2(nsga2::Nsga2),
-    GaMultiObj(gamultiobj::GaMultiObj),
+/// A population-based multi-objective optimiser, driven by ask and tell.
+pub trait Optimiser: Send {
+    /// The name it is registered under (`--algorithm`).
+    fn name(&self) -> &'static str;
+    /// Designs to evaluate next: at most `n`, starting from `seeds` when it has no
+    /// population yet.
+    fn ask(&mut self, rng: &mut ChaCha8Rng, n: usize, seeds: &[Vec<f64>]) -> Vec<Vec<f64>>;
+    /// Takes the evaluated designs, in the order they were asked for.
+    fn tell(&mut self, evaluated: Vec<Individual>);
+    /// The current population.
+    fn population(&self) -> Vec<Individual>;
+    /// The whole state, encoded for a checkpoint; [`Registration::restore`] reads it back.
+    fn save(&self) -> Result<Vec<u8>>;
 }
 
+/// SBX crossover and polynomial mutation settings (NSGA-II and NSGA-III; gamultiobj keeps
+/// the paper's operators).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Operators {
+    pub eta_crossover: f64,
+    pub eta_mutation: f64,
+    pub prob_crossover: f64,
+    /// Per-variable mutation probability; 1/n when absent.
+    pub prob_mutation: Option<f64>,
+}
+
+/// The operator defaults, the one place they are written (the command line shows them).
+/// The indices 5 and 10 are lower (more exploratory) than the customary 15 and 20; with
+/// them the median hypervolume on ZDT1-3 and DTLZ2 at 6,000 evaluations beats pymoo's
+/// defaults (benches/quality/results.md).
+pub const DEFAULT_OPERATORS: Operators = Operators {
+    eta_crossover: 5.0,
+    eta_mutation: 10.0,
+    prob_crossover: 0.9,
+    prob_mutation: None,
+};
+
+impl Default for Operators {
+    fn default() -> Self {
+        DEFAULT_OPERATORS
+    }
+}
+
+/// What an algorithm is built from.
+#[derive(Clone, Debug)]
+pub struct Config {
+    pub population: usize,
+    pub bounds: Vec<(f64, f64)>,
+    pub objectives: usize,
+    pub operators: Operators,
+    /// Das-Dennis partitions of NSGA-III's reference directions (None: chosen from the
+    /// population size).
+    pub partitions: Option<usize>,
+}
+
+/// An algorithm's entry in the registry.
+pub struct Registration {
+    pub name: &'static str,
+    /// One line for `--help`.
+    pub summary: &'static str,
+    pub build: fn(&Config) -> Result<Box<dyn Optimiser>>,
+    pub restore: fn(&[u8]) -> Result<Box<dyn Optimiser>>,
+}
+
+/// Every algorithm on offer.
+pub const ALGORITHMS: &[Registration] = &[
+    nsga2::REGISTRATION,
+    nsga3::REGISTRATION,
+    gamultiobj::REGISTRATION,
+];
+
+/// The registered names, for the command line.
+///
+/// ```
+/// assert_eq!(orca_optimiser::algorithm::names(), ["nsga2", "nsga3", "gamultiobj"]);
+/// ```
+pub fn names() -> Vec<&'static str> {
+    ALGORITHMS.iter().map(|r| r.name).collect()
+}
+
+fn registration(name: &str) -> Result<&'static Registration> {
+    ALGORITHMS.iter().find(|r| r.name == name).ok_or_else(|| {
+        anyhow!(
+            "unknown algorithm \"{name}\" (choose one of: {})",
+            names().join(", ")
+        )
+    })
+}
+
+/// Encodes an algorithm's state with postcard (exact f64s, compact).
+pub fn encode<T: Serialize>(state: &T) -> Result<Vec<u8>> {
+    postcard::to_stdvec(state).map_err(|e| anyhow!("encoding the algorithm's state: {e}"))
+}
+
+/// Decodes what [`encode`] wrote.
+pub fn decode<T: for<'de> Deserialize<'de>>(bytes: &[u8]) -> Result<T> {
+    postcard::from_bytes(bytes).map_err(|e| anyhow!("decoding the algorithm's state: {e}"))
+}
+
+/// A running algorithm, as the run and its checkpoints hold it (serialised as its name and
+/// its encoded state).
+pub struct Algorithm(Box<dyn Optimiser>);
+
 impl Algorithm {
-    /// Designs to evaluate next (at most `n`).
-    pub fn ask(&mut self, rng: &mut ChaCha8Rng, n: usize, seeds: &[Vec<f64>]) -> Vec<Vec<f64>> {
-        match self {
-            Algorithm::Nsga2(a) => a.ask(rng, n, seeds),
-            Algorithm::GaMultiObj(a) => a.ask(rng, n, seeds),
-        }
+    /// Builds the algorithm registered as `name`.
+    ///
+    /// ```
+    /// use orca_optimiser::algorithm::{Algorithm, Config, Operators};
+    /// use rand::SeedableRng;
+    /// let config = Config {
+    ///     population: 8,
+    ///     bounds: vec![(0.0, 1.0); 3],
+    ///     objectives: 2,
+    ///     operators: Operators::default(),
+    ///     partitions: None,
+    /// };
+    /// let mut a = Algorithm::new("nsga2", &config).unwrap();
+    /// let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(1);
+    /// assert_eq!(a.ask(&mut rng, 100, &[]).len(), 8);
+    /// assert!(Algorithm::new("simplex", &config).is_err());
+    /// ```
+    pub fn new(name: &str, config: &Config) -> Result<Algorithm> {
+        Ok(Algorithm((registration(name)?.build)(config)?))
     }
 
-    /// Takes the evaluated designs, in the order they were asked for.
+    pub fn ask(&mut self, rng: &mut ChaCha8Rng, n: usize, seeds: &[Vec<f64>]) -> Vec<Vec<f64>> {
+        self.0.ask(rng, n, seeds)
+    }
+
     pub fn tell(&mut self, evaluated: Vec<Individual>) {
-        match self {
-            Algorithm::Nsga2(a) => a.tell(evaluated),
-            Algorithm::GaMultiObj(a) => a.tell(evaluated),
-        }
+        self.0.tell(evaluated)
     }
 
     pub fn population(&self) -> Vec<Individual> {
-        match self {
-            Algorithm::Nsga2(a) => a.population.clone(),
-            Algorithm::GaMultiObj(a) => a.subpopulations.concat(),
-        }
+        self.0.population()
     }
 
     pub fn name(&self) -> &'static str {
-        match self {
-            Algorithm::Nsga2(_) => "nsga2",
-            Algorithm::GaMultiObj(_) => "gamultiobj",
+        self.0.name()
+    }
+}
+
+impl std::fmt::Debug for Algorithm {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "Algorithm({})", self.0.name())
+    }
+}
+
+impl Clone for Algorithm {
+    fn clone(&self) -> Self {
+        let bytes = self.0.save().expect("an algorithm's state encodes");
+        let r = registration(self.0.name()).expect("registered");
+        Algorithm((r.restore)(&bytes).expect("an encoded state decodes"))
+    }
+}
+
+#[derive(Serialize, Deserialize)]
+struct Saved {
+    name: String,
+    state: Vec<u8>,
+}
+
+impl Serialize for Algorithm {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        let state = self.0.save().map_err(serde::ser::Error::custom)?;
+        Saved {
+            name: self.0.name().to_string(),
+            state,
         }
+        .serialize(s)
+    }
+}
+
+impl<'de> Deserialize<'de> for Algorithm {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let saved = Saved::deserialize(d)?;
+        let r = registration(&saved.name).map_err(serde::de::Error::custom)?;
+        (r.restore)(&saved.state)
+            .map(Algorithm)
+            .map_err(serde::de::Error::custom)
     }
 }

@@ -3,9 +3,24 @@
 //! handling, elitist (mu + lambda) survival.
 
 use super::operators::{polynomial_mutation, random_design, rank_and_crowd, sbx, TournamentPool};
+use super::{decode, encode, Config, Operators, Optimiser, Registration};
 use crate::pareto::Individual;
+use anyhow::Result;
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
+
+pub const REGISTRATION: Registration = Registration {
+    name: "nsga2",
+    summary: "NSGA-II (Deb et al. 2002): SBX, polynomial mutation, crowding distance",
+    build: |c: &Config| {
+        Ok(Box::new(Nsga2::new(
+            c.population,
+            c.bounds.clone(),
+            &c.operators,
+        )))
+    },
+    restore: |b: &[u8]| Ok(Box::new(decode::<Nsga2>(b)?)),
+};
 
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct Nsga2 {
@@ -22,19 +37,17 @@ pub struct Nsga2 {
 }
 
 impl Nsga2 {
-    /// Defaults: SBX with distribution index 5 and probability 0.9, polynomial mutation with
-    /// index 10 and probability 1/n per variable. The indices are lower (more exploratory)
-    /// than the customary 15 and 20; with them the median hypervolume on ZDT1-3 and DTLZ2 at
-    /// 6,000 evaluations beats pymoo's defaults (benches/quality/results.md).
-    pub fn new(pop_size: usize, bounds: Vec<(f64, f64)>) -> Nsga2 {
+    /// With the operators given (defaults: `DEFAULT_OPERATORS`; mutation probability 1/n
+    /// per variable unless set).
+    pub fn new(pop_size: usize, bounds: Vec<(f64, f64)>, o: &Operators) -> Nsga2 {
         let n = bounds.len().max(1) as f64;
         Nsga2 {
             pop_size,
             bounds,
-            eta_crossover: 5.0,
-            prob_crossover: 0.9,
-            eta_mutation: 10.0,
-            prob_mutation: 1.0 / n,
+            eta_crossover: o.eta_crossover,
+            prob_crossover: o.prob_crossover,
+            eta_mutation: o.eta_mutation,
+            prob_mutation: o.prob_mutation.unwrap_or(1.0 / n),
             population: vec![],
             rank: vec![],
             crowd: vec![],
@@ -94,40 +107,27 @@ impl Nsga2 {
     pub fn tell(&mut self, evaluated: Vec<Individual>) {
         let mut combined = std::mem::take(&mut self.population);
         combined.extend(evaluated);
-        self.population = survive(combined, self.pop_size);
+        self.population = super::survival::truncate(combined, self.pop_size, None);
         let (rank, crowd) = rank_and_crowd(&self.population);
         self.rank = rank;
         self.crowd = crowd;
     }
 }
 
-/// Elitist survival: whole fronts in order, the last partial front by crowding distance.
-pub fn survive(combined: Vec<Individual>, n: usize) -> Vec<Individual> {
-    if combined.len() <= n {
-        return combined;
+impl Optimiser for Nsga2 {
+    fn name(&self) -> &'static str {
+        REGISTRATION.name
     }
-    let fronts = crate::pareto::non_dominated_sort(&combined);
-    let mut chosen: Vec<usize> = Vec::with_capacity(n);
-    for front in fronts {
-        if chosen.len() + front.len() <= n {
-            chosen.extend(&front);
-            continue;
-        }
-        let cd = crate::pareto::crowding_distance(&combined, &front);
-        let mut order: Vec<usize> = (0..front.len()).collect();
-        order.sort_by(|&a, &b| {
-            cd[b]
-                .total_cmp(&cd[a])
-                .then(combined[front[a]].id.cmp(&combined[front[b]].id))
-        });
-        for k in order.into_iter().take(n - chosen.len()) {
-            chosen.push(front[k]);
-        }
-        break;
+    fn ask(&mut self, rng: &mut ChaCha8Rng, n: usize, seeds: &[Vec<f64>]) -> Vec<Vec<f64>> {
+        Nsga2::ask(self, rng, n, seeds)
     }
-    let mut slots: Vec<Option<Individual>> = combined.into_iter().map(Some).collect();
-    chosen
-        .into_iter()
-        .map(|i| slots[i].take().expect("chosen once"))
-        .collect()
+    fn tell(&mut self, evaluated: Vec<Individual>) {
+        Nsga2::tell(self, evaluated)
+    }
+    fn population(&self) -> Vec<Individual> {
+        self.population.clone()
+    }
+    fn save(&self) -> Result<Vec<u8>> {
+        encode(self)
+    }
 }

@@ -9,6 +9,9 @@ pub struct BenchmarkArgs {
     /// Number of variables (default 30 for ZDT, 12 for DTLZ2).
     #[arg(long)]
     vars: Option<usize>,
+    /// Number of objectives (DTLZ2 only; ZDT problems have two).
+    #[arg(long, default_value_t = 2)]
+    objectives: usize,
     #[arg(long, default_value_t = 6000)]
     evals: i64,
     #[arg(long, default_value_t = 100)]
@@ -17,7 +20,7 @@ pub struct BenchmarkArgs {
     seed: u64,
     #[command(flatten)]
     pub operators: OperatorArgs,
-    #[arg(long, default_value = "nsga2", value_parser = ["nsga2", "gamultiobj"])]
+    #[arg(long, default_value = "nsga2", value_parser = algorithm_parser(), help = algorithm_help())]
     algorithm: String,
     #[arg(long, default_value_t = 1)]
     threads: usize,
@@ -38,35 +41,51 @@ pub fn benchmark(a: BenchmarkArgs) -> Result<()> {
     if a.threads == 0 {
         return Err(usage("--threads must be at least 1"));
     }
+    if a.objectives < 2 || (kind != TestProblem::Dtlz2 && a.objectives != 2) {
+        return Err(usage(format!(
+            "--objectives {}: ZDT problems have 2, DTLZ2 takes 2 or more",
+            a.objectives
+        )));
+    }
+    if n_var < a.objectives {
+        return Err(usage(format!(
+            "--vars {n_var} is fewer than --objectives {}",
+            a.objectives
+        )));
+    }
     create_dir(&a.out)?;
-    let problem = Benchmark { kind, n_var };
+    let problem = Benchmark {
+        kind,
+        n_var,
+        n_obj: a.objectives,
+    };
     let settings = RunSettings {
         algorithm: a.algorithm.clone(),
         evaluations: a.evals as u64,
         population: a.pop.max(0) as usize,
         seed: a.seed,
-        reference: [1.1, 1.1],
+        reference: RunSettings::reference_for(a.objectives),
         operators: a.operators.to_operators()?,
+        partitions: a.operators.partitions,
     };
     let mut state = RunState::new(&problem, settings).map_err(|e| usage(format!("{e:#}")))?;
     let mut evaluator = Evaluator::new(&problem, a.threads)?;
     let t0 = Instant::now();
     run::run(&problem, &mut state, &mut evaluator, None, &mut |_| {})?;
     let wall = t0.elapsed().as_secs_f64();
-    let front: Vec<[f64; 2]> = state
-        .archive
-        .sorted()
+    let front: Vec<Vec<f64>> = state.archive.sorted().iter().map(|d| d.f.clone()).collect();
+    let reference = RunSettings::reference_for(a.objectives);
+    let hv = hypervolume(&front, &reference);
+    let igd_v = igd_n(&front, &problem.true_front(1000));
+    let rows: Vec<Vec<String>> = front
         .iter()
-        .map(|d| [d.f[0], d.f[1]])
+        .map(|p| p.iter().map(|v| num(*v)).collect())
         .collect();
-    let hv = hypervolume_2d(&front, [1.1, 1.1]);
-    let igd_v = igd(&front, &problem.true_front(1000));
-    let rows: Vec<Vec<String>> = front.iter().map(|p| vec![num(p[0]), num(p[1])]).collect();
-    report::write_csv(&a.out.join("front.csv"), &["f1".into(), "f2".into()], &rows)
-        .map_err(out_err)?;
+    let header: Vec<String> = (1..=a.objectives).map(|k| format!("f{k}")).collect();
+    report::write_csv(&a.out.join("front.csv"), &header, &rows).map_err(out_err)?;
     let summary = json!({
-        "problem": a.problem, "variables": n_var, "algorithm": a.algorithm, "evaluations": state.evaluations,
-        "population": a.pop, "seed": a.seed, "hypervolume": hv, "hypervolume_reference": [1.1, 1.1], "igd": igd_v,
+        "problem": a.problem, "variables": n_var, "objectives": a.objectives, "algorithm": a.algorithm, "evaluations": state.evaluations,
+        "population": a.pop, "seed": a.seed, "hypervolume": hv, "hypervolume_reference": reference, "igd": igd_v,
         "front_size": front.len(), "wall_time_s": wall,
     });
     run::write_atomic(

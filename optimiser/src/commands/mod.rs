@@ -6,11 +6,12 @@ use crate::{OutputError, UsageError};
 use anyhow::{Context, Result};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
+use orca_optimiser::algorithm::DEFAULT_OPERATORS;
 use orca_optimiser::distributed::Cluster;
 use orca_optimiser::embedded;
 use orca_optimiser::fmu::{Fmu, FmuError, VarType};
 use orca_optimiser::isolate::IsolatedProblem;
-use orca_optimiser::pareto::{hypervolume_2d, igd, Individual};
+use orca_optimiser::pareto::{hypervolume, igd_n, Individual};
 use orca_optimiser::problem::fmu_problem::FmuProblem;
 use orca_optimiser::problem::spec::{self, ProblemSpec};
 use orca_optimiser::problem::test_problems::{Benchmark, TestProblem};
@@ -124,21 +125,40 @@ pub fn export_fmu(out: &Path) -> Result<()> {
     Ok(())
 }
 
-/// NSGA-II's operator settings on the command line.
+/// The variation operators of NSGA-II and NSGA-III on the command line; the defaults are
+/// `algorithm::DEFAULT_OPERATORS`.
 #[derive(clap::Args, Clone, Debug)]
 pub struct OperatorArgs {
-    /// SBX distribution index (nsga2).
-    #[arg(long, default_value_t = 5.0)]
+    /// SBX distribution index (nsga2, nsga3).
+    #[arg(long, default_value_t = DEFAULT_OPERATORS.eta_crossover)]
     pub eta_c: f64,
-    /// Polynomial-mutation distribution index (nsga2).
-    #[arg(long, default_value_t = 10.0)]
+    /// Polynomial-mutation distribution index (nsga2, nsga3).
+    #[arg(long, default_value_t = DEFAULT_OPERATORS.eta_mutation)]
     pub eta_m: f64,
-    /// Crossover probability per pair (nsga2).
-    #[arg(long, default_value_t = 0.9)]
+    /// Crossover probability per pair (nsga2, nsga3).
+    #[arg(long, default_value_t = DEFAULT_OPERATORS.prob_crossover)]
     pub p_crossover: f64,
-    /// Mutation probability per variable (nsga2; default 1/number of variables).
+    /// Mutation probability per variable (nsga2, nsga3; default 1/number of variables).
     #[arg(long)]
     pub p_mutation: Option<f64>,
+    /// Das-Dennis partitions of NSGA-III's reference directions (default: the most whose
+    /// C(P + M - 1, M - 1) directions do not outnumber --pop).
+    #[arg(long)]
+    pub partitions: Option<usize>,
+}
+
+/// `--algorithm`'s help: the registered algorithms.
+pub(crate) fn algorithm_help() -> String {
+    let list: Vec<String> = orca_optimiser::algorithm::ALGORITHMS
+        .iter()
+        .map(|r| format!("{}: {}", r.name, r.summary))
+        .collect();
+    format!("Algorithm: {}", list.join("; "))
+}
+
+/// Accepts the registered algorithm names.
+pub(crate) fn algorithm_parser() -> clap::builder::PossibleValuesParser {
+    clap::builder::PossibleValuesParser::new(orca_optimiser::algorithm::names())
 }
 
 impl OperatorArgs {

@@ -27,7 +27,7 @@ pub struct OptimiseArgs {
     pub threads: Option<usize>,
     #[command(flatten)]
     pub operators: OperatorArgs,
-    #[arg(long, default_value = "nsga2", value_parser = ["nsga2", "gamultiobj"])]
+    #[arg(long, default_value = "nsga2", value_parser = algorithm_parser(), help = algorithm_help())]
     pub algorithm: String,
     /// TOML problem file: design variables, scenarios, objectives, constraints.
     #[arg(long)]
@@ -64,6 +64,10 @@ pub struct OptimiseOutcome {
     pub baseline_raw: Vec<f64>,
     pub set1: Option<Individual>,
     pub set2: Option<Individual>,
+    /// set_k for every objective k (set1, set2 above are the first two).
+    pub sets: Vec<Option<Individual>>,
+    pub knee: Option<Individual>,
+    pub objective_names: Vec<String>,
     pub variable_names: Vec<String>,
     pub evaluations: u64,
     pub wall: f64,
@@ -174,12 +178,16 @@ pub fn optimise_with(
         (state, baseline, wall)
     };
     let front = state.archive.sorted();
-    let (set1, set2) = report::pick_sets(&front);
+    let sets = report::pick_sets(&front);
+    let knee = report::knee(&front);
     Ok(OptimiseOutcome {
-        front,
         baseline_raw,
-        set1,
-        set2,
+        set1: sets.first().cloned().flatten(),
+        set2: sets.get(1).cloned().flatten(),
+        sets,
+        knee,
+        objective_names: spec.objective.iter().map(|o| o.name.clone()).collect(),
+        front,
         variable_names: spec.design.iter().map(|d| d.name.clone()).collect(),
         evaluations: state.evaluations,
         wall,
@@ -200,8 +208,9 @@ fn drive<P: Problem + RawSource>(
         evaluations: a.evals as u64,
         population: a.pop as usize,
         seed: a.seed,
-        reference: [1.1, 1.1],
+        reference: RunSettings::reference_for(problem.objective_names().len()),
         operators: a.operators.to_operators()?,
+        partitions: a.operators.partitions,
     };
     let checkpoint = a.out.join("checkpoint.bin");
     let mut state = if a.resume {
@@ -277,8 +286,9 @@ fn write_optimisation(
     title: &str,
 ) -> Result<()> {
     let front = &state.archive.sorted()[..];
-    let (set1, set2) = report::pick_sets(front);
-    let (set1, set2) = (&set1, &set2);
+    let sets = report::pick_sets(front);
+    let knee = report::knee(front);
+    let names = problem.objective_names();
     let mut header = problem.variable_names();
     header.extend(problem.objective_names());
     header.extend(problem.raw_names());
@@ -311,7 +321,7 @@ fn write_optimisation(
             })
         })
     };
-    let summary = json!({
+    let mut summary = json!({
         "title": title,
         "algorithm": state.settings.algorithm,
         "evaluations": state.evaluations,
@@ -320,6 +330,7 @@ fn write_optimisation(
         "population": state.settings.population,
         "seed": state.settings.seed,
         "threads": threads,
+        "objectives": names,
         "hypervolume": state.current_hypervolume(),
         "hypervolume_reference": state.settings.reference,
         "wall_time_s": wall,
@@ -331,36 +342,65 @@ fn write_optimisation(
             "w": problem.spec.objective.iter().map(|o| if o.normalise { 1.0 } else { f64::NAN }).zip(baseline_raw).map(|(w, r)| if w.is_nan() { *r } else { w }).collect::<Vec<f64>>(),
             "raw": baseline_raw,
         },
-        "set1": describe(set1),
-        "set2": describe(set2),
+        "knee": describe(&knee),
     });
+    // set_k: the best w_k with every other w <= 1 (set1, set2 as in the paper for N = 2).
+    for (k, s) in sets.iter().enumerate() {
+        summary[format!("set{}", k + 1)] = describe(s).unwrap_or(serde_json::Value::Null);
+    }
     run::write_atomic(
         &a.out.join("summary.json"),
         serde_json::to_string_pretty(&summary)?.as_bytes(),
     )?;
     let mut html = Html::new(title);
-    let pts: Vec<(f64, f64)> = front.iter().map(|d| (d.f[0], d.f[1])).collect();
-    let mut series = vec![
-        Series {
-            label: "Pareto front".into(),
-            points: pts,
-        },
-        Series {
-            label: "set0".into(),
-            points: vec![(1.0, 1.0)],
-        },
-    ];
-    for (name, s) in [("set1", set1), ("set2", set2)] {
-        if let Some(d) = s {
+    let named: Vec<(String, &Individual)> = sets
+        .iter()
+        .enumerate()
+        .filter_map(|(k, s)| s.as_ref().map(|d| (format!("set{}", k + 1), d)))
+        .chain(knee.iter().map(|d| ("knee".to_string(), d)))
+        .collect();
+    let set0_w = vec![1.0; names.len()];
+    if names.len() == 2 {
+        let mut series = vec![
+            Series {
+                label: "Pareto front".into(),
+                points: front.iter().map(|d| (d.f[0], d.f[1])).collect(),
+            },
+            Series {
+                label: "set0".into(),
+                points: vec![(1.0, 1.0)],
+            },
+        ];
+        for (name, d) in &named {
             series.push(Series {
-                label: name.into(),
+                label: name.clone(),
                 points: vec![(d.f[0], d.f[1])],
             });
         }
+        plot::scatter(&a.out.join("pareto"), title, &names[0], &names[1], &series)?;
+    } else {
+        let mut series = vec![
+            (
+                "Pareto front".to_string(),
+                front.iter().map(|d| d.f.clone()).collect::<Vec<_>>(),
+            ),
+            ("set0".to_string(), vec![set0_w.clone()]),
+        ];
+        series.extend(named.iter().map(|(n, d)| (n.clone(), vec![d.f.clone()])));
+        plot::scatter_matrix(&a.out.join("pareto"), title, &names, &series)?;
     }
-    let names = problem.objective_names();
-    plot::scatter(&a.out.join("pareto"), title, &names[0], &names[1], &series)?;
     html.svg(&a.out.join("pareto.svg"));
+    // Parallel coordinates of the objectives over the front, with the named setups.
+    let mut highlight = vec![("set0".to_string(), set0_w)];
+    highlight.extend(named.iter().map(|(n, d)| (n.clone(), d.f.clone())));
+    plot::parallel(
+        &a.out.join("parallel"),
+        &format!("{title}: objectives of the Pareto-optimal designs"),
+        &names,
+        &front.iter().map(|d| d.f.clone()).collect::<Vec<_>>(),
+        &highlight,
+    )?;
+    html.svg(&a.out.join("parallel.svg"));
     let hv: Vec<(f64, f64)> = state
         .hypervolume
         .iter()
@@ -380,12 +420,26 @@ fn write_optimisation(
     html.svg(&a.out.join("hypervolume.svg"));
     html.heading("Summary");
     html.paragraph(&format!(
-        "{} evaluations ({} failed) in {wall:.2} s on {threads} threads; hypervolume {:.5} (reference 1.1, 1.1); {} Pareto-optimal designs.",
+        "{} evaluations ({} failed) in {wall:.2} s on {threads} threads; hypervolume {:.5} (reference {}); {} Pareto-optimal designs.",
         state.evaluations,
         state.failures,
         state.current_hypervolume(),
+        state.settings.reference.iter().map(|r| r.to_string()).collect::<Vec<_>>().join(", "),
         front.len()
     ));
+    html.heading("Named setups");
+    let mut set_header = vec!["setup".to_string()];
+    set_header.extend(problem.variable_names());
+    set_header.extend(names.iter().cloned());
+    let set_rows: Vec<Vec<String>> = named
+        .iter()
+        .map(|(n, d)| {
+            let mut r = vec![n.clone()];
+            r.extend(d.x.iter().chain(&d.f).map(|v| format!("{v:.4}")));
+            r
+        })
+        .collect();
+    html.table(&set_header, &set_rows);
     html.heading("Pareto front");
     html.table(&header, &report::design_rows(front));
     html.write(&a.out.join("report.html"))?;
@@ -432,14 +486,29 @@ pub fn optimise(a: OptimiseArgs) -> Result<()> {
         o.evaluations as f64 / o.wall.max(1e-9),
         o.front.len()
     );
-    for (name, s) in [
-        ("set1 (best w1 with w2 <= 1)", &o.set1),
-        ("set2 (best w2 with w1 <= 1)", &o.set2),
-    ] {
+    let names = &o.objective_names;
+    let show = |d: &Individual| {
+        names
+            .iter()
+            .zip(&d.f)
+            .map(|(n, v)| format!("{n} = {v:.4}"))
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    for (k, s) in o.sets.iter().enumerate() {
+        let others = if names.len() == 2 {
+            format!("{} <= 1", names[1 - k])
+        } else {
+            "the others <= 1".to_string()
+        };
+        let name = format!("set{} (best {} with {others})", k + 1, names[k]);
         match s {
-            Some(d) => println!("{name}: w1 = {:.4}, w2 = {:.4}", d.f[0], d.f[1]),
+            Some(d) => println!("{name}: {}", show(d)),
             None => println!("{name}: none found"),
         }
+    }
+    if let Some(d) = &o.knee {
+        println!("knee (nearest the ideal point): {}", show(d));
     }
     println!("results in {}", a.out.display());
     Ok(())

@@ -16,7 +16,7 @@ pub struct StudyArgs {
     threads: Option<usize>,
     #[command(flatten)]
     operators: OperatorArgs,
-    #[arg(long, default_value = "nsga2", value_parser = ["nsga2", "gamultiobj"])]
+    #[arg(long, default_value = "nsga2", value_parser = algorithm_parser(), help = algorithm_help())]
     algorithm: String,
     /// Output folder.
     #[arg(long, default_value = "out/study")]

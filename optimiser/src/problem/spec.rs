@@ -216,11 +216,19 @@ pub fn validate(spec: &ProblemSpec) -> Result<(), String> {
             }
         }
     }
-    if spec.objective.len() != 2 {
+    if spec.objective.len() < 2 {
         return Err(format!(
-            "exactly two objectives are supported, {} given",
+            "a multi-objective problem needs at least two objectives, {} given",
             spec.objective.len()
         ));
+    }
+    for (k, o) in spec.objective.iter().enumerate() {
+        if let Some(prev) = spec.objective[..k].iter().find(|p| p.name == o.name) {
+            return Err(format!(
+                "two objectives are named \"{}\" (outputs {} and {})",
+                o.name, prev.output, o.output
+            ));
+        }
     }
     if spec.scenario.is_empty() {
         return Err("the problem has no scenario".into());

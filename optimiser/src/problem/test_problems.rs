@@ -1,5 +1,6 @@
-//! The ZDT1, ZDT2, ZDT3 and DTLZ2 (two objectives) test problems with their exact Pareto
-//! fronts, for measuring the quality of the search against known answers.
+//! The ZDT1, ZDT2, ZDT3 (two objectives) and DTLZ2 (any number of objectives) test problems
+//! with their exact Pareto fronts, for measuring the quality of the search against known
+//! answers.
 
 use super::{Evaluation, Problem};
 use std::f64::consts::PI;
@@ -15,6 +16,8 @@ pub enum TestProblem {
 pub struct Benchmark {
     pub kind: TestProblem,
     pub n_var: usize,
+    /// Number of objectives (2 for ZDT; DTLZ2 takes any M >= 2 with n_var >= M).
+    pub n_obj: usize,
 }
 
 impl TestProblem {
@@ -37,7 +40,16 @@ impl TestProblem {
 }
 
 impl Benchmark {
-    pub fn f(&self, x: &[f64]) -> [f64; 2] {
+    /// The two-objective problem with its default number of variables.
+    pub fn new(kind: TestProblem) -> Benchmark {
+        Benchmark {
+            kind,
+            n_var: kind.default_vars(),
+            n_obj: 2,
+        }
+    }
+
+    pub fn f(&self, x: &[f64]) -> Vec<f64> {
         let n = x.len() as f64;
         match self.kind {
             TestProblem::Zdt1 | TestProblem::Zdt2 | TestProblem::Zdt3 => {
@@ -49,26 +61,54 @@ impl Benchmark {
                     TestProblem::Zdt2 => 1.0 - r * r,
                     _ => 1.0 - r.sqrt() - r * (10.0 * PI * f1).sin(),
                 };
-                [f1, g * h]
+                vec![f1, g * h]
             }
             TestProblem::Dtlz2 => {
-                let g: f64 = x[1..].iter().map(|v| (v - 0.5).powi(2)).sum();
-                let a = x[0] * PI / 2.0;
-                [(1.0 + g) * a.cos(), (1.0 + g) * a.sin()]
+                // Deb, Thiele, Laumanns & Zitzler (2002): the first M - 1 variables place the
+                // point on the sphere, the rest (g) push it outwards.
+                let m = self.n_obj;
+                let g: f64 = x[m - 1..].iter().map(|v| (v - 0.5).powi(2)).sum();
+                (0..m)
+                    .map(|i| {
+                        let mut f = 1.0 + g;
+                        for v in &x[..m - 1 - i] {
+                            f *= (v * PI / 2.0).cos();
+                        }
+                        if i > 0 {
+                            f *= (x[m - 1 - i] * PI / 2.0).sin();
+                        }
+                        f
+                    })
+                    .collect()
             }
         }
     }
 
-    /// The exact Pareto front sampled at `n` points (ZDT3: its five disconnected pieces).
-    pub fn true_front(&self, n: usize) -> Vec<[f64; 2]> {
-        let pts: Vec<[f64; 2]> = (0..n)
+    /// The exact Pareto front sampled at about `n` points (ZDT3: its five disconnected
+    /// pieces; DTLZ2 with M > 2: Das-Dennis directions projected onto the unit sphere).
+    pub fn true_front(&self, n: usize) -> Vec<Vec<f64>> {
+        if self.kind == TestProblem::Dtlz2 && self.n_obj > 2 {
+            let m = self.n_obj;
+            let p = (1..)
+                .take_while(|&p| crate::algorithm::nsga3::direction_count(m, p) <= n.max(m))
+                .last()
+                .unwrap_or(1);
+            return crate::algorithm::nsga3::das_dennis(m, p)
+                .into_iter()
+                .map(|w| {
+                    let r = w.iter().map(|v| v * v).sum::<f64>().sqrt();
+                    w.iter().map(|v| v / r).collect()
+                })
+                .collect();
+        }
+        let pts: Vec<Vec<f64>> = (0..n)
             .map(|k| {
                 let t = k as f64 / (n - 1) as f64;
                 match self.kind {
-                    TestProblem::Zdt1 => [t, 1.0 - t.sqrt()],
-                    TestProblem::Zdt2 => [t, 1.0 - t * t],
-                    TestProblem::Zdt3 => [t, 1.0 - t.sqrt() - t * (10.0 * PI * t).sin()],
-                    TestProblem::Dtlz2 => [(t * PI / 2.0).cos(), (t * PI / 2.0).sin()],
+                    TestProblem::Zdt1 => vec![t, 1.0 - t.sqrt()],
+                    TestProblem::Zdt2 => vec![t, 1.0 - t * t],
+                    TestProblem::Zdt3 => vec![t, 1.0 - t.sqrt() - t * (10.0 * PI * t).sin()],
+                    TestProblem::Dtlz2 => vec![(t * PI / 2.0).cos(), (t * PI / 2.0).sin()],
                 }
             })
             .collect();
@@ -76,8 +116,8 @@ impl Benchmark {
             return pts;
         }
         pts.iter()
-            .copied()
             .filter(|p| !pts.iter().any(|q| crate::pareto::dominates(q, p)))
+            .cloned()
             .collect()
     }
 }
@@ -92,14 +132,14 @@ impl Problem for Benchmark {
         vec![(0.0, 1.0); self.n_var]
     }
     fn objective_names(&self) -> Vec<String> {
-        vec!["f1".into(), "f2".into()]
+        (1..=self.n_obj).map(|k| format!("f{k}")).collect()
     }
     fn make_worker(&self) -> anyhow::Result<()> {
         Ok(())
     }
     fn evaluate(&self, _w: &mut (), x: &[f64]) -> Evaluation {
         Evaluation {
-            objectives: self.f(x).to_vec(),
+            objectives: self.f(x),
             constraints: vec![],
             raw: vec![],
             failure: None,
@@ -114,7 +154,11 @@ mod tests {
     #[test]
     fn optimal_designs_lie_on_the_true_front() {
         for kind in [TestProblem::Zdt1, TestProblem::Zdt2, TestProblem::Zdt3] {
-            let b = Benchmark { kind, n_var: 30 };
+            let b = Benchmark {
+                kind,
+                n_var: 30,
+                n_obj: 2,
+            };
             let mut x = vec![0.0; 30];
             x[0] = 0.3;
             let f = b.f(&x);
@@ -125,19 +169,45 @@ mod tests {
             };
             assert!((f[1] - expect).abs() < 1e-12);
         }
-        let d = Benchmark {
-            kind: TestProblem::Dtlz2,
-            n_var: 12,
-        };
+        let d = Benchmark::new(TestProblem::Dtlz2);
         let mut x = vec![0.5; 12];
         x[0] = 0.37;
         let f = d.f(&x);
         assert!((f[0].hypot(f[1]) - 1.0).abs() < 1e-12);
-        let zdt3 = Benchmark {
-            kind: TestProblem::Zdt3,
-            n_var: 30,
+        // Three and four objectives: optimal designs (x_M.. = 0.5) lie on the unit sphere,
+        // others outside it; f1 = cos(x1 pi/2) cos(x2 pi/2) for M = 3.
+        for m in [3, 4] {
+            let d = Benchmark {
+                kind: TestProblem::Dtlz2,
+                n_var: 12,
+                n_obj: m,
+            };
+            let mut x = vec![0.5; 12];
+            x[0] = 0.2;
+            x[1] = 0.7;
+            let f = d.f(&x);
+            assert_eq!(f.len(), m);
+            assert!((f.iter().map(|v| v * v).sum::<f64>() - 1.0).abs() < 1e-12);
+            x[m] = 0.9;
+            assert!(d.f(&x).iter().map(|v| v * v).sum::<f64>() > 1.0);
+            let front = d.true_front(100);
+            assert!(front
+                .iter()
+                .all(|p| (p.iter().map(|v| v * v).sum::<f64>() - 1.0).abs() < 1e-12));
         }
-        .true_front(2000);
+        let x = [0.2, 0.7, 0.5, 0.5];
+        let three = Benchmark {
+            kind: TestProblem::Dtlz2,
+            n_var: 4,
+            n_obj: 3,
+        }
+        .f(&x);
+        let c = |v: f64| (v * PI / 2.0).cos();
+        let sn = |v: f64| (v * PI / 2.0).sin();
+        assert!((three[0] - c(0.2) * c(0.7)).abs() < 1e-15);
+        assert!((three[1] - c(0.2) * sn(0.7)).abs() < 1e-15);
+        assert!((three[2] - sn(0.2)).abs() < 1e-15);
+        let zdt3 = Benchmark::new(TestProblem::Zdt3).true_front(2000);
         assert!(zdt3.len() < 2000 && zdt3.len() > 200);
     }
 }
