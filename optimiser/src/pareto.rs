@@ -245,11 +245,44 @@ fn wfg(pts: Vec<Vec<f64>>, reference: &[f64]) -> f64 {
         let flat: Vec<[f64; 2]> = pts.iter().map(|p| [p[0], p[1]]).collect();
         return hypervolume_2d(&flat, [reference[0], reference[1]]);
     }
+    if reference.len() == 3 {
+        return hypervolume_3d(&pts, reference);
+    }
     let mut hv = 0.0;
     for k in 0..pts.len() {
         hv += exclusive(&pts, k, reference);
     }
     hv
+}
+
+/// 3-D hypervolume by sweeping the third objective upwards: between two consecutive
+/// values the dominated region is a prism over the 2-D staircase of the points seen so far.
+/// O(n^2), which for fronts of a few thousand points takes milliseconds.
+fn hypervolume_3d(pts: &[Vec<f64>], r: &[f64]) -> f64 {
+    let mut order: Vec<&Vec<f64>> = pts.iter().collect();
+    order.sort_by(|a, b| a[2].total_cmp(&b[2]));
+    // The 2-D staircase: non-dominated (x, y), x ascending and so y descending.
+    let mut stair: Vec<(f64, f64)> = Vec::new();
+    let mut volume = 0.0;
+    for (k, p) in order.iter().enumerate() {
+        let (x, y) = (p[0], p[1]);
+        if !stair.iter().any(|&(a, b)| a <= x && b <= y) {
+            stair.retain(|&(a, b)| !(x <= a && y <= b));
+            let at = stair.partition_point(|&(a, _)| a < x);
+            stair.insert(at, (x, y));
+        }
+        let z_next = order.get(k + 1).map_or(r[2], |q| q[2]);
+        if z_next > p[2] {
+            let mut area = 0.0;
+            let mut top = r[1];
+            for &(a, b) in &stair {
+                area += (r[0] - a) * (top - b);
+                top = b;
+            }
+            volume += area * (z_next - p[2]);
+        }
+    }
+    volume
 }
 
 fn exclusive(pts: &[Vec<f64>], k: usize, reference: &[f64]) -> f64 {
@@ -409,6 +442,61 @@ mod tests {
         let both = 0.4 * 0.4 * 0.6;
         assert!((hypervolume(&two, &[1.0; 3]) - (a + b - both)).abs() < 1e-12);
         assert_eq!(hypervolume(&[vec![1.5, 0.0, 0.0]], &[1.0; 3]), 0.0);
+    }
+
+    #[test]
+    fn hypervolume_agrees_with_inclusion_exclusion_in_3_and_4_dimensions() {
+        // Random sets, against the union volume by inclusion-exclusion over all subsets: an
+        // independent computation of the same measure (the 3-D sweep and WFG in 4-D).
+        let mut state = 12345u64;
+        let mut next = || {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for dims in [3, 4] {
+            for n in [1, 2, 5, 9, 12] {
+                let pts: Vec<Vec<f64>> = (0..n)
+                    .map(|_| (0..dims).map(|_| next()).collect())
+                    .collect();
+                let r = vec![1.0; dims];
+                let fast = hypervolume(&pts, &r);
+                let exact = inclusion_exclusion(&pts, &r);
+                assert!(
+                    (fast - exact).abs() < 1e-12,
+                    "M = {dims}, n = {n}: {fast} vs {exact}"
+                );
+            }
+        }
+    }
+
+    /// Hypervolume by inclusion-exclusion over all subsets (exponential; small sets only).
+    fn inclusion_exclusion(pts: &[Vec<f64>], r: &[f64]) -> f64 {
+        let n = pts.len();
+        assert!(n <= 16);
+        let mut total = 0.0;
+        for mask in 1u32..(1 << n) {
+            let corner: Vec<f64> = (0..r.len())
+                .map(|k| {
+                    (0..n)
+                        .filter(|i| mask & (1 << i) != 0)
+                        .map(|i| pts[i][k])
+                        .fold(f64::NEG_INFINITY, f64::max)
+                })
+                .collect();
+            let vol: f64 = corner
+                .iter()
+                .zip(r)
+                .map(|(c, b)| (b - c).max(0.0))
+                .product();
+            total += if mask.count_ones() % 2 == 1 {
+                vol
+            } else {
+                -vol
+            };
+        }
+        total
     }
 
     #[test]

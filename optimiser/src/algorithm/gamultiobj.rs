@@ -14,6 +14,7 @@ use serde::{Deserialize, Serialize};
 
 pub const REGISTRATION: Registration = Registration {
     name: "gamultiobj",
+    operators: super::DEFAULT_OPERATORS,
     summary: "the paper's MATLAB gamultiobj settings (controlled elitism, migration)",
     build: |c: &Config| Ok(Box::new(GaMultiObj::new(c.population, c.bounds.clone()))),
     restore: |b: &[u8]| Ok(Box::new(decode::<GaMultiObj>(b)?)),

@@ -40,10 +40,9 @@ pub struct Operators {
     pub prob_mutation: Option<f64>,
 }
 
-/// The operator defaults, the one place they are written (the command line shows them).
-/// The indices 5 and 10 are lower (more exploratory) than the customary 15 and 20; with
-/// them the median hypervolume on ZDT1-3 and DTLZ2 at 6,000 evaluations beats pymoo's
-/// defaults (benches/quality/results.md).
+/// NSGA-II's operator defaults. The indices 5 and 10 are lower (more exploratory) than the
+/// customary 15 and 20; with them the median hypervolume on ZDT1-3 and DTLZ2 at 6,000
+/// evaluations beats pymoo's defaults (benches/quality/results.md).
 pub const DEFAULT_OPERATORS: Operators = Operators {
     eta_crossover: 5.0,
     eta_mutation: 10.0,
@@ -51,10 +50,32 @@ pub const DEFAULT_OPERATORS: Operators = Operators {
     prob_mutation: None,
 };
 
+/// NSGA-III's operator defaults (Deb & Jain's and pymoo's: SBX index 30 with probability 1,
+/// mutation index 20): on 3-objective DTLZ2 they give a 1.5 % larger median hypervolume
+/// than NSGA-II's defaults (benches/quality/results.md).
+pub const NSGA3_OPERATORS: Operators = Operators {
+    eta_crossover: 30.0,
+    eta_mutation: 20.0,
+    prob_crossover: 1.0,
+    prob_mutation: None,
+};
+
 impl Default for Operators {
     fn default() -> Self {
         DEFAULT_OPERATORS
     }
+}
+
+/// The operator defaults of the algorithm registered as `name` (NSGA-II's when it has
+/// none of its own): the one place the command line and the library take them from.
+///
+/// ```
+/// use orca_optimiser::algorithm::{default_operators, DEFAULT_OPERATORS, NSGA3_OPERATORS};
+/// assert_eq!(default_operators("nsga2"), DEFAULT_OPERATORS);
+/// assert_eq!(default_operators("nsga3"), NSGA3_OPERATORS);
+/// ```
+pub fn default_operators(name: &str) -> Operators {
+    registration(name).map_or(DEFAULT_OPERATORS, |r| r.operators)
 }
 
 /// What an algorithm is built from.
@@ -74,6 +95,8 @@ pub struct Registration {
     pub name: &'static str,
     /// One line for `--help`.
     pub summary: &'static str,
+    /// Its variation-operator defaults.
+    pub operators: Operators,
     pub build: fn(&Config) -> Result<Box<dyn Optimiser>>,
     pub restore: fn(&[u8]) -> Result<Box<dyn Optimiser>>,
 }

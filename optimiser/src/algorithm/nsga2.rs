@@ -11,6 +11,7 @@ use serde::{Deserialize, Serialize};
 
 pub const REGISTRATION: Registration = Registration {
     name: "nsga2",
+    operators: super::DEFAULT_OPERATORS,
     summary: "NSGA-II (Deb et al. 2002): SBX, polynomial mutation, crowding distance",
     build: |c: &Config| {
         Ok(Box::new(Nsga2::new(

@@ -15,6 +15,7 @@ use serde::{Deserialize, Serialize};
 
 pub const REGISTRATION: Registration = Registration {
     name: "nsga3",
+    operators: super::NSGA3_OPERATORS,
     summary: "NSGA-III (Deb & Jain 2014): reference directions (--partitions), niching",
     build: |c: &Config| Ok(Box::new(Nsga3::new(c)?)),
     restore: |b: &[u8]| Ok(Box::new(decode::<Nsga3>(b)?)),
@@ -32,6 +33,8 @@ pub struct Nsga3 {
     ideal: Vec<f64>,
     /// The extreme points of the last normalisation (reused, as pymoo does).
     extremes: Vec<Vec<f64>>,
+    /// The worst value of each objective seen so far (caps the estimated nadir point).
+    worst: Vec<f64>,
     /// The niching draws; seeded from the run's stream at the first ask.
     rng: Option<ChaCha8Rng>,
 }
@@ -105,6 +108,7 @@ impl Nsga3 {
             population: vec![],
             ideal: vec![f64::INFINITY; m],
             extremes: vec![],
+            worst: vec![f64::NEG_INFINITY; m],
             rng: None,
         })
     }
@@ -125,7 +129,8 @@ impl Nsga3 {
         let pm = o
             .prob_mutation
             .unwrap_or(1.0 / self.bounds.len().max(1) as f64);
-        let mut out = Vec::with_capacity(want);
+        let mut out: Vec<Vec<f64>> = Vec::with_capacity(want);
+        let mut attempts = 0;
         while out.len() < want {
             // Mating selection as pymoo's NSGA-III: a binary tournament decided by
             // feasibility and constraint violation, otherwise by a coin flip.
@@ -142,7 +147,11 @@ impl Nsga3 {
             polynomial_mutation(rng, &mut c1, &self.bounds, o.eta_mutation, pm);
             polynomial_mutation(rng, &mut c2, &self.bounds, o.eta_mutation, pm);
             for c in [c1, c2] {
-                if out.len() < want {
+                // Duplicates of parents or of earlier children waste evaluations: retry them
+                // (a bounded number of times, so tiny search spaces still terminate).
+                let duplicate = self.population.iter().any(|p| p.x == c) || out.contains(&c);
+                attempts += 1;
+                if out.len() < want && (!duplicate || attempts > 20 * want) {
                     out.push(c);
                 }
             }
@@ -199,14 +208,9 @@ impl Nsga3 {
             chosen.extend(l.into_iter().take(room));
             return take(combined, chosen);
         }
+        self.update_ideal(&combined);
         let candidates: Vec<usize> = chosen.iter().chain(&last).copied().collect();
-        self.update_ideal(
-            &candidates
-                .iter()
-                .map(|&i| combined[i].clone())
-                .collect::<Vec<_>>(),
-        );
-        let normalised = self.normalise(&combined, &candidates, &last);
+        let normalised = self.normalise(&combined, &candidates);
         // Association: the nearest reference line (perpendicular distance) of each member.
         let assoc: Vec<(usize, f64)> = normalised.iter().map(|f| self.associate(f)).collect();
         let k_of = |i: usize| candidates.iter().position(|&c| c == i).expect("candidate");
@@ -255,11 +259,14 @@ impl Nsga3 {
         take(combined, chosen)
     }
 
+    /// The ideal and worst points over everything seen (feasible, finite).
     fn update_ideal(&mut self, pop: &[Individual]) {
         for p in pop.iter().filter(|p| p.feasible()) {
-            for (z, f) in self.ideal.iter_mut().zip(&p.f) {
-                if f.is_finite() && f < z {
-                    *z = *f;
+            for k in 0..self.ideal.len() {
+                let f = p.f[k];
+                if f.is_finite() {
+                    self.ideal[k] = self.ideal[k].min(f);
+                    self.worst[k] = self.worst[k].max(f);
                 }
             }
         }
@@ -267,29 +274,17 @@ impl Nsga3 {
 
     /// Objectives of `candidates` translated by the ideal point and divided by the
     /// intercepts of the hyperplane through the extreme points (Deb & Jain, section IV-C),
-    /// falling back to the worst values of the last front when that plane is degenerate.
-    fn normalise(
-        &mut self,
-        pop: &[Individual],
-        candidates: &[usize],
-        last: &[usize],
-    ) -> Vec<Vec<f64>> {
+    /// with pymoo's safeguards: the nadir estimate is capped at the worst point seen, and a
+    /// degenerate plane falls back to the worst of the first front, then of the population.
+    fn normalise(&mut self, pop: &[Individual], candidates: &[usize]) -> Vec<Vec<f64>> {
         let m = self.ideal.len();
-        let shifted: Vec<Vec<f64>> = candidates
-            .iter()
-            .map(|&i| {
-                pop[i]
-                    .f
-                    .iter()
-                    .zip(&self.ideal)
-                    .map(|(f, z)| f - z)
-                    .collect()
-            })
-            .collect();
+        let ideal = self.ideal.clone();
+        let shift = |f: &[f64]| -> Vec<f64> { f.iter().zip(&ideal).map(|(a, z)| a - z).collect() };
+        let shifted: Vec<Vec<f64>> = candidates.iter().map(|&i| shift(&pop[i].f)).collect();
         // Extreme points: for each axis, the member (or previous extreme) minimising the
         // achievement scalarising function with weights 1 on that axis and 1e-6 elsewhere.
         let mut pool: Vec<Vec<f64>> = shifted.clone();
-        pool.extend(self.extremes.iter().cloned());
+        pool.extend(self.extremes.iter().map(|e| shift(e)));
         let extremes: Vec<Vec<f64>> = (0..m)
             .map(|axis| {
                 pool.iter()
@@ -298,38 +293,47 @@ impl Nsga3 {
                     .expect("candidates")
             })
             .collect();
-        self.extremes = extremes.clone();
-        let worst_last: Vec<f64> = (0..m)
-            .map(|k| {
-                last.iter()
-                    .map(|&i| pop[i].f[k] - self.ideal[k])
-                    .fold(f64::NEG_INFINITY, f64::max)
-            })
+        // Kept in absolute terms: the ideal point moves between generations.
+        self.extremes = extremes
+            .iter()
+            .map(|e| e.iter().zip(&ideal).map(|(a, z)| a + z).collect())
             .collect();
-        let worst_all: Vec<f64> = (0..m)
-            .map(|k| {
-                shifted
-                    .iter()
-                    .map(|f| f[k])
-                    .fold(f64::NEG_INFINITY, f64::max)
-            })
-            .collect();
-        let intercepts = match solve_ones(&extremes) {
-            Some(a) if a.iter().all(|&x| x > 1e-12) => {
-                let b: Vec<f64> = a.iter().map(|x| 1.0 / x).collect();
-                if b.iter().all(|&x| x > 1e-6 && x.is_finite()) {
-                    b
-                } else {
-                    worst_last.clone()
+        let worst_of = |rows: &[&Vec<f64>]| -> Vec<f64> {
+            let mut w = vec![f64::NEG_INFINITY; m];
+            for f in rows {
+                for k in 0..m {
+                    w[k] = w[k].max(f[k]);
                 }
             }
-            _ => worst_last.clone(),
+            w
         };
-        let scale: Vec<f64> = intercepts
+        let worst_population = worst_of(&shifted.iter().collect::<Vec<_>>());
+        let members: Vec<Individual> = candidates.iter().map(|&i| pop[i].clone()).collect();
+        let first: Vec<&Vec<f64>> = crate::pareto::non_dominated_sort(&members)[0]
             .iter()
-            .zip(&worst_all)
-            .map(|(&b, &w)| if b > 1e-6 { b } else { w.max(1e-6) })
+            .map(|&k| &shifted[k])
             .collect();
+        let worst_front = worst_of(&first);
+        let worst_seen: Vec<f64> = self.worst.iter().zip(&ideal).map(|(w, z)| w - z).collect();
+        let mut scale = match solve_ones(&extremes) {
+            Some(a) => {
+                let b: Vec<f64> = a.iter().map(|x| 1.0 / x).collect();
+                if b.iter().all(|&x| x > 1e-6 && x.is_finite()) {
+                    b.iter().zip(&worst_seen).map(|(&x, &w)| x.min(w)).collect()
+                } else {
+                    worst_front.clone()
+                }
+            }
+            None => worst_front.clone(),
+        };
+        for k in 0..m {
+            if !(scale[k] > 1e-6) {
+                scale[k] = worst_population[k];
+            }
+            if !(scale[k] > 1e-12) {
+                scale[k] = 1e-12;
+            }
+        }
         shifted
             .into_iter()
             .map(|f| f.iter().zip(&scale).map(|(a, s)| a / s).collect())

@@ -65,7 +65,7 @@ pub fn benchmark(a: BenchmarkArgs) -> Result<()> {
         population: a.pop.max(0) as usize,
         seed: a.seed,
         reference: RunSettings::reference_for(a.objectives),
-        operators: a.operators.to_operators()?,
+        operators: a.operators.to_operators(&a.algorithm)?,
         partitions: a.operators.partitions,
     };
     let mut state = RunState::new(&problem, settings).map_err(|e| usage(format!("{e:#}")))?;
@@ -76,6 +76,15 @@ pub fn benchmark(a: BenchmarkArgs) -> Result<()> {
     let front: Vec<Vec<f64>> = state.archive.sorted().iter().map(|d| d.f.clone()).collect();
     let reference = RunSettings::reference_for(a.objectives);
     let hv = hypervolume(&front, &reference);
+    // The final population's own non-dominated set, as pymoo reports it (res.F).
+    let population: Vec<Vec<f64>> = state
+        .algorithm
+        .population()
+        .iter()
+        .filter(|d| d.feasible())
+        .map(|d| d.f.clone())
+        .collect();
+    let population_hv = hypervolume(&population, &reference);
     let igd_v = igd_n(&front, &problem.true_front(1000));
     let rows: Vec<Vec<String>> = front
         .iter()
@@ -86,6 +95,7 @@ pub fn benchmark(a: BenchmarkArgs) -> Result<()> {
     let summary = json!({
         "problem": a.problem, "variables": n_var, "objectives": a.objectives, "algorithm": a.algorithm, "evaluations": state.evaluations,
         "population": a.pop, "seed": a.seed, "hypervolume": hv, "hypervolume_reference": reference, "igd": igd_v,
+        "population_hypervolume": population_hv,
         "front_size": front.len(), "wall_time_s": wall,
     });
     run::write_atomic(

@@ -6,7 +6,6 @@ use crate::{OutputError, UsageError};
 use anyhow::{Context, Result};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
-use orca_optimiser::algorithm::DEFAULT_OPERATORS;
 use orca_optimiser::distributed::Cluster;
 use orca_optimiser::embedded;
 use orca_optimiser::fmu::{Fmu, FmuError, VarType};
@@ -125,20 +124,20 @@ pub fn export_fmu(out: &Path) -> Result<()> {
     Ok(())
 }
 
-/// The variation operators of NSGA-II and NSGA-III on the command line; the defaults are
-/// `algorithm::DEFAULT_OPERATORS`.
+/// The variation operators of NSGA-II and NSGA-III on the command line; unset, each takes
+/// the algorithm's default (`algorithm::default_operators`).
 #[derive(clap::Args, Clone, Debug)]
 pub struct OperatorArgs {
-    /// SBX distribution index (nsga2, nsga3).
-    #[arg(long, default_value_t = DEFAULT_OPERATORS.eta_crossover)]
-    pub eta_c: f64,
-    /// Polynomial-mutation distribution index (nsga2, nsga3).
-    #[arg(long, default_value_t = DEFAULT_OPERATORS.eta_mutation)]
-    pub eta_m: f64,
-    /// Crossover probability per pair (nsga2, nsga3).
-    #[arg(long, default_value_t = DEFAULT_OPERATORS.prob_crossover)]
-    pub p_crossover: f64,
-    /// Mutation probability per variable (nsga2, nsga3; default 1/number of variables).
+    /// SBX distribution index [default: nsga2 5, nsga3 30].
+    #[arg(long)]
+    pub eta_c: Option<f64>,
+    /// Polynomial-mutation distribution index [default: nsga2 10, nsga3 20].
+    #[arg(long)]
+    pub eta_m: Option<f64>,
+    /// Crossover probability per pair [default: nsga2 0.9, nsga3 1].
+    #[arg(long)]
+    pub p_crossover: Option<f64>,
+    /// Mutation probability per variable (nsga2, nsga3) [default: 1/number of variables].
     #[arg(long)]
     pub p_mutation: Option<f64>,
     /// Das-Dennis partitions of NSGA-III's reference directions (default: the most whose
@@ -162,8 +161,16 @@ pub(crate) fn algorithm_parser() -> clap::builder::PossibleValuesParser {
 }
 
 impl OperatorArgs {
-    pub fn to_operators(&self) -> Result<orca_optimiser::run::Operators> {
-        for (name, v) in [("--eta-c", self.eta_c), ("--eta-m", self.eta_m)] {
+    /// The operators for `algorithm`: its defaults, overridden by the flags given.
+    pub fn to_operators(&self, algorithm: &str) -> Result<orca_optimiser::run::Operators> {
+        let d = orca_optimiser::algorithm::default_operators(algorithm);
+        let o = orca_optimiser::run::Operators {
+            eta_crossover: self.eta_c.unwrap_or(d.eta_crossover),
+            eta_mutation: self.eta_m.unwrap_or(d.eta_mutation),
+            prob_crossover: self.p_crossover.unwrap_or(d.prob_crossover),
+            prob_mutation: self.p_mutation.or(d.prob_mutation),
+        };
+        for (name, v) in [("--eta-c", o.eta_crossover), ("--eta-m", o.eta_mutation)] {
             if !(v >= 0.0) || !v.is_finite() {
                 return Err(usage(format!(
                     "{name} must be a finite number >= 0, got {v}"
@@ -171,8 +178,8 @@ impl OperatorArgs {
             }
         }
         for (name, v) in [
-            ("--p-crossover", Some(self.p_crossover)),
-            ("--p-mutation", self.p_mutation),
+            ("--p-crossover", Some(o.prob_crossover)),
+            ("--p-mutation", o.prob_mutation),
         ] {
             if let Some(v) = v {
                 if !(0.0..=1.0).contains(&v) {
@@ -180,11 +187,6 @@ impl OperatorArgs {
                 }
             }
         }
-        Ok(orca_optimiser::run::Operators {
-            eta_crossover: self.eta_c,
-            eta_mutation: self.eta_m,
-            prob_crossover: self.p_crossover,
-            prob_mutation: self.p_mutation,
-        })
+        Ok(o)
     }
 }

@@ -209,7 +209,7 @@ fn drive<P: Problem + RawSource>(
         population: a.pop as usize,
         seed: a.seed,
         reference: RunSettings::reference_for(problem.objective_names().len()),
-        operators: a.operators.to_operators()?,
+        operators: a.operators.to_operators(&a.algorithm)?,
         partitions: a.operators.partitions,
     };
     let checkpoint = a.out.join("checkpoint.bin");
