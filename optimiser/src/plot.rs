@@ -296,11 +296,13 @@ pub fn scatter_matrix(
             pairs.push((i, j, s));
         }
     }
+    // Short panel titles (the report's heading carries the problem's title); `title` goes
+    // first when it is short enough to fit a panel.
     let titles: Vec<String> = pairs
         .iter()
         .enumerate()
         .map(|(k, (i, j, _))| {
-            if k == 0 {
+            if k == 0 && title.len() <= 24 {
                 format!("{title}: {} vs {}", names[*j], names[*i])
             } else {
                 format!("{} vs {}", names[*j], names[*i])

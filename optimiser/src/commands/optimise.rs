@@ -389,13 +389,14 @@ fn write_optimisation(
         series.extend(named.iter().map(|(n, d)| (n.clone(), vec![d.f.clone()])));
         plot::scatter_matrix(&a.out.join("pareto"), title, &names, &series)?;
     }
+    html.heading("Pareto front and objectives");
     html.svg(&a.out.join("pareto.svg"));
     // Parallel coordinates of the objectives over the front, with the named setups.
     let mut highlight = vec![("set0".to_string(), set0_w)];
     highlight.extend(named.iter().map(|(n, d)| (n.clone(), d.f.clone())));
     plot::parallel(
         &a.out.join("parallel"),
-        &format!("{title}: objectives of the Pareto-optimal designs"),
+        "objectives of the Pareto-optimal designs",
         &names,
         &front.iter().map(|d| d.f.clone()).collect::<Vec<_>>(),
         &highlight,
@@ -440,7 +441,7 @@ fn write_optimisation(
         })
         .collect();
     html.table(&set_header, &set_rows);
-    html.heading("Pareto front");
+    html.heading("Pareto-optimal designs");
     html.table(&header, &report::design_rows(front));
     html.write(&a.out.join("report.html"))?;
     Ok(())

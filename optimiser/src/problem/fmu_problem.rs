@@ -40,6 +40,8 @@ pub struct FmuProblem {
     normalisers: Vec<f64>,
     /// Output value references read at every communication point.
     watched: Vec<u32>,
+    /// Per objective then constraint, per scenario: whether the scenario counts for it.
+    applies: Vec<Vec<bool>>,
 }
 
 /// One FMU instance per worker thread.
@@ -142,6 +144,19 @@ impl FmuProblem {
                 ))
             })
             .collect::<Result<Vec<_>>>()?;
+        // Which scenarios each objective, then each constraint, is taken from.
+        let applies: Vec<Vec<bool>> = spec
+            .objective
+            .iter()
+            .map(|o| &o.scenarios)
+            .chain(spec.constraint.iter().map(|c| &c.scenarios))
+            .map(|list| {
+                spec.scenario
+                    .iter()
+                    .map(|s| list.as_ref().is_none_or(|l| l.contains(&s.name)))
+                    .collect()
+            })
+            .collect();
         let mut watched: Vec<u32> = objectives
             .iter()
             .chain(constraints.iter().map(|c| &c.0))
@@ -153,6 +168,7 @@ impl FmuProblem {
         let n = objectives.len();
         Ok(FmuProblem {
             fmu,
+            applies,
             spec,
             design,
             fixed,
@@ -301,7 +317,7 @@ impl FmuProblem {
             )
             .collect();
         let mut acc: Vec<Vec<f64>> = vec![Vec::new(); quantities.len()];
-        for sc in &self.scenarios {
+        for (si, sc) in self.scenarios.iter().enumerate() {
             if w.instance.is_none() {
                 w.instance = Some(
                     self.fmu
@@ -314,6 +330,7 @@ impl FmuProblem {
                 Ok(vals) => vals
                     .into_iter()
                     .enumerate()
+                    .filter(|(k, _)| self.applies[*k][si])
                     .for_each(|(k, v)| acc[k].push(v)),
                 Err(msg) => {
                     // A failed instance may be unusable: make a new one for the next design.

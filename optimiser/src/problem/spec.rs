@@ -55,6 +55,9 @@ pub struct ObjectiveSpec {
     /// Divide by the baseline design's value (as the paper does).
     #[serde(default = "default_true")]
     pub normalise: bool,
+    /// The scenarios (by name) this objective is taken from; all when absent.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub scenarios: Option<Vec<String>>,
 }
 
 fn final_reduction() -> Reduction {
@@ -73,6 +76,9 @@ pub struct ConstraintSpec {
     pub lower: Option<f64>,
     #[serde(default)]
     pub upper: Option<f64>,
+    /// The scenarios (by name) this constraint applies in; all when absent.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub scenarios: Option<Vec<String>>,
 }
 
 /// A value given to an FMU variable before initialisation.
@@ -184,6 +190,7 @@ pub fn paper_problem(scenario: &str, valves: u8) -> Option<ProblemSpec> {
         reduce: Reduction::Final,
         aggregate: Aggregate::Worst,
         normalise: true,
+        scenarios: None,
     };
     Some(ProblemSpec {
         title: Some(format!("{scenario}, {valves}-way dampers")),
@@ -232,6 +239,31 @@ pub fn validate(spec: &ProblemSpec) -> Result<(), String> {
     }
     if spec.scenario.is_empty() {
         return Err("the problem has no scenario".into());
+    }
+    let lists = spec
+        .objective
+        .iter()
+        .map(|o| (format!("objective {}", o.name), &o.scenarios))
+        .chain(
+            spec.constraint
+                .iter()
+                .map(|c| (format!("constraint on {}", c.output), &c.scenarios)),
+        );
+    for (what, list) in lists {
+        if let Some(list) = list {
+            if list.is_empty() {
+                return Err(format!("{what}: scenarios = [] names no scenario"));
+            }
+            for name in list {
+                if !spec.scenario.iter().any(|s| &s.name == name) {
+                    let known: Vec<&str> = spec.scenario.iter().map(|s| s.name.as_str()).collect();
+                    return Err(format!(
+                        "{what}: unknown scenario \"{name}\" (the problem has: {})",
+                        known.join(", ")
+                    ));
+                }
+            }
+        }
     }
     for s in &spec.scenario {
         if !(s.stop > s.start) || !s.stop.is_finite() || !s.start.is_finite() {
