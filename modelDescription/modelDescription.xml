@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="OrcaRallyCar" guid="{f62121e9-7599-5c5d-8e48-dae843574ba5}" description="ORCA FIA T1 off-road rally car: 7-DOF planar half car with gas-charged hysteretic dampers (Maniowski 2014)" author="ORCA optimiser project" version="0.1.0" copyright="ORCA optimiser project" license="MIT" generationTool="orca-rally-car build.rs" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="OrcaRallyCar" guid="{c9b2e704-9ce6-50fd-b54c-f0204d068e50}" description="ORCA FIA T1 off-road rally car: 7-DOF planar half car with gas-charged hysteretic dampers (Maniowski 2014)" author="ORCA optimiser project" version="0.1.0" copyright="ORCA optimiser project" license="MIT" generationTool="orca-rally-car build.rs" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="OrcaRallyCar" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -588,18 +588,58 @@
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 131 -->
+    <ScalarVariable name="objective.max_compression_front" valueReference="127" description="Largest front compression (-stroke, at least 0) over the 1 kHz grid" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 132 -->
+    <ScalarVariable name="objective.max_compression_rear" valueReference="128" description="Largest rear compression (-stroke, at least 0) over the 1 kHz grid" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 133 -->
+    <ScalarVariable name="objective.max_coil_force_front" valueReference="129" description="Largest |front coilover force| (springs, gas, stops and damper) over the 1 kHz grid" causality="output" variability="continuous">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 134 -->
+    <ScalarVariable name="objective.max_coil_force_rear" valueReference="130" description="Largest |rear coilover force| (springs, gas, stops and damper) over the 1 kHz grid" causality="output" variability="continuous">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 135 -->
+    <ScalarVariable name="objective.peak_ax" valueReference="131" description="max |seat horizontal acceleration| (world frame) over the 1 kHz grid" causality="output" variability="continuous">
+      <Real unit="m/s2" displayUnit="g"/>
+    </ScalarVariable>
+    <!-- index 136 -->
+    <ScalarVariable name="objective.speed_loss" valueReference="132" description="Loss of forward speed: body vx at the first sample minus its minimum since" causality="output" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 137 -->
+    <ScalarVariable name="objective.settling_time" valueReference="133" description="From the last landing (end of a phase with both tyres unloaded) to the last sample with |pitch rate| &gt; 0.1 rad/s; 0 without a landing" causality="output" variability="continuous">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <!-- index 138 -->
+    <ScalarVariable name="objective.jump_length" valueReference="134" description="Body x travelled during the longest phase with both tyres unloaded" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 139 -->
+    <ScalarVariable name="objective.jump_height" valueReference="135" description="Highest body CG height in that flight above its height at the first sample" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 140 -->
+    <ScalarVariable name="seat.ax" valueReference="136" description="Driver seat horizontal acceleration, world horizontal, positive forward" causality="output" variability="continuous">
+      <Real unit="m/s2" displayUnit="g"/>
+    </ScalarVariable>
+    <!-- index 141 -->
     <ScalarVariable name="objective.samples" valueReference="2" description="Number of 1 kHz samples accumulated" causality="output" variability="discrete">
       <Integer/>
     </ScalarVariable>
-    <!-- index 132 -->
+    <!-- index 142 -->
     <ScalarVariable name="solver.rhs_evaluations" valueReference="3" description="Right-hand-side evaluations of the integrator so far" causality="output" variability="discrete">
       <Integer/>
     </ScalarVariable>
-    <!-- index 133 -->
+    <!-- index 143 -->
     <ScalarVariable name="solver.steps_accepted" valueReference="4" description="Accepted integrator steps so far" causality="output" variability="discrete">
       <Integer/>
     </ScalarVariable>
-    <!-- index 134 -->
+    <!-- index 144 -->
     <ScalarVariable name="solver.steps_rejected" valueReference="5" description="Rejected integrator steps so far" causality="output" variability="discrete">
       <Integer/>
     </ScalarVariable>
@@ -647,6 +687,16 @@
       <Unknown index="132" dependencies=""/>
       <Unknown index="133" dependencies=""/>
       <Unknown index="134" dependencies=""/>
+      <Unknown index="135" dependencies=""/>
+      <Unknown index="136" dependencies=""/>
+      <Unknown index="137" dependencies=""/>
+      <Unknown index="138" dependencies=""/>
+      <Unknown index="139" dependencies=""/>
+      <Unknown index="140" dependencies=""/>
+      <Unknown index="141" dependencies=""/>
+      <Unknown index="142" dependencies=""/>
+      <Unknown index="143" dependencies=""/>
+      <Unknown index="144" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="32" dependencies=""/>
@@ -692,6 +742,16 @@
       <Unknown index="132" dependencies=""/>
       <Unknown index="133" dependencies=""/>
       <Unknown index="134" dependencies=""/>
+      <Unknown index="135" dependencies=""/>
+      <Unknown index="136" dependencies=""/>
+      <Unknown index="137" dependencies=""/>
+      <Unknown index="138" dependencies=""/>
+      <Unknown index="139" dependencies=""/>
+      <Unknown index="140" dependencies=""/>
+      <Unknown index="141" dependencies=""/>
+      <Unknown index="142" dependencies=""/>
+      <Unknown index="143" dependencies=""/>
+      <Unknown index="144" dependencies=""/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

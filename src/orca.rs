@@ -5,7 +5,7 @@
 use crate::fmi2::slave::{Slave, StepOutcome};
 use crate::fmi2::snapshot::{Reader, SnapshotError, Writer};
 use crate::fmi2::vars::{BaseType, Causality, VarInfo};
-use crate::model::objectives::{Objectives, Welford};
+use crate::model::objectives::{Criteria, Objectives, Welford};
 use crate::model::simulation::{tolerances, Simulation, MAX_TIME};
 use crate::model::vehicle::Vehicle;
 use crate::solver::dopri5::Dopri5;
@@ -45,6 +45,37 @@ fn encode_welford(w: &mut Writer, x: &Welford) {
     w.u64(x.n);
     w.f64(x.mean);
     w.f64(x.m2);
+}
+
+fn decode_criteria(r: &mut Reader) -> Result<Criteria, SnapshotError> {
+    let mut v = [0.0; 17];
+    for x in v.iter_mut() {
+        *x = r.f64()?;
+    }
+    let flags = v[16];
+    if !(flags == 0.0 || flags == 1.0 || flags == 2.0 || flags == 3.0) {
+        return Err(SnapshotError::Invalid(
+            "the stored jump-criteria flags are invalid".into(),
+        ));
+    }
+    Ok(Criteria {
+        max_compression: [v[0], v[1]],
+        max_coil_force: [v[2], v[3]],
+        peak_ax: v[4],
+        v_first: v[5],
+        v_min: v[6],
+        z_first: v[7],
+        flight_t0: v[8],
+        flight_x0: v[9],
+        flight_zmax: v[10],
+        jump_duration: v[11],
+        jump_length: v[12],
+        jump_height: v[13],
+        landing_t: v[14],
+        last_unsettled: v[15],
+        in_flight: flags == 1.0 || flags == 3.0,
+        landed: flags >= 2.0,
+    })
 }
 
 fn decode_welford(r: &mut Reader) -> Result<Welford, SnapshotError> {
@@ -200,6 +231,9 @@ impl Slave for Orca {
         encode_welford(w, &o.az);
         encode_welford(w, &o.fz_front);
         encode_welford(w, &o.fz_rear);
+        for v in o.criteria.values() {
+            w.f64(v);
+        }
         let d = &s.solver;
         w.f64(d.t);
         w.f64s(&d.y);
@@ -271,6 +305,7 @@ impl Slave for Orca {
             az: decode_welford(r)?,
             fz_front: decode_welford(r)?,
             fz_rear: decode_welford(r)?,
+            criteria: decode_criteria(r)?,
         };
         let solver = Dopri5 {
             tol: tolerances(params),

@@ -520,3 +520,89 @@ fn driver_torque_changes_the_landing_as_the_prototype() {
         );
     }
 }
+
+/// The paper's other jump criteria (FMU outputs `objective.max_compression_*`,
+/// `objective.max_coil_force_*`, `objective.peak_ax`, `objective.speed_loss`,
+/// `objective.settling_time`, `objective.jump_length`, `objective.jump_height`), recomputed
+/// here from the 1 kHz outputs by their documented definitions, and checked against the
+/// prototype's set0 figures (spec section 17: rear stroke -0.143 m, front airborne 0.123 to
+/// 0.450 s).
+#[test]
+fn jump_criteria_follow_their_definitions() {
+    let p = hopa();
+    let mut sim = Simulation::start(&p, [0.0; 2], 0.0, Some(1.6)).unwrap();
+    let mut rows = vec![sim.outputs];
+    for k in 1..=1600 {
+        sim.advance_to(k as f64 * 1e-3).unwrap();
+        rows.push(sim.outputs);
+    }
+    let o = sim.outputs;
+    let t = |k: usize| k as f64 * 1e-3;
+    let max = |f: &dyn Fn(&orca_rally_car::model::simulation::Outputs) -> f64| {
+        rows.iter().map(f).fold(0.0f64, f64::max)
+    };
+    for i in 0..2 {
+        assert_eq!(o.objective_max_compression[i], max(&|r| -r.stroke[i]));
+        let coil = |r: &orca_rally_car::model::simulation::Outputs| {
+            (r.spring_force[i] + r.gas_force[i] + r.bumpstop_force[i] - r.damper_force[i]).abs()
+        };
+        let expect = max(&coil);
+        assert!(
+            (o.objective_max_coil_force[i] - expect).abs() <= 1e-9 * expect,
+            "axle {i}"
+        );
+    }
+    assert_eq!(o.objective_peak_ax, max(&|r| r.seat_ax.abs()));
+    let vmin = rows.iter().map(|r| r.body_vx).fold(f64::INFINITY, f64::min);
+    assert_eq!(o.objective_speed_loss, rows[0].body_vx - vmin);
+    // The flight: both tyres unloaded; the longest such phase.
+    let air: Vec<bool> = rows.iter().map(|r| r.tyre_fz == [0.0, 0.0]).collect();
+    let mut flights = Vec::new();
+    let mut k = 0;
+    while k < air.len() {
+        if air[k] {
+            let start = k;
+            while k < air.len() && air[k] {
+                k += 1;
+            }
+            flights.push((start, k.min(air.len() - 1)));
+        }
+        k += 1;
+    }
+    let (a, b) = *flights
+        .iter()
+        .max_by_key(|(a, b)| b - a)
+        .expect("set0 jumps at hopa");
+    assert!(
+        (t(a) - 0.232).abs() < 0.003 && (t(b) - 0.450).abs() < 0.003,
+        "flight {a}..{b}"
+    );
+    assert!((o.objective_jump_length - (rows[b].body_x - rows[a].body_x)).abs() < 1e-12);
+    let zmax = rows[a..b]
+        .iter()
+        .map(|r| r.body_z)
+        .fold(f64::NEG_INFINITY, f64::max);
+    assert!((o.objective_jump_height - (zmax - rows[0].body_z)).abs() < 1e-12);
+    let landing = flights.last().unwrap().1;
+    let last_unsettled = (0..rows.len())
+        .rev()
+        .find(|&k| rows[k].body_pitch_rate.abs() > 0.1)
+        .unwrap();
+    assert!((o.objective_settling_time - (t(last_unsettled) - t(landing))).abs() < 1e-12);
+    // Against the prototype's figures: rear stroke minimum -0.143 m; a flight of about
+    // 0.22 s at about 25 m/s covers about 5.4 m; the body settles within the run.
+    near(
+        o.objective_max_compression[1],
+        0.143,
+        0.01,
+        "rear compression [m]",
+    );
+    assert!(
+        (o.objective_jump_length - 25.0 * 0.218).abs() < 0.2,
+        "{}",
+        o.objective_jump_length
+    );
+    assert!(o.objective_jump_height > 0.1 && o.objective_jump_height < 0.4);
+    assert!(o.objective_settling_time > 0.1 && o.objective_settling_time < 1.15);
+    assert!(o.objective_speed_loss > 0.1 && o.objective_speed_loss < 1.0);
+}

@@ -1,6 +1,8 @@
 //! The paper's objective quantities, accumulated on a fixed sampling grid so that they do not
-//! depend on the master's communication step: peaks of |pitch| and |seat a_z|, and running
-//! means and variances (Welford) of a_z and of the front and rear normal loads.
+//! depend on the master's communication step: peaks of |pitch| and |seat a_z|, running means
+//! and variances (Welford) of a_z and of the front and rear normal loads, and the paper's
+//! other jump criteria (largest compression and coilover force per axle, crew horizontal
+//! acceleration, loss of speed, settling time after the jump, jump length and height).
 
 /// Running mean and population variance (Welford).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -37,6 +39,146 @@ pub struct Objectives {
     pub az: Welford,
     pub fz_front: Welford,
     pub fz_rear: Welford,
+    pub criteria: Criteria,
+}
+
+/// Body pitch rate below which the body counts as settled after the jump [rad/s].
+pub const SETTLED_PITCH_RATE: f64 = 0.1;
+
+/// What the jump criteria need of one grid sample.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Sample {
+    pub t: f64,
+    /// Body CG position [m] and forward speed [m/s].
+    pub x: f64,
+    pub z: f64,
+    pub vx: f64,
+    pub pitch_rate: f64,
+    /// Seat horizontal acceleration (world frame) [m/s^2].
+    pub seat_ax: f64,
+    /// Suspension strokes (negative in compression) [m] and coilover forces [N].
+    pub stroke: [f64; 2],
+    pub coil_force: [f64; 2],
+    pub tyre_fz: [f64; 2],
+}
+
+/// The paper's other jump criteria, accumulated on the grid. A flight is a phase in which
+/// both tyres carry no load; the jump is the longest flight (by duration).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Criteria {
+    /// Largest compression (-stroke, at least 0) per axle [m].
+    pub max_compression: [f64; 2],
+    /// Largest |coilover force| (springs, gas, stops and damper) per axle [N].
+    pub max_coil_force: [f64; 2],
+    /// Largest |seat a_x| [m/s^2].
+    pub peak_ax: f64,
+    /// Forward speed at the first sample and its minimum since [m/s].
+    pub v_first: f64,
+    pub v_min: f64,
+    /// Body height at the first sample [m].
+    pub z_first: f64,
+    pub in_flight: bool,
+    /// The flight under way: take-off time, body x there, highest body z so far.
+    pub flight_t0: f64,
+    pub flight_x0: f64,
+    pub flight_zmax: f64,
+    /// The longest finished flight: duration [s], length [m], height above z_first [m].
+    pub jump_duration: f64,
+    pub jump_length: f64,
+    pub jump_height: f64,
+    /// The end of the last finished flight, and whether there was one.
+    pub landed: bool,
+    pub landing_t: f64,
+    /// The last sample time with |pitch rate| above `SETTLED_PITCH_RATE`.
+    pub last_unsettled: f64,
+}
+
+impl Criteria {
+    pub fn push(&mut self, first: bool, s: &Sample) {
+        for i in 0..2 {
+            self.max_compression[i] = self.max_compression[i].max(-s.stroke[i]);
+            self.max_coil_force[i] = self.max_coil_force[i].max(s.coil_force[i].abs());
+        }
+        self.peak_ax = self.peak_ax.max(s.seat_ax.abs());
+        if first {
+            self.v_first = s.vx;
+            self.v_min = s.vx;
+            self.z_first = s.z;
+            self.last_unsettled = s.t;
+        }
+        self.v_min = self.v_min.min(s.vx);
+        if s.pitch_rate.abs() > SETTLED_PITCH_RATE {
+            self.last_unsettled = s.t;
+        }
+        let airborne = s.tyre_fz[0] <= 0.0 && s.tyre_fz[1] <= 0.0;
+        match (self.in_flight, airborne) {
+            (false, true) => {
+                self.in_flight = true;
+                self.flight_t0 = s.t;
+                self.flight_x0 = s.x;
+                self.flight_zmax = s.z;
+            }
+            (true, true) => self.flight_zmax = self.flight_zmax.max(s.z),
+            (true, false) => {
+                self.in_flight = false;
+                self.landed = true;
+                self.landing_t = s.t;
+                let duration = s.t - self.flight_t0;
+                if duration > self.jump_duration {
+                    self.jump_duration = duration;
+                    self.jump_length = s.x - self.flight_x0;
+                    self.jump_height = self.flight_zmax - self.z_first;
+                }
+            }
+            (false, false) => {}
+        }
+    }
+
+    pub fn speed_loss(&self) -> f64 {
+        self.v_first - self.v_min
+    }
+
+    /// From the last landing until the pitch rate stays below the threshold [s]; 0 without
+    /// a landing.
+    pub fn settling_time(&self) -> f64 {
+        if self.landed {
+            (self.last_unsettled - self.landing_t).max(0.0)
+        } else {
+            0.0
+        }
+    }
+
+    /// Length and height of the jump, counting a flight still under way at `x`, `t`.
+    pub fn jump(&self, t: f64, x: f64) -> (f64, f64) {
+        if self.in_flight && t - self.flight_t0 > self.jump_duration {
+            (x - self.flight_x0, self.flight_zmax - self.z_first)
+        } else {
+            (self.jump_length, self.jump_height)
+        }
+    }
+
+    /// Every stored value, for the snapshot's range check.
+    pub fn values(&self) -> [f64; 17] {
+        [
+            self.max_compression[0],
+            self.max_compression[1],
+            self.max_coil_force[0],
+            self.max_coil_force[1],
+            self.peak_ax,
+            self.v_first,
+            self.v_min,
+            self.z_first,
+            self.flight_t0,
+            self.flight_x0,
+            self.flight_zmax,
+            self.jump_duration,
+            self.jump_length,
+            self.jump_height,
+            self.landing_t,
+            self.last_unsettled,
+            f64::from(u8::from(self.in_flight) + 2 * u8::from(self.landed)),
+        ]
+    }
 }
 
 impl Objectives {
@@ -58,6 +200,57 @@ impl Objectives {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    fn sample(t: f64, x: f64, z: f64, fz: [f64; 2], rate: f64) -> Sample {
+        Sample {
+            t,
+            x,
+            z,
+            vx: 20.0 - t,
+            pitch_rate: rate,
+            seat_ax: -t,
+            stroke: [-0.1 * t, 0.05],
+            coil_force: [1000.0 * t, -3000.0],
+            tyre_fz: fz,
+        }
+    }
+
+    #[test]
+    fn jump_criteria_of_a_hand_made_run() {
+        // Ground until 0.2 s, airborne 0.2-0.5 s (peak height 0.9 at 0.3 s), ground, a
+        // short hop 0.7-0.8 s, then pitching until 1.1 s and settled afterwards.
+        let mut c = Criteria::default();
+        for k in 0..=150 {
+            let t = k as f64 * 0.01;
+            let air = (0.2..0.5).contains(&t) || (0.7..0.8).contains(&t);
+            let z = if (0.2..0.5).contains(&t) {
+                0.9 - (t - 0.3).abs()
+            } else {
+                0.6
+            };
+            let rate = if t <= 1.1 { 0.5 } else { 0.01 };
+            let fz = if air { [0.0, 0.0] } else { [5e3, 4e3] };
+            c.push(k == 0, &sample(t, 20.0 * t, z, fz, rate));
+        }
+        assert!((c.jump_duration - 0.3).abs() < 1e-9);
+        assert!((c.jump_length - 20.0 * 0.3).abs() < 1e-9);
+        assert!((c.jump_height - 0.3).abs() < 1e-12);
+        // Settling counts from the last landing (0.8 s) to the last unsettled sample (1.1 s).
+        assert!((c.settling_time() - 0.3).abs() < 1e-9);
+        assert!((c.speed_loss() - 1.5).abs() < 1e-12);
+        assert!((c.max_compression[0] - 0.15).abs() < 1e-12);
+        assert_eq!(c.max_compression[1], 0.0);
+        assert_eq!(c.max_coil_force, [1500.0, 3000.0]);
+        assert!((c.peak_ax - 1.5).abs() < 1e-12);
+        // No flight: no jump, no settling time.
+        let mut g = Criteria::default();
+        g.push(true, &sample(0.0, 0.0, 0.6, [1.0, 1.0], 1.0));
+        assert_eq!((g.jump(0.0, 0.0), g.settling_time()), ((0.0, 0.0), 0.0));
+        // A flight still under way counts.
+        g.push(false, &sample(0.1, 2.0, 0.7, [0.0, 0.0], 1.0));
+        g.push(false, &sample(0.2, 4.0, 0.8, [0.0, 0.0], 1.0));
+        assert_eq!(g.jump(0.2, 4.0), (2.0, 0.8 - 0.6));
+    }
 
     #[test]
     fn welford_matches_two_pass_population_std() {

@@ -3,7 +3,7 @@
 //! objective accumulators on their fixed 1 kHz grid, and the outputs at the current time.
 
 use super::equilibrium::{static_equilibrium, EquilibriumError};
-use super::objectives::Objectives;
+use super::objectives::{Objectives, Sample};
 use super::params::{ParamError, Params};
 use super::vehicle::{ix, Evaluation, RhsError, State, Vehicle, N_STATES};
 use crate::solver::dopri5::{Dopri5, StepError, Tolerances};
@@ -25,6 +25,7 @@ pub struct Outputs {
     pub body_vz: f64,
     pub body_pitch_rate: f64,
     pub seat_az: f64,
+    pub seat_ax: f64,
     pub stroke: [f64; 2],
     pub stroke_rate: [f64; 2],
     pub tyre_fz: [f64; 2],
@@ -42,6 +43,14 @@ pub struct Outputs {
     pub objective_std_az: f64,
     pub objective_std_fz: [f64; 2],
     pub objective_max_std_fz: f64,
+    /// The paper's other jump criteria (see `objectives::Criteria`).
+    pub objective_max_compression: [f64; 2],
+    pub objective_max_coil_force: [f64; 2],
+    pub objective_peak_ax: f64,
+    pub objective_speed_loss: f64,
+    pub objective_settling_time: f64,
+    pub objective_jump_length: f64,
+    pub objective_jump_height: f64,
     /// Spring preloads at s = 0 [N] (derived from the static loads).
     pub spring_preload: [f64; 2],
     pub objective_samples: i32,
@@ -170,6 +179,18 @@ impl Simulation {
         {
             return Err("the stored objective peaks are invalid".into());
         }
+        let c = &o.criteria;
+        if !c.values().iter().all(|v| v.is_finite() && v.abs() <= 1e12)
+            || c.max_compression
+                .iter()
+                .chain(&c.max_coil_force)
+                .any(|v| *v < 0.0)
+            || c.peak_ax < 0.0
+            || c.v_min > c.v_first
+            || c.jump_duration < 0.0
+        {
+            return Err("the stored jump criteria are invalid".into());
+        }
         if (self.next_sample as f64 - 2.0) * SAMPLE_DT > s.t - self.t_start {
             return Err("the stored sample count runs ahead of the time".into());
         }
@@ -230,6 +251,15 @@ impl Simulation {
         }
     }
 
+    /// Horizontal acceleration of the seat point (world frame) [m/s^2]: the seat sits at
+    /// (x_s, z_s) in the body frame, so x = X + x_s cos(phi) + z_s sin(phi).
+    fn seat_ax(&self, y: &State, ev: &Evaluation) -> f64 {
+        let (xs, zs) = (self.vehicle.p.seat.x, self.vehicle.p.seat.z);
+        let (sp, cp) = y[ix::PHI].sin_cos();
+        let phid = y[ix::VEL + ix::PHI];
+        ev.qdd[ix::X] + (-xs * sp + zs * cp) * ev.qdd[ix::PHI] + (-xs * cp - zs * sp) * phid * phid
+    }
+
     fn sample_time(&self, k: u64) -> f64 {
         self.t_start + k as f64 * SAMPLE_DT
     }
@@ -253,12 +283,25 @@ impl Simulation {
             if !(ev.seat_az.is_finite() && y[ix::PHI].is_finite()) {
                 return Err(RhsError::NonFinite);
             }
+            let first = self.objectives.samples == 0;
             self.objectives.push(
                 y[ix::PHI],
                 ev.seat_az,
                 ev.tyre[0].normal_force,
                 ev.tyre[1].normal_force,
             );
+            let sample = Sample {
+                t: ts,
+                x: y[ix::X],
+                z: y[ix::Z],
+                vx: y[ix::VEL + ix::X],
+                pitch_rate: y[ix::VEL + ix::PHI],
+                seat_ax: self.seat_ax(&y, &ev),
+                stroke: [y[ix::S_F], y[ix::S_R]],
+                coil_force: ev.coil_force,
+                tyre_fz: [ev.tyre[0].normal_force, ev.tyre[1].normal_force],
+            };
+            self.objectives.criteria.push(first, &sample);
             self.next_sample += 1;
             self.last_sample = Some((ts, y, ev));
         }
@@ -323,6 +366,7 @@ impl Simulation {
 
     /// Fills the outputs from an evaluation at (t, y).
     fn outputs_from(&mut self, ev: &Evaluation) -> Result<(), RhsError> {
+        let seat_ax = self.seat_ax(&self.y, ev);
         let y = &self.y;
         let o = &mut self.outputs;
         o.body_x = y[ix::X];
@@ -332,6 +376,7 @@ impl Simulation {
         o.body_vz = y[ix::VEL + ix::Z];
         o.body_pitch_rate = y[ix::VEL + ix::PHI];
         o.seat_az = ev.seat_az;
+        o.seat_ax = seat_ax;
         for i in 0..2 {
             o.stroke[i] = y[ix::S_F + i];
             o.stroke_rate[i] = y[ix::VEL + ix::S_F + i];
@@ -353,12 +398,22 @@ impl Simulation {
         o.objective_std_az = ob.az.std();
         o.objective_std_fz = [ob.fz_front.std(), ob.fz_rear.std()];
         o.objective_max_std_fz = ob.max_std_fz();
+        let c = &ob.criteria;
+        o.objective_max_compression = c.max_compression;
+        o.objective_max_coil_force = c.max_coil_force;
+        o.objective_peak_ax = c.peak_ax;
+        o.objective_speed_loss = c.speed_loss();
+        o.objective_settling_time = c.settling_time();
+        let (length, height) = c.jump(self.t, y[ix::X]);
+        o.objective_jump_length = length;
+        o.objective_jump_height = height;
         let clamp = |n: u64| n.min(i32::MAX as u64) as i32;
         o.objective_samples = clamp(ob.samples);
         o.rhs_evaluations = clamp(self.solver.rhs_evals);
         o.steps_accepted = clamp(self.solver.accepted);
         o.steps_rejected = clamp(self.solver.rejected);
-        let finite = y.iter().all(|v| v.is_finite()) && ev.seat_az.is_finite();
+        let finite =
+            y.iter().all(|v| v.is_finite()) && ev.seat_az.is_finite() && seat_ax.is_finite();
         if finite {
             Ok(())
         } else {
