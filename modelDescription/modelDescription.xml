@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="OrcaRallyCar" guid="{c9b2e704-9ce6-50fd-b54c-f0204d068e50}" description="ORCA FIA T1 off-road rally car: 7-DOF planar half car with gas-charged hysteretic dampers (Maniowski 2014)" author="ORCA optimiser project" version="0.1.0" copyright="ORCA optimiser project" license="MIT" generationTool="orca-rally-car build.rs" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="OrcaRallyCar" guid="{f49f2adf-fe3e-5504-a8f8-97633567d71e}" description="ORCA FIA T1 off-road rally car: 7-DOF planar half car with gas-charged hysteretic dampers (Maniowski 2014)" author="ORCA optimiser project" version="0.1.0" copyright="ORCA optimiser project" license="MIT" generationTool="orca-rally-car build.rs" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="OrcaRallyCar" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -624,7 +624,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 140 -->
-    <ScalarVariable name="seat.ax" valueReference="136" description="Driver seat horizontal acceleration, world horizontal, positive forward" causality="output" variability="continuous">
+    <ScalarVariable name="seat.accel_x" valueReference="136" description="Driver seat horizontal acceleration, world horizontal, positive forward" causality="output" variability="continuous">
       <Real unit="m/s2" displayUnit="g"/>
     </ScalarVariable>
     <!-- index 141 -->

@@ -45,7 +45,7 @@ def test_criteria_match_their_definitions():
         coil = (r[f"suspension.{axle}.spring_force"] + r[f"suspension.{axle}.gas_force"]
                 + r[f"suspension.{axle}.stop_force"] - r[f"damper.{axle}.force"])
         assert last[f"objective.max_coil_force_{axle}"] == pytest.approx(np.abs(coil).max(), rel=1e-9)
-    assert last["objective.peak_ax"] == pytest.approx(np.abs(r["seat.ax"]).max(), rel=1e-12)
+    assert last["objective.peak_ax"] == pytest.approx(np.abs(r["seat.accel_x"]).max(), rel=1e-12)
     assert last["objective.speed_loss"] == pytest.approx(r["body.vx"][0] - r["body.vx"].min(), rel=1e-12)
     air = (r["tyre.front.Fz"] <= 0) & (r["tyre.rear.Fz"] <= 0)
     a, b = longest_flight(air)
@@ -55,7 +55,7 @@ def test_criteria_match_their_definitions():
     landing = b
     unsettled = np.nonzero(np.abs(r["body.pitch_rate"]) > 0.1)[0][-1]
     assert last["objective.settling_time"] == pytest.approx(r["time"][unsettled] - r["time"][landing], abs=1e-12)
-    # seat.ax itself, by a second route: central second differences of the seat point's
+    # seat.accel_x itself, by a second route: central second differences of the seat point's
     # horizontal position x = X + x_s cos(pitch) + z_s sin(pitch) on the 1 ms grid.
     md = read_model_description(FMU)
     start = {v.name: float(v.start) for v in md.modelVariables if v.name in ("seat.x", "seat.z")}
@@ -63,7 +63,7 @@ def test_criteria_match_their_definitions():
     pos = r["body.x"] + xs * np.cos(r["body.pitch"]) + zs * np.sin(r["body.pitch"])
     dt = r["time"][1] - r["time"][0]
     fd = (pos[2:] - 2 * pos[1:-1] + pos[:-2]) / dt ** 2
-    ax = r["seat.ax"][1:-1]
+    ax = r["seat.accel_x"][1:-1]
     rms = np.sqrt(np.mean((fd - ax) ** 2)) / np.sqrt(np.mean(ax ** 2))
     assert rms < 0.05, rms
 
