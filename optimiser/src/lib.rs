@@ -11,3 +11,4 @@ pub mod pareto;
 pub mod problem;
 pub mod report;
 pub mod run;
+pub mod sensitivity;

@@ -56,6 +56,8 @@ enum Command {
     },
     /// Measure the algorithms on test problems with known Pareto fronts.
     Benchmark(commands::BenchmarkArgs),
+    /// Morris screening of the criteria against the design variables, and their correlations.
+    Sensitivity(commands::SensitivityArgs),
     /// Worker process of --isolate (internal).
     #[command(hide = true)]
     Worker {
@@ -127,6 +129,7 @@ fn main() -> ExitCode {
             which: StudyKind::Paper(a),
         } => commands::study_paper(a),
         Command::Benchmark(a) => commands::benchmark(a),
+        Command::Sensitivity(a) => commands::sensitivity(a),
         Command::ExportFmu { out } => commands::export_fmu(&out),
         Command::Worker { fmu, spec } => commands::worker(&fmu, &spec),
     });

@@ -450,3 +450,115 @@ where
     }
     Ok(())
 }
+
+/// A heatmap of `values[row][col]` over `[lo, hi]` (blue for lo, white in the middle, red for
+/// hi; grey for NaN), each cell labelled with its value; written to `stem`.svg and .png.
+pub fn heatmap(
+    stem: &Path,
+    title: &str,
+    rows: &[String],
+    cols: &[String],
+    values: &[Vec<f64>],
+    range: (f64, f64),
+) -> Result<()> {
+    register_font();
+    let cell = (90u32, 30u32);
+    let left = 260u32;
+    let top = 60u32;
+    let bottom = 150u32;
+    let size = (
+        left + cell.0 * cols.len() as u32 + 20,
+        top + cell.1 * rows.len() as u32 + bottom,
+    );
+    let svg = stem.with_extension("svg");
+    let root = SVGBackend::new(&svg, size).into_drawing_area();
+    draw_heatmap(&root, title, rows, cols, values, range, cell, (left, top))?;
+    let png = stem.with_extension("png");
+    let root = BitMapBackend::new(&png, size).into_drawing_area();
+    draw_heatmap(&root, title, rows, cols, values, range, cell, (left, top))
+}
+
+fn heat_colour(v: f64, (lo, hi): (f64, f64)) -> RGBColor {
+    if !v.is_finite() {
+        return RGBColor(200, 200, 200);
+    }
+    let t = ((v - lo) / (hi - lo)).clamp(0.0, 1.0);
+    let mix = |a: f64, b: f64, s: f64| (a + (b - a) * s).round() as u8;
+    if t < 0.5 {
+        let s = t / 0.5;
+        RGBColor(
+            mix(33.0, 255.0, s),
+            mix(102.0, 255.0, s),
+            mix(172.0, 255.0, s),
+        )
+    } else {
+        let s = (t - 0.5) / 0.5;
+        RGBColor(
+            mix(255.0, 178.0, s),
+            mix(255.0, 24.0, s),
+            mix(255.0, 43.0, s),
+        )
+    }
+}
+
+#[allow(clippy::too_many_arguments)]
+fn draw_heatmap<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    title: &str,
+    rows: &[String],
+    cols: &[String],
+    values: &[Vec<f64>],
+    range: (f64, f64),
+    cell: (u32, u32),
+    origin: (u32, u32),
+) -> Result<()>
+where
+    DB::ErrorType: 'static,
+{
+    let err = |e: DrawingAreaErrorKind<DB::ErrorType>| anyhow!("plot: {e}");
+    root.fill(&WHITE).map_err(err)?;
+    let font = ("sans-serif", 14).into_font();
+    root.draw(&Text::new(
+        title.to_string(),
+        (10, 15),
+        ("sans-serif", 20).into_font(),
+    ))
+    .map_err(err)?;
+    let (x0, y0) = (origin.0 as i32, origin.1 as i32);
+    let (w, h) = (cell.0 as i32, cell.1 as i32);
+    for (r, name) in rows.iter().enumerate() {
+        root.draw(&Text::new(
+            name.clone(),
+            (10, y0 + r as i32 * h + h / 3),
+            font.clone(),
+        ))
+        .map_err(err)?;
+        for c in 0..cols.len() {
+            let v = values[r][c];
+            let (x, y) = (x0 + c as i32 * w, y0 + r as i32 * h);
+            root.draw(&Rectangle::new(
+                [(x, y), (x + w - 1, y + h - 1)],
+                heat_colour(v, range).filled(),
+            ))
+            .map_err(err)?;
+            let label = if v.is_finite() {
+                format!("{v:.2}")
+            } else {
+                "-".into()
+            };
+            root.draw(&Text::new(label, (x + w / 4, y + h / 3), font.clone()))
+                .map_err(err)?;
+        }
+    }
+    let bottom = y0 + rows.len() as i32 * h + 8;
+    for (c, name) in cols.iter().enumerate() {
+        let style = font.clone().transform(FontTransform::Rotate90);
+        root.draw(&Text::new(
+            name.clone(),
+            (x0 + c as i32 * w + w / 2, bottom),
+            style,
+        ))
+        .map_err(err)?;
+    }
+    root.present().map_err(err)
+}

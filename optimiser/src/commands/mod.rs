@@ -26,11 +26,13 @@ use std::time::{Duration, Instant};
 
 mod benchmark;
 mod optimise;
+mod sensitivity;
 mod simulate;
 mod study;
 
 pub use benchmark::{benchmark, BenchmarkArgs};
 pub use optimise::{optimise, optimise_with, worker, OptimiseArgs, OptimiseOutcome};
+pub use sensitivity::{sensitivity, SensitivityArgs};
 pub use simulate::{simulate, SimulateArgs};
 pub use study::{study_paper, StudyArgs};
 

@@ -1,0 +1,173 @@
+//! `orca-opt sensitivity` end to end: its tables recomputed here from the sampled designs it
+//! writes (the elementary effects from consecutive trajectory points, the correlations from
+//! the criteria columns), with the paper's criteria and with a problem file.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn tmp(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("orca-sens-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn table(path: &Path) -> (Vec<String>, Vec<Vec<String>>) {
+    let text = std::fs::read_to_string(path).unwrap();
+    let mut lines = text.lines();
+    let header = lines.next().unwrap().split(',').map(String::from).collect();
+    (
+        header,
+        lines
+            .map(|l| l.split(',').map(String::from).collect())
+            .collect(),
+    )
+}
+
+#[test]
+fn paper_criteria_effects_and_correlations_recompute_from_the_samples() {
+    let d = tmp("paper");
+    let o = Command::new(env!("CARGO_BIN_EXE_orca-opt"))
+        .args([
+            "sensitivity",
+            "--scenario",
+            "hopa",
+            "--valves",
+            "2",
+            "--samples",
+            "8",
+        ])
+        .args(["--seed", "3", "--out", d.to_str().unwrap()])
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let (sh, samples) = table(&d.join("samples.csv"));
+    let k = 4; // 2-way: d2, d4 per axle
+    assert_eq!(
+        &sh[..k],
+        [
+            "damper.front.d2",
+            "damper.front.d4",
+            "damper.rear.d2",
+            "damper.rear.d4"
+        ]
+    );
+    let criteria: Vec<String> = sh[k..sh.len() - 1].to_vec();
+    assert_eq!(criteria.len(), 13);
+    assert!(criteria.contains(&"objective.jump_length".to_string()));
+    assert_eq!(samples.len(), 8 * (k + 1));
+    let num = |s: &str| s.parse::<f64>().unwrap();
+    // Elementary effects from consecutive points of each trajectory: one variable moves by
+    // 2/3 of its range (0.5 .. 1.5 here, so by 2/3); the effect is the criterion's change
+    // per whole range.
+    let mut ee = vec![vec![Vec::new(); k]; criteria.len()];
+    for t in samples.chunks(k + 1) {
+        for w in t.windows(2) {
+            let (a, b): (Vec<f64>, Vec<f64>) = (
+                w[0][..sh.len() - 1].iter().map(|s| num(s)).collect(),
+                w[1][..sh.len() - 1].iter().map(|s| num(s)).collect(),
+            );
+            let moved: Vec<usize> = (0..k).filter(|&i| a[i] != b[i]).collect();
+            assert_eq!(moved.len(), 1, "one variable per step");
+            let i = moved[0];
+            let step = (b[i] - a[i]) / 1.0; // range 1.0
+            assert!((step.abs() - 2.0 / 3.0).abs() < 1e-12);
+            for c in 0..criteria.len() {
+                ee[c][i].push((b[k + c] - a[k + c]) / step);
+            }
+        }
+    }
+    let (h, rows) = table(&d.join("sensitivity.csv"));
+    assert_eq!(
+        h,
+        [
+            "criterion",
+            "variable",
+            "mu",
+            "mu_star",
+            "sigma",
+            "effects",
+            "mu_star_per_std"
+        ]
+    );
+    assert_eq!(rows.len(), criteria.len() * k);
+    for r in &rows {
+        let c = criteria.iter().position(|n| n == &r[0]).unwrap();
+        let i = sh.iter().position(|n| n == &r[1]).unwrap();
+        let e = &ee[c][i];
+        assert_eq!(r[5], e.len().to_string());
+        let mu = e.iter().sum::<f64>() / e.len() as f64;
+        let mu_star = e.iter().map(|v| v.abs()).sum::<f64>() / e.len() as f64;
+        let tol = 1e-9 * mu_star.max(1e-12);
+        assert!((num(&r[2]) - mu).abs() <= tol, "{r:?} vs {mu}");
+        assert!((num(&r[3]) - mu_star).abs() <= tol, "{r:?} vs {mu_star}");
+    }
+    // The rear compression damping (d2) moves the rear compression more than the front's.
+    let find = |c: &str, v: &str| num(&rows.iter().find(|r| r[0] == c && r[1] == v).unwrap()[3]);
+    assert!(
+        find("objective.max_compression_rear", "damper.rear.d2")
+            > find("objective.max_compression_rear", "damper.front.d2")
+    );
+    // Correlations recomputed from the criteria columns.
+    let (ch, corr) = table(&d.join("correlation.csv"));
+    assert_eq!(ch[1..].to_vec(), criteria);
+    let col = |c: usize| -> Vec<f64> { samples.iter().map(|r| num(&r[k + c])).collect() };
+    for a in 0..criteria.len() {
+        for b in 0..criteria.len() {
+            let (x, y) = (col(a), col(b));
+            let n = x.len() as f64;
+            let (mx, my) = (x.iter().sum::<f64>() / n, y.iter().sum::<f64>() / n);
+            let sxy: f64 = x.iter().zip(&y).map(|(p, q)| (p - mx) * (q - my)).sum();
+            let sxx: f64 = x.iter().map(|p| (p - mx).powi(2)).sum();
+            let syy: f64 = y.iter().map(|q| (q - my).powi(2)).sum();
+            let got = num(&corr[a][b + 1]);
+            if sxx > 0.0 && syy > 0.0 {
+                assert!((got - sxy / (sxx * syy).sqrt()).abs() < 1e-9, "{a} {b}");
+            } else {
+                assert!(got.is_nan());
+            }
+        }
+    }
+    let html = std::fs::read_to_string(d.join("report.html")).unwrap();
+    for needle in [
+        "Which variable moves which criterion",
+        "Which criteria move together",
+        "<svg",
+    ] {
+        assert!(html.contains(needle), "{needle}");
+    }
+}
+
+#[test]
+fn a_problem_file_supplies_variables_and_criteria() {
+    let d = tmp("problem");
+    let example = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/two-bumps.toml");
+    let o = Command::new(env!("CARGO_BIN_EXE_orca-opt"))
+        .args([
+            "sensitivity",
+            "--problem",
+            example.to_str().unwrap(),
+            "--samples",
+            "4",
+        ])
+        .args(["--out", d.to_str().unwrap()])
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let (_, rows) = table(&d.join("sensitivity.csv"));
+    let names: Vec<&str> = rows.iter().map(|r| r[0].as_str()).collect();
+    assert_eq!(names, ["w1", "w2", "constraint suspension.rear.stroke"]);
+    assert!(rows.iter().all(|r| r[1] == "damper.rear.d2" && r[5] == "4"));
+    let bad = Command::new(env!("CARGO_BIN_EXE_orca-opt"))
+        .args([
+            "sensitivity",
+            "--samples",
+            "1",
+            "--out",
+            d.to_str().unwrap(),
+        ])
+        .output()
+        .unwrap();
+    assert_eq!(bad.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("--samples must be at least 2"));
+}
