@@ -87,7 +87,9 @@ def three_objectives():
     ]
     for line in lines:
         print(line, flush=True)
-    return lines, archive >= mt and population >= mt
+    # The verdict compares what orca-opt reports (the archive), as the two-objective rows do;
+    # the final population's figure is printed beside it for an like-for-like reading.
+    return lines, archive >= mt
 
 
 def main():
