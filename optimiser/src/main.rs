@@ -19,12 +19,19 @@ pub mod exit {
     pub const FMU: u8 = 3;
     /// Output cannot be written (read-only folder, full disk).
     pub const OUTPUT: u8 = 4;
+    /// Interrupted (Ctrl-C) after writing the results so far; `--resume` continues.
+    pub const INTERRUPTED: u8 = 130;
 }
 
 /// A bad argument (exit code 2).
 #[derive(Debug, thiserror::Error)]
 #[error("{0}")]
 pub struct UsageError(pub String);
+
+/// The run was interrupted by Ctrl-C after writing what it had (exit code 130).
+#[derive(Debug, thiserror::Error)]
+#[error("{0}")]
+pub struct InterruptedError(pub String);
 
 /// Output could not be written (exit code 4).
 #[derive(Debug, thiserror::Error)]
@@ -91,6 +98,9 @@ fn fmu_code(f: &orca_optimiser::fmu::FmuError) -> u8 {
 /// The documented exit code of an error: the marker types may sit anywhere in the chain,
 /// as context layers (found by `downcast_ref`) or as sources (found by walking the chain).
 pub(crate) fn exit_code(err: &anyhow::Error) -> u8 {
+    if err.downcast_ref::<InterruptedError>().is_some() {
+        return exit::INTERRUPTED;
+    }
     if err.downcast_ref::<UsageError>().is_some() {
         return exit::USAGE;
     }

@@ -33,9 +33,25 @@ fn quote(s: &str) -> String {
     }
 }
 
-/// Shortest text that reads back as the same f64.
+/// Shortest text that reads back as the same f64: plain decimals, or an exponent where that
+/// is shorter (2.2e-308 rather than 326 digits).
+///
+/// ```
+/// use orca_optimiser::report::num;
+/// assert_eq!(num(0.1), "0.1");
+/// assert_eq!(num(25000.0), "25000");
+/// assert_eq!(num(2.2e-308), "2.2e-308");
+/// assert_eq!(num(1e21), "1e21");
+/// assert_eq!(num(2.2e-308).parse::<f64>().unwrap(), 2.2e-308);
+/// ```
 pub fn num(x: f64) -> String {
-    format!("{x}")
+    let plain = format!("{x}");
+    let exp = format!("{x:e}");
+    if exp.len() < plain.len() {
+        exp
+    } else {
+        plain
+    }
 }
 
 /// Rows of a Pareto table: design variables, the objectives, then the raw values.

@@ -395,6 +395,19 @@ impl<P: Problem> Evaluate for Evaluator<'_, P> {
     }
 }
 
+static STOP: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+
+/// Asks every running [`run`] to stop after the generation under way (its checkpoint is
+/// written first): what a Ctrl-C handler calls.
+pub fn request_stop() {
+    STOP.store(true, Ordering::SeqCst);
+}
+
+/// Whether a stop was requested.
+pub fn stop_requested() -> bool {
+    STOP.load(Ordering::SeqCst)
+}
+
 /// Progress callback: called after each generation.
 pub type Progress<'a> = dyn FnMut(&RunState) + 'a;
 
@@ -438,6 +451,9 @@ pub fn run<P: Problem>(
             save_checkpoint(path, state)?;
         }
         progress(state);
+        if stop_requested() {
+            break;
+        }
     }
     Ok(())
 }

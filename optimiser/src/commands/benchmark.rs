@@ -16,7 +16,8 @@ pub struct BenchmarkArgs {
     evals: i64,
     #[arg(long, default_value_t = 100)]
     pop: i64,
-    #[arg(long, default_value_t = 1)]
+    /// Seed of the random numbers (a whole number >= 0).
+    #[arg(long, default_value_t = 1, value_parser = parse_seed, allow_negative_numbers = true)]
     seed: u64,
     #[command(flatten)]
     pub operators: OperatorArgs,

@@ -99,6 +99,23 @@ pub fn open_fmu(path: Option<&Path>) -> Result<FmuSource> {
     }
 }
 
+/// `--seed`: a whole number >= 0, with the reason when not.
+pub(crate) fn parse_seed(s: &str) -> std::result::Result<u64, String> {
+    s.trim()
+        .parse::<u64>()
+        .map_err(|_| format!("must be a whole number >= 0, got {s}"))
+}
+
+/// A duration or time in seconds that must be positive and finite (`--step`, `--stop`,
+/// `--timeout`).
+pub(crate) fn parse_seconds(s: &str) -> std::result::Result<f64, String> {
+    match s.trim().parse::<f64>() {
+        Ok(v) if v > 0.0 && v.is_finite() => Ok(v),
+        Ok(v) => Err(format!("must be a positive number of seconds, got {v}")),
+        Err(_) => Err(format!("must be a positive number of seconds, got {s:?}")),
+    }
+}
+
 pub(crate) fn default_threads() -> usize {
     std::thread::available_parallelism()
         .map(|n| n.get())

@@ -8,19 +8,20 @@ pub struct OptimiseArgs {
     /// FMU to optimise (default: the bundled OrcaRallyCar).
     #[arg(long)]
     pub fmu: Option<PathBuf>,
-    /// Paper scenario (ignored with --problem).
-    #[arg(long, default_value = "hopa")]
-    pub scenario: String,
-    /// Valve system: 1, 2, 3 or 4-way adjustable dampers (ignored with --problem).
-    #[arg(long, default_value_t = 4)]
-    pub valves: u8,
-    /// Evaluation budget.
+    /// Paper scenario: hopa (the jump) or wavy [default: hopa]; not with --problem.
+    #[arg(long)]
+    pub scenario: Option<String>,
+    /// Valve system: 1, 2, 3 or 4-way adjustable dampers [default: 4]; not with --problem.
+    #[arg(long)]
+    pub valves: Option<u8>,
+    /// Evaluation budget (simulations; may be raised on --resume).
     #[arg(long, default_value_t = 6000, allow_negative_numbers = true)]
     pub evals: i64,
     /// Population size.
     #[arg(long, default_value_t = 100, allow_negative_numbers = true)]
     pub pop: i64,
-    #[arg(long, default_value_t = 1)]
+    /// Seed of the random numbers (a whole number >= 0): one seed, one result.
+    #[arg(long, default_value_t = 1, value_parser = parse_seed, allow_negative_numbers = true)]
     pub seed: u64,
     /// Worker threads (default: all cores).
     #[arg(long)]
@@ -36,8 +37,12 @@ pub struct OptimiseArgs {
     #[arg(long, default_value = "out")]
     pub out: PathBuf,
     /// Continue from DIR/checkpoint.bin.
-    #[arg(long)]
+    #[arg(long, conflicts_with = "force")]
     pub resume: bool,
+    /// Overwrite an earlier result in the output folder (without it a new run goes to the
+    /// next free DIR-2, DIR-3, ... and the earlier result stays).
+    #[arg(long)]
+    pub force: bool,
     /// Run each evaluation in a worker process (the default for FMUs other than the bundled
     /// one): a crash or a hang of the FMU then costs one evaluation.
     #[arg(long, conflicts_with = "no_isolate")]
@@ -46,7 +51,7 @@ pub struct OptimiseArgs {
     #[arg(long)]
     pub no_isolate: bool,
     /// Per-evaluation timeout with isolation [s].
-    #[arg(long, default_value_t = 60.0)]
+    #[arg(long, default_value_t = 60.0, value_parser = parse_seconds, allow_negative_numbers = true)]
     pub timeout: f64,
     /// Distribute the evaluations over an MPI job (run under mpiexec; needs the `mpi` build
     /// feature). Rank 0 runs the search and writes the output.
@@ -54,7 +59,7 @@ pub struct OptimiseArgs {
     pub mpi: bool,
     /// Communication step [s] for every scenario (default: the scenario's own; the paper's
     /// scenarios run in one step, as their objectives are computed inside the FMU).
-    #[arg(long)]
+    #[arg(long, value_parser = parse_seconds, allow_negative_numbers = true)]
     pub step: Option<f64>,
 }
 
@@ -71,6 +76,38 @@ pub struct OptimiseOutcome {
     pub variable_names: Vec<String>,
     pub evaluations: u64,
     pub wall: f64,
+    /// Where the results went (the given folder, or DIR-k beside an earlier result).
+    pub out: PathBuf,
+}
+
+/// An earlier result in `dir`: a summary or a checkpoint.
+fn holds_result(dir: &Path) -> bool {
+    dir.join("summary.json").exists() || dir.join("checkpoint.bin").exists()
+}
+
+/// The folder a new run writes to: `--out` itself, unless it holds an earlier result and
+/// neither `--resume` nor `--force` was given; then the first free `DIR-2`, `DIR-3`, ...
+fn output_folder(a: &OptimiseArgs, quiet: bool) -> PathBuf {
+    if a.resume || a.force || !holds_result(&a.out) {
+        return a.out.clone();
+    }
+    let name = a
+        .out
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "out".into());
+    let next = (2..)
+        .map(|k| a.out.with_file_name(format!("{name}-{k}")))
+        .find(|d| !holds_result(d))
+        .expect("a free folder");
+    if !quiet {
+        eprintln!(
+            "{} holds an earlier result; writing this run to {} (--resume continues the earlier run, --force overwrites it)",
+            a.out.display(),
+            next.display()
+        );
+    }
+    next
 }
 
 fn load_problem(a: &OptimiseArgs) -> Result<ProblemSpec> {
@@ -86,6 +123,9 @@ fn load_problem(a: &OptimiseArgs) -> Result<ProblemSpec> {
 
 fn load_problem_file(a: &OptimiseArgs) -> Result<ProblemSpec> {
     match &a.problem {
+        Some(_) if a.scenario.is_some() || a.valves.is_some() => Err(usage(
+            "--problem conflicts with --scenario and --valves: the problem file defines the scenarios and the design variables",
+        )),
         Some(path) => {
             let text = std::fs::read_to_string(path)
                 .map_err(|e| usage(format!("cannot read problem file {}: {e}", path.display())))?;
@@ -96,9 +136,11 @@ fn load_problem_file(a: &OptimiseArgs) -> Result<ProblemSpec> {
             Ok(spec)
         }
         None => {
-            check_scenario(&a.scenario)?;
-            spec::paper_problem(&a.scenario, a.valves)
-                .ok_or_else(|| usage(format!("--valves must be 1, 2, 3 or 4, got {}", a.valves)))
+            let scenario = a.scenario.as_deref().unwrap_or("hopa");
+            let valves = a.valves.unwrap_or(4);
+            check_scenario(scenario)?;
+            spec::paper_problem(scenario, valves)
+                .ok_or_else(|| usage(format!("--valves must be 1, 2, 3 or 4, got {valves}")))
         }
     }
 }
@@ -124,6 +166,9 @@ pub fn optimise_with(
     quiet: bool,
     cluster: Option<&Cluster>,
 ) -> Result<OptimiseOutcome> {
+    let mut a = a.clone();
+    a.out = output_folder(&a, quiet);
+    let a = &a;
     if a.evals <= 0 {
         return Err(usage(format!("--evals must be positive, got {}", a.evals)));
     }
@@ -177,6 +222,16 @@ pub fn optimise_with(
             .map_err(out_err)?;
         (state, baseline, wall)
     };
+    if !state.done() && orca_optimiser::run::stop_requested() {
+        return Err(crate::InterruptedError(format!(
+            "interrupted after generation {} ({} of {} evaluations); the front so far is in {}; continue with --resume",
+            state.generation,
+            state.evaluations,
+            state.settings.evaluations,
+            a.out.display()
+        ))
+        .into());
+    }
     let front = state.archive.sorted();
     let sets = report::pick_sets(&front);
     let knee = report::knee(&front);
@@ -191,6 +246,7 @@ pub fn optimise_with(
         variable_names: spec.design.iter().map(|d| d.name.clone()).collect(),
         evaluations: state.evaluations,
         wall,
+        out: a.out.clone(),
     })
 }
 
@@ -463,6 +519,16 @@ pub fn optimise(a: OptimiseArgs) -> Result<()> {
             return Ok(());
         }
     }
+    if cluster.is_none() {
+        // Ctrl-C: finish the generation under way, write its checkpoint and the results so
+        // far, and exit 130 (a second Ctrl-C has the default effect).
+        let _ = ctrlc::set_handler(|| {
+            if orca_optimiser::run::stop_requested() {
+                std::process::exit(130);
+            }
+            orca_optimiser::run::request_stop();
+        });
+    }
     let result = open_fmu(a.fmu.as_deref())
         .and_then(|src| optimise_with(&a, &src, false, cluster.as_ref()).map(|o| (src, o)));
     let (_src, o) = match (result, &cluster) {
@@ -511,7 +577,7 @@ pub fn optimise(a: OptimiseArgs) -> Result<()> {
     if let Some(d) = &o.knee {
         println!("knee (nearest the ideal point): {}", show(d));
     }
-    println!("results in {}", a.out.display());
+    println!("results in {}", o.out.display());
     Ok(())
 }
 

@@ -39,7 +39,8 @@ pub struct SensitivityArgs {
     /// Number of Morris trajectories (each costs variables + 1 simulations).
     #[arg(long, default_value_t = 20, allow_negative_numbers = true)]
     samples: i64,
-    #[arg(long, default_value_t = 1)]
+    /// Seed of the random numbers (a whole number >= 0).
+    #[arg(long, default_value_t = 1, value_parser = parse_seed, allow_negative_numbers = true)]
     seed: u64,
     /// Worker threads (default: all cores).
     #[arg(long)]

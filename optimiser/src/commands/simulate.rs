@@ -7,17 +7,17 @@ pub struct SimulateArgs {
     /// FMU to simulate (default: the bundled OrcaRallyCar).
     #[arg(long)]
     fmu: Option<PathBuf>,
-    /// Paper scenario whose road and speed are set (bundled FMU only).
+    /// Paper scenario whose road and speed are set: hopa or wavy (bundled FMU only).
     #[arg(long, default_value = "hopa")]
     scenario: String,
     /// Set a parameter, e.g. --set damper.front.d4=1.2 (repeatable).
     #[arg(long = "set", value_name = "NAME=VALUE")]
     set: Vec<String>,
     /// Communication step [s].
-    #[arg(long, default_value_t = 1e-3)]
+    #[arg(long, default_value_t = 1e-3, value_parser = parse_seconds, allow_negative_numbers = true)]
     step: f64,
     /// Stop time [s] (default: the scenario's 1.6 s, or the FMU's DefaultExperiment).
-    #[arg(long)]
+    #[arg(long, value_parser = parse_seconds, allow_negative_numbers = true)]
     stop: Option<f64>,
     /// Output folder.
     #[arg(long)]
@@ -49,6 +49,16 @@ fn parse_assignments(fmu: &Fmu, list: &[String]) -> Result<Vec<(String, f64)>> {
         if v.var_type == VarType::String {
             return Err(usage(format!(
                 "--set {name}: String variables are not supported"
+            )));
+        }
+        let (lo, hi) = (
+            v.min.unwrap_or(f64::NEG_INFINITY),
+            v.max.unwrap_or(f64::INFINITY),
+        );
+        if !x.is_finite() || x < lo || x > hi {
+            return Err(usage(format!(
+                "--set {name}={value}: outside the variable's range [{lo}, {hi}]{}",
+                v.unit.as_ref().map(|u| format!(" {u}")).unwrap_or_default()
             )));
         }
         out.push((name.to_string(), x));

@@ -10,7 +10,8 @@ pub struct StudyArgs {
     evals: i64,
     #[arg(long, default_value_t = 100, allow_negative_numbers = true)]
     pop: i64,
-    #[arg(long, default_value_t = 1)]
+    /// Seed of the random numbers (a whole number >= 0).
+    #[arg(long, default_value_t = 1, value_parser = parse_seed, allow_negative_numbers = true)]
     seed: u64,
     #[arg(long)]
     threads: Option<usize>,
@@ -55,8 +56,8 @@ mod paper {
             let args = OptimiseArgs {
                 operators: a.operators.clone(),
                 fmu: None,
-                scenario: scenario.into(),
-                valves,
+                scenario: Some(scenario.into()),
+                valves: Some(valves),
                 evals: a.evals,
                 pop: a.pop,
                 seed: a.seed,
@@ -65,6 +66,8 @@ mod paper {
                 problem: None,
                 out: out.clone(),
                 resume: false,
+                // The study owns its folder: a rerun replaces its cases.
+                force: true,
                 step: None,
                 isolate: false,
                 no_isolate: false,

@@ -36,8 +36,11 @@ pub struct FmuProblem {
     scenarios: Vec<Scenario>,
     objectives: Vec<Quantity>,
     constraints: Vec<(Quantity, Option<f64>, Option<f64>)>,
-    /// Baseline values of the objectives (raw), once computed.
+    /// Baseline values of the objectives (raw, absolute), once computed.
     normalisers: Vec<f64>,
+    /// Added after dividing: 0, or 2 where the baseline value is negative, so that
+    /// w = 1 + (v - v0) / |v0| and set0 keeps w = 1 with smaller still better.
+    offsets: Vec<f64>,
     /// Output value references read at every communication point.
     watched: Vec<u32>,
     /// Per objective then constraint, per scenario: whether the scenario counts for it.
@@ -77,6 +80,10 @@ impl FmuProblem {
             let v = settable(&fmu, name)?;
             if !matches!(v.ty, VarType::Real | VarType::Integer) {
                 bail!("output \"{name}\" is not numeric");
+            }
+            let sv = md.variable(name)?;
+            if matches!(sv.causality.as_str(), "parameter" | "input" | "independent") {
+                bail!("\"{name}\" is {} {}, not a result of the simulation: objectives and constraints must name outputs (or local or calculated variables)", if sv.causality == "input" { "an" } else { "a" }, sv.causality);
             }
             Ok(v)
         };
@@ -176,6 +183,7 @@ impl FmuProblem {
             objectives,
             constraints,
             normalisers: vec![1.0; n],
+            offsets: vec![0.0; n],
             watched,
         })
     }
@@ -384,7 +392,8 @@ impl FmuProblem {
         let objectives = raw
             .iter()
             .zip(&self.normalisers)
-            .map(|(v, n)| v / n)
+            .zip(&self.offsets)
+            .map(|((v, n), o)| v / n + o)
             .collect();
         let constraints = self
             .constraints
@@ -412,6 +421,7 @@ impl FmuProblem {
                     );
                 }
                 self.normalisers[k] = v.abs();
+                self.offsets[k] = if v < 0.0 { 2.0 } else { 0.0 };
             }
         }
         Ok(())

@@ -230,6 +230,18 @@ pub fn validate(spec: &ProblemSpec) -> Result<(), String> {
         ));
     }
     for (k, o) in spec.objective.iter().enumerate() {
+        let same = |p: &&ObjectiveSpec| {
+            p.output == o.output
+                && p.reduce == o.reduce
+                && p.aggregate == o.aggregate
+                && p.scenarios == o.scenarios
+        };
+        if let Some(prev) = spec.objective[..k].iter().find(same) {
+            return Err(format!(
+                "objectives \"{}\" and \"{}\" are the same criterion (output {}, reduced and aggregated alike)",
+                prev.name, o.name, o.output
+            ));
+        }
         if let Some(prev) = spec.objective[..k].iter().find(|p| p.name == o.name) {
             return Err(format!(
                 "two objectives are named \"{}\" (outputs {} and {})",

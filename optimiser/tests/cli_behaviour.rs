@@ -1,0 +1,311 @@
+//! The command line as a new user meets it: flags with impossible values name the flag and
+//! the reason, objectives must be results of the simulation, --set respects the variable's
+//! range, --problem conflicts with the paper-scenario flags, an earlier result is never
+//! overwritten silently, Ctrl-C keeps what was found, and negative baselines normalise by a
+//! documented rule.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn bin() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_orca-opt"))
+}
+
+fn run(args: &[&str]) -> Output {
+    bin().args(args).output().unwrap()
+}
+
+fn tmp(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("orca-behave-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn err(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+fn assert_usage(o: &Output, needles: &[&str]) {
+    let e = err(o);
+    assert_eq!(o.status.code(), Some(2), "{e}");
+    assert!(e.starts_with("error: "), "{e}");
+    for n in needles {
+        assert!(e.contains(n), "stderr lacks {n:?}: {e}");
+    }
+    assert!(!e.contains("panicked"));
+}
+
+#[test]
+fn impossible_values_name_the_flag_and_the_reason() {
+    let d = tmp("flags");
+    let out = d.to_str().unwrap();
+    assert_usage(
+        &run(&["simulate", "--step", "-0.001", "--out", out]),
+        &["--step", "must be a positive number of seconds, got -0.001"],
+    );
+    assert_usage(
+        &run(&["simulate", "--stop", "-1", "--out", out]),
+        &["--stop", "must be a positive number of seconds, got -1"],
+    );
+    assert_usage(
+        &run(&["optimise", "--seed", "-1", "--out", out]),
+        &["--seed", "must be a whole number >= 0, got -1"],
+    );
+    assert_usage(
+        &run(&["optimise", "--step", "0", "--out", out]),
+        &["--step", "must be a positive number of seconds, got 0"],
+    );
+    assert_usage(
+        &run(&["optimise", "--timeout", "-3", "--out", out]),
+        &["--timeout", "must be a positive number of seconds"],
+    );
+    // --set outside the variable's declared range: exit 2 with the range.
+    assert_usage(
+        &run(&["simulate", "--set", "damper.front.d4=25", "--out", out]),
+        &["--set damper.front.d4=25: outside the variable's range [0.05, 20]"],
+    );
+    let example = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/two-bumps.toml");
+    assert_usage(
+        &run(&[
+            "optimise",
+            "--problem",
+            example.to_str().unwrap(),
+            "--scenario",
+            "wavy",
+            "--out",
+            out,
+        ]),
+        &["--problem conflicts with --scenario and --valves"],
+    );
+    assert_usage(
+        &run(&["sensitivity", "--seed", "x", "--out", out]),
+        &["--seed", "must be a whole number >= 0"],
+    );
+}
+
+fn problem_with(d: &Path, name: &str, objectives: &str) -> String {
+    let p = d.join(name);
+    std::fs::write(
+        &p,
+        format!(
+            "[[design]]\nname = \"damper.rear.d2\"\nlower = 0.5\nupper = 1.5\nbaseline = 1.0\n[[scenario]]\nname = \"hopa\"\nstop = 1.6\nset = {{ \"road.profile\" = 1 }}\n{objectives}"
+        ),
+    )
+    .unwrap();
+    p.to_str().unwrap().to_string()
+}
+
+#[test]
+fn objectives_must_be_results_and_distinct() {
+    let d = tmp("objectives");
+    let out = d.join("o");
+    let out = out.to_str().unwrap();
+    let obj = |name: &str, output: &str, extra: &str| {
+        format!("[[objective]]\nname = \"{name}\"\noutput = \"{output}\"\n{extra}")
+    };
+    let parameter = problem_with(
+        &d,
+        "param.toml",
+        &(obj("a", "damper.rear.d2", "") + &obj("b", "seat.az", "reduce = \"max_abs\"\n")),
+    );
+    assert_usage(
+        &run(&["optimise", "--problem", &parameter, "--out", out]),
+        &["\"damper.rear.d2\" is a parameter, not a result of the simulation"],
+    );
+    let input = problem_with(
+        &d,
+        "input.toml",
+        &(obj("a", "driver.torque_front", "") + &obj("b", "seat.az", "reduce = \"max_abs\"\n")),
+    );
+    assert_usage(
+        &run(&["optimise", "--problem", &input, "--out", out]),
+        &["\"driver.torque_front\" is an input, not a result of the simulation"],
+    );
+    let twice = problem_with(
+        &d,
+        "twice.toml",
+        &(obj("a", "seat.az", "reduce = \"max_abs\"\n")
+            + &obj("b", "seat.az", "reduce = \"max_abs\"\n")),
+    );
+    assert_usage(
+        &run(&["optimise", "--problem", &twice, "--out", out]),
+        &["objectives \"a\" and \"b\" are the same criterion"],
+    );
+    let same_name = problem_with(
+        &d,
+        "name.toml",
+        &(obj("a", "seat.az", "reduce = \"max_abs\"\n") + &obj("a", "objective.peak_pitch", "")),
+    );
+    assert_usage(
+        &run(&["optimise", "--problem", &same_name, "--out", out]),
+        &["two objectives are named \"a\""],
+    );
+}
+
+#[test]
+fn a_negative_baseline_still_means_no_worse_than_set0_at_one() {
+    // The rear stroke's minimum is negative (compression): w = 1 + (v - v0) / |v0|, so set0
+    // has w = 1 and a shallower stroke (larger v) a larger, worse w... minimised, the search
+    // looks for deeper strokes, as a plain "minimise the minimum" asks.
+    let d = tmp("negative");
+    let p = problem_with(
+        &d,
+        "neg.toml",
+        "[[objective]]\nname = \"w1\"\noutput = \"suspension.rear.stroke\"\nreduce = \"min\"\n[[objective]]\nname = \"w2\"\noutput = \"objective.peak_pitch\"\n",
+    );
+    let out = d.join("o");
+    let o = run(&[
+        "optimise",
+        "--problem",
+        &p,
+        "--evals",
+        "36",
+        "--pop",
+        "12",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", err(&o));
+    let s: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(out.join("summary.json")).unwrap()).unwrap();
+    let v0 = s["baseline"]["raw"][0].as_f64().unwrap();
+    assert!(v0 < 0.0);
+    assert_eq!(s["set0"]["w"], serde_json::json!([1.0, 1.0]));
+    let archive = std::fs::read_to_string(out.join("archive.csv")).unwrap();
+    let mut saw_baseline = false;
+    for line in archive.lines().skip(1) {
+        let c: Vec<f64> = line
+            .split(',')
+            .take(7)
+            .skip(2)
+            .map(|v| v.parse().unwrap())
+            .collect();
+        // x, w1, w2, raw1, raw2
+        let expect = c[3] / v0.abs() + 2.0;
+        assert!((c[1] - expect).abs() < 1e-12, "{line}");
+        assert!((c[1] - (1.0 + (c[3] - v0) / v0.abs())).abs() < 1e-12);
+        saw_baseline |= c[0] == 1.0 && c[1] == 1.0;
+    }
+    assert!(saw_baseline, "set0 is evaluated with w1 = 1");
+}
+
+#[test]
+fn an_earlier_result_is_kept_and_force_overwrites() {
+    let d = tmp("twice");
+    let out = d.join("out");
+    let args = [
+        "optimise",
+        "--evals",
+        "40",
+        "--pop",
+        "20",
+        "--out",
+        out.to_str().unwrap(),
+    ];
+    assert!(run(&args).status.success());
+    let first = std::fs::read(out.join("summary.json")).unwrap();
+    let o = run(&[&args[..], &["--seed", "2"]].concat());
+    assert!(o.status.success(), "{}", err(&o));
+    assert!(
+        err(&o).contains("holds an earlier result; writing this run to"),
+        "{}",
+        err(&o)
+    );
+    assert!(String::from_utf8_lossy(&o.stdout).contains("out-2"));
+    assert_eq!(
+        std::fs::read(out.join("summary.json")).unwrap(),
+        first,
+        "kept"
+    );
+    let second: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(d.join("out-2").join("summary.json")).unwrap())
+            .unwrap();
+    assert_eq!(second["seed"], 2);
+    let o = run(&[&args[..], &["--seed", "3", "--force"]].concat());
+    assert!(o.status.success());
+    let forced: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(out.join("summary.json")).unwrap()).unwrap();
+    assert_eq!(forced["seed"], 3);
+    assert!(!d.join("out-3").exists());
+}
+
+extern "C" {
+    fn kill(pid: i32, sig: i32) -> i32;
+}
+
+#[test]
+fn ctrl_c_keeps_the_front_and_resume_finishes_the_run() {
+    let d = tmp("sigint");
+    let reference = d.join("reference");
+    let common = ["--pop", "40", "--seed", "5", "--threads", "1"];
+    let o = run(&[
+        &[
+            "optimise",
+            "--evals",
+            "1200",
+            "--out",
+            reference.to_str().unwrap(),
+        ][..],
+        &common,
+    ]
+    .concat());
+    assert!(o.status.success());
+    let out = d.join("run");
+    let child = bin()
+        .args([
+            "optimise",
+            "--evals",
+            "6000",
+            "--out",
+            out.to_str().unwrap(),
+        ])
+        .args(common)
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    let checkpoint = out.join("checkpoint.bin");
+    let t0 = std::time::Instant::now();
+    while orca_optimiser::run::read_checkpoint(&checkpoint).map_or(0, |s| s.generation) < 3 {
+        assert!(
+            t0.elapsed().as_secs() < 120,
+            "no checkpoint of generation 3"
+        );
+        std::thread::sleep(std::time::Duration::from_millis(1));
+    }
+    unsafe { kill(child.id() as i32, 2) };
+    let o = child.wait_with_output().unwrap();
+    assert_eq!(o.status.code(), Some(130), "{}", err(&o));
+    let e = err(&o);
+    assert!(
+        e.contains("interrupted after generation") && e.contains("continue with --resume"),
+        "{e}"
+    );
+    let saved = orca_optimiser::run::read_checkpoint(&checkpoint).unwrap();
+    assert!(saved.evaluations < 1200, "stopped early");
+    // The front found so far is written, consistent with the checkpoint.
+    let s: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(out.join("summary.json")).unwrap()).unwrap();
+    assert_eq!(s["evaluations"], saved.evaluations);
+    assert!(out.join("pareto.csv").exists() && out.join("report.html").exists());
+    // Resume with a smaller budget (still above what was spent): the same front as an
+    // uninterrupted 1,200-evaluation run.
+    let o = run(&[
+        &[
+            "optimise",
+            "--resume",
+            "--evals",
+            "1200",
+            "--out",
+            out.to_str().unwrap(),
+        ][..],
+        &common,
+    ]
+    .concat());
+    assert!(o.status.success(), "{}", err(&o));
+    assert!(err(&o).contains(&format!("resuming after {} evaluations", saved.evaluations)));
+    assert_eq!(
+        std::fs::read(out.join("pareto.csv")).unwrap(),
+        std::fs::read(reference.join("pareto.csv")).unwrap()
+    );
+}
