@@ -208,17 +208,7 @@ fn a_full_disk_is_a_clear_error_and_the_last_checkpoint_survives() {
     assert!(saved.evaluations > 0 && saved.evaluations < 3000);
     let o = run(&["--resume", "--out", out.to_str().unwrap()]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let said = format!(
-        "resuming after {} evaluations (generation {}); {} remaining",
-        saved.evaluations,
-        saved.generation,
-        3000 - saved.evaluations
-    );
-    assert!(
-        String::from_utf8_lossy(&o.stderr).contains(&said),
-        "expected {said:?}: {}",
-        String::from_utf8_lossy(&o.stderr)
-    );
+    common::assert_resumed(&String::from_utf8_lossy(&o.stderr), &saved, 3000);
     assert_eq!(
         std::fs::read(out.join("pareto.csv")).unwrap(),
         std::fs::read(reference.join("pareto.csv")).unwrap()

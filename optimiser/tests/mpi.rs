@@ -188,17 +188,7 @@ fn a_lost_rank_aborts_the_job_and_resume_finishes_it() {
     assert!(saved.evaluations >= 120 && saved.evaluations < 3000);
     let r = single(&[&args[..], &["--resume", "--out", out.to_str().unwrap()]].concat());
     assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
-    let said = format!(
-        "resuming after {} evaluations (generation {}); {} remaining",
-        saved.evaluations,
-        saved.generation,
-        3000 - saved.evaluations
-    );
-    assert!(
-        String::from_utf8_lossy(&r.stderr).contains(&said),
-        "expected {said:?}: {}",
-        String::from_utf8_lossy(&r.stderr)
-    );
+    common::assert_resumed(&String::from_utf8_lossy(&r.stderr), &saved, 3000);
     assert_eq!(
         read(&out.join("pareto.csv")),
         read(&reference.join("pareto.csv"))

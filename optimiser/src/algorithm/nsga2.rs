@@ -2,7 +2,7 @@
 //! tournament, bounded SBX crossover and polynomial mutation, feasibility-first constraint
 //! handling, elitist (mu + lambda) survival.
 
-use super::operators::{polynomial_mutation, random_design, rank_and_crowd, sbx, TournamentPool};
+use super::operators::{offspring, random_design, rank_and_crowd, TournamentPool};
 use super::{decode, encode, Config, Operators, Optimiser, Registration};
 use crate::pareto::Individual;
 use anyhow::Result;
@@ -64,45 +64,17 @@ impl Nsga2 {
             }
             return out;
         }
-        let mut out: Vec<Vec<f64>> = Vec::with_capacity(want);
         let mut pool = TournamentPool::default();
-        let mut attempts = 0;
-        while out.len() < want {
-            let a = pool.pick(rng, &self.rank, &self.crowd);
-            let b = pool.pick(rng, &self.rank, &self.crowd);
-            let (mut c1, mut c2) = sbx(
-                rng,
-                &self.population[a].x,
-                &self.population[b].x,
-                &self.bounds,
-                self.eta_crossover,
-                self.prob_crossover,
-            );
-            polynomial_mutation(
-                rng,
-                &mut c1,
-                &self.bounds,
-                self.eta_mutation,
-                self.prob_mutation,
-            );
-            polynomial_mutation(
-                rng,
-                &mut c2,
-                &self.bounds,
-                self.eta_mutation,
-                self.prob_mutation,
-            );
-            for c in [c1, c2] {
-                // Duplicates of parents or of earlier children waste evaluations: retry them
-                // (a bounded number of times, so tiny search spaces still terminate).
-                let duplicate = self.population.iter().any(|p| p.x == c) || out.contains(&c);
-                attempts += 1;
-                if out.len() < want && (!duplicate || attempts > 20 * want) {
-                    out.push(c);
-                }
-            }
-        }
-        out
+        let ops = Operators {
+            eta_crossover: self.eta_crossover,
+            eta_mutation: self.eta_mutation,
+            prob_crossover: self.prob_crossover,
+            prob_mutation: Some(self.prob_mutation),
+        };
+        let (rank, crowd) = (&self.rank, &self.crowd);
+        offspring(rng, &self.population, &self.bounds, &ops, want, |r| {
+            pool.pick(r, rank, crowd)
+        })
     }
 
     pub fn tell(&mut self, evaluated: Vec<Individual>) {

@@ -4,7 +4,7 @@
 //! scalarising function, hyperplane intercepts) instead of by crowding distance. For three
 //! or more objectives, where crowding distance loses its meaning.
 
-use super::operators::{polynomial_mutation, random_design, sbx};
+use super::operators::{offspring, random_design};
 use super::survival::{take, whole_fronts};
 use super::{decode, encode, Config, Operators, Optimiser, Registration};
 use crate::pareto::Individual;
@@ -125,38 +125,17 @@ impl Nsga3 {
             }
             return out;
         }
-        let o = self.operators;
-        let pm = o
-            .prob_mutation
-            .unwrap_or(1.0 / self.bounds.len().max(1) as f64);
-        let mut out: Vec<Vec<f64>> = Vec::with_capacity(want);
-        let mut attempts = 0;
-        while out.len() < want {
-            // Mating selection as pymoo's NSGA-III: a binary tournament decided by
-            // feasibility and constraint violation, otherwise by a coin flip.
-            let a = self.tournament(rng);
-            let b = self.tournament(rng);
-            let (mut c1, mut c2) = sbx(
-                rng,
-                &self.population[a].x,
-                &self.population[b].x,
-                &self.bounds,
-                o.eta_crossover,
-                o.prob_crossover,
-            );
-            polynomial_mutation(rng, &mut c1, &self.bounds, o.eta_mutation, pm);
-            polynomial_mutation(rng, &mut c2, &self.bounds, o.eta_mutation, pm);
-            for c in [c1, c2] {
-                // Duplicates of parents or of earlier children waste evaluations: retry them
-                // (a bounded number of times, so tiny search spaces still terminate).
-                let duplicate = self.population.iter().any(|p| p.x == c) || out.contains(&c);
-                attempts += 1;
-                if out.len() < want && (!duplicate || attempts > 20 * want) {
-                    out.push(c);
-                }
-            }
-        }
-        out
+        // Mating selection as pymoo's NSGA-III: a binary tournament decided by feasibility
+        // and constraint violation, otherwise by a coin flip.
+        let this = &*self;
+        offspring(
+            rng,
+            &self.population,
+            &self.bounds,
+            &self.operators,
+            want,
+            |r| this.tournament(r),
+        )
     }
 
     fn tournament(&self, rng: &mut ChaCha8Rng) -> usize {

@@ -182,6 +182,45 @@ pub fn adaptive_feasible(
     x.to_vec()
 }
 
+/// `want` children by bounded SBX and polynomial mutation of parents drawn by `pick` (two
+/// draws per pair), skipping duplicates of the population or of earlier children, which
+/// would waste evaluations (retried a bounded number of times, so that tiny search spaces
+/// still terminate). Shared by NSGA-II and NSGA-III; `o.prob_mutation` unset means 1/n.
+pub fn offspring(
+    rng: &mut ChaCha8Rng,
+    population: &[Individual],
+    bounds: &[(f64, f64)],
+    o: &crate::algorithm::Operators,
+    want: usize,
+    mut pick: impl FnMut(&mut ChaCha8Rng) -> usize,
+) -> Vec<Vec<f64>> {
+    let pm = o.prob_mutation.unwrap_or(1.0 / bounds.len().max(1) as f64);
+    let mut out: Vec<Vec<f64>> = Vec::with_capacity(want);
+    let mut attempts = 0;
+    while out.len() < want {
+        let a = pick(rng);
+        let b = pick(rng);
+        let (mut c1, mut c2) = sbx(
+            rng,
+            &population[a].x,
+            &population[b].x,
+            bounds,
+            o.eta_crossover,
+            o.prob_crossover,
+        );
+        polynomial_mutation(rng, &mut c1, bounds, o.eta_mutation, pm);
+        polynomial_mutation(rng, &mut c2, bounds, o.eta_mutation, pm);
+        for c in [c1, c2] {
+            let duplicate = population.iter().any(|p| p.x == c) || out.contains(&c);
+            attempts += 1;
+            if out.len() < want && (!duplicate || attempts > 20 * want) {
+                out.push(c);
+            }
+        }
+    }
+    out
+}
+
 /// Uniform random design within the bounds.
 pub fn random_design(rng: &mut ChaCha8Rng, bounds: &[(f64, f64)]) -> Vec<f64> {
     bounds

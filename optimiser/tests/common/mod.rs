@@ -69,3 +69,15 @@ pub fn build(mode: u32, d: &Path) -> PathBuf {
     z.finish().unwrap();
     fmu
 }
+
+/// Asserts that a `--resume` said it started where the checkpoint `saved` stood, with the
+/// rest of `total` evaluations to go (so a resume that restarted would fail).
+pub fn assert_resumed(stderr: &str, saved: &orca_optimiser::run::RunState, total: u64) {
+    let said = format!(
+        "resuming after {} evaluations (generation {}); {} remaining",
+        saved.evaluations,
+        saved.generation,
+        total - saved.evaluations
+    );
+    assert!(stderr.contains(&said), "expected {said:?}: {stderr}");
+}
