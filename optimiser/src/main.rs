@@ -51,6 +51,8 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
+    /// Describe an FMU: model, FMI version, GUID, platforms, default experiment, variables.
+    Info(commands::InfoArgs),
     /// Simulate one scenario and write the time series, plots and objectives.
     Simulate(commands::SimulateArgs),
     /// Search for the Pareto-optimal designs of a problem.
@@ -133,6 +135,7 @@ fn main() -> ExitCode {
         }
     };
     let result = std::panic::catch_unwind(|| match cli.command {
+        Command::Info(a) => commands::info(a),
         Command::Simulate(a) => commands::simulate(a),
         Command::Optimise(a) => commands::optimise(a),
         Command::Study {

@@ -309,3 +309,126 @@ fn ctrl_c_keeps_the_front_and_resume_finishes_the_run() {
         std::fs::read(reference.join("pareto.csv")).unwrap()
     );
 }
+
+#[test]
+fn info_describes_the_fmu_as_its_model_description_does() {
+    let o = run(&["info"]);
+    assert!(o.status.success(), "{}", err(&o));
+    let text = String::from_utf8_lossy(&o.stdout);
+    let guid = orca_optimiser::embedded::guid().unwrap();
+    assert!(text.contains(&format!("GUID             {guid}")), "{text}");
+    assert!(text.contains("platforms        linux64"));
+    assert!(text.contains("default run      start 0 s, stop 1.6 s, tolerance 1e-6, step 1e-3 s"));
+    let line = text
+        .lines()
+        .find(|l| l.starts_with("damper.front.d4 "))
+        .unwrap();
+    for field in ["parameter", "fixed", "Real", "1", "0.05", "20"] {
+        assert!(line.split_whitespace().any(|w| w == field), "{line}");
+    }
+    let o = run(&["info", "--json"]);
+    let doc: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    // Against the checked-in modelDescription.xml, read here as text.
+    let xml = std::fs::read_to_string(
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../modelDescription/modelDescription.xml"),
+    )
+    .unwrap();
+    let vars = doc["variables"].as_array().unwrap();
+    assert_eq!(vars.len(), xml.matches("<ScalarVariable ").count());
+    let pitch = vars.iter().find(|v| v["name"] == "body.pitch").unwrap();
+    assert_eq!(pitch["unit"], "rad");
+    assert_eq!(pitch["display_unit"], "deg");
+    assert_eq!(pitch["causality"], "output");
+    assert_eq!(doc["guid"], guid);
+    assert_eq!(doc["fmi_version"], "2.0");
+}
+
+#[test]
+fn simulate_takes_a_design_from_the_optimiser_and_overlays_set0() {
+    let d = tmp("design");
+    let out = d.join("opt");
+    let o = run(&[
+        "optimise",
+        "--evals",
+        "80",
+        "--pop",
+        "20",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", err(&o));
+    let s: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(out.join("summary.json")).unwrap()).unwrap();
+    let peak = |o: &Output| -> f64 {
+        String::from_utf8_lossy(&o.stdout)
+            .lines()
+            .find(|l| l.starts_with("objective.peak_pitch"))
+            .unwrap()
+            .split_whitespace()
+            .nth(1)
+            .unwrap()
+            .parse()
+            .unwrap()
+    };
+    let spec = format!("{}:set1", out.join("summary.json").display());
+    let sim = d.join("sim");
+    let o = run(&[
+        "simulate",
+        "--design",
+        &spec,
+        "--out",
+        sim.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", err(&o));
+    // The optimiser's raw value of set1 (one communication step) is what a 1 ms simulation
+    // of the same parameters reports.
+    let expect = s["set1"]["raw"][0].as_f64().unwrap();
+    assert!(
+        (peak(&o) - expect).abs() <= 1e-9 * expect,
+        "{} vs {expect}",
+        peak(&o)
+    );
+    assert!(sim.join("timeseries-set0.csv").exists());
+    let svg = std::fs::read_to_string(sim.join("pitch.svg")).unwrap();
+    assert!(svg.contains("body.pitch (set1)") && svg.contains("body.pitch (set0)"));
+    // A Pareto row by number: its w1 is the simulated peak over set0's.
+    let pareto = std::fs::read_to_string(out.join("pareto.csv")).unwrap();
+    let row2: Vec<f64> = pareto
+        .lines()
+        .nth(2)
+        .unwrap()
+        .split(',')
+        .map(|c| c.parse().unwrap())
+        .collect();
+    let spec = format!("{}:2", out.join("pareto.csv").display());
+    let o = run(&[
+        "simulate",
+        "--design",
+        &spec,
+        "--out",
+        d.join("row").to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", err(&o));
+    let base = s["baseline"]["raw"][0].as_f64().unwrap();
+    assert!((peak(&o) / base - row2[8]).abs() < 1e-9, "w1 of row 2");
+    assert_usage(
+        &run(&[
+            "simulate",
+            "--design",
+            &format!("{}:set7", out.join("summary.json").display()),
+            "--out",
+            d.to_str().unwrap(),
+        ]),
+        &["has no design \"set7\" (it has: knee, set0, set1, set2)"],
+    );
+    assert_usage(
+        &run(&[
+            "simulate",
+            "--design",
+            &format!("{}:0", out.join("pareto.csv").display()),
+            "--out",
+            d.to_str().unwrap(),
+        ]),
+        &["ROW must be a row number from 1, got 0"],
+    );
+}

@@ -25,12 +25,14 @@ use std::sync::Arc;
 use std::time::{Duration, Instant};
 
 mod benchmark;
+mod info;
 mod optimise;
 mod sensitivity;
 mod simulate;
 mod study;
 
 pub use benchmark::{benchmark, BenchmarkArgs};
+pub use info::{info, InfoArgs};
 pub use optimise::{optimise, optimise_with, worker, OptimiseArgs, OptimiseOutcome};
 pub use sensitivity::{sensitivity, SensitivityArgs};
 pub use simulate::{simulate, SimulateArgs};

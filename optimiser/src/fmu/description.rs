@@ -13,6 +13,10 @@ struct Root {
     model_name: String,
     #[serde(rename = "@guid")]
     guid: String,
+    #[serde(rename = "@description")]
+    description: Option<String>,
+    #[serde(rename = "@generationTool")]
+    generation_tool: Option<String>,
     #[serde(rename = "CoSimulation")]
     co_simulation: Option<CoSim>,
     #[serde(rename = "ModelExchange")]
@@ -62,6 +66,8 @@ struct TypeAttrs {
     max: Option<String>,
     #[serde(rename = "@unit")]
     unit: Option<String>,
+    #[serde(rename = "@displayUnit")]
+    display_unit: Option<String>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -108,11 +114,17 @@ pub struct ScalarVariable {
     pub min: Option<f64>,
     pub max: Option<f64>,
     pub unit: Option<String>,
+    /// The unit to show values in (`displayUnit`), when declared.
+    pub display_unit: Option<String>,
 }
 
 #[derive(Debug, Clone)]
 pub struct ModelDescription {
+    pub fmi_version: String,
     pub model_name: String,
+    /// The model's own description and the tool that generated it, when given.
+    pub description: String,
+    pub generation_tool: String,
     pub guid: String,
     pub model_identifier: String,
     pub can_handle_variable_step: bool,
@@ -209,6 +221,7 @@ impl ModelDescription {
                 min,
                 max,
                 unit: attrs.unit.clone(),
+                display_unit: attrs.display_unit.clone(),
             };
             if by_name.insert(v.name.clone(), variables.len()).is_some() {
                 return Err(FmuError::InvalidDescription(format!(
@@ -219,6 +232,9 @@ impl ModelDescription {
             variables.push(v);
         }
         Ok(ModelDescription {
+            fmi_version: root.fmi_version.trim().to_string(),
+            description: root.description.unwrap_or_default(),
+            generation_tool: root.generation_tool.unwrap_or_default(),
             model_name: root.model_name,
             guid: root.guid,
             model_identifier: cs.model_identifier,
