@@ -122,6 +122,17 @@ fn study_paper_writes_its_table_figures_and_report() {
         "{}",
         html.matches("<svg").count()
     );
+    // A section per case, each with its own, distinct figure titles.
+    for (scenario, valves) in expect {
+        let v = valves.trim_end_matches("-way");
+        assert!(
+            html.contains(&format!("{scenario}, {v}-way dampers")),
+            "{scenario} {v}"
+        );
+        assert!(html.contains(&format!("{scenario}, {v}-way: set0, set1, set2")));
+        assert!(html.contains(&format!("{scenario}, {v}-way: damper characteristics")));
+    }
+    assert!(html.contains("rear F_z [kN]"));
     // The report's table is the CSV's, row for row.
     assert!(html.contains("<th>set1 w1 / w2</th>"));
     for row in &table[1..] {

@@ -4,6 +4,7 @@ use super::*;
 
 #[derive(Args)]
 pub struct BenchmarkArgs {
+    /// Test problem with a known Pareto front.
     #[arg(long, value_parser = ["zdt1", "zdt2", "zdt3", "dtlz2"])]
     problem: String,
     /// Number of variables (default 30 for ZDT, 12 for DTLZ2).
@@ -12,9 +13,11 @@ pub struct BenchmarkArgs {
     /// Number of objectives (DTLZ2 only; ZDT problems have two).
     #[arg(long, default_value_t = 2)]
     objectives: usize,
-    #[arg(long, default_value_t = 6000)]
+    /// Evaluation budget.
+    #[arg(long, default_value_t = 6000, allow_negative_numbers = true)]
     evals: i64,
-    #[arg(long, default_value_t = 100)]
+    /// Population size.
+    #[arg(long, default_value_t = 100, allow_negative_numbers = true)]
     pop: i64,
     /// Seed of the random numbers (a whole number >= 0).
     #[arg(long, default_value_t = 1, value_parser = parse_seed, allow_negative_numbers = true)]
@@ -23,8 +26,10 @@ pub struct BenchmarkArgs {
     pub operators: OperatorArgs,
     #[arg(long, default_value = "nsga2", value_parser = algorithm_parser(), help = algorithm_help())]
     algorithm: String,
+    /// Worker threads (the result does not depend on them).
     #[arg(long, default_value_t = 1)]
     threads: usize,
+    /// Output folder (front.csv, summary.json).
     #[arg(long)]
     out: PathBuf,
 }

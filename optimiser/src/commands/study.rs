@@ -8,11 +8,13 @@ pub struct StudyArgs {
     /// Evaluation budget of each optimisation.
     #[arg(long, default_value_t = 6000, allow_negative_numbers = true)]
     evals: i64,
+    /// Population size of each optimisation.
     #[arg(long, default_value_t = 100, allow_negative_numbers = true)]
     pop: i64,
     /// Seed of the random numbers (a whole number >= 0).
     #[arg(long, default_value_t = 1, value_parser = parse_seed, allow_negative_numbers = true)]
     seed: u64,
+    /// Worker threads (default: all cores; the result does not depend on them).
     #[arg(long)]
     threads: Option<usize>,
     #[command(flatten)]
@@ -102,7 +104,7 @@ mod paper {
                 o.front.clone(),
             ));
             time_responses(&src, scenario, valves, &o, &out)?;
-            damper_curves(&src, scenario, &o, &out)?;
+            damper_curves(&src, scenario, valves, &o, &out)?;
         }
         for (scenario, fig) in [("hopa", "Fig. 7"), ("wavy", "Fig. 10")] {
             let series: Vec<Series> = fronts
@@ -143,7 +145,9 @@ mod paper {
         report::write_csv(&a.out.join("comparison.csv"), &header, &rows).map_err(out_err)?;
         html.heading("Comparison with the paper");
         html.table(&header, &rows);
-        for (scenario, valves, _) in PAPER {
+        for (scenario, valves, paper) in PAPER {
+            html.heading(&format!("{scenario}, {valves}-way dampers"));
+            html.paragraph(&format!("The paper: {paper}."));
             for f in ["responses", "dampers"] {
                 html.svg(
                     &a.out
@@ -184,7 +188,7 @@ mod paper {
     fn time_responses(
         src: &FmuSource,
         scenario: &str,
-        _valves: u8,
+        valves: u8,
         o: &OptimiseOutcome,
         out: &Path,
     ) -> Result<()> {
@@ -196,6 +200,7 @@ mod paper {
             "seat.az",
             "suspension.rear.stroke",
             "tyre.front.Fz",
+            "tyre.rear.Fz",
         ];
         let vrs: Vec<u32> = names
             .iter()
@@ -246,6 +251,7 @@ mod paper {
             ("seat a_z [g]", 1.0 / 9.81),
             ("rear stroke [m]", 1.0),
             ("front F_z [kN]", 1e-3),
+            ("rear F_z [kN]", 1e-3),
         ]
         .iter()
         .enumerate()
@@ -262,7 +268,7 @@ mod paper {
         plot::panels(
             &out.join("responses"),
             &format!(
-                "{scenario}: set0, set1, set2 (Fig. {})",
+                "{scenario}, {valves}-way: set0, set1, set2 (Fig. {})",
                 if scenario == "hopa" { 6 } else { 9 }
             ),
             "time [s]",
@@ -275,6 +281,7 @@ mod paper {
     fn damper_curves(
         src: &FmuSource,
         scenario: &str,
+        valves: u8,
         o: &OptimiseOutcome,
         out: &Path,
     ) -> Result<()> {
@@ -334,7 +341,7 @@ mod paper {
         plot::panels(
             &out.join("dampers"),
             &format!(
-                "{scenario}: damper characteristics per damper (Fig. {})",
+                "{scenario}, {valves}-way: damper characteristics per damper (Fig. {})",
                 if scenario == "hopa" { 8 } else { 11 }
             ),
             "stroke velocity [m/s]",
