@@ -15,6 +15,8 @@ command -v mpiexec.mpich >/dev/null 2>&1 || need_apt+=(mpich)
 dpkg -s libmpich-dev >/dev/null 2>&1 || need_apt+=(libmpich-dev)
 dpkg -s libclang-dev >/dev/null 2>&1 || need_apt+=(libclang-dev)
 python3 -c "import venv, ensurepip" >/dev/null 2>&1 || need_apt+=(python3-venv)
+# The report pages are tested in Debian's headless Chromium (driven by Playwright).
+command -v chromium >/dev/null 2>&1 || need_apt+=(chromium)
 if [ ${#need_apt[@]} -gt 0 ]; then
   apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${need_apt[@]}"
 fi
@@ -36,7 +38,7 @@ export MPICC=mpicc.mpich
 cargo clippy --release -q -p orca-optimiser --features mpi --all-targets --target-dir target/mpi -- -D warnings
 cargo test --release -p orca-optimiser --features mpi --target-dir target/mpi --test mpi
 unset MPICC
-echo "== fmpy tests"
+echo "== fmpy and browser tests"
 if [ ! -x .venv/bin/python ]; then
   python3 -m venv .venv
 fi

@@ -12,3 +12,5 @@ pub mod problem;
 pub mod report;
 pub mod run;
 pub mod sensitivity;
+pub mod setup;
+pub mod web;

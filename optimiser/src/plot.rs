@@ -2,6 +2,7 @@
 //! binary (Ubuntu Light from epaint_default_fonts), so no system font package is needed.
 
 use anyhow::{anyhow, Result};
+use orca_optimiser::report::{colour_of, setup_of};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::FontStyle;
@@ -66,15 +67,6 @@ fn register_font() {
     });
 }
 
-const COLOURS: [RGBColor; 6] = [
-    RGBColor(31, 119, 180),
-    RGBColor(255, 127, 14),
-    RGBColor(44, 160, 44),
-    RGBColor(214, 39, 40),
-    RGBColor(148, 103, 189),
-    RGBColor(140, 86, 75),
-];
-
 fn range(series: &[Series], axis: usize) -> (f64, f64) {
     let mut lo = f64::INFINITY;
     let mut hi = f64::NEG_INFINITY;
@@ -124,8 +116,18 @@ where
         .label_style(("sans-serif", 14))
         .draw()
         .map_err(|e| anyhow!("plot: {e}"))?;
-    for (k, s) in series.iter().enumerate() {
-        let colour = COLOURS[k % COLOURS.len()];
+    let mut unnamed = 0;
+    let mut seen: Vec<&str> = Vec::new();
+    for s in series {
+        let setup = setup_of(&s.label);
+        let (r, g, b) = colour_of(&s.label, unnamed);
+        if setup.is_none() {
+            unnamed += 1;
+        }
+        let colour = RGBColor(r, g, b);
+        // A second series of one setup in a chart (rear after front) is dashed.
+        let dashed = setup.is_some_and(|n| seen.contains(&n));
+        seen.extend(setup);
         let finite: Vec<(f64, f64)> = s
             .points
             .iter()
@@ -143,9 +145,15 @@ where
                 )
                 .map_err(|e| anyhow!("plot: {e}"))?
         } else {
-            chart
-                .draw_series(LineSeries::new(finite, colour.stroke_width(2)))
-                .map_err(|e| anyhow!("plot: {e}"))?
+            if dashed {
+                chart
+                    .draw_series(DashedLineSeries::new(finite, 8, 5, colour.stroke_width(2)))
+                    .map_err(|e| anyhow!("plot: {e}"))?
+            } else {
+                chart
+                    .draw_series(LineSeries::new(finite, colour.stroke_width(2)))
+                    .map_err(|e| anyhow!("plot: {e}"))?
+            }
         };
         drawn
             .label(s.label.clone())
@@ -432,7 +440,8 @@ where
             .map_err(|e| anyhow!("plot: {e}"))?;
     }
     for (k, (label, v)) in highlight.iter().enumerate() {
-        let colour = COLOURS[(k + 1) % COLOURS.len()];
+        let (r, g, b) = colour_of(label, k);
+        let colour = RGBColor(r, g, b);
         chart
             .draw_series(LineSeries::new(line(v), colour.stroke_width(3)))
             .map_err(|e| anyhow!("plot: {e}"))?

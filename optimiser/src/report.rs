@@ -139,6 +139,73 @@ pub fn knee(front: &[Individual]) -> Option<Individual> {
         .cloned()
 }
 
+/// Colours of series that name no setup, in order.
+pub const OTHER_COLOURS: [(u8, u8, u8); 6] = [
+    (31, 119, 180),
+    (23, 190, 207),
+    (188, 189, 34),
+    (227, 119, 194),
+    (127, 127, 127),
+    (140, 86, 75),
+];
+
+/// One colour per named setup, the same in every figure (static and interactive): set0
+/// black, set1 red, set2 green, set3 purple, set4 brown, the knee orange, the Pareto front
+/// blue.
+pub const SETUP_COLOURS: [(&str, (u8, u8, u8)); 7] = [
+    ("set0", (0, 0, 0)),
+    ("set1", (214, 39, 40)),
+    ("set2", (34, 139, 34)),
+    ("set3", (148, 103, 189)),
+    ("set4", (140, 86, 75)),
+    ("knee", (255, 127, 14)),
+    ("Pareto front", (31, 119, 180)),
+];
+
+/// The setup a series label names: the label itself ("set1") or its last parenthesised
+/// part ("body.pitch (set1)").
+///
+/// ```
+/// use orca_optimiser::report::setup_of;
+/// assert_eq!(setup_of("set1"), Some("set1"));
+/// assert_eq!(setup_of("suspension.rear.stroke (knee)"), Some("knee"));
+/// assert_eq!(setup_of("row 3"), None);
+/// ```
+pub fn setup_of(label: &str) -> Option<&'static str> {
+    let tail = label
+        .strip_suffix(')')
+        .and_then(|l| l.rsplit_once(" ("))
+        .map_or(label, |(_, t)| t);
+    SETUP_COLOURS
+        .iter()
+        .find(|(n, _)| *n == tail || *n == label)
+        .map(|(n, _)| *n)
+}
+
+/// The colour of a series: its setup's, else the `k`-th of the others.
+///
+/// ```
+/// use orca_optimiser::report::colour_of;
+/// assert_eq!(colour_of("set0", 5), (0, 0, 0));
+/// assert_eq!(colour_of("body.pitch (set1)", 0), colour_of("set1", 3));
+/// ```
+pub fn colour_of(label: &str, k: usize) -> (u8, u8, u8) {
+    match setup_of(label) {
+        Some(n) => SETUP_COLOURS
+            .iter()
+            .find(|(m, _)| *m == n)
+            .map(|c| c.1)
+            .unwrap_or((0, 0, 0)),
+        None => OTHER_COLOURS[k % OTHER_COLOURS.len()],
+    }
+}
+
+/// `colour_of` as CSS `#rrggbb`.
+pub fn css_colour(label: &str, k: usize) -> String {
+    let (r, g, b) = colour_of(label, k);
+    format!("#{r:02x}{g:02x}{b:02x}")
+}
+
 pub struct Html {
     body: String,
     title: String,

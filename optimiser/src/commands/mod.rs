@@ -27,6 +27,7 @@ use std::time::{Duration, Instant};
 mod benchmark;
 mod info;
 mod optimise;
+mod pages;
 mod sensitivity;
 mod simulate;
 mod study;

@@ -211,14 +211,16 @@ pub fn optimise_with(
         )?;
         let baseline = iso.calibrate()?;
         let (state, wall, threads) = drive(a, &iso, &title, quiet, cluster)?;
-        write_optimisation(a, &iso.inner, &state, &baseline, wall, threads, &title)
-            .map_err(out_err)?;
+        write_optimisation(
+            a, &iso.inner, &state, &baseline, wall, threads, &title, false,
+        )
+        .map_err(out_err)?;
         (state, baseline, wall)
     } else {
         let mut problem = problem;
         let baseline = problem.calibrate()?;
         let (state, wall, threads) = drive(a, &problem, &title, quiet, cluster)?;
-        write_optimisation(a, &problem, &state, &baseline, wall, threads, &title)
+        write_optimisation(a, &problem, &state, &baseline, wall, threads, &title, true)
             .map_err(out_err)?;
         (state, baseline, wall)
     };
@@ -332,6 +334,7 @@ fn drive<P: Problem + RawSource>(
     Ok((state, wall, threads))
 }
 
+#[allow(clippy::too_many_arguments)]
 fn write_optimisation(
     a: &OptimiseArgs,
     problem: &FmuProblem,
@@ -340,6 +343,7 @@ fn write_optimisation(
     wall: f64,
     threads: usize,
     title: &str,
+    in_process: bool,
 ) -> Result<()> {
     let front = &state.archive.sorted()[..];
     let sets = report::pick_sets(front);
@@ -408,13 +412,13 @@ fn write_optimisation(
         &a.out.join("summary.json"),
         serde_json::to_string_pretty(&summary)?.as_bytes(),
     )?;
-    let mut html = Html::new(title);
     let named: Vec<(String, &Individual)> = sets
         .iter()
         .enumerate()
         .filter_map(|(k, s)| s.as_ref().map(|d| (format!("set{}", k + 1), d)))
         .chain(knee.iter().map(|d| ("knee".to_string(), d)))
         .collect();
+    let labels = pages::objective_labels(problem);
     let set0_w = vec![1.0; names.len()];
     if names.len() == 2 {
         let mut series = vec![
@@ -433,7 +437,13 @@ fn write_optimisation(
                 points: vec![(d.f[0], d.f[1])],
             });
         }
-        plot::scatter(&a.out.join("pareto"), title, &names[0], &names[1], &series)?;
+        plot::scatter(
+            &a.out.join("pareto"),
+            title,
+            &labels[0],
+            &labels[1],
+            &series,
+        )?;
     } else {
         let mut series = vec![
             (
@@ -445,8 +455,6 @@ fn write_optimisation(
         series.extend(named.iter().map(|(n, d)| (n.clone(), vec![d.f.clone()])));
         plot::scatter_matrix(&a.out.join("pareto"), title, &names, &series)?;
     }
-    html.heading("Pareto front and objectives");
-    html.svg(&a.out.join("pareto.svg"));
     // Parallel coordinates of the objectives over the front, with the named setups.
     let mut highlight = vec![("set0".to_string(), set0_w)];
     highlight.extend(named.iter().map(|(n, d)| (n.clone(), d.f.clone())));
@@ -457,7 +465,6 @@ fn write_optimisation(
         &front.iter().map(|d| d.f.clone()).collect::<Vec<_>>(),
         &highlight,
     )?;
-    html.svg(&a.out.join("parallel.svg"));
     let hv: Vec<(f64, f64)> = state
         .hypervolume
         .iter()
@@ -474,32 +481,25 @@ fn write_optimisation(
             points: hv,
         }],
     )?;
-    html.svg(&a.out.join("hypervolume.svg"));
-    html.heading("Summary");
-    html.paragraph(&format!(
-        "{} evaluations ({} failed) in {wall:.2} s on {threads} threads; hypervolume {:.5} (reference {}); {} Pareto-optimal designs.",
+    let summary_text = format!(
+        "{} evaluations ({} failed) in {wall:.2} s on {threads} threads with {}; hypervolume {:.5} (reference {}); {} Pareto-optimal designs.",
         state.evaluations,
         state.failures,
+        state.settings.algorithm,
         state.current_hypervolume(),
         state.settings.reference.iter().map(|r| r.to_string()).collect::<Vec<_>>().join(", "),
         front.len()
-    ));
-    html.heading("Named setups");
-    let mut set_header = vec!["setup".to_string()];
-    set_header.extend(problem.variable_names());
-    set_header.extend(names.iter().cloned());
-    let set_rows: Vec<Vec<String>> = named
-        .iter()
-        .map(|(n, d)| {
-            let mut r = vec![n.clone()];
-            r.extend(d.x.iter().chain(&d.f).map(|v| format!("{v:.4}")));
-            r
-        })
-        .collect();
-    html.table(&set_header, &set_rows);
-    html.heading("Pareto-optimal designs");
-    html.table(&header, &report::design_rows(front));
-    html.write(&a.out.join("report.html"))?;
+    );
+    pages::write_optimise_report(
+        &a.out,
+        problem,
+        title,
+        front,
+        baseline_raw,
+        &summary_text,
+        in_process,
+        &["pareto", "parallel", "hypervolume"],
+    )?;
     Ok(())
 }
 

@@ -25,6 +25,57 @@ struct Root {
     default_experiment: Option<DefaultExperiment>,
     #[serde(rename = "ModelVariables")]
     model_variables: ModelVariables,
+    #[serde(rename = "UnitDefinitions")]
+    unit_definitions: Option<UnitDefinitions>,
+}
+
+#[derive(Debug, Deserialize)]
+struct UnitDefinitions {
+    #[serde(rename = "Unit", default)]
+    units: Vec<RawUnit>,
+}
+
+#[derive(Debug, Deserialize)]
+struct RawUnit {
+    #[serde(rename = "@name")]
+    name: String,
+    #[serde(rename = "DisplayUnit", default)]
+    display: Vec<RawDisplayUnit>,
+}
+
+#[derive(Debug, Deserialize)]
+struct RawDisplayUnit {
+    #[serde(rename = "@name")]
+    name: String,
+    #[serde(rename = "@factor")]
+    factor: Option<f64>,
+    #[serde(rename = "@offset")]
+    offset: Option<f64>,
+}
+
+/// How a value is shown: in `unit`, as `factor * value + offset` (FMI 2.0 §2.2.2).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Display {
+    /// The unit shown (the display unit, or the variable's own unit, or "" for none).
+    pub unit: String,
+    pub factor: f64,
+    pub offset: f64,
+}
+
+impl Display {
+    /// The value in the display unit.
+    pub fn apply(&self, value: f64) -> f64 {
+        self.factor * value + self.offset
+    }
+
+    /// `" [unit]"`, or nothing for a dimensionless value.
+    pub fn bracket(&self) -> String {
+        if self.unit.is_empty() || self.unit == "1" {
+            String::new()
+        } else {
+            format!(" [{}]", self.unit)
+        }
+    }
 }
 
 #[derive(Debug, Deserialize)]
@@ -131,6 +182,8 @@ pub struct ModelDescription {
     pub can_get_and_set_state: bool,
     pub default_experiment: DefaultExperiment,
     pub variables: Vec<ScalarVariable>,
+    /// Display units by (unit, display unit): factor and offset.
+    pub display_units: HashMap<(String, String), (f64, f64)>,
     by_name: HashMap<String, usize>,
 }
 
@@ -231,7 +284,21 @@ impl ModelDescription {
             }
             variables.push(v);
         }
+        let mut display_units = HashMap::new();
+        for u in root.unit_definitions.map(|d| d.units).unwrap_or_default() {
+            for d in u.display {
+                let (factor, offset) = (d.factor.unwrap_or(1.0), d.offset.unwrap_or(0.0));
+                if !factor.is_finite() || factor == 0.0 || !offset.is_finite() {
+                    return Err(FmuError::InvalidDescription(format!(
+                        "display unit {} of {}: factor {factor} and offset {offset} must be finite, the factor non-zero",
+                        d.name, u.name
+                    )));
+                }
+                display_units.insert((u.name.clone(), d.name), (factor, offset));
+            }
+        }
         Ok(ModelDescription {
+            display_units,
             fmi_version: root.fmi_version.trim().to_string(),
             description: root.description.unwrap_or_default(),
             generation_tool: root.generation_tool.unwrap_or_default(),
@@ -263,6 +330,47 @@ impl ModelDescription {
                 })
             }
         }
+    }
+
+    /// How `v`'s values are shown: in its declared display unit when the unit definitions
+    /// give its factor, else in its own unit.
+    ///
+    /// ```
+    /// use orca_optimiser::fmu::ModelDescription;
+    /// let md = ModelDescription::parse(orca_optimiser::embedded::MODEL_DESCRIPTION).unwrap();
+    /// let pitch = md.display(md.variable("body.pitch").unwrap());
+    /// assert_eq!(pitch.unit, "deg");
+    /// assert!((pitch.apply(std::f64::consts::PI) - 180.0).abs() < 1e-12);
+    /// assert_eq!(md.display(md.variable("suspension.rear.stroke").unwrap()).unit, "m");
+    /// ```
+    pub fn display(&self, v: &ScalarVariable) -> Display {
+        let unit = v.unit.clone().unwrap_or_default();
+        if let Some(d) = &v.display_unit {
+            if let Some(&(factor, offset)) = self.display_units.get(&(unit.clone(), d.clone())) {
+                return Display {
+                    unit: d.clone(),
+                    factor,
+                    offset,
+                };
+            }
+        }
+        Display {
+            unit,
+            factor: 1.0,
+            offset: 0.0,
+        }
+    }
+
+    /// [`ModelDescription::display`] by name; a name the FMU lacks shows as is, unitless.
+    pub fn display_of(&self, name: &str) -> Display {
+        self.variable(name).map_or(
+            Display {
+                unit: String::new(),
+                factor: 1.0,
+                offset: 0.0,
+            },
+            |v| self.display(v),
+        )
     }
 
     pub fn outputs(&self) -> impl Iterator<Item = &ScalarVariable> {

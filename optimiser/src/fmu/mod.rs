@@ -9,7 +9,7 @@ pub mod instance;
 
 pub use archive::{unpack, UnpackedFmu};
 pub use binary::FmuLibrary;
-pub use description::{ModelDescription, ScalarVariable, VarType};
+pub use description::{Display, ModelDescription, ScalarVariable, VarType};
 pub use instance::{FmiStatus, FmuInstance};
 
 use thiserror::Error;

@@ -4,7 +4,7 @@
 
 use super::spec::{Aggregate, ProblemSpec, Reduction, ScenarioSpec};
 use super::{Evaluation, Problem, RawSource};
-use crate::fmu::{Fmu, FmuError, FmuInstance, VarType};
+use crate::fmu::{Fmu, FmuError, FmuInstance, ScalarVariable, VarType};
 use anyhow::{anyhow, bail, Result};
 use std::sync::Arc;
 
@@ -27,6 +27,9 @@ struct Scenario {
     spec: ScenarioSpec,
     settings: Vec<(Var, f64)>,
 }
+
+/// Sampled outputs of one simulation: the sample times and, per output, its name and series.
+pub type Trace = (Vec<f64>, Vec<(String, Vec<f64>)>);
 
 pub struct FmuProblem {
     pub fmu: Arc<Fmu>,
@@ -195,6 +198,87 @@ impl FmuProblem {
             .iter()
             .map(|d| d.baseline.unwrap_or(0.5 * (d.lower + d.upper)))
             .collect()
+    }
+
+    /// The value parameter `name` takes in scenario `scenario` for design `x`: the design
+    /// variable's value, else the scenario's setting, else the problem's fixed value, else the
+    /// FMU's start value; `None` when the FMU has no such variable or no start value.
+    pub fn parameter_value(&self, x: &[f64], scenario: usize, name: &str) -> Option<f64> {
+        if let Some(k) = self.spec.design.iter().position(|d| d.name == name) {
+            return x.get(k).copied();
+        }
+        if let Some(v) = self
+            .spec
+            .scenario
+            .get(scenario)
+            .and_then(|s| s.set.get(name))
+        {
+            return Some(v.as_f64());
+        }
+        if let Some(v) = self.spec.fixed.get(name) {
+            return Some(v.as_f64());
+        }
+        self.fmu.description.variable(name).ok()?.start
+    }
+
+    /// Simulates design `x` in scenario `scenario` and samples the Real or Integer outputs
+    /// `names` every `dt` seconds (the FMU must accept that communication step): the sample
+    /// times and, per name, its series. What the FMU lacks among `names` is skipped; the
+    /// names kept are returned with their series.
+    pub fn trace(&self, x: &[f64], scenario: usize, names: &[&str], dt: f64) -> Result<Trace> {
+        let sc = self
+            .scenarios
+            .get(scenario)
+            .ok_or_else(|| anyhow!("no scenario {scenario}"))?;
+        let md = &self.fmu.description;
+        let kept: Vec<&ScalarVariable> = names
+            .iter()
+            .filter_map(|n| md.variable(n).ok())
+            .filter(|v| matches!(v.var_type, VarType::Real | VarType::Integer))
+            .collect();
+        let mut inst = self.fmu.instantiate("orca-opt trace", false)?;
+        let s = &sc.spec;
+        inst.setup_experiment(None, s.start, Some(s.stop))?;
+        Self::set_values(&mut inst, &self.fixed)?;
+        Self::set_values(&mut inst, &sc.settings)?;
+        let design: Vec<(Var, f64)> = self.design.iter().cloned().zip(x.iter().copied()).collect();
+        Self::set_values(&mut inst, &design)?;
+        inst.enter_initialization_mode()?;
+        inst.exit_initialization_mode()?;
+        let vars: Vec<Var> = kept
+            .iter()
+            .map(|v| Var {
+                name: v.name.clone(),
+                vr: v.value_reference,
+                ty: v.var_type,
+            })
+            .collect();
+        let mut times = vec![s.start];
+        let mut series: Vec<Vec<f64>> = vars
+            .iter()
+            .map(|v| Self::read(&mut inst, v).map(|x| vec![x]))
+            .collect::<Result<_, _>>()?;
+        let n = ((s.stop - s.start) / dt - 1e-9).ceil().max(1.0) as u64;
+        let mut t = s.start;
+        for k in 1..=n {
+            let next = if k == n {
+                s.stop
+            } else {
+                s.start + k as f64 * dt
+            };
+            inst.do_step(t, next - t)
+                .map_err(|e| anyhow!("scenario {} at t = {t}: {e}", s.name))?;
+            t = next;
+            times.push(t);
+            for (v, out) in vars.iter().zip(series.iter_mut()) {
+                out.push(Self::read(&mut inst, v)?);
+            }
+        }
+        let _ = inst.terminate();
+        Ok((
+            times,
+            vars.into_iter().map(|v| v.name).zip(series).collect(),
+        ))
     }
 
     /// Simulates the baseline and uses its objective values to normalise (paper eq. 5, 6).

@@ -1,0 +1,546 @@
+//! The interactive report of `optimise` and its setup pages: from a Pareto front to a setup
+//! an engineer can put on the car (adjusters, damper forces, curves and time responses
+//! against set0, simulated after the run through the same FMU).
+
+use super::*;
+use orca_optimiser::fmu::ModelDescription;
+use orca_optimiser::problem::fmu_problem::Trace;
+use orca_optimiser::report::css_colour;
+use orca_optimiser::setup::{on_bounds, DamperAxle, AXLES, DYNO_VELOCITIES};
+use orca_optimiser::web::{sig4, Page, REPORT_JS};
+use plotly::common::{DashType, Line, Mode, Title};
+use plotly::layout::{Axis, Layout};
+use plotly::{Plot, Scatter};
+
+/// A setup with a name: set0 (the baseline), set1..setN, the knee.
+#[derive(Clone, Debug)]
+pub struct NamedSetup {
+    pub name: String,
+    pub x: Vec<f64>,
+    pub f: Vec<f64>,
+    pub raw: Vec<f64>,
+    /// Its row in the sorted front (0-based), when it is on the front.
+    pub index: Option<usize>,
+}
+
+/// set0, then set_k for every objective that has one, then the knee.
+pub fn named_setups(
+    problem: &FmuProblem,
+    front: &[Individual],
+    baseline_raw: &[f64],
+) -> Vec<NamedSetup> {
+    let set0_w: Vec<f64> = problem
+        .spec
+        .objective
+        .iter()
+        .zip(baseline_raw)
+        .map(|(o, r)| if o.normalise { 1.0 } else { *r })
+        .collect();
+    let mut out = vec![NamedSetup {
+        name: "set0".into(),
+        x: problem.baseline_design(),
+        f: set0_w,
+        raw: baseline_raw.to_vec(),
+        index: None,
+    }];
+    let row = |d: &Individual| front.iter().position(|e| e.id == d.id);
+    let sets = report::pick_sets(front);
+    for (k, s) in sets.iter().enumerate() {
+        if let Some(d) = s {
+            out.push(NamedSetup {
+                name: format!("set{}", k + 1),
+                x: d.x.clone(),
+                f: d.f.clone(),
+                raw: d.raw.clone(),
+                index: row(d),
+            });
+        }
+    }
+    if let Some(d) = report::knee(front) {
+        out.push(NamedSetup {
+            name: "knee".into(),
+            x: d.x.clone(),
+            f: d.f.clone(),
+            raw: d.raw.clone(),
+            index: row(&d),
+        });
+    }
+    out
+}
+
+/// Axis labels that say what each objective is: "w1 = objective.peak_pitch / set0".
+pub fn objective_labels(problem: &FmuProblem) -> Vec<String> {
+    let md = &problem.fmu.description;
+    problem
+        .spec
+        .objective
+        .iter()
+        .map(|o| {
+            if o.normalise {
+                format!("{} = {} / set0", o.name, o.output)
+            } else {
+                let unit = md
+                    .variable(&o.output)
+                    .ok()
+                    .and_then(|v| v.unit.clone())
+                    .map(|u| format!(" [{u}]"))
+                    .unwrap_or_default();
+                format!("{} = {}{unit}", o.name, o.output)
+            }
+        })
+        .collect()
+}
+
+fn setup_colour(name: &str) -> String {
+    css_colour(name, 0)
+}
+
+/// The damper backbone of each axle the FMU has, for design `x` (scenario 0's settings).
+fn dampers(problem: &FmuProblem, x: &[f64]) -> Vec<(&'static str, DamperAxle)> {
+    AXLES
+        .iter()
+        .filter_map(|a| {
+            DamperAxle::from_lookup(a, |n| problem.parameter_value(x, 0, n)).map(|d| (*a, d))
+        })
+        .collect()
+}
+
+/// The quantities of the time responses: title, y label, outputs.
+const RESPONSES: [(&str, &str, &[&str]); 5] = [
+    ("body pitch (positive nose down)", "pitch", &["body.pitch"]),
+    (
+        "driver seat vertical acceleration",
+        "seat a_z",
+        &["seat.az"],
+    ),
+    (
+        "suspension strokes (negative in compression)",
+        "stroke",
+        &["suspension.front.stroke", "suspension.rear.stroke"],
+    ),
+    (
+        "suspension stroke velocities",
+        "stroke velocity",
+        &["suspension.front.velocity", "suspension.rear.velocity"],
+    ),
+    (
+        "tyre normal loads",
+        "F_z",
+        &["tyre.front.Fz", "tyre.rear.Fz"],
+    ),
+];
+
+/// Sampled responses of one design per scenario: (times, [(output, series)]).
+type Traces = Vec<Result<Trace, String>>;
+
+fn traces(problem: &FmuProblem, x: &[f64]) -> Traces {
+    let names: Vec<&str> = RESPONSES.iter().flat_map(|r| r.2.iter().copied()).collect();
+    problem
+        .spec
+        .scenario
+        .iter()
+        .enumerate()
+        .map(|(k, s)| {
+            let dt = 2e-3_f64.min((s.stop - s.start) / 100.0);
+            problem
+                .trace(x, k, &names, dt)
+                .map_err(|e| format!("{e:#}"))
+        })
+        .collect()
+}
+
+/// One line of a figure: label, CSS colour, dashed, points.
+type LineSeries = (String, String, bool, Vec<(f64, f64)>);
+
+/// A line figure of `(label, colour, dash, points)` series.
+fn line_plot(title: &str, xlabel: &str, ylabel: &str, series: Vec<LineSeries>) -> Plot {
+    let mut plot = Plot::new();
+    for (label, colour, dash, pts) in series {
+        let (x, y): (Vec<f64>, Vec<f64>) = pts.into_iter().unzip();
+        let mut line = Line::new().color(colour).width(2.0);
+        if dash {
+            line = line.dash(DashType::Dash);
+        }
+        plot.add_trace(Scatter::new(x, y).name(label).mode(Mode::Lines).line(line));
+    }
+    plot.set_layout(
+        Layout::new()
+            .title(Title::with_text(title))
+            .height(380)
+            .x_axis(Axis::new().title(Title::with_text(xlabel)))
+            .y_axis(Axis::new().title(Title::with_text(ylabel))),
+    );
+    plot
+}
+
+/// Time-response figures of `setup` against set0 for one scenario.
+fn response_figures(page: &mut Page, md: &ModelDescription, runs: &[(&str, &Trace)]) {
+    page.raw("<div class=\"row\">");
+    for (title, quantity, outputs) in RESPONSES {
+        let mut series = Vec::new();
+        let mut unit = String::new();
+        for (name, (times, data)) in runs {
+            for (j, out) in outputs.iter().enumerate() {
+                let Some((_, values)) = data.iter().find(|(n, _)| n == out) else {
+                    continue;
+                };
+                let d = md.display_of(out);
+                unit = d.unit.clone();
+                let label = if outputs.len() > 1 {
+                    format!("{} ({name})", out.split('.').nth(1).unwrap_or(out))
+                } else {
+                    name.to_string()
+                };
+                series.push((
+                    label,
+                    setup_colour(name),
+                    j > 0,
+                    times
+                        .iter()
+                        .zip(values)
+                        .map(|(t, v)| (*t, d.apply(*v)))
+                        .collect(),
+                ));
+            }
+        }
+        if series.is_empty() {
+            continue;
+        }
+        page.raw("<div>");
+        let ylabel = format!("{quantity} [{unit}]");
+        page.plot(&line_plot(title, "time [s]", &ylabel, series));
+        page.raw("</div>");
+    }
+    page.raw("</div>");
+}
+
+/// One axle's damper force at the dyno velocities, compression (negative) and rebound, for
+/// the setup and set0 [N, axle total].
+fn dyno_rows(name: &str, d: &DamperAxle, d0: &DamperAxle) -> (Vec<String>, Vec<Vec<String>>) {
+    let header = vec![
+        "stroke velocity [m/s]".to_string(),
+        format!("compression {name} [N]"),
+        "compression set0 [N]".to_string(),
+        format!("rebound {name} [N]"),
+        "rebound set0 [N]".to_string(),
+    ];
+    let rows = DYNO_VELOCITIES
+        .iter()
+        .map(|&v| {
+            vec![
+                format!("{v}"),
+                format!("{:.0}", d.force(-v)),
+                format!("{:.0}", d0.force(-v)),
+                format!("{:.0}", d.force(v)),
+                format!("{:.0}", d0.force(v)),
+            ]
+        })
+        .collect();
+    (header, rows)
+}
+
+/// Writes `setup-NAME.html` for every named setup and returns the page names.
+fn setup_pages(
+    out: &Path,
+    problem: &FmuProblem,
+    title: &str,
+    setups: &[NamedSetup],
+    simulate: bool,
+) -> Result<Vec<String>> {
+    let md = &problem.fmu.description;
+    let names = problem.variable_names();
+    let bounds = problem.bounds();
+    let labels = objective_labels(problem);
+    let raw_names = problem.raw_names();
+    let set0 = &setups[0];
+    let set0_dampers = dampers(problem, &set0.x);
+    let set0_traces = if simulate {
+        traces(problem, &set0.x)
+    } else {
+        Vec::new()
+    };
+    let mut pages = Vec::new();
+    for s in setups {
+        let file = format!("setup-{}.html", s.name);
+        let mut page = Page::new(&format!("{title}: setup {}", s.name));
+        page.raw(&format!(
+            "<nav><a href=\"report.html\">back to the report</a>{}</nav>",
+            setups
+                .iter()
+                .filter(|o| o.name != s.name)
+                .map(|o| format!("<a href=\"setup-{0}.html\">{0}</a>", o.name))
+                .collect::<String>()
+        ));
+        page.paragraph(&describe_setup(&s.name, &labels));
+        page.heading("Objectives against set0");
+        let mut rows = Vec::new();
+        for (k, l) in labels.iter().enumerate() {
+            rows.push(vec![
+                l.clone(),
+                sig4(s.f[k]),
+                sig4(set0.f[k]),
+                format!("{:+.1} %", (s.f[k] / set0.f[k] - 1.0) * 100.0),
+            ]);
+        }
+        for (k, n) in raw_names.iter().enumerate() {
+            let d = md.display_of(n);
+            rows.push(vec![
+                format!("{n}{}", d.bracket()),
+                sig4(d.apply(s.raw[k])),
+                sig4(d.apply(set0.raw[k])),
+                format!("{:+.1} %", (s.raw[k] / set0.raw[k] - 1.0) * 100.0),
+            ]);
+        }
+        page.table(
+            &[
+                "quantity".into(),
+                s.name.clone(),
+                "set0".into(),
+                "change".into(),
+            ],
+            &rows,
+        );
+        page.heading("Adjusters");
+        let flags = on_bounds(&s.x, &bounds);
+        let rows: Vec<Vec<String>> = names
+            .iter()
+            .enumerate()
+            .map(|(k, n)| {
+                let flag = flags
+                    .iter()
+                    .find(|(j, _)| *j == k)
+                    .map(|(_, b)| format!("on the {b} bound"))
+                    .unwrap_or_default();
+                vec![
+                    n.clone(),
+                    sig4(s.x[k]),
+                    sig4(set0.x[k]),
+                    format!("{} .. {}", sig4(bounds[k].0), sig4(bounds[k].1)),
+                    flag,
+                ]
+            })
+            .collect();
+        page.table(
+            &[
+                "variable".into(),
+                s.name.clone(),
+                "set0".into(),
+                "range".into(),
+                "bound".into(),
+            ],
+            &rows,
+        );
+        if !flags.is_empty() {
+            page.paragraph(&format!(
+                "{} of {} adjusters sit on a bound of the search: the optimum may lie beyond the range searched.",
+                flags.len(),
+                names.len()
+            ));
+        }
+        let mine = dampers(problem, &s.x);
+        if !mine.is_empty() && mine.len() == set0_dampers.len() {
+            page.heading("Damper forces");
+            page.paragraph("Backbone force of each axle's dampers together (the model's per-axle value; divide by the dampers per axle for one damper on the dyno), compression negative, rebound positive.");
+            page.raw("<div class=\"row\">");
+            for ((axle, d), (_, d0)) in mine.iter().zip(&set0_dampers) {
+                let (header, rows) = dyno_rows(&s.name, d, d0);
+                page.raw("<div>");
+                page.subheading(&format!("{axle} axle"));
+                page.table(&header, &rows);
+                page.raw("</div>");
+            }
+            page.raw("</div>");
+            page.raw("<div class=\"row\">");
+            for ((axle, d), (_, d0)) in mine.iter().zip(&set0_dampers) {
+                let curve = |d: &DamperAxle| -> Vec<(f64, f64)> {
+                    (-60..=60)
+                        .map(|k| {
+                            let v = f64::from(k) * 0.05;
+                            (v, d.force(v) * 1e-3)
+                        })
+                        .collect()
+                };
+                let mut series = vec![(s.name.clone(), setup_colour(&s.name), false, curve(d))];
+                if s.name != "set0" {
+                    series.push(("set0".into(), setup_colour("set0"), true, curve(d0)));
+                }
+                page.raw("<div>");
+                page.plot(&line_plot(
+                    &format!("{axle} dampers: force-velocity backbone"),
+                    "stroke velocity [m/s] (rebound positive)",
+                    "force [kN]",
+                    series,
+                ));
+                page.raw("</div>");
+            }
+            page.raw("</div>");
+        }
+        if simulate {
+            let mine = if s.name == "set0" {
+                set0_traces.clone()
+            } else {
+                traces(problem, &s.x)
+            };
+            for (k, sc) in problem.spec.scenario.iter().enumerate() {
+                page.heading(&format!("Time responses: scenario {}", sc.name));
+                match (&mine[k], &set0_traces[k]) {
+                    (Ok(a), Ok(b)) => {
+                        let mut runs = vec![(s.name.as_str(), a)];
+                        if s.name != "set0" {
+                            runs.push(("set0", b));
+                        }
+                        response_figures(&mut page, md, &runs);
+                    }
+                    (Err(e), _) | (_, Err(e)) => {
+                        page.paragraph(&format!("The time responses could not be simulated: {e}"));
+                    }
+                }
+            }
+        } else {
+            page.paragraph("Time responses are simulated after the run only when the FMU runs in this process (the bundled FMU, or --no-isolate): a third-party FMU is kept in worker processes. Simulate this setup with orca-opt simulate --design.");
+        }
+        page.write(out, &file)?;
+        pages.push(file);
+    }
+    Ok(pages)
+}
+
+fn describe_setup(name: &str, labels: &[String]) -> String {
+    match name {
+        "set0" => "set0: the baseline setup every objective is normalised by (w = 1).".into(),
+        "knee" => "knee: the best compromise, the design nearest the ideal point with each objective scaled to its range over the front.".into(),
+        n => {
+            let k: usize = n.trim_start_matches("set").parse().unwrap_or(1);
+            format!(
+                "{n}: the best {} among the designs no worse than set0 in every other objective (each other w <= 1).",
+                labels.get(k - 1).cloned().unwrap_or_default()
+            )
+        }
+    }
+}
+
+/// Writes `report.html` (interactive) and the setup pages of an optimisation into `out`.
+#[allow(clippy::too_many_arguments)]
+pub fn write_optimise_report(
+    out: &Path,
+    problem: &FmuProblem,
+    title: &str,
+    front: &[Individual],
+    baseline_raw: &[f64],
+    summary: &str,
+    simulate: bool,
+    static_figures: &[&str],
+) -> Result<()> {
+    let md = &problem.fmu.description;
+    let setups = named_setups(problem, front, baseline_raw);
+    let pages = setup_pages(out, problem, title, &setups, simulate)?;
+    let labels = objective_labels(problem);
+    let bounds = problem.bounds();
+    let raw: Vec<serde_json::Value> = problem
+        .raw_names()
+        .iter()
+        .map(|n| {
+            let d = md.display_of(n);
+            json!({"name": n, "unit": d.unit, "factor": d.factor, "offset": d.offset})
+        })
+        .collect();
+    let data = json!({
+        "folder": out.display().to_string(),
+        "objectives": problem.objective_names().iter().zip(&labels).map(|(n, l)| json!({"name": n, "label": l})).collect::<Vec<_>>(),
+        "variables": problem.variable_names().iter().zip(&bounds).map(|(n, b)| json!({"name": n, "lower": b.0, "upper": b.1})).collect::<Vec<_>>(),
+        "raw": raw,
+        "designs": front.iter().map(|d| json!({"id": d.id, "x": d.x, "f": d.f, "raw": d.raw})).collect::<Vec<_>>(),
+        "setups": setups.iter().zip(&pages).map(|(s, p)| json!({
+            "name": s.name, "colour": setup_colour(&s.name), "x": s.x, "f": s.f, "raw": s.raw,
+            "index": s.index.map_or(-1, |i| i as i64), "page": p,
+        })).collect::<Vec<_>>(),
+        "front_colour": css_colour("Pareto front", 0),
+        "bound_tolerance": orca_optimiser::setup::BOUND_TOLERANCE,
+    });
+    let mut page = Page::new(title);
+    page.raw(&format!(
+        "<nav>{}</nav>",
+        pages
+            .iter()
+            .zip(&setups)
+            .map(|(p, s)| format!(
+                "<a href=\"{p}\"><span class=\"badge\" style=\"background:{}\">{}</span> setup page</a>",
+                setup_colour(&s.name),
+                s.name
+            ))
+            .collect::<String>()
+    ));
+    page.paragraph(summary);
+    page.heading("Named setups: which to choose");
+    let mut rows = Vec::new();
+    for s in &setups {
+        let mut r = vec![
+            s.name.clone(),
+            describe_setup(&s.name, &labels)
+                .split(": ")
+                .nth(1)
+                .unwrap_or_default()
+                .to_string(),
+        ];
+        r.extend(s.f.iter().map(|v| sig4(*v)));
+        let flags = on_bounds(&s.x, &bounds);
+        r.push(if flags.is_empty() {
+            "none".into()
+        } else {
+            flags
+                .iter()
+                .map(|(k, b)| format!("{} ({b})", problem.variable_names()[*k]))
+                .collect::<Vec<_>>()
+                .join(", ")
+        });
+        rows.push(r);
+    }
+    let mut header = vec!["setup".to_string(), "what it is".to_string()];
+    header.extend(problem.objective_names());
+    header.push("adjusters on a bound".into());
+    page.table(&header, &rows);
+    page.heading("Pareto front");
+    page.raw("<div class=\"row\"><div><div class=\"plot\" id=\"pareto\"></div></div><div id=\"selected\"><p>Click a point or a table row.</p></div></div>");
+    page.heading("Parallel coordinates");
+    page.raw("<div class=\"plot\" id=\"parallel\"></div>");
+    page.heading("Pareto-optimal designs");
+    page.raw("<p class=\"note\">Click a heading to sort; type a filter under it (<code>&lt;0.9</code>, <code>&gt;=1.2</code>, <code>0.8..0.9</code>, or a setup name). Row numbers are the rows of pareto.csv. Raw values are in display units.</p><p id=\"count\"></p><div class=\"tablewrap\"><table id=\"designs\"></table></div>");
+    page.heading("Static figures");
+    for f in static_figures {
+        page.svg(&out.join(format!("{f}.svg")));
+    }
+    page.data("REPORT", &data);
+    page.script(REPORT_JS);
+    page.write(out, "report.html")?;
+    // The named setups as a table with units in the headers.
+    let mut header = vec!["setup".to_string()];
+    header.extend(problem.variable_names());
+    header.extend(problem.objective_names());
+    header.extend(problem.raw_names().iter().map(|n| {
+        let unit = md.variable(n).ok().and_then(|v| v.unit.clone());
+        format!("{n}{}", unit.map(|u| format!(" [{u}]")).unwrap_or_default())
+    }));
+    let set0_dampers = dampers(problem, &setups[0].x);
+    for (axle, _) in &set0_dampers {
+        for v in DYNO_VELOCITIES {
+            header.push(format!("damper.{axle}.force(-{v} m/s) [N]"));
+            header.push(format!("damper.{axle}.force({v} m/s) [N]"));
+        }
+    }
+    let rows: Vec<Vec<String>> = setups
+        .iter()
+        .map(|s| {
+            let mut r = vec![s.name.clone()];
+            r.extend(s.x.iter().chain(&s.f).chain(&s.raw).map(|v| num(*v)));
+            for (_, d) in dampers(problem, &s.x) {
+                for v in DYNO_VELOCITIES {
+                    r.push(format!("{:.1}", d.force(-v)));
+                    r.push(format!("{:.1}", d.force(v)));
+                }
+            }
+            r
+        })
+        .collect();
+    report::write_csv(&out.join("setups.csv"), &header, &rows)?;
+    Ok(())
+}

@@ -1,0 +1,143 @@
+"""The optimise report and its setup pages in a real browser (Debian's headless Chromium,
+driven by Playwright): the interactive plots render with no script error, the Pareto plot
+holds every design of pareto.csv, the table sorts and filters as pareto.csv says it should,
+clicking shows a setup, a three-objective front gets a scatter matrix, and set0's damper
+table matches the model specification's dyno table. Screenshots go to target/browser-test/."""
+
+import csv
+import os
+import shutil
+import subprocess
+
+import pytest
+from playwright.sync_api import sync_playwright
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+OPT = os.path.join(ROOT, "target", "release", "orca-opt")
+SHOTS = os.path.join(ROOT, "target", "browser-test")
+CHROMIUM = shutil.which("chromium") or "/usr/bin/chromium"
+ARGS = ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+        "--disable-background-networking", "--disable-component-update", "--disable-sync"]
+
+# MODEL_SPEC §14: set0 backbone force per damper [N] (four dampers per axle).
+SPEC_DYNO = {
+    "front": {0.05: (152, 750), 0.1: (241, 1117), 0.5: (616, 2590), 1.0: (960, 3863),
+              2.0: (1593, 6114), 3.0: (2211, 8268)},
+    "rear": {0.05: (124, 453), 0.1: (220, 732), 0.5: (756, 2059), 1.0: (1353, 3422),
+             2.0: (2532, 6050), 3.0: (3707, 8658)},
+}
+
+
+def optimise(out, *extra):
+    subprocess.run([OPT, "optimise", "--evals", "800", "--pop", "40", "--seed", "2", "--force",
+                    "--out", str(out), *extra], check=True, capture_output=True)
+    with open(out / "pareto.csv") as f:
+        rows = list(csv.reader(f))
+    return rows[0], rows[1:]
+
+
+@pytest.fixture(scope="module")
+def browser():
+    if not os.path.exists(CHROMIUM):
+        pytest.fail("chromium is not installed (scripts/test.sh installs Debian's chromium)")
+    with sync_playwright() as p:
+        b = p.chromium.launch(executable_path=CHROMIUM, headless=True, args=ARGS)
+        yield b
+        b.close()
+
+
+def open_page(browser, path):
+    page = browser.new_page(viewport={"width": 1400, "height": 1000})
+    errors = []
+    page.on("pageerror", lambda e: errors.append(str(e)))
+    page.on("console", lambda m: errors.append(m.text) if m.type == "error" else None)
+    requests = []
+    page.on("request", lambda r: requests.append(r.url))
+    page.goto("file://" + str(path))
+    try:
+        page.wait_for_function("document.querySelectorAll('.js-plotly-plot').length > 0",
+                               timeout=20000)
+    except Exception:
+        pytest.fail(f"{path.name}: no plot rendered; script errors: {errors}")
+    page.wait_for_timeout(300)
+    return page, errors, requests
+
+
+def test_optimise_report_is_interactive(browser, tmp_path):
+    out = tmp_path / "out"
+    header, rows = optimise(out)
+    page, errors, requests = open_page(browser, out / "report.html")
+    assert errors == []
+    assert all(u.startswith("file://") for u in requests), requests
+    # The Pareto plot, the parallel coordinates, and nothing failed to render.
+    assert page.locator("#pareto.js-plotly-plot").count() == 1
+    assert page.locator("#parallel .parcoords").count() >= 1
+    # Every front design is a point of the first trace; set0, set1, set2 and the knee follow.
+    points = page.evaluate("document.getElementById('pareto').data.map(t => t.x.length)")
+    names = page.evaluate("document.getElementById('pareto').data.map(t => t.name)")
+    assert points[0] == len(rows)
+    assert names[:2] == ["Pareto front", "set0"] and "knee" in names
+    xs = page.evaluate("document.getElementById('pareto').data[0].x")
+    w1 = header.index("w1")
+    assert [round(x, 12) for x in xs] == [round(float(r[w1]), 12) for r in rows]
+    # The table: one row per design; a filter on w1 leaves the rows pareto.csv says.
+    assert page.locator("#designs tbody tr").count() == len(rows)
+    limit = sorted(float(r[w1]) for r in rows)[len(rows) // 2]
+    page.fill("#designs input.filter[data-k='2']", f"<{limit}")
+    expected = sum(1 for r in rows if float(r[w1]) < limit)
+    assert page.locator("#designs tbody tr").count() == expected
+    page.fill("#designs input.filter[data-k='2']", "")
+    # Sorting by w2, descending after a second click.
+    w2 = header.index("w2")
+    page.click("#designs th.sortable[data-k='3']")
+    page.click("#designs th.sortable[data-k='3']")
+    first = page.locator("#designs tbody tr").first.locator("td").nth(3).inner_text()
+    assert float(first) == pytest.approx(max(float(r[w2]) for r in rows), rel=1e-3)
+    # Clicking a row shows its setup, with the command that simulates it.
+    page.locator("#designs tbody tr").nth(4).click()
+    panel = page.inner_text("#selected")
+    assert "pareto.csv:" in panel and "damper.front.d1" in panel
+    # The named setups are marked in the table.
+    assert page.locator("#designs span.badge", has_text="set1").count() == 1
+    os.makedirs(SHOTS, exist_ok=True)
+    page.screenshot(path=os.path.join(SHOTS, "report.png"), full_page=False)
+    page.close()
+
+
+def test_setup_pages_show_forces_and_responses(browser, tmp_path):
+    out = tmp_path / "out"
+    optimise(out)
+    for name in ["set0", "set1", "set2", "knee"]:
+        page, errors, _ = open_page(browser, out / f"setup-{name}.html")
+        assert errors == [], name
+        # Two damper curves and five time responses (pitch, a_z, strokes, velocities, F_z).
+        assert page.locator(".js-plotly-plot").count() == 7, name
+        if name == "set1":
+            page.screenshot(path=os.path.join(SHOTS, "setup-set1.png"), full_page=True)
+        if name == "set0":
+            tables = page.locator("h3:has-text('axle') + .tablewrap table")
+            assert tables.count() == 2
+            for axle, table in zip(["front", "rear"], [tables.nth(0), tables.nth(1)]):
+                for tr in table.locator("tbody tr").all():
+                    cells = [c.inner_text() for c in tr.locator("td").all()]
+                    v = float(cells[0])
+                    if v in SPEC_DYNO[axle]:
+                        comp, reb = SPEC_DYNO[axle][v]
+                        assert abs(-float(cells[1]) / 4 - comp) <= 1.5, (axle, v, cells)
+                        assert abs(float(cells[3]) / 4 - reb) <= 1.5, (axle, v, cells)
+        page.close()
+
+
+def test_three_objectives_get_a_scatter_matrix(browser, tmp_path):
+    out = tmp_path / "out3"
+    problem = os.path.join(ROOT, "optimiser", "examples", "three-criteria.toml")
+    header, rows = optimise(out, "--problem", problem)
+    page, errors, _ = open_page(browser, out / "report.html")
+    assert errors == []
+    types = page.evaluate("document.getElementById('pareto').data.map(t => t.type)")
+    assert types[0] == "splom"
+    dims = page.evaluate("document.getElementById('pareto').data[0].dimensions.length")
+    assert dims == 3
+    assert page.locator("#pareto .splom, #pareto .gl-container, #pareto canvas").count() >= 1
+    assert page.locator("#designs tbody tr").count() == len(rows)
+    page.close()
