@@ -27,7 +27,7 @@ use std::time::{Duration, Instant};
 mod benchmark;
 mod info;
 mod optimise;
-mod pages;
+pub(crate) mod pages;
 mod sensitivity;
 mod simulate;
 mod study;

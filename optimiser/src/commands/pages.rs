@@ -173,6 +173,27 @@ fn line_plot(title: &str, xlabel: &str, ylabel: &str, series: Vec<LineSeries>) -
     plot
 }
 
+/// A plotly line figure of plotters-style series, coloured as the static figures are (one
+/// colour per named setup; a second series of one setup dashed).
+pub fn series_plot(title: &str, xlabel: &str, ylabel: &str, series: &[Series]) -> Plot {
+    let mut seen: Vec<&str> = Vec::new();
+    let mut unnamed = 0;
+    let lines = series
+        .iter()
+        .map(|s| {
+            let setup = orca_optimiser::report::setup_of(&s.label);
+            let colour = css_colour(&s.label, unnamed);
+            if setup.is_none() {
+                unnamed += 1;
+            }
+            let dashed = setup.is_some_and(|n| seen.contains(&n));
+            seen.extend(setup);
+            (s.label.clone(), colour, dashed, s.points.clone())
+        })
+        .collect();
+    line_plot(title, xlabel, ylabel, lines)
+}
+
 /// Time-response figures of `setup` against set0 for one scenario.
 fn response_figures(page: &mut Page, md: &ModelDescription, runs: &[(&str, &Trace)]) {
     page.raw("<div class=\"row\">");

@@ -1,30 +1,36 @@
 //! `orca-opt simulate`: one scenario, its time series, plots and objectives.
 
 use super::*;
+use orca_optimiser::web::{sig4, Page};
 
 #[derive(Args)]
 pub struct SimulateArgs {
     /// FMU to simulate (default: the bundled OrcaRallyCar).
     #[arg(long)]
     fmu: Option<PathBuf>,
-    /// Paper scenario whose road and speed are set: hopa or wavy (bundled FMU only).
-    #[arg(long, default_value = "hopa")]
-    scenario: String,
-    /// Set a parameter, e.g. --set damper.front.d4=1.2 (repeatable; applied after --design).
+    /// Paper scenario whose road and speed are set: hopa (the jump, 25 m/s) or wavy (waves,
+    /// 15 m/s) [default: hopa]; only for the bundled car model.
+    #[arg(long, value_name = "hopa|wavy")]
+    scenario: Option<String>,
+    /// Set a parameter or input by name, in the variable's own unit, e.g. --set
+    /// damper.front.d4=1.2 (repeatable; applied after --design; checked against min/max).
     #[arg(long = "set", value_name = "NAME=VALUE")]
     set: Vec<String>,
     /// A design found by `optimise`: out/pareto.csv:ROW (1 = the first data row) or
-    /// out/summary.json:set0|set1|set2|...|knee. With the bundled FMU, set0 is simulated
-    /// too and overlaid in every plot.
+    /// out/summary.json:set0|set1|set2|...|knee. Repeatable: the designs are overlaid in
+    /// every plot (the first one's series go to timeseries.csv, the others' to
+    /// timeseries-LABEL.csv). With the bundled FMU, set0 is simulated too and overlaid.
     #[arg(long, value_name = "FILE:ROW|FILE:SET")]
-    design: Option<String>,
-    /// Communication step [s].
-    #[arg(long, default_value_t = 1e-3, value_parser = parse_seconds, allow_negative_numbers = true)]
-    step: f64,
-    /// Stop time [s] (default: the scenario's 1.6 s, or the FMU's DefaultExperiment).
+    design: Vec<String>,
+    /// Communication step [s] [default: 0.001 for the car model; the FMU's DefaultExperiment
+    /// stepSize (else 0.001) for other FMUs].
+    #[arg(long, value_parser = parse_seconds, allow_negative_numbers = true)]
+    step: Option<f64>,
+    /// Stop time [s] [default: the scenario's 1.6 s, or the FMU's DefaultExperiment stopTime,
+    /// else 1].
     #[arg(long, value_parser = parse_seconds, allow_negative_numbers = true)]
     stop: Option<f64>,
-    /// Output folder.
+    /// Output folder (timeseries.csv, plots, report.html).
     #[arg(long)]
     out: PathBuf,
 }
@@ -144,32 +150,94 @@ fn parse_design(fmu: &Fmu, spec: &str) -> Result<(String, Vec<(String, f64)>)> {
     Ok((label, values))
 }
 
+/// How a simulation ended.
+enum End {
+    /// At the stop time.
+    Stop,
+    /// The FMU ended it (a Discarded step with fmi2Terminated), after the last sample.
+    Terminated(f64),
+    /// A failed step.
+    Failed(anyhow::Error),
+}
+
+/// One run of `simulate`: its label in plots and file names, and what it sets.
+struct RunSpec {
+    label: Option<String>,
+    assignments: Vec<(String, f64)>,
+}
+
+/// A file-name form of a label: "row 3" -> "row-3".
+fn slug(label: &str) -> String {
+    label
+        .chars()
+        .map(|c| if c.is_ascii_alphanumeric() { c } else { '-' })
+        .collect()
+}
+
+fn text_rows(rows: &[Vec<f64>]) -> Vec<Vec<String>> {
+    rows.iter()
+        .map(|r| r.iter().map(|v| num(*v)).collect())
+        .collect()
+}
+
 pub fn simulate(a: SimulateArgs) -> Result<()> {
-    if !(a.step > 0.0) || !a.step.is_finite() {
-        return Err(usage(format!("--step must be positive, got {}", a.step)));
-    }
     let src = open_fmu(a.fmu.as_deref())?;
     let fmu = &src.fmu;
     let md = &fmu.description;
-    let mut assignments = Vec::new();
+    let car = src.bundled || md.variable("road.profile").is_ok();
+    let step = match a.step {
+        Some(h) => h,
+        None if car => 1e-3,
+        None => md.default_experiment.step_size.unwrap_or(1e-3),
+    };
+    if !(step > 0.0) || !step.is_finite() {
+        return Err(usage(format!("--step must be positive, got {step}")));
+    }
+    let mut scenario_assignments = Vec::new();
     let mut stop = md.default_experiment.stop_time.unwrap_or(1.0);
-    if src.bundled || md.variable("road.profile").is_ok() {
-        check_scenario(&a.scenario)?;
-        let sc = spec::paper_scenario(&a.scenario).expect("checked");
+    let scenario = if car {
+        let name = a.scenario.clone().unwrap_or_else(|| "hopa".into());
+        check_scenario(&name)?;
+        let sc = spec::paper_scenario(&name).expect("checked");
         stop = sc.stop;
-        assignments.extend(sc.set.iter().map(|(k, v)| (k.clone(), v.as_f64())));
-    }
-    let scenario_assignments = assignments.clone();
-    let design = a
-        .design
-        .as_deref()
-        .map(|d| parse_design(fmu, d))
-        .transpose()?;
-    if let Some((_, values)) = &design {
+        scenario_assignments.extend(sc.set.iter().map(|(k, v)| (k.clone(), v.as_f64())));
+        Some(name)
+    } else {
+        if let Some(s) = &a.scenario {
+            return Err(usage(format!(
+                "--scenario {s}: scenarios set the road and speed of the bundled car model; {} has none (set its parameters with --set, its stop time with --stop)",
+                md.model_name
+            )));
+        }
+        None
+    };
+    let extra = parse_assignments(fmu, &a.set)?;
+    let mut runs = Vec::new();
+    for d in &a.design {
+        let (label, values) = parse_design(fmu, d)?;
         let as_set: Vec<String> = values.iter().map(|(n, v)| format!("{n}={v}")).collect();
+        let mut assignments = scenario_assignments.clone();
         assignments.extend(parse_assignments(fmu, &as_set)?);
+        assignments.extend(extra.iter().cloned());
+        runs.push(RunSpec {
+            label: Some(label),
+            assignments,
+        });
     }
-    assignments.extend(parse_assignments(fmu, &a.set)?);
+    if runs.is_empty() {
+        let mut assignments = scenario_assignments.clone();
+        assignments.extend(extra.iter().cloned());
+        runs.push(RunSpec {
+            label: None,
+            assignments,
+        });
+    } else if car && !runs.iter().any(|r| r.label.as_deref() == Some("set0")) {
+        // With designs on the car model, set0 runs too, for the overlay.
+        runs.push(RunSpec {
+            label: Some("set0".into()),
+            assignments: scenario_assignments.clone(),
+        });
+    }
     let stop = a.stop.unwrap_or(stop);
     let start = md.default_experiment.start_time.unwrap_or(0.0);
     if !(stop > start) {
@@ -183,44 +251,101 @@ pub fn simulate(a: SimulateArgs) -> Result<()> {
         .filter(|v| matches!(v.var_type, VarType::Real | VarType::Integer))
         .cloned()
         .collect();
-    let (rows, failure) = run_once(fmu, &outputs, start, stop, a.step, &assignments)?;
-    // With a design on the bundled FMU, set0 runs too, for the overlay.
-    let overlay = match (&design, src.bundled) {
-        (Some(_), true) => {
-            Some(run_once(fmu, &outputs, start, stop, a.step, &scenario_assignments)?.0)
-        }
-        _ => None,
-    };
     let mut header = vec!["time".to_string()];
     header.extend(outputs.iter().map(|v| v.name.clone()));
-    let text_rows: Vec<Vec<String>> = rows
+    let files: Vec<String> = runs
         .iter()
-        .map(|r| r.iter().map(|v| num(*v)).collect())
+        .enumerate()
+        .map(|(k, r)| match &r.label {
+            _ if k == 0 => "timeseries.csv".to_string(),
+            Some(l) => format!("timeseries-{}.csv", slug(l)),
+            None => format!("timeseries-{k}.csv"),
+        })
         .collect();
-    report::write_csv(&a.out.join("timeseries.csv"), &header, &text_rows).map_err(out_err)?;
-    let col = |name: &str| header.iter().position(|h| h == name);
-    let mut html = Html::new(&format!("{} — {} scenario", md.model_name, a.scenario));
-    let primary = design.as_ref().map(|(l, _)| l.clone());
-    if let Some(set0) = &overlay {
-        let text: Vec<Vec<String>> = set0
-            .iter()
-            .map(|r| r.iter().map(|v| num(*v)).collect())
-            .collect();
-        report::write_csv(&a.out.join("timeseries-set0.csv"), &header, &text).map_err(out_err)?;
+    for (k, r) in runs.iter().enumerate() {
+        if runs[..k].iter().any(|o| o.label == r.label) {
+            return Err(usage(format!(
+                "--design: {} is given twice",
+                r.label.clone().unwrap_or_default()
+            )));
+        }
     }
-    for (stem, title, ylabel, names, scale) in plot::TIME_PLOTS {
+    let mut results = Vec::new();
+    for (r, file) in runs.iter().zip(&files) {
+        let (rows, end) = run_once(fmu, &outputs, start, stop, step, &r.assignments)?;
+        report::write_csv(&a.out.join(file), &header, &text_rows(&rows)).map_err(out_err)?;
+        results.push((r.label.clone(), rows, end));
+    }
+    // Outputs that became NaN or infinite: said, per run, with the first time.
+    let mut warnings = Vec::new();
+    for (label, rows, _) in &results {
+        for (k, v) in outputs.iter().enumerate() {
+            if let Some(r) = rows.iter().find(|r| !r[k + 1].is_finite()) {
+                warnings.push(format!(
+                    "{}output {} is {} from t = {}",
+                    label.as_ref().map(|l| format!("{l}: ")).unwrap_or_default(),
+                    v.name,
+                    r[k + 1],
+                    r[0]
+                ));
+            }
+        }
+    }
+    let title = match &scenario {
+        Some(s) => format!("{} — {s} scenario", md.model_name),
+        None => md.model_name.clone(),
+    };
+    let mut page = Page::new(&title);
+    let col = |name: &str| header.iter().position(|h| h == name);
+    // The car's five figures; every output of any other FMU.
+    let groups: Vec<(String, String, String, Vec<String>)> = if car {
+        plot::TIME_PLOTS
+            .iter()
+            .map(|(stem, title, _, names, _)| {
+                let unit = md.display_of(names[0]).unit;
+                let q = title.split(" (").next().unwrap_or(title);
+                (
+                    stem.to_string(),
+                    title.to_string(),
+                    format!("{q} [{unit}]"),
+                    names.iter().map(|n| n.to_string()).collect(),
+                )
+            })
+            .collect()
+    } else {
+        outputs
+            .iter()
+            .map(|v| {
+                (
+                    slug(&v.name),
+                    v.name.clone(),
+                    format!("{}{}", v.name, md.display(v).bracket()),
+                    vec![v.name.clone()],
+                )
+            })
+            .collect()
+    };
+    for warning in &warnings {
+        page.paragraph(&format!("Warning: {warning}."));
+    }
+    if let Some((_, _, End::Terminated(t))) = results.first() {
+        page.paragraph(&format!(
+            "The FMU ended the simulation itself at t = {t} s."
+        ));
+    }
+    let mut figures = Vec::new();
+    for (stem, title, ylabel, names) in &groups {
         let mut series: Vec<Series> = Vec::new();
-        for (label, data) in std::iter::once((primary.clone(), &rows))
-            .chain(overlay.iter().map(|o| (Some("set0".to_string()), o)))
-        {
-            for n in names.iter() {
+        for (label, data, _) in &results {
+            for n in names {
                 if let Some(c) = col(n) {
+                    let d = md.display_of(n);
                     series.push(Series {
-                        label: match &label {
+                        label: match label {
                             Some(l) => format!("{n} ({l})"),
                             None => n.to_string(),
                         },
-                        points: data.iter().map(|r| (r[0], r[c] * scale)).collect(),
+                        points: data.iter().map(|r| (r[0], d.apply(r[c]))).collect(),
                     });
                 }
             }
@@ -230,42 +355,74 @@ pub fn simulate(a: SimulateArgs) -> Result<()> {
         }
         let stem_path = a.out.join(stem);
         plot::lines(&stem_path, title, "time [s]", ylabel, &series).map_err(out_err)?;
-        html.svg(&stem_path.with_extension("svg"));
+        figures.push(stem_path.with_extension("svg"));
+        page.plot(&pages::series_plot(title, "time [s]", ylabel, &series));
     }
-    let last = rows.last().cloned().unwrap_or_default();
+    let last = results[0].1.last().cloned().unwrap_or_default();
     let mut obj_rows = Vec::new();
     for (k, v) in outputs.iter().enumerate() {
-        if v.name.starts_with("objective.") {
+        if v.name.starts_with("objective.") || !car {
             let val = last[k + 1];
-            println!(
-                "{:<24} {:>14} {}",
-                v.name,
-                num(val),
-                v.unit.clone().unwrap_or_default()
-            );
+            let unit = v.unit.clone().unwrap_or_default();
+            let d = md.display(v);
+            let shown = if d.unit != unit {
+                format!("  ({} {})", sig4(d.apply(val)), d.unit)
+            } else {
+                String::new()
+            };
+            println!("{:<24} {:>14} {unit}{shown}", v.name, num(val));
             obj_rows.push(vec![
                 v.name.clone(),
                 num(val),
-                v.unit.clone().unwrap_or_default(),
+                unit,
+                sig4(d.apply(val)),
+                d.unit.clone(),
             ]);
         }
     }
-    html.heading("Objectives at the stop time");
-    html.table(&["output".into(), "value".into(), "unit".into()], &obj_rows);
-    html.write(&a.out.join("report.html")).map_err(out_err)?;
+    page.heading(if car {
+        "Objectives at the stop time"
+    } else {
+        "Outputs at the stop time"
+    });
+    page.table(
+        &[
+            "output".into(),
+            "value".into(),
+            "unit".into(),
+            "shown".into(),
+            "display unit".into(),
+        ],
+        &obj_rows,
+    );
+    page.heading("Static figures");
+    for f in &figures {
+        page.svg(f);
+    }
+    page.write(&a.out, "report.html").map_err(out_err)?;
     eprintln!(
         "wrote {} rows to {}",
-        rows.len(),
+        results[0].1.len(),
         a.out.join("timeseries.csv").display()
     );
-    match failure {
-        Some(e) => Err(e),
-        None => Ok(()),
+    for w in &warnings {
+        eprintln!("warning: {w}");
     }
+    for (label, _, end) in results {
+        match end {
+            End::Stop => {}
+            End::Terminated(t) => eprintln!(
+                "{}the FMU ended the simulation at t = {t} (fmi2Terminated); the last sample is kept",
+                label.map(|l| format!("{l}: ")).unwrap_or_default()
+            ),
+            End::Failed(e) => return Err(e),
+        }
+    }
+    Ok(())
 }
 
 /// One simulation: the rows (time, then every output) up to the stop time or the failure.
-type Run = (Vec<Vec<f64>>, Option<anyhow::Error>);
+type Run = (Vec<Vec<f64>>, End);
 
 fn run_once(
     fmu: &Fmu,
@@ -319,7 +476,7 @@ fn run_once(
     sample(&mut inst, start)?;
     let n = ((stop - start) / step - 1e-9).ceil().max(1.0) as u64;
     let mut t = start;
-    let mut failure = None;
+    let mut end = End::Stop;
     for k in 1..=n {
         let next = if k == n {
             stop
@@ -328,14 +485,30 @@ fn run_once(
         };
         if let Err(e) = inst.do_step(t, next - t) {
             let at = inst.last_successful_time();
-            failure = Some(
-                anyhow::Error::new(e)
-                    .context(format!("the simulation stopped at t = {}", at.unwrap_or(t))),
+            let discarded = matches!(
+                e,
+                FmuError::Call {
+                    status: orca_optimiser::fmu::FmiStatus::Discard,
+                    ..
+                }
             );
+            if discarded && inst.terminated() {
+                // The FMU ended the simulation (FMI 2.0 §4.2.3): keep what it reached.
+                let t_end = at.unwrap_or(t);
+                if t_end > t {
+                    sample(&mut inst, t_end)?;
+                }
+                end = End::Terminated(t_end);
+            } else {
+                end = End::Failed(
+                    anyhow::Error::new(e)
+                        .context(format!("the simulation stopped at t = {}", at.unwrap_or(t))),
+                );
+            }
             break;
         }
         t = next;
         sample(&mut inst, t)?;
     }
-    Ok((rows, failure))
+    Ok((rows, end))
 }

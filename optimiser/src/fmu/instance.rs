@@ -323,6 +323,15 @@ impl FmuInstance {
         .map(|_| ())
     }
 
+    /// Whether the FMU has ended the simulation itself (fmi2GetBooleanStatus of
+    /// fmi2Terminated after a Discarded step, FMI 2.0 §4.2.3); false when it cannot say.
+    pub fn terminated(&mut self) -> bool {
+        let mut v: i32 = 0;
+        // SAFETY: live instance, valid out pointer; fmi2Terminated = 2.
+        let s = unsafe { (self.lib.get_boolean_status)(self.comp, 2, &mut v) };
+        s == 0 && v != 0
+    }
+
     pub fn last_successful_time(&mut self) -> Option<f64> {
         let mut t = 0.0;
         // SAFETY: live instance, valid out pointer.

@@ -48,6 +48,11 @@ pub fn dir(name: &str) -> PathBuf {
 
 /// Compiles the tiny FMU in `mode` and packs it.
 pub fn build(mode: u32, d: &Path) -> PathBuf {
+    build_with(mode, d, XML)
+}
+
+/// Compiles the tiny FMU in `mode` and packs it with the model description `xml`.
+pub fn build_with(mode: u32, d: &Path, xml: &str) -> PathBuf {
     let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/tiny_fmu.c");
     let so = d.join("Tiny.so");
     let st = Command::new("cc")
@@ -63,7 +68,7 @@ pub fn build(mode: u32, d: &Path) -> PathBuf {
     let mut z = zip::ZipWriter::new(std::fs::File::create(&fmu).unwrap());
     let o = zip::write::SimpleFileOptions::default();
     z.start_file("modelDescription.xml", o).unwrap();
-    z.write_all(XML.as_bytes()).unwrap();
+    z.write_all(xml.as_bytes()).unwrap();
     z.start_file("binaries/linux64/Tiny.so", o).unwrap();
     z.write_all(&std::fs::read(&so).unwrap()).unwrap();
     z.finish().unwrap();

@@ -1,0 +1,247 @@
+//! `orca-opt simulate` as an importer: a third-party FMU runs on its DefaultExperiment step,
+//! gets a plot of every output and refuses the car's scenarios; an FMU that ends the
+//! simulation itself (Discard with fmi2Terminated) ends the run with its last sample and
+//! exit 0; NaN outputs are reported; several designs overlay in one report.
+
+mod common;
+
+use std::path::Path;
+use std::process::{Command, Output};
+
+fn run(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_orca-opt"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+fn err(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+/// The time column of a timeseries.csv.
+fn times(path: &Path) -> Vec<f64> {
+    std::fs::read_to_string(path)
+        .unwrap()
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').next().unwrap().parse().unwrap())
+        .collect()
+}
+
+fn with_step(step: &str) -> String {
+    common::XML.replace(
+        "<DefaultExperiment startTime=\"0\" stopTime=\"1\"/>",
+        &format!("<DefaultExperiment startTime=\"0\" stopTime=\"1\" stepSize=\"{step}\"/>"),
+    )
+}
+
+#[test]
+fn a_third_party_fmu_runs_on_its_default_experiment() {
+    let d = common::dir("sim-default");
+    let xml = with_step("0.125");
+    assert!(xml.contains("stepSize=\"0.125\""));
+    let fmu = common::build_with(0, &d, &xml);
+    let out = d.join("out");
+    let o = run(&[
+        "simulate",
+        "--fmu",
+        fmu.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", err(&o));
+    let t = times(&out.join("timeseries.csv"));
+    assert_eq!(t, (0..=8).map(|k| k as f64 * 0.125).collect::<Vec<_>>());
+    // A plot of every output, static and interactive.
+    for f in [
+        "f1.svg",
+        "f1.png",
+        "f2.svg",
+        "f2.png",
+        "report.html",
+        "plotly.min.js",
+    ] {
+        assert!(out.join(f).exists(), "{f}");
+    }
+    let html = std::fs::read_to_string(out.join("report.html")).unwrap();
+    assert!(html.contains("Outputs at the stop time") && html.contains("Plotly.newPlot"));
+    // --step still overrides; --scenario is the car's and is refused.
+    let o = run(&[
+        "simulate",
+        "--fmu",
+        fmu.to_str().unwrap(),
+        "--step",
+        "0.5",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", err(&o));
+    assert_eq!(times(&out.join("timeseries.csv")), [0.0, 0.5, 1.0]);
+    let o = run(&[
+        "simulate",
+        "--fmu",
+        fmu.to_str().unwrap(),
+        "--scenario",
+        "hopa",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2), "{}", err(&o));
+    assert!(err(&o).contains("--scenario hopa: scenarios set the road and speed of the bundled car model; Tiny has none"), "{}", err(&o));
+}
+
+#[test]
+fn an_fmu_that_ends_the_simulation_keeps_its_last_sample() {
+    let d = common::dir("sim-terminated");
+    let fmu = common::build_with(5, &d, &with_step("0.2"));
+    let out = d.join("out");
+    let o = run(&[
+        "simulate",
+        "--fmu",
+        fmu.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", err(&o));
+    assert!(
+        err(&o).contains("the FMU ended the simulation at t = 0.5 (fmi2Terminated)"),
+        "{}",
+        err(&o)
+    );
+    // 0, 0.2, 0.4, then the step to 0.6 is cut at 0.5 by the FMU: its sample is kept.
+    let t = times(&out.join("timeseries.csv"));
+    assert_eq!(t.len(), 4, "{t:?}");
+    assert!((t[3] - 0.5).abs() < 1e-12, "{t:?}");
+    // A plain Discard without fmi2Terminated is still a failure (mode 1 returns Error).
+    let bad = common::build_with(1, &d, &with_step("0.2"));
+    let o = run(&[
+        "simulate",
+        "--fmu",
+        bad.to_str().unwrap(),
+        "--set",
+        "x=0.9",
+        "--out",
+        d.join("bad").to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(1), "{}", err(&o));
+    assert!(
+        err(&o).contains("the simulation stopped at t = 0"),
+        "{}",
+        err(&o)
+    );
+}
+
+#[test]
+fn nan_outputs_are_reported() {
+    let d = common::dir("sim-nan");
+    let fmu = common::build_with(2, &d, &with_step("0.25"));
+    let out = d.join("out");
+    let o = run(&[
+        "simulate",
+        "--fmu",
+        fmu.to_str().unwrap(),
+        "--set",
+        "x=0.8",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let e = err(&o);
+    assert!(e.contains("warning: output f1 is NaN from t = 0.25"), "{e}");
+    assert!(e.contains("warning: output f2 is NaN from t = 0.25"), "{e}");
+    let html = std::fs::read_to_string(out.join("report.html")).unwrap();
+    assert!(html.contains("Warning: output f1 is NaN from t = 0.25."));
+}
+
+#[test]
+fn several_designs_overlay_with_set0() {
+    let d = common::dir("sim-designs");
+    let opt = d.join("opt");
+    let o = run(&[
+        "optimise",
+        "--evals",
+        "120",
+        "--pop",
+        "20",
+        "--out",
+        opt.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", err(&o));
+    let summary = opt.join("summary.json");
+    let pareto = opt.join("pareto.csv");
+    let out = d.join("sim");
+    let o = run(&[
+        "simulate",
+        "--design",
+        &format!("{}:set1", summary.display()),
+        "--design",
+        &format!("{}:3", pareto.display()),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", err(&o));
+    for f in [
+        "timeseries.csv",
+        "timeseries-row-3.csv",
+        "timeseries-set0.csv",
+    ] {
+        assert_eq!(times(&out.join(f)).len(), 1601, "{f}");
+    }
+    // Row 3's parameters give its pareto.csv objectives: w1 = peak pitch / set0's.
+    let peak = |f: &str| -> f64 {
+        let text = std::fs::read_to_string(out.join(f)).unwrap();
+        let header: Vec<&str> = text.lines().next().unwrap().split(',').collect();
+        let k = header
+            .iter()
+            .position(|h| *h == "objective.peak_pitch")
+            .unwrap();
+        text.lines()
+            .last()
+            .unwrap()
+            .split(',')
+            .nth(k)
+            .unwrap()
+            .parse()
+            .unwrap()
+    };
+    let row3: Vec<f64> = std::fs::read_to_string(&pareto)
+        .unwrap()
+        .lines()
+        .nth(3)
+        .unwrap()
+        .split(',')
+        .map(|c| c.parse().unwrap())
+        .collect();
+    let w1 = peak("timeseries-row-3.csv") / peak("timeseries-set0.csv");
+    assert!((w1 - row3[8]).abs() < 1e-9, "{w1} vs {}", row3[8]);
+    let svg = std::fs::read_to_string(out.join("pitch.svg")).unwrap();
+    for label in [
+        "body.pitch (set1)",
+        "body.pitch (row 3)",
+        "body.pitch (set0)",
+    ] {
+        assert!(svg.contains(label), "{label}");
+    }
+    // The terminal shows the display unit beside the SI value.
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    let line = stdout
+        .lines()
+        .find(|l| l.starts_with("objective.peak_pitch"))
+        .unwrap();
+    assert!(
+        line.contains(" rad  (") && line.ends_with(" deg)"),
+        "{line}"
+    );
+    // The same design twice is refused.
+    let o = run(&[
+        "simulate",
+        "--design",
+        &format!("{}:set1", summary.display()),
+        "--design",
+        &format!("{}:set1", summary.display()),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2), "{}", err(&o));
+    assert!(err(&o).contains("set1 is given twice"), "{}", err(&o));
+}
