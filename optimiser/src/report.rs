@@ -3,7 +3,6 @@
 
 use crate::pareto::Individual;
 use anyhow::{Context, Result};
-use std::fmt::Write as _;
 use std::path::Path;
 
 /// Writes a CSV file with a header row.
@@ -204,67 +203,6 @@ pub fn colour_of(label: &str, k: usize) -> (u8, u8, u8) {
 pub fn css_colour(label: &str, k: usize) -> String {
     let (r, g, b) = colour_of(label, k);
     format!("#{r:02x}{g:02x}{b:02x}")
-}
-
-pub struct Html {
-    body: String,
-    title: String,
-}
-
-impl Html {
-    pub fn new(title: &str) -> Html {
-        Html {
-            body: String::new(),
-            title: title.to_string(),
-        }
-    }
-
-    pub fn heading(&mut self, text: &str) {
-        let _ = writeln!(self.body, "<h2>{}</h2>", esc(text));
-    }
-
-    pub fn paragraph(&mut self, text: &str) {
-        let _ = writeln!(self.body, "<p>{}</p>", esc(text));
-    }
-
-    pub fn table(&mut self, header: &[String], rows: &[Vec<String>]) {
-        let _ = write!(self.body, "<table><tr>");
-        for h in header {
-            let _ = write!(self.body, "<th>{}</th>", esc(h));
-        }
-        let _ = writeln!(self.body, "</tr>");
-        for r in rows {
-            let _ = write!(self.body, "<tr>");
-            for c in r {
-                let _ = write!(self.body, "<td>{}</td>", esc(c));
-            }
-            let _ = writeln!(self.body, "</tr>");
-        }
-        let _ = writeln!(self.body, "</table>");
-    }
-
-    /// Inlines an SVG file's content.
-    pub fn svg(&mut self, path: &Path) {
-        if let Ok(svg) = std::fs::read_to_string(path) {
-            let start = svg.find("<svg").unwrap_or(0);
-            let _ = writeln!(self.body, "<div class=\"fig\">{}</div>", &svg[start..]);
-        }
-    }
-
-    pub fn write(&self, path: &Path) -> Result<()> {
-        let page = format!(
-            "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>{t}</title>\n<style>body{{font-family:sans-serif;max-width:75em;margin:2em auto}}table{{border-collapse:collapse;font-size:.85em}}td,th{{border:1px solid #bbb;padding:2px 6px}}th{{background:#eee}}.fig{{display:inline-block;margin:.5em}}</style></head>\n<body><h1>{t}</h1>\n{b}</body></html>\n",
-            t = esc(&self.title),
-            b = self.body
-        );
-        crate::run::write_atomic(path, page.as_bytes())
-    }
-}
-
-fn esc(s: &str) -> String {
-    s.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
 }
 
 #[cfg(test)]

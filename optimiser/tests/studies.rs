@@ -188,3 +188,144 @@ fn benchmark_writes_a_front_that_respects_zdt1() {
     assert!(hv > 0.0 && hv < 1.21 - 1.0 / 3.0);
     assert!(s["igd"].as_f64().unwrap() > 0.0);
 }
+
+/// The paper's headline numbers as numbers: paper, ours, difference and verdict, with ours
+/// equal to the case's set1/set2 in its summary.json.
+#[test]
+fn study_compares_the_headline_numbers_and_resumes_after_a_kill() {
+    let d = tmp("resume");
+    let study = |out: &Path, resume: bool| {
+        let mut c = Command::new(env!("CARGO_BIN_EXE_orca-opt"));
+        c.args([
+            "study", "paper", "--evals", "600", "--pop", "20", "--seed", "4",
+        ])
+        .args(["--out", out.to_str().unwrap()]);
+        if resume {
+            c.arg("--resume");
+        }
+        c
+    };
+    let reference = d.join("reference");
+    let o = study(&reference, false).output().unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let numbers = csv(&reference.join("comparison-numbers.csv"));
+    assert_eq!(
+        numbers[0],
+        [
+            "case",
+            "quantity",
+            "paper",
+            "ours",
+            "difference",
+            "tolerance",
+            "verdict"
+        ]
+    );
+    assert_eq!(numbers.len(), 1 + 12);
+    for r in &numbers[1..] {
+        let folder = reference.join(r[0].replace(' ', "-").replace("-way", "way"));
+        let s = json(&folder.join("summary.json"));
+        let set = if r[1].starts_with("set1") {
+            "set1"
+        } else {
+            "set2"
+        };
+        if r[1].contains("gain") {
+            // 1-way: the gain 1 - w_k of the case's own set_k, poor if at most half the
+            // 4-way one.
+            let k = usize::from(set == "set2");
+            let gain: f64 = r[3].parse().unwrap();
+            assert!((gain - (1.0 - s[set]["w"][k].as_f64().unwrap())).abs() < 1e-12);
+            let half: f64 = r[5]
+                .trim_start_matches("<= half the 4-way gain (")
+                .trim_end_matches(')')
+                .parse()
+                .unwrap();
+            assert_eq!(r[6].starts_with("agrees"), gain <= half + 5e-4, "{r:?}");
+            continue;
+        }
+        let k = if r[1].contains(" w1 ") { 0 } else { 1 };
+        let ours: f64 = r[3].parse().unwrap();
+        assert_eq!(ours, s[set]["w"][k].as_f64().unwrap(), "{r:?}");
+        if let Ok(paper) = r[2].parse::<f64>() {
+            let diff: f64 = r[4].parse().unwrap();
+            assert!((diff - (ours - paper)).abs() < 1e-4 + 1e-12, "{r:?}");
+            assert_eq!(
+                r[6] == "agrees",
+                (ours - paper).abs() <= 0.02 + 1e-12,
+                "{r:?}"
+            );
+        } else {
+            assert_eq!(r[5], "<= 1");
+            assert_eq!(r[6] == "holds", ours <= 1.0, "{r:?}");
+        }
+    }
+    let html = std::fs::read_to_string(reference.join("report.html")).unwrap();
+    assert!(html.contains("<th>difference</th>") && html.contains("<th>verdict</th>"));
+    // Kill the study during its second case, then resume: the same results as uninterrupted.
+    let out = d.join("killed");
+    let mut child = study(&out, false)
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .unwrap();
+    let second = out.join("hopa-2way").join("checkpoint.bin");
+    let started = std::time::Instant::now();
+    loop {
+        if let Ok(s) = orca_optimiser::run::read_checkpoint(&second) {
+            if s.generation >= 3 {
+                break;
+            }
+        }
+        assert!(
+            child.try_wait().unwrap().is_none(),
+            "the study ended before it was killed"
+        );
+        assert!(
+            started.elapsed().as_secs() < 120,
+            "no checkpoint of the second case"
+        );
+        std::thread::sleep(std::time::Duration::from_millis(2));
+    }
+    child.kill().unwrap();
+    child.wait().unwrap();
+    let saved = orca_optimiser::run::read_checkpoint(&second).unwrap();
+    assert!(saved.evaluations < 600, "killed mid-case");
+    assert!(!out.join("hopa-4way").join("checkpoint.bin").exists());
+    let o = study(&out, true).output().unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success(), "{err}");
+    assert!(
+        err.contains("resuming after 600 evaluations"),
+        "the finished case is re-reported: {err}"
+    );
+    assert!(
+        err.contains(&format!(
+            "resuming after {} evaluations (generation {}); {} remaining",
+            saved.evaluations,
+            saved.generation,
+            600 - saved.evaluations
+        )),
+        "{err}"
+    );
+    for f in ["comparison.csv", "comparison-numbers.csv"] {
+        assert_eq!(
+            std::fs::read(out.join(f)).unwrap(),
+            std::fs::read(reference.join(f)).unwrap(),
+            "{f}"
+        );
+    }
+    for case in [
+        "hopa-1way",
+        "hopa-2way",
+        "hopa-4way",
+        "wavy-1way",
+        "wavy-4way",
+    ] {
+        assert_eq!(
+            std::fs::read(out.join(case).join("pareto.csv")).unwrap(),
+            std::fs::read(reference.join(case).join("pareto.csv")).unwrap(),
+            "{case}"
+        );
+    }
+}

@@ -16,7 +16,7 @@ use orca_optimiser::problem::spec::{self, ProblemSpec};
 use orca_optimiser::problem::test_problems::{Benchmark, TestProblem};
 use orca_optimiser::problem::Problem;
 use orca_optimiser::problem::RawSource;
-use orca_optimiser::report::{self, num, Html};
+use orca_optimiser::report::{self, num};
 use orca_optimiser::run::{self, Evaluate, Evaluator, RunSettings, RunState};
 use serde_json::json;
 use std::io::IsTerminal;
@@ -123,6 +123,17 @@ pub(crate) fn default_threads() -> usize {
     std::thread::available_parallelism()
         .map(|n| n.get())
         .unwrap_or(1)
+}
+
+/// Ctrl-C: the generation under way finishes, its checkpoint and the results so far are
+/// written, and the command exits 130; a second Ctrl-C has the default effect.
+pub(crate) fn stop_on_ctrl_c() {
+    let _ = ctrlc::set_handler(|| {
+        if orca_optimiser::run::stop_requested() {
+            std::process::exit(130);
+        }
+        orca_optimiser::run::request_stop();
+    });
 }
 
 pub(crate) fn check_scenario(name: &str) -> Result<()> {

@@ -520,14 +520,7 @@ pub fn optimise(a: OptimiseArgs) -> Result<()> {
         }
     }
     if cluster.is_none() {
-        // Ctrl-C: finish the generation under way, write its checkpoint and the results so
-        // far, and exit 130 (a second Ctrl-C has the default effect).
-        let _ = ctrlc::set_handler(|| {
-            if orca_optimiser::run::stop_requested() {
-                std::process::exit(130);
-            }
-            orca_optimiser::run::request_stop();
-        });
+        stop_on_ctrl_c();
     }
     let result = open_fmu(a.fmu.as_deref())
         .and_then(|src| optimise_with(&a, &src, false, cluster.as_ref()).map(|o| (src, o)));

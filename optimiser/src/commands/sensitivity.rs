@@ -270,7 +270,7 @@ pub fn sensitivity(a: SensitivityArgs) -> Result<()> {
     )
     .map_err(out_err)?;
     let title = spec.title.clone().unwrap_or_else(|| "sensitivity".into());
-    let mut html = Html::new(&format!("Sensitivity: {title}"));
+    let mut html = orca_optimiser::web::Page::new(&format!("Sensitivity: {title}"));
     html.heading("Method");
     html.paragraph(&format!(
         "Morris elementary effects: {} trajectories of {} one-at-a-time steps on a {}-level grid (step {:.3} of each variable's range), {} simulations ({failures} failed) in {wall:.2} s. An effect is the change of a criterion when one variable moves across its whole range; mu* is the mean of their absolute values, sigma their spread (non-linearity or interaction). mu* divided by the criterion's standard deviation over the sample makes criteria of different units comparable.",
@@ -287,7 +287,7 @@ pub fn sensitivity(a: SensitivityArgs) -> Result<()> {
     html.paragraph("Criteria with |r| near 1 carry the same information: one of each such group is enough as an objective, the others can become constraints.");
     html.svg(&a.out.join("correlation.svg"));
     html.table(&corr_header, &corr_rows);
-    html.write(&a.out.join("report.html")).map_err(out_err)?;
+    html.write(&a.out, "report.html").map_err(out_err)?;
     println!(
         "{} simulations ({failures} failed) in {wall:.2} s; {} criteria, {} variables; results in {}",
         designs.len(),

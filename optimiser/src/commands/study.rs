@@ -5,10 +5,10 @@ use super::*;
 
 #[derive(Args)]
 pub struct StudyArgs {
-    /// Evaluation budget of each optimisation.
+    /// Evaluation budget of each optimisation (simulations) [the paper's 6000].
     #[arg(long, default_value_t = 6000, allow_negative_numbers = true)]
     evals: i64,
-    /// Population size of each optimisation.
+    /// Population size of each optimisation [the paper's 100].
     #[arg(long, default_value_t = 100, allow_negative_numbers = true)]
     pop: i64,
     /// Seed of the random numbers (a whole number >= 0).
@@ -21,18 +21,25 @@ pub struct StudyArgs {
     operators: OperatorArgs,
     #[arg(long, default_value = "nsga2", value_parser = algorithm_parser(), help = algorithm_help())]
     algorithm: String,
-    /// Output folder.
+    /// Output folder (a folder per case, comparison.csv, comparison-numbers.csv, report).
     #[arg(long, default_value = "out/study")]
     out: PathBuf,
+    /// Continue an interrupted study: a case whose folder holds a checkpoint resumes from it
+    /// (a finished one is only reported again), the others run; the settings must match.
+    #[arg(long)]
+    resume: bool,
 }
 
 pub fn study_paper(a: StudyArgs) -> Result<()> {
+    // Ctrl-C: the case under way writes its checkpoint and front; `study --resume` goes on.
+    stop_on_ctrl_c();
     paper::run(a)
 }
 
 mod paper {
     //! The paper's study: five optimisations, the figures 6-11 and the comparison table.
     use super::*;
+    use orca_optimiser::web::Page;
 
     /// The paper's published numbers for the comparison table.
     const PAPER: [(&str, u8, &str); 5] = [
@@ -51,8 +58,9 @@ mod paper {
         create_dir(&a.out)?;
         let src = open_fmu(None)?;
         let mut rows = Vec::new();
-        let mut html = Html::new("Maniowski 2014 study replicated with orca-opt");
+        let mut html = Page::new("Maniowski 2014 study replicated with orca-opt");
         let mut fronts: Vec<(String, String, Vec<Individual>)> = Vec::new();
+        let mut outcomes = Vec::new();
         for (scenario, valves, paper) in PAPER {
             let out = a.out.join(format!("{scenario}-{valves}way"));
             let args = OptimiseArgs {
@@ -67,9 +75,9 @@ mod paper {
                 algorithm: a.algorithm.clone(),
                 problem: None,
                 out: out.clone(),
-                resume: false,
+                resume: a.resume && out.join("checkpoint.bin").exists(),
                 // The study owns its folder: a rerun replaces its cases.
-                force: true,
+                force: !(a.resume && out.join("checkpoint.bin").exists()),
                 step: None,
                 isolate: false,
                 no_isolate: false,
@@ -103,6 +111,7 @@ mod paper {
                 format!("{valves}-way"),
                 o.front.clone(),
             ));
+            outcomes.push((scenario, valves, o.set1.clone(), o.set2.clone()));
             time_responses(&src, scenario, valves, &o, &out)?;
             damper_curves(&src, scenario, valves, &o, &out)?;
         }
@@ -129,6 +138,12 @@ mod paper {
             )
             .map_err(out_err)?;
             html.svg(&stem.with_extension("svg"));
+            html.plot(&pages::series_plot(
+                &format!("{scenario}: Pareto fronts ({fig}), interactive"),
+                "w1 = objective.peak_pitch / set0",
+                "w2 = objective.peak_az / set0",
+                &series,
+            ));
         }
         let header: Vec<String> = [
             "scenario",
@@ -143,7 +158,62 @@ mod paper {
         .map(|s| s.to_string())
         .collect();
         report::write_csv(&a.out.join("comparison.csv"), &header, &rows).map_err(out_err)?;
+        let numbers = headline(&outcomes);
+        let num_header: Vec<String> = [
+            "case",
+            "quantity",
+            "paper",
+            "ours",
+            "difference",
+            "tolerance",
+            "verdict",
+        ]
+        .iter()
+        .map(|s| s.to_string())
+        .collect();
+        let num_rows: Vec<Vec<String>> = numbers
+            .iter()
+            .map(|h| {
+                vec![
+                    h.case.clone(),
+                    h.quantity.clone(),
+                    h.paper.map(num).unwrap_or_default(),
+                    h.ours.map(num).unwrap_or_default(),
+                    match (h.paper, h.ours) {
+                        (Some(p), Some(o)) => num(((o - p) * 1e4).round() / 1e4),
+                        _ => String::new(),
+                    },
+                    h.tolerance.clone(),
+                    h.verdict.clone(),
+                ]
+            })
+            .collect();
+        report::write_csv(
+            &a.out.join("comparison-numbers.csv"),
+            &num_header,
+            &num_rows,
+        )
+        .map_err(out_err)?;
         html.heading("Comparison with the paper");
+        html.paragraph("The paper's headline numbers against this run's (w = objective / set0's; differences are ours minus the paper's).");
+        let shown: Vec<Vec<String>> = num_rows
+            .iter()
+            .map(|r| {
+                let mut r = r.clone();
+                for c in 2..5 {
+                    if let Ok(v) = r[c].parse::<f64>() {
+                        r[c] = if c == 4 {
+                            format!("{v:+.3}")
+                        } else {
+                            format!("{v:.3}")
+                        };
+                    }
+                }
+                r
+            })
+            .collect();
+        html.table(&num_header, &shown);
+        html.paragraph("Per case: set0's raw objectives, set1 and set2, and the paper's words.");
         html.table(&header, &rows);
         for (scenario, valves, paper) in PAPER {
             html.heading(&format!("{scenario}, {valves}-way dampers"));
@@ -156,15 +226,140 @@ mod paper {
                 );
             }
         }
-        html.write(&a.out.join("report.html")).map_err(out_err)?;
+        html.write(&a.out, "report.html").map_err(out_err)?;
         for r in &rows {
             println!(
                 "{:<5} {:<6} set0 {:<20} set1 {:<15} set2 {:<15} | paper: {}",
                 r[0], r[1], r[2], r[3], r[4], r[6]
             );
         }
+        println!();
+        for r in &shown {
+            println!(
+                "{:<11} {:<32} paper {:>6}  ours {:>6}  diff {:>7}  {}",
+                r[0],
+                r[1],
+                r[2],
+                r[3],
+                r[4],
+                if r[5].is_empty() {
+                    r[6].clone()
+                } else {
+                    format!("{} ({})", r[6], r[5])
+                }
+            );
+        }
         println!("study written to {}", a.out.display());
         Ok(())
+    }
+
+    /// One headline number of the paper against ours.
+    pub(super) struct Headline {
+        pub case: String,
+        pub quantity: String,
+        pub paper: Option<f64>,
+        pub ours: Option<f64>,
+        pub tolerance: String,
+        pub verdict: String,
+    }
+
+    /// The tolerance of a numeric comparison with the paper (its figures are read to two
+    /// decimals from its text; issue 13 sets the bands).
+    const TOLERANCE: f64 = 0.02;
+
+    /// The paper's headline numbers (§6, Table 2 and the text on Figs. 7 and 10) against
+    /// ours: set1/set2 of the 4-way cases, and "poor improvement" of the 1-way dampers read as
+    /// "at most half the 4-way gain".
+    pub(super) fn headline(
+        outcomes: &[(&str, u8, Option<Individual>, Option<Individual>)],
+    ) -> Vec<Headline> {
+        let find = |sc: &str, v: u8| {
+            outcomes
+                .iter()
+                .find(|o| o.0 == sc && o.1 == v)
+                .map(|o| (o.2.clone(), o.3.clone()))
+        };
+        let mut out = Vec::new();
+        let close = |case: &str, q: &str, paper: f64, ours: Option<f64>| Headline {
+            case: case.into(),
+            quantity: q.into(),
+            paper: Some(paper),
+            ours,
+            tolerance: format!("±{TOLERANCE}"),
+            verdict: match ours {
+                Some(o) if (o - paper).abs() <= TOLERANCE + 1e-12 => "agrees".into(),
+                Some(o) => format!("differs by {:+.3}", o - paper),
+                None => "no such setup found".into(),
+            },
+        };
+        let at_most_one = |case: &str, q: &str, ours: Option<f64>| Headline {
+            case: case.into(),
+            quantity: q.into(),
+            paper: None,
+            ours,
+            tolerance: "<= 1".into(),
+            verdict: match ours {
+                Some(o) if o <= 1.0 => "holds".into(),
+                Some(_) => "fails".into(),
+                None => "no such setup found".into(),
+            },
+        };
+        // (scenario, set1 w1, set1 w2 (None: "<= 1"), set2 w2, set2 w1)
+        let targets: [(&str, f64, Option<f64>, f64, Option<f64>); 2] = [
+            ("hopa", 0.82, None, 0.92, None),
+            ("wavy", 0.91, Some(0.99), 0.95, Some(0.98)),
+        ];
+        for (sc, s1w1, s1w2, s2w2, s2w1) in targets {
+            let Some((set1, set2)) = find(sc, 4) else {
+                continue;
+            };
+            let case = format!("{sc} 4-way");
+            let w = |s: &Option<Individual>, k: usize| s.as_ref().map(|d| d.f[k]);
+            out.push(close(
+                &case,
+                "set1 w1 (peak pitch / set0)",
+                s1w1,
+                w(&set1, 0),
+            ));
+            out.push(match s1w2 {
+                Some(p) => close(&case, "set1 w2 (peak seat a_z / set0)", p, w(&set1, 1)),
+                None => at_most_one(&case, "set1 w2 (peak seat a_z / set0)", w(&set1, 1)),
+            });
+            out.push(close(
+                &case,
+                "set2 w2 (peak seat a_z / set0)",
+                s2w2,
+                w(&set2, 1),
+            ));
+            out.push(match s2w1 {
+                Some(p) => close(&case, "set2 w1 (peak pitch / set0)", p, w(&set2, 0)),
+                None => at_most_one(&case, "set2 w1 (peak pitch / set0)", w(&set2, 0)),
+            });
+            if let (Some((o1, o2)), Some(g1), Some(g2)) = (
+                find(sc, 1),
+                w(&set1, 0).map(|v| 1.0 - v),
+                w(&set2, 1).map(|v| 1.0 - v),
+            ) {
+                for (k, (gain4, s, name)) in
+                    [(g1, o1, "set1"), (g2, o2, "set2")].into_iter().enumerate()
+                {
+                    let gain = s.as_ref().map_or(0.0, |d| 1.0 - d.f[k]);
+                    out.push(Headline {
+                        case: format!("{sc} 1-way"),
+                        quantity: format!("{name} gain 1 - w{} (paper: poor improvement)", k + 1),
+                        paper: None,
+                        ours: Some(gain),
+                        tolerance: format!("<= half the 4-way gain ({:.3})", gain4 / 2.0),
+                        verdict: if gain <= gain4 / 2.0 + 1e-12 {
+                            "agrees (poor)".into()
+                        } else {
+                            "differs (not poor)".into()
+                        },
+                    });
+                }
+            }
+        }
+        out
     }
 
     fn designs(o: &OptimiseOutcome) -> Vec<(String, Vec<(String, f64)>)> {
