@@ -24,6 +24,72 @@ pub fn write_csv(path: &Path, header: &[String], rows: &[Vec<String>]) -> Result
         .with_context(|| format!("writing {}", path.display()))
 }
 
+/// Writes `units.csv` beside a folder's tables: for every column name, its unit (the
+/// FMU's, in which the tables hold the values), the display unit the reports show it in, and
+/// the factor and offset between them (display = factor * value + offset). Columns the FMU
+/// does not name (w1, ids) are dimensionless. The tables' own headers stay the FMU's
+/// variable names, which `--design FILE:ROW` and other tools read.
+///
+/// ```
+/// use orca_optimiser::fmu::ModelDescription;
+/// let md = ModelDescription::parse(orca_optimiser::embedded::MODEL_DESCRIPTION).unwrap();
+/// let dir = std::env::temp_dir().join(format!("orca-units-doc-{}", std::process::id()));
+/// std::fs::create_dir_all(&dir).unwrap();
+/// let cols = ["time".to_string(), "body.pitch".to_string(), "w1".to_string()];
+/// orca_optimiser::report::write_units(&dir, &md, &cols).unwrap();
+/// let text = std::fs::read_to_string(dir.join("units.csv")).unwrap();
+/// assert!(text.starts_with("column,unit,display unit,factor,offset\n"));
+/// assert!(text.contains("\nbody.pitch,rad,deg,57.29577951308232,0\n"));
+/// assert!(text.contains("\ntime,s,s,1,0\n") && text.contains("\nw1,1,1,1,0\n"));
+/// ```
+pub fn write_units(
+    dir: &Path,
+    md: &crate::fmu::ModelDescription,
+    columns: &[String],
+) -> Result<()> {
+    let rows: Vec<Vec<String>> = columns
+        .iter()
+        .map(|c| {
+            let (unit, d) = match md.variable(c) {
+                Ok(v) => (v.unit.clone().unwrap_or_else(|| "1".into()), md.display(v)),
+                Err(_) if c == "time" => (
+                    "s".into(),
+                    crate::fmu::Display {
+                        unit: "s".into(),
+                        factor: 1.0,
+                        offset: 0.0,
+                    },
+                ),
+                Err(_) => (
+                    "1".into(),
+                    crate::fmu::Display {
+                        unit: "1".into(),
+                        factor: 1.0,
+                        offset: 0.0,
+                    },
+                ),
+            };
+            let shown = if d.unit.is_empty() {
+                unit.clone()
+            } else {
+                d.unit.clone()
+            };
+            vec![c.clone(), unit, shown, num(d.factor), num(d.offset)]
+        })
+        .collect();
+    write_csv(
+        &dir.join("units.csv"),
+        &[
+            "column".into(),
+            "unit".into(),
+            "display unit".into(),
+            "factor".into(),
+            "offset".into(),
+        ],
+        &rows,
+    )
+}
+
 fn quote(s: &str) -> String {
     if s.contains([',', '"', '\n']) {
         format!("\"{}\"", s.replace('"', "\"\""))

@@ -214,6 +214,24 @@ fn several_designs_overlay_with_set0() {
         .collect();
     let w1 = peak("timeseries-row-3.csv") / peak("timeseries-set0.csv");
     assert!((w1 - row3[8]).abs() < 1e-9, "{w1} vs {}", row3[8]);
+    // units.csv names the unit of every column of the time series, as the FMU declares it.
+    let units = std::fs::read_to_string(out.join("units.csv")).unwrap();
+    let series = std::fs::read_to_string(out.join("timeseries.csv")).unwrap();
+    let columns: Vec<&str> = series.lines().next().unwrap().split(',').collect();
+    let listed: Vec<&str> = units
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').next().unwrap())
+        .collect();
+    assert_eq!(listed, columns);
+    for needle in [
+        "\nbody.pitch,rad,deg,",
+        "\nseat.az,m/s2,g,",
+        "\ntyre.rear.Fz,N,kN,1e-3,0\n",
+        "\nsuspension.rear.stroke,m,m,1,0\n",
+    ] {
+        assert!(units.contains(needle), "{needle}");
+    }
     let svg = std::fs::read_to_string(out.join("pitch.svg")).unwrap();
     for label in [
         "body.pitch (set1)",

@@ -69,6 +69,8 @@ def test_optimise_report_is_interactive(browser, tmp_path):
     page, errors, requests = open_page(browser, out / "report.html")
     assert errors == []
     assert all(u.startswith("file://") for u in requests), requests
+    os.makedirs(SHOTS, exist_ok=True)
+    page.screenshot(path=os.path.join(SHOTS, "report.png"), full_page=False)
     # The Pareto plot, the parallel coordinates, and nothing failed to render.
     assert page.locator("#pareto.js-plotly-plot").count() == 1
     assert page.locator("#parallel .parcoords").count() >= 1
@@ -99,8 +101,7 @@ def test_optimise_report_is_interactive(browser, tmp_path):
     assert "pareto.csv:" in panel and "damper.front.d1" in panel
     # The named setups are marked in the table.
     assert page.locator("#designs span.badge", has_text="set1").count() == 1
-    os.makedirs(SHOTS, exist_ok=True)
-    page.screenshot(path=os.path.join(SHOTS, "report.png"), full_page=False)
+    page.screenshot(path=os.path.join(SHOTS, "report-table.png"), full_page=False)
     page.close()
 
 
@@ -113,6 +114,7 @@ def test_setup_pages_show_forces_and_responses(browser, tmp_path):
         # Two damper curves and five time responses (pitch, a_z, strokes, velocities, F_z).
         assert page.locator(".js-plotly-plot").count() == 7, name
         if name == "set1":
+            os.makedirs(SHOTS, exist_ok=True)
             page.screenshot(path=os.path.join(SHOTS, "setup-set1.png"), full_page=True)
         if name == "set0":
             tables = page.locator("h3:has-text('axle') + .tablewrap table")

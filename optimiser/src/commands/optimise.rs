@@ -8,7 +8,8 @@ pub struct OptimiseArgs {
     /// FMU to optimise (default: the bundled OrcaRallyCar).
     #[arg(long)]
     pub fmu: Option<PathBuf>,
-    /// Paper scenario: hopa (the jump) or wavy [default: hopa]; not with --problem.
+    /// Paper scenario: hopa (the jump, 25 m/s) or wavy (waves, 15 m/s) [default: hopa]; not
+    /// with --problem.
     #[arg(long)]
     pub scenario: Option<String>,
     /// Valve system: 1, 2, 3 or 4-way adjustable dampers [default: 4]; not with --problem.
@@ -373,6 +374,7 @@ fn write_optimisation(
         })
         .collect();
     report::write_csv(&a.out.join("archive.csv"), &arch_header, &arch_rows)?;
+    report::write_units(&a.out, &problem.fmu.description, &arch_header)?;
     let describe = |s: &Option<Individual>| {
         s.as_ref().map(|d| {
             json!({

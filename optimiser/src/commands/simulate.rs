@@ -270,6 +270,7 @@ pub fn simulate(a: SimulateArgs) -> Result<()> {
             )));
         }
     }
+    report::write_units(&a.out, md, &header).map_err(out_err)?;
     let mut results = Vec::new();
     for (r, file) in runs.iter().zip(&files) {
         let (rows, end) = run_once(fmu, &outputs, start, stop, step, &r.assignments)?;

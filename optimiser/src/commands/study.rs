@@ -5,10 +5,10 @@ use super::*;
 
 #[derive(Args)]
 pub struct StudyArgs {
-    /// Evaluation budget of each optimisation (simulations) [the paper's 6000].
+    /// Evaluation budget of each optimisation (simulations; the paper used 6000).
     #[arg(long, default_value_t = 6000, allow_negative_numbers = true)]
     evals: i64,
-    /// Population size of each optimisation [the paper's 100].
+    /// Population size of each optimisation (the paper used 100).
     #[arg(long, default_value_t = 100, allow_negative_numbers = true)]
     pop: i64,
     /// Seed of the random numbers (a whole number >= 0).
