@@ -305,7 +305,8 @@ mod paper {
             },
         };
         // (scenario, set1 w1, set1 w2 (None: "<= 1"), set2 w2, set2 w1)
-        let targets: [(&str, f64, Option<f64>, f64, Option<f64>); 2] = [
+        type Targets<'a> = (&'a str, f64, Option<f64>, f64, Option<f64>);
+        let targets: [Targets; 2] = [
             ("hopa", 0.82, None, 0.92, None),
             ("wavy", 0.91, Some(0.99), 0.95, Some(0.98)),
         ];
