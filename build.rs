@@ -119,6 +119,16 @@ fn initial_of(v: &Var) -> &str {
     }
 }
 
+/// The first String value reference.
+const STRING_VR_BASE: u32 = 1000;
+
+fn text(v: &toml::Value) -> String {
+    match v {
+        toml::Value::String(s) => s.clone(),
+        other => panic!("not a string: {other}"),
+    }
+}
+
 struct Assigned<'a> {
     var: &'a Var,
     vr: u32,
@@ -148,6 +158,7 @@ fn main() {
             "Real" => "Real",
             "Integer" => "Integer",
             "Boolean" => "Boolean",
+            "String" => "String",
             other => panic!("{}: unsupported type {other}", var.name),
         };
         if var.base != "Real" {
@@ -157,7 +168,11 @@ fn main() {
                 var.name
             );
         }
-        let c = counters.entry(key).or_insert(0);
+        // String value references start at STRING_VR_BASE, so no String shares a number
+        // with a variable of another type (an importer's type mix-up is then an error).
+        let c = counters
+            .entry(key)
+            .or_insert(if key == "String" { STRING_VR_BASE } else { 0 });
         vars.push(Assigned {
             var,
             vr: *c,
@@ -220,7 +235,10 @@ fn model_description(t: &Table, vars: &[Assigned], guid: &str) -> String {
             }
         }
         writeln!(x, r#"    <Unit name="{}">"#, esc(&u.name)).unwrap();
-        writeln!(x, "      <BaseUnit{base}/>").unwrap();
+        // A unit with non-integer SI exponents (m/s^1.75) has no BaseUnit in FMI 2.0.
+        if !base.is_empty() {
+            writeln!(x, "      <BaseUnit{base}/>").unwrap();
+        }
         for d in &u.display {
             writeln!(
                 x,
@@ -278,9 +296,10 @@ fn model_description(t: &Table, vars: &[Assigned], guid: &str) -> String {
         let fmt_val = |val: &toml::Value| match v.base.as_str() {
             "Real" => real(num(val)),
             "Integer" => format!("{}", num(val) as i64),
+            "String" => esc(&text(val)),
             _ => (if num(val) != 0.0 { "true" } else { "false" }).to_string(),
         };
-        if v.base != "Boolean" {
+        if v.base != "Boolean" && v.base != "String" {
             if let Some(mn) = &v.min {
                 write!(inner, r#" min="{}""#, fmt_val(mn)).unwrap();
             }
@@ -404,6 +423,7 @@ fn rust_glue(t: &Table, vars: &[Assigned], guid: &str) -> String {
         let start = v
             .start
             .as_ref()
+            .filter(|_| v.base != "String")
             .map(|x| real(num(x)))
             .unwrap_or_else(|| "0.0".into());
         writeln!(
@@ -417,7 +437,8 @@ fn rust_glue(t: &Table, vars: &[Assigned], guid: &str) -> String {
         .unwrap();
     }
     writeln!(r, "];").unwrap();
-    for base in ["Real", "Integer", "Boolean"] {
+    writeln!(r, "pub const STRING_VR_BASE: u32 = {STRING_VR_BASE};").unwrap();
+    for base in ["Real", "Integer", "Boolean", "String"] {
         let idx: Vec<String> = vars
             .iter()
             .filter(|a| a.var.base == base)
@@ -456,6 +477,18 @@ fn rust_glue(t: &Table, vars: &[Assigned], guid: &str) -> String {
         }
         writeln!(r, "        _ => false,\n    }}\n}}").unwrap();
     }
+    writeln!(r, "#[allow(clippy::match_single_binding)]\npub fn get_string(v: &Variables, vr: u32) -> Option<&str> {{\n    match vr {{").unwrap();
+    for a in vars.iter().filter(|a| a.var.base == "String") {
+        writeln!(r, "        {} => Some(v.{}.as_str()),", a.vr, a.var.field).unwrap();
+    }
+    writeln!(r, "        _ => None,\n    }}\n}}").unwrap();
+    writeln!(r, "#[allow(clippy::match_single_binding, unused_variables)]\npub fn set_string(v: &mut Variables, vr: u32, x: &str) -> bool {{\n    match vr {{").unwrap();
+    for a in vars.iter().filter(|a| {
+        a.var.base == "String" && (a.var.causality == "parameter" || a.var.causality == "input")
+    }) {
+        writeln!(r, "        {} => {{ v.{} = x.to_string(); true }}", a.vr, a.var.field).unwrap();
+    }
+    writeln!(r, "        _ => false,\n    }}\n}}").unwrap();
     writeln!(
         r,
         "/// Sets every parameter and input to its start value (set0 and the hopa scenario)."
@@ -470,6 +503,7 @@ fn rust_glue(t: &Table, vars: &[Assigned], guid: &str) -> String {
         let lit = match a.var.base.as_str() {
             "Real" => real(num(s)),
             "Integer" => format!("{}", num(s) as i64),
+            "String" => format!("{:?}.to_string()", text(s)),
             _ => format!("{}", num(s) != 0.0),
         };
         writeln!(r, "    v.{} = {lit};", a.var.field).unwrap();
@@ -487,6 +521,8 @@ fn documentation(template: &str, t: &Table, vars: &[Assigned], guid: &str) -> St
                 .map(|x| {
                     if v.base == "Real" {
                         real(num(x))
+                    } else if v.base == "String" {
+                        format!("\"{}\"", text(x))
                     } else {
                         format!("{}", x)
                     }

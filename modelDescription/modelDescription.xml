@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="OrcaRallyCar" guid="{f49f2adf-fe3e-5504-a8f8-97633567d71e}" description="ORCA FIA T1 off-road rally car: 7-DOF planar half car with gas-charged hysteretic dampers (Maniowski 2014)" author="ORCA optimiser project" version="0.1.0" copyright="ORCA optimiser project" license="MIT" generationTool="orca-rally-car build.rs" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="OrcaRallyCar" guid="{a5cf2142-cdda-54b8-b7b4-798b32228b8c}" description="ORCA FIA T1 off-road rally car: 7-DOF planar half car with gas-charged hysteretic dampers (Maniowski 2014)" author="ORCA optimiser project" version="0.1.0" copyright="ORCA optimiser project" license="MIT" generationTool="orca-rally-car build.rs" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="OrcaRallyCar" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -11,6 +11,8 @@
     <Unit name="m/s2">
       <BaseUnit m="1" s="-2"/>
       <DisplayUnit name="g" factor="0.1019367991845056"/>
+    </Unit>
+    <Unit name="m/s1.75">
     </Unit>
     <Unit name="rad">
       <BaseUnit rad="1"/>
@@ -72,585 +74,608 @@
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 2 -->
-    <ScalarVariable name="road.profile" valueReference="0" description="Road profile: 0 flat, 1 single 1-cos bump (hopa), 2 1-cos waves (wavy)" causality="parameter" variability="fixed">
-      <Integer min="0" max="2" start="1"/>
+    <ScalarVariable name="road.profile" valueReference="0" description="Road profile: 0 flat, 1 single 1-cos bump (hopa), 2 1-cos waves (wavy), 3 ISO 8608 random road (road.iso_class, road.seed), 4 measured profile (road.file)" causality="parameter" variability="fixed">
+      <Integer min="0" max="4" start="1"/>
     </ScalarVariable>
     <!-- index 3 -->
+    <ScalarVariable name="road.iso_class" valueReference="1" description="ISO 8608 road class of road.profile = 3: 1..8 for A..H (G_d(0.1/m) = 16e-6 * 4^(class-1) m^3)" causality="parameter" variability="fixed">
+      <Integer min="1" max="8" start="3"/>
+    </ScalarVariable>
+    <!-- index 4 -->
+    <ScalarVariable name="road.seed" valueReference="2" description="Seed of the ISO 8608 random road (same seed, same road)" causality="parameter" variability="fixed">
+      <Integer min="0" max="2147483647" start="1"/>
+    </ScalarVariable>
+    <!-- index 5 -->
+    <ScalarVariable name="road.file" valueReference="1000" description="Measured road profile of road.profile = 4: CSV with header, distance [m] from the front wheel centre at t = 0 and height [m]; relative paths resolve against the FMU's resources folder" causality="parameter" variability="fixed">
+      <String start=""/>
+    </ScalarVariable>
+    <!-- index 6 -->
     <ScalarVariable name="road.height" valueReference="1" description="Bump height or wave peak-to-valley height" causality="parameter" variability="fixed">
       <Real unit="m" min="0.0" max="0.5" start="0.14"/>
     </ScalarVariable>
-    <!-- index 4 -->
+    <!-- index 7 -->
     <ScalarVariable name="road.length" valueReference="2" description="Bump length or wavelength" causality="parameter" variability="fixed">
       <Real unit="m" min="0.5" max="50.0" start="2.5"/>
     </ScalarVariable>
-    <!-- index 5 -->
+    <!-- index 8 -->
     <ScalarVariable name="road.start" valueReference="3" description="Start of the obstacle ahead of the front wheel centre at t = 0" causality="parameter" variability="fixed">
       <Real unit="m" min="0.0" max="1000.0" start="1.5"/>
     </ScalarVariable>
-    <!-- index 6 -->
+    <!-- index 9 -->
     <ScalarVariable name="vehicle.v0" valueReference="4" description="Initial forward speed" causality="parameter" variability="fixed">
       <Real unit="m/s" min="0.0" max="60.0" start="25.0"/>
     </ScalarVariable>
-    <!-- index 7 -->
+    <!-- index 10 -->
     <ScalarVariable name="vehicle.mass_body" valueReference="5" description="Sprung mass including crew and fuel" causality="parameter" variability="fixed">
       <Real unit="kg" min="100.0" max="10000.0" start="1100.0"/>
     </ScalarVariable>
-    <!-- index 8 -->
+    <!-- index 11 -->
     <ScalarVariable name="vehicle.mass_front" valueReference="6" description="Front unsprung mass (whole axle)" causality="parameter" variability="fixed">
       <Real unit="kg" min="5.0" max="2000.0" start="260.0"/>
     </ScalarVariable>
-    <!-- index 9 -->
+    <!-- index 12 -->
     <ScalarVariable name="vehicle.mass_rear" valueReference="7" description="Rear unsprung mass (whole axle)" causality="parameter" variability="fixed">
       <Real unit="kg" min="5.0" max="2000.0" start="200.0"/>
     </ScalarVariable>
-    <!-- index 10 -->
+    <!-- index 13 -->
     <ScalarVariable name="vehicle.Jy" valueReference="8" description="Body pitch inertia about the CG" causality="parameter" variability="fixed">
       <Real unit="kg.m2" min="10.0" max="20000.0" start="860.0"/>
     </ScalarVariable>
-    <!-- index 11 -->
+    <!-- index 14 -->
     <ScalarVariable name="vehicle.Jw_front" valueReference="9" description="Spin inertia of the two front wheels (2 x 2.1)" causality="parameter" variability="fixed">
       <Real unit="kg.m2" min="0.05" max="100.0" start="4.2"/>
     </ScalarVariable>
-    <!-- index 12 -->
+    <!-- index 15 -->
     <ScalarVariable name="vehicle.Jw_rear" valueReference="10" description="Spin inertia of the two rear wheels (2 x 2.1)" causality="parameter" variability="fixed">
       <Real unit="kg.m2" min="0.05" max="100.0" start="4.2"/>
     </ScalarVariable>
-    <!-- index 13 -->
+    <!-- index 16 -->
     <ScalarVariable name="vehicle.wheelbase" valueReference="11" description="Wheelbase" causality="parameter" variability="fixed">
       <Real unit="m" min="1.0" max="6.0" start="2.75"/>
     </ScalarVariable>
-    <!-- index 14 -->
+    <!-- index 17 -->
     <ScalarVariable name="vehicle.l1" valueReference="12" description="Front axle to CG, horizontal" causality="parameter" variability="fixed">
       <Real unit="m" min="0.2" max="5.8" start="1.3"/>
     </ScalarVariable>
-    <!-- index 15 -->
+    <!-- index 18 -->
     <ScalarVariable name="vehicle.h0" valueReference="13" description="CG height above the wheel-centre line" causality="parameter" variability="fixed">
       <Real unit="m" min="0.0" max="2.0" start="0.3"/>
     </ScalarVariable>
-    <!-- index 16 -->
+    <!-- index 19 -->
     <ScalarVariable name="vehicle.arm_length" valueReference="14" description="Length of the front leading and rear trailing radius arms" causality="parameter" variability="fixed">
       <Real unit="m" min="0.3" max="3.0" start="0.95"/>
     </ScalarVariable>
-    <!-- index 17 -->
+    <!-- index 20 -->
     <ScalarVariable name="vehicle.arm_angle" valueReference="15" description="Arm inclination at design position, positive with the pivot above the axle" causality="parameter" variability="fixed">
       <Real unit="rad" displayUnit="deg" min="-0.6" max="0.6" start="0.15707963267948966"/>
     </ScalarVariable>
-    <!-- index 18 -->
+    <!-- index 21 -->
     <ScalarVariable name="vehicle.g" valueReference="16" description="Gravitational acceleration" causality="parameter" variability="fixed">
       <Real unit="m/s2" min="1.0" max="30.0" start="9.81"/>
     </ScalarVariable>
-    <!-- index 19 -->
+    <!-- index 22 -->
     <ScalarVariable name="tyre.R0" valueReference="17" description="Tyre radius" causality="parameter" variability="fixed">
       <Real unit="m" min="0.15" max="0.8" start="0.36"/>
     </ScalarVariable>
-    <!-- index 20 -->
+    <!-- index 23 -->
     <ScalarVariable name="tyre.Kt" valueReference="18" description="Radial tyre stiffness per axle (2 x K0)" causality="parameter" variability="fixed">
       <Real unit="N/m" min="10000.0" max="10000000.0" start="480000.0"/>
     </ScalarVariable>
-    <!-- index 21 -->
+    <!-- index 24 -->
     <ScalarVariable name="tyre.Ct" valueReference="19" description="Radial tyre damping per axle" causality="parameter" variability="fixed">
       <Real unit="N.s/m" min="0.0" max="100000.0" start="1000.0"/>
     </ScalarVariable>
-    <!-- index 22 -->
+    <!-- index 25 -->
     <ScalarVariable name="tyre.mu" valueReference="20" description="Magic Formula peak factor D (friction coefficient)" causality="parameter" variability="fixed">
       <Real min="0.0" max="2.0" start="0.9"/>
     </ScalarVariable>
-    <!-- index 23 -->
+    <!-- index 26 -->
     <ScalarVariable name="tyre.B" valueReference="21" description="Magic Formula stiffness factor" causality="parameter" variability="fixed">
       <Real min="0.1" max="50.0" start="10.0"/>
     </ScalarVariable>
-    <!-- index 24 -->
+    <!-- index 27 -->
     <ScalarVariable name="tyre.C" valueReference="22" description="Magic Formula shape factor" causality="parameter" variability="fixed">
       <Real min="0.5" max="3.0" start="1.65"/>
     </ScalarVariable>
-    <!-- index 25 -->
+    <!-- index 28 -->
     <ScalarVariable name="tyre.E" valueReference="23" description="Magic Formula curvature factor" causality="parameter" variability="fixed">
       <Real min="-10.0" max="1.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index 26 -->
+    <!-- index 29 -->
     <ScalarVariable name="tyre.v_eps" valueReference="24" description="Floor of the slip denominator" causality="parameter" variability="fixed">
       <Real unit="m/s" min="0.01" max="10.0" start="1.0"/>
     </ScalarVariable>
-    <!-- index 27 -->
+    <!-- index 30 -->
     <ScalarVariable name="spring.front.k_main" valueReference="25" description="Front main spring rate (per axle)" causality="parameter" variability="fixed">
       <Real unit="N/m" min="1000.0" max="2000000.0" start="52000.0"/>
     </ScalarVariable>
-    <!-- index 28 -->
+    <!-- index 31 -->
     <ScalarVariable name="spring.front.k_tender" valueReference="26" description="Front tender spring rate (per axle)" causality="parameter" variability="fixed">
       <Real unit="N/m" min="1000.0" max="20000000.0" start="104000.0"/>
     </ScalarVariable>
-    <!-- index 29 -->
+    <!-- index 32 -->
     <ScalarVariable name="spring.rear.k_main" valueReference="27" description="Rear main spring rate (per axle)" causality="parameter" variability="fixed">
       <Real unit="N/m" min="1000.0" max="2000000.0" start="56000.0"/>
     </ScalarVariable>
-    <!-- index 30 -->
+    <!-- index 33 -->
     <ScalarVariable name="spring.rear.k_tender" valueReference="28" description="Rear tender spring rate (per axle)" causality="parameter" variability="fixed">
       <Real unit="N/m" min="1000.0" max="20000000.0" start="112000.0"/>
     </ScalarVariable>
-    <!-- index 31 -->
+    <!-- index 34 -->
     <ScalarVariable name="spring.crossover" valueReference="29" description="Stroke at which the tender spring goes solid" causality="parameter" variability="fixed">
       <Real unit="m" min="-0.3" max="0.0" start="-0.05"/>
     </ScalarVariable>
-    <!-- index 32 -->
+    <!-- index 35 -->
     <ScalarVariable name="spring.front.preload" valueReference="30" description="Front spring preload at s = 0 (static load minus gas force)" causality="calculatedParameter" variability="fixed">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 33 -->
+    <!-- index 36 -->
     <ScalarVariable name="spring.rear.preload" valueReference="31" description="Rear spring preload at s = 0 (static load minus gas force)" causality="calculatedParameter" variability="fixed">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 34 -->
+    <!-- index 37 -->
     <ScalarVariable name="gas.rod_area" valueReference="32" description="Rod area per damper (20 mm rod)" causality="parameter" variability="fixed">
       <Real unit="m2" min="1e-6" max="0.01" start="0.0003141592653589793"/>
     </ScalarVariable>
-    <!-- index 35 -->
+    <!-- index 38 -->
     <ScalarVariable name="gas.p0" valueReference="33" description="Absolute gas pressure at s = 0" causality="parameter" variability="fixed">
       <Real unit="Pa" displayUnit="bar" min="100000.0" max="10000000.0" start="1300000.0"/>
     </ScalarVariable>
-    <!-- index 36 -->
+    <!-- index 39 -->
     <ScalarVariable name="gas.volume" valueReference="34" description="Gas volume per damper at s = 0" causality="parameter" variability="fixed">
       <Real unit="m3" min="1e-6" max="0.01" start="0.0002"/>
     </ScalarVariable>
-    <!-- index 37 -->
+    <!-- index 40 -->
     <ScalarVariable name="gas.n" valueReference="35" description="Polytropic index" causality="parameter" variability="fixed">
       <Real min="1.0" max="1.67" start="1.3"/>
     </ScalarVariable>
-    <!-- index 38 -->
+    <!-- index 41 -->
     <ScalarVariable name="gas.p_atm" valueReference="36" description="Ambient pressure" causality="parameter" variability="fixed">
       <Real unit="Pa" displayUnit="bar" min="0.0" max="200000.0" start="100000.0"/>
     </ScalarVariable>
-    <!-- index 39 -->
-    <ScalarVariable name="gas.dampers_per_axle" valueReference="1" description="Number of dampers per axle" causality="parameter" variability="fixed">
+    <!-- index 42 -->
+    <ScalarVariable name="gas.dampers_per_axle" valueReference="3" description="Number of dampers per axle" causality="parameter" variability="fixed">
       <Integer min="1" max="8" start="4"/>
     </ScalarVariable>
-    <!-- index 40 -->
+    <!-- index 43 -->
     <ScalarVariable name="damper.front.c_ls_comp" valueReference="37" description="Front low-speed compression slope (set0)" causality="parameter" variability="fixed">
       <Real unit="N.s/m" min="10.0" max="10000000.0" start="15400.0"/>
     </ScalarVariable>
-    <!-- index 41 -->
+    <!-- index 44 -->
     <ScalarVariable name="damper.front.c_hs_comp" valueReference="38" description="Front high-speed compression slope (set0)" causality="parameter" variability="fixed">
       <Real unit="N.s/m" min="10.0" max="10000000.0" start="2440.0"/>
     </ScalarVariable>
-    <!-- index 42 -->
+    <!-- index 45 -->
     <ScalarVariable name="damper.front.c_ls_reb" valueReference="39" description="Front low-speed rebound slope (set0)" causality="parameter" variability="fixed">
       <Real unit="N.s/m" min="10.0" max="10000000.0" start="90000.0"/>
     </ScalarVariable>
-    <!-- index 43 -->
+    <!-- index 46 -->
     <ScalarVariable name="damper.front.c_hs_reb" valueReference="40" description="Front high-speed rebound slope (set0)" causality="parameter" variability="fixed">
       <Real unit="N.s/m" min="10.0" max="10000000.0" start="8400.0"/>
     </ScalarVariable>
-    <!-- index 44 -->
+    <!-- index 47 -->
     <ScalarVariable name="damper.front.d1" valueReference="41" description="Front adjuster d1: low-speed compression multiplier" causality="parameter" variability="fixed">
       <Real min="0.05" max="20.0" start="1.0"/>
     </ScalarVariable>
-    <!-- index 45 -->
+    <!-- index 48 -->
     <ScalarVariable name="damper.front.d2" valueReference="42" description="Front adjuster d2: high-speed compression multiplier" causality="parameter" variability="fixed">
       <Real min="0.05" max="20.0" start="1.0"/>
     </ScalarVariable>
-    <!-- index 46 -->
+    <!-- index 49 -->
     <ScalarVariable name="damper.front.d3" valueReference="43" description="Front adjuster d3: low-speed rebound multiplier" causality="parameter" variability="fixed">
       <Real min="0.05" max="20.0" start="1.0"/>
     </ScalarVariable>
-    <!-- index 47 -->
+    <!-- index 50 -->
     <ScalarVariable name="damper.front.d4" valueReference="44" description="Front adjuster d4: high-speed rebound multiplier" causality="parameter" variability="fixed">
       <Real min="0.05" max="20.0" start="1.0"/>
     </ScalarVariable>
-    <!-- index 48 -->
+    <!-- index 51 -->
     <ScalarVariable name="damper.rear.c_ls_comp" valueReference="45" description="Rear low-speed compression slope (set0)" causality="parameter" variability="fixed">
       <Real unit="N.s/m" min="10.0" max="10000000.0" start="10800.0"/>
     </ScalarVariable>
-    <!-- index 49 -->
+    <!-- index 52 -->
     <ScalarVariable name="damper.rear.c_hs_comp" valueReference="46" description="Rear high-speed compression slope (set0)" causality="parameter" variability="fixed">
       <Real unit="N.s/m" min="10.0" max="10000000.0" start="4700.0"/>
     </ScalarVariable>
-    <!-- index 50 -->
+    <!-- index 53 -->
     <ScalarVariable name="damper.rear.c_ls_reb" valueReference="47" description="Rear low-speed rebound slope (set0)" causality="parameter" variability="fixed">
       <Real unit="N.s/m" min="10.0" max="10000000.0" start="45000.0"/>
     </ScalarVariable>
-    <!-- index 51 -->
+    <!-- index 54 -->
     <ScalarVariable name="damper.rear.c_hs_reb" valueReference="48" description="Rear high-speed rebound slope (set0)" causality="parameter" variability="fixed">
       <Real unit="N.s/m" min="10.0" max="10000000.0" start="10400.0"/>
     </ScalarVariable>
-    <!-- index 52 -->
+    <!-- index 55 -->
     <ScalarVariable name="damper.rear.d1" valueReference="49" description="Rear adjuster d1: low-speed compression multiplier" causality="parameter" variability="fixed">
       <Real min="0.05" max="20.0" start="1.0"/>
     </ScalarVariable>
-    <!-- index 53 -->
+    <!-- index 56 -->
     <ScalarVariable name="damper.rear.d2" valueReference="50" description="Rear adjuster d2: high-speed compression multiplier" causality="parameter" variability="fixed">
       <Real min="0.05" max="20.0" start="1.0"/>
     </ScalarVariable>
-    <!-- index 54 -->
+    <!-- index 57 -->
     <ScalarVariable name="damper.rear.d3" valueReference="51" description="Rear adjuster d3: low-speed rebound multiplier" causality="parameter" variability="fixed">
       <Real min="0.05" max="20.0" start="1.0"/>
     </ScalarVariable>
-    <!-- index 55 -->
+    <!-- index 58 -->
     <ScalarVariable name="damper.rear.d4" valueReference="52" description="Rear adjuster d4: high-speed rebound multiplier" causality="parameter" variability="fixed">
       <Real min="0.05" max="20.0" start="1.0"/>
     </ScalarVariable>
-    <!-- index 56 -->
+    <!-- index 59 -->
     <ScalarVariable name="damper.v_knee_comp" valueReference="53" description="Compression knee velocity (fixed by the adjusters)" causality="parameter" variability="fixed">
       <Real unit="m/s" min="0.001" max="5.0" start="0.12"/>
     </ScalarVariable>
-    <!-- index 57 -->
+    <!-- index 60 -->
     <ScalarVariable name="damper.v_knee_reb" valueReference="54" description="Rebound knee velocity (fixed by the adjusters)" causality="parameter" variability="fixed">
       <Real unit="m/s" min="0.001" max="5.0" start="0.1"/>
     </ScalarVariable>
-    <!-- index 58 -->
+    <!-- index 61 -->
+    <ScalarVariable name="damper.front.table" valueReference="1001" description="Measured front damper curve (empty: the parametric backbone): CSV with header, stroke velocity [m/s] and force [N] of the axle's dampers together, rebound positive; relative paths resolve against the FMU's resources folder" causality="parameter" variability="fixed">
+      <String start=""/>
+    </ScalarVariable>
+    <!-- index 62 -->
+    <ScalarVariable name="damper.rear.table" valueReference="1002" description="Measured rear damper curve (empty: the parametric backbone), as damper.front.table" causality="parameter" variability="fixed">
+      <String start=""/>
+    </ScalarVariable>
+    <!-- index 63 -->
     <ScalarVariable name="damper.k_h" valueReference="55" description="Hysteresis (series) stiffness per axle; 0 switches the damper off" causality="parameter" variability="fixed">
       <Real unit="N/m" min="0.0" max="1000000000.0" start="2000000.0"/>
     </ScalarVariable>
-    <!-- index 59 -->
+    <!-- index 64 -->
     <ScalarVariable name="damper.hysteresis" valueReference="0" description="Maxwell hysteresis element on; false uses the backbone force directly" causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
-    <!-- index 60 -->
+    <!-- index 65 -->
     <ScalarVariable name="stop.bump.s" valueReference="56" description="Hydraulic bump stop engagement stroke" causality="parameter" variability="fixed">
       <Real unit="m" min="-0.4" max="0.0" start="-0.13"/>
     </ScalarVariable>
-    <!-- index 61 -->
+    <!-- index 66 -->
     <ScalarVariable name="stop.bump.k" valueReference="57" description="Bump stop linear spring term" causality="parameter" variability="fixed">
       <Real unit="N/m" min="0.0" max="1000000000.0" start="100000.0"/>
     </ScalarVariable>
-    <!-- index 62 -->
+    <!-- index 67 -->
     <ScalarVariable name="stop.bump.k3" valueReference="58" description="Bump stop cubic spring term" causality="parameter" variability="fixed">
       <Real unit="N/m3" min="0.0" max="1000000000000.0" start="20000000.0"/>
     </ScalarVariable>
-    <!-- index 63 -->
+    <!-- index 68 -->
     <ScalarVariable name="stop.bump.c" valueReference="59" description="Bump stop damping at full engagement" causality="parameter" variability="fixed">
       <Real unit="N.s/m" min="0.0" max="10000000.0" start="4400.0"/>
     </ScalarVariable>
-    <!-- index 64 -->
+    <!-- index 69 -->
     <ScalarVariable name="stop.bump.ramp" valueReference="60" description="Engagement depth over which the bump stop damping ramps in" causality="parameter" variability="fixed">
       <Real unit="m" min="0.0001" max="0.2" start="0.01"/>
     </ScalarVariable>
-    <!-- index 65 -->
+    <!-- index 70 -->
     <ScalarVariable name="stop.metal.s" valueReference="61" description="Metal stop stroke" causality="parameter" variability="fixed">
       <Real unit="m" min="-0.5" max="0.0" start="-0.17"/>
     </ScalarVariable>
-    <!-- index 66 -->
+    <!-- index 71 -->
     <ScalarVariable name="stop.metal.k" valueReference="62" description="Metal stop stiffness" causality="parameter" variability="fixed">
       <Real unit="N/m" min="0.0" max="10000000000.0" start="5000000.0"/>
     </ScalarVariable>
-    <!-- index 67 -->
+    <!-- index 72 -->
     <ScalarVariable name="stop.metal.c" valueReference="63" description="Metal stop damping" causality="parameter" variability="fixed">
       <Real unit="N.s/m" min="0.0" max="100000000.0" start="20000.0"/>
     </ScalarVariable>
-    <!-- index 68 -->
+    <!-- index 73 -->
     <ScalarVariable name="stop.rebound.s" valueReference="64" description="Rebound stop stroke" causality="parameter" variability="fixed">
       <Real unit="m" min="0.0" max="0.5" start="0.08"/>
     </ScalarVariable>
-    <!-- index 69 -->
+    <!-- index 74 -->
     <ScalarVariable name="stop.rebound.k" valueReference="65" description="Rebound stop stiffness" causality="parameter" variability="fixed">
       <Real unit="N/m" min="0.0" max="10000000000.0" start="500000.0"/>
     </ScalarVariable>
-    <!-- index 70 -->
+    <!-- index 75 -->
     <ScalarVariable name="stop.rebound.c" valueReference="66" description="Rebound stop damping" causality="parameter" variability="fixed">
       <Real unit="N.s/m" min="0.0" max="100000000.0" start="5000.0"/>
     </ScalarVariable>
-    <!-- index 71 -->
+    <!-- index 76 -->
     <ScalarVariable name="stop.rebound.ramp" valueReference="67" description="Engagement depth over which the rebound stop damping ramps in" causality="parameter" variability="fixed">
       <Real unit="m" min="0.0001" max="0.2" start="0.005"/>
     </ScalarVariable>
-    <!-- index 72 -->
+    <!-- index 77 -->
     <ScalarVariable name="seat.x" valueReference="68" description="Driver seat x in the body frame (forward of the CG positive)" causality="parameter" variability="fixed">
       <Real unit="m" min="-4.0" max="4.0" start="-0.63"/>
     </ScalarVariable>
-    <!-- index 73 -->
+    <!-- index 78 -->
     <ScalarVariable name="seat.z" valueReference="69" description="Driver seat z in the body frame" causality="parameter" variability="fixed">
       <Real unit="m" min="-2.0" max="2.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index 74 -->
+    <!-- index 79 -->
     <ScalarVariable name="driver.acc.torque" valueReference="70" description="Drive torque amplitude (total, both axles)" causality="parameter" variability="fixed">
       <Real unit="N.m" min="0.0" max="50000.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index 75 -->
+    <!-- index 80 -->
     <ScalarVariable name="driver.acc.t0" valueReference="71" description="Drive torque ramp-up start" causality="parameter" variability="fixed">
       <Real unit="s" min="0.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index 76 -->
+    <!-- index 81 -->
     <ScalarVariable name="driver.acc.t1" valueReference="72" description="Drive torque ramp-up end" causality="parameter" variability="fixed">
       <Real unit="s" min="0.0" max="1000000.0" start="0.1"/>
     </ScalarVariable>
-    <!-- index 77 -->
+    <!-- index 82 -->
     <ScalarVariable name="driver.acc.t2" valueReference="73" description="Drive torque ramp-down start" causality="parameter" variability="fixed">
       <Real unit="s" min="0.0" max="1000000.0" start="1.5"/>
     </ScalarVariable>
-    <!-- index 78 -->
+    <!-- index 83 -->
     <ScalarVariable name="driver.acc.t3" valueReference="74" description="Drive torque ramp-down end" causality="parameter" variability="fixed">
       <Real unit="s" min="0.0" max="1000000.0" start="1.6"/>
     </ScalarVariable>
-    <!-- index 79 -->
+    <!-- index 84 -->
     <ScalarVariable name="driver.brake.torque" valueReference="75" description="Brake torque magnitude (total, both axles)" causality="parameter" variability="fixed">
       <Real unit="N.m" min="0.0" max="50000.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index 80 -->
+    <!-- index 85 -->
     <ScalarVariable name="driver.brake.t0" valueReference="76" description="Brake torque ramp-up start" causality="parameter" variability="fixed">
       <Real unit="s" min="0.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index 81 -->
+    <!-- index 86 -->
     <ScalarVariable name="driver.brake.t1" valueReference="77" description="Brake torque ramp-up end" causality="parameter" variability="fixed">
       <Real unit="s" min="0.0" max="1000000.0" start="0.1"/>
     </ScalarVariable>
-    <!-- index 82 -->
+    <!-- index 87 -->
     <ScalarVariable name="driver.brake.t2" valueReference="78" description="Brake torque ramp-down start" causality="parameter" variability="fixed">
       <Real unit="s" min="0.0" max="1000000.0" start="1.5"/>
     </ScalarVariable>
-    <!-- index 83 -->
+    <!-- index 88 -->
     <ScalarVariable name="driver.brake.t3" valueReference="79" description="Brake torque ramp-down end" causality="parameter" variability="fixed">
       <Real unit="s" min="0.0" max="1000000.0" start="1.6"/>
     </ScalarVariable>
-    <!-- index 84 -->
+    <!-- index 89 -->
     <ScalarVariable name="driver.split_drive" valueReference="80" description="Share of the drive torque on the front axle" causality="parameter" variability="fixed">
       <Real min="0.0" max="1.0" start="0.5"/>
     </ScalarVariable>
-    <!-- index 85 -->
+    <!-- index 90 -->
     <ScalarVariable name="driver.split_brake" valueReference="81" description="Share of the brake torque on the front axle" causality="parameter" variability="fixed">
       <Real min="0.0" max="1.0" start="0.6"/>
     </ScalarVariable>
-    <!-- index 86 -->
+    <!-- index 91 -->
     <ScalarVariable name="driver.torque_front" valueReference="82" description="Extra wheel torque on the front axle, added to the driver functions" causality="input" variability="continuous">
       <Real unit="N.m" min="-50000.0" max="50000.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index 87 -->
+    <!-- index 92 -->
     <ScalarVariable name="driver.torque_rear" valueReference="83" description="Extra wheel torque on the rear axle, added to the driver functions" causality="input" variability="continuous">
       <Real unit="N.m" min="-50000.0" max="50000.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index 88 -->
+    <!-- index 93 -->
     <ScalarVariable name="solver.rtol" valueReference="84" description="Relative tolerance of the Dormand-Prince integrator" causality="parameter" variability="fixed">
       <Real min="1e-12" max="0.01" start="1e-6"/>
     </ScalarVariable>
-    <!-- index 89 -->
+    <!-- index 94 -->
     <ScalarVariable name="solver.atol_position" valueReference="85" description="Absolute tolerance of positions and angles" causality="parameter" variability="fixed">
       <Real min="1e-15" max="1.0" start="1e-6"/>
     </ScalarVariable>
-    <!-- index 90 -->
+    <!-- index 95 -->
     <ScalarVariable name="solver.atol_velocity" valueReference="86" description="Absolute tolerance of velocities and rates" causality="parameter" variability="fixed">
       <Real min="1e-15" max="10.0" start="1e-5"/>
     </ScalarVariable>
-    <!-- index 91 -->
+    <!-- index 96 -->
     <ScalarVariable name="solver.atol_force" valueReference="87" description="Absolute tolerance of the damper-force states" causality="parameter" variability="fixed">
       <Real unit="N" min="1e-12" max="1000.0" start="0.01"/>
     </ScalarVariable>
-    <!-- index 92 -->
+    <!-- index 97 -->
     <ScalarVariable name="solver.h_max" valueReference="88" description="Largest internal step" causality="parameter" variability="fixed">
       <Real unit="s" min="1e-6" max="1.0" start="0.01"/>
     </ScalarVariable>
-    <!-- index 93 -->
+    <!-- index 98 -->
     <ScalarVariable name="solver.h_min" valueReference="89" description="Step-size floor; a step below it ends the run with fmi2Discard" causality="parameter" variability="fixed">
       <Real unit="s" min="1e-15" max="0.001" start="1e-10"/>
     </ScalarVariable>
-    <!-- index 94 -->
+    <!-- index 99 -->
     <ScalarVariable name="body.x" valueReference="90" description="Body CG forward position" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 95 -->
+    <!-- index 100 -->
     <ScalarVariable name="body.z" valueReference="91" description="Body CG height" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 96 -->
+    <!-- index 101 -->
     <ScalarVariable name="body.pitch" valueReference="92" description="Body pitch angle, positive nose down" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- index 97 -->
+    <!-- index 102 -->
     <ScalarVariable name="body.vx" valueReference="93" description="Body CG forward speed" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 98 -->
+    <!-- index 103 -->
     <ScalarVariable name="body.vz" valueReference="94" description="Body CG vertical speed" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 99 -->
+    <!-- index 104 -->
     <ScalarVariable name="body.pitch_rate" valueReference="95" description="Body pitch rate" causality="output" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- index 100 -->
+    <!-- index 105 -->
     <ScalarVariable name="seat.az" valueReference="96" description="Driver seat vertical acceleration, world vertical, gravity excluded" causality="output" variability="continuous">
       <Real unit="m/s2" displayUnit="g"/>
     </ScalarVariable>
-    <!-- index 101 -->
+    <!-- index 106 -->
     <ScalarVariable name="suspension.front.stroke" valueReference="97" description="Front stroke, negative in compression" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 102 -->
+    <!-- index 107 -->
     <ScalarVariable name="suspension.rear.stroke" valueReference="98" description="Rear stroke, negative in compression" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 103 -->
+    <!-- index 108 -->
     <ScalarVariable name="suspension.front.velocity" valueReference="99" description="Front stroke velocity" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 104 -->
+    <!-- index 109 -->
     <ScalarVariable name="suspension.rear.velocity" valueReference="100" description="Rear stroke velocity" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 105 -->
+    <!-- index 110 -->
     <ScalarVariable name="suspension.front.spring_force" valueReference="101" description="Front main+tender spring force" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 106 -->
+    <!-- index 111 -->
     <ScalarVariable name="suspension.rear.spring_force" valueReference="102" description="Rear main+tender spring force" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 107 -->
+    <!-- index 112 -->
     <ScalarVariable name="suspension.front.gas_force" valueReference="103" description="Front damper gas force" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 108 -->
+    <!-- index 113 -->
     <ScalarVariable name="suspension.rear.gas_force" valueReference="104" description="Rear damper gas force" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 109 -->
+    <!-- index 114 -->
     <ScalarVariable name="suspension.front.stop_force" valueReference="105" description="Front bump, metal and rebound stop force" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 110 -->
+    <!-- index 115 -->
     <ScalarVariable name="suspension.rear.stop_force" valueReference="106" description="Rear bump, metal and rebound stop force" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 111 -->
+    <!-- index 116 -->
     <ScalarVariable name="damper.front.force" valueReference="107" description="Front hydraulic damper force, positive in rebound" causality="output" variability="continuous">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- index 112 -->
+    <!-- index 117 -->
     <ScalarVariable name="damper.rear.force" valueReference="108" description="Rear hydraulic damper force, positive in rebound" causality="output" variability="continuous">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- index 113 -->
+    <!-- index 118 -->
     <ScalarVariable name="tyre.front.Fz" valueReference="109" description="Front wheel normal load" causality="output" variability="continuous">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- index 114 -->
+    <!-- index 119 -->
     <ScalarVariable name="tyre.rear.Fz" valueReference="110" description="Rear wheel normal load" causality="output" variability="continuous">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- index 115 -->
+    <!-- index 120 -->
     <ScalarVariable name="tyre.front.Fx" valueReference="111" description="Front longitudinal tyre force" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 116 -->
+    <!-- index 121 -->
     <ScalarVariable name="tyre.rear.Fx" valueReference="112" description="Rear longitudinal tyre force" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 117 -->
+    <!-- index 122 -->
     <ScalarVariable name="tyre.front.deflection" valueReference="113" description="Front radial tyre deflection, negative when airborne" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 118 -->
+    <!-- index 123 -->
     <ScalarVariable name="tyre.rear.deflection" valueReference="114" description="Rear radial tyre deflection, negative when airborne" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 119 -->
+    <!-- index 124 -->
     <ScalarVariable name="wheel.front.omega" valueReference="115" description="Front wheel spin rate" causality="output" variability="continuous">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <!-- index 120 -->
+    <!-- index 125 -->
     <ScalarVariable name="wheel.rear.omega" valueReference="116" description="Rear wheel spin rate" causality="output" variability="continuous">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <!-- index 121 -->
+    <!-- index 126 -->
     <ScalarVariable name="wheel.front.torque" valueReference="117" description="Total wheel torque on the front axle (driver functions + input)" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- index 122 -->
+    <!-- index 127 -->
     <ScalarVariable name="wheel.rear.torque" valueReference="118" description="Total wheel torque on the rear axle (driver functions + input)" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- index 123 -->
+    <!-- index 128 -->
     <ScalarVariable name="road.front.height" valueReference="119" description="Road height under the front wheel centre" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 124 -->
+    <!-- index 129 -->
     <ScalarVariable name="road.rear.height" valueReference="120" description="Road height under the rear wheel centre" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 125 -->
+    <!-- index 130 -->
     <ScalarVariable name="objective.peak_pitch" valueReference="121" description="max |pitch| over the 1 kHz grid from the start time" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- index 126 -->
+    <!-- index 131 -->
     <ScalarVariable name="objective.peak_az" valueReference="122" description="max |seat a_z| over the 1 kHz grid" causality="output" variability="continuous">
       <Real unit="m/s2" displayUnit="g"/>
     </ScalarVariable>
-    <!-- index 127 -->
+    <!-- index 132 -->
     <ScalarVariable name="objective.std_az" valueReference="123" description="Population std of seat a_z over the 1 kHz grid" causality="output" variability="continuous">
       <Real unit="m/s2" displayUnit="g"/>
     </ScalarVariable>
-    <!-- index 128 -->
+    <!-- index 133 -->
     <ScalarVariable name="objective.std_Fz_front" valueReference="124" description="Population std of the front normal load" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 129 -->
+    <!-- index 134 -->
     <ScalarVariable name="objective.std_Fz_rear" valueReference="125" description="Population std of the rear normal load" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 130 -->
+    <!-- index 135 -->
     <ScalarVariable name="objective.max_std_Fz" valueReference="126" description="max of the front and rear normal-load std" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 131 -->
+    <!-- index 136 -->
     <ScalarVariable name="objective.max_compression_front" valueReference="127" description="Largest front compression (-stroke, at least 0) over the 1 kHz grid" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 132 -->
+    <!-- index 137 -->
     <ScalarVariable name="objective.max_compression_rear" valueReference="128" description="Largest rear compression (-stroke, at least 0) over the 1 kHz grid" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 133 -->
+    <!-- index 138 -->
     <ScalarVariable name="objective.max_coil_force_front" valueReference="129" description="Largest |front coilover force| (springs, gas, stops and damper) over the 1 kHz grid" causality="output" variability="continuous">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- index 134 -->
+    <!-- index 139 -->
     <ScalarVariable name="objective.max_coil_force_rear" valueReference="130" description="Largest |rear coilover force| (springs, gas, stops and damper) over the 1 kHz grid" causality="output" variability="continuous">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- index 135 -->
+    <!-- index 140 -->
     <ScalarVariable name="objective.peak_ax" valueReference="131" description="max |seat horizontal acceleration| (world frame) over the 1 kHz grid" causality="output" variability="continuous">
       <Real unit="m/s2" displayUnit="g"/>
     </ScalarVariable>
-    <!-- index 136 -->
+    <!-- index 141 -->
     <ScalarVariable name="objective.speed_loss" valueReference="132" description="Loss of forward speed: body vx at the first sample minus its minimum since" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 137 -->
+    <!-- index 142 -->
     <ScalarVariable name="objective.settling_time" valueReference="133" description="From the last landing (end of a phase with both tyres unloaded) to the last sample with |pitch rate| &gt; 0.1 rad/s; 0 without a landing" causality="output" variability="continuous">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index 138 -->
+    <!-- index 143 -->
     <ScalarVariable name="objective.jump_length" valueReference="134" description="Body x travelled during the longest phase with both tyres unloaded" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 139 -->
+    <!-- index 144 -->
     <ScalarVariable name="objective.jump_height" valueReference="135" description="Highest body CG height in that flight above its height at the first sample" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 140 -->
-    <ScalarVariable name="seat.accel_x" valueReference="136" description="Driver seat horizontal acceleration, world horizontal, positive forward" causality="output" variability="continuous">
+    <!-- index 145 -->
+    <ScalarVariable name="objective.az_wk_rms" valueReference="136" description="ISO 2631-1 frequency-weighted r.m.s. of seat a_z (W_k: band limiting 0.4-100 Hz, a-v transition 12.5 Hz, upward step 2.37/3.35 Hz; bilinear at 1 kHz) over the 1 kHz grid" causality="output" variability="continuous">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 146 -->
+    <ScalarVariable name="objective.vdv" valueReference="137" description="ISO 2631-1 vibration dose value of the W_k-weighted seat a_z, (sum a_w^4 dt)^(1/4), over the 1 kHz grid" causality="output" variability="continuous">
+      <Real unit="m/s1.75"/>
+    </ScalarVariable>
+    <!-- index 147 -->
+    <ScalarVariable name="seat.accel_x" valueReference="138" description="Driver seat horizontal acceleration, world horizontal, positive forward" causality="output" variability="continuous">
       <Real unit="m/s2" displayUnit="g"/>
     </ScalarVariable>
-    <!-- index 141 -->
-    <ScalarVariable name="objective.samples" valueReference="2" description="Number of 1 kHz samples accumulated" causality="output" variability="discrete">
+    <!-- index 148 -->
+    <ScalarVariable name="objective.samples" valueReference="4" description="Number of 1 kHz samples accumulated" causality="output" variability="discrete">
       <Integer/>
     </ScalarVariable>
-    <!-- index 142 -->
-    <ScalarVariable name="solver.rhs_evaluations" valueReference="3" description="Right-hand-side evaluations of the integrator so far" causality="output" variability="discrete">
+    <!-- index 149 -->
+    <ScalarVariable name="solver.rhs_evaluations" valueReference="5" description="Right-hand-side evaluations of the integrator so far" causality="output" variability="discrete">
       <Integer/>
     </ScalarVariable>
-    <!-- index 143 -->
-    <ScalarVariable name="solver.steps_accepted" valueReference="4" description="Accepted integrator steps so far" causality="output" variability="discrete">
+    <!-- index 150 -->
+    <ScalarVariable name="solver.steps_accepted" valueReference="6" description="Accepted integrator steps so far" causality="output" variability="discrete">
       <Integer/>
     </ScalarVariable>
-    <!-- index 144 -->
-    <ScalarVariable name="solver.steps_rejected" valueReference="5" description="Rejected integrator steps so far" causality="output" variability="discrete">
+    <!-- index 151 -->
+    <ScalarVariable name="solver.steps_rejected" valueReference="7" description="Rejected integrator steps so far" causality="output" variability="discrete">
       <Integer/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="94" dependencies=""/>
-      <Unknown index="95" dependencies=""/>
-      <Unknown index="96" dependencies=""/>
-      <Unknown index="97" dependencies=""/>
-      <Unknown index="98" dependencies=""/>
       <Unknown index="99" dependencies=""/>
       <Unknown index="100" dependencies=""/>
       <Unknown index="101" dependencies=""/>
@@ -697,15 +722,17 @@
       <Unknown index="142" dependencies=""/>
       <Unknown index="143" dependencies=""/>
       <Unknown index="144" dependencies=""/>
+      <Unknown index="145" dependencies=""/>
+      <Unknown index="146" dependencies=""/>
+      <Unknown index="147" dependencies=""/>
+      <Unknown index="148" dependencies=""/>
+      <Unknown index="149" dependencies=""/>
+      <Unknown index="150" dependencies=""/>
+      <Unknown index="151" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="32" dependencies=""/>
-      <Unknown index="33" dependencies=""/>
-      <Unknown index="94" dependencies=""/>
-      <Unknown index="95" dependencies=""/>
-      <Unknown index="96" dependencies=""/>
-      <Unknown index="97" dependencies=""/>
-      <Unknown index="98" dependencies=""/>
+      <Unknown index="35" dependencies=""/>
+      <Unknown index="36" dependencies=""/>
       <Unknown index="99" dependencies=""/>
       <Unknown index="100" dependencies=""/>
       <Unknown index="101" dependencies=""/>
@@ -752,6 +779,13 @@
       <Unknown index="142" dependencies=""/>
       <Unknown index="143" dependencies=""/>
       <Unknown index="144" dependencies=""/>
+      <Unknown index="145" dependencies=""/>
+      <Unknown index="146" dependencies=""/>
+      <Unknown index="147" dependencies=""/>
+      <Unknown index="148" dependencies=""/>
+      <Unknown index="149" dependencies=""/>
+      <Unknown index="150" dependencies=""/>
+      <Unknown index="151" dependencies=""/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

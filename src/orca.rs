@@ -5,7 +5,9 @@
 use crate::fmi2::slave::{Slave, StepOutcome};
 use crate::fmi2::snapshot::{Reader, SnapshotError, Writer};
 use crate::fmi2::vars::{BaseType, Causality, VarInfo};
-use crate::model::objectives::{Criteria, Objectives, Welford};
+use crate::model::objectives::{Comfort, Criteria, Objectives, Welford};
+use crate::model::params::{Params, ROAD_FILE};
+use crate::model::tables::{read_table, DamperCurve, Loaded, Profile, Table};
 use crate::model::simulation::{tolerances, Simulation, MAX_TIME};
 use crate::model::vehicle::Vehicle;
 use crate::solver::dopri5::Dopri5;
@@ -19,6 +21,8 @@ pub struct Orca {
     stop_time: Option<f64>,
     /// Parameters changed since the simulation was started.
     dirty: bool,
+    /// The FMU's resources folder (relative table paths resolve against it).
+    resources: Option<std::path::PathBuf>,
 }
 
 impl Orca {
@@ -86,6 +90,42 @@ fn decode_welford(r: &mut Reader) -> Result<Welford, SnapshotError> {
     })
 }
 
+/// Reads the files the parameters name: a damper table per axle (when set) and the road
+/// profile (with road.profile = 4); errors name the variable, the file and the line.
+fn load_tables(p: &Params, resources: Option<&std::path::Path>) -> Result<Loaded, String> {
+    let read = |name: &str, path: &str| -> Result<Option<std::sync::Arc<Table>>, String> {
+        if path.is_empty() {
+            return Ok(None);
+        }
+        read_table(path, resources)
+            .map(|t| Some(std::sync::Arc::new(t)))
+            .map_err(|e| format!("{name}: {e}"))
+    };
+    let front = read("damper.front.table", &p.damper.front.table)?;
+    let rear = read("damper.rear.table", &p.damper.rear.table)?;
+    for (name, t) in [("damper.front.table", &front), ("damper.rear.table", &rear)] {
+        if let Some(t) = t {
+            DamperCurve::new(t).map_err(|e| format!("{name}: {e}"))?;
+        }
+    }
+    let road = if p.road.profile == ROAD_FILE {
+        if p.road.file.is_empty() {
+            return Err("road.profile = 4 reads a measured profile: set road.file".into());
+        }
+        let t = read("road.file", &p.road.file)?;
+        if let Some(t) = &t {
+            Profile::measured(t).map_err(|e| format!("road.file: {e}"))?;
+        }
+        t
+    } else {
+        None
+    };
+    Ok(Loaded {
+        damper: [front, rear],
+        road,
+    })
+}
+
 fn settable() -> impl Iterator<Item = &'static VarInfo> {
     variables::VARIABLES.iter().filter(|v| v.is_settable_kind())
 }
@@ -102,6 +142,7 @@ impl Slave for Orca {
             start_time: 0.0,
             stop_time: None,
             dirty: true,
+            resources: None,
         }
     }
 
@@ -140,6 +181,19 @@ impl Slave for Orca {
         }
         ok
     }
+    fn get_string(&self, vr: u32) -> Option<&str> {
+        variables::get_string(&self.vars, vr)
+    }
+    fn set_string(&mut self, vr: u32, value: &str) -> bool {
+        let ok = variables::set_string(&mut self.vars, vr, value);
+        if ok {
+            self.after_set(BaseType::String, vr);
+        }
+        ok
+    }
+    fn set_resource_location(&mut self, path: Option<std::path::PathBuf>) {
+        self.resources = path;
+    }
 
     fn setup_experiment(&mut self, start_time: f64, stop_time: Option<f64>) {
         self.start_time = start_time;
@@ -150,6 +204,14 @@ impl Slave for Orca {
 
     fn compute_initial_values(&mut self) -> Result<(), String> {
         if self.sim.is_none() || self.dirty {
+            let p = &mut self.vars.params;
+            p.loaded = load_tables(p, self.resources.as_deref())?;
+            // The generated ISO road covers the experiment at the initial speed (or a
+            // minute without a stop time), with margin for the wheelbase.
+            let duration = self
+                .stop_time
+                .map_or(60.0, |t| (t - self.start_time).clamp(0.0, 3600.0));
+            p.iso_length = (p.vehicle.v0.max(1.0) * duration * 1.2 + 50.0).min(200_000.0);
             let sim = Simulation::start(
                 &self.vars.params,
                 self.vars.inputs.torque,
@@ -205,8 +267,25 @@ impl Slave for Orca {
                 BaseType::Real => self.get_real(v.vr).unwrap_or(0.0),
                 BaseType::Integer => f64::from(self.get_integer(v.vr).unwrap_or(0)),
                 BaseType::Boolean => f64::from(u8::from(self.get_boolean(v.vr).unwrap_or(false))),
+                BaseType::String => {
+                    w.bytes(self.get_string(v.vr).unwrap_or_default().as_bytes());
+                    continue;
+                }
             };
             w.f64(x);
+        }
+        let p = &self.vars.params;
+        w.f64(p.iso_length);
+        for t in p.loaded.damper.iter().chain(std::iter::once(&p.loaded.road)) {
+            w.bool(t.is_some());
+            if let Some(t) = t {
+                w.bytes(t.source.as_bytes());
+                w.u64(t.x.len() as u64);
+                for (x, y) in t.x.iter().zip(&t.y) {
+                    w.f64(*x);
+                    w.f64(*y);
+                }
+            }
         }
         w.f64(self.start_time);
         w.bool(self.stop_time.is_some());
@@ -234,6 +313,9 @@ impl Slave for Orca {
         for v in o.criteria.values() {
             w.f64(v);
         }
+        for v in o.comfort.values() {
+            w.f64(v);
+        }
         let d = &s.solver;
         w.f64(d.t);
         w.f64s(&d.y);
@@ -252,6 +334,19 @@ impl Slave for Orca {
     fn decode(r: &mut Reader) -> Result<Self, SnapshotError> {
         let mut m = Orca::new();
         for v in settable() {
+            if v.base == BaseType::String {
+                let bytes = r.bytes()?;
+                let text = std::str::from_utf8(bytes).map_err(|_| {
+                    SnapshotError::Invalid(format!("{} is not UTF-8", v.name))
+                })?;
+                if !variables::set_string(&mut m.vars, v.vr, text) {
+                    return Err(SnapshotError::Invalid(format!(
+                        "{} cannot be restored",
+                        v.name
+                    )));
+                }
+                continue;
+            }
             let x = r.f64()?;
             if !x.is_finite() || x < v.min || x > v.max {
                 return Err(SnapshotError::Invalid(format!(
@@ -263,6 +358,7 @@ impl Slave for Orca {
                 BaseType::Real => variables::set_real(&mut m.vars, v.vr, x),
                 BaseType::Integer => variables::set_integer(&mut m.vars, v.vr, x as i32),
                 BaseType::Boolean => variables::set_boolean(&mut m.vars, v.vr, x != 0.0),
+                BaseType::String => false,
             };
             if !ok {
                 return Err(SnapshotError::Invalid(format!(
@@ -271,6 +367,42 @@ impl Slave for Orca {
                 )));
             }
         }
+        let iso_length = r.f64()?;
+        if !(iso_length.is_finite() && (0.0..=200_000.0).contains(&iso_length)) {
+            return Err(SnapshotError::Invalid(
+                "the stored ISO road length is invalid".into(),
+            ));
+        }
+        m.vars.params.iso_length = iso_length;
+        let mut tables = Vec::new();
+        for _ in 0..3 {
+            if !r.bool()? {
+                tables.push(None);
+                continue;
+            }
+            let source = String::from_utf8(r.bytes()?.to_vec())
+                .map_err(|_| SnapshotError::Invalid("a stored table name is not UTF-8".into()))?;
+            let n = r.u64()?;
+            if n > (r.remaining() / 16) as u64 {
+                return Err(SnapshotError::Truncated);
+            }
+            let (mut x, mut y) = (Vec::new(), Vec::new());
+            for _ in 0..n {
+                x.push(r.f64()?);
+                y.push(r.f64()?);
+            }
+            if !x.iter().chain(&y).all(|v| v.is_finite()) {
+                return Err(SnapshotError::Invalid("a stored table is not finite".into()));
+            }
+            tables.push(Some(std::sync::Arc::new(Table { source, x, y })));
+        }
+        let road = tables.pop().flatten();
+        let rear = tables.pop().flatten();
+        let front = tables.pop().flatten();
+        m.vars.params.loaded = Loaded {
+            damper: [front, rear],
+            road,
+        };
         m.start_time = r.f64()?;
         let has_stop = r.bool()?;
         let stop = r.f64()?;
@@ -306,6 +438,13 @@ impl Slave for Orca {
             fz_front: decode_welford(r)?,
             fz_rear: decode_welford(r)?,
             criteria: decode_criteria(r)?,
+            comfort: Comfort::from_values({
+                let mut v = [0.0; 10];
+                for x in v.iter_mut() {
+                    *x = r.f64()?;
+                }
+                v
+            }),
         };
         let solver = Dopri5 {
             tol: tolerances(params),

@@ -46,6 +46,12 @@ pub fn info(base: BaseType, vr: u32) -> Option<&'static VarInfo> {
         BaseType::Real => REAL_BY_VR,
         BaseType::Integer => INTEGER_BY_VR,
         BaseType::Boolean => BOOLEAN_BY_VR,
+        BaseType::String => {
+            return vr
+                .checked_sub(STRING_VR_BASE)
+                .and_then(|k| STRING_BY_VR.get(k as usize))
+                .map(|&k| &VARIABLES[k]);
+        }
     };
     by_vr.get(vr as usize).map(|&k| &VARIABLES[k])
 }
@@ -94,6 +100,12 @@ mod tests {
                         assert!(set_boolean(&mut v, info.vr, !x));
                         assert_eq!(get_boolean(&v, info.vr), Some(!x));
                     }
+                }
+                BaseType::String => {
+                    let x = get_string(&v, info.vr).expect(info.name).to_string();
+                    assert!(settable && x.is_empty(), "{}", info.name);
+                    assert!(set_string(&mut v, info.vr, "a.csv"));
+                    assert_eq!(get_string(&v, info.vr), Some("a.csv"));
                 }
             }
         }

@@ -398,7 +398,7 @@ fn bad_values_are_rejected_and_the_old_value_kept() {
         );
     }
     assert_eq!(i.set("road.height", 0.6), DISCARD, "just above max");
-    assert_eq!(i.set_int("road.profile", 3), DISCARD);
+    assert_eq!(i.set_int("road.profile", 5), DISCARD);
     assert_eq!(i.set("vehicle.mass_body", 1200.0), OK);
     assert_eq!(i.setup(Some(1.6)), OK);
     assert_eq!(i.call("fmi2EnterInitializationMode"), OK);

@@ -83,6 +83,9 @@ fn every_settable_variable_rejects_bad_values_in_every_legal_state() {
         if v.base == BaseType::Boolean {
             continue; // any fmi2Boolean value is valid (0 is false, others true)
         }
+        if v.base == BaseType::String {
+            continue; // file names: bad files are refused at initialisation (tests/tables.rs)
+        }
         let states: &[&str] = if v.causality == Causality::Input {
             &["I", "IM", "SC"]
         } else {

@@ -192,6 +192,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
         // SAFETY: NULL or NUL-terminated.
         if let Some(uri) = unsafe { cstr(fmu_resource_location) } {
             inst.resource_path = resource_path_from_uri(&uri);
+            inst.slave.set_resource_location(inst.resource_path.clone());
             if inst.resource_path.is_none() {
                 inst.log(
                     Status::Ok,
@@ -367,7 +368,8 @@ pub unsafe extern "C" fn fmi2GetBoolean(
     }
 }
 
-/// This FMU has no String variables: any value reference is unknown.
+/// String variables (the file names of measured tables); pointers stay valid until the next
+/// call on the instance.
 ///
 /// # Safety
 /// `vr` and `value` hold `nvr` elements.
@@ -379,18 +381,9 @@ pub unsafe extern "C" fn fmi2GetString(
     value: *mut Fmi2String,
 ) -> Fmi2Status {
     unsafe {
-        guard(c, |inst| {
-            if let Err(s) = inst.check(Func::Get, "fmi2GetString") {
-                return s;
-            }
-            match (slice(vr, nvr), slice_mut(value, nvr)) {
-                (Some([]), _) => Status::Ok,
-                (Some(v), Some(_)) => {
-                    inst.log(Status::Error, &format!("fmi2GetString: unknown value reference {} (this FMU has no String variables)", v[0]));
-                    Status::Error
-                }
-                _ => null_arrays(inst, "fmi2GetString"),
-            }
+        guard(c, |inst| match (slice(vr, nvr), slice_mut(value, nvr)) {
+            (Some(v), Some(out)) => inst.get_strings(v, out),
+            _ => null_arrays(inst, "fmi2GetString"),
         })
     }
 }
@@ -477,18 +470,13 @@ pub unsafe extern "C" fn fmi2SetString(
     value: *const Fmi2String,
 ) -> Fmi2Status {
     unsafe {
-        guard(c, |inst| {
-            if let Err(s) = inst.check(Func::Set, "fmi2SetString") {
-                return s;
+        guard(c, |inst| match (slice(vr, nvr), slice(value, nvr)) {
+            (Some(v), Some(x)) => {
+                // SAFETY: each element is NULL or NUL-terminated.
+                let values: Vec<Option<String>> = x.iter().map(|p| cstr(*p)).collect();
+                inst.set_strings(v, &values)
             }
-            match (slice(vr, nvr), slice(value, nvr)) {
-                (Some([]), _) => Status::Ok,
-                (Some(v), Some(_)) => {
-                    inst.log(Status::Error, &format!("fmi2SetString: unknown value reference {} (this FMU has no String variables)", v[0]));
-                    Status::Error
-                }
-                _ => null_arrays(inst, "fmi2SetString"),
-            }
+            _ => null_arrays(inst, "fmi2SetString"),
         })
     }
 }

@@ -269,6 +269,7 @@ impl<S: Slave> Instance<S> {
             return s;
         }
         self.slave = S::new();
+        self.slave.set_resource_location(self.resource_path.clone());
         self.state = State::Instantiated;
         self.experiment = Experiment {
             start_time: 0.0,
@@ -396,6 +397,63 @@ impl<S: Slave> Instance<S> {
         status
     }
 
+    /// Reads String variables; the returned pointers stay valid until the next call.
+    pub fn get_strings(&mut self, vrs: &[u32], out: &mut [*const std::ffi::c_char]) -> Status {
+        let fname = "fmi2GetString";
+        if let Err(s) = self.begin_get(fname) {
+            return s;
+        }
+        for (k, &vr) in vrs.iter().enumerate() {
+            if let Err(s) = self.lookup(BaseType::String, vr, fname) {
+                return s;
+            }
+            match self.slave.get_string(vr) {
+                Some(v) => {
+                    let c = CString::new(v.replace('\0', " ")).unwrap_or_default();
+                    out[k] = c.as_ptr();
+                    self.string_cache.push(c);
+                }
+                None => {
+                    return self.error(&format!("{fname}: value reference {vr} cannot be read"))
+                }
+            }
+        }
+        Status::Ok
+    }
+
+    /// Sets String variables (`None`: a NULL pointer, refused).
+    pub fn set_strings(&mut self, vrs: &[u32], values: &[Option<String>]) -> Status {
+        let fname = "fmi2SetString";
+        if let Err(s) = self.check(Func::Set, fname) {
+            return s;
+        }
+        for (&vr, value) in vrs.iter().zip(values) {
+            let info = match self.lookup(BaseType::String, vr, fname) {
+                Ok(i) => i,
+                Err(s) => return s,
+            };
+            if !self.settable_now(info) {
+                return self.error(&format!(
+                    "{fname}: variable \"{}\" (vr {vr}) cannot be set in state {:?}",
+                    info.name, self.state
+                ));
+            }
+            let Some(v) = value else {
+                return self.error(&format!(
+                    "{fname}: the value for \"{}\" is NULL",
+                    info.name
+                ));
+            };
+            if !self.slave.set_string(vr, v) {
+                return self.error(&format!(
+                    "{fname}: variable \"{}\" (vr {vr}) is not settable",
+                    info.name
+                ));
+            }
+        }
+        Status::Ok
+    }
+
     pub fn do_step(&mut self, tc: f64, h: f64) -> Status {
         if let Err(s) = self.check(Func::DoStep, "fmi2DoStep") {
             return s;
@@ -451,6 +509,7 @@ impl<S: Slave> Instance<S> {
         self.last_successful_time = s.last_successful_time;
         self.terminated = s.terminated;
         self.slave = s.slave.clone();
+        self.slave.set_resource_location(self.resource_path.clone());
     }
 
     /// Registers a snapshot handed out to the importer.

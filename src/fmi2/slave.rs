@@ -35,6 +35,15 @@ pub trait Slave: Clone + Send + Sized {
     fn set_real(&mut self, vr: u32, value: f64) -> bool;
     fn set_integer(&mut self, vr: u32, value: i32) -> bool;
     fn set_boolean(&mut self, vr: u32, value: bool) -> bool;
+    /// String variables (none by default).
+    fn get_string(&self, _vr: u32) -> Option<&str> {
+        None
+    }
+    fn set_string(&mut self, _vr: u32, _value: &str) -> bool {
+        false
+    }
+    /// The unpacked FMU's resources folder, when the importer gave one at instantiation.
+    fn set_resource_location(&mut self, _path: Option<std::path::PathBuf>) {}
 
     /// Start time and (if defined) stop time of the experiment.
     fn setup_experiment(&mut self, start_time: f64, stop_time: Option<f64>);

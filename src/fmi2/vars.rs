@@ -6,6 +6,7 @@ pub enum BaseType {
     Real,
     Integer,
     Boolean,
+    String,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

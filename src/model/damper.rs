@@ -3,9 +3,48 @@
 //! (a nonlinear Maxwell element whose force is a state of the model).
 
 use super::params::DamperAxleParams;
+use super::tables::DamperCurve;
+use std::sync::Arc;
+
+/// A measured curve with the adjusters: each branch's low-speed part (|v| up to the knee
+/// velocity) is scaled by d1 (compression) or d3 (rebound), the part beyond the knee by d2 or
+/// d4: F(v) = d_ls F_t(v) within the knee, d_ls F_t(v_k) + d_hs (F_t(v) - F_t(v_k)) beyond
+/// it, so the curve stays continuous and monotone and d = 1 gives the table itself.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ScaledCurve {
+    pub curve: Arc<DamperCurve>,
+    /// d1, d2 (compression low, high) and d3, d4 (rebound low, high).
+    pub d: [f64; 4],
+    /// The table's force at the compression knee (-v_k,c) and the rebound knee (+v_k,r).
+    pub knee: [f64; 2],
+}
+
+impl ScaledCurve {
+    /// (low-speed multiplier, high-speed multiplier, table knee force) of F's branch.
+    #[inline]
+    fn branch(&self, f: f64) -> (f64, f64, f64) {
+        if f >= 0.0 {
+            (self.d[2], self.d[3], self.knee[1])
+        } else {
+            (self.d[0], self.d[1], self.knee[0])
+        }
+    }
+
+    /// The table force the scaled force `f` corresponds to, and d(table force)/d(f).
+    #[inline]
+    fn unscale(&self, f: f64) -> (f64, f64) {
+        let (d_ls, d_hs, fk) = self.branch(f);
+        let fk_scaled = d_ls * fk;
+        if f.abs() <= fk_scaled.abs() {
+            (f / d_ls, 1.0 / d_ls)
+        } else {
+            (fk + (f - fk_scaled) / d_hs, 1.0 / d_hs)
+        }
+    }
+}
 
 /// Backbone of one axle's dampers with the adjusters applied.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Backbone {
     /// Compression (F < 0) and rebound (F >= 0) branches: (1/c_hs, 1/c_ls - 1/c_hs, 1/F_k).
     comp: [f64; 3],
@@ -14,9 +53,28 @@ pub struct Backbone {
     pub c_hs_comp: f64,
     pub c_ls_reb: f64,
     pub c_hs_reb: f64,
+    /// A measured curve replacing the parametric branches.
+    pub table: Option<ScaledCurve>,
 }
 
 impl Backbone {
+    /// The backbone of a measured curve, scaled by the adjusters around the knee velocities.
+    pub fn with_table(
+        p: &DamperAxleParams,
+        curve: Arc<DamperCurve>,
+        v_knee_comp: f64,
+        v_knee_reb: f64,
+    ) -> Self {
+        let knee = [curve.force(-v_knee_comp), curve.force(v_knee_reb)];
+        let mut b = Backbone::new(p, v_knee_comp, v_knee_reb);
+        b.table = Some(ScaledCurve {
+            curve,
+            d: [p.d1, p.d2, p.d3, p.d4],
+            knee,
+        });
+        b
+    }
+
     pub fn new(p: &DamperAxleParams, v_knee_comp: f64, v_knee_reb: f64) -> Self {
         let c_ls_comp = p.c_ls_comp * p.d1;
         let c_hs_comp = p.c_hs_comp * p.d2;
@@ -32,12 +90,16 @@ impl Backbone {
             c_hs_comp,
             c_ls_reb,
             c_hs_reb,
+            table: None,
         }
     }
 
     /// Velocity at which the backbone produces force `f`: g(F) (F > 0 in rebound).
     #[inline]
     pub fn velocity(&self, f: f64) -> f64 {
+        if let Some(t) = &self.table {
+            return t.curve.velocity(t.unscale(f).0).0;
+        }
         let [inv_hs, d_inv, inv_fk] = if f >= 0.0 { self.reb } else { self.comp };
         let x = f * inv_fk;
         f * inv_hs + d_inv * f / (1.0 + x * x).sqrt()
@@ -46,6 +108,10 @@ impl Backbone {
     /// dg/dF, always >= 1/c_ls > 0.
     #[inline]
     pub fn velocity_slope(&self, f: f64) -> f64 {
+        if let Some(t) = &self.table {
+            let (ft, dft) = t.unscale(f);
+            return t.curve.velocity(ft).1 * dft;
+        }
         let [inv_hs, d_inv, inv_fk] = if f >= 0.0 { self.reb } else { self.comp };
         let x = f * inv_fk;
         inv_hs + d_inv / (1.0 + x * x).powf(1.5)
@@ -67,6 +133,13 @@ impl Backbone {
         } else {
             (c_max * v, 0.0)
         };
+        // A measured curve: widen the bracket until it holds the root.
+        while self.table.is_some() && self.velocity(hi) < v && hi.is_finite() {
+            hi = 2.0 * hi.max(1.0);
+        }
+        while self.table.is_some() && self.velocity(lo) > v && lo.is_finite() {
+            lo = 2.0 * lo.min(-1.0);
+        }
         let mut f = if v > 0.0 {
             self.c_ls_reb * v
         } else {
@@ -113,6 +186,7 @@ mod tests {
             d2: 1.0,
             d3: 1.0,
             d4: 1.0,
+            table: String::new(),
         };
         Backbone::new(&p, 0.12, 0.10)
     }
@@ -127,6 +201,7 @@ mod tests {
             d2: 1.0,
             d3: 1.0,
             d4: 1.0,
+            table: String::new(),
         };
         Backbone::new(&p, 0.12, 0.10)
     }
@@ -176,6 +251,7 @@ mod tests {
             d2: 1.5,
             d3: 1.2,
             d4: 0.7,
+            table: String::new(),
         };
         let b2 = Backbone::new(&p, 0.12, 0.10);
         assert_eq!(b2.c_ls_comp, 7700.0);

@@ -9,5 +9,6 @@ pub mod params;
 pub mod road;
 pub mod simulation;
 pub mod suspension;
+pub mod tables;
 pub mod tyre;
 pub mod vehicle;

@@ -40,6 +40,127 @@ pub struct Objectives {
     pub fz_front: Welford,
     pub fz_rear: Welford,
     pub criteria: Criteria,
+    /// ISO 2631-1 W_k-weighted seat a_z: the filter and the sums of a_w^2 and a_w^4.
+    pub comfort: Comfort,
+}
+
+/// One second-order section in transposed direct form II.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Biquad {
+    pub b: [f64; 3],
+    pub a: [f64; 2],
+    pub z: [f64; 2],
+}
+
+impl Biquad {
+    /// The bilinear transform (s = 2 fs (1 - z^-1)/(1 + z^-1)) of the analog section
+    /// (n0 + n1 s + n2 s^2) / (d0 + d1 s + d2 s^2).
+    pub fn bilinear(n: [f64; 3], d: [f64; 3], fs: f64) -> Biquad {
+        let k = 2.0 * fs;
+        let poly = |c: [f64; 3]| {
+            [
+                c[0] + c[1] * k + c[2] * k * k,
+                2.0 * c[0] - 2.0 * c[2] * k * k,
+                c[0] - c[1] * k + c[2] * k * k,
+            ]
+        };
+        let (bn, ad) = (poly(n), poly(d));
+        Biquad {
+            b: [bn[0] / ad[0], bn[1] / ad[0], bn[2] / ad[0]],
+            a: [ad[1] / ad[0], ad[2] / ad[0]],
+            z: [0.0; 2],
+        }
+    }
+
+    #[inline]
+    pub fn push(&mut self, x: f64) -> f64 {
+        let y = self.b[0] * x + self.z[0];
+        self.z[0] = self.b[1] * x - self.a[0] * y + self.z[1];
+        self.z[1] = self.b[2] * x - self.a[1] * y;
+        y
+    }
+}
+
+/// The ISO 2631-1:1997 W_k weighting (vertical, seated) as four sections at `fs`: band
+/// limiting (2nd-order Butterworth high pass at 0.4 Hz and low pass at 100 Hz), the
+/// acceleration-velocity transition (f3 = f4 = 12.5 Hz, Q4 = 0.63) and the upward step
+/// (f5 = 2.37 Hz, Q5 = 0.91, f6 = 3.35 Hz, Q6 = 0.91), gain 1.
+pub fn wk_sections(fs: f64) -> [Biquad; 4] {
+    let w = |f: f64| std::f64::consts::TAU * f;
+    let (w1, w2, w3, w4, w5, w6) = (w(0.4), w(100.0), w(12.5), w(12.5), w(2.37), w(3.35));
+    let (q4, q5, q6) = (0.63, 0.91, 0.91);
+    let r2 = std::f64::consts::SQRT_2;
+    [
+        Biquad::bilinear([0.0, 0.0, 1.0], [w1 * w1, r2 * w1, 1.0], fs),
+        Biquad::bilinear([w2 * w2, 0.0, 0.0], [w2 * w2, r2 * w2, 1.0], fs),
+        Biquad::bilinear([1.0, 1.0 / w3, 0.0], [1.0, 1.0 / (q4 * w4), 1.0 / (w4 * w4)], fs),
+        Biquad::bilinear(
+            [1.0, 1.0 / (q5 * w5), 1.0 / (w5 * w5)],
+            [1.0, 1.0 / (q6 * w6), 1.0 / (w6 * w6)],
+            fs,
+        ),
+    ]
+}
+
+/// ISO 2631-1 comfort of the seat: W_k-weighted a_z on the grid, its sums of squares and
+/// fourth powers.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Comfort {
+    pub filter: [Biquad; 4],
+    pub sum2: f64,
+    pub sum4: f64,
+}
+
+impl Default for Comfort {
+    fn default() -> Self {
+        Comfort {
+            filter: wk_sections(1.0 / super::simulation::SAMPLE_DT),
+            sum2: 0.0,
+            sum4: 0.0,
+        }
+    }
+}
+
+impl Comfort {
+    #[inline]
+    pub fn push(&mut self, az: f64) {
+        let y = self.filter.iter_mut().fold(az, |x, s| s.push(x));
+        self.sum2 += y * y;
+        self.sum4 += y * y * y * y;
+    }
+
+    /// Weighted r.m.s. over `n` samples [m/s^2].
+    pub fn rms(&self, n: u64) -> f64 {
+        if n == 0 {
+            0.0
+        } else {
+            (self.sum2 / n as f64).sqrt()
+        }
+    }
+
+    /// Vibration dose value [m/s^1.75].
+    pub fn vdv(&self) -> f64 {
+        (self.sum4 * super::simulation::SAMPLE_DT).powf(0.25)
+    }
+
+    /// The filter state and the sums, for snapshots.
+    pub fn values(&self) -> [f64; 10] {
+        let f = &self.filter;
+        [
+            f[0].z[0], f[0].z[1], f[1].z[0], f[1].z[1], f[2].z[0], f[2].z[1], f[3].z[0],
+            f[3].z[1], self.sum2, self.sum4,
+        ]
+    }
+
+    pub fn from_values(v: [f64; 10]) -> Comfort {
+        let mut c = Comfort::default();
+        for (k, s) in c.filter.iter_mut().enumerate() {
+            s.z = [v[2 * k], v[2 * k + 1]];
+        }
+        c.sum2 = v[8];
+        c.sum4 = v[9];
+        c
+    }
 }
 
 /// Body pitch rate below which the body counts as settled after the jump [rad/s].
@@ -188,6 +309,7 @@ impl Objectives {
         self.peak_pitch = self.peak_pitch.max(pitch.abs());
         self.peak_az = self.peak_az.max(az.abs());
         self.az.push(az);
+        self.comfort.push(az);
         self.fz_front.push(fz_front);
         self.fz_rear.push(fz_rear);
     }

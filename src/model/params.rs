@@ -10,6 +10,10 @@ pub const ROAD_FLAT: i32 = 0;
 pub const ROAD_HOPA: i32 = 1;
 /// 1-cos waves from the start point on.
 pub const ROAD_WAVY: i32 = 2;
+/// ISO 8608 random road of class `iso_class` from `seed`, from the start point on.
+pub const ROAD_ISO: i32 = 3;
+/// Measured profile from `file`.
+pub const ROAD_FILE: i32 = 4;
 
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct RoadParams {
@@ -20,6 +24,11 @@ pub struct RoadParams {
     pub length: f64,
     /// Start of the obstacle ahead of the front wheel centre at t = 0 [m].
     pub start: f64,
+    /// ISO 8608 class 1..8 (A..H) and seed of `ROAD_ISO`.
+    pub iso_class: i32,
+    pub seed: i32,
+    /// CSV file of `ROAD_FILE`.
+    pub file: String,
 }
 
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -85,6 +94,8 @@ pub struct DamperAxleParams {
     pub d3: f64,
     /// High-speed rebound multiplier.
     pub d4: f64,
+    /// CSV file of a measured curve (empty: the parametric backbone).
+    pub table: String,
 }
 
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -168,6 +179,10 @@ pub struct Params {
     pub seat: SeatParams,
     pub driver: DriverParams,
     pub solver: SolverParams,
+    /// Tables read from the files named above, at initialisation.
+    pub loaded: super::tables::Loaded,
+    /// Length of the generated ISO road [m] (from the speed and the experiment's duration).
+    pub iso_length: f64,
 }
 
 /// A parameter combination the model cannot simulate meaningfully.
@@ -244,7 +259,7 @@ impl Params {
             "the gas volume would vanish within the stroke range",
         )?;
         let r = &self.road;
-        if r.profile != ROAD_FLAT && r.height > 0.0 {
+        if (r.profile == ROAD_HOPA || r.profile == ROAD_WAVY) && r.height > 0.0 {
             // Nearest-point contact is unique only while R0 is below the smallest concave
             // radius of curvature of the road, (L/2pi)^2 * 2/h for a 1-cos profile.
             let k = std::f64::consts::TAU / r.length;

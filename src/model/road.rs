@@ -1,8 +1,10 @@
 //! Road profiles r(X) with analytic slope and curvature: flat, the single 1-cos bump ("hopa")
 //! and 1-cos waves. The contact search needs all three derivatives.
 
-use super::params::{RoadParams, ROAD_HOPA, ROAD_WAVY};
+use super::params::{ParamError, Params, ROAD_FILE, ROAD_HOPA, ROAD_ISO, ROAD_WAVY};
+use super::tables::{iso_profile, Profile};
 use std::f64::consts::TAU;
+use std::sync::Arc;
 
 /// Height, slope and second derivative of the road at one X.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -14,7 +16,7 @@ pub struct RoadPoint {
     pub dddr: f64,
 }
 
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub enum Road {
     Flat,
     /// One period of (h/2)(1 - cos(2 pi (X - x0)/L)) between x0 and x0 + L.
@@ -29,6 +31,8 @@ pub enum Road {
         height: f64,
         length: f64,
     },
+    /// A sampled profile (an ISO 8608 road or a measured one) in world X.
+    Profile(Arc<Profile>),
     /// A circular arc of radius `radius` centred at (cx, cz), bulging up; used to verify
     /// the contact geometry. Outside |X - cx| < radius it is flat at cz.
     Arc {
@@ -40,10 +44,11 @@ pub enum Road {
 
 impl Road {
     /// Builds the road from its parameters; `x_front_wheel` is the front wheel centre's X at
-    /// t = 0, from which `start` is measured.
-    pub fn from_params(p: &RoadParams, x_front_wheel: f64) -> Road {
+    /// t = 0, from which `start` (and a measured profile's distance) is measured.
+    pub fn from_params(params: &Params, x_front_wheel: f64) -> Result<Road, ParamError> {
+        let p = &params.road;
         let x0 = x_front_wheel + p.start;
-        match p.profile {
+        Ok(match p.profile {
             ROAD_HOPA => Road::Bump {
                 x0,
                 height: p.height,
@@ -54,14 +59,37 @@ impl Road {
                 height: p.height,
                 length: p.length,
             },
+            ROAD_ISO => Road::Profile(Arc::new(iso_profile(
+                p.iso_class,
+                p.seed,
+                x0,
+                params.iso_length.max(10.0),
+            ))),
+            ROAD_FILE => {
+                let t = params.loaded.road.as_ref().ok_or_else(|| ParamError {
+                    names: vec!["road.file", "road.profile"],
+                    reason: "road.profile = 4 reads a measured profile: set road.file".into(),
+                })?;
+                let mut shifted = (**t).clone();
+                shifted.x.iter_mut().for_each(|x| *x += x_front_wheel);
+                let profile = Profile::measured(&shifted).map_err(|e| ParamError {
+                    names: vec!["road.file"],
+                    reason: e.to_string(),
+                })?;
+                Road::Profile(Arc::new(profile))
+            }
             _ => Road::Flat,
-        }
+        })
     }
 
     #[inline]
     pub fn at(&self, x: f64) -> RoadPoint {
         match *self {
             Road::Flat => RoadPoint::FLAT,
+            Road::Profile(ref p) => {
+                let [r, dr, ddr, dddr] = p.at(x);
+                RoadPoint { r, dr, ddr, dddr }
+            }
             Road::Bump { x0, height, length } => {
                 if x < x0 || x > x0 + length {
                     RoadPoint::FLAT

@@ -51,6 +51,9 @@ pub struct Outputs {
     pub objective_settling_time: f64,
     pub objective_jump_length: f64,
     pub objective_jump_height: f64,
+    /// ISO 2631-1 comfort: W_k-weighted r.m.s. of seat a_z and its vibration dose value.
+    pub objective_az_wk_rms: f64,
+    pub objective_vdv: f64,
     /// Spring preloads at s = 0 [N] (derived from the static loads).
     pub spring_preload: [f64; 2],
     pub objective_samples: i32,
@@ -190,6 +193,13 @@ impl Simulation {
             || c.jump_duration < 0.0
         {
             return Err("the stored jump criteria are invalid".into());
+        }
+        let comfort = o.comfort.values();
+        if !comfort.iter().all(|v| v.is_finite() && v.abs() <= 1e12)
+            || comfort[8] < 0.0
+            || comfort[9] < 0.0
+        {
+            return Err("the stored comfort filter is invalid".into());
         }
         if (self.next_sample as f64 - 2.0) * SAMPLE_DT > s.t - self.t_start {
             return Err("the stored sample count runs ahead of the time".into());
@@ -407,6 +417,8 @@ impl Simulation {
         let (length, height) = c.jump(self.t, y[ix::X]);
         o.objective_jump_length = length;
         o.objective_jump_height = height;
+        o.objective_az_wk_rms = ob.comfort.rms(ob.samples);
+        o.objective_vdv = ob.comfort.vdv();
         let clamp = |n: u64| n.min(i32::MAX as u64) as i32;
         o.objective_samples = clamp(ob.samples);
         o.rhs_evaluations = clamp(self.solver.rhs_evals);

@@ -6,6 +6,7 @@ use super::damper::{maxwell_rate, Backbone};
 use super::driver::axle_torques;
 use super::params::{ParamError, Params};
 use super::road::Road;
+use super::tables::DamperCurve;
 use super::suspension::{gas_energy, gas_force, stop_energy, stop_forces, SpringStack, StopForces};
 use super::tyre::{find_contact, tyre_forces, ContactError, TyreForces};
 use crate::solver::dopri5::OdeSystem;
@@ -105,10 +106,27 @@ impl Vehicle {
             SpringStack::new(&p.spring.rear, p.spring.crossover, static_load[1] - gas0),
         ];
         let d = &p.damper;
-        let backbone = [
-            Backbone::new(&d.front, d.v_knee_comp, d.v_knee_reb),
-            Backbone::new(&d.rear, d.v_knee_comp, d.v_knee_reb),
-        ];
+        let backbone = [(&d.front, 0), (&d.rear, 1)].map(|(a, k)| {
+            match p.loaded.damper[k].as_ref().map(|t| DamperCurve::new(t)) {
+                Some(Ok(curve)) => Ok(Backbone::with_table(
+                    a,
+                    std::sync::Arc::new(curve),
+                    d.v_knee_comp,
+                    d.v_knee_reb,
+                )),
+                Some(Err(e)) => Err(ParamError {
+                    names: vec![if k == 0 {
+                        "damper.front.table"
+                    } else {
+                        "damper.rear.table"
+                    }],
+                    reason: e.to_string(),
+                }),
+                None => Ok(Backbone::new(a, d.v_knee_comp, d.v_knee_reb)),
+            }
+        });
+        let [b0, b1] = backbone;
+        let backbone = [b0?, b1?];
         let mut vehicle = Vehicle {
             p: p.clone(),
             road: Road::Flat,
@@ -121,7 +139,7 @@ impl Vehicle {
             backbone,
             torque_input: [0.0; 2],
         };
-        vehicle.road = Road::from_params(&p.road, vehicle.axle(0, 0.0).a);
+        vehicle.road = Road::from_params(p, vehicle.axle(0, 0.0).a)?;
         Ok(vehicle)
     }
 
