@@ -486,7 +486,12 @@ fn rust_glue(t: &Table, vars: &[Assigned], guid: &str) -> String {
     for a in vars.iter().filter(|a| {
         a.var.base == "String" && (a.var.causality == "parameter" || a.var.causality == "input")
     }) {
-        writeln!(r, "        {} => {{ v.{} = x.to_string(); true }}", a.vr, a.var.field).unwrap();
+        writeln!(
+            r,
+            "        {} => {{ v.{} = x.to_string(); true }}",
+            a.vr, a.var.field
+        )
+        .unwrap();
     }
     writeln!(r, "        _ => false,\n    }}\n}}").unwrap();
     writeln!(

@@ -7,8 +7,8 @@ use crate::fmi2::snapshot::{Reader, SnapshotError, Writer};
 use crate::fmi2::vars::{BaseType, Causality, VarInfo};
 use crate::model::objectives::{Comfort, Criteria, Objectives, Welford};
 use crate::model::params::{Params, ROAD_FILE};
-use crate::model::tables::{read_table, DamperCurve, Loaded, Profile, Table};
 use crate::model::simulation::{tolerances, Simulation, MAX_TIME};
+use crate::model::tables::{read_table, DamperCurve, Loaded, Profile, Table};
 use crate::model::vehicle::Vehicle;
 use crate::solver::dopri5::Dopri5;
 use crate::variables::{self, Variables};
@@ -276,7 +276,12 @@ impl Slave for Orca {
         }
         let p = &self.vars.params;
         w.f64(p.iso_length);
-        for t in p.loaded.damper.iter().chain(std::iter::once(&p.loaded.road)) {
+        for t in p
+            .loaded
+            .damper
+            .iter()
+            .chain(std::iter::once(&p.loaded.road))
+        {
             w.bool(t.is_some());
             if let Some(t) = t {
                 w.bytes(t.source.as_bytes());
@@ -336,9 +341,8 @@ impl Slave for Orca {
         for v in settable() {
             if v.base == BaseType::String {
                 let bytes = r.bytes()?;
-                let text = std::str::from_utf8(bytes).map_err(|_| {
-                    SnapshotError::Invalid(format!("{} is not UTF-8", v.name))
-                })?;
+                let text = std::str::from_utf8(bytes)
+                    .map_err(|_| SnapshotError::Invalid(format!("{} is not UTF-8", v.name)))?;
                 if !variables::set_string(&mut m.vars, v.vr, text) {
                     return Err(SnapshotError::Invalid(format!(
                         "{} cannot be restored",
@@ -392,7 +396,9 @@ impl Slave for Orca {
                 y.push(r.f64()?);
             }
             if !x.iter().chain(&y).all(|v| v.is_finite()) {
-                return Err(SnapshotError::Invalid("a stored table is not finite".into()));
+                return Err(SnapshotError::Invalid(
+                    "a stored table is not finite".into(),
+                ));
             }
             tables.push(Some(std::sync::Arc::new(Table { source, x, y })));
         }

@@ -439,10 +439,7 @@ impl<S: Slave> Instance<S> {
                 ));
             }
             let Some(v) = value else {
-                return self.error(&format!(
-                    "{fname}: the value for \"{}\" is NULL",
-                    info.name
-                ));
+                return self.error(&format!("{fname}: the value for \"{}\" is NULL", info.name));
             };
             if !self.slave.set_string(vr, v) {
                 return self.error(&format!(

@@ -84,7 +84,8 @@ impl Biquad {
 /// The ISO 2631-1:1997 W_k weighting (vertical, seated) as four sections at `fs`: band
 /// limiting (2nd-order Butterworth high pass at 0.4 Hz and low pass at 100 Hz), the
 /// acceleration-velocity transition (f3 = f4 = 12.5 Hz, Q4 = 0.63) and the upward step
-/// (f5 = 2.37 Hz, Q5 = 0.91, f6 = 3.35 Hz, Q6 = 0.91), gain 1.
+/// (f5 = 2.37 Hz, Q5 = 0.91, f6 = 3.35 Hz, Q6 = 0.91), gain 1: about 0.5 from 0.5 to 2 Hz,
+/// 1 from 4 to 10 Hz (ISO 2631-1 Table 3).
 pub fn wk_sections(fs: f64) -> [Biquad; 4] {
     let w = |f: f64| std::f64::consts::TAU * f;
     let (w1, w2, w3, w4, w5, w6) = (w(0.4), w(100.0), w(12.5), w(12.5), w(2.37), w(3.35));
@@ -93,12 +94,14 @@ pub fn wk_sections(fs: f64) -> [Biquad; 4] {
     [
         Biquad::bilinear([0.0, 0.0, 1.0], [w1 * w1, r2 * w1, 1.0], fs),
         Biquad::bilinear([w2 * w2, 0.0, 0.0], [w2 * w2, r2 * w2, 1.0], fs),
-        Biquad::bilinear([1.0, 1.0 / w3, 0.0], [1.0, 1.0 / (q4 * w4), 1.0 / (w4 * w4)], fs),
         Biquad::bilinear(
-            [1.0, 1.0 / (q5 * w5), 1.0 / (w5 * w5)],
-            [1.0, 1.0 / (q6 * w6), 1.0 / (w6 * w6)],
+            [1.0, 1.0 / w3, 0.0],
+            [1.0, 1.0 / (q4 * w4), 1.0 / (w4 * w4)],
             fs,
         ),
+        // (s^2 + s w5/Q5 + w5^2) / (s^2 + s w6/Q6 + w6^2): 1 at high frequency, (w5/w6)^2 = 0.5
+        // below the step.
+        Biquad::bilinear([w5 * w5, w5 / q5, 1.0], [w6 * w6, w6 / q6, 1.0], fs),
     ]
 }
 
@@ -147,8 +150,8 @@ impl Comfort {
     pub fn values(&self) -> [f64; 10] {
         let f = &self.filter;
         [
-            f[0].z[0], f[0].z[1], f[1].z[0], f[1].z[1], f[2].z[0], f[2].z[1], f[3].z[0],
-            f[3].z[1], self.sum2, self.sum4,
+            f[0].z[0], f[0].z[1], f[1].z[0], f[1].z[1], f[2].z[0], f[2].z[1], f[3].z[0], f[3].z[1],
+            self.sum2, self.sum4,
         ]
     }
 

@@ -55,12 +55,15 @@ pub fn read_table(path: &str, resources: Option<&Path>) -> Result<Table, TableEr
         line,
         reason,
     };
-    let text = std::fs::read_to_string(&full).map_err(|e| err(0, format!("cannot be read: {e}")))?;
-    parse_table(&text).map_err(|(line, reason)| err(line, reason)).map(|(x, y)| Table {
-        source: file.clone(),
-        x,
-        y,
-    })
+    let text =
+        std::fs::read_to_string(&full).map_err(|e| err(0, format!("cannot be read: {e}")))?;
+    parse_table(&text)
+        .map_err(|(line, reason)| err(line, reason))
+        .map(|(x, y)| Table {
+            source: file.clone(),
+            x,
+            y,
+        })
 }
 
 /// Parses the text of a CSV table (see [`read_table`]); errors carry the line.
@@ -82,7 +85,10 @@ pub fn parse_table(text: &str) -> Result<(Vec<f64>, Vec<f64>), (usize, String)> 
             if cells.iter().any(|c| c.parse::<f64>().is_err()) {
                 continue;
             }
-            return Err((k + 1, "the first line must be a header (column names)".into()));
+            return Err((
+                k + 1,
+                "the first line must be a header (column names)".into(),
+            ));
         }
         if cells.len() != 2 {
             return Err((k + 1, format!("expected 2 columns, found {}", cells.len())));
@@ -206,10 +212,26 @@ impl DamperCurve {
                 return Err(err(0, format!("{}: force {f} N at {v} m/s has the wrong sign (rebound positive, compression negative, zero at rest)", row(k))));
             }
             if k > 0 && !(v > t.x[k - 1]) {
-                return Err(err(0, format!("{}: stroke velocities must increase strictly ({} after {})", row(k), v, t.x[k - 1])));
+                return Err(err(
+                    0,
+                    format!(
+                        "{}: stroke velocities must increase strictly ({} after {})",
+                        row(k),
+                        v,
+                        t.x[k - 1]
+                    ),
+                ));
             }
             if k > 0 && !(f > t.y[k - 1]) {
-                return Err(err(0, format!("{}: the curve is not monotone (force {} N after {} N)", row(k), f, t.y[k - 1])));
+                return Err(err(
+                    0,
+                    format!(
+                        "{}: the curve is not monotone (force {} N after {} N)",
+                        row(k),
+                        f,
+                        t.y[k - 1]
+                    ),
+                ));
             }
         }
         let comp = t.x.iter().filter(|&&v| v < 0.0).count();
@@ -515,7 +537,10 @@ mod tests {
             &[-2.0, -1.0, -0.5, 1.0, 0.8, 2.0],
         ))
         .unwrap_err();
-        assert!(e.reason.contains("not monotone") && e.reason.contains("data row 5"), "{e}");
+        assert!(
+            e.reason.contains("not monotone") && e.reason.contains("data row 5"),
+            "{e}"
+        );
     }
 
     /// Welch's PSD estimate of the heights at spacing dx (Hann windows of `nseg` samples,
@@ -559,7 +584,10 @@ mod tests {
             let dx = 0.05;
             let h: Vec<f64> = (0..20000).map(|k| p.at(k as f64 * dx)[0]).collect();
             let psd = welch(&h, dx, 1024);
-            let band: Vec<&(f64, f64)> = psd.iter().filter(|(n, _)| *n >= 0.02 && *n <= 1.0).collect();
+            let band: Vec<&(f64, f64)> = psd
+                .iter()
+                .filter(|(n, _)| *n >= 0.02 && *n <= 1.0)
+                .collect();
             // log G = log G0 - 2 log(n / n0): the least-squares log G0 is the mean residual.
             let log_g0 = band
                 .iter()

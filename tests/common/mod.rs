@@ -213,6 +213,12 @@ impl<'a> Inst<'a> {
     pub fn set(&self, name: &str, v: f64) -> i32 {
         unsafe { f!(self.fmu, "fmi2SetReal", SetRealFn)(self.c, &vr(name), 1, &v) }
     }
+    pub fn set_str(&self, name: &str, v: &str) -> i32 {
+        type SetStrFn = unsafe extern "C" fn(Comp, *const u32, usize, *const *const c_char) -> i32;
+        let text = CString::new(v).unwrap();
+        let p = text.as_ptr();
+        unsafe { f!(self.fmu, "fmi2SetString", SetStrFn)(self.c, &vr(name), 1, &p) }
+    }
     pub fn set_int(&self, name: &str, v: i32) -> i32 {
         unsafe { f!(self.fmu, "fmi2SetInteger", SetIntFn)(self.c, &vr(name), 1, &v) }
     }
