@@ -134,6 +134,9 @@ fn load_problem_file(a: &OptimiseArgs) -> Result<ProblemSpec> {
                 .map_err(|e| usage(format!("problem file {}: {e}", path.display())))?;
             spec::validate(&spec)
                 .map_err(|e| usage(format!("problem file {}: {e}", path.display())))?;
+            let mut spec = spec;
+            // Data files named in the problem file sit beside it.
+            spec::resolve_files(&mut spec, path.parent().unwrap_or(Path::new(".")));
             Ok(spec)
         }
         None => {

@@ -95,8 +95,18 @@ fn setup_colour(name: &str) -> String {
     css_colour(name, 0)
 }
 
-/// The damper backbone of each axle the FMU has, for design `x` (scenario 0's settings).
+/// The damper backbone of each axle the FMU has, for design `x` (scenario 0's settings);
+/// none when a measured damper table replaces the parametric backbone (the setup page then
+/// points to the table).
 fn dampers(problem: &FmuProblem, x: &[f64]) -> Vec<(&'static str, DamperAxle)> {
+    let measured = AXLES.iter().any(|a| {
+        problem
+            .text_value(0, &format!("damper.{a}.table"))
+            .is_some_and(|t| !t.is_empty())
+    });
+    if measured {
+        return Vec::new();
+    }
     AXLES
         .iter()
         .filter_map(|a| {
@@ -359,6 +369,14 @@ fn setup_pages(
             ));
         }
         let mine = dampers(problem, &s.x);
+        for axle in AXLES {
+            if let Some(t) = problem
+                .text_value(0, &format!("damper.{axle}.table"))
+                .filter(|t| !t.is_empty())
+            {
+                page.paragraph(&format!("The {axle} dampers follow the measured curve {t}, its low-speed part scaled by d1 (compression) and d3 (rebound), its part beyond the knee velocities by d2 and d4: simulate the setup for the forces."));
+            }
+        }
         if !mine.is_empty() && mine.len() == set0_dampers.len() {
             page.heading("Damper forces");
             page.paragraph("Backbone force of each axle's dampers together (the model's per-axle value; divide by the dampers per axle for one damper on the dyno), compression negative, rebound positive.");

@@ -13,7 +13,8 @@ pub struct SimulateArgs {
     #[arg(long, value_name = "hopa|wavy")]
     scenario: Option<String>,
     /// Set a parameter or input by name, in the variable's own unit, e.g. --set
-    /// damper.front.d4=1.2 (repeatable; applied after --design; checked against min/max).
+    /// damper.front.d4=1.2 or --set damper.front.table=front.csv (repeatable; applied after
+    /// --design; numbers checked against min/max).
     #[arg(long = "set", value_name = "NAME=VALUE")]
     set: Vec<String>,
     /// A design found by `optimise`: out/pareto.csv:ROW (1 = the first data row) or
@@ -35,8 +36,12 @@ pub struct SimulateArgs {
     out: PathBuf,
 }
 
-fn parse_assignments(fmu: &Fmu, list: &[String]) -> Result<Vec<(String, f64)>> {
+/// Values of `--set`: numbers, and the texts of String variables (file names).
+type Assignments = (Vec<(String, f64)>, Vec<(String, String)>);
+
+fn parse_assignments(fmu: &Fmu, list: &[String]) -> Result<Assignments> {
     let mut out = Vec::new();
+    let mut texts = Vec::new();
     for item in list {
         let Some((name, value)) = item.split_once('=') else {
             return Err(usage(format!("--set {item}: expected NAME=VALUE")));
@@ -50,6 +55,10 @@ fn parse_assignments(fmu: &Fmu, list: &[String]) -> Result<Vec<(String, f64)>> {
             )));
         }
         let value = value.trim();
+        if v.var_type == VarType::String {
+            texts.push((name.to_string(), value.to_string()));
+            continue;
+        }
         let x = match (v.var_type, value) {
             (VarType::Boolean, "true") => 1.0,
             (VarType::Boolean, "false") => 0.0,
@@ -57,11 +66,6 @@ fn parse_assignments(fmu: &Fmu, list: &[String]) -> Result<Vec<(String, f64)>> {
                 .parse::<f64>()
                 .map_err(|_| usage(format!("--set {name}={value}: not a number")))?,
         };
-        if v.var_type == VarType::String {
-            return Err(usage(format!(
-                "--set {name}: String variables are not supported"
-            )));
-        }
         let (lo, hi) = (
             v.min.unwrap_or(f64::NEG_INFINITY),
             v.max.unwrap_or(f64::INFINITY),
@@ -74,7 +78,7 @@ fn parse_assignments(fmu: &Fmu, list: &[String]) -> Result<Vec<(String, f64)>> {
         }
         out.push((name.to_string(), x));
     }
-    Ok(out)
+    Ok((out, texts))
 }
 
 /// The parameter values of `--design FILE:ROW` or `FILE:SET` (only names the FMU has as
@@ -164,6 +168,8 @@ enum End {
 struct RunSpec {
     label: Option<String>,
     assignments: Vec<(String, f64)>,
+    /// String variables set with --set.
+    texts: Vec<(String, String)>,
 }
 
 /// A file-name form of a label: "row 3" -> "row-3".
@@ -211,17 +217,18 @@ pub fn simulate(a: SimulateArgs) -> Result<()> {
         }
         None
     };
-    let extra = parse_assignments(fmu, &a.set)?;
+    let (extra, texts) = parse_assignments(fmu, &a.set)?;
     let mut runs = Vec::new();
     for d in &a.design {
         let (label, values) = parse_design(fmu, d)?;
         let as_set: Vec<String> = values.iter().map(|(n, v)| format!("{n}={v}")).collect();
         let mut assignments = scenario_assignments.clone();
-        assignments.extend(parse_assignments(fmu, &as_set)?);
+        assignments.extend(parse_assignments(fmu, &as_set)?.0);
         assignments.extend(extra.iter().cloned());
         runs.push(RunSpec {
             label: Some(label),
             assignments,
+            texts: texts.clone(),
         });
     }
     if runs.is_empty() {
@@ -230,12 +237,14 @@ pub fn simulate(a: SimulateArgs) -> Result<()> {
         runs.push(RunSpec {
             label: None,
             assignments,
+            texts: texts.clone(),
         });
     } else if car && !runs.iter().any(|r| r.label.as_deref() == Some("set0")) {
         // With designs on the car model, set0 runs too, for the overlay.
         runs.push(RunSpec {
             label: Some("set0".into()),
             assignments: scenario_assignments.clone(),
+            texts: Vec::new(),
         });
     }
     let stop = a.stop.unwrap_or(stop);
@@ -273,7 +282,7 @@ pub fn simulate(a: SimulateArgs) -> Result<()> {
     report::write_units(&a.out, md, &header).map_err(out_err)?;
     let mut results = Vec::new();
     for (r, file) in runs.iter().zip(&files) {
-        let (rows, end) = run_once(fmu, &outputs, start, stop, step, &r.assignments)?;
+        let (rows, end) = run_once(fmu, &outputs, (start, stop, step), r)?;
         report::write_csv(&a.out.join(file), &header, &text_rows(&rows)).map_err(out_err)?;
         results.push((r.label.clone(), rows, end));
     }
@@ -428,15 +437,17 @@ type Run = (Vec<Vec<f64>>, End);
 fn run_once(
     fmu: &Fmu,
     outputs: &[orca_optimiser::fmu::ScalarVariable],
-    start: f64,
-    stop: f64,
-    step: f64,
-    assignments: &[(String, f64)],
+    (start, stop, step): (f64, f64, f64),
+    spec: &RunSpec,
 ) -> Result<Run> {
     let md = &fmu.description;
     let mut inst = fmu.instantiate("orca-opt simulate", false)?;
     inst.setup_experiment(None, start, Some(stop))?;
-    for (name, x) in assignments {
+    for (name, text) in &spec.texts {
+        let v = md.variable(name)?;
+        inst.set_string(&[v.value_reference], &[text.as_str()])?;
+    }
+    for (name, x) in &spec.assignments {
         let v = md.variable(name)?;
         match v.var_type {
             VarType::Real => inst.set_real(&[v.value_reference], &[*x])?,

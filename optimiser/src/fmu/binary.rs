@@ -36,6 +36,8 @@ pub type SetRealFn = unsafe extern "C" fn(Component, *const u32, usize, *const f
 pub type GetIntegerFn = unsafe extern "C" fn(Component, *const u32, usize, *mut i32) -> Status;
 pub type SetIntegerFn = unsafe extern "C" fn(Component, *const u32, usize, *const i32) -> Status;
 pub type DoStepFn = unsafe extern "C" fn(Component, f64, f64, i32) -> Status;
+pub type SetStringFn =
+    unsafe extern "C" fn(Component, *const u32, usize, *const *const c_char) -> Status;
 pub type GetRealStatusFn = unsafe extern "C" fn(Component, i32, *mut f64) -> Status;
 pub type GetBooleanStatusFn = unsafe extern "C" fn(Component, i32, *mut i32) -> Status;
 pub type SetDebugLoggingFn =
@@ -56,6 +58,7 @@ pub struct FmuLibrary {
     pub set_integer: SetIntegerFn,
     pub get_boolean: GetIntegerFn,
     pub set_boolean: SetIntegerFn,
+    pub set_string: SetStringFn,
     pub do_step: DoStepFn,
     pub get_real_status: GetRealStatusFn,
     pub get_boolean_status: GetBooleanStatusFn,
@@ -146,6 +149,7 @@ impl FmuLibrary {
             set_integer: sym!("fmi2SetInteger"),
             get_boolean: sym!("fmi2GetBoolean"),
             set_boolean: sym!("fmi2SetBoolean"),
+            set_string: sym!("fmi2SetString"),
             do_step: sym!("fmi2DoStep"),
             get_real_status: sym!("fmi2GetRealStatus"),
             get_boolean_status: sym!("fmi2GetBooleanStatus"),

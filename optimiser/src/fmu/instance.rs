@@ -279,6 +279,23 @@ impl FmuInstance {
         .map(|_| ())
     }
 
+    /// Sets String variables (a NUL in a value ends it, as C reads it).
+    pub fn set_string(&mut self, vrs: &[u32], values: &[&str]) -> Result<(), FmuError> {
+        assert_eq!(vrs.len(), values.len());
+        let owned: Vec<CString> = values
+            .iter()
+            .map(|v| CString::new(v.split('\0').next().unwrap_or_default()).unwrap_or_default())
+            .collect();
+        let ptrs: Vec<*const c_char> = owned.iter().map(|c| c.as_ptr()).collect();
+        // SAFETY: arrays of equal length; the strings live until the call returns.
+        check(
+            "fmi2SetString",
+            unsafe { (self.lib.set_string)(self.comp, vrs.as_ptr(), vrs.len(), ptrs.as_ptr()) },
+            &self.log,
+        )
+        .map(|_| ())
+    }
+
     pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), FmuError> {
         assert_eq!(vrs.len(), out.len());
         // SAFETY: arrays of equal length.

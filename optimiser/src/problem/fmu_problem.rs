@@ -2,7 +2,7 @@
 //! own instance (reused through fmi2Reset), the outputs reduced over the communication grid,
 //! aggregated over scenarios and normalised by the baseline design.
 
-use super::spec::{Aggregate, ProblemSpec, Reduction, ScenarioSpec};
+use super::spec::{Aggregate, ProblemSpec, Reduction, ScenarioSpec, SetValue};
 use super::{Evaluation, Problem, RawSource};
 use crate::fmu::{Fmu, FmuError, FmuInstance, ScalarVariable, VarType};
 use anyhow::{anyhow, bail, Result};
@@ -22,10 +22,17 @@ struct Quantity {
     aggregate: Aggregate,
 }
 
+/// One value set before initialisation.
+#[derive(Clone, Debug)]
+enum Setting {
+    Number(Var, f64),
+    Text(Var, String),
+}
+
 #[derive(Clone, Debug)]
 struct Scenario {
     spec: ScenarioSpec,
-    settings: Vec<(Var, f64)>,
+    settings: Vec<Setting>,
 }
 
 /// Sampled outputs of one simulation: the sample times and, per output, its name and series.
@@ -35,7 +42,7 @@ pub struct FmuProblem {
     pub fmu: Arc<Fmu>,
     pub spec: ProblemSpec,
     design: Vec<Var>,
-    fixed: Vec<(Var, f64)>,
+    fixed: Vec<Setting>,
     scenarios: Vec<Scenario>,
     objectives: Vec<Quantity>,
     constraints: Vec<(Quantity, Option<f64>, Option<f64>)>,
@@ -74,10 +81,21 @@ impl FmuProblem {
             if !matches!(sv.causality.as_str(), "parameter" | "input") {
                 bail!("variable \"{name}\" has causality {} and cannot be set; choose a parameter or input", sv.causality);
             }
-            if v.ty == VarType::String {
-                bail!("variable \"{name}\" is a String; only Real, Integer and Boolean values can be set");
-            }
             Ok(v)
+        };
+        // A value of the variable's kind: text for String variables, numbers for the others.
+        let setting = |name: &str, val: &SetValue| -> Result<Setting> {
+            let v = param(name)?;
+            match (v.ty, val) {
+                (VarType::String, SetValue::Text(t)) => Ok(Setting::Text(v, t.clone())),
+                (VarType::String, _) => {
+                    bail!("variable \"{name}\" is a String: give it a quoted text (a file name)")
+                }
+                (_, SetValue::Text(t)) => {
+                    bail!("variable \"{name}\" is numeric, not a String: \"{t}\" is not a number")
+                }
+                (_, x) => Ok(Setting::Number(v, x.as_f64())),
+            }
         };
         let output = |name: &str| -> Result<Var> {
             let v = settable(&fmu, name)?;
@@ -115,13 +133,13 @@ impl FmuProblem {
         }
         let mut fixed = Vec::new();
         for (k, val) in &spec.fixed {
-            fixed.push((param(k)?, val.as_f64()));
+            fixed.push(setting(k, val)?);
         }
         let mut scenarios = Vec::new();
         for s in &spec.scenario {
             let mut settings = Vec::new();
             for (k, val) in &s.set {
-                settings.push((param(k)?, val.as_f64()));
+                settings.push(setting(k, val)?);
             }
             scenarios.push(Scenario {
                 spec: s.clone(),
@@ -221,6 +239,18 @@ impl FmuProblem {
         self.fmu.description.variable(name).ok()?.start
     }
 
+    /// The text a String parameter takes in scenario `scenario` (its setting there, else the
+    /// problem's fixed value); `None` when neither sets it.
+    pub fn text_value(&self, scenario: usize, name: &str) -> Option<String> {
+        self.spec
+            .scenario
+            .get(scenario)
+            .and_then(|s| s.set.get(name))
+            .or_else(|| self.spec.fixed.get(name))
+            .and_then(|v| v.as_text())
+            .map(str::to_string)
+    }
+
     /// Simulates design `x` in scenario `scenario` and samples the Real or Integer outputs
     /// `names` every `dt` seconds (the FMU must accept that communication step): the sample
     /// times and, per name, its series. What the FMU lacks among `names` is skipped; the
@@ -239,8 +269,8 @@ impl FmuProblem {
         let mut inst = self.fmu.instantiate("orca-opt trace", false)?;
         let s = &sc.spec;
         inst.setup_experiment(None, s.start, Some(s.stop))?;
-        Self::set_values(&mut inst, &self.fixed)?;
-        Self::set_values(&mut inst, &sc.settings)?;
+        Self::apply(&mut inst, &self.fixed)?;
+        Self::apply(&mut inst, &sc.settings)?;
         let design: Vec<(Var, f64)> = self.design.iter().cloned().zip(x.iter().copied()).collect();
         Self::set_values(&mut inst, &design)?;
         inst.enter_initialization_mode()?;
@@ -291,6 +321,16 @@ impl FmuProblem {
         Ok(raw)
     }
 
+    fn apply(inst: &mut FmuInstance, settings: &[Setting]) -> Result<(), FmuError> {
+        for s in settings {
+            match s {
+                Setting::Number(v, x) => Self::set_values(inst, &[(v.clone(), *x)])?,
+                Setting::Text(v, t) => inst.set_string(&[v.vr], &[t.as_str()])?,
+            }
+        }
+        Ok(())
+    }
+
     fn set_values(inst: &mut FmuInstance, vals: &[(Var, f64)]) -> Result<(), FmuError> {
         for (v, x) in vals {
             match v.ty {
@@ -330,8 +370,8 @@ impl FmuProblem {
         let s = &sc.spec;
         inst.setup_experiment(None, s.start, Some(s.stop))
             .map_err(e)?;
-        Self::set_values(inst, &self.fixed).map_err(e)?;
-        Self::set_values(inst, &sc.settings).map_err(e)?;
+        Self::apply(inst, &self.fixed).map_err(e)?;
+        Self::apply(inst, &sc.settings).map_err(e)?;
         let design: Vec<(Var, f64)> = self.design.iter().cloned().zip(x.iter().copied()).collect();
         Self::set_values(inst, &design).map_err(e)?;
         inst.enter_initialization_mode().map_err(e)?;

@@ -88,15 +88,45 @@ pub enum SetValue {
     Bool(bool),
     Int(i64),
     Real(f64),
+    /// A String variable's value (a file name, such as a measured damper table).
+    Text(String),
 }
 
 impl SetValue {
+    /// The value of a numeric setting; NaN for text.
     pub fn as_f64(&self) -> f64 {
         match self {
             SetValue::Bool(b) => f64::from(u8::from(*b)),
             SetValue::Int(i) => *i as f64,
             SetValue::Real(r) => *r,
+            SetValue::Text(_) => f64::NAN,
         }
+    }
+
+    pub fn as_text(&self) -> Option<&str> {
+        match self {
+            SetValue::Text(t) => Some(t),
+            _ => None,
+        }
+    }
+}
+
+/// Makes the relative file names of a problem file's String settings absolute, against the
+/// folder of the problem file, where such a file exists (others are left for the FMU, which
+/// resolves them against its resources folder).
+pub fn resolve_files(spec: &mut ProblemSpec, folder: &std::path::Path) {
+    let folder = std::fs::canonicalize(folder).unwrap_or_else(|_| folder.to_path_buf());
+    let fix = |v: &mut SetValue| {
+        if let SetValue::Text(t) = v {
+            let p = std::path::Path::new(t.as_str());
+            if !t.is_empty() && p.is_relative() && folder.join(p).is_file() {
+                *t = folder.join(p).display().to_string();
+            }
+        }
+    };
+    spec.fixed.values_mut().for_each(fix);
+    for s in &mut spec.scenario {
+        s.set.values_mut().for_each(fix);
     }
 }
 
