@@ -400,7 +400,12 @@ impl Slave for Orca {
                     "a stored table is not finite".into(),
                 ));
             }
-            tables.push(Some(std::sync::Arc::new(Table { source, x, y })));
+            tables.push(Some(std::sync::Arc::new(Table {
+                source,
+                x,
+                y,
+                lines: Vec::new(),
+            })));
         }
         let road = tables.pop().flatten();
         let rear = tables.pop().flatten();

@@ -49,6 +49,12 @@ fn run(fmu: &Fmu, resources: Option<&str>, prepare: impl Fn(&Inst)) -> [f64; 6] 
 }
 
 fn close(a: &[f64], b: &[f64], rel: f64, what: &str) {
+    let worst = a
+        .iter()
+        .zip(b)
+        .map(|(x, y)| (x - y).abs() / y.abs())
+        .fold(0.0, f64::max);
+    eprintln!("{what}: largest relative deviation {worst:.2e}");
     for (k, (x, y)) in a.iter().zip(b).enumerate() {
         assert!(
             (x - y).abs() <= rel * y.abs(),
@@ -192,6 +198,27 @@ fn iso_roads_are_reproducible_also_after_a_restore() {
     assert_eq!(end, again);
 }
 
+/// The comfort outputs do not depend on the communication step (the 1 kHz grid).
+#[test]
+fn comfort_outputs_do_not_depend_on_the_step() {
+    let fmu = Fmu::load();
+    let one = run(&fmu, None, |_| {});
+    let i = Inst::new(&fmu, None);
+    i.init(Some(1.6));
+    i.run(0.0032, 1.6);
+    let small: Vec<f64> = CRITERIA.iter().map(|n| i.get(n)).collect();
+    for k in 4..6 {
+        assert!(
+            (small[k] - one[k]).abs() <= 1e-9 * one[k],
+            "{}: {} vs {}",
+            CRITERIA[k],
+            small[k],
+            one[k]
+        );
+    }
+    assert!(one[4] > 0.5 && one[5] > one[4]);
+}
+
 fn refused(fmu: &Fmu, name: &str, file: &Path, needles: &[&str]) {
     let i = Inst::new(fmu, None);
     if name == "road.file" {
@@ -231,7 +258,7 @@ fn bad_files_are_refused_with_the_file_and_the_line() {
             "damper.front.table",
             "nonmonotone.csv",
             "not monotone",
-            "data row 5",
+            "nonmonotone.csv, line 6",
         ],
     );
     let f = write(
@@ -264,7 +291,11 @@ fn bad_files_are_refused_with_the_file_and_the_line() {
         &fmu,
         "road.file",
         &f,
-        &["road.file", "road.csv", "distances must increase"],
+        &[
+            "road.file",
+            "road.csv",
+            "road.csv, line 4: distances must increase",
+        ],
     );
     // road.profile = 4 without a file.
     let i = Inst::new(&fmu, None);

@@ -15,6 +15,27 @@ pub struct Table {
     pub source: String,
     pub x: Vec<f64>,
     pub y: Vec<f64>,
+    /// The file line of each row (1-based), for messages; empty when not from a file.
+    pub lines: Vec<usize>,
+}
+
+impl Table {
+    /// An error at data row `k` (0-based): at its file line, or naming the row when the
+    /// lines are unknown (a table restored from a snapshot).
+    pub fn row_error(&self, k: usize, reason: String) -> TableError {
+        match self.lines.get(k) {
+            Some(&line) => TableError {
+                file: self.source.clone(),
+                line,
+                reason,
+            },
+            None => TableError {
+                file: self.source.clone(),
+                line: 0,
+                reason: format!("data row {}: {reason}", k + 1),
+            },
+        }
+    }
 }
 
 /// Why a table cannot be used: the file, the line (1-based; 0 for the file as a whole) and
@@ -59,17 +80,22 @@ pub fn read_table(path: &str, resources: Option<&Path>) -> Result<Table, TableEr
         std::fs::read_to_string(&full).map_err(|e| err(0, format!("cannot be read: {e}")))?;
     parse_table(&text)
         .map_err(|(line, reason)| err(line, reason))
-        .map(|(x, y)| Table {
+        .map(|(x, y, lines)| Table {
             source: file.clone(),
             x,
             y,
+            lines,
         })
 }
 
+/// The columns of a table and the file line of each row.
+pub type Columns = (Vec<f64>, Vec<f64>, Vec<usize>);
+
 /// Parses the text of a CSV table (see [`read_table`]); errors carry the line.
-pub fn parse_table(text: &str) -> Result<(Vec<f64>, Vec<f64>), (usize, String)> {
+pub fn parse_table(text: &str) -> Result<Columns, (usize, String)> {
     let mut x = Vec::new();
     let mut y = Vec::new();
+    let mut lines = Vec::new();
     let mut header = false;
     for (k, raw) in text.lines().enumerate() {
         let line = raw.trim();
@@ -104,11 +130,12 @@ pub fn parse_table(text: &str) -> Result<(Vec<f64>, Vec<f64>), (usize, String)> 
         }
         x.push(v[0]);
         y.push(v[1]);
+        lines.push(k + 1);
     }
     if x.is_empty() {
         return Err((0, "the table holds no data rows".into()));
     }
-    Ok((x, y))
+    Ok((x, y, lines))
 }
 
 // ------------------------------------------------------------------------------ PCHIP
@@ -204,33 +231,23 @@ impl DamperCurve {
             line,
             reason,
         };
-        // Data line numbers are not kept; name the row (1 = first data row).
-        let row = |k: usize| format!("data row {}", k + 1);
         for k in 0..t.x.len() {
             let (v, f) = (t.x[k], t.y[k]);
             if v != 0.0 && f.signum() != v.signum() || f != 0.0 && v == 0.0 {
-                return Err(err(0, format!("{}: force {f} N at {v} m/s has the wrong sign (rebound positive, compression negative, zero at rest)", row(k))));
+                return Err(t.row_error(k, format!("force {f} N at {v} m/s has the wrong sign (rebound positive, compression negative, zero at rest)")));
             }
             if k > 0 && !(v > t.x[k - 1]) {
-                return Err(err(
-                    0,
-                    format!(
-                        "{}: stroke velocities must increase strictly ({} after {})",
-                        row(k),
-                        v,
-                        t.x[k - 1]
-                    ),
+                let prev = t.x[k - 1];
+                return Err(t.row_error(
+                    k,
+                    format!("stroke velocities must increase strictly ({v} after {prev})"),
                 ));
             }
             if k > 0 && !(f > t.y[k - 1]) {
-                return Err(err(
-                    0,
-                    format!(
-                        "{}: the curve is not monotone (force {} N after {} N)",
-                        row(k),
-                        f,
-                        t.y[k - 1]
-                    ),
+                let prev = t.y[k - 1];
+                return Err(t.row_error(
+                    k,
+                    format!("the curve is not monotone (force {f} N after {prev} N)"),
                 ));
             }
         }
@@ -372,16 +389,14 @@ impl Profile {
         }
         for k in 1..t.x.len() {
             if !(t.x[k] > t.x[k - 1]) {
-                return Err(TableError {
-                    file: t.source.clone(),
-                    line: 0,
-                    reason: format!(
-                        "data row {}: distances must increase strictly ({} after {})",
-                        k + 1,
+                return Err(t.row_error(
+                    k,
+                    format!(
+                        "distances must increase strictly ({} after {})",
                         t.x[k],
                         t.x[k - 1]
                     ),
-                });
+                ));
             }
         }
         Ok(Profile::new(t.x.clone(), &t.y))
@@ -529,6 +544,7 @@ mod tests {
             source: "t.csv".into(),
             x: x.to_vec(),
             y: y.to_vec(),
+            lines: Vec::new(),
         };
         let e = DamperCurve::new(&t(&[-1.0, -0.5, 0.5, 1.0], &[-2.0, -1.0, 1.0, 2.0])).unwrap_err();
         assert!(e.reason.contains("at least 3 points"), "{e}");
