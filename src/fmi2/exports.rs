@@ -319,7 +319,19 @@ pub unsafe extern "C" fn fmi2GetReal(
     unsafe {
         guard(c, |inst| match (slice(vr, nvr), slice_mut(value, nvr)) {
             (Some(v), Some(out)) => {
-                inst.get_values(BaseType::Real, v, out, "fmi2GetReal", |s, r| s.get_real(r))
+                let status =
+                    inst.get_values(BaseType::Real, v, out, "fmi2GetReal", |s, r| s.get_real(r));
+                // A non-finite value is never reported with fmi2OK.
+                match out.iter().position(|x| !x.is_finite()) {
+                    Some(k) if status == Status::Ok => {
+                        let name = Orca::info(BaseType::Real, v[k]).map_or("?", |i| i.name);
+                        inst.error(&format!(
+                            "fmi2GetReal: \"{name}\" (vr {}) is {}; the model state is invalid",
+                            v[k], out[k]
+                        ))
+                    }
+                    _ => status,
+                }
             }
             _ => null_arrays(inst, "fmi2GetReal"),
         })

@@ -154,7 +154,7 @@ impl<S: Slave> Instance<S> {
         status
     }
 
-    fn error(&mut self, message: &str) -> Status {
+    pub fn error(&mut self, message: &str) -> Status {
         self.log(Status::Error, message);
         self.finish(Status::Error)
     }
@@ -472,7 +472,21 @@ impl<S: Slave> Instance<S> {
                 ));
             }
         }
-        match self.slave.do_step(target) {
+        let outcome = match self.slave.do_step(target) {
+            StepOutcome::Completed => match S::VARIABLES.iter().find(|v| {
+                v.base == BaseType::Real
+                    && v.causality == Causality::Output
+                    && !self.slave.get_real(v.vr).is_some_and(f64::is_finite)
+            }) {
+                Some(v) => StepOutcome::Failed {
+                    t_reached: self.slave.time(),
+                    message: format!("output {} became non-finite", v.name),
+                },
+                None => StepOutcome::Completed,
+            },
+            failed => failed,
+        };
+        match outcome {
             StepOutcome::Completed => {
                 self.last_successful_time = target;
                 Status::Ok
@@ -543,11 +557,23 @@ pub fn serialize<S: Slave>(s: &Snapshot<S>) -> Vec<u8> {
     w.f64(s.last_successful_time);
     w.bool(s.terminated);
     s.slave.encode(&mut w);
+    // A CRC-32 of everything before it: any corruption of a stored state is detected.
+    let crc = crc32fast::hash(&w.buf);
+    w.u32(crc);
     w.buf
 }
 
 pub fn deserialize<S: Slave>(bytes: &[u8]) -> Result<Snapshot<S>, SnapshotError> {
-    let mut r = Reader::new(bytes);
+    read_header(&mut Reader::new(bytes), S::GUID)?;
+    if bytes.len() < 4 {
+        return Err(SnapshotError::Truncated);
+    }
+    let (body, trailer) = bytes.split_at(bytes.len() - 4);
+    let stored = u32::from_le_bytes(trailer.try_into().expect("4 bytes"));
+    if crc32fast::hash(body) != stored {
+        return Err(SnapshotError::Checksum);
+    }
+    let mut r = Reader::new(body);
     read_header(&mut r, S::GUID)?;
     let state = State::from_u8(r.u8()?)
         .ok_or_else(|| SnapshotError::Invalid("unknown instance state".into()))?;

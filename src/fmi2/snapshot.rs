@@ -15,6 +15,8 @@ pub enum SnapshotError {
     Guid(String),
     Invalid(String),
     TrailingBytes(usize),
+    /// The CRC-32 trailer does not match the bytes: the state was corrupted.
+    Checksum,
 }
 
 impl fmt::Display for SnapshotError {
@@ -32,6 +34,10 @@ impl fmt::Display for SnapshotError {
                 write!(f, "the serialized state belongs to another FMU (GUID {g})")
             }
             SnapshotError::Invalid(m) => write!(f, "invalid serialized state: {m}"),
+            SnapshotError::Checksum => write!(
+                f,
+                "the serialized state is corrupt (its CRC-32 checksum does not match)"
+            ),
             SnapshotError::TrailingBytes(n) => {
                 write!(f, "{n} unexpected bytes after the serialized state")
             }

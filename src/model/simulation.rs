@@ -170,8 +170,9 @@ impl Simulation {
         let o = &self.objectives;
         let w = [o.az, o.fz_front, o.fz_rear];
         if o.samples != self.next_sample
-            || w.iter()
-                .any(|w| w.n != o.samples || !(w.m2 >= 0.0) || !w.mean.is_finite())
+            || w.iter().any(|w| {
+                w.n != o.samples || !(w.m2 >= 0.0 && w.m2.is_finite()) || !w.mean.is_finite()
+            })
         {
             return Err("the stored objective accumulators are inconsistent".into());
         }
