@@ -47,6 +47,11 @@ pub struct OutputError(pub String);
 struct Cli {
     #[command(subcommand)]
     command: Command,
+    /// Largest total size an FMU may unpack to [bytes] [default: 1073741824, 1 GiB]; an
+    /// archive over it (or with an entry expanding over 200-fold, or over 10,000 entries) is
+    /// refused before anything is written, exit 3.
+    #[arg(long, global = true, value_name = "BYTES")]
+    max_unpacked: Option<u64>,
 }
 
 #[derive(Subcommand)]
@@ -134,6 +139,10 @@ fn main() -> ExitCode {
             return ExitCode::from(if e.use_stderr() { exit::USAGE } else { 0 });
         }
     };
+    if let Some(n) = cli.max_unpacked {
+        // SAFETY: set before any other thread starts; worker processes inherit it.
+        unsafe { std::env::set_var("ORCA_MAX_UNPACKED", n.to_string()) };
+    }
     let result = std::panic::catch_unwind(|| match cli.command {
         Command::Info(a) => commands::info(a),
         Command::Simulate(a) => commands::simulate(a),

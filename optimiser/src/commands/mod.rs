@@ -81,7 +81,8 @@ pub fn open_fmu(path: Option<&Path>) -> Result<FmuSource> {
             if !p.exists() {
                 return Err(usage(format!("FMU file {} does not exist", p.display())));
             }
-            let fmu = Fmu::open(p).with_context(|| format!("cannot use FMU {}", p.display()))?;
+            // The importer's errors name the file and the cause in one line.
+            let fmu = Fmu::open(p)?;
             Ok(FmuSource {
                 _temp: None,
                 path: p.to_path_buf(),

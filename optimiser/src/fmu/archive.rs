@@ -1,5 +1,8 @@
 //! Unpacks an `.fmu` (a zip archive) into a private temporary folder, refusing entries that
-//! would land outside it (absolute paths, `..`), and finds the model description and binary.
+//! would land outside it (absolute paths, `..`), links and special files, duplicate names,
+//! and archives over the size, entry-count and compression-ratio limits (checked on the
+//! central directory before anything is written, and again on the bytes while writing), and
+//! finds the model description and binary. Only what an import needs is extracted.
 
 use super::FmuError;
 use std::fs;
@@ -49,6 +52,73 @@ impl UnpackedFmu {
     }
 }
 
+/// Limits on what unpacking an FMU may write.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Limits {
+    /// Total uncompressed bytes extracted.
+    pub max_total: u64,
+    /// Entries in the archive.
+    pub max_entries: usize,
+    /// Uncompressed / compressed size of one entry (entries over 64 KiB).
+    pub max_ratio: f64,
+}
+
+/// The default total limit: 1 GiB.
+pub const DEFAULT_MAX_TOTAL: u64 = 1 << 30;
+
+impl Default for Limits {
+    /// 1 GiB, 10,000 entries and a ratio of 200; the total may be raised through the
+    /// environment variable `ORCA_MAX_UNPACKED` (bytes), which `orca-opt --max-unpacked`
+    /// sets for itself and its worker processes.
+    fn default() -> Self {
+        let max_total = std::env::var("ORCA_MAX_UNPACKED")
+            .ok()
+            .and_then(|v| v.trim().parse::<u64>().ok())
+            .unwrap_or(DEFAULT_MAX_TOTAL);
+        Limits {
+            max_total,
+            max_entries: 10_000,
+            max_ratio: 200.0,
+        }
+    }
+}
+
+/// Whether an import needs the entry: the model description, the binaries and the
+/// resources (documentation, sources and the rest stay in the archive).
+fn needed(rel: &Path) -> bool {
+    let first = rel
+        .components()
+        .next()
+        .map(|c| c.as_os_str().to_string_lossy().into_owned());
+    match first.as_deref() {
+        Some("modelDescription.xml") => rel.components().count() == 1,
+        Some("binaries") | Some("resources") => true,
+        _ => false,
+    }
+}
+
+/// A writer that refuses to go past a byte budget.
+struct Budget<W> {
+    inner: W,
+    left: u64,
+    exceeded: bool,
+}
+
+impl<W: io::Write> io::Write for Budget<W> {
+    fn write(&mut self, buf: &[u8]) -> io::Result<usize> {
+        if buf.len() as u64 > self.left {
+            self.exceeded = true;
+            return Err(io::Error::other("over the unpacked-size limit"));
+        }
+        let n = self.inner.write(buf)?;
+        self.left -= n as u64;
+        Ok(n)
+    }
+    fn flush(&mut self) -> io::Result<()> {
+        self.inner.flush()
+    }
+}
+
 fn unique_dir() -> PathBuf {
     static COUNTER: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
     let n = COUNTER.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
@@ -89,8 +159,13 @@ fn entry_name<R: std::io::Read>(
         })
 }
 
-/// Unpacks `path` into a fresh temporary folder.
+/// Unpacks `path` into a fresh temporary folder, within the default [`Limits`].
 pub fn unpack(path: &Path) -> Result<UnpackedFmu, FmuError> {
+    unpack_with(path, &Limits::default())
+}
+
+/// Unpacks `path` into a fresh temporary folder within `limits`.
+pub fn unpack_with(path: &Path, limits: &Limits) -> Result<UnpackedFmu, FmuError> {
     let shown = path.display().to_string();
     let file = fs::File::open(path).map_err(|source| FmuError::Io {
         path: shown.clone(),
@@ -101,19 +176,64 @@ pub fn unpack(path: &Path) -> Result<UnpackedFmu, FmuError> {
         source,
     })?;
     // Refuse the whole archive before writing anything.
+    let too_large = |what: String| FmuError::TooLarge {
+        path: shown.clone(),
+        what,
+    };
+    if zip.len() > limits.max_entries {
+        return Err(too_large(format!(
+            "{} entries, more than the limit of {}",
+            zip.len(),
+            limits.max_entries
+        )));
+    }
+    let mut total: u64 = 0;
+    let mut names = std::collections::HashSet::new();
     for i in 0..zip.len() {
         let e = zip.by_index_raw(i).map_err(|source| FmuError::NotZip {
             path: shown.clone(),
             source,
         })?;
         let name = entry_name(&e, &shown)?;
-        if safe_relative(&name).is_none() {
+        let Some(rel) = safe_relative(&name) else {
             return Err(FmuError::UnsafeEntry {
                 path: shown,
                 entry: name,
             });
+        };
+        if !names.insert(rel.clone()) {
+            return Err(FmuError::UnsafeEntry {
+                path: shown,
+                entry: format!("{name} (a second entry of that name)"),
+            });
+        }
+        let kind = e.unix_mode().map(|m| m & 0o170000);
+        if kind.is_some_and(|k| k != 0 && k != 0o100000 && k != 0o040000) || e.is_symlink() {
+            return Err(FmuError::UnsafeEntry {
+                path: shown,
+                entry: format!("{name} (a link or special file)"),
+            });
+        }
+        if !needed(&rel) {
+            continue;
+        }
+        let size = e.size();
+        let ratio = size as f64 / e.compressed_size().max(1) as f64;
+        if size > 64 * 1024 && ratio > limits.max_ratio {
+            return Err(too_large(format!(
+                "entry {name} expands {ratio:.0}-fold ({size} bytes), more than the limit of {}",
+                limits.max_ratio
+            )));
+        }
+        total = total.saturating_add(size);
+        if total > limits.max_total {
+            return Err(too_large(format!(
+                "its entries hold more than {} bytes uncompressed (raise the limit with --max-unpacked)",
+                limits.max_total
+            )));
         }
     }
+    let mut left = limits.max_total;
     let dir = unique_dir();
     fs::create_dir_all(&dir).map_err(|source| FmuError::Io {
         path: dir.display().to_string(),
@@ -134,6 +254,9 @@ pub fn unpack(path: &Path) -> Result<UnpackedFmu, FmuError> {
             path: shown.clone(),
             entry: name.clone(),
         })?;
+        if !needed(&rel) {
+            continue;
+        }
         let target = dir.join(rel);
         let io_err = |source| FmuError::Io {
             path: target.display().to_string(),
@@ -149,11 +272,28 @@ pub fn unpack(path: &Path) -> Result<UnpackedFmu, FmuError> {
                 source,
             })?;
         }
-        let mut out = fs::File::create(&target).map_err(io_err)?;
-        io::copy(&mut e, &mut out).map_err(|source| FmuError::Io {
-            path: target.display().to_string(),
-            source,
-        })?;
+        let out = fs::File::create(&target).map_err(io_err)?;
+        // The sizes in the directory may lie: count the bytes really written.
+        let mut budget = Budget {
+            inner: out,
+            left,
+            exceeded: false,
+        };
+        match io::copy(&mut e, &mut budget) {
+            Ok(n) => left -= n.min(left),
+            Err(_) if budget.exceeded => {
+                return Err(too_large(format!(
+                    "entry {name} expands past the limit of {} bytes (raise it with --max-unpacked)",
+                    limits.max_total
+                )));
+            }
+            Err(source) => {
+                return Err(FmuError::Io {
+                    path: target.display().to_string(),
+                    source,
+                })
+            }
+        }
     }
     if !unpacked.model_description_path().exists() {
         return Err(FmuError::NoModelDescription { path: shown });

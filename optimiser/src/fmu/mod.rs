@@ -7,7 +7,7 @@ pub mod binary;
 pub mod description;
 pub mod instance;
 
-pub use archive::{unpack, UnpackedFmu};
+pub use archive::{unpack, unpack_with, Limits, UnpackedFmu};
 pub use binary::FmuLibrary;
 pub use description::{Display, ModelDescription, ScalarVariable, VarType};
 pub use instance::{FmiStatus, FmuInstance};
@@ -24,6 +24,8 @@ pub enum FmuError {
     },
     #[error("{path}: archive entry {entry:?} would be extracted outside the target folder")]
     UnsafeEntry { path: String, entry: String },
+    #[error("{path}: refused, {what}")]
+    TooLarge { path: String, what: String },
     #[error("{path}: no modelDescription.xml at the archive root")]
     NoModelDescription { path: String },
     #[error("malformed modelDescription.xml: {0}")]

@@ -1,0 +1,176 @@
+//! Unpacking hostile FMUs: a zip bomb, an archive over the total limit, too many entries and
+//! a symbolic link are refused with exit 3 and one line naming the cause, before anything is
+//! written; `--max-unpacked` raises the total limit; entries an import does not need (such as
+//! documentation) are never extracted, so they cannot exhaust the disk.
+
+mod common;
+
+use std::io::{Read, Write};
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+use std::time::Instant;
+
+fn run(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_orca-opt"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+fn err(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+/// The tiny FMU with extra entries: (name, bytes, symlink target).
+fn with_entries(d: &Path, name: &str, extra: &[(&str, Vec<u8>, bool)]) -> PathBuf {
+    let base = common::build(0, d);
+    let mut src = zip::ZipArchive::new(std::fs::File::open(&base).unwrap()).unwrap();
+    let path = d.join(name);
+    let mut z = zip::ZipWriter::new(std::fs::File::create(&path).unwrap());
+    let o = zip::write::SimpleFileOptions::default()
+        .compression_method(zip::CompressionMethod::Deflated);
+    for i in 0..src.len() {
+        let mut e = src.by_index(i).unwrap();
+        let mut bytes = Vec::new();
+        e.read_to_end(&mut bytes).unwrap();
+        z.start_file(e.name().unwrap().to_string(), o).unwrap();
+        z.write_all(&bytes).unwrap();
+    }
+    for (n, bytes, link) in extra {
+        if *link {
+            z.add_symlink(*n, String::from_utf8(bytes.clone()).unwrap(), o)
+                .unwrap();
+        } else {
+            z.start_file(*n, o).unwrap();
+            z.write_all(bytes).unwrap();
+        }
+    }
+    z.finish().unwrap();
+    path
+}
+
+/// Bytes that deflate cannot shrink (a simple generator).
+fn noise(n: usize, seed: u64) -> Vec<u8> {
+    let mut x = seed | 1;
+    (0..n)
+        .map(|_| {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            (x >> 24) as u8
+        })
+        .collect()
+}
+
+fn refused(o: &Output, needle: &str) {
+    let e = err(o);
+    assert_eq!(o.status.code(), Some(3), "{e}");
+    assert!(e.contains(needle), "{needle:?} missing: {e}");
+    assert!(!e.contains("panicked"));
+}
+
+/// The temporary folders orca-opt unpacks into, and their total size.
+fn unpacked_bytes() -> u64 {
+    let mut total = 0;
+    for e in std::fs::read_dir(std::env::temp_dir()).unwrap().flatten() {
+        if e.file_name().to_string_lossy().starts_with("orca-fmu-") {
+            for f in walk(&e.path()) {
+                total += std::fs::metadata(f).map(|m| m.len()).unwrap_or(0);
+            }
+        }
+    }
+    total
+}
+
+fn walk(p: &Path) -> Vec<PathBuf> {
+    let mut out = Vec::new();
+    if let Ok(rd) = std::fs::read_dir(p) {
+        for e in rd.flatten() {
+            let q = e.path();
+            if q.is_dir() {
+                out.extend(walk(&q));
+            } else {
+                out.push(q);
+            }
+        }
+    }
+    out
+}
+
+#[test]
+fn hostile_archives_are_refused_before_anything_is_written() {
+    let d = common::dir("limits");
+    // A zip bomb: 200 MB of zeros in resources/, a few hundred kilobytes packed.
+    let bomb = with_entries(
+        &d,
+        "bomb.fmu",
+        &[("resources/zeros.bin", vec![0u8; 200 << 20], false)],
+    );
+    assert!(std::fs::metadata(&bomb).unwrap().len() < 1 << 20);
+    let before = unpacked_bytes();
+    let t = Instant::now();
+    let o = run(&["info", "--fmu", bomb.to_str().unwrap()]);
+    refused(&o, "entry resources/zeros.bin expands");
+    assert!(t.elapsed().as_secs_f64() < 5.0);
+    assert!(
+        unpacked_bytes() <= before + (1 << 20),
+        "the bomb was written"
+    );
+    assert_eq!(err(&o).trim().lines().count(), 1, "one line: {}", err(&o));
+    // Over the total limit (incompressible entries), then allowed by --max-unpacked.
+    let big = with_entries(
+        &d,
+        "big.fmu",
+        &[
+            ("resources/a.bin", noise(600_000, 1), false),
+            ("resources/b.bin", noise(600_000, 2), false),
+        ],
+    );
+    let o = run(&[
+        "info",
+        "--max-unpacked",
+        "1000000",
+        "--fmu",
+        big.to_str().unwrap(),
+    ]);
+    refused(&o, "more than 1000000 bytes uncompressed");
+    let o = run(&[
+        "info",
+        "--max-unpacked",
+        "5000000",
+        "--fmu",
+        big.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", err(&o));
+    // Too many entries.
+    let many: Vec<(String, Vec<u8>, bool)> = (0..10_001)
+        .map(|k| (format!("resources/f{k}.txt"), b"x".to_vec(), false))
+        .collect();
+    let many_ref: Vec<(&str, Vec<u8>, bool)> = many
+        .iter()
+        .map(|(n, b, l)| (n.as_str(), b.clone(), *l))
+        .collect();
+    let crowded = with_entries(&d, "many.fmu", &many_ref);
+    refused(
+        &run(&["info", "--fmu", crowded.to_str().unwrap()]),
+        "entries, more than the limit of 10000",
+    );
+    // A symbolic link.
+    let link = with_entries(
+        &d,
+        "link.fmu",
+        &[("resources/passwd", b"/etc/passwd".to_vec(), true)],
+    );
+    refused(
+        &run(&["info", "--fmu", link.to_str().unwrap()]),
+        "a link or special file",
+    );
+    // Documentation is not extracted: a bomb there does not matter.
+    let docs = with_entries(
+        &d,
+        "docs.fmu",
+        &[("documentation/zeros.txt", vec![b' '; 100 << 20], false)],
+    );
+    let o = run(&["info", "--fmu", docs.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", err(&o));
+}
