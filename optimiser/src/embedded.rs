@@ -22,6 +22,12 @@ pub fn guid() -> Option<String> {
 
 /// Writes the `.fmu` archive to `path` (atomically: temporary file, then rename).
 pub fn write_fmu(path: &Path) -> Result<()> {
+    write_fmu_with(path, &[])
+}
+
+/// Writes the `.fmu` archive with libraries for other platforms: `(archive name, bytes)`
+/// pairs already checked by [`crate::platforms::check_library`].
+pub fn write_fmu_with(path: &Path, extra: &[(String, Vec<u8>)]) -> Result<()> {
     if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
         std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
     }
@@ -44,8 +50,24 @@ pub fn write_fmu(path: &Path) -> Result<()> {
         }
         zip.start_file("modelDescription.xml", opts)?;
         zip.write_all(MODEL_DESCRIPTION.as_bytes())?;
-        zip.start_file(format!("binaries/linux64/{MODEL_IDENTIFIER}.so"), exe)?;
-        zip.write_all(SHARED_LIBRARY)?;
+        let own = format!("binaries/linux64/{MODEL_IDENTIFIER}.so");
+        if !extra.iter().any(|(n, _)| *n == own) {
+            zip.start_file(own, exe)?;
+            zip.write_all(SHARED_LIBRARY)?;
+        }
+        let mut folders: Vec<String> = Vec::new();
+        for (name, bytes) in extra {
+            let folder = name
+                .rsplit_once('/')
+                .map(|(d, _)| format!("{d}/"))
+                .unwrap_or_default();
+            if folder != "binaries/linux64/" && !folders.contains(&folder) {
+                zip.add_directory(folder.as_str(), opts)?;
+                folders.push(folder);
+            }
+            zip.start_file(name.as_str(), exe)?;
+            zip.write_all(bytes)?;
+        }
         zip.start_file("documentation/index.html", opts)?;
         zip.write_all(DOCUMENTATION.as_bytes())?;
         zip.start_file("documentation/licenses/license.txt", opts)?;

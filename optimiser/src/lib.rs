@@ -8,6 +8,7 @@ pub mod embedded;
 pub mod fmu;
 pub mod isolate;
 pub mod pareto;
+pub mod platforms;
 pub mod problem;
 pub mod report;
 pub mod run;

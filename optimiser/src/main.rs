@@ -85,6 +85,12 @@ enum Command {
         /// Where to write it.
         #[arg(long, default_value = "fmu/OrcaRallyCar.fmu")]
         out: PathBuf,
+        /// A library built for another platform, PLATFORM=FILE (win64, win32, linux64,
+        /// linux32, darwin64, aarch64-linux, aarch64-darwin; repeatable): checked for its
+        /// format, architecture and exactly the FMI 2.0 Co-Simulation exports, then put in
+        /// binaries/PLATFORM/.
+        #[arg(long = "add-binaries", value_name = "PLATFORM=FILE")]
+        add_binaries: Vec<String>,
     },
 }
 
@@ -152,7 +158,7 @@ fn main() -> ExitCode {
         } => commands::study_paper(a),
         Command::Benchmark(a) => commands::benchmark(a),
         Command::Sensitivity(a) => commands::sensitivity(a),
-        Command::ExportFmu { out } => commands::export_fmu(&out),
+        Command::ExportFmu { out, add_binaries } => commands::export_fmu(&out, &add_binaries),
         Command::Worker { fmu, spec } => commands::worker(&fmu, &spec),
     });
     match result {

@@ -147,13 +147,38 @@ pub(crate) fn check_scenario(name: &str) -> Result<()> {
     Ok(())
 }
 
-pub fn export_fmu(out: &Path) -> Result<()> {
-    embedded::write_fmu(out)
+pub fn export_fmu(out: &Path, add_binaries: &[String]) -> Result<()> {
+    let mut extra: Vec<(String, Vec<u8>)> = Vec::new();
+    for item in add_binaries {
+        let Some((platform, file)) = item.split_once('=') else {
+            return Err(usage(format!(
+                "--add-binaries {item}: expected PLATFORM=FILE"
+            )));
+        };
+        let bytes = std::fs::read(file)
+            .map_err(|e| usage(format!("--add-binaries {item}: cannot read {file}: {e}")))?;
+        let name =
+            orca_optimiser::platforms::check_library(platform, &bytes, embedded::MODEL_IDENTIFIER)
+                .map_err(|e| usage(format!("--add-binaries {item}: {file} is refused: {e}")))?;
+        if extra.iter().any(|(n, _)| *n == name) {
+            return Err(usage(format!("--add-binaries: {platform} is given twice")));
+        }
+        extra.push((name, bytes));
+    }
+    embedded::write_fmu_with(out, &extra)
         .map_err(|e| e.context(OutputError(format!("cannot write {}", out.display()))))?;
+    let mut platforms = vec!["linux64"];
+    platforms.extend(
+        extra
+            .iter()
+            .filter_map(|(n, _)| n.split('/').nth(1))
+            .filter(|p| *p != "linux64"),
+    );
     println!(
-        "wrote {} (GUID {})",
+        "wrote {} (GUID {}; platforms {})",
         out.display(),
-        embedded::guid().unwrap_or_default()
+        embedded::guid().unwrap_or_default(),
+        platforms.join(", ")
     );
     Ok(())
 }
