@@ -222,11 +222,19 @@ impl Page {
         self.scripts.push('\n');
     }
 
-    /// Writes the page as `dir/file` and plotly.js beside it.
+    /// Writes the page as `dir/file`, and plotly.js beside it when the page draws with it.
     pub fn write(&self, dir: &Path, file: &str) -> Result<()> {
-        write_plotly(dir)?;
+        let plotly = self.figures > 0 || self.scripts.contains("Plotly");
+        if plotly {
+            write_plotly(dir)?;
+        }
+        let script = if plotly {
+            format!("<script src=\"{PLOTLY_FILE}\"></script>\n")
+        } else {
+            String::new()
+        };
         let page = format!(
-            "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n<title>{t}</title>\n<style>{STYLE}</style>\n<script src=\"{PLOTLY_FILE}\"></script>\n</head>\n<body><h1>{t}</h1>\n{b}\n<script>\n{s}</script>\n</body></html>\n",
+            "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n<title>{t}</title>\n<style>{STYLE}</style>\n{script}</head>\n<body><h1>{t}</h1>\n{b}\n<script>\n{s}</script>\n</body></html>\n",
             t = esc(&self.title),
             b = self.body,
             s = self.scripts,

@@ -143,3 +143,50 @@ def test_three_objectives_get_a_scatter_matrix(browser, tmp_path):
     assert page.locator("#pareto .splom, #pareto .gl-container, #pareto canvas").count() >= 1
     assert page.locator("#designs tbody tr").count() == len(rows)
     page.close()
+
+
+def static_page(browser, path):
+    """Opens a page that may have no plots; returns the page and its script errors."""
+    page = browser.new_page(viewport={"width": 1400, "height": 1000})
+    errors = []
+    page.on("pageerror", lambda e: errors.append(str(e)))
+    page.on("console", lambda m: errors.append(m.text) if m.type == "error" else None)
+    page.goto("file://" + str(path))
+    page.wait_for_load_state("load")
+    page.wait_for_timeout(300)
+    return page, errors
+
+
+def test_simulate_study_and_sensitivity_reports_render(browser, tmp_path):
+    sim = tmp_path / "sim"
+    subprocess.run([OPT, "simulate", "--scenario", "wavy", "--out", str(sim)], check=True,
+                   capture_output=True)
+    page, errors, requests = open_page(browser, sim / "report.html")
+    assert errors == [] and all(u.startswith("file://") for u in requests)
+    # Pitch, seat a_z, strokes, stroke velocities, F_z.
+    assert page.locator(".js-plotly-plot").count() == 5
+    page.close()
+    study = tmp_path / "study"
+    subprocess.run([OPT, "study", "paper", "--evals", "40", "--pop", "20", "--out", str(study)],
+                   check=True, capture_output=True)
+    page, errors, _ = open_page(browser, study / "report.html")
+    assert errors == []
+    assert page.locator(".js-plotly-plot").count() == 2  # the hopa and wavy fronts
+    assert page.locator("th", has_text="verdict").count() == 1
+    page.close()
+    sens = tmp_path / "sens"
+    subprocess.run([OPT, "sensitivity", "--samples", "3", "--out", str(sens)], check=True,
+                   capture_output=True)
+    page, errors = static_page(browser, sens / "report.html")
+    assert errors == [] and page.locator("svg").count() >= 2
+    page.close()
+
+
+def test_the_fmu_documentation_renders(browser):
+    page, errors = static_page(browser, os.path.join(ROOT, "fmu", "documentation", "index.html"))
+    assert errors == []
+    assert page.locator("h2", has_text="Bring your own car").count() == 1
+    # The variable table lists every variable of the model description.
+    rows = page.locator("table tr").count()
+    assert rows > 150, rows
+    page.close()
