@@ -187,6 +187,46 @@ pub struct ModelDescription {
     by_name: HashMap<String, usize>,
 }
 
+/// Largest model description read [bytes].
+pub const MAX_DESCRIPTION_BYTES: usize = 64 << 20;
+/// Deepest element nesting accepted (FMI's own structure is 4 deep; vendor annotations may
+/// add some).
+pub const MAX_DEPTH: usize = 64;
+
+/// Refuses what no FMI model description holds and what could exhaust the reader: a huge
+/// file, a DOCTYPE (entity definitions and their expansion), deep nesting.
+fn screen(xml: &str) -> Result<(), FmuError> {
+    if xml.len() > MAX_DESCRIPTION_BYTES {
+        return Err(FmuError::InvalidDescription(format!(
+            "modelDescription.xml is {} bytes, over the limit of {MAX_DESCRIPTION_BYTES}",
+            xml.len()
+        )));
+    }
+    let mut reader = quick_xml::Reader::from_str(xml);
+    let mut depth = 0usize;
+    loop {
+        match reader.read_event() {
+            Ok(quick_xml::events::Event::Start(_)) => {
+                depth += 1;
+                if depth > MAX_DEPTH {
+                    return Err(FmuError::InvalidDescription(format!(
+                        "elements nest deeper than {MAX_DEPTH} levels"
+                    )));
+                }
+            }
+            Ok(quick_xml::events::Event::End(_)) => depth = depth.saturating_sub(1),
+            Ok(quick_xml::events::Event::DocType(_)) => {
+                return Err(FmuError::InvalidDescription(
+                    "a DOCTYPE declaration (entity definitions) is not allowed in an FMI model description".into(),
+                ))
+            }
+            Ok(quick_xml::events::Event::Eof) => return Ok(()),
+            Ok(_) => {}
+            Err(e) => return Err(FmuError::MalformedXml(e.to_string())),
+        }
+    }
+}
+
 fn parse_num(v: &Option<String>, what: &str, var: &str) -> Result<Option<f64>, FmuError> {
     match v {
         None => Ok(None),
@@ -204,6 +244,7 @@ fn parse_num(v: &Option<String>, what: &str, var: &str) -> Result<Option<f64>, F
 
 impl ModelDescription {
     pub fn parse(xml: &str) -> Result<ModelDescription, FmuError> {
+        screen(xml)?;
         let root: Root =
             quick_xml::de::from_str(xml).map_err(|e| FmuError::MalformedXml(e.to_string()))?;
         if root.fmi_version.trim() != "2.0" {

@@ -109,9 +109,15 @@ impl Fmu {
     pub fn open(path: &Path) -> Result<Fmu, FmuError> {
         let unpacked = unpack(path)?;
         let md_path = unpacked.model_description_path();
-        let xml = std::fs::read_to_string(&md_path).map_err(|source| FmuError::Io {
+        let bytes = std::fs::read(&md_path).map_err(|source| FmuError::Io {
             path: md_path.display().to_string(),
             source,
+        })?;
+        let xml = String::from_utf8(bytes).map_err(|e| {
+            FmuError::InvalidDescription(format!(
+                "modelDescription.xml is not valid UTF-8 (byte {})",
+                e.utf8_error().valid_up_to()
+            ))
         })?;
         let description = ModelDescription::parse(&xml)?;
         let library = Arc::new(FmuLibrary::load(

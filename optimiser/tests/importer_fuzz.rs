@@ -1,0 +1,184 @@
+//! The importer against hostile input: a seeded random-mutation fuzzer over model-description
+//! bytes (95,000 cases) and over the bytes of a whole `.fmu` archive (5,000 cases) — no
+//! panic, no case over 1 s — and the named tricks, each refused by `orca-opt info` with
+//! exit 3 and one line: deep nesting, a DOCTYPE with entities (the "billion laughs"),
+//! invalid UTF-8, an oversized description.
+
+mod common;
+
+use orca_optimiser::fmu::{unpack, ModelDescription};
+use std::io::Write;
+use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::process::{Command, Output};
+use std::time::{Duration, Instant};
+
+struct Rng(u64);
+
+impl Rng {
+    fn next(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+    fn below(&mut self, n: usize) -> usize {
+        (self.next() % n.max(1) as u64) as usize
+    }
+}
+
+/// One to four random edits: flip, insert, delete, duplicate a range, truncate, or splice in
+/// an XML fragment.
+fn mutate(base: &[u8], rng: &mut Rng) -> Vec<u8> {
+    const FRAGMENTS: [&[u8]; 8] = [
+        b"<",
+        b">",
+        b"\"",
+        b"&amp;",
+        b"<ScalarVariable name=\"x\" valueReference=\"0\"><Real/></ScalarVariable>",
+        b"]]>",
+        b"<!--",
+        b"\xff\xfe",
+    ];
+    let mut v = base.to_vec();
+    for _ in 0..1 + rng.below(4) {
+        let k = rng.below(v.len() + 1);
+        match rng.below(6) {
+            0 if !v.is_empty() => {
+                let k = k.min(v.len() - 1);
+                v[k] ^= 1 << rng.below(8);
+            }
+            1 => v.insert(k, rng.next() as u8),
+            2 => {
+                let end = (k + rng.below(64)).min(v.len());
+                v.drain(k..end);
+            }
+            3 => {
+                let end = (k + rng.below(256)).min(v.len());
+                let chunk = v[k..end].to_vec();
+                let at = rng.below(v.len() + 1);
+                v.splice(at..at, chunk);
+            }
+            4 => v.truncate(k),
+            _ => {
+                let f = FRAGMENTS[rng.below(FRAGMENTS.len())];
+                v.splice(k..k, f.iter().copied());
+            }
+        }
+    }
+    v
+}
+
+#[test]
+fn mutated_model_descriptions_and_archives_never_panic() {
+    let mut rng = Rng(16);
+    let base = common::XML.as_bytes();
+    let mut slowest = Duration::ZERO;
+    let mut refused = 0;
+    for case in 0..95_000 {
+        let bytes = mutate(base, &mut rng);
+        let text = String::from_utf8_lossy(&bytes);
+        let t = Instant::now();
+        let r = catch_unwind(AssertUnwindSafe(|| ModelDescription::parse(&text)));
+        slowest = slowest.max(t.elapsed());
+        match r {
+            Ok(Err(_)) => refused += 1,
+            Ok(Ok(_)) => {}
+            Err(_) => panic!("case {case} panicked: {text}"),
+        }
+    }
+    assert!(refused > 50_000, "{refused} refused");
+    // Whole archives: the tiny FMU's bytes, mutated, opened as an FMU.
+    let d = common::dir("fuzz-zip");
+    let fmu = std::fs::read(common::build(0, &d)).unwrap();
+    let path = d.join("m.fmu");
+    for case in 0..5_000 {
+        let bytes = mutate(&fmu, &mut rng);
+        std::fs::File::create(&path)
+            .unwrap()
+            .write_all(&bytes)
+            .unwrap();
+        let t = Instant::now();
+        let r = catch_unwind(AssertUnwindSafe(|| unpack(&path).map(|u| u.dir.clone())));
+        slowest = slowest.max(t.elapsed());
+        assert!(r.is_ok(), "archive case {case} panicked");
+    }
+    eprintln!("100000 cases; slowest {slowest:?}");
+    assert!(slowest < Duration::from_secs(1), "slowest case {slowest:?}");
+}
+
+fn run(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_orca-opt"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+/// The tiny FMU with `xml` (bytes) as its model description.
+fn fmu_with(d: &std::path::Path, name: &str, xml: &[u8]) -> std::path::PathBuf {
+    let so = {
+        let f = common::build(0, d);
+        let mut z = zip::ZipArchive::new(std::fs::File::open(f).unwrap()).unwrap();
+        let mut e = z.by_name("binaries/linux64/Tiny.so").unwrap();
+        let mut b = Vec::new();
+        std::io::Read::read_to_end(&mut e, &mut b).unwrap();
+        b
+    };
+    let path = d.join(name);
+    let mut z = zip::ZipWriter::new(std::fs::File::create(&path).unwrap());
+    let o = zip::write::SimpleFileOptions::default()
+        .compression_method(zip::CompressionMethod::Deflated);
+    z.start_file("modelDescription.xml", o).unwrap();
+    z.write_all(xml).unwrap();
+    z.start_file("binaries/linux64/Tiny.so", o).unwrap();
+    z.write_all(&so).unwrap();
+    z.finish().unwrap();
+    path
+}
+
+#[test]
+fn xml_tricks_are_refused_with_exit_3_and_one_line() {
+    let d = common::dir("xml-tricks");
+    let deep = common::XML.replace(
+        "<DefaultExperiment",
+        &format!(
+            "{}{}<DefaultExperiment",
+            "<a>".repeat(100_000),
+            "</a>".repeat(100_000)
+        ),
+    );
+    let laughs = format!(
+        "<?xml version=\"1.0\"?>\n<!DOCTYPE lolz [<!ENTITY lol \"lol\"><!ENTITY lol2 \"&lol;&lol;&lol;&lol;&lol;&lol;&lol;&lol;&lol;&lol;\">]>\n{}",
+        common::XML.trim_start_matches("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n")
+    );
+    let mut bad_utf8 = common::XML.as_bytes().to_vec();
+    let k = common::XML.find("Tiny").unwrap();
+    bad_utf8[k] = 0xff;
+    let huge = common::XML.replace(
+        "<ModelVariables>",
+        &format!("<!-- {} --><ModelVariables>", "x".repeat(65 << 20)),
+    );
+    for (name, xml, needle) in [
+        ("deep.fmu", deep.into_bytes(), "nest deeper than 64 levels"),
+        ("laughs.fmu", laughs.into_bytes(), "a DOCTYPE declaration"),
+        ("utf8.fmu", bad_utf8, "not valid UTF-8"),
+        // Packed, a huge description is refused already for its compression ratio.
+        ("huge.fmu", huge.clone().into_bytes(), "expands"),
+    ] {
+        let path = fmu_with(&d, name, &xml);
+        let t = Instant::now();
+        let o = run(&["info", "--fmu", path.to_str().unwrap()]);
+        let e = String::from_utf8_lossy(&o.stderr).into_owned();
+        assert_eq!(o.status.code(), Some(3), "{name}: {e}");
+        assert!(e.contains(needle), "{name}: {e}");
+        assert_eq!(e.trim().lines().count(), 1, "{name}: {e}");
+        assert!(
+            t.elapsed() < Duration::from_secs(5),
+            "{name} took {:?}",
+            t.elapsed()
+        );
+    }
+    // Unpacked (or stored without compression), the size limit of the reader refuses it.
+    let e = ModelDescription::parse(&huge).unwrap_err().to_string();
+    assert!(e.contains("over the limit of 67108864"), "{e}");
+}
