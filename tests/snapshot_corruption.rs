@@ -7,21 +7,9 @@
 mod common;
 
 use common::*;
+use orca_rally_car::model::tables::SplitMix as Rng;
 use std::ffi::{c_char, c_void};
 use std::ptr;
-
-/// A small deterministic generator (SplitMix64) for the corruption positions and values.
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-}
 
 fn deserialize(i: &Inst, bytes: &[u8]) -> (i32, *mut c_void) {
     let mut s: *mut c_void = ptr::null_mut();
@@ -68,8 +56,8 @@ fn corrupted_states_are_refused_and_never_report_non_finite_values() {
     let good = victim.restore(&bytes);
     for case in 0..3000 {
         let mut bad = bytes.clone();
-        let k = (rng.next() % bad.len() as u64) as usize;
-        let flip = (rng.next() % 255 + 1) as u8;
+        let k = (rng.next_u64() % bad.len() as u64) as usize;
+        let flip = (rng.next_u64() % 255 + 1) as u8;
         bad[k] ^= flip;
         let (status, _) = deserialize(&victim, &bad);
         assert_eq!(status, ERROR, "case {case}: byte {k} ^ {flip} accepted");
@@ -93,8 +81,8 @@ fn corrupted_states_are_refused_and_never_report_non_finite_values() {
     for _ in 0..3000 {
         let mut bad = bytes.clone();
         let body = bad.len() - 4;
-        let k = (rng.next() % body as u64) as usize;
-        bad[k] ^= (rng.next() % 255 + 1) as u8;
+        let k = (rng.next_u64() % body as u64) as usize;
+        bad[k] ^= (rng.next_u64() % 255 + 1) as u8;
         let crc = crc32fast::hash(&bad[..body]);
         bad[body..].copy_from_slice(&crc.to_le_bytes());
         let j = Inst::new(&fmu, None);

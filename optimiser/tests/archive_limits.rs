@@ -5,21 +5,12 @@
 
 mod common;
 
+use common::{err, run};
+
 use std::io::{Read, Write};
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::Output;
 use std::time::Instant;
-
-fn run(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_orca-opt"))
-        .args(args)
-        .output()
-        .unwrap()
-}
-
-fn err(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
 
 /// The tiny FMU with extra entries: (name, bytes, symlink target).
 fn with_entries(d: &Path, name: &str, extra: &[(&str, Vec<u8>, bool)]) -> PathBuf {

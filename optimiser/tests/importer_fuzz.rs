@@ -6,10 +6,11 @@
 
 mod common;
 
+use common::run;
+
 use orca_optimiser::fmu::{unpack, ModelDescription};
 use std::io::Write;
 use std::panic::{catch_unwind, AssertUnwindSafe};
-use std::process::{Command, Output};
 use std::time::{Duration, Instant};
 
 struct Rng(u64);
@@ -105,13 +106,6 @@ fn mutated_model_descriptions_and_archives_never_panic() {
     }
     eprintln!("100000 cases; slowest {slowest:?}");
     assert!(slowest < Duration::from_secs(1), "slowest case {slowest:?}");
-}
-
-fn run(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_orca-opt"))
-        .args(args)
-        .output()
-        .unwrap()
 }
 
 /// The tiny FMU with `xml` (bytes) as its model description.

@@ -3,25 +3,17 @@
 //! problem file) and from `simulate --set`, and a text for a numeric variable (or a number
 //! for a String) is refused with exit 2.
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+mod common;
 
-fn run(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_orca-opt"))
-        .args(args)
-        .output()
-        .unwrap()
-}
+use common::{err, run};
+
+use std::path::{Path, PathBuf};
 
 fn tmp(name: &str) -> PathBuf {
     let d = std::env::temp_dir().join(format!("orca-own-{}-{name}", std::process::id()));
     let _ = std::fs::remove_dir_all(&d);
     std::fs::create_dir_all(&d).unwrap();
     d
-}
-
-fn err(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
 }
 
 fn examples() -> PathBuf {

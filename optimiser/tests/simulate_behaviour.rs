@@ -5,19 +5,9 @@
 
 mod common;
 
+use common::{err, run};
+
 use std::path::Path;
-use std::process::{Command, Output};
-
-fn run(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_orca-opt"))
-        .args(args)
-        .output()
-        .unwrap()
-}
-
-fn err(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
 
 /// The time column of a timeseries.csv.
 fn times(path: &Path) -> Vec<f64> {

@@ -429,10 +429,17 @@ pub fn iso_gd0(class: i32) -> f64 {
 
 /// SplitMix64: a small, well-studied generator (Steele, Lea & Flood 2014), bit-for-bit
 /// reproducible in any process.
-struct SplitMix(u64);
+///
+/// ```
+/// use orca_rally_car::model::tables::SplitMix;
+/// let (mut a, mut b) = (SplitMix(7), SplitMix(7));
+/// assert_eq!(a.next_u64(), b.next_u64());
+/// assert!((0.0..=1.0).contains(&a.uniform()));
+/// ```
+pub struct SplitMix(pub u64);
 
 impl SplitMix {
-    fn next(&mut self) -> u64 {
+    pub fn next_u64(&mut self) -> u64 {
         self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
         let mut z = self.0;
         z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
@@ -440,11 +447,11 @@ impl SplitMix {
         z ^ (z >> 31)
     }
     /// Uniform in (0, 1].
-    fn uniform(&mut self) -> f64 {
-        ((self.next() >> 11) as f64 + 1.0) / (1u64 << 53) as f64
+    pub fn uniform(&mut self) -> f64 {
+        ((self.next_u64() >> 11) as f64 + 1.0) / (1u64 << 53) as f64
     }
     /// Standard normal (Box-Muller, one of the pair).
-    fn normal(&mut self) -> f64 {
+    pub fn normal(&mut self) -> f64 {
         let (u1, u2) = (self.uniform(), self.uniform());
         (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
     }
