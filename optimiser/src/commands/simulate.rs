@@ -486,15 +486,9 @@ fn run_once(
         Ok(())
     };
     sample(&mut inst, start)?;
-    let n = ((stop - start) / step - 1e-9).ceil().max(1.0) as u64;
     let mut t = start;
     let mut end = End::Stop;
-    for k in 1..=n {
-        let next = if k == n {
-            stop
-        } else {
-            start + k as f64 * step
-        };
+    for next in orca_optimiser::problem::fmu_problem::communication_points(start, stop, step) {
         if let Err(e) = inst.do_step(t, next - t) {
             let at = inst.last_successful_time();
             let discarded = matches!(

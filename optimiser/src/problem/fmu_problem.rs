@@ -35,6 +35,21 @@ struct Scenario {
     settings: Vec<Setting>,
 }
 
+/// The communication points after `start` up to `stop` in steps of `h` (start + k h, the
+/// last one exactly `stop`).
+///
+/// ```
+/// use orca_optimiser::problem::fmu_problem::communication_points;
+/// assert_eq!(communication_points(0.0, 1.0, 0.4), [0.4, 0.8, 1.0]);
+/// assert_eq!(communication_points(0.0, 1.6, 1.6), [1.6]);
+/// ```
+pub fn communication_points(start: f64, stop: f64, h: f64) -> Vec<f64> {
+    let n = ((stop - start) / h - 1e-9).ceil().max(1.0) as u64;
+    (1..=n)
+        .map(|k| if k == n { stop } else { start + k as f64 * h })
+        .collect()
+}
+
 /// Sampled outputs of one simulation: the sample times and, per output, its name and series.
 pub type Trace = (Vec<f64>, Vec<(String, Vec<f64>)>);
 
@@ -288,14 +303,8 @@ impl FmuProblem {
             .iter()
             .map(|v| Self::read(&mut inst, v).map(|x| vec![x]))
             .collect::<Result<_, _>>()?;
-        let n = ((s.stop - s.start) / dt - 1e-9).ceil().max(1.0) as u64;
         let mut t = s.start;
-        for k in 1..=n {
-            let next = if k == n {
-                s.stop
-            } else {
-                s.start + k as f64 * dt
-            };
+        for next in communication_points(s.start, s.stop, dt) {
             inst.do_step(t, next - t)
                 .map_err(|e| anyhow!("scenario {} at t = {t}: {e}", s.name))?;
             t = next;
@@ -396,14 +405,8 @@ impl FmuProblem {
             };
         sample(inst, &mut series)?;
         let h = s.step.unwrap_or(s.stop - s.start);
-        let n = ((s.stop - s.start) / h - 1e-9).ceil().max(1.0) as u64;
         let mut t = s.start;
-        for k in 1..=n {
-            let next = if k == n {
-                s.stop
-            } else {
-                s.start + k as f64 * h
-            };
+        for next in communication_points(s.start, s.stop, h) {
             if let Err(err) = inst.do_step(t, next - t) {
                 let at = inst
                     .last_successful_time()
