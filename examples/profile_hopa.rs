@@ -1,22 +1,27 @@
+//! A profiling driver: N hopa runs of set0 through the Rust API with a 1 ms communication
+//! step, for `valgrind --tool=callgrind` or `perf` (README, "Where a run's time goes").
+//! Run: `cargo run --release -p orca-rally-car --example profile_hopa -- 100`.
+
 use orca_rally_car::model::params::Params;
 use orca_rally_car::model::simulation::Simulation;
+
 fn main() {
     let n: usize = std::env::args()
         .nth(1)
-        .map(|s| s.parse().unwrap())
+        .and_then(|s| s.parse().ok())
         .unwrap_or(20);
     let p = Params::set0();
-    let mut acc = 0.0;
+    let mut peak = 0.0;
     let t0 = std::time::Instant::now();
     for _ in 0..n {
-        let mut sim = Simulation::start(&p, [0.0; 2], 0.0, Some(1.6)).unwrap();
+        let mut sim = Simulation::start(&p, [0.0; 2], 0.0, Some(1.6)).expect("set0 starts");
         for k in 1..=1600 {
-            sim.advance_to(k as f64 * 1e-3).unwrap();
+            sim.advance_to(k as f64 * 1e-3).expect("set0 runs");
         }
-        acc += sim.outputs.objective_peak_pitch;
+        peak = sim.outputs.objective_peak_pitch;
     }
     eprintln!(
-        "{acc} {:.3} ms/run",
+        "{n} runs, {:.3} ms per run, peak pitch {peak:.6} rad",
         t0.elapsed().as_secs_f64() * 1e3 / n as f64
     );
 }
