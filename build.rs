@@ -477,6 +477,19 @@ fn rust_glue(t: &Table, vars: &[Assigned], guid: &str) -> String {
         }
         writeln!(r, "        _ => false,\n    }}\n}}").unwrap();
     }
+    writeln!(r, "/// The first Real output that is not finite (checked field by field, cheaply).\npub fn first_non_finite_output(v: &Variables) -> Option<&'static str> {{").unwrap();
+    for a in vars
+        .iter()
+        .filter(|a| a.var.base == "Real" && a.var.causality == "output")
+    {
+        writeln!(
+            r,
+            "    if !v.{}.is_finite() {{ return Some({:?}); }}",
+            a.var.field, a.var.name
+        )
+        .unwrap();
+    }
+    writeln!(r, "    None\n}}").unwrap();
     writeln!(r, "#[allow(clippy::match_single_binding)]\npub fn get_string(v: &Variables, vr: u32) -> Option<&str> {{\n    match vr {{").unwrap();
     for a in vars.iter().filter(|a| a.var.base == "String") {
         writeln!(r, "        {} => Some(v.{}.as_str()),", a.vr, a.var.field).unwrap();

@@ -191,6 +191,9 @@ impl Slave for Orca {
         }
         ok
     }
+    fn first_non_finite_output(&self) -> Option<&'static str> {
+        variables::first_non_finite_output(&self.vars)
+    }
     fn set_resource_location(&mut self, path: Option<std::path::PathBuf>) {
         self.resources = path;
     }

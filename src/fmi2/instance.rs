@@ -473,14 +473,10 @@ impl<S: Slave> Instance<S> {
             }
         }
         let outcome = match self.slave.do_step(target) {
-            StepOutcome::Completed => match S::VARIABLES.iter().find(|v| {
-                v.base == BaseType::Real
-                    && v.causality == Causality::Output
-                    && !self.slave.get_real(v.vr).is_some_and(f64::is_finite)
-            }) {
-                Some(v) => StepOutcome::Failed {
+            StepOutcome::Completed => match self.slave.first_non_finite_output() {
+                Some(name) => StepOutcome::Failed {
                     t_reached: self.slave.time(),
-                    message: format!("output {} became non-finite", v.name),
+                    message: format!("output {name} became non-finite"),
                 },
                 None => StepOutcome::Completed,
             },

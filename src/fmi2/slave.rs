@@ -42,6 +42,8 @@ pub trait Slave: Clone + Send + Sized {
     fn set_string(&mut self, _vr: u32, _value: &str) -> bool {
         false
     }
+    /// The first Real output whose value is not finite, if any (checked after every step).
+    fn first_non_finite_output(&self) -> Option<&'static str>;
     /// The unpacked FMU's resources folder, when the importer gave one at instantiation.
     fn set_resource_location(&mut self, _path: Option<std::path::PathBuf>) {}
 
