@@ -322,21 +322,11 @@ pub fn igd_n(points: &[Vec<f64>], true_front: &[Vec<f64>]) -> f64 {
     sum / true_front.len() as f64
 }
 
-/// Inverted generational distance of `points` to a sampled true front.
+/// Inverted generational distance of `points` to a sampled true front (two objectives;
+/// [`igd_n`] for any number).
 pub fn igd(points: &[[f64; 2]], true_front: &[[f64; 2]]) -> f64 {
-    if points.is_empty() {
-        return f64::INFINITY;
-    }
-    let sum: f64 = true_front
-        .iter()
-        .map(|t| {
-            points
-                .iter()
-                .map(|p| ((p[0] - t[0]).powi(2) + (p[1] - t[1]).powi(2)).sqrt())
-                .fold(f64::INFINITY, f64::min)
-        })
-        .sum();
-    sum / true_front.len() as f64
+    let to_vecs = |p: &[[f64; 2]]| p.iter().map(|q| q.to_vec()).collect::<Vec<_>>();
+    igd_n(&to_vecs(points), &to_vecs(true_front))
 }
 
 #[cfg(test)]

@@ -3,6 +3,7 @@
 
 use anyhow::{anyhow, Result};
 use orca_optimiser::report::{colour_of, setup_of};
+use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::FontStyle;
@@ -155,10 +156,23 @@ where
                     .map_err(|e| anyhow!("plot: {e}"))?
             }
         };
-        drawn
-            .label(s.label.clone())
-            .legend(move |(x, y)| Rectangle::new([(x, y - 4), (x + 14, y + 4)], colour.filled()));
+        drawn.label(s.label.clone()).legend(legend_box(colour));
     }
+    draw_legend(&mut chart)
+}
+
+/// A series' legend mark: a filled box of its colour.
+fn legend_box(colour: RGBColor) -> impl Fn((i32, i32)) -> Rectangle<(i32, i32)> {
+    move |(x, y)| Rectangle::new([(x, y - 4), (x + 14, y + 4)], colour.filled())
+}
+
+/// Draws the legend of a chart's labelled series, in one style for every figure.
+fn draw_legend<'a, DB: DrawingBackend + 'a>(
+    chart: &mut ChartContext<'a, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>,
+) -> Result<()>
+where
+    DB::ErrorType: 'static,
+{
     chart
         .configure_series_labels()
         .background_style(WHITE.mix(0.8))
@@ -446,16 +460,10 @@ where
             .draw_series(LineSeries::new(line(v), colour.stroke_width(3)))
             .map_err(|e| anyhow!("plot: {e}"))?
             .label(label.clone())
-            .legend(move |(x, y)| Rectangle::new([(x, y - 4), (x + 14, y + 4)], colour.filled()));
+            .legend(legend_box(colour));
     }
     if !highlight.is_empty() {
-        chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.8))
-            .border_style(BLACK)
-            .label_font(("sans-serif", 14))
-            .draw()
-            .map_err(|e| anyhow!("plot: {e}"))?;
+        draw_legend(&mut chart)?;
     }
     Ok(())
 }
