@@ -1,5 +1,4 @@
-//! Builds what orca-opt carries: the C shim for the variadic FMI logger, and the workspace's
-//! own FMU — its shared library (a release build of the root crate, made by a nested cargo
+//! Builds what orca-opt carries: the workspace's own FMU — its shared library (a release build of the root crate, made by a nested cargo
 //! in a separate target folder), its modelDescription.xml and its documentation — so that
 //! `orca-opt export-fmu` and the default study need nothing else on a fresh clone.
 
@@ -20,12 +19,6 @@ fn newest(dir: &Path, file: &str) -> Option<PathBuf> {
 }
 
 fn main() {
-    println!("cargo:rerun-if-changed=csrc/logger.c");
-    cc::Build::new()
-        .file("csrc/logger.c")
-        .warnings(true)
-        .compile("orca_fmi_logger");
-
     let manifest = PathBuf::from(std::env::var("CARGO_MANIFEST_DIR").unwrap());
     let root = manifest.parent().unwrap().to_path_buf();
     for p in ["src", "build.rs", "Cargo.toml", "modelDescription"] {

@@ -32,6 +32,12 @@ pub fn decode_values(s: &str) -> Result<Vec<f64>, String> {
 }
 
 /// An FMU problem whose evaluations run in worker processes.
+/// A worker process that could not start evaluating: the FMU could not be loaded or
+/// instantiated there (orca-opt exits with the FMU code, 3).
+#[derive(Debug, thiserror::Error)]
+#[error("{0}")]
+pub struct WorkerRefused(pub String);
+
 pub struct IsolatedProblem {
     pub inner: FmuProblem,
     exe: PathBuf,
@@ -96,7 +102,7 @@ impl IsolatedProblem {
     pub fn calibrate(&mut self) -> Result<Vec<f64>> {
         let mut w = ProcessWorker {
             running: Some(self.spawn().map_err(|e| match e {
-                Spawn::Refused(msg) => anyhow::Error::new(crate::fmu::FmuError::Worker(msg)),
+                Spawn::Refused(msg) => anyhow::Error::new(WorkerRefused(msg)),
                 Spawn::Failed(msg) => anyhow!(msg),
             })?),
         };

@@ -123,6 +123,9 @@ pub(crate) fn exit_code(err: &anyhow::Error) -> u8 {
     if let Some(f) = err.downcast_ref::<orca_optimiser::fmu::FmuError>() {
         return fmu_code(f);
     }
+    if err.downcast_ref::<orca_optimiser::isolate::WorkerRefused>().is_some() {
+        return exit::FMU;
+    }
     for cause in err.chain() {
         if cause.downcast_ref::<UsageError>().is_some() {
             return exit::USAGE;
@@ -132,6 +135,9 @@ pub(crate) fn exit_code(err: &anyhow::Error) -> u8 {
         }
         if let Some(f) = cause.downcast_ref::<orca_optimiser::fmu::FmuError>() {
             return fmu_code(f);
+        }
+        if cause.downcast_ref::<orca_optimiser::isolate::WorkerRefused>().is_some() {
+            return exit::FMU;
         }
     }
     exit::FAILURE

@@ -3,7 +3,7 @@
 //! exports exactly the FMI 2.0 Co-Simulation functions, before it goes into
 //! `binaries/PLATFORM/` of the `.fmu`.
 
-use crate::fmu::binary::REQUIRED;
+use fmi_import::fmi_sys::fmi2::REQUIRED_CO_SIMULATION as REQUIRED;
 use object::{Architecture, BinaryFormat, Object, ObjectSymbol};
 
 /// A platform folder of FMI 2.0 (win64, darwin64, linux64, ...) or the FMI 3.0 style name

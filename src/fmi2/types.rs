@@ -1,64 +1,27 @@
-//! The FMI 2.0 C ABI types as `#[repr(C)]` Rust, with enums received as plain `i32` (an
-//! out-of-range value from C must never become an invalid Rust enum).
+//! The FMI 2.0 C ABI types under the names this FMU's code uses, all taken from `fmi-sys`
+//! (the one copy shared with the importer, the tests and the benches), plus the typed
+//! status the exports return.
 
-use std::ffi::{c_char, c_void};
+pub use fmi_sys::fmi2::{
+    AllocateMemory, Boolean as Fmi2Boolean, Byte as Fmi2Byte, CallbackFunctions,
+    Component as Fmi2Component, ComponentEnvironment as Fmi2ComponentEnvironment,
+    FmuState as Fmi2FmuState, FreeMemory, Integer as Fmi2Integer, Logger, Real as Fmi2Real,
+    Status as Fmi2Status, StepFinished, String as Fmi2String, ValueReference as Fmi2ValueReference,
+    CO_SIMULATION as FMI2_CO_SIMULATION, DO_STEP_STATUS as FMI2_DO_STEP_STATUS,
+    FALSE as FMI2_FALSE, LAST_SUCCESSFUL_TIME as FMI2_LAST_SUCCESSFUL_TIME,
+    MODEL_EXCHANGE as FMI2_MODEL_EXCHANGE, PENDING_STATUS as FMI2_PENDING_STATUS,
+    TERMINATED as FMI2_TERMINATED, TRUE as FMI2_TRUE,
+};
+use fmi_sys::fmi2;
 
-pub type Fmi2Component = *mut c_void;
-pub type Fmi2ComponentEnvironment = *mut c_void;
-pub type Fmi2FmuState = *mut c_void;
-pub type Fmi2ValueReference = u32;
-pub type Fmi2Real = f64;
-pub type Fmi2Integer = i32;
-pub type Fmi2Boolean = i32;
-pub type Fmi2String = *const c_char;
-pub type Fmi2Byte = c_char;
-pub type Fmi2Status = i32;
-
-pub const FMI2_TRUE: Fmi2Boolean = 1;
-pub const FMI2_FALSE: Fmi2Boolean = 0;
-
-/// fmi2Status values.
+/// fmi2Status values, as the exports return them.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
 #[repr(i32)]
 pub enum Status {
-    Ok = 0,
-    Warning = 1,
-    Discard = 2,
-    Error = 3,
-    Fatal = 4,
-    Pending = 5,
-}
-
-/// fmi2Type: only Co-Simulation is offered.
-pub const FMI2_MODEL_EXCHANGE: i32 = 0;
-pub const FMI2_CO_SIMULATION: i32 = 1;
-
-/// fmi2StatusKind values.
-pub const FMI2_DO_STEP_STATUS: i32 = 0;
-pub const FMI2_PENDING_STATUS: i32 = 1;
-pub const FMI2_LAST_SUCCESSFUL_TIME: i32 = 2;
-pub const FMI2_TERMINATED: i32 = 3;
-
-/// The importer's logger; C-variadic, always called here with the format "%s".
-pub type Logger = unsafe extern "C" fn(
-    Fmi2ComponentEnvironment,
-    Fmi2String,
-    Fmi2Status,
-    Fmi2String,
-    Fmi2String,
-    ...
-);
-pub type AllocateMemory = unsafe extern "C" fn(usize, usize) -> *mut c_void;
-pub type FreeMemory = unsafe extern "C" fn(*mut c_void);
-pub type StepFinished = unsafe extern "C" fn(Fmi2ComponentEnvironment, Fmi2Status);
-
-/// fmi2CallbackFunctions, field order as in fmi2FunctionTypes.h.
-#[repr(C)]
-#[derive(Clone, Copy)]
-pub struct CallbackFunctions {
-    pub logger: Option<Logger>,
-    pub allocate_memory: Option<AllocateMemory>,
-    pub free_memory: Option<FreeMemory>,
-    pub step_finished: Option<StepFinished>,
-    pub component_environment: Fmi2ComponentEnvironment,
+    Ok = fmi2::OK,
+    Warning = fmi2::WARNING,
+    Discard = fmi2::DISCARD,
+    Error = fmi2::ERROR,
+    Fatal = fmi2::FATAL,
+    Pending = fmi2::PENDING,
 }

@@ -32,12 +32,11 @@ pub fn info(a: InfoArgs) -> Result<()> {
     let md = &src.fmu.description;
     let de = &md.default_experiment;
     let opt = |v: Option<f64>| v.map(num).unwrap_or_else(|| "-".into());
-    let ty = |t: VarType| match t {
-        VarType::Real => "Real",
-        VarType::Integer => "Integer",
-        VarType::Boolean => "Boolean",
-        VarType::String => "String",
-    };
+    let ty = |t: VarType| t.name(md.version);
+    let mut interfaces = vec!["CoSimulation"];
+    if md.model_exchange.is_some() {
+        interfaces.push("ModelExchange");
+    }
     let platforms = platforms(&src.fmu.unpacked.dir);
     if a.json {
         let vars: Vec<serde_json::Value> = md
@@ -46,7 +45,7 @@ pub fn info(a: InfoArgs) -> Result<()> {
             .map(|v| {
                 json!({
                     "name": v.name, "value_reference": v.value_reference, "type": ty(v.var_type),
-                    "causality": v.causality, "variability": v.variability, "start": v.start,
+                    "causality": v.causality.as_str(), "variability": v.variability.as_str(), "start": v.start,
                     "min": v.min, "max": v.max, "unit": v.unit, "display_unit": v.display_unit,
                     "description": v.description,
                 })
@@ -55,7 +54,7 @@ pub fn info(a: InfoArgs) -> Result<()> {
         let doc = json!({
             "model_name": md.model_name, "description": md.description, "fmi_version": md.fmi_version,
             "guid": md.guid, "model_identifier": md.model_identifier, "generation_tool": md.generation_tool,
-            "interfaces": ["CoSimulation"], "platforms": platforms,
+            "interfaces": interfaces, "platforms": platforms,
             "default_experiment": { "start_time": de.start_time, "stop_time": de.stop_time, "tolerance": de.tolerance, "step_size": de.step_size },
             "variables": vars,
         });
@@ -69,7 +68,11 @@ pub fn info(a: InfoArgs) -> Result<()> {
     if !md.description.is_empty() {
         println!("description      {}", md.description);
     }
-    println!("FMI version      {} Co-Simulation", md.fmi_version);
+    println!(
+        "FMI version      {} ({})",
+        md.fmi_version,
+        interfaces.join(", ")
+    );
     println!("GUID             {}", md.guid);
     println!("platforms        {}", platforms.join(", "));
     println!(

@@ -8,7 +8,7 @@ use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
 use orca_optimiser::distributed::Cluster;
 use orca_optimiser::embedded;
-use orca_optimiser::fmu::{Fmu, FmuError, VarType};
+use orca_optimiser::fmu::{Causality, Fmu, FmuError, StepOutcome, VarType};
 use orca_optimiser::isolate::IsolatedProblem;
 use orca_optimiser::pareto::{hypervolume, igd_n, Individual};
 use orca_optimiser::problem::fmu_problem::FmuProblem;
@@ -82,7 +82,7 @@ pub fn open_fmu(path: Option<&Path>) -> Result<FmuSource> {
                 return Err(usage(format!("FMU file {} does not exist", p.display())));
             }
             // The importer's errors name the file and the cause in one line.
-            let fmu = Fmu::open(p)?;
+            let fmu = orca_optimiser::fmu::open(p)?;
             Ok(FmuSource {
                 _temp: None,
                 path: p.to_path_buf(),
@@ -92,7 +92,7 @@ pub fn open_fmu(path: Option<&Path>) -> Result<FmuSource> {
         }
         None => {
             let temp = embedded::temporary_fmu().context("unpacking the bundled FMU")?;
-            let fmu = Fmu::open(temp.path()).context("opening the bundled FMU")?;
+            let fmu = orca_optimiser::fmu::open(temp.path()).context("opening the bundled FMU")?;
             Ok(FmuSource {
                 path: temp.path().to_path_buf(),
                 _temp: Some(temp),

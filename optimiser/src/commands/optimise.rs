@@ -585,7 +585,7 @@ pub fn optimise(a: OptimiseArgs) -> Result<()> {
 /// evaluations on stdin/stdout.
 pub fn worker(fmu: &Path, spec: &Path) -> Result<()> {
     let problem = (|| -> Result<FmuProblem> {
-        let fmu = Arc::new(Fmu::open(fmu)?);
+        let fmu = Arc::new(orca_optimiser::fmu::open(fmu)?);
         let text = std::fs::read(spec).with_context(|| format!("reading {}", spec.display()))?;
         let spec: ProblemSpec = serde_json::from_slice(&text).context("decoding the problem")?;
         FmuProblem::new(fmu, spec)

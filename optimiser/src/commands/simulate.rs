@@ -48,7 +48,7 @@ fn parse_assignments(fmu: &Fmu, list: &[String]) -> Result<Assignments> {
         };
         let name = name.trim();
         let v = fmu.description.variable(name)?;
-        if !matches!(v.causality.as_str(), "parameter" | "input") {
+        if !matches!(v.causality, Causality::Parameter | Causality::Input) {
             return Err(usage(format!(
                 "--set {name}: the variable has causality {} and cannot be set",
                 v.causality
@@ -94,7 +94,7 @@ fn parse_design(fmu: &Fmu, spec: &str) -> Result<(String, Vec<(String, f64)>)> {
     let is_param = |n: &str| {
         fmu.description
             .variable(n)
-            .map(|v| v.causality == "parameter")
+            .map(|v| v.causality == Causality::Parameter)
             .unwrap_or(false)
     };
     let values: Vec<(String, f64)> = if file.ends_with(".json") {
@@ -452,7 +452,8 @@ fn run_once(
         match v.var_type {
             VarType::Real => inst.set_real(&[v.value_reference], &[*x])?,
             VarType::Integer => inst.set_integer(&[v.value_reference], &[*x as i32])?,
-            _ => inst.set_boolean(&[v.value_reference], &[i32::from(*x != 0.0)])?,
+            VarType::Int64 => inst.set_int64(&[v.value_reference], &[*x as i64])?,
+            _ => inst.set_boolean(&[v.value_reference], &[*x != 0.0])?,
         }
     }
     inst.enter_initialization_mode()?;
@@ -489,29 +490,25 @@ fn run_once(
     let mut t = start;
     let mut end = End::Stop;
     for next in orca_optimiser::problem::fmu_problem::communication_points(start, stop, step) {
-        if let Err(e) = inst.do_step(t, next - t) {
-            let at = inst.last_successful_time();
-            let discarded = matches!(
-                e,
-                FmuError::Call {
-                    status: orca_optimiser::fmu::FmiStatus::Discard,
-                    ..
-                }
-            );
-            if discarded && inst.terminated() {
-                // The FMU ended the simulation (FMI 2.0 §4.2.3): keep what it reached.
-                let t_end = at.unwrap_or(t);
+        match inst.do_step(t, next - t) {
+            Ok(StepOutcome::Completed) => {}
+            Ok(StepOutcome::Terminated(t_end)) => {
+                // The FMU ended the simulation (FMI 2.0 §4.2.3, FMI 3.0 terminateSimulation):
+                // keep what it reached.
                 if t_end > t {
                     sample(&mut inst, t_end)?;
                 }
                 end = End::Terminated(t_end);
-            } else {
+                break;
+            }
+            Err(e) => {
+                let at = inst.last_successful_time();
                 end = End::Failed(
                     anyhow::Error::new(e)
                         .context(format!("the simulation stopped at t = {}", at.unwrap_or(t))),
                 );
+                break;
             }
-            break;
         }
         t = next;
         sample(&mut inst, t)?;

@@ -4,7 +4,7 @@
 
 use super::spec::{Aggregate, ProblemSpec, Reduction, ScenarioSpec, SetValue};
 use super::{Evaluation, Problem, RawSource};
-use crate::fmu::{Fmu, FmuError, FmuInstance, ScalarVariable, VarType};
+use crate::fmu::{Causality, FmiVersion, Fmu, FmuError, FmuInstance, ScalarVariable, StepOutcome, VarType};
 use anyhow::{anyhow, bail, Result};
 use std::sync::Arc;
 
@@ -72,6 +72,27 @@ pub struct FmuProblem {
     applies: Vec<Vec<bool>>,
 }
 
+/// Refuses the variables orca-opt cannot set or read: arrays, and FMI 3.0's Float32,
+/// 8/16-bit and unsigned integers, binaries and clocks.
+pub fn supported(v: &ScalarVariable) -> Result<(), FmuError> {
+    let why = "orca-opt sets and reads Float64 (Real), Int32, Int64, Boolean and String scalars";
+    if v.dimensions > 0 {
+        return Err(FmuError::Unsupported {
+            name: v.name.clone(),
+            what: format!("an array ({} dimensions)", v.dimensions),
+            why,
+        });
+    }
+    match v.var_type {
+        VarType::Real | VarType::Integer | VarType::Int64 | VarType::Boolean | VarType::String => Ok(()),
+        other => Err(FmuError::Unsupported {
+            name: v.name.clone(),
+            what: format!("of type {}", other.name(FmiVersion::V3)),
+            why,
+        }),
+    }
+}
+
 /// One FMU instance per worker thread.
 pub struct FmuWorker {
     instance: Option<FmuInstance>,
@@ -79,6 +100,7 @@ pub struct FmuWorker {
 
 fn settable(fmu: &Fmu, name: &str) -> Result<Var, FmuError> {
     let v = fmu.description.variable(name)?;
+    supported(v)?;
     Ok(Var {
         name: v.name.clone(),
         vr: v.value_reference,
@@ -93,7 +115,7 @@ impl FmuProblem {
         let param = |name: &str| -> Result<Var> {
             let v = settable(&fmu, name)?;
             let sv = md.variable(name)?;
-            if !matches!(sv.causality.as_str(), "parameter" | "input") {
+            if !matches!(sv.causality, Causality::Parameter | Causality::Input) {
                 bail!("variable \"{name}\" has causality {} and cannot be set; choose a parameter or input", sv.causality);
             }
             Ok(v)
@@ -114,12 +136,12 @@ impl FmuProblem {
         };
         let output = |name: &str| -> Result<Var> {
             let v = settable(&fmu, name)?;
-            if !matches!(v.ty, VarType::Real | VarType::Integer) {
+            if !matches!(v.ty, VarType::Real | VarType::Integer | VarType::Int64) {
                 bail!("output \"{name}\" is not numeric");
             }
             let sv = md.variable(name)?;
-            if matches!(sv.causality.as_str(), "parameter" | "input" | "independent") {
-                bail!("\"{name}\" is {} {}, not a result of the simulation: objectives and constraints must name outputs (or local or calculated variables)", if sv.causality == "input" { "an" } else { "a" }, sv.causality);
+            if matches!(sv.causality, Causality::Parameter | Causality::Input | Causality::Independent) {
+                bail!("\"{name}\" is {} {}, not a result of the simulation: objectives and constraints must name outputs (or local or calculated variables)", if sv.causality == Causality::Input { "an" } else { "a" }, sv.causality);
             }
             Ok(v)
         };
@@ -305,8 +327,12 @@ impl FmuProblem {
             .collect::<Result<_, _>>()?;
         let mut t = s.start;
         for next in communication_points(s.start, s.stop, dt) {
-            inst.do_step(t, next - t)
+            let outcome = inst
+                .do_step(t, next - t)
                 .map_err(|e| anyhow!("scenario {} at t = {t}: {e}", s.name))?;
+            if let StepOutcome::Terminated(end) = outcome {
+                bail!("scenario {}: the FMU ended the simulation itself at t = {end}, before the stop time {}", s.name, s.stop);
+            }
             t = next;
             times.push(t);
             for (v, out) in vars.iter().zip(series.iter_mut()) {
@@ -345,8 +371,9 @@ impl FmuProblem {
             match v.ty {
                 VarType::Real => inst.set_real(&[v.vr], &[*x])?,
                 VarType::Integer => inst.set_integer(&[v.vr], &[*x as i32])?,
-                VarType::Boolean => inst.set_boolean(&[v.vr], &[i32::from(*x != 0.0)])?,
-                VarType::String => {}
+                VarType::Int64 => inst.set_int64(&[v.vr], &[*x as i64])?,
+                VarType::Boolean => inst.set_boolean(&[v.vr], &[*x != 0.0])?,
+                _ => {}
             }
         }
         Ok(())
@@ -358,6 +385,11 @@ impl FmuProblem {
                 let mut out = [0];
                 inst.get_integer(&[v.vr], &mut out)?;
                 Ok(f64::from(out[0]))
+            }
+            VarType::Int64 => {
+                let mut out = [0];
+                inst.get_int64(&[v.vr], &mut out)?;
+                Ok(out[0] as f64)
             }
             _ => {
                 let mut out = [0.0];
@@ -407,12 +439,21 @@ impl FmuProblem {
         let h = s.step.unwrap_or(s.stop - s.start);
         let mut t = s.start;
         for next in communication_points(s.start, s.stop, h) {
-            if let Err(err) = inst.do_step(t, next - t) {
-                let at = inst
-                    .last_successful_time()
-                    .map(|t| format!(" (last successful time {t})"))
-                    .unwrap_or_default();
-                return Err(format!("scenario {}: {err}{at}", s.name));
+            match inst.do_step(t, next - t) {
+                Ok(StepOutcome::Completed) => {}
+                Ok(StepOutcome::Terminated(end)) => {
+                    return Err(format!(
+                        "scenario {}: the FMU ended the simulation itself at t = {end}, before the stop time {}",
+                        s.name, s.stop
+                    ))
+                }
+                Err(err) => {
+                    let at = inst
+                        .last_successful_time()
+                        .map(|t| format!(" (last successful time {t})"))
+                        .unwrap_or_default();
+                    return Err(format!("scenario {}: {err}{at}", s.name));
+                }
             }
             t = next;
             sample(inst, &mut series)?;

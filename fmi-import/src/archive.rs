@@ -4,7 +4,7 @@
 //! central directory before anything is written, and again on the bytes while writing), and
 //! finds the model description and binary. Only what an import needs is extracted.
 
-use super::FmuError;
+use crate::{FmiVersion, FmuError};
 use std::fs;
 use std::io;
 use std::path::{Component, Path, PathBuf};
@@ -30,11 +30,23 @@ impl UnpackedFmu {
         self.dir.join("modelDescription.xml")
     }
 
-    pub fn binary_path(&self, model_identifier: &str) -> PathBuf {
+    /// This platform's library: `binaries/linux64/` (FMI 2.0) or `binaries/x86_64-linux/`
+    /// (FMI 3.0), `<modelIdentifier>.so`.
+    pub fn binary_path(&self, version: FmiVersion, model_identifier: &str) -> PathBuf {
+        let platform = match version {
+            FmiVersion::V2 => "linux64",
+            FmiVersion::V3 => "x86_64-linux",
+        };
         self.dir
             .join("binaries")
-            .join("linux64")
+            .join(platform)
             .join(format!("{model_identifier}.so"))
+    }
+
+    /// Native path of the resources folder with a trailing separator, as FMI 3.0 passes it
+    /// to fmi3Instantiate*.
+    pub fn resource_path(&self) -> String {
+        format!("{}/", self.dir.join("resources").display())
     }
 
     /// `file:` URI of the resources folder, as importers pass it to fmi2Instantiate.
@@ -67,18 +79,37 @@ pub struct Limits {
 pub const DEFAULT_MAX_TOTAL: u64 = 1 << 30;
 
 impl Default for Limits {
-    /// 1 GiB, 10,000 entries and a ratio of 200; the total may be raised through the
-    /// environment variable `ORCA_MAX_UNPACKED` (bytes), which `orca-opt --max-unpacked`
-    /// sets for itself and its worker processes.
+    /// 1 GiB, 10,000 entries and a ratio of 200.
+    ///
+    /// ```
+    /// let l = fmi_import::Limits::default();
+    /// assert_eq!((l.max_total, l.max_entries, l.max_ratio), (1 << 30, 10_000, 200.0));
+    /// ```
     fn default() -> Self {
-        let max_total = std::env::var("ORCA_MAX_UNPACKED")
+        Limits {
+            max_total: DEFAULT_MAX_TOTAL,
+            max_entries: 10_000,
+            max_ratio: 200.0,
+        }
+    }
+}
+
+impl Limits {
+    /// The defaults with the total taken from the environment variable `var` (bytes) when it
+    /// holds a number.
+    ///
+    /// ```
+    /// let l = fmi_import::Limits::from_env("FMI_IMPORT_DOC_EXAMPLE_UNSET");
+    /// assert_eq!(l, fmi_import::Limits::default());
+    /// ```
+    pub fn from_env(var: &str) -> Limits {
+        let max_total = std::env::var(var)
             .ok()
             .and_then(|v| v.trim().parse::<u64>().ok())
             .unwrap_or(DEFAULT_MAX_TOTAL);
         Limits {
             max_total,
-            max_entries: 10_000,
-            max_ratio: 200.0,
+            ..Limits::default()
         }
     }
 }

@@ -1,0 +1,351 @@
+//! FMI 2.0 Co-Simulation: the shared library with its 34 functions resolved once, and one
+//! RAII instance over it (each C call in one line, its status turned into a `Result` that
+//! carries the FMU's last log message; `Drop` frees the instance).
+
+use crate::instance::{check, log_sink_env, tail, LogBuffer};
+use crate::{FmuError, ModelDescription};
+use fmi_sys::fmi2 as c;
+use std::ffi::{c_char, c_void, CString};
+use std::path::Path;
+use std::sync::Arc;
+
+extern "C" {
+    /// The C shim (csrc/logger.c) that formats FMI 2.0's variadic log calls.
+    fn fmi_import_fmi2_logger(
+        env: *mut c_void,
+        instance: *const c_char,
+        status: i32,
+        category: *const c_char,
+        message: *const c_char,
+        ...
+    );
+}
+
+/// A loaded FMI 2.0 library with its function table.
+pub struct Library {
+    pub instantiate: c::InstantiateFn,
+    pub free_instance: c::FreeInstanceFn,
+    pub setup_experiment: c::SetupExperimentFn,
+    pub enter_initialization_mode: c::ComponentFn,
+    pub exit_initialization_mode: c::ComponentFn,
+    pub terminate: c::ComponentFn,
+    pub reset: c::ComponentFn,
+    pub get_real: c::GetRealFn,
+    pub set_real: c::SetRealFn,
+    pub get_integer: c::GetIntegerFn,
+    pub set_integer: c::SetIntegerFn,
+    pub get_boolean: c::GetIntegerFn,
+    pub set_boolean: c::SetIntegerFn,
+    pub get_string: c::GetStringFn,
+    pub set_string: c::SetStringFn,
+    pub do_step: c::DoStepFn,
+    pub get_real_status: c::GetRealStatusFn,
+    pub get_boolean_status: c::GetBooleanStatusFn,
+    pub set_debug_logging: c::SetDebugLoggingFn,
+    /// Keeps the code mapped while the function pointers above are in use.
+    _lib: libloading::Library,
+}
+
+/// Loads a shared library and checks that it exports every name in `required`.
+pub(crate) fn open_library(path: &Path, required: &[&str]) -> Result<libloading::Library, FmuError> {
+    let shown = path.display().to_string();
+    if !path.exists() {
+        return Err(FmuError::MissingBinary(shown));
+    }
+    // SAFETY: loading a shared library runs its initialisers; that is what importing an FMU
+    // means. The library stays loaded as long as the returned value lives.
+    let lib = unsafe { libloading::Library::new(path) }.map_err(|source| FmuError::Load {
+        path: shown.clone(),
+        source,
+    })?;
+    for name in required {
+        // SAFETY: only checks that the symbol exists.
+        if unsafe { lib.get::<*const c_void>(name.as_bytes()) }.is_err() {
+            return Err(FmuError::MissingFunction {
+                path: shown,
+                name: name.to_string(),
+            });
+        }
+    }
+    Ok(lib)
+}
+
+/// Resolves one function of a library whose symbols were checked by `open_library`.
+macro_rules! resolve {
+    ($lib:expr, $path:expr, $name:literal) => {
+        // SAFETY: the symbol exists (checked on opening) and has the standard's signature,
+        // which the field's type states.
+        *unsafe { $lib.get($name.as_bytes()) }.map_err(|_| FmuError::MissingFunction {
+            path: $path.display().to_string(),
+            name: $name.into(),
+        })?
+    };
+}
+pub(crate) use resolve;
+
+impl Library {
+    /// Loads the library at `path`; every one of the 34 functions must be there.
+    pub fn load(path: &Path) -> Result<Library, FmuError> {
+        let lib = open_library(path, &c::REQUIRED_CO_SIMULATION)?;
+        Ok(Library {
+            instantiate: resolve!(lib, path, "fmi2Instantiate"),
+            free_instance: resolve!(lib, path, "fmi2FreeInstance"),
+            setup_experiment: resolve!(lib, path, "fmi2SetupExperiment"),
+            enter_initialization_mode: resolve!(lib, path, "fmi2EnterInitializationMode"),
+            exit_initialization_mode: resolve!(lib, path, "fmi2ExitInitializationMode"),
+            terminate: resolve!(lib, path, "fmi2Terminate"),
+            reset: resolve!(lib, path, "fmi2Reset"),
+            get_real: resolve!(lib, path, "fmi2GetReal"),
+            set_real: resolve!(lib, path, "fmi2SetReal"),
+            get_integer: resolve!(lib, path, "fmi2GetInteger"),
+            set_integer: resolve!(lib, path, "fmi2SetInteger"),
+            get_boolean: resolve!(lib, path, "fmi2GetBoolean"),
+            set_boolean: resolve!(lib, path, "fmi2SetBoolean"),
+            get_string: resolve!(lib, path, "fmi2GetString"),
+            set_string: resolve!(lib, path, "fmi2SetString"),
+            do_step: resolve!(lib, path, "fmi2DoStep"),
+            get_real_status: resolve!(lib, path, "fmi2GetRealStatus"),
+            get_boolean_status: resolve!(lib, path, "fmi2GetBooleanStatus"),
+            set_debug_logging: resolve!(lib, path, "fmi2SetDebugLogging"),
+            _lib: lib,
+        })
+    }
+}
+
+/// One FMI 2.0 Co-Simulation instance.
+pub struct Instance {
+    lib: Arc<Library>,
+    comp: c::Component,
+    log: Box<LogBuffer>,
+    _name: CString,
+}
+
+// SAFETY: FMI 2.0 lets different instances run on different threads; one instance is used
+// by one thread at a time (it is moved, never shared).
+unsafe impl Send for Instance {}
+
+impl Drop for Instance {
+    fn drop(&mut self) {
+        // SAFETY: comp came from fmi2Instantiate and is freed exactly once.
+        unsafe { (self.lib.free_instance)(self.comp) };
+    }
+}
+
+fn cstring(s: &str) -> CString {
+    CString::new(s.split('\0').next().unwrap_or_default()).unwrap_or_default()
+}
+
+impl Instance {
+    /// Instantiates a Co-Simulation instance; `resource_uri` is the `file:` URI of the
+    /// unpacked resources folder.
+    pub fn new(
+        lib: Arc<Library>,
+        md: &ModelDescription,
+        name: &str,
+        resource_uri: &str,
+        echo_log: bool,
+    ) -> Result<Instance, FmuError> {
+        let log = Box::new(LogBuffer::new(echo_log));
+        let cb = c::CallbackFunctions {
+            logger: Some(fmi_import_fmi2_logger),
+            allocate_memory: Some(libc_calloc),
+            free_memory: Some(libc_free),
+            step_finished: None,
+            component_environment: log_sink_env(&log),
+        };
+        let cname = CString::new(name).map_err(|_| FmuError::Instantiate {
+            call: "fmi2Instantiate",
+            log: ": instance name contains NUL".into(),
+        })?;
+        let guid = CString::new(md.guid.clone())
+            .map_err(|_| FmuError::InvalidDescription("GUID contains NUL".into()))?;
+        let res = cstring(resource_uri);
+        // SAFETY: all pointers are live for the call; the callbacks' environment (the log
+        // buffer) outlives the instance. FMI 2.0 lets the FMU keep the pointer to `cb` only
+        // for the duration of the call or copy it (§2.1.5: "the FMU must copy the struct").
+        let comp = unsafe {
+            (lib.instantiate)(
+                cname.as_ptr(),
+                c::CO_SIMULATION,
+                guid.as_ptr(),
+                res.as_ptr(),
+                &cb,
+                c::FALSE,
+                c::FALSE,
+            )
+        };
+        if comp.is_null() {
+            let t = tail(&log);
+            if t.to_lowercase().contains("guid") {
+                return Err(FmuError::GuidMismatch {
+                    expected: md.guid.clone(),
+                    log: t,
+                });
+            }
+            return Err(FmuError::Instantiate {
+                call: "fmi2Instantiate",
+                log: t,
+            });
+        }
+        Ok(Instance {
+            lib,
+            comp,
+            log,
+            _name: cname,
+        })
+    }
+
+    /// The FMU's last log messages (at most 20).
+    pub fn log_lines(&self) -> Vec<String> {
+        self.log.lines()
+    }
+
+    pub fn reset(&mut self) -> Result<(), FmuError> {
+        // SAFETY: live instance.
+        check("fmi2Reset", unsafe { (self.lib.reset)(self.comp) }, &self.log)
+    }
+
+    pub fn setup_experiment(
+        &mut self,
+        tolerance: Option<f64>,
+        start: f64,
+        stop: Option<f64>,
+    ) -> Result<(), FmuError> {
+        // SAFETY: live instance.
+        let raw = unsafe {
+            (self.lib.setup_experiment)(
+                self.comp,
+                i32::from(tolerance.is_some()),
+                tolerance.unwrap_or(0.0),
+                start,
+                i32::from(stop.is_some()),
+                stop.unwrap_or(0.0),
+            )
+        };
+        check("fmi2SetupExperiment", raw, &self.log)
+    }
+
+    pub fn enter_initialization_mode(&mut self) -> Result<(), FmuError> {
+        // SAFETY: live instance.
+        let raw = unsafe { (self.lib.enter_initialization_mode)(self.comp) };
+        check("fmi2EnterInitializationMode", raw, &self.log)
+    }
+
+    pub fn exit_initialization_mode(&mut self) -> Result<(), FmuError> {
+        // SAFETY: live instance.
+        let raw = unsafe { (self.lib.exit_initialization_mode)(self.comp) };
+        check("fmi2ExitInitializationMode", raw, &self.log)
+    }
+
+    pub fn terminate(&mut self) -> Result<(), FmuError> {
+        // SAFETY: live instance.
+        check("fmi2Terminate", unsafe { (self.lib.terminate)(self.comp) }, &self.log)
+    }
+
+    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), FmuError> {
+        assert_eq!(vrs.len(), values.len());
+        // SAFETY: arrays of equal length.
+        let raw = unsafe { (self.lib.set_real)(self.comp, vrs.as_ptr(), vrs.len(), values.as_ptr()) };
+        check("fmi2SetReal", raw, &self.log)
+    }
+
+    pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), FmuError> {
+        assert_eq!(vrs.len(), values.len());
+        // SAFETY: arrays of equal length.
+        let raw = unsafe { (self.lib.set_integer)(self.comp, vrs.as_ptr(), vrs.len(), values.as_ptr()) };
+        check("fmi2SetInteger", raw, &self.log)
+    }
+
+    pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Result<(), FmuError> {
+        assert_eq!(vrs.len(), values.len());
+        let ints: Vec<c::Boolean> = values.iter().map(|&b| if b { c::TRUE } else { c::FALSE }).collect();
+        // SAFETY: arrays of equal length.
+        let raw = unsafe { (self.lib.set_boolean)(self.comp, vrs.as_ptr(), vrs.len(), ints.as_ptr()) };
+        check("fmi2SetBoolean", raw, &self.log)
+    }
+
+    /// Sets String variables (a NUL in a value ends it, as C reads it).
+    pub fn set_string(&mut self, vrs: &[u32], values: &[&str]) -> Result<(), FmuError> {
+        assert_eq!(vrs.len(), values.len());
+        let owned: Vec<CString> = values.iter().map(|v| cstring(v)).collect();
+        let ptrs: Vec<*const c_char> = owned.iter().map(|c| c.as_ptr()).collect();
+        // SAFETY: arrays of equal length; the strings live until the call returns.
+        let raw = unsafe { (self.lib.set_string)(self.comp, vrs.as_ptr(), vrs.len(), ptrs.as_ptr()) };
+        check("fmi2SetString", raw, &self.log)
+    }
+
+    pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), FmuError> {
+        assert_eq!(vrs.len(), out.len());
+        // SAFETY: arrays of equal length.
+        let raw = unsafe { (self.lib.get_real)(self.comp, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
+        check("fmi2GetReal", raw, &self.log)
+    }
+
+    pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Result<(), FmuError> {
+        assert_eq!(vrs.len(), out.len());
+        // SAFETY: arrays of equal length.
+        let raw = unsafe { (self.lib.get_integer)(self.comp, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
+        check("fmi2GetInteger", raw, &self.log)
+    }
+
+    pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [bool]) -> Result<(), FmuError> {
+        assert_eq!(vrs.len(), out.len());
+        let mut ints = vec![c::FALSE; vrs.len()];
+        // SAFETY: arrays of equal length.
+        let raw = unsafe { (self.lib.get_boolean)(self.comp, vrs.as_ptr(), vrs.len(), ints.as_mut_ptr()) };
+        check("fmi2GetBoolean", raw, &self.log)?;
+        for (o, i) in out.iter_mut().zip(ints) {
+            *o = i != c::FALSE;
+        }
+        Ok(())
+    }
+
+    /// Reads String variables (copied out before the FMU may reuse its buffers).
+    pub fn get_string(&mut self, vrs: &[u32]) -> Result<Vec<String>, FmuError> {
+        let mut ptrs: Vec<*const c_char> = vec![std::ptr::null(); vrs.len()];
+        // SAFETY: arrays of equal length.
+        let raw = unsafe { (self.lib.get_string)(self.comp, vrs.as_ptr(), vrs.len(), ptrs.as_mut_ptr()) };
+        check("fmi2GetString", raw, &self.log)?;
+        Ok(ptrs.into_iter().map(|p| crate::instance::text(p)).collect())
+    }
+
+    /// One communication step (`noSetFMUStatePriorToCurrentPoint` true).
+    pub fn do_step(&mut self, tc: f64, h: f64) -> Result<(), FmuError> {
+        // SAFETY: live instance.
+        let raw = unsafe { (self.lib.do_step)(self.comp, tc, h, c::TRUE) };
+        check("fmi2DoStep", raw, &self.log)
+    }
+
+    /// Whether the FMU has ended the simulation itself (fmi2GetBooleanStatus of
+    /// fmi2Terminated after a Discarded step, FMI 2.0 §4.2.3); false when it cannot say.
+    pub fn terminated(&mut self) -> bool {
+        let mut v: c::Boolean = c::FALSE;
+        // SAFETY: live instance, valid out pointer.
+        let s = unsafe { (self.lib.get_boolean_status)(self.comp, c::TERMINATED, &mut v) };
+        s == c::OK && v != c::FALSE
+    }
+
+    /// fmi2GetRealStatus of fmi2LastSuccessfulTime, when the FMU gives it.
+    pub fn last_successful_time(&mut self) -> Option<f64> {
+        let mut t = 0.0;
+        // SAFETY: live instance, valid out pointer.
+        let s = unsafe { (self.lib.get_real_status)(self.comp, c::LAST_SUCCESSFUL_TIME, &mut t) };
+        (s == c::OK).then_some(t)
+    }
+}
+
+unsafe extern "C" fn libc_calloc(n: usize, size: usize) -> *mut c_void {
+    extern "C" {
+        fn calloc(n: usize, size: usize) -> *mut c_void;
+    }
+    // SAFETY: plain C allocation for FMUs that use the memory callbacks.
+    unsafe { calloc(n, size) }
+}
+
+unsafe extern "C" fn libc_free(p: *mut c_void) {
+    extern "C" {
+        fn free(p: *mut c_void);
+    }
+    // SAFETY: frees memory from libc_calloc.
+    unsafe { free(p) }
+}
