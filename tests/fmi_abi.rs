@@ -13,13 +13,7 @@ fn instantiate_checks_its_arguments() {
     let fmu = Fmu::load();
     let inst = f!(fmu, "fmi2Instantiate", InstantiateFn);
     let log = Box::new(LogRecord::default());
-    let cb = Callbacks {
-        logger: Some(logger),
-        alloc: None,
-        free: None,
-        step_finished: None,
-        env: &*log as *const LogRecord as *mut c_void,
-    };
+    let cb = callbacks(&log);
     let name = CString::new("x").unwrap();
     let bad = CString::new("{00000000-0000-0000-0000-000000000000}").unwrap();
     unsafe {
@@ -63,13 +57,7 @@ fn instantiate_checks_its_arguments() {
     // the caller's name buffer is overwritten and freed right after fmi2Instantiate, and
     // later log messages still carry the name, from another address.
     let log = Box::new(LogRecord::default());
-    let cb = Callbacks {
-        logger: Some(logger),
-        alloc: None,
-        free: None,
-        step_finished: None,
-        env: &*log as *const LogRecord as *mut c_void,
-    };
+    let cb = callbacks(&log);
     let mut buffer = b"copied name\0".to_vec();
     let address = buffer.as_ptr() as usize;
     let c = unsafe {
@@ -94,7 +82,7 @@ fn instantiate_checks_its_arguments() {
         ("copied name", ERROR, "logStatusError", "%s")
     );
     assert_ne!(ptr, address, "the FMU must log its own copy of the name");
-    unsafe { f!(fmu, "fmi2FreeInstance", unsafe extern "C" fn(Comp))(c) };
+    unsafe { f!(fmu, "fmi2FreeInstance", fmi_sys::fmi2::FreeInstanceFn)(c) };
 }
 
 #[test]

@@ -10,13 +10,6 @@ use common::*;
 use orca_rally_car::fmi2::vars::{BaseType, Causality};
 use orca_rally_car::variables::VARIABLES;
 
-const OK: i32 = 0;
-const DISCARD: i32 = 2;
-const ERROR: i32 = 3;
-
-type SetIntFn = unsafe extern "C" fn(Comp, *const u32, usize, *const i32) -> i32;
-type GetRealFn = unsafe extern "C" fn(Comp, *const u32, usize, *mut f64) -> i32;
-
 fn bad_values(min: f64, max: f64) -> Vec<f64> {
     let below = if min.is_finite() {
         min - min.abs().max(1.0) * 1e-9

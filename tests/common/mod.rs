@@ -1,8 +1,9 @@
 //! A minimal FMI 2.0 importer over the built shared library, shared by the C-ABI tests and
-//! the benchmark. The logger here is a plain (non-variadic) C function: the FMU always calls
-//! it with the format "%s" and one string argument, which the x86-64 System V ABI passes
-//! exactly like a sixth fixed argument.
-#![allow(dead_code)]
+//! the benchmark, on the C types of `fmi-sys` (the one copy the FMU and orca-opt use too).
+//! The logger here is a plain (non-variadic) C function: the FMU always calls it with the
+//! format "%s" and one string argument, which the x86-64 System V ABI passes exactly like a
+//! sixth fixed argument.
+#![allow(dead_code, unused_imports)]
 
 use libloading::{Library, Symbol};
 use std::ffi::{c_char, c_void, CStr, CString};
@@ -10,24 +11,30 @@ use std::path::PathBuf;
 use std::ptr;
 use std::sync::Mutex;
 
-pub type Comp = *mut c_void;
+pub use fmi_sys::fmi2::CallbackFunctions as Callbacks;
+pub use fmi_sys::fmi2::Component as Comp;
 
-#[repr(C)]
-pub struct Callbacks {
-    pub logger: Option<
-        unsafe extern "C" fn(
-            *mut c_void,
-            *const c_char,
-            i32,
-            *const c_char,
-            *const c_char,
-            *const c_char,
-        ),
-    >,
-    pub alloc: Option<unsafe extern "C" fn(usize, usize) -> *mut c_void>,
-    pub free: Option<unsafe extern "C" fn(*mut c_void)>,
-    pub step_finished: Option<unsafe extern "C" fn(*mut c_void, i32)>,
-    pub env: *mut c_void,
+/// Callbacks with the recording [`logger`] and `log` as the environment.
+pub fn callbacks(log: &LogRecord) -> Callbacks {
+    type Fixed = unsafe extern "C" fn(
+        *mut c_void,
+        *const c_char,
+        i32,
+        *const c_char,
+        *const c_char,
+        *const c_char,
+    );
+    let fixed: Fixed = logger;
+    Callbacks {
+        // SAFETY: the FMU calls the logger only as logger(env, name, status, category, "%s",
+        // text); on x86-64 System V a variadic call passes these six arguments in the same
+        // registers as a call to this six-argument function.
+        logger: Some(unsafe { std::mem::transmute::<Fixed, fmi_sys::fmi2::Logger>(fixed) }),
+        allocate_memory: None,
+        free_memory: None,
+        step_finished: None,
+        component_environment: log as *const LogRecord as *mut c_void,
+    }
 }
 
 /// One logger call: instance name, status, category, format, text, name pointer.
@@ -92,42 +99,17 @@ macro_rules! f {
     };
 }
 
-pub type InstantiateFn = unsafe extern "C" fn(
-    *const c_char,
-    i32,
-    *const c_char,
-    *const c_char,
-    *const Callbacks,
-    i32,
-    i32,
-) -> Comp;
-pub type CompFn = unsafe extern "C" fn(Comp) -> i32;
-pub type SetupFn = unsafe extern "C" fn(Comp, i32, f64, f64, i32, f64) -> i32;
-pub type GetRealFn = unsafe extern "C" fn(Comp, *const u32, usize, *mut f64) -> i32;
-pub type SetRealFn = unsafe extern "C" fn(Comp, *const u32, usize, *const f64) -> i32;
-pub type GetIntFn = unsafe extern "C" fn(Comp, *const u32, usize, *mut i32) -> i32;
-pub type SetIntFn = unsafe extern "C" fn(Comp, *const u32, usize, *const i32) -> i32;
-pub type DoStepFn = unsafe extern "C" fn(Comp, f64, f64, i32) -> i32;
-pub type GetStateFn = unsafe extern "C" fn(Comp, *mut *mut c_void) -> i32;
-pub type SetStateFn = unsafe extern "C" fn(Comp, *mut c_void) -> i32;
-pub type SizeFn = unsafe extern "C" fn(Comp, *mut c_void, *mut usize) -> i32;
-pub type SerFn = unsafe extern "C" fn(Comp, *mut c_void, *mut c_char, usize) -> i32;
-pub type DeserFn = unsafe extern "C" fn(Comp, *const c_char, usize, *mut *mut c_void) -> i32;
-pub type RealStatusFn = unsafe extern "C" fn(Comp, i32, *mut f64) -> i32;
-pub type DebugFn = unsafe extern "C" fn(Comp, i32, usize, *const *const c_char) -> i32;
-pub type GetStringFn = unsafe extern "C" fn(Comp, *const u32, usize, *mut *const c_char) -> i32;
-pub type FreeStateFn = unsafe extern "C" fn(Comp, *mut *mut c_void) -> i32;
-pub type IntFn = unsafe extern "C" fn(Comp, *const u32, usize, *const i32) -> i32;
-pub type BoolStatusFn = unsafe extern "C" fn(Comp, i32, *mut i32) -> i32;
-pub type DirFn =
-    unsafe extern "C" fn(Comp, *const u32, usize, *const u32, usize, *const f64, *mut f64) -> i32;
-pub type InDerFn = unsafe extern "C" fn(Comp, *const u32, usize, *const i32, *const f64) -> i32;
-pub type OutDerFn = unsafe extern "C" fn(Comp, *const u32, usize, *const i32, *mut f64) -> i32;
-
-pub const OK: i32 = 0;
-pub const DISCARD: i32 = 2;
-pub const ERROR: i32 = 3;
-
+pub use fmi_sys::fmi2::{
+    ComponentFn as CompFn, DeSerializeFmuStateFn as DeserFn, DoStepFn,
+    FreeFmuStateFn as FreeStateFn, GetBooleanStatusFn as BoolStatusFn,
+    GetDirectionalDerivativeFn as DirFn, GetFmuStateFn as GetStateFn, GetIntegerFn as GetIntFn,
+    GetRealFn, GetRealOutputDerivativesFn as OutDerFn, GetRealStatusFn as RealStatusFn,
+    GetStringFn, InstantiateFn, SerializeFmuStateFn as SerFn, SerializedFmuStateSizeFn as SizeFn,
+    SetDebugLoggingFn as DebugFn, SetFmuStateFn as SetStateFn, SetIntegerFn as IntFn,
+    SetIntegerFn as SetIntFn, SetRealFn, SetRealInputDerivativesFn as InDerFn,
+    SetupExperimentFn as SetupFn,
+};
+pub use fmi_sys::fmi2::{DISCARD, ERROR, OK};
 /// Value references from the generated table (the same numbers as modelDescription.xml).
 pub fn vr(name: &str) -> u32 {
     orca_rally_car::variables::by_name(name)
@@ -155,13 +137,7 @@ pub struct Inst<'a> {
 impl<'a> Inst<'a> {
     pub fn new(fmu: &'a Fmu, resource: Option<&str>) -> Inst<'a> {
         let log = Box::new(LogRecord::default());
-        let cb = Box::new(Callbacks {
-            logger: Some(logger),
-            alloc: None,
-            free: None,
-            step_finished: None,
-            env: &*log as *const LogRecord as *mut c_void,
-        });
+        let cb = Box::new(callbacks(&log));
         let name = CString::new("test instance").unwrap();
         let res = resource.map(|r| CString::new(r).unwrap());
         let inst = f!(fmu, "fmi2Instantiate", InstantiateFn);
@@ -214,7 +190,7 @@ impl<'a> Inst<'a> {
         unsafe { f!(self.fmu, "fmi2SetReal", SetRealFn)(self.c, &vr(name), 1, &v) }
     }
     pub fn set_str(&self, name: &str, v: &str) -> i32 {
-        type SetStrFn = unsafe extern "C" fn(Comp, *const u32, usize, *const *const c_char) -> i32;
+        use fmi_sys::fmi2::SetStringFn as SetStrFn;
         let text = CString::new(v).unwrap();
         let p = text.as_ptr();
         unsafe { f!(self.fmu, "fmi2SetString", SetStrFn)(self.c, &vr(name), 1, &p) }
@@ -320,6 +296,6 @@ impl<'a> Inst<'a> {
 
 impl Drop for Inst<'_> {
     fn drop(&mut self) {
-        unsafe { f!(self.fmu, "fmi2FreeInstance", unsafe extern "C" fn(Comp))(self.c) };
+        unsafe { f!(self.fmu, "fmi2FreeInstance", fmi_sys::fmi2::FreeInstanceFn)(self.c) };
     }
 }

@@ -1,6 +1,7 @@
 //! `orca-opt simulate`: one scenario, its time series, plots and objectives.
 
 use super::*;
+use orca_optimiser::fmu::FmiVersion;
 use orca_optimiser::web::{sig4, Page};
 
 #[derive(Args)]
@@ -158,7 +159,8 @@ fn parse_design(fmu: &Fmu, spec: &str) -> Result<(String, Vec<(String, f64)>)> {
 enum End {
     /// At the stop time.
     Stop,
-    /// The FMU ended it (a Discarded step with fmi2Terminated), after the last sample.
+    /// The FMU ended it (FMI 2.0: a Discarded step with fmi2Terminated; FMI 3.0:
+    /// terminateSimulation), after the last sample.
     Terminated(f64),
     /// A failed step.
     Failed(anyhow::Error),
@@ -190,6 +192,7 @@ pub fn simulate(a: SimulateArgs) -> Result<()> {
     let src = open_fmu(a.fmu.as_deref())?;
     let fmu = &src.fmu;
     let md = &fmu.description;
+    let version = md.version;
     let car = src.bundled || md.variable("road.profile").is_ok();
     let step = match a.step {
         Some(h) => h,
@@ -422,8 +425,12 @@ pub fn simulate(a: SimulateArgs) -> Result<()> {
         match end {
             End::Stop => {}
             End::Terminated(t) => eprintln!(
-                "{}the FMU ended the simulation at t = {t} (fmi2Terminated); the last sample is kept",
-                label.map(|l| format!("{l}: ")).unwrap_or_default()
+                "{}the FMU ended the simulation at t = {t} ({}); the last sample is kept",
+                label.map(|l| format!("{l}: ")).unwrap_or_default(),
+                match version {
+                    FmiVersion::V2 => "fmi2Terminated",
+                    FmiVersion::V3 => "terminateSimulation",
+                }
             ),
             End::Failed(e) => return Err(e),
         }
