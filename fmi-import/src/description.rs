@@ -447,19 +447,28 @@ fn build_variable(
     let causality = match c.causality.as_deref() {
         None => Causality::Local,
         Some(t) => Causality::parse(t).ok_or_else(|| {
-            invalid(format!("variable {}: causality=\"{t}\" is not defined by FMI", c.name))
+            invalid(format!(
+                "variable {}: causality=\"{t}\" is not defined by FMI",
+                c.name
+            ))
         })?,
     };
     let variability = match c.variability.as_deref() {
         None => Variability::Continuous,
         Some(t) => Variability::parse(t).ok_or_else(|| {
-            invalid(format!("variable {}: variability=\"{t}\" is not defined by FMI", c.name))
+            invalid(format!(
+                "variable {}: variability=\"{t}\" is not defined by FMI",
+                c.name
+            ))
         })?,
     };
     let initial = match c.initial.as_deref() {
         None => None,
         Some(t) => Some(Initial::parse(t).ok_or_else(|| {
-            invalid(format!("variable {}: initial=\"{t}\" is not defined by FMI", c.name))
+            invalid(format!(
+                "variable {}: initial=\"{t}\" is not defined by FMI",
+                c.name
+            ))
         })?),
     };
     let numeric = !matches!(var_type, VarType::String | VarType::Binary) && dimensions == 0;
@@ -499,16 +508,18 @@ fn parse_dependencies(
     let Some(t) = text else { return Ok(None) };
     t.split_whitespace()
         .map(|w| {
-            w.parse::<u64>()
-                .ok()
-                .and_then(resolve)
-                .ok_or_else(|| invalid(format!("ModelStructure: {what} names no variable: \"{w}\"")))
+            w.parse::<u64>().ok().and_then(resolve).ok_or_else(|| {
+                invalid(format!("ModelStructure: {what} names no variable: \"{w}\""))
+            })
         })
         .collect::<Result<Vec<_>, _>>()
         .map(Some)
 }
 
-fn display_units(defs: Option<UnitDefinitions>) -> Result<HashMap<(String, String), (f64, f64)>, FmuError> {
+/// Display units by (unit, display unit): factor and offset.
+pub type DisplayUnits = HashMap<(String, String), (f64, f64)>;
+
+fn display_units(defs: Option<UnitDefinitions>) -> Result<DisplayUnits, FmuError> {
     let mut out = HashMap::new();
     for u in defs.map(|d| d.units).unwrap_or_default() {
         for d in u.display {
@@ -651,7 +662,13 @@ fn parse2(xml: &str, fmi_version: String) -> Result<ModelDescription, FmuError> 
         .collect();
     let mut variables = Vec::new();
     for raw in root.model_variables.variables {
-        let (var_type, attrs) = match (raw.real, raw.integer, raw.boolean, raw.string, raw.enumeration) {
+        let (var_type, attrs) = match (
+            raw.real,
+            raw.integer,
+            raw.boolean,
+            raw.string,
+            raw.enumeration,
+        ) {
             (Some(a), None, None, None, None) => (VarType::Real, a),
             (None, Some(a), None, None, None) => (VarType::Integer, a),
             (None, None, Some(a), None, None) => (VarType::Boolean, a),
@@ -666,7 +683,9 @@ fn parse2(xml: &str, fmi_version: String) -> Result<ModelDescription, FmuError> 
         };
         let inherited = attrs.declared_type.as_ref().and_then(|d| declared.get(d));
         let attrs = attrs.clone().inherit(inherited);
-        let start_text = (var_type == VarType::String).then(|| attrs.start.clone()).flatten();
+        let start_text = (var_type == VarType::String)
+            .then(|| attrs.start.clone())
+            .flatten();
         variables.push(build_variable(
             Common {
                 name: raw.name,
@@ -692,7 +711,10 @@ fn parse2(xml: &str, fmi_version: String) -> Result<ModelDescription, FmuError> 
             .map(|k| {
                 Ok(Unknown {
                     variable: resolve(k.index).ok_or_else(|| {
-                        invalid(format!("ModelStructure/{what}: index {} names no variable", k.index))
+                        invalid(format!(
+                            "ModelStructure/{what}: index {} names no variable",
+                            k.index
+                        ))
                     })?,
                     dependencies: parse_dependencies(&k.dependencies, what, &resolve)?,
                 })
@@ -764,7 +786,9 @@ struct NamedType3 {
     attrs: TypeAttrs,
 }
 
+/// The type definitions of FMI 3.0, named by their element.
 #[derive(Debug, Deserialize)]
+#[allow(clippy::enum_variant_names)]
 enum TypeDef3 {
     Float32Type(NamedType3),
     Float64Type(NamedType3),
@@ -963,12 +987,18 @@ fn parse3(xml: &str, fmi_version: String) -> Result<ModelDescription, FmuError> 
             )));
         }
     }
-    let resolve = |vr: u64| u32::try_from(vr).ok().and_then(|vr| by_vr.get(&vr).copied());
+    let resolve = |vr: u64| {
+        u32::try_from(vr)
+            .ok()
+            .and_then(|vr| by_vr.get(&vr).copied())
+    };
     let mut ms = ModelStructure::default();
     for e in root.model_structure.unwrap_or_default().entries {
         let (list, what, u) = match e {
             Structure3::Output(u) => (&mut ms.outputs, "Output", u),
-            Structure3::ContinuousStateDerivative(u) => (&mut ms.derivatives, "ContinuousStateDerivative", u),
+            Structure3::ContinuousStateDerivative(u) => {
+                (&mut ms.derivatives, "ContinuousStateDerivative", u)
+            }
             Structure3::InitialUnknown(u) => (&mut ms.initial_unknowns, "InitialUnknown", u),
             Structure3::EventIndicator(u) => (&mut ms.event_indicators, "EventIndicator", u),
             Structure3::ClockedState(_) => continue,

@@ -47,7 +47,10 @@ pub struct Library {
 }
 
 /// Loads a shared library and checks that it exports every name in `required`.
-pub(crate) fn open_library(path: &Path, required: &[&str]) -> Result<libloading::Library, FmuError> {
+pub(crate) fn open_library(
+    path: &Path,
+    required: &[&str],
+) -> Result<libloading::Library, FmuError> {
     let shown = path.display().to_string();
     if !path.exists() {
         return Err(FmuError::MissingBinary(shown));
@@ -202,7 +205,11 @@ impl Instance {
 
     pub fn reset(&mut self) -> Result<(), FmuError> {
         // SAFETY: live instance.
-        check("fmi2Reset", unsafe { (self.lib.reset)(self.comp) }, &self.log)
+        check(
+            "fmi2Reset",
+            unsafe { (self.lib.reset)(self.comp) },
+            &self.log,
+        )
     }
 
     pub fn setup_experiment(
@@ -239,28 +246,38 @@ impl Instance {
 
     pub fn terminate(&mut self) -> Result<(), FmuError> {
         // SAFETY: live instance.
-        check("fmi2Terminate", unsafe { (self.lib.terminate)(self.comp) }, &self.log)
+        check(
+            "fmi2Terminate",
+            unsafe { (self.lib.terminate)(self.comp) },
+            &self.log,
+        )
     }
 
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), FmuError> {
         assert_eq!(vrs.len(), values.len());
         // SAFETY: arrays of equal length.
-        let raw = unsafe { (self.lib.set_real)(self.comp, vrs.as_ptr(), vrs.len(), values.as_ptr()) };
+        let raw =
+            unsafe { (self.lib.set_real)(self.comp, vrs.as_ptr(), vrs.len(), values.as_ptr()) };
         check("fmi2SetReal", raw, &self.log)
     }
 
     pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), FmuError> {
         assert_eq!(vrs.len(), values.len());
         // SAFETY: arrays of equal length.
-        let raw = unsafe { (self.lib.set_integer)(self.comp, vrs.as_ptr(), vrs.len(), values.as_ptr()) };
+        let raw =
+            unsafe { (self.lib.set_integer)(self.comp, vrs.as_ptr(), vrs.len(), values.as_ptr()) };
         check("fmi2SetInteger", raw, &self.log)
     }
 
     pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Result<(), FmuError> {
         assert_eq!(vrs.len(), values.len());
-        let ints: Vec<c::Boolean> = values.iter().map(|&b| if b { c::TRUE } else { c::FALSE }).collect();
+        let ints: Vec<c::Boolean> = values
+            .iter()
+            .map(|&b| if b { c::TRUE } else { c::FALSE })
+            .collect();
         // SAFETY: arrays of equal length.
-        let raw = unsafe { (self.lib.set_boolean)(self.comp, vrs.as_ptr(), vrs.len(), ints.as_ptr()) };
+        let raw =
+            unsafe { (self.lib.set_boolean)(self.comp, vrs.as_ptr(), vrs.len(), ints.as_ptr()) };
         check("fmi2SetBoolean", raw, &self.log)
     }
 
@@ -270,21 +287,24 @@ impl Instance {
         let owned: Vec<CString> = values.iter().map(|v| cstring(v)).collect();
         let ptrs: Vec<*const c_char> = owned.iter().map(|c| c.as_ptr()).collect();
         // SAFETY: arrays of equal length; the strings live until the call returns.
-        let raw = unsafe { (self.lib.set_string)(self.comp, vrs.as_ptr(), vrs.len(), ptrs.as_ptr()) };
+        let raw =
+            unsafe { (self.lib.set_string)(self.comp, vrs.as_ptr(), vrs.len(), ptrs.as_ptr()) };
         check("fmi2SetString", raw, &self.log)
     }
 
     pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), FmuError> {
         assert_eq!(vrs.len(), out.len());
         // SAFETY: arrays of equal length.
-        let raw = unsafe { (self.lib.get_real)(self.comp, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
+        let raw =
+            unsafe { (self.lib.get_real)(self.comp, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
         check("fmi2GetReal", raw, &self.log)
     }
 
     pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Result<(), FmuError> {
         assert_eq!(vrs.len(), out.len());
         // SAFETY: arrays of equal length.
-        let raw = unsafe { (self.lib.get_integer)(self.comp, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
+        let raw =
+            unsafe { (self.lib.get_integer)(self.comp, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
         check("fmi2GetInteger", raw, &self.log)
     }
 
@@ -292,7 +312,9 @@ impl Instance {
         assert_eq!(vrs.len(), out.len());
         let mut ints = vec![c::FALSE; vrs.len()];
         // SAFETY: arrays of equal length.
-        let raw = unsafe { (self.lib.get_boolean)(self.comp, vrs.as_ptr(), vrs.len(), ints.as_mut_ptr()) };
+        let raw = unsafe {
+            (self.lib.get_boolean)(self.comp, vrs.as_ptr(), vrs.len(), ints.as_mut_ptr())
+        };
         check("fmi2GetBoolean", raw, &self.log)?;
         for (o, i) in out.iter_mut().zip(ints) {
             *o = i != c::FALSE;
@@ -304,9 +326,10 @@ impl Instance {
     pub fn get_string(&mut self, vrs: &[u32]) -> Result<Vec<String>, FmuError> {
         let mut ptrs: Vec<*const c_char> = vec![std::ptr::null(); vrs.len()];
         // SAFETY: arrays of equal length.
-        let raw = unsafe { (self.lib.get_string)(self.comp, vrs.as_ptr(), vrs.len(), ptrs.as_mut_ptr()) };
+        let raw =
+            unsafe { (self.lib.get_string)(self.comp, vrs.as_ptr(), vrs.len(), ptrs.as_mut_ptr()) };
         check("fmi2GetString", raw, &self.log)?;
-        Ok(ptrs.into_iter().map(|p| crate::instance::text(p)).collect())
+        Ok(ptrs.into_iter().map(crate::instance::text).collect())
     }
 
     /// One communication step (`noSetFMUStatePriorToCurrentPoint` true).

@@ -100,7 +100,9 @@ unsafe extern "C" fn log_message(
 ) {
     // SAFETY: env is the LogBuffer registered at instantiation; strings are NULL or
     // NUL-terminated.
-    unsafe { crate::instance::fmi_import_log_sink(env, std::ptr::null(), status, category, message) }
+    unsafe {
+        crate::instance::fmi_import_log_sink(env, std::ptr::null(), status, category, message)
+    }
 }
 
 fn cstring(s: &str) -> CString {
@@ -175,7 +177,11 @@ impl Instance {
     pub fn reset(&mut self) -> Result<(), FmuError> {
         self.last = None;
         // SAFETY: live instance.
-        check("fmi3Reset", unsafe { (self.lib.reset)(self.inst) }, &self.log)
+        check(
+            "fmi3Reset",
+            unsafe { (self.lib.reset)(self.inst) },
+            &self.log,
+        )
     }
 
     /// fmi3EnterInitializationMode with the experiment's tolerance, start and stop time.
@@ -208,14 +214,24 @@ impl Instance {
 
     pub fn terminate(&mut self) -> Result<(), FmuError> {
         // SAFETY: live instance.
-        check("fmi3Terminate", unsafe { (self.lib.terminate)(self.inst) }, &self.log)
+        check(
+            "fmi3Terminate",
+            unsafe { (self.lib.terminate)(self.inst) },
+            &self.log,
+        )
     }
 
     pub fn set_float64(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), FmuError> {
         assert_eq!(vrs.len(), values.len());
         // SAFETY: arrays of equal length (scalars: one value per reference).
         let raw = unsafe {
-            (self.lib.set_float64)(self.inst, vrs.as_ptr(), vrs.len(), values.as_ptr(), values.len())
+            (self.lib.set_float64)(
+                self.inst,
+                vrs.as_ptr(),
+                vrs.len(),
+                values.as_ptr(),
+                values.len(),
+            )
         };
         check("fmi3SetFloat64", raw, &self.log)
     }
@@ -224,7 +240,13 @@ impl Instance {
         assert_eq!(vrs.len(), out.len());
         // SAFETY: arrays of equal length.
         let raw = unsafe {
-            (self.lib.get_float64)(self.inst, vrs.as_ptr(), vrs.len(), out.as_mut_ptr(), out.len())
+            (self.lib.get_float64)(
+                self.inst,
+                vrs.as_ptr(),
+                vrs.len(),
+                out.as_mut_ptr(),
+                out.len(),
+            )
         };
         check("fmi3GetFloat64", raw, &self.log)
     }
@@ -233,7 +255,13 @@ impl Instance {
         assert_eq!(vrs.len(), values.len());
         // SAFETY: arrays of equal length.
         let raw = unsafe {
-            (self.lib.set_int32)(self.inst, vrs.as_ptr(), vrs.len(), values.as_ptr(), values.len())
+            (self.lib.set_int32)(
+                self.inst,
+                vrs.as_ptr(),
+                vrs.len(),
+                values.as_ptr(),
+                values.len(),
+            )
         };
         check("fmi3SetInt32", raw, &self.log)
     }
@@ -242,7 +270,13 @@ impl Instance {
         assert_eq!(vrs.len(), out.len());
         // SAFETY: arrays of equal length.
         let raw = unsafe {
-            (self.lib.get_int32)(self.inst, vrs.as_ptr(), vrs.len(), out.as_mut_ptr(), out.len())
+            (self.lib.get_int32)(
+                self.inst,
+                vrs.as_ptr(),
+                vrs.len(),
+                out.as_mut_ptr(),
+                out.len(),
+            )
         };
         check("fmi3GetInt32", raw, &self.log)
     }
@@ -251,7 +285,13 @@ impl Instance {
         assert_eq!(vrs.len(), values.len());
         // SAFETY: arrays of equal length.
         let raw = unsafe {
-            (self.lib.set_int64)(self.inst, vrs.as_ptr(), vrs.len(), values.as_ptr(), values.len())
+            (self.lib.set_int64)(
+                self.inst,
+                vrs.as_ptr(),
+                vrs.len(),
+                values.as_ptr(),
+                values.len(),
+            )
         };
         check("fmi3SetInt64", raw, &self.log)
     }
@@ -260,7 +300,13 @@ impl Instance {
         assert_eq!(vrs.len(), out.len());
         // SAFETY: arrays of equal length.
         let raw = unsafe {
-            (self.lib.get_int64)(self.inst, vrs.as_ptr(), vrs.len(), out.as_mut_ptr(), out.len())
+            (self.lib.get_int64)(
+                self.inst,
+                vrs.as_ptr(),
+                vrs.len(),
+                out.as_mut_ptr(),
+                out.len(),
+            )
         };
         check("fmi3GetInt64", raw, &self.log)
     }
@@ -269,7 +315,13 @@ impl Instance {
         assert_eq!(vrs.len(), values.len());
         // SAFETY: arrays of equal length; Rust's bool is C's bool.
         let raw = unsafe {
-            (self.lib.set_boolean)(self.inst, vrs.as_ptr(), vrs.len(), values.as_ptr(), values.len())
+            (self.lib.set_boolean)(
+                self.inst,
+                vrs.as_ptr(),
+                vrs.len(),
+                values.as_ptr(),
+                values.len(),
+            )
         };
         check("fmi3SetBoolean", raw, &self.log)
     }
@@ -303,7 +355,13 @@ impl Instance {
         let ptrs: Vec<*const c_char> = owned.iter().map(|c| c.as_ptr()).collect();
         // SAFETY: arrays of equal length; the strings live until the call returns.
         let raw = unsafe {
-            (self.lib.set_string)(self.inst, vrs.as_ptr(), vrs.len(), ptrs.as_ptr(), ptrs.len())
+            (self.lib.set_string)(
+                self.inst,
+                vrs.as_ptr(),
+                vrs.len(),
+                ptrs.as_ptr(),
+                ptrs.len(),
+            )
         };
         check("fmi3SetString", raw, &self.log)
     }
@@ -313,7 +371,13 @@ impl Instance {
         let mut ptrs: Vec<*const c_char> = vec![std::ptr::null(); vrs.len()];
         // SAFETY: arrays of equal length.
         let raw = unsafe {
-            (self.lib.get_string)(self.inst, vrs.as_ptr(), vrs.len(), ptrs.as_mut_ptr(), ptrs.len())
+            (self.lib.get_string)(
+                self.inst,
+                vrs.as_ptr(),
+                vrs.len(),
+                ptrs.as_mut_ptr(),
+                ptrs.len(),
+            )
         };
         check("fmi3GetString", raw, &self.log)?;
         Ok(ptrs.into_iter().map(text).collect())

@@ -64,7 +64,12 @@ pub unsafe extern "C" fn fmi_import_log_sink(
         let buf = unsafe { &*(env as *const LogBuffer) };
         let who = text(instance);
         let line = if who.is_empty() {
-            format!("{:?} {}: {}", FmiStatus::from_raw(status), text(category), text(message))
+            format!(
+                "{:?} {}: {}",
+                FmiStatus::from_raw(status),
+                text(category),
+                text(message)
+            )
         } else {
             format!(
                 "[{who}] {:?} {}: {}",
@@ -281,7 +286,10 @@ impl Instance {
     pub fn set_int64(&mut self, vrs: &[u32], values: &[i64]) -> Result<(), FmuError> {
         match &mut self.inner {
             Inner::V2(i) => {
-                let narrow: Vec<i32> = values.iter().map(|&v| v.clamp(i32::MIN as i64, i32::MAX as i64) as i32).collect();
+                let narrow: Vec<i32> = values
+                    .iter()
+                    .map(|&v| v.clamp(i32::MIN as i64, i32::MAX as i64) as i32)
+                    .collect();
                 i.set_integer(vrs, &narrow)
             }
             Inner::V3(i) => i.set_int64(vrs, values),
@@ -339,9 +347,16 @@ impl Instance {
         match &mut self.inner {
             Inner::V2(i) => match i.do_step(tc, h) {
                 Ok(()) => Ok(StepOutcome::Completed),
-                Err(e @ FmuError::Call { status: FmiStatus::Discard, .. }) => {
+                Err(
+                    e @ FmuError::Call {
+                        status: FmiStatus::Discard,
+                        ..
+                    },
+                ) => {
                     if i.terminated() {
-                        Ok(StepOutcome::Terminated(i.last_successful_time().unwrap_or(tc)))
+                        Ok(StepOutcome::Terminated(
+                            i.last_successful_time().unwrap_or(tc),
+                        ))
                     } else {
                         Err(e)
                     }

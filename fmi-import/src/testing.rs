@@ -18,7 +18,12 @@ pub fn oscillator_library() -> PathBuf {
 
 /// Writes an FMU with `xml` as its model description and `library` as this platform's
 /// binary (named `oscillator.so`) to `out`.
-pub fn write_fmu(out: &Path, version: FmiVersion, xml: &str, library: &Path) -> std::io::Result<()> {
+pub fn write_fmu(
+    out: &Path,
+    version: FmiVersion,
+    xml: &str,
+    library: &Path,
+) -> std::io::Result<()> {
     let so = std::fs::read(library)?;
     let file = std::fs::File::create(out)?;
     let mut zip = zip::ZipWriter::new(file);
@@ -54,9 +59,14 @@ pub fn oscillator_fmu(version: FmiVersion) -> std::io::Result<PathBuf> {
         FmiVersion::V2 => 2,
         FmiVersion::V3 => 3,
     };
-    let out = std::env::temp_dir().join(format!("fmi-import-oscillator{v}-{}.fmu", std::process::id()));
+    let out = std::env::temp_dir().join(format!(
+        "fmi-import-oscillator{v}-{}.fmu",
+        std::process::id()
+    ));
     if !out.exists() {
-        let tmp = out.with_extension(format!("tmp{:?}", std::thread::current().id()).replace(['(', ')'], ""));
+        let tmp = out.with_extension(
+            format!("tmp{:?}", std::thread::current().id()).replace(['(', ')'], ""),
+        );
         let xml = match version {
             FmiVersion::V2 => OSCILLATOR_FMI2_XML,
             FmiVersion::V3 => OSCILLATOR_FMI3_XML,
@@ -65,4 +75,78 @@ pub fn oscillator_fmu(version: FmiVersion) -> std::io::Result<PathBuf> {
         std::fs::rename(&tmp, &out)?;
     }
     Ok(out)
+}
+
+/// A seeded random-mutation engine for fuzzing importers: one to four random edits per case
+/// (flip a bit, insert, delete, duplicate a range, truncate, or splice in an XML fragment).
+///
+/// ```
+/// let mut m = fmi_import::testing::Mutator::new(1);
+/// let a = m.mutate(b"<fmiModelDescription/>");
+/// let mut again = fmi_import::testing::Mutator::new(1);
+/// assert_eq!(a, again.mutate(b"<fmiModelDescription/>"));
+/// ```
+pub struct Mutator(u64);
+
+impl Mutator {
+    /// A mutator with its seed.
+    pub fn new(seed: u64) -> Mutator {
+        Mutator(seed)
+    }
+
+    /// The next SplitMix64 number.
+    pub fn next_u64(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+
+    fn below(&mut self, n: usize) -> usize {
+        (self.next_u64() % n.max(1) as u64) as usize
+    }
+
+    /// `base` with one to four random edits.
+    pub fn mutate(&mut self, base: &[u8]) -> Vec<u8> {
+        let rng = self;
+        const FRAGMENTS: [&[u8]; 9] = [
+            b"<",
+            b">",
+            b"\"",
+            b"&amp;",
+            b"<ScalarVariable name=\"x\" valueReference=\"0\"><Real/></ScalarVariable>",
+            b"<Float64 name=\"x\" valueReference=\"0\"/>",
+            b"]]>",
+            b"<!--",
+            b"\xff\xfe",
+        ];
+        let mut v = base.to_vec();
+        for _ in 0..1 + rng.below(4) {
+            let k = rng.below(v.len() + 1);
+            match rng.below(6) {
+                0 if !v.is_empty() => {
+                    let k = k.min(v.len() - 1);
+                    v[k] ^= 1 << rng.below(8);
+                }
+                1 => v.insert(k, rng.next_u64() as u8),
+                2 => {
+                    let end = (k + rng.below(64)).min(v.len());
+                    v.drain(k..end);
+                }
+                3 => {
+                    let end = (k + rng.below(256)).min(v.len());
+                    let chunk = v[k..end].to_vec();
+                    let at = rng.below(v.len() + 1);
+                    v.splice(at..at, chunk);
+                }
+                4 => v.truncate(k),
+                _ => {
+                    let f = FRAGMENTS[rng.below(FRAGMENTS.len())];
+                    v.splice(k..k, f.iter().copied());
+                }
+            }
+        }
+        v
+    }
 }

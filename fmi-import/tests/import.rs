@@ -3,7 +3,9 @@
 //! FMI 3.0 bit for bit, every value type, the model's own termination, and refusals.
 
 use fmi_import::testing::{oscillator_fmu, oscillator_library, write_fmu, OSCILLATOR_FMI3_XML};
-use fmi_import::{Causality, FmiVersion, Fmu, FmuError, Initial, StepOutcome, VarType, Variability};
+use fmi_import::{
+    Causality, FmiVersion, Fmu, FmuError, Initial, StepOutcome, VarType, Variability,
+};
 
 /// x(t) of x'' = k (1 - x) - c x', x(0) = x'(0) = 0, underdamped.
 fn exact(k: f64, c: f64, t: f64) -> f64 {
@@ -34,7 +36,8 @@ fn run(fmu: &Fmu, k: f64, c: f64, stop: f64, h: f64) -> (Vec<f64>, StepOutcome, 
         }
     }
     let mut end = [0.0; 3];
-    inst.get_real(&[vr("v"), vr("peak"), vr("iae")], &mut end).unwrap();
+    inst.get_real(&[vr("v"), vr("peak"), vr("iae")], &mut end)
+        .unwrap();
     inst.terminate().unwrap();
     (xs, outcome, end.to_vec())
 }
@@ -51,7 +54,11 @@ fn both_versions_follow_the_closed_form_response_and_agree_bit_for_bit() {
     assert_eq!(e2, e3);
     for (i, x) in x3.iter().enumerate() {
         let t = (i + 1) as f64 * h;
-        assert!((x - exact(k, c, t)).abs() < 1e-9, "t = {t}: {x} against {}", exact(k, c, t));
+        assert!(
+            (x - exact(k, c, t)).abs() < 1e-9,
+            "t = {t}: {x} against {}",
+            exact(k, c, t)
+        );
     }
     // The peak of an underdamped step response: 1 + exp(-z pi / sqrt(1 - z^2)).
     let z = c / (2.0 * k.sqrt());
@@ -68,20 +75,47 @@ fn descriptions_are_typed_in_both_versions() {
         assert_eq!(md.guid, "{8c4e810f-3df3-4a00-8276-176fa3c8a0e0}");
         let k = md.variable("k").unwrap();
         assert_eq!(
-            (k.var_type, k.causality, k.variability, k.start, k.min, k.max),
-            (VarType::Real, Causality::Parameter, Variability::Fixed, Some(4.0), Some(0.5), Some(20.0))
+            (
+                k.var_type,
+                k.causality,
+                k.variability,
+                k.start,
+                k.min,
+                k.max
+            ),
+            (
+                VarType::Real,
+                Causality::Parameter,
+                Variability::Fixed,
+                Some(4.0),
+                Some(0.5),
+                Some(20.0)
+            )
         );
         assert_eq!(k.unit.as_deref(), Some("N/m"));
         let x = md.variable("x").unwrap();
-        assert_eq!((x.causality, x.initial), (Causality::Output, Some(Initial::Exact)));
+        assert_eq!(
+            (x.causality, x.initial),
+            (Causality::Output, Some(Initial::Exact))
+        );
         assert_eq!(x.declared_type.as_deref(), Some("Position"));
-        assert_eq!(x.unit.as_deref(), Some("m"), "unit inherited from the declared type");
+        assert_eq!(
+            x.unit.as_deref(),
+            Some("m"),
+            "unit inherited from the declared type"
+        );
         assert_eq!(md.display(x).unit, "mm");
         assert_eq!(md.variable("n_sub").unwrap().var_type, VarType::Integer);
         assert_eq!(md.variable("damped").unwrap().start, Some(1.0));
         let label = md.variable("label").unwrap();
-        assert_eq!((label.var_type, label.start_text.as_deref()), (VarType::String, Some("osc")));
-        assert_eq!(md.variable("time").unwrap().causality, Causality::Independent);
+        assert_eq!(
+            (label.var_type, label.start_text.as_deref()),
+            (VarType::String, Some("osc"))
+        );
+        assert_eq!(
+            md.variable("time").unwrap().causality,
+            Causality::Independent
+        );
         let outputs: Vec<&str> = md
             .model_structure
             .outputs
@@ -112,7 +146,11 @@ fn every_value_type_round_trips_and_the_model_may_end_itself() {
         inst.get_boolean(&[vr("damped")], &mut b).unwrap();
         assert_eq!((n[0], b[0]), (3, false));
         assert_eq!(inst.get_string(&[vr("label")]).unwrap(), ["räder"]);
-        assert!(inst.log_lines().iter().any(|l| l.contains("räder")), "{:?}", inst.log_lines());
+        assert!(
+            inst.log_lines().iter().any(|l| l.contains("räder")),
+            "{:?}",
+            inst.log_lines()
+        );
         inst.enter_initialization_mode().unwrap();
         inst.exit_initialization_mode().unwrap();
         assert_eq!(inst.do_step(0.0, 0.1).unwrap(), StepOutcome::Completed);
@@ -127,8 +165,14 @@ fn every_value_type_round_trips_and_the_model_may_end_itself() {
         inst.get_real(&[vr("x")], &mut x).unwrap();
         assert!((x[0] - (1.0 - (0.5f64).cos())).abs() < 1e-7, "{}", x[0]);
         // A refused value is an error naming the call, with the FMU's message.
-        let err = inst.set_real(&[vr("k")], &[f64::NAN]).unwrap_err().to_string();
-        assert!(err.contains("SetReal") || err.contains("SetFloat64"), "{err}");
+        let err = inst
+            .set_real(&[vr("k")], &[f64::NAN])
+            .unwrap_err()
+            .to_string();
+        assert!(
+            err.contains("SetReal") || err.contains("SetFloat64"),
+            "{err}"
+        );
         assert!(err.contains("value out of range"), "{err}");
     }
 }
@@ -160,14 +204,20 @@ fn refusals_name_their_cause() {
     let xml = OSCILLATOR_FMI3_XML.replace("{8c4e810f-3df3-4a00-8276-176fa3c8a0e0}", "{0}");
     write_fmu(&wrong, FmiVersion::V3, &xml, &oscillator_library()).unwrap();
     let fmu = Fmu::open(&wrong).unwrap();
-    let err = fmu.instantiate("x", false).err().expect("a wrong token is refused");
+    let err = fmu
+        .instantiate("x", false)
+        .err()
+        .expect("a wrong token is refused");
     assert!(matches!(err, FmuError::GuidMismatch { .. }), "{err}");
     // A library lacking the FMI functions.
-    let libm = ["/lib/x86_64-linux-gnu/libm.so.6", "/usr/lib/x86_64-linux-gnu/libm.so.6"]
-        .into_iter()
-        .map(std::path::PathBuf::from)
-        .find(|p| p.exists())
-        .expect("libm");
+    let libm = [
+        "/lib/x86_64-linux-gnu/libm.so.6",
+        "/usr/lib/x86_64-linux-gnu/libm.so.6",
+    ]
+    .into_iter()
+    .map(std::path::PathBuf::from)
+    .find(|p| p.exists())
+    .expect("libm");
     let lacking = dir.join("lacking.fmu");
     write_fmu(&lacking, FmiVersion::V3, OSCILLATOR_FMI3_XML, &libm).unwrap();
     match Fmu::open(&lacking) {
@@ -177,8 +227,51 @@ fn refusals_name_their_cause() {
     }
     // An FMI 3.0 description whose binary sits under the FMI 2.0 platform name.
     let misplaced = dir.join("misplaced.fmu");
-    write_fmu(&misplaced, FmiVersion::V2, OSCILLATOR_FMI3_XML, &oscillator_library()).unwrap();
+    write_fmu(
+        &misplaced,
+        FmiVersion::V2,
+        OSCILLATOR_FMI3_XML,
+        &oscillator_library(),
+    )
+    .unwrap();
     let err = Fmu::open(&misplaced).err().expect("no x86_64-linux binary");
     assert!(err.to_string().contains("x86_64-linux"), "{err}");
     std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn mutated_fmi3_descriptions_never_panic_nor_take_long() {
+    use fmi_import::testing::Mutator;
+    use fmi_import::ModelDescription;
+    use std::time::{Duration, Instant};
+    let mut m = Mutator::new(3);
+    let (mut slowest, mut refused, mut accepted) = (Duration::ZERO, 0, 0);
+    for case in 0..50_000 {
+        let bytes = m.mutate(OSCILLATOR_FMI3_XML.as_bytes());
+        let text = String::from_utf8_lossy(&bytes);
+        let t = Instant::now();
+        let r = std::panic::catch_unwind(|| ModelDescription::parse(&text));
+        slowest = slowest.max(t.elapsed());
+        match r {
+            Ok(Err(_)) => refused += 1,
+            Ok(Ok(md)) => {
+                accepted += 1;
+                // Whatever is accepted is consistent: every structure entry names a variable.
+                for u in md
+                    .model_structure
+                    .outputs
+                    .iter()
+                    .chain(&md.model_structure.initial_unknowns)
+                {
+                    assert!(u.variable < md.variables.len(), "case {case}");
+                }
+            }
+            Err(_) => panic!("case {case} panicked: {text}"),
+        }
+    }
+    assert!(
+        refused > 10_000 && accepted > 1_000,
+        "{refused} refused, {accepted} accepted"
+    );
+    assert!(slowest < Duration::from_secs(1), "slowest case {slowest:?}");
 }

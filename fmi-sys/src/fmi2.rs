@@ -38,14 +38,7 @@ pub const LAST_SUCCESSFUL_TIME: i32 = 2;
 pub const TERMINATED: i32 = 3;
 
 /// fmi2CallbackLogger: C-variadic (`message` is a printf format).
-pub type Logger = unsafe extern "C" fn(
-    ComponentEnvironment,
-    String,
-    Status,
-    String,
-    String,
-    ...
-);
+pub type Logger = unsafe extern "C" fn(ComponentEnvironment, String, Status, String, String, ...);
 pub type AllocateMemory = unsafe extern "C" fn(usize, usize) -> *mut c_void;
 pub type FreeMemory = unsafe extern "C" fn(*mut c_void);
 pub type StepFinished = unsafe extern "C" fn(ComponentEnvironment, Status);
@@ -64,7 +57,8 @@ pub struct CallbackFunctions {
 /// fmi2GetTypesPlatform, fmi2GetVersion.
 pub type GetTextFn = unsafe extern "C" fn() -> *const c_char;
 /// fmi2SetDebugLogging.
-pub type SetDebugLoggingFn = unsafe extern "C" fn(Component, Boolean, usize, *const String) -> Status;
+pub type SetDebugLoggingFn =
+    unsafe extern "C" fn(Component, Boolean, usize, *const String) -> Status;
 /// fmi2Instantiate(instanceName, fmuType, fmuGUID, fmuResourceLocation, functions, visible,
 /// loggingOn).
 pub type InstantiateFn = unsafe extern "C" fn(
@@ -79,18 +73,25 @@ pub type InstantiateFn = unsafe extern "C" fn(
 /// fmi2FreeInstance.
 pub type FreeInstanceFn = unsafe extern "C" fn(Component);
 /// fmi2SetupExperiment(c, toleranceDefined, tolerance, startTime, stopTimeDefined, stopTime).
-pub type SetupExperimentFn = unsafe extern "C" fn(Component, Boolean, Real, Real, Boolean, Real) -> Status;
+pub type SetupExperimentFn =
+    unsafe extern "C" fn(Component, Boolean, Real, Real, Boolean, Real) -> Status;
 /// fmi2EnterInitializationMode, fmi2ExitInitializationMode, fmi2Terminate, fmi2Reset,
 /// fmi2CancelStep.
 pub type ComponentFn = unsafe extern "C" fn(Component) -> Status;
-pub type GetRealFn = unsafe extern "C" fn(Component, *const ValueReference, usize, *mut Real) -> Status;
-pub type SetRealFn = unsafe extern "C" fn(Component, *const ValueReference, usize, *const Real) -> Status;
+pub type GetRealFn =
+    unsafe extern "C" fn(Component, *const ValueReference, usize, *mut Real) -> Status;
+pub type SetRealFn =
+    unsafe extern "C" fn(Component, *const ValueReference, usize, *const Real) -> Status;
 /// fmi2GetInteger and fmi2GetBoolean (fmi2Boolean is an int).
-pub type GetIntegerFn = unsafe extern "C" fn(Component, *const ValueReference, usize, *mut Integer) -> Status;
+pub type GetIntegerFn =
+    unsafe extern "C" fn(Component, *const ValueReference, usize, *mut Integer) -> Status;
 /// fmi2SetInteger and fmi2SetBoolean.
-pub type SetIntegerFn = unsafe extern "C" fn(Component, *const ValueReference, usize, *const Integer) -> Status;
-pub type GetStringFn = unsafe extern "C" fn(Component, *const ValueReference, usize, *mut String) -> Status;
-pub type SetStringFn = unsafe extern "C" fn(Component, *const ValueReference, usize, *const String) -> Status;
+pub type SetIntegerFn =
+    unsafe extern "C" fn(Component, *const ValueReference, usize, *const Integer) -> Status;
+pub type GetStringFn =
+    unsafe extern "C" fn(Component, *const ValueReference, usize, *mut String) -> Status;
+pub type SetStringFn =
+    unsafe extern "C" fn(Component, *const ValueReference, usize, *const String) -> Status;
 /// fmi2GetFMUstate.
 pub type GetFmuStateFn = unsafe extern "C" fn(Component, *mut FmuState) -> Status;
 /// fmi2SetFMUstate.
@@ -98,8 +99,10 @@ pub type SetFmuStateFn = unsafe extern "C" fn(Component, FmuState) -> Status;
 /// fmi2FreeFMUstate.
 pub type FreeFmuStateFn = unsafe extern "C" fn(Component, *mut FmuState) -> Status;
 pub type SerializedFmuStateSizeFn = unsafe extern "C" fn(Component, FmuState, *mut usize) -> Status;
-pub type SerializeFmuStateFn = unsafe extern "C" fn(Component, FmuState, *mut Byte, usize) -> Status;
-pub type DeSerializeFmuStateFn = unsafe extern "C" fn(Component, *const Byte, usize, *mut FmuState) -> Status;
+pub type SerializeFmuStateFn =
+    unsafe extern "C" fn(Component, FmuState, *mut Byte, usize) -> Status;
+pub type DeSerializeFmuStateFn =
+    unsafe extern "C" fn(Component, *const Byte, usize, *mut FmuState) -> Status;
 /// fmi2GetDirectionalDerivative(c, vUnknown, nUnknown, vKnown, nKnown, dvKnown, dvUnknown).
 pub type GetDirectionalDerivativeFn = unsafe extern "C" fn(
     Component,
@@ -111,11 +114,21 @@ pub type GetDirectionalDerivativeFn = unsafe extern "C" fn(
     *mut Real,
 ) -> Status;
 /// fmi2SetRealInputDerivatives(c, vr, nvr, order, value).
-pub type SetRealInputDerivativesFn =
-    unsafe extern "C" fn(Component, *const ValueReference, usize, *const Integer, *const Real) -> Status;
+pub type SetRealInputDerivativesFn = unsafe extern "C" fn(
+    Component,
+    *const ValueReference,
+    usize,
+    *const Integer,
+    *const Real,
+) -> Status;
 /// fmi2GetRealOutputDerivatives(c, vr, nvr, order, value).
-pub type GetRealOutputDerivativesFn =
-    unsafe extern "C" fn(Component, *const ValueReference, usize, *const Integer, *mut Real) -> Status;
+pub type GetRealOutputDerivativesFn = unsafe extern "C" fn(
+    Component,
+    *const ValueReference,
+    usize,
+    *const Integer,
+    *mut Real,
+) -> Status;
 /// fmi2DoStep(c, currentCommunicationPoint, communicationStepSize,
 /// noSetFMUStatePriorToCurrentPoint).
 pub type DoStepFn = unsafe extern "C" fn(Component, Real, Real, Boolean) -> Status;

@@ -50,7 +50,8 @@ pub type IntermediateUpdateCallback = unsafe extern "C" fn(
 /// fmi3GetVersion.
 pub type GetVersionFn = unsafe extern "C" fn() -> *const c_char;
 /// fmi3SetDebugLogging(instance, loggingOn, nCategories, categories).
-pub type SetDebugLoggingFn = unsafe extern "C" fn(Instance, Boolean, usize, *const String) -> Status;
+pub type SetDebugLoggingFn =
+    unsafe extern "C" fn(Instance, Boolean, usize, *const String) -> Status;
 /// fmi3InstantiateCoSimulation(instanceName, instantiationToken, resourcePath, visible,
 /// loggingOn, eventModeUsed, earlyReturnAllowed, requiredIntermediateVariables,
 /// nRequiredIntermediateVariables, instanceEnvironment, logMessage, intermediateUpdate).
@@ -79,16 +80,26 @@ pub type EnterInitializationModeFn =
 /// fmi3EvaluateDiscreteStates.
 pub type InstanceFn = unsafe extern "C" fn(Instance) -> Status;
 /// fmi3GetFloat64(instance, valueReferences, nValueReferences, values, nValues).
-pub type GetFloat64Fn = unsafe extern "C" fn(Instance, *const ValueReference, usize, *mut Float64, usize) -> Status;
-pub type SetFloat64Fn = unsafe extern "C" fn(Instance, *const ValueReference, usize, *const Float64, usize) -> Status;
-pub type GetInt32Fn = unsafe extern "C" fn(Instance, *const ValueReference, usize, *mut Int32, usize) -> Status;
-pub type SetInt32Fn = unsafe extern "C" fn(Instance, *const ValueReference, usize, *const Int32, usize) -> Status;
-pub type GetInt64Fn = unsafe extern "C" fn(Instance, *const ValueReference, usize, *mut Int64, usize) -> Status;
-pub type SetInt64Fn = unsafe extern "C" fn(Instance, *const ValueReference, usize, *const Int64, usize) -> Status;
-pub type GetBooleanFn = unsafe extern "C" fn(Instance, *const ValueReference, usize, *mut Boolean, usize) -> Status;
-pub type SetBooleanFn = unsafe extern "C" fn(Instance, *const ValueReference, usize, *const Boolean, usize) -> Status;
-pub type GetStringFn = unsafe extern "C" fn(Instance, *const ValueReference, usize, *mut String, usize) -> Status;
-pub type SetStringFn = unsafe extern "C" fn(Instance, *const ValueReference, usize, *const String, usize) -> Status;
+pub type GetFloat64Fn =
+    unsafe extern "C" fn(Instance, *const ValueReference, usize, *mut Float64, usize) -> Status;
+pub type SetFloat64Fn =
+    unsafe extern "C" fn(Instance, *const ValueReference, usize, *const Float64, usize) -> Status;
+pub type GetInt32Fn =
+    unsafe extern "C" fn(Instance, *const ValueReference, usize, *mut Int32, usize) -> Status;
+pub type SetInt32Fn =
+    unsafe extern "C" fn(Instance, *const ValueReference, usize, *const Int32, usize) -> Status;
+pub type GetInt64Fn =
+    unsafe extern "C" fn(Instance, *const ValueReference, usize, *mut Int64, usize) -> Status;
+pub type SetInt64Fn =
+    unsafe extern "C" fn(Instance, *const ValueReference, usize, *const Int64, usize) -> Status;
+pub type GetBooleanFn =
+    unsafe extern "C" fn(Instance, *const ValueReference, usize, *mut Boolean, usize) -> Status;
+pub type SetBooleanFn =
+    unsafe extern "C" fn(Instance, *const ValueReference, usize, *const Boolean, usize) -> Status;
+pub type GetStringFn =
+    unsafe extern "C" fn(Instance, *const ValueReference, usize, *mut String, usize) -> Status;
+pub type SetStringFn =
+    unsafe extern "C" fn(Instance, *const ValueReference, usize, *const String, usize) -> Status;
 /// fmi3DoStep(instance, currentCommunicationPoint, communicationStepSize,
 /// noSetFMUStatePriorToCurrentPoint, eventHandlingNeeded, terminateSimulation, earlyReturn,
 /// lastSuccessfulTime).

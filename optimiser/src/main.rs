@@ -123,7 +123,10 @@ pub(crate) fn exit_code(err: &anyhow::Error) -> u8 {
     if let Some(f) = err.downcast_ref::<orca_optimiser::fmu::FmuError>() {
         return fmu_code(f);
     }
-    if err.downcast_ref::<orca_optimiser::isolate::WorkerRefused>().is_some() {
+    if err
+        .downcast_ref::<orca_optimiser::isolate::WorkerRefused>()
+        .is_some()
+    {
         return exit::FMU;
     }
     for cause in err.chain() {
@@ -136,7 +139,10 @@ pub(crate) fn exit_code(err: &anyhow::Error) -> u8 {
         if let Some(f) = cause.downcast_ref::<orca_optimiser::fmu::FmuError>() {
             return fmu_code(f);
         }
-        if cause.downcast_ref::<orca_optimiser::isolate::WorkerRefused>().is_some() {
+        if cause
+            .downcast_ref::<orca_optimiser::isolate::WorkerRefused>()
+            .is_some()
+        {
             return exit::FMU;
         }
     }

@@ -40,11 +40,17 @@ fn info_describes_an_fmi3_fmu() {
     assert_eq!(doc["platforms"][0], "x86_64-linux");
     let vars = doc["variables"].as_array().unwrap();
     let k = vars.iter().find(|v| v["name"] == "k").unwrap();
-    assert_eq!((&k["type"], &k["causality"], &k["unit"]), (&"Float64".into(), &"parameter".into(), &"N/m".into()));
+    assert_eq!(
+        (&k["type"], &k["causality"], &k["unit"]),
+        (&"Float64".into(), &"parameter".into(), &"N/m".into())
+    );
     let n = vars.iter().find(|v| v["name"] == "n_sub").unwrap();
     assert_eq!(n["type"], "Int32");
     let x = vars.iter().find(|v| v["name"] == "x").unwrap();
-    assert_eq!((&x["unit"], &x["display_unit"]), (&"m".into(), &"mm".into()));
+    assert_eq!(
+        (&x["unit"], &x["display_unit"]),
+        (&"m".into(), &"mm".into())
+    );
     let text = run(&["info", "--fmu", &fmu(FmiVersion::V3)]);
     assert!(String::from_utf8_lossy(&text.stdout).contains("FMI version      3.0 (CoSimulation)"));
 }
@@ -87,7 +93,11 @@ fn simulate_matches_the_closed_form_and_the_fmi2_packing() {
     for r in rows {
         let t = r[0];
         let exact = 1.0 - (-z * w * t).exp() * ((wd * t).cos() + z * w / wd * (wd * t).sin());
-        assert!((r[1] - exact).abs() < 1e-9, "t = {t}: {} against {exact}", r[1]);
+        assert!(
+            (r[1] - exact).abs() < 1e-9,
+            "t = {t}: {} against {exact}",
+            r[1]
+        );
     }
 }
 
@@ -104,7 +114,11 @@ fn an_fmi3_fmu_that_ends_itself_keeps_its_last_sample() {
         out.to_str().unwrap(),
     ]);
     assert!(o.status.success(), "{}", err(&o));
-    assert!(err(&o).contains("the FMU ended the simulation at t = 0.5 (terminateSimulation)"), "{}", err(&o));
+    assert!(
+        err(&o).contains("the FMU ended the simulation at t = 0.5 (terminateSimulation)"),
+        "{}",
+        err(&o)
+    );
     let (_, rows) = csv(&out.join("timeseries.csv"));
     assert_eq!(rows.last().unwrap()[0], 0.5);
 }
@@ -161,7 +175,10 @@ fn optimise_an_fmi3_fmu_as_its_fmi2_twin() {
         assert!(o.status.success(), "{v}: {}", err(&o));
         fronts.push(std::fs::read_to_string(out.join("run/pareto.csv")).unwrap());
     }
-    assert_eq!(fronts[0], fronts[1], "the same model gives the same front in both standards");
+    assert_eq!(
+        fronts[0], fronts[1],
+        "the same model gives the same front in both standards"
+    );
     let (head, rows) = csv_text(&fronts[1]);
     let (ik, ic) = (col(&head, "k"), col(&head, "c"));
     let (io, ie) = (col(&head, "overshoot"), col(&head, "error"));
@@ -180,23 +197,41 @@ fn optimise_an_fmi3_fmu_as_its_fmi2_twin() {
         let z = c / (2.0 * k.sqrt());
         if z < 0.95 && std::f64::consts::PI / (k.sqrt() * (1.0 - z * z).sqrt()) < 3.9 {
             let expected = peak(k, c) / peak(4.0, 0.8);
-            assert!((r[io] - expected).abs() < 1e-3, "k {k}, c {c}: {} against {expected}", r[io]);
+            assert!(
+                (r[io] - expected).abs() < 1e-3,
+                "k {k}, c {c}: {} against {expected}",
+                r[io]
+            );
             checked += 1;
         } else if z > 1.05 {
             // Overdamped: x rises monotonically, so the peak is x(4 s), with the real roots
             // r1, r2 = -w (z -+ sqrt(z^2 - 1)).
             let w = k.sqrt();
-            let (r1, r2) = (-w * (z - (z * z - 1.0).sqrt()), -w * (z + (z * z - 1.0).sqrt()));
+            let (r1, r2) = (
+                -w * (z - (z * z - 1.0).sqrt()),
+                -w * (z + (z * z - 1.0).sqrt()),
+            );
             let x4 = 1.0 - (r2 * (r1 * 4.0).exp() - r1 * (r2 * 4.0).exp()) / (r2 - r1);
             let expected = x4 / peak(4.0, 0.8);
-            assert!((r[io] - expected).abs() < 1e-6, "k {k}, c {c}: {} against {expected}", r[io]);
+            assert!(
+                (r[io] - expected).abs() < 1e-6,
+                "k {k}, c {c}: {} against {expected}",
+                r[io]
+            );
             checked += 1;
         }
     }
-    assert!(checked * 10 >= rows.len() * 8, "{checked} of {} checked", rows.len());
+    assert!(
+        checked * 10 >= rows.len() * 8,
+        "{checked} of {} checked",
+        rows.len()
+    );
     for a in &rows {
         for b in &rows {
-            assert!(!(b[io] < a[io] && b[ie] < a[ie]), "dominated point in the front");
+            assert!(
+                !(b[io] < a[io] && b[ie] < a[ie]),
+                "dominated point in the front"
+            );
         }
         assert!(a[ic] >= 0.2 && a[ic] <= 6.0);
     }
@@ -206,13 +241,19 @@ fn csv_text(text: &str) -> (Vec<String>, Vec<Vec<f64>>) {
     let mut lines = text.lines();
     let head = lines.next().unwrap().split(',').map(String::from).collect();
     let rows = lines
-        .map(|l| l.split(',').map(|x| x.parse().unwrap_or(f64::NAN)).collect())
+        .map(|l| {
+            l.split(',')
+                .map(|x| x.parse().unwrap_or(f64::NAN))
+                .collect()
+        })
         .collect();
     (head, rows)
 }
 
 fn col(head: &[String], name: &str) -> usize {
-    head.iter().position(|h| h == name).unwrap_or_else(|| panic!("{name} in {head:?}"))
+    head.iter()
+        .position(|h| h == name)
+        .unwrap_or_else(|| panic!("{name} in {head:?}"))
 }
 
 #[test]
@@ -241,14 +282,21 @@ fn unsupported_fmi3_types_are_refused_by_name() {
     let e = err(&o);
     assert!(e.contains("variable \"k\" is of type Float32"), "{e}");
     // A library lacking a function: exit 3, one line naming it.
-    let libm = ["/lib/x86_64-linux-gnu/libm.so.6", "/usr/lib/x86_64-linux-gnu/libm.so.6"]
-        .into_iter()
-        .map(PathBuf::from)
-        .find(|p| p.exists())
-        .unwrap();
+    let libm = [
+        "/lib/x86_64-linux-gnu/libm.so.6",
+        "/usr/lib/x86_64-linux-gnu/libm.so.6",
+    ]
+    .into_iter()
+    .map(PathBuf::from)
+    .find(|p| p.exists())
+    .unwrap();
     let lacking = d.join("lacking.fmu");
     write_fmu(&lacking, FmiVersion::V3, OSCILLATOR_FMI3_XML, &libm).unwrap();
     let o = run(&["info", "--fmu", lacking.to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(3), "{}", err(&o));
-    assert!(err(&o).contains("required function fmi3GetVersion is missing"), "{}", err(&o));
+    assert!(
+        err(&o).contains("required function fmi3GetVersion is missing"),
+        "{}",
+        err(&o)
+    );
 }

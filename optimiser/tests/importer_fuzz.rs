@@ -8,76 +8,20 @@ mod common;
 
 use common::run;
 
+use orca_optimiser::fmu::testing::Mutator;
 use orca_optimiser::fmu::{unpack, ModelDescription};
 use std::io::Write;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::time::{Duration, Instant};
 
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    fn below(&mut self, n: usize) -> usize {
-        (self.next() % n.max(1) as u64) as usize
-    }
-}
-
-/// One to four random edits: flip, insert, delete, duplicate a range, truncate, or splice in
-/// an XML fragment.
-fn mutate(base: &[u8], rng: &mut Rng) -> Vec<u8> {
-    const FRAGMENTS: [&[u8]; 8] = [
-        b"<",
-        b">",
-        b"\"",
-        b"&amp;",
-        b"<ScalarVariable name=\"x\" valueReference=\"0\"><Real/></ScalarVariable>",
-        b"]]>",
-        b"<!--",
-        b"\xff\xfe",
-    ];
-    let mut v = base.to_vec();
-    for _ in 0..1 + rng.below(4) {
-        let k = rng.below(v.len() + 1);
-        match rng.below(6) {
-            0 if !v.is_empty() => {
-                let k = k.min(v.len() - 1);
-                v[k] ^= 1 << rng.below(8);
-            }
-            1 => v.insert(k, rng.next() as u8),
-            2 => {
-                let end = (k + rng.below(64)).min(v.len());
-                v.drain(k..end);
-            }
-            3 => {
-                let end = (k + rng.below(256)).min(v.len());
-                let chunk = v[k..end].to_vec();
-                let at = rng.below(v.len() + 1);
-                v.splice(at..at, chunk);
-            }
-            4 => v.truncate(k),
-            _ => {
-                let f = FRAGMENTS[rng.below(FRAGMENTS.len())];
-                v.splice(k..k, f.iter().copied());
-            }
-        }
-    }
-    v
-}
-
 #[test]
 fn mutated_model_descriptions_and_archives_never_panic() {
-    let mut rng = Rng(16);
+    let mut rng = Mutator::new(16);
     let base = common::XML.as_bytes();
     let mut slowest = Duration::ZERO;
     let mut refused = 0;
     for case in 0..95_000 {
-        let bytes = mutate(base, &mut rng);
+        let bytes = rng.mutate(base);
         let text = String::from_utf8_lossy(&bytes);
         let t = Instant::now();
         let r = catch_unwind(AssertUnwindSafe(|| ModelDescription::parse(&text)));
@@ -94,7 +38,7 @@ fn mutated_model_descriptions_and_archives_never_panic() {
     let fmu = std::fs::read(common::build(0, &d)).unwrap();
     let path = d.join("m.fmu");
     for case in 0..5_000 {
-        let bytes = mutate(&fmu, &mut rng);
+        let bytes = rng.mutate(&fmu);
         std::fs::File::create(&path)
             .unwrap()
             .write_all(&bytes)

@@ -2,6 +2,7 @@
 //! (the one copy shared with the importer, the tests and the benches), plus the typed
 //! status the exports return.
 
+use fmi_sys::fmi2;
 pub use fmi_sys::fmi2::{
     AllocateMemory, Boolean as Fmi2Boolean, Byte as Fmi2Byte, CallbackFunctions,
     Component as Fmi2Component, ComponentEnvironment as Fmi2ComponentEnvironment,
@@ -12,7 +13,6 @@ pub use fmi_sys::fmi2::{
     MODEL_EXCHANGE as FMI2_MODEL_EXCHANGE, PENDING_STATUS as FMI2_PENDING_STATUS,
     TERMINATED as FMI2_TERMINATED, TRUE as FMI2_TRUE,
 };
-use fmi_sys::fmi2;
 
 /// fmi2Status values, as the exports return them.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]

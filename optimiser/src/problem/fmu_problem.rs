@@ -4,7 +4,9 @@
 
 use super::spec::{Aggregate, ProblemSpec, Reduction, ScenarioSpec, SetValue};
 use super::{Evaluation, Problem, RawSource};
-use crate::fmu::{Causality, FmiVersion, Fmu, FmuError, FmuInstance, ScalarVariable, StepOutcome, VarType};
+use crate::fmu::{
+    Causality, FmiVersion, Fmu, FmuError, FmuInstance, ScalarVariable, StepOutcome, VarType,
+};
 use anyhow::{anyhow, bail, Result};
 use std::sync::Arc;
 
@@ -84,7 +86,9 @@ pub fn supported(v: &ScalarVariable) -> Result<(), FmuError> {
         });
     }
     match v.var_type {
-        VarType::Real | VarType::Integer | VarType::Int64 | VarType::Boolean | VarType::String => Ok(()),
+        VarType::Real | VarType::Integer | VarType::Int64 | VarType::Boolean | VarType::String => {
+            Ok(())
+        }
         other => Err(FmuError::Unsupported {
             name: v.name.clone(),
             what: format!("of type {}", other.name(FmiVersion::V3)),
@@ -140,7 +144,10 @@ impl FmuProblem {
                 bail!("output \"{name}\" is not numeric");
             }
             let sv = md.variable(name)?;
-            if matches!(sv.causality, Causality::Parameter | Causality::Input | Causality::Independent) {
+            if matches!(
+                sv.causality,
+                Causality::Parameter | Causality::Input | Causality::Independent
+            ) {
                 bail!("\"{name}\" is {} {}, not a result of the simulation: objectives and constraints must name outputs (or local or calculated variables)", if sv.causality == Causality::Input { "an" } else { "a" }, sv.causality);
             }
             Ok(v)
