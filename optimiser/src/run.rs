@@ -173,6 +173,15 @@ impl RunSettings {
 
 impl RunState {
     pub fn new<P: Problem>(problem: &P, settings: RunSettings) -> Result<RunState> {
+        RunState::with_batch(problem, settings, None)
+    }
+
+    /// A new run whose batch algorithm (EGO) asks for `batch` designs per iteration.
+    pub fn with_batch<P: Problem>(
+        problem: &P,
+        settings: RunSettings,
+        batch: Option<usize>,
+    ) -> Result<RunState> {
         if settings.evaluations == 0 {
             bail!("the evaluation budget must be positive");
         }
@@ -197,6 +206,8 @@ impl RunState {
                 objectives,
                 operators: settings.operators,
                 partitions: settings.partitions,
+                batch,
+                reference: Some(settings.reference.clone()),
             },
         )?;
         Ok(RunState {

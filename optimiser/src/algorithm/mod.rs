@@ -3,6 +3,7 @@
 //! implements [`Optimiser`] and a [`Registration`] listed in [`ALGORITHMS`]; the command
 //! line, checkpoints and reports find it there by name.
 
+pub mod ego;
 pub mod gamultiobj;
 pub mod nsga2;
 pub mod nsga3;
@@ -27,6 +28,14 @@ pub trait Optimiser: Send {
     fn population(&self) -> Vec<Individual>;
     /// The whole state, encoded for a checkpoint; [`Registration::restore`] reads it back.
     fn save(&self) -> Result<Vec<u8>>;
+    /// What a surrogate-assisted algorithm spent on its models (None for the others).
+    fn surrogate_cost(&self) -> Option<ego::SurrogateCost> {
+        None
+    }
+    /// Designs per iteration, for an algorithm that takes `--batch`.
+    fn batch(&self) -> Option<usize> {
+        None
+    }
 }
 
 /// SBX crossover and polynomial mutation settings (NSGA-II and NSGA-III; gamultiobj keeps
@@ -88,6 +97,12 @@ pub struct Config {
     /// Das-Dennis partitions of NSGA-III's reference directions (None: chosen from the
     /// population size).
     pub partitions: Option<usize>,
+    /// Designs per iteration of a batch algorithm (EGO; None: 4). EGO's initial Latin
+    /// hypercube has `population` designs.
+    pub batch: Option<usize>,
+    /// The run's hypervolume reference point: EGO's expected hypervolume improvement is
+    /// measured against it (None: from the data).
+    pub reference: Option<Vec<f64>>,
 }
 
 /// An algorithm's entry in the registry.
@@ -106,12 +121,13 @@ pub const ALGORITHMS: &[Registration] = &[
     nsga2::REGISTRATION,
     nsga3::REGISTRATION,
     gamultiobj::REGISTRATION,
+    ego::REGISTRATION,
 ];
 
 /// The registered names, for the command line.
 ///
 /// ```
-/// assert_eq!(orca_optimiser::algorithm::names(), ["nsga2", "nsga3", "gamultiobj"]);
+/// assert_eq!(orca_optimiser::algorithm::names(), ["nsga2", "nsga3", "gamultiobj", "ego"]);
 /// ```
 pub fn names() -> Vec<&'static str> {
     ALGORITHMS.iter().map(|r| r.name).collect()
@@ -152,6 +168,8 @@ impl Algorithm {
     ///     objectives: 2,
     ///     operators: Operators::default(),
     ///     partitions: None,
+    ///     batch: None,
+    ///     reference: None,
     /// };
     /// let mut a = Algorithm::new("nsga2", &config).unwrap();
     /// let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(1);
@@ -176,6 +194,16 @@ impl Algorithm {
 
     pub fn name(&self) -> &'static str {
         self.0.name()
+    }
+
+    /// What a surrogate-assisted algorithm spent on its models.
+    pub fn surrogate_cost(&self) -> Option<ego::SurrogateCost> {
+        self.0.surrogate_cost()
+    }
+
+    /// Designs per iteration of a batch algorithm.
+    pub fn batch(&self) -> Option<usize> {
+        self.0.batch()
     }
 }
 

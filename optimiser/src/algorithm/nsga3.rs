@@ -408,6 +408,8 @@ mod tests {
             objectives: m,
             operators: Operators::default(),
             partitions,
+            batch: None,
+            reference: None,
         }
     }
 

@@ -27,6 +27,10 @@ pub struct OptimiseArgs {
     /// Worker threads (default: all cores).
     #[arg(long)]
     pub threads: Option<usize>,
+    /// Designs per iteration of `--algorithm ego`, evaluated in parallel (default: 2 x the
+    /// threads). The result depends on it, not on the threads.
+    #[arg(long)]
+    pub batch: Option<usize>,
     #[command(flatten)]
     pub operators: OperatorArgs,
     #[arg(long, default_value = "nsga2", value_parser = algorithm_parser(), help = algorithm_help())]
@@ -284,6 +288,14 @@ fn drive<P: Problem + RawSource>(
         }
         let state = run::load_checkpoint(&checkpoint, problem, &settings)
             .map_err(|e| usage(format!("{e:#}")))?;
+        if let (Some(asked), Some(kept)) = (a.batch, state.algorithm.batch()) {
+            if asked != kept {
+                return Err(usage(format!(
+                    "checkpoint {} was made with other settings: --batch: checkpoint {kept}, now {asked}; resume with the checkpoint's settings",
+                    checkpoint.display()
+                )));
+            }
+        }
         if !quiet {
             eprintln!(
                 "{title}: resuming after {} evaluations (generation {}); {} remaining",
@@ -294,7 +306,9 @@ fn drive<P: Problem + RawSource>(
         }
         state
     } else {
-        RunState::new(problem, settings).map_err(|e| usage(format!("{e:#}")))?
+        let threads = a.threads.unwrap_or_else(default_threads);
+        let batch = a.batch.unwrap_or(2 * threads);
+        RunState::with_batch(problem, settings, Some(batch)).map_err(|e| usage(format!("{e:#}")))?
     };
     let threads = a.threads.unwrap_or_else(default_threads);
     let mut evaluator: Box<dyn Evaluate + '_> = match cluster {
@@ -312,10 +326,22 @@ fn drive<P: Problem + RawSource>(
         match &bar {
             Some(b) => {
                 b.set_position(s.evaluations);
-                b.set_message(format!("hv {hv:.5}, {} failed", s.failures));
+                let model = s.algorithm.surrogate_cost().map_or(String::new(), |c| {
+                    format!(
+                        ", models {:.2} s + {:.2} s",
+                        c.last_fit_seconds, c.last_acquisition_seconds
+                    )
+                });
+                b.set_message(format!("hv {hv:.5}, {} failed{model}", s.failures));
             }
             None if !quiet && (last_line.elapsed().as_secs_f64() > 1.0 || s.done()) => {
-                eprintln!("{title}: generation {}, {}/{} evaluations, {rate:.0} eval/s, hypervolume {hv:.5}, {} failed", s.generation, s.evaluations, s.settings.evaluations, s.failures);
+                let model = s.algorithm.surrogate_cost().map_or(String::new(), |c| {
+                    format!(
+                        ", models {:.2} s + acquisition {:.2} s this iteration ({:.1} s + {:.1} s in all, {} training points)",
+                        c.last_fit_seconds, c.last_acquisition_seconds, c.fit_seconds, c.acquisition_seconds, c.training_points
+                    )
+                });
+                eprintln!("{title}: generation {}, {}/{} evaluations, {rate:.0} eval/s, hypervolume {hv:.5}, {} failed{model}", s.generation, s.evaluations, s.settings.evaluations, s.failures);
                 last_line = Instant::now();
             }
             None => {}
@@ -398,6 +424,17 @@ fn write_optimisation(
         "objectives": names,
         "hypervolume": state.current_hypervolume(),
         "hypervolume_reference": state.settings.reference,
+        "surrogate": state.algorithm.surrogate_cost().map(|c| json!({
+            "batch": state.algorithm.batch(),
+            "iterations": c.iterations,
+            "fit_seconds": c.fit_seconds,
+            "acquisition_seconds": c.acquisition_seconds,
+            "last_fit_seconds": c.last_fit_seconds,
+            "last_acquisition_seconds": c.last_acquisition_seconds,
+            "training_points": c.training_points,
+            "max_training_points": orca_optimiser::algorithm::ego::MAX_TRAIN,
+            "hyperparameter_searches": c.hyperparameter_searches,
+        })),
         "wall_time_s": wall,
         "evaluations_per_s": state.evaluations as f64 / wall.max(1e-9),
         "pareto_size": front.len(),

@@ -72,6 +72,7 @@ mod paper {
                 pop: a.pop,
                 seed: a.seed,
                 threads: a.threads,
+                batch: None,
                 algorithm: a.algorithm.clone(),
                 problem: None,
                 out: out.clone(),

@@ -1,0 +1,705 @@
+//! EGO for several objectives, for FMUs whose runs are expensive: a Latin-hypercube initial
+//! design, a Kriging model of each objective (and of the constraint violation, where there
+//! is one) from egobox-gp, and per iteration a batch of `--batch` designs chosen on the
+//! models: by the expected hypervolume improvement (exact, two objectives) or ParEGO's
+//! expected improvement of a randomly weighted augmented Tchebycheff scalarisation (three or
+//! more), times the probability of feasibility, each maximised by an evolutionary search on
+//! the models, the batch filled by the Kriging believer. Failed evaluations are known-bad
+//! points (their objectives the worst seen, their violation above every other), never a
+//! crash. The model's own cost is bounded: at most [`MAX_TRAIN`] training points, and the
+//! hyperparameters re-optimised only when the data grew by a quarter (else reused).
+
+use super::{decode, encode, Config, Optimiser, Registration};
+use crate::pareto::{dominates, Individual};
+use anyhow::Result;
+use egobox_doe::{Lhs, SamplingMethod};
+use egobox_gp::correlation_models::Matern52Corr;
+use egobox_gp::mean_models::ConstantMean;
+use egobox_gp::{GaussianProcess, ThetaTuning};
+use linfa::prelude::*;
+use ndarray::{Array1, Array2};
+use rand::{Rng, RngCore};
+use rand_chacha::ChaCha8Rng;
+use serde::{Deserialize, Serialize};
+use std::time::Instant;
+
+pub const REGISTRATION: Registration = Registration {
+    name: "ego",
+    operators: super::DEFAULT_OPERATORS,
+    summary: "surrogate-assisted EGO (Kriging models from egobox, expected hypervolume improvement / ParEGO, batches by the Kriging believer) for expensive FMUs",
+    build: |c: &Config| Ok(Box::new(Ego::new(c))),
+    restore: |b: &[u8]| Ok(Box::new(decode::<Ego>(b)?)),
+};
+
+/// Most training points a model is fitted on; beyond it the best-ranked three quarters and
+/// a seeded random choice of the rest are used.
+pub const MAX_TRAIN: usize = 200;
+/// Candidate designs per generation and generations of the search on the models.
+const SEARCH_POPULATION: usize = 48;
+const SEARCH_GENERATIONS: usize = 20;
+/// The share of the models' standard deviation the exploiting half of a batch uses.
+const EXPLOIT_SD: f64 = 0.1;
+/// Standard-normal draws of the Monte Carlo ParEGO criterion.
+const DRAWS: usize = 32;
+
+type Gp = GaussianProcess<f64, ConstantMean, Matern52Corr>;
+
+/// The surrogate's own cost, for the summary and the progress line.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct SurrogateCost {
+    pub iterations: u64,
+    /// Model fitting (hyperparameter search or reuse) [s], in total and in the last iteration.
+    pub fit_seconds: f64,
+    pub last_fit_seconds: f64,
+    /// Acquisition (search on the models, believer refits) [s].
+    pub acquisition_seconds: f64,
+    pub last_acquisition_seconds: f64,
+    /// Training points of the last iteration's models.
+    pub training_points: usize,
+    /// Hyperparameter searches so far (the other iterations reused them).
+    pub hyperparameter_searches: u64,
+}
+
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct Ego {
+    pub bounds: Vec<(f64, f64)>,
+    pub objectives: usize,
+    pub initial: usize,
+    pub batch: usize,
+    /// The run's hypervolume reference point, when it has one.
+    pub reference: Option<Vec<f64>>,
+    pub evaluated: Vec<Individual>,
+    /// Hyperparameters per model (objectives, then the violation), from the last search.
+    theta: Vec<Vec<f64>>,
+    /// Data count at the last hyperparameter search.
+    searched_at: usize,
+    pub cost: SurrogateCost,
+}
+
+/// Standard normal density and distribution.
+fn phi(z: f64) -> f64 {
+    (-0.5 * z * z).exp() / (2.0 * std::f64::consts::PI).sqrt()
+}
+
+fn big_phi(z: f64) -> f64 {
+    0.5 * libm_erfc(-z / std::f64::consts::SQRT_2)
+}
+
+/// erfc with a relative error below 1.2e-7 (Numerical Recipes' Chebyshev fit).
+fn libm_erfc(x: f64) -> f64 {
+    let z = x.abs();
+    let t = 1.0 / (1.0 + 0.5 * z);
+    let r = t
+        * (-z * z - 1.265_512_23
+            + t * (1.000_023_68
+                + t * (0.374_091_96
+                    + t * (0.096_784_18
+                        + t * (-0.186_288_06
+                            + t * (0.278_868_07
+                                + t * (-1.135_203_98
+                                    + t * (1.488_515_87
+                                        + t * (-0.822_152_23 + t * 0.170_872_77)))))))))
+            .exp();
+    if x >= 0.0 {
+        r
+    } else {
+        2.0 - r
+    }
+}
+
+/// E[(a - Y)^+] for Y ~ N(mu, s^2).
+fn expected_shortfall(a: f64, mu: f64, s: f64) -> f64 {
+    if a == f64::NEG_INFINITY {
+        return 0.0;
+    }
+    if s <= 1e-300 {
+        return (a - mu).max(0.0);
+    }
+    let z = (a - mu) / s;
+    (a - mu) * big_phi(z) + s * phi(z)
+}
+
+/// Exact expected hypervolume improvement of Y ~ N(mu, diag(s^2)) over the 2-objective
+/// front `front` (mutually non-dominated, any order) with reference point `r`: the
+/// non-dominated region is cut into vertical strips, in each of which the improvement
+/// factorises into two independent one-dimensional expectations.
+///
+/// ```
+/// use orca_optimiser::algorithm::ego::ehvi_2d;
+/// // A certain point: the EHVI is its hypervolume improvement.
+/// let front = [[0.5, 0.5]];
+/// let e = ehvi_2d(&front, [1.0, 1.0], [0.25, 0.25], [0.0, 0.0]);
+/// assert!((e - (0.75 * 0.75 - 0.5 * 0.5)).abs() < 1e-12);
+/// ```
+pub fn ehvi_2d(front: &[[f64; 2]], r: [f64; 2], mu: [f64; 2], s: [f64; 2]) -> f64 {
+    let mut pts: Vec<[f64; 2]> = front
+        .iter()
+        .copied()
+        .filter(|p| p[0] < r[0] && p[1] < r[1])
+        .collect();
+    pts.sort_by(|a, b| a[0].total_cmp(&b[0]));
+    let mut total = 0.0;
+    let mut lower = f64::NEG_INFINITY;
+    let mut height = r[1];
+    for p in pts
+        .iter()
+        .chain(std::iter::once(&[r[0], f64::NEG_INFINITY]))
+    {
+        let upper = p[0];
+        if upper > lower {
+            let width =
+                expected_shortfall(upper, mu[0], s[0]) - expected_shortfall(lower, mu[0], s[0]);
+            total += width.max(0.0) * expected_shortfall(height, mu[1], s[1]);
+        }
+        lower = upper;
+        height = height.min(p[1]);
+    }
+    total
+}
+
+/// The models of one iteration.
+struct Models {
+    objectives: Vec<Gp>,
+    violation: Option<Gp>,
+}
+
+impl Models {
+    /// Means and standard deviations of every objective, then the probability of
+    /// feasibility, at each row of `x`.
+    fn predict(&self, x: &Array2<f64>) -> Option<(Vec<Vec<f64>>, Vec<Vec<f64>>, Vec<f64>)> {
+        let mut mus = Vec::new();
+        let mut sds = Vec::new();
+        for gp in &self.objectives {
+            let (m, v) = gp.predict_valvar(x).ok()?;
+            mus.push(m.to_vec());
+            sds.push(v.iter().map(|v| v.max(0.0).sqrt()).collect());
+        }
+        let pof = match &self.violation {
+            None => vec![1.0; x.nrows()],
+            Some(gp) => {
+                let (m, v) = gp.predict_valvar(x).ok()?;
+                m.iter()
+                    .zip(v.iter())
+                    .map(|(m, v)| {
+                        let s = v.max(0.0).sqrt();
+                        if s <= 1e-12 {
+                            f64::from(u8::from(*m <= 1e-9))
+                        } else {
+                            big_phi((1e-9 - m) / s)
+                        }
+                    })
+                    .collect()
+            }
+        };
+        Some((mus, sds, pof))
+    }
+}
+
+fn fit(x: &Array2<f64>, y: &Array1<f64>, theta: Option<&[f64]>, search: bool) -> Option<Gp> {
+    let params = Gp::params(ConstantMean::default(), Matern52Corr::default())
+        .n_start(2)
+        .nugget(1e-8);
+    let params = match (theta, search) {
+        (Some(t), false) => params.theta_tuning(ThetaTuning::Fixed(Array1::from_vec(t.to_vec()))),
+        (Some(t), true) => params.theta_init(Array1::from_vec(t.to_vec())),
+        (None, _) => params,
+    };
+    params.fit(&Dataset::new(x.clone(), y.clone())).ok()
+}
+
+impl Ego {
+    pub fn new(c: &Config) -> Ego {
+        Ego {
+            bounds: c.bounds.clone(),
+            objectives: c.objectives,
+            initial: c.population.max(2),
+            batch: c.batch.unwrap_or(4).max(1),
+            reference: c.reference.clone().filter(|r| r.len() == c.objectives),
+            evaluated: Vec::new(),
+            theta: Vec::new(),
+            searched_at: 0,
+            cost: SurrogateCost::default(),
+        }
+    }
+
+    fn to_unit(&self, x: &[f64]) -> Vec<f64> {
+        x.iter()
+            .zip(&self.bounds)
+            .map(|(v, (lo, hi))| if hi > lo { (v - lo) / (hi - lo) } else { 0.5 })
+            .collect()
+    }
+
+    fn from_unit(&self, u: &[f64]) -> Vec<f64> {
+        u.iter()
+            .zip(&self.bounds)
+            .map(|(v, (lo, hi))| lo + v.clamp(0.0, 1.0) * (hi - lo))
+            .collect()
+    }
+
+    /// The Latin-hypercube initial design (seeds first), seeded from `rng`.
+    fn initial_design(&self, rng: &mut ChaCha8Rng, k: usize, seeds: &[Vec<f64>]) -> Vec<Vec<f64>> {
+        let d = self.bounds.len();
+        let limits = Array2::from_shape_fn((d, 2), |(_, j)| j as f64);
+        let lhs = Lhs::new(&limits)
+            .with_rng(<rand_xoshiro::Xoshiro256Plus as rand_xoshiro::rand_core::SeedableRng>::seed_from_u64(rng.next_u64()))
+            .sample(k);
+        let mut out: Vec<Vec<f64>> = seeds.iter().take(k).cloned().collect();
+        for row in lhs.rows() {
+            if out.len() >= k {
+                break;
+            }
+            out.push(self.from_unit(&row.to_vec()));
+        }
+        out
+    }
+
+    /// Training data: unit-cube designs, objectives (failures at the worst seen) and the
+    /// violation (failures above every other); at most MAX_TRAIN points.
+    fn training(&self, rng: &mut ChaCha8Rng) -> (Vec<Vec<f64>>, Vec<Vec<f64>>, Vec<f64>) {
+        let ok: Vec<&Individual> = self
+            .evaluated
+            .iter()
+            .filter(|i| i.failure.is_none() && i.f.iter().all(|v| v.is_finite()))
+            .collect();
+        let worst: Vec<f64> = (0..self.objectives)
+            .map(|k| ok.iter().map(|i| i.f[k]).fold(f64::NEG_INFINITY, f64::max))
+            .map(|w| if w.is_finite() { w } else { 1.0 })
+            .collect();
+        let max_violation = ok.iter().map(|i| i.violation).fold(0.0, f64::max);
+        let bad_violation = (2.0 * max_violation).max(1.0);
+        let mut rows: Vec<(Vec<f64>, Vec<f64>, f64)> = self
+            .evaluated
+            .iter()
+            .map(|i| {
+                let failed = i.failure.is_some() || i.f.iter().any(|v| !v.is_finite());
+                let f = if failed { worst.clone() } else { i.f.clone() };
+                let v = if failed {
+                    bad_violation
+                } else {
+                    i.violation.max(0.0)
+                };
+                (self.to_unit(&i.x), f, v)
+            })
+            .collect();
+        if rows.len() > MAX_TRAIN {
+            // The best half by feasibility-first non-domination depth, then a seeded random
+            // choice of the others.
+            let n = rows.len();
+            let mut depth = vec![0usize; n];
+            for a in 0..n {
+                depth[a] = (0..n)
+                    .filter(|&b| {
+                        let (fa, va) = (&rows[a].1, rows[a].2);
+                        let (fb, vb) = (&rows[b].1, rows[b].2);
+                        (vb < va) || (vb == va && dominates(fb, fa))
+                    })
+                    .count();
+            }
+            let mut order: Vec<usize> = (0..n).collect();
+            order.sort_by_key(|&k| (depth[k], k));
+            let best = MAX_TRAIN * 3 / 4;
+            let mut chosen: Vec<usize> = order[..best].to_vec();
+            let mut rest: Vec<usize> = order[best..].to_vec();
+            while chosen.len() < MAX_TRAIN {
+                let k = rng.random_range(0..rest.len());
+                chosen.push(rest.swap_remove(k));
+            }
+            chosen.sort_unstable();
+            rows = chosen.into_iter().map(|k| rows[k].clone()).collect();
+        }
+        let mut xs = Vec::new();
+        let mut fs = Vec::new();
+        let mut vs = Vec::new();
+        for (x, f, v) in rows {
+            xs.push(x);
+            fs.push(f);
+            vs.push(v);
+        }
+        (xs, fs, vs)
+    }
+
+    fn fit_models(
+        &mut self,
+        xs: &[Vec<f64>],
+        fs: &[Vec<f64>],
+        vs: &[f64],
+        search: bool,
+    ) -> Option<Models> {
+        let d = self.bounds.len();
+        let x = Array2::from_shape_fn((xs.len(), d), |(i, j)| xs[i][j]);
+        let constrained = vs.iter().any(|v| *v > 0.0);
+        let mut ys: Vec<Array1<f64>> = (0..self.objectives)
+            .map(|k| Array1::from_iter(fs.iter().map(|f| f[k])))
+            .collect();
+        if constrained {
+            ys.push(Array1::from_vec(vs.to_vec()));
+        }
+        let mut gps = Vec::new();
+        let mut theta = Vec::new();
+        for (k, y) in ys.iter().enumerate() {
+            let previous = self.theta.get(k).map(|t| t.as_slice());
+            let gp = fit(&x, y, previous, search || previous.is_none())
+                .or_else(|| fit(&x, y, None, true))?;
+            theta.push(gp.theta().to_vec());
+            gps.push(gp);
+        }
+        if search || self.theta.len() != theta.len() {
+            self.theta = theta;
+        }
+        let violation = if constrained { gps.pop() } else { None };
+        Some(Models {
+            objectives: gps,
+            violation,
+        })
+    }
+
+    /// The acquisition value of each row of `x` against the current `front` (normalised
+    /// objectives) or, with `weights`, ParEGO's criterion.
+    fn acquisition(
+        &self,
+        models: &Models,
+        x: &Array2<f64>,
+        front: &[Vec<f64>],
+        reference: &[f64],
+        parego: Option<(&[f64], f64, &[Vec<f64>])>,
+        sd_scale: f64,
+    ) -> Vec<f64> {
+        let Some((mus, sds, pof)) = models.predict(x) else {
+            return vec![0.0; x.nrows()];
+        };
+        (0..x.nrows())
+            .map(|i| {
+                let mu: Vec<f64> = mus.iter().map(|m| m[i]).collect();
+                let sd: Vec<f64> = sds.iter().map(|s| sd_scale * s[i]).collect();
+                let value = match parego {
+                    None => {
+                        let f2: Vec<[f64; 2]> = front.iter().map(|p| [p[0], p[1]]).collect();
+                        ehvi_2d(
+                            &f2,
+                            [reference[0], reference[1]],
+                            [mu[0], mu[1]],
+                            [sd[0], sd[1]],
+                        )
+                    }
+                    Some((w, best, draws)) => {
+                        let mut ei = 0.0;
+                        for z in draws {
+                            let f: Vec<f64> = (0..mu.len()).map(|k| mu[k] + sd[k] * z[k]).collect();
+                            ei += (best - tchebycheff(w, &f)).max(0.0);
+                        }
+                        ei / draws.len() as f64
+                    }
+                };
+                value * pof[i]
+            })
+            .collect()
+    }
+
+    /// Maximises the acquisition on the models by a (mu + lambda) evolutionary search from
+    /// random designs and perturbed front members; returns the best unit-cube design.
+    #[allow(clippy::too_many_arguments)]
+    fn search(
+        &self,
+        rng: &mut ChaCha8Rng,
+        models: &Models,
+        front: &[Vec<f64>],
+        front_x: &[Vec<f64>],
+        reference: &[f64],
+        parego: Option<(&[f64], f64, &[Vec<f64>])>,
+        taken: &[Vec<f64>],
+        sd_scale: f64,
+    ) -> Vec<f64> {
+        let d = self.bounds.len();
+        let mut pop: Vec<Vec<f64>> = (0..SEARCH_POPULATION)
+            .map(|i| {
+                if i % 3 != 0 && !front_x.is_empty() {
+                    // Front members perturbed widely and closely.
+                    let sigma = if i % 3 == 1 { 0.1 } else { 0.02 };
+                    let p = &front_x[rng.random_range(0..front_x.len())];
+                    p.iter()
+                        .map(|v| (v + sigma * gauss(rng)).clamp(0.0, 1.0))
+                        .collect()
+                } else {
+                    (0..d).map(|_| rng.random::<f64>()).collect()
+                }
+            })
+            .collect();
+        let eval = |pop: &[Vec<f64>]| {
+            let x = Array2::from_shape_fn((pop.len(), d), |(i, j)| pop[i][j]);
+            self.acquisition(models, &x, front, reference, parego, sd_scale)
+        };
+        let mut fit = eval(&pop);
+        for g in 0..SEARCH_GENERATIONS {
+            let sigma = 0.2 * (0.05f64).powf(g as f64 / SEARCH_GENERATIONS as f64);
+            let children: Vec<Vec<f64>> = (0..SEARCH_POPULATION)
+                .map(|_| {
+                    let pick = |rng: &mut ChaCha8Rng| {
+                        let (a, b) = (
+                            rng.random_range(0..pop.len()),
+                            rng.random_range(0..pop.len()),
+                        );
+                        if fit[a] >= fit[b] {
+                            a
+                        } else {
+                            b
+                        }
+                    };
+                    let (p, q) = (pick(rng), pick(rng));
+                    (0..d)
+                        .map(|j| {
+                            let base = if rng.random::<f64>() < 0.5 {
+                                pop[p][j]
+                            } else {
+                                pop[q][j]
+                            };
+                            (base + sigma * gauss(rng)).clamp(0.0, 1.0)
+                        })
+                        .collect()
+                })
+                .collect();
+            let child_fit = eval(&children);
+            let mut all: Vec<(f64, Vec<f64>)> = fit
+                .iter()
+                .copied()
+                .zip(pop.drain(..))
+                .chain(child_fit.into_iter().zip(children))
+                .collect();
+            all.sort_by(|a, b| b.0.total_cmp(&a.0));
+            all.truncate(SEARCH_POPULATION);
+            fit = all.iter().map(|a| a.0).collect();
+            pop = all.into_iter().map(|a| a.1).collect();
+        }
+        let far = |x: &Vec<f64>| {
+            taken
+                .iter()
+                .all(|t| t.iter().zip(x).map(|(a, b)| (a - b).powi(2)).sum::<f64>() > 1e-12)
+        };
+        pop.iter()
+            .find(|x| far(x))
+            .cloned()
+            .unwrap_or_else(|| (0..d).map(|_| rng.random::<f64>()).collect())
+    }
+
+    fn next_batch(&mut self, rng: &mut ChaCha8Rng, b: usize) -> Vec<Vec<f64>> {
+        let t0 = Instant::now();
+        let (mut xs, mut fs, mut vs) = self.training(rng);
+        let search = self.theta.is_empty() || self.evaluated.len() * 4 >= self.searched_at * 5 + 4;
+        let models = self.fit_models(&xs, &fs, &vs, search);
+        if search {
+            self.searched_at = self.evaluated.len();
+            self.cost.hyperparameter_searches += 1;
+        }
+        let t_fit = t0.elapsed().as_secs_f64();
+        let t1 = Instant::now();
+        let Some(mut models) = models else {
+            // No model could be fitted: a random batch keeps the run going.
+            let d = self.bounds.len();
+            let out = (0..b)
+                .map(|_| self.from_unit(&(0..d).map(|_| rng.random::<f64>()).collect::<Vec<_>>()))
+                .collect();
+            self.record(t_fit, t1.elapsed().as_secs_f64(), xs.len());
+            return out;
+        };
+        // Objectives normalised by the feasible data's ideal and nadir points.
+        let feasible: Vec<usize> = (0..fs.len()).filter(|&i| vs[i] <= 0.0).collect();
+        let m = self.objectives;
+        let (mut ideal, mut nadir) = (vec![f64::INFINITY; m], vec![f64::NEG_INFINITY; m]);
+        for &i in &feasible {
+            for k in 0..m {
+                ideal[k] = ideal[k].min(fs[i][k]);
+                nadir[k] = nadir[k].max(fs[i][k]);
+            }
+        }
+        let mut front_idx: Vec<usize> = feasible
+            .iter()
+            .copied()
+            .filter(|&i| !feasible.iter().any(|&j| dominates(&fs[j], &fs[i])))
+            .collect();
+        front_idx.dedup();
+        let mut front: Vec<Vec<f64>> = front_idx.iter().map(|&i| fs[i].clone()).collect();
+        let mut front_x: Vec<Vec<f64>> = front_idx.iter().map(|&i| xs[i].clone()).collect();
+        // The run's reference point where the front reaches inside it, else the front's
+        // worst values and a tenth of its range.
+        let own: Vec<f64> = (0..m)
+            .map(|k| {
+                let worst = front.iter().map(|f| f[k]).fold(f64::NEG_INFINITY, f64::max);
+                let range = (nadir[k] - ideal[k]).abs().max(1e-9);
+                if worst.is_finite() {
+                    worst + 0.1 * range
+                } else {
+                    1.0
+                }
+            })
+            .collect();
+        let reference = match &self.reference {
+            Some(r) if front.iter().any(|f| f.iter().zip(r).all(|(v, r)| v < r)) => r.clone(),
+            _ => own,
+        };
+        let mut taken: Vec<Vec<f64>> = xs.clone();
+        let mut out = Vec::with_capacity(b);
+        for j in 0..b {
+            // Every other design of the batch exploits: the criterion with a tenth of the
+            // models' uncertainty, so that the search refines the front as well as explores.
+            let sd_scale = if j % 2 == 0 { 1.0 } else { EXPLOIT_SD };
+            let parego_state = (m != 2).then(|| {
+                let mut w: Vec<f64> = (0..m)
+                    .map(|_| -rng.random::<f64>().max(1e-12).ln())
+                    .collect();
+                let s: f64 = w.iter().sum();
+                w.iter_mut().for_each(|v| *v /= s);
+                let span: Vec<f64> = (0..m)
+                    .map(|k| (nadir[k] - ideal[k]).abs().max(1e-9))
+                    .collect();
+                let wn: Vec<f64> = (0..m).map(|k| w[k] / span[k]).collect();
+                let best = front
+                    .iter()
+                    .map(|f| tchebycheff(&wn, f))
+                    .fold(f64::INFINITY, f64::min);
+                let draws: Vec<Vec<f64>> = (0..DRAWS)
+                    .map(|_| (0..m).map(|_| gauss(rng)).collect())
+                    .collect();
+                (wn, best, draws)
+            });
+            let parego = parego_state
+                .as_ref()
+                .map(|(w, best, draws)| (w.as_slice(), *best, draws.as_slice()));
+            let u = self.search(
+                rng, &models, &front, &front_x, &reference, parego, &taken, sd_scale,
+            );
+            // The Kriging believer: the model's mean stands in for the result.
+            let x = Array2::from_shape_fn((1, u.len()), |(_, j)| u[j]);
+            if let Some((mu, _, pof)) = models.predict(&x) {
+                let f: Vec<f64> = mu.iter().map(|m| m[0]).collect();
+                if pof[0] >= 0.5 && !front.iter().any(|p| dominates(p, &f)) {
+                    let keep: Vec<bool> = front.iter().map(|p| !dominates(&f, p)).collect();
+                    let mut k = 0;
+                    front.retain(|_| {
+                        k += 1;
+                        keep[k - 1]
+                    });
+                    let mut k = 0;
+                    front_x.retain(|_| {
+                        k += 1;
+                        keep[k - 1]
+                    });
+                    front.push(f.clone());
+                    front_x.push(u.clone());
+                }
+                xs.push(u.clone());
+                fs.push(f);
+                vs.push(if pof[0] >= 0.5 {
+                    0.0
+                } else {
+                    vs.iter().copied().fold(0.0, f64::max)
+                });
+                if let Some(refit) = self.fit_models(&xs, &fs, &vs, false) {
+                    models = refit;
+                }
+            }
+            taken.push(u.clone());
+            out.push(self.from_unit(&u));
+        }
+        self.record(t_fit, t1.elapsed().as_secs_f64(), xs.len() - b);
+        out
+    }
+
+    fn record(&mut self, fit: f64, acquisition: f64, points: usize) {
+        let c = &mut self.cost;
+        c.iterations += 1;
+        c.fit_seconds += fit;
+        c.last_fit_seconds = fit;
+        c.acquisition_seconds += acquisition;
+        c.last_acquisition_seconds = acquisition;
+        c.training_points = points;
+    }
+}
+
+/// Augmented Tchebycheff scalarisation (ParEGO, rho = 0.05) of normalised-weight `w`.
+fn tchebycheff(w: &[f64], f: &[f64]) -> f64 {
+    let terms = w.iter().zip(f).map(|(w, f)| w * f);
+    let max = terms.clone().fold(f64::NEG_INFINITY, f64::max);
+    max + 0.05 * terms.sum::<f64>()
+}
+
+/// A standard normal draw (Box-Muller).
+fn gauss(rng: &mut ChaCha8Rng) -> f64 {
+    let u1 = rng.random::<f64>().max(1e-300);
+    let u2 = rng.random::<f64>();
+    (-2.0 * u1.ln()).sqrt() * (2.0 * std::f64::consts::PI * u2).cos()
+}
+
+impl Optimiser for Ego {
+    fn name(&self) -> &'static str {
+        "ego"
+    }
+
+    fn ask(&mut self, rng: &mut ChaCha8Rng, n: usize, seeds: &[Vec<f64>]) -> Vec<Vec<f64>> {
+        if self.evaluated.is_empty() {
+            return self.initial_design(rng, self.initial.min(n), seeds);
+        }
+        let b = self.batch.min(n);
+        self.next_batch(rng, b)
+    }
+
+    fn tell(&mut self, evaluated: Vec<Individual>) {
+        self.evaluated.extend(evaluated);
+    }
+
+    fn population(&self) -> Vec<Individual> {
+        let ok: Vec<&Individual> = self.evaluated.iter().filter(|i| i.feasible()).collect();
+        ok.iter()
+            .filter(|i| !ok.iter().any(|j| dominates(&j.f, &i.f)))
+            .map(|i| (*i).clone())
+            .collect()
+    }
+
+    fn save(&self) -> Result<Vec<u8>> {
+        encode(self)
+    }
+
+    fn surrogate_cost(&self) -> Option<SurrogateCost> {
+        Some(self.cost.clone())
+    }
+
+    fn batch(&self) -> Option<usize> {
+        Some(self.batch)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::SeedableRng;
+
+    /// EHVI by Monte Carlo against the exact strips.
+    #[test]
+    fn exact_ehvi_matches_monte_carlo() {
+        let front = [[0.2, 0.8], [0.5, 0.5], [0.8, 0.2]];
+        let r = [1.0, 1.0];
+        let (mu, s) = ([0.45, 0.4], [0.15, 0.2]);
+        let mut rng = ChaCha8Rng::seed_from_u64(5);
+        let n = 400_000;
+        let hv = |pts: &[[f64; 2]]| crate::pareto::hypervolume_2d(pts, r);
+        let base = hv(&front);
+        let mut sum = 0.0;
+        for _ in 0..n {
+            let y = [
+                mu[0] + s[0] * gauss(&mut rng),
+                mu[1] + s[1] * gauss(&mut rng),
+            ];
+            let mut pts = front.to_vec();
+            pts.push(y);
+            sum += hv(&pts) - base;
+        }
+        let mc = sum / n as f64;
+        let exact = ehvi_2d(&front, r, mu, s);
+        assert!((mc - exact).abs() < 3e-4, "{mc} against {exact}");
+    }
+
+    #[test]
+    fn normal_distribution_is_accurate() {
+        assert!((big_phi(0.0) - 0.5).abs() < 1e-7);
+        assert!((big_phi(1.959_963_985) - 0.975).abs() < 1e-7);
+        assert!((big_phi(-3.0) - 0.001_349_898).abs() < 1e-8);
+    }
+}
