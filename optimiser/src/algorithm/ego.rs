@@ -33,10 +33,10 @@ pub const REGISTRATION: Registration = Registration {
 
 /// Most training points a model is fitted on; beyond it the best-ranked three quarters and
 /// a seeded random choice of the rest are used.
-pub const MAX_TRAIN: usize = 200;
+pub const MAX_TRAIN: usize = 250;
 /// Candidate designs per generation and generations of the search on the models.
 const SEARCH_POPULATION: usize = 48;
-const SEARCH_GENERATIONS: usize = 20;
+const SEARCH_GENERATIONS: usize = 30;
 /// The share of the models' standard deviation the exploiting half of a batch uses.
 const EXPLOIT_SD: f64 = 0.1;
 /// Standard-normal draws of the Monte Carlo ParEGO criterion.
@@ -64,6 +64,8 @@ pub struct SurrogateCost {
 pub struct Ego {
     pub bounds: Vec<(f64, f64)>,
     pub objectives: usize,
+    /// Size of the initial Latin hypercube: `--pop`, at most 10 per variable (Jones et al.
+    /// 1998).
     pub initial: usize,
     pub batch: usize,
     /// The run's hypervolume reference point, when it has one.
@@ -157,6 +159,24 @@ pub fn ehvi_2d(front: &[[f64; 2]], r: [f64; 2], mu: [f64; 2], s: [f64; 2]) -> f6
     total
 }
 
+/// What the models predict at a set of designs.
+struct Prediction {
+    /// Per objective, per design.
+    mean: Vec<Vec<f64>>,
+    sd: Vec<Vec<f64>>,
+    /// Probability of feasibility per design.
+    feasible: Vec<f64>,
+}
+
+/// ParEGO's criterion for one batch design: normalised weights, the best scalarised value
+/// so far and the common standard-normal draws.
+#[derive(Clone, Copy)]
+struct Parego<'a> {
+    weights: &'a [f64],
+    best: f64,
+    draws: &'a [Vec<f64>],
+}
+
 /// The models of one iteration.
 struct Models {
     objectives: Vec<Gp>,
@@ -166,7 +186,7 @@ struct Models {
 impl Models {
     /// Means and standard deviations of every objective, then the probability of
     /// feasibility, at each row of `x`.
-    fn predict(&self, x: &Array2<f64>) -> Option<(Vec<Vec<f64>>, Vec<Vec<f64>>, Vec<f64>)> {
+    fn predict(&self, x: &Array2<f64>) -> Option<Prediction> {
         let mut mus = Vec::new();
         let mut sds = Vec::new();
         for gp in &self.objectives {
@@ -191,7 +211,11 @@ impl Models {
                     .collect()
             }
         };
-        Some((mus, sds, pof))
+        Some(Prediction {
+            mean: mus,
+            sd: sds,
+            feasible: pof,
+        })
     }
 }
 
@@ -212,7 +236,7 @@ impl Ego {
         Ego {
             bounds: c.bounds.clone(),
             objectives: c.objectives,
-            initial: c.population.max(2),
+            initial: c.population.min(10 * c.bounds.len()).max(2),
             batch: c.batch.unwrap_or(4).max(1),
             reference: c.reference.clone().filter(|r| r.len() == c.objectives),
             evaluated: Vec::new(),
@@ -222,14 +246,14 @@ impl Ego {
         }
     }
 
-    fn to_unit(&self, x: &[f64]) -> Vec<f64> {
+    fn unit_of(&self, x: &[f64]) -> Vec<f64> {
         x.iter()
             .zip(&self.bounds)
             .map(|(v, (lo, hi))| if hi > lo { (v - lo) / (hi - lo) } else { 0.5 })
             .collect()
     }
 
-    fn from_unit(&self, u: &[f64]) -> Vec<f64> {
+    fn design_of(&self, u: &[f64]) -> Vec<f64> {
         u.iter()
             .zip(&self.bounds)
             .map(|(v, (lo, hi))| lo + v.clamp(0.0, 1.0) * (hi - lo))
@@ -248,7 +272,7 @@ impl Ego {
             if out.len() >= k {
                 break;
             }
-            out.push(self.from_unit(&row.to_vec()));
+            out.push(self.design_of(&row.to_vec()));
         }
         out
     }
@@ -278,7 +302,7 @@ impl Ego {
                 } else {
                     i.violation.max(0.0)
                 };
-                (self.to_unit(&i.x), f, v)
+                (self.unit_of(&i.x), f, v)
             })
             .collect();
         if rows.len() > MAX_TRAIN {
@@ -361,10 +385,15 @@ impl Ego {
         x: &Array2<f64>,
         front: &[Vec<f64>],
         reference: &[f64],
-        parego: Option<(&[f64], f64, &[Vec<f64>])>,
+        parego: Option<Parego>,
         sd_scale: f64,
     ) -> Vec<f64> {
-        let Some((mus, sds, pof)) = models.predict(x) else {
+        let Some(Prediction {
+            mean: mus,
+            sd: sds,
+            feasible: pof,
+        }) = models.predict(x)
+        else {
             return vec![0.0; x.nrows()];
         };
         (0..x.nrows())
@@ -381,13 +410,13 @@ impl Ego {
                             [sd[0], sd[1]],
                         )
                     }
-                    Some((w, best, draws)) => {
+                    Some(p) => {
                         let mut ei = 0.0;
-                        for z in draws {
+                        for z in p.draws {
                             let f: Vec<f64> = (0..mu.len()).map(|k| mu[k] + sd[k] * z[k]).collect();
-                            ei += (best - tchebycheff(w, &f)).max(0.0);
+                            ei += (p.best - tchebycheff(p.weights, &f)).max(0.0);
                         }
-                        ei / draws.len() as f64
+                        ei / p.draws.len() as f64
                     }
                 };
                 value * pof[i]
@@ -405,7 +434,7 @@ impl Ego {
         front: &[Vec<f64>],
         front_x: &[Vec<f64>],
         reference: &[f64],
-        parego: Option<(&[f64], f64, &[Vec<f64>])>,
+        parego: Option<Parego>,
         taken: &[Vec<f64>],
         sd_scale: f64,
     ) -> Vec<f64> {
@@ -495,7 +524,7 @@ impl Ego {
             // No model could be fitted: a random batch keeps the run going.
             let d = self.bounds.len();
             let out = (0..b)
-                .map(|_| self.from_unit(&(0..d).map(|_| rng.random::<f64>()).collect::<Vec<_>>()))
+                .map(|_| self.design_of(&(0..d).map(|_| rng.random::<f64>()).collect::<Vec<_>>()))
                 .collect();
             self.record(t_fit, t1.elapsed().as_secs_f64(), xs.len());
             return out;
@@ -538,9 +567,9 @@ impl Ego {
         let mut taken: Vec<Vec<f64>> = xs.clone();
         let mut out = Vec::with_capacity(b);
         for j in 0..b {
-            // Every other design of the batch exploits: the criterion with a tenth of the
-            // models' uncertainty, so that the search refines the front as well as explores.
-            let sd_scale = if j % 2 == 0 { 1.0 } else { EXPLOIT_SD };
+            // One design in four explores (the criterion as it is); the others exploit, with
+            // a tenth of the models' uncertainty, so that the search refines the front.
+            let sd_scale = if j % 4 == 0 { 1.0 } else { EXPLOIT_SD };
             let parego_state = (m != 2).then(|| {
                 let mut w: Vec<f64> = (0..m)
                     .map(|_| -rng.random::<f64>().max(1e-12).ln())
@@ -560,15 +589,22 @@ impl Ego {
                     .collect();
                 (wn, best, draws)
             });
-            let parego = parego_state
-                .as_ref()
-                .map(|(w, best, draws)| (w.as_slice(), *best, draws.as_slice()));
+            let parego = parego_state.as_ref().map(|(w, best, draws)| Parego {
+                weights: w.as_slice(),
+                best: *best,
+                draws: draws.as_slice(),
+            });
             let u = self.search(
                 rng, &models, &front, &front_x, &reference, parego, &taken, sd_scale,
             );
             // The Kriging believer: the model's mean stands in for the result.
             let x = Array2::from_shape_fn((1, u.len()), |(_, j)| u[j]);
-            if let Some((mu, _, pof)) = models.predict(&x) {
+            if let Some(Prediction {
+                mean: mu,
+                feasible: pof,
+                ..
+            }) = models.predict(&x)
+            {
                 let f: Vec<f64> = mu.iter().map(|m| m[0]).collect();
                 if pof[0] >= 0.5 && !front.iter().any(|p| dominates(p, &f)) {
                     let keep: Vec<bool> = front.iter().map(|p| !dominates(&f, p)).collect();
@@ -597,7 +633,7 @@ impl Ego {
                 }
             }
             taken.push(u.clone());
-            out.push(self.from_unit(&u));
+            out.push(self.design_of(&u));
         }
         self.record(t_fit, t1.elapsed().as_secs_f64(), xs.len() - b);
         out
