@@ -60,6 +60,31 @@ pub struct SurrogateCost {
     pub hyperparameter_searches: u64,
 }
 
+/// The EGO state: the settings and every evaluated design (the models are refitted from it
+/// each iteration, with the hyperparameters kept here).
+///
+/// ```
+/// use orca_optimiser::algorithm::{Algorithm, Config, Operators};
+/// use rand::SeedableRng;
+/// let config = Config {
+///     population: 100,
+///     bounds: vec![(0.0, 1.0); 3],
+///     objectives: 2,
+///     operators: Operators::default(),
+///     partitions: None,
+///     batch: Some(6),
+///     reference: None,
+/// };
+/// let mut ego = Algorithm::new("ego", &config).unwrap();
+/// let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(1);
+/// // The initial Latin hypercube: 10 designs per variable, one in each of 30 strata per axis.
+/// let lhs = ego.ask(&mut rng, 1000, &[]);
+/// assert_eq!(lhs.len(), 30);
+/// let mut strata: Vec<usize> = lhs.iter().map(|x| (x[0] * 30.0) as usize).collect();
+/// strata.sort();
+/// assert_eq!(strata, (0..30).collect::<Vec<_>>());
+/// assert_eq!(ego.batch(), Some(6));
+/// ```
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct Ego {
     pub bounds: Vec<(f64, f64)>,
