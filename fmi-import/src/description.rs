@@ -349,6 +349,20 @@ fn is_c_identifier(s: &str) -> bool {
     !s.is_empty() && s.chars().all(|c| c.is_ascii_alphanumeric() || c == '_')
 }
 
+/// The CoSimulation element, which must be there and name a C identifier.
+fn co_simulation(cs: Option<CoSim>) -> Result<CoSim, FmuError> {
+    let Some(cs) = cs else {
+        return Err(FmuError::NotCoSimulation);
+    };
+    if !is_c_identifier(&cs.model_identifier) {
+        return Err(invalid(format!(
+            "modelIdentifier \"{}\" is not a C identifier",
+            cs.model_identifier
+        )));
+    }
+    Ok(cs)
+}
+
 // ---------------------------------------------------------------- shared raw parts
 
 #[derive(Debug, Deserialize)]
@@ -641,15 +655,7 @@ struct Unknown2 {
 fn parse2(xml: &str, fmi_version: String) -> Result<ModelDescription, FmuError> {
     let root: Root2 =
         quick_xml::de::from_str(xml).map_err(|e| FmuError::MalformedXml(e.to_string()))?;
-    let Some(cs) = root.co_simulation else {
-        return Err(FmuError::NotCoSimulation);
-    };
-    if !is_c_identifier(&cs.model_identifier) {
-        return Err(invalid(format!(
-            "modelIdentifier \"{}\" is not a C identifier",
-            cs.model_identifier
-        )));
-    }
+    let cs = co_simulation(root.co_simulation)?;
     let declared: HashMap<String, TypeAttrs> = root
         .type_definitions
         .map(|t| t.types)
@@ -896,15 +902,7 @@ enum Structure3 {
 fn parse3(xml: &str, fmi_version: String) -> Result<ModelDescription, FmuError> {
     let root: Root3 =
         quick_xml::de::from_str(xml).map_err(|e| FmuError::MalformedXml(e.to_string()))?;
-    let Some(cs) = root.co_simulation else {
-        return Err(FmuError::NotCoSimulation);
-    };
-    if !is_c_identifier(&cs.model_identifier) {
-        return Err(invalid(format!(
-            "modelIdentifier \"{}\" is not a C identifier",
-            cs.model_identifier
-        )));
-    }
+    let cs = co_simulation(root.co_simulation)?;
     let declared: HashMap<String, TypeAttrs> = root
         .type_definitions
         .unwrap_or_default()

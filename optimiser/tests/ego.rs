@@ -5,41 +5,14 @@
 
 mod common;
 
-use common::{build, dir, err, run, PROBLEM};
+use common::{build, dir, err, read, run, OSCILLATOR_PROBLEM as OSCILLATOR, PROBLEM};
 use fmi_import::testing::oscillator_fmu;
 use fmi_import::FmiVersion;
 use std::path::Path;
 
-fn read(p: &Path) -> String {
-    std::fs::read_to_string(p).unwrap_or_else(|e| panic!("{}: {e}", p.display()))
-}
-
 fn json(p: &Path) -> serde_json::Value {
     serde_json::from_str(&read(p)).unwrap()
 }
-
-const OSCILLATOR: &str = r#"
-[[design]]
-name = "k"
-lower = 1.0
-upper = 20.0
-baseline = 4.0
-[[design]]
-name = "c"
-lower = 0.2
-upper = 6.0
-baseline = 0.8
-[[scenario]]
-name = "step"
-stop = 4.0
-step = 0.02
-[[objective]]
-name = "overshoot"
-output = "peak"
-[[objective]]
-name = "error"
-output = "iae"
-"#;
 
 fn ego(d: &Path, problem: &str, out: &str, extra: &[&str]) -> std::process::Output {
     let p = d.join("problem.toml");
@@ -245,7 +218,13 @@ fn failed_evaluations_are_known_bad_points() {
 
 fn benchmark(d: &Path, alg: &str, extra: &[&str]) -> serde_json::Value {
     let out = d.join(alg);
-    let mut args = vec!["benchmark", "--algorithm", alg, "--out", out.to_str().unwrap()];
+    let mut args = vec![
+        "benchmark",
+        "--algorithm",
+        alg,
+        "--out",
+        out.to_str().unwrap(),
+    ];
     args.extend_from_slice(extra);
     let o = run(&args);
     assert!(o.status.success(), "{}", err(&o));
@@ -256,19 +235,45 @@ fn benchmark(d: &Path, alg: &str, extra: &[&str]) -> serde_json::Value {
 fn ego_needs_fewer_evaluations_with_two_and_three_objectives() {
     // Two objectives (exact EHVI): ZDT1 with 6 variables after 120 evaluations.
     let d = dir("ego-zdt1");
-    let args = ["--problem", "zdt1", "--vars", "6", "--evals", "120", "--pop", "30"];
+    let args = [
+        "--problem",
+        "zdt1",
+        "--vars",
+        "6",
+        "--evals",
+        "120",
+        "--pop",
+        "30",
+    ];
     let ego = benchmark(&d, "ego", &args);
     let nsga2 = benchmark(&d, "nsga2", &args);
-    let (e, n) = (ego["hypervolume"].as_f64().unwrap(), nsga2["hypervolume"].as_f64().unwrap());
+    let (e, n) = (
+        ego["hypervolume"].as_f64().unwrap(),
+        nsga2["hypervolume"].as_f64().unwrap(),
+    );
     assert!(e > n + 0.05, "ego {e} against nsga2 {n}");
     // The exact front's hypervolume is 1.21 - 1/3 = 0.8767.
     assert!(e > 0.80 && e < 0.8767, "{e}");
     // Three objectives (Monte Carlo ParEGO): DTLZ2 with 6 variables.
     let d = dir("ego-dtlz2");
-    let args = ["--problem", "dtlz2", "--objectives", "3", "--vars", "6", "--evals", "120", "--pop", "30"];
+    let args = [
+        "--problem",
+        "dtlz2",
+        "--objectives",
+        "3",
+        "--vars",
+        "6",
+        "--evals",
+        "120",
+        "--pop",
+        "30",
+    ];
     let ego = benchmark(&d, "ego", &args);
     let nsga2 = benchmark(&d, "nsga2", &args);
-    let (e, n) = (ego["hypervolume"].as_f64().unwrap(), nsga2["hypervolume"].as_f64().unwrap());
+    let (e, n) = (
+        ego["hypervolume"].as_f64().unwrap(),
+        nsga2["hypervolume"].as_f64().unwrap(),
+    );
     assert!(e > n, "ego {e} against nsga2 {n}");
     // Below the exact front's 1.331 - pi / 6.
     assert!(e < 1.331 - std::f64::consts::PI / 6.0, "{e}");

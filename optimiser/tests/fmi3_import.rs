@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::{err, run};
+use common::{err, run, OSCILLATOR_PROBLEM};
 use fmi_import::testing::{oscillator_fmu, oscillator_library, write_fmu, OSCILLATOR_FMI3_XML};
 use fmi_import::FmiVersion;
 use std::path::{Path, PathBuf};
@@ -123,31 +123,10 @@ fn an_fmi3_fmu_that_ends_itself_keeps_its_last_sample() {
     assert_eq!(rows.last().unwrap()[0], 0.5);
 }
 
-const PROBLEM: &str = r#"
-[[design]]
-name = "k"
-lower = 1.0
-upper = 20.0
-baseline = 4.0
-[[design]]
-name = "c"
-lower = 0.2
-upper = 6.0
-baseline = 0.8
-[fixed]
-n_sub = 5
-label = "optimised"
-[[scenario]]
-name = "step"
-stop = 4.0
-step = 0.02
-[[objective]]
-name = "overshoot"
-output = "peak"
-[[objective]]
-name = "error"
-output = "iae"
-"#;
+/// The oscillator problem with fixed values of an Int32 and a String parameter.
+fn oscillator_problem() -> String {
+    format!("{OSCILLATOR_PROBLEM}\n[fixed]\nn_sub = 5\nlabel = \"optimised\"\n")
+}
 
 #[test]
 fn optimise_an_fmi3_fmu_as_its_fmi2_twin() {
@@ -155,7 +134,7 @@ fn optimise_an_fmi3_fmu_as_its_fmi2_twin() {
     for v in [FmiVersion::V2, FmiVersion::V3] {
         let out = tmp(&format!("opt{v}"));
         let problem = out.join("problem.toml");
-        std::fs::write(&problem, PROBLEM).unwrap();
+        std::fs::write(&problem, oscillator_problem()).unwrap();
         let o = run(&[
             "optimise",
             "--fmu",
@@ -266,7 +245,7 @@ fn unsupported_fmi3_types_are_refused_by_name() {
     );
     write_fmu(&path, FmiVersion::V3, &xml, &oscillator_library()).unwrap();
     let problem = d.join("problem.toml");
-    std::fs::write(&problem, PROBLEM).unwrap();
+    std::fs::write(&problem, oscillator_problem()).unwrap();
     let o = run(&[
         "optimise",
         "--fmu",

@@ -52,6 +52,36 @@ output = "f2"
 normalise = false
 "#;
 
+/// A problem on fmi-import's oscillator test FMU: the spring and damper rates against the
+/// overshoot (the peak of x) and the integral of |x - u| of a 4 s step response.
+pub const OSCILLATOR_PROBLEM: &str = r#"
+[[design]]
+name = "k"
+lower = 1.0
+upper = 20.0
+baseline = 4.0
+[[design]]
+name = "c"
+lower = 0.2
+upper = 6.0
+baseline = 0.8
+[[scenario]]
+name = "step"
+stop = 4.0
+step = 0.02
+[[objective]]
+name = "overshoot"
+output = "peak"
+[[objective]]
+name = "error"
+output = "iae"
+"#;
+
+/// Reads a file as text, naming it when it cannot.
+pub fn read(p: &Path) -> String {
+    std::fs::read_to_string(p).unwrap_or_else(|e| panic!("{}: {e}", p.display()))
+}
+
 pub fn dir(name: &str) -> PathBuf {
     let d = std::env::temp_dir().join(format!("orca-bad-{}-{name}", std::process::id()));
     let _ = std::fs::remove_dir_all(&d);
