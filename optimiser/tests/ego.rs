@@ -278,3 +278,49 @@ fn ego_needs_fewer_evaluations_with_two_and_three_objectives() {
     // Below the exact front's 1.331 - pi / 6.
     assert!(e < 1.331 - std::f64::consts::PI / 6.0, "{e}");
 }
+
+#[test]
+fn the_batch_is_a_setting_of_benchmark_and_optimise() {
+    let d = dir("ego-batch");
+    let args = [
+        "--problem",
+        "zdt1",
+        "--vars",
+        "4",
+        "--evals",
+        "60",
+        "--pop",
+        "20",
+        "--batch",
+        "8",
+    ];
+    let s = benchmark(&d, "ego", &args);
+    assert_eq!(s["evaluations"], 60);
+    assert_eq!(s["batch"], 8);
+    assert_eq!(s["surrogate"]["iterations"], 5, "(60 - 20) / 8 iterations");
+    // Zero designs per iteration is refused by name, exit 2.
+    let o = run(&[
+        "benchmark",
+        "--problem",
+        "zdt1",
+        "--algorithm",
+        "ego",
+        "--batch",
+        "0",
+        "--out",
+        d.join("z").to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        err(&o).contains("--batch must be at least 1"),
+        "{}",
+        err(&o)
+    );
+    let o = ego(&d, OSCILLATOR, "zero", &["--evals", "20", "--batch", "0"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        err(&o).contains("--batch must be at least 1"),
+        "{}",
+        err(&o)
+    );
+}

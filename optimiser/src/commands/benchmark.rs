@@ -29,6 +29,9 @@ pub struct BenchmarkArgs {
     /// Worker threads (the result does not depend on them).
     #[arg(long, default_value_t = 1)]
     threads: usize,
+    /// Designs per iteration of `--algorithm ego` (default 4, whatever the threads).
+    #[arg(long)]
+    batch: Option<usize>,
     /// Output folder (front.csv, summary.json).
     #[arg(long)]
     out: PathBuf,
@@ -74,7 +77,11 @@ pub fn benchmark(a: BenchmarkArgs) -> Result<()> {
         operators: a.operators.to_operators(&a.algorithm)?,
         partitions: a.operators.partitions,
     };
-    let mut state = RunState::new(&problem, settings).map_err(|e| usage(format!("{e:#}")))?;
+    if a.batch == Some(0) {
+        return Err(usage("--batch must be at least 1"));
+    }
+    let mut state =
+        RunState::with_batch(&problem, settings, a.batch).map_err(|e| usage(format!("{e:#}")))?;
     let mut evaluator = Evaluator::new(&problem, a.threads)?;
     let t0 = Instant::now();
     run::run(&problem, &mut state, &mut evaluator, None, &mut |_| {})?;
@@ -103,6 +110,7 @@ pub fn benchmark(a: BenchmarkArgs) -> Result<()> {
         "population": a.pop, "seed": a.seed, "hypervolume": hv, "hypervolume_reference": reference, "igd": igd_v,
         "population_hypervolume": population_hv,
         "front_size": front.len(), "wall_time_s": wall,
+        "batch": state.algorithm.batch(), "surrogate": state.algorithm.surrogate_cost(),
     });
     run::write_atomic(
         &a.out.join("summary.json"),

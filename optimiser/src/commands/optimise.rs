@@ -183,6 +183,9 @@ pub fn optimise_with(
     if a.pop < 4 {
         return Err(usage(format!("--pop must be at least 4, got {}", a.pop)));
     }
+    if a.batch == Some(0) {
+        return Err(usage("--batch must be at least 1"));
+    }
     if a.threads == Some(0) {
         return Err(usage("--threads must be at least 1"));
     }
