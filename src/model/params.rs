@@ -69,7 +69,7 @@ pub struct SpringParams {
     pub k_tender: f64,
 }
 
-#[derive(Clone, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct GasParams {
     pub rod_area: f64,
     pub p0: f64,

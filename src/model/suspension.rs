@@ -51,6 +51,88 @@ pub fn gas_force(p: &GasParams, s: f64) -> f64 {
     n_d * p.rod_area * (p.p0 * ratio.powf(p.n) - p.p_atm)
 }
 
+/// Pieces and polynomial degree of [`GasCurve`].
+const GAS_PIECES: usize = 128;
+const GAS_DEGREE: usize = 6;
+
+/// The gas force as piecewise Taylor polynomials over the strokes the stops allow (from
+/// 5 cm beyond the metal stop to 5 cm beyond the rebound stop): the same function as
+/// [`gas_force`] to within about 1e-15 of its value, without a `powf` per call. Each piece
+/// is the exact Taylor expansion of (V / (V + A s))^n about its centre, truncated where the
+/// remainder is below 1e-15; outside the range, or for a gas volume too small for that,
+/// it is [`gas_force`] itself.
+#[derive(Clone, Debug, PartialEq)]
+pub struct GasCurve {
+    lo: f64,
+    inv_width: f64,
+    /// Per piece, the polynomial in tau = (s - centre) / width, tau in [-1/2, 1/2).
+    pieces: Option<std::sync::Arc<[[f64; GAS_DEGREE + 1]]>>,
+    p: GasParams,
+}
+
+impl GasCurve {
+    pub fn new(p: &GasParams, stops: &StopParams) -> GasCurve {
+        let (lo, hi) = (stops.metal_s - 0.05, stops.rebound_s + 0.05);
+        let width = (hi - lo) / GAS_PIECES as f64;
+        let n_d = p.dampers_per_axle as f64;
+        let (v, a) = (p.volume, p.rod_area);
+        // Remainder of each expansion: sum over k > degree of [n]_k / k! q^k with
+        // q = A (width / 2) / (V + A s), largest at the low end.
+        let q = a * 0.5 * width / (v + a * lo);
+        let series = lo < hi && q > 0.0 && q <= 0.005 && p.n <= 2.0;
+        let pieces = series.then(|| {
+            (0..GAS_PIECES)
+                .map(|i| {
+                    let centre = lo + (i as f64 + 0.5) * width;
+                    let w = v + a * centre;
+                    let base = n_d * a * p.p0 * (v / w).powf(p.n);
+                    let mut c = [0.0; GAS_DEGREE + 1];
+                    // d^k/ds^k (V / w)^n = (-1)^k [n]_k (A / w)^k (V / w)^n, times width^k / k!.
+                    let mut term = base;
+                    for (k, ck) in c.iter_mut().enumerate() {
+                        if k > 0 {
+                            term *= -(p.n + (k - 1) as f64) * a * width / (w * k as f64);
+                        }
+                        *ck = term;
+                    }
+                    c[0] -= n_d * a * p.p_atm;
+                    c
+                })
+                .collect()
+        });
+        GasCurve {
+            lo,
+            inv_width: 1.0 / width,
+            pieces,
+            p: *p,
+        }
+    }
+
+    /// Gas force of all dampers of the axle at stroke `s` [N].
+    #[inline]
+    pub fn force(&self, s: f64) -> f64 {
+        if let Some(pieces) = &self.pieces {
+            let x = (s - self.lo) * self.inv_width;
+            if x >= 0.0 && x < GAS_PIECES as f64 {
+                let i = x as usize;
+                let tau = x - i as f64 - 0.5;
+                let c = &pieces[i];
+                let mut acc = c[GAS_DEGREE];
+                for k in (0..GAS_DEGREE).rev() {
+                    acc = acc * tau + c[k];
+                }
+                return acc;
+            }
+        }
+        gas_force(&self.p, s)
+    }
+
+    /// Whether the piecewise polynomials are in use (false: every call evaluates `powf`).
+    pub fn uses_series(&self) -> bool {
+        self.pieces.is_some()
+    }
+}
+
 /// Sum of the bump-stop, metal-stop and rebound-stop forces [N] (positive extends).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct StopForces {
@@ -123,6 +205,26 @@ fn integrate(f: impl Fn(f64) -> f64, a: f64, b: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn gas_series_matches_the_closed_form() {
+        let p = crate::model::params::Params::set0();
+        let curve = GasCurve::new(&p.gas, &p.stop);
+        assert!(curve.uses_series());
+        let (lo, hi) = (p.stop.metal_s - 0.05, p.stop.rebound_s + 0.05);
+        for k in 0..=10_000 {
+            let s = lo - 0.1 + (hi - lo + 0.2) * k as f64 / 10_000.0;
+            let exact = gas_force(&p.gas, s);
+            assert!((curve.force(s) - exact).abs() <= 2e-15 * exact.abs(), "{s}");
+        }
+        // A gas volume the rod nearly fills at the metal stop: the series would not
+        // converge, so the closed form is used throughout.
+        let mut g = p.gas;
+        g.volume = g.rod_area * (0.05 - p.stop.metal_s) * 1.0001;
+        let tight = GasCurve::new(&g, &p.stop);
+        assert!(!tight.uses_series());
+        assert_eq!(tight.force(-0.1), gas_force(&g, -0.1));
+    }
 
     fn gas() -> GasParams {
         GasParams {

@@ -6,11 +6,12 @@ use super::damper::{maxwell_rate, Backbone};
 use super::driver::axle_torques;
 use super::params::{ParamError, Params};
 use super::road::Road;
-use super::suspension::{gas_energy, gas_force, stop_energy, stop_forces, SpringStack, StopForces};
+use super::suspension::{
+    gas_energy, gas_force, stop_energy, stop_forces, GasCurve, SpringStack, StopForces,
+};
 use super::tables::DamperCurve;
 use super::tyre::{find_contact, tyre_forces, ContactError, TyreForces};
 use crate::solver::dopri5::OdeSystem;
-use nalgebra::{Matrix5, Vector5};
 
 /// Number of states.
 pub const N_STATES: usize = 16;
@@ -69,6 +70,67 @@ pub struct Evaluation {
     pub damper_rate: [f64; 2],
 }
 
+/// Solves M acc = rhs for the 5x5 mass matrix given by its blocks (upper triangle of the
+/// body block, the two arm couplings and the stroke diagonal): the strokes are eliminated
+/// first (a Schur complement onto the body block), whose 3x3 system is solved by Cholesky.
+/// `None` when the matrix is not positive definite, as a general Cholesky would report.
+#[inline]
+fn solve_mass(
+    mut body: [[f64; 3]; 3],
+    arm: &[[f64; 3]; 2],
+    stroke: &[f64; 2],
+    rhs: &[f64; 5],
+) -> Option<[f64; 5]> {
+    if !(stroke[0] > 0.0 && stroke[1] > 0.0) {
+        return None;
+    }
+    let mut r = [rhs[0], rhs[1], rhs[2]];
+    for k in 0..2 {
+        let inv = 1.0 / stroke[k];
+        let b = &arm[k];
+        for row in 0..3 {
+            let f = b[row] * inv;
+            r[row] -= f * rhs[3 + k];
+            for col in row..3 {
+                body[row][col] -= f * b[col];
+            }
+        }
+    }
+    // Cholesky of the symmetric 3x3 Schur complement (upper triangle stored).
+    let l00 = body[0][0];
+    if !(l00 > 0.0) {
+        return None;
+    }
+    let l00 = l00.sqrt();
+    let l10 = body[0][1] / l00;
+    let l20 = body[0][2] / l00;
+    let d11 = body[1][1] - l10 * l10;
+    if !(d11 > 0.0) {
+        return None;
+    }
+    let l11 = d11.sqrt();
+    let l21 = (body[1][2] - l20 * l10) / l11;
+    let d22 = body[2][2] - l20 * l20 - l21 * l21;
+    if !(d22 > 0.0) {
+        return None;
+    }
+    let l22 = d22.sqrt();
+    let z0 = r[0] / l00;
+    let z1 = (r[1] - l10 * z0) / l11;
+    let z2 = (r[2] - l20 * z0 - l21 * z1) / l22;
+    let a2 = z2 / l22;
+    let a1 = (z1 - l21 * a2) / l11;
+    let a0 = (z0 - l10 * a1 - l20 * a2) / l00;
+    let body_acc = [a0, a1, a2];
+    let mut out = [a0, a1, a2, 0.0, 0.0];
+    for k in 0..2 {
+        let b = &arm[k];
+        out[3 + k] =
+            (rhs[3 + k] - b[0] * body_acc[0] - b[1] * body_acc[1] - b[2] * body_acc[2]) / stroke[k];
+    }
+    Some(out)
+}
+
 /// The vehicle with all derived constants, ready to evaluate the right-hand side.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Vehicle {
@@ -82,6 +144,8 @@ pub struct Vehicle {
     pub sin_alpha: f64,
     pub springs: [SpringStack; 2],
     pub backbone: [Backbone; 2],
+    /// The gas force as a Chebyshev series (same values as `gas_force`, cheaper).
+    pub gas: GasCurve,
     /// Additional torques from the FMU inputs, added to the driver's time functions.
     pub torque_input: [f64; 2],
 }
@@ -137,6 +201,7 @@ impl Vehicle {
             sin_alpha: v.arm_angle.sin(),
             springs,
             backbone,
+            gas: GasCurve::new(&p.gas, &p.stop),
             torque_input: [0.0; 2],
         };
         vehicle.road = Road::from_params(p, vehicle.axle(0, 0.0).a)?;
@@ -165,7 +230,7 @@ impl Vehicle {
     fn elastic_forces(&self, i: usize, s: f64, s_dot: f64) -> (f64, f64, StopForces) {
         (
             self.springs[i].force(s),
-            gas_force(&self.p.gas, s),
+            self.gas.force(s),
             stop_forces(&self.p.stop, s, s_dot),
         )
     }
@@ -188,11 +253,16 @@ impl Vehicle {
         ];
         ev.torque = torque;
 
-        let mut m = Matrix5::<f64>::zeros();
-        let mut rhs = Vector5::<f64>::zeros();
-        m[(0, 0)] = m_tot;
-        m[(1, 1)] = m_tot;
-        m[(2, 2)] = p.vehicle.pitch_inertia;
+        // The mass matrix of (X, Z, phi, s_f, s_r) has a dense 3x3 block `body` for the body
+        // coordinates, a 3x2 coupling `arm[i]` to each stroke and a diagonal stroke block
+        // `stroke[i]` (the strokes do not couple with each other).
+        let mut body = [[0.0; 3]; 3];
+        let mut arm = [[0.0; 3]; 2];
+        let mut stroke = [0.0; 2];
+        let mut rhs = [0.0; 5];
+        body[0][0] = m_tot;
+        body[1][1] = m_tot;
+        body[2][2] = p.vehicle.pitch_inertia;
         rhs[1] = -m_tot * g;
         rhs[2] = -(torque[0] + torque[1]);
 
@@ -249,13 +319,11 @@ impl Vehicle {
             ev.coil_force[i] = coil;
 
             let k = 3 + i;
-            m[(0, 2)] += mi * w[0];
-            m[(1, 2)] += mi * w[1];
-            m[(2, 2)] += mi * (a * a + zb * zb);
-            m[(0, k)] = mi * u[0];
-            m[(1, k)] = mi * u[1];
-            m[(2, k)] = mi * (a + zb * da);
-            m[(k, k)] = mi * (1.0 + da * da);
+            body[0][2] += mi * w[0];
+            body[1][2] += mi * w[1];
+            body[2][2] += mi * (a * a + zb * zb);
+            arm[i] = [mi * u[0], mi * u[1], mi * (a + zb * da)];
+            stroke[i] = mi * (1.0 + da * da);
 
             let dot = |p: [f64; 2], q: [f64; 2]| p[0] * q[0] + p[1] * q[1];
             rhs[0] += f[0] - mi * gamma[0];
@@ -268,13 +336,7 @@ impl Vehicle {
             ev.qdd[ix::TH_F + i] =
                 (torque[i] - tf.loaded_radius * tf.long_force) / self.wheel_inertia[i];
         }
-        for r in 0..5 {
-            for c in 0..r {
-                m[(r, c)] = m[(c, r)];
-            }
-        }
-        let chol = m.cholesky().ok_or(RhsError::Geometry)?;
-        let acc = chol.solve(&rhs);
+        let acc = solve_mass(body, &arm, &stroke, &rhs).ok_or(RhsError::Geometry)?;
         ev.qdd[ix::X] = acc[0];
         ev.qdd[ix::Z] = acc[1];
         ev.qdd[ix::PHI] = acc[2];
@@ -387,5 +449,78 @@ impl OdeSystem<N_STATES> for Vehicle {
         } else {
             Err(RhsError::NonFinite)
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::{Matrix5, Vector5};
+
+    /// The block solve against nalgebra's general Cholesky on random mass matrices of the
+    /// model's structure (strokes coupled to the body only).
+    #[test]
+    fn block_solve_matches_a_general_cholesky() {
+        let mut seed = 7u64;
+        let mut rnd = || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        };
+        for _ in 0..1000 {
+            let arm = [
+                [rnd() * 40.0, rnd() * 40.0, rnd() * 40.0],
+                [rnd() * 40.0, rnd() * 40.0, rnd() * 40.0],
+            ];
+            let stroke = [50.0 + 20.0 * rnd(), 60.0 + 20.0 * rnd()];
+            let mut body = [[0.0; 3]; 3];
+            body[0][0] = 1300.0;
+            body[1][1] = 1300.0;
+            body[0][2] = 100.0 * rnd();
+            body[1][2] = 100.0 * rnd();
+            body[2][2] = 1500.0 + 100.0 * rnd();
+            let rhs = [
+                rnd() * 1e4,
+                rnd() * 1e4,
+                rnd() * 1e4,
+                rnd() * 1e3,
+                rnd() * 1e3,
+            ];
+            let mut m = Matrix5::<f64>::zeros();
+            for r in 0..3 {
+                for c in r..3 {
+                    m[(r, c)] = body[r][c];
+                    m[(c, r)] = body[r][c];
+                }
+            }
+            for k in 0..2 {
+                for r in 0..3 {
+                    m[(r, 3 + k)] = arm[k][r];
+                    m[(3 + k, r)] = arm[k][r];
+                }
+                m[(3 + k, 3 + k)] = stroke[k];
+            }
+            let expect = m
+                .cholesky()
+                .unwrap()
+                .solve(&Vector5::from_column_slice(&rhs));
+            let got = solve_mass(body, &arm, &stroke, &rhs).unwrap();
+            for i in 0..5 {
+                assert!(
+                    (got[i] - expect[i]).abs() <= 1e-12 * expect.amax().max(1.0),
+                    "{i}"
+                );
+            }
+        }
+        let singular = [[0.0; 3]; 3];
+        assert!(solve_mass(singular, &[[0.0; 3]; 2], &[1.0, 1.0], &[0.0; 5]).is_none());
+        assert!(solve_mass(
+            [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
+            &[[0.0; 3]; 2],
+            &[0.0, 1.0],
+            &[0.0; 5]
+        )
+        .is_none());
     }
 }
