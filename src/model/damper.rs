@@ -114,7 +114,8 @@ impl Backbone {
         }
         let [inv_hs, d_inv, inv_fk] = if f >= 0.0 { self.reb } else { self.comp };
         let x = f * inv_fk;
-        inv_hs + d_inv / (1.0 + x * x).powf(1.5)
+        let r = 1.0 + x * x;
+        inv_hs + d_inv / (r * r.sqrt())
     }
 
     /// Forward backbone F_b(v): the root of g(F) = v, by safeguarded Newton iteration.

@@ -143,7 +143,7 @@ impl Comfort {
 
     /// Vibration dose value [m/s^1.75].
     pub fn vdv(&self) -> f64 {
-        (self.sum4 * super::simulation::SAMPLE_DT).powf(0.25)
+        (self.sum4 * super::simulation::SAMPLE_DT).sqrt().sqrt()
     }
 
     /// The filter state and the sums, for snapshots.

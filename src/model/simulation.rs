@@ -262,15 +262,6 @@ impl Simulation {
         }
     }
 
-    /// Horizontal acceleration of the seat point (world frame) [m/s^2]: the seat sits at
-    /// (x_s, z_s) in the body frame, so x = X + x_s cos(phi) + z_s sin(phi).
-    fn seat_ax(&self, y: &State, ev: &Evaluation) -> f64 {
-        let (xs, zs) = (self.vehicle.p.seat.x, self.vehicle.p.seat.z);
-        let (sp, cp) = y[ix::PHI].sin_cos();
-        let phid = y[ix::VEL + ix::PHI];
-        ev.qdd[ix::X] + (-xs * sp + zs * cp) * ev.qdd[ix::PHI] + (-xs * cp - zs * sp) * phid * phid
-    }
-
     fn sample_time(&self, k: u64) -> f64 {
         self.t_start + k as f64 * SAMPLE_DT
     }
@@ -290,8 +281,19 @@ impl Simulation {
             }
             let ts = ts.min(self.solver.t);
             let y = self.solver.dense(ts);
-            let ev = self.vehicle.evaluate(ts, &y)?;
+            // Evaluated in place into the stored sample (no copy of the evaluation).
+            let slot = self
+                .last_sample
+                .get_or_insert_with(|| (ts, y, Evaluation::default()));
+            slot.0 = ts;
+            slot.1 = y;
+            if let Err(e) = self.vehicle.evaluate_into(ts, &y, &mut slot.2) {
+                self.last_sample = None;
+                return Err(e);
+            }
+            let ev = &slot.2;
             if !(ev.seat_az.is_finite() && y[ix::PHI].is_finite()) {
+                self.last_sample = None;
                 return Err(RhsError::NonFinite);
             }
             let first = self.objectives.samples == 0;
@@ -307,14 +309,13 @@ impl Simulation {
                 z: y[ix::Z],
                 vx: y[ix::VEL + ix::X],
                 pitch_rate: y[ix::VEL + ix::PHI],
-                seat_ax: self.seat_ax(&y, &ev),
+                seat_ax: ev.seat_ax,
                 stroke: [y[ix::S_F], y[ix::S_R]],
                 coil_force: ev.coil_force,
                 tyre_fz: [ev.tyre[0].normal_force, ev.tyre[1].normal_force],
             };
             self.objectives.criteria.push(first, &sample);
             self.next_sample += 1;
-            self.last_sample = Some((ts, y, ev));
         }
     }
 
@@ -377,7 +378,7 @@ impl Simulation {
 
     /// Fills the outputs from an evaluation at (t, y).
     fn outputs_from(&mut self, ev: &Evaluation) -> Result<(), RhsError> {
-        let seat_ax = self.seat_ax(&self.y, ev);
+        let seat_ax = ev.seat_ax;
         let y = &self.y;
         let o = &mut self.outputs;
         o.body_x = y[ix::X];

@@ -43,6 +43,16 @@ pub fn find_contact(road: &Road, xw: f64, zw: f64, radius: f64) -> Result<Contac
         )
     };
     let mut xi = xw;
+    // Level road under the wheel centre: the search would stop at xi = xw at once.
+    let p0 = road.at(xw);
+    if p0.dr == 0.0 && p0.ddr == 0.0 && p0.dddr == 0.0 {
+        return Ok(Contact {
+            xi: xw,
+            normal: [0.0, 1.0],
+            tangent: [1.0, 0.0],
+            distance: zw - p0.r,
+        });
+    }
     for _ in 0..NEWTON_MAX_ITER {
         let p = road.at(xi);
         let g = p.r - zw;

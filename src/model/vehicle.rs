@@ -67,6 +67,9 @@ pub struct Evaluation {
     pub torque: [f64; 2],
     /// Seat vertical acceleration in the world frame, gravity excluded [m/s^2].
     pub seat_az: f64,
+    /// Seat horizontal acceleration in the world frame [m/s^2]: the seat sits at (x_s, z_s)
+    /// in the body frame, so x = X + x_s cos(phi) + z_s sin(phi).
+    pub seat_ax: f64,
     pub damper_rate: [f64; 2],
 }
 
@@ -237,6 +240,14 @@ impl Vehicle {
 
     /// Evaluates accelerations and forces at (t, y).
     pub fn evaluate(&self, t: f64, y: &State) -> Result<Evaluation, RhsError> {
+        let mut ev = Evaluation::default();
+        self.evaluate_into(t, y, &mut ev)?;
+        Ok(ev)
+    }
+
+    /// [`Vehicle::evaluate`] into `ev` (every field is written), without moving the result.
+    #[inline]
+    pub fn evaluate_into(&self, t: f64, y: &State, ev: &mut Evaluation) -> Result<(), RhsError> {
         let p = &self.p;
         let g = p.vehicle.gravity;
         let (phi, phid) = (y[ix::PHI], y[ix::VEL + ix::PHI]);
@@ -245,7 +256,6 @@ impl Vehicle {
         let m_b = p.vehicle.mass_body;
         let m_tot = m_b + self.mass_axle[0] + self.mass_axle[1];
 
-        let mut ev = Evaluation::default();
         let driver = axle_torques(&p.driver, t);
         let torque = [
             driver[0] + self.torque_input[0],
@@ -345,7 +355,8 @@ impl Vehicle {
 
         let (xs, zs) = (p.seat.x, p.seat.z);
         ev.seat_az = acc[1] + (-xs * cp - zs * sp) * acc[2] + (xs * sp - zs * cp) * phid * phid;
-        Ok(ev)
+        ev.seat_ax = acc[0] + (-xs * sp + zs * cp) * acc[2] + (-xs * cp - zs * sp) * phid * phid;
+        Ok(())
     }
 
     /// Fills dy from an evaluation.
@@ -442,7 +453,8 @@ impl OdeSystem<N_STATES> for Vehicle {
 
     #[inline]
     fn rhs(&self, t: f64, y: &State, dy: &mut State) -> Result<(), RhsError> {
-        let ev = self.evaluate(t, y)?;
+        let mut ev = Evaluation::default();
+        self.evaluate_into(t, y, &mut ev)?;
         Vehicle::derivative(y, &ev, dy);
         if dy.iter().all(|v| v.is_finite()) {
             Ok(())
