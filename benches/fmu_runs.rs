@@ -1,7 +1,9 @@
 //! Benchmark of the FMU through the C ABI: one 1.6 s hopa run and one wavy run of set0 with a
 //! 1 ms communication step (instantiate to free), the right-hand-side evaluation count
-//! against the prototype's, and the cost of one right-hand-side evaluation.
-//! Run with `cargo bench -p orca-rally-car --bench fmu_runs`.
+//! against the prototype's, the cost of one right-hand-side evaluation and of its parts.
+//! Run with `cargo bench -p orca-rally-car --bench fmu_runs`; with
+//! `ORCA_BASELINE_LIB=path/to/liborca_rally_car.so` (another build of the same variable
+//! table) both libraries run alternately in the same process and the table gives the ratio.
 
 #[path = "../tests/common/mod.rs"]
 mod common;
@@ -9,6 +11,9 @@ mod common;
 use common::*;
 use orca_rally_car::model::params::Params;
 use orca_rally_car::model::simulation::Simulation;
+use orca_rally_car::model::suspension::stop_forces;
+use orca_rally_car::model::tyre::{find_contact, tyre_forces};
+use orca_rally_car::model::vehicle::{ix, solve_mass, State, Vehicle};
 use orca_rally_car::solver::dopri5::OdeSystem;
 use std::time::Instant;
 
@@ -24,7 +29,7 @@ const CASES: [Case; 2] = [
         name: "hopa",
         settings: &[],
         prototype_rhs: 2504.0,
-        target_ms: 2.0,
+        target_ms: 0.5,
     },
     Case {
         name: "wavy",
@@ -35,7 +40,7 @@ const CASES: [Case; 2] = [
             ("vehicle.v0", 15.0),
         ],
         prototype_rhs: 4934.0,
-        target_ms: 4.0,
+        target_ms: 1.0,
     },
 ];
 
@@ -60,7 +65,8 @@ fn one_run(fmu: &Fmu, case: &Case) -> (f64, i32) {
     (t0.elapsed().as_secs_f64() * 1e3, rhs[0])
 }
 
-fn rhs_cost_ns() -> f64 {
+/// States of a set0 hopa run every 10 ms, with the vehicle.
+fn recorded_states() -> (Vehicle, Vec<(f64, State)>) {
     let p = Params::set0();
     let mut sim = Simulation::start(&p, [0.0; 2], 0.0, Some(1.6)).unwrap();
     let mut states = Vec::new();
@@ -68,51 +74,206 @@ fn rhs_cost_ns() -> f64 {
         sim.advance_to(k as f64 * 0.01).unwrap();
         states.push((sim.t, sim.y));
     }
-    let veh = sim.vehicle.clone();
-    let mut dy = [0.0; 16];
+    (sim.vehicle.clone(), states)
+}
+
+/// Median over 7 repetitions of the time per state of `f` over all recorded states [ns].
+fn time_per_state(n: usize, mut f: impl FnMut(usize) -> f64) -> f64 {
     let reps = 2000;
-    let t0 = Instant::now();
     let mut acc = 0.0;
-    for _ in 0..reps {
-        for (t, y) in &states {
-            veh.rhs(*t, y, &mut dy).unwrap();
-            acc += dy[9];
-        }
-    }
-    let ns = t0.elapsed().as_secs_f64() * 1e9 / (reps * states.len()) as f64;
+    let mut times: Vec<f64> = (0..7)
+        .map(|_| {
+            let t0 = Instant::now();
+            for _ in 0..reps {
+                for k in 0..n {
+                    acc += f(k);
+                }
+            }
+            t0.elapsed().as_secs_f64() * 1e9 / (reps * n) as f64
+        })
+        .collect();
     assert!(acc.is_finite());
-    ns
+    times.sort_by(f64::total_cmp);
+    times[3]
+}
+
+/// One RHS evaluation and its parts, timed separately on the recorded states [ns].
+fn rhs_parts() -> Vec<(&'static str, f64)> {
+    let (veh, states) = recorded_states();
+    let n = states.len();
+    let p = &veh.p;
+    // The parts' inputs, prepared once per state and wheel.
+    let geo: Vec<_> = states
+        .iter()
+        .map(|(_, y)| {
+            let wc = veh.wheel_centres(y);
+            let jac = veh.jacobians(y);
+            let qd = &y[7..14];
+            let vel = |i: usize, r: usize| (0..7).map(|c| jac[i][r][c] * qd[c]).sum::<f64>();
+            [0, 1].map(|i| (wc[i], [vel(i, 0), vel(i, 1)]))
+        })
+        .collect();
+    let contacts: Vec<_> = geo
+        .iter()
+        .map(|g| {
+            [0, 1].map(|i| find_contact(&veh.road, g[i].0[0], g[i].0[1], p.tyre.radius).unwrap())
+        })
+        .collect();
+    let masses: Vec<_> = states
+        .iter()
+        .map(|(_, y)| {
+            let m = veh.mass_matrix(y);
+            let q = [ix::X, ix::Z, ix::PHI, ix::S_F, ix::S_R];
+            let mut body = [[0.0; 3]; 3];
+            let mut arm = [[0.0; 3]; 2];
+            for r in 0..3 {
+                for c in 0..3 {
+                    body[r][c] = m[q[r]][q[c]];
+                }
+                arm[0][r] = m[q[r]][ix::S_F];
+                arm[1][r] = m[q[r]][ix::S_R];
+            }
+            (body, arm, [m[ix::S_F][ix::S_F], m[ix::S_R][ix::S_R]])
+        })
+        .collect();
+    let mut dy = [0.0; 16];
+    let full = time_per_state(n, |k| {
+        let (t, y) = &states[k];
+        veh.rhs(*t, y, &mut dy).unwrap();
+        dy[9]
+    });
+    let kinematics = time_per_state(n, |k| {
+        let y = &states[k].1;
+        let (sp, cp) = y[ix::PHI].sin_cos();
+        let g0 = veh.axle(0, y[ix::S_F]);
+        let g1 = veh.axle(1, y[ix::S_R]);
+        sp * g0.a + cp * g1.zb + g0.dda + g1.da
+    });
+    let contact = time_per_state(n, |k| {
+        let g = &geo[k];
+        (0..2)
+            .map(|i| {
+                find_contact(&veh.road, g[i].0[0], g[i].0[1], p.tyre.radius)
+                    .unwrap()
+                    .distance
+            })
+            .sum()
+    });
+    let tyre = time_per_state(n, |k| {
+        let y = &states[k].1;
+        (0..2)
+            .map(|i| {
+                tyre_forces(
+                    &p.tyre,
+                    contacts[k][i],
+                    geo[k][i].1,
+                    y[ix::VEL + ix::TH_F + i],
+                )
+                .long_force
+            })
+            .sum()
+    });
+    let dampers = time_per_state(n, |k| {
+        let y = &states[k].1;
+        (0..2)
+            .map(|i| {
+                orca_rally_car::model::damper::maxwell_rate(
+                    &veh.backbone[i],
+                    p.damper.k_h,
+                    y[ix::VEL + ix::S_F + i],
+                    y[ix::FD_F + i],
+                )
+            })
+            .sum()
+    });
+    let elastic = time_per_state(n, |k| {
+        let y = &states[k].1;
+        (0..2)
+            .map(|i| {
+                let s = y[ix::S_F + i];
+                let st = stop_forces(&p.stop, s, y[ix::VEL + ix::S_F + i]);
+                veh.springs[i].force(s) + veh.gas.force(s) + st.bump + st.metal + st.rebound
+            })
+            .sum()
+    });
+    let solve = time_per_state(n, |k| {
+        let (body, arm, stroke) = &masses[k];
+        solve_mass(*body, arm, stroke, &[1.0, 2.0, 3.0, 4.0, 5.0]).unwrap()[2]
+    });
+    let parts = kinematics + contact + tyre + dampers + elastic + solve;
+    vec![
+        ("one right-hand-side evaluation", full),
+        ("kinematics (pitch sin/cos, both arms)", kinematics),
+        ("contact search, both wheels", contact),
+        ("tyre forces (radial, Magic Formula), both", tyre),
+        ("dampers (backbone, Maxwell rate), both", dampers),
+        ("springs, gas, stops, both", elastic),
+        ("mass-matrix solve (block elimination)", solve),
+        (
+            "the rest: assembly, velocity terms, driver, checks",
+            full - parts,
+        ),
+    ]
+}
+
+fn median(v: &mut [f64]) -> f64 {
+    v.sort_by(f64::total_cmp);
+    v[v.len() / 2]
 }
 
 fn main() {
     let fmu = Fmu::load();
-    println!("| scenario | median per run [ms] | best [ms] | target [ms] | RHS evaluations | prototype | ns per RHS (run time / RHS) |");
-    println!("|---|---|---|---|---|---|---|");
+    let baseline = std::env::var_os("ORCA_BASELINE_LIB").map(|p| Fmu::load_from(p.as_ref()));
+    if baseline.is_some() {
+        println!("| scenario | median per run [ms] | baseline [ms] | ratio | target [ms] | RHS evaluations | baseline RHS | ns per RHS (run time / RHS) |");
+        println!("|---|---|---|---|---|---|---|---|");
+    } else {
+        println!("| scenario | median per run [ms] | best [ms] | target [ms] | RHS evaluations | prototype | ns per RHS (run time / RHS) |");
+        println!("|---|---|---|---|---|---|---|");
+    }
     for case in &CASES {
         for _ in 0..5 {
             one_run(&fmu, case);
+            if let Some(b) = &baseline {
+                one_run(b, case);
+            }
         }
-        let mut times: Vec<f64> = Vec::new();
-        let mut rhs = 0;
+        let (mut times, mut base_times) = (Vec::new(), Vec::new());
+        let (mut rhs, mut base_rhs) = (0, 0);
         for _ in 0..100 {
             let (ms, n) = one_run(&fmu, case);
             times.push(ms);
             rhs = n;
+            if let Some(b) = &baseline {
+                let (ms, n) = one_run(b, case);
+                base_times.push(ms);
+                base_rhs = n;
+            }
         }
-        times.sort_by(f64::total_cmp);
-        let median = times[times.len() / 2];
-        println!(
-            "| {} | {median:.3} | {:.3} | {} | {rhs} ({:+.1} %) | {} | {:.0} |",
-            case.name,
-            times[0],
-            case.target_ms,
-            100.0 * (rhs as f64 / case.prototype_rhs - 1.0),
-            case.prototype_rhs,
-            median * 1e6 / rhs as f64
-        );
+        let med = median(&mut times);
+        if baseline.is_some() {
+            let base = median(&mut base_times);
+            println!(
+                "| {} | {med:.3} | {base:.3} | {:.2} | {} | {rhs} | {base_rhs} | {:.0} |",
+                case.name,
+                med / base,
+                case.target_ms,
+                med * 1e6 / rhs as f64
+            );
+        } else {
+            println!(
+                "| {} | {med:.3} | {:.3} | {} | {rhs} ({:+.1} %) | {} | {:.0} |",
+                case.name,
+                times[0],
+                case.target_ms,
+                100.0 * (rhs as f64 / case.prototype_rhs - 1.0),
+                case.prototype_rhs,
+                med * 1e6 / rhs as f64
+            );
+        }
     }
-    println!(
-        "\none right-hand-side evaluation (5x5 Cholesky, two contact searches): {:.0} ns",
-        rhs_cost_ns()
-    );
+    println!("\n| part (set0 hopa states every 10 ms) | ns |\n|---|---|");
+    for (name, ns) in rhs_parts() {
+        println!("| {name} | {ns:.0} |");
+    }
 }

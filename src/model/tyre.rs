@@ -53,8 +53,11 @@ pub fn find_contact(road: &Road, xw: f64, zw: f64, radius: f64) -> Result<Contac
             distance: zw - p0.r,
         });
     }
-    for _ in 0..NEWTON_MAX_ITER {
-        let p = road.at(xi);
+    let mut p = p0;
+    for k in 0..NEWTON_MAX_ITER {
+        if k > 0 {
+            p = road.at(xi);
+        }
         let g = p.r - zw;
         let fx = (xi - xw) + g * p.dr;
         let dfx = 1.0 + p.dr * p.dr + g * p.ddr;

@@ -77,8 +77,19 @@ pub struct Evaluation {
 /// body block, the two arm couplings and the stroke diagonal): the strokes are eliminated
 /// first (a Schur complement onto the body block), whose 3x3 system is solved by Cholesky.
 /// `None` when the matrix is not positive definite, as a general Cholesky would report.
+///
+/// ```
+/// use orca_rally_car::model::vehicle::solve_mass;
+/// // diag(2, 2, 2, 1, 1) with stroke 1 coupled to X by 0.5: a 5x5 system with known answer.
+/// let body = [[2.0, 0.0, 0.0], [0.0, 2.0, 0.0], [0.0, 0.0, 2.0]];
+/// let arm = [[0.5, 0.0, 0.0], [0.0; 3]];
+/// let acc = solve_mass(body, &arm, &[1.0, 1.0], &[2.5, 2.0, 2.0, 1.5, 1.0]).unwrap();
+/// for (a, e) in acc.iter().zip([1.0, 1.0, 1.0, 1.0, 1.0]) {
+///     assert!((a - e).abs() < 1e-15);
+/// }
+/// ```
 #[inline]
-fn solve_mass(
+pub fn solve_mass(
     mut body: [[f64; 3]; 3],
     arm: &[[f64; 3]; 2],
     stroke: &[f64; 2],

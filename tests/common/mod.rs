@@ -119,7 +119,13 @@ pub fn vr(name: &str) -> u32 {
 
 impl Fmu {
     pub fn load() -> Fmu {
-        let lib = unsafe { Library::new(library_path()) }.unwrap();
+        Fmu::load_from(&library_path())
+    }
+
+    /// Another build of the model's library (the benchmark's side-by-side baseline).
+    pub fn load_from(path: &std::path::Path) -> Fmu {
+        let lib =
+            unsafe { Library::new(path) }.unwrap_or_else(|e| panic!("{}: {e}", path.display()));
         Fmu {
             lib,
             guid: CString::new(orca_rally_car::variables::GUID).unwrap(),
@@ -212,11 +218,17 @@ impl<'a> Inst<'a> {
     }
     /// Runs to `stop` in steps of `h` computed as start + k h.
     pub fn run(&self, h: f64, stop: f64) {
+        // Resolved once, as an importer does (a lookup per step would be timed too).
+        let do_step = f!(self.fmu, "fmi2DoStep", DoStepFn);
         let n = (stop / h).round() as u64;
         for k in 0..n {
             let t = k as f64 * h;
             let next = if k + 1 == n { stop } else { (k + 1) as f64 * h };
-            assert_eq!(self.step(t, next - t), OK, "step at {t}");
+            assert_eq!(
+                unsafe { do_step(self.c, t, next - t, 1) },
+                OK,
+                "step at {t}"
+            );
         }
     }
     pub fn objectives(&self) -> [f64; 6] {
