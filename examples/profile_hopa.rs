@@ -1,6 +1,7 @@
 //! A profiling driver: N hopa runs of set0 through the Rust API with a 1 ms communication
 //! step, for `valgrind --tool=callgrind` or `perf` (README, "Where a run's time goes").
-//! Run: `cargo run --release -p orca-rally-car --example profile_hopa -- 100`.
+//! Run: `cargo run --release -p orca-rally-car --example profile_hopa -- 100`; a second
+//! argument `wavy` runs the wavy road instead (0.05 m waves of 2 m at 15 m/s).
 
 use orca_rally_car::model::params::Params;
 use orca_rally_car::model::simulation::Simulation;
@@ -10,7 +11,14 @@ fn main() {
         .nth(1)
         .and_then(|s| s.parse().ok())
         .unwrap_or(20);
-    let p = Params::set0();
+    let mut p = Params::set0();
+    if std::env::args().nth(2).as_deref() == Some("wavy") {
+        p.road.profile = orca_rally_car::model::params::ROAD_WAVY;
+        p.road.height = 0.05;
+        p.road.length = 2.0;
+        p.road.start = 1.0;
+        p.vehicle.v0 = 15.0;
+    }
     let mut peak = 0.0;
     let t0 = std::time::Instant::now();
     for _ in 0..n {

@@ -126,6 +126,42 @@ impl Road {
     }
 }
 
+impl Road {
+    /// The road at `x`, given the road point `p` at `from` (a nearby point of the same
+    /// smooth piece): for the 1-cos shapes the sine and cosine at `x` follow from those at
+    /// `from` by the angle-addition rule with a short series for the small angle, instead
+    /// of a new `sin_cos`. Elsewhere, and for angles over 0.1 rad, it is [`Road::at`].
+    #[inline]
+    pub fn at_near(&self, x: f64, from: f64, p: &RoadPoint) -> RoadPoint {
+        let (x0, height, length, upper) = match *self {
+            Road::Bump { x0, height, length } => (x0, height, length, x0 + length),
+            Road::Waves { x0, height, length } => (x0, height, length, f64::INFINITY),
+            _ => return self.at(x),
+        };
+        let k = TAU / length;
+        let a = 0.5 * height;
+        let d = k * (x - from);
+        let inside = |u: f64| u >= x0 && u <= upper;
+        if !(d.abs() <= 0.1 && a > 0.0 && inside(x) && inside(from)) {
+            return self.at(x);
+        }
+        // sin and cos at `from`, recovered from the road point itself.
+        let (s0, c0) = (p.dr / (a * k), 1.0 - p.r / a);
+        let d2 = d * d;
+        let sd = d * (1.0 - d2 / 6.0 * (1.0 - d2 / 20.0 * (1.0 - d2 / 42.0 * (1.0 - d2 / 72.0))));
+        let cd = 1.0
+            - d2 / 2.0
+                * (1.0 - d2 / 12.0 * (1.0 - d2 / 30.0 * (1.0 - d2 / 56.0 * (1.0 - d2 / 90.0))));
+        let (sn, cs) = (s0 * cd + c0 * sd, c0 * cd - s0 * sd);
+        RoadPoint {
+            r: a * (1.0 - cs),
+            dr: a * k * sn,
+            ddr: a * k * k * cs,
+            dddr: -a * k * k * k * sn,
+        }
+    }
+}
+
 impl RoadPoint {
     pub const FLAT: RoadPoint = RoadPoint {
         r: 0.0,
@@ -186,6 +222,40 @@ mod tests {
         }
         // Max slope pi h / L = 0.176.
         assert!((road.at(2.0 + 2.5 / 4.0).dr - std::f64::consts::PI * 0.14 / 2.5).abs() < 1e-12);
+    }
+
+    #[test]
+    fn the_road_near_a_known_point_is_the_road() {
+        for road in [
+            Road::Bump {
+                x0: 2.0,
+                height: 0.14,
+                length: 2.5,
+            },
+            Road::Waves {
+                x0: 1.0,
+                height: 0.05,
+                length: 2.0,
+            },
+        ] {
+            for k in 0..400 {
+                let from = 0.9 + k as f64 * 0.0125;
+                let p = road.at(from);
+                for dx in [-0.03, -0.01, -1e-4, 0.0, 2e-3, 0.02, 0.031, 0.2] {
+                    let (near, exact) = (road.at_near(from + dx, from, &p), road.at(from + dx));
+                    let err = [
+                        near.r - exact.r,
+                        near.dr - exact.dr,
+                        near.ddr - exact.ddr,
+                        near.dddr - exact.dddr,
+                    ];
+                    let scale = [0.1, 0.3, 1.0, 3.0];
+                    for (e, s) in err.iter().zip(scale) {
+                        assert!(e.abs() <= 1e-15 * s, "{road:?} at {from} + {dx}: {err:?}");
+                    }
+                }
+            }
+        }
     }
 
     #[test]

@@ -53,10 +53,11 @@ pub fn find_contact(road: &Road, xw: f64, zw: f64, radius: f64) -> Result<Contac
             distance: zw - p0.r,
         });
     }
-    let mut p = p0;
+    let (mut p, mut x_prev) = (p0, xw);
     for k in 0..NEWTON_MAX_ITER {
         if k > 0 {
-            p = road.at(xi);
+            p = road.at_near(xi, x_prev, &p);
+            x_prev = xi;
         }
         let g = p.r - zw;
         let fx = (xi - xw) + g * p.dr;

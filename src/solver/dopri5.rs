@@ -259,13 +259,18 @@ impl<const N: usize> Dopri5<N> {
             let mut y_new = [0.0; N];
             let mut ok = true;
             for s in 1..7 {
+                // Summed stage by stage over whole vectors (the same order per component
+                // as a per-component loop, so the same rounding, but vectorised).
+                let mut acc = [0.0; N];
+                for (j, kj) in k.iter().enumerate().take(s) {
+                    let a = A[s][j];
+                    for i in 0..N {
+                        acc[i] += a * kj[i];
+                    }
+                }
                 let mut ys = [0.0; N];
                 for i in 0..N {
-                    let mut acc = 0.0;
-                    for (j, kj) in k.iter().enumerate().take(s) {
-                        acc += A[s][j] * kj[i];
-                    }
-                    ys[i] = self.y[i] + h * acc;
+                    ys[i] = self.y[i] + h * acc[i];
                 }
                 if s == 6 {
                     y_new = ys;
@@ -279,12 +284,14 @@ impl<const N: usize> Dopri5<N> {
             let error_norm = if ok {
                 let mut err = [0.0; N];
                 let mut scale = [0.0; N];
-                for i in 0..N {
-                    let mut e = 0.0;
-                    for (j, kj) in k.iter().enumerate() {
-                        e += E[j] * kj[i];
+                let mut e = [0.0; N];
+                for (j, kj) in k.iter().enumerate() {
+                    for i in 0..N {
+                        e[i] += E[j] * kj[i];
                     }
-                    err[i] = h * e;
+                }
+                for i in 0..N {
+                    err[i] = h * e[i];
                     scale[i] =
                         self.tol.atol[i] + self.y[i].abs().max(y_new[i].abs()) * self.tol.rtol;
                 }
@@ -335,14 +342,16 @@ impl<const N: usize> Dopri5<N> {
         }
         let x = (t - self.t_old) / h;
         let pw = [x, x * x, x * x * x, x * x * x * x];
+        let mut acc = [0.0; N];
+        for (j, kj) in self.k.iter().enumerate() {
+            let q = P[j][0] * pw[0] + P[j][1] * pw[1] + P[j][2] * pw[2] + P[j][3] * pw[3];
+            for i in 0..N {
+                acc[i] += kj[i] * q;
+            }
+        }
         let mut out = self.y_old;
         for i in 0..N {
-            let mut acc = 0.0;
-            for (j, kj) in self.k.iter().enumerate() {
-                let q = P[j][0] * pw[0] + P[j][1] * pw[1] + P[j][2] * pw[2] + P[j][3] * pw[3];
-                acc += kj[i] * q;
-            }
-            out[i] += h * acc;
+            out[i] += h * acc[i];
         }
         out
     }
