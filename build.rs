@@ -30,6 +30,8 @@ struct Model {
     stop_time: f64,
     tolerance: f64,
     step_size: f64,
+    /// Number of event indicators of Model Exchange (the model's switching functions).
+    event_indicators: usize,
     log_categories: Vec<Category>,
     units: Vec<Unit>,
 }
@@ -77,6 +79,11 @@ struct Var {
     field: String,
     desc: String,
     src: Option<String>,
+    /// A continuous state of Model Exchange (in state-vector order).
+    #[serde(default)]
+    state: bool,
+    /// The state whose time derivative this variable is.
+    derivative: Option<String>,
 }
 
 fn num(v: &toml::Value) -> f64 {
@@ -206,7 +213,7 @@ fn model_description(t: &Table, vars: &[Assigned], guid: &str) -> String {
     writeln!(x, r#"<?xml version="1.0" encoding="UTF-8"?>"#).unwrap();
     writeln!(
         x,
-        r#"<fmiModelDescription fmiVersion="2.0" modelName="{}" guid="{}" description="{}" author="{}" version="{}" copyright="{}" license="{}" generationTool="{}" generationDateAndTime="{}" variableNamingConvention="structured">"#,
+        r#"<fmiModelDescription fmiVersion="2.0" modelName="{}" guid="{}" description="{}" author="{}" version="{}" copyright="{}" license="{}" generationTool="{}" generationDateAndTime="{}" variableNamingConvention="structured" numberOfEventIndicators="{}">"#,
         esc(&m.name),
         guid,
         esc(&m.description),
@@ -215,7 +222,14 @@ fn model_description(t: &Table, vars: &[Assigned], guid: &str) -> String {
         esc(&m.copyright),
         esc(&m.license),
         esc(&m.generation_tool),
-        m.generation_date
+        m.generation_date,
+        m.event_indicators
+    )
+    .unwrap();
+    writeln!(
+        x,
+        r#"  <ModelExchange modelIdentifier="{}" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>"#,
+        m.model_identifier
     )
     .unwrap();
     writeln!(
@@ -287,6 +301,13 @@ fn model_description(t: &Table, vars: &[Assigned], guid: &str) -> String {
             write!(attrs, r#" initial="{i}""#).unwrap();
         }
         let mut inner = String::new();
+        if let Some(of) = &v.derivative {
+            let state = vars
+                .iter()
+                .find(|b| &b.var.name == of && b.var.state)
+                .unwrap_or_else(|| panic!("{}: {of} is not a state", v.name));
+            write!(inner, r#" derivative="{}""#, state.index).unwrap();
+        }
         if let Some(u) = &v.unit {
             write!(inner, r#" unit="{}""#, esc(u)).unwrap();
         }
@@ -324,25 +345,47 @@ fn model_description(t: &Table, vars: &[Assigned], guid: &str) -> String {
     }
     writeln!(x, "  </ModelVariables>").unwrap();
     writeln!(x, "  <ModelStructure>").unwrap();
+    // Dependencies are not declared (the attribute is absent): every unknown may depend on
+    // every known, which is true of this model (the static equilibrium behind the initial
+    // values involves nearly every parameter; in Model Exchange the outputs are functions
+    // of all states and of the torque inputs).
     writeln!(x, "    <Outputs>").unwrap();
     for a in vars.iter().filter(|a| a.var.causality == "output") {
-        // Outputs are values at the end of a step with the inputs held over the step: no
-        // direct feed-through from inputs, hence no dependencies among the knowns.
-        writeln!(x, r#"      <Unknown index="{}" dependencies=""/>"#, a.index).unwrap();
+        writeln!(x, r#"      <Unknown index="{}"/>"#, a.index).unwrap();
     }
     writeln!(x, "    </Outputs>").unwrap();
+    let states: Vec<&Assigned> = vars.iter().filter(|a| a.var.state).collect();
+    let derivatives: Vec<&Assigned> = states
+        .iter()
+        .map(|st| {
+            vars.iter()
+                .find(|a| a.var.derivative.as_deref() == Some(st.var.name.as_str()))
+                .unwrap_or_else(|| panic!("state {} has no derivative variable", st.var.name))
+        })
+        .collect();
+    if !derivatives.is_empty() {
+        writeln!(x, "    <Derivatives>").unwrap();
+        for a in &derivatives {
+            writeln!(x, r#"      <Unknown index="{}"/>"#, a.index).unwrap();
+        }
+        writeln!(x, "    </Derivatives>").unwrap();
+    }
+    // InitialUnknowns (FMI 2.0, 3.2.2): outputs and states and state derivatives with
+    // initial = approx or calculated, and every calculated parameter; in index order.
     let initial_unknowns: Vec<&Assigned> = vars
         .iter()
         .filter(|a| {
             let init = initial_of(a.var);
-            (a.var.causality == "output" && (init == "approx" || init == "calculated"))
+            let continuous_state = a.var.state || derivatives.iter().any(|d| d.index == a.index);
+            ((a.var.causality == "output" || continuous_state)
+                && (init == "approx" || init == "calculated"))
                 || a.var.causality == "calculatedParameter"
         })
         .collect();
     if !initial_unknowns.is_empty() {
         writeln!(x, "    <InitialUnknowns>").unwrap();
         for a in initial_unknowns {
-            writeln!(x, r#"      <Unknown index="{}" dependencies=""/>"#, a.index).unwrap();
+            writeln!(x, r#"      <Unknown index="{}"/>"#, a.index).unwrap();
         }
         writeln!(x, "    </InitialUnknowns>").unwrap();
     }
@@ -359,6 +402,18 @@ fn rust_glue(t: &Table, vars: &[Assigned], guid: &str) -> String {
     )
     .unwrap();
     writeln!(r, "pub const GUID: &str = {guid:?};").unwrap();
+    writeln!(
+        r,
+        "/// Number of event indicators of Model Exchange.\npub const N_EVENT_INDICATORS: usize = {};",
+        t.model.event_indicators
+    )
+    .unwrap();
+    writeln!(
+        r,
+        "/// Number of continuous states of Model Exchange.\npub const N_CONTINUOUS_STATES: usize = {};",
+        vars.iter().filter(|a| a.var.state).count()
+    )
+    .unwrap();
     writeln!(
         r,
         "pub const MODEL_IDENTIFIER: &str = {:?};",

@@ -1,5 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="OrcaRallyCar" guid="{a5cf2142-cdda-54b8-b7b4-798b32228b8c}" description="ORCA FIA T1 off-road rally car: 7-DOF planar half car with gas-charged hysteretic dampers (Maniowski 2014)" author="ORCA optimiser project" version="0.1.0" copyright="ORCA optimiser project" license="MIT" generationTool="orca-rally-car build.rs" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="OrcaRallyCar" guid="{6fc1d732-542a-5bce-bc50-16bbc5791904}" description="ORCA FIA T1 off-road rally car: 7-DOF planar half car with gas-charged hysteretic dampers (Maniowski 2014)" author="ORCA optimiser project" version="0.1.0" copyright="ORCA optimiser project" license="MIT" generationTool="orca-rally-car build.rs" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="36">
+  <ModelExchange modelIdentifier="OrcaRallyCar" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="OrcaRallyCar" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -47,6 +48,12 @@
     </Unit>
     <Unit name="N.s/m">
       <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="N/s">
+      <BaseUnit kg="1" m="1" s="-3"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
     </Unit>
     <Unit name="Pa">
       <BaseUnit kg="1" m="-1" s="-2"/>
@@ -673,119 +680,297 @@
     <ScalarVariable name="solver.steps_rejected" valueReference="7" description="Rejected integrator steps so far" causality="output" variability="discrete">
       <Integer/>
     </ScalarVariable>
+    <!-- index 152 -->
+    <ScalarVariable name="state.body_x" valueReference="139" description="Continuous state 1 of 16 (Model Exchange): Body CG horizontal position X" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 153 -->
+    <ScalarVariable name="state.body_z" valueReference="140" description="Continuous state 2 of 16 (Model Exchange): Body CG height Z" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 154 -->
+    <ScalarVariable name="state.body_pitch" valueReference="141" description="Continuous state 3 of 16 (Model Exchange): Body pitch angle phi (nose down positive, as body.pitch)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 155 -->
+    <ScalarVariable name="state.wheel_front_angle" valueReference="142" description="Continuous state 4 of 16 (Model Exchange): Front wheel rotation angle" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 156 -->
+    <ScalarVariable name="state.wheel_rear_angle" valueReference="143" description="Continuous state 5 of 16 (Model Exchange): Rear wheel rotation angle" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 157 -->
+    <ScalarVariable name="state.stroke_front" valueReference="144" description="Continuous state 6 of 16 (Model Exchange): Front suspension stroke s_f" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 158 -->
+    <ScalarVariable name="state.stroke_rear" valueReference="145" description="Continuous state 7 of 16 (Model Exchange): Rear suspension stroke s_r" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 159 -->
+    <ScalarVariable name="state.body_vx" valueReference="146" description="Continuous state 8 of 16 (Model Exchange): Body CG horizontal velocity" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 160 -->
+    <ScalarVariable name="state.body_vz" valueReference="147" description="Continuous state 9 of 16 (Model Exchange): Body CG vertical velocity" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 161 -->
+    <ScalarVariable name="state.body_pitch_rate" valueReference="148" description="Continuous state 10 of 16 (Model Exchange): Body pitch rate" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 162 -->
+    <ScalarVariable name="state.wheel_front_spin" valueReference="149" description="Continuous state 11 of 16 (Model Exchange): Front wheel spin rate" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 163 -->
+    <ScalarVariable name="state.wheel_rear_spin" valueReference="150" description="Continuous state 12 of 16 (Model Exchange): Rear wheel spin rate" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 164 -->
+    <ScalarVariable name="state.stroke_front_rate" valueReference="151" description="Continuous state 13 of 16 (Model Exchange): Front stroke rate" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 165 -->
+    <ScalarVariable name="state.stroke_rear_rate" valueReference="152" description="Continuous state 14 of 16 (Model Exchange): Rear stroke rate" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 166 -->
+    <ScalarVariable name="state.damper_front_force" valueReference="153" description="Continuous state 15 of 16 (Model Exchange): Front damper force (Maxwell hysteresis state; without hysteresis its derivative is 0)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 167 -->
+    <ScalarVariable name="state.damper_rear_force" valueReference="154" description="Continuous state 16 of 16 (Model Exchange): Rear damper force (Maxwell hysteresis state; without hysteresis its derivative is 0)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 168 -->
+    <ScalarVariable name="der(state.body_x)" valueReference="155" description="Time derivative of state.body_x" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="152" unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 169 -->
+    <ScalarVariable name="der(state.body_z)" valueReference="156" description="Time derivative of state.body_z" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="153" unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 170 -->
+    <ScalarVariable name="der(state.body_pitch)" valueReference="157" description="Time derivative of state.body_pitch" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="154" unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 171 -->
+    <ScalarVariable name="der(state.wheel_front_angle)" valueReference="158" description="Time derivative of state.wheel_front_angle" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="155" unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 172 -->
+    <ScalarVariable name="der(state.wheel_rear_angle)" valueReference="159" description="Time derivative of state.wheel_rear_angle" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="156" unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 173 -->
+    <ScalarVariable name="der(state.stroke_front)" valueReference="160" description="Time derivative of state.stroke_front" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="157" unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 174 -->
+    <ScalarVariable name="der(state.stroke_rear)" valueReference="161" description="Time derivative of state.stroke_rear" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="158" unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 175 -->
+    <ScalarVariable name="der(state.body_vx)" valueReference="162" description="Time derivative of state.body_vx" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="159" unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 176 -->
+    <ScalarVariable name="der(state.body_vz)" valueReference="163" description="Time derivative of state.body_vz" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="160" unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 177 -->
+    <ScalarVariable name="der(state.body_pitch_rate)" valueReference="164" description="Time derivative of state.body_pitch_rate" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="161" unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 178 -->
+    <ScalarVariable name="der(state.wheel_front_spin)" valueReference="165" description="Time derivative of state.wheel_front_spin" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="162" unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 179 -->
+    <ScalarVariable name="der(state.wheel_rear_spin)" valueReference="166" description="Time derivative of state.wheel_rear_spin" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="163" unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 180 -->
+    <ScalarVariable name="der(state.stroke_front_rate)" valueReference="167" description="Time derivative of state.stroke_front_rate" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="164" unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 181 -->
+    <ScalarVariable name="der(state.stroke_rear_rate)" valueReference="168" description="Time derivative of state.stroke_rear_rate" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="165" unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 182 -->
+    <ScalarVariable name="der(state.damper_front_force)" valueReference="169" description="Time derivative of state.damper_front_force" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="166" unit="N/s"/>
+    </ScalarVariable>
+    <!-- index 183 -->
+    <ScalarVariable name="der(state.damper_rear_force)" valueReference="170" description="Time derivative of state.damper_rear_force" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="167" unit="N/s"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="99" dependencies=""/>
-      <Unknown index="100" dependencies=""/>
-      <Unknown index="101" dependencies=""/>
-      <Unknown index="102" dependencies=""/>
-      <Unknown index="103" dependencies=""/>
-      <Unknown index="104" dependencies=""/>
-      <Unknown index="105" dependencies=""/>
-      <Unknown index="106" dependencies=""/>
-      <Unknown index="107" dependencies=""/>
-      <Unknown index="108" dependencies=""/>
-      <Unknown index="109" dependencies=""/>
-      <Unknown index="110" dependencies=""/>
-      <Unknown index="111" dependencies=""/>
-      <Unknown index="112" dependencies=""/>
-      <Unknown index="113" dependencies=""/>
-      <Unknown index="114" dependencies=""/>
-      <Unknown index="115" dependencies=""/>
-      <Unknown index="116" dependencies=""/>
-      <Unknown index="117" dependencies=""/>
-      <Unknown index="118" dependencies=""/>
-      <Unknown index="119" dependencies=""/>
-      <Unknown index="120" dependencies=""/>
-      <Unknown index="121" dependencies=""/>
-      <Unknown index="122" dependencies=""/>
-      <Unknown index="123" dependencies=""/>
-      <Unknown index="124" dependencies=""/>
-      <Unknown index="125" dependencies=""/>
-      <Unknown index="126" dependencies=""/>
-      <Unknown index="127" dependencies=""/>
-      <Unknown index="128" dependencies=""/>
-      <Unknown index="129" dependencies=""/>
-      <Unknown index="130" dependencies=""/>
-      <Unknown index="131" dependencies=""/>
-      <Unknown index="132" dependencies=""/>
-      <Unknown index="133" dependencies=""/>
-      <Unknown index="134" dependencies=""/>
-      <Unknown index="135" dependencies=""/>
-      <Unknown index="136" dependencies=""/>
-      <Unknown index="137" dependencies=""/>
-      <Unknown index="138" dependencies=""/>
-      <Unknown index="139" dependencies=""/>
-      <Unknown index="140" dependencies=""/>
-      <Unknown index="141" dependencies=""/>
-      <Unknown index="142" dependencies=""/>
-      <Unknown index="143" dependencies=""/>
-      <Unknown index="144" dependencies=""/>
-      <Unknown index="145" dependencies=""/>
-      <Unknown index="146" dependencies=""/>
-      <Unknown index="147" dependencies=""/>
-      <Unknown index="148" dependencies=""/>
-      <Unknown index="149" dependencies=""/>
-      <Unknown index="150" dependencies=""/>
-      <Unknown index="151" dependencies=""/>
+      <Unknown index="99"/>
+      <Unknown index="100"/>
+      <Unknown index="101"/>
+      <Unknown index="102"/>
+      <Unknown index="103"/>
+      <Unknown index="104"/>
+      <Unknown index="105"/>
+      <Unknown index="106"/>
+      <Unknown index="107"/>
+      <Unknown index="108"/>
+      <Unknown index="109"/>
+      <Unknown index="110"/>
+      <Unknown index="111"/>
+      <Unknown index="112"/>
+      <Unknown index="113"/>
+      <Unknown index="114"/>
+      <Unknown index="115"/>
+      <Unknown index="116"/>
+      <Unknown index="117"/>
+      <Unknown index="118"/>
+      <Unknown index="119"/>
+      <Unknown index="120"/>
+      <Unknown index="121"/>
+      <Unknown index="122"/>
+      <Unknown index="123"/>
+      <Unknown index="124"/>
+      <Unknown index="125"/>
+      <Unknown index="126"/>
+      <Unknown index="127"/>
+      <Unknown index="128"/>
+      <Unknown index="129"/>
+      <Unknown index="130"/>
+      <Unknown index="131"/>
+      <Unknown index="132"/>
+      <Unknown index="133"/>
+      <Unknown index="134"/>
+      <Unknown index="135"/>
+      <Unknown index="136"/>
+      <Unknown index="137"/>
+      <Unknown index="138"/>
+      <Unknown index="139"/>
+      <Unknown index="140"/>
+      <Unknown index="141"/>
+      <Unknown index="142"/>
+      <Unknown index="143"/>
+      <Unknown index="144"/>
+      <Unknown index="145"/>
+      <Unknown index="146"/>
+      <Unknown index="147"/>
+      <Unknown index="148"/>
+      <Unknown index="149"/>
+      <Unknown index="150"/>
+      <Unknown index="151"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="168"/>
+      <Unknown index="169"/>
+      <Unknown index="170"/>
+      <Unknown index="171"/>
+      <Unknown index="172"/>
+      <Unknown index="173"/>
+      <Unknown index="174"/>
+      <Unknown index="175"/>
+      <Unknown index="176"/>
+      <Unknown index="177"/>
+      <Unknown index="178"/>
+      <Unknown index="179"/>
+      <Unknown index="180"/>
+      <Unknown index="181"/>
+      <Unknown index="182"/>
+      <Unknown index="183"/>
+    </Derivatives>
     <InitialUnknowns>
-      <Unknown index="35" dependencies=""/>
-      <Unknown index="36" dependencies=""/>
-      <Unknown index="99" dependencies=""/>
-      <Unknown index="100" dependencies=""/>
-      <Unknown index="101" dependencies=""/>
-      <Unknown index="102" dependencies=""/>
-      <Unknown index="103" dependencies=""/>
-      <Unknown index="104" dependencies=""/>
-      <Unknown index="105" dependencies=""/>
-      <Unknown index="106" dependencies=""/>
-      <Unknown index="107" dependencies=""/>
-      <Unknown index="108" dependencies=""/>
-      <Unknown index="109" dependencies=""/>
-      <Unknown index="110" dependencies=""/>
-      <Unknown index="111" dependencies=""/>
-      <Unknown index="112" dependencies=""/>
-      <Unknown index="113" dependencies=""/>
-      <Unknown index="114" dependencies=""/>
-      <Unknown index="115" dependencies=""/>
-      <Unknown index="116" dependencies=""/>
-      <Unknown index="117" dependencies=""/>
-      <Unknown index="118" dependencies=""/>
-      <Unknown index="119" dependencies=""/>
-      <Unknown index="120" dependencies=""/>
-      <Unknown index="121" dependencies=""/>
-      <Unknown index="122" dependencies=""/>
-      <Unknown index="123" dependencies=""/>
-      <Unknown index="124" dependencies=""/>
-      <Unknown index="125" dependencies=""/>
-      <Unknown index="126" dependencies=""/>
-      <Unknown index="127" dependencies=""/>
-      <Unknown index="128" dependencies=""/>
-      <Unknown index="129" dependencies=""/>
-      <Unknown index="130" dependencies=""/>
-      <Unknown index="131" dependencies=""/>
-      <Unknown index="132" dependencies=""/>
-      <Unknown index="133" dependencies=""/>
-      <Unknown index="134" dependencies=""/>
-      <Unknown index="135" dependencies=""/>
-      <Unknown index="136" dependencies=""/>
-      <Unknown index="137" dependencies=""/>
-      <Unknown index="138" dependencies=""/>
-      <Unknown index="139" dependencies=""/>
-      <Unknown index="140" dependencies=""/>
-      <Unknown index="141" dependencies=""/>
-      <Unknown index="142" dependencies=""/>
-      <Unknown index="143" dependencies=""/>
-      <Unknown index="144" dependencies=""/>
-      <Unknown index="145" dependencies=""/>
-      <Unknown index="146" dependencies=""/>
-      <Unknown index="147" dependencies=""/>
-      <Unknown index="148" dependencies=""/>
-      <Unknown index="149" dependencies=""/>
-      <Unknown index="150" dependencies=""/>
-      <Unknown index="151" dependencies=""/>
+      <Unknown index="35"/>
+      <Unknown index="36"/>
+      <Unknown index="99"/>
+      <Unknown index="100"/>
+      <Unknown index="101"/>
+      <Unknown index="102"/>
+      <Unknown index="103"/>
+      <Unknown index="104"/>
+      <Unknown index="105"/>
+      <Unknown index="106"/>
+      <Unknown index="107"/>
+      <Unknown index="108"/>
+      <Unknown index="109"/>
+      <Unknown index="110"/>
+      <Unknown index="111"/>
+      <Unknown index="112"/>
+      <Unknown index="113"/>
+      <Unknown index="114"/>
+      <Unknown index="115"/>
+      <Unknown index="116"/>
+      <Unknown index="117"/>
+      <Unknown index="118"/>
+      <Unknown index="119"/>
+      <Unknown index="120"/>
+      <Unknown index="121"/>
+      <Unknown index="122"/>
+      <Unknown index="123"/>
+      <Unknown index="124"/>
+      <Unknown index="125"/>
+      <Unknown index="126"/>
+      <Unknown index="127"/>
+      <Unknown index="128"/>
+      <Unknown index="129"/>
+      <Unknown index="130"/>
+      <Unknown index="131"/>
+      <Unknown index="132"/>
+      <Unknown index="133"/>
+      <Unknown index="134"/>
+      <Unknown index="135"/>
+      <Unknown index="136"/>
+      <Unknown index="137"/>
+      <Unknown index="138"/>
+      <Unknown index="139"/>
+      <Unknown index="140"/>
+      <Unknown index="141"/>
+      <Unknown index="142"/>
+      <Unknown index="143"/>
+      <Unknown index="144"/>
+      <Unknown index="145"/>
+      <Unknown index="146"/>
+      <Unknown index="147"/>
+      <Unknown index="148"/>
+      <Unknown index="149"/>
+      <Unknown index="150"/>
+      <Unknown index="151"/>
+      <Unknown index="152"/>
+      <Unknown index="153"/>
+      <Unknown index="154"/>
+      <Unknown index="155"/>
+      <Unknown index="156"/>
+      <Unknown index="157"/>
+      <Unknown index="158"/>
+      <Unknown index="159"/>
+      <Unknown index="160"/>
+      <Unknown index="161"/>
+      <Unknown index="162"/>
+      <Unknown index="163"/>
+      <Unknown index="164"/>
+      <Unknown index="165"/>
+      <Unknown index="166"/>
+      <Unknown index="167"/>
+      <Unknown index="168"/>
+      <Unknown index="169"/>
+      <Unknown index="170"/>
+      <Unknown index="171"/>
+      <Unknown index="172"/>
+      <Unknown index="173"/>
+      <Unknown index="174"/>
+      <Unknown index="175"/>
+      <Unknown index="176"/>
+      <Unknown index="177"/>
+      <Unknown index="178"/>
+      <Unknown index="179"/>
+      <Unknown index="180"/>
+      <Unknown index="181"/>
+      <Unknown index="182"/>
+      <Unknown index="183"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

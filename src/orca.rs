@@ -11,6 +11,7 @@ use crate::model::simulation::{tolerances, Simulation, MAX_TIME};
 use crate::model::tables::{read_table, DamperCurve, Loaded, Profile, Table};
 use crate::model::vehicle::Vehicle;
 use crate::solver::dopri5::Dopri5;
+use crate::solver::dopri5::OdeSystem;
 use crate::variables::{self, Variables};
 
 #[derive(Clone, Debug, PartialEq)]
@@ -23,9 +24,19 @@ pub struct Orca {
     dirty: bool,
     /// The FMU's resources folder (relative table paths resolve against it).
     resources: Option<std::path::PathBuf>,
+    /// Model Exchange: the importer integrates the states.
+    model_exchange: bool,
+    /// Model Exchange: the time, states or inputs changed since the outputs were computed.
+    outputs_stale: bool,
 }
 
 impl Orca {
+    fn model_exchange_flag_to_sim(&mut self) {
+        if let Some(sim) = &mut self.sim {
+            sim.external = self.model_exchange;
+        }
+    }
+
     fn sync_outputs(&mut self) {
         if let Some(sim) = &self.sim {
             self.vars.outputs = sim.outputs;
@@ -38,6 +49,7 @@ impl Orca {
             Some(Causality::Input) => {
                 if let Some(sim) = &mut self.sim {
                     sim.set_torque_input(self.vars.inputs.torque);
+                    self.outputs_stale = self.model_exchange;
                 }
             }
             _ => self.dirty = true,
@@ -143,6 +155,8 @@ impl Slave for Orca {
             stop_time: None,
             dirty: true,
             resources: None,
+            model_exchange: false,
+            outputs_stale: false,
         }
     }
 
@@ -222,6 +236,8 @@ impl Slave for Orca {
                 self.stop_time,
             )
             .map_err(|e| e.to_string())?;
+            let mut sim = sim;
+            sim.external = self.model_exchange;
             self.sim = Some(sim);
             self.dirty = false;
             self.sync_outputs();
@@ -262,6 +278,77 @@ impl Slave for Orca {
             ),
             None => "not initialised".into(),
         }
+    }
+
+    const N_STATES: usize = variables::N_CONTINUOUS_STATES;
+    const N_EVENT_INDICATORS: usize = variables::N_EVENT_INDICATORS;
+
+    fn set_model_exchange(&mut self, on: bool) {
+        self.model_exchange = on;
+        self.model_exchange_flag_to_sim();
+    }
+
+    fn set_time(&mut self, t: f64) {
+        if let Some(sim) = &mut self.sim {
+            sim.set_external_time(t);
+            self.vars.time = t;
+            self.outputs_stale = true;
+        }
+    }
+
+    fn set_continuous_states(&mut self, x: &[f64]) {
+        if let Some(sim) = &mut self.sim {
+            sim.set_external_states(x);
+            self.outputs_stale = true;
+        }
+    }
+
+    fn continuous_states(&self, x: &mut [f64]) {
+        if let Some(sim) = &self.sim {
+            x.copy_from_slice(&sim.y);
+        }
+    }
+
+    fn derivatives(&mut self, dx: &mut [f64]) -> Result<(), String> {
+        let sim = self.sim.as_ref().ok_or("the model was not initialised")?;
+        let mut d = [0.0; crate::model::vehicle::N_STATES];
+        sim.vehicle
+            .rhs(sim.t, &sim.y, &mut d)
+            .map_err(|e| crate::model::simulation::describe(&e))?;
+        dx.copy_from_slice(&d);
+        Ok(())
+    }
+
+    fn event_indicators(&mut self, z: &mut [f64]) -> Result<(), String> {
+        let sim = self.sim.as_ref().ok_or("the model was not initialised")?;
+        let v = sim
+            .vehicle
+            .event_indicators(sim.t, &sim.y)
+            .map_err(|e| crate::model::simulation::describe(&e))?;
+        z.copy_from_slice(&v);
+        Ok(())
+    }
+
+    fn event_update(&mut self) -> Result<Option<f64>, String> {
+        let sim = self.sim.as_mut().ok_or("the model was not initialised")?;
+        let next = sim
+            .external_event()
+            .map_err(|e| crate::model::simulation::describe(&e))?;
+        self.outputs_stale = true;
+        Ok(next)
+    }
+
+    fn prepare_outputs(&mut self) -> Result<(), String> {
+        if !self.outputs_stale {
+            return Ok(());
+        }
+        if let Some(sim) = &mut self.sim {
+            sim.update_outputs()
+                .map_err(|e| crate::model::simulation::describe(&e))?;
+        }
+        self.sync_outputs();
+        self.outputs_stale = false;
+        Ok(())
     }
 
     fn encode(&self, w: &mut Writer) {
@@ -311,6 +398,7 @@ impl Slave for Orca {
         w.f64(s.t_bound);
         w.u64(s.next_sample);
         w.bool(s.inputs_changed);
+        w.bool(s.external);
         let o = &s.objectives;
         w.u64(o.samples);
         w.f64(o.peak_pitch);
@@ -444,6 +532,7 @@ impl Slave for Orca {
         let t_bound = r.f64()?;
         let next_sample = r.u64()?;
         let inputs_changed = r.bool()?;
+        let external = r.bool()?;
         let objectives = Objectives {
             samples: r.u64()?,
             peak_pitch: r.f64()?,
@@ -490,6 +579,7 @@ impl Slave for Orca {
             next_sample,
             outputs: Default::default(),
             inputs_changed,
+            external,
             last_sample: None,
         };
         sim.check_consistent().map_err(SnapshotError::Invalid)?;

@@ -26,10 +26,23 @@ fn instantiate_checks_its_arguments() {
             .unwrap()
             .4
             .contains("wrong GUID"));
+        // Both interfaces are offered (Model Exchange since issue 15); any other fmuType is
+        // refused with the reason.
         assert!(
-            inst(name.as_ptr(), 0, fmu.guid.as_ptr(), ptr::null(), &cb, 0, 0).is_null(),
-            "Model Exchange is not offered"
+            inst(name.as_ptr(), 2, fmu.guid.as_ptr(), ptr::null(), &cb, 0, 0).is_null(),
+            "fmuType 2 does not exist"
         );
+        assert!(log
+            .lines
+            .lock()
+            .unwrap()
+            .last()
+            .unwrap()
+            .4
+            .contains("fmuType 2 is not supported"));
+        let me = inst(name.as_ptr(), 0, fmu.guid.as_ptr(), ptr::null(), &cb, 0, 0);
+        assert!(!me.is_null(), "Model Exchange is offered");
+        f!(fmu, "fmi2FreeInstance", fmi_sys::fmi2::FreeInstanceFn)(me);
         let empty = CString::new("  ").unwrap();
         assert!(inst(empty.as_ptr(), 1, fmu.guid.as_ptr(), ptr::null(), &cb, 0, 0).is_null());
         assert!(inst(

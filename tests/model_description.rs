@@ -45,8 +45,10 @@ struct Parsed {
     units: BTreeMap<String, BTreeSet<String>>,
     outputs: Vec<usize>,
     initial_unknowns: Vec<usize>,
+    derivatives: Vec<usize>,
     root: BTreeMap<String, String>,
     cosim: BTreeMap<String, String>,
+    me: BTreeMap<String, String>,
 }
 
 fn attrs(e: &quick_xml::events::BytesStart) -> BTreeMap<String, String> {
@@ -68,8 +70,10 @@ fn parse() -> Parsed {
         units: BTreeMap::new(),
         outputs: vec![],
         initial_unknowns: vec![],
+        derivatives: vec![],
         root: BTreeMap::new(),
         cosim: BTreeMap::new(),
+        me: BTreeMap::new(),
     };
     let mut section = String::new();
     let mut unit = String::new();
@@ -82,6 +86,7 @@ fn parse() -> Parsed {
                 match name.as_str() {
                     "fmiModelDescription" => p.root = a,
                     "CoSimulation" => p.cosim = a,
+                    "ModelExchange" => p.me = a,
                     "Unit" => {
                         unit = a["name"].clone();
                         p.units.insert(unit.clone(), BTreeSet::new());
@@ -104,25 +109,32 @@ fn parse() -> Parsed {
                         v.base = name.clone();
                         v.attrs = a;
                     }
-                    "Outputs" | "InitialUnknowns" => section = name.clone(),
+                    "Outputs" | "InitialUnknowns" | "Derivatives" => section = name.clone(),
                     "Unknown" => {
                         let idx: usize = a["index"].parse().unwrap();
+                        // No unknown claims to depend on no known (`dependencies=""` was
+                        // false here: the initial values depend on the parameters, the
+                        // Model Exchange outputs on the states and inputs); without the
+                        // attribute an unknown depends on every known.
                         assert_eq!(
                             a.get("dependencies").map(String::as_str),
-                            Some(""),
-                            "outputs declare no dependencies"
+                            None,
+                            "unknowns declare no false independence"
                         );
-                        if section == "Outputs" {
-                            p.outputs.push(idx)
-                        } else {
-                            p.initial_unknowns.push(idx)
+                        match section.as_str() {
+                            "Outputs" => p.outputs.push(idx),
+                            "Derivatives" => p.derivatives.push(idx),
+                            _ => p.initial_unknowns.push(idx),
                         }
                     }
                     _ => {}
                 }
             }
             Event::End(e) => {
-                if matches!(e.name().into_inner(), "Outputs" | "InitialUnknowns") {
+                if matches!(
+                    e.name().into_inner(),
+                    "Outputs" | "InitialUnknowns" | "Derivatives"
+                ) {
                     section.clear();
                 }
             }
@@ -157,13 +169,33 @@ fn xml_follows_the_fmi2_rules() {
         .map(|(k, _)| k + 1)
         .collect();
     assert_eq!(p.outputs, expect_outputs);
+    // Model Exchange: 16 states, each with its derivative variable; Derivatives lists the
+    // derivative variables in state order.
+    assert_eq!(p.me["modelIdentifier"], "OrcaRallyCar");
+    assert_eq!(p.root["numberOfEventIndicators"], "36");
+    let states: Vec<usize> = p
+        .derivatives
+        .iter()
+        .map(|&d| p.vars[d - 1].attrs["derivative"].parse().unwrap())
+        .collect();
+    assert_eq!(states.len(), 16);
+    for (&d, &st) in p.derivatives.iter().zip(&states) {
+        let (dv, sv) = (&p.vars[d - 1], &p.vars[st - 1]);
+        assert_eq!(dv.name, format!("der({})", sv.name));
+        assert_eq!(
+            (dv.variability.as_str(), sv.variability.as_str()),
+            ("continuous", "continuous")
+        );
+    }
     // InitialUnknowns: outputs with initial approx/calculated (the default for non-constant
-    // outputs) and every calculatedParameter; sorted, no duplicates.
+    // outputs), every calculatedParameter, and (FMI 2.0 3.2.2, for Model Exchange) the
+    // continuous states and their derivatives with initial approx/calculated; sorted, no
+    // duplicates.
     let expect_iu: Vec<usize> = p
         .vars
         .iter()
         .enumerate()
-        .filter(|(_, v)| {
+        .filter(|(k, v)| {
             let init = v.initial.clone().unwrap_or_else(|| {
                 if v.variability == "constant" {
                     "exact".into()
@@ -171,7 +203,10 @@ fn xml_follows_the_fmi2_rules() {
                     "calculated".into()
                 }
             });
-            (v.causality == "output" && init != "exact") || v.causality == "calculatedParameter"
+            (v.causality == "output" && init != "exact")
+                || v.causality == "calculatedParameter"
+                || ((states.contains(&(k + 1)) || p.derivatives.contains(&(k + 1)))
+                    && init != "exact")
         })
         .map(|(k, _)| k + 1)
         .collect();

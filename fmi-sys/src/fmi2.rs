@@ -176,3 +176,64 @@ pub const REQUIRED_CO_SIMULATION: [&str; 34] = [
     "fmi2GetBooleanStatus",
     "fmi2GetStringStatus",
 ];
+
+/// fmi2EventInfo: what fmi2NewDiscreteStates reports (FMI 2.0 §3.2.2).
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct EventInfo {
+    pub new_discrete_states_needed: Boolean,
+    pub terminate_simulation: Boolean,
+    pub nominals_of_continuous_states_changed: Boolean,
+    pub values_of_continuous_states_changed: Boolean,
+    pub next_event_time_defined: Boolean,
+    pub next_event_time: Real,
+}
+
+pub type EnterEventModeFn = unsafe extern "C" fn(Component) -> Status;
+pub type NewDiscreteStatesFn = unsafe extern "C" fn(Component, *mut EventInfo) -> Status;
+pub type EnterContinuousTimeModeFn = unsafe extern "C" fn(Component) -> Status;
+/// fmi2CompletedIntegratorStep(c, noSetFMUStatePriorToCurrentPoint, enterEventMode,
+/// terminateSimulation).
+pub type CompletedIntegratorStepFn =
+    unsafe extern "C" fn(Component, Boolean, *mut Boolean, *mut Boolean) -> Status;
+pub type SetTimeFn = unsafe extern "C" fn(Component, Real) -> Status;
+pub type SetContinuousStatesFn = unsafe extern "C" fn(Component, *const Real, usize) -> Status;
+/// fmi2GetDerivatives, fmi2GetEventIndicators, fmi2GetContinuousStates and
+/// fmi2GetNominalsOfContinuousStates share this signature.
+pub type GetRealArrayFn = unsafe extern "C" fn(Component, *mut Real, usize) -> Status;
+
+/// The 10 functions of Model Exchange alone (FMI 2.0 §3.2); with the 24 common ones of
+/// [`REQUIRED_CO_SIMULATION`] they are what a Model Exchange FMU exports.
+pub const MODEL_EXCHANGE_ONLY: [&str; 10] = [
+    "fmi2EnterEventMode",
+    "fmi2NewDiscreteStates",
+    "fmi2EnterContinuousTimeMode",
+    "fmi2CompletedIntegratorStep",
+    "fmi2SetTime",
+    "fmi2SetContinuousStates",
+    "fmi2GetEventIndicators",
+    "fmi2GetContinuousStates",
+    "fmi2GetDerivatives",
+    "fmi2GetNominalsOfContinuousStates",
+];
+
+/// Every function of an FMU offering both interfaces: [`REQUIRED_CO_SIMULATION`] then
+/// [`MODEL_EXCHANGE_ONLY`].
+///
+/// ```
+/// assert_eq!(fmi_sys::fmi2::REQUIRED_BOTH.len(), 44);
+/// assert_eq!(fmi_sys::fmi2::REQUIRED_BOTH[43], "fmi2GetNominalsOfContinuousStates");
+/// ```
+pub const REQUIRED_BOTH: [&str; 44] = {
+    let mut all = [""; 44];
+    let mut i = 0;
+    while i < 44 {
+        all[i] = if i < 34 {
+            REQUIRED_CO_SIMULATION[i]
+        } else {
+            MODEL_EXCHANGE_ONLY[i - 34]
+        };
+        i += 1;
+    }
+    all
+};

@@ -1,9 +1,11 @@
 //! Libraries built on other systems for a multi-platform FMU: each is read with the `object`
 //! crate and must be a shared library of the platform's format and architecture that
-//! exports exactly the FMI 2.0 Co-Simulation functions, before it goes into
-//! `binaries/PLATFORM/` of the `.fmu`.
+//! exports exactly the FMI 2.0 Co-Simulation and Model Exchange functions, before it goes
+//! into `binaries/PLATFORM/` of the `.fmu`.
 
-use fmi_import::fmi_sys::fmi2::REQUIRED_CO_SIMULATION as REQUIRED;
+use fmi_import::fmi_sys::fmi2::{
+    MODEL_EXCHANGE_ONLY, REQUIRED_BOTH as REQUIRED, REQUIRED_CO_SIMULATION,
+};
 use object::{Architecture, BinaryFormat, Object, ObjectSymbol};
 
 /// A platform folder of FMI 2.0 (win64, darwin64, linux64, ...) or the FMI 3.0 style name
@@ -94,17 +96,22 @@ pub fn check_library(platform: &str, bytes: &[u8], model: &str) -> Result<String
             }
         }
     }
-    let missing: Vec<&str> = REQUIRED
-        .iter()
-        .copied()
-        .filter(|r| !exported.iter().any(|e| e == r))
-        .collect();
-    if !missing.is_empty() {
-        return Err(format!(
-            "it lacks {} of the FMI 2.0 Co-Simulation functions: {}",
-            missing.len(),
-            missing.join(", ")
-        ));
+    for (list, interface) in [
+        (&REQUIRED_CO_SIMULATION[..], "Co-Simulation"),
+        (&MODEL_EXCHANGE_ONLY[..], "Model Exchange"),
+    ] {
+        let missing: Vec<&str> = list
+            .iter()
+            .copied()
+            .filter(|r| !exported.iter().any(|e| e == r))
+            .collect();
+        if !missing.is_empty() {
+            return Err(format!(
+                "it lacks {} of the FMI 2.0 {interface} functions: {}",
+                missing.len(),
+                missing.join(", ")
+            ));
+        }
     }
     let extra: Vec<&String> = exported
         .iter()

@@ -463,8 +463,14 @@ fn broken_fmus_exit_3_with_the_reason() {
             "me-only",
             vec![(
                 "modelDescription.xml".into(),
-                xml.replacen("<CoSimulation ", "<ModelExchange ", 1)
-                    .into_bytes(),
+                // The FMU offers both interfaces: without its CoSimulation element it is
+                // a Model Exchange FMU only.
+                {
+                    let a = xml.find("<CoSimulation ").unwrap();
+                    let b = a + xml[a..].find("/>").unwrap() + 2;
+                    format!("{}{}", &xml[..a], &xml[b..])
+                }
+                .into_bytes(),
             )],
             "not for Co-Simulation",
         ),

@@ -1,10 +1,11 @@
-//! Walks every cell of the FMI 2.0 Co-Simulation state table through the real exported
-//! functions: each instance is brought into the state (by legal calls where the state is
-//! reachable), one function is called, and the result is checked against the table.
+//! Walks every cell of the FMI 2.0 Co-Simulation and Model Exchange state tables through the
+//! real exported functions: each instance is brought into the state (by legal calls where
+//! the state is reachable), one function is called, and the result is checked against the
+//! table.
 
 use super::exports::*;
 use super::instance::{Instance, LogSink};
-use super::state::{is_legal, Func, State};
+use super::state::{is_legal, is_legal_for, Func, State};
 use super::types::*;
 use crate::orca::Orca;
 use crate::variables;
@@ -117,6 +118,36 @@ fn call(f: Func, c: Fmi2Component) -> Option<i32> {
             }
             Func::CancelStep => fmi2CancelStep(c),
             Func::GetStatus => fmi2GetRealStatus(c, FMI2_LAST_SUCCESSFUL_TIME, x.as_mut_ptr()),
+            Func::EnterEventMode => fmi2EnterEventMode(c),
+            Func::NewDiscreteStates => {
+                let mut e = EventInfoC::default();
+                fmi2NewDiscreteStates(c, &mut e)
+            }
+            Func::EnterContinuousTimeMode => fmi2EnterContinuousTimeMode(c),
+            Func::CompletedIntegratorStep => {
+                let (mut event, mut stop) = (7, 7);
+                fmi2CompletedIntegratorStep(c, 1, &mut event, &mut stop)
+            }
+            Func::SetTime => fmi2SetTime(c, 0.0),
+            Func::SetContinuousStates => {
+                let x = match &inst(c).slave.sim {
+                    Some(sim) => sim.y,
+                    None => [0.0; 16],
+                };
+                fmi2SetContinuousStates(c, x.as_ptr(), 16)
+            }
+            Func::GetEventIndicators => {
+                let mut z = [0.0; variables::N_EVENT_INDICATORS];
+                fmi2GetEventIndicators(c, z.as_mut_ptr(), z.len())
+            }
+            Func::GetDerivatives => {
+                let mut d = [0.0; 16];
+                fmi2GetDerivatives(c, d.as_mut_ptr(), 16)
+            }
+            Func::GetNominalsOfContinuousStates => {
+                let mut d = [0.0; 16];
+                fmi2GetNominalsOfContinuousStates(c, d.as_mut_ptr(), 16)
+            }
         })
     }
 }
@@ -164,6 +195,156 @@ fn every_cell_of_the_state_table() {
         }
     }
     assert_eq!(cells, 17 * 9);
+}
+
+/// Brings a new Model Exchange instance into `state`.
+fn reach_me(state: State, log: &Log) -> Fmi2Component {
+    let c = instance(log);
+    inst(c).set_model_exchange();
+    unsafe {
+        if state == State::Instantiated {
+            return c;
+        }
+        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 1, 1.6), 0);
+        assert_eq!(fmi2EnterInitializationMode(c), 0);
+        if state == State::InitializationMode {
+            return c;
+        }
+        assert_eq!(fmi2ExitInitializationMode(c), 0);
+        match state {
+            State::EventMode => {}
+            State::ContinuousTimeMode => assert_eq!(fmi2EnterContinuousTimeMode(c), 0),
+            State::Terminated => assert_eq!(fmi2Terminate(c), 0),
+            State::Error => assert_eq!(fmi2ExitInitializationMode(c), Status::Error as i32),
+            State::Fatal => inst(c).state = state,
+            _ => unreachable!(),
+        }
+        assert_eq!(inst(c).state, state);
+        c
+    }
+}
+
+#[test]
+fn every_cell_of_the_model_exchange_state_table() {
+    let mut cells = 0;
+    for f in Func::MODEL_EXCHANGE {
+        for s in State::MODEL_EXCHANGE {
+            let log: Log = Rc::new(RefCell::new(Vec::new()));
+            let c = reach_me(s, &log);
+            log.borrow_mut().clear();
+            let status = call(f, c);
+            let illegal_logged = log
+                .borrow()
+                .iter()
+                .any(|m| m.contains("illegal call sequence"));
+            if is_legal_for(true, f, s) {
+                assert!(
+                    !illegal_logged,
+                    "{f:?} in {s:?} is legal but was refused: {:?}",
+                    log.borrow()
+                );
+            } else {
+                assert!(
+                    illegal_logged,
+                    "{f:?} in {s:?} is illegal but logged {:?}",
+                    log.borrow()
+                );
+                if let Some(st) = status {
+                    assert_eq!(st, Status::Error as i32, "{f:?} in {s:?}");
+                }
+                if s != State::Fatal && f != Func::FreeInstance {
+                    assert_eq!(
+                        inst(c).state,
+                        State::Error,
+                        "an illegal call moves {s:?} to Error"
+                    );
+                }
+            }
+            if f != Func::FreeInstance {
+                unsafe { fmi2FreeInstance(c) };
+            }
+            cells += 1;
+        }
+    }
+    assert_eq!(cells, 26 * 7);
+}
+
+/// Model Exchange's own calls: states, derivatives against the model's right-hand side,
+/// event indicators, time events on the 1 kHz grid, array lengths and bad values refused.
+#[test]
+fn model_exchange_calls_report_the_model() {
+    use crate::solver::dopri5::OdeSystem;
+    let log: Log = Rc::new(RefCell::new(Vec::new()));
+    let c = reach_me(State::EventMode, &log);
+    unsafe {
+        let mut e = EventInfoC::default();
+        assert_eq!(fmi2NewDiscreteStates(c, &mut e), 0);
+        assert_eq!(e.next_event_time_defined, FMI2_TRUE);
+        assert!(
+            (e.next_event_time - 1e-3).abs() < 1e-15,
+            "{}",
+            e.next_event_time
+        );
+        assert_eq!(fmi2EnterContinuousTimeMode(c), 0);
+        let mut x = [0.0; 16];
+        assert_eq!(fmi2GetContinuousStates(c, x.as_mut_ptr(), 16), 0);
+        let sim = inst(c).slave.sim.clone().unwrap();
+        assert_eq!(x, sim.y, "the states are the static equilibrium");
+        // Derivatives at a moved state equal the model's right-hand side there.
+        x[7] += 0.5;
+        x[12] -= 0.3;
+        assert_eq!(fmi2SetTime(c, 2e-4), 0);
+        assert_eq!(fmi2SetContinuousStates(c, x.as_ptr(), 16), 0);
+        let mut dx = [0.0; 16];
+        assert_eq!(fmi2GetDerivatives(c, dx.as_mut_ptr(), 16), 0);
+        let mut expect = [0.0; 16];
+        sim.vehicle.rhs(2e-4, &x, &mut expect).unwrap();
+        assert_eq!(dx, expect);
+        let mut z = [0.0; variables::N_EVENT_INDICATORS];
+        assert_eq!(fmi2GetEventIndicators(c, z.as_mut_ptr(), z.len()), 0);
+        assert_eq!(z, sim.vehicle.event_indicators(2e-4, &x).unwrap());
+        // The outputs follow the states set.
+        let mut v = 0.0;
+        assert_eq!(fmi2GetReal(c, &vr("body.vx"), 1, &mut v), 0);
+        assert_eq!(v, x[7]);
+        assert_eq!(fmi2GetReal(c, &vr("der(state.body_x)"), 1, &mut v), 0);
+        assert_eq!(v, x[7]);
+        // Wrong lengths and non-finite states are refused, nothing changes.
+        assert_eq!(
+            fmi2GetDerivatives(c, dx.as_mut_ptr(), 15),
+            Status::Error as i32
+        );
+        assert!(log
+            .borrow()
+            .iter()
+            .any(|m| m.contains("nx = 15, but the model has 16")));
+        let c = reach_me(State::ContinuousTimeMode, &log);
+        let mut bad = x;
+        bad[3] = f64::NAN;
+        assert_eq!(
+            fmi2SetContinuousStates(c, bad.as_ptr(), 16),
+            Status::Error as i32
+        );
+        assert!(log
+            .borrow()
+            .iter()
+            .any(|m| m.contains("state 3 = NaN is not finite")));
+        fmi2FreeInstance(c);
+        // A state the model cannot evaluate (the arm past its singular position) is a
+        // fmi2Discard of the derivatives, as the standard advises, and the instance goes on.
+        let c = reach_me(State::ContinuousTimeMode, &log);
+        let mut x = inst(c).slave.sim.as_ref().unwrap().y;
+        x[5] = -5.0;
+        assert_eq!(fmi2SetContinuousStates(c, x.as_ptr(), 16), 0);
+        assert_eq!(
+            fmi2GetDerivatives(c, dx.as_mut_ptr(), 16),
+            Status::Discard as i32
+        );
+        assert_eq!(inst(c).state, State::ContinuousTimeMode);
+        fmi2FreeInstance(c);
+    }
+    let c = reach_me(State::EventMode, &log);
+    unsafe { fmi2FreeInstance(c) };
 }
 
 #[test]

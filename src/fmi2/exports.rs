@@ -1,4 +1,4 @@
-//! The 34 C functions of FMI 2.0 Co-Simulation, and nothing else. Each converts pointers,
+//! The 44 C functions of FMI 2.0 Model Exchange and Co-Simulation, and nothing else. Each converts pointers,
 //! then runs the safe method of `Instance` inside one wrapper (`guard`) that checks the
 //! instance pointer, catches panics so none crosses the boundary, and applies the state
 //! transition of the returned status. All `unsafe` of the FMU lives in this folder.
@@ -173,8 +173,8 @@ pub unsafe extern "C" fn fmi2Instantiate(
                 )
             }
         };
-        if fmu_type != FMI2_CO_SIMULATION {
-            return fail(&name, &format!("fmi2Instantiate: fmuType {fmu_type} is not supported; this FMU offers Co-Simulation (1) only"));
+        if fmu_type != FMI2_CO_SIMULATION && fmu_type != FMI2_MODEL_EXCHANGE {
+            return fail(&name, &format!("fmi2Instantiate: fmuType {fmu_type} is not supported; this FMU offers Model Exchange (0) and Co-Simulation (1)"));
         }
         // SAFETY: NULL or NUL-terminated.
         match unsafe { cstr(fmu_guid) } {
@@ -189,6 +189,9 @@ pub unsafe extern "C" fn fmi2Instantiate(
         }
         let cname = CString::new(name).unwrap_or_default();
         let mut inst: Inst = Instance::new(cname, LogSink::C { logger, env }, logging_on != 0);
+        if fmu_type == FMI2_MODEL_EXCHANGE {
+            inst.set_model_exchange();
+        }
         // SAFETY: NULL or NUL-terminated.
         if let Some(uri) = unsafe { cstr(fmu_resource_location) } {
             inst.resource_path = resource_path_from_uri(&uri);
@@ -675,7 +678,25 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
             }
             let data = slice(bytes as *const u8, size).unwrap_or(&[]);
             let snap = match deserialize::<Orca>(data) {
-                Ok(s) => s,
+                Ok(s) if s.model_exchange == inst.model_exchange => s,
+                Ok(s) => {
+                    let kind = |me: bool| {
+                        if me {
+                            "Model Exchange"
+                        } else {
+                            "Co-Simulation"
+                        }
+                    };
+                    inst.log(
+                        Status::Error,
+                        &format!(
+                            "fmi2DeSerializeFMUstate: the state is of a {} instance; this one is {}",
+                            kind(s.model_exchange),
+                            kind(inst.model_exchange)
+                        ),
+                    );
+                    return Status::Error;
+                }
                 Err(e) => {
                     inst.log(Status::Error, &format!("fmi2DeSerializeFMUstate: {e}"));
                     return Status::Error;
@@ -901,4 +922,190 @@ pub unsafe extern "C" fn fmi2GetStringStatus(
     _value: *mut Fmi2String,
 ) -> Fmi2Status {
     unsafe { status_query(c, "fmi2GetStringStatus", |_| None) }
+}
+
+// ---------------------------------------------------------------------------------------
+// Model Exchange
+// ---------------------------------------------------------------------------------------
+
+/// # Safety
+/// `c` is a live instance.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2EnterEventMode(c: Fmi2Component) -> Fmi2Status {
+    unsafe { guard(c, |inst| inst.enter_event_mode()) }
+}
+
+/// # Safety
+/// `info` points to a writable fmi2EventInfo.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2NewDiscreteStates(
+    c: Fmi2Component,
+    info: *mut EventInfoC,
+) -> Fmi2Status {
+    unsafe {
+        guard(c, |inst| {
+            if info.is_null() {
+                return inst.error("fmi2NewDiscreteStates: eventInfo is NULL");
+            }
+            let mut e = super::instance::EventInfo::default();
+            let status = inst.new_discrete_states(&mut e);
+            if status == Status::Ok {
+                // SAFETY: non-NULL and writable by the contract.
+                let out = &mut *info;
+                out.new_discrete_states_needed = i32::from(e.new_discrete_states_needed);
+                out.terminate_simulation = i32::from(e.terminate_simulation);
+                out.nominals_of_continuous_states_changed = i32::from(e.nominals_changed);
+                out.values_of_continuous_states_changed = i32::from(e.values_changed);
+                out.next_event_time_defined = i32::from(e.next_event_time.is_some());
+                out.next_event_time = e.next_event_time.unwrap_or(0.0);
+            }
+            status
+        })
+    }
+}
+
+/// # Safety
+/// `c` is a live instance.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: Fmi2Component) -> Fmi2Status {
+    unsafe { guard(c, |inst| inst.enter_continuous_time_mode()) }
+}
+
+/// # Safety
+/// The two flags point to writable fmi2Booleans.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
+    c: Fmi2Component,
+    _no_set_prior: Fmi2Boolean,
+    enter_event_mode: *mut Fmi2Boolean,
+    terminate_simulation: *mut Fmi2Boolean,
+) -> Fmi2Status {
+    unsafe {
+        guard(c, |inst| {
+            if enter_event_mode.is_null() || terminate_simulation.is_null() {
+                return inst.error(
+                    "fmi2CompletedIntegratorStep: enterEventMode or terminateSimulation is NULL",
+                );
+            }
+            let (status, event, terminate) = inst.completed_integrator_step();
+            if status == Status::Ok {
+                *enter_event_mode = i32::from(event);
+                *terminate_simulation = i32::from(terminate);
+            }
+            status
+        })
+    }
+}
+
+/// # Safety
+/// `c` is a live instance.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetTime(c: Fmi2Component, time: Fmi2Real) -> Fmi2Status {
+    unsafe { guard(c, |inst| inst.set_time(time)) }
+}
+
+/// A Model Exchange array argument: NULL is allowed only for length 0.
+unsafe fn me_array<'a>(
+    inst: &mut Inst,
+    p: *mut Fmi2Real,
+    n: usize,
+    fname: &str,
+) -> Option<&'a mut [f64]> {
+    // SAFETY: the importer passes an array of n elements.
+    let s = unsafe { slice_mut(p, n) };
+    if s.is_none() {
+        inst.log(
+            Status::Error,
+            &format!("{fname}: the array is NULL with a length of {n}"),
+        );
+    }
+    s
+}
+
+/// # Safety
+/// `x` holds `nx` elements.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetContinuousStates(
+    c: Fmi2Component,
+    x: *const Fmi2Real,
+    nx: usize,
+) -> Fmi2Status {
+    unsafe {
+        guard(c, |inst| match slice(x, nx) {
+            Some(x) => inst.set_continuous_states(x),
+            None => inst.error("fmi2SetContinuousStates: x is NULL with nx > 0"),
+        })
+    }
+}
+
+/// # Safety
+/// `x` holds `nx` writable elements.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetContinuousStates(
+    c: Fmi2Component,
+    x: *mut Fmi2Real,
+    nx: usize,
+) -> Fmi2Status {
+    unsafe {
+        guard(c, |inst| {
+            match me_array(inst, x, nx, "fmi2GetContinuousStates") {
+                Some(x) => inst.get_continuous_states(x),
+                None => Status::Error,
+            }
+        })
+    }
+}
+
+/// # Safety
+/// `dx` holds `nx` writable elements.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetDerivatives(
+    c: Fmi2Component,
+    dx: *mut Fmi2Real,
+    nx: usize,
+) -> Fmi2Status {
+    unsafe {
+        guard(c, |inst| {
+            match me_array(inst, dx, nx, "fmi2GetDerivatives") {
+                Some(dx) => inst.get_derivatives(dx),
+                None => Status::Error,
+            }
+        })
+    }
+}
+
+/// # Safety
+/// `z` holds `ni` writable elements.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetEventIndicators(
+    c: Fmi2Component,
+    z: *mut Fmi2Real,
+    ni: usize,
+) -> Fmi2Status {
+    unsafe {
+        guard(c, |inst| {
+            match me_array(inst, z, ni, "fmi2GetEventIndicators") {
+                Some(z) => inst.get_event_indicators(z),
+                None => Status::Error,
+            }
+        })
+    }
+}
+
+/// # Safety
+/// `x` holds `nx` writable elements.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
+    c: Fmi2Component,
+    x: *mut Fmi2Real,
+    nx: usize,
+) -> Fmi2Status {
+    unsafe {
+        guard(c, |inst| {
+            match me_array(inst, x, nx, "fmi2GetNominalsOfContinuousStates") {
+                Some(x) => inst.get_nominals(x),
+                None => Status::Error,
+            }
+        })
+    }
 }

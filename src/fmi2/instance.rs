@@ -4,7 +4,7 @@
 
 use super::slave::{Slave, StepOutcome};
 use super::snapshot::{read_header, write_header, Reader, SnapshotError, Writer};
-use super::state::{is_legal, Func, State};
+use super::state::{is_legal_for, Func, State};
 use super::types::{Fmi2ComponentEnvironment, Logger, Status};
 use super::vars::{BaseType, Causality, VarInfo};
 use std::collections::HashSet;
@@ -28,7 +28,19 @@ pub struct Snapshot<S: Slave> {
     pub experiment: Experiment,
     pub last_successful_time: f64,
     pub terminated: bool,
+    /// The interface of the instance that took it (a snapshot restores only into the same).
+    pub model_exchange: bool,
     pub slave: S,
+}
+
+/// What fmi2NewDiscreteStates reports.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct EventInfo {
+    pub new_discrete_states_needed: bool,
+    pub terminate_simulation: bool,
+    pub nominals_changed: bool,
+    pub values_changed: bool,
+    pub next_event_time: Option<f64>,
 }
 
 /// A Rust closure receiving (status, category, message).
@@ -57,6 +69,8 @@ pub struct Instance<S: Slave> {
     /// Keeps returned strings alive until the next call.
     pub string_cache: Vec<CString>,
     pub resource_path: Option<std::path::PathBuf>,
+    /// Instantiated for Model Exchange (the importer integrates) rather than Co-Simulation.
+    pub model_exchange: bool,
 }
 
 fn category_for(status: Status) -> &'static str {
@@ -87,12 +101,19 @@ impl<S: Slave> Instance<S> {
             snapshots: HashSet::new(),
             string_cache: Vec::new(),
             resource_path: None,
+            model_exchange: false,
         };
         inst.enabled = S::LOG_CATEGORIES
             .iter()
             .map(|c| logging_on || Self::on_by_default(c))
             .collect();
         inst
+    }
+
+    /// Makes this a Model Exchange instance (right after instantiation).
+    pub fn set_model_exchange(&mut self) {
+        self.model_exchange = true;
+        self.slave.set_model_exchange(true);
     }
 
     fn on_by_default(category: &str) -> bool {
@@ -161,7 +182,7 @@ impl<S: Slave> Instance<S> {
 
     /// Checks that `func` is legal in the current state.
     pub fn check(&mut self, func: Func, fname: &str) -> Result<(), Status> {
-        if is_legal(func, self.state) {
+        if is_legal_for(self.model_exchange, func, self.state) {
             Ok(())
         } else {
             let msg = format!(
@@ -242,7 +263,11 @@ impl<S: Slave> Instance<S> {
         if let Err(msg) = self.slave.compute_initial_values() {
             return self.error(&format!("fmi2ExitInitializationMode: {msg}"));
         }
-        self.state = State::StepComplete;
+        self.state = if self.model_exchange {
+            State::EventMode
+        } else {
+            State::StepComplete
+        };
         self.last_successful_time = self.slave.time();
         self.log(
             Status::Ok,
@@ -270,6 +295,7 @@ impl<S: Slave> Instance<S> {
         }
         self.slave = S::new();
         self.slave.set_resource_location(self.resource_path.clone());
+        self.slave.set_model_exchange(self.model_exchange);
         self.state = State::Instantiated;
         self.experiment = Experiment {
             start_time: 0.0,
@@ -299,6 +325,14 @@ impl<S: Slave> Instance<S> {
             if let Err(msg) = self.slave.compute_initial_values() {
                 return Err(self.error(&format!(
                     "{fname}: initial values cannot be computed: {msg}"
+                )));
+            }
+        }
+        if self.model_exchange {
+            if let Err(msg) = self.slave.prepare_outputs() {
+                return Err(self.error(&format!(
+                    "{fname}: the model cannot be evaluated at t = {}: {msg}",
+                    self.slave.time()
                 )));
             }
         }
@@ -336,7 +370,13 @@ impl<S: Slave> Instance<S> {
         match self.state {
             State::Instantiated => v.settable_in_instantiated(),
             State::InitializationMode => v.settable_in_initialization(),
-            State::StepComplete => v.settable_in_step(),
+            State::StepComplete | State::EventMode => v.settable_in_step(),
+            // Only continuous Real inputs change in Continuous-Time Mode.
+            State::ContinuousTimeMode => {
+                v.causality == Causality::Input
+                    && v.base == BaseType::Real
+                    && v.variability == super::vars::Variability::Continuous
+            }
             _ => false,
         }
     }
@@ -500,23 +540,215 @@ impl<S: Slave> Instance<S> {
         }
     }
 
+    pub fn enter_event_mode(&mut self) -> Status {
+        if let Err(s) = self.check(Func::EnterEventMode, "fmi2EnterEventMode") {
+            return s;
+        }
+        self.state = State::EventMode;
+        Status::Ok
+    }
+
+    pub fn new_discrete_states(&mut self, info: &mut EventInfo) -> Status {
+        if let Err(s) = self.check(Func::NewDiscreteStates, "fmi2NewDiscreteStates") {
+            return s;
+        }
+        match self.slave.event_update() {
+            Ok(next) => {
+                *info = EventInfo {
+                    next_event_time: next,
+                    ..EventInfo::default()
+                };
+                Status::Ok
+            }
+            Err(msg) => self.error(&format!(
+                "fmi2NewDiscreteStates: the model cannot be evaluated at t = {}: {msg}",
+                self.slave.time()
+            )),
+        }
+    }
+
+    pub fn enter_continuous_time_mode(&mut self) -> Status {
+        if let Err(s) = self.check(Func::EnterContinuousTimeMode, "fmi2EnterContinuousTimeMode") {
+            return s;
+        }
+        self.state = State::ContinuousTimeMode;
+        Status::Ok
+    }
+
+    /// fmi2CompletedIntegratorStep: no step events here (the model needs no call at all,
+    /// `completedIntegratorStepNotNeeded`); reports (enterEventMode, terminateSimulation).
+    pub fn completed_integrator_step(&mut self) -> (Status, bool, bool) {
+        if let Err(s) = self.check(Func::CompletedIntegratorStep, "fmi2CompletedIntegratorStep") {
+            return (s, false, false);
+        }
+        self.last_successful_time = self.slave.time();
+        (Status::Ok, false, false)
+    }
+
+    pub fn set_time(&mut self, t: f64) -> Status {
+        if let Err(s) = self.check(Func::SetTime, "fmi2SetTime") {
+            return s;
+        }
+        if !t.is_finite() || t.abs() > 1e9 {
+            return self.error(&format!(
+                "fmi2SetTime: time = {t} must be finite (|t| <= 1e9)"
+            ));
+        }
+        self.slave.set_time(t);
+        Status::Ok
+    }
+
+    /// Checks an array length of a Model Exchange call.
+    fn check_len(
+        &mut self,
+        fname: &str,
+        what: &str,
+        n: usize,
+        expected: usize,
+    ) -> Result<(), Status> {
+        if n == expected {
+            Ok(())
+        } else {
+            Err(self.error(&format!(
+                "{fname}: {what} = {n}, but the model has {expected}"
+            )))
+        }
+    }
+
+    pub fn set_continuous_states(&mut self, x: &[f64]) -> Status {
+        let fname = "fmi2SetContinuousStates";
+        if let Err(s) = self.check(Func::SetContinuousStates, fname) {
+            return s;
+        }
+        if let Err(s) = self.check_len(fname, "nx", x.len(), S::N_STATES) {
+            return s;
+        }
+        if let Some(k) = x.iter().position(|v| !v.is_finite()) {
+            let msg = format!(
+                "{fname}: state {k} = {} is not finite; the previous states are kept",
+                x[k]
+            );
+            return self.error(&msg);
+        }
+        self.slave.set_continuous_states(x);
+        Status::Ok
+    }
+
+    pub fn get_continuous_states(&mut self, x: &mut [f64]) -> Status {
+        let fname = "fmi2GetContinuousStates";
+        if let Err(s) = self.check(Func::GetEventIndicators, fname) {
+            return s;
+        }
+        if let Err(s) = self.check_len(fname, "nx", x.len(), S::N_STATES) {
+            return s;
+        }
+        if self.state == State::InitializationMode {
+            if let Err(msg) = self.slave.compute_initial_values() {
+                return self.error(&format!(
+                    "{fname}: initial values cannot be computed: {msg}"
+                ));
+            }
+        }
+        self.slave.continuous_states(x);
+        Status::Ok
+    }
+
+    pub fn get_nominals(&mut self, x: &mut [f64]) -> Status {
+        let fname = "fmi2GetNominalsOfContinuousStates";
+        if let Err(s) = self.check(Func::GetNominalsOfContinuousStates, fname) {
+            return s;
+        }
+        if let Err(s) = self.check_len(fname, "nx", x.len(), S::N_STATES) {
+            return s;
+        }
+        x.iter_mut().for_each(|v| *v = 1.0);
+        Status::Ok
+    }
+
+    /// Derivatives or event indicators: a model that cannot be evaluated at the importer's
+    /// states gives fmi2Discard (the standard's advice: retry with a smaller step).
+    fn model_values(
+        &mut self,
+        func: Func,
+        fname: &str,
+        what: &str,
+        out: &mut [f64],
+        expected: usize,
+        eval: impl FnOnce(&mut S, &mut [f64]) -> Result<(), String>,
+    ) -> Status {
+        if let Err(s) = self.check(func, fname) {
+            return s;
+        }
+        if let Err(s) = self.check_len(fname, what, out.len(), expected) {
+            return s;
+        }
+        if self.state == State::InitializationMode {
+            if let Err(msg) = self.slave.compute_initial_values() {
+                return self.error(&format!(
+                    "{fname}: initial values cannot be computed: {msg}"
+                ));
+            }
+        }
+        match eval(&mut self.slave, out) {
+            Ok(()) if out.iter().all(|v| v.is_finite()) => Status::Ok,
+            Ok(()) => {
+                let t = self.slave.time();
+                self.log(
+                    Status::Discard,
+                    &format!("{fname}: a value is not finite at t = {t}"),
+                );
+                Status::Discard
+            }
+            Err(msg) => {
+                let t = self.slave.time();
+                self.log(Status::Discard, &format!("{fname}: at t = {t}: {msg}"));
+                Status::Discard
+            }
+        }
+    }
+
+    pub fn get_derivatives(&mut self, dx: &mut [f64]) -> Status {
+        self.model_values(
+            Func::GetDerivatives,
+            "fmi2GetDerivatives",
+            "nx",
+            dx,
+            S::N_STATES,
+            |s, o| s.derivatives(o),
+        )
+    }
+
+    pub fn get_event_indicators(&mut self, z: &mut [f64]) -> Status {
+        self.model_values(
+            Func::GetEventIndicators,
+            "fmi2GetEventIndicators",
+            "ni",
+            z,
+            S::N_EVENT_INDICATORS,
+            |s, o| s.event_indicators(o),
+        )
+    }
+
     pub fn take_snapshot(&self) -> Snapshot<S> {
         Snapshot {
             state: self.state,
             experiment: self.experiment,
             last_successful_time: self.last_successful_time,
             terminated: self.terminated,
+            model_exchange: self.model_exchange,
             slave: self.slave.clone(),
         }
     }
 
     pub fn restore(&mut self, s: &Snapshot<S>) {
+        debug_assert_eq!(s.model_exchange, self.model_exchange);
         self.state = s.state;
         self.experiment = s.experiment;
         self.last_successful_time = s.last_successful_time;
         self.terminated = s.terminated;
         self.slave = s.slave.clone();
         self.slave.set_resource_location(self.resource_path.clone());
+        self.slave.set_model_exchange(self.model_exchange);
     }
 
     /// Registers a snapshot handed out to the importer.
@@ -552,6 +784,7 @@ pub fn serialize<S: Slave>(s: &Snapshot<S>) -> Vec<u8> {
     w.f64(s.experiment.stop_time.unwrap_or(0.0));
     w.f64(s.last_successful_time);
     w.bool(s.terminated);
+    w.bool(s.model_exchange);
     s.slave.encode(&mut w);
     // A CRC-32 of everything before it: any corruption of a stored state is detected.
     let crc = crc32fast::hash(&w.buf);
@@ -579,6 +812,17 @@ pub fn deserialize<S: Slave>(bytes: &[u8]) -> Result<Snapshot<S>, SnapshotError>
     let stop = r.f64()?;
     let last_successful_time = r.f64()?;
     let terminated = r.bool()?;
+    let model_exchange = r.bool()?;
+    let me_state = matches!(state, State::EventMode | State::ContinuousTimeMode);
+    let cs_state = matches!(
+        state,
+        State::StepComplete | State::StepInProgress | State::StepFailed | State::StepCanceled
+    );
+    if (model_exchange && cs_state) || (!model_exchange && me_state) {
+        return Err(SnapshotError::Invalid(format!(
+            "the state {state:?} does not belong to the stored interface"
+        )));
+    }
     if matches!(
         state,
         State::StepInProgress | State::StepCanceled | State::Fatal
@@ -609,6 +853,7 @@ pub fn deserialize<S: Slave>(bytes: &[u8]) -> Result<Snapshot<S>, SnapshotError>
         },
         last_successful_time,
         terminated,
+        model_exchange,
         slave,
     })
 }

@@ -1,6 +1,8 @@
 //! The one small trait between the generic FMI 2.0 layer and a model: values by value
-//! reference, the initialization steps, one communication step, and a byte encoding of its
-//! state for snapshots. The layer owns everything FMI (states, checks, logging, snapshots).
+//! reference, the initialization steps, one communication step (Co-Simulation) or the
+//! continuous states, derivatives, event indicators and events (Model Exchange), and a byte
+//! encoding of its state for snapshots. The layer owns everything FMI (states, checks,
+//! logging, snapshots).
 
 use super::snapshot::{Reader, SnapshotError, Writer};
 use super::vars::VarInfo;
@@ -57,6 +59,36 @@ pub trait Slave: Clone + Send + Sized {
     fn do_step(&mut self, t_target: f64) -> StepOutcome;
     /// A one-line summary for event logging (solver statistics and such).
     fn statistics(&self) -> String;
+
+    /// Model Exchange: the numbers of continuous states and event indicators.
+    const N_STATES: usize = 0;
+    const N_EVENT_INDICATORS: usize = 0;
+    /// Called at instantiation: whether the importer integrates the model (Model Exchange).
+    fn set_model_exchange(&mut self, _on: bool) {}
+    /// Model Exchange: the model's time, set by the importer.
+    fn set_time(&mut self, _t: f64) {}
+    /// Model Exchange: the continuous states, set by the importer (already checked finite
+    /// and of length `N_STATES`).
+    fn set_continuous_states(&mut self, _x: &[f64]) {}
+    fn continuous_states(&self, _x: &mut [f64]) {}
+    /// Model Exchange: the time derivatives of the states at the current time and states;
+    /// an error when the model cannot be evaluated there.
+    fn derivatives(&mut self, _dx: &mut [f64]) -> Result<(), String> {
+        Err("this model has no continuous states".into())
+    }
+    fn event_indicators(&mut self, _z: &mut [f64]) -> Result<(), String> {
+        Err("this model has no event indicators".into())
+    }
+    /// Model Exchange, event mode: handles the events due at the current time and returns
+    /// the next time event.
+    fn event_update(&mut self) -> Result<Option<f64>, String> {
+        Ok(None)
+    }
+    /// Brings the outputs up to date before they are read (Model Exchange computes them
+    /// from the current time and states on demand).
+    fn prepare_outputs(&mut self) -> Result<(), String> {
+        Ok(())
+    }
 
     fn encode(&self, w: &mut Writer);
     fn decode(r: &mut Reader) -> Result<Self, SnapshotError>;

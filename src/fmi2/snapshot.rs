@@ -5,7 +5,7 @@
 use std::fmt;
 
 pub const MAGIC: &[u8; 8] = b"ORCAFMI2";
-pub const FORMAT_VERSION: u32 = 3;
+pub const FORMAT_VERSION: u32 = 4;
 
 #[derive(Clone, Debug, PartialEq)]
 pub enum SnapshotError {

@@ -1,5 +1,6 @@
-//! The FMI 2.0 Co-Simulation state machine as data: which call is legal in which state
-//! (one bitmask per function, as the standard's table; checklist section 3).
+//! The FMI 2.0 state machines as data: which call is legal in which state, one bitmask per
+//! function for Co-Simulation (the standard's table; checklist section 3) and one for
+//! Model Exchange (the standard's section 3.2.3).
 
 /// Instance states (start/end have no instance).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -14,6 +15,9 @@ pub enum State {
     Terminated = 6,
     Error = 7,
     Fatal = 8,
+    /// Model Exchange only.
+    EventMode = 9,
+    ContinuousTimeMode = 10,
 }
 
 impl State {
@@ -33,8 +37,23 @@ impl State {
         1 << (self as u8)
     }
 
+    /// The states of a Model Exchange instance (start/end excluded).
+    pub const MODEL_EXCHANGE: [State; 7] = [
+        State::Instantiated,
+        State::InitializationMode,
+        State::EventMode,
+        State::ContinuousTimeMode,
+        State::Terminated,
+        State::Error,
+        State::Fatal,
+    ];
+
     pub fn from_u8(v: u8) -> Option<State> {
-        State::ALL.get(v as usize).copied()
+        match v {
+            9 => Some(State::EventMode),
+            10 => Some(State::ContinuousTimeMode),
+            _ => State::ALL.get(v as usize).copied(),
+        }
     }
 }
 
@@ -59,6 +78,17 @@ pub enum Func {
     DoStep,
     CancelStep,
     GetStatus,
+    /// Model Exchange only.
+    EnterEventMode,
+    NewDiscreteStates,
+    EnterContinuousTimeMode,
+    CompletedIntegratorStep,
+    SetTime,
+    SetContinuousStates,
+    /// fmi2GetEventIndicators and fmi2GetContinuousStates.
+    GetEventIndicators,
+    GetDerivatives,
+    GetNominalsOfContinuousStates,
 }
 
 impl Func {
@@ -81,6 +111,37 @@ impl Func {
         Func::CancelStep,
         Func::GetStatus,
     ];
+
+    /// Every group a Model Exchange instance is asked about (the Co-Simulation-only
+    /// functions included: they are illegal in every state there).
+    pub const MODEL_EXCHANGE: [Func; 26] = [
+        Func::SetDebugLogging,
+        Func::FreeInstance,
+        Func::SetupExperiment,
+        Func::EnterInitializationMode,
+        Func::ExitInitializationMode,
+        Func::Terminate,
+        Func::Reset,
+        Func::Get,
+        Func::Set,
+        Func::GetFmuState,
+        Func::FmuStateOther,
+        Func::GetDirectionalDerivative,
+        Func::SetRealInputDerivatives,
+        Func::GetRealOutputDerivatives,
+        Func::DoStep,
+        Func::CancelStep,
+        Func::GetStatus,
+        Func::EnterEventMode,
+        Func::NewDiscreteStates,
+        Func::EnterContinuousTimeMode,
+        Func::CompletedIntegratorStep,
+        Func::SetTime,
+        Func::SetContinuousStates,
+        Func::GetEventIndicators,
+        Func::GetDerivatives,
+        Func::GetNominalsOfContinuousStates,
+    ];
 }
 
 const I: u16 = State::Instantiated.bit();
@@ -91,6 +152,8 @@ const SF: u16 = State::StepFailed.bit();
 const SX: u16 = State::StepCanceled.bit();
 const T: u16 = State::Terminated.bit();
 const E: u16 = State::Error.bit();
+const EM: u16 = State::EventMode.bit();
+const CT: u16 = State::ContinuousTimeMode.bit();
 
 /// The legal states of each function (the digits of the standard's table are checked per
 /// variable by the caller).
@@ -112,11 +175,48 @@ pub const fn legal_states(f: Func) -> u16 {
         Func::DoStep => SC,
         Func::CancelStep => SP,
         Func::GetStatus => SC | SP | SF | T,
+        _ => 0,
+    }
+}
+
+/// The legal states of each function in Model Exchange. `Set` covers all four setters;
+/// that a Real set in Continuous-Time Mode must be a continuous input, and that no other
+/// type may be set there, is checked per variable by the caller.
+pub const fn legal_states_me(f: Func) -> u16 {
+    match f {
+        Func::SetDebugLogging | Func::FreeInstance | Func::Reset => I | IM | EM | CT | T | E,
+        Func::SetupExperiment | Func::EnterInitializationMode => I,
+        Func::ExitInitializationMode => IM,
+        Func::Terminate => EM | CT,
+        Func::Get | Func::GetDirectionalDerivative => IM | EM | CT | T | E,
+        Func::Set => I | IM | EM | CT,
+        Func::GetFmuState | Func::FmuStateOther => I | IM | EM | CT | T | E,
+        Func::EnterEventMode | Func::SetTime => EM | CT,
+        Func::NewDiscreteStates | Func::EnterContinuousTimeMode => EM,
+        Func::CompletedIntegratorStep | Func::SetContinuousStates => CT,
+        Func::GetEventIndicators => IM | EM | CT | T | E,
+        Func::GetDerivatives => EM | CT | T | E,
+        Func::GetNominalsOfContinuousStates => I | EM | CT | T | E,
+        Func::SetRealInputDerivatives
+        | Func::GetRealOutputDerivatives
+        | Func::DoStep
+        | Func::CancelStep
+        | Func::GetStatus => 0,
     }
 }
 
 pub fn is_legal(f: Func, s: State) -> bool {
     legal_states(f) & s.bit() != 0
+}
+
+/// Legality by interface: Model Exchange (`me`) or Co-Simulation.
+pub fn is_legal_for(me: bool, f: Func, s: State) -> bool {
+    let mask = if me {
+        legal_states_me(f)
+    } else {
+        legal_states(f)
+    };
+    mask & s.bit() != 0
 }
 
 #[cfg(test)]
@@ -160,5 +260,55 @@ mod tests {
             }
         }
         assert_eq!(cells, 17 * 9);
+    }
+
+    /// The Model Exchange table of the FMI 2.0 standard (section 3.2.3), transcribed as rows
+    /// of x/. for I IM EM CT T E F, with the Co-Simulation-only functions illegal throughout.
+    const ME_TABLE: [(Func, &str); 26] = [
+        (Func::SetDebugLogging, "xxxxxx."),
+        (Func::FreeInstance, "xxxxxx."),
+        (Func::SetupExperiment, "x......"),
+        (Func::EnterInitializationMode, "x......"),
+        (Func::ExitInitializationMode, ".x....."),
+        (Func::Terminate, "..xx..."),
+        (Func::Reset, "xxxxxx."),
+        (Func::Get, ".xxxxx."),
+        (Func::Set, "xxxx..."),
+        (Func::GetFmuState, "xxxxxx."),
+        (Func::FmuStateOther, "xxxxxx."),
+        (Func::GetDirectionalDerivative, ".xxxxx."),
+        (Func::SetRealInputDerivatives, "......."),
+        (Func::GetRealOutputDerivatives, "......."),
+        (Func::DoStep, "......."),
+        (Func::CancelStep, "......."),
+        (Func::GetStatus, "......."),
+        (Func::EnterEventMode, "..xx..."),
+        (Func::NewDiscreteStates, "..x...."),
+        (Func::EnterContinuousTimeMode, "..x...."),
+        (Func::CompletedIntegratorStep, "...x..."),
+        (Func::SetTime, "..xx..."),
+        (Func::SetContinuousStates, "...x..."),
+        (Func::GetEventIndicators, ".xxxxx."),
+        (Func::GetDerivatives, "..xxxx."),
+        (Func::GetNominalsOfContinuousStates, "x.xxxx."),
+    ];
+
+    #[test]
+    fn model_exchange_bitmasks_match_the_standard_table_in_every_cell() {
+        let mut cells = 0;
+        for (f, row) in ME_TABLE {
+            for (k, ch) in row.chars().enumerate() {
+                let s = State::MODEL_EXCHANGE[k];
+                assert_eq!(is_legal_for(true, f, s), ch == 'x', "{f:?} in {s:?}");
+                cells += 1;
+            }
+        }
+        assert_eq!(cells, 26 * 7);
+        // No Model Exchange function is legal in a Co-Simulation instance.
+        for f in &Func::MODEL_EXCHANGE[17..] {
+            for s in State::ALL {
+                assert!(!is_legal_for(false, *f, s), "{f:?} in {s:?}");
+            }
+        }
     }
 }

@@ -56,6 +56,9 @@ pub struct Outputs {
     pub objective_vdv: f64,
     /// Spring preloads at s = 0 [N] (derived from the static loads).
     pub spring_preload: [f64; 2],
+    /// The 16 continuous states and their time derivatives (Model Exchange's view).
+    pub states: [f64; N_STATES],
+    pub derivatives: [f64; N_STATES],
     pub objective_samples: i32,
     pub rhs_evaluations: i32,
     pub steps_accepted: i32,
@@ -92,7 +95,8 @@ impl fmt::Display for SimError {
     }
 }
 
-fn describe(e: &RhsError) -> String {
+/// A one-line description of why the model could not be evaluated.
+pub fn describe(e: &RhsError) -> String {
     match e {
         RhsError::Contact(c) => format!(
             "tyre contact search failed near X = {:.3} m (road too sharp for the tyre)",
@@ -119,6 +123,8 @@ pub struct Simulation {
     pub outputs: Outputs,
     /// Set when inputs changed after the solver stepped past `t`.
     pub inputs_changed: bool,
+    /// Model Exchange: the importer integrates; the own solver stands still.
+    pub external: bool,
     /// The last objective sample (time, state, evaluation): a communication point on the
     /// sampling grid reuses it instead of evaluating the model again.
     pub last_sample: Option<(f64, State, Evaluation)>,
@@ -150,7 +156,9 @@ impl Simulation {
         if !times.iter().all(|t| t.is_finite() && t.abs() <= MAX_TIME) {
             return Err("a stored time is not finite or out of range".into());
         }
-        if !(self.t_start <= self.t && s.t_old <= s.t && self.t <= s.t + 1e-9 * s.t.abs().max(1.0))
+        if !(self.t_start <= self.t
+            && s.t_old <= s.t
+            && (self.external || self.t <= s.t + 1e-9 * s.t.abs().max(1.0)))
         {
             return Err("the stored times are out of order".into());
         }
@@ -202,7 +210,8 @@ impl Simulation {
         {
             return Err("the stored comfort filter is invalid".into());
         }
-        if (self.next_sample as f64 - 2.0) * SAMPLE_DT > s.t - self.t_start {
+        let reached = if self.external { self.t } else { s.t };
+        if (self.next_sample as f64 - 2.0) * SAMPLE_DT > reached - self.t_start {
             return Err("the stored sample count runs ahead of the time".into());
         }
         Ok(())
@@ -241,6 +250,7 @@ impl Simulation {
             next_sample: 0,
             outputs: Outputs::default(),
             inputs_changed: false,
+            external: false,
             last_sample: None,
         };
         sim.take_samples(t_start).map_err(|e| SimError::Step {
@@ -281,42 +291,83 @@ impl Simulation {
             }
             let ts = ts.min(self.solver.t);
             let y = self.solver.dense(ts);
-            // Evaluated in place into the stored sample (no copy of the evaluation).
-            let slot = self
-                .last_sample
-                .get_or_insert_with(|| (ts, y, Evaluation::default()));
-            slot.0 = ts;
-            slot.1 = y;
-            if let Err(e) = self.vehicle.evaluate_into(ts, &y, &mut slot.2) {
-                self.last_sample = None;
-                return Err(e);
-            }
-            let ev = &slot.2;
-            if !(ev.seat_az.is_finite() && y[ix::PHI].is_finite()) {
-                self.last_sample = None;
+            self.push_sample(ts, ts, y)?;
+        }
+    }
+
+    /// Accumulates the sample of grid time `ts` from the state `y` at time `t`.
+    fn push_sample(&mut self, ts: f64, t: f64, y: State) -> Result<(), RhsError> {
+        // Evaluated in place into the stored sample (no copy of the evaluation).
+        let slot = self
+            .last_sample
+            .get_or_insert_with(|| (t, y, Evaluation::default()));
+        slot.0 = t;
+        slot.1 = y;
+        if let Err(e) = self.vehicle.evaluate_into(t, &y, &mut slot.2) {
+            self.last_sample = None;
+            return Err(e);
+        }
+        let ev = &slot.2;
+        if !(ev.seat_az.is_finite() && y[ix::PHI].is_finite()) {
+            self.last_sample = None;
+            return Err(RhsError::NonFinite);
+        }
+        let first = self.objectives.samples == 0;
+        self.objectives.push(
+            y[ix::PHI],
+            ev.seat_az,
+            ev.tyre[0].normal_force,
+            ev.tyre[1].normal_force,
+        );
+        let sample = Sample {
+            t: ts,
+            x: y[ix::X],
+            z: y[ix::Z],
+            vx: y[ix::VEL + ix::X],
+            pitch_rate: y[ix::VEL + ix::PHI],
+            seat_ax: ev.seat_ax,
+            stroke: [y[ix::S_F], y[ix::S_R]],
+            coil_force: ev.coil_force,
+            tyre_fz: [ev.tyre[0].normal_force, ev.tyre[1].normal_force],
+        };
+        self.objectives.criteria.push(first, &sample);
+        self.next_sample += 1;
+        Ok(())
+    }
+
+    /// Model Exchange: the importer integrates, and sets the time and the states.
+    pub fn set_external_time(&mut self, t: f64) {
+        self.t = t;
+    }
+
+    pub fn set_external_states(&mut self, y: &[f64]) {
+        self.y.copy_from_slice(y);
+    }
+
+    /// Model Exchange, at an event: the samples of the grid due by the current time, each
+    /// from the current states (the importer stops at every sample time, a time event);
+    /// returns the next time event (the next sample, or a driver torque breakpoint).
+    pub fn external_event(&mut self) -> Result<Option<f64>, RhsError> {
+        let eps = 1e-9 * self.t.abs().max(1.0);
+        loop {
+            let ts = self.sample_time(self.next_sample);
+            if !ts.is_finite() {
                 return Err(RhsError::NonFinite);
             }
-            let first = self.objectives.samples == 0;
-            self.objectives.push(
-                y[ix::PHI],
-                ev.seat_az,
-                ev.tyre[0].normal_force,
-                ev.tyre[1].normal_force,
-            );
-            let sample = Sample {
-                t: ts,
-                x: y[ix::X],
-                z: y[ix::Z],
-                vx: y[ix::VEL + ix::X],
-                pitch_rate: y[ix::VEL + ix::PHI],
-                seat_ax: ev.seat_ax,
-                stroke: [y[ix::S_F], y[ix::S_R]],
-                coil_force: ev.coil_force,
-                tyre_fz: [ev.tyre[0].normal_force, ev.tyre[1].normal_force],
-            };
-            self.objectives.criteria.push(first, &sample);
-            self.next_sample += 1;
+            if ts > self.t + eps {
+                break;
+            }
+            let (t, y) = (self.t, self.y);
+            self.push_sample(ts, t, y)?;
         }
+        let next_sample = self.sample_time(self.next_sample);
+        let next = self
+            .vehicle
+            .time_events()
+            .into_iter()
+            .filter(|&b| b > self.t + eps)
+            .fold(next_sample, f64::min);
+        Ok(Some(next))
     }
 
     /// Advances the simulation to `t_target`. On failure the simulation stands at the last
@@ -419,6 +470,8 @@ impl Simulation {
         let (length, height) = c.jump(self.t, y[ix::X]);
         o.objective_jump_length = length;
         o.objective_jump_height = height;
+        o.states = *y;
+        Vehicle::derivative(y, ev, &mut o.derivatives);
         o.objective_az_wk_rms = ob.comfort.rms(ob.samples);
         o.objective_vdv = ob.comfort.vdv();
         let clamp = |n: u64| n.min(i32::MAX as u64) as i32;

@@ -29,12 +29,17 @@ impl SpringStack {
     /// Spring force pushing body and axle apart [N]; the stack cannot pull.
     #[inline]
     pub fn force(&self, s: f64) -> f64 {
-        let f = if s >= self.crossover {
+        self.force_unclipped(s).max(0.0)
+    }
+
+    /// The stack's force before the stack lifts off its seat (negative: it would pull).
+    #[inline]
+    pub fn force_unclipped(&self, s: f64) -> f64 {
+        if s >= self.crossover {
             self.preload - self.k_series * s
         } else {
             self.preload - self.k_series * self.crossover - self.k_main * (s - self.crossover)
-        };
-        f.max(0.0)
+        }
     }
 
     /// Stored energy relative to s = 0 (for the energy-conservation check): -integral of force ds.

@@ -129,6 +129,10 @@ pub struct TyreForces {
     /// Loaded radius R0 - delta, the lever arm of the longitudinal force.
     pub loaded_radius: f64,
     pub slip: f64,
+    /// Rate of deflection and speed of the wheel centre along the road tangent (computed
+    /// also when airborne: the switching functions of Model Exchange use them).
+    pub deflection_rate: f64,
+    pub tangential_speed: f64,
 }
 
 /// Normal and longitudinal forces of a tyre whose centre is at `w` moving with `w_dot`,
@@ -142,18 +146,20 @@ pub fn tyre_forces(
     let n = contact.normal;
     let t = contact.tangent;
     let deflection = p.radius - contact.distance;
+    let deflection_rate = -(n[0] * w_dot[0] + n[1] * w_dot[1]);
+    let v_t = t[0] * w_dot[0] + t[1] * w_dot[1];
     let mut out = TyreForces {
         contact,
         deflection,
         loaded_radius: p.radius - deflection,
+        deflection_rate,
+        tangential_speed: v_t,
         ..Default::default()
     };
     if deflection <= 0.0 {
         return out;
     }
-    let deflection_rate = -(n[0] * w_dot[0] + n[1] * w_dot[1]);
     let fn_ = (p.kt * deflection + p.ct * deflection_rate).max(0.0);
-    let v_t = t[0] * w_dot[0] + t[1] * w_dot[1];
     let r_e = p.radius - deflection / 3.0;
     let slip = (r_e * spin_rate - v_t) / v_t.abs().max(p.v_eps);
     let bk = p.b * slip;

@@ -370,6 +370,87 @@ impl Vehicle {
         Ok(())
     }
 
+    /// The right-hand side's switching functions (Model Exchange's event indicators): every
+    /// place where a branch of the model changes is a sign change of one of them. Per axle
+    /// (18 each, front first): tyre deflection (contact and lift-off); the radial force
+    /// before clipping; |tangential speed| - v_eps (the slip denominator); the tender's
+    /// crossover; the spring stack's force before clipping; the bump stop's engagement,
+    /// ramp end, damping direction and force before clipping; the metal stop's engagement
+    /// and force before clipping; the rebound stop's engagement, ramp end, damping direction
+    /// and force before clipping; the damper branch (sign of the force, or of the stroke rate
+    /// without hysteresis); the contact point against the road's segment ends (1-cos bump
+    /// and waves). The driver's torque breakpoints are time events, not indicators. Measured
+    /// damper curves and sampled road profiles switch between table intervals, which are
+    /// not indicated.
+    pub fn event_indicators(
+        &self,
+        t: f64,
+        y: &State,
+    ) -> Result<[f64; crate::variables::N_EVENT_INDICATORS], RhsError> {
+        let ev = self.evaluate(t, y)?;
+        let p = &self.p;
+        let st = &p.stop;
+        let mut z = [0.0; crate::variables::N_EVENT_INDICATORS];
+        for i in 0..2 {
+            let s = y[ix::S_F + i];
+            let sd = y[ix::VEL + ix::S_F + i];
+            let tf = &ev.tyre[i];
+            let e_bump = st.bump_s - s;
+            let e_metal = st.metal_s - s;
+            let e_reb = s - st.rebound_s;
+            let (seg0, seg1) = match self.road {
+                Road::Bump { x0, length, .. } => {
+                    (tf.contact.xi - x0, tf.contact.xi - (x0 + length))
+                }
+                Road::Waves { x0, .. } => (tf.contact.xi - x0, 1.0),
+                Road::Arc { cx, radius, .. } => ((tf.contact.xi - cx).abs() - radius, 1.0),
+                _ => (1.0, 1.0),
+            };
+            let branch = if p.damper.hysteresis {
+                y[ix::FD_F + i]
+            } else {
+                sd
+            };
+            let zi = [
+                tf.deflection,
+                p.tyre.kt * tf.deflection + p.tyre.ct * tf.deflection_rate,
+                tf.tangential_speed.abs() - p.tyre.v_eps,
+                s - self.springs[i].crossover,
+                self.springs[i].force_unclipped(s),
+                e_bump,
+                e_bump - st.bump_ramp,
+                -sd,
+                st.bump_k * e_bump
+                    + st.bump_k3 * e_bump * e_bump * e_bump
+                    + st.bump_c * (e_bump / st.bump_ramp).min(1.0) * (-sd).max(0.0),
+                e_metal,
+                st.metal_k * e_metal - st.metal_c * sd,
+                e_reb,
+                e_reb - st.rebound_ramp,
+                sd,
+                st.rebound_k * e_reb
+                    + st.rebound_c * (e_reb / st.rebound_ramp).min(1.0) * sd.max(0.0),
+                branch,
+                seg0,
+                seg1,
+            ];
+            z[18 * i..18 * (i + 1)].copy_from_slice(&zi);
+        }
+        if z.iter().all(|v| v.is_finite()) {
+            Ok(z)
+        } else {
+            Err(RhsError::NonFinite)
+        }
+    }
+
+    /// The driver's torque breakpoints (time events of Model Exchange), in no order.
+    pub fn time_events(&self) -> [f64; 8] {
+        let d = &self.p.driver;
+        [
+            d.acc.t0, d.acc.t1, d.acc.t2, d.acc.t3, d.brake.t0, d.brake.t1, d.brake.t2, d.brake.t3,
+        ]
+    }
+
     /// Fills dy from an evaluation.
     #[inline]
     pub fn derivative(y: &State, ev: &Evaluation, dy: &mut State) {

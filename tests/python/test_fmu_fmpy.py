@@ -16,7 +16,8 @@ from fmpy.validation import validate_fmu
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 FMU = os.environ.get("ORCA_FMU", os.path.join(ROOT, "fmu", "OrcaRallyCar.fmu"))
-FMI2_CS_FUNCTIONS = 34
+# 34 functions of Co-Simulation and 10 of Model Exchange alone (since issue 15).
+FMI2_FUNCTIONS = 44
 
 
 @pytest.fixture(scope="module")
@@ -41,7 +42,7 @@ def test_archive_layout_and_exports(unzipdir):
     so = os.path.join(unzipdir, "binaries", "linux64", "OrcaRallyCar.so")
     nm = subprocess.run(["nm", "-D", "--defined-only", so], capture_output=True, text=True, check=True)
     symbols = sorted(line.split()[-1] for line in nm.stdout.splitlines() if line.strip())
-    assert len(symbols) == FMI2_CS_FUNCTIONS, symbols
+    assert len(symbols) == FMI2_FUNCTIONS, symbols
     assert all(s.startswith("fmi2") for s in symbols), symbols
     md = read_model_description(FMU)
     assert md.coSimulation.modelIdentifier == "OrcaRallyCar"
