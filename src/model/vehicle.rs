@@ -561,6 +561,76 @@ mod tests {
     use super::*;
     use nalgebra::{Matrix5, Vector5};
 
+    /// Every switch the evaluation shows between two nearby instants (tyre contact, spring
+    /// lift-off, stops engaging, damper branch, bump segment) is a sign change of an event
+    /// indicator, and the indicators agree with the forces: on the jump and the wavy road,
+    /// sampled every 0.1 ms.
+    #[test]
+    fn every_switch_is_a_sign_change_of_an_event_indicator() {
+        use crate::model::params::{Params, ROAD_WAVY};
+        use crate::model::simulation::Simulation;
+        let mut wavy = Params::set0();
+        wavy.road.profile = ROAD_WAVY;
+        wavy.road.height = 0.05;
+        wavy.road.length = 2.0;
+        wavy.road.start = 1.0;
+        wavy.vehicle.v0 = 15.0;
+        let mut switches = 0;
+        for p in [Params::set0(), wavy] {
+            let mut sim = Simulation::start(&p, [0.0; 2], 0.0, Some(1.6)).unwrap();
+            let mut last: Option<(Vec<bool>, Vec<bool>)> = None;
+            for k in 1..=16_000 {
+                let t = k as f64 * 1e-4;
+                sim.advance_to(t).unwrap();
+                let ev = sim.vehicle.evaluate(t, &sim.y).unwrap();
+                let z = sim.vehicle.event_indicators(t, &sim.y).unwrap();
+                let mut branches = Vec::new();
+                for i in 0..2 {
+                    let zi = &z[18 * i..18 * (i + 1)];
+                    let st = &ev.stops[i];
+                    assert_eq!(
+                        ev.tyre[i].normal_force > 0.0,
+                        zi[0] > 0.0 && zi[1] > 0.0,
+                        "tyre at {t}"
+                    );
+                    assert_eq!(ev.spring_force[i] > 0.0, zi[4] > 0.0, "spring at {t}");
+                    assert_eq!(
+                        st.bump > 0.0,
+                        zi[5] > 0.0 && zi[8] > 0.0,
+                        "bump stop at {t}"
+                    );
+                    assert_eq!(
+                        st.metal > 0.0,
+                        zi[9] > 0.0 && zi[10] > 0.0,
+                        "metal stop at {t}"
+                    );
+                    assert_eq!(
+                        st.rebound < 0.0,
+                        zi[11] > 0.0 && zi[14] > 0.0,
+                        "rebound at {t}"
+                    );
+                    branches.extend([
+                        ev.tyre[i].normal_force > 0.0,
+                        ev.spring_force[i] > 0.0,
+                        st.bump > 0.0,
+                        st.metal > 0.0,
+                        st.rebound < 0.0,
+                        ev.damper_force[i] >= 0.0,
+                    ]);
+                }
+                let signs: Vec<bool> = z.iter().map(|v| *v > 0.0).collect();
+                if let Some((b0, s0)) = &last {
+                    if *b0 != branches {
+                        switches += 1;
+                        assert_ne!(*s0, signs, "a switch near t = {t} without an indicator");
+                    }
+                }
+                last = Some((branches, signs));
+            }
+        }
+        assert!(switches > 20, "{switches} switches seen");
+    }
+
     /// The block solve against nalgebra's general Cholesky on random mass matrices of the
     /// model's structure (strokes coupled to the body only).
     #[test]
