@@ -1,5 +1,6 @@
 //! ORCA rally car FMU: a 7-DOF planar model of an FIA T1 off-road rally car with
-//! gas-charged hysteretic dampers, exported as an FMI 2.0 Co-Simulation unit.
+//! gas-charged hysteretic dampers, exported as an FMI 2.0 unit for Co-Simulation and Model
+//! Exchange.
 //!
 //! Layers: `model` (physics) and `solver` (Dormand–Prince) know nothing of FMI;
 //! `fmi2` is the generic FMI layer; `orca` joins them through the `fmi2::slave::Slave` trait;
@@ -10,3 +11,6 @@ pub mod model;
 pub mod orca;
 pub mod solver;
 pub mod variables;
+
+#[cfg(test)]
+mod cell_tests;

@@ -14,6 +14,9 @@ use crate::solver::dopri5::Dopri5;
 use crate::solver::dopri5::OdeSystem;
 use crate::variables::{self, Variables};
 
+// The library's FMI 2.0 symbols, for this model.
+crate::export_fmi2!(crate::orca::Orca);
+
 #[derive(Clone, Debug, PartialEq)]
 pub struct Orca {
     pub vars: Variables,

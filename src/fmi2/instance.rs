@@ -180,7 +180,9 @@ impl<S: Slave> Instance<S> {
         self.finish(Status::Error)
     }
 
-    /// Checks that `func` is legal in the current state.
+    /// Checks that `func` is legal in the current state: the one place the state table is
+    /// consulted (the exports' `guard` calls it before any method below, which therefore
+    /// assume a legal call).
     pub fn check(&mut self, func: Func, fname: &str) -> Result<(), Status> {
         if is_legal_for(self.model_exchange, func, self.state) {
             Ok(())
@@ -194,9 +196,6 @@ impl<S: Slave> Instance<S> {
     }
 
     pub fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> Status {
-        if let Err(s) = self.check(Func::SetDebugLogging, "fmi2SetDebugLogging") {
-            return s;
-        }
         if categories.is_empty() {
             self.enabled.iter_mut().for_each(|e| *e = on);
             return Status::Ok;
@@ -217,9 +216,6 @@ impl<S: Slave> Instance<S> {
     }
 
     pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Status {
-        if let Err(s) = self.check(Func::SetupExperiment, "fmi2SetupExperiment") {
-            return s;
-        }
         if !start.is_finite() {
             return self.error(&format!(
                 "fmi2SetupExperiment: startTime = {start} is not finite"
@@ -240,9 +236,6 @@ impl<S: Slave> Instance<S> {
     }
 
     pub fn enter_initialization_mode(&mut self) -> Status {
-        if let Err(s) = self.check(Func::EnterInitializationMode, "fmi2EnterInitializationMode") {
-            return s;
-        }
         if !self.experiment.done {
             self.log(Status::Ok, "fmi2EnterInitializationMode: fmi2SetupExperiment was not called; starting at t = 0 without a stop time");
             self.experiment = Experiment {
@@ -257,9 +250,6 @@ impl<S: Slave> Instance<S> {
     }
 
     pub fn exit_initialization_mode(&mut self) -> Status {
-        if let Err(s) = self.check(Func::ExitInitializationMode, "fmi2ExitInitializationMode") {
-            return s;
-        }
         if let Err(msg) = self.slave.compute_initial_values() {
             return self.error(&format!("fmi2ExitInitializationMode: {msg}"));
         }
@@ -277,9 +267,6 @@ impl<S: Slave> Instance<S> {
     }
 
     pub fn terminate(&mut self) -> Status {
-        if let Err(s) = self.check(Func::Terminate, "fmi2Terminate") {
-            return s;
-        }
         let stats = self.slave.statistics();
         self.log(
             Status::Ok,
@@ -290,9 +277,6 @@ impl<S: Slave> Instance<S> {
     }
 
     pub fn reset(&mut self) -> Status {
-        if let Err(s) = self.check(Func::Reset, "fmi2Reset") {
-            return s;
-        }
         self.slave = S::new();
         self.slave.set_resource_location(self.resource_path.clone());
         self.slave.set_model_exchange(self.model_exchange);
@@ -320,7 +304,6 @@ impl<S: Slave> Instance<S> {
 
     /// Common part of the getters: state check and initial values in initialization mode.
     fn begin_get(&mut self, fname: &str) -> Result<(), Status> {
-        self.check(Func::Get, fname)?;
         if self.state == State::InitializationMode {
             if let Err(msg) = self.slave.compute_initial_values() {
                 return Err(self.error(&format!(
@@ -391,9 +374,6 @@ impl<S: Slave> Instance<S> {
         as_f64: impl Fn(T) -> f64,
         mut write: impl FnMut(&mut S, u32, T) -> bool,
     ) -> Status {
-        if let Err(s) = self.check(Func::Set, fname) {
-            return s;
-        }
         let mut status = Status::Ok;
         for (k, &vr) in vrs.iter().enumerate() {
             let info = match self.lookup(base, vr, fname) {
@@ -464,9 +444,6 @@ impl<S: Slave> Instance<S> {
     /// Sets String variables (`None`: a NULL pointer, refused).
     pub fn set_strings(&mut self, vrs: &[u32], values: &[Option<String>]) -> Status {
         let fname = "fmi2SetString";
-        if let Err(s) = self.check(Func::Set, fname) {
-            return s;
-        }
         for (&vr, value) in vrs.iter().zip(values) {
             let info = match self.lookup(BaseType::String, vr, fname) {
                 Ok(i) => i,
@@ -492,9 +469,6 @@ impl<S: Slave> Instance<S> {
     }
 
     pub fn do_step(&mut self, tc: f64, h: f64) -> Status {
-        if let Err(s) = self.check(Func::DoStep, "fmi2DoStep") {
-            return s;
-        }
         if h.is_nan() || h <= 0.0 || !h.is_finite() || !tc.is_finite() {
             return self.error(&format!("fmi2DoStep: communicationStepSize = {h} must be positive and finite (currentCommunicationPoint = {tc})"));
         }
@@ -541,17 +515,11 @@ impl<S: Slave> Instance<S> {
     }
 
     pub fn enter_event_mode(&mut self) -> Status {
-        if let Err(s) = self.check(Func::EnterEventMode, "fmi2EnterEventMode") {
-            return s;
-        }
         self.state = State::EventMode;
         Status::Ok
     }
 
     pub fn new_discrete_states(&mut self, info: &mut EventInfo) -> Status {
-        if let Err(s) = self.check(Func::NewDiscreteStates, "fmi2NewDiscreteStates") {
-            return s;
-        }
         match self.slave.event_update() {
             Ok(next) => {
                 *info = EventInfo {
@@ -568,9 +536,6 @@ impl<S: Slave> Instance<S> {
     }
 
     pub fn enter_continuous_time_mode(&mut self) -> Status {
-        if let Err(s) = self.check(Func::EnterContinuousTimeMode, "fmi2EnterContinuousTimeMode") {
-            return s;
-        }
         self.state = State::ContinuousTimeMode;
         Status::Ok
     }
@@ -578,17 +543,11 @@ impl<S: Slave> Instance<S> {
     /// fmi2CompletedIntegratorStep: no step events here (the model needs no call at all,
     /// `completedIntegratorStepNotNeeded`); reports (enterEventMode, terminateSimulation).
     pub fn completed_integrator_step(&mut self) -> (Status, bool, bool) {
-        if let Err(s) = self.check(Func::CompletedIntegratorStep, "fmi2CompletedIntegratorStep") {
-            return (s, false, false);
-        }
         self.last_successful_time = self.slave.time();
         (Status::Ok, false, false)
     }
 
     pub fn set_time(&mut self, t: f64) -> Status {
-        if let Err(s) = self.check(Func::SetTime, "fmi2SetTime") {
-            return s;
-        }
         if !t.is_finite() || t.abs() > 1e9 {
             return self.error(&format!(
                 "fmi2SetTime: time = {t} must be finite (|t| <= 1e9)"
@@ -617,9 +576,6 @@ impl<S: Slave> Instance<S> {
 
     pub fn set_continuous_states(&mut self, x: &[f64]) -> Status {
         let fname = "fmi2SetContinuousStates";
-        if let Err(s) = self.check(Func::SetContinuousStates, fname) {
-            return s;
-        }
         if let Err(s) = self.check_len(fname, "nx", x.len(), S::N_STATES) {
             return s;
         }
@@ -636,9 +592,6 @@ impl<S: Slave> Instance<S> {
 
     pub fn get_continuous_states(&mut self, x: &mut [f64]) -> Status {
         let fname = "fmi2GetContinuousStates";
-        if let Err(s) = self.check(Func::GetEventIndicators, fname) {
-            return s;
-        }
         if let Err(s) = self.check_len(fname, "nx", x.len(), S::N_STATES) {
             return s;
         }
@@ -655,9 +608,6 @@ impl<S: Slave> Instance<S> {
 
     pub fn get_nominals(&mut self, x: &mut [f64]) -> Status {
         let fname = "fmi2GetNominalsOfContinuousStates";
-        if let Err(s) = self.check(Func::GetNominalsOfContinuousStates, fname) {
-            return s;
-        }
         if let Err(s) = self.check_len(fname, "nx", x.len(), S::N_STATES) {
             return s;
         }
@@ -669,16 +619,12 @@ impl<S: Slave> Instance<S> {
     /// states gives fmi2Discard (the standard's advice: retry with a smaller step).
     fn model_values(
         &mut self,
-        func: Func,
         fname: &str,
         what: &str,
         out: &mut [f64],
         expected: usize,
         eval: impl FnOnce(&mut S, &mut [f64]) -> Result<(), String>,
     ) -> Status {
-        if let Err(s) = self.check(func, fname) {
-            return s;
-        }
         if let Err(s) = self.check_len(fname, what, out.len(), expected) {
             return s;
         }
@@ -708,19 +654,13 @@ impl<S: Slave> Instance<S> {
     }
 
     pub fn get_derivatives(&mut self, dx: &mut [f64]) -> Status {
-        self.model_values(
-            Func::GetDerivatives,
-            "fmi2GetDerivatives",
-            "nx",
-            dx,
-            S::N_STATES,
-            |s, o| s.derivatives(o),
-        )
+        self.model_values("fmi2GetDerivatives", "nx", dx, S::N_STATES, |s, o| {
+            s.derivatives(o)
+        })
     }
 
     pub fn get_event_indicators(&mut self, z: &mut [f64]) -> Status {
         self.model_values(
-            Func::GetEventIndicators,
             "fmi2GetEventIndicators",
             "ni",
             z,

@@ -1,5 +1,7 @@
-//! The generic FMI 2.0 Co-Simulation layer: C ABI types, the exported functions, the state
-//! machine, logging and snapshots. All `unsafe` of the FMU lives here.
+//! The generic FMI 2.0 layer (Co-Simulation and Model Exchange): C ABI types, the exported
+//! functions (generic over the model, made the library's symbols by `export_fmi2!`), the
+//! state machines, logging and snapshots. It names no model. All `unsafe` of the FMU lives
+//! here.
 
 pub mod exports;
 pub mod instance;
@@ -8,6 +10,3 @@ pub mod snapshot;
 pub mod state;
 pub mod types;
 pub mod vars;
-
-#[cfg(test)]
-mod cell_tests;

@@ -4,7 +4,8 @@
 
 use std::fmt;
 
-pub const MAGIC: &[u8; 8] = b"ORCAFMI2";
+/// Tag of a serialized FMU state of this layer (the GUID after it names the model).
+pub const MAGIC: &[u8; 8] = b"FMI2STAT";
 pub const FORMAT_VERSION: u32 = 4;
 
 #[derive(Clone, Debug, PartialEq)]

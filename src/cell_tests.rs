@@ -3,10 +3,11 @@
 //! the state is reachable), one function is called, and the result is checked against the
 //! table.
 
-use super::exports::*;
-use super::instance::{Instance, LogSink};
-use super::state::{is_legal, is_legal_for, Func, State};
-use super::types::*;
+use crate::fmi2::exports::resource_path_from_uri;
+use crate::fmi2::instance::{Instance, LogSink};
+use crate::fmi2::state::{is_legal, is_legal_for, Func, State};
+use crate::fmi2::types::*;
+use crate::orca::fmi2_exports::*;
 use crate::orca::Orca;
 use crate::variables;
 use std::cell::RefCell;
@@ -382,7 +383,7 @@ fn legal_calls_move_through_the_states() {
         assert_eq!(b, FMI2_TRUE);
         let vrs: Vec<u32> = variables::VARIABLES
             .iter()
-            .filter(|v| v.base == super::vars::BaseType::Real)
+            .filter(|v| v.base == crate::fmi2::vars::BaseType::Real)
             .map(|v| v.vr)
             .collect();
         let mut out = vec![0.0; vrs.len()];
