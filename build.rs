@@ -32,6 +32,8 @@ struct Model {
     step_size: f64,
     /// Number of event indicators of Model Exchange (the model's switching functions).
     event_indicators: usize,
+    /// What the initial values depend on by default (name patterns over the knowns).
+    initial_depends: Vec<String>,
     log_categories: Vec<Category>,
     units: Vec<Unit>,
 }
@@ -84,6 +86,8 @@ struct Var {
     state: bool,
     /// The state whose time derivative this variable is.
     derivative: Option<String>,
+    /// What its initial value depends on (name patterns); default `initial_depends`.
+    depends: Option<Vec<String>>,
 }
 
 fn num(v: &toml::Value) -> f64 {
@@ -345,10 +349,10 @@ fn model_description(t: &Table, vars: &[Assigned], guid: &str) -> String {
     }
     writeln!(x, "  </ModelVariables>").unwrap();
     writeln!(x, "  <ModelStructure>").unwrap();
-    // Dependencies are not declared (the attribute is absent): every unknown may depend on
-    // every known, which is true of this model (the static equilibrium behind the initial
-    // values involves nearly every parameter; in Model Exchange the outputs are functions
-    // of all states and of the torque inputs).
+    // The dependencies of Outputs and Derivatives are not declared (the attribute is
+    // absent: every known), which holds for this model in Model Exchange (the outputs and
+    // derivatives are functions of the states, time and the torque inputs, and the sampled
+    // objectives change at events); InitialUnknowns declare theirs (below).
     writeln!(x, "    <Outputs>").unwrap();
     for a in vars.iter().filter(|a| a.var.causality == "output") {
         writeln!(x, r#"      <Unknown index="{}"/>"#, a.index).unwrap();
@@ -382,10 +386,43 @@ fn model_description(t: &Table, vars: &[Assigned], guid: &str) -> String {
                 || a.var.causality == "calculatedParameter"
         })
         .collect();
+    // Their dependencies: the knowns of Initialization Mode (parameters and inputs, all with
+    // initial = exact here) that match the declared patterns.
+    let knowns: Vec<&Assigned> = vars
+        .iter()
+        .filter(|a| {
+            matches!(a.var.causality.as_str(), "parameter" | "input")
+                && initial_of(a.var) == "exact"
+                || a.var.causality == "input"
+        })
+        .collect();
+    let matches = |pattern: &str, name: &str| match pattern.strip_suffix(".*") {
+        Some(prefix) => name.starts_with(prefix) && name[prefix.len()..].starts_with('.'),
+        None => name == pattern,
+    };
     if !initial_unknowns.is_empty() {
         writeln!(x, "    <InitialUnknowns>").unwrap();
         for a in initial_unknowns {
-            writeln!(x, r#"      <Unknown index="{}"/>"#, a.index).unwrap();
+            let patterns = a.var.depends.as_ref().unwrap_or(&m.initial_depends);
+            for p in patterns {
+                assert!(
+                    knowns.iter().any(|k| matches(p, &k.var.name)),
+                    "{}: the dependency pattern {p} matches no parameter or input",
+                    a.var.name
+                );
+            }
+            let deps: Vec<String> = knowns
+                .iter()
+                .filter(|k| patterns.iter().any(|p| matches(p, &k.var.name)))
+                .map(|k| k.index.to_string())
+                .collect();
+            writeln!(
+                x,
+                r#"      <Unknown index="{}" dependencies="{}"/>"#,
+                a.index,
+                deps.join(" ")
+            )
+            .unwrap();
         }
         writeln!(x, "    </InitialUnknowns>").unwrap();
     }

@@ -46,6 +46,7 @@ struct Parsed {
     outputs: Vec<usize>,
     initial_unknowns: Vec<usize>,
     derivatives: Vec<usize>,
+    initial_dependencies: Vec<Vec<usize>>,
     root: BTreeMap<String, String>,
     cosim: BTreeMap<String, String>,
     me: BTreeMap<String, String>,
@@ -71,6 +72,7 @@ fn parse() -> Parsed {
         outputs: vec![],
         initial_unknowns: vec![],
         derivatives: vec![],
+        initial_dependencies: vec![],
         root: BTreeMap::new(),
         cosim: BTreeMap::new(),
         me: BTreeMap::new(),
@@ -112,15 +114,23 @@ fn parse() -> Parsed {
                     "Outputs" | "InitialUnknowns" | "Derivatives" => section = name.clone(),
                     "Unknown" => {
                         let idx: usize = a["index"].parse().unwrap();
-                        // No unknown claims to depend on no known (`dependencies=""` was
-                        // false here: the initial values depend on the parameters, the
-                        // Model Exchange outputs on the states and inputs); without the
-                        // attribute an unknown depends on every known.
-                        assert_eq!(
-                            a.get("dependencies").map(String::as_str),
-                            None,
-                            "unknowns declare no false independence"
-                        );
+                        // No unknown claims to depend on no known wrongly (`dependencies=""`
+                        // everywhere was false: the initial values depend on the parameters,
+                        // the Model Exchange outputs on the states and inputs). Outputs and
+                        // Derivatives omit the attribute (every known); InitialUnknowns list
+                        // their declared knowns (checked against perturbations in
+                        // tests/dependencies.rs).
+                        let deps = a.get("dependencies");
+                        if section == "InitialUnknowns" {
+                            p.initial_dependencies.push(
+                                deps.expect("InitialUnknowns list their dependencies")
+                                    .split_whitespace()
+                                    .map(|d| d.parse().unwrap())
+                                    .collect(),
+                            );
+                        } else {
+                            assert_eq!(deps, None, "{section}: no false independence");
+                        }
                         match section.as_str() {
                             "Outputs" => p.outputs.push(idx),
                             "Derivatives" => p.derivatives.push(idx),
@@ -211,6 +221,17 @@ fn xml_follows_the_fmi2_rules() {
         .map(|(k, _)| k + 1)
         .collect();
     assert_eq!(p.initial_unknowns, expect_iu);
+    // Dependencies of initial values are knowns of Initialization Mode: parameters and inputs.
+    for deps in &p.initial_dependencies {
+        for &d in deps {
+            let c = p.vars[d - 1].causality.as_str();
+            assert!(
+                c == "parameter" || c == "input",
+                "{} is not a known",
+                p.vars[d - 1].name
+            );
+        }
+    }
     assert!(expect_iu
         .iter()
         .any(|&k| p.vars[k - 1].causality == "calculatedParameter"));
