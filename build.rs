@@ -34,6 +34,8 @@ struct Model {
     event_indicators: usize,
     /// What the initial values depend on by default (name patterns over the knowns).
     initial_depends: Vec<String>,
+    /// The event indicators of one axle, by name (FMI 3.0 declares each as a variable).
+    event_indicator_names: Vec<String>,
     log_categories: Vec<Category>,
     units: Vec<Unit>,
 }
@@ -201,6 +203,11 @@ fn main() {
     let out = std::env::var("OUT_DIR").expect("OUT_DIR");
     let out = Path::new(&out);
     std::fs::write(out.join("modelDescription.xml"), &xml).unwrap();
+    std::fs::write(
+        out.join("modelDescription3.xml"),
+        model_description3(&table, &vars, &guid),
+    )
+    .unwrap();
     std::fs::write(out.join("variables.rs"), rust_glue(&table, &vars, &guid)).unwrap();
     let template =
         std::fs::read_to_string(template_path).expect("read modelDescription/index.html.in");
@@ -425,6 +432,229 @@ fn model_description(t: &Table, vars: &[Assigned], guid: &str) -> String {
             .unwrap();
         }
         writeln!(x, "    </InitialUnknowns>").unwrap();
+    }
+    writeln!(x, "  </ModelStructure>").unwrap();
+    writeln!(x, "</fmiModelDescription>").unwrap();
+    x
+}
+
+/// The FMI 3.0 description of the same model from the same table: value references are the
+/// variables' positions (unique across types, as FMI 3.0 requires), the instantiation token
+/// is the FMI 2.0 GUID, and the event indicators are declared as Float64 variables after the
+/// table's own.
+fn model_description3(t: &Table, vars: &[Assigned], guid: &str) -> String {
+    let m = &t.model;
+    assert_eq!(
+        2 * m.event_indicator_names.len(),
+        m.event_indicators,
+        "event_indicator_names must name the event indicators of one axle"
+    );
+    let vr3 = |a: &Assigned| a.index - 1;
+    let mut x = String::new();
+    writeln!(x, r#"<?xml version="1.0" encoding="UTF-8"?>"#).unwrap();
+    writeln!(
+        x,
+        r#"<fmiModelDescription fmiVersion="3.0" modelName="{}" instantiationToken="{}" description="{}" author="{}" version="{}" copyright="{}" license="{}" generationTool="{}" generationDateAndTime="{}" variableNamingConvention="structured">"#,
+        esc(&m.name),
+        guid,
+        esc(&m.description),
+        esc(&m.author),
+        esc(&m.version),
+        esc(&m.copyright),
+        esc(&m.license),
+        esc(&m.generation_tool),
+        m.generation_date
+    )
+    .unwrap();
+    writeln!(
+        x,
+        r#"  <ModelExchange modelIdentifier="{}" needsCompletedIntegratorStep="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false"/>"#,
+        m.model_identifier
+    )
+    .unwrap();
+    writeln!(
+        x,
+        r#"  <CoSimulation modelIdentifier="{}" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" hasEventMode="false" maxOutputDerivativeOrder="0"/>"#,
+        m.model_identifier
+    )
+    .unwrap();
+    let used: std::collections::HashSet<&str> =
+        vars.iter().filter_map(|a| a.var.unit.as_deref()).collect();
+    writeln!(x, "  <UnitDefinitions>").unwrap();
+    for u in m.units.iter().filter(|u| used.contains(u.name.as_str())) {
+        let mut base = String::new();
+        for (k, e) in [("kg", u.kg), ("m", u.m), ("s", u.s), ("rad", u.rad)] {
+            if e != 0 {
+                write!(base, r#" {k}="{e}""#).unwrap();
+            }
+        }
+        writeln!(x, r#"    <Unit name="{}">"#, esc(&u.name)).unwrap();
+        if !base.is_empty() {
+            writeln!(x, "      <BaseUnit{base}/>").unwrap();
+        }
+        for d in &u.display {
+            writeln!(
+                x,
+                r#"      <DisplayUnit name="{}" factor="{}"/>"#,
+                esc(&d.name),
+                real(d.factor)
+            )
+            .unwrap();
+        }
+        writeln!(x, "    </Unit>").unwrap();
+    }
+    writeln!(x, "  </UnitDefinitions>").unwrap();
+    writeln!(x, "  <LogCategories>").unwrap();
+    for c in &m.log_categories {
+        writeln!(
+            x,
+            r#"    <Category name="{}" description="{}"/>"#,
+            c.name,
+            esc(&c.desc)
+        )
+        .unwrap();
+    }
+    writeln!(x, "  </LogCategories>").unwrap();
+    writeln!(
+        x,
+        r#"  <DefaultExperiment startTime="{}" stopTime="{}" tolerance="{}" stepSize="{}"/>"#,
+        real(m.start_time),
+        real(m.stop_time),
+        real(m.tolerance),
+        real(m.step_size)
+    )
+    .unwrap();
+    writeln!(x, "  <ModelVariables>").unwrap();
+    for a in vars {
+        let v = a.var;
+        let element = match v.base.as_str() {
+            "Real" => "Float64",
+            "Integer" => "Int32",
+            other => other,
+        };
+        let mut attrs = format!(
+            r#"name="{}" valueReference="{}" description="{}" causality="{}" variability="{}""#,
+            esc(&v.name),
+            vr3(a),
+            esc(&v.desc),
+            v.causality,
+            v.variability
+        );
+        if let Some(i) = &v.initial {
+            write!(attrs, r#" initial="{i}""#).unwrap();
+        }
+        if let Some(of) = &v.derivative {
+            let state = vars.iter().find(|b| &b.var.name == of).expect("state");
+            write!(attrs, r#" derivative="{}""#, vr3(state)).unwrap();
+        }
+        if let Some(u) = &v.unit {
+            write!(attrs, r#" unit="{}""#, esc(u)).unwrap();
+        }
+        if let Some(d) = &v.display {
+            write!(attrs, r#" displayUnit="{}""#, esc(d)).unwrap();
+        }
+        let fmt_val = |val: &toml::Value| match v.base.as_str() {
+            "Real" => real(num(val)),
+            "Integer" => format!("{}", num(val) as i64),
+            "String" => esc(&text(val)),
+            _ => (if num(val) != 0.0 { "true" } else { "false" }).to_string(),
+        };
+        if v.base == "Real" || v.base == "Integer" {
+            if let Some(mn) = &v.min {
+                write!(attrs, r#" min="{}""#, fmt_val(mn)).unwrap();
+            }
+            if let Some(mx) = &v.max {
+                write!(attrs, r#" max="{}""#, fmt_val(mx)).unwrap();
+            }
+        }
+        let init = initial_of(v);
+        let needs_start = init == "exact" || init == "approx" || v.causality == "input";
+        match (&v.start, needs_start, v.base.as_str()) {
+            (Some(s), true, "String") => writeln!(
+                x,
+                r#"    <String {attrs}><Start value="{}"/></String>"#,
+                fmt_val(s)
+            )
+            .unwrap(),
+            (Some(s), true, _) => {
+                writeln!(x, r#"    <{element} {attrs} start="{}"/>"#, fmt_val(s)).unwrap()
+            }
+            _ => writeln!(x, "    <{element} {attrs}/>").unwrap(),
+        }
+    }
+    let first_indicator = vars.len();
+    for (k, (axle, name)) in ["front", "rear"]
+        .iter()
+        .flat_map(|a| m.event_indicator_names.iter().map(move |n| (a, n)))
+        .enumerate()
+    {
+        writeln!(
+            x,
+            r#"    <Float64 name="event_indicator.{axle}.{name}" valueReference="{}" description="Event indicator {} of {}: a switch of the right-hand side at its zero crossings" causality="local" variability="continuous"/>"#,
+            first_indicator + k,
+            k + 1,
+            m.event_indicators
+        )
+        .unwrap();
+    }
+    writeln!(x, "  </ModelVariables>").unwrap();
+    writeln!(x, "  <ModelStructure>").unwrap();
+    for a in vars.iter().filter(|a| a.var.causality == "output") {
+        writeln!(x, r#"    <Output valueReference="{}"/>"#, vr3(a)).unwrap();
+    }
+    let states: Vec<&Assigned> = vars.iter().filter(|a| a.var.state).collect();
+    let derivatives: Vec<&Assigned> = states
+        .iter()
+        .map(|st| {
+            vars.iter()
+                .find(|a| a.var.derivative.as_deref() == Some(st.var.name.as_str()))
+                .expect("derivative")
+        })
+        .collect();
+    for d in &derivatives {
+        writeln!(
+            x,
+            r#"    <ContinuousStateDerivative valueReference="{}"/>"#,
+            vr3(d)
+        )
+        .unwrap();
+    }
+    let knowns: Vec<&Assigned> = vars
+        .iter()
+        .filter(|a| matches!(a.var.causality.as_str(), "parameter" | "input"))
+        .collect();
+    let matches = |pattern: &str, name: &str| match pattern.strip_suffix(".*") {
+        Some(prefix) => name.starts_with(prefix) && name[prefix.len()..].starts_with('.'),
+        None => name == pattern,
+    };
+    for a in vars.iter().filter(|a| {
+        let init = initial_of(a.var);
+        let continuous_state = a.var.state || derivatives.iter().any(|d| d.index == a.index);
+        ((a.var.causality == "output" || continuous_state)
+            && (init == "approx" || init == "calculated"))
+            || a.var.causality == "calculatedParameter"
+    }) {
+        let patterns = a.var.depends.as_ref().unwrap_or(&m.initial_depends);
+        let deps: Vec<String> = knowns
+            .iter()
+            .filter(|k| patterns.iter().any(|p| matches(p, &k.var.name)))
+            .map(|k| vr3(k).to_string())
+            .collect();
+        writeln!(
+            x,
+            r#"    <InitialUnknown valueReference="{}" dependencies="{}"/>"#,
+            vr3(a),
+            deps.join(" ")
+        )
+        .unwrap();
+    }
+    for k in 0..m.event_indicators {
+        writeln!(
+            x,
+            r#"    <EventIndicator valueReference="{}"/>"#,
+            first_indicator + k
+        )
+        .unwrap();
     }
     writeln!(x, "  </ModelStructure>").unwrap();
     writeln!(x, "</fmiModelDescription>").unwrap();

@@ -149,6 +149,7 @@ fn call(f: Func, c: Fmi2Component) -> Option<i32> {
                 let mut d = [0.0; 16];
                 fmi2GetNominalsOfContinuousStates(c, d.as_mut_ptr(), 16)
             }
+            Func::GetNumberOf => unreachable!("an FMI 3.0 function"),
         })
     }
 }

@@ -7,10 +7,11 @@
 //! `variables` holds the code generated from the one variable table.
 
 pub mod fmi2;
+pub mod fmi3;
 pub mod model;
 pub mod orca;
 pub mod solver;
 pub mod variables;
 
-#[cfg(test)]
+#[cfg(all(test, feature = "fmi2-exports"))]
 mod cell_tests;

@@ -15,6 +15,7 @@ use crate::solver::dopri5::OdeSystem;
 use crate::variables::{self, Variables};
 
 // The library's FMI 2.0 symbols, for this model.
+#[cfg(feature = "fmi2-exports")]
 crate::export_fmi2!(crate::orca::Orca);
 
 #[derive(Clone, Debug, PartialEq)]

@@ -1,4 +1,4 @@
-//! The checked-in modelDescription.xml and documentation/index.html must be exactly what
+//! The checked-in modelDescription.xml (FMI 2.0 and 3.0) and documentation/index.html must be exactly what
 //! build.rs generates from the variable table, and the XML must follow the FMI 2.0 rules
 //! (checked here independently of the generator). Run with ORCA_BLESS=1 to refresh the copies.
 
@@ -8,6 +8,7 @@ use std::collections::{BTreeMap, BTreeSet};
 
 const GENERATED_XML: &str = include_str!(concat!(env!("OUT_DIR"), "/modelDescription.xml"));
 const GENERATED_HTML: &str = include_str!(concat!(env!("OUT_DIR"), "/index.html"));
+const GENERATED_XML3: &str = include_str!(concat!(env!("OUT_DIR"), "/modelDescription3.xml"));
 
 fn check_copy(generated: &str, rel: &str) {
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(rel);
@@ -21,6 +22,13 @@ fn check_copy(generated: &str, rel: &str) {
 #[test]
 fn checked_in_model_description_is_fresh() {
     check_copy(GENERATED_XML, "modelDescription/modelDescription.xml");
+}
+
+/// The FMI 3.0 description, generated from the same table (validated by fmpy in
+/// tests/python/test_fmi3_fmu_fmpy.py).
+#[test]
+fn checked_in_fmi3_model_description_is_fresh() {
+    check_copy(GENERATED_XML3, "modelDescription/modelDescription3.xml");
 }
 
 #[test]

@@ -1,6 +1,7 @@
 //! The FMU of this workspace, carried inside orca-opt (built by build.rs), and its packaging
-//! into an `.fmu` archive: modelDescription.xml, binaries/linux64/OrcaRallyCar.so and
-//! documentation/index.html (+ licence).
+//! into `.fmu` archives: for FMI 2.0 modelDescription.xml, binaries/linux64/OrcaRallyCar.so
+//! and documentation/index.html (+ licence); for FMI 3.0 the same with its own description
+//! and binaries/x86_64-linux/OrcaRallyCar.so.
 
 use anyhow::{Context, Result};
 use std::io::Write;
@@ -10,6 +11,11 @@ pub const MODEL_IDENTIFIER: &str = "OrcaRallyCar";
 pub static SHARED_LIBRARY: &[u8] = include_bytes!(concat!(env!("OUT_DIR"), "/OrcaRallyCar.so"));
 pub static MODEL_DESCRIPTION: &str =
     include_str!(concat!(env!("OUT_DIR"), "/modelDescription.xml"));
+/// The FMI 3.0 library and description of the same model.
+pub static SHARED_LIBRARY_FMI3: &[u8] =
+    include_bytes!(concat!(env!("OUT_DIR"), "/OrcaRallyCar-fmi3.so"));
+pub static MODEL_DESCRIPTION_FMI3: &str =
+    include_str!(concat!(env!("OUT_DIR"), "/modelDescription3.xml"));
 pub static DOCUMENTATION: &str = include_str!(concat!(env!("OUT_DIR"), "/index.html"));
 pub static LICENSE: &str = include_str!("../../LICENSE");
 
@@ -68,6 +74,45 @@ pub fn write_fmu_with(path: &Path, extra: &[(String, Vec<u8>)]) -> Result<()> {
             zip.start_file(name.as_str(), exe)?;
             zip.write_all(bytes)?;
         }
+        zip.start_file("documentation/index.html", opts)?;
+        zip.write_all(DOCUMENTATION.as_bytes())?;
+        zip.start_file("documentation/licenses/license.txt", opts)?;
+        zip.write_all(LICENSE.as_bytes())?;
+        let file = zip.finish()?;
+        file.sync_all()?;
+    }
+    std::fs::rename(&tmp, path)
+        .with_context(|| format!("moving {} to {}", tmp.display(), path.display()))?;
+    Ok(())
+}
+
+/// Writes the FMI 3.0 `.fmu` archive (Model Exchange and Co-Simulation) to `path`
+/// (atomically).
+pub fn write_fmu3(path: &Path) -> Result<()> {
+    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
+    }
+    let tmp = path.with_extension("fmu.partial");
+    {
+        let file =
+            std::fs::File::create(&tmp).with_context(|| format!("creating {}", tmp.display()))?;
+        let mut zip = zip::ZipWriter::new(file);
+        let opts = zip::write::SimpleFileOptions::default()
+            .compression_method(zip::CompressionMethod::Deflated)
+            .unix_permissions(0o644);
+        let exe = opts.unix_permissions(0o755);
+        for dir in [
+            "binaries/",
+            "binaries/x86_64-linux/",
+            "documentation/",
+            "documentation/licenses/",
+        ] {
+            zip.add_directory(dir, opts)?;
+        }
+        zip.start_file("modelDescription.xml", opts)?;
+        zip.write_all(MODEL_DESCRIPTION_FMI3.as_bytes())?;
+        zip.start_file(format!("binaries/x86_64-linux/{MODEL_IDENTIFIER}.so"), exe)?;
+        zip.write_all(SHARED_LIBRARY_FMI3)?;
         zip.start_file("documentation/index.html", opts)?;
         zip.write_all(DOCUMENTATION.as_bytes())?;
         zip.start_file("documentation/licenses/license.txt", opts)?;

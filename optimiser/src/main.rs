@@ -80,15 +80,20 @@ enum Command {
         #[arg(long)]
         spec: PathBuf,
     },
-    /// Write the bundled FMU (OrcaRallyCar.fmu).
+    /// Write the bundled FMU: FMI 2.0 (OrcaRallyCar.fmu) and FMI 3.0 (OrcaRallyCar-fmi3.fmu),
+    /// each with Model Exchange and Co-Simulation.
     ExportFmu {
-        /// Where to write it.
+        /// Where to write it (with --fmi both, the FMI 3.0 FMU goes beside it as
+        /// NAME-fmi3.fmu).
         #[arg(long, default_value = "fmu/OrcaRallyCar.fmu")]
         out: PathBuf,
+        /// Which standard: 2, 3 or both.
+        #[arg(long, default_value = "both", value_parser = ["2", "3", "both"])]
+        fmi: String,
         /// A library built for another platform, PLATFORM=FILE (win64, win32, linux64,
         /// linux32, darwin64, aarch64-linux, aarch64-darwin; repeatable): checked for its
-        /// format, architecture and exactly the FMI 2.0 Co-Simulation exports, then put in
-        /// binaries/PLATFORM/.
+        /// format, architecture and exactly the FMI 2.0 exports (Co-Simulation and Model
+        /// Exchange), then put in binaries/PLATFORM/ of the FMI 2.0 FMU.
         #[arg(long = "add-binaries", value_name = "PLATFORM=FILE")]
         add_binaries: Vec<String>,
     },
@@ -170,7 +175,11 @@ fn main() -> ExitCode {
         } => commands::study_paper(a),
         Command::Benchmark(a) => commands::benchmark(a),
         Command::Sensitivity(a) => commands::sensitivity(a),
-        Command::ExportFmu { out, add_binaries } => commands::export_fmu(&out, &add_binaries),
+        Command::ExportFmu {
+            out,
+            fmi,
+            add_binaries,
+        } => commands::export_fmu(&out, &fmi, &add_binaries),
         Command::Worker { fmu, spec } => commands::worker(&fmu, &spec),
     });
     match result {

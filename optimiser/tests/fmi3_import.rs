@@ -279,3 +279,55 @@ fn unsupported_fmi3_types_are_refused_by_name() {
         err(&o)
     );
 }
+
+/// The workspace's own car as an FMI 3.0 FMU (`export-fmu --fmi 3`), imported by orca-opt:
+/// its objectives are those of the FMI 2.0 FMU, bit for bit, on the jump and the waves.
+#[test]
+fn the_cars_fmi3_fmu_gives_the_fmi2_objectives() {
+    let d = tmp("car3");
+    let fmu3 = d.join("OrcaRallyCar-fmi3.fmu");
+    let o = run(&["export-fmu", "--fmi", "3", "--out", fmu3.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", err(&o));
+    assert!(String::from_utf8_lossy(&o.stdout).contains("FMI 3.0"));
+    let o = run(&["info", "--fmu", fmu3.to_str().unwrap(), "--json"]);
+    assert!(o.status.success(), "{}", err(&o));
+    let doc: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(doc["fmi_version"], "3.0");
+    assert_eq!(doc["platforms"][0], "x86_64-linux");
+    let wavy = [
+        "road.profile=2",
+        "road.height=0.05",
+        "road.length=2",
+        "road.start=1",
+        "vehicle.v0=15",
+    ];
+    for (case, sets) in [("hopa", &[][..]), ("wavy", &wavy[..])] {
+        let mut objectives = Vec::new();
+        for (label, fmu) in [("2", None), ("3", Some(fmu3.to_str().unwrap()))] {
+            let out = d.join(format!("{case}-{label}"));
+            let mut args = vec!["simulate", "--stop", "1.6", "--out", out.to_str().unwrap()];
+            if let Some(f) = fmu {
+                args.extend(["--fmu", f]);
+            }
+            for s in sets {
+                args.extend(["--set", s]);
+            }
+            let o = run(&args);
+            assert!(o.status.success(), "{case} FMI {label}: {}", err(&o));
+            let (head, rows) = csv(&out.join("timeseries.csv"));
+            let last = rows.last().unwrap().clone();
+            let picked: Vec<f64> = head
+                .iter()
+                .zip(&last)
+                .filter(|(h, _)| h.starts_with("objective."))
+                .map(|(_, v)| *v)
+                .collect();
+            assert!(picked.len() >= 5, "{case}: objectives in {head:?}");
+            objectives.push(picked);
+        }
+        assert_eq!(
+            objectives[0], objectives[1],
+            "{case}: FMI 2.0 and FMI 3.0 differ"
+        );
+    }
+}

@@ -53,6 +53,16 @@ pub enum LogSink {
         env: Fmi2ComponentEnvironment,
     },
     Rust(RustLogger),
+    /// A non-variadic C logger (environment, status, category, message): FMI 3.0's.
+    Plain {
+        logger: unsafe extern "C" fn(
+            *mut std::ffi::c_void,
+            i32,
+            *const std::ffi::c_char,
+            *const std::ffi::c_char,
+        ),
+        env: *mut std::ffi::c_void,
+    },
 }
 
 pub struct Instance<S: Slave> {
@@ -162,6 +172,16 @@ impl<S: Slave> Instance<S> {
                 };
             }
             LogSink::Rust(f) => f(status, category, &text),
+            LogSink::Plain { logger, env } => {
+                // FMI 3.0 has no `#` references: the text goes as it is, with the FMI 3.0
+                // names of the calls.
+                let plain = message.replace('\0', " ").replace("fmi2", "fmi3");
+                let text = CString::new(plain).unwrap_or_default();
+                let cat = CString::new(category).unwrap_or_default();
+                // SAFETY: the importer's callback, valid while the instance lives, with live
+                // NUL-terminated strings.
+                unsafe { logger(*env, status as i32, cat.as_ptr(), text.as_ptr()) };
+            }
         }
     }
 

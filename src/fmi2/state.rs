@@ -89,6 +89,8 @@ pub enum Func {
     GetEventIndicators,
     GetDerivatives,
     GetNominalsOfContinuousStates,
+    /// FMI 3.0 only: fmi3GetNumberOfEventIndicators, fmi3GetNumberOfContinuousStates.
+    GetNumberOf,
 }
 
 impl Func {
@@ -197,6 +199,7 @@ pub const fn legal_states_me(f: Func) -> u16 {
         Func::GetEventIndicators => IM | EM | CT | T | E,
         Func::GetDerivatives => EM | CT | T | E,
         Func::GetNominalsOfContinuousStates => I | EM | CT | T | E,
+        Func::GetNumberOf => I | IM | EM | CT | T | E,
         Func::SetRealInputDerivatives
         | Func::GetRealOutputDerivatives
         | Func::DoStep

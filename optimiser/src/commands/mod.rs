@@ -147,7 +147,20 @@ pub(crate) fn check_scenario(name: &str) -> Result<()> {
     Ok(())
 }
 
-pub fn export_fmu(out: &Path, add_binaries: &[String]) -> Result<()> {
+pub fn export_fmu(out: &Path, fmi: &str, add_binaries: &[String]) -> Result<()> {
+    if fmi == "3" && !add_binaries.is_empty() {
+        return Err(usage(
+            "--add-binaries takes FMI 2.0 libraries: use it with --fmi 2 or both".to_string(),
+        ));
+    }
+    let out3 = match fmi {
+        "3" => Some(out.to_path_buf()),
+        "both" => Some(out.with_file_name(format!(
+            "{}-fmi3.fmu",
+            out.file_stem().and_then(|s| s.to_str()).unwrap_or("OrcaRallyCar")
+        ))),
+        _ => None,
+    };
     let mut extra: Vec<(String, Vec<u8>)> = Vec::new();
     for item in add_binaries {
         let Some((platform, file)) = item.split_once('=') else {
@@ -164,6 +177,18 @@ pub fn export_fmu(out: &Path, add_binaries: &[String]) -> Result<()> {
             return Err(usage(format!("--add-binaries: {platform} is given twice")));
         }
         extra.push((name, bytes));
+    }
+    if let Some(out3) = &out3 {
+        embedded::write_fmu3(out3)
+            .map_err(|e| e.context(OutputError(format!("cannot write {}", out3.display()))))?;
+        println!(
+            "wrote {} (FMI 3.0, instantiation token {}; platform x86_64-linux)",
+            out3.display(),
+            embedded::guid().unwrap_or_default()
+        );
+    }
+    if fmi == "3" {
+        return Ok(());
     }
     embedded::write_fmu_with(out, &extra)
         .map_err(|e| e.context(OutputError(format!("cannot write {}", out.display()))))?;

@@ -1,0 +1,72 @@
+"""The FMI 3.0 FMU (fmu/OrcaRallyCar-fmi3.fmu) as fmpy sees it: a clean validation, the
+description generated from the same variable table as the FMI 2.0 one (instantiation token
+= GUID, unique value references, the same variables with their units, outputs, initial
+unknowns, state derivatives and 36 event indicators), only FMI 3.0 symbols in its binary,
+Co-Simulation objectives identical to the FMI 2.0 FMU's (to 1e-9), and Model Exchange under
+fmpy's CVODE within 0.5 % of them."""
+
+import os
+import subprocess
+
+import pytest
+from fmpy import extract, read_model_description, simulate_fmu
+from fmpy.validation import validate_fmu
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+FMU2 = os.path.join(ROOT, "fmu", "OrcaRallyCar.fmu")
+FMU3 = os.path.join(ROOT, "fmu", "OrcaRallyCar-fmi3.fmu")
+OBJECTIVES = ["objective.peak_pitch", "objective.peak_az", "objective.std_az",
+              "objective.std_Fz_front", "objective.std_Fz_rear", "objective.az_wk_rms",
+              "objective.vdv", "objective.max_coil_force_rear"]
+WAVY = {"road.profile": 2, "road.height": 0.05, "road.length": 2.0, "road.start": 1.0, "vehicle.v0": 15.0}
+CASES = {"hopa": {}, "wavy": WAVY, "hopa, other dampers": {"damper.front.d2": 1.7, "damper.rear.d4": 0.6}}
+
+
+def test_validates_and_describes_the_same_model():
+    assert validate_fmu(FMU3) == []
+    md2, md3 = read_model_description(FMU2), read_model_description(FMU3)
+    assert md3.fmiVersion == "3.0"
+    assert md3.instantiationToken == md2.guid
+    assert md3.modelExchange is not None and md3.coSimulation is not None
+    assert md3.coSimulation.canHandleVariableCommunicationStepSize
+    vrs = [v.valueReference for v in md3.modelVariables]
+    assert len(vrs) == len(set(vrs)), "FMI 3.0 value references are unique"
+    by2 = {v.name: v for v in md2.modelVariables}
+    types = {"Real": "Float64", "Integer": "Int32", "Boolean": "Boolean", "String": "String"}
+    table = [v for v in md3.modelVariables if not v.name.startswith("event_indicator.")]
+    assert [v.name for v in table] == [v.name for v in md2.modelVariables]
+    for v in table:
+        w = by2[v.name]
+        assert v.type == types[w.type], v.name
+        assert (v.causality, v.variability, v.unit) == (w.causality, w.variability, w.unit), v.name
+        assert v.start == w.start, v.name
+    assert len(md3.eventIndicators) == 36
+    assert len(md3.derivatives) == 16
+    assert [d.variable.derivative.name for d in md3.derivatives] == \
+        [d.variable.derivative.name for d in md2.derivatives]
+    assert [o.variable.name for o in md3.outputs] == [o.variable.name for o in md2.outputs]
+    assert len(md3.initialUnknowns) == len(md2.initialUnknowns)
+
+
+def test_the_binary_exports_fmi3_functions_only(tmp_path):
+    d = extract(FMU3, unzipdir=str(tmp_path))
+    so = os.path.join(d, "binaries", "x86_64-linux", "OrcaRallyCar.so")
+    nm = subprocess.run(["nm", "-D", "--defined-only", so], capture_output=True, text=True, check=True)
+    symbols = [line.split()[-1] for line in nm.stdout.splitlines() if line.strip()]
+    assert symbols and all(s.startswith("fmi3") for s in symbols), symbols
+    for f in ["fmi3InstantiateCoSimulation", "fmi3InstantiateModelExchange", "fmi3DoStep",
+              "fmi3GetContinuousStateDerivatives", "fmi3GetEventIndicators", "fmi3UpdateDiscreteStates"]:
+        assert f in symbols
+
+
+@pytest.mark.parametrize("case", list(CASES))
+def test_co_simulation_is_the_fmi2_fmus_and_model_exchange_agrees(case):
+    start = CASES[case]
+    cs2 = simulate_fmu(FMU2, fmi_type="CoSimulation", output_interval=1e-3, start_values=start, output=OBJECTIVES)
+    cs3 = simulate_fmu(FMU3, fmi_type="CoSimulation", output_interval=1e-3, start_values=start, output=OBJECTIVES)
+    me3 = simulate_fmu(FMU3, fmi_type="ModelExchange", solver="CVode", relative_tolerance=1e-6,
+                       output_interval=1e-3, start_values=start, output=OBJECTIVES)
+    for name in OBJECTIVES:
+        a = cs2[name][-1]
+        assert cs3[name][-1] == pytest.approx(a, rel=1e-9), f"{case}: {name}"
+        assert me3[name][-1] == pytest.approx(a, rel=5e-3), f"{case}: {name} (Model Exchange)"
