@@ -218,37 +218,9 @@ fn main() {
     .unwrap();
 }
 
-fn model_description(t: &Table, vars: &[Assigned], guid: &str) -> String {
-    let m = &t.model;
-    let mut x = String::new();
-    writeln!(x, r#"<?xml version="1.0" encoding="UTF-8"?>"#).unwrap();
-    writeln!(
-        x,
-        r#"<fmiModelDescription fmiVersion="2.0" modelName="{}" guid="{}" description="{}" author="{}" version="{}" copyright="{}" license="{}" generationTool="{}" generationDateAndTime="{}" variableNamingConvention="structured" numberOfEventIndicators="{}">"#,
-        esc(&m.name),
-        guid,
-        esc(&m.description),
-        esc(&m.author),
-        esc(&m.version),
-        esc(&m.copyright),
-        esc(&m.license),
-        esc(&m.generation_tool),
-        m.generation_date,
-        m.event_indicators
-    )
-    .unwrap();
-    writeln!(
-        x,
-        r#"  <ModelExchange modelIdentifier="{}" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>"#,
-        m.model_identifier
-    )
-    .unwrap();
-    writeln!(
-        x,
-        r#"  <CoSimulation modelIdentifier="{}" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>"#,
-        m.model_identifier
-    )
-    .unwrap();
+/// UnitDefinitions (the units the variables use), LogCategories and DefaultExperiment, which
+/// FMI 2.0 and 3.0 write alike.
+fn write_units_categories_experiment(x: &mut String, m: &Model, vars: &[Assigned]) {
     let used: std::collections::HashSet<&str> =
         vars.iter().filter_map(|a| a.var.unit.as_deref()).collect();
     writeln!(x, "  <UnitDefinitions>").unwrap();
@@ -296,6 +268,40 @@ fn model_description(t: &Table, vars: &[Assigned], guid: &str) -> String {
         real(m.step_size)
     )
     .unwrap();
+}
+
+fn model_description(t: &Table, vars: &[Assigned], guid: &str) -> String {
+    let m = &t.model;
+    let mut x = String::new();
+    writeln!(x, r#"<?xml version="1.0" encoding="UTF-8"?>"#).unwrap();
+    writeln!(
+        x,
+        r#"<fmiModelDescription fmiVersion="2.0" modelName="{}" guid="{}" description="{}" author="{}" version="{}" copyright="{}" license="{}" generationTool="{}" generationDateAndTime="{}" variableNamingConvention="structured" numberOfEventIndicators="{}">"#,
+        esc(&m.name),
+        guid,
+        esc(&m.description),
+        esc(&m.author),
+        esc(&m.version),
+        esc(&m.copyright),
+        esc(&m.license),
+        esc(&m.generation_tool),
+        m.generation_date,
+        m.event_indicators
+    )
+    .unwrap();
+    writeln!(
+        x,
+        r#"  <ModelExchange modelIdentifier="{}" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>"#,
+        m.model_identifier
+    )
+    .unwrap();
+    writeln!(
+        x,
+        r#"  <CoSimulation modelIdentifier="{}" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>"#,
+        m.model_identifier
+    )
+    .unwrap();
+    write_units_categories_experiment(&mut x, m, vars);
     writeln!(x, "  <ModelVariables>").unwrap();
     for a in vars {
         let v = a.var;
@@ -478,52 +484,7 @@ fn model_description3(t: &Table, vars: &[Assigned], guid: &str) -> String {
         m.model_identifier
     )
     .unwrap();
-    let used: std::collections::HashSet<&str> =
-        vars.iter().filter_map(|a| a.var.unit.as_deref()).collect();
-    writeln!(x, "  <UnitDefinitions>").unwrap();
-    for u in m.units.iter().filter(|u| used.contains(u.name.as_str())) {
-        let mut base = String::new();
-        for (k, e) in [("kg", u.kg), ("m", u.m), ("s", u.s), ("rad", u.rad)] {
-            if e != 0 {
-                write!(base, r#" {k}="{e}""#).unwrap();
-            }
-        }
-        writeln!(x, r#"    <Unit name="{}">"#, esc(&u.name)).unwrap();
-        if !base.is_empty() {
-            writeln!(x, "      <BaseUnit{base}/>").unwrap();
-        }
-        for d in &u.display {
-            writeln!(
-                x,
-                r#"      <DisplayUnit name="{}" factor="{}"/>"#,
-                esc(&d.name),
-                real(d.factor)
-            )
-            .unwrap();
-        }
-        writeln!(x, "    </Unit>").unwrap();
-    }
-    writeln!(x, "  </UnitDefinitions>").unwrap();
-    writeln!(x, "  <LogCategories>").unwrap();
-    for c in &m.log_categories {
-        writeln!(
-            x,
-            r#"    <Category name="{}" description="{}"/>"#,
-            c.name,
-            esc(&c.desc)
-        )
-        .unwrap();
-    }
-    writeln!(x, "  </LogCategories>").unwrap();
-    writeln!(
-        x,
-        r#"  <DefaultExperiment startTime="{}" stopTime="{}" tolerance="{}" stepSize="{}"/>"#,
-        real(m.start_time),
-        real(m.stop_time),
-        real(m.tolerance),
-        real(m.step_size)
-    )
-    .unwrap();
+    write_units_categories_experiment(&mut x, m, vars);
     writeln!(x, "  <ModelVariables>").unwrap();
     for a in vars {
         let v = a.var;

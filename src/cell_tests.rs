@@ -154,11 +154,18 @@ fn call(f: Func, c: Fmi2Component) -> Option<i32> {
     }
 }
 
-#[test]
-fn every_cell_of_the_state_table() {
+/// Calls every function of `funcs` in every state of `states` (reached by `reach`) and
+/// checks legal calls pass the table and illegal ones are refused, logged and move the
+/// instance to Error; returns the number of cells.
+fn walk(
+    funcs: &[Func],
+    states: &[State],
+    reach: fn(State, &Log) -> Fmi2Component,
+    legal: impl Fn(Func, State) -> bool,
+) -> usize {
     let mut cells = 0;
-    for f in Func::ALL {
-        for s in State::ALL {
+    for &f in funcs {
+        for &s in states {
             let log: Log = Rc::new(RefCell::new(Vec::new()));
             let c = reach(s, &log);
             log.borrow_mut().clear();
@@ -167,7 +174,7 @@ fn every_cell_of_the_state_table() {
                 .borrow()
                 .iter()
                 .any(|m| m.contains("illegal call sequence"));
-            if is_legal(f, s) {
+            if legal(f, s) {
                 assert!(
                     !illegal_logged,
                     "{f:?} in {s:?} is legal but was refused: {:?}",
@@ -196,7 +203,12 @@ fn every_cell_of_the_state_table() {
             cells += 1;
         }
     }
-    assert_eq!(cells, 17 * 9);
+    cells
+}
+
+#[test]
+fn every_cell_of_the_state_table() {
+    assert_eq!(walk(&Func::ALL, &State::ALL, reach, is_legal), 17 * 9);
 }
 
 /// Brings a new Model Exchange instance into `state`.
@@ -228,46 +240,12 @@ fn reach_me(state: State, log: &Log) -> Fmi2Component {
 
 #[test]
 fn every_cell_of_the_model_exchange_state_table() {
-    let mut cells = 0;
-    for f in Func::MODEL_EXCHANGE {
-        for s in State::MODEL_EXCHANGE {
-            let log: Log = Rc::new(RefCell::new(Vec::new()));
-            let c = reach_me(s, &log);
-            log.borrow_mut().clear();
-            let status = call(f, c);
-            let illegal_logged = log
-                .borrow()
-                .iter()
-                .any(|m| m.contains("illegal call sequence"));
-            if is_legal_for(true, f, s) {
-                assert!(
-                    !illegal_logged,
-                    "{f:?} in {s:?} is legal but was refused: {:?}",
-                    log.borrow()
-                );
-            } else {
-                assert!(
-                    illegal_logged,
-                    "{f:?} in {s:?} is illegal but logged {:?}",
-                    log.borrow()
-                );
-                if let Some(st) = status {
-                    assert_eq!(st, Status::Error as i32, "{f:?} in {s:?}");
-                }
-                if s != State::Fatal && f != Func::FreeInstance {
-                    assert_eq!(
-                        inst(c).state,
-                        State::Error,
-                        "an illegal call moves {s:?} to Error"
-                    );
-                }
-            }
-            if f != Func::FreeInstance {
-                unsafe { fmi2FreeInstance(c) };
-            }
-            cells += 1;
-        }
-    }
+    let cells = walk(
+        &Func::MODEL_EXCHANGE,
+        &State::MODEL_EXCHANGE,
+        reach_me,
+        |f, s| is_legal_for(true, f, s),
+    );
     assert_eq!(cells, 26 * 7);
 }
 

@@ -34,6 +34,30 @@ pub fn write_fmu(path: &Path) -> Result<()> {
 /// Writes the `.fmu` archive with libraries for other platforms: `(archive name, bytes)`
 /// pairs already checked by [`crate::platforms::check_library`].
 pub fn write_fmu_with(path: &Path, extra: &[(String, Vec<u8>)]) -> Result<()> {
+    write_archive(path, MODEL_DESCRIPTION, "linux64", SHARED_LIBRARY, extra)
+}
+
+/// Writes the FMI 3.0 `.fmu` archive (Model Exchange and Co-Simulation) to `path`
+/// (atomically).
+pub fn write_fmu3(path: &Path) -> Result<()> {
+    write_archive(
+        path,
+        MODEL_DESCRIPTION_FMI3,
+        "x86_64-linux",
+        SHARED_LIBRARY_FMI3,
+        &[],
+    )
+}
+
+/// An `.fmu` archive (atomically: temporary file, then rename): the description, the own
+/// library in `binaries/PLATFORM/`, the extra files, the documentation and the licence.
+fn write_archive(
+    path: &Path,
+    description: &str,
+    platform: &str,
+    library: &[u8],
+    extra: &[(String, Vec<u8>)],
+) -> Result<()> {
     if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
         std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
     }
@@ -46,20 +70,21 @@ pub fn write_fmu_with(path: &Path, extra: &[(String, Vec<u8>)]) -> Result<()> {
             .compression_method(zip::CompressionMethod::Deflated)
             .unix_permissions(0o644);
         let exe = opts.unix_permissions(0o755);
+        let own_dir = format!("binaries/{platform}/");
         for dir in [
             "binaries/",
-            "binaries/linux64/",
+            own_dir.as_str(),
             "documentation/",
             "documentation/licenses/",
         ] {
             zip.add_directory(dir, opts)?;
         }
         zip.start_file("modelDescription.xml", opts)?;
-        zip.write_all(MODEL_DESCRIPTION.as_bytes())?;
-        let own = format!("binaries/linux64/{MODEL_IDENTIFIER}.so");
+        zip.write_all(description.as_bytes())?;
+        let own = format!("{own_dir}{MODEL_IDENTIFIER}.so");
         if !extra.iter().any(|(n, _)| *n == own) {
             zip.start_file(own, exe)?;
-            zip.write_all(SHARED_LIBRARY)?;
+            zip.write_all(library)?;
         }
         let mut folders: Vec<String> = Vec::new();
         for (name, bytes) in extra {
@@ -67,52 +92,13 @@ pub fn write_fmu_with(path: &Path, extra: &[(String, Vec<u8>)]) -> Result<()> {
                 .rsplit_once('/')
                 .map(|(d, _)| format!("{d}/"))
                 .unwrap_or_default();
-            if folder != "binaries/linux64/" && !folders.contains(&folder) {
+            if folder != own_dir && !folders.contains(&folder) {
                 zip.add_directory(folder.as_str(), opts)?;
                 folders.push(folder);
             }
             zip.start_file(name.as_str(), exe)?;
             zip.write_all(bytes)?;
         }
-        zip.start_file("documentation/index.html", opts)?;
-        zip.write_all(DOCUMENTATION.as_bytes())?;
-        zip.start_file("documentation/licenses/license.txt", opts)?;
-        zip.write_all(LICENSE.as_bytes())?;
-        let file = zip.finish()?;
-        file.sync_all()?;
-    }
-    std::fs::rename(&tmp, path)
-        .with_context(|| format!("moving {} to {}", tmp.display(), path.display()))?;
-    Ok(())
-}
-
-/// Writes the FMI 3.0 `.fmu` archive (Model Exchange and Co-Simulation) to `path`
-/// (atomically).
-pub fn write_fmu3(path: &Path) -> Result<()> {
-    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
-        std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
-    }
-    let tmp = path.with_extension("fmu.partial");
-    {
-        let file =
-            std::fs::File::create(&tmp).with_context(|| format!("creating {}", tmp.display()))?;
-        let mut zip = zip::ZipWriter::new(file);
-        let opts = zip::write::SimpleFileOptions::default()
-            .compression_method(zip::CompressionMethod::Deflated)
-            .unix_permissions(0o644);
-        let exe = opts.unix_permissions(0o755);
-        for dir in [
-            "binaries/",
-            "binaries/x86_64-linux/",
-            "documentation/",
-            "documentation/licenses/",
-        ] {
-            zip.add_directory(dir, opts)?;
-        }
-        zip.start_file("modelDescription.xml", opts)?;
-        zip.write_all(MODEL_DESCRIPTION_FMI3.as_bytes())?;
-        zip.start_file(format!("binaries/x86_64-linux/{MODEL_IDENTIFIER}.so"), exe)?;
-        zip.write_all(SHARED_LIBRARY_FMI3)?;
         zip.start_file("documentation/index.html", opts)?;
         zip.write_all(DOCUMENTATION.as_bytes())?;
         zip.start_file("documentation/licenses/license.txt", opts)?;

@@ -70,7 +70,7 @@ pub unsafe fn guard<S: Slave>(
 }
 
 /// Slices from a C array and its length; NULL is allowed only for length 0.
-unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
+pub(crate) unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
     if n == 0 {
         Some(&[])
     } else if p.is_null() {
@@ -92,7 +92,7 @@ unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
     }
 }
 
-unsafe fn cstr(p: *const c_char) -> Option<String> {
+pub(crate) unsafe fn cstr(p: *const c_char) -> Option<String> {
     if p.is_null() {
         None
     } else {

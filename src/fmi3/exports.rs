@@ -10,7 +10,7 @@
 #![allow(clippy::too_many_arguments)]
 
 use crate::fmi2::exports as f2;
-use crate::fmi2::exports::guard;
+use crate::fmi2::exports::{cstr, guard, slice};
 use crate::fmi2::instance::{EventInfo, Instance, LogSink};
 use crate::fmi2::slave::Slave;
 use crate::fmi2::state::Func;
@@ -20,7 +20,7 @@ use fmi_sys::fmi3::{
     Binary, Boolean, Float64, FmuState, Instance as Inst3, InstanceEnvironment, Int32,
     LogMessageCallback, String as Str3, ValueReference,
 };
-use std::ffi::{c_char, c_void, CStr, CString};
+use std::ffi::{c_char, c_void, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::ptr;
 
@@ -29,26 +29,6 @@ pub use fmi_sys::fmi3 as ffi;
 
 /// fmi3Status as returned (the numbers of fmi3OK ... fmi3Fatal are those of FMI 2.0).
 type St = i32;
-
-unsafe fn cstr(p: *const c_char) -> Option<String> {
-    if p.is_null() {
-        None
-    } else {
-        // SAFETY: a non-NULL fmi3String is NUL-terminated.
-        Some(unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned())
-    }
-}
-
-unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
-    if n == 0 {
-        Some(&[])
-    } else if p.is_null() {
-        None
-    } else {
-        // SAFETY: the importer passes an array of n elements.
-        Some(unsafe { std::slice::from_raw_parts(p, n) })
-    }
-}
 
 /// Logs `msg` as an error of the call (state Error), after the state-table check.
 unsafe fn refuse<S: Slave>(c: Inst3, func: Func, fname: &str, msg: &str) -> St {
@@ -92,6 +72,33 @@ fn scalar_counts(nvr: usize, nvalues: usize) -> Result<(), String> {
         Err(format!(
             "nValues = {nvalues} differs from nValueReferences = {nvr} (all variables are scalars)"
         ))
+    }
+}
+
+/// The common front of the typed getters and setters: checks the arrays, translates the
+/// value references of variables of `base` and runs `call` with the FMI 2.0 ones.
+#[allow(clippy::too_many_arguments)]
+unsafe fn typed<S: Slave>(
+    c: Inst3,
+    func: Func,
+    fname: &str,
+    vr: *const ValueReference,
+    nvr: usize,
+    nvalues: usize,
+    (base, type_name): (BaseType, &str),
+    call: impl FnOnce(&[u32]) -> St,
+) -> St {
+    unsafe {
+        let Some(vrs) = slice(vr, nvr) else {
+            return refuse::<S>(c, func, fname, "valueReferences is NULL");
+        };
+        if let Err(m) = scalar_counts(nvr, nvalues) {
+            return refuse::<S>(c, func, fname, &m);
+        }
+        match translate::<S>(vrs, base, type_name) {
+            Ok(v2) => call(&v2),
+            Err(m) => refuse::<S>(c, func, fname, &m),
+        }
     }
 }
 
@@ -379,18 +386,17 @@ pub unsafe fn fmi3SetFloat64<S: Slave>(
     values: *const Float64,
     nvalues: usize,
 ) -> St {
-    let fname = "fmi3SetFloat64";
     unsafe {
-        let Some(vrs) = slice(vr, nvr) else {
-            return refuse::<S>(c, Func::Set, fname, "valueReferences is NULL");
-        };
-        if let Err(m) = scalar_counts(nvr, nvalues) {
-            return refuse::<S>(c, Func::Set, fname, &m);
-        }
-        match translate::<S>(vrs, BaseType::Real, "Float64") {
-            Ok(v2) => f2::fmi2SetReal::<S>(c, v2.as_ptr(), v2.len(), values),
-            Err(m) => refuse::<S>(c, Func::Set, fname, &m),
-        }
+        typed::<S>(
+            c,
+            Func::Set,
+            "fmi3SetFloat64",
+            vr,
+            nvr,
+            nvalues,
+            (BaseType::Real, "Float64"),
+            |v2| f2::fmi2SetReal::<S>(c, v2.as_ptr(), v2.len(), values),
+        )
     }
 }
 
@@ -403,18 +409,17 @@ pub unsafe fn fmi3GetInt32<S: Slave>(
     values: *mut Int32,
     nvalues: usize,
 ) -> St {
-    let fname = "fmi3GetInt32";
     unsafe {
-        let Some(vrs) = slice(vr, nvr) else {
-            return refuse::<S>(c, Func::Get, fname, "valueReferences is NULL");
-        };
-        if let Err(m) = scalar_counts(nvr, nvalues) {
-            return refuse::<S>(c, Func::Get, fname, &m);
-        }
-        match translate::<S>(vrs, BaseType::Integer, "Int32") {
-            Ok(v2) => f2::fmi2GetInteger::<S>(c, v2.as_ptr(), v2.len(), values),
-            Err(m) => refuse::<S>(c, Func::Get, fname, &m),
-        }
+        typed::<S>(
+            c,
+            Func::Get,
+            "fmi3GetInt32",
+            vr,
+            nvr,
+            nvalues,
+            (BaseType::Integer, "Int32"),
+            |v2| f2::fmi2GetInteger::<S>(c, v2.as_ptr(), v2.len(), values),
+        )
     }
 }
 
@@ -427,18 +432,17 @@ pub unsafe fn fmi3SetInt32<S: Slave>(
     values: *const Int32,
     nvalues: usize,
 ) -> St {
-    let fname = "fmi3SetInt32";
     unsafe {
-        let Some(vrs) = slice(vr, nvr) else {
-            return refuse::<S>(c, Func::Set, fname, "valueReferences is NULL");
-        };
-        if let Err(m) = scalar_counts(nvr, nvalues) {
-            return refuse::<S>(c, Func::Set, fname, &m);
-        }
-        match translate::<S>(vrs, BaseType::Integer, "Int32") {
-            Ok(v2) => f2::fmi2SetInteger::<S>(c, v2.as_ptr(), v2.len(), values),
-            Err(m) => refuse::<S>(c, Func::Set, fname, &m),
-        }
+        typed::<S>(
+            c,
+            Func::Set,
+            "fmi3SetInt32",
+            vr,
+            nvr,
+            nvalues,
+            (BaseType::Integer, "Int32"),
+            |v2| f2::fmi2SetInteger::<S>(c, v2.as_ptr(), v2.len(), values),
+        )
     }
 }
 
@@ -451,30 +455,29 @@ pub unsafe fn fmi3GetBoolean<S: Slave>(
     values: *mut Boolean,
     nvalues: usize,
 ) -> St {
-    let fname = "fmi3GetBoolean";
     unsafe {
-        let Some(vrs) = slice(vr, nvr) else {
-            return refuse::<S>(c, Func::Get, fname, "valueReferences is NULL");
-        };
-        if let Err(m) = scalar_counts(nvr, nvalues) {
-            return refuse::<S>(c, Func::Get, fname, &m);
-        }
         if nvr > 0 && values.is_null() {
-            return refuse::<S>(c, Func::Get, fname, "values is NULL");
+            return refuse::<S>(c, Func::Get, "fmi3GetBoolean", "values is NULL");
         }
-        match translate::<S>(vrs, BaseType::Boolean, "Boolean") {
-            Ok(v2) => {
-                let mut wide = vec![0i32; nvr];
-                let s = f2::fmi2GetBoolean::<S>(c, v2.as_ptr(), nvr, wide.as_mut_ptr());
+        typed::<S>(
+            c,
+            Func::Get,
+            "fmi3GetBoolean",
+            vr,
+            nvr,
+            nvalues,
+            (BaseType::Boolean, "Boolean"),
+            |v2| {
+                let mut wide = vec![0i32; v2.len()];
+                let s = f2::fmi2GetBoolean::<S>(c, v2.as_ptr(), v2.len(), wide.as_mut_ptr());
                 if s <= Status::Warning as i32 {
                     for (k, w) in wide.iter().enumerate() {
                         *values.add(k) = *w != 0;
                     }
                 }
                 s
-            }
-            Err(m) => refuse::<S>(c, Func::Get, fname, &m),
-        }
+            },
+        )
     }
 }
 
@@ -487,21 +490,23 @@ pub unsafe fn fmi3SetBoolean<S: Slave>(
     values: *const Boolean,
     nvalues: usize,
 ) -> St {
-    let fname = "fmi3SetBoolean";
     unsafe {
-        let (Some(vrs), Some(vals)) = (slice(vr, nvr), slice(values, nvalues)) else {
-            return refuse::<S>(c, Func::Set, fname, "an array is NULL");
-        };
-        if let Err(m) = scalar_counts(nvr, nvalues) {
-            return refuse::<S>(c, Func::Set, fname, &m);
-        }
-        match translate::<S>(vrs, BaseType::Boolean, "Boolean") {
-            Ok(v2) => {
-                let wide: Vec<i32> = vals.iter().map(|b| i32::from(*b)).collect();
-                f2::fmi2SetBoolean::<S>(c, v2.as_ptr(), nvr, wide.as_ptr())
-            }
-            Err(m) => refuse::<S>(c, Func::Set, fname, &m),
-        }
+        typed::<S>(
+            c,
+            Func::Set,
+            "fmi3SetBoolean",
+            vr,
+            nvr,
+            nvalues,
+            (BaseType::Boolean, "Boolean"),
+            |v2| {
+                let wide: Vec<i32> = match slice(values, v2.len()) {
+                    Some(vals) => vals.iter().map(|b| i32::from(*b)).collect(),
+                    None => return refuse::<S>(c, Func::Set, "fmi3SetBoolean", "values is NULL"),
+                };
+                f2::fmi2SetBoolean::<S>(c, v2.as_ptr(), v2.len(), wide.as_ptr())
+            },
+        )
     }
 }
 
@@ -514,18 +519,17 @@ pub unsafe fn fmi3GetString<S: Slave>(
     values: *mut Str3,
     nvalues: usize,
 ) -> St {
-    let fname = "fmi3GetString";
     unsafe {
-        let Some(vrs) = slice(vr, nvr) else {
-            return refuse::<S>(c, Func::Get, fname, "valueReferences is NULL");
-        };
-        if let Err(m) = scalar_counts(nvr, nvalues) {
-            return refuse::<S>(c, Func::Get, fname, &m);
-        }
-        match translate::<S>(vrs, BaseType::String, "String") {
-            Ok(v2) => f2::fmi2GetString::<S>(c, v2.as_ptr(), v2.len(), values),
-            Err(m) => refuse::<S>(c, Func::Get, fname, &m),
-        }
+        typed::<S>(
+            c,
+            Func::Get,
+            "fmi3GetString",
+            vr,
+            nvr,
+            nvalues,
+            (BaseType::String, "String"),
+            |v2| f2::fmi2GetString::<S>(c, v2.as_ptr(), v2.len(), values),
+        )
     }
 }
 
@@ -538,18 +542,17 @@ pub unsafe fn fmi3SetString<S: Slave>(
     values: *const Str3,
     nvalues: usize,
 ) -> St {
-    let fname = "fmi3SetString";
     unsafe {
-        let Some(vrs) = slice(vr, nvr) else {
-            return refuse::<S>(c, Func::Set, fname, "valueReferences is NULL");
-        };
-        if let Err(m) = scalar_counts(nvr, nvalues) {
-            return refuse::<S>(c, Func::Set, fname, &m);
-        }
-        match translate::<S>(vrs, BaseType::String, "String") {
-            Ok(v2) => f2::fmi2SetString::<S>(c, v2.as_ptr(), v2.len(), values),
-            Err(m) => refuse::<S>(c, Func::Set, fname, &m),
-        }
+        typed::<S>(
+            c,
+            Func::Set,
+            "fmi3SetString",
+            vr,
+            nvr,
+            nvalues,
+            (BaseType::String, "String"),
+            |v2| f2::fmi2SetString::<S>(c, v2.as_ptr(), v2.len(), values),
+        )
     }
 }
 
