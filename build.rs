@@ -34,6 +34,8 @@ struct Model {
     event_indicators: usize,
     /// What the initial values depend on by default (name patterns over the knowns).
     initial_depends: Vec<String>,
+    /// What the outputs depend on by default (patterns over the states and inputs).
+    output_depends: Vec<String>,
     /// The event indicators of one axle, by name (FMI 3.0 declares each as a variable).
     event_indicator_names: Vec<String>,
     log_categories: Vec<Category>,
@@ -90,6 +92,8 @@ struct Var {
     derivative: Option<String>,
     /// What its initial value depends on (name patterns); default `initial_depends`.
     depends: Option<Vec<String>>,
+    /// For an output: the states and inputs it depends on; default `output_depends`.
+    output_depends: Option<Vec<String>>,
 }
 
 fn num(v: &toml::Value) -> f64 {
@@ -216,6 +220,39 @@ fn main() {
         documentation(&template, &table, &vars, &guid),
     )
     .unwrap();
+}
+
+/// Whether a dependency pattern ("prefix.*" or a name) covers a variable name.
+fn pattern_matches(pattern: &str, name: &str) -> bool {
+    match pattern.strip_suffix(".*") {
+        Some(prefix) => name.starts_with(prefix) && name[prefix.len()..].starts_with('.'),
+        None => name == pattern,
+    }
+}
+
+/// The knowns an output depends on (continuous states and inputs, as declared), in table
+/// order.
+fn output_dependencies<'a>(
+    m: &Model,
+    vars: &'a [Assigned<'a>],
+    a: &Assigned,
+) -> Vec<&'a Assigned<'a>> {
+    let patterns = a.var.output_depends.as_ref().unwrap_or(&m.output_depends);
+    let knowns: Vec<&Assigned> = vars
+        .iter()
+        .filter(|k| k.var.state || k.var.causality == "input")
+        .collect();
+    for p in patterns {
+        assert!(
+            knowns.iter().any(|k| pattern_matches(p, &k.var.name)),
+            "{}: the output dependency {p} is no state or input",
+            a.var.name
+        );
+    }
+    knowns
+        .into_iter()
+        .filter(|k| patterns.iter().any(|p| pattern_matches(p, &k.var.name)))
+        .collect()
 }
 
 /// UnitDefinitions (the units the variables use), LogCategories and DefaultExperiment, which
@@ -362,13 +399,23 @@ fn model_description(t: &Table, vars: &[Assigned], guid: &str) -> String {
     }
     writeln!(x, "  </ModelVariables>").unwrap();
     writeln!(x, "  <ModelStructure>").unwrap();
-    // The dependencies of Outputs and Derivatives are not declared (the attribute is
-    // absent: every known), which holds for this model in Model Exchange (the outputs and
-    // derivatives are functions of the states, time and the torque inputs, and the sampled
-    // objectives change at events); InitialUnknowns declare theirs (below).
+    // Outputs list the states and inputs they depend on (declared in the table); the
+    // dependencies of Derivatives are not declared (the attribute is absent: every known;
+    // the accelerations depend on nearly every state); InitialUnknowns declare theirs
+    // (below).
     writeln!(x, "    <Outputs>").unwrap();
     for a in vars.iter().filter(|a| a.var.causality == "output") {
-        writeln!(x, r#"      <Unknown index="{}"/>"#, a.index).unwrap();
+        let deps: Vec<String> = output_dependencies(m, vars, a)
+            .iter()
+            .map(|k| k.index.to_string())
+            .collect();
+        writeln!(
+            x,
+            r#"      <Unknown index="{}" dependencies="{}"/>"#,
+            a.index,
+            deps.join(" ")
+        )
+        .unwrap();
     }
     writeln!(x, "    </Outputs>").unwrap();
     let states: Vec<&Assigned> = vars.iter().filter(|a| a.var.state).collect();
@@ -561,7 +608,17 @@ fn model_description3(t: &Table, vars: &[Assigned], guid: &str) -> String {
     writeln!(x, "  </ModelVariables>").unwrap();
     writeln!(x, "  <ModelStructure>").unwrap();
     for a in vars.iter().filter(|a| a.var.causality == "output") {
-        writeln!(x, r#"    <Output valueReference="{}"/>"#, vr3(a)).unwrap();
+        let deps: Vec<String> = output_dependencies(m, vars, a)
+            .iter()
+            .map(|k| vr3(k).to_string())
+            .collect();
+        writeln!(
+            x,
+            r#"    <Output valueReference="{}" dependencies="{}"/>"#,
+            vr3(a),
+            deps.join(" ")
+        )
+        .unwrap();
     }
     let states: Vec<&Assigned> = vars.iter().filter(|a| a.var.state).collect();
     let derivatives: Vec<&Assigned> = states

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="OrcaRallyCar" guid="{40a91a24-1d43-5f0e-86a3-e75c6a66a033}" description="ORCA FIA T1 off-road rally car: 7-DOF planar half car with gas-charged hysteretic dampers (Maniowski 2014)" author="ORCA optimiser project" version="0.1.0" copyright="ORCA optimiser project" license="MIT" generationTool="orca-rally-car build.rs" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="36">
+<fmiModelDescription fmiVersion="2.0" modelName="OrcaRallyCar" guid="{2343a097-eddd-54fb-af99-a3d9123c9d89}" description="ORCA FIA T1 off-road rally car: 7-DOF planar half car with gas-charged hysteretic dampers (Maniowski 2014)" author="ORCA optimiser project" version="0.1.0" copyright="ORCA optimiser project" license="MIT" generationTool="orca-rally-car build.rs" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="36">
   <ModelExchange modelIdentifier="OrcaRallyCar" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="OrcaRallyCar" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -811,59 +811,59 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="99"/>
-      <Unknown index="100"/>
-      <Unknown index="101"/>
-      <Unknown index="102"/>
-      <Unknown index="103"/>
-      <Unknown index="104"/>
-      <Unknown index="105"/>
-      <Unknown index="106"/>
-      <Unknown index="107"/>
-      <Unknown index="108"/>
-      <Unknown index="109"/>
-      <Unknown index="110"/>
-      <Unknown index="111"/>
-      <Unknown index="112"/>
-      <Unknown index="113"/>
-      <Unknown index="114"/>
-      <Unknown index="115"/>
-      <Unknown index="116"/>
-      <Unknown index="117"/>
-      <Unknown index="118"/>
-      <Unknown index="119"/>
-      <Unknown index="120"/>
-      <Unknown index="121"/>
-      <Unknown index="122"/>
-      <Unknown index="123"/>
-      <Unknown index="124"/>
-      <Unknown index="125"/>
-      <Unknown index="126"/>
-      <Unknown index="127"/>
-      <Unknown index="128"/>
-      <Unknown index="129"/>
-      <Unknown index="130"/>
-      <Unknown index="131"/>
-      <Unknown index="132"/>
-      <Unknown index="133"/>
-      <Unknown index="134"/>
-      <Unknown index="135"/>
-      <Unknown index="136"/>
-      <Unknown index="137"/>
-      <Unknown index="138"/>
-      <Unknown index="139"/>
-      <Unknown index="140"/>
-      <Unknown index="141"/>
-      <Unknown index="142"/>
-      <Unknown index="143"/>
-      <Unknown index="144"/>
-      <Unknown index="145"/>
-      <Unknown index="146"/>
-      <Unknown index="147"/>
-      <Unknown index="148"/>
-      <Unknown index="149"/>
-      <Unknown index="150"/>
-      <Unknown index="151"/>
+      <Unknown index="99" dependencies="152"/>
+      <Unknown index="100" dependencies="153"/>
+      <Unknown index="101" dependencies="154"/>
+      <Unknown index="102" dependencies="159"/>
+      <Unknown index="103" dependencies="160"/>
+      <Unknown index="104" dependencies="161"/>
+      <Unknown index="105" dependencies="91 92 152 153 154 157 158 159 160 161 162 163 164 165 166 167"/>
+      <Unknown index="106" dependencies="157"/>
+      <Unknown index="107" dependencies="158"/>
+      <Unknown index="108" dependencies="164"/>
+      <Unknown index="109" dependencies="165"/>
+      <Unknown index="110" dependencies="157"/>
+      <Unknown index="111" dependencies="158"/>
+      <Unknown index="112" dependencies="157"/>
+      <Unknown index="113" dependencies="158"/>
+      <Unknown index="114" dependencies="157 164"/>
+      <Unknown index="115" dependencies="158 165"/>
+      <Unknown index="116" dependencies="164 166"/>
+      <Unknown index="117" dependencies="165 167"/>
+      <Unknown index="118" dependencies="152 153 154 157 159 160 161 164"/>
+      <Unknown index="119" dependencies="152 153 154 158 159 160 161 165"/>
+      <Unknown index="120" dependencies="152 153 154 157 159 160 161 162 164"/>
+      <Unknown index="121" dependencies="152 153 154 158 159 160 161 163 165"/>
+      <Unknown index="122" dependencies="152 153 154 157"/>
+      <Unknown index="123" dependencies="152 153 154 158"/>
+      <Unknown index="124" dependencies="162"/>
+      <Unknown index="125" dependencies="163"/>
+      <Unknown index="126" dependencies="91"/>
+      <Unknown index="127" dependencies="92"/>
+      <Unknown index="128" dependencies="152 154 157"/>
+      <Unknown index="129" dependencies="152 154 158"/>
+      <Unknown index="130" dependencies="91 92 152 153 154 157 158 159 160 161 162 163 164 165 166 167"/>
+      <Unknown index="131" dependencies="91 92 152 153 154 157 158 159 160 161 162 163 164 165 166 167"/>
+      <Unknown index="132" dependencies="91 92 152 153 154 157 158 159 160 161 162 163 164 165 166 167"/>
+      <Unknown index="133" dependencies="91 92 152 153 154 157 158 159 160 161 162 163 164 165 166 167"/>
+      <Unknown index="134" dependencies="91 92 152 153 154 157 158 159 160 161 162 163 164 165 166 167"/>
+      <Unknown index="135" dependencies="91 92 152 153 154 157 158 159 160 161 162 163 164 165 166 167"/>
+      <Unknown index="136" dependencies="91 92 152 153 154 157 158 159 160 161 162 163 164 165 166 167"/>
+      <Unknown index="137" dependencies="91 92 152 153 154 157 158 159 160 161 162 163 164 165 166 167"/>
+      <Unknown index="138" dependencies="91 92 152 153 154 157 158 159 160 161 162 163 164 165 166 167"/>
+      <Unknown index="139" dependencies="91 92 152 153 154 157 158 159 160 161 162 163 164 165 166 167"/>
+      <Unknown index="140" dependencies="91 92 152 153 154 157 158 159 160 161 162 163 164 165 166 167"/>
+      <Unknown index="141" dependencies="91 92 152 153 154 157 158 159 160 161 162 163 164 165 166 167"/>
+      <Unknown index="142" dependencies="91 92 152 153 154 157 158 159 160 161 162 163 164 165 166 167"/>
+      <Unknown index="143" dependencies="91 92 152 153 154 157 158 159 160 161 162 163 164 165 166 167"/>
+      <Unknown index="144" dependencies="91 92 152 153 154 157 158 159 160 161 162 163 164 165 166 167"/>
+      <Unknown index="145" dependencies="91 92 152 153 154 157 158 159 160 161 162 163 164 165 166 167"/>
+      <Unknown index="146" dependencies="91 92 152 153 154 157 158 159 160 161 162 163 164 165 166 167"/>
+      <Unknown index="147" dependencies="91 92 152 153 154 157 158 159 160 161 162 163 164 165 166 167"/>
+      <Unknown index="148" dependencies="91 92 152 153 154 157 158 159 160 161 162 163 164 165 166 167"/>
+      <Unknown index="149" dependencies="91 92 152 153 154 157 158 159 160 161 162 163 164 165 166 167"/>
+      <Unknown index="150" dependencies="91 92 152 153 154 157 158 159 160 161 162 163 164 165 166 167"/>
+      <Unknown index="151" dependencies="91 92 152 153 154 157 158 159 160 161 162 163 164 165 166 167"/>
     </Outputs>
     <Derivatives>
       <Unknown index="168"/>

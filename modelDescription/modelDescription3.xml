@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="OrcaRallyCar" instantiationToken="{40a91a24-1d43-5f0e-86a3-e75c6a66a033}" description="ORCA FIA T1 off-road rally car: 7-DOF planar half car with gas-charged hysteretic dampers (Maniowski 2014)" author="ORCA optimiser project" version="0.1.0" copyright="ORCA optimiser project" license="MIT" generationTool="orca-rally-car build.rs" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="OrcaRallyCar" instantiationToken="{2343a097-eddd-54fb-af99-a3d9123c9d89}" description="ORCA FIA T1 off-road rally car: 7-DOF planar half car with gas-charged hysteretic dampers (Maniowski 2014)" author="ORCA optimiser project" version="0.1.0" copyright="ORCA optimiser project" license="MIT" generationTool="orca-rally-car build.rs" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="OrcaRallyCar" needsCompletedIntegratorStep="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false"/>
   <CoSimulation modelIdentifier="OrcaRallyCar" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" hasEventMode="false" maxOutputDerivativeOrder="0"/>
   <UnitDefinitions>
@@ -297,59 +297,59 @@
     <Float64 name="event_indicator.rear.road_segment_end" valueReference="218" description="Event indicator 36 of 36: a switch of the right-hand side at its zero crossings" causality="local" variability="continuous"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="98"/>
-    <Output valueReference="99"/>
-    <Output valueReference="100"/>
-    <Output valueReference="101"/>
-    <Output valueReference="102"/>
-    <Output valueReference="103"/>
-    <Output valueReference="104"/>
-    <Output valueReference="105"/>
-    <Output valueReference="106"/>
-    <Output valueReference="107"/>
-    <Output valueReference="108"/>
-    <Output valueReference="109"/>
-    <Output valueReference="110"/>
-    <Output valueReference="111"/>
-    <Output valueReference="112"/>
-    <Output valueReference="113"/>
-    <Output valueReference="114"/>
-    <Output valueReference="115"/>
-    <Output valueReference="116"/>
-    <Output valueReference="117"/>
-    <Output valueReference="118"/>
-    <Output valueReference="119"/>
-    <Output valueReference="120"/>
-    <Output valueReference="121"/>
-    <Output valueReference="122"/>
-    <Output valueReference="123"/>
-    <Output valueReference="124"/>
-    <Output valueReference="125"/>
-    <Output valueReference="126"/>
-    <Output valueReference="127"/>
-    <Output valueReference="128"/>
-    <Output valueReference="129"/>
-    <Output valueReference="130"/>
-    <Output valueReference="131"/>
-    <Output valueReference="132"/>
-    <Output valueReference="133"/>
-    <Output valueReference="134"/>
-    <Output valueReference="135"/>
-    <Output valueReference="136"/>
-    <Output valueReference="137"/>
-    <Output valueReference="138"/>
-    <Output valueReference="139"/>
-    <Output valueReference="140"/>
-    <Output valueReference="141"/>
-    <Output valueReference="142"/>
-    <Output valueReference="143"/>
-    <Output valueReference="144"/>
-    <Output valueReference="145"/>
-    <Output valueReference="146"/>
-    <Output valueReference="147"/>
-    <Output valueReference="148"/>
-    <Output valueReference="149"/>
-    <Output valueReference="150"/>
+    <Output valueReference="98" dependencies="151"/>
+    <Output valueReference="99" dependencies="152"/>
+    <Output valueReference="100" dependencies="153"/>
+    <Output valueReference="101" dependencies="158"/>
+    <Output valueReference="102" dependencies="159"/>
+    <Output valueReference="103" dependencies="160"/>
+    <Output valueReference="104" dependencies="90 91 151 152 153 156 157 158 159 160 161 162 163 164 165 166"/>
+    <Output valueReference="105" dependencies="156"/>
+    <Output valueReference="106" dependencies="157"/>
+    <Output valueReference="107" dependencies="163"/>
+    <Output valueReference="108" dependencies="164"/>
+    <Output valueReference="109" dependencies="156"/>
+    <Output valueReference="110" dependencies="157"/>
+    <Output valueReference="111" dependencies="156"/>
+    <Output valueReference="112" dependencies="157"/>
+    <Output valueReference="113" dependencies="156 163"/>
+    <Output valueReference="114" dependencies="157 164"/>
+    <Output valueReference="115" dependencies="163 165"/>
+    <Output valueReference="116" dependencies="164 166"/>
+    <Output valueReference="117" dependencies="151 152 153 156 158 159 160 163"/>
+    <Output valueReference="118" dependencies="151 152 153 157 158 159 160 164"/>
+    <Output valueReference="119" dependencies="151 152 153 156 158 159 160 161 163"/>
+    <Output valueReference="120" dependencies="151 152 153 157 158 159 160 162 164"/>
+    <Output valueReference="121" dependencies="151 152 153 156"/>
+    <Output valueReference="122" dependencies="151 152 153 157"/>
+    <Output valueReference="123" dependencies="161"/>
+    <Output valueReference="124" dependencies="162"/>
+    <Output valueReference="125" dependencies="90"/>
+    <Output valueReference="126" dependencies="91"/>
+    <Output valueReference="127" dependencies="151 153 156"/>
+    <Output valueReference="128" dependencies="151 153 157"/>
+    <Output valueReference="129" dependencies="90 91 151 152 153 156 157 158 159 160 161 162 163 164 165 166"/>
+    <Output valueReference="130" dependencies="90 91 151 152 153 156 157 158 159 160 161 162 163 164 165 166"/>
+    <Output valueReference="131" dependencies="90 91 151 152 153 156 157 158 159 160 161 162 163 164 165 166"/>
+    <Output valueReference="132" dependencies="90 91 151 152 153 156 157 158 159 160 161 162 163 164 165 166"/>
+    <Output valueReference="133" dependencies="90 91 151 152 153 156 157 158 159 160 161 162 163 164 165 166"/>
+    <Output valueReference="134" dependencies="90 91 151 152 153 156 157 158 159 160 161 162 163 164 165 166"/>
+    <Output valueReference="135" dependencies="90 91 151 152 153 156 157 158 159 160 161 162 163 164 165 166"/>
+    <Output valueReference="136" dependencies="90 91 151 152 153 156 157 158 159 160 161 162 163 164 165 166"/>
+    <Output valueReference="137" dependencies="90 91 151 152 153 156 157 158 159 160 161 162 163 164 165 166"/>
+    <Output valueReference="138" dependencies="90 91 151 152 153 156 157 158 159 160 161 162 163 164 165 166"/>
+    <Output valueReference="139" dependencies="90 91 151 152 153 156 157 158 159 160 161 162 163 164 165 166"/>
+    <Output valueReference="140" dependencies="90 91 151 152 153 156 157 158 159 160 161 162 163 164 165 166"/>
+    <Output valueReference="141" dependencies="90 91 151 152 153 156 157 158 159 160 161 162 163 164 165 166"/>
+    <Output valueReference="142" dependencies="90 91 151 152 153 156 157 158 159 160 161 162 163 164 165 166"/>
+    <Output valueReference="143" dependencies="90 91 151 152 153 156 157 158 159 160 161 162 163 164 165 166"/>
+    <Output valueReference="144" dependencies="90 91 151 152 153 156 157 158 159 160 161 162 163 164 165 166"/>
+    <Output valueReference="145" dependencies="90 91 151 152 153 156 157 158 159 160 161 162 163 164 165 166"/>
+    <Output valueReference="146" dependencies="90 91 151 152 153 156 157 158 159 160 161 162 163 164 165 166"/>
+    <Output valueReference="147" dependencies="90 91 151 152 153 156 157 158 159 160 161 162 163 164 165 166"/>
+    <Output valueReference="148" dependencies="90 91 151 152 153 156 157 158 159 160 161 162 163 164 165 166"/>
+    <Output valueReference="149" dependencies="90 91 151 152 153 156 157 158 159 160 161 162 163 164 165 166"/>
+    <Output valueReference="150" dependencies="90 91 151 152 153 156 157 158 159 160 161 162 163 164 165 166"/>
     <ContinuousStateDerivative valueReference="167"/>
     <ContinuousStateDerivative valueReference="168"/>
     <ContinuousStateDerivative valueReference="169"/>

@@ -1,8 +1,10 @@
-//! The InitialUnknowns' declared dependencies are real: every parameter and input is
+//! The declared dependencies are real. InitialUnknowns: every parameter and input is
 //! perturbed in Initialization Mode, and every initial value that changes beyond rounding
-//! must list that known in its `dependencies`; the declarations are also not "everything"
-//! (the wheel torques depend on the driver's torques alone, the initial forward speed on
-//! `vehicle.v0` alone, the counters on nothing).
+//! must list that known; the declarations are also not "everything" (the wheel torques
+//! depend on the driver's torques alone, the initial forward speed on `vehicle.v0` alone, the
+//! counters on nothing). Outputs: every continuous state and input is perturbed in Model
+//! Exchange's Continuous-Time Mode, on the jump and the waves, and every output that changes
+//! must list it.
 
 mod common;
 
@@ -17,14 +19,19 @@ const GENERATED_XML: &str = include_str!(concat!(env!("OUT_DIR"), "/modelDescrip
 
 /// InitialUnknowns: variable index (1-based) -> declared dependency indices.
 fn declared() -> BTreeMap<usize, BTreeSet<usize>> {
+    declared_in("InitialUnknowns")
+}
+
+/// The Unknowns of one ModelStructure section: variable index -> dependency indices.
+fn declared_in(section: &str) -> BTreeMap<usize, BTreeSet<usize>> {
     let mut r = Reader::from_str(GENERATED_XML);
     let mut out = BTreeMap::new();
     let mut inside = false;
     loop {
         match r.read_event().unwrap() {
             Event::Eof => break,
-            Event::Start(e) if e.name().as_ref() == "InitialUnknowns" => inside = true,
-            Event::End(e) if e.name().as_ref() == "InitialUnknowns" => inside = false,
+            Event::Start(e) if e.name().as_ref() == section => inside = true,
+            Event::End(e) if e.name().as_ref() == section => inside = false,
             Event::Empty(e) if inside && e.name().as_ref() == "Unknown" => {
                 let mut index = 0;
                 let mut deps = None;
@@ -154,4 +161,98 @@ fn initial_values_change_only_with_their_declared_knowns() {
         .iter()
         .any(|n| n.starts_with("damper.") || n.starts_with("solver.")));
     assert!(names("spring.front.preload").contains("vehicle.mass_body"));
+}
+
+type SetStatesFn = unsafe extern "C" fn(Comp, *const f64, usize) -> i32;
+type GetStatesFn = unsafe extern "C" fn(Comp, *mut f64, usize) -> i32;
+
+#[test]
+fn outputs_change_only_with_their_declared_states_and_inputs() {
+    let fmu = Fmu::load();
+    let declared = declared_in("Outputs");
+    let outputs: Vec<&VarInfo> = VARIABLES
+        .iter()
+        .filter(|v| v.causality == Causality::Output && v.base == BaseType::Real)
+        .collect();
+    assert_eq!(
+        declared.len(),
+        VARIABLES
+            .iter()
+            .filter(|v| v.causality == Causality::Output)
+            .count()
+    );
+    let states: Vec<usize> = VARIABLES
+        .iter()
+        .filter(|v| v.name.starts_with("state."))
+        .map(|v| index_of(v.name))
+        .collect();
+    assert_eq!(states.len(), 16);
+    let mut seen = 0;
+    for wavy in [false, true] {
+        let i = Inst::model_exchange(&fmu);
+        if wavy {
+            // The front wheel starts on the waves.
+            assert_eq!(i.set_int("road.profile", 2), OK);
+            assert_eq!(i.set("road.start", 0.0), OK);
+        }
+        i.init(Some(1.6));
+        assert_eq!(i.call("fmi2EnterContinuousTimeMode"), OK);
+        let set = f!(fmu, "fmi2SetContinuousStates", SetStatesFn);
+        let get = f!(fmu, "fmi2GetContinuousStates", GetStatesFn);
+        let mut x0 = [0.0; 16];
+        assert_eq!(unsafe { get(i.c, x0.as_mut_ptr(), 16) }, OK);
+        // A moving car: strokes, stroke rates and damper forces away from rest.
+        for (k, v) in [
+            (6, -0.02),
+            (8, 0.3),
+            (9, 0.2),
+            (12, -0.5),
+            (13, 0.4),
+            (14, 300.0),
+            (15, -200.0),
+        ] {
+            x0[k] = v;
+        }
+        assert_eq!(unsafe { set(i.c, x0.as_ptr(), 16) }, OK);
+        let read = |i: &Inst| -> Vec<f64> { outputs.iter().map(|v| i.get(v.name)).collect() };
+        let base = read(&i);
+        let mut check = |known: usize, got: Vec<f64>| {
+            for ((u, a), b) in outputs.iter().zip(&base).zip(&got) {
+                if (a - b).abs() > 1e-9 * a.abs().max(b.abs()) + 1e-12 {
+                    seen += 1;
+                    assert!(
+                        declared[&index_of(u.name)].contains(&known),
+                        "{} changes with {} but does not declare it",
+                        u.name,
+                        VARIABLES[known - 1].name
+                    );
+                }
+            }
+        };
+        for (k, &state) in states.iter().enumerate() {
+            let mut x = x0;
+            x[k] += 1e-3 * x0[k].abs().max(1.0);
+            assert_eq!(unsafe { set(i.c, x.as_ptr(), 16) }, OK);
+            check(state, read(&i));
+        }
+        assert_eq!(unsafe { set(i.c, x0.as_ptr(), 16) }, OK);
+        for input in ["driver.torque_front", "driver.torque_rear"] {
+            assert_eq!(i.set(input, 150.0), OK);
+            check(index_of(input), read(&i));
+            assert_eq!(i.set(input, 0.0), OK);
+        }
+    }
+    assert!(seen >= 100, "only {seen} changes seen");
+    let names = |u: &str| -> BTreeSet<&str> {
+        declared[&index_of(u)]
+            .iter()
+            .map(|&d| VARIABLES[d - 1].name)
+            .collect()
+    };
+    assert_eq!(names("body.x"), BTreeSet::from(["state.body_x"]));
+    assert_eq!(
+        names("wheel.rear.torque"),
+        BTreeSet::from(["driver.torque_rear"])
+    );
+    assert!(!names("seat.az").contains("state.wheel_front_angle"));
 }

@@ -55,6 +55,7 @@ struct Parsed {
     initial_unknowns: Vec<usize>,
     derivatives: Vec<usize>,
     initial_dependencies: Vec<Vec<usize>>,
+    output_dependencies: Vec<Vec<usize>>,
     root: BTreeMap<String, String>,
     cosim: BTreeMap<String, String>,
     me: BTreeMap<String, String>,
@@ -81,6 +82,7 @@ fn parse() -> Parsed {
         initial_unknowns: vec![],
         derivatives: vec![],
         initial_dependencies: vec![],
+        output_dependencies: vec![],
         root: BTreeMap::new(),
         cosim: BTreeMap::new(),
         me: BTreeMap::new(),
@@ -129,15 +131,20 @@ fn parse() -> Parsed {
                         // their declared knowns (checked against perturbations in
                         // tests/dependencies.rs).
                         let deps = a.get("dependencies");
-                        if section == "InitialUnknowns" {
-                            p.initial_dependencies.push(
+                        match section.as_str() {
+                            "InitialUnknowns" => p.initial_dependencies.push(
                                 deps.expect("InitialUnknowns list their dependencies")
                                     .split_whitespace()
                                     .map(|d| d.parse().unwrap())
                                     .collect(),
-                            );
-                        } else {
-                            assert_eq!(deps, None, "{section}: no false independence");
+                            ),
+                            "Outputs" => p.output_dependencies.push(
+                                deps.expect("Outputs list their dependencies")
+                                    .split_whitespace()
+                                    .map(|d| d.parse().unwrap())
+                                    .collect(),
+                            ),
+                            _ => assert_eq!(deps, None, "{section}: no false independence"),
                         }
                         match section.as_str() {
                             "Outputs" => p.outputs.push(idx),
@@ -229,6 +236,18 @@ fn xml_follows_the_fmi2_rules() {
         .map(|(k, _)| k + 1)
         .collect();
     assert_eq!(p.initial_unknowns, expect_iu);
+    // Dependencies of outputs are knowns of Model Exchange and communication points: inputs
+    // and continuous states.
+    for deps in &p.output_dependencies {
+        for &d in deps {
+            let v = &p.vars[d - 1];
+            assert!(
+                v.causality == "input" || states.contains(&d),
+                "{} is not a known of an output",
+                v.name
+            );
+        }
+    }
     // Dependencies of initial values are knowns of Initialization Mode: parameters and inputs.
     for deps in &p.initial_dependencies {
         for &d in deps {

@@ -142,6 +142,15 @@ pub struct Inst<'a> {
 
 impl<'a> Inst<'a> {
     pub fn new(fmu: &'a Fmu, resource: Option<&str>) -> Inst<'a> {
+        Inst::of_type(fmu, resource, 1)
+    }
+
+    /// A Model Exchange instance.
+    pub fn model_exchange(fmu: &'a Fmu) -> Inst<'a> {
+        Inst::of_type(fmu, None, 0)
+    }
+
+    fn of_type(fmu: &'a Fmu, resource: Option<&str>, fmu_type: i32) -> Inst<'a> {
         let log = Box::new(LogRecord::default());
         let cb = Box::new(callbacks(&log));
         let name = CString::new("test instance").unwrap();
@@ -150,7 +159,7 @@ impl<'a> Inst<'a> {
         let c = unsafe {
             inst(
                 name.as_ptr(),
-                1,
+                fmu_type,
                 fmu.guid.as_ptr(),
                 res.as_ref().map_or(ptr::null(), |r| r.as_ptr()),
                 &*cb,
