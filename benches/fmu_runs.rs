@@ -3,7 +3,8 @@
 //! against the prototype's, the cost of one right-hand-side evaluation and of its parts.
 //! Run with `cargo bench -p orca-rally-car --bench fmu_runs`; with
 //! `ORCA_BASELINE_LIB=path/to/liborca_rally_car.so` (another build of the same variable
-//! table) both libraries run alternately in the same process and the table gives the ratio.
+//! table's value references; `ORCA_BASELINE_GUID` gives its GUID when that table has since
+//! grown) both libraries run alternately in the same process and the table gives the ratio.
 
 #[path = "../tests/common/mod.rs"]
 mod common;
@@ -223,7 +224,13 @@ fn median(v: &mut [f64]) -> f64 {
 
 fn main() {
     let fmu = Fmu::load();
-    let baseline = std::env::var_os("ORCA_BASELINE_LIB").map(|p| Fmu::load_from(p.as_ref()));
+    let baseline = std::env::var_os("ORCA_BASELINE_LIB").map(|p| {
+        let mut b = Fmu::load_from(p.as_ref());
+        if let Ok(g) = std::env::var("ORCA_BASELINE_GUID") {
+            b.guid = std::ffi::CString::new(g).unwrap();
+        }
+        b
+    });
     if baseline.is_some() {
         println!("| scenario | median per run [ms] | baseline [ms] | ratio | target [ms] | RHS evaluations | baseline RHS | ns per RHS (run time / RHS) |");
         println!("|---|---|---|---|---|---|---|---|");
