@@ -70,3 +70,65 @@ def test_co_simulation_is_the_fmi2_fmus_and_model_exchange_agrees(case):
         a = cs2[name][-1]
         assert cs3[name][-1] == pytest.approx(a, rel=1e-9), f"{case}: {name}"
         assert me3[name][-1] == pytest.approx(a, rel=5e-3), f"{case}: {name} (Model Exchange)"
+
+
+def _open(kind, tmp_path, guid=None):
+    from fmpy.fmi3 import FMU3Model, FMU3Slave
+    md = read_model_description(FMU3)
+    d = extract(FMU3, unzipdir=str(tmp_path / kind))
+    cls = FMU3Model if kind == "me" else FMU3Slave
+    fmu = cls(guid=guid or md.instantiationToken, unzipDirectory=d,
+              modelIdentifier=md.modelExchange.modelIdentifier, instanceName="t")
+    return md, fmu
+
+
+def test_model_exchange_calls_through_fmpy(tmp_path):
+    md, fmu = _open("me", tmp_path)
+    fmu.instantiate()
+    fmu.enterInitializationMode(startTime=0.0, stopTime=1.6)
+    fmu.exitInitializationMode()
+    assert fmu.getNumberOfContinuousStates() == 16
+    assert fmu.getNumberOfEventIndicators() == 36
+    need, terminate, _, _, defined, t_next = fmu.updateDiscreteStates()
+    assert (need, terminate, defined) == (False, False, True)
+    assert t_next == pytest.approx(1e-3)
+    fmu.enterContinuousTimeMode()
+    from ctypes import c_double
+    z = (c_double * 36)()
+    fmu.getEventIndicators(z, 36)
+    # The event indicators are also variables, readable by value reference.
+    vrs = [v.valueReference for v in md.modelVariables if v.name.startswith("event_indicator.")]
+    assert len(vrs) == 36
+    assert fmu.getFloat64(vrs) == list(z)
+    # Tyre contact at rest: both deflections positive.
+    name = {v.valueReference: v.name for v in md.modelVariables}
+    assert name[vrs[0]] == "event_indicator.front.tyre_deflection" and z[0] > 0 and z[18] > 0
+    # Arrays of scalars only: a wrong count is an error, said so.
+    with pytest.raises(Exception):
+        fmu.getFloat64([vrs[0]], nValues=2)
+    # fmi3Error leaves the instance in its error state: terminating is refused, a reset is not.
+    with pytest.raises(Exception):
+        fmu.terminate()
+    fmu.reset()
+    fmu.freeInstance()
+
+
+def test_co_simulation_calls_through_fmpy(tmp_path):
+    md, fmu = _open("cs", tmp_path)
+    fmu.instantiate()
+    fmu.enterInitializationMode(startTime=0.0, stopTime=1.6)
+    fmu.exitInitializationMode()
+    pitch = next(v.valueReference for v in md.modelVariables if v.name == "objective.peak_pitch")
+    event, terminate, early, t = fmu.doStep(0.0, 1.6)
+    assert (event, terminate, early, t) == (False, False, False, pytest.approx(1.6))
+    assert abs(fmu.getFloat64([pitch])[0] * 180 / 3.141592653589793 - 11.90) < 0.12
+    fmu.terminate()
+    fmu.freeInstance()
+
+
+def test_a_wrong_instantiation_token_is_refused(tmp_path):
+    _, fmu = _open("cs", tmp_path, guid="{00000000-0000-0000-0000-000000000000}")
+    messages = []
+    with pytest.raises(Exception):
+        fmu.instantiate(logMessage=lambda env, status, category, message: messages.append(message))
+    assert any(b"wrong instantiationToken" in m for m in messages), messages
