@@ -323,8 +323,19 @@ fn model_exchange_calls_report_the_model() {
         assert_eq!(inst(c).state, State::ContinuousTimeMode);
         fmi2FreeInstance(c);
     }
+    // An importer that jumps far past the time events is refused, not answered with a
+    // million samples of one state.
     let c = reach_me(State::EventMode, &log);
-    unsafe { fmi2FreeInstance(c) };
+    unsafe {
+        assert_eq!(fmi2SetTime(c, 5e3), 0);
+        let mut e = EventInfoC::default();
+        assert_eq!(fmi2NewDiscreteStates(c, &mut e), Status::Error as i32);
+        assert!(log
+            .borrow()
+            .iter()
+            .any(|m| m.contains("passed the time events")));
+        fmi2FreeInstance(c);
+    }
 }
 
 #[test]

@@ -335,9 +335,7 @@ impl Slave for Orca {
 
     fn event_update(&mut self) -> Result<Option<f64>, String> {
         let sim = self.sim.as_mut().ok_or("the model was not initialised")?;
-        let next = sim
-            .external_event()
-            .map_err(|e| crate::model::simulation::describe(&e))?;
+        let next = sim.external_event()?;
         self.outputs_stale = true;
         Ok(next)
     }

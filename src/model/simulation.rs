@@ -15,6 +15,10 @@ pub const SAMPLE_DT: f64 = 1e-3;
 /// Largest start or stop time [s]: beyond it the 1 kHz sampling grid loses its resolution.
 pub const MAX_TIME: f64 = 1e9;
 
+/// Model Exchange: how many samples an event may find due at once (an importer that stops at
+/// the time events finds one); more is refused rather than computed from one state.
+pub const MAX_OVERDUE_SAMPLES: f64 = 1e5;
+
 /// Values the model reports at the current time.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Outputs {
@@ -347,18 +351,25 @@ impl Simulation {
     /// Model Exchange, at an event: the samples of the grid due by the current time, each
     /// from the current states (the importer stops at every sample time, a time event);
     /// returns the next time event (the next sample, or a driver torque breakpoint).
-    pub fn external_event(&mut self) -> Result<Option<f64>, RhsError> {
+    pub fn external_event(&mut self) -> Result<Option<f64>, String> {
         let eps = 1e-9 * self.t.abs().max(1.0);
+        let due = ((self.t + eps - self.sample_time(self.next_sample)) / SAMPLE_DT).floor() + 1.0;
+        if due > MAX_OVERDUE_SAMPLES {
+            return Err(format!(
+                "t = {} is {due:.0} samples past the last one: the importer passed the time events (every {SAMPLE_DT} s) instead of stopping at them",
+                self.t
+            ));
+        }
         loop {
             let ts = self.sample_time(self.next_sample);
             if !ts.is_finite() {
-                return Err(RhsError::NonFinite);
+                return Err(describe(&RhsError::NonFinite));
             }
             if ts > self.t + eps {
                 break;
             }
             let (t, y) = (self.t, self.y);
-            self.push_sample(ts, t, y)?;
+            self.push_sample(ts, t, y).map_err(|e| describe(&e))?;
         }
         let next_sample = self.sample_time(self.next_sample);
         let next = self
