@@ -222,6 +222,23 @@ fn study_compares_the_headline_numbers_and_resumes_after_a_kill() {
         ]
     );
     assert_eq!(numbers.len(), 1 + 12);
+    // The quantities are named as MODEL_SPEC section 13 defines them: the jump's w1 and w2
+    // are peak pitch and peak seat a_z, the waves' are std seat a_z and the larger axle's
+    // std F_z.
+    for r in &numbers[1..] {
+        let named = |w: &str, q: &str| !r[1].contains(w) || r[1].contains(q);
+        match r[0].as_str() {
+            "hopa 4-way" => assert!(
+                named("w1 (", "peak pitch") && named("w2 (", "peak seat a_z"),
+                "{r:?}"
+            ),
+            "wavy 4-way" => assert!(
+                named("w1 (", "std seat a_z") && named("w2 (", "max std F_z"),
+                "{r:?}"
+            ),
+            _ => {}
+        }
+    }
     for r in &numbers[1..] {
         let folder = reference.join(r[0].replace(' ', "-").replace("-way", "way"));
         let s = json(&folder.join("summary.json"));

@@ -316,26 +316,23 @@ mod paper {
                 continue;
             };
             let case = format!("{sc} 4-way");
+            // What w1 and w2 are (MODEL_SPEC section 13): the jump's peaks, the waves' stds.
+            let (q1, q2) = if sc == "hopa" {
+                ("peak pitch", "peak seat a_z")
+            } else {
+                ("std seat a_z", "max std F_z")
+            };
+            let label = |set: &str, w: &str, q: &str| format!("{set} {w} ({q} / set0)");
             let w = |s: &Option<Individual>, k: usize| s.as_ref().map(|d| d.f[k]);
-            out.push(close(
-                &case,
-                "set1 w1 (peak pitch / set0)",
-                s1w1,
-                w(&set1, 0),
-            ));
+            out.push(close(&case, &label("set1", "w1", q1), s1w1, w(&set1, 0)));
             out.push(match s1w2 {
-                Some(p) => close(&case, "set1 w2 (peak seat a_z / set0)", p, w(&set1, 1)),
-                None => at_most_one(&case, "set1 w2 (peak seat a_z / set0)", w(&set1, 1)),
+                Some(p) => close(&case, &label("set1", "w2", q2), p, w(&set1, 1)),
+                None => at_most_one(&case, &label("set1", "w2", q2), w(&set1, 1)),
             });
-            out.push(close(
-                &case,
-                "set2 w2 (peak seat a_z / set0)",
-                s2w2,
-                w(&set2, 1),
-            ));
+            out.push(close(&case, &label("set2", "w2", q2), s2w2, w(&set2, 1)));
             out.push(match s2w1 {
-                Some(p) => close(&case, "set2 w1 (peak pitch / set0)", p, w(&set2, 0)),
-                None => at_most_one(&case, "set2 w1 (peak pitch / set0)", w(&set2, 0)),
+                Some(p) => close(&case, &label("set2", "w1", q1), p, w(&set2, 0)),
+                None => at_most_one(&case, &label("set2", "w1", q1), w(&set2, 0)),
             });
             if let (Some((o1, o2)), Some(g1), Some(g2)) = (
                 find(sc, 1),
