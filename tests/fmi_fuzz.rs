@@ -46,22 +46,6 @@ fn legal(op: &str, s: St) -> bool {
     row.as_bytes()[k] == b'x'
 }
 
-struct Rng(u64);
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        self.0
-    }
-    fn below(&mut self, n: u64) -> u64 {
-        self.next() % n
-    }
-    fn pick<T: Copy>(&mut self, v: &[T]) -> T {
-        v[self.below(v.len() as u64) as usize]
-    }
-}
-
 struct Fuzz<'a> {
     fmu: &'a Fmu,
     inst: Inst<'a>,

@@ -46,33 +46,19 @@ fn legal(op: &str, s: St) -> bool {
     row.as_bytes()[k] == b'x'
 }
 
-struct Rng(u64);
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        self.0
-    }
-    fn below(&mut self, n: u64) -> u64 {
-        self.next() % n
-    }
-    fn pick<T: Copy>(&mut self, v: &[T]) -> T {
-        v[self.below(v.len() as u64) as usize]
-    }
-    fn real(&mut self) -> f64 {
-        let r = (self.next() >> 11) as f64 / (1u64 << 53) as f64;
-        self.pick(&[
-            r,
-            -r,
-            10.0 * r,
-            f64::NAN,
-            f64::INFINITY,
-            1e300,
-            0.0,
-            r * 1e-3,
-        ])
-    }
+/// A random real of the kinds that break things: small, signed, NaN, infinite, huge, zero.
+fn real(rng: &mut Rng) -> f64 {
+    let r = (rng.next() >> 11) as f64 / (1u64 << 53) as f64;
+    rng.pick(&[
+        r,
+        -r,
+        10.0 * r,
+        f64::NAN,
+        f64::INFINITY,
+        1e300,
+        0.0,
+        r * 1e-3,
+    ])
 }
 
 type SetStatesFn = unsafe extern "C" fn(Comp, *const f64, usize) -> i32;
@@ -243,14 +229,14 @@ fn model_exchange_misuse_is_refused_and_a_legal_run_recovers() {
                     completed(i.c, 1, &mut a, &mut b)
                 }
                 "set_time" => {
-                    let r = rng.real().abs() * 0.1;
+                    let r = real(&mut rng).abs() * 0.1;
                     set_time(i.c, rng.pick(&[r, 0.01, f64::NAN]))
                 }
                 "set_states" => {
                     let mut x = [0.0; NX];
                     let _ = get_x(i.c, x.as_mut_ptr(), NX);
                     let k = rng.below(NX as u64) as usize;
-                    x[k] += rng.real();
+                    x[k] += real(&mut rng);
                     set_x(i.c, x.as_ptr(), len.min(NX))
                 }
                 "derivatives" | "indicators" | "states" | "nominals" => {
@@ -279,7 +265,7 @@ fn model_exchange_misuse_is_refused_and_a_legal_run_recovers() {
                 }
                 "set" => {
                     let vr = rng.pick(&real_vrs);
-                    let v = rng.real();
+                    let v = real(&mut rng);
                     set_real(i.c, &vr, 1, &v)
                 }
                 _ => unreachable!(),

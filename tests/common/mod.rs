@@ -320,3 +320,21 @@ impl Drop for Inst<'_> {
         unsafe { f!(self.fmu, "fmi2FreeInstance", fmi_sys::fmi2::FreeInstanceFn)(self.c) };
     }
 }
+
+/// The fuzz tests' seeded xorshift generator (a fixed, documented sequence per seed).
+pub struct Rng(pub u64);
+
+impl Rng {
+    pub fn next(&mut self) -> u64 {
+        self.0 ^= self.0 << 13;
+        self.0 ^= self.0 >> 7;
+        self.0 ^= self.0 << 17;
+        self.0
+    }
+    pub fn below(&mut self, n: u64) -> u64 {
+        self.next() % n
+    }
+    pub fn pick<T: Copy>(&mut self, v: &[T]) -> T {
+        v[self.below(v.len() as u64) as usize]
+    }
+}
