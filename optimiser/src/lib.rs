@@ -3,6 +3,7 @@
 //! gamultiobj settings, in parallel, with checkpoints.
 
 pub mod algorithm;
+pub mod calibrate;
 pub mod distributed;
 pub mod embedded;
 pub mod fmu;

@@ -103,6 +103,9 @@ enum Command {
 enum StudyKind {
     /// Maniowski 2014: hopa with 1-, 2- and 4-way dampers, wavy with 1- and 4-way.
     Paper(commands::StudyArgs),
+    /// Calibrate the car's uncertain parameters against the paper's figures (nested: each
+    /// candidate runs the paper's optimisations), then verify with the paper's settings.
+    Calibrate(commands::CalibrateArgs),
 }
 
 fn fmu_code(f: &orca_optimiser::fmu::FmuError) -> u8 {
@@ -173,6 +176,9 @@ fn main() -> ExitCode {
         Command::Study {
             which: StudyKind::Paper(a),
         } => commands::study_paper(a),
+        Command::Study {
+            which: StudyKind::Calibrate(a),
+        } => commands::study_calibrate(a),
         Command::Benchmark(a) => commands::benchmark(a),
         Command::Sensitivity(a) => commands::sensitivity(a),
         Command::ExportFmu {

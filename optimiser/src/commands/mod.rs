@@ -25,6 +25,7 @@ use std::sync::Arc;
 use std::time::{Duration, Instant};
 
 mod benchmark;
+mod calibrate;
 mod info;
 mod optimise;
 pub(crate) mod pages;
@@ -33,6 +34,7 @@ mod simulate;
 mod study;
 
 pub use benchmark::{benchmark, BenchmarkArgs};
+pub use calibrate::{study_calibrate, CalibrateArgs};
 pub use info::{info, InfoArgs};
 pub use optimise::{optimise, optimise_with, worker, OptimiseArgs, OptimiseOutcome};
 pub use sensitivity::{sensitivity, SensitivityArgs};

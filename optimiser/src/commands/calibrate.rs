@@ -1,0 +1,463 @@
+//! `orca-opt study calibrate`: the nested calibration of the car's uncertain parameters
+//! against the paper's figures (issue 13), its verification with the paper's own study
+//! settings, and its report.
+
+use super::*;
+use orca_optimiser::calibrate::{
+    self, figures, first_calibration, CalibrationProblem, Figures, Goal, Inner, Part, FIGURES,
+    KNOBS, TARGETS,
+};
+use std::collections::BTreeMap;
+use std::fmt::Write as _;
+
+#[derive(Args)]
+pub struct CalibrateArgs {
+    /// Candidates the outer search evaluates (each runs four inner optimisations).
+    #[arg(long, default_value_t = 160, allow_negative_numbers = true)]
+    evals: i64,
+    /// Outer population (EGO: the initial Latin hypercube).
+    #[arg(long, default_value_t = 40, allow_negative_numbers = true)]
+    pop: i64,
+    #[arg(long, default_value = "ego", value_parser = algorithm_parser(), help = algorithm_help())]
+    algorithm: String,
+    /// Candidates per outer iteration of EGO (default: 2 × threads).
+    #[arg(long)]
+    batch: Option<usize>,
+    /// Evaluations of each inner 4-way optimisation during the search (1-way: a quarter).
+    #[arg(long, default_value_t = 1500)]
+    inner_evals: u64,
+    /// Population of the inner 4-way optimisations during the search (1-way: half).
+    #[arg(long, default_value_t = 40)]
+    inner_pop: usize,
+    /// Seed of the outer search and of the inner optimisations during the search.
+    #[arg(long, default_value_t = 1, value_parser = parse_seed)]
+    seed: u64,
+    /// The verification's inner seeds: the chosen candidate is rerun with the paper's
+    /// settings for each, and the median is reported (comma-separated; empty: none).
+    #[arg(long, default_value = "1,2,3")]
+    verify_seeds: String,
+    /// Evaluations of each verification optimisation (the paper's 6,000).
+    #[arg(long, default_value_t = 6000)]
+    verify_evals: u64,
+    /// Population of each verification optimisation (the paper's 100).
+    #[arg(long, default_value_t = 100)]
+    verify_pop: usize,
+    /// Skip the search: verify these multipliers (one per knob, comma-separated, in the
+    /// order `--help` lists them) or `first` for the first calibration.
+    #[arg(long)]
+    candidate: Option<String>,
+    /// Worker threads (default: all cores).
+    #[arg(long)]
+    threads: Option<usize>,
+    /// Output folder.
+    #[arg(long, default_value = "out/calibration")]
+    out: PathBuf,
+    /// Continue an interrupted search from its checkpoint.
+    #[arg(long)]
+    resume: bool,
+}
+
+fn parse_list(s: &str, what: &str) -> Result<Vec<f64>> {
+    s.split(',')
+        .filter(|t| !t.trim().is_empty())
+        .map(|t| {
+            t.trim()
+                .parse::<f64>()
+                .map_err(|_| usage(format!("{what}: \"{t}\" is not a number")))
+        })
+        .collect()
+}
+
+pub fn study_calibrate(a: CalibrateArgs) -> Result<()> {
+    stop_on_ctrl_c();
+    if a.evals <= 0 || a.pop < 4 {
+        return Err(usage(format!(
+            "--evals must be positive and --pop at least 4, got {} and {}",
+            a.evals, a.pop
+        )));
+    }
+    if a.inner_evals < 100 || a.inner_pop < 8 || a.verify_evals < 100 || a.verify_pop < 8 {
+        return Err(usage(
+            "--inner-evals and --verify-evals must be at least 100, --inner-pop and --verify-pop at least 8",
+        ));
+    }
+    if a.threads == Some(0) {
+        return Err(usage("--threads must be at least 1"));
+    }
+    let seeds: Vec<u64> = parse_list(&a.verify_seeds, "--verify-seeds")?
+        .into_iter()
+        .map(|v| {
+            if v >= 0.0 && v.fract() == 0.0 {
+                Ok(v as u64)
+            } else {
+                Err(usage(format!("--verify-seeds: {v} is not a whole number >= 0")))
+            }
+        })
+        .collect::<Result<_>>()?;
+    create_dir(&a.out)?;
+    let src = open_fmu(None)?;
+    let threads = a.threads.unwrap_or_else(default_threads);
+    let problem = CalibrationProblem {
+        fmu: src.fmu.clone(),
+        inner: Inner {
+            evaluations: a.inner_evals,
+            population: a.inner_pop,
+            seed: a.seed,
+        },
+    };
+    let started = Instant::now();
+    let (chosen, front, searched) = match &a.candidate {
+        Some(c) => {
+            let x = if c.trim() == "first" {
+                vec![1.0; KNOBS.len()]
+            } else {
+                parse_list(c, "--candidate")?
+            };
+            if x.len() != KNOBS.len() {
+                return Err(usage(format!(
+                    "--candidate needs {} multipliers ({}), got {}",
+                    KNOBS.len(),
+                    KNOBS.iter().map(|k| k.name).collect::<Vec<_>>().join(", "),
+                    x.len()
+                )));
+            }
+            for (k, v) in KNOBS.iter().zip(&x) {
+                if !(k.lower..=k.upper).contains(v) {
+                    return Err(usage(format!(
+                        "--candidate: {} = {v} is outside its range [{}, {}] ({})",
+                        k.name, k.lower, k.upper, k.reason
+                    )));
+                }
+            }
+            (x, Vec::new(), 0)
+        }
+        None => {
+            let (front, n) = search(&a, &problem, threads)?;
+            let best = front
+                .iter()
+                .filter(|d| d.feasible())
+                .min_by(|p, q| (p.f[0] + p.f[1]).total_cmp(&(q.f[0] + q.f[1])))
+                .ok_or_else(|| anyhow::anyhow!("the search found no feasible candidate"))?;
+            (best.x.clone(), front, n)
+        }
+    };
+    let search_time = started.elapsed().as_secs_f64();
+    let values = problem.values(&chosen)?;
+    eprintln!(
+        "calibrate: verifying the chosen candidate with {} evaluations, population {}, seeds {:?}",
+        a.verify_evals, a.verify_pop, seeds
+    );
+    let verified = verify(&src.fmu, &values, &a, &seeds, threads)?;
+    let verify_time = started.elapsed().as_secs_f64() - search_time;
+    write_report(
+        &a,
+        &problem,
+        &chosen,
+        &values,
+        &front,
+        searched,
+        &verified,
+        &seeds,
+        search_time,
+        verify_time,
+    )
+    .map_err(out_err)?;
+    println!("calibration written to {}", a.out.display());
+    Ok(())
+}
+
+/// The outer search, with a checkpoint each iteration: its front (jump miss, wave miss).
+fn search(
+    a: &CalibrateArgs,
+    problem: &CalibrationProblem,
+    threads: usize,
+) -> Result<(Vec<Individual>, u64)> {
+    let settings = RunSettings {
+        algorithm: a.algorithm.clone(),
+        evaluations: a.evals as u64,
+        population: a.pop as usize,
+        seed: a.seed,
+        reference: vec![100.0, 100.0],
+        operators: orca_optimiser::algorithm::default_operators(&a.algorithm),
+        partitions: None,
+    };
+    let checkpoint = a.out.join("checkpoint.bin");
+    let mut state = if a.resume && checkpoint.exists() {
+        run::load_checkpoint(&checkpoint, problem, &settings).map_err(|e| usage(format!("{e:#}")))?
+    } else {
+        RunState::with_batch(problem, settings, Some(a.batch.unwrap_or(2 * threads)))
+            .map_err(|e| usage(format!("{e:#}")))?
+    };
+    let mut evaluator = Evaluator::new(problem, threads)?;
+    let t0 = Instant::now();
+    let mut progress = |s: &RunState| {
+        let best = s
+            .history
+            .iter()
+            .filter(|d| d.feasible())
+            .map(|d| (d.f[0] + d.f[1], d.f[0], d.f[1]))
+            .fold((f64::INFINITY, 0.0, 0.0), |a, b| if b.0 < a.0 { b } else { a });
+        eprintln!(
+            "calibrate: {}/{} candidates, {:.0} s; best total miss {:.2} (jump {:.2}, waves {:.2})",
+            s.evaluations,
+            s.settings.evaluations,
+            t0.elapsed().as_secs_f64(),
+            best.0,
+            best.1,
+            best.2
+        );
+    };
+    run::run(
+        problem,
+        &mut state,
+        &mut evaluator,
+        Some(&checkpoint),
+        &mut progress,
+    )?;
+    if !state.done() && run::stop_requested() {
+        return Err(crate::InterruptedError(format!(
+            "interrupted after {} candidates; continue with --resume",
+            state.evaluations
+        ))
+        .into());
+    }
+    let rows: Vec<Vec<String>> = state
+        .history
+        .iter()
+        .map(|d| {
+            d.x.iter()
+                .chain(&d.f)
+                .chain(&d.raw)
+                .map(|v| num(*v))
+                .chain(std::iter::once(d.failure.clone().unwrap_or_default()))
+                .collect()
+        })
+        .collect();
+    let header: Vec<String> = KNOBS
+        .iter()
+        .map(|k| k.name.to_string())
+        .chain(["jump_miss".into(), "wave_miss".into()])
+        .chain(FIGURES.iter().map(|f| f.to_string()))
+        .chain(["failure".into()])
+        .collect();
+    report::write_csv(&a.out.join("candidates.csv"), &header, &rows).map_err(out_err)?;
+    Ok((state.archive.sorted(), state.evaluations))
+}
+
+/// The chosen candidate rerun with the paper's study settings, one inner seed per thread:
+/// the figures of every seed.
+fn verify(
+    fmu: &Arc<orca_optimiser::fmu::Fmu>,
+    values: &BTreeMap<String, f64>,
+    a: &CalibrateArgs,
+    seeds: &[u64],
+    threads: usize,
+) -> Result<Vec<Figures>> {
+    let next = std::sync::atomic::AtomicUsize::new(0);
+    let results = std::sync::Mutex::new(vec![None; seeds.len()]);
+    std::thread::scope(|s| {
+        for _ in 0..threads.max(1).min(seeds.len().max(1)) {
+            s.spawn(|| loop {
+                let k = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                let Some(&seed) = seeds.get(k) else { break };
+                let inner = Inner {
+                    evaluations: a.verify_evals,
+                    population: a.verify_pop,
+                    seed,
+                };
+                let r = figures(fmu, values, &inner).map_err(|e| format!("{e:#}"));
+                results.lock().expect("results")[k] = Some(r);
+            });
+        }
+    });
+    results
+        .into_inner()
+        .expect("results")
+        .into_iter()
+        .zip(seeds)
+        .map(|(r, seed)| {
+            r.expect("every seed run")
+                .map_err(|e| anyhow::anyhow!("verification with seed {seed}: {e}"))
+        })
+        .collect()
+}
+
+fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(f64::total_cmp);
+    match v.len() {
+        0 => f64::NAN,
+        n if n % 2 == 1 => v[n / 2],
+        n => 0.5 * (v[n / 2 - 1] + v[n / 2]),
+    }
+}
+
+fn goal_text(g: Goal) -> String {
+    match g {
+        Goal::Near(v) => format!("{v}"),
+        Goal::AtMost(v) => format!("<= {v}"),
+        Goal::AtLeast(v) => format!(">= {v}"),
+    }
+}
+
+#[allow(clippy::too_many_arguments)]
+fn write_report(
+    a: &CalibrateArgs,
+    problem: &CalibrationProblem,
+    chosen: &[f64],
+    values: &BTreeMap<String, f64>,
+    front: &[Individual],
+    searched: u64,
+    verified: &[Figures],
+    seeds: &[u64],
+    search_time: f64,
+    verify_time: f64,
+) -> Result<()> {
+    let med: Vec<f64> = (0..FIGURES.len())
+        .map(|k| median(verified.iter().map(|f| f.values[k]).collect()))
+        .collect();
+    let med_fig = Figures {
+        values: med.clone(),
+    };
+    let mut md = String::new();
+    let _ = writeln!(md, "# Calibration against the paper (`orca-opt study calibrate`)\n");
+    let _ = writeln!(
+        md,
+        "Search: {searched} candidates ({} outer, inner nsga2 {} evaluations, population {}, seed {}), {search_time:.0} s. Verification: the chosen candidate with nsga2 {} evaluations, population {}, seeds {:?}, median; {verify_time:.0} s.\n",
+        a.algorithm, a.inner_evals, a.inner_pop, a.seed, a.verify_evals, a.verify_pop, seeds
+    );
+    let _ = writeln!(md, "## Knobs\n");
+    let _ = writeln!(md, "| knob | range | chosen multiplier | reason |\n|---|---|---|---|");
+    for (k, m) in KNOBS.iter().zip(chosen) {
+        let _ = writeln!(
+            md,
+            "| {} | {} .. {} | {:.4} | {} |",
+            k.name, k.lower, k.upper, m, k.reason
+        );
+    }
+    let _ = writeln!(md, "\n## Parameters before and after\n");
+    let _ = writeln!(md, "| parameter | first calibration (§14) | calibrated |\n|---|---|---|");
+    let mut rows = Vec::new();
+    for (name, v) in values {
+        let before = first_calibration(name).unwrap_or(f64::NAN);
+        let _ = writeln!(md, "| {name} | {} | {} |", num(before), num(sig(*v)));
+        rows.push(vec![name.clone(), num(before), num(sig(*v))]);
+    }
+    report::write_csv(
+        &a.out.join("parameters.csv"),
+        &["parameter".into(), "first_calibration".into(), "calibrated".into()],
+        &rows,
+    )?;
+    let forces = calibrate::forces_at_1ms(values, first_calibration);
+    let _ = writeln!(
+        md,
+        "\nPer-damper backbone force at 1 m/s: compression {:.0} N front, {:.0} N rear (range 600 to 2000); rebound {:.0} N front, {:.0} N rear (range 1500 to 4000).\n",
+        forces[0], forces[1], forces[2], forces[3]
+    );
+    let _ = writeln!(md, "## Targets\n");
+    let _ = writeln!(
+        md,
+        "| figure | paper | tolerance | ours (median of seeds) | seeds | verdict | source |\n|---|---|---|---|---|---|---|"
+    );
+    let mut trows = Vec::new();
+    for t in TARGETS {
+        let k = FIGURES.iter().position(|f| *f == t.figure).unwrap_or(0);
+        let per: Vec<String> = verified.iter().map(|f| format!("{:.4}", f.values[k])).collect();
+        let v = med[k];
+        let verdict = if t.met(v) {
+            "met".to_string()
+        } else {
+            format!("missed by {:+.3} ({:.1} tolerances)", t.miss(v) * t.tolerance, t.miss(v))
+        };
+        let _ = writeln!(
+            md,
+            "| {} | {} | ±{} | {:.4} | {} | {} | {} |",
+            t.figure,
+            goal_text(t.goal),
+            t.tolerance,
+            v,
+            per.join(", "),
+            verdict,
+            t.source
+        );
+        trows.push(vec![
+            t.figure.to_string(),
+            goal_text(t.goal),
+            num(t.tolerance),
+            num(v),
+            per.join(" "),
+            verdict,
+            if t.part == Part::Jump { "jump" } else { "waves" }.into(),
+        ]);
+    }
+    report::write_csv(
+        &a.out.join("targets.csv"),
+        &[
+            "figure".into(),
+            "paper".into(),
+            "tolerance".into(),
+            "ours".into(),
+            "per_seed".into(),
+            "verdict".into(),
+            "part".into(),
+        ],
+        &trows,
+    )?;
+    let _ = writeln!(md, "\nOther figures (median):\n");
+    for (k, f) in FIGURES.iter().enumerate() {
+        if !TARGETS.iter().any(|t| t.figure == *f) {
+            let _ = writeln!(md, "- {f}: {:.4}", med[k]);
+        }
+    }
+    let m = med_fig.misses();
+    let _ = writeln!(
+        md,
+        "\nMisses of the verified candidate: jump {:.2}, waves {:.2} (Σ (deviation/tolerance)²).\n",
+        m[0], m[1]
+    );
+    if !front.is_empty() {
+        let _ = writeln!(md, "## The trade-off the search found (jump miss against wave miss)\n");
+        let _ = writeln!(
+            md,
+            "| jump miss | wave miss | {} |\n|---|---|{}",
+            KNOBS.iter().map(|k| k.name).collect::<Vec<_>>().join(" | "),
+            "---|".repeat(KNOBS.len())
+        );
+        for d in front.iter().filter(|d| d.feasible()) {
+            let _ = writeln!(
+                md,
+                "| {:.2} | {:.2} | {} |",
+                d.f[0],
+                d.f[1],
+                d.x.iter().map(|v| format!("{v:.3}")).collect::<Vec<_>>().join(" | ")
+            );
+        }
+    }
+    std::fs::write(a.out.join("report.md"), &md)?;
+    let summary = json!({
+        "knobs": KNOBS.iter().zip(chosen).map(|(k, m)| (k.name.to_string(), json!(m))).collect::<serde_json::Map<_, _>>(),
+        "parameters": values,
+        "figures": FIGURES.iter().zip(&med).map(|(f, v)| (f.to_string(), json!(v))).collect::<serde_json::Map<_, _>>(),
+        "per_seed": verified.iter().map(|f| f.values.clone()).collect::<Vec<_>>(),
+        "seeds": seeds,
+        "misses": m,
+        "inner": { "evaluations": problem.inner.evaluations, "population": problem.inner.population, "seed": problem.inner.seed },
+        "searched": searched,
+        "search_seconds": search_time,
+        "verify_seconds": verify_time,
+    });
+    run::write_atomic(
+        &a.out.join("summary.json"),
+        serde_json::to_string_pretty(&summary)?.as_bytes(),
+    )?;
+    print!("{md}");
+    Ok(())
+}
+
+/// Six significant digits: the calibrated values as the variable table takes them.
+fn sig(v: f64) -> f64 {
+    if v == 0.0 || !v.is_finite() {
+        return v;
+    }
+    let p = 10f64.powi(5 - v.abs().log10().floor() as i32);
+    (v * p).round() / p
+}
