@@ -40,6 +40,47 @@ impl Params {
     }
 }
 
+/// `modelDescription/first-calibration.csv` (name, value, source): the first calibration's
+/// values (MODEL_SPEC §14, the prototype's set0) of the parameters that `orca-opt study
+/// calibrate` moves. Tests of the prototype's figures set them explicitly, so they hold
+/// whatever the start values are.
+pub const FIRST_CALIBRATION: &str = include_str!("../modelDescription/first-calibration.csv");
+
+/// The (name, value) pairs of [`FIRST_CALIBRATION`].
+///
+/// ```
+/// let v = orca_rally_car::variables::first_calibration();
+/// assert!(v.contains(&("damper.k_h", 2.0e6)));
+/// ```
+pub fn first_calibration() -> Vec<(&'static str, f64)> {
+    FIRST_CALIBRATION
+        .lines()
+        .skip(1)
+        .filter_map(|l| {
+            let mut c = l.split(',');
+            Some((c.next()?, c.next()?.parse().ok()?))
+        })
+        .collect()
+}
+
+impl Params {
+    /// The first calibration: the start values with [`first_calibration`]'s values set,
+    /// the setup whose hopa response is the prototype's (MODEL_SPEC §17.2).
+    ///
+    /// ```
+    /// use orca_rally_car::model::params::Params;
+    /// assert_eq!(Params::first_calibration().damper.k_h, 2.0e6);
+    /// ```
+    pub fn first_calibration() -> Params {
+        let mut v = Variables::start_values();
+        for (name, x) in first_calibration() {
+            let info = by_name(name).unwrap_or_else(|| panic!("{name} is not a variable"));
+            assert!(set_real(&mut v, info.vr, x), "{name} = {x} refused");
+        }
+        v.params
+    }
+}
+
 /// Metadata by base type and value reference.
 pub fn info(base: BaseType, vr: u32) -> Option<&'static VarInfo> {
     let by_vr = match base {

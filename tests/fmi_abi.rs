@@ -104,6 +104,7 @@ fn hopa_run_gives_the_model_figures_and_does_not_depend_on_the_step() {
     let mut reference = None;
     for h in [1e-3, 1e-2, 0.1, 1.6] {
         let i = Inst::new(&fmu, None);
+        i.first_calibration();
         i.init(Some(1.6));
         i.run(h, 1.6);
         assert_eq!(i.get("time"), 1.6);

@@ -9,12 +9,14 @@ use orca_rally_car::model::simulation::Simulation;
 use orca_rally_car::model::vehicle::{ix, State, Vehicle};
 use orca_rally_car::solver::dopri5::{Dopri5, Tolerances};
 
+/// The prototype's parameters (the first calibration, MODEL_SPEC §14), set explicitly so
+/// that its figures hold whatever the FMU's start values are.
 fn hopa() -> Params {
-    Params::set0()
+    Params::first_calibration()
 }
 
 fn wavy() -> Params {
-    let mut p = Params::set0();
+    let mut p = Params::first_calibration();
     p.road.profile = ROAD_WAVY;
     p.road.height = 0.05;
     p.road.length = 2.0;

@@ -95,8 +95,8 @@ pub const KNOBS: &[Knob] = &[
             ("damper.rear.c_ls_reb", -1.0),
             ("damper.rear.c_hs_reb", -1.0),
         ],
-        lower: 0.75,
-        upper: 1.33,
+        lower: 0.6,
+        upper: 1.5,
         reason: "[C] front-to-rear damping balance (front × m, rear ÷ m); the 1 m/s forces are held in their ranges by a constraint",
     },
     Knob {
@@ -109,9 +109,9 @@ pub const KNOBS: &[Knob] = &[
     Knob {
         name: "tyre_damping",
         parameters: &[("tyre.Ct", 1.0)],
-        lower: 0.5,
+        lower: 0.25,
         upper: 4.0,
-        reason: "[A] radial tyre damping 500 to 4000 N s/m per axle, the range of the prototype's sensitivity study (§17.4)",
+        reason: "[A] radial tyre damping 250 to 4000 N s/m per axle, inside the 0 to 4000 of the prototype's sensitivity study (§17.4)",
     },
     Knob {
         name: "springs",
@@ -139,6 +139,13 @@ pub const KNOBS: &[Knob] = &[
         upper: 1.15,
         reason: "[C] bump-stop engagement stroke -0.11 to -0.15 m, inside the 0.17 m bump travel",
     },
+    Knob {
+        name: "seat_position",
+        parameters: &[("seat.x", 1.0)],
+        lower: 0.65,
+        upper: 1.3,
+        reason: "[C] driver seat 0.41 to 0.82 m behind the CG (set0 0.63 m; §16.4: it sets the a_z peaks), between the axles",
+    },
 ];
 
 /// The first calibration (MODEL_SPEC §14, the prototype's set0): the values the knobs
@@ -151,32 +158,31 @@ pub const KNOBS: &[Knob] = &[
 /// assert_eq!(first_calibration("damper.k_h"), Some(2.0e6));
 /// ```
 pub fn first_calibration(name: &str) -> Option<f64> {
-    FIRST_CALIBRATION
-        .iter()
+    first_calibration_values()
+        .into_iter()
         .find(|(n, _)| *n == name)
-        .map(|(_, v)| *v)
+        .map(|(_, v)| v)
 }
 
-const FIRST_CALIBRATION: [(&str, f64); 18] = [
-    ("damper.front.c_ls_comp", 15400.0),
-    ("damper.front.c_hs_comp", 2440.0),
-    ("damper.front.c_ls_reb", 90000.0),
-    ("damper.front.c_hs_reb", 8400.0),
-    ("damper.rear.c_ls_comp", 10800.0),
-    ("damper.rear.c_hs_comp", 4700.0),
-    ("damper.rear.c_ls_reb", 45000.0),
-    ("damper.rear.c_hs_reb", 10400.0),
-    ("damper.k_h", 2.0e6),
-    ("tyre.Ct", 1000.0),
-    ("spring.front.k_main", 52000.0),
-    ("spring.front.k_tender", 104000.0),
-    ("spring.rear.k_main", 56000.0),
-    ("spring.rear.k_tender", 112000.0),
-    ("stop.bump.c", 4400.0),
-    ("stop.bump.s", -0.13),
-    ("damper.v_knee_comp", 0.12),
-    ("damper.v_knee_reb", 0.10),
-];
+/// Every (name, value) of the first calibration, in the file's order.
+///
+/// ```
+/// let v = orca_optimiser::calibrate::first_calibration_values();
+/// assert!(v.contains(&("seat.x", -0.63)));
+/// ```
+pub fn first_calibration_values() -> Vec<(&'static str, f64)> {
+    FIRST_CALIBRATION
+        .lines()
+        .skip(1)
+        .filter_map(|l| {
+            let mut c = l.split(',');
+            Some((c.next()?, c.next()?.parse::<f64>().ok()?))
+        })
+        .collect()
+}
+
+/// `modelDescription/first-calibration.csv`: name, value, source.
+const FIRST_CALIBRATION: &str = include_str!("../../modelDescription/first-calibration.csv");
 
 /// Per-damper backbone forces of set0 at 1 m/s (MODEL_SPEC §14's dyno table): front
 /// compression, rear compression, front rebound, rear rebound [N].
@@ -265,7 +271,7 @@ pub const FIGURES: [&str; 22] = [
     "hopa set0 second seat a_z peak [g]",
     "hopa set0 RR stroke min [m]",
     "hopa set0 RR stroke velocity min [m/s]",
-    "wavy set0 RR min F_z, 0.38-0.42 s [N]",
+    "wavy set0 RR min F_z 0.38-0.42 s [N]",
     "wavy set0 FR F_z at 0.40 s [N]",
     "hopa 4-way set1 w1",
     "hopa 4-way set1 w2",
@@ -333,7 +339,7 @@ pub const TARGETS: &[Target] = &[
         source: "§15: RR stroke velocity up to about -3 m/s",
     },
     Target {
-        figure: "wavy set0 RR min F_z, 0.38-0.42 s [N]",
+        figure: "wavy set0 RR min F_z 0.38-0.42 s [N]",
         goal: Goal::AtMost(0.0),
         tolerance: 500.0,
         part: Part::Waves,
@@ -407,7 +413,8 @@ pub const TARGETS: &[Target] = &[
         goal: Goal::AtMost(0.0),
         tolerance: 0.02,
         part: Part::Jump,
-        source: "§13: 1-way valves give only poor improvement (issue 13: at most half the 4-way gain)",
+        source:
+            "§13: 1-way valves give only poor improvement (issue 13: at most half the 4-way gain)",
     },
     Target {
         figure: "wavy 1-way gain beyond half the 4-way's",
@@ -508,7 +515,13 @@ pub fn forces_at_1ms(
     values: &BTreeMap<String, f64>,
     start: impl Fn(&str) -> Option<f64>,
 ) -> [f64; 4] {
-    let get = |n: &str| values.get(n).copied().or_else(|| start(n)).unwrap_or(f64::NAN);
+    let get = |n: &str| {
+        values
+            .get(n)
+            .copied()
+            .or_else(|| start(n))
+            .unwrap_or(f64::NAN)
+    };
     let set0 = |n: &str| start(n).unwrap_or(f64::NAN);
     let mut out = [0.0; 4];
     for (k, (axle, kind, knee)) in [
@@ -566,7 +579,10 @@ fn study(
     let mut ev = Evaluator::new(&p, 1)?;
     run::run(&p, &mut state, &mut ev, None, &mut |_| {})?;
     let sets = report::pick_sets(&state.archive.sorted());
-    match (sets.first().cloned().flatten(), sets.get(1).cloned().flatten()) {
+    match (
+        sets.first().cloned().flatten(),
+        sets.get(1).cloned().flatten(),
+    ) {
         (Some(a), Some(b)) => Ok([a, b]),
         _ => Err(anyhow!(
             "{scenario} {valves}-way: no design with the other objective <= 1 (set0 failed?)"
@@ -574,10 +590,18 @@ fn study(
     }
 }
 
-/// The set0 time-response figures of a candidate: hopa (pitch peak and its time, the two
-/// seat a_z peaks, RR stroke and stroke velocity minima) and wavy (RR and FR loads near
-/// 0.40 s).
-fn set0_figures(fmu: &Arc<Fmu>, fixed: &BTreeMap<String, SetValue>) -> Result<[f64; 8]> {
+/// The set0 time-response figures (the first eight [`FIGURES`]) of the FMU with the
+/// parameter values `fixed` set: hopa (pitch peak and its time, the two seat a_z peaks,
+/// RR stroke and stroke velocity minima) and wavy (RR and FR loads near 0.40 s).
+///
+/// ```
+/// use orca_optimiser::calibrate::set0_figures;
+/// let temp = orca_optimiser::embedded::temporary_fmu().unwrap();
+/// let fmu = std::sync::Arc::new(orca_optimiser::fmu::open(temp.path()).unwrap());
+/// let f = set0_figures(&fmu, &Default::default()).unwrap();
+/// assert!(f[0] > 5.0 && f[0] < 20.0, "peak pitch {} deg", f[0]);
+/// ```
+pub fn set0_figures(fmu: &Arc<Fmu>, fixed: &BTreeMap<String, SetValue>) -> Result<[f64; 8]> {
     let trace = |scenario: &str, names: &[&str]| -> Result<(Vec<f64>, Vec<Vec<f64>>)> {
         let mut spec = spec::paper_problem(scenario, 4).ok_or_else(|| anyhow!("no {scenario}"))?;
         spec.fixed = fixed.clone();
@@ -609,7 +633,10 @@ fn set0_figures(fmu: &Arc<Fmu>, fixed: &BTreeMap<String, SetValue>) -> Result<[f
             .zip(s)
             .filter(|(t, _)| (lo..hi).contains(*t))
             .map(|(t, v)| (*t, v.abs()))
-            .fold((f64::NAN, f64::NEG_INFINITY), |a, b| if b.1 > a.1 { b } else { a })
+            .fold(
+                (f64::NAN, f64::NEG_INFINITY),
+                |a, b| if b.1 > a.1 { b } else { a },
+            )
     };
     let (t_pitch, pitch) = argmax(&h[0], 0.0, 2.0);
     // The first a_z peak is the rear axle on the crest (about 0.22 s), the second the rear
@@ -674,6 +701,9 @@ pub fn figures(fmu: &Arc<Fmu>, values: &BTreeMap<String, f64>, inner: &Inner) ->
 pub struct CalibrationProblem {
     pub fmu: Arc<Fmu>,
     pub inner: Inner,
+    /// Candidates the search starts from besides the first calibration (for example a
+    /// previous search's front).
+    pub starts: Vec<Vec<f64>>,
 }
 
 impl CalibrationProblem {
@@ -720,7 +750,10 @@ impl Problem for CalibrationProblem {
     fn evaluate(&self, _: &mut (), x: &[f64]) -> Evaluation {
         let run = || -> Result<(Figures, Vec<f64>)> {
             let values = self.values(x)?;
-            Ok((figures(&self.fmu, &values, &self.inner)?, self.constraints(&values)))
+            Ok((
+                figures(&self.fmu, &values, &self.inner)?,
+                self.constraints(&values),
+            ))
         };
         match run() {
             Ok((fig, constraints)) => Evaluation {
@@ -742,6 +775,8 @@ impl Problem for CalibrationProblem {
         )]
     }
     fn seed_designs(&self) -> Vec<Vec<f64>> {
-        vec![vec![1.0; KNOBS.len()]]
+        std::iter::once(vec![1.0; KNOBS.len()])
+            .chain(self.starts.iter().cloned())
+            .collect()
     }
 }

@@ -55,7 +55,13 @@ fn exported_fmu_imports_and_simulates() {
         orca_optimiser::embedded::guid()
     );
     let out = d.join("sim");
-    let o = run(&[
+    // The prototype's parameters (the first calibration), so that its 11.90 deg holds
+    // whatever the start values are.
+    let set: Vec<String> = orca_optimiser::calibrate::first_calibration_values()
+        .into_iter()
+        .flat_map(|(n, v)| ["--set".to_string(), format!("{n}={v}")])
+        .collect();
+    let mut args = vec![
         "simulate",
         "--fmu",
         fmu_path.to_str().unwrap(),
@@ -63,7 +69,9 @@ fn exported_fmu_imports_and_simulates() {
         "hopa",
         "--out",
         out.to_str().unwrap(),
-    ]);
+    ];
+    args.extend(set.iter().map(String::as_str));
+    let o = run(&args);
     assert!(o.status.success(), "{}", stderr(&o));
     let csv = std::fs::read_to_string(out.join("timeseries.csv")).unwrap();
     let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();

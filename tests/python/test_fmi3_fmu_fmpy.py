@@ -12,6 +12,8 @@ import pytest
 from fmpy import extract, read_model_description, simulate_fmu
 from fmpy.validation import validate_fmu
 
+from first_calibration import first_calibration
+
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 FMU2 = os.path.join(ROOT, "fmu", "OrcaRallyCar.fmu")
 FMU3 = os.path.join(ROOT, "fmu", "OrcaRallyCar-fmi3.fmu")
@@ -116,6 +118,11 @@ def test_model_exchange_calls_through_fmpy(tmp_path):
 def test_co_simulation_calls_through_fmpy(tmp_path):
     md, fmu = _open("cs", tmp_path)
     fmu.instantiate()
+    # The prototype's parameters, set explicitly (its figures hold whatever the start
+    # values are).
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    for name, value in first_calibration().items():
+        fmu.setFloat64([vr[name]], [value])
     fmu.enterInitializationMode(startTime=0.0, stopTime=1.6)
     fmu.exitInitializationMode()
     pitch = next(v.valueReference for v in md.modelVariables if v.name == "objective.peak_pitch")

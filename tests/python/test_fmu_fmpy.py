@@ -14,6 +14,8 @@ from fmpy import extract, instantiate_fmu, read_model_description, simulate_fmu
 from fmpy.fmi1 import FMICallException
 from fmpy.validation import validate_fmu
 
+from first_calibration import first_calibration
+
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 FMU = os.environ.get("ORCA_FMU", os.path.join(ROOT, "fmu", "OrcaRallyCar.fmu"))
 # 34 functions of Co-Simulation and 10 of Model Exchange alone (since issue 15).
@@ -58,7 +60,9 @@ def run(output_interval, **kw):
 
 @pytest.mark.parametrize("interval", [1e-3, 1.6 / 500])
 def test_cosimulation_reproduces_set0(interval):
-    r = run(interval)
+    # The prototype's parameters, set explicitly (its figures hold whatever the start
+    # values are).
+    r = run(interval, start_values=first_calibration())
     assert math.isclose(r["time"][-1], 1.6, rel_tol=0, abs_tol=1e-12)
     pitch_deg = np.degrees(r["body.pitch"])
     assert 11.7 < pitch_deg.max() < 12.1

@@ -46,6 +46,10 @@ pub struct CalibrateArgs {
     /// order `--help` lists them) or `first` for the first calibration.
     #[arg(long)]
     candidate: Option<String>,
+    /// Start the search from the feasible front of an earlier calibration's
+    /// candidates.csv in this folder (knobs it lacks start at 1).
+    #[arg(long, value_name = "FOLDER")]
+    from: Option<PathBuf>,
     /// Worker threads (default: all cores).
     #[arg(long)]
     threads: Option<usize>,
@@ -90,14 +94,21 @@ pub fn study_calibrate(a: CalibrateArgs) -> Result<()> {
             if v >= 0.0 && v.fract() == 0.0 {
                 Ok(v as u64)
             } else {
-                Err(usage(format!("--verify-seeds: {v} is not a whole number >= 0")))
+                Err(usage(format!(
+                    "--verify-seeds: {v} is not a whole number >= 0"
+                )))
             }
         })
         .collect::<Result<_>>()?;
     create_dir(&a.out)?;
     let src = open_fmu(None)?;
     let threads = a.threads.unwrap_or_else(default_threads);
+    let starts = match &a.from {
+        Some(dir) => earlier_front(&dir.join("candidates.csv"))?,
+        None => Vec::new(),
+    };
     let problem = CalibrationProblem {
+        starts,
         fmu: src.fmu.clone(),
         inner: Inner {
             evaluations: a.inner_evals,
@@ -166,6 +177,57 @@ pub fn study_calibrate(a: CalibrateArgs) -> Result<()> {
     Ok(())
 }
 
+/// The non-dominated feasible candidates of an earlier search (its candidates.csv), each
+/// knob read by name and clamped into today's range (1 where the file lacks it).
+fn earlier_front(path: &Path) -> Result<Vec<Vec<f64>>> {
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| usage(format!("--from: cannot read {}: {e}", path.display())))?;
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().unwrap_or("").split(',').collect();
+    let col = |name: &str| header.iter().position(|h| *h == name);
+    let (Some(j), Some(w)) = (col("jump_miss"), col("wave_miss")) else {
+        return Err(usage(format!(
+            "--from: {} has no jump_miss and wave_miss columns",
+            path.display()
+        )));
+    };
+    let mut rows: Vec<(Vec<f64>, [f64; 2])> = Vec::new();
+    for (n, line) in lines.enumerate() {
+        let cells: Vec<&str> = line.split(',').collect();
+        let num = |k: usize| -> Result<f64> {
+            cells.get(k).and_then(|c| c.parse().ok()).ok_or_else(|| {
+                usage(format!(
+                    "--from: {} row {}: bad number in column {}",
+                    path.display(),
+                    n + 2,
+                    k + 1
+                ))
+            })
+        };
+        if cells.last().is_some_and(|c| !c.is_empty()) {
+            continue; // a failed candidate
+        }
+        let x = KNOBS
+            .iter()
+            .map(|k| match col(k.name) {
+                Some(c) => num(c).map(|v| v.clamp(k.lower, k.upper)),
+                None => Ok(1.0),
+            })
+            .collect::<Result<Vec<f64>>>()?;
+        rows.push((x, [num(j)?, num(w)?]));
+    }
+    let front = rows
+        .iter()
+        .filter(|(_, f)| {
+            !rows
+                .iter()
+                .any(|(_, g)| orca_optimiser::pareto::dominates(g, f))
+        })
+        .map(|(x, _)| x.clone())
+        .collect();
+    Ok(front)
+}
+
 /// The outer search, with a checkpoint each iteration: its front (jump miss, wave miss).
 fn search(
     a: &CalibrateArgs,
@@ -183,7 +245,8 @@ fn search(
     };
     let checkpoint = a.out.join("checkpoint.bin");
     let mut state = if a.resume && checkpoint.exists() {
-        run::load_checkpoint(&checkpoint, problem, &settings).map_err(|e| usage(format!("{e:#}")))?
+        run::load_checkpoint(&checkpoint, problem, &settings)
+            .map_err(|e| usage(format!("{e:#}")))?
     } else {
         RunState::with_batch(problem, settings, Some(a.batch.unwrap_or(2 * threads)))
             .map_err(|e| usage(format!("{e:#}")))?
@@ -196,7 +259,10 @@ fn search(
             .iter()
             .filter(|d| d.feasible())
             .map(|d| (d.f[0] + d.f[1], d.f[0], d.f[1]))
-            .fold((f64::INFINITY, 0.0, 0.0), |a, b| if b.0 < a.0 { b } else { a });
+            .fold(
+                (f64::INFINITY, 0.0, 0.0),
+                |a, b| if b.0 < a.0 { b } else { a },
+            );
         eprintln!(
             "calibrate: {}/{} candidates, {:.0} s; best total miss {:.2} (jump {:.2}, waves {:.2})",
             s.evaluations,
@@ -319,14 +385,20 @@ fn write_report(
         values: med.clone(),
     };
     let mut md = String::new();
-    let _ = writeln!(md, "# Calibration against the paper (`orca-opt study calibrate`)\n");
+    let _ = writeln!(
+        md,
+        "# Calibration against the paper (`orca-opt study calibrate`)\n"
+    );
     let _ = writeln!(
         md,
         "Search: {searched} candidates ({} outer, inner nsga2 {} evaluations, population {}, seed {}), {search_time:.0} s. Verification: the chosen candidate with nsga2 {} evaluations, population {}, seeds {:?}, median; {verify_time:.0} s.\n",
         a.algorithm, a.inner_evals, a.inner_pop, a.seed, a.verify_evals, a.verify_pop, seeds
     );
     let _ = writeln!(md, "## Knobs\n");
-    let _ = writeln!(md, "| knob | range | chosen multiplier | reason |\n|---|---|---|---|");
+    let _ = writeln!(
+        md,
+        "| knob | range | chosen multiplier | reason |\n|---|---|---|---|"
+    );
     for (k, m) in KNOBS.iter().zip(chosen) {
         let _ = writeln!(
             md,
@@ -335,7 +407,10 @@ fn write_report(
         );
     }
     let _ = writeln!(md, "\n## Parameters before and after\n");
-    let _ = writeln!(md, "| parameter | first calibration (§14) | calibrated |\n|---|---|---|");
+    let _ = writeln!(
+        md,
+        "| parameter | first calibration (§14) | calibrated |\n|---|---|---|"
+    );
     let mut rows = Vec::new();
     for (name, v) in values {
         let before = first_calibration(name).unwrap_or(f64::NAN);
@@ -344,7 +419,11 @@ fn write_report(
     }
     report::write_csv(
         &a.out.join("parameters.csv"),
-        &["parameter".into(), "first_calibration".into(), "calibrated".into()],
+        &[
+            "parameter".into(),
+            "first_calibration".into(),
+            "calibrated".into(),
+        ],
         &rows,
     )?;
     let forces = calibrate::forces_at_1ms(values, first_calibration);
@@ -361,12 +440,19 @@ fn write_report(
     let mut trows = Vec::new();
     for t in TARGETS {
         let k = FIGURES.iter().position(|f| *f == t.figure).unwrap_or(0);
-        let per: Vec<String> = verified.iter().map(|f| format!("{:.4}", f.values[k])).collect();
+        let per: Vec<String> = verified
+            .iter()
+            .map(|f| format!("{:.4}", f.values[k]))
+            .collect();
         let v = med[k];
         let verdict = if t.met(v) {
             "met".to_string()
         } else {
-            format!("missed by {:+.3} ({:.1} tolerances)", t.miss(v) * t.tolerance, t.miss(v))
+            format!(
+                "missed by {:+.3} ({:.1} tolerances)",
+                t.miss(v) * t.tolerance,
+                t.miss(v)
+            )
         };
         let _ = writeln!(
             md,
@@ -386,7 +472,12 @@ fn write_report(
             num(v),
             per.join(" "),
             verdict,
-            if t.part == Part::Jump { "jump" } else { "waves" }.into(),
+            if t.part == Part::Jump {
+                "jump"
+            } else {
+                "waves"
+            }
+            .into(),
         ]);
     }
     report::write_csv(
@@ -415,7 +506,10 @@ fn write_report(
         m[0], m[1]
     );
     if !front.is_empty() {
-        let _ = writeln!(md, "## The trade-off the search found (jump miss against wave miss)\n");
+        let _ = writeln!(
+            md,
+            "## The trade-off the search found (jump miss against wave miss)\n"
+        );
         let _ = writeln!(
             md,
             "| jump miss | wave miss | {} |\n|---|---|{}",
@@ -428,7 +522,10 @@ fn write_report(
                 "| {:.2} | {:.2} | {} |",
                 d.f[0],
                 d.f[1],
-                d.x.iter().map(|v| format!("{v:.3}")).collect::<Vec<_>>().join(" | ")
+                d.x.iter()
+                    .map(|v| format!("{v:.3}"))
+                    .collect::<Vec<_>>()
+                    .join(" | ")
             );
         }
     }

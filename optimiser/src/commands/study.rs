@@ -195,7 +195,13 @@ mod paper {
             &num_rows,
         )
         .map_err(out_err)?;
+        // set0's own time response against the paper's figures (MODEL_SPEC section 15).
+        let set0_rows = set0_comparison(&src)?;
+        report::write_csv(&a.out.join("comparison-set0.csv"), &num_header, &set0_rows)
+            .map_err(out_err)?;
         html.heading("Comparison with the paper");
+        html.paragraph("set0's time response against the paper's figures (differences are ours minus the paper's; a bound holds or not).");
+        html.table(&num_header, &set0_rows);
         html.paragraph("The paper's headline numbers against this run's (w = objective / set0's; differences are ours minus the paper's).");
         let shown: Vec<Vec<String>> = num_rows
             .iter()
@@ -235,7 +241,7 @@ mod paper {
             );
         }
         println!();
-        for r in &shown {
+        for r in set0_rows.iter().chain(&shown) {
             println!(
                 "{:<11} {:<32} paper {:>6}  ours {:>6}  diff {:>7}  {}",
                 r[0],
@@ -252,6 +258,41 @@ mod paper {
         }
         println!("study written to {}", a.out.display());
         Ok(())
+    }
+
+    /// set0's time-response figures (hopa and wavy) against the paper's, one row each, in
+    /// the columns of `comparison-numbers.csv`; the targets are the calibration's.
+    fn set0_comparison(src: &FmuSource) -> Result<Vec<Vec<String>>> {
+        use orca_optimiser::calibrate::{set0_figures, Goal, FIGURES, TARGETS};
+        let f = set0_figures(&src.fmu, &Default::default())?;
+        Ok(TARGETS
+            .iter()
+            .filter(|t| t.figure.contains(" set0 "))
+            .filter_map(|t| {
+                let k = FIGURES.iter().position(|n| *n == t.figure)?;
+                let ours = *f.get(k)?;
+                let (paper, bound) = match t.goal {
+                    Goal::Near(v) => (v, ""),
+                    Goal::AtMost(v) => (v, "<= "),
+                    Goal::AtLeast(v) => (v, ">= "),
+                };
+                let case = t.figure.split(" set0 ").next().unwrap_or("").to_string();
+                let quantity = t.figure.split(" set0 ").nth(1).unwrap_or(t.figure);
+                Some(vec![
+                    format!("{case} set0"),
+                    quantity.to_string(),
+                    format!("{bound}{}", num(paper)),
+                    format!("{:.4}", ours),
+                    if bound.is_empty() {
+                        format!("{:+.4}", ours - paper)
+                    } else {
+                        String::new()
+                    },
+                    format!("±{}", num(t.tolerance)),
+                    if t.met(ours) { "agrees" } else { "differs" }.to_string(),
+                ])
+            })
+            .collect())
     }
 
     /// One headline number of the paper against ours.
