@@ -46,6 +46,11 @@ pub struct CalibrateArgs {
     /// order `--help` lists them) or `first` for the first calibration.
     #[arg(long)]
     candidate: Option<String>,
+    /// How many of the search's best candidates (lowest total miss on its front) are
+    /// rerun with the verification's settings and first seed to choose the compromise
+    /// (1: take the search's best as it is).
+    #[arg(long, default_value_t = 6)]
+    rerank: usize,
     /// Start the search from the feasible front of an earlier calibration's
     /// candidates.csv in this folder (knobs it lacks start at 1).
     #[arg(long, value_name = "FOLDER")]
@@ -144,12 +149,8 @@ pub fn study_calibrate(a: CalibrateArgs) -> Result<()> {
         }
         None => {
             let (front, n) = search(&a, &problem, threads)?;
-            let best = front
-                .iter()
-                .filter(|d| d.feasible())
-                .min_by(|p, q| (p.f[0] + p.f[1]).total_cmp(&(q.f[0] + q.f[1])))
-                .ok_or_else(|| anyhow::anyhow!("the search found no feasible candidate"))?;
-            (best.x.clone(), front, n)
+            let best = rerank(&a, &problem, &front, seeds.first().copied(), threads)?;
+            (best, front, n)
         }
     };
     let search_time = started.elapsed().as_secs_f64();
@@ -310,6 +311,103 @@ fn search(
     Ok((state.archive.sorted(), state.evaluations))
 }
 
+/// The compromise: the front's `--rerank` candidates of the lowest total miss, rerun with
+/// the verification's settings and its first seed (the search's shorter inner runs find
+/// less of each front than the paper's 6,000 evaluations), and the lowest total miss of
+/// those reruns; without verification seeds, the search's own lowest total.
+fn rerank(
+    a: &CalibrateArgs,
+    problem: &CalibrationProblem,
+    front: &[Individual],
+    seed: Option<u64>,
+    threads: usize,
+) -> Result<Vec<f64>> {
+    let mut feasible: Vec<&Individual> = front.iter().filter(|d| d.feasible()).collect();
+    feasible.sort_by(|p, q| (p.f[0] + p.f[1]).total_cmp(&(q.f[0] + q.f[1])));
+    let Some(first) = feasible.first() else {
+        return Err(anyhow::anyhow!("the search found no feasible candidate"));
+    };
+    let Some(seed) = seed.filter(|_| a.rerank > 1) else {
+        return Ok(first.x.clone());
+    };
+    let shortlist: Vec<&Individual> = feasible.into_iter().take(a.rerank).collect();
+    eprintln!(
+        "calibrate: reranking the {} front candidates of the lowest total miss with {} evaluations, population {}, seed {seed}",
+        shortlist.len(),
+        a.verify_evals,
+        a.verify_pop
+    );
+    let mut rows = Vec::new();
+    let mut best: Option<(f64, Vec<f64>)> = None;
+    let values: Vec<BTreeMap<String, f64>> = shortlist
+        .iter()
+        .map(|d| problem.values(&d.x))
+        .collect::<Result<_>>()?;
+    let figs = in_parallel(threads, values.len(), |k| {
+        figures(
+            &problem.fmu,
+            &values[k],
+            &Inner {
+                evaluations: a.verify_evals,
+                population: a.verify_pop,
+                seed,
+            },
+        )
+        .map_err(|e| format!("{e:#}"))
+    });
+    for (d, f) in shortlist.iter().zip(figs) {
+        let m = match &f {
+            Ok(f) => f.misses(),
+            Err(_) => [f64::INFINITY; 2],
+        };
+        rows.push(
+            d.x.iter()
+                .chain(&d.f)
+                .chain(&m)
+                .map(|v| num(*v))
+                .collect::<Vec<_>>(),
+        );
+        if best.as_ref().is_none_or(|b| m[0] + m[1] < b.0) {
+            best = Some((m[0] + m[1], d.x.clone()));
+        }
+    }
+    let header: Vec<String> = KNOBS
+        .iter()
+        .map(|k| k.name.to_string())
+        .chain(
+            ["search jump_miss", "search wave_miss", "rerun jump_miss", "rerun wave_miss"]
+                .map(String::from),
+        )
+        .collect();
+    report::write_csv(&a.out.join("rerank.csv"), &header, &rows).map_err(out_err)?;
+    best.map(|b| b.1)
+        .ok_or_else(|| anyhow::anyhow!("no shortlisted candidate could be rerun"))
+}
+
+/// `f(0..n)` on `threads` threads, results in order.
+fn in_parallel<T: Send>(threads: usize, n: usize, f: impl Fn(usize) -> T + Sync) -> Vec<T> {
+    let next = std::sync::atomic::AtomicUsize::new(0);
+    let results = std::sync::Mutex::new((0..n).map(|_| None).collect::<Vec<Option<T>>>());
+    std::thread::scope(|s| {
+        for _ in 0..threads.max(1).min(n.max(1)) {
+            s.spawn(|| loop {
+                let k = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                if k >= n {
+                    break;
+                }
+                let r = f(k);
+                results.lock().expect("results")[k] = Some(r);
+            });
+        }
+    });
+    results
+        .into_inner()
+        .expect("results")
+        .into_iter()
+        .map(|r| r.expect("every task run"))
+        .collect()
+}
+
 /// The chosen candidate rerun with the paper's study settings, one inner seed per thread:
 /// the figures of every seed.
 fn verify(
@@ -319,33 +417,17 @@ fn verify(
     seeds: &[u64],
     threads: usize,
 ) -> Result<Vec<Figures>> {
-    let next = std::sync::atomic::AtomicUsize::new(0);
-    let results = std::sync::Mutex::new(vec![None; seeds.len()]);
-    std::thread::scope(|s| {
-        for _ in 0..threads.max(1).min(seeds.len().max(1)) {
-            s.spawn(|| loop {
-                let k = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-                let Some(&seed) = seeds.get(k) else { break };
-                let inner = Inner {
-                    evaluations: a.verify_evals,
-                    population: a.verify_pop,
-                    seed,
-                };
-                let r = figures(fmu, values, &inner).map_err(|e| format!("{e:#}"));
-                results.lock().expect("results")[k] = Some(r);
-            });
-        }
-    });
-    results
-        .into_inner()
-        .expect("results")
-        .into_iter()
-        .zip(seeds)
-        .map(|(r, seed)| {
-            r.expect("every seed run")
-                .map_err(|e| anyhow::anyhow!("verification with seed {seed}: {e}"))
-        })
-        .collect()
+    in_parallel(threads, seeds.len(), |k| {
+        let inner = Inner {
+            evaluations: a.verify_evals,
+            population: a.verify_pop,
+            seed: seeds[k],
+        };
+        figures(fmu, values, &inner)
+            .map_err(|e| anyhow::anyhow!("verification with seed {}: {e:#}", seeds[k]))
+    })
+    .into_iter()
+    .collect()
 }
 
 fn median(mut v: Vec<f64>) -> f64 {
