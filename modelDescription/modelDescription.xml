@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="OrcaRallyCar" guid="{2343a097-eddd-54fb-af99-a3d9123c9d89}" description="ORCA FIA T1 off-road rally car: 7-DOF planar half car with gas-charged hysteretic dampers (Maniowski 2014)" author="ORCA optimiser project" version="0.1.0" copyright="ORCA optimiser project" license="MIT" generationTool="orca-rally-car build.rs" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="36">
+<fmiModelDescription fmiVersion="2.0" modelName="OrcaRallyCar" guid="{ba867572-91bc-53ae-8bc7-c7b0224e25a9}" description="ORCA FIA T1 off-road rally car: 7-DOF planar half car with gas-charged hysteretic dampers (Maniowski 2014)" author="ORCA optimiser project" version="0.1.0" copyright="ORCA optimiser project" license="MIT" generationTool="orca-rally-car build.rs" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="36">
   <ModelExchange modelIdentifier="OrcaRallyCar" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="OrcaRallyCar" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -170,7 +170,7 @@
     </ScalarVariable>
     <!-- index 24 -->
     <ScalarVariable name="tyre.Ct" valueReference="19" description="Radial tyre damping per axle" causality="parameter" variability="fixed">
-      <Real unit="N.s/m" min="0.0" max="100000.0" start="1000.0"/>
+      <Real unit="N.s/m" min="0.0" max="100000.0" start="1236.45"/>
     </ScalarVariable>
     <!-- index 25 -->
     <ScalarVariable name="tyre.mu" valueReference="20" description="Magic Formula peak factor D (friction coefficient)" causality="parameter" variability="fixed">
@@ -194,19 +194,19 @@
     </ScalarVariable>
     <!-- index 30 -->
     <ScalarVariable name="spring.front.k_main" valueReference="25" description="Front main spring rate (per axle)" causality="parameter" variability="fixed">
-      <Real unit="N/m" min="1000.0" max="2000000.0" start="52000.0"/>
+      <Real unit="N/m" min="1000.0" max="2000000.0" start="80439.7"/>
     </ScalarVariable>
     <!-- index 31 -->
     <ScalarVariable name="spring.front.k_tender" valueReference="26" description="Front tender spring rate (per axle)" causality="parameter" variability="fixed">
-      <Real unit="N/m" min="1000.0" max="20000000.0" start="104000.0"/>
+      <Real unit="N/m" min="1000.0" max="20000000.0" start="160879.0"/>
     </ScalarVariable>
     <!-- index 32 -->
     <ScalarVariable name="spring.rear.k_main" valueReference="27" description="Rear main spring rate (per axle)" causality="parameter" variability="fixed">
-      <Real unit="N/m" min="1000.0" max="2000000.0" start="56000.0"/>
+      <Real unit="N/m" min="1000.0" max="2000000.0" start="86627.4"/>
     </ScalarVariable>
     <!-- index 33 -->
     <ScalarVariable name="spring.rear.k_tender" valueReference="28" description="Rear tender spring rate (per axle)" causality="parameter" variability="fixed">
-      <Real unit="N/m" min="1000.0" max="20000000.0" start="112000.0"/>
+      <Real unit="N/m" min="1000.0" max="20000000.0" start="173255.0"/>
     </ScalarVariable>
     <!-- index 34 -->
     <ScalarVariable name="spring.crossover" valueReference="29" description="Stroke at which the tender spring goes solid" causality="parameter" variability="fixed">
@@ -246,19 +246,19 @@
     </ScalarVariable>
     <!-- index 43 -->
     <ScalarVariable name="damper.front.c_ls_comp" valueReference="37" description="Front low-speed compression slope (set0)" causality="parameter" variability="fixed">
-      <Real unit="N.s/m" min="10.0" max="10000000.0" start="15400.0"/>
+      <Real unit="N.s/m" min="10.0" max="10000000.0" start="12903.7"/>
     </ScalarVariable>
     <!-- index 44 -->
     <ScalarVariable name="damper.front.c_hs_comp" valueReference="38" description="Front high-speed compression slope (set0)" causality="parameter" variability="fixed">
-      <Real unit="N.s/m" min="10.0" max="10000000.0" start="2440.0"/>
+      <Real unit="N.s/m" min="10.0" max="10000000.0" start="1470.41"/>
     </ScalarVariable>
     <!-- index 45 -->
     <ScalarVariable name="damper.front.c_ls_reb" valueReference="39" description="Front low-speed rebound slope (set0)" causality="parameter" variability="fixed">
-      <Real unit="N.s/m" min="10.0" max="10000000.0" start="90000.0"/>
+      <Real unit="N.s/m" min="10.0" max="10000000.0" start="83129.8"/>
     </ScalarVariable>
     <!-- index 46 -->
     <ScalarVariable name="damper.front.c_hs_reb" valueReference="40" description="Front high-speed rebound slope (set0)" causality="parameter" variability="fixed">
-      <Real unit="N.s/m" min="10.0" max="10000000.0" start="8400.0"/>
+      <Real unit="N.s/m" min="10.0" max="10000000.0" start="5580.2"/>
     </ScalarVariable>
     <!-- index 47 -->
     <ScalarVariable name="damper.front.d1" valueReference="41" description="Front adjuster d1: low-speed compression multiplier" causality="parameter" variability="fixed">
@@ -278,19 +278,19 @@
     </ScalarVariable>
     <!-- index 51 -->
     <ScalarVariable name="damper.rear.c_ls_comp" valueReference="45" description="Rear low-speed compression slope (set0)" causality="parameter" variability="fixed">
-      <Real unit="N.s/m" min="10.0" max="10000000.0" start="10800.0"/>
+      <Real unit="N.s/m" min="10.0" max="10000000.0" start="13066.4"/>
     </ScalarVariable>
     <!-- index 52 -->
     <ScalarVariable name="damper.rear.c_hs_comp" valueReference="46" description="Rear high-speed compression slope (set0)" causality="parameter" variability="fixed">
-      <Real unit="N.s/m" min="10.0" max="10000000.0" start="4700.0"/>
+      <Real unit="N.s/m" min="10.0" max="10000000.0" start="4089.66"/>
     </ScalarVariable>
     <!-- index 53 -->
     <ScalarVariable name="damper.rear.c_ls_reb" valueReference="47" description="Rear low-speed rebound slope (set0)" causality="parameter" variability="fixed">
-      <Real unit="N.s/m" min="10.0" max="10000000.0" start="45000.0"/>
+      <Real unit="N.s/m" min="10.0" max="10000000.0" start="60016.0"/>
     </ScalarVariable>
     <!-- index 54 -->
     <ScalarVariable name="damper.rear.c_hs_reb" valueReference="48" description="Rear high-speed rebound slope (set0)" causality="parameter" variability="fixed">
-      <Real unit="N.s/m" min="10.0" max="10000000.0" start="10400.0"/>
+      <Real unit="N.s/m" min="10.0" max="10000000.0" start="9975.72"/>
     </ScalarVariable>
     <!-- index 55 -->
     <ScalarVariable name="damper.rear.d1" valueReference="49" description="Rear adjuster d1: low-speed compression multiplier" causality="parameter" variability="fixed">
@@ -326,7 +326,7 @@
     </ScalarVariable>
     <!-- index 63 -->
     <ScalarVariable name="damper.k_h" valueReference="55" description="Hysteresis (series) stiffness per axle; 0 switches the damper off" causality="parameter" variability="fixed">
-      <Real unit="N/m" min="0.0" max="1000000000.0" start="2000000.0"/>
+      <Real unit="N/m" min="0.0" max="1000000000.0" start="3991260.0"/>
     </ScalarVariable>
     <!-- index 64 -->
     <ScalarVariable name="damper.hysteresis" valueReference="0" description="Maxwell hysteresis element on; false uses the backbone force directly" causality="parameter" variability="fixed">
@@ -334,7 +334,7 @@
     </ScalarVariable>
     <!-- index 65 -->
     <ScalarVariable name="stop.bump.s" valueReference="56" description="Hydraulic bump stop engagement stroke" causality="parameter" variability="fixed">
-      <Real unit="m" min="-0.4" max="0.0" start="-0.13"/>
+      <Real unit="m" min="-0.4" max="0.0" start="-0.13979"/>
     </ScalarVariable>
     <!-- index 66 -->
     <ScalarVariable name="stop.bump.k" valueReference="57" description="Bump stop linear spring term" causality="parameter" variability="fixed">
@@ -346,7 +346,7 @@
     </ScalarVariable>
     <!-- index 68 -->
     <ScalarVariable name="stop.bump.c" valueReference="59" description="Bump stop damping at full engagement" causality="parameter" variability="fixed">
-      <Real unit="N.s/m" min="0.0" max="10000000.0" start="4400.0"/>
+      <Real unit="N.s/m" min="0.0" max="10000000.0" start="5228.27"/>
     </ScalarVariable>
     <!-- index 69 -->
     <ScalarVariable name="stop.bump.ramp" valueReference="60" description="Engagement depth over which the bump stop damping ramps in" causality="parameter" variability="fixed">
@@ -382,7 +382,7 @@
     </ScalarVariable>
     <!-- index 77 -->
     <ScalarVariable name="seat.x" valueReference="68" description="Driver seat x in the body frame (forward of the CG positive)" causality="parameter" variability="fixed">
-      <Real unit="m" min="-4.0" max="4.0" start="-0.63"/>
+      <Real unit="m" min="-4.0" max="4.0" start="-0.654044"/>
     </ScalarVariable>
     <!-- index 78 -->
     <ScalarVariable name="seat.z" valueReference="69" description="Driver seat z in the body frame" causality="parameter" variability="fixed">

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="OrcaRallyCar" instantiationToken="{2343a097-eddd-54fb-af99-a3d9123c9d89}" description="ORCA FIA T1 off-road rally car: 7-DOF planar half car with gas-charged hysteretic dampers (Maniowski 2014)" author="ORCA optimiser project" version="0.1.0" copyright="ORCA optimiser project" license="MIT" generationTool="orca-rally-car build.rs" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="OrcaRallyCar" instantiationToken="{ba867572-91bc-53ae-8bc7-c7b0224e25a9}" description="ORCA FIA T1 off-road rally car: 7-DOF planar half car with gas-charged hysteretic dampers (Maniowski 2014)" author="ORCA optimiser project" version="0.1.0" copyright="ORCA optimiser project" license="MIT" generationTool="orca-rally-car build.rs" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="OrcaRallyCar" needsCompletedIntegratorStep="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false"/>
   <CoSimulation modelIdentifier="OrcaRallyCar" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" hasEventMode="false" maxOutputDerivativeOrder="0"/>
   <UnitDefinitions>
@@ -99,16 +99,16 @@
     <Float64 name="vehicle.g" valueReference="20" description="Gravitational acceleration" causality="parameter" variability="fixed" unit="m/s2" min="1.0" max="30.0" start="9.81"/>
     <Float64 name="tyre.R0" valueReference="21" description="Tyre radius" causality="parameter" variability="fixed" unit="m" min="0.15" max="0.8" start="0.36"/>
     <Float64 name="tyre.Kt" valueReference="22" description="Radial tyre stiffness per axle (2 x K0)" causality="parameter" variability="fixed" unit="N/m" min="10000.0" max="10000000.0" start="480000.0"/>
-    <Float64 name="tyre.Ct" valueReference="23" description="Radial tyre damping per axle" causality="parameter" variability="fixed" unit="N.s/m" min="0.0" max="100000.0" start="1000.0"/>
+    <Float64 name="tyre.Ct" valueReference="23" description="Radial tyre damping per axle" causality="parameter" variability="fixed" unit="N.s/m" min="0.0" max="100000.0" start="1236.45"/>
     <Float64 name="tyre.mu" valueReference="24" description="Magic Formula peak factor D (friction coefficient)" causality="parameter" variability="fixed" min="0.0" max="2.0" start="0.9"/>
     <Float64 name="tyre.B" valueReference="25" description="Magic Formula stiffness factor" causality="parameter" variability="fixed" min="0.1" max="50.0" start="10.0"/>
     <Float64 name="tyre.C" valueReference="26" description="Magic Formula shape factor" causality="parameter" variability="fixed" min="0.5" max="3.0" start="1.65"/>
     <Float64 name="tyre.E" valueReference="27" description="Magic Formula curvature factor" causality="parameter" variability="fixed" min="-10.0" max="1.0" start="0.0"/>
     <Float64 name="tyre.v_eps" valueReference="28" description="Floor of the slip denominator" causality="parameter" variability="fixed" unit="m/s" min="0.01" max="10.0" start="1.0"/>
-    <Float64 name="spring.front.k_main" valueReference="29" description="Front main spring rate (per axle)" causality="parameter" variability="fixed" unit="N/m" min="1000.0" max="2000000.0" start="52000.0"/>
-    <Float64 name="spring.front.k_tender" valueReference="30" description="Front tender spring rate (per axle)" causality="parameter" variability="fixed" unit="N/m" min="1000.0" max="20000000.0" start="104000.0"/>
-    <Float64 name="spring.rear.k_main" valueReference="31" description="Rear main spring rate (per axle)" causality="parameter" variability="fixed" unit="N/m" min="1000.0" max="2000000.0" start="56000.0"/>
-    <Float64 name="spring.rear.k_tender" valueReference="32" description="Rear tender spring rate (per axle)" causality="parameter" variability="fixed" unit="N/m" min="1000.0" max="20000000.0" start="112000.0"/>
+    <Float64 name="spring.front.k_main" valueReference="29" description="Front main spring rate (per axle)" causality="parameter" variability="fixed" unit="N/m" min="1000.0" max="2000000.0" start="80439.7"/>
+    <Float64 name="spring.front.k_tender" valueReference="30" description="Front tender spring rate (per axle)" causality="parameter" variability="fixed" unit="N/m" min="1000.0" max="20000000.0" start="160879.0"/>
+    <Float64 name="spring.rear.k_main" valueReference="31" description="Rear main spring rate (per axle)" causality="parameter" variability="fixed" unit="N/m" min="1000.0" max="2000000.0" start="86627.4"/>
+    <Float64 name="spring.rear.k_tender" valueReference="32" description="Rear tender spring rate (per axle)" causality="parameter" variability="fixed" unit="N/m" min="1000.0" max="20000000.0" start="173255.0"/>
     <Float64 name="spring.crossover" valueReference="33" description="Stroke at which the tender spring goes solid" causality="parameter" variability="fixed" unit="m" min="-0.3" max="0.0" start="-0.05"/>
     <Float64 name="spring.front.preload" valueReference="34" description="Front spring preload at s = 0 (static load minus gas force)" causality="calculatedParameter" variability="fixed" unit="N"/>
     <Float64 name="spring.rear.preload" valueReference="35" description="Rear spring preload at s = 0 (static load minus gas force)" causality="calculatedParameter" variability="fixed" unit="N"/>
@@ -118,18 +118,18 @@
     <Float64 name="gas.n" valueReference="39" description="Polytropic index" causality="parameter" variability="fixed" min="1.0" max="1.67" start="1.3"/>
     <Float64 name="gas.p_atm" valueReference="40" description="Ambient pressure" causality="parameter" variability="fixed" unit="Pa" displayUnit="bar" min="0.0" max="200000.0" start="100000.0"/>
     <Int32 name="gas.dampers_per_axle" valueReference="41" description="Number of dampers per axle" causality="parameter" variability="fixed" min="1" max="8" start="4"/>
-    <Float64 name="damper.front.c_ls_comp" valueReference="42" description="Front low-speed compression slope (set0)" causality="parameter" variability="fixed" unit="N.s/m" min="10.0" max="10000000.0" start="15400.0"/>
-    <Float64 name="damper.front.c_hs_comp" valueReference="43" description="Front high-speed compression slope (set0)" causality="parameter" variability="fixed" unit="N.s/m" min="10.0" max="10000000.0" start="2440.0"/>
-    <Float64 name="damper.front.c_ls_reb" valueReference="44" description="Front low-speed rebound slope (set0)" causality="parameter" variability="fixed" unit="N.s/m" min="10.0" max="10000000.0" start="90000.0"/>
-    <Float64 name="damper.front.c_hs_reb" valueReference="45" description="Front high-speed rebound slope (set0)" causality="parameter" variability="fixed" unit="N.s/m" min="10.0" max="10000000.0" start="8400.0"/>
+    <Float64 name="damper.front.c_ls_comp" valueReference="42" description="Front low-speed compression slope (set0)" causality="parameter" variability="fixed" unit="N.s/m" min="10.0" max="10000000.0" start="12903.7"/>
+    <Float64 name="damper.front.c_hs_comp" valueReference="43" description="Front high-speed compression slope (set0)" causality="parameter" variability="fixed" unit="N.s/m" min="10.0" max="10000000.0" start="1470.41"/>
+    <Float64 name="damper.front.c_ls_reb" valueReference="44" description="Front low-speed rebound slope (set0)" causality="parameter" variability="fixed" unit="N.s/m" min="10.0" max="10000000.0" start="83129.8"/>
+    <Float64 name="damper.front.c_hs_reb" valueReference="45" description="Front high-speed rebound slope (set0)" causality="parameter" variability="fixed" unit="N.s/m" min="10.0" max="10000000.0" start="5580.2"/>
     <Float64 name="damper.front.d1" valueReference="46" description="Front adjuster d1: low-speed compression multiplier" causality="parameter" variability="fixed" min="0.05" max="20.0" start="1.0"/>
     <Float64 name="damper.front.d2" valueReference="47" description="Front adjuster d2: high-speed compression multiplier" causality="parameter" variability="fixed" min="0.05" max="20.0" start="1.0"/>
     <Float64 name="damper.front.d3" valueReference="48" description="Front adjuster d3: low-speed rebound multiplier" causality="parameter" variability="fixed" min="0.05" max="20.0" start="1.0"/>
     <Float64 name="damper.front.d4" valueReference="49" description="Front adjuster d4: high-speed rebound multiplier" causality="parameter" variability="fixed" min="0.05" max="20.0" start="1.0"/>
-    <Float64 name="damper.rear.c_ls_comp" valueReference="50" description="Rear low-speed compression slope (set0)" causality="parameter" variability="fixed" unit="N.s/m" min="10.0" max="10000000.0" start="10800.0"/>
-    <Float64 name="damper.rear.c_hs_comp" valueReference="51" description="Rear high-speed compression slope (set0)" causality="parameter" variability="fixed" unit="N.s/m" min="10.0" max="10000000.0" start="4700.0"/>
-    <Float64 name="damper.rear.c_ls_reb" valueReference="52" description="Rear low-speed rebound slope (set0)" causality="parameter" variability="fixed" unit="N.s/m" min="10.0" max="10000000.0" start="45000.0"/>
-    <Float64 name="damper.rear.c_hs_reb" valueReference="53" description="Rear high-speed rebound slope (set0)" causality="parameter" variability="fixed" unit="N.s/m" min="10.0" max="10000000.0" start="10400.0"/>
+    <Float64 name="damper.rear.c_ls_comp" valueReference="50" description="Rear low-speed compression slope (set0)" causality="parameter" variability="fixed" unit="N.s/m" min="10.0" max="10000000.0" start="13066.4"/>
+    <Float64 name="damper.rear.c_hs_comp" valueReference="51" description="Rear high-speed compression slope (set0)" causality="parameter" variability="fixed" unit="N.s/m" min="10.0" max="10000000.0" start="4089.66"/>
+    <Float64 name="damper.rear.c_ls_reb" valueReference="52" description="Rear low-speed rebound slope (set0)" causality="parameter" variability="fixed" unit="N.s/m" min="10.0" max="10000000.0" start="60016.0"/>
+    <Float64 name="damper.rear.c_hs_reb" valueReference="53" description="Rear high-speed rebound slope (set0)" causality="parameter" variability="fixed" unit="N.s/m" min="10.0" max="10000000.0" start="9975.72"/>
     <Float64 name="damper.rear.d1" valueReference="54" description="Rear adjuster d1: low-speed compression multiplier" causality="parameter" variability="fixed" min="0.05" max="20.0" start="1.0"/>
     <Float64 name="damper.rear.d2" valueReference="55" description="Rear adjuster d2: high-speed compression multiplier" causality="parameter" variability="fixed" min="0.05" max="20.0" start="1.0"/>
     <Float64 name="damper.rear.d3" valueReference="56" description="Rear adjuster d3: low-speed rebound multiplier" causality="parameter" variability="fixed" min="0.05" max="20.0" start="1.0"/>
@@ -138,12 +138,12 @@
     <Float64 name="damper.v_knee_reb" valueReference="59" description="Rebound knee velocity (fixed by the adjusters)" causality="parameter" variability="fixed" unit="m/s" min="0.001" max="5.0" start="0.1"/>
     <String name="damper.front.table" valueReference="60" description="Measured front damper curve (empty: the parametric backbone): CSV with header, stroke velocity [m/s] and force [N] of the axle's dampers together, rebound positive; relative paths resolve against the FMU's resources folder" causality="parameter" variability="fixed"><Start value=""/></String>
     <String name="damper.rear.table" valueReference="61" description="Measured rear damper curve (empty: the parametric backbone), as damper.front.table" causality="parameter" variability="fixed"><Start value=""/></String>
-    <Float64 name="damper.k_h" valueReference="62" description="Hysteresis (series) stiffness per axle; 0 switches the damper off" causality="parameter" variability="fixed" unit="N/m" min="0.0" max="1000000000.0" start="2000000.0"/>
+    <Float64 name="damper.k_h" valueReference="62" description="Hysteresis (series) stiffness per axle; 0 switches the damper off" causality="parameter" variability="fixed" unit="N/m" min="0.0" max="1000000000.0" start="3991260.0"/>
     <Boolean name="damper.hysteresis" valueReference="63" description="Maxwell hysteresis element on; false uses the backbone force directly" causality="parameter" variability="fixed" start="true"/>
-    <Float64 name="stop.bump.s" valueReference="64" description="Hydraulic bump stop engagement stroke" causality="parameter" variability="fixed" unit="m" min="-0.4" max="0.0" start="-0.13"/>
+    <Float64 name="stop.bump.s" valueReference="64" description="Hydraulic bump stop engagement stroke" causality="parameter" variability="fixed" unit="m" min="-0.4" max="0.0" start="-0.13979"/>
     <Float64 name="stop.bump.k" valueReference="65" description="Bump stop linear spring term" causality="parameter" variability="fixed" unit="N/m" min="0.0" max="1000000000.0" start="100000.0"/>
     <Float64 name="stop.bump.k3" valueReference="66" description="Bump stop cubic spring term" causality="parameter" variability="fixed" unit="N/m3" min="0.0" max="1000000000000.0" start="20000000.0"/>
-    <Float64 name="stop.bump.c" valueReference="67" description="Bump stop damping at full engagement" causality="parameter" variability="fixed" unit="N.s/m" min="0.0" max="10000000.0" start="4400.0"/>
+    <Float64 name="stop.bump.c" valueReference="67" description="Bump stop damping at full engagement" causality="parameter" variability="fixed" unit="N.s/m" min="0.0" max="10000000.0" start="5228.27"/>
     <Float64 name="stop.bump.ramp" valueReference="68" description="Engagement depth over which the bump stop damping ramps in" causality="parameter" variability="fixed" unit="m" min="0.0001" max="0.2" start="0.01"/>
     <Float64 name="stop.metal.s" valueReference="69" description="Metal stop stroke" causality="parameter" variability="fixed" unit="m" min="-0.5" max="0.0" start="-0.17"/>
     <Float64 name="stop.metal.k" valueReference="70" description="Metal stop stiffness" causality="parameter" variability="fixed" unit="N/m" min="0.0" max="10000000000.0" start="5000000.0"/>
@@ -152,7 +152,7 @@
     <Float64 name="stop.rebound.k" valueReference="73" description="Rebound stop stiffness" causality="parameter" variability="fixed" unit="N/m" min="0.0" max="10000000000.0" start="500000.0"/>
     <Float64 name="stop.rebound.c" valueReference="74" description="Rebound stop damping" causality="parameter" variability="fixed" unit="N.s/m" min="0.0" max="100000000.0" start="5000.0"/>
     <Float64 name="stop.rebound.ramp" valueReference="75" description="Engagement depth over which the rebound stop damping ramps in" causality="parameter" variability="fixed" unit="m" min="0.0001" max="0.2" start="0.005"/>
-    <Float64 name="seat.x" valueReference="76" description="Driver seat x in the body frame (forward of the CG positive)" causality="parameter" variability="fixed" unit="m" min="-4.0" max="4.0" start="-0.63"/>
+    <Float64 name="seat.x" valueReference="76" description="Driver seat x in the body frame (forward of the CG positive)" causality="parameter" variability="fixed" unit="m" min="-4.0" max="4.0" start="-0.654044"/>
     <Float64 name="seat.z" valueReference="77" description="Driver seat z in the body frame" causality="parameter" variability="fixed" unit="m" min="-2.0" max="2.0" start="0.0"/>
     <Float64 name="driver.acc.torque" valueReference="78" description="Drive torque amplitude (total, both axles)" causality="parameter" variability="fixed" unit="N.m" min="0.0" max="50000.0" start="0.0"/>
     <Float64 name="driver.acc.t0" valueReference="79" description="Drive torque ramp-up start" causality="parameter" variability="fixed" unit="s" min="0.0" max="1000000.0" start="0.0"/>

@@ -65,6 +65,9 @@ fn index_of(name: &str) -> usize {
 fn initial_values(fmu: &Fmu, unknowns: &[&VarInfo], set: impl Fn(&Inst) -> i32) -> Vec<f64> {
     let i = Inst::new(fmu, None);
     assert_eq!(i.setup(Some(1.6)), OK);
+    // The setup whose counts of changes the assertions were written for (the first
+    // calibration), whatever the start values are now.
+    i.first_calibration();
     assert_eq!(set(&i), OK);
     assert_eq!(i.call("fmi2EnterInitializationMode"), OK);
     unknowns

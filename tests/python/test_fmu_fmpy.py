@@ -116,7 +116,9 @@ def test_meaningless_combination_is_refused_at_initialisation(capfd):
 
 
 def test_wavy_scenario():
+    # The prototype's parameters, set explicitly (its figures hold whatever the start
+    # values are).
     r = simulate_fmu(FMU, fmi_type="CoSimulation", output_interval=1e-2,
-                     start_values={"road.profile": 2, "road.height": 0.05, "road.length": 2.0, "road.start": 1.0, "vehicle.v0": 15.0})
+                     start_values={**first_calibration(), "road.profile": 2, "road.height": 0.05, "road.length": 2.0, "road.start": 1.0, "vehicle.v0": 15.0})
     assert math.isclose(r["objective.std_az"][-1] / 9.81, 0.820, rel_tol=0.01)
     assert math.isclose(r["objective.std_Fz_front"][-1], 10140.0, rel_tol=0.01)

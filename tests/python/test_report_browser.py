@@ -12,6 +12,8 @@ import subprocess
 import pytest
 from playwright.sync_api import sync_playwright
 
+from first_calibration import first_calibration_problem
+
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 OPT = os.path.join(ROOT, "target", "release", "orca-opt")
 SHOTS = os.path.join(ROOT, "target", "browser-test")
@@ -107,7 +109,9 @@ def test_optimise_report_is_interactive(browser, tmp_path):
 
 def test_setup_pages_show_forces_and_responses(browser, tmp_path):
     out = tmp_path / "out"
-    optimise(out)
+    # The first calibration's dampers, set explicitly: set0's table is the spec's dyno
+    # table whatever the start values are.
+    optimise(out, "--problem", str(first_calibration_problem(tmp_path / "first.toml")))
     for name in ["set0", "set1", "set2", "knee"]:
         page, errors, _ = open_page(browser, out / f"setup-{name}.html")
         assert errors == [], name

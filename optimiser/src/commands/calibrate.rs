@@ -375,8 +375,13 @@ fn rerank(
         .iter()
         .map(|k| k.name.to_string())
         .chain(
-            ["search jump_miss", "search wave_miss", "rerun jump_miss", "rerun wave_miss"]
-                .map(String::from),
+            [
+                "search jump_miss",
+                "search wave_miss",
+                "rerun jump_miss",
+                "rerun wave_miss",
+            ]
+            .map(String::from),
         )
         .collect();
     report::write_csv(&a.out.join("rerank.csv"), &header, &rows).map_err(out_err)?;

@@ -200,9 +200,7 @@ mod paper {
         report::write_csv(&a.out.join("comparison-set0.csv"), &num_header, &set0_rows)
             .map_err(out_err)?;
         html.heading("Comparison with the paper");
-        html.paragraph("set0's time response against the paper's figures (differences are ours minus the paper's; a bound holds or not).");
-        html.table(&num_header, &set0_rows);
-        html.paragraph("The paper's headline numbers against this run's (w = objective / set0's; differences are ours minus the paper's).");
+        html.paragraph("set0's time response against the paper's figures (comparison-set0.csv), then the paper's headline numbers against this run's (w = objective / set0's); differences are ours minus the paper's.");
         let shown: Vec<Vec<String>> = num_rows
             .iter()
             .map(|r| {
@@ -219,7 +217,7 @@ mod paper {
                 r
             })
             .collect();
-        html.table(&num_header, &shown);
+        html.table(&num_header, &[set0_rows.clone(), shown.clone()].concat());
         html.paragraph("Per case: set0's raw objectives, set1 and set2, and the paper's words.");
         html.table(&header, &rows);
         for (scenario, valves, paper) in PAPER {
