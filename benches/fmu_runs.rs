@@ -1,5 +1,6 @@
-//! Benchmark of the FMU through the C ABI: one 1.6 s hopa run and one wavy run of set0 with a
-//! 1 ms communication step (instantiate to free), the right-hand-side evaluation count
+//! Benchmark of the FMU through the C ABI: one 1.6 s hopa run and one wavy run with a 1 ms
+//! communication step, of the first calibration (the setup issue 14 was measured on) and of
+//! the calibrated set0 (instantiate to free), the right-hand-side evaluation count
 //! against the prototype's, the cost of one right-hand-side evaluation and of its parts.
 //! Run with `cargo bench -p orca-rally-car --bench fmu_runs`; with
 //! `ORCA_BASELINE_LIB=path/to/liborca_rally_car.so` (another build of the same variable
@@ -20,26 +21,47 @@ use std::time::Instant;
 
 struct Case {
     name: &'static str,
+    /// The first calibration's parameters set explicitly (the setup of issue 14's figures
+    /// and of the prototype's RHS counts); otherwise the start values (the calibrated set0).
+    first: bool,
     settings: &'static [(&'static str, f64)],
     prototype_rhs: f64,
     target_ms: f64,
 }
 
-const CASES: [Case; 2] = [
+const WAVY: &[(&str, f64)] = &[
+    ("road.height", 0.05),
+    ("road.length", 2.0),
+    ("road.start", 1.0),
+    ("vehicle.v0", 15.0),
+];
+
+const CASES: [Case; 4] = [
     Case {
         name: "hopa",
+        first: true,
         settings: &[],
         prototype_rhs: 2504.0,
         target_ms: 0.5,
     },
     Case {
         name: "wavy",
-        settings: &[
-            ("road.height", 0.05),
-            ("road.length", 2.0),
-            ("road.start", 1.0),
-            ("vehicle.v0", 15.0),
-        ],
+        first: true,
+        settings: WAVY,
+        prototype_rhs: 4934.0,
+        target_ms: 1.0,
+    },
+    Case {
+        name: "hopa, calibrated set0",
+        first: false,
+        settings: &[],
+        prototype_rhs: 2504.0,
+        target_ms: 0.5,
+    },
+    Case {
+        name: "wavy, calibrated set0",
+        first: false,
+        settings: WAVY,
         prototype_rhs: 4934.0,
         target_ms: 1.0,
     },
@@ -48,7 +70,10 @@ const CASES: [Case; 2] = [
 fn one_run(fmu: &Fmu, case: &Case) -> (f64, i32) {
     let t0 = Instant::now();
     let i = Inst::new(fmu, None);
-    if case.name == "wavy" {
+    if case.first {
+        i.first_calibration();
+    }
+    if case.name.starts_with("wavy") {
         assert_eq!(i.set_int("road.profile", 2), 0);
     }
     for (n, v) in case.settings {
@@ -66,9 +91,9 @@ fn one_run(fmu: &Fmu, case: &Case) -> (f64, i32) {
     (t0.elapsed().as_secs_f64() * 1e3, rhs[0])
 }
 
-/// States of a set0 hopa run every 10 ms, with the vehicle.
+/// States of a hopa run of the first calibration every 10 ms, with the vehicle.
 fn recorded_states() -> (Vehicle, Vec<(f64, State)>) {
-    let p = Params::set0();
+    let p = Params::first_calibration();
     let mut sim = Simulation::start(&p, [0.0; 2], 0.0, Some(1.6)).unwrap();
     let mut states = Vec::new();
     for k in 1..=160 {

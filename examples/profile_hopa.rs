@@ -1,5 +1,5 @@
-//! A profiling driver: N hopa runs of set0 through the Rust API with a 1 ms communication
-//! step, for `valgrind --tool=callgrind` or `perf` (README, "Where a run's time goes").
+//! A profiling driver: N hopa runs of the first calibration (the setup of issue 14's
+//! figures) through the Rust API with a 1 ms communication step, for `valgrind --tool=callgrind` or `perf` (README, "Where a run's time goes").
 //! Run: `cargo run --release -p orca-rally-car --example profile_hopa -- 100`; a second
 //! argument `wavy` runs the wavy road instead (0.05 m waves of 2 m at 15 m/s).
 
@@ -11,7 +11,7 @@ fn main() {
         .nth(1)
         .and_then(|s| s.parse().ok())
         .unwrap_or(20);
-    let mut p = Params::set0();
+    let mut p = Params::first_calibration();
     if std::env::args().nth(2).as_deref() == Some("wavy") {
         p.road.profile = orca_rally_car::model::params::ROAD_WAVY;
         p.road.height = 0.05;

@@ -263,3 +263,63 @@ fn bad_candidates_are_refused_by_name() {
         assert!(err.contains(&says), "{cand}: {err}");
     }
 }
+
+/// The calibrated set0 (the FMU's start values since `study calibrate`) and a seeded short
+/// study of it, pinned: a later change that moves the reproduction of the paper fails here.
+/// The figures are those of `study paper --evals 1500 --pop 40 --seed 1`; the README gives
+/// the paper's settings' (6,000 evaluations, population 100, seeds 1 to 3).
+#[test]
+fn the_calibrated_set0_and_its_study_are_pinned() {
+    let d = tmp("pinned");
+    let o = orca()
+        .args([
+            "study", "paper", "--evals", "1500", "--pop", "40", "--seed", "1", "--out",
+        ])
+        .arg(&d)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let set0 = csv(&d.join("comparison-set0.csv"));
+    let pinned_set0 = [
+        ("peak pitch [deg]", 11.4519),
+        ("time of peak pitch [s]", 0.515),
+        ("first seat a_z peak [g]", 4.0884),
+        ("second seat a_z peak [g]", 3.8293),
+        ("RR stroke min [m]", -0.1394),
+        ("RR stroke velocity min [m/s]", -2.9206),
+        ("RR min F_z 0.38-0.42 s [N]", 0.0),
+        ("FR F_z at 0.40 s [N]", 20450.40),
+    ];
+    assert_eq!(set0.len(), 1 + pinned_set0.len());
+    for (r, (q, v)) in set0[1..].iter().zip(pinned_set0) {
+        assert_eq!(r[1], q);
+        let ours: f64 = r[3].parse().unwrap();
+        assert!(
+            (ours - v).abs() <= 1e-3 * v.abs() + 1e-4,
+            "{q}: {ours} against {v}"
+        );
+        // Every set0 figure agrees with the paper's.
+        assert_eq!(r[6], "agrees", "{r:?}");
+    }
+    let numbers = csv(&d.join("comparison-numbers.csv"));
+    let pinned = [
+        ("hopa 4-way", "set1 w1", 0.8369),
+        ("hopa 4-way", "set1 w2", 0.9854),
+        ("hopa 4-way", "set2 w2", 0.8870),
+        ("hopa 4-way", "set2 w1", 0.9646),
+        ("hopa 1-way", "set1 gain", 0.0110),
+        ("hopa 1-way", "set2 gain", 0.0041),
+        ("wavy 4-way", "set1 w1", 0.8587),
+        ("wavy 4-way", "set1 w2", 0.9997),
+        ("wavy 4-way", "set2 w2", 0.9567),
+        ("wavy 4-way", "set2 w1", 0.8813),
+        ("wavy 1-way", "set1 gain", 0.0314),
+        ("wavy 1-way", "set2 gain", 0.0273),
+    ];
+    assert_eq!(numbers.len(), 1 + pinned.len());
+    for (r, (case, q, v)) in numbers[1..].iter().zip(pinned) {
+        assert!(r[0] == case && r[1].starts_with(q), "{r:?}");
+        let ours: f64 = r[3].parse().unwrap();
+        assert!((ours - v).abs() <= 5e-4, "{case} {q}: {ours} against {v}");
+    }
+}
