@@ -2,31 +2,11 @@
 //! against the FMU's own objectives and the targets' definitions, a short search that
 //! resumes after an interruption, and bad candidates refused by name.
 
-use std::path::{Path, PathBuf};
+mod common;
+
+use common::{csv, dir as tmp, json};
+use std::path::Path;
 use std::process::Command;
-
-fn tmp(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("orca-calibration-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
-
-fn json(path: &Path) -> serde_json::Value {
-    serde_json::from_slice(&std::fs::read(path).unwrap()).unwrap()
-}
-
-fn csv(path: &Path) -> Vec<Vec<String>> {
-    std::fs::read_to_string(path)
-        .unwrap()
-        .lines()
-        .map(|l| {
-            l.split(',')
-                .map(|c| c.trim_matches('"').to_string())
-                .collect()
-        })
-        .collect()
-}
 
 fn orca() -> Command {
     Command::new(env!("CARGO_BIN_EXE_orca-opt"))

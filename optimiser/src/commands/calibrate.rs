@@ -288,16 +288,12 @@ fn search(
         ))
         .into());
     }
-    let rows: Vec<Vec<String>> = state
-        .history
-        .iter()
-        .map(|d| {
-            d.x.iter()
-                .chain(&d.f)
-                .chain(&d.raw)
-                .map(|v| num(*v))
-                .chain(std::iter::once(d.failure.clone().unwrap_or_default()))
-                .collect()
+    let rows: Vec<Vec<String>> = report::design_rows(&state.history)
+        .into_iter()
+        .zip(&state.history)
+        .map(|(mut r, d)| {
+            r.push(d.failure.clone().unwrap_or_default());
+            r
         })
         .collect();
     let header: Vec<String> = KNOBS

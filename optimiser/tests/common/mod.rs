@@ -82,6 +82,23 @@ pub fn read(p: &Path) -> String {
     std::fs::read_to_string(p).unwrap_or_else(|e| panic!("{}: {e}", p.display()))
 }
 
+/// A JSON file, parsed.
+pub fn json(path: &Path) -> serde_json::Value {
+    serde_json::from_slice(&std::fs::read(path).unwrap()).unwrap()
+}
+
+/// A CSV file whose cells hold no commas (but may be quoted), as rows of cells.
+pub fn csv(path: &Path) -> Vec<Vec<String>> {
+    read(path)
+        .lines()
+        .map(|l| {
+            l.split(',')
+                .map(|c| c.trim_matches('"').to_string())
+                .collect()
+        })
+        .collect()
+}
+
 pub fn dir(name: &str) -> PathBuf {
     let d = std::env::temp_dir().join(format!("orca-bad-{}-{name}", std::process::id()));
     let _ = std::fs::remove_dir_all(&d);
