@@ -281,6 +281,18 @@ fn the_calibrated_set0_and_its_study_are_pinned() {
         // Every set0 figure agrees with the paper's.
         assert_eq!(r[6], "agrees", "{r:?}");
     }
+    // set0's objectives (W1 / W2, raw): hopa peak pitch [rad] and peak seat a_z [m/s²],
+    // wavy std seat a_z [m/s²] and the larger axle's std F_z [N].
+    let table = csv(&d.join("comparison.csv"));
+    for (scenario, w1, w2) in [("hopa", 0.1999, 40.1071), ("wavy", 8.1649, 9300.0553)] {
+        let r = table.iter().find(|r| r[0] == scenario).unwrap();
+        let (a, b) = r[2].split_once(" / ").unwrap();
+        let (a, b): (f64, f64) = (a.parse().unwrap(), b.parse().unwrap());
+        assert!(
+            (a - w1).abs() <= 1e-3 * w1 && (b - w2).abs() <= 1e-3 * w2,
+            "{r:?}"
+        );
+    }
     let numbers = csv(&d.join("comparison-numbers.csv"));
     let pinned = [
         ("hopa 4-way", "set1 w1", 0.8369),
