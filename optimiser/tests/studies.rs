@@ -2,6 +2,9 @@
 //! files they write, read back and checked against each other and against the problems'
 //! known properties.
 
+mod common;
+
+use common::{csv, json};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -10,23 +13,6 @@ fn tmp(name: &str) -> PathBuf {
     let _ = std::fs::remove_dir_all(&d);
     std::fs::create_dir_all(&d).unwrap();
     d
-}
-
-fn json(path: &Path) -> serde_json::Value {
-    serde_json::from_slice(&std::fs::read(path).unwrap()).unwrap()
-}
-
-fn csv(path: &Path) -> Vec<Vec<String>> {
-    // The study's cells hold no commas but may be quoted.
-    std::fs::read_to_string(path)
-        .unwrap()
-        .lines()
-        .map(|l| {
-            l.split(',')
-                .map(|c| c.trim_matches('"').to_string())
-                .collect()
-        })
-        .collect()
 }
 
 fn pair(cell: &str) -> (f64, f64) {
