@@ -139,6 +139,8 @@ fn a_verified_candidate_reports_every_target_with_the_fmus_own_figures() {
     assert!(std::fs::read_to_string(d.join("report.md"))
         .unwrap()
         .contains("## Targets"));
+    // Passed: nothing to inspect.
+    let _ = std::fs::remove_dir_all(&d);
 }
 
 #[test]
@@ -211,6 +213,8 @@ fn a_short_search_resumes_to_the_same_candidates() {
             .max(excess(f("wavy 1-way set2 w2"), f("wavy 4-way set2 w2")));
         assert!((f("wavy 1-way gain beyond half the 4-way's") - e).abs() < 1e-9);
     }
+    // Passed: nothing to inspect.
+    let _ = std::fs::remove_dir_all(&d);
 }
 
 #[test]
@@ -242,6 +246,8 @@ fn bad_candidates_are_refused_by_name() {
         let err = String::from_utf8_lossy(&o.stderr);
         assert!(err.contains(&says), "{cand}: {err}");
     }
+    // Passed: nothing to inspect.
+    let _ = std::fs::remove_dir_all(&d);
 }
 
 /// The calibrated set0 (the FMU's start values since `study calibrate`) and a seeded short
@@ -314,4 +320,6 @@ fn the_calibrated_set0_and_its_study_are_pinned() {
         let ours: f64 = r[3].parse().unwrap();
         assert!((ours - v).abs() <= 5e-4, "{case} {q}: {ours} against {v}");
     }
+    // Passed: nothing to inspect.
+    let _ = std::fs::remove_dir_all(&d);
 }
