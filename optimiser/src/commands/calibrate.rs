@@ -13,7 +13,7 @@ use std::fmt::Write as _;
 #[derive(Args)]
 pub struct CalibrateArgs {
     /// Candidates the outer search evaluates (each runs four inner optimisations).
-    #[arg(long, default_value_t = 160, allow_negative_numbers = true)]
+    #[arg(long, default_value_t = 240, allow_negative_numbers = true)]
     evals: i64,
     /// Outer population (EGO: the initial Latin hypercube).
     #[arg(long, default_value_t = 40, allow_negative_numbers = true)]
@@ -24,10 +24,10 @@ pub struct CalibrateArgs {
     #[arg(long)]
     batch: Option<usize>,
     /// Evaluations of each inner 4-way optimisation during the search (1-way: a quarter).
-    #[arg(long, default_value_t = 1500)]
+    #[arg(long, default_value_t = 2400)]
     inner_evals: u64,
     /// Population of the inner 4-way optimisations during the search (1-way: half).
-    #[arg(long, default_value_t = 40)]
+    #[arg(long, default_value_t = 60)]
     inner_pop: usize,
     /// Seed of the outer search and of the inner optimisations during the search.
     #[arg(long, default_value_t = 1, value_parser = parse_seed)]
@@ -42,9 +42,7 @@ pub struct CalibrateArgs {
     /// Population of each verification optimisation (the paper's 100).
     #[arg(long, default_value_t = 100)]
     verify_pop: usize,
-    /// Skip the search: verify these multipliers (one per knob, comma-separated, in the
-    /// order `--help` lists them) or `first` for the first calibration.
-    #[arg(long)]
+    #[arg(long, help = candidate_help())]
     candidate: Option<String>,
     /// How many of the search's best candidates (lowest total miss on its front) are
     /// rerun with the verification's settings and first seed to choose the compromise
@@ -64,6 +62,18 @@ pub struct CalibrateArgs {
     /// Continue an interrupted search from its checkpoint.
     #[arg(long)]
     resume: bool,
+}
+
+/// `--candidate`'s help, naming the knobs in their order with their ranges.
+fn candidate_help() -> String {
+    format!(
+        "Skip the search: verify these multipliers, comma-separated, one per knob in this order: {}; or `first` for the first calibration",
+        KNOBS
+            .iter()
+            .map(|k| format!("{} [{}, {}]", k.name, k.lower, k.upper))
+            .collect::<Vec<_>>()
+            .join(", ")
+    )
 }
 
 fn parse_list(s: &str, what: &str) -> Result<Vec<f64>> {
