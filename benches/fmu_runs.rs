@@ -5,7 +5,8 @@
 //! Run with `cargo bench -p orca-rally-car --bench fmu_runs`; with
 //! `ORCA_BASELINE_LIB=path/to/liborca_rally_car.so` (another build of the same variable
 //! table's value references; `ORCA_BASELINE_GUID` gives its GUID when that table has since
-//! grown) both libraries run alternately in the same process and the table gives the ratio.
+//! grown) both libraries run alternately in the same process and the table gives the ratio;
+//! `ORCA_BENCH_ONLY=runs` or `parts` runs one of the two tables.
 
 #[path = "../tests/common/mod.rs"]
 mod common;
@@ -91,9 +92,17 @@ fn one_run(fmu: &Fmu, case: &Case) -> (f64, i32) {
     (t0.elapsed().as_secs_f64() * 1e3, rhs[0])
 }
 
-/// States of a hopa run of the first calibration every 10 ms, with the vehicle.
-fn recorded_states() -> (Vehicle, Vec<(f64, State)>) {
-    let p = Params::first_calibration();
+/// States of a run of the first calibration every 10 ms (hopa, or the wavy road), with the
+/// vehicle.
+fn recorded_states(wavy: bool) -> (Vehicle, Vec<(f64, State)>) {
+    let mut p = Params::first_calibration();
+    if wavy {
+        p.road.profile = orca_rally_car::model::params::ROAD_WAVY;
+        p.road.height = 0.05;
+        p.road.length = 2.0;
+        p.road.start = 1.0;
+        p.vehicle.v0 = 15.0;
+    }
     let mut sim = Simulation::start(&p, [0.0; 2], 0.0, Some(1.6)).unwrap();
     let mut states = Vec::new();
     for k in 1..=160 {
@@ -124,8 +133,8 @@ fn time_per_state(n: usize, mut f: impl FnMut(usize) -> f64) -> f64 {
 }
 
 /// One RHS evaluation and its parts, timed separately on the recorded states [ns].
-fn rhs_parts() -> Vec<(&'static str, f64)> {
-    let (veh, states) = recorded_states();
+fn rhs_parts(wavy: bool) -> Vec<(&'static str, f64)> {
+    let (veh, states) = recorded_states(wavy);
     let n = states.len();
     let p = &veh.p;
     // The parts' inputs, prepared once per state and wheel.
@@ -263,7 +272,9 @@ fn main() {
         println!("| scenario | median per run [ms] | best [ms] | target [ms] | RHS evaluations | prototype | ns per RHS (run time / RHS) |");
         println!("|---|---|---|---|---|---|---|");
     }
-    for case in &CASES {
+    // `ORCA_BENCH_ONLY=parts` or `=runs` runs one of the two tables.
+    let only = std::env::var("ORCA_BENCH_ONLY").unwrap_or_default();
+    for case in CASES.iter().filter(|_| only != "parts") {
         for _ in 0..5 {
             one_run(&fmu, case);
             if let Some(b) = &baseline {
@@ -304,8 +315,13 @@ fn main() {
             );
         }
     }
-    println!("\n| part (set0 hopa states every 10 ms) | ns |\n|---|---|");
-    for (name, ns) in rhs_parts() {
-        println!("| {name} | {ns:.0} |");
+    if only == "runs" {
+        return;
+    }
+    println!(
+        "\n| part (first-calibration states every 10 ms) | hopa [ns] | wavy [ns] |\n|---|---|---|"
+    );
+    for ((name, hopa), (_, wavy)) in rhs_parts(false).into_iter().zip(rhs_parts(true)) {
+        println!("| {name} | {hopa:.0} | {wavy:.0} |");
     }
 }

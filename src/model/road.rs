@@ -147,11 +147,7 @@ impl Road {
         }
         // sin and cos at `from`, recovered from the road point itself.
         let (s0, c0) = (p.dr / (a * k), 1.0 - p.r / a);
-        let d2 = d * d;
-        let sd = d * (1.0 - d2 / 6.0 * (1.0 - d2 / 20.0 * (1.0 - d2 / 42.0 * (1.0 - d2 / 72.0))));
-        let cd = 1.0
-            - d2 / 2.0
-                * (1.0 - d2 / 12.0 * (1.0 - d2 / 30.0 * (1.0 - d2 / 56.0 * (1.0 - d2 / 90.0))));
+        let (sd, cd) = small_sin_cos(d);
         let (sn, cs) = (s0 * cd + c0 * sd, c0 * cd - s0 * sd);
         RoadPoint {
             r: a * (1.0 - cs),
@@ -160,6 +156,59 @@ impl Road {
             dddr: -a * k * k * k * sn,
         }
     }
+}
+
+/// One smooth 1-cos piece of the road: r = a (1 - cos(k (X - x0))) for X in [x0, upper].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CosinePiece {
+    pub x0: f64,
+    pub upper: f64,
+    /// Half the height and the wavenumber 2 pi / L.
+    pub a: f64,
+    pub k: f64,
+}
+
+impl CosinePiece {
+    /// The road point at phase sine `s` and cosine `c`.
+    #[inline]
+    pub fn point(&self, s: f64, c: f64) -> RoadPoint {
+        let (a, k) = (self.a, self.k);
+        RoadPoint {
+            r: a * (1.0 - c),
+            dr: a * k * s,
+            ddr: a * k * k * c,
+            dddr: -a * k * k * k * s,
+        }
+    }
+}
+
+impl Road {
+    /// The 1-cos piece holding `x` in its interior, if the road there is one (the bump, the
+    /// waves); `None` elsewhere (flat parts, sampled profiles, the arc).
+    #[inline]
+    pub fn cosine_piece(&self, x: f64) -> Option<CosinePiece> {
+        let (x0, height, length, upper) = match *self {
+            Road::Bump { x0, height, length } => (x0, height, length, x0 + length),
+            Road::Waves { x0, height, length } => (x0, height, length, f64::INFINITY),
+            _ => return None,
+        };
+        (x > x0 && x < upper && height > 0.0).then(|| CosinePiece {
+            x0,
+            upper,
+            a: 0.5 * height,
+            k: TAU / length,
+        })
+    }
+}
+
+/// sin(d) and cos(d) of a small angle (|d| <= 0.1 rad) by their series, to within 1e-17.
+#[inline]
+pub fn small_sin_cos(d: f64) -> (f64, f64) {
+    let d2 = d * d;
+    let sd = d * (1.0 - d2 / 6.0 * (1.0 - d2 / 20.0 * (1.0 - d2 / 42.0 * (1.0 - d2 / 72.0))));
+    let cd = 1.0
+        - d2 / 2.0 * (1.0 - d2 / 12.0 * (1.0 - d2 / 30.0 * (1.0 - d2 / 56.0 * (1.0 - d2 / 90.0))));
+    (sd, cd)
 }
 
 impl RoadPoint {

@@ -42,6 +42,11 @@ pub fn find_contact(road: &Road, xw: f64, zw: f64, radius: f64) -> Result<Contac
             1.0 + p.dr * p.dr + (p.r - zw) * p.ddr,
         )
     };
+    if let Some(c) = road.cosine_piece(xw) {
+        if let Some(contact) = cosine_contact(&c, xw, zw, radius) {
+            return Ok(contact);
+        }
+    }
     let mut xi = xw;
     // Level road under the wheel centre: the search would stop at xi = xw at once.
     let p0 = road.at(xw);
@@ -82,12 +87,58 @@ pub fn find_contact(road: &Road, xw: f64, zw: f64, radius: f64) -> Result<Contac
     Ok(contact_at(xi, road.at(xi), xw, zw))
 }
 
+/// The contact search on one 1-cos piece, in the phase of the cosine: the same Halley
+/// iteration from xi = xw, with the sine and cosine carried from one iterate to the next by
+/// the angle-addition rule (one `sin_cos` per search) and one division per step. `None`
+/// (the general search takes over) when an iterate leaves the piece or a step is too long
+/// for the series.
+#[inline]
+fn cosine_contact(c: &super::road::CosinePiece, xw: f64, zw: f64, radius: f64) -> Option<Contact> {
+    let (lo, hi) = (xw - radius, xw + radius);
+    let (mut s, mut co) = (c.k * (xw - c.x0)).sin_cos();
+    let mut xi = xw;
+    for _ in 0..4 {
+        let p = c.point(s, co);
+        let g = p.r - zw;
+        let fx = (xi - xw) + g * p.dr;
+        let dfx = 1.0 + p.dr * p.dr + g * p.ddr;
+        if !(dfx > 0.0) {
+            return None;
+        }
+        // Halley's step fx dfx / (dfx^2 - fx ddfx / 2), Newton's where that denominator
+        // falls below half of dfx^2 (as the general search).
+        let ddfx = 3.0 * p.dr * p.ddr + g * p.dddr;
+        let den = dfx * dfx - 0.5 * fx * ddfx;
+        let step = if den > 0.5 * dfx * dfx {
+            fx * dfx / den
+        } else {
+            fx / dfx
+        };
+        let next = (xi - step).clamp(lo, hi);
+        let moved = next - xi;
+        if !(next > c.x0 && next < c.upper) {
+            return None;
+        }
+        if moved.abs() < NEWTON_TOL {
+            return Some(contact_at(next, p.shifted(moved), xw, zw));
+        }
+        let d = c.k * moved;
+        if !(d.abs() <= 0.1) {
+            return None;
+        }
+        let (sd, cd) = super::road::small_sin_cos(d);
+        (s, co) = (s * cd + co * sd, co * cd - s * sd);
+        xi = next;
+    }
+    None
+}
+
 /// Contact data at the road point xi (with its height and slope in `p`).
 #[inline]
 fn contact_at(xi: f64, p: super::road::RoadPoint, xw: f64, zw: f64) -> Contact {
-    let norm = (1.0 + p.dr * p.dr).sqrt();
-    let normal = [-p.dr / norm, 1.0 / norm];
-    let tangent = [1.0 / norm, p.dr / norm];
+    let inv = 1.0 / (1.0 + p.dr * p.dr).sqrt();
+    let normal = [-p.dr * inv, inv];
+    let tangent = [inv, p.dr * inv];
     let distance = (xw - xi) * normal[0] + (zw - p.r) * normal[1];
     Contact {
         xi,

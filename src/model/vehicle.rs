@@ -10,7 +10,7 @@ use super::suspension::{
     gas_energy, gas_force, stop_energy, stop_forces, GasCurve, SpringStack, StopForces,
 };
 use super::tables::DamperCurve;
-use super::tyre::{find_contact, tyre_forces, ContactError, TyreForces};
+use super::tyre::{find_contact, tyre_forces, Contact, ContactError, TyreForces};
 use crate::solver::dopri5::OdeSystem;
 
 /// Number of states.
@@ -51,6 +51,17 @@ pub struct AxleGeometry {
     pub da: f64,
     pub dda: f64,
     pub cos_b: f64,
+}
+
+/// One axle's kinematic terms within an evaluation.
+#[derive(Clone, Copy, Debug, Default)]
+struct AxleKinematics {
+    geo: AxleGeometry,
+    /// R' p, R p_s and the velocity-product terms of the wheel centre's acceleration.
+    w: [f64; 2],
+    u: [f64; 2],
+    gamma: [f64; 2],
+    wc_dot: [f64; 2],
 }
 
 /// Everything computed in one evaluation: accelerations and the forces behind them.
@@ -287,14 +298,16 @@ impl Vehicle {
         rhs[1] = -m_tot * g;
         rhs[2] = -(torque[0] + torque[1]);
 
-        for i in 0..2 {
+        // In passes over both axles, so that the two axles' long chains (the contact search,
+        // the Magic Formula's atan, atan, sin) are in flight together.
+        let mut kin = [AxleKinematics::default(); 2];
+        for (i, k) in kin.iter_mut().enumerate() {
             let s = y[ix::S_F + i];
             let sd = y[ix::VEL + ix::S_F + i];
             let geo = self.axle(i, s);
             if geo.cos_b.is_nan() || geo.cos_b <= 1e-3 {
                 return Err(RhsError::Geometry);
             }
-            let mi = self.mass_axle[i];
             let (a, zb, da, dda) = (geo.a, geo.zb, geo.da, geo.dda);
             // R p, R' p (= w), R p_s (= u), R' p_s, R p_ss.
             let rp = [cp * a + sp * zb, -sp * a + cp * zb];
@@ -309,13 +322,40 @@ impl Vehicle {
             let wc = [y[ix::X] + rp[0], y[ix::Z] + rp[1]];
             let wc_dot = [xd + w[0] * phid + u[0] * sd, zd + w[1] * phid + u[1] * sd];
             ev.wheel_centre[i] = wc;
-
-            let contact =
+            *k = AxleKinematics {
+                geo,
+                w,
+                u,
+                gamma,
+                wc_dot,
+            };
+        }
+        let mut contact = [Contact::default(); 2];
+        for (i, c) in contact.iter_mut().enumerate() {
+            let wc = ev.wheel_centre[i];
+            *c =
                 find_contact(&self.road, wc[0], wc[1], p.tyre.radius).map_err(RhsError::Contact)?;
-            let tf = tyre_forces(&p.tyre, contact, wc_dot, y[ix::VEL + ix::TH_F + i]);
-            ev.tyre[i] = tf;
-            let n = contact.normal;
-            let tg = contact.tangent;
+        }
+        for i in 0..2 {
+            ev.tyre[i] = tyre_forces(
+                &p.tyre,
+                contact[i],
+                kin[i].wc_dot,
+                y[ix::VEL + ix::TH_F + i],
+            );
+        }
+
+        for i in 0..2 {
+            let s = y[ix::S_F + i];
+            let sd = y[ix::VEL + ix::S_F + i];
+            let AxleKinematics {
+                geo, w, u, gamma, ..
+            } = kin[i];
+            let mi = self.mass_axle[i];
+            let (a, zb, da) = (geo.a, geo.zb, geo.da);
+            let tf = ev.tyre[i];
+            let n = tf.contact.normal;
+            let tg = tf.contact.tangent;
             let f = [
                 tf.normal_force * n[0] + tf.long_force * tg[0],
                 tf.normal_force * n[1] + tf.long_force * tg[1],
