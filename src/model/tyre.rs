@@ -47,6 +47,19 @@ pub fn find_contact(road: &Road, xw: f64, zw: f64, radius: f64) -> Result<Contac
             return Ok(contact);
         }
     }
+    general_contact(road, xw, zw, radius)
+}
+
+/// The search on any road: Halley from xi = xw over the road's own evaluation.
+fn general_contact(road: &Road, xw: f64, zw: f64, radius: f64) -> Result<Contact, ContactError> {
+    let (lo, hi) = (xw - radius, xw + radius);
+    let f = |xi: f64| {
+        let p = road.at(xi);
+        (
+            (xi - xw) + (p.r - zw) * p.dr,
+            1.0 + p.dr * p.dr + (p.r - zw) * p.ddr,
+        )
+    };
     let mut xi = xw;
     // Level road under the wheel centre: the search would stop at xi = xw at once.
     let p0 = road.at(xw);
@@ -229,6 +242,46 @@ pub fn tyre_forces(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The phase-based search on the 1-cos pieces finds the same contact as the general
+    /// search, over the bump and the waves, with the wheel touching, pressed in and airborne.
+    #[test]
+    fn cosine_search_matches_the_general_search() {
+        let roads = [
+            Road::Bump {
+                x0: 2.0,
+                height: 0.14,
+                length: 2.5,
+            },
+            Road::Waves {
+                x0: 1.0,
+                height: 0.05,
+                length: 2.0,
+            },
+        ];
+        let mut used = 0;
+        for road in &roads {
+            for k in 0..2000 {
+                let xw = 1.5 + k as f64 * 0.002;
+                let r = road.at(xw).r;
+                for dz in [0.30, 0.34, 0.36, 0.45] {
+                    let zw = r + dz;
+                    let fast = find_contact(road, xw, zw, 0.36).unwrap();
+                    let slow = general_contact(road, xw, zw, 0.36).unwrap();
+                    if let Some(c) = road.cosine_piece(xw) {
+                        used += usize::from(cosine_contact(&c, xw, zw, 0.36).is_some());
+                    }
+                    assert!((fast.xi - slow.xi).abs() < 1e-11, "{road:?} {xw} {zw}");
+                    assert!((fast.distance - slow.distance).abs() < 1e-14);
+                    for i in 0..2 {
+                        assert!((fast.normal[i] - slow.normal[i]).abs() < 1e-14);
+                        assert!((fast.tangent[i] - slow.tangent[i]).abs() < 1e-14);
+                    }
+                }
+            }
+        }
+        assert!(used > 9_000, "{used} searches took the phase path");
+    }
 
     #[test]
     fn flat_road_contact_is_below_the_wheel() {
