@@ -1,5 +1,5 @@
 //! Benchmark of the FMU through the C ABI: one 1.6 s hopa run and one wavy run with a 1 ms
-//! communication step, of the first calibration (the setup issue 14 was measured on) and of
+//! communication step (and in one 1.6 s step, as orca-opt runs them), of the first calibration (the setup issue 14 was measured on) and of
 //! the calibrated set0 (instantiate to free), the right-hand-side evaluation count
 //! against the prototype's, the cost of one right-hand-side evaluation and of its parts.
 //! Run with `cargo bench -p orca-rally-car --bench fmu_runs`; with
@@ -28,6 +28,8 @@ struct Case {
     settings: &'static [(&'static str, f64)],
     prototype_rhs: f64,
     target_ms: f64,
+    /// Communication step [s]: 1 ms, or the whole run in one step (as orca-opt runs it).
+    step: f64,
 }
 
 const WAVY: &[(&str, f64)] = &[
@@ -37,13 +39,14 @@ const WAVY: &[(&str, f64)] = &[
     ("vehicle.v0", 15.0),
 ];
 
-const CASES: [Case; 4] = [
+const CASES: [Case; 6] = [
     Case {
         name: "hopa",
         first: true,
         settings: &[],
         prototype_rhs: 2504.0,
         target_ms: 0.5,
+        step: 1e-3,
     },
     Case {
         name: "wavy",
@@ -51,6 +54,23 @@ const CASES: [Case; 4] = [
         settings: WAVY,
         prototype_rhs: 4934.0,
         target_ms: 1.0,
+        step: 1e-3,
+    },
+    Case {
+        name: "hopa, one 1.6 s step",
+        first: true,
+        settings: &[],
+        prototype_rhs: 2504.0,
+        target_ms: 0.5,
+        step: 1.6,
+    },
+    Case {
+        name: "wavy, one 1.6 s step",
+        first: true,
+        settings: WAVY,
+        prototype_rhs: 4934.0,
+        target_ms: 1.0,
+        step: 1.6,
     },
     Case {
         name: "hopa, calibrated set0",
@@ -58,6 +78,7 @@ const CASES: [Case; 4] = [
         settings: &[],
         prototype_rhs: 2504.0,
         target_ms: 0.5,
+        step: 1e-3,
     },
     Case {
         name: "wavy, calibrated set0",
@@ -65,6 +86,7 @@ const CASES: [Case; 4] = [
         settings: WAVY,
         prototype_rhs: 4934.0,
         target_ms: 1.0,
+        step: 1e-3,
     },
 ];
 
@@ -81,7 +103,7 @@ fn one_run(fmu: &Fmu, case: &Case) -> (f64, i32) {
         assert_eq!(i.set(n, *v), 0);
     }
     i.init(Some(1.6));
-    i.run(1e-3, 1.6);
+    i.run(case.step, 1.6);
     let mut rhs = [0i32];
     let get_int = f!(fmu, "fmi2GetInteger", GetIntFn);
     let vr = orca_rally_car::variables::by_name("solver.rhs_evaluations")
