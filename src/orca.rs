@@ -424,8 +424,6 @@ impl Slave for Orca {
         for k in &d.k {
             w.f64s(k);
         }
-        w.u64(d.f_branches);
-        w.bool(d.smooth);
         w.u64(d.rhs_evals);
         w.u64(d.accepted);
         w.u64(d.rejected);
@@ -568,8 +566,6 @@ impl Slave for Orca {
                 }
                 k
             },
-            f_branches: r.u64()?,
-            smooth: r.bool()?,
             rhs_evals: r.u64()?,
             accepted: r.u64()?,
             rejected: r.u64()?,
@@ -587,7 +583,6 @@ impl Slave for Orca {
             inputs_changed,
             external,
             last_sample: None,
-            smooth_samples: true,
         };
         sim.check_consistent().map_err(SnapshotError::Invalid)?;
         // Outputs are a function of (t, y); a state that cannot be evaluated is refused.

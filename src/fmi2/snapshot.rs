@@ -6,7 +6,7 @@ use std::fmt;
 
 /// Tag of a serialized FMU state of this layer (the GUID after it names the model).
 pub const MAGIC: &[u8; 8] = b"FMI2STAT";
-pub const FORMAT_VERSION: u32 = 5;
+pub const FORMAT_VERSION: u32 = 4;
 
 #[derive(Clone, Debug, PartialEq)]
 pub enum SnapshotError {

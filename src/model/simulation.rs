@@ -5,7 +5,7 @@
 use super::equilibrium::{static_equilibrium, EquilibriumError};
 use super::objectives::{Objectives, Sample};
 use super::params::{ParamError, Params};
-use super::vehicle::{ix, Evaluation, RhsError, SampleForces, State, Vehicle, N_STATES};
+use super::vehicle::{ix, Evaluation, RhsError, State, Vehicle, N_STATES};
 use crate::solver::dopri5::{Dopri5, StepError, Tolerances};
 use std::fmt;
 
@@ -132,9 +132,6 @@ pub struct Simulation {
     /// The last objective sample (time, state, evaluation): a communication point on the
     /// sampling grid reuses it instead of evaluating the model again.
     pub last_sample: Option<(f64, State, Evaluation)>,
-    /// Samples inside smooth steps take the accelerations from the dense output (always,
-    /// but for the tests that compare against full evaluations).
-    pub(crate) smooth_samples: bool,
 }
 
 pub fn tolerances(p: &Params) -> Tolerances<N_STATES> {
@@ -259,7 +256,6 @@ impl Simulation {
             inputs_changed: false,
             external: false,
             last_sample: None,
-            smooth_samples: true,
         };
         sim.take_samples(t_start).map_err(|e| SimError::Step {
             t_reached: t_start,
@@ -299,29 +295,8 @@ impl Simulation {
             }
             let ts = ts.min(self.solver.t);
             let y = self.solver.dense(ts);
-            // Which way a sample is taken depends on the solver's steps alone, never on the
-            // communication points, so the objectives do not depend on the step.
-            if self.smooth_samples && self.solver.smooth && self.vehicle.switches_indicated() {
-                self.push_smooth_sample(ts, y)?;
-            } else {
-                self.push_sample(ts, ts, y)?;
-            }
+            self.push_sample(ts, ts, y)?;
         }
-    }
-
-    /// Accumulates the sample of grid time `ts` inside a step across which the right-hand
-    /// side was smooth: the accelerations from the dense output's derivative (accurate to
-    /// the solver's tolerance there), the tyre and coilover forces from the state.
-    fn push_smooth_sample(&mut self, ts: f64, y: State) -> Result<(), RhsError> {
-        self.last_sample = None;
-        let forces = self.vehicle.sample_forces(&y)?;
-        let d = self.solver.dense_derivative(ts);
-        let (sp, cp) = y[ix::PHI].sin_cos();
-        let acc = [d[ix::VEL + ix::X], d[ix::VEL + ix::Z], d[ix::VEL + ix::PHI]];
-        let (seat_az, seat_ax) = self
-            .vehicle
-            .seat_accelerations(acc, sp, cp, y[ix::VEL + ix::PHI]);
-        self.accumulate(ts, &y, seat_az, seat_ax, &forces)
     }
 
     /// Accumulates the sample of grid time `ts` from the state `y` at time `t`.
@@ -337,43 +312,27 @@ impl Simulation {
             return Err(e);
         }
         let ev = &slot.2;
-        let (seat_az, seat_ax) = (ev.seat_az, ev.seat_ax);
-        let forces = SampleForces {
-            tyre_fz: [ev.tyre[0].normal_force, ev.tyre[1].normal_force],
-            coil_force: ev.coil_force,
-        };
-        let result = self.accumulate(ts, &y, seat_az, seat_ax, &forces);
-        if result.is_err() {
+        if !(ev.seat_az.is_finite() && y[ix::PHI].is_finite()) {
             self.last_sample = None;
-        }
-        result
-    }
-
-    /// Adds one grid sample to the objective accumulators.
-    fn accumulate(
-        &mut self,
-        ts: f64,
-        y: &State,
-        seat_az: f64,
-        seat_ax: f64,
-        forces: &SampleForces,
-    ) -> Result<(), RhsError> {
-        if !(seat_az.is_finite() && y[ix::PHI].is_finite()) {
             return Err(RhsError::NonFinite);
         }
         let first = self.objectives.samples == 0;
-        self.objectives
-            .push(y[ix::PHI], seat_az, forces.tyre_fz[0], forces.tyre_fz[1]);
+        self.objectives.push(
+            y[ix::PHI],
+            ev.seat_az,
+            ev.tyre[0].normal_force,
+            ev.tyre[1].normal_force,
+        );
         let sample = Sample {
             t: ts,
             x: y[ix::X],
             z: y[ix::Z],
             vx: y[ix::VEL + ix::X],
             pitch_rate: y[ix::VEL + ix::PHI],
-            seat_ax,
+            seat_ax: ev.seat_ax,
             stroke: [y[ix::S_F], y[ix::S_R]],
-            coil_force: forces.coil_force,
-            tyre_fz: forces.tyre_fz,
+            coil_force: ev.coil_force,
+            tyre_fz: [ev.tyre[0].normal_force, ev.tyre[1].normal_force],
         };
         self.objectives.criteria.push(first, &sample);
         self.next_sample += 1;
@@ -537,72 +496,6 @@ impl Simulation {
             Ok(())
         } else {
             Err(RhsError::NonFinite)
-        }
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::model::params::ROAD_WAVY;
-
-    fn wavy() -> Params {
-        let mut p = Params::first_calibration();
-        p.road.profile = ROAD_WAVY;
-        p.road.height = 0.05;
-        p.road.length = 2.0;
-        p.road.start = 1.0;
-        p.vehicle.v0 = 15.0;
-        p
-    }
-
-    /// Samples inside smooth steps (accelerations from the dense output) give the objectives
-    /// of full evaluations at every sample: the state-based ones exactly (same steps, same
-    /// forces), the acceleration-based ones to 1e-4 (peaks) and 1e-6 (averages), relative; on
-    /// the jump and the waves, of the first calibration and of the stiffer calibrated set0,
-    /// and with soft and hard dampers.
-    #[test]
-    fn smooth_samples_give_the_objectives_of_full_evaluations() {
-        let mut cases = vec![Params::first_calibration(), wavy(), Params::set0()];
-        for d in [0.5, 2.0] {
-            let mut p = wavy();
-            p.damper.front.d2 = d;
-            p.damper.rear.d4 = d;
-            cases.push(p);
-        }
-        for p in cases {
-            let run = |smooth: bool| {
-                let mut sim = Simulation::start(&p, [0.0; 2], 0.0, Some(1.6)).unwrap();
-                sim.smooth_samples = smooth;
-                let mut light = 0;
-                for k in 1..=160 {
-                    sim.advance_to(k as f64 * 0.01).unwrap();
-                    light += usize::from(sim.solver.smooth);
-                }
-                (sim.outputs, light)
-            };
-            let ((fast, light), (full, _)) = (run(true), run(false));
-            assert!(light > 100, "{light} of 160 steps smooth");
-            assert_eq!(fast.objective_peak_pitch, full.objective_peak_pitch);
-            assert_eq!(fast.objective_std_fz, full.objective_std_fz);
-            assert_eq!(fast.objective_max_coil_force, full.objective_max_coil_force);
-            assert_eq!(
-                fast.objective_max_compression,
-                full.objective_max_compression
-            );
-            assert_eq!(fast.rhs_evaluations, full.rhs_evaluations);
-            // Peaks (one sample each) to 1e-4, averages over all samples to 1e-6 (measured:
-            // up to 2.3e-5 and 1.7e-7).
-            let pairs = [
-                (fast.objective_peak_az, full.objective_peak_az, 1e-4),
-                (fast.objective_peak_ax, full.objective_peak_ax, 1e-4),
-                (fast.objective_std_az, full.objective_std_az, 1e-6),
-                (fast.objective_az_wk_rms, full.objective_az_wk_rms, 1e-6),
-                (fast.objective_vdv, full.objective_vdv, 1e-6),
-            ];
-            for (k, (a, b, tol)) in pairs.iter().enumerate() {
-                assert!((a - b).abs() <= tol * b.abs(), "{k}: {a} vs {b}");
-            }
         }
     }
 }

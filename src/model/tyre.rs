@@ -33,8 +33,15 @@ const NEWTON_MAX_ITER: usize = 30;
 /// Finds the road point nearest to the wheel centre (xw, zw): the root of
 /// f(xi) = (xi - xw) + (r(xi) - zw) r'(xi), by Halley iteration from xi = xw, clamped to [xw - R0, xw + R0], falling back to
 /// bisection where f' <= 0. The last, tiny step is applied by a Taylor update of the road.
-/// On a 1-cos piece the iteration runs in the cosine's phase (`cosine_contact`).
 pub fn find_contact(road: &Road, xw: f64, zw: f64, radius: f64) -> Result<Contact, ContactError> {
+    let (lo, hi) = (xw - radius, xw + radius);
+    let f = |xi: f64| {
+        let p = road.at(xi);
+        (
+            (xi - xw) + (p.r - zw) * p.dr,
+            1.0 + p.dr * p.dr + (p.r - zw) * p.ddr,
+        )
+    };
     if let Some(c) = road.cosine_piece(xw) {
         if let Some(contact) = cosine_contact(&c, xw, zw, radius) {
             return Ok(contact);
@@ -192,21 +199,6 @@ pub struct TyreForces {
     pub tangential_speed: f64,
 }
 
-/// The radial deflection, the normal force (one-sided: 0 when airborne or when the damping
-/// would pull) and the deflection rate of a tyre whose centre moves with `w_dot`.
-#[inline]
-pub fn normal_force(p: &TyreParams, contact: &Contact, w_dot: [f64; 2]) -> (f64, f64, f64) {
-    let n = contact.normal;
-    let deflection = p.radius - contact.distance;
-    let deflection_rate = -(n[0] * w_dot[0] + n[1] * w_dot[1]);
-    let fn_ = if deflection <= 0.0 {
-        0.0
-    } else {
-        (p.kt * deflection + p.ct * deflection_rate).max(0.0)
-    };
-    (deflection, fn_, deflection_rate)
-}
-
 /// Normal and longitudinal forces of a tyre whose centre is at `w` moving with `w_dot`,
 /// spinning at `spin_rate`.
 pub fn tyre_forces(
@@ -215,8 +207,10 @@ pub fn tyre_forces(
     w_dot: [f64; 2],
     spin_rate: f64,
 ) -> TyreForces {
+    let n = contact.normal;
     let t = contact.tangent;
-    let (deflection, fn_, deflection_rate) = normal_force(p, &contact, w_dot);
+    let deflection = p.radius - contact.distance;
+    let deflection_rate = -(n[0] * w_dot[0] + n[1] * w_dot[1]);
     let v_t = t[0] * w_dot[0] + t[1] * w_dot[1];
     let mut out = TyreForces {
         contact,
@@ -229,6 +223,7 @@ pub fn tyre_forces(
     if deflection <= 0.0 {
         return out;
     }
+    let fn_ = (p.kt * deflection + p.ct * deflection_rate).max(0.0);
     let r_e = p.radius - deflection / 3.0;
     let slip = (r_e * spin_rate - v_t) / v_t.abs().max(p.v_eps);
     let bk = p.b * slip;

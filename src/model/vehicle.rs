@@ -10,7 +10,7 @@ use super::suspension::{
     gas_energy, gas_force, stop_energy, stop_forces, GasCurve, SpringStack, StopForces,
 };
 use super::tables::DamperCurve;
-use super::tyre::{find_contact, normal_force, tyre_forces, Contact, ContactError, TyreForces};
+use super::tyre::{find_contact, tyre_forces, Contact, ContactError, TyreForces};
 use crate::solver::dopri5::OdeSystem;
 
 /// Number of states.
@@ -51,13 +51,6 @@ pub struct AxleGeometry {
     pub da: f64,
     pub dda: f64,
     pub cos_b: f64,
-}
-
-/// The forces an objective sample needs besides the accelerations.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct SampleForces {
-    pub tyre_fz: [f64; 2],
-    pub coil_force: [f64; 2],
 }
 
 /// One axle's kinematic terms within an evaluation.
@@ -257,107 +250,6 @@ impl Vehicle {
         }
     }
 
-    /// Both axles' geometry and kinematic terms at `y` (pitch sine and cosine `sp`, `cp`),
-    /// and the wheel centres into `wc`.
-    #[inline]
-    fn kinematics(
-        &self,
-        y: &State,
-        sp: f64,
-        cp: f64,
-        wc_out: &mut [[f64; 2]; 2],
-    ) -> Result<[AxleKinematics; 2], RhsError> {
-        let (phid, xd, zd) = (y[ix::VEL + ix::PHI], y[ix::VEL + ix::X], y[ix::VEL + ix::Z]);
-        let mut kin = [AxleKinematics::default(); 2];
-        for (i, k) in kin.iter_mut().enumerate() {
-            let s = y[ix::S_F + i];
-            let sd = y[ix::VEL + ix::S_F + i];
-            let geo = self.axle(i, s);
-            if geo.cos_b.is_nan() || geo.cos_b <= 1e-3 {
-                return Err(RhsError::Geometry);
-            }
-            let (a, zb, da, dda) = (geo.a, geo.zb, geo.da, geo.dda);
-            // R p, R' p (= w), R p_s (= u), R' p_s, R p_ss.
-            let rp = [cp * a + sp * zb, -sp * a + cp * zb];
-            let w = [-sp * a + cp * zb, -cp * a - sp * zb];
-            let u = [cp * da - sp, -sp * da - cp];
-            let dps = [-sp * da - cp, -cp * da + sp];
-            let rpss = [cp * dda, -sp * dda];
-            let gamma = [
-                -rp[0] * phid * phid + 2.0 * dps[0] * phid * sd + rpss[0] * sd * sd,
-                -rp[1] * phid * phid + 2.0 * dps[1] * phid * sd + rpss[1] * sd * sd,
-            ];
-            let wc = [y[ix::X] + rp[0], y[ix::Z] + rp[1]];
-            let wc_dot = [xd + w[0] * phid + u[0] * sd, zd + w[1] * phid + u[1] * sd];
-            wc_out[i] = wc;
-            *k = AxleKinematics {
-                geo,
-                w,
-                u,
-                gamma,
-                wc_dot,
-            };
-        }
-        Ok(kin)
-    }
-
-    /// What an objective sample needs besides the accelerations: both tyres' normal forces
-    /// and coilover forces at (t, y), without the Magic Formula and the mass-matrix solve.
-    /// The same arithmetic as [`Vehicle::evaluate`], so the same values.
-    #[inline]
-    pub fn sample_forces(&self, y: &State) -> Result<SampleForces, RhsError> {
-        let (sp, cp) = y[ix::PHI].sin_cos();
-        let mut wc = [[0.0; 2]; 2];
-        let kin = self.kinematics(y, sp, cp, &mut wc)?;
-        let mut out = SampleForces::default();
-        for i in 0..2 {
-            let c = find_contact(&self.road, wc[i][0], wc[i][1], self.p.tyre.radius)
-                .map_err(RhsError::Contact)?;
-            out.tyre_fz[i] = normal_force(&self.p.tyre, &c, kin[i].wc_dot).1;
-        }
-        for i in 0..2 {
-            let s = y[ix::S_F + i];
-            let sd = y[ix::VEL + ix::S_F + i];
-            out.coil_force[i] = self.coil_force(i, s, sd, y[ix::FD_F + i]).0;
-        }
-        Ok(out)
-    }
-
-    /// The coilover force of axle i (spring, gas and stops less the damper) with its
-    /// parts: (coil, spring, gas, stops, damper force, damper-force rate).
-    #[inline]
-    fn coil_force(
-        &self,
-        i: usize,
-        s: f64,
-        sd: f64,
-        fd_state: f64,
-    ) -> (f64, f64, f64, StopForces, f64, f64) {
-        let p = &self.p;
-        let (spring, gas, stops) = self.elastic_forces(i, s, sd);
-        let (damper, damper_rate) = if p.damper.hysteresis {
-            (
-                fd_state,
-                maxwell_rate(&self.backbone[i], p.damper.k_h, sd, fd_state),
-            )
-        } else {
-            (self.backbone[i].force(sd), 0.0)
-        };
-        let coil = spring + gas + stops.bump + stops.metal + stops.rebound - damper;
-        (coil, spring, gas, stops, damper, damper_rate)
-    }
-
-    /// Seat vertical and horizontal accelerations (world frame) from the body's
-    /// accelerations (X, Z, phi), pitch sine and cosine and pitch rate.
-    #[inline]
-    pub fn seat_accelerations(&self, acc: [f64; 3], sp: f64, cp: f64, phid: f64) -> (f64, f64) {
-        let (xs, zs) = (self.p.seat.x, self.p.seat.z);
-        (
-            acc[1] + (-xs * cp - zs * sp) * acc[2] + (xs * sp - zs * cp) * phid * phid,
-            acc[0] + (-xs * sp + zs * cp) * acc[2] + (-xs * cp - zs * sp) * phid * phid,
-        )
-    }
-
     /// Spring, gas and stop forces of axle i (everything but the damper).
     #[inline]
     fn elastic_forces(&self, i: usize, s: f64, s_dot: f64) -> (f64, f64, StopForces) {
@@ -381,6 +273,7 @@ impl Vehicle {
         let p = &self.p;
         let g = p.vehicle.gravity;
         let (phi, phid) = (y[ix::PHI], y[ix::VEL + ix::PHI]);
+        let (xd, zd) = (y[ix::VEL + ix::X], y[ix::VEL + ix::Z]);
         let (sp, cp) = phi.sin_cos();
         let m_b = p.vehicle.mass_body;
         let m_tot = m_b + self.mass_axle[0] + self.mass_axle[1];
@@ -407,7 +300,36 @@ impl Vehicle {
 
         // In passes over both axles, so that the two axles' long chains (the contact search,
         // the Magic Formula's atan, atan, sin) are in flight together.
-        let kin = self.kinematics(y, sp, cp, &mut ev.wheel_centre)?;
+        let mut kin = [AxleKinematics::default(); 2];
+        for (i, k) in kin.iter_mut().enumerate() {
+            let s = y[ix::S_F + i];
+            let sd = y[ix::VEL + ix::S_F + i];
+            let geo = self.axle(i, s);
+            if geo.cos_b.is_nan() || geo.cos_b <= 1e-3 {
+                return Err(RhsError::Geometry);
+            }
+            let (a, zb, da, dda) = (geo.a, geo.zb, geo.da, geo.dda);
+            // R p, R' p (= w), R p_s (= u), R' p_s, R p_ss.
+            let rp = [cp * a + sp * zb, -sp * a + cp * zb];
+            let w = [-sp * a + cp * zb, -cp * a - sp * zb];
+            let u = [cp * da - sp, -sp * da - cp];
+            let dps = [-sp * da - cp, -cp * da + sp];
+            let rpss = [cp * dda, -sp * dda];
+            let gamma = [
+                -rp[0] * phid * phid + 2.0 * dps[0] * phid * sd + rpss[0] * sd * sd,
+                -rp[1] * phid * phid + 2.0 * dps[1] * phid * sd + rpss[1] * sd * sd,
+            ];
+            let wc = [y[ix::X] + rp[0], y[ix::Z] + rp[1]];
+            let wc_dot = [xd + w[0] * phid + u[0] * sd, zd + w[1] * phid + u[1] * sd];
+            ev.wheel_centre[i] = wc;
+            *k = AxleKinematics {
+                geo,
+                w,
+                u,
+                gamma,
+                wc_dot,
+            };
+        }
         let mut contact = [Contact::default(); 2];
         for (i, c) in contact.iter_mut().enumerate() {
             let wc = ev.wheel_centre[i];
@@ -439,8 +361,17 @@ impl Vehicle {
                 tf.normal_force * n[1] + tf.long_force * tg[1],
             ];
 
-            let (coil, spring, gas, stops, damper, damper_rate) =
-                self.coil_force(i, s, sd, y[ix::FD_F + i]);
+            let (spring, gas, stops) = self.elastic_forces(i, s, sd);
+            let fd_state = y[ix::FD_F + i];
+            let (damper, damper_rate) = if p.damper.hysteresis {
+                (
+                    fd_state,
+                    maxwell_rate(&self.backbone[i], p.damper.k_h, sd, fd_state),
+                )
+            } else {
+                (self.backbone[i].force(sd), 0.0)
+            };
+            let coil = spring + gas + stops.bump + stops.metal + stops.rebound - damper;
             ev.spring_force[i] = spring;
             ev.gas_force[i] = gas;
             ev.stops[i] = stops;
@@ -473,7 +404,9 @@ impl Vehicle {
         ev.qdd[ix::S_F] = acc[3];
         ev.qdd[ix::S_R] = acc[4];
 
-        (ev.seat_az, ev.seat_ax) = self.seat_accelerations([acc[0], acc[1], acc[2]], sp, cp, phid);
+        let (xs, zs) = (p.seat.x, p.seat.z);
+        ev.seat_az = acc[1] + (-xs * cp - zs * sp) * acc[2] + (xs * sp - zs * cp) * phid * phid;
+        ev.seat_ax = acc[0] + (-xs * sp + zs * cp) * acc[2] + (-xs * cp - zs * sp) * phid * phid;
         Ok(())
     }
 
@@ -495,22 +428,6 @@ impl Vehicle {
         y: &State,
     ) -> Result<[f64; crate::variables::N_EVENT_INDICATORS], RhsError> {
         let ev = self.evaluate(t, y)?;
-        let z = self.indicators_from(y, &ev);
-        if z.iter().all(|v| v.is_finite()) {
-            Ok(z)
-        } else {
-            Err(RhsError::NonFinite)
-        }
-    }
-
-    /// The event indicators of an evaluation `ev` at state `y` (see
-    /// [`Vehicle::event_indicators`]).
-    #[inline]
-    fn indicators_from(
-        &self,
-        y: &State,
-        ev: &Evaluation,
-    ) -> [f64; crate::variables::N_EVENT_INDICATORS] {
         let p = &self.p;
         let st = &p.stop;
         let mut z = [0.0; crate::variables::N_EVENT_INDICATORS];
@@ -559,31 +476,11 @@ impl Vehicle {
             ];
             z[18 * i..18 * (i + 1)].copy_from_slice(&zi);
         }
-        z
-    }
-
-    /// Which branch of the model an evaluation took: the signs of the event indicators and
-    /// the driver's phase (the torque breakpoints passed), one bit each. Two evaluations
-    /// with the same bits lie on the same smooth piece of the right-hand side, unless a
-    /// switch happened and reverted between them.
-    #[inline]
-    pub fn branches(&self, t: f64, y: &State, ev: &Evaluation) -> u64 {
-        let z = self.indicators_from(y, ev);
-        let mut bits = 0u64;
-        for (k, v) in z.iter().enumerate() {
-            bits |= u64::from(*v > 0.0) << k;
+        if z.iter().all(|v| v.is_finite()) {
+            Ok(z)
+        } else {
+            Err(RhsError::NonFinite)
         }
-        for (k, b) in self.time_events().iter().enumerate() {
-            bits |= u64::from(t >= *b) << (z.len() + k);
-        }
-        bits
-    }
-
-    /// Whether the samples of a step on one smooth piece may take the seat accelerations
-    /// from the integrator's dense output: the switches of the model are all indicated
-    /// (an analytic road, the parametric damper curves).
-    pub fn switches_indicated(&self) -> bool {
-        !matches!(self.road, Road::Profile(_)) && self.backbone.iter().all(|b| b.table.is_none())
     }
 
     /// The driver's torque breakpoints (time events of Model Exchange), in no order.
@@ -697,18 +594,6 @@ impl OdeSystem<N_STATES> for Vehicle {
             Err(RhsError::NonFinite)
         }
     }
-
-    #[inline]
-    fn rhs_branches(&self, t: f64, y: &State, dy: &mut State) -> Result<u64, RhsError> {
-        let mut ev = Evaluation::default();
-        self.evaluate_into(t, y, &mut ev)?;
-        Vehicle::derivative(y, &ev, dy);
-        if dy.iter().all(|v| v.is_finite()) {
-            Ok(self.branches(t, y, &ev))
-        } else {
-            Err(RhsError::NonFinite)
-        }
-    }
 }
 
 #[cfg(test)]
@@ -784,34 +669,6 @@ mod tests {
             }
         }
         assert!(switches > 20, "{switches} switches seen");
-    }
-
-    /// The light evaluation of an objective sample gives exactly the evaluation's tyre and
-    /// coilover forces, on the jump and the waves.
-    #[test]
-    fn sample_forces_are_the_evaluations_forces() {
-        use crate::model::params::{Params, ROAD_WAVY};
-        use crate::model::simulation::Simulation;
-        let mut wavy = Params::first_calibration();
-        wavy.road.profile = ROAD_WAVY;
-        wavy.road.height = 0.05;
-        wavy.road.length = 2.0;
-        wavy.road.start = 1.0;
-        wavy.vehicle.v0 = 15.0;
-        for p in [Params::first_calibration(), wavy] {
-            let mut sim = Simulation::start(&p, [0.0; 2], 0.0, Some(1.6)).unwrap();
-            for k in 1..=320 {
-                let t = k as f64 * 5e-3;
-                sim.advance_to(t).unwrap();
-                let ev = sim.vehicle.evaluate(t, &sim.y).unwrap();
-                let f = sim.vehicle.sample_forces(&sim.y).unwrap();
-                assert_eq!(
-                    f.tyre_fz,
-                    [ev.tyre[0].normal_force, ev.tyre[1].normal_force]
-                );
-                assert_eq!(f.coil_force, ev.coil_force);
-            }
-        }
     }
 
     /// The block solve against nalgebra's general Cholesky on random mass matrices of the

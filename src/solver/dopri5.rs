@@ -9,17 +9,7 @@
 pub trait OdeSystem<const N: usize> {
     type Error;
     fn rhs(&self, t: f64, y: &[f64; N], dy: &mut [f64; N]) -> Result<(), Self::Error>;
-    /// [`OdeSystem::rhs`], returning which smooth piece of a piecewise-smooth right-hand side
-    /// the evaluation lies on (any bit pattern; equal patterns mean the same piece). A system
-    /// that does not say returns a different pattern than any other call could, so that no
-    /// step counts as smooth.
-    fn rhs_branches(&self, t: f64, y: &[f64; N], dy: &mut [f64; N]) -> Result<u64, Self::Error> {
-        self.rhs(t, y, dy).map(|()| UNKNOWN_BRANCHES)
-    }
 }
-
-/// The branch pattern of a system that does not report its branches.
-pub const UNKNOWN_BRANCHES: u64 = u64::MAX;
 
 /// Butcher tableau of Dormand–Prince 5(4).
 const C: [f64; 7] = [0.0, 1.0 / 5.0, 3.0 / 10.0, 4.0 / 5.0, 8.0 / 9.0, 1.0, 1.0];
@@ -141,11 +131,6 @@ pub struct Dopri5<const N: usize> {
     pub t_old: f64,
     pub y_old: [f64; N],
     pub k: [[f64; N]; 7],
-    /// The branch pattern of `f`, and whether every stage of the last accepted step had
-    /// the same one (the right-hand side was smooth across it, so the dense output's
-    /// derivative is accurate there).
-    pub f_branches: u64,
-    pub smooth: bool,
     /// Counters.
     pub rhs_evals: u64,
     pub accepted: u64,
@@ -170,7 +155,7 @@ impl<const N: usize> Dopri5<N> {
         tol: Tolerances<N>,
     ) -> Result<Self, S::Error> {
         let mut f = [0.0; N];
-        let f_branches = sys.rhs_branches(t0, &y0, &mut f)?;
+        sys.rhs(t0, &y0, &mut f)?;
         Ok(Dopri5 {
             tol,
             t: t0,
@@ -180,8 +165,6 @@ impl<const N: usize> Dopri5<N> {
             t_old: t0,
             y_old: y0,
             k: [[0.0; N]; 7],
-            f_branches,
-            smooth: false,
             rhs_evals: 1,
             accepted: 0,
             rejected: 0,
@@ -196,14 +179,13 @@ impl<const N: usize> Dopri5<N> {
         t: f64,
         y: [f64; N],
     ) -> Result<(), S::Error> {
-        self.f_branches = sys.rhs_branches(t, &y, &mut self.f)?;
+        sys.rhs(t, &y, &mut self.f)?;
         self.rhs_evals += 1;
         self.t = t;
         self.y = y;
         self.t_old = t;
         self.y_old = y;
         self.k = [[0.0; N]; 7];
-        self.smooth = false;
         Ok(())
     }
 
@@ -276,8 +258,6 @@ impl<const N: usize> Dopri5<N> {
             k[0] = self.f;
             let mut y_new = [0.0; N];
             let mut ok = true;
-            let mut same_branch = self.f_branches != UNKNOWN_BRANCHES;
-            let mut last_branches = self.f_branches;
             for s in 1..7 {
                 // Summed stage by stage over whole vectors (the same order per component
                 // as a per-component loop, so the same rounding, but vectorised).
@@ -296,15 +276,9 @@ impl<const N: usize> Dopri5<N> {
                     y_new = ys;
                 }
                 self.rhs_evals += 1;
-                match sys.rhs_branches(self.t + C[s] * h, &ys, &mut k[s]) {
-                    Ok(b) => {
-                        same_branch &= b == self.f_branches;
-                        last_branches = b;
-                    }
-                    Err(_) => {
-                        ok = false;
-                        break;
-                    }
+                if sys.rhs(self.t + C[s] * h, &ys, &mut k[s]).is_err() {
+                    ok = false;
+                    break;
                 }
             }
             let error_norm = if ok {
@@ -345,8 +319,6 @@ impl<const N: usize> Dopri5<N> {
                 self.t = t_new;
                 self.y = y_new;
                 self.f = k[6];
-                self.f_branches = last_branches;
-                self.smooth = same_branch;
                 self.h_abs = h_abs * factor;
                 self.accepted += 1;
                 return Ok(());
@@ -360,25 +332,6 @@ impl<const N: usize> Dopri5<N> {
             rejected = true;
             self.rejected += 1;
         }
-    }
-
-    /// The time derivative of the interpolant at t in [t_old, t] (3rd order, where the
-    /// right-hand side is smooth across the step: see `smooth`).
-    pub fn dense_derivative(&self, t: f64) -> [f64; N] {
-        let h = self.t - self.t_old;
-        if h == 0.0 {
-            return self.f;
-        }
-        let x = (t - self.t_old) / h;
-        let pw = [1.0, 2.0 * x, 3.0 * x * x, 4.0 * x * x * x];
-        let mut acc = [0.0; N];
-        for (j, kj) in self.k.iter().enumerate() {
-            let q = P[j][0] * pw[0] + P[j][1] * pw[1] + P[j][2] * pw[2] + P[j][3] * pw[3];
-            for i in 0..N {
-                acc[i] += kj[i] * q;
-            }
-        }
-        acc
     }
 
     /// 4th-order interpolant of the last accepted step at t in [t_old, t].
@@ -477,63 +430,6 @@ mod tests {
         // Steps grow like tol^(-1/5): 100x tighter means about 2.5x more steps.
         let ratio = count(1e-10) / count(1e-8);
         assert!(ratio > 2.0 && ratio < 3.2, "{ratio}");
-    }
-
-    /// y' = 1 before t = 1 and 2 after it: two smooth pieces, the branch reported.
-    struct Kink;
-    impl OdeSystem<1> for Kink {
-        type Error = ();
-        fn rhs(&self, t: f64, _y: &[f64; 1], dy: &mut [f64; 1]) -> Result<(), ()> {
-            dy[0] = if t < 1.0 { 1.0 } else { 2.0 };
-            Ok(())
-        }
-        fn rhs_branches(&self, t: f64, y: &[f64; 1], dy: &mut [f64; 1]) -> Result<u64, ()> {
-            self.rhs(t, y, dy).map(|()| u64::from(t >= 1.0))
-        }
-    }
-
-    #[test]
-    fn a_step_is_smooth_when_all_its_stages_share_a_branch() {
-        let kink_tol = Tolerances {
-            rtol: 1e-6,
-            atol: [1e-6],
-            h_max: 0.15,
-            h_min: 1e-12,
-        };
-        let mut s = Dopri5::new(&Kink, 0.0, [0.0], kink_tol).unwrap();
-        let (mut smooth, mut across) = (0, 0);
-        while s.t < 2.0 {
-            s.step(&Kink, 2.0).unwrap();
-            let crosses = s.t_old < 1.0 && s.t >= 1.0;
-            assert_eq!(s.smooth, !crosses, "step {} .. {}", s.t_old, s.t);
-            smooth += usize::from(s.smooth);
-            across += usize::from(crosses);
-        }
-        assert!(smooth > 10 && across >= 1, "{smooth} {across}");
-        // A system that does not report its branches never has a smooth step.
-        let mut o = Dopri5::new(&Oscillator, 0.0, [1.0, 0.0], tol(1e-8)).unwrap();
-        o.step(&Oscillator, 1.0).unwrap();
-        assert!(!o.smooth);
-    }
-
-    #[test]
-    fn dense_derivative_is_third_order_accurate() {
-        let mut s = Dopri5::new(&Oscillator, 0.0, [1.0, 0.0], tol(1e-8)).unwrap();
-        let mut worst: f64 = 0.0;
-        while s.t < 5.0 {
-            s.step(&Oscillator, 5.0).unwrap();
-            for k in 0..=10 {
-                let t = s.t_old + (s.t - s.t_old) * k as f64 / 10.0;
-                let d = s.dense_derivative(t);
-                worst = worst
-                    .max((d[0] + t.sin()).abs())
-                    .max((d[1] + t.cos()).abs());
-            }
-            // It meets the step's end derivative (the FSAL stage).
-            let end = s.dense_derivative(s.t);
-            assert!((end[0] - s.f[0]).abs() < 1e-12 && (end[1] - s.f[1]).abs() < 1e-12);
-        }
-        assert!(worst < 1e-5, "{worst}");
     }
 
     struct Blowup;
