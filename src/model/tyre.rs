@@ -33,15 +33,8 @@ const NEWTON_MAX_ITER: usize = 30;
 /// Finds the road point nearest to the wheel centre (xw, zw): the root of
 /// f(xi) = (xi - xw) + (r(xi) - zw) r'(xi), by Halley iteration from xi = xw, clamped to [xw - R0, xw + R0], falling back to
 /// bisection where f' <= 0. The last, tiny step is applied by a Taylor update of the road.
+/// On a 1-cos piece the iteration runs in the cosine's phase (`cosine_contact`).
 pub fn find_contact(road: &Road, xw: f64, zw: f64, radius: f64) -> Result<Contact, ContactError> {
-    let (lo, hi) = (xw - radius, xw + radius);
-    let f = |xi: f64| {
-        let p = road.at(xi);
-        (
-            (xi - xw) + (p.r - zw) * p.dr,
-            1.0 + p.dr * p.dr + (p.r - zw) * p.ddr,
-        )
-    };
     if let Some(c) = road.cosine_piece(xw) {
         if let Some(contact) = cosine_contact(&c, xw, zw, radius) {
             return Ok(contact);
