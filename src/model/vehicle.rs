@@ -51,6 +51,7 @@ pub struct AxleGeometry {
     pub da: f64,
     pub dda: f64,
     pub cos_b: f64,
+    pub inv_cos: f64,
 }
 
 /// One axle's kinematic terms within an evaluation.
@@ -110,8 +111,9 @@ pub fn solve_mass(
         return None;
     }
     let mut r = [rhs[0], rhs[1], rhs[2]];
+    let inv_stroke = [1.0 / stroke[0], 1.0 / stroke[1]];
     for k in 0..2 {
-        let inv = 1.0 / stroke[k];
+        let inv = inv_stroke[k];
         let b = &arm[k];
         for row in 0..3 {
             let f = b[row] * inv;
@@ -126,32 +128,33 @@ pub fn solve_mass(
     if !(l00 > 0.0) {
         return None;
     }
-    let l00 = l00.sqrt();
-    let l10 = body[0][1] / l00;
-    let l20 = body[0][2] / l00;
+    // With the reciprocals of the pivots: three divisions instead of nine.
+    let i00 = 1.0 / l00.sqrt();
+    let l10 = body[0][1] * i00;
+    let l20 = body[0][2] * i00;
     let d11 = body[1][1] - l10 * l10;
     if !(d11 > 0.0) {
         return None;
     }
-    let l11 = d11.sqrt();
-    let l21 = (body[1][2] - l20 * l10) / l11;
+    let i11 = 1.0 / d11.sqrt();
+    let l21 = (body[1][2] - l20 * l10) * i11;
     let d22 = body[2][2] - l20 * l20 - l21 * l21;
     if !(d22 > 0.0) {
         return None;
     }
-    let l22 = d22.sqrt();
-    let z0 = r[0] / l00;
-    let z1 = (r[1] - l10 * z0) / l11;
-    let z2 = (r[2] - l20 * z0 - l21 * z1) / l22;
-    let a2 = z2 / l22;
-    let a1 = (z1 - l21 * a2) / l11;
-    let a0 = (z0 - l10 * a1 - l20 * a2) / l00;
+    let i22 = 1.0 / d22.sqrt();
+    let z0 = r[0] * i00;
+    let z1 = (r[1] - l10 * z0) * i11;
+    let z2 = (r[2] - l20 * z0 - l21 * z1) * i22;
+    let a2 = z2 * i22;
+    let a1 = (z1 - l21 * a2) * i11;
+    let a0 = (z0 - l10 * a1 - l20 * a2) * i00;
     let body_acc = [a0, a1, a2];
     let mut out = [a0, a1, a2, 0.0, 0.0];
     for k in 0..2 {
         let b = &arm[k];
-        out[3 + k] =
-            (rhs[3 + k] - b[0] * body_acc[0] - b[1] * body_acc[1] - b[2] * body_acc[2]) / stroke[k];
+        out[3 + k] = (rhs[3 + k] - b[0] * body_acc[0] - b[1] * body_acc[1] - b[2] * body_acc[2])
+            * inv_stroke[k];
     }
     Some(out)
 }
@@ -167,6 +170,10 @@ pub struct Vehicle {
     pub pivot_x: [f64; 2],
     pub side: [f64; 2],
     pub sin_alpha: f64,
+    /// 1 / arm length and 1 / wheel inertias (multiplications instead of divisions on the
+    /// evaluation's dependency chain).
+    pub inv_arm_length: f64,
+    pub inv_wheel_inertia: [f64; 2],
     pub springs: [SpringStack; 2],
     pub backbone: [Backbone; 2],
     /// The gas force as a Chebyshev series (same values as `gas_force`, cheaper).
@@ -224,6 +231,8 @@ impl Vehicle {
             pivot_x,
             side: [1.0, -1.0],
             sin_alpha: v.arm_angle.sin(),
+            inv_arm_length: 1.0 / lw,
+            inv_wheel_inertia: [1.0 / v.wheel_inertia_front, 1.0 / v.wheel_inertia_rear],
             springs,
             backbone,
             gas: GasCurve::new(&p.gas, &p.stop),
@@ -237,16 +246,17 @@ impl Vehicle {
     #[inline]
     pub fn axle(&self, i: usize, s: f64) -> AxleGeometry {
         let lw = self.p.vehicle.arm_length;
-        let sin_b = self.sin_alpha + s / lw;
+        let sin_b = self.sin_alpha + s * self.inv_arm_length;
         let cos_b = (1.0 - sin_b * sin_b).max(0.0).sqrt();
         let sg = self.side[i];
-        let tan_b = sin_b / cos_b;
+        let inv_cos = 1.0 / cos_b;
         AxleGeometry {
             a: self.pivot_x[i] + sg * lw * cos_b,
             zb: -self.p.vehicle.h0 - s,
-            da: -sg * tan_b,
-            dda: -sg / (lw * cos_b * cos_b * cos_b),
+            da: -sg * sin_b * inv_cos,
+            dda: -sg * self.inv_arm_length * inv_cos * inv_cos * inv_cos,
             cos_b,
+            inv_cos,
         }
     }
 
@@ -274,7 +284,7 @@ impl Vehicle {
         let g = p.vehicle.gravity;
         let (phi, phid) = (y[ix::PHI], y[ix::VEL + ix::PHI]);
         let (xd, zd) = (y[ix::VEL + ix::X], y[ix::VEL + ix::Z]);
-        let (sp, cp) = phi.sin_cos();
+        let (sp, cp) = crate::model::road::sin_cos(phi);
         let m_b = p.vehicle.mass_body;
         let m_tot = m_b + self.mass_axle[0] + self.mass_axle[1];
 
@@ -391,11 +401,11 @@ impl Vehicle {
             rhs[1] += f[1] - mi * gamma[1];
             rhs[2] += dot(w, f) - g * mi * w[1] - mi * dot(w, gamma);
             rhs[k] = dot(u, f) - g * mi * u[1] + coil
-                - self.side[i] * torque[i] / (p.vehicle.arm_length * geo.cos_b)
+                - self.side[i] * torque[i] * self.inv_arm_length * geo.inv_cos
                 - mi * dot(u, gamma);
 
             ev.qdd[ix::TH_F + i] =
-                (torque[i] - tf.loaded_radius * tf.long_force) / self.wheel_inertia[i];
+                (torque[i] - tf.loaded_radius * tf.long_force) * self.inv_wheel_inertia[i];
         }
         let acc = solve_mass(body, &arm, &stroke, &rhs).ok_or(RhsError::Geometry)?;
         ev.qdd[ix::X] = acc[0];
