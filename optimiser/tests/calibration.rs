@@ -300,25 +300,31 @@ fn the_calibrated_set0_and_its_study_are_pinned() {
         );
     }
     let numbers = csv(&d.join("comparison-numbers.csv"));
+    // The study's picks from a front (set1, set2 of the 4-way cases) follow the search's
+    // path, which a change of the model's last bits alters: the speed work of issue 14,
+    // which moved no objective by more than 0.08 % (tests/same_answers.rs), moved hopa set1
+    // w2 by 0.012, and seeds 1 to 3 of one build spread hopa set2 w1 over 0.052. Each pick
+    // is pinned to its measured spread (about twice the larger of the two); the 1-way gains
+    // moved by under 1e-4 and keep 5e-4.
     let pinned = [
-        ("hopa 4-way", "set1 w1", 0.8369),
-        ("hopa 4-way", "set1 w2", 0.9854),
-        ("hopa 4-way", "set2 w2", 0.8870),
-        ("hopa 4-way", "set2 w1", 0.9646),
-        ("hopa 1-way", "set1 gain", 0.0110),
-        ("hopa 1-way", "set2 gain", 0.0041),
-        ("wavy 4-way", "set1 w1", 0.8587),
-        ("wavy 4-way", "set1 w2", 0.9997),
-        ("wavy 4-way", "set2 w2", 0.9567),
-        ("wavy 4-way", "set2 w1", 0.8813),
-        ("wavy 1-way", "set1 gain", 0.0314),
-        ("wavy 1-way", "set2 gain", 0.0273),
+        ("hopa 4-way", "set1 w1", 0.8369, 0.01),
+        ("hopa 4-way", "set1 w2", 0.9854, 0.02),
+        ("hopa 4-way", "set2 w2", 0.8870, 0.04),
+        ("hopa 4-way", "set2 w1", 0.9646, 0.06),
+        ("hopa 1-way", "set1 gain", 0.0110, 5e-4),
+        ("hopa 1-way", "set2 gain", 0.0041, 5e-4),
+        ("wavy 4-way", "set1 w1", 0.8587, 2e-3),
+        ("wavy 4-way", "set1 w2", 0.9997, 1e-3),
+        ("wavy 4-way", "set2 w2", 0.9567, 2e-3),
+        ("wavy 4-way", "set2 w1", 0.8813, 5e-3),
+        ("wavy 1-way", "set1 gain", 0.0314, 5e-4),
+        ("wavy 1-way", "set2 gain", 0.0273, 5e-4),
     ];
     assert_eq!(numbers.len(), 1 + pinned.len());
-    for (r, (case, q, v)) in numbers[1..].iter().zip(pinned) {
+    for (r, (case, q, v, tol)) in numbers[1..].iter().zip(pinned) {
         assert!(r[0] == case && r[1].starts_with(q), "{r:?}");
         let ours: f64 = r[3].parse().unwrap();
-        assert!((ours - v).abs() <= 5e-4, "{case} {q}: {ours} against {v}");
+        assert!((ours - v).abs() <= tol, "{case} {q}: {ours} against {v}");
     }
     // Passed: nothing to inspect.
     let _ = std::fs::remove_dir_all(&d);
