@@ -87,7 +87,7 @@ pub struct Evaluation {
 
 /// Solves M acc = rhs for the 5x5 mass matrix given by its blocks (upper triangle of the
 /// body block, the two arm couplings and the stroke diagonal): the strokes are eliminated
-/// first (a Schur complement onto the body block), whose 3x3 system is solved by Cholesky.
+/// first (a Schur complement onto the body block), whose 3x3 system is solved by its adjugate.
 /// `None` when the matrix is not positive definite, as a general Cholesky would report.
 ///
 /// ```
@@ -123,32 +123,26 @@ pub fn solve_mass(
             }
         }
     }
-    // Cholesky of the symmetric 3x3 Schur complement (upper triangle stored).
-    let l00 = body[0][0];
-    if !(l00 > 0.0) {
+    // The symmetric 3x3 Schur complement (upper triangle stored) solved by its adjugate:
+    // one division and no square root on the chain. Positive definite by Sylvester's
+    // criterion (the leading minors s00, c22 and the determinant positive), as a Cholesky
+    // factorisation would find it.
+    let (s00, s01, s02) = (body[0][0], body[0][1], body[0][2]);
+    let (s11, s12, s22) = (body[1][1], body[1][2], body[2][2]);
+    let c00 = s11 * s22 - s12 * s12;
+    let c01 = s02 * s12 - s01 * s22;
+    let c02 = s01 * s12 - s02 * s11;
+    let c11 = s00 * s22 - s02 * s02;
+    let c12 = s01 * s02 - s00 * s12;
+    let c22 = s00 * s11 - s01 * s01;
+    let det = s00 * c00 + s01 * c01 + s02 * c02;
+    if !(s00 > 0.0 && c22 > 0.0 && det > 0.0) {
         return None;
     }
-    // With the reciprocals of the pivots: three divisions instead of nine.
-    let i00 = 1.0 / l00.sqrt();
-    let l10 = body[0][1] * i00;
-    let l20 = body[0][2] * i00;
-    let d11 = body[1][1] - l10 * l10;
-    if !(d11 > 0.0) {
-        return None;
-    }
-    let i11 = 1.0 / d11.sqrt();
-    let l21 = (body[1][2] - l20 * l10) * i11;
-    let d22 = body[2][2] - l20 * l20 - l21 * l21;
-    if !(d22 > 0.0) {
-        return None;
-    }
-    let i22 = 1.0 / d22.sqrt();
-    let z0 = r[0] * i00;
-    let z1 = (r[1] - l10 * z0) * i11;
-    let z2 = (r[2] - l20 * z0 - l21 * z1) * i22;
-    let a2 = z2 * i22;
-    let a1 = (z1 - l21 * a2) * i11;
-    let a0 = (z0 - l10 * a1 - l20 * a2) * i00;
+    let inv = 1.0 / det;
+    let a0 = (c00 * r[0] + c01 * r[1] + c02 * r[2]) * inv;
+    let a1 = (c01 * r[0] + c11 * r[1] + c12 * r[2]) * inv;
+    let a2 = (c02 * r[0] + c12 * r[1] + c22 * r[2]) * inv;
     let body_acc = [a0, a1, a2];
     let mut out = [a0, a1, a2, 0.0, 0.0];
     for k in 0..2 {
