@@ -282,6 +282,23 @@ fn one_minus_cos(u: f64, h: f64, l: f64) -> RoadPoint {
     }
 }
 
+/// The jump's bump and the paper's waves, for the tests of the road and the contact search.
+#[cfg(test)]
+pub(crate) fn test_roads() -> [Road; 2] {
+    [
+        Road::Bump {
+            x0: 2.0,
+            height: 0.14,
+            length: 2.5,
+        },
+        Road::Waves {
+            x0: 1.0,
+            height: 0.05,
+            length: 2.0,
+        },
+    ]
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -313,18 +330,7 @@ mod tests {
 
     #[test]
     fn the_road_near_a_known_point_is_the_road() {
-        for road in [
-            Road::Bump {
-                x0: 2.0,
-                height: 0.14,
-                length: 2.5,
-            },
-            Road::Waves {
-                x0: 1.0,
-                height: 0.05,
-                length: 2.0,
-            },
-        ] {
+        for road in test_roads() {
             for k in 0..400 {
                 let from = 0.9 + k as f64 * 0.0125;
                 let p = road.at(from);

@@ -240,18 +240,7 @@ mod tests {
     /// search, over the bump and the waves, with the wheel touching, pressed in and airborne.
     #[test]
     fn cosine_search_matches_the_general_search() {
-        let roads = [
-            Road::Bump {
-                x0: 2.0,
-                height: 0.14,
-                length: 2.5,
-            },
-            Road::Waves {
-                x0: 1.0,
-                height: 0.05,
-                length: 2.0,
-            },
-        ];
+        let roads = super::super::road::test_roads();
         let mut used = 0;
         for road in &roads {
             for k in 0..2000 {
