@@ -265,6 +265,55 @@ mod tests {
         assert!(used > 9_000, "{used} searches took the phase path");
     }
 
+    /// The same over random 1-cos roads (heights 0.01 to 0.3 m, lengths 0.5 to 6 m) whose
+    /// curvature stays below the tyre's, and random wheel positions over the piece and its
+    /// ends: the phase path, or its fallback, finds the general search's contact.
+    #[test]
+    fn cosine_search_matches_the_general_search_on_random_roads() {
+        let mut seed = 11u64;
+        let mut rnd = || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let radius = 0.36;
+        let mut compared = 0;
+        while compared < 20_000 {
+            let (height, length) = (0.01 + 0.29 * rnd(), 0.5 + 5.5 * rnd());
+            let k = std::f64::consts::TAU / length;
+            if 0.5 * height * k * k >= 0.9 / radius {
+                continue;
+            }
+            let road = if rnd() < 0.5 {
+                Road::Bump {
+                    x0: 1.0,
+                    height,
+                    length,
+                }
+            } else {
+                Road::Waves {
+                    x0: 1.0,
+                    height,
+                    length,
+                }
+            };
+            let xw = 1.0 + (rnd() * 1.4 - 0.2) * length;
+            let zw = road.at(xw).r + radius * (0.7 + 0.6 * rnd());
+            let (fast, slow) = (
+                find_contact(&road, xw, zw, radius),
+                general_contact(&road, xw, zw, radius),
+            );
+            let (fast, slow) = (fast.unwrap(), slow.unwrap());
+            assert!((fast.xi - slow.xi).abs() < 1e-10, "{road:?} {xw} {zw}");
+            assert!(
+                (fast.distance - slow.distance).abs() < 1e-13,
+                "{road:?} {xw} {zw}"
+            );
+            compared += 1;
+        }
+    }
+
     #[test]
     fn flat_road_contact_is_below_the_wheel() {
         let c = find_contact(&Road::Flat, 3.7, 0.34, 0.36).unwrap();
