@@ -201,7 +201,7 @@ fn rhs_parts(wavy: bool) -> Vec<(&'static str, f64)> {
     });
     let kinematics = time_per_state(n, |k| {
         let y = &states[k].1;
-        let (sp, cp) = orca_rally_car::model::road::sin_cos(y[ix::PHI]);
+        let (sp, cp) = orca_rally_car::model::trig::sin_cos(y[ix::PHI]);
         let g0 = veh.axle(0, y[ix::S_F]);
         let g1 = veh.axle(1, y[ix::S_R]);
         sp * g0.a + cp * g1.zb + g0.dda + g1.da

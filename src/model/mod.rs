@@ -10,5 +10,6 @@ pub mod road;
 pub mod simulation;
 pub mod suspension;
 pub mod tables;
+pub mod trig;
 pub mod tyre;
 pub mod vehicle;

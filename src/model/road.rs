@@ -147,7 +147,7 @@ impl Road {
         }
         // sin and cos at `from`, recovered from the road point itself.
         let (s0, c0) = (p.dr / (a * k), 1.0 - p.r / a);
-        let (sd, cd) = small_sin_cos(d);
+        let (sd, cd) = super::trig::small_sin_cos(d);
         let (sn, cs) = (s0 * cd + c0 * sd, c0 * cd - s0 * sd);
         RoadPoint {
             r: a * (1.0 - cs),
@@ -199,54 +199,6 @@ impl Road {
             k: TAU / length,
         })
     }
-}
-
-/// sin(d) and cos(d) of a small angle (|d| <= 0.1 rad) by their series, to within 1e-17.
-#[inline]
-pub fn small_sin_cos(d: f64) -> (f64, f64) {
-    let d2 = d * d;
-    let sd = d * (1.0 - d2 / 6.0 * (1.0 - d2 / 20.0 * (1.0 - d2 / 42.0 * (1.0 - d2 / 72.0))));
-    let cd = 1.0
-        - d2 / 2.0 * (1.0 - d2 / 12.0 * (1.0 - d2 / 30.0 * (1.0 - d2 / 56.0 * (1.0 - d2 / 90.0))));
-    (sd, cd)
-}
-
-/// sin(x) and cos(x): by their Taylor series for |x| <= 0.5 (sine to degree 19, cosine to
-/// 18: within 1e-16 of `sin_cos`; no call, a short chain of multiply-adds), by `sin_cos`
-/// beyond. The model's pitch angle stays far inside that range.
-#[inline]
-pub fn sin_cos(x: f64) -> (f64, f64) {
-    // 1 / ((2k)(2k + 1)) and 1 / ((2k - 1)(2k)) for k = 1..9.
-    const S: [f64; 9] = {
-        let mut t = [0.0; 9];
-        let mut k = 0;
-        while k < 9 {
-            let n = 2.0 * (k as f64 + 1.0);
-            t[k] = 1.0 / (n * (n + 1.0));
-            k += 1;
-        }
-        t
-    };
-    const C: [f64; 9] = {
-        let mut t = [0.0; 9];
-        let mut k = 0;
-        while k < 9 {
-            let n = 2.0 * (k as f64 + 1.0);
-            t[k] = 1.0 / ((n - 1.0) * n);
-            k += 1;
-        }
-        t
-    };
-    if !(x.abs() <= 0.5) {
-        return x.sin_cos();
-    }
-    let x2 = x * x;
-    let (mut s, mut c) = (1.0, 1.0);
-    for k in (0..9).rev() {
-        s = 1.0 - x2 * S[k] * s;
-        c = 1.0 - x2 * C[k] * c;
-    }
-    (x * s, c)
 }
 
 impl RoadPoint {
@@ -349,20 +301,6 @@ mod tests {
                 }
             }
         }
-    }
-
-    #[test]
-    fn series_sin_cos_is_sin_cos() {
-        let mut worst: f64 = 0.0;
-        for k in -2000..=2000 {
-            let x = k as f64 * 3e-4 + 1e-7;
-            let (s, c) = sin_cos(x);
-            let (s0, c0) = x.sin_cos();
-            worst = worst.max((s - s0).abs()).max((c - c0).abs());
-        }
-        assert!(worst <= 2.3e-16, "{worst}");
-        assert_eq!(sin_cos(2.0), 2f64.sin_cos());
-        assert!(sin_cos(f64::NAN).0.is_nan());
     }
 
     #[test]

@@ -132,7 +132,7 @@ fn cosine_contact(c: &super::road::CosinePiece, xw: f64, zw: f64, radius: f64) -
         if !(d.abs() <= 0.1) {
             return None;
         }
-        let (sd, cd) = super::road::small_sin_cos(d);
+        let (sd, cd) = super::trig::small_sin_cos(d);
         (s, co) = (s * cd + co * sd, co * cd - s * sd);
         xi = next;
     }

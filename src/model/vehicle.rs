@@ -278,7 +278,7 @@ impl Vehicle {
         let g = p.vehicle.gravity;
         let (phi, phid) = (y[ix::PHI], y[ix::VEL + ix::PHI]);
         let (xd, zd) = (y[ix::VEL + ix::X], y[ix::VEL + ix::Z]);
-        let (sp, cp) = crate::model::road::sin_cos(phi);
+        let (sp, cp) = crate::model::trig::sin_cos(phi);
         let m_b = p.vehicle.mass_body;
         let m_tot = m_b + self.mass_axle[0] + self.mass_axle[1];
 
