@@ -119,11 +119,7 @@ fn one_run(fmu: &Fmu, case: &Case) -> (f64, i32) {
 fn recorded_states(wavy: bool) -> (Vehicle, Vec<(f64, State)>) {
     let mut p = Params::first_calibration();
     if wavy {
-        p.road.profile = orca_rally_car::model::params::ROAD_WAVY;
-        p.road.height = 0.05;
-        p.road.length = 2.0;
-        p.road.start = 1.0;
-        p.vehicle.v0 = 15.0;
+        p = p.on_paper_waves();
     }
     let mut sim = Simulation::start(&p, [0.0; 2], 0.0, Some(1.6)).unwrap();
     let mut states = Vec::new();

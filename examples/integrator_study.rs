@@ -6,7 +6,7 @@
 //! (scale atol + 1e-6 |y|, the FMU's default) from a DOPRI5 reference at rtol 1e-11, at
 //! 0.1 s checkpoints. Run: `cargo run --release -p orca-rally-car --example integrator_study`.
 
-use orca_rally_car::model::params::{Params, ROAD_WAVY};
+use orca_rally_car::model::params::Params;
 use orca_rally_car::model::simulation::{tolerances, Simulation};
 use orca_rally_car::model::vehicle::{ix, State, Vehicle, N_STATES};
 use orca_rally_car::solver::dopri5::{Dopri5, OdeSystem, Tolerances};
@@ -341,15 +341,8 @@ fn run_dopri(veh: &Vehicle, y0: State, tol: Tolerances<N_STATES>) -> (Vec<State>
 }
 
 fn main() {
-    let mut wavy = Params::first_calibration();
-    wavy.road.profile = ROAD_WAVY;
-    wavy.road.height = 0.05;
-    wavy.road.length = 2.0;
-    wavy.road.start = 1.0;
-    wavy.vehicle.v0 = 15.0;
-    let mut set0_wavy = Params::set0();
-    set0_wavy.road = wavy.road.clone();
-    set0_wavy.vehicle.v0 = 15.0;
+    let wavy = Params::first_calibration().on_paper_waves();
+    let set0_wavy = Params::set0().on_paper_waves();
     let cases = [
         ("first calibration, hopa", Params::first_calibration()),
         ("first calibration, wavy", wavy),

@@ -14,11 +14,7 @@ fn main() {
         .unwrap_or(20);
     let mut p = Params::first_calibration();
     if std::env::args().nth(2).as_deref() == Some("wavy") {
-        p.road.profile = orca_rally_car::model::params::ROAD_WAVY;
-        p.road.height = 0.05;
-        p.road.length = 2.0;
-        p.road.start = 1.0;
-        p.vehicle.v0 = 15.0;
+        p = p.on_paper_waves();
     }
     // A third argument `one` takes the run in one communication step (as orca-opt does).
     let steps = if std::env::args().nth(3).as_deref() == Some("one") {

@@ -4,7 +4,7 @@
 //! figures of the independent prototype for the hopa and the wavy road.
 
 use orca_rally_car::model::equilibrium::{closed_form, static_equilibrium};
-use orca_rally_car::model::params::{Params, ROAD_FLAT, ROAD_HOPA, ROAD_WAVY};
+use orca_rally_car::model::params::{Params, ROAD_FLAT, ROAD_HOPA};
 use orca_rally_car::model::simulation::Simulation;
 use orca_rally_car::model::vehicle::{ix, State, Vehicle};
 use orca_rally_car::solver::dopri5::{Dopri5, Tolerances};
@@ -16,13 +16,7 @@ fn hopa() -> Params {
 }
 
 fn wavy() -> Params {
-    let mut p = Params::first_calibration();
-    p.road.profile = ROAD_WAVY;
-    p.road.height = 0.05;
-    p.road.length = 2.0;
-    p.road.start = 1.0;
-    p.vehicle.v0 = 15.0;
-    p
+    Params::first_calibration().on_paper_waves()
 }
 
 fn max_abs(v: &[f64]) -> f64 {

@@ -213,6 +213,23 @@ fn check(ok: bool, names: &[&'static str], reason: impl Into<String>) -> Result<
 }
 
 impl Params {
+    /// These parameters on the paper's wavy road (orca-opt's `wavy` scenario): 1-cos waves
+    /// 0.05 m high and 2 m long, starting 1 m ahead of the front wheel, driven at 15 m/s.
+    ///
+    /// ```
+    /// use orca_rally_car::model::params::{Params, ROAD_WAVY};
+    /// let p = Params::first_calibration().on_paper_waves();
+    /// assert_eq!((p.road.profile, p.road.height, p.vehicle.v0), (ROAD_WAVY, 0.05, 15.0));
+    /// ```
+    pub fn on_paper_waves(mut self) -> Params {
+        self.road.profile = ROAD_WAVY;
+        self.road.height = 0.05;
+        self.road.length = 2.0;
+        self.road.start = 1.0;
+        self.vehicle.v0 = 15.0;
+        self
+    }
+
     /// Refuses combinations of parameters that make the model meaningless. Single values are
     /// range-checked against the table's min/max when they are set; this checks the relations.
     pub fn validate(&self) -> Result<(), ParamError> {

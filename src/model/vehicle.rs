@@ -611,14 +611,9 @@ mod tests {
     /// sampled every 0.1 ms.
     #[test]
     fn every_switch_is_a_sign_change_of_an_event_indicator() {
-        use crate::model::params::{Params, ROAD_WAVY};
+        use crate::model::params::Params;
         use crate::model::simulation::Simulation;
-        let mut wavy = Params::set0();
-        wavy.road.profile = ROAD_WAVY;
-        wavy.road.height = 0.05;
-        wavy.road.length = 2.0;
-        wavy.road.start = 1.0;
-        wavy.vehicle.v0 = 15.0;
+        let wavy = Params::set0().on_paper_waves();
         let mut switches = 0;
         for p in [Params::set0(), wavy] {
             let mut sim = Simulation::start(&p, [0.0; 2], 0.0, Some(1.6)).unwrap();
