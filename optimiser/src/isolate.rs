@@ -58,13 +58,31 @@ struct Running {
     child: Child,
     stdin: ChildStdin,
     lines: Receiver<Option<String>>,
+    /// The folder the worker unpacked the FMU into (its "ready" line says which). A killed
+    /// worker cannot remove it, so the parent does, once the worker is gone.
+    unpacked: Option<PathBuf>,
 }
 
 impl Drop for Running {
     fn drop(&mut self) {
         let _ = self.child.kill();
         let _ = self.child.wait();
+        if let Some(d) = self.unpacked.take() {
+            let _ = std::fs::remove_dir_all(d);
+        }
     }
+}
+
+/// The unpack folder named on a worker's "ready" line, if it is one: directly in the
+/// temporary folder and named as `fmi_import` names its folders (`orca-fmu-...`), so that a
+/// garbled line can never make the parent remove anything else.
+fn worker_unpack_dir(ready_line: &str) -> Option<PathBuf> {
+    let d = PathBuf::from(ready_line.strip_prefix("ready ")?);
+    let named = d
+        .file_name()
+        .and_then(|n| n.to_str())
+        .is_some_and(|n| n.starts_with("orca-fmu-"));
+    (named && d.parent() == Some(std::env::temp_dir().as_path())).then_some(d)
 }
 
 /// One worker thread's child process, started when first needed and after a crash.
@@ -153,9 +171,13 @@ impl IsolatedProblem {
             child,
             stdin,
             lines: rx,
+            unpacked: None,
         };
         match running.lines.recv_timeout(self.timeout) {
-            Ok(Some(l)) if l == "ready" => Ok(running),
+            Ok(Some(l)) if l == "ready" || l.starts_with("ready ") => {
+                running.unpacked = worker_unpack_dir(&l);
+                Ok(running)
+            }
             Ok(Some(l)) => Err(Spawn::Refused(
                 l.strip_prefix("fail ").unwrap_or(&l).to_string(),
             )),
@@ -279,7 +301,8 @@ impl RawSource for IsolatedProblem {
     }
 }
 
-/// The worker side: says "ready" (or "fail <reason>" if the FMU cannot be instantiated),
+/// The worker side: says "ready <unpack folder>" (or "fail <reason>" if the FMU cannot be
+/// instantiated),
 /// then reads designs from stdin and answers with raw values on stdout.
 pub fn serve(problem: &FmuProblem) -> Result<()> {
     let mut out = std::io::stdout().lock();
@@ -290,7 +313,9 @@ pub fn serve(problem: &FmuProblem) -> Result<()> {
             return Ok(());
         }
     };
-    writeln!(out, "ready")?;
+    // The unpack folder goes with "ready": the parent removes it if it has to kill this
+    // process (a timeout, or the end of the run), which leaves no chance to clean up here.
+    writeln!(out, "ready {}", problem.fmu.unpacked.dir.display())?;
     out.flush()?;
     let stdin = std::io::stdin();
     for line in stdin.lock().lines() {
@@ -318,6 +343,26 @@ pub fn serve(problem: &FmuProblem) -> Result<()> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn only_an_unpack_folder_in_the_temporary_folder_is_taken_from_a_ready_line() {
+        let tmp = std::env::temp_dir();
+        let ok = tmp.join("orca-fmu-12-34-0");
+        assert_eq!(
+            worker_unpack_dir(&format!("ready {}", ok.display())),
+            Some(ok)
+        );
+        assert_eq!(worker_unpack_dir("ready"), None);
+        for bad in [
+            tmp.join("other").display().to_string(),
+            tmp.join("a").join("orca-fmu-1").display().to_string(),
+            "/orca-fmu-1".into(),
+            "orca-fmu-1".into(),
+            tmp.display().to_string(),
+        ] {
+            assert_eq!(worker_unpack_dir(&format!("ready {bad}")), None, "{bad}");
+        }
+    }
 
     #[test]
     fn values_round_trip_exactly() {

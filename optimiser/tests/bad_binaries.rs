@@ -12,10 +12,21 @@ mod common;
 use common::{build, dir, PROBLEM};
 
 fn optimise(fmu: &Path, d: &Path, extra: &[&str]) -> (std::process::Output, serde_json::Value) {
+    optimise_in(fmu, d, extra, &std::env::temp_dir())
+}
+
+/// `optimise` with `tmp` as the temporary folder of orca-opt and its worker processes.
+fn optimise_in(
+    fmu: &Path,
+    d: &Path,
+    extra: &[&str],
+    tmp: &Path,
+) -> (std::process::Output, serde_json::Value) {
     let problem = d.join("tiny.toml");
     std::fs::write(&problem, PROBLEM).unwrap();
     let out = d.join("out");
     let o = Command::new(env!("CARGO_BIN_EXE_orca-opt"))
+        .env("TMPDIR", tmp)
         .args([
             "optimise",
             "--fmu",
@@ -106,6 +117,35 @@ fn a_hanging_fmu_costs_one_evaluation() {
     // The only test whose timeout must trip: 2 s, which a good design (microseconds) and a
     // worker's start (milliseconds) stay far below even on a loaded machine.
     check_survived(4, &["--timeout", "2"], "did not finish within 2.0 s");
+}
+
+#[test]
+fn isolated_runs_leave_no_unpacked_copies_behind() {
+    // Worker processes are killed at the end of a run, on a timeout and after a crash, so
+    // they cannot remove the FMU they unpacked: the parent does. With a private temporary
+    // folder, nothing of orca-opt's or its workers' may remain in it afterwards.
+    for (mode, extra) in [(0, &[][..]), (3, &[][..]), (4, &["--timeout", "2"][..])] {
+        let d = dir(&format!("clean{mode}"));
+        let fmu = build(mode, &d);
+        let tmp = d.join("tmp");
+        std::fs::create_dir_all(&tmp).unwrap();
+        let (o, summary) = optimise_in(&fmu, &d, extra, &tmp);
+        assert!(
+            o.status.success(),
+            "mode {mode}: {}",
+            String::from_utf8_lossy(&o.stderr)
+        );
+        assert_eq!(summary["evaluations"], 40, "mode {mode}");
+        let left: Vec<_> = std::fs::read_dir(&tmp)
+            .unwrap()
+            .flatten()
+            .map(|e| e.file_name())
+            .collect();
+        assert!(
+            left.is_empty(),
+            "mode {mode}: left in the temporary folder: {left:?}"
+        );
+    }
 }
 
 #[test]
