@@ -188,8 +188,13 @@ fn resume_after_sigkill_gives_the_same_front() {
     for k in [1u64, 3, 6, 10, 15, 21] {
         let out = d.join(format!("gen{k}"));
         std::fs::create_dir_all(&out).unwrap();
+        // The killed run cannot remove its unpacked FMU: it goes in a temporary folder
+        // inside this test's, which is removed when the test passes.
+        let private_tmp = d.join(format!("tmp{k}"));
+        std::fs::create_dir_all(&private_tmp).unwrap();
         let mut child = bin()
             .args([&["optimise", "--out", out.to_str().unwrap()][..], &args[..]].concat())
+            .env("TMPDIR", &private_tmp)
             .stderr(std::process::Stdio::null())
             .spawn()
             .unwrap();
@@ -248,6 +253,7 @@ fn resume_after_sigkill_gives_the_same_front() {
             "killed after generation {k}"
         );
     }
+    let _ = std::fs::remove_dir_all(&d);
 }
 
 extern "C" {
