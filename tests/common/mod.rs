@@ -5,6 +5,8 @@
 //! sixth fixed argument.
 #![allow(dead_code, unused_imports)]
 
+pub mod answers;
+
 use libloading::{Library, Symbol};
 use std::ffi::{c_char, c_void, CStr, CString};
 use std::path::PathBuf;
@@ -224,6 +226,15 @@ impl<'a> Inst<'a> {
         let mut v = f64::NAN;
         assert_eq!(
             unsafe { f!(self.fmu, "fmi2GetReal", GetRealFn)(self.c, &vr(name), 1, &mut v) },
+            OK,
+            "get {name}"
+        );
+        v
+    }
+    pub fn get_int(&self, name: &str) -> i32 {
+        let mut v = 0;
+        assert_eq!(
+            unsafe { f!(self.fmu, "fmi2GetInteger", GetIntFn)(self.c, &vr(name), 1, &mut v) },
             OK,
             "get {name}"
         );
