@@ -302,8 +302,7 @@ impl RawSource for IsolatedProblem {
 }
 
 /// The worker side: says "ready <unpack folder>" (or "fail <reason>" if the FMU cannot be
-/// instantiated),
-/// then reads designs from stdin and answers with raw values on stdout.
+/// instantiated), then reads designs from stdin and answers with raw values on stdout.
 pub fn serve(problem: &FmuProblem) -> Result<()> {
     let mut out = std::io::stdout().lock();
     let mut worker = match problem.make_worker() {
