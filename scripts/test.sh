@@ -22,6 +22,13 @@ if [ ${#need_apt[@]} -gt 0 ]; then
 fi
 rustup component add rustfmt clippy >/dev/null 2>&1 || true
 
+# The tests' scratch folders (and the FMU copies orca-opt unpacks) go in one folder for this
+# run: removed when every test passed, kept (its path printed) when one failed. They came to
+# about 650 MB per run in the system temporary folder before.
+TEST_TMP=$(mktemp -d "${TMPDIR:-/tmp}/orca-tests.XXXXXX")
+export TMPDIR="$TEST_TMP"
+trap 'status=$?; if [ "$status" -eq 0 ]; then rm -rf "$TEST_TMP"; else echo "the tests scratch folders are kept in $TEST_TMP" >&2; fi' EXIT
+
 echo "== cargo fmt --check"
 cargo fmt --all -- --check
 echo "== cargo clippy"

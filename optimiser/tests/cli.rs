@@ -540,6 +540,10 @@ fn broken_fmus_exit_3_with_the_reason() {
         !std::env::temp_dir().join("evil.txt").exists()
             || std::fs::read(std::env::temp_dir().join("evil.txt")).unwrap() != b"x"
     );
+    // The absolute entry names /tmp itself, which is not the temporary folder when TMPDIR
+    // points elsewhere (as scripts/test.sh does).
+    let absolute = Path::new("/tmp/evil.txt");
+    assert!(!absolute.exists() || std::fs::read(absolute).unwrap() != b"x");
 }
 
 #[test]
