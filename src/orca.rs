@@ -8,7 +8,9 @@ use crate::fmi2::vars::{BaseType, Causality, VarInfo};
 use crate::model::objectives::{Comfort, Criteria, Objectives, Welford};
 use crate::model::params::{Params, ROAD_FILE};
 use crate::model::simulation::{tolerances, Simulation, MAX_TIME};
-use crate::model::tables::{read_table, DamperCurve, Loaded, Profile, Table};
+use crate::model::tables::{
+    near_zero_rest_force, read_table, DamperCurve, Loaded, Profile, Table, ZERO_FORCE_FRACTION,
+};
 use crate::model::vehicle::Vehicle;
 use crate::solver::dopri5::Dopri5;
 use crate::solver::dopri5::OdeSystem;
@@ -32,6 +34,8 @@ pub struct Orca {
     model_exchange: bool,
     /// Model Exchange: the time, states or inputs changed since the outputs were computed.
     outputs_stale: bool,
+    /// What the last initialisation read leniently, for the log.
+    notes: Vec<String>,
 }
 
 impl Orca {
@@ -142,6 +146,23 @@ fn load_tables(p: &Params, resources: Option<&std::path::Path>) -> Result<Loaded
     })
 }
 
+/// A note per damper table whose force at 0 m/s was read as zero.
+fn zero_notes(loaded: &Loaded) -> Vec<String> {
+    ["damper.front.table", "damper.rear.table"]
+        .iter()
+        .zip(&loaded.damper)
+        .filter_map(|(name, t)| {
+            let t = t.as_ref()?;
+            let (f, line) = near_zero_rest_force(t)?;
+            Some(format!(
+                "{name}: {} line {line}: the force {f} N at 0 m/s is below {} % of the table's largest force and is read as zero",
+                t.source,
+                ZERO_FORCE_FRACTION * 100.0
+            ))
+        })
+        .collect()
+}
+
 fn settable() -> impl Iterator<Item = &'static VarInfo> {
     variables::VARIABLES.iter().filter(|v| v.is_settable_kind())
 }
@@ -161,6 +182,7 @@ impl Slave for Orca {
             resources: None,
             model_exchange: false,
             outputs_stale: false,
+            notes: Vec::new(),
         }
     }
 
@@ -227,6 +249,7 @@ impl Slave for Orca {
         if self.sim.is_none() || self.dirty {
             let p = &mut self.vars.params;
             p.loaded = load_tables(p, self.resources.as_deref())?;
+            self.notes = zero_notes(&p.loaded);
             // The generated ISO road covers the experiment at the initial speed (or a
             // minute without a stop time), with margin for the wheelbase.
             let duration = self
@@ -247,6 +270,10 @@ impl Slave for Orca {
             self.sync_outputs();
         }
         Ok(())
+    }
+
+    fn take_notes(&mut self) -> Vec<String> {
+        std::mem::take(&mut self.notes)
     }
 
     fn time(&self) -> f64 {

@@ -11,6 +11,7 @@ pub mod isolate;
 pub mod pareto;
 pub mod platforms;
 pub mod problem;
+pub mod record;
 pub mod report;
 pub mod run;
 pub mod sensitivity;

@@ -273,6 +273,9 @@ impl<S: Slave> Instance<S> {
         if let Err(msg) = self.slave.compute_initial_values() {
             return self.error(&format!("fmi2ExitInitializationMode: {msg}"));
         }
+        for note in self.slave.take_notes() {
+            self.log(Status::Ok, &note);
+        }
         self.state = if self.model_exchange {
             State::EventMode
         } else {

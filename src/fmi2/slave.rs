@@ -53,6 +53,11 @@ pub trait Slave: Clone + Send + Sized {
     fn setup_experiment(&mut self, start_time: f64, stop_time: Option<f64>);
     /// Makes the initial values available (initialization mode); errors name the parameters.
     fn compute_initial_values(&mut self) -> Result<(), String>;
+
+    /// Notes on what the last initialisation read leniently (logged, never an error).
+    fn take_notes(&mut self) -> Vec<String> {
+        Vec::new()
+    }
     /// Current model time.
     fn time(&self) -> f64;
     /// Advances to `t_target`.

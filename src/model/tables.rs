@@ -221,6 +221,31 @@ pub struct DamperCurve {
     pub source: String,
 }
 
+/// A measured table's force at 0 m/s below this fraction of its largest force is read as
+/// zero: dyno files carry friction and offset noise there, and tables computed from a
+/// formula carry rounding residue (6e-54 N was seen).
+pub const ZERO_FORCE_FRACTION: f64 = 0.01;
+
+/// The force a table gives at 0 m/s when it is nonzero but below [`ZERO_FORCE_FRACTION`] of
+/// the table's largest force (then read as zero), with the line it is on.
+///
+/// ```
+/// use orca_rally_car::model::tables::{near_zero_rest_force, parse_table, DamperCurve, Table};
+/// let text = "v,F\n-1,-900\n-0.5,-400\n-0.1,-50\n0,3.5\n0.1,60\n0.5,500\n1,1000\n";
+/// let (x, y, lines) = parse_table(text).unwrap();
+/// let t = Table { source: "dyno.csv".into(), x, y, lines };
+/// assert_eq!(near_zero_rest_force(&t), Some((3.5, 5)));
+/// // Read as zero: the curve is accepted and gives no force at rest.
+/// assert_eq!(DamperCurve::new(&t).unwrap().force(0.0), 0.0);
+/// ```
+pub fn near_zero_rest_force(t: &Table) -> Option<(f64, usize)> {
+    let largest = t.y.iter().fold(0.0_f64, |m, f| m.max(f.abs()));
+    let k = t.x.iter().position(|&v| v == 0.0)?;
+    let f = t.y[k];
+    (f != 0.0 && f.abs() <= ZERO_FORCE_FRACTION * largest)
+        .then(|| (f, t.lines.get(k).copied().unwrap_or(0)))
+}
+
 impl DamperCurve {
     /// Checks a table of stroke velocity [m/s] and force [N] (rebound positive): strictly
     /// increasing in both columns, at least 3 points per branch (v < 0 compression, v > 0
@@ -231,8 +256,12 @@ impl DamperCurve {
             line,
             reason,
         };
+        let rest = near_zero_rest_force(t).map(|(f, _)| f);
         for k in 0..t.x.len() {
-            let (v, f) = (t.x[k], t.y[k]);
+            let (v, mut f) = (t.x[k], t.y[k]);
+            if v == 0.0 && rest == Some(f) {
+                f = 0.0;
+            }
             if v != 0.0 && f.signum() != v.signum() || f != 0.0 && v == 0.0 {
                 return Err(t.row_error(k, format!("force {f} N at {v} m/s has the wrong sign (rebound positive, compression negative, zero at rest)")));
             }
@@ -257,6 +286,9 @@ impl DamperCurve {
             return Err(err(0, format!("each branch needs at least 3 points: {comp} in compression (v < 0), {reb} in rebound (v > 0)")));
         }
         let (mut f, mut v) = (t.y.clone(), t.x.clone());
+        if let Some(k) = v.iter().position(|&x| x == 0.0) {
+            f[k] = 0.0;
+        }
         if !v.contains(&0.0) {
             let k = v.partition_point(|&x| x < 0.0);
             v.insert(k, 0.0);

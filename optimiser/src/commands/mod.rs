@@ -105,6 +105,19 @@ pub fn open_fmu(path: Option<&Path>) -> Result<FmuSource> {
     }
 }
 
+/// The String parameters of `md` that name data files which must exist: every String
+/// parameter of the car model (its damper tables and road file).
+pub(crate) fn file_parameters(
+    md: &orca_optimiser::fmu::ModelDescription,
+) -> impl Fn(&str) -> bool + '_ {
+    let car = md.variable("road.profile").is_ok() && md.model_name == "OrcaRallyCar";
+    move |name: &str| {
+        car && md
+            .variable(name)
+            .is_ok_and(|v| v.var_type == VarType::String && v.causality == Causality::Parameter)
+    }
+}
+
 /// `--seed`: a whole number >= 0, with the reason when not.
 pub(crate) fn parse_seed(s: &str) -> std::result::Result<u64, String> {
     s.trim()

@@ -2,6 +2,7 @@
 //! files it leaves (pareto.csv, archive.csv, summary.json, plots, report, checkpoint).
 
 use super::*;
+use orca_optimiser::record::{self, FmuRef, RunRecord};
 
 #[derive(Args, Clone)]
 pub struct OptimiseArgs {
@@ -85,6 +86,26 @@ pub struct OptimiseOutcome {
     pub out: PathBuf,
 }
 
+/// The record of a run of `spec` on `src`'s FMU (`run.json`).
+pub(crate) fn run_record(src: &FmuSource, spec: &ProblemSpec) -> RunRecord {
+    let md = &src.fmu.description;
+    RunRecord::new(
+        FmuRef {
+            bundled: src.bundled,
+            path: (!src.bundled).then(|| {
+                std::fs::canonicalize(&src.path)
+                    .unwrap_or_else(|_| src.path.clone())
+                    .display()
+                    .to_string()
+            }),
+            guid: md.guid.clone(),
+            model_name: md.model_name.clone(),
+            fmi_version: md.fmi_version.clone(),
+        },
+        spec.clone(),
+    )
+}
+
 /// An earlier result in `dir`: a summary or a checkpoint.
 fn holds_result(dir: &Path) -> bool {
     dir.join("summary.json").exists() || dir.join("checkpoint.bin").exists()
@@ -115,8 +136,11 @@ fn output_folder(a: &OptimiseArgs, quiet: bool) -> PathBuf {
     next
 }
 
-fn load_problem(a: &OptimiseArgs) -> Result<ProblemSpec> {
-    let mut spec = load_problem_file(a)?;
+fn load_problem(
+    a: &OptimiseArgs,
+    md: &orca_optimiser::fmu::ModelDescription,
+) -> Result<ProblemSpec> {
+    let mut spec = load_problem_file(a, md)?;
     if let Some(h) = a.step {
         if !(h > 0.0) || !h.is_finite() {
             return Err(usage(format!("--step must be positive, got {h}")));
@@ -126,7 +150,10 @@ fn load_problem(a: &OptimiseArgs) -> Result<ProblemSpec> {
     Ok(spec)
 }
 
-fn load_problem_file(a: &OptimiseArgs) -> Result<ProblemSpec> {
+fn load_problem_file(
+    a: &OptimiseArgs,
+    md: &orca_optimiser::fmu::ModelDescription,
+) -> Result<ProblemSpec> {
     match &a.problem {
         Some(_) if a.scenario.is_some() || a.valves.is_some() => Err(usage(
             "--problem conflicts with --scenario and --valves: the problem file defines the scenarios and the design variables",
@@ -139,8 +166,13 @@ fn load_problem_file(a: &OptimiseArgs) -> Result<ProblemSpec> {
             spec::validate(&spec)
                 .map_err(|e| usage(format!("problem file {}: {e}", path.display())))?;
             let mut spec = spec;
-            // Data files named in the problem file sit beside it.
-            spec::resolve_files(&mut spec, path.parent().unwrap_or(Path::new(".")));
+            // Data files named in the problem file sit beside it; each is checked now.
+            spec::resolve_files(
+                &mut spec,
+                path.parent().unwrap_or(Path::new(".")),
+                &file_parameters(md),
+            )
+            .map_err(|e| usage(format!("problem file {}: {e}", path.display())))?;
             Ok(spec)
         }
         None => {
@@ -195,8 +227,9 @@ pub fn optimise_with(
             a.timeout
         )));
     }
-    let spec = load_problem(a)?;
+    let spec = load_problem(a, &src.fmu.description)?;
     let title = spec.title.clone().unwrap_or_else(|| "optimisation".into());
+    let record = run_record(src, &spec);
     let problem = FmuProblem::new(src.fmu.clone(), spec.clone()).map_err(|e| {
         if e.downcast_ref::<FmuError>().is_some() {
             e
@@ -223,7 +256,7 @@ pub fn optimise_with(
         let baseline = iso.calibrate()?;
         let (state, wall, threads) = drive(a, &iso, &title, quiet, cluster)?;
         write_optimisation(
-            a, &iso.inner, &state, &baseline, wall, threads, &title, false,
+            a, &iso.inner, &state, &baseline, wall, threads, &title, false, &record,
         )
         .map_err(out_err)?;
         (state, baseline, wall)
@@ -231,8 +264,10 @@ pub fn optimise_with(
         let mut problem = problem;
         let baseline = problem.calibrate()?;
         let (state, wall, threads) = drive(a, &problem, &title, quiet, cluster)?;
-        write_optimisation(a, &problem, &state, &baseline, wall, threads, &title, true)
-            .map_err(out_err)?;
+        write_optimisation(
+            a, &problem, &state, &baseline, wall, threads, &title, true, &record,
+        )
+        .map_err(out_err)?;
         (state, baseline, wall)
     };
     if !state.done() && orca_optimiser::run::stop_requested() {
@@ -377,7 +412,10 @@ fn write_optimisation(
     threads: usize,
     title: &str,
     in_process: bool,
+    record: &RunRecord,
 ) -> Result<()> {
+    // What was run, first: every design file below is reproduced from it.
+    run::write_atomic(&a.out.join(record::FILE), record.to_json().as_bytes())?;
     let front = &state.archive.sorted()[..];
     let sets = report::pick_sets(front);
     let knee = report::knee(front);
@@ -643,7 +681,7 @@ pub fn worker(fmu: &Path, spec: &Path) -> Result<()> {
 /// designs it is sent, in worker processes when isolation applies.
 fn worker_rank(a: &OptimiseArgs, c: &Cluster) -> Result<()> {
     let src = open_fmu(a.fmu.as_deref())?;
-    let spec = load_problem(a)?;
+    let spec = load_problem(a, &src.fmu.description)?;
     let problem = FmuProblem::new(src.fmu.clone(), spec)?;
     let threads = a.threads.unwrap_or_else(default_threads);
     let isolate = if a.no_isolate {

@@ -2,7 +2,9 @@
 
 use super::*;
 use orca_optimiser::fmu::FmiVersion;
+use orca_optimiser::record::RunRecord;
 use orca_optimiser::web::{sig4, Page};
+use std::collections::BTreeMap;
 
 #[derive(Args)]
 pub struct SimulateArgs {
@@ -57,7 +59,11 @@ fn parse_assignments(fmu: &Fmu, list: &[String]) -> Result<Assignments> {
         }
         let value = value.trim();
         if v.var_type == VarType::String {
-            texts.push((name.to_string(), value.to_string()));
+            // A file name is read from the current folder (and must be there for the car).
+            let must = file_parameters(&fmu.description)(name);
+            let file = spec::resolve_file(value, Path::new("."), must)
+                .map_err(|e| usage(format!("--set {name}={e}")))?;
+            texts.push((name.to_string(), file));
             continue;
         }
         let x = match (v.var_type, value) {
@@ -80,79 +86,6 @@ fn parse_assignments(fmu: &Fmu, list: &[String]) -> Result<Assignments> {
         out.push((name.to_string(), x));
     }
     Ok((out, texts))
-}
-
-/// The parameter values of `--design FILE:ROW` or `FILE:SET` (only names the FMU has as
-/// parameters), and a label for the plots.
-fn parse_design(fmu: &Fmu, spec: &str) -> Result<(String, Vec<(String, f64)>)> {
-    let Some((file, which)) = spec.rsplit_once(':') else {
-        return Err(usage(format!(
-            "--design {spec}: expected FILE:ROW (pareto.csv) or FILE:SET (summary.json)"
-        )));
-    };
-    let text = std::fs::read_to_string(file)
-        .map_err(|e| usage(format!("--design: cannot read {file}: {e}")))?;
-    let is_param = |n: &str| {
-        fmu.description
-            .variable(n)
-            .map(|v| v.causality == Causality::Parameter)
-            .unwrap_or(false)
-    };
-    let values: Vec<(String, f64)> = if file.ends_with(".json") {
-        let doc: serde_json::Value = serde_json::from_str(&text)
-            .map_err(|e| usage(format!("--design: {file} is not JSON: {e}")))?;
-        let design = doc[which]["design"].as_object().ok_or_else(|| {
-            let named: Vec<&str> = doc
-                .as_object()
-                .map(|o| {
-                    o.iter()
-                        .filter(|(_, v)| v["design"].is_object())
-                        .map(|(k, _)| k.as_str())
-                        .collect()
-                })
-                .unwrap_or_default();
-            usage(format!(
-                "--design {spec}: {file} has no design \"{which}\" (it has: {})",
-                named.join(", ")
-            ))
-        })?;
-        design
-            .iter()
-            .filter_map(|(k, v)| v.as_f64().map(|x| (k.clone(), x)))
-            .collect()
-    } else {
-        let row: usize = which.parse().ok().filter(|&r| r >= 1).ok_or_else(|| {
-            usage(format!(
-                "--design {spec}: ROW must be a row number from 1, got {which}"
-            ))
-        })?;
-        let mut lines = text.lines();
-        let header: Vec<&str> = lines.next().unwrap_or_default().split(',').collect();
-        let rows: Vec<&str> = lines.collect();
-        let line = rows.get(row - 1).ok_or_else(|| {
-            usage(format!(
-                "--design {spec}: {file} has {} data rows",
-                rows.len()
-            ))
-        })?;
-        header
-            .iter()
-            .zip(line.split(','))
-            .filter_map(|(h, c)| c.parse::<f64>().ok().map(|x| (h.to_string(), x)))
-            .collect()
-    };
-    let values: Vec<(String, f64)> = values.into_iter().filter(|(n, _)| is_param(n)).collect();
-    if values.is_empty() {
-        return Err(usage(format!(
-            "--design {spec}: no parameter of this FMU is named in {file}"
-        )));
-    }
-    let label = if file.ends_with(".json") {
-        which.to_string()
-    } else {
-        format!("row {which}")
-    };
-    Ok((label, values))
 }
 
 /// How a simulation ended.
@@ -189,10 +122,12 @@ fn text_rows(rows: &[Vec<f64>]) -> Vec<Vec<String>> {
 }
 
 pub fn simulate(a: SimulateArgs) -> Result<()> {
+    if !a.design.is_empty() {
+        return reproduce(&a);
+    }
     let src = open_fmu(a.fmu.as_deref())?;
     let fmu = &src.fmu;
     let md = &fmu.description;
-    let version = md.version;
     let car = src.bundled || md.variable("road.profile").is_ok();
     let step = match a.step {
         Some(h) => h,
@@ -221,35 +156,13 @@ pub fn simulate(a: SimulateArgs) -> Result<()> {
         None
     };
     let (extra, texts) = parse_assignments(fmu, &a.set)?;
-    let mut runs = Vec::new();
-    for d in &a.design {
-        let (label, values) = parse_design(fmu, d)?;
-        let as_set: Vec<String> = values.iter().map(|(n, v)| format!("{n}={v}")).collect();
-        let mut assignments = scenario_assignments.clone();
-        assignments.extend(parse_assignments(fmu, &as_set)?.0);
-        assignments.extend(extra.iter().cloned());
-        runs.push(RunSpec {
-            label: Some(label),
-            assignments,
-            texts: texts.clone(),
-        });
-    }
-    if runs.is_empty() {
-        let mut assignments = scenario_assignments.clone();
-        assignments.extend(extra.iter().cloned());
-        runs.push(RunSpec {
-            label: None,
-            assignments,
-            texts: texts.clone(),
-        });
-    } else if car && !runs.iter().any(|r| r.label.as_deref() == Some("set0")) {
-        // With designs on the car model, set0 runs too, for the overlay.
-        runs.push(RunSpec {
-            label: Some("set0".into()),
-            assignments: scenario_assignments.clone(),
-            texts: Vec::new(),
-        });
-    }
+    let mut assignments = scenario_assignments.clone();
+    assignments.extend(extra.iter().cloned());
+    let runs = vec![RunSpec {
+        label: None,
+        assignments,
+        texts,
+    }];
     let stop = a.stop.unwrap_or(stop);
     let start = md.default_experiment.start_time.unwrap_or(0.0);
     if !(stop > start) {
@@ -257,7 +170,41 @@ pub fn simulate(a: SimulateArgs) -> Result<()> {
             "--stop {stop} must be after the start time {start}"
         )));
     }
-    create_dir(&a.out)?;
+    let title = match &scenario {
+        Some(s) => format!("{} — {s} scenario", md.model_name),
+        None => md.model_name.clone(),
+    };
+    let shown = Shown {
+        car,
+        title,
+        notes: Vec::new(),
+    };
+    write_runs(fmu, &shown, &a.out, &runs, (start, stop, step), &mut |_| {})
+}
+
+/// What a page of `simulate` says besides its runs.
+struct Shown {
+    /// The bundled car model (its five figures, its objectives).
+    car: bool,
+    title: String,
+    /// Paragraphs under the title.
+    notes: Vec<String>,
+}
+
+/// Simulates `runs` from `start` to `stop` sampled every `step` and writes their time
+/// series, figures and report into `out`; `more` adds to the report's page.
+fn write_runs(
+    fmu: &Fmu,
+    shown: &Shown,
+    out: &Path,
+    runs: &[RunSpec],
+    (start, stop, step): (f64, f64, f64),
+    more: &mut dyn FnMut(&mut Page),
+) -> Result<()> {
+    let md = &fmu.description;
+    let version = md.version;
+    let car = shown.car;
+    create_dir(out)?;
     let outputs: Vec<_> = md
         .outputs()
         .filter(|v| matches!(v.var_type, VarType::Real | VarType::Integer))
@@ -282,11 +229,11 @@ pub fn simulate(a: SimulateArgs) -> Result<()> {
             )));
         }
     }
-    report::write_units(&a.out, md, &header).map_err(out_err)?;
+    report::write_units(out, md, &header).map_err(out_err)?;
     let mut results = Vec::new();
     for (r, file) in runs.iter().zip(&files) {
         let (rows, end) = run_once(fmu, &outputs, (start, stop, step), r)?;
-        report::write_csv(&a.out.join(file), &header, &text_rows(&rows)).map_err(out_err)?;
+        report::write_csv(&out.join(file), &header, &text_rows(&rows)).map_err(out_err)?;
         results.push((r.label.clone(), rows, end));
     }
     // Outputs that became NaN or infinite: said, per run, with the first time.
@@ -304,11 +251,10 @@ pub fn simulate(a: SimulateArgs) -> Result<()> {
             }
         }
     }
-    let title = match &scenario {
-        Some(s) => format!("{} — {s} scenario", md.model_name),
-        None => md.model_name.clone(),
-    };
-    let mut page = Page::new(&title);
+    let mut page = Page::new(&shown.title);
+    for n in &shown.notes {
+        page.paragraph(n);
+    }
     let col = |name: &str| header.iter().position(|h| h == name);
     // The car's five figures; every output of any other FMU.
     let groups: Vec<(String, String, String, Vec<String>)> = if car {
@@ -366,7 +312,7 @@ pub fn simulate(a: SimulateArgs) -> Result<()> {
         if series.is_empty() {
             continue;
         }
-        let stem_path = a.out.join(stem);
+        let stem_path = out.join(stem);
         plot::lines(&stem_path, title, "time [s]", ylabel, &series).map_err(out_err)?;
         figures.push(stem_path.with_extension("svg"));
         page.plot(&pages::series_plot(title, "time [s]", ylabel, &series));
@@ -408,15 +354,43 @@ pub fn simulate(a: SimulateArgs) -> Result<()> {
         ],
         &obj_rows,
     );
+    page.heading("What was simulated");
+    page.table(
+        &["run".into(), "settings, in the order set".into()],
+        &runs
+            .iter()
+            .map(|r| {
+                let mut set: Vec<String> = r
+                    .texts
+                    .iter()
+                    .map(|(n, t)| format!("{n} = \"{t}\""))
+                    .collect();
+                set.extend(
+                    r.assignments
+                        .iter()
+                        .map(|(n, x)| format!("{n} = {}", num(*x))),
+                );
+                vec![
+                    r.label.clone().unwrap_or_else(|| "the run".into()),
+                    if set.is_empty() {
+                        "the FMU's start values".into()
+                    } else {
+                        set.join("; ")
+                    },
+                ]
+            })
+            .collect::<Vec<_>>(),
+    );
+    more(&mut page);
     page.heading("Static figures");
     for f in &figures {
         page.svg(f);
     }
-    page.write(&a.out, "report.html").map_err(out_err)?;
+    page.write(out, "report.html").map_err(out_err)?;
     eprintln!(
         "wrote {} rows to {}",
         results[0].1.len(),
-        a.out.join("timeseries.csv").display()
+        out.join("timeseries.csv").display()
     );
     for w in &warnings {
         eprintln!("warning: {w}");
@@ -521,4 +495,392 @@ fn run_once(
         sample(&mut inst, t)?;
     }
     Ok((rows, end))
+}
+
+/// One `--design FILE:ROW|FILE:SET`: its label, every numeric value the file gives it by
+/// column (or key) name, and the objectives and raw values stored for it.
+struct StoredDesign {
+    spec: String,
+    label: String,
+    values: BTreeMap<String, f64>,
+    stored_w: Vec<f64>,
+    stored_raw: Vec<f64>,
+}
+
+/// Reads `--design SPEC` against the objective and raw names of its run.
+fn read_design(spec: &str, objectives: &[String], raw_names: &[String]) -> Result<StoredDesign> {
+    let Some((file, which)) = spec.rsplit_once(':') else {
+        return Err(usage(format!(
+            "--design {spec}: expected FILE:ROW (pareto.csv, archive.csv) or FILE:SET (summary.json)"
+        )));
+    };
+    let text = std::fs::read_to_string(file)
+        .map_err(|e| usage(format!("--design: cannot read {file}: {e}")))?;
+    let name = Path::new(file)
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    if file.ends_with(".json") {
+        let doc: serde_json::Value = serde_json::from_str(&text)
+            .map_err(|e| usage(format!("--design: {file} is not JSON: {e}")))?;
+        let entry = &doc[which];
+        let design = entry["design"].as_object().ok_or_else(|| {
+            let named: Vec<&str> = doc
+                .as_object()
+                .map(|o| {
+                    o.iter()
+                        .filter(|(_, v)| v["design"].is_object())
+                        .map(|(k, _)| k.as_str())
+                        .collect()
+                })
+                .unwrap_or_default();
+            usage(format!(
+                "--design {spec}: {file} has no design \"{which}\" (it has: {})",
+                named.join(", ")
+            ))
+        })?;
+        let list = |key: &str| -> Vec<f64> {
+            entry[key]
+                .as_array()
+                .map(|a| a.iter().map(|v| v.as_f64().unwrap_or(f64::NAN)).collect())
+                .unwrap_or_default()
+        };
+        return Ok(StoredDesign {
+            spec: spec.to_string(),
+            label: which.to_string(),
+            values: design
+                .iter()
+                .filter_map(|(k, v)| v.as_f64().map(|x| (k.clone(), x)))
+                .collect(),
+            stored_w: list("w"),
+            stored_raw: list("raw"),
+        });
+    }
+    let row: usize = which.parse().ok().filter(|&r| r >= 1).ok_or_else(|| {
+        usage(format!(
+            "--design {spec}: ROW must be a row number from 1, got {which}"
+        ))
+    })?;
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().unwrap_or_default().split(',').collect();
+    let rows: Vec<&str> = lines.collect();
+    let line = rows.get(row - 1).ok_or_else(|| {
+        usage(format!(
+            "--design {spec}: {file} has {} data rows",
+            rows.len()
+        ))
+    })?;
+    let values: BTreeMap<String, f64> = header
+        .iter()
+        .zip(line.split(','))
+        .filter_map(|(h, c)| c.parse::<f64>().ok().map(|x| (h.to_string(), x)))
+        .collect();
+    let pick = |names: &[String]| -> Vec<f64> {
+        names
+            .iter()
+            .map(|n| values.get(n).copied().unwrap_or(f64::NAN))
+            .collect()
+    };
+    Ok(StoredDesign {
+        spec: spec.to_string(),
+        label: if name == "pareto.csv" {
+            format!("row {which}")
+        } else {
+            format!("{} row {which}", name.trim_end_matches(".csv"))
+        },
+        stored_w: pick(objectives),
+        stored_raw: pick(raw_names),
+        values,
+    })
+}
+
+/// Two values are the same result: equal bits, or both NaN.
+fn same_bits(a: f64, b: f64) -> bool {
+    a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan())
+}
+
+/// `simulate --design`: the designs on the car of the run that found them (its run record:
+/// FMU, fixed values, scenarios, step), the stored objectives reproduced as the run computed
+/// them, and each scenario's time series against set0.
+fn reproduce(a: &SimulateArgs) -> Result<()> {
+    // The run record beside every design file: one run, one car.
+    let mut record: Option<(String, RunRecord)> = None;
+    for d in &a.design {
+        let file = d.rsplit_once(':').map(|(f, _)| f).ok_or_else(|| {
+            usage(format!(
+                "--design {d}: expected FILE:ROW (pareto.csv, archive.csv) or FILE:SET (summary.json)"
+            ))
+        })?;
+        if !Path::new(file).is_file() {
+            return Err(usage(format!("--design: cannot read {file}: no such file")));
+        }
+        let rec =
+            RunRecord::beside(Path::new(file)).map_err(|e| usage(format!("--design {d}: {e}")))?;
+        match &record {
+            Some((first, r)) if *r != rec => {
+                return Err(usage(format!(
+                    "--design {d} comes from another run than --design {first} (their run records differ): simulate the designs of different runs separately"
+                )))
+            }
+            Some(_) => {}
+            None => record = Some((d.clone(), rec)),
+        }
+    }
+    let (_, rec) = record.expect("at least one --design");
+    let src = match (&a.fmu, &rec.fmu.path) {
+        (Some(p), _) => open_fmu(Some(p))?,
+        (None, _) if rec.fmu.bundled => open_fmu(None)?,
+        (None, Some(p)) => {
+            if !Path::new(p).is_file() {
+                return Err(usage(format!(
+                    "the run simulated the FMU {p}, which does not exist any more: give it with --fmu"
+                )));
+            }
+            open_fmu(Some(Path::new(p)))?
+        }
+        (None, None) => {
+            return Err(usage(
+                "the run record names neither the bundled FMU nor an FMU file",
+            ))
+        }
+    };
+    let fmu = &src.fmu;
+    let md = &fmu.description;
+    if md.guid != rec.fmu.guid {
+        return Err(usage(format!(
+            "the run simulated {} with GUID {}; this FMU ({}) has GUID {}: it is another model or another build, so the run's designs would be simulated on another car",
+            rec.fmu.model_name,
+            rec.fmu.guid,
+            if src.bundled { "the bundled one".to_string() } else { src.path.display().to_string() },
+            md.guid
+        )));
+    }
+    let car = src.bundled || md.variable("road.profile").is_ok();
+    let mut problem_spec = rec.problem.clone();
+    let objectives: Vec<String> = problem_spec
+        .objective
+        .iter()
+        .map(|o| o.name.clone())
+        .collect();
+    let chosen: Vec<usize> = match &a.scenario {
+        None => (0..problem_spec.scenario.len()).collect(),
+        Some(name) => match problem_spec.scenario.iter().position(|s| &s.name == name) {
+            Some(k) => vec![k],
+            None => {
+                let names: Vec<&str> = problem_spec
+                    .scenario
+                    .iter()
+                    .map(|s| s.name.as_str())
+                    .collect();
+                return Err(usage(format!(
+                    "--scenario {name}: the run's scenarios are {}",
+                    names.join(", ")
+                )));
+            }
+        },
+    };
+    // --set changes the car: a design variable's value, or a setting in every scenario.
+    let (extra, texts) = parse_assignments(fmu, &a.set)?;
+    let mut overrides: Vec<(usize, f64)> = Vec::new();
+    for (name, x) in &extra {
+        match problem_spec.design.iter().position(|d| &d.name == name) {
+            Some(k) => overrides.push((k, *x)),
+            None => problem_spec
+                .scenario
+                .iter_mut()
+                .for_each(|s| drop(s.set.insert(name.clone(), spec::SetValue::Real(*x)))),
+        }
+    }
+    for (name, t) in &texts {
+        problem_spec
+            .scenario
+            .iter_mut()
+            .for_each(|s| drop(s.set.insert(name.clone(), spec::SetValue::Text(t.clone()))));
+    }
+    let mut problem = FmuProblem::new(fmu.clone(), problem_spec.clone())
+        .map_err(|e| usage(format!("the run record's problem: {e:#}")))?;
+    let raw_names = problem.raw_names();
+    let mut designs = Vec::new();
+    for d in &a.design {
+        let sd = read_design(d, &objectives, &raw_names)?;
+        let mut x = Vec::new();
+        for v in &problem_spec.design {
+            x.push(*sd.values.get(&v.name).ok_or_else(|| {
+                usage(format!(
+                    "--design {d}: the file gives no value of {}, a design variable of its run",
+                    v.name
+                ))
+            })?);
+        }
+        for (k, v) in &overrides {
+            x[*k] = *v;
+        }
+        if designs
+            .iter()
+            .any(|(o, _): &(StoredDesign, _)| o.label == sd.label)
+        {
+            return Err(usage(format!("--design: {} is given twice", sd.label)));
+        }
+        designs.push((sd, x));
+    }
+    // The objectives as the run computed them: set0 first (the normaliser), then each design.
+    problem
+        .calibrate()
+        .map_err(|e| anyhow::anyhow!("set0 on the run's car: {e:#}"))?;
+    let mut worker = problem.make_worker()?;
+    let changed = !a.set.is_empty();
+    let mut rows = Vec::new();
+    let mut differ = Vec::new();
+    println!(
+        "reproducing on the run's car: {} (GUID {}), {} scenario(s), {} fixed value(s){}",
+        md.model_name,
+        md.guid,
+        problem_spec.scenario.len(),
+        problem_spec.fixed.len(),
+        if changed { ", changed by --set" } else { "" }
+    );
+    for (sd, x) in &designs {
+        let ev = problem.evaluate(&mut worker, x);
+        if let Some(why) = &ev.failure {
+            eprintln!("warning: {}: the simulation failed: {why}", sd.label);
+        }
+        let names = objectives.iter().chain(&raw_names);
+        let stored = sd.stored_w.iter().chain(&sd.stored_raw);
+        let got = ev.objectives.iter().chain(&ev.raw);
+        for ((n, s), g) in names.zip(stored).zip(got) {
+            let equal = same_bits(*s, *g);
+            println!(
+                "  {:<8} {:<24} {:>22}  stored {:>22}  {}",
+                sd.label,
+                n,
+                num(*g),
+                num(*s),
+                if changed {
+                    "(changed car)"
+                } else if equal {
+                    "equal"
+                } else {
+                    "DIFFERS"
+                }
+            );
+            if !equal && !changed {
+                differ.push(format!(
+                    "{} {n}: {} against the stored {}",
+                    sd.label,
+                    num(*g),
+                    num(*s)
+                ));
+            }
+            rows.push(vec![
+                sd.label.clone(),
+                n.clone(),
+                num(*s),
+                num(*g),
+                equal.to_string(),
+            ]);
+        }
+    }
+    if changed {
+        println!("  --set changed the car: the stored values are shown for reference only");
+    } else if differ.is_empty() {
+        println!("  every stored objective and raw value is reproduced bit for bit");
+    } else {
+        for d in &differ {
+            eprintln!(
+                "warning: not reproduced: {d} (has the FMU or orca-opt changed since the run?)"
+            );
+        }
+    }
+    create_dir(&a.out)?;
+    let table_header: Vec<String> = ["design", "quantity", "stored", "reproduced", "equal"]
+        .iter()
+        .map(|s| s.to_string())
+        .collect();
+    report::write_csv(&a.out.join("reproduction.csv"), &table_header, &rows).map_err(out_err)?;
+    // Each scenario's time series: the designs and set0 with the run's settings.
+    let number = |v: &spec::SetValue| v.as_text().is_none().then(|| v.as_f64());
+    for &k in &chosen {
+        let sc = &problem_spec.scenario[k];
+        let mut base_set: Vec<(String, f64)> = Vec::new();
+        let mut base_texts: Vec<(String, String)> = Vec::new();
+        for (n, v) in problem_spec.fixed.iter().chain(&sc.set) {
+            match v.as_text() {
+                Some(t) => base_texts.push((n.clone(), t.to_string())),
+                None => base_set.push((n.clone(), number(v).unwrap_or(f64::NAN))),
+            }
+        }
+        let with_design = |x: &[f64]| -> Vec<(String, f64)> {
+            let mut s = base_set.clone();
+            s.extend(
+                problem_spec
+                    .design
+                    .iter()
+                    .map(|d| d.name.clone())
+                    .zip(x.iter().copied()),
+            );
+            s
+        };
+        let mut runs: Vec<RunSpec> = designs
+            .iter()
+            .map(|(sd, x)| RunSpec {
+                label: Some(sd.label.clone()),
+                assignments: with_design(x),
+                texts: base_texts.clone(),
+            })
+            .collect();
+        if car && !designs.iter().any(|(sd, _)| sd.label == "set0") {
+            runs.push(RunSpec {
+                label: Some("set0".into()),
+                assignments: with_design(&problem.baseline_design()),
+                texts: base_texts.clone(),
+            });
+        }
+        let step = a.step.or(sc.step).unwrap_or(if car {
+            1e-3
+        } else {
+            md.default_experiment.step_size.unwrap_or(1e-3)
+        });
+        let stop = a.stop.unwrap_or(sc.stop);
+        if !(stop > sc.start) {
+            return Err(usage(format!(
+                "--stop {stop} must be after scenario {}'s start time {}",
+                sc.name, sc.start
+            )));
+        }
+        let out = if chosen.len() == 1 {
+            a.out.clone()
+        } else {
+            a.out.join(slug(&sc.name))
+        };
+        let list: Vec<&str> = designs.iter().map(|(sd, _)| sd.spec.as_str()).collect();
+        let shown = Shown {
+            car,
+            title: format!("{} — scenario {} of the run", md.model_name, sc.name),
+            notes: vec![format!(
+                "{} on the car of the run that found {} (its run record: {}, GUID {}, {} fixed value(s), scenario {}{}). The objectives in 'Reproduction' are computed as the run computed them; the time series are sampled every {} s.",
+                if designs.len() == 1 { "The design" } else { "The designs" },
+                if list.len() == 1 { "it" } else { "them" },
+                md.model_name,
+                md.guid,
+                problem_spec.fixed.len(),
+                sc.name,
+                if changed { ", changed by --set" } else { "" },
+                num(step)
+            ), format!("Designs: {}.", list.join(", "))],
+        };
+        let table_rows = rows.clone();
+        let th = table_header.clone();
+        write_runs(
+            fmu,
+            &shown,
+            &out,
+            &runs,
+            (sc.start, stop, step),
+            &mut |page| {
+                page.heading("Reproduction of the stored objectives");
+                page.table(&th, &table_rows);
+            },
+        )?;
+    }
+    Ok(())
 }

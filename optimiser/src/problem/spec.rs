@@ -4,6 +4,7 @@
 
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -111,23 +112,95 @@ impl SetValue {
     }
 }
 
-/// Makes the relative file names of a problem file's String settings absolute, against the
-/// folder of the problem file, where such a file exists (others are left for the FMU, which
-/// resolves them against its resources folder).
-pub fn resolve_files(spec: &mut ProblemSpec, folder: &std::path::Path) {
-    let folder = std::fs::canonicalize(folder).unwrap_or_else(|_| folder.to_path_buf());
-    let fix = |v: &mut SetValue| {
-        if let SetValue::Text(t) = v {
-            let p = std::path::Path::new(t.as_str());
-            if !t.is_empty() && p.is_relative() && folder.join(p).is_file() {
-                *t = folder.join(p).display().to_string();
-            }
-        }
+/// The folder relative names are resolved against: `folder` itself, or the current folder
+/// when it is empty (the parent of a bare file name such as `mycar.toml`).
+fn base_folder(folder: &Path) -> PathBuf {
+    let folder = if folder.as_os_str().is_empty() {
+        Path::new(".")
+    } else {
+        folder
     };
-    spec.fixed.values_mut().for_each(fix);
-    for s in &mut spec.scenario {
-        s.set.values_mut().for_each(fix);
+    std::fs::canonicalize(folder).unwrap_or_else(|_| folder.to_path_buf())
+}
+
+/// A file name given to a String variable, resolved: an absolute name as it is, a relative
+/// one against `folder` (the current folder for the command line, the problem file's own
+/// folder for a problem file) where the file is there. With `must_exist` (the String
+/// parameters that name data files, such as the car's tables) a name that is no readable
+/// file is refused, naming it as written; otherwise it is left as written (an FMU may resolve
+/// it against its resources folder).
+///
+/// ```
+/// use orca_optimiser::problem::spec::resolve_file;
+/// let dir = std::env::temp_dir().join(format!("orca-doc-resolve-{}", std::process::id()));
+/// std::fs::create_dir_all(&dir).unwrap();
+/// std::fs::write(dir.join("front.csv"), "v,F\n").unwrap();
+/// let got = resolve_file("front.csv", &dir, true).unwrap();
+/// assert!(std::path::Path::new(&got).is_absolute() && got.ends_with("front.csv"));
+/// let e = resolve_file("rear.csv", &dir, true).unwrap_err();
+/// assert!(e.starts_with("\"rear.csv\": no such file"), "{e}");
+/// assert_eq!(resolve_file("rear.csv", &dir, false).unwrap(), "rear.csv");
+/// assert_eq!(resolve_file("", &dir, true).unwrap(), "");
+/// std::fs::remove_dir_all(&dir).unwrap();
+/// ```
+pub fn resolve_file(name: &str, folder: &Path, must_exist: bool) -> Result<String, String> {
+    if name.is_empty() {
+        return Ok(String::new());
     }
+    let p = Path::new(name);
+    let full = if p.is_relative() {
+        base_folder(folder).join(p)
+    } else {
+        p.to_path_buf()
+    };
+    match std::fs::metadata(&full) {
+        Ok(m) if m.is_file() => {
+            if let Err(e) = std::fs::File::open(&full) {
+                return Err(format!("\"{name}\": cannot be read: {e}"));
+            }
+            Ok(full.display().to_string())
+        }
+        Ok(_) if must_exist => Err(format!("\"{name}\": is a folder, not a file")),
+        Err(_) if must_exist => Err(format!(
+            "\"{name}\": no such file{}",
+            if p.is_relative() {
+                format!(
+                    " (relative names are read from {})",
+                    base_folder(folder).display()
+                )
+            } else {
+                String::new()
+            }
+        )),
+        _ => Ok(name.to_string()),
+    }
+}
+
+/// Resolves the file names of a problem file's String settings against `folder`, the problem
+/// file's own folder (see [`resolve_file`]); `must_exist(name)` tells which variables name
+/// data files that must be there. Errors name the setting and the file as written.
+pub fn resolve_files(
+    spec: &mut ProblemSpec,
+    folder: &Path,
+    must_exist: &dyn Fn(&str) -> bool,
+) -> Result<(), String> {
+    let fix = |what: &str, name: &str, v: &mut SetValue| -> Result<(), String> {
+        if let SetValue::Text(t) = v {
+            *t = resolve_file(t, folder, must_exist(name))
+                .map_err(|e| format!("{what} {name} = {e}"))?;
+        }
+        Ok(())
+    };
+    for (name, v) in spec.fixed.iter_mut() {
+        fix("fixed value", name, v)?;
+    }
+    for s in &mut spec.scenario {
+        let what = format!("scenario \"{}\":", s.name);
+        for (name, v) in s.set.iter_mut() {
+            fix(&what, name, v)?;
+        }
+    }
+    Ok(())
 }
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
