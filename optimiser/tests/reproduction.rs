@@ -1,0 +1,488 @@
+//! One design, one car: `simulate --design` on the files `optimise` wrote reproduces the
+//! stored objectives bit for bit on the run's own car (its run record), for the paper
+//! problem, measured dampers, the chassis problem and a third-party FMU; design files without
+//! a record, from two runs or for another FMU build are refused; file names resolve against
+//! the current folder (`--set`) or the problem file's folder, and are checked up front.
+
+mod common;
+
+use common::{csv, err, json};
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn repo() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .unwrap()
+        .to_path_buf()
+}
+
+/// Runs orca-opt with `args` in the folder `cwd`.
+fn run_in(cwd: &Path, args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_orca-opt"))
+        .args(args)
+        .current_dir(cwd)
+        .output()
+        .unwrap()
+}
+
+fn tmp(name: &str) -> PathBuf {
+    common::dir(&format!("repro-{name}"))
+}
+
+/// The row of `file` (1 = first data row) as a map of column name to cell text.
+fn row(file: &Path, k: usize) -> Vec<(String, String)> {
+    let rows = csv(file);
+    rows[0]
+        .iter()
+        .cloned()
+        .zip(rows[k].iter().cloned())
+        .collect()
+}
+
+/// Simulates `designs` of a finished run and checks, independently of the tool's own
+/// "equal" column, that every reproduced objective and raw value is the stored text
+/// exactly (the files hold shortest round-trip decimals, so equal text is equal bits).
+fn assert_reproduced(run: &Path, designs: &[String], extra: &[&str], out: &Path) -> Output {
+    let mut args = vec!["simulate".to_string()];
+    for d in designs {
+        args.push("--design".into());
+        args.push(d.clone());
+    }
+    args.extend(extra.iter().map(|s| s.to_string()));
+    args.push("--out".into());
+    args.push(out.display().to_string());
+    let refs: Vec<&str> = args.iter().map(String::as_str).collect();
+    let o = run_in(&repo(), &refs);
+    assert!(o.status.success(), "{}", err(&o));
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        stdout.contains("every stored objective and raw value is reproduced bit for bit"),
+        "{stdout}"
+    );
+    let table = csv(&out.join("reproduction.csv"));
+    assert_eq!(
+        table[0],
+        ["design", "quantity", "stored", "reproduced", "equal"]
+    );
+    let summary = json(&run.join("summary.json"));
+    let names: Vec<String> = summary["objectives"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| v.as_str().unwrap().to_string())
+        .chain(
+            summary["baseline"]["raw_names"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|v| v.as_str().unwrap().to_string()),
+        )
+        .collect();
+    let mut checked = 0;
+    for d in designs {
+        let (file, which) = d.rsplit_once(':').unwrap();
+        let stored: Vec<String> = if file.ends_with(".json") {
+            let e = &summary[which];
+            e["w"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .chain(e["raw"].as_array().unwrap())
+                .map(|v| v.as_f64().unwrap())
+                .map(|x| x.to_string())
+                .collect()
+        } else {
+            let r = row(Path::new(file), which.parse().unwrap());
+            names
+                .iter()
+                .map(|n| r.iter().find(|(h, _)| h == n).unwrap().1.clone())
+                .collect()
+        };
+        let label_rows: Vec<&Vec<String>> =
+            table[1..].iter().skip(checked).take(names.len()).collect();
+        assert_eq!(
+            label_rows.len(),
+            names.len(),
+            "{d}: rows of reproduction.csv"
+        );
+        for ((r, n), s) in label_rows.iter().zip(&names).zip(&stored) {
+            assert_eq!(&r[1], n, "{d}");
+            let (want, got): (f64, f64) = (s.parse().unwrap(), r[3].parse().unwrap());
+            assert_eq!(
+                want.to_bits(),
+                got.to_bits(),
+                "{d} {n}: {got} against {want}"
+            );
+            assert_eq!(r[4], "true", "{d} {n}");
+        }
+        checked += names.len();
+    }
+    assert_eq!(
+        checked,
+        table.len() - 1,
+        "every row of reproduction.csv checked"
+    );
+    o
+}
+
+fn optimise(cwd: &Path, args: &[&str]) {
+    let o = run_in(cwd, args);
+    assert!(o.status.success(), "{}", err(&o));
+}
+
+#[test]
+fn the_paper_problem_reproduces_from_every_design_file() {
+    let d = tmp("paper");
+    let run = d.join("run");
+    optimise(
+        &d,
+        &[
+            "optimise",
+            "--evals",
+            "100",
+            "--pop",
+            "20",
+            "--out",
+            "run",
+            "--threads",
+            "2",
+        ],
+    );
+    let rec = json(&run.join("run.json"));
+    assert_eq!(rec["format"], "orca-opt run record");
+    assert_eq!(rec["fmu"]["bundled"], true);
+    assert_eq!(rec["problem"]["scenario"][0]["set"]["vehicle.v0"], 25.0);
+    let designs = [
+        format!("{}:1", run.join("pareto.csv").display()),
+        format!("{}:7", run.join("archive.csv").display()),
+        format!("{}:set1", run.join("summary.json").display()),
+        format!("{}:set0", run.join("summary.json").display()),
+    ];
+    let out = d.join("sim");
+    assert_reproduced(&run, &designs, &[], &out);
+    assert!(out.join("timeseries-archive-row-7.csv").exists());
+    // --scenario must be one of the run's.
+    let o = run_in(
+        &d,
+        &[
+            "simulate",
+            "--design",
+            &designs[0],
+            "--scenario",
+            "wavy",
+            "--out",
+            "x",
+        ],
+    );
+    assert_eq!(o.status.code(), Some(2), "{}", err(&o));
+    assert!(
+        err(&o).contains("--scenario wavy: the run's scenarios are hopa"),
+        "{}",
+        err(&o)
+    );
+    // --set changes the car: said, and no claim of reproduction.
+    let o = run_in(
+        &d,
+        &[
+            "simulate",
+            "--design",
+            &designs[0],
+            "--set",
+            "vehicle.v0=22.5",
+            "--out",
+            "changed",
+        ],
+    );
+    assert!(o.status.success(), "{}", err(&o));
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    assert!(stdout.contains("--set changed the car"), "{stdout}");
+    assert!(!stdout.contains("bit for bit"), "{stdout}");
+}
+
+#[test]
+fn measured_dampers_reproduce_with_their_tables_and_every_scenario() {
+    let d = tmp("measured");
+    let problem = repo().join("optimiser/examples/measured-dampers.toml");
+    let run = d.join("run");
+    optimise(
+        &d,
+        &[
+            "optimise",
+            "--problem",
+            problem.to_str().unwrap(),
+            "--evals",
+            "60",
+            "--pop",
+            "20",
+            "--out",
+            "run",
+        ],
+    );
+    let rec = json(&run.join("run.json"));
+    let table = rec["problem"]["fixed"]["damper.front.table"]
+        .as_str()
+        .unwrap();
+    assert!(
+        Path::new(table).is_absolute() && table.ends_with("front-damper.csv"),
+        "{table}"
+    );
+    let out = d.join("sim");
+    let designs = [
+        format!("{}:2", run.join("pareto.csv").display()),
+        format!("{}:knee", run.join("summary.json").display()),
+    ];
+    assert_reproduced(&run, &designs, &[], &out);
+    // Two scenarios: each in its own folder, with set0 overlaid.
+    for sub in ["hopa", "ISO-C--20-m-s"] {
+        assert!(out.join(sub).join("timeseries-set0.csv").exists(), "{sub}");
+        let html = common::read(&out.join(sub).join("report.html"));
+        assert!(
+            html.contains("damper.front.table"),
+            "{sub}: settings listed"
+        );
+        assert!(
+            html.contains("Reproduction of the stored objectives"),
+            "{sub}"
+        );
+    }
+    // One scenario picked.
+    let one = d.join("one");
+    assert_reproduced(&run, &designs[..1], &["--scenario", "hopa"], &one);
+    assert!(one.join("timeseries.csv").exists() && !one.join("hopa").exists());
+    // Without its run record a design file is refused, never simulated on defaults.
+    std::fs::rename(run.join("run.json"), d.join("kept.json")).unwrap();
+    let o = run_in(&d, &["simulate", "--design", &designs[0], "--out", "no"]);
+    assert_eq!(o.status.code(), Some(2), "{}", err(&o));
+    assert!(err(&o).contains("run.json is missing"), "{}", err(&o));
+    assert!(!d.join("no").exists(), "nothing simulated");
+    std::fs::rename(d.join("kept.json"), run.join("run.json")).unwrap();
+    // Designs of two runs are not overlaid on one car.
+    let other = d.join("other");
+    optimise(
+        &d,
+        &["optimise", "--evals", "40", "--pop", "20", "--out", "other"],
+    );
+    let o = run_in(
+        &d,
+        &[
+            "simulate",
+            "--design",
+            &designs[0],
+            "--design",
+            &format!("{}:1", other.join("pareto.csv").display()),
+            "--out",
+            "mixed",
+        ],
+    );
+    assert_eq!(o.status.code(), Some(2), "{}", err(&o));
+    assert!(err(&o).contains("comes from another run"), "{}", err(&o));
+    // A record for another build of the FMU is refused.
+    let path = run.join("run.json");
+    let text = common::read(&path);
+    let guid = rec["fmu"]["guid"].as_str().unwrap();
+    std::fs::write(
+        &path,
+        text.replace(guid, "{00000000-0000-0000-0000-000000000000}"),
+    )
+    .unwrap();
+    let o = run_in(&d, &["simulate", "--design", &designs[0], "--out", "guid"]);
+    assert_eq!(o.status.code(), Some(2), "{}", err(&o));
+    assert!(
+        err(&o).contains("with GUID {00000000-0000-0000-0000-000000000000}"),
+        "{}",
+        err(&o)
+    );
+}
+
+#[test]
+fn the_chassis_problem_reproduces() {
+    let d = tmp("chassis");
+    let problem = repo().join("optimiser/examples/chassis.toml");
+    let run = d.join("run");
+    optimise(
+        &d,
+        &[
+            "optimise",
+            "--problem",
+            problem.to_str().unwrap(),
+            "--evals",
+            "40",
+            "--pop",
+            "20",
+            "--out",
+            "run",
+        ],
+    );
+    let designs = [format!("{}:1", run.join("pareto.csv").display())];
+    assert_reproduced(&run, &designs, &["--scenario", "wavy"], &d.join("sim"));
+}
+
+#[test]
+fn a_third_party_fmu_reproduces_with_its_fixed_values() {
+    let d = tmp("external");
+    let fmu = fmi_import::testing::oscillator_fmu(fmi_import::FmiVersion::V2).unwrap();
+    let problem = d.join("osc.toml");
+    std::fs::write(
+        &problem,
+        format!(
+            "{}\n[fixed]\nn_sub = 5\nlabel = \"optimised\"\n",
+            common::OSCILLATOR_PROBLEM
+        ),
+    )
+    .unwrap();
+    let run = d.join("run");
+    optimise(
+        &d,
+        &[
+            "optimise",
+            "--fmu",
+            fmu.to_str().unwrap(),
+            "--problem",
+            problem.to_str().unwrap(),
+            "--evals",
+            "80",
+            "--pop",
+            "20",
+            "--out",
+            "run",
+        ],
+    );
+    let rec = json(&run.join("run.json"));
+    assert_eq!(rec["fmu"]["bundled"], false);
+    assert_eq!(rec["problem"]["fixed"]["n_sub"], 5);
+    let designs = [
+        format!("{}:1", run.join("pareto.csv").display()),
+        format!("{}:set0", run.join("summary.json").display()),
+    ];
+    // The record names the FMU: no --fmu needed.
+    assert_reproduced(&run, &designs, &[], &d.join("sim"));
+}
+
+#[test]
+fn file_names_resolve_where_they_were_written_and_are_checked_first() {
+    let d = tmp("paths");
+    // --set with a name relative to the current folder (the README's command).
+    let o = run_in(
+        &repo(),
+        &[
+            "simulate",
+            "--set",
+            "road.profile=4",
+            "--set",
+            "road.file=optimiser/examples/data/stage-road.csv",
+            "--out",
+            d.join("road").to_str().unwrap(),
+        ],
+    );
+    assert!(o.status.success(), "{}", err(&o));
+    // A missing file: exit 2 before any simulation, the name as written.
+    let o = run_in(
+        &d,
+        &[
+            "simulate",
+            "--set",
+            "damper.front.table=front.csv",
+            "--out",
+            "missing",
+        ],
+    );
+    assert_eq!(o.status.code(), Some(2), "{}", err(&o));
+    assert!(
+        err(&o).contains("--set damper.front.table=\"front.csv\": no such file"),
+        "{}",
+        err(&o)
+    );
+    assert!(!d.join("missing").exists());
+    // A problem file named without a folder resolves its data files against its own folder.
+    let examples = repo().join("optimiser/examples");
+    let o = run_in(
+        &examples,
+        &[
+            "optimise",
+            "--problem",
+            "measured-dampers.toml",
+            "--evals",
+            "20",
+            "--pop",
+            "20",
+            "--out",
+            d.join("bare").to_str().unwrap(),
+        ],
+    );
+    assert!(o.status.success(), "{}", err(&o));
+    let bad = d.join("bad.toml");
+    std::fs::write(
+        &bad,
+        common::read(&examples.join("measured-dampers.toml"))
+            .replace(
+                "data/front-damper.csv",
+                &examples.join("data/front-damper.csv").display().to_string(),
+            )
+            .replace("data/rear-damper.csv", "data/no-such.csv"),
+    )
+    .unwrap();
+    let o = run_in(
+        &d,
+        &[
+            "optimise",
+            "--problem",
+            "bad.toml",
+            "--evals",
+            "20",
+            "--out",
+            "bad",
+        ],
+    );
+    assert_eq!(o.status.code(), Some(2), "{}", err(&o));
+    assert!(
+        err(&o).contains(
+            "problem file bad.toml: fixed value damper.rear.table = \"data/no-such.csv\": no such file"
+        ),
+        "{}",
+        err(&o)
+    );
+    assert!(!d.join("bad").exists(), "refused before any simulation");
+}
+
+#[test]
+fn a_rest_point_with_a_residue_force_is_read_as_zero() {
+    let d = tmp("residue");
+    let table = |rest: &str| {
+        format!(
+            "velocity,force\n-1,-9000\n-0.5,-5000\n-0.1,-1500\n0,{rest}\n0.1,2000\n0.5,7000\n1,12000\n"
+        )
+    };
+    // A table computed from a formula: 6e-54 N at rest.
+    std::fs::write(d.join("formula.csv"), table("6e-54")).unwrap();
+    // Dyno friction of 50 N (0.4 % of the largest force).
+    std::fs::write(d.join("dyno.csv"), table("50")).unwrap();
+    // 1,500 N at rest (12.5 %) is no residue: still the wrong sign.
+    std::fs::write(d.join("wrong.csv"), table("1500")).unwrap();
+    for (file, ok) in [
+        ("formula.csv", true),
+        ("dyno.csv", true),
+        ("wrong.csv", false),
+    ] {
+        let o = run_in(
+            &d,
+            &[
+                "simulate",
+                "--set",
+                &format!("damper.front.table={file}"),
+                "--out",
+                &format!("out-{file}"),
+            ],
+        );
+        if ok {
+            assert!(o.status.success(), "{file}: {}", err(&o));
+        } else {
+            assert!(!o.status.success(), "{file}");
+            assert!(
+                err(&o).contains("has the wrong sign"),
+                "{file}: {}",
+                err(&o)
+            );
+        }
+    }
+}
