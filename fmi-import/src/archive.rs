@@ -6,7 +6,7 @@
 
 use crate::{FmiVersion, FmuError};
 use std::fs;
-use std::io;
+use std::io::{self, Read, Seek, SeekFrom};
 use std::path::{Component, Path, PathBuf};
 
 /// An FMU unpacked into a folder that is removed when this value is dropped.
@@ -128,14 +128,28 @@ fn needed(rel: &Path) -> bool {
     }
 }
 
-/// A writer that refuses to go past a byte budget.
-struct Budget<W> {
+/// What unpacking does to the disk, as it does it: for callers that watch it (the tests of
+/// the limits observe that a refused archive writes nothing, and that an entry lying about
+/// its size stops at the limit).
+#[derive(Clone, Debug, PartialEq)]
+pub enum UnpackEvent {
+    /// The extraction folder was created.
+    Folder(PathBuf),
+    /// `bytes` of entry `entry` are written so far.
+    Wrote { entry: String, bytes: u64 },
+}
+
+/// A writer that refuses to go past a byte budget, and reports what it wrote.
+struct Budget<'w, W> {
     inner: W,
     left: u64,
     exceeded: bool,
+    entry: String,
+    written: u64,
+    watch: &'w mut dyn FnMut(UnpackEvent),
 }
 
-impl<W: io::Write> io::Write for Budget<W> {
+impl<W: io::Write> io::Write for Budget<'_, W> {
     fn write(&mut self, buf: &[u8]) -> io::Result<usize> {
         if buf.len() as u64 > self.left {
             self.exceeded = true;
@@ -143,6 +157,11 @@ impl<W: io::Write> io::Write for Budget<W> {
         }
         let n = self.inner.write(buf)?;
         self.left -= n as u64;
+        self.written += n as u64;
+        (self.watch)(UnpackEvent::Wrote {
+            entry: self.entry.clone(),
+            bytes: self.written,
+        });
         Ok(n)
     }
     fn flush(&mut self) -> io::Result<()> {
@@ -159,6 +178,49 @@ fn unique_dir() -> PathBuf {
         .unwrap_or(0);
     std::env::temp_dir().join(format!("orca-fmu-{}-{nanos}-{n}", std::process::id()))
 }
+
+/// The entry names as the central directory lists them, duplicates included: the zip reader
+/// keeps one entry per name, so a second entry of a name would otherwise go unseen (and which
+/// of the two is extracted would be the reader's choice). `None` when the directory cannot
+/// be read this simply (ZIP64, data before the archive), which leaves names to the reader.
+fn listed_names(file: &mut fs::File) -> Option<Vec<Vec<u8>>> {
+    let u16at = |b: &[u8], i: usize| u16::from_le_bytes([b[i], b[i + 1]]) as usize;
+    let u32at = |b: &[u8], i: usize| u32::from_le_bytes([b[i], b[i + 1], b[i + 2], b[i + 3]]);
+    let len = file.seek(SeekFrom::End(0)).ok()?;
+    let tail = len.min(22 + 65_535);
+    file.seek(SeekFrom::Start(len - tail)).ok()?;
+    let mut buf = vec![0; tail as usize];
+    file.read_exact(&mut buf).ok()?;
+    let end = (0..=buf.len().checked_sub(22)?)
+        .rev()
+        .find(|&k| buf[k..k + 4] == [0x50, 0x4b, 0x05, 0x06])?;
+    let count = u16at(&buf, end + 10);
+    let (size, offset) = (u32at(&buf, end + 12) as u64, u32at(&buf, end + 16) as u64);
+    if count == 0xFFFF || offset + size > len || size > MAX_DIRECTORY_BYTES {
+        return None;
+    }
+    file.seek(SeekFrom::Start(offset)).ok()?;
+    let mut dir = vec![0; size as usize];
+    file.read_exact(&mut dir).ok()?;
+    let mut names = Vec::with_capacity(count);
+    let mut p = 0;
+    for _ in 0..count {
+        if dir.get(p..p + 4)? != [0x50, 0x4b, 0x01, 0x02] || p + 46 > dir.len() {
+            return None;
+        }
+        let (n, extra, comment) = (
+            u16at(&dir, p + 28),
+            u16at(&dir, p + 30),
+            u16at(&dir, p + 32),
+        );
+        names.push(dir.get(p + 46..p + 46 + n)?.to_vec());
+        p += 46 + n + extra + comment;
+    }
+    Some(names)
+}
+
+/// The largest central directory read for the duplicate-name check [bytes].
+const MAX_DIRECTORY_BYTES: u64 = 64 << 20;
 
 /// Checks that an entry name stays inside the extraction folder.
 fn safe_relative(name: &str) -> Option<PathBuf> {
@@ -197,11 +259,44 @@ pub fn unpack(path: &Path) -> Result<UnpackedFmu, FmuError> {
 
 /// Unpacks `path` into a fresh temporary folder within `limits`.
 pub fn unpack_with(path: &Path, limits: &Limits) -> Result<UnpackedFmu, FmuError> {
+    unpack_watched(path, limits, &mut |_| {})
+}
+
+/// [`unpack_with`], telling `watch` each thing it writes as it writes it.
+///
+/// ```
+/// use fmi_import::archive::{unpack_watched, Limits, UnpackEvent};
+/// let fmu = fmi_import::testing::oscillator_fmu(fmi_import::FmiVersion::V2).unwrap();
+/// let mut seen = Vec::new();
+/// let unpacked = unpack_watched(&fmu, &Limits::default(), &mut |e| seen.push(e)).unwrap();
+/// assert!(matches!(&seen[0], UnpackEvent::Folder(_)));
+/// assert!(seen.iter().any(|e| matches!(e, UnpackEvent::Wrote { entry, .. } if entry == "modelDescription.xml")));
+/// assert!(unpacked.model_description_path().exists());
+/// ```
+pub fn unpack_watched(
+    path: &Path,
+    limits: &Limits,
+    watch: &mut dyn FnMut(UnpackEvent),
+) -> Result<UnpackedFmu, FmuError> {
     let shown = path.display().to_string();
-    let file = fs::File::open(path).map_err(|source| FmuError::Io {
+    let mut file = fs::File::open(path).map_err(|source| FmuError::Io {
         path: shown.clone(),
         source,
     })?;
+    let listed = listed_names(&mut file);
+    let _ = file.seek(SeekFrom::Start(0));
+    if let Some(listed) = &listed {
+        let mut seen = std::collections::HashSet::new();
+        if let Some(twice) = listed.iter().find(|n| !seen.insert(n.as_slice())) {
+            return Err(FmuError::UnsafeEntry {
+                path: shown,
+                entry: format!(
+                    "{} (a second entry of that name)",
+                    String::from_utf8_lossy(twice)
+                ),
+            });
+        }
+    }
     let mut zip = zip::ZipArchive::new(file).map_err(|source| FmuError::NotZip {
         path: shown.clone(),
         source,
@@ -275,6 +370,7 @@ pub fn unpack_with(path: &Path, limits: &Limits) -> Result<UnpackedFmu, FmuError
         source: path.to_path_buf(),
         remove_on_drop: true,
     };
+    watch(UnpackEvent::Folder(dir.clone()));
     for i in 0..zip.len() {
         let mut e = zip.by_index(i).map_err(|source| FmuError::NotZip {
             path: shown.clone(),
@@ -309,9 +405,27 @@ pub fn unpack_with(path: &Path, limits: &Limits) -> Result<UnpackedFmu, FmuError
             inner: out,
             left,
             exceeded: false,
+            entry: name.clone(),
+            written: 0,
+            watch: &mut *watch,
         };
-        match io::copy(&mut e, &mut budget) {
-            Ok(n) => left -= n.min(left),
+        // The zip reader stops at the declared size: an entry with more is refused.
+        let declared = e.size();
+        match io::copy(&mut (&mut e).take(declared), &mut budget) {
+            Ok(n) => {
+                left -= n.min(left);
+                let mut probe = [0u8; 1];
+                let more = match e.read(&mut probe) {
+                    Ok(0) => None,
+                    Ok(_) => Some("more bytes follow".to_string()),
+                    Err(err) => Some(err.to_string()),
+                };
+                if let Some(why) = more {
+                    return Err(too_large(format!(
+                        "entry {name} does not end at the {declared} bytes its directory declares ({why})"
+                    )));
+                }
+            }
             Err(_) if budget.exceeded => {
                 return Err(too_large(format!(
                     "entry {name} expands past the limit of {} bytes (raise it with --max-unpacked)",

@@ -419,10 +419,61 @@ pub fn stop_requested() -> bool {
     STOP.load(Ordering::SeqCst)
 }
 
+/// Interruptions at a chosen generation, so that the tests of resuming do not depend on the
+/// machine's speed. Each is read from an environment variable that normal use never sets:
+/// - `ORCA_OPT_TEST_KILL_IN_GENERATION=G`: SIGKILL once generation G's designs are
+///   evaluated, before they are recorded (the last checkpoint is generation G - 1's);
+/// - `ORCA_OPT_TEST_SIGINT_AFTER_GENERATION=G`: SIGINT, as Ctrl-C sends it, once generation
+///   G's checkpoint is written.
+///
+/// `G:K` instead of `G` picks the K-th run of the process that reaches generation G (a study
+/// runs its cases one after another).
+mod injected {
+    use std::sync::atomic::{AtomicU64, Ordering};
+
+    static SEEN: [AtomicU64; 2] = [AtomicU64::new(0), AtomicU64::new(0)];
+
+    fn at(which: usize, name: &str, generation: u64) -> bool {
+        let Ok(v) = std::env::var(name) else {
+            return false;
+        };
+        let (g, k) = v.trim().split_once(':').unwrap_or((v.trim(), "1"));
+        let (Ok(g), Ok(k)) = (g.parse::<u64>(), k.parse::<u64>()) else {
+            return false;
+        };
+        g == generation && SEEN[which].fetch_add(1, Ordering::SeqCst) + 1 == k
+    }
+
+    pub fn in_generation(generation: u64) {
+        if at(0, "ORCA_OPT_TEST_KILL_IN_GENERATION", generation) {
+            // SAFETY: kill(2) on this process with a valid signal number.
+            unsafe { libc::kill(libc::getpid(), libc::SIGKILL) };
+        }
+    }
+
+    pub fn after_checkpoint(generation: u64) {
+        if at(1, "ORCA_OPT_TEST_SIGINT_AFTER_GENERATION", generation) {
+            // SAFETY: raise(3) with a valid signal number; the Ctrl-C handler takes it.
+            unsafe { libc::raise(libc::SIGINT) };
+            // The handler runs on its own thread: wait until it has asked for the stop, so
+            // that the run stops after this very generation.
+            for _ in 0..10_000 {
+                if super::stop_requested() {
+                    break;
+                }
+                std::thread::sleep(std::time::Duration::from_millis(1));
+            }
+        }
+    }
+}
+
 /// Progress callback: called after each generation.
 pub type Progress<'a> = dyn FnMut(&RunState) + 'a;
 
-/// Runs generations until the budget is spent, checkpointing after each.
+/// Runs generations until the budget is spent, checkpointing after each. A run with a
+/// checkpoint stops after the generation under way when a stop is requested (Ctrl-C); one
+/// without (an inner run, such as a calibration candidate's study) cannot be resumed and so
+/// always runs to its end, lest a half-run result be recorded as a whole one.
 pub fn run<P: Problem>(
     problem: &P,
     state: &mut RunState,
@@ -435,6 +486,7 @@ pub fn run<P: Problem>(
         let remaining = (state.settings.evaluations - state.evaluations) as usize;
         let designs = state.algorithm.ask(&mut state.rng, remaining, &seeds);
         let results = evaluator.evaluate(&designs);
+        injected::in_generation(state.generation + 1);
         let mut evaluated = Vec::with_capacity(designs.len());
         for (x, e) in designs.into_iter().zip(results) {
             let violation = e.violation();
@@ -460,9 +512,10 @@ pub fn run<P: Problem>(
         state.hypervolume.push(hv);
         if let Some(path) = checkpoint {
             save_checkpoint(path, state)?;
+            injected::after_checkpoint(state.generation);
         }
         progress(state);
-        if stop_requested() {
+        if checkpoint.is_some() && stop_requested() {
             break;
         }
     }

@@ -8,6 +8,7 @@ use std::path::Path;
 use std::process::Command;
 
 mod common;
+use common::OutputWithin;
 
 use common::{build, dir, PROBLEM};
 
@@ -43,8 +44,7 @@ fn optimise_in(
             out.to_str().unwrap(),
         ])
         .args(extra)
-        .output()
-        .unwrap();
+        .output_within();
     let summary = std::fs::read(out.join("summary.json"))
         .ok()
         .and_then(|b| serde_json::from_slice(&b).ok())
@@ -205,8 +205,7 @@ fn a_full_disk_is_a_clear_error_and_the_last_checkpoint_survives() {
         Command::new(env!("CARGO_BIN_EXE_orca-opt"))
             .args(args)
             .args(extra)
-            .output()
-            .unwrap()
+            .output_within()
     };
     let reference = d.join("reference");
     assert!(run(&["--out", reference.to_str().unwrap()])
@@ -230,7 +229,7 @@ fn a_full_disk_is_a_clear_error_and_the_last_checkpoint_survives() {
             Ok(())
         });
     }
-    let o = cmd.output().unwrap();
+    let o = cmd.output_within();
     let err = String::from_utf8_lossy(&o.stderr);
     assert_eq!(o.status.code(), Some(4), "{err}");
     assert!(

@@ -3,6 +3,7 @@
 //! resumes after an interruption, and bad candidates refused by name.
 
 mod common;
+use common::OutputWithin;
 
 use common::{csv, dir as tmp, json};
 use std::path::Path;
@@ -20,7 +21,7 @@ fn objective(scenario: &str, set: &[(String, String)], name: &str, out: &Path) -
     for (k, v) in set {
         c.args(["--set", &format!("{k}={v}")]);
     }
-    let o = c.output().unwrap();
+    let o = c.output_within();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     String::from_utf8_lossy(&o.stdout)
         .lines()
@@ -50,8 +51,7 @@ fn a_verified_candidate_reports_every_target_with_the_fmus_own_figures() {
             "--out",
         ])
         .arg(&d)
-        .output()
-        .unwrap();
+        .output_within();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     // The first calibration changes nothing: every parameter keeps MODEL_SPEC §14's value.
     let params = csv(&d.join("parameters.csv"));
@@ -146,7 +146,8 @@ fn a_verified_candidate_reports_every_target_with_the_fmus_own_figures() {
 #[test]
 fn a_short_search_resumes_to_the_same_candidates() {
     let d = tmp("search");
-    let search = |out: &Path, evals: &str, resume: bool| {
+    // `stop`: interrupted by SIGINT (as Ctrl-C) after the first generation of 4 candidates.
+    let search = |out: &Path, evals: &str, resume: bool, stop: bool| {
         let mut c = orca();
         c.args([
             "study",
@@ -171,12 +172,24 @@ fn a_short_search_resumes_to_the_same_candidates() {
         if resume {
             c.arg("--resume");
         }
-        let o = c.output().unwrap();
-        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        if stop {
+            c.env("ORCA_OPT_TEST_SIGINT_AFTER_GENERATION", "1");
+        }
+        let o = c.output_within();
+        let e = String::from_utf8_lossy(&o.stderr);
+        if stop {
+            assert_eq!(o.status.code(), Some(130), "{e}");
+            assert!(
+                e.contains("interrupted after 4 candidates; continue with --resume"),
+                "{e}"
+            );
+        } else {
+            assert!(o.status.success(), "{e}");
+        }
     };
-    search(&d.join("whole"), "8", false);
-    search(&d.join("parts"), "4", false);
-    search(&d.join("parts"), "8", true);
+    search(&d.join("whole"), "8", false, false);
+    search(&d.join("parts"), "8", false, true);
+    search(&d.join("parts"), "8", true, false);
     let whole = csv(&d.join("whole").join("candidates.csv"));
     let parts = csv(&d.join("parts").join("candidates.csv"));
     assert_eq!(whole.len(), 1 + 8);
@@ -240,8 +253,7 @@ fn bad_candidates_are_refused_by_name() {
         let o = orca()
             .args(["study", "calibrate", "--candidate", &cand, "--out"])
             .arg(&d)
-            .output()
-            .unwrap();
+            .output_within();
         assert_eq!(o.status.code(), Some(2), "{cand}");
         let err = String::from_utf8_lossy(&o.stderr);
         assert!(err.contains(&says), "{cand}: {err}");
@@ -262,8 +274,7 @@ fn the_calibrated_set0_and_its_study_are_pinned() {
             "study", "paper", "--evals", "1500", "--pop", "40", "--seed", "1", "--out",
         ])
         .arg(&d)
-        .output()
-        .unwrap();
+        .output_within();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let set0 = csv(&d.join("comparison-set0.csv"));
     let pinned_set0 = [
@@ -300,31 +311,30 @@ fn the_calibrated_set0_and_its_study_are_pinned() {
         );
     }
     let numbers = csv(&d.join("comparison-numbers.csv"));
-    // The study's picks from a front (set1, set2 of the 4-way cases) follow the search's
-    // path, which a change of the model's last bits alters: the speed work of issue 14,
-    // which moved no objective by more than 0.08 % (tests/same_answers.rs), moved hopa set1
-    // w2 by 0.012, and seeds 1 to 3 of one build spread hopa set2 w1 over 0.052. Each pick
-    // is pinned to its measured spread (about twice the larger of the two); the 1-way gains
-    // moved by under 1e-4 and keep 5e-4.
+    // Every headline number to ±5e-4, as the README says. The seeded study is
+    // deterministic (one seed, one result, whatever the thread count), so these only move
+    // when the model's answers do: the picks from a front follow the search's path, which a
+    // change of the model's last bits alters (a rounding-level change once moved hopa set1
+    // w2 by 0.012), and such a change must re-measure them here.
     let pinned = [
-        ("hopa 4-way", "set1 w1", 0.8369, 0.01),
-        ("hopa 4-way", "set1 w2", 0.9854, 0.02),
-        ("hopa 4-way", "set2 w2", 0.8870, 0.04),
-        ("hopa 4-way", "set2 w1", 0.9646, 0.06),
-        ("hopa 1-way", "set1 gain", 0.0110, 5e-4),
-        ("hopa 1-way", "set2 gain", 0.0041, 5e-4),
-        ("wavy 4-way", "set1 w1", 0.8587, 2e-3),
-        ("wavy 4-way", "set1 w2", 0.9997, 1e-3),
-        ("wavy 4-way", "set2 w2", 0.9567, 2e-3),
-        ("wavy 4-way", "set2 w1", 0.8813, 5e-3),
-        ("wavy 1-way", "set1 gain", 0.0314, 5e-4),
-        ("wavy 1-way", "set2 gain", 0.0273, 5e-4),
+        ("hopa 4-way", "set1 w1", 0.8373),
+        ("hopa 4-way", "set1 w2", 0.9920),
+        ("hopa 4-way", "set2 w2", 0.8877),
+        ("hopa 4-way", "set2 w1", 0.9608),
+        ("hopa 1-way", "set1 gain", 0.0109),
+        ("hopa 1-way", "set2 gain", 0.0040),
+        ("wavy 4-way", "set1 w1", 0.8587),
+        ("wavy 4-way", "set1 w2", 1.0000),
+        ("wavy 4-way", "set2 w2", 0.9556),
+        ("wavy 4-way", "set2 w1", 0.8813),
+        ("wavy 1-way", "set1 gain", 0.0316),
+        ("wavy 1-way", "set2 gain", 0.0273),
     ];
     assert_eq!(numbers.len(), 1 + pinned.len());
-    for (r, (case, q, v, tol)) in numbers[1..].iter().zip(pinned) {
+    for (r, (case, q, v)) in numbers[1..].iter().zip(pinned) {
         assert!(r[0] == case && r[1].starts_with(q), "{r:?}");
         let ours: f64 = r[3].parse().unwrap();
-        assert!((ours - v).abs() <= tol, "{case} {q}: {ours} against {v}");
+        assert!((ours - v).abs() <= 5e-4, "{case} {q}: {ours} against {v}");
     }
     // Passed: nothing to inspect.
     let _ = std::fs::remove_dir_all(&d);

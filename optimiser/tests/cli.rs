@@ -2,6 +2,8 @@
 //! determinism across thread counts, resume after SIGKILL, and the documented errors and
 //! exit codes for bad arguments, broken FMUs and unwritable output.
 
+mod common;
+use common::OutputWithin;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
@@ -11,7 +13,7 @@ fn bin() -> Command {
 }
 
 fn run(args: &[&str]) -> Output {
-    bin().args(args).output().expect("run orca-opt")
+    bin().args(args).output_within()
 }
 
 fn tmp(name: &str) -> PathBuf {
@@ -182,9 +184,9 @@ fn resume_after_sigkill_gives_the_same_front() {
     .concat());
     assert!(o.status.success(), "{}", stderr(&o));
     let expected = std::fs::read(reference.join("pareto.csv")).unwrap();
-    // 1200 evaluations of 40 are 30 generations: kill as soon as the checkpoint reports
-    // generation k (polled, so the moment does not depend on the machine's speed), anywhere
-    // in the generation that follows, then resume.
+    // 1200 evaluations of 40 are 30 generations: the run kills itself with SIGKILL in
+    // generation k + 1, once its designs are evaluated and before they are recorded (a test
+    // hook: the moment does not depend on the machine's speed), then it is resumed.
     for k in [1u64, 3, 6, 10, 15, 21] {
         let out = d.join(format!("gen{k}"));
         std::fs::create_dir_all(&out).unwrap();
@@ -192,41 +194,21 @@ fn resume_after_sigkill_gives_the_same_front() {
         // inside this test's, which is removed when the test passes.
         let private_tmp = d.join(format!("tmp{k}"));
         std::fs::create_dir_all(&private_tmp).unwrap();
-        let mut child = bin()
+        let o = bin()
             .args([&["optimise", "--out", out.to_str().unwrap()][..], &args[..]].concat())
             .env("TMPDIR", &private_tmp)
-            .stderr(std::process::Stdio::null())
-            .spawn()
-            .unwrap();
+            .env("ORCA_OPT_TEST_KILL_IN_GENERATION", (k + 1).to_string())
+            .output_within();
         let checkpoint = out.join("checkpoint.bin");
-        let t0 = std::time::Instant::now();
-        loop {
-            let generation = orca_optimiser::run::read_checkpoint(&checkpoint)
-                .map(|s| s.generation)
-                .unwrap_or(0);
-            if generation >= k {
-                break;
-            }
-            assert!(
-                child.try_wait().unwrap().is_none(),
-                "the run ended before its checkpoint reported generation {k}"
-            );
-            assert!(
-                t0.elapsed().as_secs() < 120,
-                "no checkpoint of generation {k}"
-            );
-            std::thread::sleep(std::time::Duration::from_millis(1));
-        }
-        unsafe { libc_kill(child.id() as i32, 9) };
-        let status = child.wait().unwrap();
         assert_eq!(
-            std::os::unix::process::ExitStatusExt::signal(&status),
+            std::os::unix::process::ExitStatusExt::signal(&o.status),
             Some(9),
-            "generation {k}: the run must have been killed, not have finished"
+            "generation {k}: the run must have been killed, not have finished: {}",
+            stderr(&o)
         );
         let saved = orca_optimiser::run::read_checkpoint(&checkpoint).unwrap();
-        assert!(saved.generation >= k && saved.evaluations >= 40 * k);
-        assert!(saved.evaluations < 1200, "killed after the last generation");
+        assert_eq!(saved.generation, k);
+        assert_eq!(saved.evaluations, 40 * k);
         let resumed = run(&[
             &["optimise", "--resume", "--out", out.to_str().unwrap()][..],
             &args[..],
@@ -254,11 +236,6 @@ fn resume_after_sigkill_gives_the_same_front() {
         );
     }
     let _ = std::fs::remove_dir_all(&d);
-}
-
-extern "C" {
-    #[link_name = "kill"]
-    fn libc_kill(pid: i32, sig: i32) -> i32;
 }
 
 #[test]

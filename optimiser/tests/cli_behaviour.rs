@@ -4,6 +4,8 @@
 //! overwritten silently, Ctrl-C keeps what was found, and negative baselines normalise by a
 //! documented rule.
 
+mod common;
+use common::OutputWithin;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
@@ -12,7 +14,7 @@ fn bin() -> Command {
 }
 
 fn run(args: &[&str]) -> Output {
-    bin().args(args).output().unwrap()
+    bin().args(args).output_within()
 }
 
 fn tmp(name: &str) -> PathBuf {
@@ -230,10 +232,6 @@ fn an_earlier_result_is_kept_and_force_overwrites() {
     assert!(!d.join("out-3").exists());
 }
 
-extern "C" {
-    fn kill(pid: i32, sig: i32) -> i32;
-}
-
 #[test]
 fn ctrl_c_keeps_the_front_and_resume_finishes_the_run() {
     let d = tmp("sigint");
@@ -251,8 +249,10 @@ fn ctrl_c_keeps_the_front_and_resume_finishes_the_run() {
     ]
     .concat());
     assert!(o.status.success());
+    // SIGINT, as Ctrl-C sends it, once generation 3's checkpoint is written (a test hook:
+    // the moment does not depend on the machine's speed).
     let out = d.join("run");
-    let child = bin()
+    let o = bin()
         .args([
             "optimise",
             "--evals",
@@ -261,20 +261,9 @@ fn ctrl_c_keeps_the_front_and_resume_finishes_the_run() {
             out.to_str().unwrap(),
         ])
         .args(common)
-        .stderr(std::process::Stdio::piped())
-        .spawn()
-        .unwrap();
+        .env("ORCA_OPT_TEST_SIGINT_AFTER_GENERATION", "3")
+        .output_within();
     let checkpoint = out.join("checkpoint.bin");
-    let t0 = std::time::Instant::now();
-    while orca_optimiser::run::read_checkpoint(&checkpoint).map_or(0, |s| s.generation) < 3 {
-        assert!(
-            t0.elapsed().as_secs() < 120,
-            "no checkpoint of generation 3"
-        );
-        std::thread::sleep(std::time::Duration::from_millis(1));
-    }
-    unsafe { kill(child.id() as i32, 2) };
-    let o = child.wait_with_output().unwrap();
     assert_eq!(o.status.code(), Some(130), "{}", err(&o));
     let e = err(&o);
     assert!(

@@ -3,6 +3,8 @@
 //! determinism across threads and its resume after SIGKILL, and the scenario filter
 //! against each scenario simulated alone.
 
+mod common;
+use common::OutputWithin;
 use orca_optimiser::fmu::Fmu;
 use orca_optimiser::problem::fmu_problem::FmuProblem;
 use orca_optimiser::problem::spec::ProblemSpec;
@@ -28,8 +30,7 @@ fn optimise(out: &Path, extra: &[&str]) -> Output {
         .args(["--evals", "240", "--pop", "24", "--seed", "4"])
         .args(["--out", out.to_str().unwrap()])
         .args(extra)
-        .output()
-        .unwrap()
+        .output_within()
 }
 
 #[test]
@@ -133,10 +134,10 @@ fn nsga3_does_not_depend_on_threads_and_resumes_after_sigkill() {
     };
     let one = run("t1", "1");
     assert_eq!(one, run("t2", "2"), "threads 1 vs 2");
-    // Kill once the checkpoint reports generation 4 of 10, then resume.
+    // Killed (SIGKILL) in generation 5 of 10, after generation 4's checkpoint, then resumed.
     let out = d.join("killed");
     std::fs::create_dir_all(&out).unwrap();
-    let mut child = Command::new(env!("CARGO_BIN_EXE_orca-opt"))
+    let o = Command::new(env!("CARGO_BIN_EXE_orca-opt"))
         .args(["optimise", "--problem", example().to_str().unwrap()])
         .args([
             "--evals",
@@ -149,24 +150,17 @@ fn nsga3_does_not_depend_on_threads_and_resumes_after_sigkill() {
             "1",
         ])
         .args(["--algorithm", "nsga3", "--out", out.to_str().unwrap()])
-        .stderr(std::process::Stdio::null())
-        .spawn()
-        .unwrap();
+        .env("ORCA_OPT_TEST_KILL_IN_GENERATION", "5")
+        .output_within();
+    assert_eq!(
+        std::os::unix::process::ExitStatusExt::signal(&o.status),
+        Some(9),
+        "killed, not finished"
+    );
     let checkpoint = out.join("checkpoint.bin");
-    let t0 = std::time::Instant::now();
-    while orca_optimiser::run::read_checkpoint(&checkpoint).map_or(0, |s| s.generation) < 4 {
-        assert!(
-            child.try_wait().unwrap().is_none(),
-            "finished before generation 4"
-        );
-        assert!(t0.elapsed().as_secs() < 120);
-        std::thread::sleep(std::time::Duration::from_millis(1));
-    }
-    unsafe { kill(child.id() as i32, 9) };
-    let _ = child.wait();
     let saved = orca_optimiser::run::read_checkpoint(&checkpoint).unwrap();
     assert_eq!(saved.algorithm.name(), "nsga3");
-    assert!(saved.evaluations >= 96 && saved.evaluations < 240);
+    assert_eq!((saved.generation, saved.evaluations), (4, 96));
     let o = optimise(
         &out,
         &["--algorithm", "nsga3", "--threads", "1", "--resume"],
@@ -179,10 +173,6 @@ fn nsga3_does_not_depend_on_threads_and_resumes_after_sigkill() {
     let o = optimise(&out, &["--algorithm", "nsga2", "--resume"]);
     assert_eq!(o.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&o.stderr).contains("--algorithm was nsga3, now nsga2"));
-}
-
-extern "C" {
-    fn kill(pid: i32, sig: i32) -> i32;
 }
 
 #[test]

@@ -6,6 +6,7 @@
 #![cfg(feature = "mpi")]
 
 mod common;
+use common::OutputWithin;
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
@@ -18,12 +19,11 @@ fn mpiexec(n: u32, args: &[&str]) -> Output {
     Command::new("mpiexec.mpich")
         .args(["-iface", "lo", "-n", &n.to_string(), opt()])
         .args(args)
-        .output()
-        .expect("mpiexec.mpich")
+        .output_within()
 }
 
 fn single(args: &[&str]) -> Output {
-    Command::new(opt()).args(args).output().unwrap()
+    Command::new(opt()).args(args).output_within()
 }
 
 fn read(p: &Path) -> Vec<u8> {
@@ -176,7 +176,7 @@ fn a_lost_rank_aborts_the_job_and_resume_finishes_it() {
     for p in victims {
         unsafe { kill(p, 9) };
     }
-    let o = job.wait_with_output().unwrap();
+    let o = common::wait_within(job, common::DEADLINE);
     assert!(
         !o.status.success(),
         "the job must abort when a rank is lost"

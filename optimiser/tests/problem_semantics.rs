@@ -3,6 +3,8 @@
 //! constraint is met by every Pareto-optimal design, and "worst" and "mean" aggregate the
 //! scenarios as their names say, against each scenario simulated on its own.
 
+mod common;
+use common::OutputWithin;
 use orca_optimiser::fmu::Fmu;
 use orca_optimiser::problem::fmu_problem::FmuProblem;
 use orca_optimiser::problem::spec::{Aggregate, ProblemSpec};
@@ -126,8 +128,7 @@ fn objectives_are_raw_over_baseline_and_the_front_meets_the_constraint() {
             "2",
         ])
         .args(["--out", out.to_str().unwrap()])
-        .output()
-        .unwrap();
+        .output_within();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let summary: serde_json::Value =
         serde_json::from_slice(&std::fs::read(out.join("summary.json")).unwrap()).unwrap();

@@ -5,6 +5,7 @@
 //! the current folder (`--set`) or the problem file's folder, and are checked up front.
 
 mod common;
+use common::OutputWithin;
 
 use common::{csv, err, json};
 use std::path::{Path, PathBuf};
@@ -22,8 +23,7 @@ fn run_in(cwd: &Path, args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_orca-opt"))
         .args(args)
         .current_dir(cwd)
-        .output()
-        .unwrap()
+        .output_within()
 }
 
 fn tmp(name: &str) -> PathBuf {

@@ -2,6 +2,8 @@
 //! writes (the elementary effects from consecutive trajectory points, the correlations from
 //! the criteria columns), with the paper's criteria and with a problem file.
 
+mod common;
+use common::OutputWithin;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -38,8 +40,7 @@ fn paper_criteria_effects_and_correlations_recompute_from_the_samples() {
             "8",
         ])
         .args(["--seed", "3", "--out", d.to_str().unwrap()])
-        .output()
-        .unwrap();
+        .output_within();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let (sh, samples) = table(&d.join("samples.csv"));
     let k = 4; // 2-way: d2, d4 per axle
@@ -151,8 +152,7 @@ fn a_problem_file_supplies_variables_and_criteria() {
             "4",
         ])
         .args(["--out", d.to_str().unwrap()])
-        .output()
-        .unwrap();
+        .output_within();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let (_, rows) = table(&d.join("sensitivity.csv"));
     let names: Vec<&str> = rows.iter().map(|r| r[0].as_str()).collect();
@@ -166,8 +166,7 @@ fn a_problem_file_supplies_variables_and_criteria() {
             "--out",
             d.to_str().unwrap(),
         ])
-        .output()
-        .unwrap();
+        .output_within();
     assert_eq!(bad.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&bad.stderr).contains("--samples must be at least 2"));
 }

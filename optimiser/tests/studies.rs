@@ -3,6 +3,7 @@
 //! known properties.
 
 mod common;
+use common::OutputWithin;
 
 use common::{csv, json};
 use std::path::{Path, PathBuf};
@@ -28,8 +29,7 @@ fn study_paper_writes_its_table_figures_and_report() {
             "study", "paper", "--evals", "40", "--pop", "20", "--seed", "2",
         ])
         .args(["--out", d.to_str().unwrap()])
-        .output()
-        .unwrap();
+        .output_within();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let table = csv(&d.join("comparison.csv"));
     assert_eq!(
@@ -141,8 +141,7 @@ fn benchmark_writes_a_front_that_respects_zdt1() {
             "40",
         ])
         .args(["--seed", "3", "--out", d.to_str().unwrap()])
-        .output()
-        .unwrap();
+        .output_within();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let rows = csv(&d.join("front.csv"));
     assert_eq!(rows[0], ["f1", "f2"]);
@@ -192,7 +191,7 @@ fn study_compares_the_headline_numbers_and_resumes_after_a_kill() {
         c
     };
     let reference = d.join("reference");
-    let o = study(&reference, false).output().unwrap();
+    let o = study(&reference, false).output_within();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let numbers = csv(&reference.join("comparison-numbers.csv"));
     assert_eq!(
@@ -267,35 +266,23 @@ fn study_compares_the_headline_numbers_and_resumes_after_a_kill() {
     assert!(html.contains("<th>difference</th>") && html.contains("<th>verdict</th>"));
     // Kill the study during its second case, then resume: the same results as uninterrupted.
     let out = d.join("killed");
-    let mut child = study(&out, false)
-        .stdout(std::process::Stdio::null())
-        .stderr(std::process::Stdio::null())
-        .spawn()
-        .unwrap();
+    // The second case kills the process (SIGKILL) in its generation 4, after its
+    // generation 3's checkpoint (a test hook: the moment does not depend on the machine's
+    // speed).
+    let o = study(&out, false)
+        .env("ORCA_OPT_TEST_KILL_IN_GENERATION", "4:2")
+        .output_within();
+    assert_eq!(
+        std::os::unix::process::ExitStatusExt::signal(&o.status),
+        Some(9),
+        "the study must have been killed"
+    );
     let second = out.join("hopa-2way").join("checkpoint.bin");
-    let started = std::time::Instant::now();
-    loop {
-        if let Ok(s) = orca_optimiser::run::read_checkpoint(&second) {
-            if s.generation >= 3 {
-                break;
-            }
-        }
-        assert!(
-            child.try_wait().unwrap().is_none(),
-            "the study ended before it was killed"
-        );
-        assert!(
-            started.elapsed().as_secs() < 120,
-            "no checkpoint of the second case"
-        );
-        std::thread::sleep(std::time::Duration::from_millis(2));
-    }
-    child.kill().unwrap();
-    child.wait().unwrap();
     let saved = orca_optimiser::run::read_checkpoint(&second).unwrap();
+    assert_eq!(saved.generation, 3, "killed mid-case");
     assert!(saved.evaluations < 600, "killed mid-case");
     assert!(!out.join("hopa-4way").join("checkpoint.bin").exists());
-    let o = study(&out, true).output().unwrap();
+    let o = study(&out, true).output_within();
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(o.status.success(), "{err}");
     assert!(

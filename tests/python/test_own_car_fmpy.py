@@ -57,8 +57,10 @@ def test_comfort_outputs_match_an_independent_weighting(start):
     r = simulate_fmu(FMU, fmi_type="CoSimulation", output_interval=1e-3, start_values=start,
                      output=["seat.az", "objective.az_wk_rms", "objective.vdv"])
     rms, vdv = comfort(r["seat.az"])
-    assert r["objective.az_wk_rms"][-1] == pytest.approx(rms, rel=0.01)
-    assert r["objective.vdv"][-1] == pytest.approx(vdv, rel=0.01)
+    # The README's claim: the two implementations agree to 1e-13 (measured: within 5.2e-14
+    # on these three roads; a Q4 of 0.6300001 instead of 0.63 fails all three).
+    assert r["objective.az_wk_rms"][-1] == pytest.approx(rms, rel=1e-13, abs=0)
+    assert r["objective.vdv"][-1] == pytest.approx(vdv, rel=1e-13, abs=0)
     assert rms > 0.5  # the jumps and roads shake the seat
 
 

@@ -2,16 +2,80 @@
 //! modes, compiled and packed on the fly, and its problem file.
 #![allow(dead_code)]
 
-use std::io::Write;
+use std::io::{Read, Write};
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::{Child, Command, Output, Stdio};
+use std::time::{Duration, Instant};
+
+/// The longest any child process of a test may run: one that hangs is killed and fails its
+/// test with what it printed, instead of hanging the suite.
+pub const DEADLINE: Duration = Duration::from_secs(900);
+
+/// Waits for `child` (its stdout and stderr piped) until `deadline`; past it, kills it and
+/// fails the test with its output.
+pub fn wait_within(mut child: Child, deadline: Duration) -> Output {
+    let mut out = child.stdout.take();
+    let mut err = child.stderr.take();
+    let read_all = |s: Option<&mut dyn Read>| {
+        let mut v = Vec::new();
+        if let Some(s) = s {
+            let _ = s.read_to_end(&mut v);
+        }
+        v
+    };
+    let (stdout, stderr, status) = std::thread::scope(|scope| {
+        let o = scope.spawn(|| read_all(out.as_mut().map(|s| s as &mut dyn Read)));
+        let e = scope.spawn(|| read_all(err.as_mut().map(|s| s as &mut dyn Read)));
+        let t0 = Instant::now();
+        let status = loop {
+            if let Some(s) = child.try_wait().unwrap() {
+                break Some(s);
+            }
+            if t0.elapsed() > deadline {
+                let _ = child.kill();
+                let _ = child.wait();
+                break None;
+            }
+            std::thread::sleep(Duration::from_millis(5));
+        };
+        (o.join().unwrap(), e.join().unwrap(), status)
+    });
+    match status {
+        Some(status) => Output {
+            status,
+            stdout,
+            stderr,
+        },
+        None => panic!(
+            "a child process did not end within {deadline:?} and was killed\nstdout:\n{}\nstderr:\n{}",
+            String::from_utf8_lossy(&stdout),
+            String::from_utf8_lossy(&stderr)
+        ),
+    }
+}
+
+/// `Command::output` with [`DEADLINE`].
+pub trait OutputWithin {
+    fn output_within(&mut self) -> Output;
+}
+
+impl OutputWithin for Command {
+    fn output_within(&mut self) -> Output {
+        let child = self
+            .stdin(Stdio::null())
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap();
+        wait_within(child, DEADLINE)
+    }
+}
 
 /// Runs orca-opt with `args`.
 pub fn run(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_orca-opt"))
         .args(args)
-        .output()
-        .unwrap()
+        .output_within()
 }
 
 /// What a run wrote to stderr.
