@@ -51,6 +51,12 @@ fn objectives_stay_within_a_tenth_of_a_percent_of_the_baseline() {
     assert_eq!(header, objective_names(), "the baseline's columns");
     let params = frozen_parameters();
     let cases = cases();
+    // One baseline line per case: a truncated (or longer) baseline is no silent subset.
+    assert_eq!(
+        lines.clone().count(),
+        cases.len(),
+        "the baseline's data lines against the cases"
+    );
     let mut worst = (0.0f64, String::new());
     let mut failures = Vec::new();
     for ((label, scenario, d), line) in cases.iter().zip(lines) {

@@ -173,7 +173,12 @@ impl IsolatedProblem {
             lines: rx,
             unpacked: None,
         };
-        match running.lines.recv_timeout(self.timeout) {
+        // Loading the FMU (unpacking, the library's start) is no evaluation: it gets at least
+        // START_ALLOWANCE, so that a short --timeout never refuses a worker on a busy machine.
+        match running
+            .lines
+            .recv_timeout(self.timeout.max(START_ALLOWANCE))
+        {
             Ok(Some(l)) if l == "ready" || l.starts_with("ready ") => {
                 running.unpacked = worker_unpack_dir(&l);
                 Ok(running)
@@ -245,6 +250,9 @@ impl IsolatedProblem {
         }
     }
 }
+
+/// The least time a worker process gets to load the FMU before it is given up.
+pub const START_ALLOWANCE: Duration = Duration::from_secs(60);
 
 impl Drop for IsolatedProblem {
     fn drop(&mut self) {

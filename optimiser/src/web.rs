@@ -234,7 +234,7 @@ impl Page {
             String::new()
         };
         let page = format!(
-            "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n<title>{t}</title>\n<style>{STYLE}</style>\n{script}</head>\n<body><h1>{t}</h1>\n{b}\n<script>\n{s}</script>\n</body></html>\n",
+            "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n<title>{t}</title>\n<style>{STYLE}</style>\n{script}</head>\n<body><h1>{t}</h1>\n{b}\n<script>\n{s}document.documentElement.dataset.scripts = \"done\";\n</script>\n</body></html>\n",
             t = esc(&self.title),
             b = self.body,
             s = self.scripts,

@@ -114,8 +114,10 @@ fn an_aborting_fmu_costs_one_evaluation() {
 
 #[test]
 fn a_hanging_fmu_costs_one_evaluation() {
-    // The only test whose timeout must trip: 2 s, which a good design (microseconds) and a
-    // worker's start (milliseconds) stay far below even on a loaded machine.
+    // The only test whose timeout must trip: 2 s per evaluation, which a good design of the
+    // tiny FMU (microseconds) stays below by five orders of magnitude; a worker's start (which
+    // unpacks the FMU, and can be slow on a loaded machine) is not an evaluation and gets at
+    // least isolate::START_ALLOWANCE (60 s).
     check_survived(4, &["--timeout", "2"], "did not finish within 2.0 s");
 }
 

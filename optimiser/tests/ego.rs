@@ -67,8 +67,17 @@ fn ego_is_deterministic_for_a_seed_and_a_batch_whatever_the_threads() {
         cost["iterations"], 8,
         "(42 - 10) / 4 iterations after the initial design"
     );
-    assert!(cost["fit_seconds"].as_f64().unwrap() >= 0.0);
-    assert!(cost["acquisition_seconds"].as_f64().unwrap() > 0.0);
+    let (fit, acq) = (
+        cost["fit_seconds"].as_f64().unwrap(),
+        cost["acquisition_seconds"].as_f64().unwrap(),
+    );
+    assert!(fit > 0.0 && acq > 0.0, "fit {fit} s, acquisition {acq} s");
+    // The models' time is part of the run's.
+    let wall = s["wall_time_s"].as_f64().unwrap();
+    assert!(
+        fit + acq <= wall,
+        "fit {fit} + acquisition {acq} > wall {wall}"
+    );
     assert!(cost["hyperparameter_searches"].as_u64().unwrap() >= 1);
     // The progress line names the models' cost.
     assert!(err(&a).contains("acquisition"), "{}", err(&a));

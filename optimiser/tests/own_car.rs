@@ -94,7 +94,8 @@ fn string_parameters_reach_the_fmu() {
         "--out",
         d.join("bad").to_str().unwrap(),
     ]);
-    assert!(!o.status.success());
+    // Checked before any simulation: exit 2, the name as written.
+    assert_eq!(o.status.code(), Some(2), "{}", err(&o));
     assert!(err(&o).contains("/nonexistent/curve.csv"), "{}", err(&o));
     // Problem files: a relative file beside the problem file; kinds must match.
     std::fs::copy(&table, d.join("front.csv")).unwrap();

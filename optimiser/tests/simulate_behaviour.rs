@@ -120,6 +120,25 @@ fn an_fmu_that_ends_the_simulation_keeps_its_last_sample() {
         "{}",
         err(&o)
     );
+    // And a plain Discard (mode 6: fmi2Discard with fmi2Terminated false) is a failure too,
+    // not an end of the simulation.
+    let discard = common::build_with(6, &d, &with_step("0.2"));
+    let o = run(&[
+        "simulate",
+        "--fmu",
+        discard.to_str().unwrap(),
+        "--set",
+        "x=0.9",
+        "--out",
+        d.join("discard").to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(1), "{}", err(&o));
+    assert!(
+        err(&o).contains("the simulation stopped at t = 0"),
+        "{}",
+        err(&o)
+    );
+    assert!(!err(&o).contains("ended the simulation"), "{}", err(&o));
 }
 
 #[test]

@@ -48,6 +48,10 @@ def browser():
         b.close()
 
 
+# Set by the last statement of every page's scripts (orca_optimiser::web::Page::write).
+SCRIPTS_DONE = "document.documentElement.dataset.scripts === 'done'"
+
+
 def open_page(browser, path):
     page = browser.new_page(viewport={"width": 1400, "height": 1000})
     errors = []
@@ -56,12 +60,15 @@ def open_page(browser, path):
     requests = []
     page.on("request", lambda r: requests.append(r.url))
     page.goto("file://" + str(path))
+    # Waits for a condition, never a fixed time: the page's scripts ran to their end (the
+    # last statement marks it) and plotly has taken every figure.
     try:
-        page.wait_for_function("document.querySelectorAll('.js-plotly-plot').length > 0",
+        page.wait_for_function(SCRIPTS_DONE + " && document.querySelectorAll('.js-plotly-plot').length > 0"
+                               " && document.querySelectorAll('.js-plotly-plot').length"
+                               " >= document.querySelectorAll('div.plot').length",
                                timeout=20000)
     except Exception:
-        pytest.fail(f"{path.name}: no plot rendered; script errors: {errors}")
-    page.wait_for_timeout(300)
+        pytest.fail(f"{path.name}: the scripts did not finish or no plot rendered; script errors: {errors}")
     return page, errors, requests
 
 
@@ -124,6 +131,7 @@ def test_setup_pages_show_forces_and_responses(browser, tmp_path):
             tables = page.locator("h3:has-text('axle') + .tablewrap table")
             assert tables.count() == 2
             for axle, table in zip(["front", "rear"], [tables.nth(0), tables.nth(1)]):
+                matched = set()
                 for tr in table.locator("tbody tr").all():
                     cells = [c.inner_text() for c in tr.locator("td").all()]
                     v = float(cells[0])
@@ -131,6 +139,9 @@ def test_setup_pages_show_forces_and_responses(browser, tmp_path):
                         comp, reb = SPEC_DYNO[axle][v]
                         assert abs(-float(cells[1]) / 4 - comp) <= 1.5, (axle, v, cells)
                         assert abs(float(cells[3]) / 4 - reb) <= 1.5, (axle, v, cells)
+                        matched.add(v)
+                # Every velocity of the spec's dyno table is on the page.
+                assert matched == set(SPEC_DYNO[axle]), (axle, sorted(matched))
         page.close()
 
 
@@ -149,7 +160,7 @@ def test_three_objectives_get_a_scatter_matrix(browser, tmp_path):
     page.close()
 
 
-def static_page(browser, path):
+def static_page(browser, path, scripts=True):
     """Opens a page that may have no plots; returns the page and its script errors."""
     page = browser.new_page(viewport={"width": 1400, "height": 1000})
     errors = []
@@ -157,7 +168,11 @@ def static_page(browser, path):
     page.on("console", lambda m: errors.append(m.text) if m.type == "error" else None)
     page.goto("file://" + str(path))
     page.wait_for_load_state("load")
-    page.wait_for_timeout(300)
+    try:
+        if scripts:
+            page.wait_for_function(SCRIPTS_DONE, timeout=20000)
+    except Exception:
+        pytest.fail(f"{path.name}: the scripts did not finish; script errors: {errors}")
     return page, errors
 
 
@@ -187,7 +202,8 @@ def test_simulate_study_and_sensitivity_reports_render(browser, tmp_path):
 
 
 def test_the_fmu_documentation_renders(browser):
-    page, errors = static_page(browser, os.path.join(ROOT, "fmu", "documentation", "index.html"))
+    page, errors = static_page(browser, os.path.join(ROOT, "fmu", "documentation", "index.html"),
+                               scripts=False)
     assert errors == []
     assert page.locator("h2", has_text="Bring your own car").count() == 1
     # The variable table lists every variable of the model description.
