@@ -6,6 +6,38 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
+# Each stage's wall time, printed as a table when the run ends (passed or not), so the
+# suite's cost is visible.
+STAGES=()
+STAGE_NAME=""
+STAGE_START=$SECONDS
+SUITE_START=$SECONDS
+stage() {
+  if [ -n "$STAGE_NAME" ]; then
+    STAGES+=("$STAGE_NAME|$((SECONDS - STAGE_START))")
+  fi
+  STAGE_NAME="$1"
+  STAGE_START=$SECONDS
+  echo "== $1"
+}
+stage_table() {
+  local status=$1
+  if [ -n "$STAGE_NAME" ]; then
+    STAGES+=("$STAGE_NAME$([ "$status" -eq 0 ] || echo ' (failed)')|$((SECONDS - STAGE_START))")
+    STAGE_NAME=""
+  fi
+  echo
+  echo "== time per stage"
+  printf '%-72s %6s\n' "stage" "s"
+  local row
+  for row in "${STAGES[@]}"; do
+    printf '%-72s %6s\n' "${row%|*}" "${row##*|}"
+  done
+  printf '%-72s %6s\n' "total" "$((SECONDS - SUITE_START))"
+}
+
+stage "install what this machine lacks"
+
 need_apt=()
 command -v nm >/dev/null 2>&1 || need_apt+=(binutils)
 command -v cc >/dev/null 2>&1 || need_apt+=(gcc)
@@ -27,25 +59,25 @@ rustup component add rustfmt clippy >/dev/null 2>&1 || true
 # about 650 MB per run in the system temporary folder before.
 TEST_TMP=$(mktemp -d "${TMPDIR:-/tmp}/orca-tests.XXXXXX")
 export TMPDIR="$TEST_TMP"
-trap 'status=$?; if [ "$status" -eq 0 ]; then rm -rf "$TEST_TMP"; else echo "the tests scratch folders are kept in $TEST_TMP" >&2; fi' EXIT
+trap 'status=$?; stage_table "$status"; if [ "$status" -eq 0 ]; then rm -rf "$TEST_TMP"; else echo "the tests scratch folders are kept in $TEST_TMP" >&2; fi' EXIT
 
-echo "== cargo fmt --check"
+stage "cargo fmt --check"
 cargo fmt --all -- --check
-echo "== cargo clippy"
+stage "cargo clippy"
 cargo clippy --workspace --all-targets --release -- -D warnings
-echo "== cargo test"
+stage "cargo test"
 cargo test --workspace --release
-echo "== memcheck: 1000 FMU life cycles on 2 threads under valgrind"
+stage "memcheck: 1000 FMU life cycles on 2 threads under valgrind"
 CARGO_TARGET_X86_64_UNKNOWN_LINUX_GNU_RUNNER="valgrind -q --error-exitcode=9 --leak-check=full --show-leak-kinds=definite,indirect --errors-for-leak-kinds=definite,indirect" \
   cargo test --release -q -p orca-rally-car --test memory_cycles -- --test-threads 1 --nocapture
-echo "== package the FMU"
+stage "package the FMU"
 cargo run --release -q -- export-fmu
-echo "== MPI: feature mpi against MPICH, mpiexec.mpich -iface lo -n 3 and -n 1"
+stage "MPI: feature mpi against MPICH, mpiexec.mpich -iface lo -n 3 and -n 1"
 export MPICC=mpicc.mpich
 cargo clippy --release -q -p orca-optimiser --features mpi --all-targets --target-dir target/mpi -- -D warnings
 cargo test --release -p orca-optimiser --features mpi --target-dir target/mpi --test mpi
 unset MPICC
-echo "== fmpy and browser tests"
+stage "fmpy and browser tests"
 if [ ! -x .venv/bin/python ]; then
   python3 -m venv .venv
 fi

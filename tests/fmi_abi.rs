@@ -117,9 +117,14 @@ fn hopa_run_gives_the_model_figures_and_does_not_depend_on_the_step() {
         match &reference {
             None => reference = Some(o),
             Some(r) => {
-                for k in 0..5 {
-                    assert!(
-                        (o[k] - r[k]).abs() <= 1e-3 * r[k].abs(),
+                // Bit for bit: the integrator steps past communication points on its own
+                // step sequence and never restarts at them (a restart at each point, or a
+                // step cut to land on it, changes the last bits at least).
+                assert_eq!(o.len(), r.len());
+                for k in 0..o.len() {
+                    assert_eq!(
+                        o[k].to_bits(),
+                        r[k].to_bits(),
                         "h = {h}: objective {k}: {} vs {}",
                         o[k],
                         r[k]

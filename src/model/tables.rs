@@ -605,19 +605,25 @@ mod tests {
             .map(|k| 0.5 - 0.5 * (std::f64::consts::TAU * k as f64 / nseg as f64).cos())
             .collect();
         let u: f64 = w.iter().map(|v| v * v).sum();
+        let twiddle: Vec<(f64, f64)> = (0..nseg)
+            .map(|m| (std::f64::consts::TAU * m as f64 / nseg as f64).sin_cos())
+            .collect();
         let mut psd = vec![0.0; nseg / 2 + 1];
         let mut count = 0;
         let mut start = 0;
+        let mut v = vec![0.0; nseg];
         while start + nseg <= h.len() {
             let seg = &h[start..start + nseg];
             let mean = seg.iter().sum::<f64>() / nseg as f64;
+            for k in 0..nseg {
+                v[k] = (seg[k] - mean) * w[k];
+            }
             for (j, p) in psd.iter_mut().enumerate() {
                 let (mut re, mut im) = (0.0, 0.0);
                 for k in 0..nseg {
-                    let a = std::f64::consts::TAU * (j * k) as f64 / nseg as f64;
-                    let v = (seg[k] - mean) * w[k];
-                    re += v * a.cos();
-                    im -= v * a.sin();
+                    let (sin, cos) = twiddle[(j * k) % nseg];
+                    re += v[k] * cos;
+                    im -= v[k] * sin;
                 }
                 *p += (re * re + im * im) * 2.0 * dx / u;
             }
@@ -630,27 +636,57 @@ mod tests {
             .collect()
     }
 
-    /// ISO 8608: over 1 km sampled every 5 cm, the fitted G_d(n0) (slope -2 fixed, least
-    /// squares in log-log over 0.02..1 cycles/m) is within 25 % of the class's geometric mean.
+    /// Fits log G = log G_d(n0) - w log(n / n0) by least squares over `lo..hi` cycles/m,
+    /// on the PSD averaged in log-spaced bins (four per octave), so that every octave of the
+    /// band weighs alike; returns (G_d(n0), w).
+    fn fit_iso(psd: &[(f64, f64)], lo: f64, hi: f64) -> (f64, f64) {
+        let mut pts = Vec::new();
+        let mut edge = lo;
+        while edge < hi {
+            let next = (edge * 2f64.powf(0.25)).min(hi);
+            let bin: Vec<&(f64, f64)> = psd
+                .iter()
+                .filter(|(n, _)| *n >= edge && *n < next)
+                .collect();
+            if !bin.is_empty() {
+                let n = bin.iter().map(|(n, _)| n.ln()).sum::<f64>() / bin.len() as f64;
+                let g = bin.iter().map(|(_, g)| g).sum::<f64>() / bin.len() as f64;
+                pts.push(((n.exp() / ISO_N0).ln(), g.ln()));
+            }
+            edge = next;
+        }
+        let m = pts.len() as f64;
+        let (sx, sy) = pts.iter().fold((0.0, 0.0), |a, p| (a.0 + p.0, a.1 + p.1));
+        let (mx, my) = (sx / m, sy / m);
+        let sxy: f64 = pts.iter().map(|p| (p.0 - mx) * (p.1 - my)).sum();
+        let sxx: f64 = pts.iter().map(|p| (p.0 - mx).powi(2)).sum();
+        let slope = sxy / sxx;
+        ((my - slope * mx).exp(), -slope)
+    }
+
+    /// ISO 8608, as the standard defines a class: G_d(n) = G_d(n0) (n / n0)^-w with w = 2,
+    /// a class spanning a factor of two either side of its geometric mean. Over 2 km sampled
+    /// every 5 cm, for classes A, C and E and three seeds each, the fit over the band the
+    /// README states (0.02 to 2 cycles/m) gives a waviness w within 2 ± 0.15 and a G_d(n0)
+    /// within 25 % of the class's geometric mean (so well inside the class).
     #[test]
     fn iso_roads_have_their_class_psd() {
+        let mut seen = Vec::new();
         for class in [1, 3, 5] {
-            let p = iso_profile(class, 11, 0.0, 1000.0);
-            let dx = 0.05;
-            let h: Vec<f64> = (0..20000).map(|k| p.at(k as f64 * dx)[0]).collect();
-            let psd = welch(&h, dx, 1024);
-            let band: Vec<&(f64, f64)> = psd
-                .iter()
-                .filter(|(n, _)| *n >= 0.02 && *n <= 1.0)
-                .collect();
-            // log G = log G0 - 2 log(n / n0): the least-squares log G0 is the mean residual.
-            let log_g0 = band
-                .iter()
-                .map(|(n, g)| g.ln() + 2.0 * (n / ISO_N0).ln())
-                .sum::<f64>()
-                / band.len() as f64;
-            let ratio = log_g0.exp() / iso_gd0(class);
-            assert!((0.75..=1.25).contains(&ratio), "class {class}: {ratio}");
+            for seed in [11, 12, 13] {
+                let p = iso_profile(class, seed, 0.0, 2000.0);
+                let dx = 0.05;
+                let h: Vec<f64> = (0..40000).map(|k| p.at(k as f64 * dx)[0]).collect();
+                let psd = welch(&h, dx, 2048);
+                let (g0, w) = fit_iso(&psd, 0.02, 2.0);
+                let ratio = g0 / iso_gd0(class);
+                seen.push(format!(
+                    "class {class} seed {seed}: w {w:.3}, G0 ratio {ratio:.3}"
+                ));
+                assert!((1.85..=2.15).contains(&w), "{}", seen.join("; "));
+                assert!((0.75..=1.25).contains(&ratio), "{}", seen.join("; "));
+            }
         }
+        eprintln!("{}", seen.join("\n"));
     }
 }
