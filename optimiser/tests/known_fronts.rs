@@ -102,3 +102,69 @@ fn one_seed_one_result_whatever_the_threads() {
         );
     }
 }
+
+/// NSGA-III on 3-objective DTLZ2 (12 variables) at pymoo's benchmark budget (9,200
+/// evaluations, population 92, 12 Das-Dennis partitions = 91 directions), seeds 1-5, against
+/// the known front, the unit sphere's octant: the final population lies on it (median
+/// |‖f‖ - 1| within 1e-2), spreads over the directions as the niching should (each of the
+/// 91 directions has a member within 0.1 of it in angle, median of seeds), and its
+/// hypervolume reaches pymoo 0.6.2's NSGA3 on the same budget to 1 % (median 0.7370,
+/// benches/quality/results.md; the exact front's is 1.331 - pi/6 = 0.8074).
+#[test]
+fn nsga3_reaches_and_covers_the_three_objective_dtlz2_front() {
+    let problem = Benchmark {
+        kind: TestProblem::Dtlz2,
+        n_var: 12,
+        n_obj: 3,
+    };
+    let reference = vec![1.1; 3];
+    let directions = orca_optimiser::algorithm::nsga3::das_dennis(3, 12);
+    assert_eq!(directions.len(), 91);
+    let (mut hvs, mut radii, mut covered) = (Vec::new(), Vec::new(), Vec::new());
+    for seed in 1..=5 {
+        let settings = RunSettings {
+            algorithm: "nsga3".into(),
+            evaluations: 9200,
+            population: 92,
+            seed,
+            reference: reference.clone(),
+            operators: orca_optimiser::algorithm::default_operators("nsga3"),
+            partitions: Some(12),
+        };
+        let mut state = RunState::new(&problem, settings).unwrap();
+        let mut ev = Evaluator::new(&problem, 2).unwrap();
+        run(&problem, &mut state, &mut ev, None, &mut |_| {}).unwrap();
+        let pop: Vec<Vec<f64>> = state
+            .algorithm
+            .population()
+            .into_iter()
+            .map(|d| d.f)
+            .collect();
+        assert_eq!(pop.len(), 92);
+        let hv = hypervolume(&pop, &reference);
+        assert!(hv <= 1.331 - std::f64::consts::PI / 6.0 + 1e-9);
+        hvs.push(hv);
+        radii.push(median(
+            pop.iter()
+                .map(|f| (f.iter().map(|v| v * v).sum::<f64>().sqrt() - 1.0).abs())
+                .collect(),
+        ));
+        // The angle between a direction and a point of the population.
+        let angle = |w: &[f64], f: &[f64]| {
+            let dot: f64 = w.iter().zip(f).map(|(a, b)| a * b).sum();
+            let nw = w.iter().map(|v| v * v).sum::<f64>().sqrt();
+            let nf = f.iter().map(|v| v * v).sum::<f64>().sqrt();
+            (dot / (nw * nf)).clamp(-1.0, 1.0).acos()
+        };
+        let hit = directions
+            .iter()
+            .filter(|w| pop.iter().any(|f| angle(w, f) < 0.1))
+            .count();
+        covered.push(hit as f64);
+    }
+    println!("nsga3 dtlz2-3: population hypervolumes {hvs:?}, radius errors {radii:?}, directions covered {covered:?}");
+    let (hv, radius, cover) = (median(hvs), median(radii), median(covered));
+    assert!(hv >= 0.99 * 0.7370, "median population hypervolume {hv}");
+    assert!(radius <= 1e-2, "median distance from the sphere {radius}");
+    assert!(cover >= 91.0, "median directions covered {cover} of 91");
+}
