@@ -4,7 +4,7 @@
 
 use super::slave::{Slave, StepOutcome};
 use super::snapshot::{read_header, write_header, Reader, SnapshotError, Writer};
-use super::state::{is_legal_for, Func, State};
+use super::state::{is_legal_fmi3, is_legal_for, Func, State};
 use super::types::{Fmi2ComponentEnvironment, Logger, Status};
 use super::vars::{BaseType, Causality, VarInfo};
 use std::collections::HashSet;
@@ -81,6 +81,89 @@ pub struct Instance<S: Slave> {
     pub resource_path: Option<std::path::PathBuf>,
     /// Instantiated for Model Exchange (the importer integrates) rather than Co-Simulation.
     pub model_exchange: bool,
+    /// Instantiated through FMI 3.0: its state machine and function names are FMI 3.0's.
+    pub fmi3: bool,
+}
+
+/// FMI 2.0 names in a message and the FMI 3.0 names of the same calls and values, longest
+/// first (so that `fmi2GetReal` is not read as a prefix of another name).
+const FMI3_NAMES: [(&str, &str); 44] = [
+    (
+        "fmi2GetNominalsOfContinuousStates",
+        "fmi3GetNominalsOfContinuousStates",
+    ),
+    ("fmi2SerializedFMUstateSize", "fmi3SerializedFMUStateSize"),
+    ("fmi2EnterContinuousTimeMode", "fmi3EnterContinuousTimeMode"),
+    ("fmi2CompletedIntegratorStep", "fmi3CompletedIntegratorStep"),
+    ("fmi2EnterInitializationMode", "fmi3EnterInitializationMode"),
+    ("fmi2ExitInitializationMode", "fmi3ExitInitializationMode"),
+    (
+        "fmi2GetDirectionalDerivative",
+        "fmi3GetDirectionalDerivative",
+    ),
+    ("fmi2SetRealInputDerivatives", "fmi3SetInputDerivatives"),
+    ("fmi2GetRealOutputDerivatives", "fmi3GetOutputDerivatives"),
+    ("fmi2SetContinuousStates", "fmi3SetContinuousStates"),
+    ("fmi2GetContinuousStates", "fmi3GetContinuousStates"),
+    ("fmi2DeSerializeFMUstate", "fmi3DeserializeFMUState"),
+    ("fmi2SerializeFMUstate", "fmi3SerializeFMUState"),
+    ("fmi2GetEventIndicators", "fmi3GetEventIndicators"),
+    ("fmi2NewDiscreteStates", "fmi3UpdateDiscreteStates"),
+    ("fmi2SetupExperiment", "fmi3EnterInitializationMode"),
+    ("fmi2SetDebugLogging", "fmi3SetDebugLogging"),
+    ("fmi2GetDerivatives", "fmi3GetContinuousStateDerivatives"),
+    ("fmi2EnterEventMode", "fmi3EnterEventMode"),
+    ("fmi2FreeFMUstate", "fmi3FreeFMUState"),
+    ("fmi2GetFMUstate", "fmi3GetFMUState"),
+    ("fmi2SetFMUstate", "fmi3SetFMUState"),
+    ("fmi2FreeInstance", "fmi3FreeInstance"),
+    ("fmi2GetInteger", "fmi3GetInt32"),
+    ("fmi2SetInteger", "fmi3SetInt32"),
+    ("fmi2GetBoolean", "fmi3GetBoolean"),
+    ("fmi2SetBoolean", "fmi3SetBoolean"),
+    ("fmi2GetString", "fmi3GetString"),
+    ("fmi2SetString", "fmi3SetString"),
+    ("fmi2Terminated", "terminateSimulation"),
+    ("fmi2Terminate", "fmi3Terminate"),
+    ("fmi2GetReal", "fmi3GetFloat64"),
+    ("fmi2SetReal", "fmi3SetFloat64"),
+    ("fmi2SetTime", "fmi3SetTime"),
+    ("fmi2DoStep", "fmi3DoStep"),
+    ("fmi2Reset", "fmi3Reset"),
+    ("fmi2Discard", "fmi3Discard"),
+    ("fmi2Warning", "fmi3Warning"),
+    ("fmi2Error", "fmi3Error"),
+    ("fmi2Fatal", "fmi3Fatal"),
+    ("fmi2False", "fmi3False"),
+    ("fmi2True", "fmi3True"),
+    ("fmi2OK", "fmi3OK"),
+    ("fmi2Instantiate", "fmi3Instantiate"),
+];
+
+/// `message` with the FMI 3.0 names of the calls it names; the instantiation function is
+/// named for the interface (`me`: Model Exchange).
+///
+/// ```
+/// use orca_rally_car::fmi2::instance::fmi3_message;
+/// assert_eq!(
+///     fmi3_message("fmi2SetReal: value reference 3 is NaN", false),
+///     "fmi3SetFloat64: value reference 3 is NaN"
+/// );
+/// assert_eq!(fmi3_message("fmi2Instantiate: bad token", true), "fmi3InstantiateModelExchange: bad token");
+/// ```
+pub fn fmi3_message(message: &str, me: bool) -> String {
+    let mut out = message.to_string();
+    for (from, to) in FMI3_NAMES {
+        let to = match (from, me) {
+            ("fmi2Instantiate", true) => "fmi3InstantiateModelExchange",
+            ("fmi2Instantiate", false) => "fmi3InstantiateCoSimulation",
+            _ => to,
+        };
+        if out.contains(from) {
+            out = out.replace(from, to);
+        }
+    }
+    out
 }
 
 fn category_for(status: Status) -> &'static str {
@@ -112,6 +195,7 @@ impl<S: Slave> Instance<S> {
             string_cache: Vec::new(),
             resource_path: None,
             model_exchange: false,
+            fmi3: false,
         };
         inst.enabled = S::LOG_CATEGORIES
             .iter()
@@ -175,7 +259,7 @@ impl<S: Slave> Instance<S> {
             LogSink::Plain { logger, env } => {
                 // FMI 3.0 has no `#` references: the text goes as it is, with the FMI 3.0
                 // names of the calls.
-                let plain = message.replace('\0', " ").replace("fmi2", "fmi3");
+                let plain = fmi3_message(&message.replace('\0', " "), self.model_exchange);
                 let text = CString::new(plain).unwrap_or_default();
                 let cat = CString::new(category).unwrap_or_default();
                 // SAFETY: the importer's callback, valid while the instance lives, with live
@@ -204,7 +288,12 @@ impl<S: Slave> Instance<S> {
     /// consulted (the exports' `guard` calls it before any method below, which therefore
     /// assume a legal call).
     pub fn check(&mut self, func: Func, fname: &str) -> Result<(), Status> {
-        if is_legal_for(self.model_exchange, func, self.state) {
+        let legal = if self.fmi3 {
+            is_legal_fmi3(self.model_exchange, func, self.state)
+        } else {
+            is_legal_for(self.model_exchange, func, self.state)
+        };
+        if legal {
             Ok(())
         } else {
             let msg = format!(

@@ -212,6 +212,93 @@ pub fn is_legal(f: Func, s: State) -> bool {
     legal_states(f) & s.bit() != 0
 }
 
+/// The FMI 3.0 state machines over the same states (FMI 3.0 sections 2.3, 3.2 and 4.2,
+/// "Allowed Function Calls" and the transitions): StepComplete is Step Mode, StepFailed a
+/// discarded step, and Error is Terminated (FMI 3.0: a function returning fmi3Error in the
+/// super state FMU State Settable leaves the FMU in Terminated). Unlike FMI 2.0, the typed
+/// getters are allowed in Instantiated, the setters not in Terminated, fmi3EnterEventMode
+/// only from Continuous-Time Mode, and the state derivatives and nominals in Initialization
+/// Mode but the nominals not in Instantiated.
+///
+/// ```
+/// use orca_rally_car::fmi2::state::{is_legal_fmi3, is_legal_for, Func, State};
+/// // fmi3GetFloat64 in Instantiated: allowed in FMI 3.0, not in FMI 2.0.
+/// assert!(is_legal_fmi3(false, Func::Get, State::Instantiated));
+/// assert!(!is_legal_for(false, Func::Get, State::Instantiated));
+/// assert!(!is_legal_fmi3(true, Func::EnterEventMode, State::EventMode));
+/// ```
+pub fn is_legal_fmi3(me: bool, f: Func, s: State) -> bool {
+    use State::*;
+    let bits = |states: &[State]| states.iter().fold(0u16, |m, s| m | s.bit());
+    let mask = if me {
+        let any = bits(&[
+            Instantiated,
+            InitializationMode,
+            EventMode,
+            ContinuousTimeMode,
+            Terminated,
+            Error,
+        ]);
+        match f {
+            Func::SetDebugLogging
+            | Func::FreeInstance
+            | Func::Reset
+            | Func::GetFmuState
+            | Func::FmuStateOther
+            | Func::GetNumberOf => any,
+            Func::SetupExperiment | Func::EnterInitializationMode => bits(&[Instantiated]),
+            Func::ExitInitializationMode => bits(&[InitializationMode]),
+            Func::Terminate => bits(&[EventMode, ContinuousTimeMode]),
+            Func::Get => any,
+            Func::Set => bits(&[
+                Instantiated,
+                InitializationMode,
+                EventMode,
+                ContinuousTimeMode,
+            ]),
+            Func::EnterEventMode | Func::CompletedIntegratorStep | Func::SetContinuousStates => {
+                bits(&[ContinuousTimeMode])
+            }
+            Func::SetTime => bits(&[EventMode, ContinuousTimeMode]),
+            Func::NewDiscreteStates | Func::EnterContinuousTimeMode => bits(&[EventMode]),
+            Func::GetEventIndicators
+            | Func::GetDerivatives
+            | Func::GetNominalsOfContinuousStates => bits(&[
+                InitializationMode,
+                EventMode,
+                ContinuousTimeMode,
+                Terminated,
+                Error,
+            ]),
+            _ => 0,
+        }
+    } else {
+        let any = bits(&[
+            Instantiated,
+            InitializationMode,
+            StepComplete,
+            StepFailed,
+            Terminated,
+            Error,
+        ]);
+        match f {
+            Func::SetDebugLogging
+            | Func::FreeInstance
+            | Func::Reset
+            | Func::GetFmuState
+            | Func::FmuStateOther => any,
+            Func::SetupExperiment | Func::EnterInitializationMode => bits(&[Instantiated]),
+            Func::ExitInitializationMode => bits(&[InitializationMode]),
+            Func::Terminate => bits(&[StepComplete, StepFailed]),
+            Func::Get => any,
+            Func::Set => bits(&[Instantiated, InitializationMode, StepComplete]),
+            Func::DoStep => bits(&[StepComplete]),
+            _ => 0,
+        }
+    };
+    mask & s.bit() != 0
+}
+
 /// Legality by interface: Model Exchange (`me`) or Co-Simulation.
 pub fn is_legal_for(me: bool, f: Func, s: State) -> bool {
     let mask = if me {

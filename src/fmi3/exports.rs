@@ -164,6 +164,7 @@ unsafe fn instantiate<S: Slave>(
         let sink = LogSink::Plain { logger, env };
         let cname = CString::new(name).unwrap_or_default();
         let mut inst: Instance<S> = Instance::new(cname, sink, logging_on);
+        inst.fmi3 = true;
         if model_exchange {
             inst.set_model_exchange();
         }
