@@ -60,6 +60,9 @@ enum Command {
     Info(commands::InfoArgs),
     /// Simulate one scenario and write the time series, plots and objectives.
     Simulate(commands::SimulateArgs),
+    /// Print the built-in paper problem as a commented TOML problem file (a starting point
+    /// for one's own: `optimise --problem` runs it to the same result).
+    Problem(commands::ProblemArgs),
     /// Search for the Pareto-optimal designs of a problem.
     #[command(alias = "optimize")]
     Optimise(commands::OptimiseArgs),
@@ -173,6 +176,7 @@ fn main() -> ExitCode {
         Command::Info(a) => commands::info(a),
         Command::Simulate(a) => commands::simulate(a),
         Command::Optimise(a) => commands::optimise(a),
+        Command::Problem(a) => commands::problem(a),
         Command::Study {
             which: StudyKind::Paper(a),
         } => commands::study_paper(a),

@@ -486,3 +486,91 @@ fn a_rest_point_with_a_residue_force_is_read_as_zero() {
         }
     }
 }
+
+#[test]
+fn the_problem_template_runs_to_the_built_in_result() {
+    let d = tmp("template");
+    for (scenario, valves) in [("hopa", "2"), ("wavy", "4")] {
+        let o = run_in(&d, &["problem", "--scenario", scenario, "--valves", valves]);
+        assert!(o.status.success(), "{}", err(&o));
+        let file = d.join(format!("{scenario}.toml"));
+        std::fs::write(&file, &o.stdout).unwrap();
+        assert!(String::from_utf8_lossy(&o.stdout).starts_with("# The paper's"));
+        let common = ["--evals", "60", "--pop", "20", "--seed", "5"];
+        let built_in = format!("builtin-{scenario}");
+        let from_file = format!("file-{scenario}");
+        optimise(
+            &d,
+            &[
+                &[
+                    "optimise",
+                    "--scenario",
+                    scenario,
+                    "--valves",
+                    valves,
+                    "--out",
+                    &built_in,
+                ][..],
+                &common,
+            ]
+            .concat(),
+        );
+        optimise(
+            &d,
+            &[
+                &[
+                    "optimise",
+                    "--problem",
+                    file.to_str().unwrap(),
+                    "--out",
+                    &from_file,
+                ][..],
+                &common,
+            ]
+            .concat(),
+        );
+        assert_eq!(
+            common::read(&d.join(&built_in).join("pareto.csv")),
+            common::read(&d.join(&from_file).join("pareto.csv")),
+            "{scenario}"
+        );
+    }
+}
+
+#[test]
+fn a_run_too_long_to_sample_is_refused_before_it_starts() {
+    let d = tmp("huge");
+    // 1e8 s in 1 ms steps (as the Roberts Reference FMU's stopTime would ask): refused with
+    // the count, never an allocation abort.
+    let o = run_in(&d, &["simulate", "--stop", "1e8", "--out", "huge"]);
+    assert_eq!(o.status.code(), Some(2), "{}", err(&o));
+    assert!(
+        err(&o).contains("gives 100000000000 samples"),
+        "{}",
+        err(&o)
+    );
+    assert!(!d.join("huge").exists());
+    // The same in a problem file's scenario.
+    let problem = d.join("long.toml");
+    std::fs::write(
+        &problem,
+        common::PROBLEM.replace("stop = 1.0\nstep = 0.25", "stop = 1e8\nstep = 1e-3"),
+    )
+    .unwrap();
+    let o = run_in(
+        &d,
+        &[
+            "optimise",
+            "--problem",
+            problem.to_str().unwrap(),
+            "--out",
+            "long",
+        ],
+    );
+    assert_eq!(o.status.code(), Some(2), "{}", err(&o));
+    assert!(
+        err(&o).contains("communication points, more than the limit of 10000000"),
+        "{}",
+        err(&o)
+    );
+}

@@ -182,6 +182,43 @@ pub fn simulate(a: SimulateArgs) -> Result<()> {
     write_runs(fmu, &shown, &a.out, &runs, (start, stop, step), &mut |_| {})
 }
 
+/// The most memory the time series of one run may take [bytes].
+const MAX_SERIES_BYTES: u64 = 1 << 30;
+
+/// Refuses, before anything runs, a run whose samples would be too many or too large, and
+/// outputs orca-opt cannot read (arrays).
+fn check_size(
+    md: &orca_optimiser::fmu::ModelDescription,
+    (start, stop, step): (f64, f64, f64),
+) -> Result<()> {
+    let outputs: Vec<_> = md
+        .outputs()
+        .filter(|v| matches!(v.var_type, VarType::Real | VarType::Integer))
+        .collect();
+    if let Some(a) = outputs.iter().find(|v| v.dimensions > 0) {
+        return Err(usage(format!(
+            "output {} is an array ({} dimensions): orca-opt simulate reads scalar outputs only",
+            a.name, a.dimensions
+        )));
+    }
+    let n = orca_optimiser::problem::fmu_problem::point_count(start, stop, step);
+    let bytes = (n + 1)
+        .saturating_mul(outputs.len() as u64 + 1)
+        .saturating_mul(8);
+    if n > orca_optimiser::problem::fmu_problem::MAX_COMMUNICATION_POINTS
+        || bytes > MAX_SERIES_BYTES
+    {
+        return Err(usage(format!(
+            "--step {step} from {start} to --stop {stop} gives {n} samples of {} outputs ({:.1} GB), more than the limit of {} samples and {} GB: give a larger --step or an earlier --stop",
+            outputs.len(),
+            bytes as f64 / 1e9,
+            orca_optimiser::problem::fmu_problem::MAX_COMMUNICATION_POINTS,
+            MAX_SERIES_BYTES as f64 / 1e9
+        )));
+    }
+    Ok(())
+}
+
 /// What a page of `simulate` says besides its runs.
 struct Shown {
     /// The bundled car model (its five figures, its objectives).
@@ -204,6 +241,7 @@ fn write_runs(
     let md = &fmu.description;
     let version = md.version;
     let car = shown.car;
+    check_size(md, (start, stop, step))?;
     create_dir(out)?;
     let outputs: Vec<_> = md
         .outputs()

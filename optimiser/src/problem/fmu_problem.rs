@@ -52,6 +52,22 @@ pub fn communication_points(start: f64, stop: f64, h: f64) -> Vec<f64> {
         .collect()
 }
 
+/// The most communication points one simulation may have (a run sampled beyond it is refused
+/// before it starts, never left to exhaust the memory).
+pub const MAX_COMMUNICATION_POINTS: u64 = 10_000_000;
+
+/// How many communication points `communication_points(start, stop, h)` gives, without
+/// making them (so that a huge count can be refused first).
+///
+/// ```
+/// use orca_optimiser::problem::fmu_problem::{communication_points, point_count};
+/// assert_eq!(point_count(0.0, 1.6, 1e-3), communication_points(0.0, 1.6, 1e-3).len() as u64);
+/// assert_eq!(point_count(0.0, 1e8, 1e-3), 100_000_000_000);
+/// ```
+pub fn point_count(start: f64, stop: f64, h: f64) -> u64 {
+    ((stop - start) / h - 1e-9).ceil().max(1.0) as u64
+}
+
 /// Sampled outputs of one simulation: the sample times and, per output, its name and series.
 pub type Trace = (Vec<f64>, Vec<(String, Vec<f64>)>);
 

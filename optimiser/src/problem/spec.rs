@@ -394,6 +394,15 @@ pub fn validate(spec: &ProblemSpec) -> Result<(), String> {
                     s.name
                 ));
             }
+            let n = super::fmu_problem::point_count(s.start, s.stop, h);
+            if n > super::fmu_problem::MAX_COMMUNICATION_POINTS {
+                return Err(format!(
+                    "scenario {}: {} s in steps of {h} s are {n} communication points, more than the limit of {}: give a larger step",
+                    s.name,
+                    s.stop - s.start,
+                    super::fmu_problem::MAX_COMMUNICATION_POINTS
+                ));
+            }
         }
     }
     for c in &spec.constraint {
