@@ -1,6 +1,7 @@
-//! orca-optimiser: imports FMI 2.0 Co-Simulation FMUs through the C ABI (never linking a
-//! model's code) and searches for Pareto-optimal designs with NSGA-II or the paper's
-//! gamultiobj settings, in parallel, with checkpoints.
+//! orca-optimiser: imports FMI 2.0 and FMI 3.0 Co-Simulation FMUs through the C ABI (never
+//! linking a model's code) and searches for Pareto-optimal designs with NSGA-II, NSGA-III,
+//! the paper's gamultiobj settings or EGO, in parallel, with checkpoints and a run record
+//! that reproduces any design.
 
 pub mod algorithm;
 pub mod calibrate;

@@ -42,7 +42,7 @@ pub struct OutputError(pub String);
 #[command(
     name = "orca-opt",
     version,
-    about = "Pareto-optimal damper setups for the ORCA T1 rally car (or any FMI 2.0 CS FMU)"
+    about = "Pareto-optimal damper setups for the ORCA T1 rally car (or any FMI 2.0 or 3.0 Co-Simulation FMU)"
 )]
 struct Cli {
     #[command(subcommand)]

@@ -574,3 +574,34 @@ fn a_run_too_long_to_sample_is_refused_before_it_starts() {
         err(&o)
     );
 }
+
+#[test]
+fn a_scenario_value_out_of_range_is_refused_up_front() {
+    let d = tmp("range");
+    let problem = d.join("iso9.toml");
+    std::fs::write(
+        &problem,
+        common::read(&repo().join("optimiser/examples/chassis.toml"))
+            .replace("\"road.iso_class\" = 4", "\"road.iso_class\" = 9"),
+    )
+    .unwrap();
+    let o = run_in(
+        &d,
+        &[
+            "optimise",
+            "--problem",
+            problem.to_str().unwrap(),
+            "--out",
+            "iso9",
+        ],
+    );
+    assert_eq!(o.status.code(), Some(2), "{}", err(&o));
+    assert!(
+        err(&o).contains(
+            "scenario ISO D, 15 m/s: road.iso_class = 9 is outside the variable's range [1, 8]"
+        ),
+        "{}",
+        err(&o)
+    );
+    assert!(!d.join("iso9").join("archive.csv").exists());
+}

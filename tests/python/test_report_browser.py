@@ -192,6 +192,18 @@ def test_simulate_study_and_sensitivity_reports_render(browser, tmp_path):
     assert errors == []
     assert page.locator(".js-plotly-plot").count() == 2  # the hopa and wavy fronts
     assert page.locator("th", has_text="verdict").count() == 1
+    # Each front's axes name its scenario's objectives; fronts are points, not lines, and
+    # set0 is a visible marker.
+    plots = page.locator(".js-plotly-plot")
+    for k, (x, y) in enumerate([("objective.peak_pitch", "objective.peak_az"),
+                                ("objective.std_az", "objective.max_std_Fz")]):
+        pid = plots.nth(k).get_attribute("id")
+        layout = page.evaluate(f"(() => {{ const d = document.getElementById('{pid}'); return [d.layout.xaxis.title.text, d.layout.yaxis.title.text]; }})()")
+        assert layout == [f"w1 = {x} / set0", f"w2 = {y} / set0"], layout
+        traces = page.evaluate(f"document.getElementById('{pid}').data.map(t => [t.name, t.mode, (t.marker || {{}}).size || 0, t.x.length])")
+        assert all(mode == "markers" for _, mode, _, _ in traces), traces
+        set0 = [t for t in traces if t[0] == "set0"]
+        assert set0 and set0[0][2] >= 10 and set0[0][3] == 1, traces
     page.close()
     sens = tmp_path / "sens"
     subprocess.run([OPT, "sensitivity", "--samples", "3", "--out", str(sens)], check=True,

@@ -164,9 +164,27 @@ type LineSeries = (String, String, bool, Vec<(f64, f64)>);
 
 /// A line figure of `(label, colour, dash, points)` series.
 fn line_plot(title: &str, xlabel: &str, ylabel: &str, series: Vec<LineSeries>) -> Plot {
+    figure(title, xlabel, ylabel, series, false)
+}
+
+/// A figure of `(label, colour, dash, points)` series: lines, or with `markers` points
+/// (a one-point series, such as set0, drawn large so it shows).
+fn figure(title: &str, xlabel: &str, ylabel: &str, series: Vec<LineSeries>, markers: bool) -> Plot {
     let mut plot = Plot::new();
     for (label, colour, dash, pts) in series {
+        let single = pts.len() == 1;
         let (x, y): (Vec<f64>, Vec<f64>) = pts.into_iter().unzip();
+        if markers {
+            let size = if single { 12 } else { 6 };
+            let marker = plotly::common::Marker::new().color(colour).size(size);
+            plot.add_trace(
+                Scatter::new(x, y)
+                    .name(label)
+                    .mode(Mode::Markers)
+                    .marker(marker),
+            );
+            continue;
+        }
         let mut line = Line::new().color(colour).width(2.0);
         if dash {
             line = line.dash(DashType::Dash);
@@ -186,6 +204,15 @@ fn line_plot(title: &str, xlabel: &str, ylabel: &str, series: Vec<LineSeries>) -
 /// A plotly line figure of plotters-style series, coloured as the static figures are (one
 /// colour per named setup; a second series of one setup dashed).
 pub fn series_plot(title: &str, xlabel: &str, ylabel: &str, series: &[Series]) -> Plot {
+    styled_plot(title, xlabel, ylabel, series, false)
+}
+
+/// [`series_plot`] as points (Pareto fronts: a front is a set of designs, not a line).
+pub fn scatter_plot(title: &str, xlabel: &str, ylabel: &str, series: &[Series]) -> Plot {
+    styled_plot(title, xlabel, ylabel, series, true)
+}
+
+fn styled_plot(title: &str, xlabel: &str, ylabel: &str, series: &[Series], markers: bool) -> Plot {
     let mut seen: Vec<&str> = Vec::new();
     let mut unnamed = 0;
     let lines = series
@@ -201,7 +228,7 @@ pub fn series_plot(title: &str, xlabel: &str, ylabel: &str, series: &[Series]) -
             (s.label.clone(), colour, dashed, s.points.clone())
         })
         .collect();
-    line_plot(title, xlabel, ylabel, lines)
+    figure(title, xlabel, ylabel, lines, markers)
 }
 
 /// Time-response figures of `setup` against set0 for one scenario.

@@ -139,10 +139,15 @@ mod paper {
             )
             .map_err(out_err)?;
             html.svg(&stem.with_extension("svg"));
-            html.plot(&pages::series_plot(
+            // The axes name this scenario's objectives (hopa: peak pitch and seat a_z; wavy:
+            // the std of seat a_z and the larger axle's std of F_z).
+            let outputs = spec::paper_problem(scenario, 4)
+                .expect("a paper scenario")
+                .objective;
+            html.plot(&pages::scatter_plot(
                 &format!("{scenario}: Pareto fronts ({fig}), interactive"),
-                "w1 = objective.peak_pitch / set0",
-                "w2 = objective.peak_az / set0",
+                &format!("w1 = {} / set0", outputs[0].output),
+                &format!("w2 = {} / set0", outputs[1].output),
                 &series,
             ));
         }

@@ -151,7 +151,24 @@ impl FmuProblem {
                 (_, SetValue::Text(t)) => {
                     bail!("variable \"{name}\" is numeric, not a String: \"{t}\" is not a number")
                 }
-                (_, x) => Ok(Setting::Number(v, x.as_f64())),
+                (_, x) => {
+                    let x = x.as_f64();
+                    let sv = md.variable(name)?;
+                    let (lo, hi) = (
+                        sv.min.unwrap_or(f64::NEG_INFINITY),
+                        sv.max.unwrap_or(f64::INFINITY),
+                    );
+                    if !x.is_finite() || x < lo || x > hi {
+                        bail!(
+                            "{name} = {x} is outside the variable's range [{lo}, {hi}]{}",
+                            sv.unit
+                                .as_ref()
+                                .map(|u| format!(" {u}"))
+                                .unwrap_or_default()
+                        );
+                    }
+                    Ok(Setting::Number(v, x))
+                }
             }
         };
         let output = |name: &str| -> Result<Var> {
@@ -199,7 +216,7 @@ impl FmuProblem {
         for s in &spec.scenario {
             let mut settings = Vec::new();
             for (k, val) in &s.set {
-                settings.push(setting(k, val)?);
+                settings.push(setting(k, val).map_err(|e| anyhow!("scenario {}: {e}", s.name))?);
             }
             scenarios.push(Scenario {
                 spec: s.clone(),
