@@ -122,8 +122,19 @@ def test_setup_pages_show_forces_and_responses(browser, tmp_path):
     for name in ["set0", "set1", "set2", "knee"]:
         page, errors, _ = open_page(browser, out / f"setup-{name}.html")
         assert errors == [], name
-        # Two damper curves and five time responses (pitch, a_z, strokes, velocities, F_z).
-        assert page.locator(".js-plotly-plot").count() == 7, name
+        # Two damper curves, five time responses (pitch, a_z, strokes, velocities, F_z) and,
+        # since the damper shop asked for them (issue "one design, one car"), two
+        # stroke-velocity histograms.
+        assert page.locator(".js-plotly-plot").count() == 9, name
+        # The histograms: each bar set is a share of time in percent, summing to 100.
+        bars = page.evaluate("[...document.querySelectorAll('.js-plotly-plot')].flatMap(d => d.data.filter(t => t.type === 'bar').map(t => [t.name, t.y.reduce((a, b) => a + b, 0)]))")
+        assert len(bars) == (2 if name == "set0" else 4), (name, bars)
+        assert all(abs(total - 100.0) < 1e-6 for _, total in bars), bars
+        # The limits table names each axle's limits against set0.
+        limits = page.locator("table:has(th:text-is('limit'))")
+        assert limits.count() == 1, name
+        assert limits.locator("tbody tr").count() == 10, name
+        assert "front: largest compression [m]" in limits.inner_text()
         if name == "set1":
             os.makedirs(SHOTS, exist_ok=True)
             page.screenshot(path=os.path.join(SHOTS, "setup-set1.png"), full_page=True)

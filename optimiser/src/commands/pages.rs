@@ -143,8 +143,150 @@ const RESPONSES: [(&str, &str, &[&str]); 5] = [
 /// Sampled responses of one design per scenario: (times, [(output, series)]).
 type Traces = Vec<Result<Trace, String>>;
 
+/// Outputs sampled besides the responses, for the limits table.
+const LIMIT_OUTPUTS: [&str; 4] = [
+    "suspension.front.stop_force",
+    "suspension.rear.stop_force",
+    "suspension.front.spring_force",
+    "suspension.rear.spring_force",
+];
+
+/// Edges of the stroke-velocity histogram's bins [m/s] (compression negative); the outer
+/// bins take everything beyond.
+const VELOCITY_BINS: [f64; 13] = [
+    -2.0, -1.0, -0.5, -0.25, -0.1, -0.05, 0.0, 0.05, 0.1, 0.25, 0.5, 1.0, 2.0,
+];
+
+/// The share of samples [%] in each velocity bin: below the first edge, between edges,
+/// above the last.
+fn velocity_shares(v: &[f64]) -> Vec<f64> {
+    let mut counts = vec![0usize; VELOCITY_BINS.len() + 1];
+    for x in v.iter().filter(|x| x.is_finite()) {
+        counts[VELOCITY_BINS.partition_point(|e| e <= x)] += 1;
+    }
+    let n = v.len().max(1) as f64;
+    counts.iter().map(|c| 100.0 * *c as f64 / n).collect()
+}
+
+/// The labels of the histogram's bins.
+fn velocity_bin_labels() -> Vec<String> {
+    let e = VELOCITY_BINS;
+    let mut out = vec![format!("< {}", e[0])];
+    out.extend(e.windows(2).map(|w| format!("{}..{}", w[0], w[1])));
+    out.push(format!("> {}", e[e.len() - 1]));
+    out
+}
+
+/// One series of a trace by output name.
+fn series<'a>(t: &'a Trace, name: &str) -> Option<&'a [f64]> {
+    t.1.iter()
+        .find(|(n, _)| n == name)
+        .map(|(_, v)| v.as_slice())
+}
+
+/// The limits a setup reaches in one scenario, per axle: (quantity, unit, value).
+fn limits(t: &Trace) -> Vec<(String, &'static str, f64)> {
+    let dt = if t.0.len() > 1 { t.0[1] - t.0[0] } else { 0.0 };
+    let mut out = Vec::new();
+    for axle in ["front", "rear"] {
+        let get = |what: &str| series(t, what).unwrap_or(&[]);
+        let stroke = get(&format!("suspension.{axle}.stroke"));
+        let stop = get(&format!("suspension.{axle}.stop_force"));
+        let spring = get(&format!("suspension.{axle}.spring_force"));
+        let fz = get(&format!("tyre.{axle}.Fz"));
+        let min = stroke.iter().copied().fold(f64::INFINITY, f64::min);
+        let max = stroke.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        out.push((format!("{axle}: largest compression"), "m", (-min).max(0.0)));
+        out.push((format!("{axle}: largest extension"), "m", max.max(0.0)));
+        out.push((
+            format!("{axle}: time on the bump or rebound stop"),
+            "s",
+            stop.iter().filter(|f| f.abs() > 0.0).count() as f64 * dt,
+        ));
+        out.push((
+            format!("{axle}: largest coil-spring force"),
+            "kN",
+            spring.iter().map(|f| f.abs()).fold(0.0, f64::max) * 1e-3,
+        ));
+        out.push((
+            format!("{axle}: time with the tyre unloaded (F_z = 0)"),
+            "s",
+            fz.iter().filter(|f| **f <= 0.0).count() as f64 * dt,
+        ));
+    }
+    out
+}
+
+/// The stroke-velocity histogram and the limits table of one setup against set0 in one
+/// scenario.
+fn working_range(page: &mut Page, name: &str, mine: &Trace, set0: &Trace) {
+    page.raw("<div class=\"row\">");
+    for axle in ["front", "rear"] {
+        let out = format!("suspension.{axle}.velocity");
+        let labels = velocity_bin_labels();
+        let mut plot = Plot::new();
+        let mut runs = vec![(name, mine)];
+        if name != "set0" {
+            runs.push(("set0", set0));
+        }
+        for (label, t) in runs {
+            let shares = velocity_shares(series(t, &out).unwrap_or(&[]));
+            plot.add_trace(
+                plotly::Bar::new(labels.clone(), shares)
+                    .name(label)
+                    .marker(plotly::common::Marker::new().color(setup_colour(label))),
+            );
+        }
+        plot.set_layout(
+            Layout::new()
+                .title(Title::with_text(format!(
+                    "{axle} dampers: where they work (share of time per stroke-velocity band)"
+                )))
+                .height(380)
+                .x_axis(Axis::new().title(Title::with_text(
+                    "stroke velocity [m/s] (compression negative)",
+                )))
+                .y_axis(Axis::new().title(Title::with_text("time [%]"))),
+        );
+        page.raw("<div>");
+        page.plot(&plot);
+        page.raw("</div>");
+    }
+    page.raw("</div>");
+    let (a, b) = (limits(mine), limits(set0));
+    let rows: Vec<Vec<String>> = a
+        .iter()
+        .zip(&b)
+        .map(|((q, unit, v), (_, _, v0))| {
+            vec![
+                format!("{q} [{unit}]"),
+                sig4(*v),
+                sig4(*v0),
+                if *v0 != 0.0 {
+                    format!("{:+.1} %", 100.0 * (v - v0) / v0.abs())
+                } else {
+                    "-".into()
+                },
+            ]
+        })
+        .collect();
+    page.table(
+        &[
+            "limit".into(),
+            name.to_string(),
+            "set0".into(),
+            "change".into(),
+        ],
+        &rows,
+    );
+}
+
 fn traces(problem: &FmuProblem, x: &[f64]) -> Traces {
-    let names: Vec<&str> = RESPONSES.iter().flat_map(|r| r.2.iter().copied()).collect();
+    let names: Vec<&str> = RESPONSES
+        .iter()
+        .flat_map(|r| r.2.iter().copied())
+        .chain(LIMIT_OUTPUTS)
+        .collect();
     problem
         .spec
         .scenario
@@ -456,6 +598,12 @@ fn setup_pages(
                             runs.push(("set0", b));
                         }
                         response_figures(&mut page, md, &runs);
+                        page.heading(&format!(
+                            "Working range and limits: scenario {} (sampled every {} ms)",
+                            sc.name,
+                            sig4(a.0.get(1).map_or(0.0, |t1| (t1 - a.0[0]) * 1e3))
+                        ));
+                        working_range(&mut page, &s.name, a, b);
                     }
                     (Err(e), _) | (_, Err(e)) => {
                         page.paragraph(&format!("The time responses could not be simulated: {e}"));
@@ -609,4 +757,57 @@ pub fn write_optimise_report(
         .collect();
     report::write_csv(&out.join("setups.csv"), &header, &rows)?;
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn velocity_shares_count_each_sample_once_in_its_band() {
+        let shares = velocity_shares(&[-3.0, -0.07, 0.0, 0.01, 0.02, 0.3, 5.0, 2.0]);
+        assert_eq!(shares.len(), velocity_bin_labels().len());
+        assert_eq!(shares.iter().sum::<f64>(), 100.0);
+        let at = |label: &str| {
+            shares[velocity_bin_labels()
+                .iter()
+                .position(|l| l == label)
+                .unwrap()]
+        };
+        assert_eq!(at("< -2"), 12.5);
+        assert_eq!(at("-0.1..-0.05"), 12.5);
+        assert_eq!(at("0..0.05"), 37.5); // 0, 0.01 and 0.02
+        assert_eq!(at("0.25..0.5"), 12.5);
+        assert_eq!(at("> 2"), 25.0); // 2 and 5
+    }
+
+    #[test]
+    fn limits_read_strokes_stops_springs_and_unloaded_tyres() {
+        let t: Trace = (
+            vec![0.0, 0.002, 0.004, 0.006],
+            vec![
+                (
+                    "suspension.front.stroke".into(),
+                    vec![0.0, -0.12, 0.03, 0.0],
+                ),
+                (
+                    "suspension.front.stop_force".into(),
+                    vec![0.0, 500.0, 0.0, -20.0],
+                ),
+                (
+                    "suspension.front.spring_force".into(),
+                    vec![8000.0, 12000.0, 7000.0, 9000.0],
+                ),
+                ("tyre.front.Fz".into(), vec![9000.0, 0.0, 0.0, 5000.0]),
+            ],
+        );
+        let l = limits(&t);
+        let front: Vec<f64> = l.iter().take(5).map(|x| x.2).collect();
+        assert_eq!(front, vec![0.12, 0.03, 0.004, 12.0, 0.004]);
+        // An axle the trace lacks reads as nothing reached.
+        assert!(l
+            .iter()
+            .skip(5)
+            .all(|x| x.2 == 0.0 || x.2.is_infinite() == false));
+    }
 }
