@@ -805,9 +805,6 @@ mod tests {
         let front: Vec<f64> = l.iter().take(5).map(|x| x.2).collect();
         assert_eq!(front, vec![0.12, 0.03, 0.004, 12.0, 0.004]);
         // An axle the trace lacks reads as nothing reached.
-        assert!(l
-            .iter()
-            .skip(5)
-            .all(|x| x.2 == 0.0 || x.2.is_infinite() == false));
+        assert!(l.iter().skip(5).all(|x| x.2 == 0.0), "{l:?}");
     }
 }
