@@ -175,3 +175,67 @@ mod tests {
         }
     }
 }
+
+/// The axle's force over one damper's on the dyno: the model's damper force is that of the
+/// axle's dampers together (the spec's dyno table is the set0 axle force divided by 4).
+pub const AXLE_OVER_DAMPER: f64 = 4.0;
+
+/// A measured damper table's forces at -1 and +1 m/s (linear between its points), when it
+/// spans them: rows of velocity [m/s] and force [N], header and comment lines skipped.
+///
+/// ```
+/// use orca_optimiser::setup::table_forces_at_1;
+/// let t = "v,F\n-2,-1800\n-0.5,-500\n0,0\n0.5,1500\n2,4000\n";
+/// assert_eq!(table_forces_at_1(t), Some((-900.0, 1500.0 + 2500.0 / 3.0)));
+/// assert_eq!(table_forces_at_1("v,F\n0,0\n0.5,100\n"), None);
+/// ```
+pub fn table_forces_at_1(text: &str) -> Option<(f64, f64)> {
+    let pts: Vec<(f64, f64)> = text
+        .lines()
+        .filter_map(|l| {
+            let mut c = l.split([',', ';', ' ', '\t']).filter(|c| !c.is_empty());
+            Some((
+                c.next()?.trim().parse().ok()?,
+                c.next()?.trim().parse().ok()?,
+            ))
+        })
+        .collect();
+    let at = |v: f64| -> Option<f64> {
+        pts.windows(2).find_map(|w| {
+            let ((v0, f0), (v1, f1)) = (w[0], w[1]);
+            (v0 <= v && v <= v1 && v1 > v0).then(|| f0 + (f1 - f0) * (v - v0) / (v1 - v0))
+        })
+    };
+    Some((at(-1.0)?, at(1.0)?))
+}
+
+/// A warning when a measured table's force at 1 m/s (rebound, or compression) is a factor of
+/// 2 or more away from set0's parametric backbone: most often one damper's dyno forces given
+/// where the model expects the axle's dampers together, or other units.
+pub fn table_scale_warning(
+    name: &str,
+    file: &str,
+    table: (f64, f64),
+    set0: &DamperAxle,
+) -> Option<String> {
+    let (comp, reb) = table;
+    let (c0, r0) = (set0.force(-1.0), set0.force(1.0));
+    let worst = [(comp / c0, "compression"), (reb / r0, "rebound")]
+        .into_iter()
+        .filter(|(r, _)| r.is_finite() && *r > 0.0)
+        .max_by(|a, b| a.0.max(1.0 / a.0).total_cmp(&b.0.max(1.0 / b.0)))?;
+    let (ratio, branch) = worst;
+    if ratio.max(1.0 / ratio) < 2.0 {
+        return None;
+    }
+    let cause = if (ratio * AXLE_OVER_DAMPER - 1.0).abs() < 0.5 {
+        format!("about 1/{AXLE_OVER_DAMPER} of set0's: one damper's dyno forces? The model expects the axle's dampers together ({AXLE_OVER_DAMPER} x one damper's force)")
+    } else {
+        "check that the table holds the axle's dampers together, in N and m/s".to_string()
+    };
+    Some(format!(
+        "{name} ({file}) gives {:.0} N at 1 m/s in {branch}, {ratio:.2} times set0's parametric {:.0} N: {cause}",
+        if branch == "rebound" { reb } else { comp },
+        if branch == "rebound" { r0 } else { c0 },
+    ))
+}

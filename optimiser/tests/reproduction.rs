@@ -605,3 +605,61 @@ fn a_scenario_value_out_of_range_is_refused_up_front() {
     );
     assert!(!d.join("iso9").join("archive.csv").exists());
 }
+
+#[test]
+fn a_measured_table_far_from_set0_is_warned_about() {
+    let d = tmp("scale");
+    let examples = repo().join("optimiser/examples");
+    let quarter: String = common::read(&examples.join("data/front-damper.csv"))
+        .lines()
+        .map(|l| match l.split_once(',') {
+            Some((v, f)) if f.trim().parse::<f64>().is_ok() => {
+                format!("{v},{}\n", f.trim().parse::<f64>().unwrap() / 4.0)
+            }
+            _ => format!("{l}\n"),
+        })
+        .collect();
+    std::fs::write(d.join("one-damper.csv"), quarter).unwrap();
+    let problem = |front: &str| {
+        common::read(&examples.join("measured-dampers.toml"))
+            .replace("\"data/front-damper.csv\"", &format!("{front:?}"))
+            .replace(
+                "\"data/rear-damper.csv\"",
+                &format!(
+                    "{:?}",
+                    examples.join("data/rear-damper.csv").display().to_string()
+                ),
+            )
+    };
+    let args = ["--evals", "20", "--pop", "20"];
+    std::fs::write(d.join("quarter.toml"), problem("one-damper.csv")).unwrap();
+    let o = run_in(
+        &d,
+        &[
+            &["optimise", "--problem", "quarter.toml", "--out", "q"][..],
+            &args,
+        ]
+        .concat(),
+    );
+    assert!(o.status.success(), "{}", err(&o));
+    assert!(
+        err(&o).contains("warning: damper.front.table (")
+            && err(&o).contains("about 1/4 of set0's: one damper's dyno forces?"),
+        "{}",
+        err(&o)
+    );
+    assert!(!err(&o).contains("damper.rear.table ("), "{}", err(&o));
+    // The example's own tables are the axle's: no warning.
+    let own = examples.join("data/front-damper.csv").display().to_string();
+    std::fs::write(d.join("own.toml"), problem(&own)).unwrap();
+    let o = run_in(
+        &d,
+        &[
+            &["optimise", "--problem", "own.toml", "--out", "o"][..],
+            &args,
+        ]
+        .concat(),
+    );
+    assert!(o.status.success(), "{}", err(&o));
+    assert!(!err(&o).contains("warning: damper."), "{}", err(&o));
+}

@@ -106,6 +106,39 @@ pub(crate) fn run_record(src: &FmuSource, spec: &ProblemSpec) -> RunRecord {
     )
 }
 
+/// Warnings for measured damper tables far from set0's parametric forces (a factor of 2 or
+/// more at 1 m/s), per table file named in the problem.
+fn table_warnings(problem: &FmuProblem) -> Vec<String> {
+    use orca_optimiser::setup::{table_forces_at_1, table_scale_warning, DamperAxle, AXLES};
+    let mut out = Vec::new();
+    let base = problem.baseline_design();
+    for (k, _) in problem.spec.scenario.iter().enumerate() {
+        for axle in AXLES {
+            let name = format!("damper.{axle}.table");
+            let Some(file) = problem.text_value(k, &name).filter(|f| !f.is_empty()) else {
+                continue;
+            };
+            let Some(set0) =
+                DamperAxle::from_lookup(axle, |n| problem.parameter_value(&base, k, n))
+            else {
+                continue;
+            };
+            let Some(forces) = std::fs::read_to_string(&file)
+                .ok()
+                .and_then(|t| table_forces_at_1(&t))
+            else {
+                continue;
+            };
+            if let Some(w) = table_scale_warning(&name, &file, forces, &set0) {
+                if !out.contains(&w) {
+                    out.push(w);
+                }
+            }
+        }
+    }
+    out
+}
+
 /// An earlier result in `dir`: a summary or a checkpoint.
 fn holds_result(dir: &Path) -> bool {
     dir.join("summary.json").exists() || dir.join("checkpoint.bin").exists()
@@ -237,6 +270,11 @@ pub fn optimise_with(
             usage(format!("{e:#}"))
         }
     })?;
+    if !quiet {
+        for w in table_warnings(&problem) {
+            eprintln!("warning: {w}");
+        }
+    }
     create_dir(&a.out)?;
     // Third-party FMUs run in worker processes by default: a crash or a hang then costs one
     // evaluation. The bundled FMU is trusted and runs in-process unless --isolate is given.
