@@ -127,55 +127,6 @@ pub fn on_bounds(x: &[f64], bounds: &[(f64, f64)]) -> Vec<(usize, &'static str)>
         .collect()
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    /// MODEL_SPEC §14: set0 backbone forces per damper at the dyno velocities.
-    #[test]
-    fn set0_reproduces_the_spec_dyno_table() {
-        let front = DamperAxle {
-            c_ls_comp: 15400.0,
-            c_hs_comp: 2440.0,
-            c_ls_reb: 90000.0,
-            c_hs_reb: 8400.0,
-            v_knee_comp: 0.12,
-            v_knee_reb: 0.10,
-        };
-        let rear = DamperAxle {
-            c_ls_comp: 10800.0,
-            c_hs_comp: 4700.0,
-            c_ls_reb: 45000.0,
-            c_hs_reb: 10400.0,
-            ..front
-        };
-        let v = [0.05, 0.1, 0.25, 0.5, 1.0, 2.0, 3.0];
-        let table = [
-            (front, 1.0, [750, 1117, 1799, 2590, 3863, 6114, 8268]),
-            (front, -1.0, [152, 241, 411, 616, 960, 1593, 2211]),
-            (rear, 1.0, [453, 732, 1305, 2059, 3422, 6050, 8658]),
-            (rear, -1.0, [124, 220, 441, 756, 1353, 2532, 3707]),
-        ];
-        for (axle, sign, expected) in table {
-            for (v, e) in v.iter().zip(expected) {
-                let f = axle.force(sign * v) / 4.0;
-                assert!(
-                    (f.abs() - f64::from(e)).abs() <= 1.0,
-                    "{sign} {v}: {f} against {e}"
-                );
-                assert_eq!(f.signum(), sign);
-            }
-        }
-        // Monotone on both branches.
-        let mut last = f64::NEG_INFINITY;
-        for k in -300..=300 {
-            let f = front.force(k as f64 * 0.01);
-            assert!(f > last || k == -300);
-            last = f;
-        }
-    }
-}
-
 /// The axle's force over one damper's on the dyno: the model's damper force is that of the
 /// axle's dampers together (the spec's dyno table is the set0 axle force divided by 4).
 pub const AXLE_OVER_DAMPER: f64 = 4.0;
@@ -238,4 +189,53 @@ pub fn table_scale_warning(
         if branch == "rebound" { reb } else { comp },
         if branch == "rebound" { r0 } else { c0 },
     ))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// MODEL_SPEC §14: set0 backbone forces per damper at the dyno velocities.
+    #[test]
+    fn set0_reproduces_the_spec_dyno_table() {
+        let front = DamperAxle {
+            c_ls_comp: 15400.0,
+            c_hs_comp: 2440.0,
+            c_ls_reb: 90000.0,
+            c_hs_reb: 8400.0,
+            v_knee_comp: 0.12,
+            v_knee_reb: 0.10,
+        };
+        let rear = DamperAxle {
+            c_ls_comp: 10800.0,
+            c_hs_comp: 4700.0,
+            c_ls_reb: 45000.0,
+            c_hs_reb: 10400.0,
+            ..front
+        };
+        let v = [0.05, 0.1, 0.25, 0.5, 1.0, 2.0, 3.0];
+        let table = [
+            (front, 1.0, [750, 1117, 1799, 2590, 3863, 6114, 8268]),
+            (front, -1.0, [152, 241, 411, 616, 960, 1593, 2211]),
+            (rear, 1.0, [453, 732, 1305, 2059, 3422, 6050, 8658]),
+            (rear, -1.0, [124, 220, 441, 756, 1353, 2532, 3707]),
+        ];
+        for (axle, sign, expected) in table {
+            for (v, e) in v.iter().zip(expected) {
+                let f = axle.force(sign * v) / 4.0;
+                assert!(
+                    (f.abs() - f64::from(e)).abs() <= 1.0,
+                    "{sign} {v}: {f} against {e}"
+                );
+                assert_eq!(f.signum(), sign);
+            }
+        }
+        // Monotone on both branches.
+        let mut last = f64::NEG_INFINITY;
+        for k in -300..=300 {
+            let f = front.force(k as f64 * 0.01);
+            assert!(f > last || k == -300);
+            last = f;
+        }
+    }
 }
