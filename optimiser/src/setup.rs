@@ -137,7 +137,7 @@ pub const AXLE_OVER_DAMPER: f64 = 4.0;
 /// ```
 /// use orca_optimiser::setup::table_forces_at_1;
 /// let t = "v,F\n-2,-1800\n-0.5,-500\n0,0\n0.5,1500\n2,4000\n";
-/// assert_eq!(table_forces_at_1(t), Some((-900.0, 1500.0 + 2500.0 / 3.0)));
+/// assert_eq!(table_forces_at_1(t), Some((-1800.0 + 1300.0 / 1.5, 1500.0 + 2500.0 / 3.0)));
 /// assert_eq!(table_forces_at_1("v,F\n0,0\n0.5,100\n"), None);
 /// ```
 pub fn table_forces_at_1(text: &str) -> Option<(f64, f64)> {
