@@ -162,6 +162,36 @@ fn the_paper_problem_reproduces_from_every_design_file() {
     let out = d.join("sim");
     assert_reproduced(&run, &designs, &[], &out);
     assert!(out.join("timeseries-archive-row-7.csv").exists());
+    // The damper shop's targets: one damper's force per setup and axle, the axle's force in
+    // setups.csv divided by the stated factor of 4.
+    let setups = csv(&run.join("setups.csv"));
+    for (setup, axle) in [("set0", "front"), ("set1", "rear"), ("knee", "front")] {
+        let text = common::read(&run.join("dyno").join(format!("{setup}-{axle}.csv")));
+        assert!(text.starts_with(&format!(
+            "# {setup} {axle} damper: the target force of ONE damper"
+        )));
+        assert!(text.contains("axle force / 4"));
+        let at = |v: &str| -> f64 {
+            text.lines()
+                .find_map(|l| l.strip_prefix(&format!("{v},")))
+                .unwrap()
+                .parse()
+                .unwrap()
+        };
+        let row = setups.iter().find(|r| r[0] == setup).unwrap();
+        for (v, col) in [
+            ("1", format!("damper.{axle}.force(1 m/s) [N]")),
+            ("-1", format!("damper.{axle}.force(-1 m/s) [N]")),
+        ] {
+            let k = setups[0].iter().position(|h| *h == col).unwrap();
+            let axle_force: f64 = row[k].parse().unwrap();
+            assert!(
+                (at(v) * 4.0 - axle_force).abs() <= 0.25,
+                "{setup} {axle} {v}: {} vs {axle_force}",
+                at(v)
+            );
+        }
+    }
     // --scenario must be one of the run's.
     let o = run_in(
         &d,

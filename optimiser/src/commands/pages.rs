@@ -756,6 +756,31 @@ pub fn write_optimise_report(
         })
         .collect();
     report::write_csv(&out.join("setups.csv"), &header, &rows)?;
+    // Dyno targets: one damper's force at the dyno velocities, per setup and axle.
+    if !set0_dampers.is_empty() {
+        let dir = out.join("dyno");
+        std::fs::create_dir_all(&dir)?;
+        let factor = orca_optimiser::setup::AXLE_OVER_DAMPER;
+        for s in setups {
+            for (axle, d) in dampers(problem, &s.x) {
+                let mut text = format!(
+                    "# {} {axle} damper: the target force of ONE damper on the dyno = the model's axle force / {factor} (the axle's dampers together)\nstroke velocity [m/s],force [N]\n",
+                    s.name
+                );
+                for v in DYNO_VELOCITIES.iter().rev() {
+                    text.push_str(&format!("{},{:.1}\n", -v, d.force(-v) / factor));
+                }
+                text.push_str("0,0\n");
+                for v in DYNO_VELOCITIES {
+                    text.push_str(&format!("{v},{:.1}\n", d.force(v) / factor));
+                }
+                orca_optimiser::run::write_atomic(
+                    &dir.join(format!("{}-{axle}.csv", s.name)),
+                    text.as_bytes(),
+                )?;
+            }
+        }
+    }
     Ok(())
 }
 
