@@ -72,7 +72,7 @@ CARGO_TARGET_X86_64_UNKNOWN_LINUX_GNU_RUNNER="valgrind -q --error-exitcode=9 --l
   cargo test --release -q -p orca-rally-car --test memory_cycles -- --test-threads 1 --nocapture
 stage "memcheck: 60 FMI 3.0 life cycles (Co-Simulation and Model Exchange) under valgrind"
 FMI3_CYCLES=60 CARGO_TARGET_X86_64_UNKNOWN_LINUX_GNU_RUNNER="valgrind -q --error-exitcode=9 --leak-check=full --show-leak-kinds=definite,indirect --errors-for-leak-kinds=definite,indirect" \
-  cargo test --release -q -p orca-optimiser --test fmi3_abi life_cycles -- --test-threads 1 --nocapture
+  cargo test --release -q --workspace --test fmi3_abi life_cycles -- --test-threads 1 --nocapture
 stage "package the FMU"
 cargo run --release -q -- export-fmu
 stage "MPI: feature mpi against MPICH, mpiexec.mpich -iface lo -n 3 and -n 1"
