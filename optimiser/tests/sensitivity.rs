@@ -54,8 +54,12 @@ fn paper_criteria_effects_and_correlations_recompute_from_the_samples() {
         ]
     );
     let criteria: Vec<String> = sh[k..sh.len() - 1].to_vec();
-    assert_eq!(criteria.len(), 13);
+    // The paper's 13 criteria and, by default since the ISO 2631 outputs exist, the two
+    // comfort measures.
+    assert_eq!(criteria.len(), 15);
     assert!(criteria.contains(&"objective.jump_length".to_string()));
+    assert!(criteria.contains(&"objective.az_wk_rms".to_string()));
+    assert!(criteria.contains(&"objective.vdv".to_string()));
     assert_eq!(samples.len(), 8 * (k + 1));
     let num = |s: &str| s.parse::<f64>().unwrap();
     // Elementary effects from consecutive points of each trajectory: one variable moves by

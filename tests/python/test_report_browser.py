@@ -221,6 +221,13 @@ def test_simulate_study_and_sensitivity_reports_render(browser, tmp_path):
                    capture_output=True)
     page, errors = static_page(browser, sens / "report.html")
     assert errors == [] and page.locator("svg").count() >= 2
+    # Numbers with four significant digits (zero for what rounds to it), not seventeen; the
+    # figures fit the page.
+    cells = page.evaluate("[...document.querySelectorAll('td')].map(td => td.innerText)")
+    numbers = [c for c in cells if c.replace('.', '', 1).replace('-', '', 1).replace('e', '', 1).isdigit()]
+    digits = lambda c: len(c.lstrip('-').split('e')[0].replace('.', '').lstrip('0'))
+    assert numbers and all(digits(c) <= 4 for c in numbers), [c for c in numbers if digits(c) > 4][:5]
+    assert page.evaluate("document.documentElement.scrollWidth") <= 1400
     page.close()
 
 

@@ -7,8 +7,9 @@ use orca_optimiser::problem::spec::{Aggregate, ObjectiveSpec, Reduction};
 use orca_optimiser::sensitivity::{correlation, effects, trajectories, Effect};
 use rand::SeedableRng;
 
-/// The paper's jump criteria as FMU outputs, with the wavy road's two criteria.
-pub const PAPER_CRITERIA: [&str; 13] = [
+/// The paper's jump criteria as FMU outputs, with the wavy road's two criteria and the ISO
+/// 2631-1 comfort measures (W_k-weighted r.m.s. seat acceleration, vibration dose value).
+pub const PAPER_CRITERIA: [&str; 15] = [
     "objective.peak_pitch",
     "objective.peak_az",
     "objective.peak_ax",
@@ -22,6 +23,8 @@ pub const PAPER_CRITERIA: [&str; 13] = [
     "objective.jump_height",
     "objective.std_az",
     "objective.max_std_Fz",
+    "objective.az_wk_rms",
+    "objective.vdv",
 ];
 
 #[derive(Args)]
@@ -280,14 +283,57 @@ pub fn sensitivity(a: SensitivityArgs) -> Result<()> {
         orca_optimiser::sensitivity::delta(),
         designs.len()
     ));
+    // The page shows four significant digits, and zero for what is zero to rounding (the CSV
+    // files keep every digit).
+    let shown = |rows: &[Vec<String>], from: usize| -> Vec<Vec<String>> {
+        rows.iter()
+            .map(|r| {
+                r.iter()
+                    .enumerate()
+                    .map(|(k, c)| match c.parse::<f64>() {
+                        Ok(v) if k >= from && v.abs() < 1e-9 * (1.0 + v.abs()) => "0".into(),
+                        Ok(v) if k >= from => orca_optimiser::web::sig4(v),
+                        _ => c.clone(),
+                    })
+                    .collect()
+            })
+            .collect()
+    };
     html.heading("Which variable moves which criterion");
     html.svg(&a.out.join("effects.svg"));
-    html.table(&header, &rows);
+    html.table(&header, &shown(&rows, 2));
     html.heading("Which criteria move together");
     html.paragraph("Criteria with |r| near 1 carry the same information: one of each such group is enough as an objective, the others can become constraints.");
     html.svg(&a.out.join("correlation.svg"));
-    html.table(&corr_header, &corr_rows);
+    html.table(&corr_header, &shown(&corr_rows, 1));
     html.write(&a.out, "report.html").map_err(out_err)?;
+    // The findings in the terminal: what moves each criterion most, and criteria that move
+    // together.
+    for (c, name) in names.iter().enumerate() {
+        if let Some((i, v)) = (0..vars.len())
+            .map(|i| (i, normalised(c, &ee[c][i])))
+            .filter(|(_, v)| v.is_finite())
+            .max_by(|a, b| a.1.total_cmp(&b.1))
+        {
+            println!(
+                "{name}: moved most by {} (mu* / std {})",
+                vars[i],
+                orca_optimiser::web::sig4(v)
+            );
+        }
+    }
+    for i in 0..names.len() {
+        for j in i + 1..names.len() {
+            if corr[i][j].abs() >= 0.9 {
+                println!(
+                    "{} and {} move together (r = {}): one of them is enough as an objective",
+                    names[i],
+                    names[j],
+                    orca_optimiser::web::sig4(corr[i][j])
+                );
+            }
+        }
+    }
     println!(
         "{} simulations ({failures} failed) in {wall:.2} s; {} criteria, {} variables; results in {}",
         designs.len(),
