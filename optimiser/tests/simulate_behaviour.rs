@@ -1,7 +1,8 @@
 //! `orca-opt simulate` as an importer: a third-party FMU runs on its DefaultExperiment step,
 //! gets a plot of every output and refuses the car's scenarios; an FMU that ends the
 //! simulation itself (Discard with fmi2Terminated) ends the run with its last sample and
-//! exit 0; NaN outputs are reported; several designs overlay in one report.
+//! exit 0; NaN outputs are reported; several designs overlay in one report; an earlier
+//! simulation's folder is kept unless --force.
 
 mod common;
 
@@ -65,6 +66,7 @@ fn a_third_party_fmu_runs_on_its_default_experiment() {
         "0.5",
         "--out",
         out.to_str().unwrap(),
+        "--force",
     ]);
     assert!(o.status.success(), "{}", err(&o));
     assert_eq!(times(&out.join("timeseries.csv")), [0.0, 0.5, 1.0]);
@@ -79,6 +81,45 @@ fn a_third_party_fmu_runs_on_its_default_experiment() {
     ]);
     assert_eq!(o.status.code(), Some(2), "{}", err(&o));
     assert!(err(&o).contains("--scenario hopa: scenarios set the road and speed of the bundled car model; Tiny has none"), "{}", err(&o));
+}
+
+#[test]
+fn an_earlier_simulation_is_never_overwritten_silently() {
+    let d = common::dir("sim-keep");
+    let fmu = common::build_with(0, &d, &with_step("0.125"));
+    let out = d.join("out");
+    let sim = |extra: &[&str]| {
+        let mut args = vec![
+            "simulate",
+            "--fmu",
+            fmu.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+        ];
+        args.extend_from_slice(extra);
+        run(&args)
+    };
+    assert!(sim(&[]).status.success());
+    let first = std::fs::read(out.join("timeseries.csv")).unwrap();
+    // A second simulation into the same folder goes to out-2 and says so.
+    let o = sim(&["--step", "0.5"]);
+    assert!(o.status.success(), "{}", err(&o));
+    assert!(
+        err(&o).contains("holds an earlier result; writing this run to")
+            && err(&o).contains("out-2"),
+        "{}",
+        err(&o)
+    );
+    assert_eq!(std::fs::read(out.join("timeseries.csv")).unwrap(), first);
+    assert_eq!(
+        times(&d.join("out-2").join("timeseries.csv")),
+        [0.0, 0.5, 1.0]
+    );
+    // A third goes to out-3; --force overwrites the folder named.
+    assert!(sim(&["--step", "0.25"]).status.success());
+    assert_eq!(times(&d.join("out-3").join("timeseries.csv")).len(), 5);
+    assert!(sim(&["--step", "0.5", "--force"]).status.success());
+    assert_eq!(times(&out.join("timeseries.csv")), [0.0, 0.5, 1.0]);
 }
 
 #[test]

@@ -65,6 +65,38 @@ pub(crate) fn create_dir(dir: &Path) -> Result<()> {
     Ok(())
 }
 
+/// The folder a new result goes to: `out` itself when `force` is given or `out` holds no
+/// earlier result (`holds`); else the first free `out-2`, `out-3`, ..., said on stderr
+/// (`hint` names any other way to treat the earlier result), so nothing is overwritten
+/// silently.
+pub(crate) fn free_folder(
+    out: &Path,
+    force: bool,
+    holds: fn(&Path) -> bool,
+    quiet: bool,
+    hint: &str,
+) -> PathBuf {
+    if force || !holds(out) {
+        return out.to_path_buf();
+    }
+    let name = out
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "out".into());
+    let next = (2..)
+        .map(|k| out.with_file_name(format!("{name}-{k}")))
+        .find(|d| !holds(d))
+        .expect("a free folder");
+    if !quiet {
+        eprintln!(
+            "{} holds an earlier result; writing this run to {} ({hint}--force overwrites it)",
+            out.display(),
+            next.display()
+        );
+    }
+    next
+}
+
 pub(crate) fn out_err(e: anyhow::Error) -> anyhow::Error {
     let msg = format!("{e:#}");
     e.context(OutputError(format!("writing results failed: {msg}")))

@@ -147,26 +147,16 @@ fn holds_result(dir: &Path) -> bool {
 /// The folder a new run writes to: `--out` itself, unless it holds an earlier result and
 /// neither `--resume` nor `--force` was given; then the first free `DIR-2`, `DIR-3`, ...
 fn output_folder(a: &OptimiseArgs, quiet: bool) -> PathBuf {
-    if a.resume || a.force || !holds_result(&a.out) {
+    if a.resume {
         return a.out.clone();
     }
-    let name = a
-        .out
-        .file_name()
-        .map(|n| n.to_string_lossy().into_owned())
-        .unwrap_or_else(|| "out".into());
-    let next = (2..)
-        .map(|k| a.out.with_file_name(format!("{name}-{k}")))
-        .find(|d| !holds_result(d))
-        .expect("a free folder");
-    if !quiet {
-        eprintln!(
-            "{} holds an earlier result; writing this run to {} (--resume continues the earlier run, --force overwrites it)",
-            a.out.display(),
-            next.display()
-        );
-    }
-    next
+    free_folder(
+        &a.out,
+        a.force,
+        holds_result,
+        quiet,
+        "--resume continues the earlier run, ",
+    )
 }
 
 fn load_problem(

@@ -34,9 +34,20 @@ pub struct SimulateArgs {
     /// else 1].
     #[arg(long, value_parser = parse_seconds, allow_negative_numbers = true)]
     stop: Option<f64>,
-    /// Output folder (timeseries.csv, plots, report.html).
+    /// Output folder (timeseries.csv, plots, report.html). If it holds an earlier
+    /// simulation, the results go to the next free DIR-2, DIR-3, ... unless --force.
     #[arg(long)]
     out: PathBuf,
+    /// Overwrite an earlier simulation in the output folder.
+    #[arg(long)]
+    force: bool,
+}
+
+/// An earlier simulation in `dir`: its report, series or reproduction table.
+fn holds_simulation(dir: &Path) -> bool {
+    ["report.html", "timeseries.csv", "reproduction.csv"]
+        .iter()
+        .any(|f| dir.join(f).exists())
 }
 
 /// Values of `--set`: numbers, and the texts of String variables (file names).
@@ -121,7 +132,8 @@ fn text_rows(rows: &[Vec<f64>]) -> Vec<Vec<String>> {
         .collect()
 }
 
-pub fn simulate(a: SimulateArgs) -> Result<()> {
+pub fn simulate(mut a: SimulateArgs) -> Result<()> {
+    a.out = free_folder(&a.out, a.force, holds_simulation, false, "");
     if !a.design.is_empty() {
         return reproduce(&a);
     }
