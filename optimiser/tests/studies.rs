@@ -31,6 +31,21 @@ fn study_paper_writes_its_table_figures_and_report() {
         .args(["--out", d.to_str().unwrap()])
         .output_within();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    // The terminal gives set0's raw objectives with the model description's units.
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    let line = |case: &str| {
+        stdout
+            .lines()
+            .find(|l| l.starts_with(case))
+            .unwrap_or_else(|| panic!("{case}: {stdout}"))
+            .to_string()
+    };
+    let (hopa, wavy) = (line("hopa  4-way"), line("wavy  4-way"));
+    assert!(
+        hopa.contains(" rad / ") && hopa.contains(" m/s2 "),
+        "{hopa}"
+    );
+    assert!(wavy.contains(" m/s2 / ") && wavy.contains(" N "), "{wavy}");
     let table = csv(&d.join("comparison.csv"));
     assert_eq!(
         table[0],

@@ -238,12 +238,31 @@ mod paper {
             }
         }
         html.write(&a.out, "report.html").map_err(out_err)?;
+        // The terminal names the raw objectives' units (the CSV keeps plain numbers).
+        let unit_of = |output: &str| {
+            src.fmu
+                .description
+                .variable(output)
+                .ok()
+                .and_then(|v| v.unit.clone())
+                .unwrap_or_else(|| "1".into())
+        };
         for r in &rows {
+            let outputs = spec::paper_problem(&r[0], 4)
+                .expect("a paper scenario")
+                .objective;
+            let set0 = r[2]
+                .split(" / ")
+                .zip(&outputs)
+                .map(|(v, o)| format!("{v} {}", unit_of(&o.output)))
+                .collect::<Vec<_>>()
+                .join(" / ");
             println!(
-                "{:<5} {:<6} set0 {:<20} set1 {:<15} set2 {:<15} | paper: {}",
-                r[0], r[1], r[2], r[3], r[4], r[6]
+                "{:<5} {:<6} set0 {:<28} set1 {:<15} set2 {:<15} | paper: {}",
+                r[0], r[1], set0, r[3], r[4], r[6]
             );
         }
+        println!("(set0: the raw objectives; set1, set2: w = objective / set0's)");
         println!();
         for r in set0_rows.iter().chain(&shown) {
             println!(
