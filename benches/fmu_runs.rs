@@ -1,5 +1,5 @@
 //! Benchmark of the FMU through the C ABI: one 1.6 s hopa run and one wavy run with a 1 ms
-//! communication step (and in one 1.6 s step, as orca-opt runs them), of the first calibration (the setup issue 14 was measured on) and of
+//! communication step (and in one 1.6 s step, as orca-opt runs them), of the first calibration (the setup the model-speed figures were measured on) and of
 //! the calibrated set0 (instantiate to free), the right-hand-side evaluation count
 //! against the prototype's, the cost of one right-hand-side evaluation and of its parts.
 //! Run with `cargo bench -p orca-rally-car --bench fmu_runs`; with
@@ -22,7 +22,7 @@ use std::time::Instant;
 
 struct Case {
     name: &'static str,
-    /// The first calibration's parameters set explicitly (the setup of issue 14's figures
+    /// The first calibration's parameters set explicitly (the setup of the model-speed figures
     /// and of the prototype's RHS counts); otherwise the start values (the calibrated set0).
     first: bool,
     settings: &'static [(&'static str, f64)],

@@ -1,4 +1,4 @@
-//! An experiment behind issue 14's README figures: the RHS count against the accuracy
+//! An experiment behind the model-speed figures of docs/benchmarks.md: the RHS count against the accuracy
 //! reached, for DOPRI5 (the FMU's integrator), Verner's 6(5) pair and the additive
 //! Runge–Kutta pair ARK5(4)8L[2]SA of Kennedy and Carpenter with the two damper-force
 //! relaxations implicit (scalar Newton solves), on the jump and the waves, of the first

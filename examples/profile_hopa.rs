@@ -1,4 +1,4 @@
-//! A profiling driver: N hopa runs of the first calibration (the setup of issue 14's
+//! A profiling driver: N hopa runs of the first calibration (the setup of the model-speed
 //! figures) through the Rust API with a 1 ms communication step, for `valgrind --tool=callgrind` or `perf` (README, "Where a run's time goes").
 //! Run: `cargo run --release -p orca-rally-car --example profile_hopa -- 100`; a second
 //! argument `wavy` runs the wavy road instead (0.05 m waves of 2 m at 15 m/s), `hopa` the

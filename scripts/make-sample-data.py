@@ -3,7 +3,7 @@
 and a logged stage profile. They are SYNTHETIC (made by the formulas below, not measured),
 to show the file formats and to run the examples; replace them with your own measurements.
 
-Formats (see README "Bring your own car"):
+Formats (see docs/own-car.md):
 - damper curve: header line, then stroke velocity [m/s], force [N] of the axle's dampers
   together (rebound positive, compression negative), strictly increasing in both columns,
   at least 3 points per branch;

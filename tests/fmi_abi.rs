@@ -26,7 +26,7 @@ fn instantiate_checks_its_arguments() {
             .unwrap()
             .4
             .contains("wrong GUID"));
-        // Both interfaces are offered (Model Exchange since issue 15); any other fmuType is
+        // Both interfaces are offered; any other fmuType is
         // refused with the reason.
         assert!(
             inst(name.as_ptr(), 2, fmu.guid.as_ptr(), ptr::null(), &cb, 0, 0).is_null(),

@@ -1,4 +1,4 @@
-//! Pins the model's answers while its speed is worked on (issue 14): every objective output
+//! Pins the model's answers while its speed is worked on: every objective output
 //! of set0 and of 20 seeded random damper designs per scenario (hopa, wavy), run through the
 //! C ABI, must stay within 0.1 % (event-type criteria: see `EVENT_CRITERIA`) of the figures the model gave before the speed work
 //! (`tests/data/answers-baseline.csv`). The parameters are set explicitly from

@@ -289,7 +289,7 @@ pub const FIGURES: [&str; 22] = [
     "wavy 1-way gain beyond half the 4-way's",
 ];
 
-/// The paper's targets (issue 13; MODEL_SPEC §13, §15, §17).
+/// The paper's targets (MODEL_SPEC §13, §15, §17).
 ///
 /// ```
 /// use orca_optimiser::calibrate::{FIGURES, TARGETS};
@@ -385,7 +385,7 @@ pub const TARGETS: &[Target] = &[
         goal: Goal::Near(0.915),
         tolerance: 0.02,
         part: Part::Waves,
-        source: "§13: wavy 4-way set1 w1 = 0.91 (issue 13: 0.915 ± 0.02)",
+        source: "§13: wavy 4-way set1 w1 = 0.91 (target 0.915 ± 0.02)",
     },
     Target {
         figure: "wavy 4-way set1 w2",
@@ -414,7 +414,7 @@ pub const TARGETS: &[Target] = &[
         tolerance: 0.02,
         part: Part::Jump,
         source:
-            "§13: 1-way valves give only poor improvement (issue 13: at most half the 4-way gain)",
+            "§13: 1-way valves give only poor improvement (target: at most half the 4-way gain)",
     },
     Target {
         figure: "wavy 1-way gain beyond half the 4-way's",

@@ -124,11 +124,9 @@ impl IsolatedProblem {
                 Spawn::Failed(msg) => anyhow!(msg),
             })?),
         };
-        let n = self.inner.spec.objective.len();
         let raw = self
             .raw_in_worker(&mut w, &self.inner.baseline_design())
             .map_err(|e| anyhow!("the baseline design (set0) failed to simulate: {e}"))?;
-        let raw = raw[..n.min(raw.len())].to_vec();
         self.inner.set_normalisers(&raw)?;
         Ok(raw)
     }

@@ -50,7 +50,7 @@ pub fn write_units(
     let rows: Vec<Vec<String>> = columns
         .iter()
         .map(|c| {
-            let (unit, d) = match md.variable(c) {
+            let (unit, d) = match md.variable(crate::problem::fmu_problem::column_variable(c)) {
                 Ok(v) => (v.unit.clone().unwrap_or_else(|| "1".into()), md.display(v)),
                 Err(_) if c == "time" => (
                     "s".into(),

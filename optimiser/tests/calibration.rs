@@ -264,7 +264,7 @@ fn bad_candidates_are_refused_by_name() {
 
 /// The calibrated set0 (the FMU's start values since `study calibrate`) and a seeded short
 /// study of it, pinned: a later change that moves the reproduction of the paper fails here.
-/// The figures are those of `study paper --evals 1500 --pop 40 --seed 1`; the README gives
+/// The figures are those of `study paper --evals 1500 --pop 40 --seed 1`; docs/paper-study.md gives
 /// the paper's settings' (6,000 evaluations, population 100, seeds 1 to 3).
 #[test]
 fn the_calibrated_set0_and_its_study_are_pinned() {
@@ -311,7 +311,7 @@ fn the_calibrated_set0_and_its_study_are_pinned() {
         );
     }
     let numbers = csv(&d.join("comparison-numbers.csv"));
-    // Every headline number to ±5e-4, as the README says. The seeded study is
+    // Every headline number to ±5e-4, as docs/paper-study.md says. The seeded study is
     // deterministic (one seed, one result, whatever the thread count), so these only move
     // when the model's answers do: the picks from a front follow the search's path, which a
     // change of the model's last bits alters (a rounding-level change once moved hopa set1

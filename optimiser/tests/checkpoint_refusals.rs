@@ -1,4 +1,4 @@
-//! Every checkpoint refusal the README lists, one change at a time: a checkpoint made for
+//! Every checkpoint refusal docs/cli.md lists, one change at a time: a checkpoint made for
 //! another problem (bounds, objectives, their outputs, scenarios, fixed values, constraints,
 //! baseline) or with other settings (`--pop`, `--p-crossover`, `--p-mutation`,
 //! `--algorithm`) is refused with exit 2 and a message naming what differs, and is left as

@@ -257,11 +257,57 @@ fn problem_files_with_scenarios_and_constraints_run() {
     ]);
     assert!(o.status.success(), "{}", stderr(&o));
     let pareto = std::fs::read_to_string(d.join("pareto.csv")).unwrap();
+    // The constraint's quantity and margin follow the raw objectives.
     assert!(
-        pareto.starts_with("damper.rear.d2,w1,w2,objective.peak_pitch,seat.az\n"),
+        pareto.starts_with("damper.rear.d2,w1,w2,objective.peak_pitch,seat.az,constraint suspension.rear.stroke,margin suspension.rear.stroke\n"),
         "{pareto}"
     );
     assert!(pareto.lines().count() >= 2);
+    // The margin is the rear stroke's minimum above the bound (-0.16 m), and every design on
+    // the front meets it; the archive keeps the infeasible ones with negative margins.
+    let check = |file: &str, first: usize| {
+        let text = std::fs::read_to_string(d.join(file)).unwrap();
+        let header: Vec<&str> = text.lines().next().unwrap().split(',').collect();
+        let col = |n: &str| header.iter().position(|h| *h == n).unwrap();
+        let (v, m) = (
+            col("constraint suspension.rear.stroke"),
+            col("margin suspension.rear.stroke"),
+        );
+        let mut signs = [0, 0];
+        for line in text.lines().skip(1) {
+            let r: Vec<&str> = line.split(',').collect();
+            assert_eq!(r.len(), header.len(), "{file}: {line}");
+            let (v, m): (f64, f64) = (r[v].parse().unwrap(), r[m].parse().unwrap());
+            assert!((m - (v + 0.16)).abs() <= 1e-12, "{file}: {v} {m}");
+            signs[usize::from(m < 0.0)] += 1;
+            if first == 0 {
+                assert!(m >= 0.0, "{file}: a front design violates: {line}");
+            }
+        }
+        signs
+    };
+    let front = check("pareto.csv", 0);
+    let archive = check("archive.csv", 1);
+    assert!(
+        front[0] >= 1 && archive[0] >= front[0],
+        "{front:?} {archive:?}"
+    );
+    let setups = std::fs::read_to_string(d.join("setups.csv")).unwrap();
+    assert!(
+        setups
+            .lines()
+            .next()
+            .unwrap()
+            .contains(",constraint suspension.rear.stroke [m],margin suspension.rear.stroke [m],"),
+        "{setups}"
+    );
+    let report = std::fs::read_to_string(d.join("report.html")).unwrap();
+    assert!(report.contains("Constraints: min of suspension.rear.stroke &gt;= -0.16"));
+    let page = std::fs::read_to_string(d.join("setup-set0.html")).unwrap();
+    assert!(
+        page.contains(">Constraints</h2>") && page.contains("set0 margin"),
+        "setup page"
+    );
     let o = run(&[
         "optimise",
         "--algorithm",

@@ -41,8 +41,8 @@ fn length(front: &[Vec<f64>]) -> f64 {
 #[test]
 fn nsga2_approaches_the_analytical_fronts() {
     // Thresholds from benches/quality/results.md (pymoo 0.6.2's NSGA-II, same budget, seeds
-    // 1-5): the median hypervolume over seeds 1-5 must reach pymoo's median, the claim the
-    // README makes; every seed must reach the low end of pymoo's range; and the median IGD
+    // 1-5): the median hypervolume over seeds 1-5 must reach pymoo's median, the claim
+    // of docs/benchmarks.md; every seed must reach the low end of pymoo's range; and the median IGD
     // must not exceed the mean distance at which a front would lose pymoo's median
     // hypervolume gap (HV gap / front length).
     for (kind, pymoo_median, pymoo_low) in [

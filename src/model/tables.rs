@@ -667,7 +667,7 @@ mod tests {
     /// ISO 8608, as the standard defines a class: G_d(n) = G_d(n0) (n / n0)^-w with w = 2,
     /// a class spanning a factor of two either side of its geometric mean. Over 2 km sampled
     /// every 5 cm, for classes A, C and E and three seeds each, the fit over the band the
-    /// README states (0.02 to 2 cycles/m) gives a waviness w within 2 ± 0.15 and a G_d(n0)
+    /// docs/own-car.md states (0.02 to 2 cycles/m) gives a waviness w within 2 ± 0.15 and a G_d(n0)
     /// within 25 % of the class's geometric mean (so well inside the class).
     #[test]
     fn iso_roads_have_their_class_psd() {

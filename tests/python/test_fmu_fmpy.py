@@ -18,7 +18,7 @@ from first_calibration import first_calibration
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 FMU = os.environ.get("ORCA_FMU", os.path.join(ROOT, "fmu", "OrcaRallyCar.fmu"))
-# 34 functions of Co-Simulation and 10 of Model Exchange alone (since issue 15).
+# 34 functions of Co-Simulation and 10 of Model Exchange alone.
 FMI2_FUNCTIONS = 44
 
 

@@ -57,7 +57,7 @@ def test_comfort_outputs_match_an_independent_weighting(start):
     r = simulate_fmu(FMU, fmi_type="CoSimulation", output_interval=1e-3, start_values=start,
                      output=["seat.az", "objective.az_wk_rms", "objective.vdv"])
     rms, vdv = comfort(r["seat.az"])
-    # The README's claim: the two implementations agree to 1e-13 (measured: within 5.2e-14
+    # docs/own-car.md's claim: the two implementations agree to 1e-13 (measured: within 5.2e-14
     # on these three roads; a Q4 of 0.6300001 instead of 0.63 fails all three).
     assert r["objective.az_wk_rms"][-1] == pytest.approx(rms, rel=1e-13, abs=0)
     assert r["objective.vdv"][-1] == pytest.approx(vdv, rel=1e-13, abs=0)

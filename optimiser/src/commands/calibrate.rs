@@ -1,5 +1,5 @@
 //! `orca-opt study calibrate`: the nested calibration of the car's uncertain parameters
-//! against the paper's figures (issue 13), its verification with the paper's own study
+//! against the paper's figures, its verification with the paper's own study
 //! settings, and its report.
 
 use super::*;

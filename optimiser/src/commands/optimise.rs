@@ -451,11 +451,18 @@ fn write_optimisation(
     let mut header = problem.variable_names();
     header.extend(problem.objective_names());
     header.extend(problem.raw_names());
-    report::write_csv(
-        &a.out.join("pareto.csv"),
-        &header,
-        &report::design_rows(front),
-    )?;
+    // Each constraint's margin after its quantity's value: how far inside its bounds.
+    header.extend(problem.margin_names());
+    let with_margins = |d: &Individual, mut r: Vec<String>| {
+        r.extend(problem.constraint_margins(&d.raw).iter().map(|v| num(*v)));
+        r
+    };
+    let pareto_rows: Vec<Vec<String>> = front
+        .iter()
+        .zip(report::design_rows(front))
+        .map(|(d, r)| with_margins(d, r))
+        .collect();
+    report::write_csv(&a.out.join("pareto.csv"), &header, &pareto_rows)?;
     let mut arch_header = vec!["id".to_string(), "feasible".to_string()];
     arch_header.extend(header.iter().cloned());
     arch_header.push("violation".into());
@@ -466,6 +473,7 @@ fn write_optimisation(
         .map(|d| {
             let mut r = vec![d.id.to_string(), d.feasible().to_string()];
             r.extend(d.x.iter().chain(&d.f).chain(&d.raw).map(|v| num(*v)));
+            let mut r = with_margins(d, r);
             r.push(num(d.violation));
             r.push(d.failure.clone().unwrap_or_default());
             r

@@ -4,7 +4,7 @@
 
 use super::*;
 use orca_optimiser::fmu::ModelDescription;
-use orca_optimiser::problem::fmu_problem::Trace;
+use orca_optimiser::problem::fmu_problem::{column_variable, Trace};
 use orca_optimiser::report::css_colour;
 use orca_optimiser::setup::{on_bounds, DamperAxle, AXLES, DYNO_VELOCITIES};
 use orca_optimiser::web::{sig4, Page, REPORT_JS};
@@ -439,6 +439,53 @@ fn dyno_rows(name: &str, d: &DamperAxle, d0: &DamperAxle) -> (Vec<String>, Vec<V
     (header, rows)
 }
 
+/// The constraints of the problem for a setup against set0: each quantity's value, its
+/// bound and margin (how far inside the bounds, in the quantity's display unit; negative
+/// when violated).
+fn constraints_table(page: &mut Page, problem: &FmuProblem, name: &str, raw: &[f64], set0: &[f64]) {
+    let texts = problem.constraint_texts();
+    if texts.is_empty() {
+        return;
+    }
+    let md = &problem.fmu.description;
+    let (mine, theirs) = (
+        problem.constraint_margins(raw),
+        problem.constraint_margins(set0),
+    );
+    let rows: Vec<Vec<String>> = problem
+        .spec
+        .constraint
+        .iter()
+        .zip(&texts)
+        .enumerate()
+        .map(|(k, (c, text))| {
+            let d = md.display_of(&c.output);
+            let margin = |m: f64| {
+                format!("{} {}", sig4(m * d.factor), d.unit)
+                    .trim_end()
+                    .to_string()
+            };
+            vec![
+                text.clone(),
+                margin(mine[k]),
+                margin(theirs[k]),
+                if mine[k] >= 0.0 { "met" } else { "violated" }.into(),
+            ]
+        })
+        .collect();
+    page.heading("Constraints");
+    page.paragraph("Each constraint's margin: how far its quantity stays inside the bound (negative: by how much it violates it); the quantities' values are in the table above.");
+    page.table(
+        &[
+            "constraint".into(),
+            format!("{name} margin"),
+            "set0 margin".into(),
+            name.into(),
+        ],
+        &rows,
+    );
+}
+
 /// Writes `setup-NAME.html` for every named setup and returns the page names.
 fn setup_pages(
     out: &Path,
@@ -483,7 +530,7 @@ fn setup_pages(
             ]);
         }
         for (k, n) in raw_names.iter().enumerate() {
-            let d = md.display_of(n);
+            let d = md.display_of(column_variable(n));
             rows.push(vec![
                 format!("{n}{}", d.bracket()),
                 sig4(d.apply(s.raw[k])),
@@ -500,6 +547,7 @@ fn setup_pages(
             ],
             &rows,
         );
+        constraints_table(&mut page, problem, &s.name, &s.raw, &set0.raw);
         page.heading("Adjusters");
         let flags = on_bounds(&s.x, &bounds);
         let rows: Vec<Vec<String>> = names
@@ -654,7 +702,7 @@ pub fn write_optimise_report(
         .raw_names()
         .iter()
         .map(|n| {
-            let d = md.display_of(n);
+            let d = md.display_of(column_variable(n));
             json!({"name": n, "unit": d.unit, "factor": d.factor, "offset": d.offset})
         })
         .collect();
@@ -697,6 +745,15 @@ pub fn write_optimise_report(
                 .to_string(),
         ];
         r.extend(s.f.iter().map(|v| sig4(*v)));
+        // Each constraint's margin, in its quantity's display unit.
+        for (c, m) in problem
+            .spec
+            .constraint
+            .iter()
+            .zip(problem.constraint_margins(&s.raw))
+        {
+            r.push(sig4(m * md.display_of(&c.output).factor));
+        }
         let flags = on_bounds(&s.x, &bounds);
         r.push(if flags.is_empty() {
             "none".into()
@@ -711,8 +768,21 @@ pub fn write_optimise_report(
     }
     let mut header = vec!["setup".to_string(), "what it is".to_string()];
     header.extend(problem.objective_names());
+    header.extend(
+        problem
+            .spec
+            .constraint
+            .iter()
+            .map(|c| format!("margin {}{}", c.output, md.display_of(&c.output).bracket())),
+    );
     header.push("adjusters on a bound".into());
     page.table(&header, &rows);
+    if !problem.spec.constraint.is_empty() {
+        page.paragraph(&format!(
+            "Constraints: {}. A margin is how far the quantity stays inside its bound (negative: by how much it violates it).",
+            problem.constraint_texts().join("; ")
+        ));
+    }
     page.heading("Pareto front");
     page.raw("<div class=\"row\"><div><div class=\"plot\" id=\"pareto\"></div></div><div id=\"selected\"><p>Click a point or a table row.</p></div></div>");
     page.heading("Parallel coordinates");
@@ -730,10 +800,19 @@ pub fn write_optimise_report(
     let mut header = vec!["setup".to_string()];
     header.extend(problem.variable_names());
     header.extend(problem.objective_names());
-    header.extend(problem.raw_names().iter().map(|n| {
-        let unit = md.variable(n).ok().and_then(|v| v.unit.clone());
-        format!("{n}{}", unit.map(|u| format!(" [{u}]")).unwrap_or_default())
-    }));
+    header.extend(
+        problem
+            .raw_names()
+            .iter()
+            .chain(&problem.margin_names())
+            .map(|n| {
+                let unit = md
+                    .variable(column_variable(n))
+                    .ok()
+                    .and_then(|v| v.unit.clone());
+                format!("{n}{}", unit.map(|u| format!(" [{u}]")).unwrap_or_default())
+            }),
+    );
     let set0_dampers = dampers(problem, &setups[0].x);
     for (axle, _) in &set0_dampers {
         for v in DYNO_VELOCITIES {
@@ -746,6 +825,7 @@ pub fn write_optimise_report(
         .map(|s| {
             let mut r = vec![s.name.clone()];
             r.extend(s.x.iter().chain(&s.f).chain(&s.raw).map(|v| num(*v)));
+            r.extend(problem.constraint_margins(&s.raw).iter().map(|v| num(*v)));
             for (_, d) in dampers(problem, &s.x) {
                 for v in DYNO_VELOCITIES {
                     r.push(format!("{:.1}", d.force(-v)));

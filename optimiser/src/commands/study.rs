@@ -223,7 +223,7 @@ mod paper {
             })
             .collect();
         html.table(&num_header, &[set0_rows.clone(), shown.clone()].concat());
-        html.paragraph("Where a figure differs: no parameter set inside the plausible ranges meets the jump's and the waves' figures together; `orca-opt study calibrate` searched for one and its trade-off, the chosen compromise (the FMU's start values) and the missed targets are in the README, \"The calibration against the paper\".");
+        html.paragraph("Where a figure differs: no parameter set inside the plausible ranges meets the jump's and the waves' figures together; `orca-opt study calibrate` searched for one and its trade-off, the chosen compromise (the FMU's start values) and the missed targets are in docs/paper-study.md, \"The calibration against the paper\".");
         html.paragraph("Per case: set0's raw objectives, set1 and set2, and the paper's words.");
         html.table(&header, &rows);
         for (scenario, valves, paper) in PAPER {
@@ -329,7 +329,7 @@ mod paper {
     }
 
     /// The tolerance of a numeric comparison with the paper (its figures are read to two
-    /// decimals from its text; issue 13 sets the bands).
+    /// decimals from its text; the calibration's targets set the bands).
     const TOLERANCE: f64 = 0.02;
 
     /// The paper's headline numbers (§6, Table 2 and the text on Figs. 7 and 10) against

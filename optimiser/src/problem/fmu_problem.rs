@@ -386,14 +386,66 @@ impl FmuProblem {
         ))
     }
 
-    /// Simulates the baseline and uses its objective values to normalise (paper eq. 5, 6).
+    /// Simulates the baseline and uses its objective values to normalise (paper eq. 5, 6);
+    /// returns its raw values (objectives, then constraint quantities).
     pub fn calibrate(&mut self) -> Result<Vec<f64>> {
         let mut w = self.make_worker()?;
         let raw = self
-            .raw_objectives(&mut w, &self.baseline_design())
+            .raw_all(&mut w, &self.baseline_design())
             .map_err(|e| anyhow!("the baseline design (set0) failed to simulate: {e}"))?;
         self.set_normalisers(&raw)?;
         Ok(raw)
+    }
+
+    /// The margin of each constraint in raw values `raw` (objectives, then constraint
+    /// quantities, as `raw_names`): how far the quantity stays inside its bounds, in its own
+    /// unit; negative by how much it violates them.
+    pub fn constraint_margins(&self, raw: &[f64]) -> Vec<f64> {
+        let n_obj = self.objectives.len();
+        self.constraints
+            .iter()
+            .enumerate()
+            .map(|(k, (_, lo, hi))| {
+                raw.get(n_obj + k)
+                    .map_or(f64::NAN, |v| -constraint_value(*v, *lo, *hi))
+            })
+            .collect()
+    }
+
+    /// Column names of the margins of `constraint_margins`.
+    pub fn margin_names(&self) -> Vec<String> {
+        self.spec
+            .constraint
+            .iter()
+            .map(|c| format!("margin {}", c.output))
+            .collect()
+    }
+
+    /// Each constraint in words: its quantity and bounds, e.g. "min of
+    /// suspension.rear.stroke >= -0.16".
+    pub fn constraint_texts(&self) -> Vec<String> {
+        self.spec
+            .constraint
+            .iter()
+            .map(|c| {
+                let mut b = Vec::new();
+                if let Some(lo) = c.lower {
+                    b.push(format!(">= {lo}"));
+                }
+                if let Some(hi) = c.upper {
+                    b.push(format!("<= {hi}"));
+                }
+                format!(
+                    "{} of {} {}",
+                    serde_json::to_value(c.reduce)
+                        .ok()
+                        .and_then(|v| v.as_str().map(str::to_string))
+                        .unwrap_or_default(),
+                    c.output,
+                    b.join(" and ")
+                )
+            })
+            .collect()
     }
 
     fn apply(inst: &mut FmuInstance, settings: &[Setting]) -> Result<(), FmuError> {
@@ -586,7 +638,7 @@ impl FmuProblem {
             Ok(v) => {
                 return Evaluation::failed(
                     n_obj,
-                    n_obj,
+                    n_obj + self.constraints.len(),
                     format!(
                         "expected {} values, got {}",
                         n_obj + self.constraints.len(),
@@ -594,10 +646,9 @@ impl FmuProblem {
                     ),
                 )
             }
-            Err(why) => return Evaluation::failed(n_obj, n_obj, why),
+            Err(why) => return Evaluation::failed(n_obj, n_obj + self.constraints.len(), why),
         };
-        let raw = vals[..n_obj].to_vec();
-        let objectives = raw
+        let objectives = vals[..n_obj]
             .iter()
             .zip(&self.normalisers)
             .zip(&self.offsets)
@@ -612,7 +663,7 @@ impl FmuProblem {
         Evaluation {
             objectives,
             constraints,
-            raw,
+            raw: vals,
             failure: None,
         }
     }
@@ -634,11 +685,21 @@ impl FmuProblem {
         }
         Ok(())
     }
+}
 
-    fn raw_objectives(&self, w: &mut FmuWorker, x: &[f64]) -> Result<Vec<f64>, String> {
-        self.raw_all(w, x)
-            .map(|v| v[..self.objectives.len()].to_vec())
-    }
+/// The FMU variable a raw-value or margin column is of ("constraint X" and "margin X" are
+/// of X), for its unit.
+///
+/// ```
+/// use orca_optimiser::problem::fmu_problem::column_variable;
+/// assert_eq!(column_variable("constraint suspension.rear.stroke"), "suspension.rear.stroke");
+/// assert_eq!(column_variable("margin seat.az"), "seat.az");
+/// assert_eq!(column_variable("seat.az"), "seat.az");
+/// ```
+pub fn column_variable(name: &str) -> &str {
+    name.strip_prefix("constraint ")
+        .or_else(|| name.strip_prefix("margin "))
+        .unwrap_or(name)
 }
 
 /// g(v) of a bounded quantity: positive by how much `v` violates its bounds, negative by how
@@ -685,11 +746,18 @@ impl Problem for FmuProblem {
     fn objective_names(&self) -> Vec<String> {
         self.spec.objective.iter().map(|o| o.name.clone()).collect()
     }
+    /// The objectives' outputs, then "constraint OUTPUT" per constraint (its quantity).
     fn raw_names(&self) -> Vec<String> {
         self.spec
             .objective
             .iter()
             .map(|o| o.output.clone())
+            .chain(
+                self.spec
+                    .constraint
+                    .iter()
+                    .map(|c| format!("constraint {}", c.output)),
+            )
             .collect()
     }
     fn fingerprint_details(&self) -> Vec<(String, String)> {
