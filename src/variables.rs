@@ -41,7 +41,7 @@ impl Params {
 }
 
 /// `modelDescription/first-calibration.csv` (name, value, source): the first calibration's
-/// values (MODEL_SPEC §14, the prototype's set0) of the parameters that `orca-opt study
+/// values (docs/MODEL.md §14, the prototype's set0) of the parameters that `orca-opt study
 /// calibrate` moves. Tests of the prototype's figures set them explicitly, so they hold
 /// whatever the start values are.
 pub const FIRST_CALIBRATION: &str = include_str!("../modelDescription/first-calibration.csv");
@@ -65,7 +65,7 @@ pub fn first_calibration() -> Vec<(&'static str, f64)> {
 
 impl Params {
     /// The first calibration: the start values with [`first_calibration`]'s values set,
-    /// the setup whose hopa response is the prototype's (MODEL_SPEC §17.2).
+    /// the setup whose hopa response is the prototype's (docs/MODEL.md §17.2).
     ///
     /// ```
     /// use orca_rally_car::model::params::Params;

@@ -9,7 +9,7 @@ use orca_rally_car::model::simulation::Simulation;
 use orca_rally_car::model::vehicle::{ix, State, Vehicle};
 use orca_rally_car::solver::dopri5::{Dopri5, Tolerances};
 
-/// The prototype's parameters (the first calibration, MODEL_SPEC §14), set explicitly so
+/// The prototype's parameters (the first calibration, docs/MODEL.md §14), set explicitly so
 /// that its figures hold whatever the FMU's start values are.
 fn hopa() -> Params {
     Params::first_calibration()

@@ -47,7 +47,7 @@ const REBOUND: &[(&str, f64)] = &[
     ("damper.rear.c_hs_reb", 1.0),
 ];
 
-/// The uncertain parameters (MODEL_SPEC §14, [A] and [C]) the calibration moves, with
+/// The uncertain parameters (docs/MODEL.md §14, [A] and [C]) the calibration moves, with
 /// their ranges. The damper knobs act on set0's slopes, so the paper's ±50 % adjusters
 /// stay relative to the calibrated set0.
 ///
@@ -62,7 +62,7 @@ pub const KNOBS: &[Knob] = &[
         parameters: COMPRESSION,
         lower: 0.63,
         upper: 1.45,
-        reason: "[C] set0 compression slopes; per-damper compression force at 1 m/s 0.6 to 2 kN (MODEL_SPEC §14: set0 0.96 kN front, 1.35 kN rear)",
+        reason: "[C] set0 compression slopes; per-damper compression force at 1 m/s 0.6 to 2 kN (docs/MODEL.md §14: set0 0.96 kN front, 1.35 kN rear)",
     },
     Knob {
         name: "rebound",
@@ -148,7 +148,7 @@ pub const KNOBS: &[Knob] = &[
     },
 ];
 
-/// The first calibration (MODEL_SPEC §14, the prototype's set0): the values the knobs
+/// The first calibration (docs/MODEL.md §14, the prototype's set0): the values the knobs
 /// multiply, whatever the FMU's start values are now, so the calibration is reproducible
 /// after its result has become the FMU's defaults.
 ///
@@ -184,7 +184,7 @@ pub fn first_calibration_values() -> Vec<(&'static str, f64)> {
 /// `modelDescription/first-calibration.csv`: name, value, source.
 const FIRST_CALIBRATION: &str = include_str!("../../modelDescription/first-calibration.csv");
 
-/// Per-damper backbone forces of set0 at 1 m/s (MODEL_SPEC §14's dyno table): front
+/// Per-damper backbone forces of set0 at 1 m/s (docs/MODEL.md §14's dyno table): front
 /// compression, rear compression, front rebound, rear rebound [N].
 const SET0_FORCE_1MS: [f64; 4] = [960.0, 1353.0, 3863.0, 3422.0];
 
@@ -289,7 +289,7 @@ pub const FIGURES: [&str; 22] = [
     "wavy 1-way gain beyond half the 4-way's",
 ];
 
-/// The paper's targets (MODEL_SPEC §13, §15, §17).
+/// The paper's targets (docs/MODEL.md §13, §15, §17).
 ///
 /// ```
 /// use orca_optimiser::calibrate::{FIGURES, TARGETS};

@@ -1,5 +1,5 @@
 //! What an engineer puts on the car: a setup's damper force-velocity backbone per axle (the
-//! model's inverse-form branches, MODEL_SPEC §9.3), its dyno table, and which adjusters sit
+//! model's inverse-form branches, docs/MODEL.md §9.3), its dyno table, and which adjusters sit
 //! on a bound of the search.
 
 /// Stroke velocities of the setup pages' dyno table [m/s] (compression and rebound).
@@ -195,7 +195,7 @@ pub fn table_scale_warning(
 mod tests {
     use super::*;
 
-    /// MODEL_SPEC §14: set0 backbone forces per damper at the dyno velocities.
+    /// docs/MODEL.md §14: set0 backbone forces per damper at the dyno velocities.
     #[test]
     fn set0_reproduces_the_spec_dyno_table() {
         let front = DamperAxle {

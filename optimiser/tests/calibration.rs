@@ -53,7 +53,7 @@ fn a_verified_candidate_reports_every_target_with_the_fmus_own_figures() {
         .arg(&d)
         .output_within();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    // The first calibration changes nothing: every parameter keeps MODEL_SPEC §14's value.
+    // The first calibration changes nothing: every parameter keeps docs/MODEL.md §14's value.
     let params = csv(&d.join("parameters.csv"));
     assert_eq!(params[0], ["parameter", "first_calibration", "calibrated"]);
     let mut touched: Vec<&str> = orca_optimiser::calibrate::KNOBS
@@ -88,7 +88,7 @@ fn a_verified_candidate_reports_every_target_with_the_fmus_own_figures() {
         fig("hopa set0 second seat a_z peak [g]"),
     );
     assert!((a1.max(a2) - az / 9.81).abs() < 1e-6, "{a1} {a2} {az}");
-    // The prototype's figures (MODEL_SPEC §17.2): 11.90 deg at 0.527 s, 3.91 and 3.63 g,
+    // The prototype's figures (docs/MODEL.md §17.2): 11.90 deg at 0.527 s, 3.91 and 3.63 g,
     // RR stroke -0.143 m and -2.99 m/s; on the waves RR unloaded at 0.40 s.
     for (name, expect, tol) in [
         ("hopa set0 peak pitch [deg]", 11.90, 0.12),

@@ -222,7 +222,7 @@ fn study_compares_the_headline_numbers_and_resumes_after_a_kill() {
         ]
     );
     assert_eq!(numbers.len(), 1 + 12);
-    // The quantities are named as MODEL_SPEC section 13 defines them: the jump's w1 and w2
+    // The quantities are named as docs/MODEL.md §13 defines them: the jump's w1 and w2
     // are peak pitch and peak seat a_z, the waves' are std seat a_z and the larger axle's
     // std F_z.
     for r in &numbers[1..] {

@@ -206,7 +206,7 @@ impl<'a> Inst<'a> {
     pub fn set(&self, name: &str, v: f64) -> i32 {
         unsafe { f!(self.fmu, "fmi2SetReal", SetRealFn)(self.c, &vr(name), 1, &v) }
     }
-    /// Sets the prototype's parameters (the first calibration, MODEL_SPEC §14), so that
+    /// Sets the prototype's parameters (the first calibration, docs/MODEL.md §14), so that
     /// a test of the prototype's figures holds whatever the start values are.
     pub fn first_calibration(&self) {
         for (name, v) in orca_rally_car::variables::first_calibration() {

@@ -1,4 +1,4 @@
-"""The prototype's parameters (the first calibration, MODEL_SPEC section 14), read from
+"""The prototype's parameters (the first calibration, docs/MODEL.md §14), read from
 modelDescription/first-calibration.csv, for the tests that check the prototype's figures:
 they set these explicitly, so they hold whatever the FMU's start values are."""
 

@@ -21,7 +21,7 @@ CHROMIUM = shutil.which("chromium") or "/usr/bin/chromium"
 ARGS = ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
         "--disable-background-networking", "--disable-component-update", "--disable-sync"]
 
-# MODEL_SPEC §14: set0 backbone force per damper [N] (four dampers per axle).
+# docs/MODEL.md §14: set0 backbone force per damper [N] (four dampers per axle).
 SPEC_DYNO = {
     "front": {0.05: (152, 750), 0.1: (241, 1117), 0.5: (616, 2590), 1.0: (960, 3863),
               2.0: (1593, 6114), 3.0: (2211, 8268)},

@@ -200,7 +200,7 @@ mod paper {
             &num_rows,
         )
         .map_err(out_err)?;
-        // set0's own time response against the paper's figures (MODEL_SPEC section 15).
+        // set0's own time response against the paper's figures (docs/MODEL.md §15).
         let set0_rows = set0_comparison(&src)?;
         report::write_csv(&a.out.join("comparison-set0.csv"), &num_header, &set0_rows)
             .map_err(out_err)?;
@@ -380,7 +380,7 @@ mod paper {
                 continue;
             };
             let case = format!("{sc} 4-way");
-            // What w1 and w2 are (MODEL_SPEC section 13): the jump's peaks, the waves' stds.
+            // What w1 and w2 are (docs/MODEL.md §13): the jump's peaks, the waves' stds.
             let (q1, q2) = if sc == "hopa" {
                 ("peak pitch", "peak seat a_z")
             } else {

@@ -232,7 +232,7 @@ pub struct ProblemSpec {
     pub fixed: BTreeMap<String, SetValue>,
 }
 
-/// The paper's two scenarios (MODEL_SPEC section 12).
+/// The paper's two scenarios (docs/MODEL.md §12).
 pub const SCENARIOS: [&str; 2] = ["hopa", "wavy"];
 
 pub fn paper_scenario(name: &str) -> Option<ScenarioSpec> {
