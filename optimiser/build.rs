@@ -28,6 +28,8 @@ fn main() {
         "Cargo.toml",
         "modelDescription",
         "fmi3-fmu",
+        "fmi-sys",
+        "car-data",
     ] {
         println!("cargo:rerun-if-changed={}", root.join(p).display());
     }

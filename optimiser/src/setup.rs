@@ -102,6 +102,69 @@ impl DamperAxle {
     }
 }
 
+/// One axle's dampers as the model has them: its parametric backbone, or a measured curve
+/// (`damper.AXLE.table`) with the four adjusters applied around the knee velocities, as the
+/// model scales it (docs/own-car.md). Forces are the axle's total, rebound positive.
+#[derive(Clone, Debug, PartialEq)]
+pub enum AxleDampers {
+    Parametric(DamperAxle),
+    Measured {
+        curve: orca_car_data::DamperCurve,
+        /// d1 .. d4.
+        d: [f64; 4],
+        /// Knee velocities, compression and rebound [m/s].
+        v_knee: [f64; 2],
+    },
+}
+
+impl AxleDampers {
+    /// The dampers of `axle` from a lookup of the model's parameter values and the axle's
+    /// measured curve file, if it has one; `None` when a value is missing or the file cannot
+    /// be read as a damper curve.
+    ///
+    /// ```
+    /// use orca_optimiser::setup::AxleDampers;
+    /// let dir = std::env::temp_dir().join(format!("axle-dampers-{}", std::process::id()));
+    /// std::fs::create_dir_all(&dir).unwrap();
+    /// let file = dir.join("front.csv");
+    /// std::fs::write(&file, "v,F\n-1,-900\n-0.5,-400\n-0.1,-50\n0.1,60\n0.5,500\n1,1000\n").unwrap();
+    /// let get = |n: &str| match n {
+    ///     "damper.v_knee_comp" | "damper.v_knee_reb" => Some(0.1),
+    ///     "damper.front.d4" => Some(0.5),
+    ///     n if n.starts_with("damper.front.d") => Some(1.0),
+    ///     _ => None,
+    /// };
+    /// let d = AxleDampers::from_lookup("front", get, Some(file.to_str().unwrap())).unwrap();
+    /// // d4 = 0.5 halves the rebound force beyond the knee: 60 + 0.5 (1000 - 60) N at 1 m/s.
+    /// assert!((d.force(1.0) - 530.0).abs() < 1e-6);
+    /// assert!(AxleDampers::from_lookup("front", get, Some("/no/such.csv")).is_none());
+    /// ```
+    pub fn from_lookup(
+        axle: &str,
+        get: impl Fn(&str) -> Option<f64>,
+        table: Option<&str>,
+    ) -> Option<AxleDampers> {
+        let Some(file) = table.filter(|t| !t.is_empty()) else {
+            return DamperAxle::from_lookup(axle, get).map(AxleDampers::Parametric);
+        };
+        let p = |k: &str| get(&format!("damper.{axle}.{k}"));
+        let t = orca_car_data::read_table(file, None).ok()?;
+        Some(AxleDampers::Measured {
+            curve: orca_car_data::DamperCurve::new(&t).ok()?,
+            d: [p("d1")?, p("d2")?, p("d3")?, p("d4")?],
+            v_knee: [get("damper.v_knee_comp")?, get("damper.v_knee_reb")?],
+        })
+    }
+
+    /// The force [N] at stroke velocity `v` [m/s].
+    pub fn force(&self, v: f64) -> f64 {
+        match self {
+            AxleDampers::Parametric(p) => p.force(v),
+            AxleDampers::Measured { curve, d, v_knee } => curve.scaled_force(v, *d, *v_knee),
+        }
+    }
+}
+
 /// The variables of a design that sit on a bound of the search, within [`BOUND_TOLERANCE`]
 /// of the variable's range: `(index, "lower" | "upper")`.
 ///

@@ -257,6 +257,66 @@ fn measured_dampers_reproduce_with_their_tables_and_every_scenario() {
         Path::new(table).is_absolute() && table.ends_with("front-damper.csv"),
         "{table}"
     );
+    // The damper shop's figures follow the measured curve: set0 (every d = 1) gives the
+    // table itself at its points, one damper being a quarter of the axle's force; set1's
+    // rebound is d3 times the table's force up to the knee (0.10 m/s, docs/MODEL.md §14)
+    // plus d4 times the table's rise beyond it.
+    let curve: Vec<(f64, f64)> = common::read(Path::new(table))
+        .lines()
+        .filter_map(|l| {
+            let (v, f) = l.split_once(',')?;
+            Some((v.parse().ok()?, f.parse().ok()?))
+        })
+        .collect();
+    let at = |v: f64| curve.iter().find(|p| p.0 == v).map(|p| p.1);
+    let dyno = common::read(&run.join("dyno").join("set0-front.csv"));
+    let mut knots = 0;
+    for line in dyno.lines().skip(2) {
+        let (v, f) = line.split_once(',').unwrap();
+        let (v, f): (f64, f64) = (v.parse().unwrap(), f.parse().unwrap());
+        if let Some(t) = at(v) {
+            assert!(
+                (4.0 * f - t).abs() <= 0.2 + 1e-9,
+                "set0 at {v}: {f} x 4 against {t}"
+            );
+            knots += 1;
+        }
+    }
+    assert!(knots >= 8, "{knots} table points among the dyno velocities");
+    let setups = common::read(&run.join("setups.csv"));
+    let header: Vec<&str> = setups.lines().next().unwrap().split(',').collect();
+    let set1: Vec<f64> = setups
+        .lines()
+        .find(|l| l.starts_with("set1,"))
+        .unwrap()
+        .split(',')
+        .skip(1)
+        .map(|c| c.parse().unwrap())
+        .collect();
+    let col = |n: &str| set1[header.iter().position(|h| *h == n).unwrap() - 1];
+    let (d3, d4) = (col("damper.front.d3"), col("damper.front.d4"));
+    assert!(
+        (d3 - 1.0).abs() > 1e-3 || (d4 - 1.0).abs() > 1e-3,
+        "set1 moved the front rebound"
+    );
+    let knee = at(0.1).unwrap();
+    for v in [0.05, 1.0, 2.0, 3.0] {
+        let expect = if v <= 0.1 {
+            d3 * at(v).unwrap()
+        } else {
+            d3 * knee + d4 * (at(v).unwrap() - knee)
+        };
+        let got = col(&format!("damper.front.force({v} m/s) [N]"));
+        assert!(
+            (got - expect).abs() <= 0.05 + 1e-9,
+            "set1 at {v}: {got} against {expect}"
+        );
+    }
+    let page = common::read(&run.join("setup-set1.html"));
+    assert!(
+        page.contains(">Damper forces</h2>")
+            && page.contains("front dampers: force-velocity backbone")
+    );
     let out = d.join("sim");
     let designs = [
         format!("{}:2", run.join("pareto.csv").display()),

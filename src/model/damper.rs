@@ -258,4 +258,42 @@ mod tests {
         assert_eq!(b2.c_ls_comp, 7700.0);
         assert_eq!(b2.c_hs_reb, 8400.0 * 0.7);
     }
+
+    #[test]
+    fn a_measured_curve_with_adjusters_is_the_forward_curve_the_setup_pages_draw() {
+        // The model integrates the scaled curve's inverse; the setup pages draw its forward
+        // form (orca_car_data::DamperCurve::scaled_force): both must give one force.
+        let text = "v,F\n-3,-9000\n-1,-4000\n-0.3,-1500\n-0.1,-600\n0,0\n0.05,900\n0.1,1600\n0.5,4200\n1,7000\n3,16000\n";
+        let (x, y, lines) = super::super::tables::parse_table(text).unwrap();
+        let curve = Arc::new(
+            DamperCurve::new(&super::super::tables::Table {
+                source: "t.csv".into(),
+                x,
+                y,
+                lines,
+            })
+            .unwrap(),
+        );
+        for d in [[1.0; 4], [0.5, 1.5, 1.3, 0.7], [1.4, 0.6, 0.55, 1.45]] {
+            let p = DamperAxleParams {
+                c_ls_comp: 15400.0,
+                c_hs_comp: 2440.0,
+                c_ls_reb: 90000.0,
+                c_hs_reb: 8400.0,
+                d1: d[0],
+                d2: d[1],
+                d3: d[2],
+                d4: d[3],
+                table: "t.csv".into(),
+            };
+            let b = Backbone::with_table(&p, curve.clone(), 0.12, 0.10);
+            for v in [-2.5, -1.0, -0.12, -0.05, 0.02, 0.1, 0.3, 1.0, 2.0] {
+                let (model, page) = (b.force(v), curve.scaled_force(v, d, [0.12, 0.10]));
+                assert!(
+                    (model - page).abs() <= 1e-6 * model.abs(),
+                    "d {d:?}, v {v}: model {model}, page {page}"
+                );
+            }
+        }
+    }
 }

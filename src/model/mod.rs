@@ -9,7 +9,7 @@ pub mod params;
 pub mod road;
 pub mod simulation;
 pub mod suspension;
-pub mod tables;
+pub use orca_car_data as tables;
 pub mod trig;
 pub mod tyre;
 pub mod vehicle;

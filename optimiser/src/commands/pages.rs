@@ -6,7 +6,7 @@ use super::*;
 use orca_optimiser::fmu::ModelDescription;
 use orca_optimiser::problem::fmu_problem::{column_variable, Trace};
 use orca_optimiser::report::css_colour;
-use orca_optimiser::setup::{on_bounds, DamperAxle, AXLES, DYNO_VELOCITIES};
+use orca_optimiser::setup::{on_bounds, AxleDampers, AXLES, DYNO_VELOCITIES};
 use orca_optimiser::web::{sig4, Page, REPORT_JS};
 use plotly::common::{DashType, Line, Mode, Title};
 use plotly::layout::{Axis, Layout};
@@ -98,19 +98,13 @@ fn setup_colour(name: &str) -> String {
 /// The damper backbone of each axle the FMU has, for design `x` (scenario 0's settings);
 /// none when a measured damper table replaces the parametric backbone (the setup page then
 /// points to the table).
-fn dampers(problem: &FmuProblem, x: &[f64]) -> Vec<(&'static str, DamperAxle)> {
-    let measured = AXLES.iter().any(|a| {
-        problem
-            .text_value(0, &format!("damper.{a}.table"))
-            .is_some_and(|t| !t.is_empty())
-    });
-    if measured {
-        return Vec::new();
-    }
+fn dampers(problem: &FmuProblem, x: &[f64]) -> Vec<(&'static str, AxleDampers)> {
     AXLES
         .iter()
         .filter_map(|a| {
-            DamperAxle::from_lookup(a, |n| problem.parameter_value(x, 0, n)).map(|d| (*a, d))
+            let table = problem.text_value(0, &format!("damper.{a}.table"));
+            AxleDampers::from_lookup(a, |n| problem.parameter_value(x, 0, n), table.as_deref())
+                .map(|d| (*a, d))
         })
         .collect()
 }
@@ -416,7 +410,7 @@ fn response_figures(page: &mut Page, md: &ModelDescription, runs: &[(&str, &Trac
 
 /// One axle's damper force at the dyno velocities, compression (negative) and rebound, for
 /// the setup and set0 [N, axle total].
-fn dyno_rows(name: &str, d: &DamperAxle, d0: &DamperAxle) -> (Vec<String>, Vec<Vec<String>>) {
+fn dyno_rows(name: &str, d: &AxleDampers, d0: &AxleDampers) -> (Vec<String>, Vec<Vec<String>>) {
     let header = vec![
         "stroke velocity [m/s]".to_string(),
         format!("compression {name} [N]"),
@@ -591,7 +585,7 @@ fn setup_pages(
                 .text_value(0, &format!("damper.{axle}.table"))
                 .filter(|t| !t.is_empty())
             {
-                page.paragraph(&format!("The {axle} dampers follow the measured curve {t}, its low-speed part scaled by d1 (compression) and d3 (rebound), its part beyond the knee velocities by d2 and d4: simulate the setup for the forces."));
+                page.paragraph(&format!("The {axle} dampers follow the measured curve {t}, its low-speed part scaled by d1 (compression) and d3 (rebound), its part beyond the knee velocities by d2 and d4, as the model scales it; the forces below are that scaled curve."));
             }
         }
         if !mine.is_empty() && mine.len() == set0_dampers.len() {
@@ -608,7 +602,7 @@ fn setup_pages(
             page.raw("</div>");
             page.raw("<div class=\"row\">");
             for ((axle, d), (_, d0)) in mine.iter().zip(&set0_dampers) {
-                let curve = |d: &DamperAxle| -> Vec<(f64, f64)> {
+                let curve = |d: &AxleDampers| -> Vec<(f64, f64)> {
                     (-60..=60)
                         .map(|k| {
                             let v = f64::from(k) * 0.05;

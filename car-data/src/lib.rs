@@ -230,7 +230,7 @@ pub const ZERO_FORCE_FRACTION: f64 = 0.01;
 /// the table's largest force (then read as zero), with the line it is on.
 ///
 /// ```
-/// use orca_rally_car::model::tables::{near_zero_rest_force, parse_table, DamperCurve, Table};
+/// use orca_car_data::{near_zero_rest_force, parse_table, DamperCurve, Table};
 /// let text = "v,F\n-1,-900\n-0.5,-400\n-0.1,-50\n0,3.5\n0.1,60\n0.5,500\n1,1000\n";
 /// let (x, y, lines) = parse_table(text).unwrap();
 /// let t = Table { source: "dyno.csv".into(), x, y, lines };
@@ -330,6 +330,39 @@ impl DamperCurve {
             }
         }
         0.5 * (lo + hi)
+    }
+
+    /// The force [N] at stroke velocity `v` [m/s] with the four adjusters `d` (d1, d2:
+    /// compression low and high speed; d3, d4: rebound) applied around the knee velocities
+    /// `v_knee` (compression, rebound) [m/s]: within the knee the table's force times the
+    /// low-speed multiplier, beyond it the scaled knee force plus the high-speed multiplier
+    /// times the table's force beyond the knee. d = 1 gives the table itself.
+    ///
+    /// ```
+    /// use orca_car_data::{parse_table, DamperCurve, Table};
+    /// let (x, y, lines) = parse_table("v,F\n-1,-900\n-0.5,-400\n-0.1,-50\n0.1,60\n0.5,500\n1,1000\n").unwrap();
+    /// let c = DamperCurve::new(&Table { source: "dyno.csv".into(), x, y, lines }).unwrap();
+    /// let knee = [0.1, 0.1];
+    /// assert!((c.scaled_force(0.5, [1.0; 4], knee) - c.force(0.5)).abs() < 1e-9);
+    /// // Rebound: d3 = 2 doubles the knee force (60 N), d4 = 0.5 halves what lies beyond it.
+    /// let f = c.scaled_force(0.5, [1.0, 1.0, 2.0, 0.5], knee);
+    /// assert!((f - (2.0 * 60.0 + 0.5 * (500.0 - 60.0))).abs() < 1e-6);
+    /// // Compression within the knee: d1 alone.
+    /// assert!((c.scaled_force(-0.05, [3.0, 1.0, 1.0, 1.0], knee) - 3.0 * c.force(-0.05)).abs() < 1e-9);
+    /// ```
+    pub fn scaled_force(&self, v: f64, d: [f64; 4], v_knee: [f64; 2]) -> f64 {
+        let (d_ls, d_hs, vk) = if v >= 0.0 {
+            (d[2], d[3], v_knee[1])
+        } else {
+            (d[0], d[1], -v_knee[0])
+        };
+        let ft = self.force(v);
+        if v.abs() <= vk.abs() {
+            d_ls * ft
+        } else {
+            let fk = self.force(vk);
+            d_ls * fk + d_hs * (ft - fk)
+        }
     }
 }
 
@@ -450,7 +483,7 @@ pub const ISO_SPACING: f64 = 0.1;
 /// G_d(n0) of an ISO 8608 class (1 = A .. 8 = H), the class's geometric mean [m^3].
 ///
 /// ```
-/// use orca_rally_car::model::tables::iso_gd0;
+/// use orca_car_data::iso_gd0;
 /// assert_eq!(iso_gd0(1), 16e-6);
 /// assert_eq!(iso_gd0(3), 256e-6);
 /// assert_eq!(iso_gd0(8), 262144e-6);
@@ -463,7 +496,7 @@ pub fn iso_gd0(class: i32) -> f64 {
 /// reproducible in any process.
 ///
 /// ```
-/// use orca_rally_car::model::tables::SplitMix;
+/// use orca_car_data::SplitMix;
 /// let (mut a, mut b) = (SplitMix(7), SplitMix(7));
 /// assert_eq!(a.next_u64(), b.next_u64());
 /// assert!((0.0..=1.0).contains(&a.uniform()));
@@ -495,7 +528,7 @@ impl SplitMix {
 /// PSD is 2 s^2 / (a^2 + (2 pi n)^2), i.e. G_d(n0) (n0/n)^2 for n >> ISO_N_LOW.
 ///
 /// ```
-/// use orca_rally_car::model::tables::iso_heights;
+/// use orca_car_data::iso_heights;
 /// let a = iso_heights(3, 7, 100.0);
 /// assert_eq!(a.len(), 1001);
 /// assert_eq!(a, iso_heights(3, 7, 100.0));
