@@ -138,9 +138,10 @@ fn objectives_are_raw_over_baseline_and_the_front_meets_the_constraint() {
         .iter()
         .map(|v| v.as_f64().unwrap())
         .collect();
-    // The baseline's raw values are the baseline design simulated here.
+    // The baseline's raw values are the baseline design simulated here: the objectives'
+    // and the constraint's quantity.
     let here = raw(&fmu, spec.clone(), 1.0);
-    assert_eq!(base, here[..2].to_vec());
+    assert_eq!(base, here);
     let (header, archive) = rows(&out.join("archive.csv"));
     assert_eq!(
         header,
@@ -152,6 +153,8 @@ fn objectives_are_raw_over_baseline_and_the_front_meets_the_constraint() {
             "w2",
             "objective.peak_pitch",
             "seat.az",
+            "constraint suspension.rear.stroke",
+            "margin suspension.rear.stroke",
             "violation",
             "failure"
         ]
@@ -163,13 +166,16 @@ fn objectives_are_raw_over_baseline_and_the_front_meets_the_constraint() {
         archive.len()
     );
     for r in &archive {
-        let v: Vec<f64> = r[2..8].iter().map(|c| c.parse().unwrap()).collect();
+        let v: Vec<f64> = r[2..10].iter().map(|c| c.parse().unwrap()).collect();
         assert_eq!(v[1], v[3] / base[0], "w1 = raw / baseline raw");
         assert_eq!(v[2], v[4] / base[1], "w2 = raw / baseline raw");
-        // Feasibility as the constraint says: stroke >= bound, violation = bound - stroke.
+        // Feasibility as the constraint says: stroke >= bound, violation = bound - stroke;
+        // the stroke itself and its margin above the bound are reported beside them.
         let s = stroke(v[0]);
         assert_eq!(r[1] == "true", s >= bound, "design {}", v[0]);
-        assert_eq!(v[5], (bound - s).max(0.0));
+        assert_eq!(v[7], (bound - s).max(0.0));
+        assert_eq!(v[5], s);
+        assert_eq!(v[6], s - bound);
     }
     let (_, front) = rows(&out.join("pareto.csv"));
     assert!(!front.is_empty());
