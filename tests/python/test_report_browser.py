@@ -72,6 +72,27 @@ def open_page(browser, path):
     return page, errors, requests
 
 
+def fits_1400(page, wraps):
+    """At 1,400 px the page never scrolls sideways, nor do the tables inside the wraps named
+    by the heading before them."""
+    assert page.evaluate("document.documentElement.scrollWidth") <= 1400
+    widths = page.evaluate("[...document.querySelectorAll('.tablewrap')].map(w => [(w.previousElementSibling || {}).textContent || '', w.scrollWidth, w.clientWidth])")
+    for heading, scroll, client in widths:
+        if any(heading.startswith(h) for h in wraps):
+            assert scroll <= client, (heading, scroll, client)
+    assert any(h.startswith(tuple(wraps)) for h, _, _ in widths), widths
+
+
+def clear_of_the_toolbar(page, plot_id):
+    """The plot's title and plotly's toolbar (top right) do not overlap."""
+    boxes = page.evaluate(f"""(() => {{ const d = document.getElementById('{plot_id}');
+        const r = e => {{ const b = e.getBoundingClientRect(); return [b.left, b.top, b.right, b.bottom]; }};
+        return [r(d.querySelector('.modebar')), r(d.querySelector('.gtitle'))]; }})()""")
+    (a, b) = boxes
+    overlap = a[0] < b[2] and b[0] < a[2] and a[1] < b[3] and b[1] < a[3]
+    assert not overlap, (plot_id, boxes)
+
+
 def test_optimise_report_is_interactive(browser, tmp_path):
     out = tmp_path / "out"
     header, rows = optimise(out)
@@ -111,6 +132,15 @@ def test_optimise_report_is_interactive(browser, tmp_path):
     # The named setups are marked in the table.
     assert page.locator("#designs span.badge", has_text="set1").count() == 1
     page.screenshot(path=os.path.join(SHOTS, "report-table.png"), full_page=False)
+    # At 1,400 px: the named setups fit, the titles are clear of the toolbar, and the
+    # parallel coordinates' axis ends are rounded (the designs table may scroll: it has a
+    # column per variable).
+    fits_1400(page, ["Named setups"])
+    clear_of_the_toolbar(page, "pareto")
+    clear_of_the_toolbar(page, "parallel")
+    ends = page.evaluate("[...document.querySelectorAll('#parallel .axis-extent-top-text, #parallel .axis-extent-bottom-text')].map(t => t.textContent)")
+    digits = lambda c: len(c.lstrip('-').split('e')[0].replace('.', '').strip('0'))
+    assert ends and all(digits(c) <= 3 for c in ends), ends
     page.close()
 
 
@@ -135,6 +165,8 @@ def test_setup_pages_show_forces_and_responses(browser, tmp_path):
         assert limits.count() == 1, name
         assert limits.locator("tbody tr").count() == 10, name
         assert "front: largest compression [m]" in limits.inner_text()
+        # At 1,400 px the force tables and the others fit the page without scrolling.
+        fits_1400(page, ["front axle", "rear axle", "Objectives against set0", "Adjusters"])
         if name == "set1":
             os.makedirs(SHOTS, exist_ok=True)
             page.screenshot(path=os.path.join(SHOTS, "setup-set1.png"), full_page=True)

@@ -70,9 +70,10 @@
   const paretoLayout = nObj === 2
     ? {title: {text: 'Pareto front: click a point for its setup'}, hovermode: 'closest',
        xaxis: {title: {text: R.objectives[0].label}}, yaxis: {title: {text: R.objectives[1].label}},
-       height: 520, margin: {t: 50}}
+       height: 520, margin: {t: 90}}
     : {title: {text: 'Scatter matrix of the objectives: click a point for its setup'}, hovermode: 'closest',
-       height: Math.max(520, 200 * nObj), dragmode: 'select'};
+       height: Math.max(520, 200 * nObj), dragmode: 'select', margin: {t: 90}};
+  // (The top margin keeps the title clear of plotly's toolbar, which sits at the top right.)
   if (paretoDiv) {
     Plotly.newPlot(paretoDiv, paretoTraces(), paretoLayout, {responsive: true, displaylogo: false});
     paretoDiv.on('plotly_click', ev => {
@@ -89,7 +90,21 @@
   const parDims = [];
   R.variables.forEach((v, k) => parDims.push({label: v.name.replace(/^damper\./, ''), range: [v.lower, v.upper],
     values: designs.map(d => d.x[k]), key: 'x' + k}));
-  R.objectives.forEach((o, k) => parDims.push({label: o.name, values: designs.map(d => d.f[k]), key: 'f' + k}));
+  // An objective's axis spans its values, its ends rounded outwards to a step of the order of
+  // the span (0.82156 .. 1.00412 becomes 0.8 .. 1.1), so the axis-end labels stay short.
+  const niceRange = values => {
+    const finite = values.filter(Number.isFinite);
+    if (!finite.length) return undefined;
+    const lo = Math.min(...finite), hi = Math.max(...finite);
+    const span = hi - lo || Math.abs(hi) || 1;
+    const step = Math.pow(10, Math.floor(Math.log10(span)));
+    const round = v => Number(v.toPrecision(12));
+    return [round(Math.floor(lo / step) * step), round(Math.ceil(hi / step) * step)];
+  };
+  R.objectives.forEach((o, k) => {
+    const values = designs.map(d => d.f[k]);
+    parDims.push({label: o.name, values, range: niceRange(values), key: 'f' + k});
+  });
   let brushed = designs.map(() => true);
   if (parDiv) {
     Plotly.newPlot(parDiv, [{
