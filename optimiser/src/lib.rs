@@ -14,6 +14,7 @@ pub mod platforms;
 pub mod problem;
 pub mod record;
 pub mod report;
+pub mod robust;
 pub mod run;
 pub mod sensitivity;
 pub mod setup;
