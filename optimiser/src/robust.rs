@@ -1,6 +1,7 @@
 //! The sample sets of robust problems: distributions of uncertain settings and the sampling
 //! plans (Latin hypercube, Sobol, full grid) that draw one sample set from a run's seed, to
-//! be used for every design alike (common random numbers).
+//! be used for every design alike (common random numbers), and how a design's values are
+//! summed up over them.
 
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -402,9 +403,98 @@ pub fn draw(
         .collect())
 }
 
+/// How a robust objective or constraint sums up a design's values over the samples.
+///
+/// ```
+/// use orca_optimiser::robust::OverSamples;
+/// let v = [3.0, 1.0, 4.0, 1.5];
+/// assert_eq!(OverSamples::Worst.apply(&v), 4.0);
+/// assert_eq!(OverSamples::Mean.apply(&v), 2.375);
+/// assert_eq!(OverSamples::Quantile { q: 0.5 }.apply(&v), 2.25);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "over_samples", rename_all = "snake_case")]
+pub enum OverSamples {
+    /// The mean.
+    Mean,
+    /// The largest value (objectives are minimised).
+    Worst,
+    /// The `q` quantile, linearly interpolated between order statistics (numpy's default).
+    Quantile { q: f64 },
+    /// The mean plus `k` population standard deviations.
+    MeanPlusStd { k: f64 },
+}
+
+impl OverSamples {
+    /// Refuses a quantile outside (0, 1) or a non-finite k, naming it.
+    ///
+    /// ```
+    /// use orca_optimiser::robust::OverSamples;
+    /// assert_eq!(OverSamples::Quantile { q: 1.5 }.check().unwrap_err(), "q = 1.5 must lie in (0, 1)");
+    /// ```
+    pub fn check(&self) -> Result<(), String> {
+        match self {
+            OverSamples::Quantile { q } if !(*q > 0.0 && *q < 1.0) => {
+                Err(format!("q = {q} must lie in (0, 1)"))
+            }
+            OverSamples::MeanPlusStd { k } if !k.is_finite() => {
+                Err(format!("k = {k} is not a finite number"))
+            }
+            _ => Ok(()),
+        }
+    }
+
+    /// The summary of `values` (NaN if any value is NaN, or none is given).
+    pub fn apply(&self, values: &[f64]) -> f64 {
+        if values.is_empty() || values.iter().any(|v| v.is_nan()) {
+            return f64::NAN;
+        }
+        let n = values.len() as f64;
+        let mean = values.iter().sum::<f64>() / n;
+        match self {
+            OverSamples::Mean => mean,
+            OverSamples::Worst => values.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+            OverSamples::Quantile { q } => {
+                let mut v = values.to_vec();
+                v.sort_by(f64::total_cmp);
+                let h = q * (n - 1.0);
+                let (lo, frac) = (h.floor() as usize, h - h.floor());
+                let hi = (lo + 1).min(v.len() - 1);
+                v[lo] + frac * (v[hi] - v[lo])
+            }
+            OverSamples::MeanPlusStd { k } => {
+                let var = values.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / n;
+                mean + k * var.sqrt()
+            }
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn summaries_over_samples_equal_numpys() {
+        // numpy 2: quantile (linear), mean, mean + 1.5 std (ddof = 0).
+        let v = [3.0, 1.0, 4.0, 1.5, 9.0, 2.6, 5.0, 3.5];
+        let close = |a: f64, b: f64| (a - b).abs() <= 1e-12 * b.abs();
+        assert!(close(
+            OverSamples::Quantile { q: 0.9 }.apply(&v),
+            6.199999999999999
+        ));
+        assert!(close(OverSamples::Quantile { q: 0.5 }.apply(&v), 3.25));
+        assert!(close(OverSamples::Quantile { q: 0.25 }.apply(&v), 2.325));
+        assert!(close(OverSamples::Mean.apply(&v), 3.7));
+        assert!(close(
+            OverSamples::MeanPlusStd { k: 1.5 }.apply(&v),
+            7.207402885326977
+        ));
+        assert_eq!(OverSamples::Worst.apply(&v), 9.0);
+        assert!(OverSamples::Mean.apply(&[1.0, f64::NAN]).is_nan());
+        assert!(OverSamples::Quantile { q: 0.0 }.check().is_err());
+        assert!(OverSamples::Quantile { q: 0.9 }.check().is_ok());
+    }
 
     #[test]
     fn sobol_points_equal_the_published_sequence() {
