@@ -128,7 +128,7 @@ impl IsolatedProblem {
             .raw_in_worker(&mut w, &self.inner.baseline_design())
             .map_err(|e| anyhow!("the baseline design (set0) failed to simulate: {e}"))?;
         self.inner.set_normalisers(&raw)?;
-        Ok(raw)
+        Ok(self.inner.finish(Ok(raw)).raw)
     }
 
     fn spawn(&self) -> Result<Running, Spawn> {
@@ -282,6 +282,9 @@ impl Problem for IsolatedProblem {
     }
     fn fingerprint_details(&self) -> Vec<(String, String)> {
         self.inner.fingerprint_details()
+    }
+    fn simulations_per_evaluation(&self) -> usize {
+        self.inner.simulations_per_design()
     }
     fn make_worker(&self) -> Result<ProcessWorker> {
         Ok(ProcessWorker::default())

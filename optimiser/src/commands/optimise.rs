@@ -250,7 +250,10 @@ pub fn optimise_with(
             a.timeout
         )));
     }
-    let spec = load_problem(a, &src.fmu.description)?;
+    let mut spec = load_problem(a, &src.fmu.description)?;
+    // A robust problem's samples come from the run's seed (unless its [robust] gives one),
+    // and go with the problem into the records.
+    spec::draw_sample_set(&mut spec, a.seed).map_err(usage)?;
     let title = spec.title.clone().unwrap_or_else(|| "optimisation".into());
     let record = run_record(src, &spec);
     let problem = FmuProblem::new(src.fmu.clone(), spec.clone()).map_err(|e| {
@@ -386,6 +389,7 @@ fn drive<P: Problem + RawSource>(
         b.set_position(state.evaluations);
     }
     let mut last_line = Instant::now();
+    let per_design = problem.simulations_per_evaluation() as u64;
     let mut progress = |s: &RunState| {
         let rate = (s.evaluations as f64) / started.elapsed().as_secs_f64().max(1e-9);
         let hv = s.hypervolume.last().copied().unwrap_or(0.0);
@@ -398,7 +402,12 @@ fn drive<P: Problem + RawSource>(
                         c.last_fit_seconds, c.last_acquisition_seconds
                     )
                 });
-                b.set_message(format!("hv {hv:.5}, {} failed{model}", s.failures));
+                let sims = if per_design > 1 {
+                    format!(", {} simulations", s.evaluations * per_design)
+                } else {
+                    String::new()
+                };
+                b.set_message(format!("hv {hv:.5}, {} failed{sims}{model}", s.failures));
             }
             None if !quiet && (last_line.elapsed().as_secs_f64() > 1.0 || s.done()) => {
                 let model = s.algorithm.surrogate_cost().map_or(String::new(), |c| {
@@ -407,7 +416,16 @@ fn drive<P: Problem + RawSource>(
                         c.last_fit_seconds, c.last_acquisition_seconds, c.fit_seconds, c.acquisition_seconds, c.training_points
                     )
                 });
-                eprintln!("{title}: generation {}, {}/{} evaluations, {rate:.0} eval/s, hypervolume {hv:.5}, {} failed{model}", s.generation, s.evaluations, s.settings.evaluations, s.failures);
+                let sims = if per_design > 1 {
+                    format!(
+                        " ({} simulations, {:.0}/s)",
+                        s.evaluations * per_design,
+                        rate * per_design as f64
+                    )
+                } else {
+                    String::new()
+                };
+                eprintln!("{title}: generation {}, {}/{} evaluations{sims}, {rate:.0} eval/s, hypervolume {hv:.5}, {} failed{model}", s.generation, s.evaluations, s.settings.evaluations, s.failures);
                 last_line = Instant::now();
             }
             None => {}
@@ -523,6 +541,20 @@ fn write_optimisation(
         },
         "knee": describe(&knee),
     });
+    // A robust run: its samples, and what the designs cost in simulations.
+    if let Some(r) = &problem.spec.robust {
+        let dims = spec::uncertain_dimensions(&problem.spec).unwrap_or_default();
+        summary["simulations"] = json!(state.evaluations * problem.simulations_per_design() as u64);
+        summary["robust"] = json!({
+            "samples": problem.sample_count(),
+            "plan": r.plan,
+            "seed": r.seed,
+            "normalise": r.normalise,
+            "simulations_per_design": problem.simulations_per_design(),
+            "uncertain": dims.iter().map(|d| json!({ "name": d.name, "relative": d.relative, "distribution": d.distribution })).collect::<Vec<_>>(),
+            "sample_set": r.sample_set,
+        });
+    }
     // set_k: the best w_k with every other w <= 1 (set1, set2 as in the paper for N = 2).
     for (k, s) in sets.iter().enumerate() {
         summary[format!("set{}", k + 1)] = describe(s).unwrap_or(serde_json::Value::Null);

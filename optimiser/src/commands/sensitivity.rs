@@ -62,6 +62,9 @@ fn criteria_problem(a: &SensitivityArgs) -> Result<ProblemSpec> {
         aggregate,
         normalise: false,
         scenarios,
+        over_samples: None,
+        q: None,
+        k: None,
     };
     match &a.problem {
         Some(path) => {

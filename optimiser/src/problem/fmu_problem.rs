@@ -2,11 +2,12 @@
 //! own instance (reused through fmi2Reset), the outputs reduced over the communication grid,
 //! aggregated over scenarios and normalised by the baseline design.
 
-use super::spec::{Aggregate, ProblemSpec, Reduction, ScenarioSpec, SetValue};
+use super::spec::{Aggregate, ProblemSpec, Reduction, SampleNormalise, ScenarioSpec, SetValue};
 use super::{Evaluation, Problem, RawSource};
 use crate::fmu::{
     Causality, FmiVersion, Fmu, FmuError, FmuInstance, ScalarVariable, StepOutcome, VarType,
 };
+use crate::robust::OverSamples;
 use anyhow::{anyhow, bail, Result};
 use std::sync::Arc;
 
@@ -35,6 +36,22 @@ enum Setting {
 struct Scenario {
     spec: ScenarioSpec,
     settings: Vec<Setting>,
+}
+
+/// What one sample of a robust problem changes: per scenario, the settings it makes (after
+/// the scenario's own), and the factors on design variables (relative tolerances).
+#[derive(Clone, Debug, Default)]
+struct Overlay {
+    settings: Vec<Vec<Setting>>,
+    factors: Vec<(usize, f64)>,
+}
+
+/// How a robust problem sums up its samples.
+#[derive(Clone, Debug)]
+struct RobustParts {
+    objectives: Vec<OverSamples>,
+    constraints: Vec<OverSamples>,
+    normalise: SampleNormalise,
 }
 
 /// The communication points after `start` up to `stop` in steps of `h` (start + k h, the
@@ -88,6 +105,11 @@ pub struct FmuProblem {
     watched: Vec<u32>,
     /// Per objective then constraint, per scenario: whether the scenario counts for it.
     applies: Vec<Vec<bool>>,
+    /// One overlay per sample (a single empty one for a nominal problem).
+    samples: Vec<Overlay>,
+    /// Per scenario: whether any sample changes it (unchanged ones are simulated once).
+    sampled: Vec<bool>,
+    robust: Option<RobustParts>,
 }
 
 /// Refuses the variables orca-opt cannot set or read: arrays, and FMI 3.0's Float32,
@@ -129,8 +151,13 @@ fn settable(fmu: &Fmu, name: &str) -> Result<Var, FmuError> {
 }
 
 impl FmuProblem {
+    /// The problem `spec` on `fmu`. A robust problem whose sample set is not drawn yet draws
+    /// it from its `[robust]` seed, else from seed 1 (`orca-opt optimise` draws it from
+    /// `--seed` first); the set is then in `spec.robust`.
     pub fn new(fmu: Arc<Fmu>, spec: ProblemSpec) -> Result<FmuProblem> {
         super::spec::validate(&spec).map_err(|e| anyhow!(e))?;
+        let mut spec = spec;
+        super::spec::draw_sample_set(&mut spec, 1).map_err(|e| anyhow!(e))?;
         let md = &fmu.description;
         let param = |name: &str| -> Result<Var> {
             let v = settable(&fmu, name)?;
@@ -271,9 +298,88 @@ impl FmuProblem {
         watched.sort_unstable();
         watched.dedup();
         let n = objectives.len();
+        // The samples: what each changes in each scenario.
+        let dims = super::spec::uncertain_dimensions(&spec).map_err(|e| anyhow!(e))?;
+        let mut samples = vec![Overlay {
+            settings: vec![Vec::new(); scenarios.len()],
+            factors: Vec::new(),
+        }];
+        let mut sampled = vec![false; scenarios.len()];
+        let mut robust = None;
+        if let Some(r) = &spec.robust {
+            let set = r.sample_set.clone().unwrap_or_default();
+            samples = Vec::with_capacity(set.len());
+            for (j, row) in set.iter().enumerate() {
+                let mut o = Overlay {
+                    settings: vec![Vec::new(); scenarios.len()],
+                    factors: Vec::new(),
+                };
+                for (d, &u) in dims.iter().zip(row) {
+                    let entry = &spec.uncertain[d.entry];
+                    let what =
+                        |e: anyhow::Error| anyhow!("uncertain {}: sample {}: {e:#}", d.name, j + 1);
+                    if let Some(k) = spec.design.iter().position(|v| v.name == d.name) {
+                        if !d.relative {
+                            bail!("uncertain {}: it is a design variable; give relative = true (a tolerance on the design's value)", d.name);
+                        }
+                        o.factors.push((k, 1.0 + u));
+                        continue;
+                    }
+                    let sv = md
+                        .variable(&d.name)
+                        .map_err(|e| anyhow!("uncertain {}: {e}", d.name))?;
+                    for (si, sc) in spec.scenario.iter().enumerate() {
+                        if !entry
+                            .scenarios
+                            .as_ref()
+                            .is_none_or(|l| l.contains(&sc.name))
+                        {
+                            continue;
+                        }
+                        let value = if d.relative {
+                            let base = sc
+                                .set
+                                .get(&d.name)
+                                .or_else(|| spec.fixed.get(&d.name))
+                                .map(SetValue::as_f64)
+                                .or(sv.start)
+                                .ok_or_else(|| anyhow!("uncertain {}: relative = true, but it has no value to be relative to (no start value, setting or fixed value)", d.name))?;
+                            base * (1.0 + u)
+                        } else {
+                            u
+                        };
+                        let val = match sv.var_type {
+                            VarType::Real => SetValue::Real(value),
+                            _ => SetValue::Int(value.round() as i64),
+                        };
+                        o.settings[si].push(setting(&d.name, &val).map_err(what)?);
+                        sampled[si] = true;
+                    }
+                }
+                samples.push(o);
+            }
+            robust = Some(RobustParts {
+                objectives: spec
+                    .objective
+                    .iter()
+                    .map(|o| o.over())
+                    .collect::<Result<_, _>>()
+                    .map_err(|e| anyhow!(e))?,
+                constraints: spec
+                    .constraint
+                    .iter()
+                    .map(|c| c.over())
+                    .collect::<Result<_, _>>()
+                    .map_err(|e| anyhow!(e))?,
+                normalise: r.normalise,
+            });
+        }
         Ok(FmuProblem {
             fmu,
             applies,
+            samples,
+            sampled,
+            robust,
             spec,
             design,
             fixed,
@@ -284,6 +390,32 @@ impl FmuProblem {
             offsets: vec![0.0; n],
             watched,
         })
+    }
+
+    /// Whether the problem is robust (has a sample set).
+    pub fn is_robust(&self) -> bool {
+        self.robust.is_some()
+    }
+
+    /// How many samples each design is simulated at (1 for a nominal problem).
+    pub fn sample_count(&self) -> usize {
+        self.samples.len()
+    }
+
+    /// How many simulations one design costs: every sampled scenario at every sample, the
+    /// others once.
+    pub fn simulations_per_design(&self) -> usize {
+        self.sampled
+            .iter()
+            .map(|&s| if s { self.samples.len() } else { 1 })
+            .sum()
+    }
+
+    /// The per-sample values within raw values of [`FmuProblem::raw_all`]: one row per
+    /// sample, each with the objectives then the constraint quantities.
+    pub fn per_sample<'a>(&self, raw: &'a [f64]) -> Vec<&'a [f64]> {
+        let n = self.objectives.len() + self.constraints.len();
+        raw.chunks(n.max(1)).collect()
     }
 
     /// The baseline design (set0): each variable's baseline, or the middle of its bounds.
@@ -394,7 +526,7 @@ impl FmuProblem {
             .raw_all(&mut w, &self.baseline_design())
             .map_err(|e| anyhow!("the baseline design (set0) failed to simulate: {e}"))?;
         self.set_normalisers(&raw)?;
-        Ok(raw)
+        Ok(self.finish(Ok(raw)).raw)
     }
 
     /// The margin of each constraint in raw values `raw` (objectives, then constraint
@@ -496,6 +628,7 @@ impl FmuProblem {
         &self,
         inst: &mut FmuInstance,
         sc: &Scenario,
+        extra: &[Setting],
         x: &[f64],
     ) -> Result<Vec<f64>, String> {
         let e = |e: FmuError| e.to_string();
@@ -505,6 +638,7 @@ impl FmuProblem {
             .map_err(e)?;
         Self::apply(inst, &self.fixed).map_err(e)?;
         Self::apply(inst, &sc.settings).map_err(e)?;
+        Self::apply(inst, extra).map_err(e)?;
         let design: Vec<(Var, f64)> = self.design.iter().cloned().zip(x.iter().copied()).collect();
         Self::set_values(inst, &design).map_err(e)?;
         inst.enter_initialization_mode().map_err(e)?;
@@ -567,10 +701,75 @@ impl FmuProblem {
         Ok(out)
     }
 
-    /// Aggregated raw objective values, then constraint values, over all scenarios.
-    /// Simulates one design in every scenario: the aggregated raw objective values, then the
-    /// constraint quantities (what an isolated worker process sends back).
+    /// Simulates one design in every scenario (at every sample of a robust problem): per
+    /// sample, the aggregated raw objective values, then the constraint quantities (what an
+    /// isolated worker process sends back).
     pub fn raw_all(&self, w: &mut FmuWorker, x: &[f64]) -> Result<Vec<f64>, String> {
+        let n = self.objectives.len() + self.constraints.len();
+        let mut out = Vec::with_capacity(n * self.samples.len());
+        // The scenarios no sample changes are simulated once.
+        let mut once: Vec<Option<Vec<f64>>> = vec![None; self.scenarios.len()];
+        let mut xs = x.to_vec();
+        for (j, o) in self.samples.iter().enumerate() {
+            xs.copy_from_slice(x);
+            for &(k, f) in &o.factors {
+                xs[k] *= f;
+            }
+            let mut acc: Vec<Vec<f64>> = vec![Vec::new(); n];
+            for (si, sc) in self.scenarios.iter().enumerate() {
+                let vals = match &once[si] {
+                    Some(v) if !self.sampled[si] && o.factors.is_empty() => v.clone(),
+                    _ => {
+                        let v = self.simulate(w, sc, &o.settings[si], &xs).map_err(|e| {
+                            if self.robust.is_some() {
+                                format!("sample {}: {e}", j + 1)
+                            } else {
+                                e
+                            }
+                        })?;
+                        if !self.sampled[si] && o.factors.is_empty() {
+                            once[si] = Some(v.clone());
+                        }
+                        v
+                    }
+                };
+                vals.into_iter()
+                    .enumerate()
+                    .filter(|(k, _)| self.applies[*k][si])
+                    .for_each(|(k, v)| acc[k].push(v));
+            }
+            out.extend(self.over_scenarios(&acc));
+        }
+        Ok(out)
+    }
+
+    /// One simulation on the worker's instance (made anew after a failure that may have left
+    /// it unusable).
+    fn simulate(
+        &self,
+        w: &mut FmuWorker,
+        sc: &Scenario,
+        extra: &[Setting],
+        x: &[f64],
+    ) -> Result<Vec<f64>, String> {
+        if w.instance.is_none() {
+            w.instance = Some(
+                self.fmu
+                    .instantiate("orca-opt", false)
+                    .map_err(|e| e.to_string())?,
+            );
+        }
+        let inst = w.instance.as_mut().expect("instance");
+        let r = self.run_scenario(inst, sc, extra, x);
+        if r.is_err() && inst.reset().is_err() {
+            w.instance = None;
+        }
+        r
+    }
+
+    /// Each objective's and constraint's values over the scenarios it is taken from, summed
+    /// up by its aggregate.
+    fn over_scenarios(&self, acc: &[Vec<f64>]) -> Vec<f64> {
         // "worst" is the largest value of an objective (minimised), and the value of a
         // constraint quantity that violates (or comes closest to violating) its bounds most.
         type Worst = Option<(Option<f64>, Option<f64>)>;
@@ -584,33 +783,7 @@ impl FmuProblem {
                     .map(|(q, lo, hi)| (q.aggregate, Some((*lo, *hi)))),
             )
             .collect();
-        let mut acc: Vec<Vec<f64>> = vec![Vec::new(); quantities.len()];
-        for (si, sc) in self.scenarios.iter().enumerate() {
-            if w.instance.is_none() {
-                w.instance = Some(
-                    self.fmu
-                        .instantiate("orca-opt", false)
-                        .map_err(|e| e.to_string())?,
-                );
-            }
-            let inst = w.instance.as_mut().expect("instance");
-            match self.run_scenario(inst, sc, x) {
-                Ok(vals) => vals
-                    .into_iter()
-                    .enumerate()
-                    .filter(|(k, _)| self.applies[*k][si])
-                    .for_each(|(k, v)| acc[k].push(v)),
-                Err(msg) => {
-                    // A failed instance may be unusable: make a new one for the next design.
-                    if inst.reset().is_err() {
-                        w.instance = None;
-                    }
-                    return Err(msg);
-                }
-            }
-        }
-        Ok(acc
-            .iter()
+        acc.iter()
             .zip(&quantities)
             .map(|(v, a)| match a {
                 (Aggregate::Worst, None) => v.iter().copied().fold(f64::NEG_INFINITY, f64::max),
@@ -626,61 +799,139 @@ impl FmuProblem {
                 }
                 (Aggregate::Mean, _) => v.iter().sum::<f64>() / v.len() as f64,
             })
-            .collect())
+            .collect()
     }
 
     /// Turns raw values into an evaluation: objectives normalised by the baseline, constraint
-    /// values g <= 0 when satisfied.
+    /// values g <= 0 when satisfied. In a robust problem, each is summed up over the samples
+    /// (objectives normalised per sample or overall, as the problem says), and the raw values
+    /// reported are the summaries of the raw values.
     pub fn finish(&self, raw: Result<Vec<f64>, String>) -> Evaluation {
         let n_obj = self.objectives.len();
+        let n = n_obj + self.constraints.len();
+        let want = n * self.samples.len();
         let vals = match raw {
-            Ok(v) if v.len() == n_obj + self.constraints.len() => v,
+            Ok(v) if v.len() == want => v,
             Ok(v) => {
                 return Evaluation::failed(
                     n_obj,
-                    n_obj + self.constraints.len(),
-                    format!(
-                        "expected {} values, got {}",
-                        n_obj + self.constraints.len(),
-                        v.len()
-                    ),
+                    n,
+                    format!("expected {want} values, got {}", v.len()),
                 )
             }
-            Err(why) => return Evaluation::failed(n_obj, n_obj + self.constraints.len(), why),
+            Err(why) => return Evaluation::failed(n_obj, n, why),
         };
-        let objectives = vals[..n_obj]
-            .iter()
-            .zip(&self.normalisers)
-            .zip(&self.offsets)
-            .map(|((v, n), o)| v / n + o)
-            .collect();
-        let constraints = self
-            .constraints
-            .iter()
-            .zip(&vals[n_obj..])
-            .map(|((_, lo, hi), v)| constraint_value(*v, *lo, *hi))
-            .collect();
+        let Some(r) = &self.robust else {
+            let objectives = vals[..n_obj]
+                .iter()
+                .zip(&self.normalisers)
+                .zip(&self.offsets)
+                .map(|((v, n), o)| v / n + o)
+                .collect();
+            let constraints = self
+                .constraints
+                .iter()
+                .zip(&vals[n_obj..])
+                .map(|((_, lo, hi), v)| constraint_value(*v, *lo, *hi))
+                .collect();
+            return Evaluation {
+                objectives,
+                constraints,
+                raw: vals,
+                failure: None,
+            };
+        };
+        let rows = self.per_sample(&vals);
+        let mut objectives = Vec::with_capacity(n_obj);
+        let mut raw_out = Vec::with_capacity(n);
+        for (k, over) in r.objectives.iter().enumerate() {
+            let v: Vec<f64> = rows.iter().map(|row| row[k]).collect();
+            let summary = over.apply(&v);
+            objectives.push(match r.normalise {
+                SampleNormalise::PerSample => {
+                    let w: Vec<f64> = v
+                        .iter()
+                        .enumerate()
+                        .map(|(j, x)| {
+                            x / self.normalisers[j * n_obj + k] + self.offsets[j * n_obj + k]
+                        })
+                        .collect();
+                    over.apply(&w)
+                }
+                SampleNormalise::Overall => summary / self.normalisers[k] + self.offsets[k],
+            });
+            raw_out.push(summary);
+        }
+        let mut constraints = Vec::with_capacity(self.constraints.len());
+        for (c, ((_, lo, hi), over)) in self.constraints.iter().zip(&r.constraints).enumerate() {
+            let v: Vec<f64> = rows.iter().map(|row| row[n_obj + c]).collect();
+            let g: Vec<f64> = v.iter().map(|x| constraint_value(*x, *lo, *hi)).collect();
+            let summary = over.apply(&g);
+            constraints.push(summary);
+            // The quantity that gives that constraint value: the worst sample's, or the
+            // bound moved by it (constraints with both bounds take the worst only).
+            raw_out.push(match (over, lo, hi) {
+                (OverSamples::Worst, _, _) => {
+                    let j = (0..g.len()).fold(0, |b, j| if g[j] > g[b] { j } else { b });
+                    v[j]
+                }
+                (_, Some(lo), None) => lo - summary,
+                (_, None, Some(hi)) => hi + summary,
+                _ => f64::NAN,
+            });
+        }
         Evaluation {
             objectives,
             constraints,
-            raw: vals,
+            raw: raw_out,
             failure: None,
         }
     }
 
-    /// Uses the given baseline values to normalise (when the baseline was simulated elsewhere).
+    /// Uses the given baseline values (as [`FmuProblem::raw_all`] gives them) to normalise
+    /// (when the baseline was simulated elsewhere).
     pub fn set_normalisers(&mut self, raw_baseline: &[f64]) -> Result<()> {
+        let n_obj = self.objectives.len();
+        let n = n_obj + self.constraints.len();
+        let s = self.samples.len();
+        if raw_baseline.len() != n * s {
+            bail!(
+                "the baseline gave {} values, not {}",
+                raw_baseline.len(),
+                n * s
+            );
+        }
+        self.normalisers = vec![1.0; n_obj * s];
+        self.offsets = vec![0.0; n_obj * s];
+        let overall = matches!(&self.robust, Some(r) if r.normalise == SampleNormalise::Overall);
         for (k, o) in self.spec.objective.iter().enumerate() {
-            if o.normalise {
-                let v = raw_baseline.get(k).copied().unwrap_or(f64::NAN);
+            if !o.normalise {
+                continue;
+            }
+            for j in 0..s {
+                let v = if overall {
+                    let over = self
+                        .robust
+                        .as_ref()
+                        .map(|r| r.objectives[k])
+                        .unwrap_or(OverSamples::Mean);
+                    over.apply(&(0..s).map(|i| raw_baseline[i * n + k]).collect::<Vec<_>>())
+                } else {
+                    raw_baseline[j * n + k]
+                };
                 if !(v.abs() > 0.0) || !v.is_finite() {
                     bail!(
-                        "objective {}: the baseline value {v} cannot normalise",
-                        o.name
+                        "objective {}: the baseline value {v}{} cannot normalise",
+                        o.name,
+                        if self.robust.is_some() && !overall {
+                            format!(" at sample {}", j + 1)
+                        } else {
+                            String::new()
+                        }
                     );
                 }
-                self.normalisers[k] = v.abs();
-                self.offsets[k] = if v < 0.0 { 2.0 } else { 0.0 };
+                self.normalisers[j * n_obj + k] = v.abs();
+                self.offsets[j * n_obj + k] = if v < 0.0 { 2.0 } else { 0.0 };
             }
         }
         Ok(())
@@ -763,7 +1014,7 @@ impl Problem for FmuProblem {
     fn fingerprint_details(&self) -> Vec<(String, String)> {
         let json = |v: serde_json::Result<String>| v.unwrap_or_default();
         let baselines: Vec<Option<f64>> = self.spec.design.iter().map(|d| d.baseline).collect();
-        vec![
+        let mut out = vec![
             (
                 "scenarios".into(),
                 json(serde_json::to_string(&self.spec.scenario)),
@@ -784,7 +1035,22 @@ impl Problem for FmuProblem {
                 "baseline design".into(),
                 json(serde_json::to_string(&baselines)),
             ),
-        ]
+        ];
+        // Only robust problems name their samples, so older checkpoints still resume.
+        if self.spec.robust.is_some() {
+            out.push((
+                "uncertain settings".into(),
+                json(serde_json::to_string(&self.spec.uncertain)),
+            ));
+            out.push((
+                "robust samples".into(),
+                json(serde_json::to_string(&self.spec.robust)),
+            ));
+        }
+        out
+    }
+    fn simulations_per_evaluation(&self) -> usize {
+        self.simulations_per_design()
     }
     fn make_worker(&self) -> Result<FmuWorker> {
         Ok(FmuWorker {

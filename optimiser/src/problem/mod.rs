@@ -50,6 +50,11 @@ pub trait Problem: Sync {
     fn fingerprint_details(&self) -> Vec<(String, String)> {
         Vec::new()
     }
+    /// How many simulations one evaluation costs (a robust problem's samples times its
+    /// scenarios); 1 unless the problem says otherwise.
+    fn simulations_per_evaluation(&self) -> usize {
+        1
+    }
     /// Designs to put into the initial population (e.g. the baseline setup).
     fn seed_designs(&self) -> Vec<Vec<f64>> {
         Vec::new()

@@ -2,6 +2,7 @@
 //! (Table 1 of the paper), and TOML problem files that name any FMU parameters as design
 //! variables, any outputs as objectives or constraints, and several scenarios per design.
 
+use crate::robust::{draw, Distribution, OverSamples, Plan};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -59,6 +60,338 @@ pub struct ObjectiveSpec {
     /// The scenarios (by name) this objective is taken from; all when absent.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub scenarios: Option<Vec<String>>,
+    /// In a robust problem, how the values over the samples are summed up (default: mean).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub over_samples: Option<OverKind>,
+    /// The quantile of `over_samples = "quantile"`, in (0, 1).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub q: Option<f64>,
+    /// The factor of `over_samples = "mean_plus_std"`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub k: Option<f64>,
+}
+
+/// How a robust objective or constraint sums up a design's values over the samples, as
+/// written in a problem file (`q` and `k` are fields of their own there).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum OverKind {
+    Mean,
+    Worst,
+    Quantile,
+    MeanPlusStd,
+}
+
+/// The summary over samples that `over_samples`, `q` and `k` describe; `default` when
+/// `over_samples` is absent. Errors name what is missing or wrong.
+///
+/// ```
+/// use orca_optimiser::problem::spec::{over_samples, OverKind};
+/// use orca_optimiser::robust::OverSamples;
+/// assert_eq!(over_samples(Some(OverKind::Quantile), Some(0.9), None, OverSamples::Mean), Ok(OverSamples::Quantile { q: 0.9 }));
+/// assert_eq!(over_samples(None, None, None, OverSamples::Worst), Ok(OverSamples::Worst));
+/// assert!(over_samples(Some(OverKind::Quantile), None, None, OverSamples::Mean).unwrap_err().contains("needs q"));
+/// ```
+pub fn over_samples(
+    kind: Option<OverKind>,
+    q: Option<f64>,
+    k: Option<f64>,
+    default: OverSamples,
+) -> Result<OverSamples, String> {
+    let o = match kind {
+        None => default,
+        Some(OverKind::Mean) => OverSamples::Mean,
+        Some(OverKind::Worst) => OverSamples::Worst,
+        Some(OverKind::Quantile) => OverSamples::Quantile {
+            q: q.ok_or("over_samples = \"quantile\" needs q (e.g. q = 0.9)")?,
+        },
+        Some(OverKind::MeanPlusStd) => OverSamples::MeanPlusStd {
+            k: k.ok_or("over_samples = \"mean_plus_std\" needs k (e.g. k = 2.0)")?,
+        },
+    };
+    if q.is_some() && !matches!(o, OverSamples::Quantile { .. }) {
+        return Err("q is given, but over_samples is not \"quantile\"".into());
+    }
+    if k.is_some() && !matches!(o, OverSamples::MeanPlusStd { .. }) {
+        return Err("k is given, but over_samples is not \"mean_plus_std\"".into());
+    }
+    o.check()?;
+    Ok(o)
+}
+
+impl ObjectiveSpec {
+    /// How this objective sums up the samples of a robust problem (mean by default).
+    pub fn over(&self) -> Result<OverSamples, String> {
+        over_samples(self.over_samples, self.q, self.k, OverSamples::Mean)
+            .map_err(|e| format!("objective {}: {e}", self.name))
+    }
+}
+
+impl ConstraintSpec {
+    /// How this constraint sums up the samples of a robust problem (worst by default: the
+    /// constraint holds at every sample).
+    pub fn over(&self) -> Result<OverSamples, String> {
+        over_samples(self.over_samples, self.q, self.k, OverSamples::Worst)
+            .map_err(|e| format!("constraint on {}: {e}", self.output))
+    }
+}
+
+/// How robust objectives are normalised by set0.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum SampleNormalise {
+    /// Each sample's value by set0's at the same sample, then summed up over the samples
+    /// ("no worse than set0 under the same conditions").
+    #[default]
+    PerSample,
+    /// The summary over samples by set0's summary over the same samples.
+    Overall,
+}
+
+fn latin_hypercube() -> Plan {
+    Plan::LatinHypercube
+}
+
+/// The `[robust]` table of a problem file: how many samples, how they are placed, how
+/// objectives are normalised; and, once drawn, the sample set itself.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RobustSpec {
+    pub samples: usize,
+    #[serde(default = "latin_hypercube")]
+    pub plan: Plan,
+    #[serde(default)]
+    pub normalise: SampleNormalise,
+    /// The seed the sample set is drawn from; the run's `--seed` when absent.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub seed: Option<u64>,
+    /// The sample set: one row per sample, one value per uncertain setting (in the order of
+    /// [`uncertain_dimensions`]). Drawn when a run starts and kept in its records; given in a
+    /// problem file, it is used as it is.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub sample_set: Option<Vec<Vec<f64>>>,
+}
+
+/// The distributions an uncertain setting can take.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum DistKind {
+    Uniform,
+    Normal,
+    Grid,
+    Choice,
+}
+
+/// One `[[uncertain]]` entry: an FMU parameter or input (or, with `relative = true`, a
+/// pattern of design variables such as `damper.*`) and how it varies.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct UncertainSpec {
+    pub name: String,
+    pub distribution: DistKind,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub lower: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub upper: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub mean: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub sd: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub points: Option<usize>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub values: Option<Vec<f64>>,
+    /// The drawn value is a fraction: the setting becomes its value times (1 + drawn).
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub relative: bool,
+    /// The scenarios (by name) it applies in; all when absent.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub scenarios: Option<Vec<String>>,
+}
+
+impl UncertainSpec {
+    /// Its distribution, checked; errors name the entry and what is missing or wrong.
+    ///
+    /// ```
+    /// use orca_optimiser::problem::spec::UncertainSpec;
+    /// let u: UncertainSpec = toml::from_str("name = \"vehicle.v0\"\ndistribution = \"uniform\"\nlower = 30.0\nupper = 20.0\n").unwrap();
+    /// assert!(u.distribution().unwrap_err().starts_with("uncertain vehicle.v0: lower 30 is not below upper 20"));
+    /// ```
+    pub fn distribution(&self) -> Result<Distribution, String> {
+        let need = |v: Option<f64>, what: &str| {
+            v.ok_or_else(|| {
+                format!("a {:?} distribution needs {what}", self.distribution).to_lowercase()
+            })
+        };
+        let d = (|| -> Result<Distribution, String> {
+            let unused = |names: &[(&str, bool)]| -> Result<(), String> {
+                match names.iter().find(|(_, given)| *given) {
+                    Some((n, _)) => Err(format!(
+                        "{n} does not belong to a {} distribution",
+                        format!("{:?}", self.distribution).to_lowercase()
+                    )),
+                    None => Ok(()),
+                }
+            };
+            Ok(match self.distribution {
+                DistKind::Uniform => {
+                    unused(&[
+                        ("mean", self.mean.is_some()),
+                        ("sd", self.sd.is_some()),
+                        ("points", self.points.is_some()),
+                        ("values", self.values.is_some()),
+                    ])?;
+                    Distribution::Uniform {
+                        lower: need(self.lower, "lower")?,
+                        upper: need(self.upper, "upper")?,
+                    }
+                }
+                DistKind::Normal => {
+                    unused(&[
+                        ("points", self.points.is_some()),
+                        ("values", self.values.is_some()),
+                    ])?;
+                    Distribution::Normal {
+                        mean: need(self.mean, "mean")?,
+                        sd: need(self.sd, "sd")?,
+                        lower: self.lower,
+                        upper: self.upper,
+                    }
+                }
+                DistKind::Grid => {
+                    unused(&[
+                        ("mean", self.mean.is_some()),
+                        ("sd", self.sd.is_some()),
+                        ("values", self.values.is_some()),
+                    ])?;
+                    Distribution::Grid {
+                        lower: need(self.lower, "lower")?,
+                        upper: need(self.upper, "upper")?,
+                        points: self.points.ok_or("a grid distribution needs points")?,
+                    }
+                }
+                DistKind::Choice => {
+                    unused(&[
+                        ("lower", self.lower.is_some()),
+                        ("upper", self.upper.is_some()),
+                        ("mean", self.mean.is_some()),
+                        ("sd", self.sd.is_some()),
+                        ("points", self.points.is_some()),
+                    ])?;
+                    Distribution::Choice {
+                        values: self
+                            .values
+                            .clone()
+                            .ok_or("a choice distribution needs values (a list)")?,
+                    }
+                }
+            })
+        })()
+        .map_err(|e| format!("uncertain {}: {e}", self.name))?;
+        d.check()
+            .map_err(|e| format!("uncertain {}: {e}", self.name))?;
+        Ok(d)
+    }
+}
+
+/// What one dimension of the sample set varies.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Dimension {
+    /// The `[[uncertain]]` entry it comes from.
+    pub entry: usize,
+    /// The variable it sets (a design variable's name for a relative pattern).
+    pub name: String,
+    pub relative: bool,
+    pub distribution: Distribution,
+}
+
+/// Whether `name` matches `pattern`, where `*` stands for any run of characters.
+///
+/// ```
+/// use orca_optimiser::problem::spec::matches_pattern;
+/// assert!(matches_pattern("damper.*", "damper.front.d1"));
+/// assert!(matches_pattern("damper.*.d2", "damper.rear.d2"));
+/// assert!(!matches_pattern("damper.*.d2", "damper.rear.d3"));
+/// assert!(matches_pattern("vehicle.v0", "vehicle.v0"));
+/// ```
+pub fn matches_pattern(pattern: &str, name: &str) -> bool {
+    let parts: Vec<&str> = pattern.split('*').collect();
+    if parts.len() == 1 {
+        return pattern == name;
+    }
+    let (first, last) = (parts[0], parts[parts.len() - 1]);
+    if !name.starts_with(first) || name.len() < first.len() + last.len() || !name.ends_with(last) {
+        return false;
+    }
+    let mut rest = &name[first.len()..name.len() - last.len()];
+    for p in &parts[1..parts.len() - 1] {
+        match rest.find(p) {
+            Some(i) => rest = &rest[i + p.len()..],
+            None => return false,
+        }
+    }
+    true
+}
+
+/// The dimensions of a problem's sample set: one per `[[uncertain]]` entry, or, for a
+/// relative pattern, one per design variable it matches (each varies on its own).
+pub fn uncertain_dimensions(spec: &ProblemSpec) -> Result<Vec<Dimension>, String> {
+    let mut out = Vec::new();
+    for (k, u) in spec.uncertain.iter().enumerate() {
+        let distribution = u.distribution()?;
+        let names: Vec<String> = if u.name.contains('*') {
+            if !u.relative {
+                return Err(format!("uncertain {}: a pattern (with *) needs relative = true and names design variables", u.name));
+            }
+            let m: Vec<String> = spec
+                .design
+                .iter()
+                .filter(|d| matches_pattern(&u.name, &d.name))
+                .map(|d| d.name.clone())
+                .collect();
+            if m.is_empty() {
+                return Err(format!(
+                    "uncertain {}: the pattern matches no design variable",
+                    u.name
+                ));
+            }
+            m
+        } else {
+            vec![u.name.clone()]
+        };
+        for name in names {
+            if let Some(prev) = out.iter().find(|d: &&Dimension| d.name == name) {
+                return Err(format!(
+                    "uncertain {}: {name} is already uncertain (entry {})",
+                    u.name,
+                    prev.entry + 1
+                ));
+            }
+            out.push(Dimension {
+                entry: k,
+                name,
+                relative: u.relative,
+                distribution: distribution.clone(),
+            });
+        }
+    }
+    Ok(out)
+}
+
+/// Draws the sample set of a robust problem (once: a set already there is kept) from its
+/// `[robust]` seed, else `run_seed`; a problem without `[robust]` is left alone.
+pub fn draw_sample_set(spec: &mut ProblemSpec, run_seed: u64) -> Result<(), String> {
+    let dims = uncertain_dimensions(spec)?;
+    let Some(r) = spec.robust.as_mut() else {
+        return Ok(());
+    };
+    if r.sample_set.is_some() {
+        return Ok(());
+    }
+    let seed = *r.seed.get_or_insert(run_seed);
+    let d: Vec<Distribution> = dims.into_iter().map(|d| d.distribution).collect();
+    r.sample_set = Some(draw(r.plan, &d, r.samples, seed)?);
+    Ok(())
 }
 
 fn final_reduction() -> Reduction {
@@ -80,6 +413,14 @@ pub struct ConstraintSpec {
     /// The scenarios (by name) this constraint applies in; all when absent.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub scenarios: Option<Vec<String>>,
+    /// In a robust problem, how the constraint values g over the samples are summed up
+    /// (default: worst, the constraint holds at every sample).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub over_samples: Option<OverKind>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub q: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub k: Option<f64>,
 }
 
 /// A value given to an FMU variable before initialisation.
@@ -230,6 +571,12 @@ pub struct ProblemSpec {
     /// Values set in every scenario.
     #[serde(default)]
     pub fixed: BTreeMap<String, SetValue>,
+    /// Settings that vary over the samples of a robust problem.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub uncertain: Vec<UncertainSpec>,
+    /// The samples of a robust problem (with `uncertain`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub robust: Option<RobustSpec>,
 }
 
 /// The paper's two scenarios (docs/MODEL.md §12).
@@ -294,6 +641,9 @@ pub fn paper_problem(scenario: &str, valves: u8) -> Option<ProblemSpec> {
         aggregate: Aggregate::Worst,
         normalise: true,
         scenarios: None,
+        over_samples: None,
+        q: None,
+        k: None,
     };
     Some(ProblemSpec {
         title: Some(format!("{scenario}, {valves}-way dampers")),
@@ -302,6 +652,8 @@ pub fn paper_problem(scenario: &str, valves: u8) -> Option<ProblemSpec> {
         objective: vec![obj("w1", o1), obj("w2", o2)],
         constraint: vec![],
         fixed: BTreeMap::new(),
+        uncertain: vec![],
+        robust: None,
     })
 }
 
@@ -411,6 +763,78 @@ pub fn validate(spec: &ProblemSpec) -> Result<(), String> {
                 "constraint on {}: give lower and/or upper",
                 c.output
             ));
+        }
+    }
+    validate_robust(spec)
+}
+
+/// The checks of a robust problem's parts: `[robust]` and `[[uncertain]]` come together,
+/// every distribution and summary is sound, the sample set (if given) fits.
+fn validate_robust(spec: &ProblemSpec) -> Result<(), String> {
+    let robust = spec.robust.as_ref();
+    let summaries_given = spec
+        .objective
+        .iter()
+        .any(|o| o.over_samples.is_some() || o.q.is_some() || o.k.is_some())
+        || spec
+            .constraint
+            .iter()
+            .any(|c| c.over_samples.is_some() || c.q.is_some() || c.k.is_some());
+    match (robust, spec.uncertain.is_empty()) {
+        (None, false) => {
+            return Err("[[uncertain]] settings need a [robust] table with samples = N".into())
+        }
+        (Some(_), true) => return Err("[robust] needs at least one [[uncertain]] setting".into()),
+        (None, true) if summaries_given => {
+            return Err(
+                "over_samples, q and k belong to robust problems (with [robust] and [[uncertain]])"
+                    .into(),
+            )
+        }
+        (None, true) => return Ok(()),
+        _ => {}
+    }
+    for o in &spec.objective {
+        o.over()?;
+    }
+    for c in &spec.constraint {
+        let over = c.over()?;
+        if c.lower.is_some() && c.upper.is_some() && over != OverSamples::Worst {
+            return Err(format!(
+                "constraint on {}: with both bounds, over_samples must be \"worst\"",
+                c.output
+            ));
+        }
+    }
+    for u in &spec.uncertain {
+        if let Some(list) = &u.scenarios {
+            for name in list {
+                if !spec.scenario.iter().any(|s| &s.name == name) {
+                    return Err(format!("uncertain {}: unknown scenario \"{name}\"", u.name));
+                }
+            }
+        }
+    }
+    let dims = uncertain_dimensions(spec)?;
+    if let Some(r) = robust {
+        if r.samples == 0 && r.plan != Plan::Grid {
+            return Err("[robust] samples = 0: give at least one sample".into());
+        }
+        if let Some(set) = &r.sample_set {
+            if set.is_empty() {
+                return Err("[robust] sample_set is empty".into());
+            }
+            for (j, row) in set.iter().enumerate() {
+                if row.len() != dims.len() {
+                    return Err(format!("[robust] sample_set: sample {} has {} values, the problem has {} uncertain settings", j + 1, row.len(), dims.len()));
+                }
+                if let Some(v) = row.iter().find(|v| !v.is_finite()) {
+                    return Err(format!(
+                        "[robust] sample_set: sample {} has the value {v}",
+                        j + 1
+                    ));
+                }
+            }
         }
     }
     Ok(())
