@@ -73,6 +73,9 @@ enum Command {
     },
     /// Measure the algorithms on test problems with known Pareto fronts.
     Benchmark(commands::BenchmarkArgs),
+    /// Evaluate designs off their design point: sweeps (--vary) and Monte Carlo (--samples,
+    /// --tolerance), each design against set0 at the same sample.
+    Robustness(commands::RobustnessArgs),
     /// Morris screening of the criteria against the design variables, and their correlations.
     Sensitivity(commands::SensitivityArgs),
     /// Worker process of --isolate (internal).
@@ -185,6 +188,7 @@ fn main() -> ExitCode {
         } => commands::study_calibrate(a),
         Command::Benchmark(a) => commands::benchmark(a),
         Command::Sensitivity(a) => commands::sensitivity(a),
+        Command::Robustness(a) => commands::robustness(&a),
         Command::ExportFmu {
             out,
             fmi,

@@ -549,16 +549,20 @@ fn run_once(
 
 /// One `--design FILE:ROW|FILE:SET`: its label, every numeric value the file gives it by
 /// column (or key) name, and the objectives and raw values stored for it.
-struct StoredDesign {
+pub(crate) struct StoredDesign {
     spec: String,
-    label: String,
-    values: BTreeMap<String, f64>,
+    pub(crate) label: String,
+    pub(crate) values: BTreeMap<String, f64>,
     stored_w: Vec<f64>,
     stored_raw: Vec<f64>,
 }
 
 /// Reads `--design SPEC` against the objective and raw names of its run.
-fn read_design(spec: &str, objectives: &[String], raw_names: &[String]) -> Result<StoredDesign> {
+pub(crate) fn read_design(
+    spec: &str,
+    objectives: &[String],
+    raw_names: &[String],
+) -> Result<StoredDesign> {
     let Some((file, which)) = spec.rsplit_once(':') else {
         return Err(usage(format!(
             "--design {spec}: expected FILE:ROW (pareto.csv, archive.csv) or FILE:SET (summary.json)"
@@ -652,10 +656,25 @@ fn same_bits(a: f64, b: f64) -> bool {
 /// `simulate --design`: the designs on the car of the run that found them (its run record:
 /// FMU, fixed values, scenarios, step), the stored objectives reproduced as the run computed
 /// them, and each scenario's time series against set0.
-fn reproduce(a: &SimulateArgs) -> Result<()> {
+/// The run the designs `designs` (FILE:ROW or FILE:SET) come from, and its FMU: the run
+/// record beside their files (one run for all), the FMU it names (or `fmu`), refused when
+/// its GUID is not the run's.
+pub(crate) fn designs_run(
+    designs: &[String],
+    fmu: Option<&Path>,
+) -> Result<(FmuSource, RunRecord)> {
+    designs_runs(designs, fmu, |a, b| a == b)
+}
+
+/// As [`designs_run`], with `same` telling which run records count as one run.
+pub(crate) fn designs_runs(
+    designs: &[String],
+    fmu: Option<&Path>,
+    same: fn(&RunRecord, &RunRecord) -> bool,
+) -> Result<(FmuSource, RunRecord)> {
     // The run record beside every design file: one run, one car.
     let mut record: Option<(String, RunRecord)> = None;
-    for d in &a.design {
+    for d in designs {
         let file = d.rsplit_once(':').map(|(f, _)| f).ok_or_else(|| {
             usage(format!(
                 "--design {d}: expected FILE:ROW (pareto.csv, archive.csv) or FILE:SET (summary.json)"
@@ -667,7 +686,7 @@ fn reproduce(a: &SimulateArgs) -> Result<()> {
         let rec =
             RunRecord::beside(Path::new(file)).map_err(|e| usage(format!("--design {d}: {e}")))?;
         match &record {
-            Some((first, r)) if *r != rec => {
+            Some((first, r)) if !same(r, &rec) => {
                 return Err(usage(format!(
                     "--design {d} comes from another run than --design {first} (their run records differ): simulate the designs of different runs separately"
                 )))
@@ -677,7 +696,7 @@ fn reproduce(a: &SimulateArgs) -> Result<()> {
         }
     }
     let (_, rec) = record.expect("at least one --design");
-    let src = match (&a.fmu, &rec.fmu.path) {
+    let src = match (fmu, &rec.fmu.path) {
         (Some(p), _) => open_fmu(Some(p))?,
         (None, _) if rec.fmu.bundled => open_fmu(None)?,
         (None, Some(p)) => {
@@ -705,6 +724,13 @@ fn reproduce(a: &SimulateArgs) -> Result<()> {
             md.guid
         )));
     }
+    Ok((src, rec))
+}
+
+fn reproduce(a: &SimulateArgs) -> Result<()> {
+    let (src, rec) = designs_run(&a.design, a.fmu.as_deref())?;
+    let fmu = &src.fmu;
+    let md = &fmu.description;
     let car = src.bundled || md.variable("road.profile").is_ok();
     let mut problem_spec = rec.problem.clone();
     let objectives: Vec<String> = problem_spec

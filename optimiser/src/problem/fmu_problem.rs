@@ -709,38 +709,82 @@ impl FmuProblem {
         let mut out = Vec::with_capacity(n * self.samples.len());
         // The scenarios no sample changes are simulated once.
         let mut once: Vec<Option<Vec<f64>>> = vec![None; self.scenarios.len()];
-        let mut xs = x.to_vec();
-        for (j, o) in self.samples.iter().enumerate() {
-            xs.copy_from_slice(x);
-            for &(k, f) in &o.factors {
-                xs[k] *= f;
-            }
-            let mut acc: Vec<Vec<f64>> = vec![Vec::new(); n];
-            for (si, sc) in self.scenarios.iter().enumerate() {
-                let vals = match &once[si] {
-                    Some(v) if !self.sampled[si] && o.factors.is_empty() => v.clone(),
-                    _ => {
-                        let v = self.simulate(w, sc, &o.settings[si], &xs).map_err(|e| {
-                            if self.robust.is_some() {
-                                format!("sample {}: {e}", j + 1)
-                            } else {
-                                e
-                            }
-                        })?;
-                        if !self.sampled[si] && o.factors.is_empty() {
-                            once[si] = Some(v.clone());
-                        }
-                        v
-                    }
-                };
-                vals.into_iter()
-                    .enumerate()
-                    .filter(|(k, _)| self.applies[*k][si])
-                    .for_each(|(k, v)| acc[k].push(v));
-            }
-            out.extend(self.over_scenarios(&acc));
+        for j in 0..self.samples.len() {
+            out.extend(self.raw_at(w, x, j, &mut once)?);
         }
         Ok(out)
+    }
+
+    /// Simulates one design at sample `j` alone (what [`FmuProblem::raw_all`] gives for
+    /// it): the aggregated raw objective values, then the constraint quantities.
+    pub fn raw_sample(&self, w: &mut FmuWorker, x: &[f64], j: usize) -> Result<Vec<f64>, String> {
+        if j >= self.samples.len() {
+            return Err(format!(
+                "no sample {} (the problem has {})",
+                j + 1,
+                self.samples.len()
+            ));
+        }
+        self.raw_at(w, x, j, &mut vec![None; self.scenarios.len()])
+    }
+
+    fn raw_at(
+        &self,
+        w: &mut FmuWorker,
+        x: &[f64],
+        j: usize,
+        once: &mut [Option<Vec<f64>>],
+    ) -> Result<Vec<f64>, String> {
+        let n = self.objectives.len() + self.constraints.len();
+        let o = &self.samples[j];
+        let mut xs = x.to_vec();
+        for &(k, f) in &o.factors {
+            xs[k] *= f;
+        }
+        let mut acc: Vec<Vec<f64>> = vec![Vec::new(); n];
+        for (si, sc) in self.scenarios.iter().enumerate() {
+            let fixed = !self.sampled[si] && o.factors.is_empty();
+            let vals = match &once[si] {
+                Some(v) if fixed => v.clone(),
+                _ => {
+                    let v = self.simulate(w, sc, &o.settings[si], &xs).map_err(|e| {
+                        if self.robust.is_some() {
+                            format!("sample {}: {e}", j + 1)
+                        } else {
+                            e
+                        }
+                    })?;
+                    if fixed {
+                        once[si] = Some(v.clone());
+                    }
+                    v
+                }
+            };
+            vals.into_iter()
+                .enumerate()
+                .filter(|(k, _)| self.applies[*k][si])
+                .for_each(|(k, v)| acc[k].push(v));
+        }
+        Ok(self.over_scenarios(&acc))
+    }
+
+    /// Each sample's objective values relative to set0's at the same sample (for a robust
+    /// problem normalised per sample; the plain values where an objective is not normalised),
+    /// from raw values as [`FmuProblem::raw_all`] gives them.
+    pub fn sample_objectives(&self, raw: &[f64]) -> Vec<Vec<f64>> {
+        let n_obj = self.objectives.len();
+        self.per_sample(raw)
+            .iter()
+            .enumerate()
+            .map(|(j, row)| {
+                (0..n_obj)
+                    .map(|k| {
+                        let i = (j * n_obj + k).min(self.normalisers.len().saturating_sub(1));
+                        row[k] / self.normalisers[i] + self.offsets[i]
+                    })
+                    .collect()
+            })
+            .collect()
     }
 
     /// One simulation on the worker's instance (made anew after a failure that may have left
