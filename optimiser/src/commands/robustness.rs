@@ -153,14 +153,14 @@ fn dim_label(d: &spec::Dimension) -> String {
 }
 
 pub fn robustness(a: &RobustnessArgs) -> Result<()> {
-    if a.vary.is_empty() && a.samples.is_none() {
-        return Err(usage(
-            "give --vary NAME=LO..HI:POINTS (a sweep) and/or --samples N (Monte Carlo)",
-        ));
-    }
     if !a.tolerance.is_empty() && a.samples.is_none() {
         return Err(usage(
             "--tolerance needs --samples N: tolerances are sampled",
+        ));
+    }
+    if a.vary.is_empty() && a.samples.is_none() {
+        return Err(usage(
+            "give --vary NAME=LO..HI:POINTS (a sweep) and/or --samples N (Monte Carlo)",
         ));
     }
     if a.samples == Some(0) {

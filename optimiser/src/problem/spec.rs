@@ -215,7 +215,7 @@ impl UncertainSpec {
     /// ```
     /// use orca_optimiser::problem::spec::UncertainSpec;
     /// let u: UncertainSpec = toml::from_str("name = \"vehicle.v0\"\ndistribution = \"uniform\"\nlower = 30.0\nupper = 20.0\n").unwrap();
-    /// assert!(u.distribution().unwrap_err().starts_with("uncertain vehicle.v0: lower 30 is not below upper 20"));
+    /// assert!(u.distribution().unwrap_err().starts_with("uncertain vehicle.v0: lower = 30 is above upper = 20"));
     /// ```
     pub fn distribution(&self) -> Result<Distribution, String> {
         let need = |v: Option<f64>, what: &str| {
