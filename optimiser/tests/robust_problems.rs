@@ -134,7 +134,8 @@ fn summaries_over_samples_equal_the_nominal_problem_at_each_sample() {
     let raw_col = |k: usize| -> Vec<f64> { per.iter().map(|(_, v)| v[k]).collect() };
     let mean = |v: &[f64]| v.iter().sum::<f64>() / n;
     let worst = |v: &[f64]| v.iter().copied().fold(f64::MIN, f64::max);
-    let cases: [(&str, &str, Box<dyn Fn() -> (f64, f64)>); 4] = [
+    type Expected<'a> = Box<dyn Fn() -> (f64, f64) + 'a>;
+    let cases: [(&str, &str, Expected); 4] = [
         (
             "over_samples = \"mean\"",
             "over_samples = \"worst\"",
