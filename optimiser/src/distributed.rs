@@ -110,7 +110,7 @@ mod imp {
             let root = self.world.process_at_rank(0);
             // Two designs per thread in flight, so no thread waits for the next one to arrive.
             root.send_with_tag(&[2 * threads.max(1) as u64][..], TAG_HELLO);
-            let (job_tx, job_rx) = mpsc::channel::<(u64, Vec<f64>)>();
+            let (job_tx, job_rx) = mpsc::channel::<(u64, usize, Vec<f64>)>();
             let job_rx = Arc::new(Mutex::new(job_rx));
             let (res_tx, res_rx) = mpsc::channel::<(u64, Result<Vec<f64>, String>)>();
             std::thread::scope(|s| -> Result<()> {
@@ -119,8 +119,8 @@ mod imp {
                     let mut worker = source.new_worker()?;
                     s.spawn(move || loop {
                         let job = job_rx.lock().expect("job queue").recv();
-                        let Ok((index, x)) = job else { break };
-                        let raw = source.raw(&mut worker, &x);
+                        let Ok((index, part, x)) = job else { break };
+                        let raw = source.raw_part(&mut worker, &x, part);
                         if res_tx.send((index, raw)).is_err() {
                             break;
                         }
@@ -139,7 +139,8 @@ mod imp {
                         Some(_) => {
                             let (msg, _): (Vec<f64>, Status) =
                                 root.receive_vec_with_tag(TAG_DESIGN);
-                            let _ = job_tx.send((msg[0] as u64, msg[1..].to_vec()));
+                            let _ =
+                                job_tx.send((msg[0] as u64, msg[1] as usize, msg[2..].to_vec()));
                         }
                         None => std::thread::sleep(Duration::from_micros(200)),
                     }
@@ -168,19 +169,24 @@ mod imp {
     impl<R: RawSource> Evaluate for MpiEvaluator<'_, R> {
         fn evaluate(&mut self, designs: &[Vec<f64>]) -> Vec<Evaluation> {
             let world = &self.cluster.world;
-            let send = |rank: i32, k: usize| {
-                let mut msg = Vec::with_capacity(designs[k].len() + 1);
-                msg.push(k as f64);
-                msg.extend_from_slice(&designs[k]);
+            // The jobs are (design, part) pairs: job i is part i % parts of design i / parts.
+            let parts = self.source.raw_parts().max(1);
+            let jobs = designs.len() * parts;
+            let send = |rank: i32, i: usize| {
+                let x = &designs[i / parts];
+                let mut msg = Vec::with_capacity(x.len() + 2);
+                msg.push(i as f64);
+                msg.push((i % parts) as f64);
+                msg.extend_from_slice(x);
                 world
                     .process_at_rank(rank)
                     .send_with_tag(&msg[..], TAG_DESIGN);
             };
-            let mut results: Vec<Option<Evaluation>> = vec![None; designs.len()];
+            let mut results: Vec<Option<Result<Vec<f64>, String>>> = vec![None; jobs];
             let (mut next, mut outstanding) = (0, 0);
             for (rank, &n) in self.slots.iter().enumerate().skip(1) {
                 for _ in 0..n {
-                    if next < designs.len() {
+                    if next < jobs {
                         send(rank as i32, next);
                         next += 1;
                         outstanding += 1;
@@ -199,18 +205,26 @@ mod imp {
                 let (msg, status): (Vec<u8>, Status) = world
                     .process_at_rank(source)
                     .receive_vec_with_tag(TAG_RESULT);
-                let (k, raw) = decode(&msg);
-                results[k] = Some(self.source.finish_raw(raw));
+                let (i, raw) = decode(&msg);
+                results[i] = Some(raw);
                 outstanding -= 1;
-                if next < designs.len() {
+                if next < jobs {
                     send(status.source_rank(), next);
                     next += 1;
                     outstanding += 1;
                 }
             }
-            results
-                .into_iter()
-                .map(|r| r.expect("every design answered"))
+            let mut raw = results.into_iter().map(|r| r.expect("every job answered"));
+            (0..designs.len())
+                .map(|_| {
+                    let p: Vec<_> = raw.by_ref().take(parts).collect();
+                    if parts == 1 {
+                        self.source
+                            .finish_raw(p.into_iter().next().expect("one part"))
+                    } else {
+                        self.source.finish_parts(p)
+                    }
+                })
                 .collect()
         }
     }

@@ -5,7 +5,7 @@
 //! bits and the parent normalises them, so results are bit-identical with isolation on or off.
 
 use crate::problem::fmu_problem::FmuProblem;
-use crate::problem::{Evaluation, Problem, RawSource};
+use crate::problem::{Evaluation, PartResult, Problem, RawSource};
 use anyhow::{anyhow, Context, Result};
 use std::io::{BufRead, BufReader, Write};
 use std::path::PathBuf;
@@ -211,13 +211,25 @@ impl IsolatedProblem {
 
     /// Raw values of one design, computed in the worker.
     pub fn raw_in_worker(&self, w: &mut ProcessWorker, x: &[f64]) -> Result<Vec<f64>, String> {
+        self.ask_worker(w, x, None)
+    }
+
+    /// Raw values of one design, or of one of its samples ("@J values"), computed in the
+    /// worker.
+    fn ask_worker(
+        &self,
+        w: &mut ProcessWorker,
+        x: &[f64],
+        part: Option<usize>,
+    ) -> Result<Vec<f64>, String> {
         if w.running.is_none() {
             w.running = Some(self.spawn().map_err(|e| match e {
                 Spawn::Refused(m) | Spawn::Failed(m) => m,
             })?);
         }
         let r = w.running.as_mut().expect("running");
-        if writeln!(r.stdin, "{}", encode_values(x))
+        let part = part.map(|j| format!("@{j} ")).unwrap_or_default();
+        if writeln!(r.stdin, "{part}{}", encode_values(x))
             .and_then(|_| r.stdin.flush())
             .is_err()
         {
@@ -286,6 +298,15 @@ impl Problem for IsolatedProblem {
     fn simulations_per_evaluation(&self) -> usize {
         self.inner.simulations_per_design()
     }
+    fn parts(&self) -> usize {
+        self.inner.split_parts()
+    }
+    fn evaluate_part(&self, w: &mut ProcessWorker, x: &[f64], part: usize) -> PartResult {
+        self.ask_worker(w, x, Some(part))
+    }
+    fn combine(&self, parts: Vec<PartResult>) -> Evaluation {
+        self.inner.finish_samples(parts)
+    }
     fn make_worker(&self) -> Result<ProcessWorker> {
         Ok(ProcessWorker::default())
     }
@@ -308,6 +329,12 @@ impl RawSource for IsolatedProblem {
     fn finish_raw(&self, raw: Result<Vec<f64>, String>) -> Evaluation {
         self.inner.finish(raw)
     }
+    fn raw_parts(&self) -> usize {
+        self.inner.split_parts()
+    }
+    fn raw_part(&self, w: &mut ProcessWorker, x: &[f64], part: usize) -> PartResult {
+        self.ask_worker(w, x, Some(part))
+    }
 }
 
 /// The worker side: says "ready <unpack folder>" (or "fail <reason>" if the FMU cannot be
@@ -328,9 +355,22 @@ pub fn serve(problem: &FmuProblem) -> Result<()> {
     let stdin = std::io::stdin();
     for line in stdin.lock().lines() {
         let line = line?;
-        let reply = match decode_values(&line) {
+        // "@J values": sample J of the design alone.
+        let (part, values) = match line.strip_prefix('@').map(|l| l.split_once(' ')) {
+            Some(Some((j, rest))) => match j.parse::<usize>() {
+                Ok(j) => (Some(j), rest),
+                Err(_) => (None, "@"),
+            },
+            Some(None) => (None, "@"),
+            None => (None, line.as_str()),
+        };
+        let reply = match decode_values(values) {
             Ok(x) if x.len() == problem.variable_names().len() => {
-                match problem.raw_all(&mut worker, &x) {
+                let raw = match part {
+                    Some(j) => problem.raw_sample(&mut worker, &x, j),
+                    None => problem.raw_all(&mut worker, &x),
+                };
+                match raw {
                     Ok(v) => format!("ok {}", encode_values(&v)),
                     Err(e) => format!("err {}", e.replace(['\n', '\r'], " ")),
                 }

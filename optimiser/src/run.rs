@@ -369,19 +369,41 @@ impl<'p, P: Problem> Evaluator<'p, P> {
     }
 
     fn evaluate_batch(&mut self, designs: &[Vec<f64>]) -> Vec<crate::problem::Evaluation> {
+        let parts = self.problem.parts().max(1);
+        if parts == 1 {
+            return self.share(designs.len(), |p, w, k| p.evaluate(w, &designs[k]));
+        }
+        // (design, part) pairs are the jobs, so a few designs of many samples still keep
+        // every thread busy; each design is put together from its parts in part order.
+        let mut raw = self
+            .share(designs.len() * parts, |p, w, i| {
+                p.evaluate_part(w, &designs[i / parts], i % parts)
+            })
+            .into_iter();
+        (0..designs.len())
+            .map(|_| self.problem.combine(raw.by_ref().take(parts).collect()))
+            .collect()
+    }
+
+    /// Runs jobs 0..n on the workers, each taking the next job as it is free; the results
+    /// in job order.
+    fn share<T: Send + Clone>(
+        &mut self,
+        n: usize,
+        job: impl Fn(&P, &mut P::Worker, usize) -> T + Sync,
+    ) -> Vec<T> {
         let next = AtomicUsize::new(0);
-        let results: Mutex<Vec<Option<crate::problem::Evaluation>>> =
-            Mutex::new(vec![None; designs.len()]);
+        let results: Mutex<Vec<Option<T>>> = Mutex::new(vec![None; n]);
         let problem = self.problem;
         std::thread::scope(|s| {
             for w in self.workers.iter_mut() {
-                let (next, results) = (&next, &results);
+                let (next, results, job) = (&next, &results, &job);
                 s.spawn(move || loop {
                     let k = next.fetch_add(1, Ordering::Relaxed);
-                    if k >= designs.len() {
+                    if k >= n {
                         break;
                     }
-                    let e = problem.evaluate(w, &designs[k]);
+                    let e = job(problem, w, k);
                     results.lock().expect("results lock")[k] = Some(e);
                 });
             }
@@ -390,7 +412,7 @@ impl<'p, P: Problem> Evaluator<'p, P> {
             .into_inner()
             .expect("results lock")
             .into_iter()
-            .map(|e| e.expect("every design evaluated"))
+            .map(|e| e.expect("every job done"))
             .collect()
     }
 }

@@ -76,6 +76,37 @@ fn ranks_give_the_single_process_result() {
 }
 
 #[test]
+fn ranks_share_the_samples_of_a_robust_problem() {
+    // 8 speeds per design: the ranks get (design, sample) pairs and give the single-process
+    // result, with the design put together from its samples in order.
+    let d = common::dir("mpi-robust");
+    let problem = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/robust-hopa.toml");
+    let args = [
+        "optimise",
+        "--problem",
+        problem.to_str().unwrap(),
+        "--evals",
+        "120",
+        "--pop",
+        "20",
+        "--seed",
+        "4",
+        "--threads",
+        "1",
+    ];
+    let reference = d.join("single");
+    assert!(single(&with_out(&args, &reference)).status.success());
+    let out = d.join("ranks3");
+    let mut a = with_out(&args, &out);
+    a.push("--mpi");
+    let o = mpiexec(3, &a);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    for f in ["pareto.csv", "archive.csv"] {
+        assert_eq!(read(&out.join(f)), read(&reference.join(f)), "{f}");
+    }
+}
+
+#[test]
 fn a_crashing_fmu_costs_evaluations_not_the_job() {
     let d = common::dir("mpi-crash");
     let fmu = common::build(3, &d);

@@ -373,6 +373,26 @@ fn a_robust_run_keeps_its_samples_reproduces_and_resumes_after_sigkill() {
     let o = go(&two, "2");
     assert!(o.status.success(), "{}", err(&o));
     assert_eq!(read(&two.join("pareto.csv")), expected, "threads");
+    // Worker processes (each asked for one sample of a design at a time): the same front.
+    let isolated = d.join("isolated");
+    let o = run(&[
+        &[
+            "optimise",
+            "--out",
+            isolated.to_str().unwrap(),
+            "--threads",
+            "2",
+            "--isolate",
+        ][..],
+        &args[..],
+    ]
+    .concat());
+    assert!(o.status.success(), "{}", err(&o));
+    assert_eq!(
+        read(&isolated.join("pareto.csv")),
+        expected,
+        "isolated workers"
+    );
     // Killed in generation k + 1 (a test hook), then resumed: the same front.
     for k in [2u64, 6] {
         let out = d.join(format!("gen{k}"));

@@ -397,6 +397,32 @@ impl FmuProblem {
         self.robust.is_some()
     }
 
+    /// Into how many parts an evaluation splits: the samples, when every sample simulates
+    /// every scenario anew (a scenario no sample changes is simulated once per design, so
+    /// such a problem is evaluated whole).
+    pub fn split_parts(&self) -> usize {
+        let anew =
+            self.sampled.iter().all(|&s| s) || self.samples.iter().all(|o| !o.factors.is_empty());
+        if self.robust.is_some() && anew {
+            self.samples.len()
+        } else {
+            1
+        }
+    }
+
+    /// The evaluation from the samples' raw values (each as [`FmuProblem::raw_sample`]
+    /// gives it), in sample order.
+    pub fn finish_samples(&self, parts: Vec<super::PartResult>) -> Evaluation {
+        let mut all = Vec::new();
+        for p in parts {
+            match p {
+                Ok(v) => all.extend(v),
+                Err(e) => return self.finish(Err(e)),
+            }
+        }
+        self.finish(Ok(all))
+    }
+
     /// How many samples each design is simulated at (1 for a nominal problem).
     pub fn sample_count(&self) -> usize {
         self.samples.len()
@@ -1096,6 +1122,15 @@ impl Problem for FmuProblem {
     fn simulations_per_evaluation(&self) -> usize {
         self.simulations_per_design()
     }
+    fn parts(&self) -> usize {
+        self.split_parts()
+    }
+    fn evaluate_part(&self, w: &mut FmuWorker, x: &[f64], part: usize) -> super::PartResult {
+        self.raw_sample(w, x, part)
+    }
+    fn combine(&self, parts: Vec<super::PartResult>) -> Evaluation {
+        self.finish_samples(parts)
+    }
     fn make_worker(&self) -> Result<FmuWorker> {
         Ok(FmuWorker {
             instance: Some(self.fmu.instantiate("orca-opt", false)?),
@@ -1123,6 +1158,12 @@ impl RawSource for FmuProblem {
     }
     fn finish_raw(&self, raw: Result<Vec<f64>, String>) -> Evaluation {
         self.finish(raw)
+    }
+    fn raw_parts(&self) -> usize {
+        self.split_parts()
+    }
+    fn raw_part(&self, w: &mut FmuWorker, x: &[f64], part: usize) -> super::PartResult {
+        self.raw_sample(w, x, part)
     }
 }
 

@@ -55,11 +55,34 @@ pub trait Problem: Sync {
     fn simulations_per_evaluation(&self) -> usize {
         1
     }
+    /// Into how many parts one evaluation splits (a robust problem's samples), so that the
+    /// evaluators share (design, part) pairs among threads, worker processes and ranks; 1
+    /// unless the problem says otherwise.
+    fn parts(&self) -> usize {
+        1
+    }
+    /// The raw values of part `part` of design `x` (only asked when `parts() > 1`).
+    fn evaluate_part(&self, worker: &mut Self::Worker, x: &[f64], part: usize) -> PartResult {
+        let _ = (worker, x);
+        Err(format!("part {part}: this problem is evaluated whole"))
+    }
+    /// The evaluation of a design from its parts' raw values, in part order (only asked when
+    /// `parts() > 1`).
+    fn combine(&self, parts: Vec<PartResult>) -> Evaluation {
+        let why = parts
+            .into_iter()
+            .find_map(Result::err)
+            .unwrap_or_else(|| "this problem is evaluated whole".into());
+        Evaluation::failed(self.objective_names().len(), self.raw_names().len(), why)
+    }
     /// Designs to put into the initial population (e.g. the baseline setup).
     fn seed_designs(&self) -> Vec<Vec<f64>> {
         Vec::new()
     }
 }
+
+/// The raw values of one part of an evaluation, or why it failed.
+pub type PartResult = Result<Vec<f64>, String>;
 
 /// Turns designs into raw values on per-thread workers, and raw values into evaluations.
 /// Splitting the two lets the simulation happen elsewhere (a worker process, an MPI rank)
@@ -69,4 +92,28 @@ pub trait RawSource: Sync {
     fn new_worker(&self) -> anyhow::Result<Self::W>;
     fn raw(&self, w: &mut Self::W, x: &[f64]) -> Result<Vec<f64>, String>;
     fn finish_raw(&self, raw: Result<Vec<f64>, String>) -> Evaluation;
+    /// Into how many parts one design's raw values split (see [`Problem::parts`]).
+    fn raw_parts(&self) -> usize {
+        1
+    }
+    /// The raw values of part `part` of design `x`.
+    fn raw_part(&self, w: &mut Self::W, x: &[f64], part: usize) -> PartResult {
+        if part == 0 {
+            self.raw(w, x)
+        } else {
+            Err(format!("part {part}: this problem is evaluated whole"))
+        }
+    }
+    /// The evaluation from the parts' raw values in part order: the first failure, or
+    /// their values one after the other, finished.
+    fn finish_parts(&self, parts: Vec<PartResult>) -> Evaluation {
+        let mut all = Vec::new();
+        for p in parts {
+            match p {
+                Ok(v) => all.extend(v),
+                Err(e) => return self.finish_raw(Err(e)),
+            }
+        }
+        self.finish_raw(Ok(all))
+    }
 }
