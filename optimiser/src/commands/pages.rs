@@ -295,6 +295,83 @@ fn traces(problem: &FmuProblem, x: &[f64]) -> Traces {
         .collect()
 }
 
+/// The speeds of the off-design curves: +-20 % of each scenario's speed.
+const OFF_DESIGN_POINTS: usize = 9;
+
+/// One scenario's off-design curves: its name, the speeds, and per speed the objectives
+/// taken from it (their names first) relative to set0 at the same speed.
+type OffDesign = (String, Vec<f64>, Vec<String>, Vec<Vec<f64>>);
+
+/// Design `x` at speeds over +-20 % of each scenario's speed, against set0 at each; empty
+/// when the FMU has no settable `vehicle.v0` (another model) or a simulation fails.
+fn off_design(problem: &FmuProblem, x: &[f64], set0: &[f64]) -> Vec<OffDesign> {
+    use orca_optimiser::problem::spec::{DistKind, RobustSpec, SampleNormalise, UncertainSpec};
+    let settable = problem
+        .fmu
+        .description
+        .variable("vehicle.v0")
+        .is_ok_and(|v| matches!(v.causality, Causality::Parameter | Causality::Input));
+    if !settable {
+        return Vec::new();
+    }
+    let nominal = spec::without_samples(&problem.spec);
+    let mut out = Vec::new();
+    for (k, sc) in nominal.scenario.iter().enumerate() {
+        let Some(v) = problem
+            .parameter_value(x, k, "vehicle.v0")
+            .filter(|v| *v > 0.0)
+        else {
+            continue;
+        };
+        let speeds: Vec<f64> = (0..OFF_DESIGN_POINTS)
+            .map(|i| v * (0.8 + 0.4 * i as f64 / (OFF_DESIGN_POINTS - 1) as f64))
+            .collect();
+        let mut one = nominal.clone();
+        one.scenario = vec![sc.clone()];
+        one.objective
+            .retain(|o| o.scenarios.as_ref().is_none_or(|l| l.contains(&sc.name)));
+        one.constraint.clear();
+        for o in &mut one.objective {
+            o.scenarios = None;
+        }
+        if one.objective.len() < 2 {
+            continue;
+        }
+        one.uncertain = vec![UncertainSpec {
+            name: "vehicle.v0".into(),
+            distribution: DistKind::Choice,
+            lower: None,
+            upper: None,
+            mean: None,
+            sd: None,
+            points: None,
+            values: Some(speeds.clone()),
+            relative: false,
+            scenarios: None,
+        }];
+        one.robust = Some(RobustSpec {
+            samples: speeds.len(),
+            plan: orca_optimiser::robust::Plan::Grid,
+            normalise: SampleNormalise::PerSample,
+            seed: None,
+            sample_set: Some(speeds.iter().map(|v| vec![*v]).collect()),
+        });
+        let names = one.objective.iter().map(|o| o.name.clone()).collect();
+        let Ok(mut p) = FmuProblem::new(problem.fmu.clone(), one) else {
+            continue;
+        };
+        let Ok(mut w) = p.make_worker() else { continue };
+        let (Ok(r0), Ok(r)) = (p.raw_all(&mut w, set0), p.raw_all(&mut w, x)) else {
+            continue;
+        };
+        if p.set_normalisers(&r0).is_err() {
+            continue;
+        }
+        out.push((sc.name.clone(), speeds, names, p.sample_objectives(&r)));
+    }
+    out
+}
+
 /// One line of a figure: label, CSS colour, dashed, points.
 type LineSeries = (String, String, bool, Vec<(f64, f64)>);
 
@@ -622,6 +699,33 @@ fn setup_pages(
                     series,
                 ));
                 page.raw("</div>");
+            }
+            page.raw("</div>");
+        }
+        if simulate && s.name != "set0" {
+            let curves = off_design(problem, &s.x, &set0.x);
+            if !curves.is_empty() {
+                page.heading("Off the design point: vehicle speed");
+                page.paragraph(&format!("Each objective of {} relative to set0 at the same speed, over +-20 % of the scenario's speed (set0 is 1 at every speed; below 1 is better). orca-opt robustness sweeps any other setting.", s.name));
+            }
+            page.raw("<div class=\"row\">");
+            for (scenario, speeds, names, w) in &curves {
+                for (k, name) in names.iter().enumerate() {
+                    let pts: Vec<(f64, f64)> =
+                        speeds.iter().zip(w).map(|(v, w)| (*v, w[k])).collect();
+                    let flat: Vec<(f64, f64)> = speeds.iter().map(|v| (*v, 1.0)).collect();
+                    page.raw("<div>");
+                    page.plot(&line_plot(
+                        &format!("{name} against speed: scenario {scenario}"),
+                        "vehicle.v0 [m/s]",
+                        &format!("{name} / set0's"),
+                        vec![
+                            (s.name.clone(), setup_colour(&s.name), false, pts),
+                            ("set0".into(), setup_colour("set0"), true, flat),
+                        ],
+                    ));
+                    page.raw("</div>");
+                }
             }
             page.raw("</div>");
         }

@@ -122,22 +122,6 @@ fn parse_tolerance(item: &str) -> Result<UncertainSpec> {
     })
 }
 
-/// A problem without its robust parts (samples, uncertain settings, summaries over samples)
-/// and title: what designs are evaluated in off their design point.
-fn nominal(p: &ProblemSpec) -> ProblemSpec {
-    let mut p = p.clone();
-    p.title = None;
-    p.uncertain.clear();
-    p.robust = None;
-    for o in &mut p.objective {
-        (o.over_samples, o.q, o.k) = (None, None, None);
-    }
-    for c in &mut p.constraint {
-        (c.over_samples, c.q, c.k) = (None, None, None);
-    }
-    p
-}
-
 /// What follows the last colon of a --design (the set or row).
 fn read_label(d: &str) -> &str {
     d.rsplit_once(':').map_or(d, |(_, w)| w)
@@ -185,7 +169,7 @@ pub fn robustness(a: &RobustnessArgs) -> Result<()> {
             // Designs of several runs are compared on one car and one nominal problem (a
             // robust run's samples are not part of it).
             let (src, rec) = designs_runs(&a.design, a.fmu.as_deref(), |a, b| {
-                a.fmu == b.fmu && nominal(&a.problem) == nominal(&b.problem)
+                a.fmu == b.fmu && spec::without_samples(&a.problem) == spec::without_samples(&b.problem)
             })
             .map_err(|e| {
                 let msg = format!("{e:#}");
@@ -244,13 +228,9 @@ pub fn robustness(a: &RobustnessArgs) -> Result<()> {
         .into_iter()
         .filter(|u| !vary.iter().any(|v| v.name == u.name))
         .collect();
-    base.robust = None;
-    for o in &mut base.objective {
-        (o.over_samples, o.q, o.k) = (None, None, None);
-    }
-    for c in &mut base.constraint {
-        (c.over_samples, c.q, c.k) = (None, None, None);
-    }
+    let title = base.title.clone();
+    base = spec::without_samples(&base);
+    base.title = title;
     let mut monte_carlo: Vec<UncertainSpec> = tolerances;
     if a.samples.is_some() {
         monte_carlo.extend(own);

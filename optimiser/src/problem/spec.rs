@@ -378,6 +378,30 @@ pub fn uncertain_dimensions(spec: &ProblemSpec) -> Result<Vec<Dimension>, String
     Ok(out)
 }
 
+/// The problem without its robust parts (samples, uncertain settings, summaries over the
+/// samples) and title: what a design is evaluated in at one point, off its design point.
+///
+/// ```
+/// use orca_optimiser::problem::spec::{paper_problem, without_samples};
+/// let p = paper_problem("hopa", 4).unwrap();
+/// let mut q = p.clone();
+/// q.title = None;
+/// assert_eq!(without_samples(&p), q);
+/// ```
+pub fn without_samples(p: &ProblemSpec) -> ProblemSpec {
+    let mut p = p.clone();
+    p.title = None;
+    p.uncertain.clear();
+    p.robust = None;
+    for o in &mut p.objective {
+        (o.over_samples, o.q, o.k) = (None, None, None);
+    }
+    for c in &mut p.constraint {
+        (c.over_samples, c.q, c.k) = (None, None, None);
+    }
+    p
+}
+
 /// Draws the sample set of a robust problem (once: a set already there is kept) from its
 /// `[robust]` seed, else `run_seed`; a problem without `[robust]` is left alone.
 pub fn draw_sample_set(spec: &mut ProblemSpec, run_seed: u64) -> Result<(), String> {
