@@ -628,3 +628,47 @@ fn robustness_sweeps_compare_with_set0_at_each_point() {
     assert!(read(&out.join("report.html")).contains("Against vehicle.v0"));
     let _ = std::fs::remove_dir_all(&d);
 }
+
+#[test]
+fn every_algorithm_runs_robust_problems() {
+    // NSGA-III, gamultiobj and EGO on the robust hopa problem: each knee is reproduced bit
+    // for bit from the run record, so each search saw the robust objectives.
+    let d = tmp("algorithms");
+    let problem = example("robust-hopa.toml");
+    for algorithm in ["nsga3", "gamultiobj", "ego"] {
+        let out = d.join(algorithm);
+        let o = run(&[
+            "optimise",
+            "--problem",
+            problem.to_str().unwrap(),
+            "--algorithm",
+            algorithm,
+            "--evals",
+            "120",
+            "--pop",
+            "20",
+            "--seed",
+            "2",
+            "--out",
+            out.to_str().unwrap(),
+        ]);
+        assert!(o.status.success(), "{algorithm}: {}", err(&o));
+        let s = json(&out.join("summary.json"));
+        assert_eq!(s["evaluations"], 120, "{algorithm}");
+        assert_eq!(s["simulations"], 960, "{algorithm}");
+        let o = run(&[
+            "simulate",
+            "--design",
+            &format!("{}:knee", out.join("summary.json").display()),
+            "--out",
+            d.join(format!("{algorithm}-sim")).to_str().unwrap(),
+        ]);
+        assert!(o.status.success(), "{algorithm}: {}", err(&o));
+        assert!(
+            String::from_utf8_lossy(&o.stdout).contains("reproduced bit for bit"),
+            "{algorithm}: {}",
+            String::from_utf8_lossy(&o.stdout)
+        );
+    }
+    let _ = std::fs::remove_dir_all(&d);
+}
