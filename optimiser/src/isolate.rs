@@ -305,7 +305,7 @@ impl Problem for IsolatedProblem {
         self.ask_worker(w, x, Some(part))
     }
     fn combine(&self, parts: Vec<PartResult>) -> Evaluation {
-        self.inner.finish_samples(parts)
+        self.inner.finish_parts(parts)
     }
     fn make_worker(&self) -> Result<ProcessWorker> {
         Ok(ProcessWorker::default())

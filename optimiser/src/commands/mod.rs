@@ -99,6 +99,26 @@ pub(crate) fn free_folder(
     next
 }
 
+/// Reads, checks and resolves a problem file: its TOML, its structure, and the data files it
+/// names (read from the problem file's folder, each checked now). Errors name the file.
+pub(crate) fn read_problem_file(
+    path: &Path,
+    md: &orca_optimiser::fmu::ModelDescription,
+) -> Result<ProblemSpec> {
+    let at = |e: String| usage(format!("problem file {}: {e}", path.display()));
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| usage(format!("cannot read problem file {}: {e}", path.display())))?;
+    let mut spec: ProblemSpec = toml::from_str(&text).map_err(|e| at(e.to_string()))?;
+    spec::validate(&spec).map_err(at)?;
+    spec::resolve_files(
+        &mut spec,
+        path.parent().unwrap_or(Path::new(".")),
+        &file_parameters(md),
+    )
+    .map_err(at)?;
+    Ok(spec)
+}
+
 pub(crate) fn out_err(e: anyhow::Error) -> anyhow::Error {
     let msg = format!("{e:#}");
     e.context(OutputError(format!("writing results failed: {msg}")))

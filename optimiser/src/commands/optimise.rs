@@ -181,23 +181,7 @@ fn load_problem_file(
         Some(_) if a.scenario.is_some() || a.valves.is_some() => Err(usage(
             "--problem conflicts with --scenario and --valves: the problem file defines the scenarios and the design variables",
         )),
-        Some(path) => {
-            let text = std::fs::read_to_string(path)
-                .map_err(|e| usage(format!("cannot read problem file {}: {e}", path.display())))?;
-            let spec: ProblemSpec = toml::from_str(&text)
-                .map_err(|e| usage(format!("problem file {}: {e}", path.display())))?;
-            spec::validate(&spec)
-                .map_err(|e| usage(format!("problem file {}: {e}", path.display())))?;
-            let mut spec = spec;
-            // Data files named in the problem file sit beside it; each is checked now.
-            spec::resolve_files(
-                &mut spec,
-                path.parent().unwrap_or(Path::new(".")),
-                &file_parameters(md),
-            )
-            .map_err(|e| usage(format!("problem file {}: {e}", path.display())))?;
-            Ok(spec)
-        }
+        Some(path) => read_problem_file(path, md),
         None => {
             let scenario = a.scenario.as_deref().unwrap_or("hopa");
             let valves = a.valves.unwrap_or(4);

@@ -183,18 +183,7 @@ pub fn robustness(a: &RobustnessArgs) -> Result<()> {
         }
         Some(path) => {
             let src = open_fmu(a.fmu.as_deref())?;
-            let text = std::fs::read_to_string(path)
-                .map_err(|e| usage(format!("cannot read problem file {}: {e}", path.display())))?;
-            let mut spec: ProblemSpec = toml::from_str(&text)
-                .map_err(|e| usage(format!("problem file {}: {e}", path.display())))?;
-            spec::validate(&spec)
-                .map_err(|e| usage(format!("problem file {}: {e}", path.display())))?;
-            spec::resolve_files(
-                &mut spec,
-                path.parent().unwrap_or(Path::new(".")),
-                &file_parameters(&src.fmu.description),
-            )
-            .map_err(|e| usage(format!("problem file {}: {e}", path.display())))?;
+            let spec = read_problem_file(path, &src.fmu.description)?;
             (src, spec)
         }
     };

@@ -54,7 +54,10 @@ pub struct SensitivityArgs {
 }
 
 /// The problem whose "objectives" are the criteria, raw.
-fn criteria_problem(a: &SensitivityArgs) -> Result<ProblemSpec> {
+fn criteria_problem(
+    a: &SensitivityArgs,
+    md: &orca_optimiser::fmu::ModelDescription,
+) -> Result<ProblemSpec> {
     let raw = |name: String, output: String, reduce, aggregate, scenarios| ObjectiveSpec {
         name,
         output,
@@ -68,12 +71,7 @@ fn criteria_problem(a: &SensitivityArgs) -> Result<ProblemSpec> {
     };
     match &a.problem {
         Some(path) => {
-            let text = std::fs::read_to_string(path)
-                .map_err(|e| usage(format!("cannot read problem file {}: {e}", path.display())))?;
-            let mut spec: ProblemSpec = toml::from_str(&text)
-                .map_err(|e| usage(format!("problem file {}: {e}", path.display())))?;
-            spec::validate(&spec)
-                .map_err(|e| usage(format!("problem file {}: {e}", path.display())))?;
+            let mut spec = read_problem_file(path, md)?;
             let mut criteria: Vec<ObjectiveSpec> = spec
                 .objective
                 .iter()
@@ -131,8 +129,8 @@ pub fn sensitivity(a: SensitivityArgs) -> Result<()> {
     if a.threads == Some(0) {
         return Err(usage("--threads must be at least 1"));
     }
-    let spec = criteria_problem(&a)?;
     let src = open_fmu(None)?;
+    let spec = criteria_problem(&a, &src.fmu.description)?;
     let problem =
         FmuProblem::new(src.fmu.clone(), spec.clone()).map_err(|e| usage(format!("{e:#}")))?;
     create_dir(&a.out)?;

@@ -410,19 +410,6 @@ impl FmuProblem {
         }
     }
 
-    /// The evaluation from the samples' raw values (each as [`FmuProblem::raw_sample`]
-    /// gives it), in sample order.
-    pub fn finish_samples(&self, parts: Vec<super::PartResult>) -> Evaluation {
-        let mut all = Vec::new();
-        for p in parts {
-            match p {
-                Ok(v) => all.extend(v),
-                Err(e) => return self.finish(Err(e)),
-            }
-        }
-        self.finish(Ok(all))
-    }
-
     /// How many samples each design is simulated at (1 for a nominal problem).
     pub fn sample_count(&self) -> usize {
         self.samples.len()
@@ -1129,7 +1116,7 @@ impl Problem for FmuProblem {
         self.raw_sample(w, x, part)
     }
     fn combine(&self, parts: Vec<super::PartResult>) -> Evaluation {
-        self.finish_samples(parts)
+        self.finish_parts(parts)
     }
     fn make_worker(&self) -> Result<FmuWorker> {
         Ok(FmuWorker {
