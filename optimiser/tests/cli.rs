@@ -3,29 +3,10 @@
 //! exit codes for bad arguments, broken FMUs and unwritable output.
 
 mod common;
-use common::OutputWithin;
+use common::{bin, dir as tmp, err as stderr, run, OutputWithin};
 use std::io::Write;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
-
-fn bin() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_orca-opt"))
-}
-
-fn run(args: &[&str]) -> Output {
-    bin().args(args).output_within()
-}
-
-fn tmp(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("orca-cli-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
+use std::process::Output;
 
 fn assert_exit(o: &Output, code: i32, needle: &str) {
     let err = stderr(o);

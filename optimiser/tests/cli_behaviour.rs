@@ -5,28 +5,9 @@
 //! documented rule.
 
 mod common;
-use common::OutputWithin;
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
-
-fn bin() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_orca-opt"))
-}
-
-fn run(args: &[&str]) -> Output {
-    bin().args(args).output_within()
-}
-
-fn tmp(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("orca-behave-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
-
-fn err(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
+use common::{bin, dir as tmp, err, run, OutputWithin};
+use std::path::Path;
+use std::process::Output;
 
 fn assert_usage(o: &Output, needles: &[&str]) {
     let e = err(o);

@@ -4,17 +4,10 @@
 
 mod common;
 
-use common::{err, run, OSCILLATOR_PROBLEM};
+use common::{dir as tmp, err, run, OSCILLATOR_PROBLEM};
 use fmi_import::testing::{oscillator_fmu, oscillator_library, write_fmu, OSCILLATOR_FMI3_XML};
 use fmi_import::FmiVersion;
 use std::path::{Path, PathBuf};
-
-fn tmp(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("orca-fmi3-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
 
 fn fmu(v: FmiVersion) -> String {
     oscillator_fmu(v).unwrap().display().to_string()

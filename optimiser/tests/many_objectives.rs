@@ -4,7 +4,7 @@
 //! against each scenario simulated alone.
 
 mod common;
-use common::OutputWithin;
+use common::{dir as tmp, OutputWithin};
 use orca_optimiser::fmu::Fmu;
 use orca_optimiser::problem::fmu_problem::FmuProblem;
 use orca_optimiser::problem::spec::ProblemSpec;
@@ -15,13 +15,6 @@ use std::sync::Arc;
 
 fn example() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/three-criteria.toml")
-}
-
-fn tmp(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("orca-many-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
 }
 
 fn optimise(out: &Path, extra: &[&str]) -> Output {

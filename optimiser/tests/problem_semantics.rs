@@ -4,12 +4,12 @@
 //! scenarios as their names say, against each scenario simulated on its own.
 
 mod common;
-use common::OutputWithin;
+use common::{dir as tmp, OutputWithin};
 use orca_optimiser::fmu::Fmu;
 use orca_optimiser::problem::fmu_problem::FmuProblem;
 use orca_optimiser::problem::spec::{Aggregate, ProblemSpec};
 use orca_optimiser::problem::Problem;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::Command;
 use std::sync::Arc;
 
@@ -77,13 +77,6 @@ fn worst_and_mean_aggregate_the_scenarios_simulated_alone() {
             assert!((mean[k] - m).abs() <= 1e-15 * m.abs(), "x {x}, value {k}");
         }
     }
-}
-
-fn tmp(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("orca-sem-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
 }
 
 fn rows(path: &Path) -> (Vec<String>, Vec<Vec<String>>) {

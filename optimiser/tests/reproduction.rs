@@ -7,7 +7,7 @@
 mod common;
 use common::OutputWithin;
 
-use common::{csv, err, json};
+use common::{csv, dir as tmp, err, json};
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
@@ -24,10 +24,6 @@ fn run_in(cwd: &Path, args: &[&str]) -> Output {
         .args(args)
         .current_dir(cwd)
         .output_within()
-}
-
-fn tmp(name: &str) -> PathBuf {
-    common::dir(&format!("repro-{name}"))
 }
 
 /// The row of `file` (1 = first data row) as a map of column name to cell text.

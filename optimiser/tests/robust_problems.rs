@@ -5,29 +5,14 @@
 
 mod common;
 
-use common::{err, json, read, OutputWithin};
+use common::{bin, dir as tmp, err, json, read, run, OutputWithin};
 use orca_optimiser::fmu::Fmu;
 use orca_optimiser::problem::fmu_problem::FmuProblem;
 use orca_optimiser::problem::spec::{ProblemSpec, SetValue};
 use orca_optimiser::problem::Problem;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::Output;
 use std::sync::Arc;
-
-fn bin() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_orca-opt"))
-}
-
-fn run(args: &[&str]) -> Output {
-    bin().args(args).output_within()
-}
-
-fn tmp(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("orca-robust-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
 
 fn example(name: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))

@@ -3,16 +3,9 @@
 //! the criteria columns), with the paper's criteria and with a problem file.
 
 mod common;
-use common::OutputWithin;
-use std::path::{Path, PathBuf};
+use common::{dir as tmp, OutputWithin};
+use std::path::Path;
 use std::process::Command;
-
-fn tmp(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("orca-sens-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
 
 fn table(path: &Path) -> (Vec<String>, Vec<Vec<String>>) {
     let text = std::fs::read_to_string(path).unwrap();

@@ -5,16 +5,9 @@
 mod common;
 use common::OutputWithin;
 
-use common::{csv, json};
-use std::path::{Path, PathBuf};
+use common::{csv, dir as tmp, json};
+use std::path::Path;
 use std::process::Command;
-
-fn tmp(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("orca-studies-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
 
 fn pair(cell: &str) -> (f64, f64) {
     let (a, b) = cell.split_once(" / ").unwrap_or_else(|| panic!("{cell:?}"));

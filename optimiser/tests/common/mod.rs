@@ -71,11 +71,14 @@ impl OutputWithin for Command {
     }
 }
 
+/// orca-opt, to be given its arguments.
+pub fn bin() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_orca-opt"))
+}
+
 /// Runs orca-opt with `args`.
 pub fn run(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_orca-opt"))
-        .args(args)
-        .output_within()
+    bin().args(args).output_within()
 }
 
 /// What a run wrote to stderr.
@@ -163,8 +166,9 @@ pub fn csv(path: &Path) -> Vec<Vec<String>> {
         .collect()
 }
 
+/// A fresh scratch folder `name` for this test binary (its process id in the name), empty.
 pub fn dir(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("orca-bad-{}-{name}", std::process::id()));
+    let d = std::env::temp_dir().join(format!("orca-test-{}-{name}", std::process::id()));
     let _ = std::fs::remove_dir_all(&d);
     std::fs::create_dir_all(&d).unwrap();
     d
