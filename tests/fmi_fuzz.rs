@@ -25,25 +25,24 @@ enum St {
 }
 
 /// The standard's table for the states reachable here (I IM SC SF T E), one row per group.
+const TABLE: StateTable<St> = StateTable {
+    states: &[St::I, St::Im, St::Sc, St::Sf, St::T, St::E],
+    rows: &[
+        (&["setup", "enter"], "x....."),
+        (&["exit"], ".x...."),
+        (&["terminate"], "..xx.."),
+        (&["reset", "state", "debug"], "xxxxxx"),
+        (&["get", "directional"], ".xxxxx"),
+        (&["set", "input_derivatives"], "xxx..."),
+        (&["output_derivatives"], "..xxxx"),
+        (&["dostep"], "..x..."),
+        (&["cancel"], "......"),
+        (&["status"], "..xxx."),
+    ],
+};
+
 fn legal(op: &str, s: St) -> bool {
-    let row = match op {
-        "setup" | "enter" => "x.....",
-        "exit" => ".x....",
-        "terminate" => "..xx..",
-        "reset" | "state" | "debug" => "xxxxxx",
-        "get" | "directional" => ".xxxxx",
-        "set" | "input_derivatives" => "xxx...",
-        "output_derivatives" => "..xxxx",
-        "dostep" => "..x...",
-        "cancel" => "......",
-        "status" => "..xxx.",
-        other => panic!("unknown op {other}"),
-    };
-    let k = [St::I, St::Im, St::Sc, St::Sf, St::T, St::E]
-        .iter()
-        .position(|x| *x == s)
-        .unwrap();
-    row.as_bytes()[k] == b'x'
+    TABLE.legal(op, &s)
 }
 
 struct Fuzz<'a> {

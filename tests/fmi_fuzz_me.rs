@@ -24,26 +24,25 @@ enum St {
 }
 
 /// The standard's Model Exchange table (FMI 2.0 section 3.2.3) for I IM EM CT T E.
+const TABLE: StateTable<St> = StateTable {
+    states: &[St::I, St::Im, St::Em, St::Ct, St::T, St::E],
+    rows: &[
+        (&["setup", "enter"], "x....."),
+        (&["exit"], ".x...."),
+        (&["terminate"], "..xx.."),
+        (&["reset", "debug", "state"], "xxxxxx"),
+        (&["get", "indicators", "states"], ".xxxxx"),
+        (&["set"], "xxxx.."),
+        (&["event_mode", "set_time"], "..xx.."),
+        (&["new_discrete", "continuous_mode"], "..x..."),
+        (&["completed", "set_states"], "...x.."),
+        (&["derivatives"], "..xxxx"),
+        (&["nominals"], "x.xxxx"),
+    ],
+};
+
 fn legal(op: &str, s: St) -> bool {
-    let row = match op {
-        "setup" | "enter" => "x.....",
-        "exit" => ".x....",
-        "terminate" => "..xx..",
-        "reset" | "debug" | "state" => "xxxxxx",
-        "get" | "indicators" | "states" => ".xxxxx",
-        "set" => "xxxx..",
-        "event_mode" | "set_time" => "..xx..",
-        "new_discrete" | "continuous_mode" => "..x...",
-        "completed" | "set_states" => "...x..",
-        "derivatives" => "..xxxx",
-        "nominals" => "x.xxxx",
-        other => panic!("unknown op {other}"),
-    };
-    let k = [St::I, St::Im, St::Em, St::Ct, St::T, St::E]
-        .iter()
-        .position(|x| *x == s)
-        .unwrap();
-    row.as_bytes()[k] == b'x'
+    TABLE.legal(op, &s)
 }
 
 /// A random real of the kinds that break things: small, signed, NaN, infinite, huge, zero.

@@ -7,6 +7,32 @@
 
 pub mod answers;
 
+/// A standard's state table as data, for the fuzzers' models of it: the states in column
+/// order and, per group of calls, a row with `x` where those calls are legal.
+pub struct StateTable<S: 'static> {
+    pub states: &'static [S],
+    pub rows: &'static [(&'static [&'static str], &'static str)],
+}
+
+impl<S: PartialEq> StateTable<S> {
+    /// Whether call `op` is legal in state `s` (an op the table does not name is a defect of
+    /// the test: it panics).
+    pub fn legal(&self, op: &str, s: &S) -> bool {
+        let row = self
+            .rows
+            .iter()
+            .find(|(ops, _)| ops.contains(&op))
+            .unwrap_or_else(|| panic!("unknown op {op}"))
+            .1;
+        let k = self
+            .states
+            .iter()
+            .position(|x| x == s)
+            .expect("a state of the table");
+        row.as_bytes()[k] == b'x'
+    }
+}
+
 use libloading::{Library, Symbol};
 use std::ffi::{c_char, c_void, CStr, CString};
 use std::path::PathBuf;
