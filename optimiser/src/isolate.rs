@@ -298,6 +298,9 @@ impl Problem for IsolatedProblem {
     fn simulations_per_evaluation(&self) -> usize {
         self.inner.simulations_per_design()
     }
+    fn steps(&self) -> Vec<Option<f64>> {
+        self.inner.steps()
+    }
     fn parts(&self) -> usize {
         self.inner.split_parts()
     }

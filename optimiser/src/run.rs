@@ -10,6 +10,7 @@ use anyhow::{bail, Context, Result};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
+use std::collections::HashMap;
 use std::io::Write;
 use std::path::Path;
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -228,6 +229,22 @@ impl RunState {
 
     pub fn done(&self) -> bool {
         self.evaluations >= self.settings.evaluations
+    }
+
+    /// How many evaluations were taken from the run-wide cache rather than simulated: the
+    /// designs of the history evaluated successfully before, exactly.
+    pub fn cache_hits(&self) -> u64 {
+        let mut seen = std::collections::HashSet::new();
+        let mut hits = 0;
+        for d in &self.history {
+            let key = design_key(&d.x);
+            if seen.contains(&key) {
+                hits += 1;
+            } else if d.failure.is_none() {
+                seen.insert(key);
+            }
+        }
+        hits
     }
 
     pub fn current_hypervolume(&self) -> f64 {
@@ -489,6 +506,11 @@ mod injected {
     }
 }
 
+/// A design's identity for the run-wide cache: its values' bits.
+fn design_key(x: &[f64]) -> Vec<u64> {
+    x.iter().map(|v| v.to_bits()).collect()
+}
+
 /// Progress callback: called after each generation.
 pub type Progress<'a> = dyn FnMut(&RunState) + 'a;
 
@@ -504,25 +526,76 @@ pub fn run<P: Problem>(
     progress: &mut Progress,
 ) -> Result<()> {
     let seeds = problem.seed_designs();
+    let steps = problem.steps();
+    let bounds = problem.bounds();
+    // The run-wide cache: a design evaluated before in this run (exactly, bit for bit) is not
+    // simulated again; its successful evaluation is taken from the history.
+    let mut seen: HashMap<Vec<u64>, usize> = HashMap::new();
+    for (k, d) in state.history.iter().enumerate() {
+        if d.failure.is_none() {
+            seen.entry(design_key(&d.x)).or_insert(k);
+        }
+    }
     while !state.done() {
         let remaining = (state.settings.evaluations - state.evaluations) as usize;
-        let designs = state.algorithm.ask(&mut state.rng, remaining, &seeds);
-        let results = evaluator.evaluate(&designs);
+        let mut designs = state.algorithm.ask(&mut state.rng, remaining, &seeds);
+        // Discrete variables: every design asked for is moved onto their values before it
+        // is evaluated, and the algorithm is told the design as evaluated.
+        if !steps.is_empty() {
+            for x in &mut designs {
+                for ((v, (lo, hi)), h) in x.iter_mut().zip(&bounds).zip(&steps) {
+                    *v = crate::problem::spec::snap(*v, *lo, *hi, *h);
+                }
+            }
+        }
+        // Only designs new to the run (and the first of repeats within the batch) are
+        // simulated.
+        let keys: Vec<Vec<u64>> = designs.iter().map(|x| design_key(x)).collect();
+        let mut fresh: Vec<usize> = Vec::new();
+        let mut first_in_batch: HashMap<&[u64], usize> = HashMap::new();
+        for (k, key) in keys.iter().enumerate() {
+            if !seen.contains_key(key) && !first_in_batch.contains_key(key.as_slice()) {
+                first_in_batch.insert(key, fresh.len());
+                fresh.push(k);
+            }
+        }
+        let to_run: Vec<Vec<f64>> = fresh.iter().map(|&k| designs[k].clone()).collect();
+        let results = evaluator.evaluate(&to_run);
         injected::in_generation(state.generation + 1);
         let mut evaluated = Vec::with_capacity(designs.len());
-        for (x, e) in designs.into_iter().zip(results) {
-            let violation = e.violation();
-            if e.failure.is_some() {
+        for (x, key) in designs.into_iter().zip(&keys) {
+            let (f, raw, violation, failure) =
+                match (seen.get(key), first_in_batch.get(key.as_slice())) {
+                    (Some(&h), _) => {
+                        let d = &state.history[h];
+                        (d.f.clone(), d.raw.clone(), d.violation, None)
+                    }
+                    // The design's first occurrence in this batch, or a repeat of it (its result).
+                    (None, Some(&r)) => {
+                        let e = &results[r];
+                        (
+                            e.objectives.clone(),
+                            e.raw.clone(),
+                            e.violation(),
+                            e.failure.clone(),
+                        )
+                    }
+                    (None, None) => unreachable!("every design is fresh or seen"),
+                };
+            if failure.is_some() {
                 state.failures += 1;
             }
             let ind = Individual {
                 x,
-                f: e.objectives,
-                raw: e.raw,
+                f,
+                raw,
                 violation,
-                failure: e.failure,
+                failure,
                 id: state.evaluations,
             };
+            if ind.failure.is_none() {
+                seen.entry(key.clone()).or_insert(state.history.len());
+            }
             state.evaluations += 1;
             state.archive.insert(&ind);
             state.history.push(ind.clone());

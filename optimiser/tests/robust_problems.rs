@@ -72,7 +72,8 @@ fn one_nominal_sample_gives_the_nominal_result_bit_for_bit() {
     let s = json(&d.join("robust/summary.json"));
     assert_eq!(s["robust"]["samples"], 1);
     assert_eq!(s["robust"]["simulations_per_design"], 2);
-    assert_eq!(s["simulations"], 480);
+    let simulated = 240 - s["cache_hits"].as_u64().unwrap();
+    assert_eq!(s["simulations"].as_u64().unwrap(), 2 * simulated);
     let _ = std::fs::remove_dir_all(&d);
 }
 
@@ -275,15 +276,17 @@ fn a_robust_run_keeps_its_samples_reproduces_and_resumes_after_sigkill() {
     let reference = d.join("reference");
     let o = go(&reference, "1");
     assert!(o.status.success(), "{}", err(&o));
-    assert!(
-        err(&o).contains("(3200 simulations"),
-        "the progress line counts simulations: {}",
-        err(&o)
-    );
     let expected = read(&reference.join("pareto.csv"));
     // The samples: 8 speeds, one in each 1.25 m/s band, from the run's seed, in the summary
     // and in the run record.
     let s = json(&reference.join("summary.json"));
+    // Designs taken from the run-wide cache cost no simulation.
+    let simulations = 8 * (400 - s["cache_hits"].as_u64().unwrap());
+    assert!(
+        err(&o).contains(&format!("({simulations} simulations")),
+        "the progress line counts simulations: {}",
+        err(&o)
+    );
     let set: Vec<f64> = s["robust"]["sample_set"]
         .as_array()
         .unwrap()
@@ -294,7 +297,7 @@ fn a_robust_run_keeps_its_samples_reproduces_and_resumes_after_sigkill() {
     bands.sort();
     assert_eq!(bands, (0..8).collect::<Vec<_>>());
     assert_eq!(s["robust"]["seed"], 5);
-    assert_eq!(s["simulations"], 3200);
+    assert_eq!(s["simulations"], simulations);
     let rec = json(&reference.join("run.json"));
     assert_eq!(
         rec["problem"]["robust"]["sample_set"],
@@ -640,7 +643,11 @@ fn every_algorithm_runs_robust_problems() {
         assert!(o.status.success(), "{algorithm}: {}", err(&o));
         let s = json(&out.join("summary.json"));
         assert_eq!(s["evaluations"], 120, "{algorithm}");
-        assert_eq!(s["simulations"], 960, "{algorithm}");
+        assert_eq!(
+            s["simulations"].as_u64().unwrap(),
+            8 * (120 - s["cache_hits"].as_u64().unwrap()),
+            "{algorithm}"
+        );
         let o = run(&[
             "simulate",
             "--design",

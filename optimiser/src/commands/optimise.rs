@@ -387,7 +387,10 @@ fn drive<P: Problem + RawSource>(
                     )
                 });
                 let sims = if per_design > 1 {
-                    format!(", {} simulations", s.evaluations * per_design)
+                    format!(
+                        ", {} simulations",
+                        (s.evaluations - s.cache_hits()) * per_design
+                    )
                 } else {
                     String::new()
                 };
@@ -401,11 +404,9 @@ fn drive<P: Problem + RawSource>(
                     )
                 });
                 let sims = if per_design > 1 {
-                    format!(
-                        " ({} simulations, {:.0}/s)",
-                        s.evaluations * per_design,
-                        rate * per_design as f64
-                    )
+                    let n = (s.evaluations - s.cache_hits()) * per_design;
+                    let per_s = n as f64 / started.elapsed().as_secs_f64().max(1e-9);
+                    format!(" ({n} simulations, {per_s:.0}/s)")
                 } else {
                     String::new()
                 };
@@ -496,6 +497,7 @@ fn write_optimisation(
         "algorithm": state.settings.algorithm,
         "evaluations": state.evaluations,
         "failures": state.failures,
+        "cache_hits": state.cache_hits(),
         "generations": state.generation,
         "population": state.settings.population,
         "seed": state.settings.seed,
@@ -528,7 +530,9 @@ fn write_optimisation(
     // A robust run: its samples, and what the designs cost in simulations.
     if let Some(r) = &problem.spec.robust {
         let dims = spec::uncertain_dimensions(&problem.spec).unwrap_or_default();
-        summary["simulations"] = json!(state.evaluations * problem.simulations_per_design() as u64);
+        summary["simulations"] = json!(
+            (state.evaluations - state.cache_hits()) * problem.simulations_per_design() as u64
+        );
         summary["robust"] = json!({
             "samples": problem.sample_count(),
             "plan": r.plan,

@@ -215,8 +215,18 @@ impl FmuProblem {
         let mut design = Vec::new();
         for d in &spec.design {
             let v = param(&d.name)?;
-            if v.ty != VarType::Real {
-                bail!("design variable \"{}\" must be Real", d.name);
+            let whole = matches!(v.ty, VarType::Integer | VarType::Int64);
+            if v.ty != VarType::Real && !(whole && d.integer) {
+                if whole {
+                    bail!(
+                        "design variable \"{}\" is an Integer variable: give it integer = true",
+                        d.name
+                    );
+                }
+                bail!(
+                    "design variable \"{}\" must be Real (or Integer with integer = true)",
+                    d.name
+                );
             }
             let sv = md.variable(&d.name)?;
             if let (Some(mn), true) = (sv.min, d.lower < sv.min.unwrap_or(f64::NEG_INFINITY)) {
@@ -1108,6 +1118,12 @@ impl Problem for FmuProblem {
     }
     fn simulations_per_evaluation(&self) -> usize {
         self.simulations_per_design()
+    }
+    fn steps(&self) -> Vec<Option<f64>> {
+        if self.spec.design.iter().all(|d| d.spacing().is_none()) {
+            return Vec::new();
+        }
+        self.spec.design.iter().map(|d| d.spacing()).collect()
     }
     fn parts(&self) -> usize {
         self.split_parts()

@@ -50,6 +50,11 @@ pub trait Problem: Sync {
     fn fingerprint_details(&self) -> Vec<(String, String)> {
         Vec::new()
     }
+    /// The spacing of each design variable's discrete values (None: continuous); empty when
+    /// every variable is continuous. The run driver moves every design asked for onto them.
+    fn steps(&self) -> Vec<Option<f64>> {
+        Vec::new()
+    }
     /// How many simulations one evaluation costs (a robust problem's samples times its
     /// scenarios); 1 unless the problem says otherwise.
     fn simulations_per_evaluation(&self) -> usize {

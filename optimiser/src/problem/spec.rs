@@ -17,6 +17,46 @@ pub struct DesignVar {
     /// Value of the reference design ("set0"), used to normalise and to seed the search.
     #[serde(default)]
     pub baseline: Option<f64>,
+    /// Whole numbers only (clicks): `lower`, `lower + 1`, ... `upper`. An Integer FMU
+    /// variable takes them through the Integer setter.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub integer: bool,
+    /// Discrete values only: `lower + k step` (k whole) up to `upper`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub step: Option<f64>,
+}
+
+impl DesignVar {
+    /// The spacing of its values: `step`, or 1 for an integer; None for a continuous one.
+    pub fn spacing(&self) -> Option<f64> {
+        self.step.or(self.integer.then_some(1.0))
+    }
+}
+
+/// `x` moved to the nearest value `lower + k step` within `[lower, upper]` (k whole); as it
+/// is without a step.
+///
+/// ```
+/// use orca_optimiser::problem::spec::snap;
+/// assert_eq!(snap(0.73, 0.5, 1.5, Some(0.1)), 0.7);
+/// assert_eq!(snap(7.6, 0.0, 30.0, Some(1.0)), 8.0);
+/// assert_eq!(snap(1.5, 0.5, 1.5, Some(0.3)), 1.4);
+/// assert_eq!(snap(0.731, 0.5, 1.5, None), 0.731);
+/// ```
+pub fn snap(x: f64, lower: f64, upper: f64, step: Option<f64>) -> f64 {
+    let Some(h) = step else { return x };
+    let top = ((upper - lower) / h + 1e-9).floor();
+    let k = ((x - lower) / h).round().clamp(0.0, top);
+    // Rounded to the step's own decimals, so that 0.5 + 2 * 0.1 is written 0.7.
+    let v = lower + k * h;
+    let digits = (-(h.abs().log10().floor()) + 12.0).clamp(0.0, 15.0) as i32;
+    let scale = 10f64.powi(digits);
+    let r = (v * scale).round() / scale;
+    if (r - v).abs() <= 1e-9 * h {
+        r
+    } else {
+        v
+    }
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -651,6 +691,8 @@ pub fn paper_problem(scenario: &str, valves: u8) -> Option<ProblemSpec> {
                 lower: 0.5,
                 upper: 1.5,
                 baseline: Some(1.0),
+                integer: false,
+                step: None,
             });
         }
     }
@@ -692,6 +734,34 @@ pub fn validate(spec: &ProblemSpec) -> Result<(), String> {
         }
         if d.lower >= d.upper {
             return Err(format!("design variable {}: lower bound {} is not below upper bound {} (inverted or empty bounds)", d.name, d.lower, d.upper));
+        }
+        if d.integer && (d.lower.fract() != 0.0 || d.upper.fract() != 0.0) {
+            return Err(format!(
+                "design variable {}: integer = true needs whole-number bounds, not [{}, {}]",
+                d.name, d.lower, d.upper
+            ));
+        }
+        if let Some(h) = d.step {
+            if !(h > 0.0) || !h.is_finite() {
+                return Err(format!(
+                    "design variable {}: step must be positive, got {h}",
+                    d.name
+                ));
+            }
+            if d.integer && h.fract() != 0.0 {
+                return Err(format!("design variable {}: an integer variable's step must be a whole number, got {h}", d.name));
+            }
+            if h > d.upper - d.lower {
+                return Err(format!(
+                    "design variable {}: step {h} is larger than the range [{}, {}]",
+                    d.name, d.lower, d.upper
+                ));
+            }
+        }
+        if let (Some(b), Some(_)) = (d.baseline, d.spacing()) {
+            if (snap(b, d.lower, d.upper, d.spacing()) - b).abs() > 1e-9 * (1.0 + b.abs()) {
+                return Err(format!("design variable {}: baseline {b} is not one of its discrete values (lower {} + k step {})", d.name, d.lower, d.spacing().unwrap_or(1.0)));
+            }
         }
         if let Some(b) = d.baseline {
             if b < d.lower || b > d.upper {

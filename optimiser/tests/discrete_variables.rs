@@ -1,0 +1,161 @@
+//! Discrete design variables (`step`, `integer`) and the run-wide cache: every design every
+//! algorithm evaluates lies on the variables' values, a design met again is taken from the
+//! cache (counted, and exactly the values of its first evaluation), results do not depend on
+//! the thread count, and bad declarations are refused naming the variable.
+
+mod common;
+use common::{csv, dir as tmp, err, json, run};
+use std::collections::HashMap;
+use std::path::Path;
+
+const STEPS: &str = r#"
+title = "two adjusters in steps of 0.1"
+[[design]]
+name = "damper.front.d2"
+lower = 0.5
+upper = 1.5
+baseline = 1.0
+step = 0.1
+[[design]]
+name = "damper.rear.d4"
+lower = 0.5
+upper = 1.5
+baseline = 1.0
+step = 0.1
+[[scenario]]
+name = "hopa"
+stop = 1.6
+set = { "road.profile" = 1, "road.height" = 0.14, "road.length" = 2.5, "road.start" = 1.5, "vehicle.v0" = 25.0 }
+[[objective]]
+name = "w1"
+output = "objective.peak_pitch"
+[[objective]]
+name = "w2"
+output = "objective.peak_az"
+"#;
+
+fn optimise(problem: &Path, out: &Path, extra: &[&str]) {
+    let o = run(&[
+        &[
+            "optimise",
+            "--problem",
+            problem.to_str().unwrap(),
+            "--pop",
+            "20",
+            "--seed",
+            "3",
+            "--out",
+            out.to_str().unwrap(),
+        ][..],
+        extra,
+    ]
+    .concat());
+    assert!(o.status.success(), "{}", err(&o));
+}
+
+#[test]
+fn every_algorithm_evaluates_only_discrete_values_and_the_cache_saves_repeats() {
+    let d = tmp("steps");
+    let problem = d.join("steps.toml");
+    std::fs::write(&problem, STEPS).unwrap();
+    for algorithm in ["nsga2", "nsga3", "gamultiobj", "ego"] {
+        let out = d.join(algorithm);
+        let evals = if algorithm == "ego" { "60" } else { "300" };
+        optimise(
+            &problem,
+            &out,
+            &["--algorithm", algorithm, "--evals", evals],
+        );
+        let rows = csv(&out.join("archive.csv"));
+        let col = |n: &str| rows[0].iter().position(|h| h == n).unwrap();
+        let (a, b) = (col("damper.front.d2"), col("damper.rear.d4"));
+        let mut first: HashMap<(String, String), Vec<String>> = HashMap::new();
+        for r in &rows[1..] {
+            for c in [a, b] {
+                let v: f64 = r[c].parse().unwrap();
+                // On the grid 0.5, 0.6, ..., 1.5, written as such.
+                assert!((0.5..=1.5).contains(&v), "{algorithm}: {v}");
+                let k = ((v - 0.5) / 0.1).round();
+                assert_eq!(
+                    r[c],
+                    format!("{}", (5.0 + k) / 10.0),
+                    "{algorithm}: {} written",
+                    r[c]
+                );
+            }
+            // A design met again has exactly the objectives of its first evaluation.
+            let key = (r[a].clone(), r[b].clone());
+            let f: Vec<String> = r[a.max(b) + 1..a.max(b) + 5].to_vec();
+            if let Some(prev) = first.get(&key) {
+                assert_eq!(prev, &f, "{algorithm}: {key:?}");
+            } else {
+                first.insert(key, f);
+            }
+        }
+        let s = json(&out.join("summary.json"));
+        let evaluated = rows.len() as u64 - 1;
+        let hits = s["cache_hits"].as_u64().unwrap();
+        // 121 designs exist: most of the budget repeats them, and only distinct ones were
+        // simulated.
+        assert_eq!(hits, evaluated - first.len() as u64, "{algorithm}");
+        assert!(first.len() <= 121 && hits > 0, "{algorithm}: {hits} hits");
+    }
+    // Threads: the same front.
+    let one = d.join("one");
+    let two = d.join("two");
+    optimise(&problem, &one, &["--evals", "300", "--threads", "1"]);
+    optimise(&problem, &two, &["--evals", "300", "--threads", "2"]);
+    assert_eq!(
+        common::read(&one.join("pareto.csv")),
+        common::read(&two.join("pareto.csv"))
+    );
+    let _ = std::fs::remove_dir_all(&d);
+}
+
+#[test]
+fn bad_discrete_declarations_are_refused_naming_the_variable() {
+    let d = tmp("bad-steps");
+    for (from, to, needle) in [
+        (
+            "step = 0.1\n[[design]]",
+            "step = 0.0\n[[design]]",
+            "design variable damper.front.d2: step must be positive, got 0",
+        ),
+        (
+            "step = 0.1\n[[design]]",
+            "step = 2.0\n[[design]]",
+            "step 2 is larger than the range",
+        ),
+        (
+            "baseline = 1.0\nstep = 0.1\n[[design]]",
+            "baseline = 1.05\nstep = 0.1\n[[design]]",
+            "baseline 1.05 is not one of its discrete values",
+        ),
+        (
+            "step = 0.1\n[[design]]",
+            "integer = true\n[[design]]",
+            "integer = true needs whole-number bounds",
+        ),
+    ] {
+        let text = STEPS.replacen(from, to, 1);
+        assert_ne!(text, STEPS, "{needle}");
+        let f = d.join("bad.toml");
+        std::fs::write(&f, text).unwrap();
+        let o = run(&[
+            "optimise",
+            "--problem",
+            f.to_str().unwrap(),
+            "--evals",
+            "40",
+            "--out",
+            d.join("out").to_str().unwrap(),
+        ]);
+        assert_eq!(o.status.code(), Some(2), "{needle}: {}", err(&o));
+        assert!(
+            err(&o).contains(needle),
+            "expected {needle:?} in {}",
+            err(&o)
+        );
+    }
+    let _ = std::fs::remove_dir_all(&d);
+}
