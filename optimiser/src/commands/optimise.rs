@@ -170,6 +170,9 @@ fn load_problem(
         }
         spec.scenario.iter_mut().for_each(|s| s.step = Some(h));
     }
+    // A robust problem's samples come from the run's seed (unless its [robust] gives one),
+    // alike on every MPI rank, and go with the problem into the records.
+    spec::draw_sample_set(&mut spec, a.seed).map_err(usage)?;
     Ok(spec)
 }
 
@@ -234,10 +237,7 @@ pub fn optimise_with(
             a.timeout
         )));
     }
-    let mut spec = load_problem(a, &src.fmu.description)?;
-    // A robust problem's samples come from the run's seed (unless its [robust] gives one),
-    // and go with the problem into the records.
-    spec::draw_sample_set(&mut spec, a.seed).map_err(usage)?;
+    let spec = load_problem(a, &src.fmu.description)?;
     let title = spec.title.clone().unwrap_or_else(|| "optimisation".into());
     let record = run_record(src, &spec);
     let problem = FmuProblem::new(src.fmu.clone(), spec.clone()).map_err(|e| {
