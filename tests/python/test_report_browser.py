@@ -153,9 +153,9 @@ def test_setup_pages_show_forces_and_responses(browser, tmp_path):
         page, errors, _ = open_page(browser, out / f"setup-{name}.html")
         assert errors == [], name
         # Two damper curves, five time responses (pitch, a_z, strokes, velocities, F_z) and,
-        # since the damper shop asked for them (issue "one design, one car"), two
-        # stroke-velocity histograms.
-        assert page.locator(".js-plotly-plot").count() == 9, name
+        # since the damper shop asked for them, two stroke-velocity histograms; every setup
+        # but set0 also has its two objectives against vehicle speed (robust setups).
+        assert page.locator(".js-plotly-plot").count() == 9 + (0 if name == "set0" else 2), name
         # The histograms: each bar set is a share of time in percent, summing to 100.
         bars = page.evaluate("[...document.querySelectorAll('.js-plotly-plot')].flatMap(d => d.data.filter(t => t.type === 'bar').map(t => [t.name, t.y.reduce((a, b) => a + b, 0)]))")
         assert len(bars) == (2 if name == "set0" else 4), (name, bars)
