@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="OrcaRallyCar" guid="{ba867572-91bc-53ae-8bc7-c7b0224e25a9}" description="ORCA FIA T1 off-road rally car: 7-DOF planar half car with gas-charged hysteretic dampers (Maniowski 2014)" author="ORCA optimiser project" version="0.1.0" copyright="ORCA optimiser project" license="MIT" generationTool="orca-rally-car build.rs" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="36">
+<fmiModelDescription fmiVersion="2.0" modelName="OrcaRallyCar" guid="{e1764751-8d45-5710-82e0-1f12fc4e750f}" description="ORCA FIA T1 off-road rally car: 7-DOF planar half car with gas-charged hysteretic dampers (Maniowski 2014)" author="ORCA optimiser project" version="0.1.0" copyright="ORCA optimiser project" license="MIT" generationTool="orca-rally-car build.rs" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="36">
   <ModelExchange modelIdentifier="OrcaRallyCar" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="OrcaRallyCar" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -807,6 +807,46 @@
     <!-- index 183 -->
     <ScalarVariable name="der(state.damper_rear_force)" valueReference="170" description="Time derivative of state.damper_rear_force" causality="local" variability="continuous" initial="calculated">
       <Real derivative="167" unit="N/s"/>
+    </ScalarVariable>
+    <!-- index 184 -->
+    <ScalarVariable name="damper.front.clicks" valueReference="1003" description="Click map of the front dampers (empty: none): CSV of dyno curves measured at click settings, columns lsc, hsc, lsr, hsr, velocity [m/s], force [N] of the axle's dampers together, rebound positive, after a range: and a reference: line (docs/own-car.md); the curve at damper.front.lsc..hsr replaces the backbone, as damper.front.table does; relative paths resolve against the FMU's resources folder" causality="parameter" variability="fixed">
+      <String start=""/>
+    </ScalarVariable>
+    <!-- index 185 -->
+    <ScalarVariable name="damper.rear.clicks" valueReference="1004" description="Click map of the rear dampers (empty: none), as damper.front.clicks" causality="parameter" variability="fixed">
+      <String start=""/>
+    </ScalarVariable>
+    <!-- index 186 -->
+    <ScalarVariable name="damper.front.lsc" valueReference="8" description="Front low-speed compression adjuster of damper.front.clicks, clicks from closed (-1: the map's reference setting); a setting outside the map's measured range is refused" causality="parameter" variability="fixed">
+      <Integer min="-1" max="1000" start="-1"/>
+    </ScalarVariable>
+    <!-- index 187 -->
+    <ScalarVariable name="damper.front.hsc" valueReference="9" description="Front high-speed compression adjuster of damper.front.clicks, clicks from closed (-1: the map's reference setting); a setting outside the map's measured range is refused" causality="parameter" variability="fixed">
+      <Integer min="-1" max="1000" start="-1"/>
+    </ScalarVariable>
+    <!-- index 188 -->
+    <ScalarVariable name="damper.front.lsr" valueReference="10" description="Front low-speed rebound adjuster of damper.front.clicks, clicks from closed (-1: the map's reference setting); a setting outside the map's measured range is refused" causality="parameter" variability="fixed">
+      <Integer min="-1" max="1000" start="-1"/>
+    </ScalarVariable>
+    <!-- index 189 -->
+    <ScalarVariable name="damper.front.hsr" valueReference="11" description="Front high-speed rebound adjuster of damper.front.clicks, clicks from closed (-1: the map's reference setting); a setting outside the map's measured range is refused" causality="parameter" variability="fixed">
+      <Integer min="-1" max="1000" start="-1"/>
+    </ScalarVariable>
+    <!-- index 190 -->
+    <ScalarVariable name="damper.rear.lsc" valueReference="12" description="Rear low-speed compression adjuster of damper.rear.clicks, clicks from closed (-1: the map's reference setting); a setting outside the map's measured range is refused" causality="parameter" variability="fixed">
+      <Integer min="-1" max="1000" start="-1"/>
+    </ScalarVariable>
+    <!-- index 191 -->
+    <ScalarVariable name="damper.rear.hsc" valueReference="13" description="Rear high-speed compression adjuster of damper.rear.clicks, clicks from closed (-1: the map's reference setting); a setting outside the map's measured range is refused" causality="parameter" variability="fixed">
+      <Integer min="-1" max="1000" start="-1"/>
+    </ScalarVariable>
+    <!-- index 192 -->
+    <ScalarVariable name="damper.rear.lsr" valueReference="14" description="Rear low-speed rebound adjuster of damper.rear.clicks, clicks from closed (-1: the map's reference setting); a setting outside the map's measured range is refused" causality="parameter" variability="fixed">
+      <Integer min="-1" max="1000" start="-1"/>
+    </ScalarVariable>
+    <!-- index 193 -->
+    <ScalarVariable name="damper.rear.hsr" valueReference="15" description="Rear high-speed rebound adjuster of damper.rear.clicks, clicks from closed (-1: the map's reference setting); a setting outside the map's measured range is refused" causality="parameter" variability="fixed">
+      <Integer min="-1" max="1000" start="-1"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="OrcaRallyCar" instantiationToken="{ba867572-91bc-53ae-8bc7-c7b0224e25a9}" description="ORCA FIA T1 off-road rally car: 7-DOF planar half car with gas-charged hysteretic dampers (Maniowski 2014)" author="ORCA optimiser project" version="0.1.0" copyright="ORCA optimiser project" license="MIT" generationTool="orca-rally-car build.rs" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="OrcaRallyCar" instantiationToken="{e1764751-8d45-5710-82e0-1f12fc4e750f}" description="ORCA FIA T1 off-road rally car: 7-DOF planar half car with gas-charged hysteretic dampers (Maniowski 2014)" author="ORCA optimiser project" version="0.1.0" copyright="ORCA optimiser project" license="MIT" generationTool="orca-rally-car build.rs" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="OrcaRallyCar" needsCompletedIntegratorStep="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false"/>
   <CoSimulation modelIdentifier="OrcaRallyCar" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" hasEventMode="false" maxOutputDerivativeOrder="0"/>
   <UnitDefinitions>
@@ -259,42 +259,52 @@
     <Float64 name="der(state.stroke_rear_rate)" valueReference="180" description="Time derivative of state.stroke_rear_rate" causality="local" variability="continuous" initial="calculated" derivative="164" unit="m/s2"/>
     <Float64 name="der(state.damper_front_force)" valueReference="181" description="Time derivative of state.damper_front_force" causality="local" variability="continuous" initial="calculated" derivative="165" unit="N/s"/>
     <Float64 name="der(state.damper_rear_force)" valueReference="182" description="Time derivative of state.damper_rear_force" causality="local" variability="continuous" initial="calculated" derivative="166" unit="N/s"/>
-    <Float64 name="event_indicator.front.tyre_deflection" valueReference="183" description="Event indicator 1 of 36: a switch of the right-hand side at its zero crossings" causality="local" variability="continuous"/>
-    <Float64 name="event_indicator.front.tyre_radial_force" valueReference="184" description="Event indicator 2 of 36: a switch of the right-hand side at its zero crossings" causality="local" variability="continuous"/>
-    <Float64 name="event_indicator.front.slip_denominator" valueReference="185" description="Event indicator 3 of 36: a switch of the right-hand side at its zero crossings" causality="local" variability="continuous"/>
-    <Float64 name="event_indicator.front.tender_crossover" valueReference="186" description="Event indicator 4 of 36: a switch of the right-hand side at its zero crossings" causality="local" variability="continuous"/>
-    <Float64 name="event_indicator.front.spring_force" valueReference="187" description="Event indicator 5 of 36: a switch of the right-hand side at its zero crossings" causality="local" variability="continuous"/>
-    <Float64 name="event_indicator.front.bump_engaged" valueReference="188" description="Event indicator 6 of 36: a switch of the right-hand side at its zero crossings" causality="local" variability="continuous"/>
-    <Float64 name="event_indicator.front.bump_ramp_end" valueReference="189" description="Event indicator 7 of 36: a switch of the right-hand side at its zero crossings" causality="local" variability="continuous"/>
-    <Float64 name="event_indicator.front.bump_damping_direction" valueReference="190" description="Event indicator 8 of 36: a switch of the right-hand side at its zero crossings" causality="local" variability="continuous"/>
-    <Float64 name="event_indicator.front.bump_force" valueReference="191" description="Event indicator 9 of 36: a switch of the right-hand side at its zero crossings" causality="local" variability="continuous"/>
-    <Float64 name="event_indicator.front.metal_engaged" valueReference="192" description="Event indicator 10 of 36: a switch of the right-hand side at its zero crossings" causality="local" variability="continuous"/>
-    <Float64 name="event_indicator.front.metal_force" valueReference="193" description="Event indicator 11 of 36: a switch of the right-hand side at its zero crossings" causality="local" variability="continuous"/>
-    <Float64 name="event_indicator.front.rebound_engaged" valueReference="194" description="Event indicator 12 of 36: a switch of the right-hand side at its zero crossings" causality="local" variability="continuous"/>
-    <Float64 name="event_indicator.front.rebound_ramp_end" valueReference="195" description="Event indicator 13 of 36: a switch of the right-hand side at its zero crossings" causality="local" variability="continuous"/>
-    <Float64 name="event_indicator.front.rebound_damping_direction" valueReference="196" description="Event indicator 14 of 36: a switch of the right-hand side at its zero crossings" causality="local" variability="continuous"/>
-    <Float64 name="event_indicator.front.rebound_force" valueReference="197" description="Event indicator 15 of 36: a switch of the right-hand side at its zero crossings" causality="local" variability="continuous"/>
-    <Float64 name="event_indicator.front.damper_branch" valueReference="198" description="Event indicator 16 of 36: a switch of the right-hand side at its zero crossings" causality="local" variability="continuous"/>
-    <Float64 name="event_indicator.front.road_segment_start" valueReference="199" description="Event indicator 17 of 36: a switch of the right-hand side at its zero crossings" causality="local" variability="continuous"/>
-    <Float64 name="event_indicator.front.road_segment_end" valueReference="200" description="Event indicator 18 of 36: a switch of the right-hand side at its zero crossings" causality="local" variability="continuous"/>
-    <Float64 name="event_indicator.rear.tyre_deflection" valueReference="201" description="Event indicator 19 of 36: a switch of the right-hand side at its zero crossings" causality="local" variability="continuous"/>
-    <Float64 name="event_indicator.rear.tyre_radial_force" valueReference="202" description="Event indicator 20 of 36: a switch of the right-hand side at its zero crossings" causality="local" variability="continuous"/>
-    <Float64 name="event_indicator.rear.slip_denominator" valueReference="203" description="Event indicator 21 of 36: a switch of the right-hand side at its zero crossings" causality="local" variability="continuous"/>
-    <Float64 name="event_indicator.rear.tender_crossover" valueReference="204" description="Event indicator 22 of 36: a switch of the right-hand side at its zero crossings" causality="local" variability="continuous"/>
-    <Float64 name="event_indicator.rear.spring_force" valueReference="205" description="Event indicator 23 of 36: a switch of the right-hand side at its zero crossings" causality="local" variability="continuous"/>
-    <Float64 name="event_indicator.rear.bump_engaged" valueReference="206" description="Event indicator 24 of 36: a switch of the right-hand side at its zero crossings" causality="local" variability="continuous"/>
-    <Float64 name="event_indicator.rear.bump_ramp_end" valueReference="207" description="Event indicator 25 of 36: a switch of the right-hand side at its zero crossings" causality="local" variability="continuous"/>
-    <Float64 name="event_indicator.rear.bump_damping_direction" valueReference="208" description="Event indicator 26 of 36: a switch of the right-hand side at its zero crossings" causality="local" variability="continuous"/>
-    <Float64 name="event_indicator.rear.bump_force" valueReference="209" description="Event indicator 27 of 36: a switch of the right-hand side at its zero crossings" causality="local" variability="continuous"/>
-    <Float64 name="event_indicator.rear.metal_engaged" valueReference="210" description="Event indicator 28 of 36: a switch of the right-hand side at its zero crossings" causality="local" variability="continuous"/>
-    <Float64 name="event_indicator.rear.metal_force" valueReference="211" description="Event indicator 29 of 36: a switch of the right-hand side at its zero crossings" causality="local" variability="continuous"/>
-    <Float64 name="event_indicator.rear.rebound_engaged" valueReference="212" description="Event indicator 30 of 36: a switch of the right-hand side at its zero crossings" causality="local" variability="continuous"/>
-    <Float64 name="event_indicator.rear.rebound_ramp_end" valueReference="213" description="Event indicator 31 of 36: a switch of the right-hand side at its zero crossings" causality="local" variability="continuous"/>
-    <Float64 name="event_indicator.rear.rebound_damping_direction" valueReference="214" description="Event indicator 32 of 36: a switch of the right-hand side at its zero crossings" causality="local" variability="continuous"/>
-    <Float64 name="event_indicator.rear.rebound_force" valueReference="215" description="Event indicator 33 of 36: a switch of the right-hand side at its zero crossings" causality="local" variability="continuous"/>
-    <Float64 name="event_indicator.rear.damper_branch" valueReference="216" description="Event indicator 34 of 36: a switch of the right-hand side at its zero crossings" causality="local" variability="continuous"/>
-    <Float64 name="event_indicator.rear.road_segment_start" valueReference="217" description="Event indicator 35 of 36: a switch of the right-hand side at its zero crossings" causality="local" variability="continuous"/>
-    <Float64 name="event_indicator.rear.road_segment_end" valueReference="218" description="Event indicator 36 of 36: a switch of the right-hand side at its zero crossings" causality="local" variability="continuous"/>
+    <String name="damper.front.clicks" valueReference="183" description="Click map of the front dampers (empty: none): CSV of dyno curves measured at click settings, columns lsc, hsc, lsr, hsr, velocity [m/s], force [N] of the axle's dampers together, rebound positive, after a range: and a reference: line (docs/own-car.md); the curve at damper.front.lsc..hsr replaces the backbone, as damper.front.table does; relative paths resolve against the FMU's resources folder" causality="parameter" variability="fixed"><Start value=""/></String>
+    <String name="damper.rear.clicks" valueReference="184" description="Click map of the rear dampers (empty: none), as damper.front.clicks" causality="parameter" variability="fixed"><Start value=""/></String>
+    <Int32 name="damper.front.lsc" valueReference="185" description="Front low-speed compression adjuster of damper.front.clicks, clicks from closed (-1: the map's reference setting); a setting outside the map's measured range is refused" causality="parameter" variability="fixed" min="-1" max="1000" start="-1"/>
+    <Int32 name="damper.front.hsc" valueReference="186" description="Front high-speed compression adjuster of damper.front.clicks, clicks from closed (-1: the map's reference setting); a setting outside the map's measured range is refused" causality="parameter" variability="fixed" min="-1" max="1000" start="-1"/>
+    <Int32 name="damper.front.lsr" valueReference="187" description="Front low-speed rebound adjuster of damper.front.clicks, clicks from closed (-1: the map's reference setting); a setting outside the map's measured range is refused" causality="parameter" variability="fixed" min="-1" max="1000" start="-1"/>
+    <Int32 name="damper.front.hsr" valueReference="188" description="Front high-speed rebound adjuster of damper.front.clicks, clicks from closed (-1: the map's reference setting); a setting outside the map's measured range is refused" causality="parameter" variability="fixed" min="-1" max="1000" start="-1"/>
+    <Int32 name="damper.rear.lsc" valueReference="189" description="Rear low-speed compression adjuster of damper.rear.clicks, clicks from closed (-1: the map's reference setting); a setting outside the map's measured range is refused" causality="parameter" variability="fixed" min="-1" max="1000" start="-1"/>
+    <Int32 name="damper.rear.hsc" valueReference="190" description="Rear high-speed compression adjuster of damper.rear.clicks, clicks from closed (-1: the map's reference setting); a setting outside the map's measured range is refused" causality="parameter" variability="fixed" min="-1" max="1000" start="-1"/>
+    <Int32 name="damper.rear.lsr" valueReference="191" description="Rear low-speed rebound adjuster of damper.rear.clicks, clicks from closed (-1: the map's reference setting); a setting outside the map's measured range is refused" causality="parameter" variability="fixed" min="-1" max="1000" start="-1"/>
+    <Int32 name="damper.rear.hsr" valueReference="192" description="Rear high-speed rebound adjuster of damper.rear.clicks, clicks from closed (-1: the map's reference setting); a setting outside the map's measured range is refused" causality="parameter" variability="fixed" min="-1" max="1000" start="-1"/>
+    <Float64 name="event_indicator.front.tyre_deflection" valueReference="193" description="Event indicator 1 of 36: a switch of the right-hand side at its zero crossings" causality="local" variability="continuous"/>
+    <Float64 name="event_indicator.front.tyre_radial_force" valueReference="194" description="Event indicator 2 of 36: a switch of the right-hand side at its zero crossings" causality="local" variability="continuous"/>
+    <Float64 name="event_indicator.front.slip_denominator" valueReference="195" description="Event indicator 3 of 36: a switch of the right-hand side at its zero crossings" causality="local" variability="continuous"/>
+    <Float64 name="event_indicator.front.tender_crossover" valueReference="196" description="Event indicator 4 of 36: a switch of the right-hand side at its zero crossings" causality="local" variability="continuous"/>
+    <Float64 name="event_indicator.front.spring_force" valueReference="197" description="Event indicator 5 of 36: a switch of the right-hand side at its zero crossings" causality="local" variability="continuous"/>
+    <Float64 name="event_indicator.front.bump_engaged" valueReference="198" description="Event indicator 6 of 36: a switch of the right-hand side at its zero crossings" causality="local" variability="continuous"/>
+    <Float64 name="event_indicator.front.bump_ramp_end" valueReference="199" description="Event indicator 7 of 36: a switch of the right-hand side at its zero crossings" causality="local" variability="continuous"/>
+    <Float64 name="event_indicator.front.bump_damping_direction" valueReference="200" description="Event indicator 8 of 36: a switch of the right-hand side at its zero crossings" causality="local" variability="continuous"/>
+    <Float64 name="event_indicator.front.bump_force" valueReference="201" description="Event indicator 9 of 36: a switch of the right-hand side at its zero crossings" causality="local" variability="continuous"/>
+    <Float64 name="event_indicator.front.metal_engaged" valueReference="202" description="Event indicator 10 of 36: a switch of the right-hand side at its zero crossings" causality="local" variability="continuous"/>
+    <Float64 name="event_indicator.front.metal_force" valueReference="203" description="Event indicator 11 of 36: a switch of the right-hand side at its zero crossings" causality="local" variability="continuous"/>
+    <Float64 name="event_indicator.front.rebound_engaged" valueReference="204" description="Event indicator 12 of 36: a switch of the right-hand side at its zero crossings" causality="local" variability="continuous"/>
+    <Float64 name="event_indicator.front.rebound_ramp_end" valueReference="205" description="Event indicator 13 of 36: a switch of the right-hand side at its zero crossings" causality="local" variability="continuous"/>
+    <Float64 name="event_indicator.front.rebound_damping_direction" valueReference="206" description="Event indicator 14 of 36: a switch of the right-hand side at its zero crossings" causality="local" variability="continuous"/>
+    <Float64 name="event_indicator.front.rebound_force" valueReference="207" description="Event indicator 15 of 36: a switch of the right-hand side at its zero crossings" causality="local" variability="continuous"/>
+    <Float64 name="event_indicator.front.damper_branch" valueReference="208" description="Event indicator 16 of 36: a switch of the right-hand side at its zero crossings" causality="local" variability="continuous"/>
+    <Float64 name="event_indicator.front.road_segment_start" valueReference="209" description="Event indicator 17 of 36: a switch of the right-hand side at its zero crossings" causality="local" variability="continuous"/>
+    <Float64 name="event_indicator.front.road_segment_end" valueReference="210" description="Event indicator 18 of 36: a switch of the right-hand side at its zero crossings" causality="local" variability="continuous"/>
+    <Float64 name="event_indicator.rear.tyre_deflection" valueReference="211" description="Event indicator 19 of 36: a switch of the right-hand side at its zero crossings" causality="local" variability="continuous"/>
+    <Float64 name="event_indicator.rear.tyre_radial_force" valueReference="212" description="Event indicator 20 of 36: a switch of the right-hand side at its zero crossings" causality="local" variability="continuous"/>
+    <Float64 name="event_indicator.rear.slip_denominator" valueReference="213" description="Event indicator 21 of 36: a switch of the right-hand side at its zero crossings" causality="local" variability="continuous"/>
+    <Float64 name="event_indicator.rear.tender_crossover" valueReference="214" description="Event indicator 22 of 36: a switch of the right-hand side at its zero crossings" causality="local" variability="continuous"/>
+    <Float64 name="event_indicator.rear.spring_force" valueReference="215" description="Event indicator 23 of 36: a switch of the right-hand side at its zero crossings" causality="local" variability="continuous"/>
+    <Float64 name="event_indicator.rear.bump_engaged" valueReference="216" description="Event indicator 24 of 36: a switch of the right-hand side at its zero crossings" causality="local" variability="continuous"/>
+    <Float64 name="event_indicator.rear.bump_ramp_end" valueReference="217" description="Event indicator 25 of 36: a switch of the right-hand side at its zero crossings" causality="local" variability="continuous"/>
+    <Float64 name="event_indicator.rear.bump_damping_direction" valueReference="218" description="Event indicator 26 of 36: a switch of the right-hand side at its zero crossings" causality="local" variability="continuous"/>
+    <Float64 name="event_indicator.rear.bump_force" valueReference="219" description="Event indicator 27 of 36: a switch of the right-hand side at its zero crossings" causality="local" variability="continuous"/>
+    <Float64 name="event_indicator.rear.metal_engaged" valueReference="220" description="Event indicator 28 of 36: a switch of the right-hand side at its zero crossings" causality="local" variability="continuous"/>
+    <Float64 name="event_indicator.rear.metal_force" valueReference="221" description="Event indicator 29 of 36: a switch of the right-hand side at its zero crossings" causality="local" variability="continuous"/>
+    <Float64 name="event_indicator.rear.rebound_engaged" valueReference="222" description="Event indicator 30 of 36: a switch of the right-hand side at its zero crossings" causality="local" variability="continuous"/>
+    <Float64 name="event_indicator.rear.rebound_ramp_end" valueReference="223" description="Event indicator 31 of 36: a switch of the right-hand side at its zero crossings" causality="local" variability="continuous"/>
+    <Float64 name="event_indicator.rear.rebound_damping_direction" valueReference="224" description="Event indicator 32 of 36: a switch of the right-hand side at its zero crossings" causality="local" variability="continuous"/>
+    <Float64 name="event_indicator.rear.rebound_force" valueReference="225" description="Event indicator 33 of 36: a switch of the right-hand side at its zero crossings" causality="local" variability="continuous"/>
+    <Float64 name="event_indicator.rear.damper_branch" valueReference="226" description="Event indicator 34 of 36: a switch of the right-hand side at its zero crossings" causality="local" variability="continuous"/>
+    <Float64 name="event_indicator.rear.road_segment_start" valueReference="227" description="Event indicator 35 of 36: a switch of the right-hand side at its zero crossings" causality="local" variability="continuous"/>
+    <Float64 name="event_indicator.rear.road_segment_end" valueReference="228" description="Event indicator 36 of 36: a switch of the right-hand side at its zero crossings" causality="local" variability="continuous"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="98" dependencies="151"/>
@@ -453,16 +463,6 @@
     <InitialUnknown valueReference="180" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 36 37 38 39 40 41 64 65 66 67 68 69 70 71 72 73 74 75 78 79 80 81 82 83 84 85 86 87 88 89 90 91"/>
     <InitialUnknown valueReference="181" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 36 37 38 39 40 41 64 65 66 67 68 69 70 71 72 73 74 75 78 79 80 81 82 83 84 85 86 87 88 89 90 91"/>
     <InitialUnknown valueReference="182" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 36 37 38 39 40 41 64 65 66 67 68 69 70 71 72 73 74 75 78 79 80 81 82 83 84 85 86 87 88 89 90 91"/>
-    <EventIndicator valueReference="183"/>
-    <EventIndicator valueReference="184"/>
-    <EventIndicator valueReference="185"/>
-    <EventIndicator valueReference="186"/>
-    <EventIndicator valueReference="187"/>
-    <EventIndicator valueReference="188"/>
-    <EventIndicator valueReference="189"/>
-    <EventIndicator valueReference="190"/>
-    <EventIndicator valueReference="191"/>
-    <EventIndicator valueReference="192"/>
     <EventIndicator valueReference="193"/>
     <EventIndicator valueReference="194"/>
     <EventIndicator valueReference="195"/>
@@ -489,5 +489,15 @@
     <EventIndicator valueReference="216"/>
     <EventIndicator valueReference="217"/>
     <EventIndicator valueReference="218"/>
+    <EventIndicator valueReference="219"/>
+    <EventIndicator valueReference="220"/>
+    <EventIndicator valueReference="221"/>
+    <EventIndicator valueReference="222"/>
+    <EventIndicator valueReference="223"/>
+    <EventIndicator valueReference="224"/>
+    <EventIndicator valueReference="225"/>
+    <EventIndicator valueReference="226"/>
+    <EventIndicator valueReference="227"/>
+    <EventIndicator valueReference="228"/>
   </ModelStructure>
 </fmiModelDescription>

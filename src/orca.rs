@@ -15,6 +15,8 @@ use crate::model::vehicle::Vehicle;
 use crate::solver::dopri5::Dopri5;
 use crate::solver::dopri5::OdeSystem;
 use crate::variables::{self, Variables};
+use orca_car_data::clicks::ClickMap;
+use std::sync::Arc;
 
 // The library's FMI 2.0 symbols, for this model.
 #[cfg(feature = "fmi2-exports")]
@@ -36,6 +38,74 @@ pub struct Orca {
     outputs_stale: bool,
     /// What the last initialisation read leniently, for the log.
     notes: Vec<String>,
+    /// Click maps read so far, by file (a cache, not part of the instance's state).
+    maps: MapCache,
+}
+
+/// The click maps an instance has read, by resolved path and modification time, so that
+/// the setters can check click settings against a map and initialisation need not parse
+/// it again. It is a cache: two instances are equal whatever their caches hold.
+#[derive(Clone, Debug, Default)]
+struct MapCache(
+    Vec<(
+        std::path::PathBuf,
+        Option<std::time::SystemTime>,
+        Arc<ClickMap>,
+    )>,
+);
+
+impl PartialEq for MapCache {
+    fn eq(&self, _: &Self) -> bool {
+        true
+    }
+}
+
+impl MapCache {
+    /// The map at `path` (against `resources`), read once per file version.
+    fn get(
+        &mut self,
+        path: &str,
+        resources: Option<&std::path::Path>,
+    ) -> Result<Arc<ClickMap>, String> {
+        let full = orca_car_data::resolve(path, resources);
+        let modified = std::fs::metadata(&full).and_then(|m| m.modified()).ok();
+        if let Some((_, _, m)) = self.0.iter().find(|(p, t, _)| *p == full && *t == modified) {
+            return Ok(m.clone());
+        }
+        let map = Arc::new(ClickMap::read(path, resources).map_err(|e| e.to_string())?);
+        self.0.retain(|(p, _, _)| *p != full);
+        self.0.push((full, modified, map.clone()));
+        Ok(map)
+    }
+}
+
+/// The names of the click parameters per axle: the map, then lsc, hsc, lsr, hsr.
+const CLICK_NAMES: [[&str; 5]; 2] = [
+    [
+        "damper.front.clicks",
+        "damper.front.lsc",
+        "damper.front.hsc",
+        "damper.front.lsr",
+        "damper.front.hsr",
+    ],
+    [
+        "damper.rear.clicks",
+        "damper.rear.lsc",
+        "damper.rear.hsc",
+        "damper.rear.lsr",
+        "damper.rear.hsr",
+    ],
+];
+
+/// The axle's click setting with -1 read as the map's reference.
+fn setting_of(click: [i32; 4], map: &ClickMap) -> [i32; 4] {
+    let mut s = click;
+    for a in 0..4 {
+        if s[a] == -1 {
+            s[a] = map.reference[a];
+        }
+    }
+    s
 }
 
 impl Orca {
@@ -110,22 +180,63 @@ fn decode_welford(r: &mut Reader) -> Result<Welford, SnapshotError> {
     })
 }
 
-/// Reads the files the parameters name: a damper table per axle (when set) and the road
-/// profile (with road.profile = 4); errors name the variable, the file and the line.
-fn load_tables(p: &Params, resources: Option<&std::path::Path>) -> Result<Loaded, String> {
-    let read = |name: &str, path: &str| -> Result<Option<std::sync::Arc<Table>>, String> {
+/// Reads the files the parameters name: a damper table or a click map per axle (when set)
+/// and the road profile (with road.profile = 4); errors name the variable, the file and the
+/// line. A click map gives the table of the curve at the axle's click setting.
+fn load_tables(
+    p: &Params,
+    resources: Option<&std::path::Path>,
+    maps: &mut MapCache,
+) -> Result<Loaded, String> {
+    let read = |name: &str, path: &str| -> Result<Option<Arc<Table>>, String> {
         if path.is_empty() {
             return Ok(None);
         }
         read_table(path, resources)
-            .map(|t| Some(std::sync::Arc::new(t)))
+            .map(|t| Some(Arc::new(t)))
             .map_err(|e| format!("{name}: {e}"))
     };
-    let front = read("damper.front.table", &p.damper.front.table)?;
-    let rear = read("damper.rear.table", &p.damper.rear.table)?;
-    for (name, t) in [("damper.front.table", &front), ("damper.rear.table", &rear)] {
-        if let Some(t) = t {
-            DamperCurve::new(t).map_err(|e| format!("{name}: {e}"))?;
+    let mut damper = [None, None];
+    for (k, (a, table)) in [
+        (&p.damper.front, "damper.front.table"),
+        (&p.damper.rear, "damper.rear.table"),
+    ]
+    .into_iter()
+    .enumerate()
+    {
+        let names = CLICK_NAMES[k];
+        if !a.clicks.is_empty() {
+            if !a.table.is_empty() {
+                return Err(format!(
+                    "{table} and {} are both set: a measured curve or a click map, not both",
+                    names[0]
+                ));
+            }
+            let map = maps
+                .get(&a.clicks, resources)
+                .map_err(|e| format!("{}: {e}", names[0]))?;
+            let setting = setting_of(a.click, &map);
+            if let Err((j, why)) = map.check(&setting) {
+                return Err(format!("{} = {}: {why}", names[j + 1], setting[j]));
+            }
+            let t = map
+                .table(&setting)
+                .map_err(|e| format!("{}: {e}", names[0]))?;
+            damper[k] = Some(Arc::new(t));
+        } else {
+            if let Some(j) = a.click.iter().position(|c| *c != -1) {
+                return Err(format!(
+                    "{} = {} needs a click map: set {}",
+                    names[j + 1],
+                    a.click[j],
+                    names[0]
+                ));
+            }
+            let t = read(table, &a.table)?;
+            if let Some(t) = &t {
+                DamperCurve::new(t).map_err(|e| format!("{table}: {e}"))?;
+            }
+            damper[k] = t;
         }
     }
     let road = if p.road.profile == ROAD_FILE {
@@ -140,10 +251,7 @@ fn load_tables(p: &Params, resources: Option<&std::path::Path>) -> Result<Loaded
     } else {
         None
     };
-    Ok(Loaded {
-        damper: [front, rear],
-        road,
-    })
+    Ok(Loaded { damper, road })
 }
 
 /// A note per damper table whose force at 0 m/s was read as zero.
@@ -183,6 +291,7 @@ impl Slave for Orca {
             model_exchange: false,
             outputs_stale: false,
             notes: Vec::new(),
+            maps: MapCache::default(),
         }
     }
 
@@ -234,6 +343,33 @@ impl Slave for Orca {
     fn first_non_finite_output(&self) -> Option<&'static str> {
         variables::first_non_finite_output(&self.vars)
     }
+    fn check_integer(&mut self, vr: u32, value: i32) -> Result<(), String> {
+        let Some(info) = variables::info(BaseType::Integer, vr) else {
+            return Ok(());
+        };
+        for (k, names) in CLICK_NAMES.iter().enumerate() {
+            let Some(j) = names[1..].iter().position(|n| *n == info.name) else {
+                continue;
+            };
+            let a = if k == 0 {
+                &self.vars.params.damper.front
+            } else {
+                &self.vars.params.damper.rear
+            };
+            if value == -1 || a.clicks.is_empty() {
+                return Ok(());
+            }
+            let path = a.clicks.clone();
+            // A map that cannot be read is reported at initialisation, with its reason.
+            let Ok(map) = self.maps.get(&path, self.resources.as_deref()) else {
+                return Ok(());
+            };
+            let mut click = [-1; 4];
+            click[j] = value;
+            return map.check(&setting_of(click, &map)).map_err(|(_, why)| why);
+        }
+        Ok(())
+    }
     fn set_resource_location(&mut self, path: Option<std::path::PathBuf>) {
         self.resources = path;
     }
@@ -248,7 +384,7 @@ impl Slave for Orca {
     fn compute_initial_values(&mut self) -> Result<(), String> {
         if self.sim.is_none() || self.dirty {
             let p = &mut self.vars.params;
-            p.loaded = load_tables(p, self.resources.as_deref())?;
+            p.loaded = load_tables(p, self.resources.as_deref(), &mut self.maps)?;
             self.notes = zero_notes(&p.loaded);
             // The generated ISO road covers the experiment at the initial speed (or a
             // minute without a stop time), with margin for the wheelbase.

@@ -96,9 +96,15 @@ fn initial_values_change_only_with_their_declared_knowns() {
     let base = initial_values(&fmu, &unknowns, |_| OK);
     let mut perturbed = 0;
     let mut seen = 0;
+    // A click setting (damper.AXLE.lsc ..) other than the map's reference needs a click map
+    // and is refused without one: it is perturbed with a map in tests/click_maps.rs.
+    let click_setting = |n: &str| {
+        n.starts_with("damper.") && ["lsc", "hsc", "lsr", "hsr"].iter().any(|a| n.ends_with(a))
+    };
     for known in VARIABLES.iter().filter(|v| {
         matches!(v.causality, Causality::Parameter | Causality::Input)
             && matches!(v.base, BaseType::Real | BaseType::Integer)
+            && !click_setting(v.name)
     }) {
         let got = initial_values(&fmu, &unknowns, |i| match known.base {
             BaseType::Integer => {

@@ -8,6 +8,8 @@ use std::fmt;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
+pub mod clicks;
+
 /// A two-column table read from a CSV file.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Table {

@@ -519,6 +519,17 @@ impl<S: Slave> Instance<S> {
                 status = status.max(Status::Discard);
                 continue;
             }
+            if base == BaseType::Integer {
+                if let Err(why) = self.slave.check_integer(vr, x as i32) {
+                    let msg = format!(
+                        "{fname}: value {value} for \"{}\" rejected: {why}; the previous value is kept",
+                        info.name
+                    );
+                    self.log(Status::Discard, &msg);
+                    status = status.max(Status::Discard);
+                    continue;
+                }
+            }
             if !write(&mut self.slave, vr, value) {
                 return self.error(&format!(
                     "{fname}: variable \"{}\" (vr {vr}) is not settable",

@@ -44,6 +44,12 @@ pub trait Slave: Clone + Send + Sized {
     fn set_string(&mut self, _vr: u32, _value: &str) -> bool {
         false
     }
+    /// Checks an Integer value that lies within the variable's min and max against what
+    /// the model knows beyond them (a click setting against a loaded click map); the
+    /// reason when refused, and the value is then not set.
+    fn check_integer(&mut self, _vr: u32, _value: i32) -> Result<(), String> {
+        Ok(())
+    }
     /// The first Real output whose value is not finite, if any (checked after every step).
     fn first_non_finite_output(&self) -> Option<&'static str>;
     /// The unpacked FMU's resources folder, when the importer gave one at instantiation.

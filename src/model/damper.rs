@@ -187,7 +187,7 @@ mod tests {
             d2: 1.0,
             d3: 1.0,
             d4: 1.0,
-            table: String::new(),
+            ..Default::default()
         };
         Backbone::new(&p, 0.12, 0.10)
     }
@@ -202,7 +202,7 @@ mod tests {
             d2: 1.0,
             d3: 1.0,
             d4: 1.0,
-            table: String::new(),
+            ..Default::default()
         };
         Backbone::new(&p, 0.12, 0.10)
     }
@@ -252,7 +252,7 @@ mod tests {
             d2: 1.5,
             d3: 1.2,
             d4: 0.7,
-            table: String::new(),
+            ..Default::default()
         };
         let b2 = Backbone::new(&p, 0.12, 0.10);
         assert_eq!(b2.c_ls_comp, 7700.0);
@@ -285,6 +285,7 @@ mod tests {
                 d3: d[2],
                 d4: d[3],
                 table: "t.csv".into(),
+                ..Default::default()
             };
             let b = Backbone::with_table(&p, curve.clone(), 0.12, 0.10);
             for v in [-2.5, -1.0, -0.12, -0.05, 0.02, 0.1, 0.3, 1.0, 2.0] {

@@ -96,6 +96,10 @@ pub struct DamperAxleParams {
     pub d4: f64,
     /// CSV file of a measured curve (empty: the parametric backbone).
     pub table: String,
+    /// CSV file of a click map (empty: none); see orca_car_data::clicks.
+    pub clicks: String,
+    /// The click setting lsc, hsc, lsr, hsr of the map (-1: the map's reference).
+    pub click: [i32; 4],
 }
 
 #[derive(Clone, Debug, Default, PartialEq)]
