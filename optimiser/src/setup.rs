@@ -115,6 +115,33 @@ pub enum AxleDampers {
         /// Knee velocities, compression and rebound [m/s].
         v_knee: [f64; 2],
     },
+    /// The curve a click map (`damper.AXLE.clicks`) gives at a click setting, scaled by the
+    /// multipliers as a measured curve is.
+    Clicked {
+        curve: orca_car_data::DamperCurve,
+        d: [f64; 4],
+        v_knee: [f64; 2],
+        /// lsc, hsc, lsr, hsr (clicks from closed).
+        setting: [i32; 4],
+        /// The map's reference setting.
+        reference: [i32; 4],
+    },
+}
+
+/// An axle's click setting read from the model's parameters (`damper.AXLE.lsc` ..; -1 or
+/// missing: the map's reference).
+pub fn click_setting(
+    axle: &str,
+    get: impl Fn(&str) -> Option<f64>,
+    map: &orca_car_data::clicks::ClickMap,
+) -> [i32; 4] {
+    let mut s = map.reference;
+    for (k, a) in orca_car_data::clicks::ADJUSTERS.iter().enumerate() {
+        if let Some(c) = get(&format!("damper.{axle}.{a}")).filter(|c| *c >= 0.0) {
+            s[k] = c.round() as i32;
+        }
+    }
+    s
 }
 
 impl AxleDampers {
@@ -144,10 +171,51 @@ impl AxleDampers {
         get: impl Fn(&str) -> Option<f64>,
         table: Option<&str>,
     ) -> Option<AxleDampers> {
+        AxleDampers::with_clicks(axle, get, table, None)
+    }
+
+    /// As [`AxleDampers::from_lookup`], with the axle's click map (`damper.AXLE.clicks`)
+    /// when it has one: the curve the map gives at the axle's click setting
+    /// (`damper.AXLE.lsc` .. `hsr`), as the FMU makes it.
+    ///
+    /// ```
+    /// use orca_optimiser::setup::AxleDampers;
+    /// let map = concat!(env!("CARGO_MANIFEST_DIR"), "/examples/data/front-clicks.csv");
+    /// let get = |n: &str| match n {
+    ///     "damper.v_knee_comp" => Some(0.12),
+    ///     "damper.v_knee_reb" => Some(0.10),
+    ///     "damper.front.lsr" => Some(24.0),
+    ///     n if n.starts_with("damper.front.d") => Some(1.0),
+    ///     _ => None,
+    /// };
+    /// let d = AxleDampers::with_clicks("front", get, None, Some(map)).unwrap();
+    /// assert_eq!(d.clicks(), Some(([12, 12, 24, 12], [12, 12, 12, 12])));
+    /// // 24 clicks open on low-speed rebound: less force at 0.05 m/s than the reference.
+    /// let reference = AxleDampers::with_clicks("front", |n| get(n).filter(|_| n != "damper.front.lsr"), None, Some(map)).unwrap();
+    /// assert!(d.force(0.05) < 0.7 * reference.force(0.05));
+    /// ```
+    pub fn with_clicks(
+        axle: &str,
+        get: impl Fn(&str) -> Option<f64>,
+        table: Option<&str>,
+        clicks: Option<&str>,
+    ) -> Option<AxleDampers> {
+        let p = |k: &str| get(&format!("damper.{axle}.{k}"));
+        if let Some(file) = clicks.filter(|t| !t.is_empty()) {
+            let map = orca_car_data::clicks::ClickMap::read(file, None).ok()?;
+            let setting = click_setting(axle, &get, &map);
+            let t = map.table(&setting).ok()?;
+            return Some(AxleDampers::Clicked {
+                curve: orca_car_data::DamperCurve::new(&t).ok()?,
+                d: [p("d1")?, p("d2")?, p("d3")?, p("d4")?],
+                v_knee: [get("damper.v_knee_comp")?, get("damper.v_knee_reb")?],
+                setting,
+                reference: map.reference,
+            });
+        }
         let Some(file) = table.filter(|t| !t.is_empty()) else {
             return DamperAxle::from_lookup(axle, get).map(AxleDampers::Parametric);
         };
-        let p = |k: &str| get(&format!("damper.{axle}.{k}"));
         let t = orca_car_data::read_table(file, None).ok()?;
         Some(AxleDampers::Measured {
             curve: orca_car_data::DamperCurve::new(&t).ok()?,
@@ -160,7 +228,20 @@ impl AxleDampers {
     pub fn force(&self, v: f64) -> f64 {
         match self {
             AxleDampers::Parametric(p) => p.force(v),
-            AxleDampers::Measured { curve, d, v_knee } => curve.scaled_force(v, *d, *v_knee),
+            AxleDampers::Measured { curve, d, v_knee }
+            | AxleDampers::Clicked {
+                curve, d, v_knee, ..
+            } => curve.scaled_force(v, *d, *v_knee),
+        }
+    }
+
+    /// The click setting and the map's reference, for dampers from a click map.
+    pub fn clicks(&self) -> Option<([i32; 4], [i32; 4])> {
+        match self {
+            AxleDampers::Clicked {
+                setting, reference, ..
+            } => Some((*setting, *reference)),
+            _ => None,
         }
     }
 }

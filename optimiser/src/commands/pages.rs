@@ -7,7 +7,7 @@ use orca_optimiser::fmu::ModelDescription;
 use orca_optimiser::problem::fmu_problem::{column_variable, Trace};
 use orca_optimiser::report::css_colour;
 use orca_optimiser::setup::{on_bounds, AxleDampers, AXLES, DYNO_VELOCITIES};
-use orca_optimiser::web::{sig4, Page, REPORT_JS};
+use orca_optimiser::web::{esc, sig4, Page, REPORT_JS};
 use plotly::common::{DashType, Line, Mode, Title};
 use plotly::layout::{Axis, Layout};
 use plotly::{Plot, Scatter};
@@ -103,8 +103,14 @@ fn dampers(problem: &FmuProblem, x: &[f64]) -> Vec<(&'static str, AxleDampers)> 
         .iter()
         .filter_map(|a| {
             let table = problem.text_value(0, &format!("damper.{a}.table"));
-            AxleDampers::from_lookup(a, |n| problem.parameter_value(x, 0, n), table.as_deref())
-                .map(|d| (*a, d))
+            let clicks = problem.text_value(0, &format!("damper.{a}.clicks"));
+            AxleDampers::with_clicks(
+                a,
+                |n| problem.parameter_value(x, 0, n),
+                table.as_deref(),
+                clicks.as_deref(),
+            )
+            .map(|d| (*a, d))
         })
         .collect()
 }
@@ -657,12 +663,19 @@ fn setup_pages(
             ));
         }
         let mine = dampers(problem, &s.x);
+        click_tables(&mut page, &s.name, &mine, &set0_dampers);
         for axle in AXLES {
             if let Some(t) = problem
                 .text_value(0, &format!("damper.{axle}.table"))
                 .filter(|t| !t.is_empty())
             {
                 page.paragraph(&format!("The {axle} dampers follow the measured curve {t}, its low-speed part scaled by d1 (compression) and d3 (rebound), its part beyond the knee velocities by d2 and d4, as the model scales it; the forces below are that scaled curve."));
+            }
+        }
+        for (axle, d) in &mine {
+            if let AxleDampers::Clicked { setting, .. } = d {
+                let map = problem.text_value(0, &format!("damper.{axle}.clicks")).unwrap_or_default();
+                page.paragraph(&format!("The {axle} dampers follow the click map {map} at {}, scaled by d1..d4 as a measured curve is; the forces below are that curve.", orca_car_data::clicks::describe(setting)));
             }
         }
         if !mine.is_empty() && mine.len() == set0_dampers.len() {
@@ -779,6 +792,162 @@ fn describe_setup(name: &str, labels: &[String]) -> String {
     }
 }
 
+/// Stroke velocities of the click tables and the setup sheet [m/s].
+const CLICK_VELOCITIES: [f64; 3] = [0.1, 0.5, 1.0];
+
+/// The adjusters of a click map as the mechanic knows them.
+const ADJUSTER_TEXT: [&str; 4] = [
+    "LSC (low-speed compression)",
+    "HSC (high-speed compression)",
+    "LSR (low-speed rebound)",
+    "HSR (high-speed rebound)",
+];
+
+/// A change of clicks against set0 as the mechanic turns it (clicks count from closed).
+fn click_change(c: i32, c0: i32) -> String {
+    match c - c0 {
+        0 => "0 (as set0)".into(),
+        d if d > 0 => format!("+{d} (open {d})"),
+        d => format!("{d} (close {})", -d),
+    }
+}
+
+/// The axles whose dampers come from a click map: (axle, setting, set0's setting), with
+/// the dampers of the setup and of set0.
+fn clicked<'a>(
+    mine: &'a [(&'static str, AxleDampers)],
+    set0: &'a [(&'static str, AxleDampers)],
+) -> Vec<(&'static str, [i32; 4], [i32; 4], &'a AxleDampers, &'a AxleDampers)> {
+    mine.iter()
+        .zip(set0)
+        .filter_map(|((axle, d), (_, d0))| {
+            let (s, _) = d.clicks()?;
+            let (s0, _) = d0.clicks()?;
+            Some((*axle, s, s0, d, d0))
+        })
+        .collect()
+}
+
+/// Per axle with a click map: what to dial against set0, and the forces at
+/// [`CLICK_VELOCITIES`] that result.
+fn click_tables(page: &mut Page, name: &str, mine: &[(&'static str, AxleDampers)], set0: &[(&'static str, AxleDampers)]) {
+    let axles = clicked(mine, set0);
+    if axles.is_empty() {
+        return;
+    }
+    page.heading("Clicks");
+    page.paragraph("Clicks from closed of each adjuster, against set0 (the map's reference setting unless the problem says otherwise), and the force of the axle's dampers together that results, compression negative.");
+    page.raw("<div class=\"row\">");
+    for (axle, s, s0, d, d0) in axles {
+        page.raw("<div>");
+        page.subheading(&format!("{axle} axle"));
+        let rows: Vec<Vec<String>> = (0..4)
+            .map(|k| vec![ADJUSTER_TEXT[k].to_string(), s[k].to_string(), s0[k].to_string(), click_change(s[k], s0[k])])
+            .collect();
+        page.table(&["adjuster".into(), format!("{name} [clicks]"), "set0 [clicks]".into(), "change".into()], &rows);
+        let rows: Vec<Vec<String>> = CLICK_VELOCITIES
+            .iter()
+            .map(|&v| {
+                vec![
+                    format!("{v}"),
+                    format!("{:.0}", d.force(-v)),
+                    format!("{:.0}", d0.force(-v)),
+                    format!("{:.0}", d.force(v)),
+                    format!("{:.0}", d0.force(v)),
+                ]
+            })
+            .collect();
+        page.table(
+            &[
+                "stroke velocity [m/s]".into(),
+                format!("compression {name} [N]"),
+                "compression set0 [N]".into(),
+                format!("rebound {name} [N]"),
+                "rebound set0 [N]".into(),
+            ],
+            &rows,
+        );
+        page.raw("</div>");
+    }
+    page.raw("</div>");
+}
+
+/// `setup-sheet.html`: one printable A4 page per named setup with what to dial per axle,
+/// the forces that result and the expected effect against set0.
+fn write_setup_sheet(out: &Path, problem: &FmuProblem, title: &str, setups: &[NamedSetup]) -> Result<bool> {
+    let set0_dampers = dampers(problem, &setups[0].x);
+    let labels = objective_labels(problem);
+    let mut body = String::new();
+    for s in setups {
+        let mine = dampers(problem, &s.x);
+        let axles = clicked(&mine, &set0_dampers);
+        if axles.is_empty() {
+            return Ok(false);
+        }
+        body += &format!(
+            "<section class=\"sheet\" data-setup=\"{n}\"><header><h1>Setup {n}</h1><p class=\"what\">{what}</p><p class=\"title\">{t}</p></header>\n",
+            n = esc(&s.name),
+            what = esc(&describe_setup(&s.name, &labels)),
+            t = esc(title)
+        );
+        body += "<div class=\"axles\">";
+        for (axle, c, c0, d, d0) in &axles {
+            body += &format!("<div class=\"axle\"><h2>{} axle: dial</h2><table class=\"dial\"><tr><th>adjuster</th><th>clicks from closed</th><th>change against set0</th><th>done</th></tr>", esc(axle));
+            for k in 0..4 {
+                body += &format!(
+                    "<tr><td>{}</td><td class=\"clicks\" data-adjuster=\"{axle}.{}\">{}</td><td>{}</td><td class=\"tick\">&#9744;</td></tr>",
+                    ADJUSTER_TEXT[k],
+                    orca_car_data::clicks::ADJUSTERS[k],
+                    c[k],
+                    esc(&click_change(c[k], c0[k]))
+                );
+            }
+            body += "</table><table><tr><th>m/s</th><th>compression [N]</th><th>set0</th><th>rebound [N]</th><th>set0</th></tr>";
+            for v in CLICK_VELOCITIES {
+                body += &format!(
+                    "<tr><td>{v}</td><td>{:.0}</td><td>{:.0}</td><td>{:.0}</td><td>{:.0}</td></tr>",
+                    d.force(-v),
+                    d0.force(-v),
+                    d.force(v),
+                    d0.force(v)
+                );
+            }
+            body += "</table></div>";
+        }
+        body += "</div><h2>Expected effect against set0</h2><table><tr><th>objective</th><th>this setup</th><th>set0</th><th>change</th></tr>";
+        for (k, l) in labels.iter().enumerate() {
+            let set0 = setups[0].f[k];
+            body += &format!(
+                "<tr><td>{}</td><td>{}</td><td>{}</td><td>{:+.1} %</td></tr>",
+                esc(l),
+                sig4(s.f[k]),
+                sig4(set0),
+                (s.f[k] / set0 - 1.0) * 100.0
+            );
+        }
+        body += "</table><p class=\"note\">Forces: the axle's dampers together (divide by the dampers per axle for one damper on the dyno). Lower objectives are better. Written by orca-opt optimise.</p></section>\n";
+    }
+    let html = format!(
+        "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>{t}: setup sheet</title>\n<style>{SHEET_STYLE}</style></head>\n<body>\n{body}<script>document.documentElement.dataset.scripts = \"done\";</script>\n</body></html>\n",
+        t = esc(title)
+    );
+    orca_optimiser::run::write_atomic(&out.join("setup-sheet.html"), html.as_bytes())?;
+    Ok(true)
+}
+
+/// The setup sheet's style: one A4 page per setup when printed.
+const SHEET_STYLE: &str = "@page { size: A4; margin: 14mm; }
+body { font-family: sans-serif; color: #111; margin: 0; }
+.sheet { width: 182mm; min-height: 260mm; margin: 0 auto 10mm; padding: 0; box-sizing: border-box; }
+@media screen { .sheet { border: 1px solid #bbb; padding: 8mm; margin-top: 8mm; } }
+@media print { .sheet { break-after: page; page-break-after: always; min-height: 0; } .sheet:last-child { break-after: auto; page-break-after: auto; } }
+h1 { font-size: 20pt; margin: 0 0 2mm; } h2 { font-size: 13pt; margin: 5mm 0 2mm; }
+.what, .title { margin: 0 0 1mm; font-size: 10pt; } .note { font-size: 8.5pt; color: #444; }
+.axles { display: flex; gap: 6mm; } .axle { flex: 1; }
+table { border-collapse: collapse; margin-bottom: 3mm; font-size: 10pt; width: 100%; }
+th, td { border: 1px solid #888; padding: 1.2mm 2mm; text-align: left; }
+td.clicks { font-size: 16pt; font-weight: bold; text-align: center; } td.tick { text-align: center; font-size: 14pt; }";
+
 /// Writes `report.html` (interactive) and the setup pages of an optimisation into `out`.
 #[allow(clippy::too_many_arguments)]
 pub fn write_optimise_report(
@@ -881,6 +1050,28 @@ pub fn write_optimise_report(
             problem.constraint_texts().join("; ")
         ));
     }
+    let set0_dampers = dampers(problem, &setups[0].x);
+    let click_axles = clicked(&set0_dampers, &set0_dampers);
+    if !click_axles.is_empty() {
+        page.heading("Clicks to dial");
+        let mut header = vec!["setup".to_string()];
+        for (axle, ..) in &click_axles {
+            header.extend(orca_car_data::clicks::ADJUSTERS.iter().map(|a| format!("{axle} {a}")));
+        }
+        let rows: Vec<Vec<String>> = setups
+            .iter()
+            .map(|s| {
+                let mine = dampers(problem, &s.x);
+                let mut r = vec![s.name.clone()];
+                for (_, c, c0, ..) in clicked(&mine, &set0_dampers) {
+                    r.extend((0..4).map(|k| format!("{} ({:+})", c[k], c[k] - c0[k])));
+                }
+                r
+            })
+            .collect();
+        page.table(&header, &rows);
+        page.raw("<p>Clicks from closed, with the change against set0 in brackets. <a href=\"setup-sheet.html\">The setup sheet</a> prints one A4 page per setup for the mechanic.</p>");
+    }
     page.heading("Pareto front");
     page.raw("<div class=\"row\"><div><div class=\"plot\" id=\"pareto\"></div></div><div id=\"selected\"><p>Click a point or a table row.</p></div></div>");
     page.heading("Parallel coordinates");
@@ -911,7 +1102,11 @@ pub fn write_optimise_report(
                 format!("{n}{}", unit.map(|u| format!(" [{u}]")).unwrap_or_default())
             }),
     );
-    let set0_dampers = dampers(problem, &setups[0].x);
+    for (axle, ..) in &click_axles {
+        for a in orca_car_data::clicks::ADJUSTERS {
+            header.push(format!("damper.{axle}.{a} - set0 [clicks]"));
+        }
+    }
     for (axle, _) in &set0_dampers {
         for v in DYNO_VELOCITIES {
             header.push(format!("damper.{axle}.force(-{v} m/s) [N]"));
@@ -924,7 +1119,11 @@ pub fn write_optimise_report(
             let mut r = vec![s.name.clone()];
             r.extend(s.x.iter().chain(&s.f).chain(&s.raw).map(|v| num(*v)));
             r.extend(problem.constraint_margins(&s.raw).iter().map(|v| num(*v)));
-            for (_, d) in dampers(problem, &s.x) {
+            let mine = dampers(problem, &s.x);
+            for (_, c, c0, ..) in clicked(&mine, &set0_dampers) {
+                r.extend((0..4).map(|k| (c[k] - c0[k]).to_string()));
+            }
+            for (_, d) in mine {
                 for v in DYNO_VELOCITIES {
                     r.push(format!("{:.1}", d.force(-v)));
                     r.push(format!("{:.1}", d.force(v)));
@@ -934,6 +1133,7 @@ pub fn write_optimise_report(
         })
         .collect();
     report::write_csv(&out.join("setups.csv"), &header, &rows)?;
+    write_setup_sheet(out, problem, title, &setups)?;
     // Dyno targets: one damper's force at the dyno velocities, per setup and axle.
     if !set0_dampers.is_empty() {
         let dir = out.join("dyno");
