@@ -159,3 +159,62 @@ fn bad_discrete_declarations_are_refused_naming_the_variable() {
     }
     let _ = std::fs::remove_dir_all(&d);
 }
+
+/// The click example (examples/clicks.toml: the eight click adjusters of the sample maps on
+/// the paper's hopa problem) with 2,000 evaluations: every design evaluated is a valid
+/// click setting, some are met again and taken from the cache, and the named setups come
+/// out in clicks with their change against set0 and one setup-sheet page each.
+#[test]
+fn the_click_example_dials_only_valid_clicks() {
+    let d = tmp("clicks");
+    let problem = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/clicks.toml");
+    let out = d.join("out");
+    optimise(&problem, &out, &["--evals", "2000"]);
+    let rows = csv(&out.join("archive.csv"));
+    let adjusters: Vec<usize> = (0..rows[0].len())
+        .filter(|&k| {
+            ["lsc", "hsc", "lsr", "hsr"]
+                .iter()
+                .any(|a| rows[0][k].ends_with(a))
+        })
+        .collect();
+    assert_eq!(adjusters.len(), 8, "{:?}", rows[0]);
+    for r in &rows[1..] {
+        for &k in &adjusters {
+            let c: i64 = r[k]
+                .parse()
+                .unwrap_or_else(|_| panic!("{} is not a whole number", r[k]));
+            assert!((0..=24).contains(&c), "{} = {c}", rows[0][k]);
+        }
+    }
+    let s = json(&out.join("summary.json"));
+    assert_eq!(rows.len() - 1, 2000);
+    assert!(s["cache_hits"].as_u64().unwrap() > 0, "{}", s["cache_hits"]);
+    // setups.csv: the change in clicks against set0 (12 everywhere) is the setting less 12.
+    let setups = csv(&out.join("setups.csv"));
+    let adjusters: Vec<usize> = (0..setups[0].len())
+        .filter(|&k| {
+            ["lsc", "hsc", "lsr", "hsr"]
+                .iter()
+                .any(|a| setups[0][k].ends_with(a))
+        })
+        .collect();
+    assert_eq!(adjusters.len(), 8, "{:?}", setups[0]);
+    for r in &setups[1..] {
+        for (j, &k) in adjusters.iter().enumerate() {
+            let name = &setups[0][k];
+            let change = setups[0]
+                .iter()
+                .position(|h| h == &format!("{name} - set0 [clicks]"))
+                .unwrap();
+            let c: i64 = r[k].parse().unwrap();
+            assert_eq!(r[change], (c - 12).to_string(), "{} {name} ({j})", r[0]);
+        }
+    }
+    let sheet = common::read(&out.join("setup-sheet.html"));
+    assert_eq!(
+        sheet.matches("<section class=\"sheet\"").count(),
+        setups.len() - 1
+    );
+    let _ = std::fs::remove_dir_all(&d);
+}

@@ -1,16 +1,19 @@
 """The optimise report and its setup pages in a real browser (Debian's headless Chromium,
 driven by Playwright): the interactive plots render with no script error, the Pareto plot
 holds every design of pareto.csv, the table sorts and filters as pareto.csv says it should,
-clicking shows a setup, a three-objective front gets a scatter matrix, and set0's damper
-table matches the model specification's dyno table. Screenshots go to target/browser-test/."""
+clicking shows a setup, a three-objective front gets a scatter matrix, set0's damper
+table matches the model specification's dyno table, and the click example's setup sheet
+prints to one A4 page per setup with its clicks. Screenshots go to target/browser-test/."""
 
 import csv
 import os
+import re
 import shutil
 import subprocess
 
 import pytest
 from playwright.sync_api import sync_playwright
+from pypdf import PdfReader
 
 from first_calibration import first_calibration_problem
 
@@ -272,3 +275,41 @@ def test_the_fmu_documentation_renders(browser):
     rows = page.locator("table tr").count()
     assert rows > 150, rows
     page.close()
+
+
+def test_setup_sheet_prints_one_a4_page_per_setup_with_its_clicks(browser, tmp_path):
+    out = tmp_path / "clicks"
+    subprocess.run([OPT, "optimise", "--problem", os.path.join(ROOT, "optimiser", "examples", "clicks.toml"),
+                    "--evals", "400", "--pop", "40", "--seed", "2", "--force", "--out", str(out)],
+                   check=True, capture_output=True)
+    with open(out / "setups.csv") as f:
+        rows = list(csv.reader(f))
+    header, setups = rows[0], rows[1:]
+    adjusters = [k for k, h in enumerate(header) if re.fullmatch(r"damper\.(front|rear)\.(lsc|hsc|lsr|hsr)", h)]
+    assert len(adjusters) == 8 and len(setups) >= 3
+    page = browser.new_page()
+    errors = []
+    page.on("pageerror", lambda e: errors.append(str(e)))
+    page.goto("file://" + str(out / "setup-sheet.html"))
+    page.wait_for_function(SCRIPTS_DONE, timeout=20000)
+    assert errors == []
+    # On screen: one sheet per setup, its clicks as setups.csv has them.
+    sheets = page.evaluate("[...document.querySelectorAll('section.sheet')].map(s => [s.dataset.setup,"
+                           " [...s.querySelectorAll('td.clicks')].map(td => [td.dataset.adjuster, td.textContent])])")
+    assert [s[0] for s in sheets] == [r[0] for r in setups]
+    for (name, cells), row in zip(sheets, setups):
+        assert [f"damper.{a}" for a, _ in cells] == [header[k] for k in adjusters], name
+        assert [c for _, c in cells] == [row[k] for k in adjusters], name
+    page.screenshot(path=os.path.join(SHOTS, "setup-sheet.png"), full_page=True)
+    # Printed: one A4 page per setup, each naming its setup and its eight click values.
+    pdf = out / "setup-sheet.pdf"
+    page.pdf(path=str(pdf), prefer_css_page_size=True)
+    page.close()
+    reader = PdfReader(str(pdf))
+    assert len(reader.pages) == len(setups)
+    for printed, row in zip(reader.pages, setups):
+        width, height = float(printed.mediabox.width), float(printed.mediabox.height)
+        assert abs(width - 595.3) < 2 and abs(height - 841.9) < 2, (width, height)
+        text = " ".join(printed.extract_text().split())
+        assert f"Setup {row[0]}" in text
+        assert re.findall(r"(?:compression|rebound)\) (\d+) ", text) == [row[k] for k in adjusters], (row[0], text)

@@ -5,9 +5,11 @@ use super::*;
 #[derive(Args)]
 pub struct BenchmarkArgs {
     /// Test problem with a known Pareto front.
-    #[arg(long, value_parser = ["zdt1", "zdt2", "zdt3", "dtlz2"])]
+    /// (mixed: ZDT1's front over one continuous and whole-number variables, optimum inside
+    /// their range at 3.)
+    #[arg(long, value_parser = ["zdt1", "zdt2", "zdt3", "dtlz2", "mixed"])]
     problem: String,
-    /// Number of variables (default 30 for ZDT, 12 for DTLZ2).
+    /// Number of variables (default 30 for ZDT, 12 for DTLZ2, 10 for mixed).
     #[arg(long)]
     vars: Option<usize>,
     /// Number of objectives (DTLZ2 only; ZDT problems have two).
@@ -32,7 +34,7 @@ pub struct BenchmarkArgs {
     /// Designs per iteration of `--algorithm ego` (default 4, whatever the threads).
     #[arg(long)]
     batch: Option<usize>,
-    /// Output folder (front.csv, summary.json).
+    /// Output folder (front.csv, designs.csv, summary.json).
     #[arg(long)]
     out: PathBuf,
 }
@@ -105,11 +107,20 @@ pub fn benchmark(a: BenchmarkArgs) -> Result<()> {
         .collect();
     let header: Vec<String> = (1..=a.objectives).map(|k| format!("f{k}")).collect();
     report::write_csv(&a.out.join("front.csv"), &header, &rows).map_err(out_err)?;
+    // The front's designs with their objectives (whole-number variables written as such).
+    let sorted = state.archive.sorted();
+    let mut design_header = problem.variable_names();
+    design_header.extend(header.iter().cloned());
+    let design_rows: Vec<Vec<String>> = sorted
+        .iter()
+        .map(|d| d.x.iter().chain(&d.f).map(|v| num(*v)).collect())
+        .collect();
+    report::write_csv(&a.out.join("designs.csv"), &design_header, &design_rows).map_err(out_err)?;
     let summary = json!({
         "problem": a.problem, "variables": n_var, "objectives": a.objectives, "algorithm": a.algorithm, "evaluations": state.evaluations,
         "population": a.pop, "seed": a.seed, "hypervolume": hv, "hypervolume_reference": reference, "igd": igd_v,
         "population_hypervolume": population_hv,
-        "front_size": front.len(), "wall_time_s": wall,
+        "front_size": front.len(), "wall_time_s": wall, "cache_hits": state.cache_hits(),
         "batch": state.algorithm.batch(), "surrogate": state.algorithm.surrogate_cost(),
     });
     run::write_atomic(

@@ -674,7 +674,9 @@ fn setup_pages(
         }
         for (axle, d) in &mine {
             if let AxleDampers::Clicked { setting, .. } = d {
-                let map = problem.text_value(0, &format!("damper.{axle}.clicks")).unwrap_or_default();
+                let map = problem
+                    .text_value(0, &format!("damper.{axle}.clicks"))
+                    .unwrap_or_default();
                 page.paragraph(&format!("The {axle} dampers follow the click map {map} at {}, scaled by d1..d4 as a measured curve is; the forces below are that curve.", orca_car_data::clicks::describe(setting)));
             }
         }
@@ -817,7 +819,13 @@ fn click_change(c: i32, c0: i32) -> String {
 fn clicked<'a>(
     mine: &'a [(&'static str, AxleDampers)],
     set0: &'a [(&'static str, AxleDampers)],
-) -> Vec<(&'static str, [i32; 4], [i32; 4], &'a AxleDampers, &'a AxleDampers)> {
+) -> Vec<(
+    &'static str,
+    [i32; 4],
+    [i32; 4],
+    &'a AxleDampers,
+    &'a AxleDampers,
+)> {
     mine.iter()
         .zip(set0)
         .filter_map(|((axle, d), (_, d0))| {
@@ -830,7 +838,12 @@ fn clicked<'a>(
 
 /// Per axle with a click map: what to dial against set0, and the forces at
 /// [`CLICK_VELOCITIES`] that result.
-fn click_tables(page: &mut Page, name: &str, mine: &[(&'static str, AxleDampers)], set0: &[(&'static str, AxleDampers)]) {
+fn click_tables(
+    page: &mut Page,
+    name: &str,
+    mine: &[(&'static str, AxleDampers)],
+    set0: &[(&'static str, AxleDampers)],
+) {
     let axles = clicked(mine, set0);
     if axles.is_empty() {
         return;
@@ -842,9 +855,24 @@ fn click_tables(page: &mut Page, name: &str, mine: &[(&'static str, AxleDampers)
         page.raw("<div>");
         page.subheading(&format!("{axle} axle"));
         let rows: Vec<Vec<String>> = (0..4)
-            .map(|k| vec![ADJUSTER_TEXT[k].to_string(), s[k].to_string(), s0[k].to_string(), click_change(s[k], s0[k])])
+            .map(|k| {
+                vec![
+                    ADJUSTER_TEXT[k].to_string(),
+                    s[k].to_string(),
+                    s0[k].to_string(),
+                    click_change(s[k], s0[k]),
+                ]
+            })
             .collect();
-        page.table(&["adjuster".into(), format!("{name} [clicks]"), "set0 [clicks]".into(), "change".into()], &rows);
+        page.table(
+            &[
+                "adjuster".into(),
+                format!("{name} [clicks]"),
+                "set0 [clicks]".into(),
+                "change".into(),
+            ],
+            &rows,
+        );
         let rows: Vec<Vec<String>> = CLICK_VELOCITIES
             .iter()
             .map(|&v| {
@@ -874,7 +902,12 @@ fn click_tables(page: &mut Page, name: &str, mine: &[(&'static str, AxleDampers)
 
 /// `setup-sheet.html`: one printable A4 page per named setup with what to dial per axle,
 /// the forces that result and the expected effect against set0.
-fn write_setup_sheet(out: &Path, problem: &FmuProblem, title: &str, setups: &[NamedSetup]) -> Result<bool> {
+fn write_setup_sheet(
+    out: &Path,
+    problem: &FmuProblem,
+    title: &str,
+    setups: &[NamedSetup],
+) -> Result<bool> {
     let set0_dampers = dampers(problem, &setups[0].x);
     let labels = objective_labels(problem);
     let mut body = String::new();
@@ -1056,7 +1089,11 @@ pub fn write_optimise_report(
         page.heading("Clicks to dial");
         let mut header = vec!["setup".to_string()];
         for (axle, ..) in &click_axles {
-            header.extend(orca_car_data::clicks::ADJUSTERS.iter().map(|a| format!("{axle} {a}")));
+            header.extend(
+                orca_car_data::clicks::ADJUSTERS
+                    .iter()
+                    .map(|a| format!("{axle} {a}")),
+            );
         }
         let rows: Vec<Vec<String>> = setups
             .iter()

@@ -1,6 +1,7 @@
 //! The ZDT1, ZDT2, ZDT3 (two objectives) and DTLZ2 (any number of objectives) test problems
 //! with their exact Pareto fronts, for measuring the quality of the search against known
-//! answers.
+//! answers; and a mixed-integer one (ZDT1's front with whole-number variables whose optimum
+//! lies inside their range), for the search over discrete values.
 
 use super::{Evaluation, Problem};
 use std::f64::consts::PI;
@@ -11,7 +12,15 @@ pub enum TestProblem {
     Zdt2,
     Zdt3,
     Dtlz2,
+    /// x1 in [0, 1] continuous, x2..xn whole numbers in 0..10; f1 = x1,
+    /// g = 1 + 9 sum |x_i - 3| / (10 (n - 1)), f2 = g (1 - sqrt(f1 / g)): the optimum has every
+    /// whole number at 3 and the front is ZDT1's.
+    Mixed,
 }
+
+/// The whole-number variables' range and optimum of [`TestProblem::Mixed`].
+pub const MIXED_UPPER: f64 = 10.0;
+pub const MIXED_OPTIMUM: f64 = 3.0;
 
 pub struct Benchmark {
     pub kind: TestProblem,
@@ -27,6 +36,7 @@ impl TestProblem {
             "zdt2" => Some(TestProblem::Zdt2),
             "zdt3" => Some(TestProblem::Zdt3),
             "dtlz2" => Some(TestProblem::Dtlz2),
+            "mixed" => Some(TestProblem::Mixed),
             _ => None,
         }
     }
@@ -34,6 +44,7 @@ impl TestProblem {
     pub fn default_vars(self) -> usize {
         match self {
             TestProblem::Dtlz2 => 12,
+            TestProblem::Mixed => 10,
             _ => 30,
         }
     }
@@ -62,6 +73,16 @@ impl Benchmark {
                     _ => 1.0 - r.sqrt() - r * (10.0 * PI * f1).sin(),
                 };
                 vec![f1, g * h]
+            }
+            TestProblem::Mixed => {
+                let g = 1.0
+                    + 9.0
+                        * x[1..]
+                            .iter()
+                            .map(|v| (v - MIXED_OPTIMUM).abs() / MIXED_UPPER)
+                            .sum::<f64>()
+                        / (n - 1.0);
+                vec![x[0], g * (1.0 - (x[0] / g).sqrt())]
             }
             TestProblem::Dtlz2 => {
                 // Deb, Thiele, Laumanns & Zitzler (2002): the first M - 1 variables place the
@@ -105,7 +126,7 @@ impl Benchmark {
             .map(|k| {
                 let t = k as f64 / (n - 1) as f64;
                 match self.kind {
-                    TestProblem::Zdt1 => vec![t, 1.0 - t.sqrt()],
+                    TestProblem::Zdt1 | TestProblem::Mixed => vec![t, 1.0 - t.sqrt()],
                     TestProblem::Zdt2 => vec![t, 1.0 - t * t],
                     TestProblem::Zdt3 => vec![t, 1.0 - t.sqrt() - t * (10.0 * PI * t).sin()],
                     TestProblem::Dtlz2 => vec![(t * PI / 2.0).cos(), (t * PI / 2.0).sin()],
@@ -129,7 +150,19 @@ impl Problem for Benchmark {
         (1..=self.n_var).map(|k| format!("x{k}")).collect()
     }
     fn bounds(&self) -> Vec<(f64, f64)> {
-        vec![(0.0, 1.0); self.n_var]
+        let mut b = vec![(0.0, 1.0); self.n_var];
+        if self.kind == TestProblem::Mixed {
+            b[1..].fill((0.0, MIXED_UPPER));
+        }
+        b
+    }
+    fn steps(&self) -> Vec<Option<f64>> {
+        if self.kind != TestProblem::Mixed {
+            return Vec::new();
+        }
+        let mut s = vec![Some(1.0); self.n_var];
+        s[0] = None;
+        s
     }
     fn objective_names(&self) -> Vec<String> {
         (1..=self.n_obj).map(|k| format!("f{k}")).collect()
@@ -150,6 +183,22 @@ impl Problem for Benchmark {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_mixed_problem_has_its_optimum_at_the_whole_number_three() {
+        let b = Benchmark {
+            kind: TestProblem::Mixed,
+            n_var: 10,
+            n_obj: 2,
+        };
+        let mut x = vec![3.0; 10];
+        x[0] = 0.36;
+        assert!((b.f(&x)[1] - 0.4).abs() < 1e-12);
+        x[4] = 4.0;
+        assert!(b.f(&x)[1] > 0.4 + 0.05);
+        assert_eq!(b.steps()[..2], [None, Some(1.0)]);
+        assert_eq!(b.bounds()[1], (0.0, 10.0));
+    }
 
     #[test]
     fn optimal_designs_lie_on_the_true_front() {
