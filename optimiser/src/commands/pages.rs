@@ -814,18 +814,21 @@ fn click_change(c: i32, c0: i32) -> String {
     }
 }
 
-/// The axles whose dampers come from a click map: (axle, setting, set0's setting), with
-/// the dampers of the setup and of set0.
-fn clicked<'a>(
-    mine: &'a [(&'static str, AxleDampers)],
-    set0: &'a [(&'static str, AxleDampers)],
-) -> Vec<(
+/// One axle with a click map: the axle, its setting, set0's setting, and the dampers of the
+/// setup and of set0.
+type ClickedAxle<'a> = (
     &'static str,
     [i32; 4],
     [i32; 4],
     &'a AxleDampers,
     &'a AxleDampers,
-)> {
+);
+
+/// The axles whose dampers come from a click map.
+fn clicked<'a>(
+    mine: &'a [(&'static str, AxleDampers)],
+    set0: &'a [(&'static str, AxleDampers)],
+) -> Vec<ClickedAxle<'a>> {
     mine.iter()
         .zip(set0)
         .filter_map(|((axle, d), (_, d0))| {
