@@ -7,6 +7,7 @@ pub mod algorithm;
 pub mod calibrate;
 pub mod distributed;
 pub mod embedded;
+pub mod fit;
 pub mod fmu;
 pub mod isolate;
 pub mod pareto;

@@ -78,6 +78,9 @@ enum Command {
     Robustness(commands::RobustnessArgs),
     /// Morris screening of the criteria against the design variables, and their correlations.
     Sensitivity(commands::SensitivityArgs),
+    /// Estimate model parameters from logged runs (bounded least squares), with 95 %
+    /// intervals, correlations and a fragment for problem files.
+    Fit(commands::FitArgs),
     /// Worker process of --isolate (internal).
     #[command(hide = true)]
     Worker {
@@ -189,6 +192,7 @@ fn main() -> ExitCode {
         Command::Benchmark(a) => commands::benchmark(a),
         Command::Sensitivity(a) => commands::sensitivity(a),
         Command::Robustness(a) => commands::robustness(&a),
+        Command::Fit(a) => commands::fit(&a),
         Command::ExportFmu {
             out,
             fmi,

@@ -3,7 +3,7 @@
 
 use crate::plot::{self, Series};
 use crate::{OutputError, UsageError};
-use anyhow::{Context, Result};
+use anyhow::{anyhow, Context, Result};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
 use orca_optimiser::distributed::Cluster;
@@ -26,6 +26,7 @@ use std::time::{Duration, Instant};
 
 mod benchmark;
 mod calibrate;
+mod fit;
 mod info;
 mod optimise;
 pub(crate) mod pages;
@@ -37,6 +38,7 @@ mod study;
 
 pub use benchmark::{benchmark, BenchmarkArgs};
 pub use calibrate::{study_calibrate, CalibrateArgs};
+pub use fit::{fit, FitArgs};
 pub use info::{info, InfoArgs};
 pub use optimise::{optimise, optimise_with, worker, OptimiseArgs, OptimiseOutcome};
 pub use problem::{problem, ProblemArgs};

@@ -379,10 +379,10 @@ fn off_design(problem: &FmuProblem, x: &[f64], set0: &[f64]) -> Vec<OffDesign> {
 }
 
 /// One line of a figure: label, CSS colour, dashed, points.
-type LineSeries = (String, String, bool, Vec<(f64, f64)>);
+pub(crate) type LineSeries = (String, String, bool, Vec<(f64, f64)>);
 
 /// A line figure of `(label, colour, dash, points)` series.
-fn line_plot(title: &str, xlabel: &str, ylabel: &str, series: Vec<LineSeries>) -> Plot {
+pub(crate) fn line_plot(title: &str, xlabel: &str, ylabel: &str, series: Vec<LineSeries>) -> Plot {
     figure(title, xlabel, ylabel, series, false)
 }
 

@@ -1,0 +1,814 @@
+//! `orca-opt fit`: make the model match the car. The parameters a fit file names are
+//! estimated from logged runs (CSV channels compared with FMU outputs, optionally with a
+//! time shift per log) by bounded Levenberg-Marquardt from the start values and from
+//! space-filling starts; the result has 95 % intervals, correlations, a flag for what the
+//! logs do not determine, the residual per channel before and after, a problem-file
+//! fragment for `optimise` and an offline report.
+
+use super::pages::{line_plot, LineSeries};
+use super::*;
+use orca_optimiser::fit::{self, determined, levenberg_marquardt, statistics, LmSettings, LmState};
+use orca_optimiser::problem::spec::{
+    Aggregate, DesignVar, ObjectiveSpec, ProblemSpec, Reduction, ScenarioSpec, SetValue,
+};
+use orca_optimiser::robust::{draw, Distribution, Plan};
+use orca_optimiser::web::{esc, sig4, Page};
+use serde::Deserialize;
+use std::collections::{BTreeMap, HashMap};
+
+#[derive(Args, Clone, Debug)]
+pub struct FitArgs {
+    /// The fit file: [[parameter]] entries to estimate and [[log]] entries with their
+    /// [[log.channel]] comparisons (docs/fit.md).
+    #[arg(long)]
+    problem: PathBuf,
+    /// Output folder: fit.json, parameters.csv, fitted.toml, jacobian.csv, report.html.
+    #[arg(long, default_value = "out/fit")]
+    out: PathBuf,
+    /// The FMU (default: the bundled car).
+    #[arg(long)]
+    fmu: Option<PathBuf>,
+    /// Space-filling (Latin hypercube) starts besides the start values, so that a local
+    /// minimum is not reported as the answer.
+    #[arg(long, default_value_t = 4)]
+    starts: usize,
+    /// Seed of the space-filling starts.
+    #[arg(long, default_value_t = 1, value_parser = parse_seed)]
+    seed: u64,
+    /// Iterations (Jacobians) at most per start.
+    #[arg(long, default_value_t = 40)]
+    max_iterations: usize,
+    /// Worker threads for the simulations of a Jacobian (default: the cores).
+    #[arg(long)]
+    threads: Option<usize>,
+    /// Continue an interrupted fit from the checkpoint in --out.
+    #[arg(long)]
+    resume: bool,
+    /// Overwrite an earlier fit in --out.
+    #[arg(long)]
+    force: bool,
+}
+
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct FitFile {
+    #[serde(default)]
+    title: Option<String>,
+    /// Values set in every simulation.
+    #[serde(default)]
+    fixed: BTreeMap<String, SetValue>,
+    /// Communication step of the simulations [s].
+    #[serde(default)]
+    step: Option<f64>,
+    parameter: Vec<ParameterSpec>,
+    log: Vec<LogSpec>,
+}
+
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ParameterSpec {
+    name: String,
+    lower: f64,
+    upper: f64,
+    start: f64,
+}
+
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct LogSpec {
+    file: String,
+    #[serde(default = "default_time")]
+    time: String,
+    stop: f64,
+    #[serde(default)]
+    set: BTreeMap<String, SetValue>,
+    #[serde(default)]
+    shift: Option<[f64; 2]>,
+    channel: Vec<ChannelSpec>,
+}
+
+fn default_time() -> String {
+    "time".into()
+}
+
+fn one() -> f64 {
+    1.0
+}
+
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ChannelSpec {
+    column: String,
+    output: String,
+    #[serde(default = "one")]
+    weight: f64,
+    #[serde(default = "one")]
+    scale: f64,
+    #[serde(default)]
+    offset: f64,
+}
+
+/// One channel of a log, ready to compare: the logged values in the FMU's unit at the
+/// samples used, their standard deviation and the residual weight sqrt(w / n) / sd.
+struct Channel {
+    spec: ChannelSpec,
+    values: Vec<f64>,
+    sd: f64,
+    factor: f64,
+}
+
+struct Log {
+    name: String,
+    spec: LogSpec,
+    /// The log's sample times used (every shift within the bounds stays inside the run).
+    times: Vec<f64>,
+    channels: Vec<Channel>,
+    /// Index of its shift among the estimated values, when it has one.
+    shift: Option<usize>,
+}
+
+/// Reads a logged run: a header naming the columns, then rows of numbers; the time column
+/// increasing, every used cell a finite number, the log reaching the stop time.
+fn read_log(path: &Path, spec: &LogSpec) -> Result<(Vec<f64>, Vec<Vec<f64>>)> {
+    let file = path.display().to_string();
+    let text = std::fs::read_to_string(path).map_err(|e| usage(format!("log {file}: cannot be read: {e}")))?;
+    let mut header: Option<Vec<String>> = None;
+    let mut cols = Vec::new();
+    let mut times = Vec::new();
+    let mut data: Vec<Vec<f64>> = vec![Vec::new(); spec.channel.len()];
+    for (k, raw) in text.lines().enumerate() {
+        let line = k + 1;
+        let t = raw.trim();
+        if t.is_empty() || t.starts_with('#') {
+            continue;
+        }
+        let cells: Vec<&str> = t.split([',', ';', '\t']).map(str::trim).collect();
+        let Some(h) = &header else {
+            let names: Vec<String> = cells.iter().map(|c| c.trim_matches('"').to_string()).collect();
+            let find = |c: &str| -> Result<usize> {
+                names.iter().position(|n| n == c).ok_or_else(|| {
+                    usage(format!("log {file}, line {line}: no column \"{c}\" (the columns are {})", names.join(", ")))
+                })
+            };
+            cols.push(find(&spec.time)?);
+            for ch in &spec.channel {
+                cols.push(find(&ch.column)?);
+            }
+            header = Some(names);
+            continue;
+        };
+        let value = |j: usize| -> Result<f64> {
+            let name = &h[cols[j]];
+            let c = cells.get(cols[j]).copied().unwrap_or("");
+            match c.parse::<f64>() {
+                Ok(v) if v.is_finite() => Ok(v),
+                _ => Err(usage(format!("log {file}, line {line}, column \"{name}\": \"{c}\" is not a finite number"))),
+            }
+        };
+        let time = value(0)?;
+        if let Some(&prev) = times.last() {
+            if !(time > prev) {
+                return Err(usage(format!(
+                    "log {file}, line {line}, column \"{}\": times must increase ({time} after {prev})",
+                    spec.time
+                )));
+            }
+        }
+        times.push(time);
+        for (j, d) in data.iter_mut().enumerate() {
+            d.push(value(j + 1)?);
+        }
+    }
+    if header.is_none() || times.is_empty() {
+        return Err(usage(format!("log {file}: no header and data rows")));
+    }
+    let last = *times.last().unwrap_or(&0.0);
+    if last < spec.stop || times[0] > 0.0 {
+        return Err(usage(format!(
+            "log {file}: it covers t = {} .. {last} s, not the run from 0 to its stop time {} s",
+            times[0], spec.stop
+        )));
+    }
+    Ok((times, data))
+}
+
+/// Cubic Hermite interpolation in a sampled series with Catmull-Rom slopes (central
+/// differences; one-sided at the ends), held at the ends: continuous in value and slope, so
+/// that the loss is smooth in an estimated time shift.
+fn interpolate(t: &[f64], y: &[f64], at: f64) -> f64 {
+    let n = t.len();
+    if at <= t[0] {
+        return y[0];
+    }
+    if at >= t[n - 1] {
+        return y[n - 1];
+    }
+    let k = t.partition_point(|v| *v <= at).clamp(1, n - 1) - 1;
+    let h = t[k + 1] - t[k];
+    let slope = |i: usize| -> f64 {
+        let (a, b) = (i.saturating_sub(1), (i + 1).min(n - 1));
+        (y[b] - y[a]) / (t[b] - t[a])
+    };
+    let u = (at - t[k]) / h;
+    let (u2, u3) = (u * u, u * u * u);
+    (2.0 * u3 - 3.0 * u2 + 1.0) * y[k]
+        + (u3 - 2.0 * u2 + u) * h * slope(k)
+        + (-2.0 * u3 + 3.0 * u2) * y[k + 1]
+        + (u3 - u2) * h * slope(k + 1)
+}
+
+/// The fit's simulations with a cache: the traces of every log at a parameter vector.
+struct Simulator<'a> {
+    problem: &'a FmuProblem,
+    logs: &'a [Log],
+    dt: f64,
+    threads: usize,
+    cache: HashMap<Vec<u64>, Arc<Vec<Trace>>>,
+    order: Vec<Vec<u64>>,
+    simulations: usize,
+}
+
+type Trace = orca_optimiser::problem::fmu_problem::Trace;
+
+impl Simulator<'_> {
+    fn traces(&mut self, points: &[Vec<f64>]) -> Result<Vec<Arc<Vec<Trace>>>, String> {
+        let keys: Vec<Vec<u64>> = points.iter().map(|x| x.iter().map(|v| v.to_bits()).collect()).collect();
+        let mut todo: Vec<(usize, usize)> = Vec::new();
+        let mut seen = Vec::new();
+        for (i, k) in keys.iter().enumerate() {
+            if !self.cache.contains_key(k) && !seen.contains(k) {
+                seen.push(k.clone());
+                for l in 0..self.logs.len() {
+                    todo.push((i, l));
+                }
+            }
+        }
+        let outputs: Vec<Vec<&str>> = self
+            .logs
+            .iter()
+            .map(|l| l.channels.iter().map(|c| c.spec.output.as_str()).collect())
+            .collect();
+        let problem = self.problem;
+        let dt = self.dt;
+        let results: Vec<std::result::Result<Trace, String>> = std::thread::scope(|s| {
+            let chunks: Vec<Vec<(usize, usize)>> = (0..self.threads.max(1))
+                .map(|w| todo.iter().copied().skip(w).step_by(self.threads.max(1)).collect())
+                .collect();
+            let handles: Vec<_> = chunks
+                .into_iter()
+                .map(|chunk| {
+                    let outputs = &outputs;
+                    s.spawn(move || {
+                        chunk
+                            .into_iter()
+                            .map(|(i, l)| {
+                                let r = problem
+                                    .trace(&points[i], l, &outputs[l], dt)
+                                    .map_err(|e| format!("{e:#}"));
+                                ((i, l), r)
+                            })
+                            .collect::<Vec<_>>()
+                    })
+                })
+                .collect();
+            let mut all: Vec<((usize, usize), std::result::Result<Trace, String>)> =
+                handles.into_iter().flat_map(|h| h.join().unwrap_or_default()).collect();
+            all.sort_by_key(|(k, _)| *k);
+            all.into_iter().map(|(_, r)| r).collect()
+        });
+        self.simulations += results.len();
+        let mut by_point: BTreeMap<usize, Vec<Trace>> = BTreeMap::new();
+        for ((i, _), r) in todo.iter().zip(results) {
+            by_point.entry(*i).or_default().push(r?);
+        }
+        for (i, traces) in by_point {
+            let key = keys[i].clone();
+            self.cache.insert(key.clone(), Arc::new(traces));
+            self.order.push(key);
+            if self.order.len() > 64 {
+                let old = self.order.remove(0);
+                self.cache.remove(&old);
+            }
+        }
+        Ok(keys.iter().map(|k| self.cache[k].clone()).collect())
+    }
+
+    /// Residuals at estimated values `z` (the parameters, then the logs' shifts) from traces.
+    fn residuals(&self, traces: &[Trace], z: &[f64], p: usize) -> Vec<f64> {
+        let mut r = Vec::new();
+        for (l, log) in self.logs.iter().enumerate() {
+            let shift = log.shift.map_or(0.0, |k| z[p + k]);
+            let (t, series) = &traces[l];
+            for c in &log.channels {
+                let y = &series.iter().find(|(n, _)| *n == c.spec.output).expect("output traced").1;
+                for (k, tk) in log.times.iter().enumerate() {
+                    r.push(c.factor * (interpolate(t, y, tk + shift) - c.values[k]));
+                }
+            }
+        }
+        r
+    }
+
+    fn eval(&mut self, zs: &[Vec<f64>], p: usize) -> Result<Vec<Vec<f64>>, String> {
+        let points: Vec<Vec<f64>> = zs.iter().map(|z| z[..p].to_vec()).collect();
+        let traces = self.traces(&points)?;
+        Ok(zs.iter().zip(traces).map(|(z, t)| self.residuals(&t, z, p)).collect())
+    }
+}
+
+/// The checkpoint: the starts, the searches done and the one under way.
+#[derive(Clone, Debug, serde::Serialize, Deserialize)]
+struct Checkpoint {
+    fingerprint: String,
+    starts: Vec<Vec<f64>>,
+    done: Vec<LmState>,
+    current: Option<LmState>,
+    simulations: usize,
+}
+
+/// Per channel: (log, column, output, samples, rms, normalised rms) at some values.
+fn channel_rms(logs: &[Log], r: &[f64]) -> Vec<(f64, f64)> {
+    let mut out = Vec::new();
+    let mut i = 0;
+    for log in logs {
+        for c in &log.channels {
+            let n = log.times.len();
+            let ss: f64 = r[i..i + n].iter().map(|v| (v / c.factor).powi(2)).sum();
+            let rms = (ss / n as f64).sqrt();
+            out.push((rms, rms / c.sd));
+            i += n;
+        }
+    }
+    out
+}
+
+pub fn fit(a: &FitArgs) -> Result<()> {
+    let src = open_fmu(a.fmu.as_deref())?;
+    let md = &src.fmu.description;
+    let path = &a.problem;
+    let at = |e: String| usage(format!("fit file {}: {e}", path.display()));
+    let text = std::fs::read_to_string(path).map_err(|e| usage(format!("cannot read fit file {}: {e}", path.display())))?;
+    let file: FitFile = toml::from_str(&text).map_err(|e| at(e.to_string()))?;
+    let folder = path.parent().unwrap_or(Path::new(".")).to_path_buf();
+    if file.parameter.is_empty() || file.log.is_empty() {
+        return Err(at("a fit needs at least one [[parameter]] and one [[log]]".into()));
+    }
+    for p in &file.parameter {
+        if !(p.lower < p.upper) || !p.lower.is_finite() || !p.upper.is_finite() {
+            return Err(at(format!("parameter {}: lower {} must be below upper {}", p.name, p.lower, p.upper)));
+        }
+        if !(p.start >= p.lower && p.start <= p.upper) {
+            return Err(at(format!("parameter {}: start {} lies outside its bounds [{}, {}]", p.name, p.start, p.lower, p.upper)));
+        }
+        let v = md.variable(&p.name).map_err(|_| at(format!("parameter {}: not a variable of the FMU", p.name)))?;
+        if v.var_type != VarType::Real {
+            return Err(at(format!("parameter {}: a Real parameter is needed, the FMU's is {:?}", p.name, v.var_type)));
+        }
+    }
+    let dt = file.step.unwrap_or(0.001);
+    // The problem the simulations run in: the parameters as design variables, one scenario
+    // per log.
+    let mut logs = Vec::new();
+    let mut shift_bounds = Vec::new();
+    for (k, l) in file.log.iter().enumerate() {
+        let name = format!("log {} ({})", k + 1, l.file);
+        if l.channel.is_empty() {
+            return Err(at(format!("{name}: no [[log.channel]]")));
+        }
+        if !(l.stop > 0.0) {
+            return Err(at(format!("{name}: stop must be positive, got {}", l.stop)));
+        }
+        for c in &l.channel {
+            let v = md.variable(&c.output).map_err(|_| {
+                at(format!("{name}, channel \"{}\": output \"{}\" is not a variable of the FMU", c.column, c.output))
+            })?;
+            if !matches!(v.var_type, VarType::Real | VarType::Integer) {
+                return Err(at(format!("{name}, channel \"{}\": output \"{}\" is not numeric", c.column, c.output)));
+            }
+            if !(c.weight >= 0.0 && c.weight.is_finite() && c.scale.is_finite() && c.offset.is_finite()) {
+                return Err(at(format!("{name}, channel \"{}\": weight, scale and offset must be finite (weight >= 0)", c.column)));
+            }
+        }
+        let shift = match l.shift {
+            Some([lo, hi]) => {
+                if !(lo < hi) || lo < -l.stop || hi > l.stop {
+                    return Err(at(format!("{name}: shift = [{lo}, {hi}] must be an interval within the run")));
+                }
+                shift_bounds.push((lo, hi));
+                Some(shift_bounds.len() - 1)
+            }
+            None => None,
+        };
+        let log_path = folder.join(&l.file);
+        let (times, data) = read_log(&log_path, l)?;
+        let (lo_shift, hi_shift) = l.shift.map_or((0.0, 0.0), |[a, b]| (a, b));
+        let (t_lo, t_hi) = ((-lo_shift).max(0.0), l.stop - hi_shift.max(0.0));
+        let used: Vec<usize> = (0..times.len()).filter(|&i| times[i] >= t_lo && times[i] <= t_hi).collect();
+        if used.len() < 2 * file.parameter.len() + 2 {
+            return Err(usage(format!("log {}: only {} samples between {t_lo} and {t_hi} s", log_path.display(), used.len())));
+        }
+        let n = used.len() as f64;
+        let total_weight: f64 = l.channel.iter().map(|c| c.weight).sum();
+        let channels = l
+            .channel
+            .iter()
+            .zip(&data)
+            .map(|(c, d)| {
+                let values: Vec<f64> = used.iter().map(|&i| c.scale * d[i] + c.offset).collect();
+                let mean = values.iter().sum::<f64>() / n;
+                let sd = (values.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / n).sqrt();
+                let sd = if sd > 0.0 { sd } else { 1.0 };
+                let w = if total_weight > 0.0 { c.weight } else { 1.0 };
+                Channel {
+                    spec: c.clone(),
+                    values,
+                    sd,
+                    factor: (w / n).sqrt() / sd,
+                }
+            })
+            .collect();
+        logs.push(Log {
+            name: l.file.clone(),
+            spec: l.clone(),
+            times: used.iter().map(|&i| times[i]).collect(),
+            channels,
+            shift,
+        });
+    }
+    let mut spec = ProblemSpec {
+        title: file.title.clone(),
+        design: file
+            .parameter
+            .iter()
+            .map(|p| DesignVar {
+                name: p.name.clone(),
+                lower: p.lower,
+                upper: p.upper,
+                baseline: Some(p.start),
+                integer: false,
+                step: None,
+            })
+            .collect(),
+        scenario: logs
+            .iter()
+            .enumerate()
+            .map(|(k, l)| ScenarioSpec {
+                name: format!("log {}", k + 1),
+                start: 0.0,
+                stop: l.spec.stop,
+                step: Some(dt),
+                set: l.spec.set.clone(),
+            })
+            .collect(),
+        // The problem's machinery needs objectives; a fit reads traces only.
+        objective: [("unused 1", Reduction::Final), ("unused 2", Reduction::Max)]
+            .map(|(n, reduce)| ObjectiveSpec {
+                name: n.into(),
+                output: logs[0].channels[0].spec.output.clone(),
+                reduce,
+                aggregate: Aggregate::Worst,
+                normalise: false,
+                scenarios: None,
+                over_samples: None,
+                q: None,
+                k: None,
+            })
+            .to_vec(),
+        constraint: vec![],
+        fixed: file.fixed.clone(),
+        uncertain: vec![],
+        robust: None,
+    };
+    spec::resolve_files(&mut spec, &folder, &file_parameters(md)).map_err(at)?;
+    let problem = FmuProblem::new(src.fmu.clone(), spec).map_err(|e| usage(format!("{e:#}")))?;
+    let names: Vec<String> = file
+        .parameter
+        .iter()
+        .map(|p| p.name.clone())
+        .chain(logs.iter().filter(|l| l.shift.is_some()).map(|l| format!("shift {}", l.name)))
+        .collect();
+    let p = file.parameter.len();
+    let bounds: Vec<(f64, f64)> = file.parameter.iter().map(|q| (q.lower, q.upper)).chain(shift_bounds.iter().copied()).collect();
+    let start: Vec<f64> = file
+        .parameter
+        .iter()
+        .map(|q| q.start)
+        .chain(shift_bounds.iter().map(|(lo, hi)| if *lo <= 0.0 && *hi >= 0.0 { 0.0 } else { 0.5 * (lo + hi) }))
+        .collect();
+    // What decides the result: the fit file, the logs and the FMU.
+    let mut crc = crc32fast::Hasher::new();
+    crc.update(text.as_bytes());
+    for l in &file.log {
+        crc.update(&std::fs::read(folder.join(&l.file)).unwrap_or_default());
+    }
+    crc.update(md.guid.as_bytes());
+    let fingerprint = format!("{:08x} starts {} seed {} iterations {}", crc.finalize(), a.starts, a.seed, a.max_iterations);
+    let out = if a.resume {
+        a.out.clone()
+    } else {
+        free_folder(&a.out, a.force, |d| d.join("fit.json").exists() || d.join("checkpoint.json").exists(), false, "--resume continues an interrupted fit; ")
+    };
+    create_dir(&out)?;
+    let checkpoint_path = out.join("checkpoint.json");
+    let mut cp = if a.resume {
+        let text = std::fs::read_to_string(&checkpoint_path)
+            .map_err(|e| usage(format!("--resume: no checkpoint in {} ({e})", out.display())))?;
+        let cp: Checkpoint = serde_json::from_str(&text).map_err(|e| usage(format!("--resume: {}: {e}", checkpoint_path.display())))?;
+        if cp.fingerprint != fingerprint {
+            return Err(usage(format!(
+                "--resume: the checkpoint in {} is of another fit (its fit file, logs, FMU or --starts, --seed, --max-iterations differ)",
+                out.display()
+            )));
+        }
+        cp
+    } else {
+        let mut starts = vec![start.clone()];
+        if a.starts > 0 {
+            let d: Vec<Distribution> = bounds.iter().map(|(lo, hi)| Distribution::Uniform { lower: *lo, upper: *hi }).collect();
+            starts.extend(draw(Plan::LatinHypercube, &d, a.starts, a.seed).map_err(usage)?);
+        }
+        Checkpoint {
+            fingerprint,
+            starts,
+            done: vec![],
+            current: None,
+            simulations: 0,
+        }
+    };
+    let threads = a.threads.unwrap_or_else(default_threads).max(1);
+    let mut sim = Simulator {
+        problem: &problem,
+        logs: &logs,
+        dt,
+        threads,
+        cache: HashMap::new(),
+        order: Vec::new(),
+        simulations: 0,
+    };
+    let settings = LmSettings {
+        max_iterations: a.max_iterations,
+        ..LmSettings::default()
+    };
+    stop_on_ctrl_c();
+    let stop_after: Option<usize> = std::env::var("ORCA_OPT_TEST_STOP_AFTER_ITERATION").ok().and_then(|v| v.parse().ok());
+    let write_checkpoint = |cp: &Checkpoint| -> Result<()> {
+        orca_optimiser::run::write_atomic(&checkpoint_path, serde_json::to_string_pretty(cp)?.as_bytes()).map_err(out_err)
+    };
+    let mut iterations_total: usize = cp.done.iter().map(|s| s.iterations).sum::<usize>() + cp.current.as_ref().map_or(0, |s| s.iterations);
+    while cp.done.len() < cp.starts.len() {
+        let mut state = cp.current.take().unwrap_or_else(|| LmState::new(cp.starts[cp.done.len()].clone()));
+        let base_simulations = cp.simulations;
+        let mut paused = false;
+        {
+            let mut eval = |zs: &[Vec<f64>]| sim.eval(zs, p);
+            let mut after = |s: &LmState| -> bool {
+                iterations_total += 1;
+                let mut c = cp.clone();
+                c.current = Some(s.clone());
+                let _ = write_checkpoint(&c);
+                let stop = orca_optimiser::run::stop_requested() || stop_after == Some(iterations_total);
+                paused = stop;
+                !stop
+            };
+            levenberg_marquardt(&mut eval, &bounds, &settings, &mut state, &mut after)
+                .map_err(|e| anyhow!("start {}: {e}", cp.done.len() + 1))?;
+        }
+        cp.simulations = base_simulations + sim.simulations;
+        sim.simulations = 0;
+        if paused && state.stopped.is_none() {
+            cp.current = Some(state);
+            write_checkpoint(&cp)?;
+            return Err(crate::InterruptedError(format!(
+                "interrupted in start {} of {} after {iterations_total} iterations; continue with --resume --out {}",
+                cp.done.len() + 1,
+                cp.starts.len(),
+                out.display()
+            ))
+            .into());
+        }
+        eprintln!(
+            "start {} of {}: sum of squares {:.6e} after {} iterations ({})",
+            cp.done.len() + 1,
+            cp.starts.len(),
+            state.ssr.unwrap_or(f64::NAN),
+            state.iterations,
+            state.stopped.clone().unwrap_or_default()
+        );
+        cp.done.push(state);
+        write_checkpoint(&cp)?;
+    }
+    // The best start, its Jacobian and statistics.
+    let best = cp
+        .done
+        .iter()
+        .min_by(|x, y| x.ssr.unwrap_or(f64::INFINITY).total_cmp(&y.ssr.unwrap_or(f64::INFINITY)))
+        .cloned()
+        .ok_or_else(|| anyhow!("no start finished"))?;
+    let x = best.x.clone();
+    let r = sim.eval(std::slice::from_ref(&x), p).map_err(|e| anyhow!("{e}"))?.remove(0);
+    let r_start = sim.eval(std::slice::from_ref(&start), p).map_err(|e| anyhow!("{e}"))?.remove(0);
+    let mut eval = |zs: &[Vec<f64>]| sim.eval(zs, p);
+    let j = fit::jacobian(&mut eval, &x, &r, &bounds, settings.fd_step).map_err(|e| anyhow!("{e}"))?;
+    let stats = statistics(&j, &r, &x);
+    let name_refs: Vec<&str> = names.iter().map(String::as_str).collect();
+    let flags = determined(&stats, &bounds, &name_refs);
+    let simulations = cp.simulations + sim.simulations;
+    let loss = |r: &[f64]| r.iter().map(|v| v * v).sum::<f64>();
+    let (before, after) = (channel_rms(&logs, &r_start), channel_rms(&logs, &r));
+    // fit.json
+    let mut parameters = serde_json::Map::new();
+    for (k, q) in file.parameter.iter().enumerate() {
+        parameters.insert(
+            q.name.clone(),
+            json!({
+                "value": x[k], "ci95": [stats.ci95[k].0, stats.ci95[k].1], "std_error": stats.std_error[k],
+                "start": q.start, "lower": q.lower, "upper": q.upper,
+                "determined": flags[k].is_none(), "why_not": flags[k],
+            }),
+        );
+    }
+    let mut shifts = serde_json::Map::new();
+    for l in &logs {
+        if let Some(s) = l.shift {
+            let k = p + s;
+            shifts.insert(
+                l.name.clone(),
+                json!({"value": x[k], "ci95": [stats.ci95[k].0, stats.ci95[k].1], "lower": bounds[k].0, "upper": bounds[k].1}),
+            );
+        }
+    }
+    let mut channels = Vec::new();
+    let mut c = 0;
+    for l in &logs {
+        for ch in &l.channels {
+            channels.push(json!({
+                "log": l.name, "column": ch.spec.column, "output": ch.spec.output, "weight": ch.spec.weight,
+                "samples": l.times.len(), "sd": ch.sd,
+                "rms_start": before[c].0, "rms_fitted": after[c].0,
+                "nrms_start": before[c].1, "nrms_fitted": after[c].1,
+            }));
+            c += 1;
+        }
+    }
+    let summary = json!({
+        "title": file.title,
+        "parameters": parameters,
+        "shift": if shifts.is_empty() { serde_json::Value::Null } else { serde_json::Value::Object(shifts) },
+        "channels": channels,
+        "evaluations": simulations,
+        "loss": {"start": loss(&r_start), "fitted": loss(&r),
+                 "definition": "sum over logs and channels of weight * (r.m.s. residual / logged standard deviation)^2, on the log's own samples"},
+        "names": names,
+        "correlation": stats.correlation,
+        "residual_variance": stats.variance,
+        "dof": stats.dof,
+        "starts": cp.done.iter().zip(&cp.starts).map(|(s, z)| json!({"from": z, "to": s.x, "loss": s.ssr, "iterations": s.iterations, "stopped": s.stopped})).collect::<Vec<_>>(),
+        "seed": a.seed,
+    });
+    orca_optimiser::run::write_atomic(&out.join("fit.json"), serde_json::to_string_pretty(&summary)?.as_bytes()).map_err(out_err)?;
+    // parameters.csv
+    let mut rows = Vec::new();
+    for (k, n) in names.iter().enumerate() {
+        rows.push(vec![
+            n.clone(),
+            num(x[k]),
+            num(stats.ci95[k].0),
+            num(stats.ci95[k].1),
+            num(start[k]),
+            num(bounds[k].0),
+            num(bounds[k].1),
+            if k < p { flags[k].is_none().to_string() } else { String::new() },
+        ]);
+    }
+    report::write_csv(
+        &out.join("parameters.csv"),
+        &["name", "value", "ci95_low", "ci95_high", "start", "lower", "upper", "determined"].map(String::from),
+        &rows,
+    )
+    .map_err(out_err)?;
+    // fitted.toml
+    let mut toml_text = format!(
+        "# Fitted by orca-opt fit from {}: put these in a problem file's fixed values (or merge\n# them into its fixed = {{ ... }}) to optimise the car as the logs show it.\n",
+        path.display()
+    );
+    for (k, q) in file.parameter.iter().enumerate() {
+        if let Some(why) = &flags[k] {
+            toml_text += &format!("# {} is not determined by the logs: {why}\n", q.name);
+        }
+    }
+    toml_text += &format!(
+        "fixed = {{ {} }}\n",
+        file.parameter.iter().enumerate().map(|(k, q)| format!("\"{}\" = {}", q.name, num(x[k]))).collect::<Vec<_>>().join(", ")
+    );
+    orca_optimiser::run::write_atomic(&out.join("fitted.toml"), toml_text.as_bytes()).map_err(out_err)?;
+    // jacobian.csv: every residual with its derivatives, for checking.
+    let mut rows = Vec::new();
+    let mut i = 0;
+    for l in &logs {
+        for ch in &l.channels {
+            for t in &l.times {
+                let mut row = vec![l.name.clone(), ch.spec.column.clone(), num(*t), num(r[i])];
+                row.extend((0..names.len()).map(|k| num(j[(i, k)])));
+                rows.push(row);
+                i += 1;
+            }
+        }
+    }
+    let mut header = vec!["log".to_string(), "column".into(), "time".into(), "residual".into()];
+    header.extend(names.iter().map(|n| format!("d/d {n}")));
+    report::write_csv(&out.join("jacobian.csv"), &header, &rows).map_err(out_err)?;
+    write_report(&out, &file, &logs, &names, &x, &start, &stats, &flags, &sim, p)?;
+    let _ = std::fs::remove_file(&checkpoint_path);
+    for (k, q) in file.parameter.iter().enumerate() {
+        println!(
+            "{} = {} (95 % {} .. {}; start {}){}",
+            q.name,
+            sig4(x[k]),
+            sig4(stats.ci95[k].0),
+            sig4(stats.ci95[k].1),
+            sig4(q.start),
+            flags[k].as_ref().map(|w| format!(": NOT DETERMINED, {w}")).unwrap_or_default()
+        );
+    }
+    println!("{simulations} simulations; results in {}", out.display());
+    Ok(())
+}
+
+#[allow(clippy::too_many_arguments)]
+fn write_report(
+    out: &Path,
+    file: &FitFile,
+    logs: &[Log],
+    names: &[String],
+    x: &[f64],
+    start: &[f64],
+    stats: &fit::FitStatistics,
+    flags: &[Option<String>],
+    sim: &Simulator,
+    p: usize,
+) -> Result<()> {
+    let title = file.title.clone().unwrap_or_else(|| "parameter fit".into());
+    let mut page = Page::new(&format!("{title}: fit to logged runs"));
+    page.paragraph("Each parameter fitted to the logged channels (bounded Levenberg-Marquardt from the start values and space-filling starts), with its approximate 95 % interval from the Jacobian at the optimum and the residual variance. A parameter is flagged when its interval is wider than its bounds or it correlates above 0.95 with another: the logs do not tell it apart.");
+    page.heading("Parameters");
+    let rows: Vec<Vec<String>> = names
+        .iter()
+        .enumerate()
+        .map(|(k, n)| {
+            vec![
+                n.clone(),
+                sig4(x[k]),
+                format!("{} .. {}", sig4(stats.ci95[k].0), sig4(stats.ci95[k].1)),
+                sig4(start[k]),
+                if k < p {
+                    flags[k].as_ref().map_or("yes".to_string(), |w| format!("NO: {w}"))
+                } else {
+                    "(time shift)".into()
+                },
+            ]
+        })
+        .collect();
+    page.table(&["parameter".into(), "fitted".into(), "95 % interval".into(), "start".into(), "determined".into()], &rows);
+    page.heading("Correlation of the estimates");
+    let z: Vec<Vec<f64>> = stats.correlation.iter().map(|r| r.iter().map(|v| if v.is_finite() { *v } else { 0.0 }).collect()).collect();
+    let mut heat = plotly::Plot::new();
+    heat.add_trace(
+        plotly::HeatMap::new(names.to_vec(), names.to_vec(), z)
+            .zmin(-1.0)
+            .zmax(1.0)
+            .color_scale(plotly::common::ColorScale::Palette(plotly::common::ColorScalePalette::RdBu)),
+    );
+    heat.set_layout(plotly::Layout::new().title(plotly::common::Title::with_text("correlation")).height(420));
+    page.plot(&heat);
+    let traces_start = sim.cache.get(&start[..p].iter().map(|v| v.to_bits()).collect::<Vec<_>>()).cloned();
+    let traces_fit = sim.cache.get(&x[..p].iter().map(|v| v.to_bits()).collect::<Vec<_>>()).cloned();
+    for (l, log) in logs.iter().enumerate() {
+        page.heading(&format!("Log {}", esc(&log.name)));
+        let shift_fit = log.shift.map_or(0.0, |k| x[p + k]);
+        let shift_start = log.shift.map_or(0.0, |k| start[p + k]);
+        page.raw("<div class=\"row\">");
+        for c in &log.channels {
+            let logged: Vec<(f64, f64)> = log.times.iter().zip(&c.values).map(|(t, v)| (*t, *v)).collect();
+            let mut series: Vec<LineSeries> = vec![("logged".into(), "#444444".into(), false, logged.clone())];
+            let mut residual = Vec::new();
+            for (label, colour, traces, shift) in [("start", "#1f77b4", &traces_start, shift_start), ("fitted", "#d62728", &traces_fit, shift_fit)] {
+                if let Some(tr) = traces {
+                    let (t, s) = &tr[l];
+                    if let Some((_, y)) = s.iter().find(|(n, _)| *n == c.spec.output) {
+                        let pts: Vec<(f64, f64)> = log.times.iter().map(|tk| (*tk, interpolate(t, y, tk + shift))).collect();
+                        if label == "fitted" {
+                            residual = pts.iter().zip(&logged).map(|(a, b)| (a.0, a.1 - b.1)).collect();
+                        }
+                        series.push((label.into(), colour.into(), label == "start", pts));
+                    }
+                }
+            }
+            page.raw("<div>");
+            page.plot(&line_plot(&format!("{} ({})", c.spec.column, c.spec.output), "log time [s]", &c.spec.output, series));
+            page.plot(&line_plot(&format!("residual {}: fitted - logged", c.spec.column), "log time [s]", &c.spec.output, vec![("residual".into(), "#d62728".into(), false, residual)]));
+            page.raw("</div>");
+        }
+        page.raw("</div>");
+    }
+    page.write(out, "report.html")
+}
