@@ -267,7 +267,11 @@ pub fn statistics(j: &DMatrix<f64>, r: &[f64], x: &[f64]) -> FitStatistics {
     }
     let svd = (js.transpose() * &js).svd(true, true);
     let smax = svd.singular_values.max();
-    let v = svd.v_t.as_ref().map(|vt| vt.transpose()).unwrap_or_else(|| DMatrix::identity(p, p));
+    let v = svd
+        .v_t
+        .as_ref()
+        .map(|vt| vt.transpose())
+        .unwrap_or_else(|| DMatrix::identity(p, p));
     let mut cov = DMatrix::zeros(p, p);
     let mut unseen = vec![false; p];
     for (i, &s) in svd.singular_values.iter().enumerate() {
@@ -288,7 +292,13 @@ pub fn statistics(j: &DMatrix<f64>, r: &[f64], x: &[f64]) -> FitStatistics {
         }
     }
     let std_error: Vec<f64> = (0..p)
-        .map(|k| if unseen[k] { f64::INFINITY } else { cov[(k, k)].max(0.0).sqrt() })
+        .map(|k| {
+            if unseen[k] {
+                f64::INFINITY
+            } else {
+                cov[(k, k)].max(0.0).sqrt()
+            }
+        })
         .collect();
     let t = t975(dof);
     let ci95 = (0..p)

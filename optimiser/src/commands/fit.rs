@@ -131,7 +131,8 @@ struct Log {
 /// increasing, every used cell a finite number, the log reaching the stop time.
 fn read_log(path: &Path, spec: &LogSpec) -> Result<(Vec<f64>, Vec<Vec<f64>>)> {
     let file = path.display().to_string();
-    let text = std::fs::read_to_string(path).map_err(|e| usage(format!("log {file}: cannot be read: {e}")))?;
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| usage(format!("log {file}: cannot be read: {e}")))?;
     let mut header: Option<Vec<String>> = None;
     let mut cols = Vec::new();
     let mut times = Vec::new();
@@ -144,10 +145,16 @@ fn read_log(path: &Path, spec: &LogSpec) -> Result<(Vec<f64>, Vec<Vec<f64>>)> {
         }
         let cells: Vec<&str> = t.split([',', ';', '\t']).map(str::trim).collect();
         let Some(h) = &header else {
-            let names: Vec<String> = cells.iter().map(|c| c.trim_matches('"').to_string()).collect();
+            let names: Vec<String> = cells
+                .iter()
+                .map(|c| c.trim_matches('"').to_string())
+                .collect();
             let find = |c: &str| -> Result<usize> {
                 names.iter().position(|n| n == c).ok_or_else(|| {
-                    usage(format!("log {file}, line {line}: no column \"{c}\" (the columns are {})", names.join(", ")))
+                    usage(format!(
+                        "log {file}, line {line}: no column \"{c}\" (the columns are {})",
+                        names.join(", ")
+                    ))
                 })
             };
             cols.push(find(&spec.time)?);
@@ -162,7 +169,9 @@ fn read_log(path: &Path, spec: &LogSpec) -> Result<(Vec<f64>, Vec<Vec<f64>>)> {
             let c = cells.get(cols[j]).copied().unwrap_or("");
             match c.parse::<f64>() {
                 Ok(v) if v.is_finite() => Ok(v),
-                _ => Err(usage(format!("log {file}, line {line}, column \"{name}\": \"{c}\" is not a finite number"))),
+                _ => Err(usage(format!(
+                    "log {file}, line {line}, column \"{name}\": \"{c}\" is not a finite number"
+                ))),
             }
         };
         let time = value(0)?;
@@ -232,7 +241,10 @@ type Trace = orca_optimiser::problem::fmu_problem::Trace;
 
 impl Simulator<'_> {
     fn traces(&mut self, points: &[Vec<f64>]) -> Result<Vec<Arc<Vec<Trace>>>, String> {
-        let keys: Vec<Vec<u64>> = points.iter().map(|x| x.iter().map(|v| v.to_bits()).collect()).collect();
+        let keys: Vec<Vec<u64>> = points
+            .iter()
+            .map(|x| x.iter().map(|v| v.to_bits()).collect())
+            .collect();
         let mut todo: Vec<(usize, usize)> = Vec::new();
         let mut seen = Vec::new();
         for (i, k) in keys.iter().enumerate() {
@@ -252,7 +264,13 @@ impl Simulator<'_> {
         let dt = self.dt;
         let results: Vec<std::result::Result<Trace, String>> = std::thread::scope(|s| {
             let chunks: Vec<Vec<(usize, usize)>> = (0..self.threads.max(1))
-                .map(|w| todo.iter().copied().skip(w).step_by(self.threads.max(1)).collect())
+                .map(|w| {
+                    todo.iter()
+                        .copied()
+                        .skip(w)
+                        .step_by(self.threads.max(1))
+                        .collect()
+                })
                 .collect();
             let handles: Vec<_> = chunks
                 .into_iter()
@@ -271,8 +289,10 @@ impl Simulator<'_> {
                     })
                 })
                 .collect();
-            let mut all: Vec<((usize, usize), std::result::Result<Trace, String>)> =
-                handles.into_iter().flat_map(|h| h.join().unwrap_or_default()).collect();
+            let mut all: Vec<((usize, usize), std::result::Result<Trace, String>)> = handles
+                .into_iter()
+                .flat_map(|h| h.join().unwrap_or_default())
+                .collect();
             all.sort_by_key(|(k, _)| *k);
             all.into_iter().map(|(_, r)| r).collect()
         });
@@ -281,16 +301,31 @@ impl Simulator<'_> {
         for ((i, _), r) in todo.iter().zip(results) {
             by_point.entry(*i).or_default().push(r?);
         }
-        for (i, traces) in by_point {
-            let key = keys[i].clone();
-            self.cache.insert(key.clone(), Arc::new(traces));
-            self.order.push(key);
-            if self.order.len() > 64 {
-                let old = self.order.remove(0);
-                self.cache.remove(&old);
-            }
+        let fresh: BTreeMap<Vec<u64>, Arc<Vec<Trace>>> = by_point
+            .into_iter()
+            .map(|(i, traces)| (keys[i].clone(), Arc::new(traces)))
+            .collect();
+        let out = keys
+            .iter()
+            .map(|k| {
+                fresh
+                    .get(k)
+                    .or_else(|| self.cache.get(k))
+                    .cloned()
+                    .ok_or("a trace went missing")
+            })
+            .collect::<std::result::Result<Vec<_>, _>>()?;
+        // Kept for the next batches (the Jacobian's base point, the report), the oldest
+        // dropped beyond 64 parameter vectors.
+        for (k, v) in fresh {
+            self.order.push(k.clone());
+            self.cache.insert(k, v);
         }
-        Ok(keys.iter().map(|k| self.cache[k].clone()).collect())
+        while self.order.len() > 64 {
+            let old = self.order.remove(0);
+            self.cache.remove(&old);
+        }
+        Ok(out)
     }
 
     /// Residuals at estimated values `z` (the parameters, then the logs' shifts) from traces.
@@ -300,7 +335,11 @@ impl Simulator<'_> {
             let shift = log.shift.map_or(0.0, |k| z[p + k]);
             let (t, series) = &traces[l];
             for c in &log.channels {
-                let y = &series.iter().find(|(n, _)| *n == c.spec.output).expect("output traced").1;
+                let y = &series
+                    .iter()
+                    .find(|(n, _)| *n == c.spec.output)
+                    .expect("output traced")
+                    .1;
                 for (k, tk) in log.times.iter().enumerate() {
                     r.push(c.factor * (interpolate(t, y, tk + shift) - c.values[k]));
                 }
@@ -312,7 +351,11 @@ impl Simulator<'_> {
     fn eval(&mut self, zs: &[Vec<f64>], p: usize) -> Result<Vec<Vec<f64>>, String> {
         let points: Vec<Vec<f64>> = zs.iter().map(|z| z[..p].to_vec()).collect();
         let traces = self.traces(&points)?;
-        Ok(zs.iter().zip(traces).map(|(z, t)| self.residuals(&t, z, p)).collect())
+        Ok(zs
+            .iter()
+            .zip(traces)
+            .map(|(z, t)| self.residuals(&t, z, p))
+            .collect())
     }
 }
 
@@ -347,22 +390,36 @@ pub fn fit(a: &FitArgs) -> Result<()> {
     let md = &src.fmu.description;
     let path = &a.problem;
     let at = |e: String| usage(format!("fit file {}: {e}", path.display()));
-    let text = std::fs::read_to_string(path).map_err(|e| usage(format!("cannot read fit file {}: {e}", path.display())))?;
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| usage(format!("cannot read fit file {}: {e}", path.display())))?;
     let file: FitFile = toml::from_str(&text).map_err(|e| at(e.to_string()))?;
     let folder = path.parent().unwrap_or(Path::new(".")).to_path_buf();
     if file.parameter.is_empty() || file.log.is_empty() {
-        return Err(at("a fit needs at least one [[parameter]] and one [[log]]".into()));
+        return Err(at(
+            "a fit needs at least one [[parameter]] and one [[log]]".into()
+        ));
     }
     for p in &file.parameter {
         if !(p.lower < p.upper) || !p.lower.is_finite() || !p.upper.is_finite() {
-            return Err(at(format!("parameter {}: lower {} must be below upper {}", p.name, p.lower, p.upper)));
+            return Err(at(format!(
+                "parameter {}: lower {} must be below upper {}",
+                p.name, p.lower, p.upper
+            )));
         }
         if !(p.start >= p.lower && p.start <= p.upper) {
-            return Err(at(format!("parameter {}: start {} lies outside its bounds [{}, {}]", p.name, p.start, p.lower, p.upper)));
+            return Err(at(format!(
+                "parameter {}: start {} lies outside its bounds [{}, {}]",
+                p.name, p.start, p.lower, p.upper
+            )));
         }
-        let v = md.variable(&p.name).map_err(|_| at(format!("parameter {}: not a variable of the FMU", p.name)))?;
+        let v = md
+            .variable(&p.name)
+            .map_err(|_| at(format!("parameter {}: not a variable of the FMU", p.name)))?;
         if v.var_type != VarType::Real {
-            return Err(at(format!("parameter {}: a Real parameter is needed, the FMU's is {:?}", p.name, v.var_type)));
+            return Err(at(format!(
+                "parameter {}: a Real parameter is needed, the FMU's is {:?}",
+                p.name, v.var_type
+            )));
         }
     }
     let dt = file.step.unwrap_or(0.001);
@@ -380,19 +437,34 @@ pub fn fit(a: &FitArgs) -> Result<()> {
         }
         for c in &l.channel {
             let v = md.variable(&c.output).map_err(|_| {
-                at(format!("{name}, channel \"{}\": output \"{}\" is not a variable of the FMU", c.column, c.output))
+                at(format!(
+                    "{name}, channel \"{}\": output \"{}\" is not a variable of the FMU",
+                    c.column, c.output
+                ))
             })?;
             if !matches!(v.var_type, VarType::Real | VarType::Integer) {
-                return Err(at(format!("{name}, channel \"{}\": output \"{}\" is not numeric", c.column, c.output)));
+                return Err(at(format!(
+                    "{name}, channel \"{}\": output \"{}\" is not numeric",
+                    c.column, c.output
+                )));
             }
-            if !(c.weight >= 0.0 && c.weight.is_finite() && c.scale.is_finite() && c.offset.is_finite()) {
-                return Err(at(format!("{name}, channel \"{}\": weight, scale and offset must be finite (weight >= 0)", c.column)));
+            if !(c.weight >= 0.0
+                && c.weight.is_finite()
+                && c.scale.is_finite()
+                && c.offset.is_finite())
+            {
+                return Err(at(format!(
+                    "{name}, channel \"{}\": weight, scale and offset must be finite (weight >= 0)",
+                    c.column
+                )));
             }
         }
         let shift = match l.shift {
             Some([lo, hi]) => {
                 if !(lo < hi) || lo < -l.stop || hi > l.stop {
-                    return Err(at(format!("{name}: shift = [{lo}, {hi}] must be an interval within the run")));
+                    return Err(at(format!(
+                        "{name}: shift = [{lo}, {hi}] must be an interval within the run"
+                    )));
                 }
                 shift_bounds.push((lo, hi));
                 Some(shift_bounds.len() - 1)
@@ -403,9 +475,15 @@ pub fn fit(a: &FitArgs) -> Result<()> {
         let (times, data) = read_log(&log_path, l)?;
         let (lo_shift, hi_shift) = l.shift.map_or((0.0, 0.0), |[a, b]| (a, b));
         let (t_lo, t_hi) = ((-lo_shift).max(0.0), l.stop - hi_shift.max(0.0));
-        let used: Vec<usize> = (0..times.len()).filter(|&i| times[i] >= t_lo && times[i] <= t_hi).collect();
+        let used: Vec<usize> = (0..times.len())
+            .filter(|&i| times[i] >= t_lo && times[i] <= t_hi)
+            .collect();
         if used.len() < 2 * file.parameter.len() + 2 {
-            return Err(usage(format!("log {}: only {} samples between {t_lo} and {t_hi} s", log_path.display(), used.len())));
+            return Err(usage(format!(
+                "log {}: only {} samples between {t_lo} and {t_hi} s",
+                log_path.display(),
+                used.len()
+            )));
         }
         let n = used.len() as f64;
         let total_weight: f64 = l.channel.iter().map(|c| c.weight).sum();
@@ -485,15 +563,30 @@ pub fn fit(a: &FitArgs) -> Result<()> {
         .parameter
         .iter()
         .map(|p| p.name.clone())
-        .chain(logs.iter().filter(|l| l.shift.is_some()).map(|l| format!("shift {}", l.name)))
+        .chain(
+            logs.iter()
+                .filter(|l| l.shift.is_some())
+                .map(|l| format!("shift {}", l.name)),
+        )
         .collect();
     let p = file.parameter.len();
-    let bounds: Vec<(f64, f64)> = file.parameter.iter().map(|q| (q.lower, q.upper)).chain(shift_bounds.iter().copied()).collect();
+    let bounds: Vec<(f64, f64)> = file
+        .parameter
+        .iter()
+        .map(|q| (q.lower, q.upper))
+        .chain(shift_bounds.iter().copied())
+        .collect();
     let start: Vec<f64> = file
         .parameter
         .iter()
         .map(|q| q.start)
-        .chain(shift_bounds.iter().map(|(lo, hi)| if *lo <= 0.0 && *hi >= 0.0 { 0.0 } else { 0.5 * (lo + hi) }))
+        .chain(shift_bounds.iter().map(|(lo, hi)| {
+            if *lo <= 0.0 && *hi >= 0.0 {
+                0.0
+            } else {
+                0.5 * (lo + hi)
+            }
+        }))
         .collect();
     // What decides the result: the fit file, the logs and the FMU.
     let mut crc = crc32fast::Hasher::new();
@@ -502,18 +595,35 @@ pub fn fit(a: &FitArgs) -> Result<()> {
         crc.update(&std::fs::read(folder.join(&l.file)).unwrap_or_default());
     }
     crc.update(md.guid.as_bytes());
-    let fingerprint = format!("{:08x} starts {} seed {} iterations {}", crc.finalize(), a.starts, a.seed, a.max_iterations);
+    let fingerprint = format!(
+        "{:08x} starts {} seed {} iterations {}",
+        crc.finalize(),
+        a.starts,
+        a.seed,
+        a.max_iterations
+    );
     let out = if a.resume {
         a.out.clone()
     } else {
-        free_folder(&a.out, a.force, |d| d.join("fit.json").exists() || d.join("checkpoint.json").exists(), false, "--resume continues an interrupted fit; ")
+        free_folder(
+            &a.out,
+            a.force,
+            |d| d.join("fit.json").exists() || d.join("checkpoint.json").exists(),
+            false,
+            "--resume continues an interrupted fit; ",
+        )
     };
     create_dir(&out)?;
     let checkpoint_path = out.join("checkpoint.json");
     let mut cp = if a.resume {
-        let text = std::fs::read_to_string(&checkpoint_path)
-            .map_err(|e| usage(format!("--resume: no checkpoint in {} ({e})", out.display())))?;
-        let cp: Checkpoint = serde_json::from_str(&text).map_err(|e| usage(format!("--resume: {}: {e}", checkpoint_path.display())))?;
+        let text = std::fs::read_to_string(&checkpoint_path).map_err(|e| {
+            usage(format!(
+                "--resume: no checkpoint in {} ({e})",
+                out.display()
+            ))
+        })?;
+        let cp: Checkpoint = serde_json::from_str(&text)
+            .map_err(|e| usage(format!("--resume: {}: {e}", checkpoint_path.display())))?;
         if cp.fingerprint != fingerprint {
             return Err(usage(format!(
                 "--resume: the checkpoint in {} is of another fit (its fit file, logs, FMU or --starts, --seed, --max-iterations differ)",
@@ -524,7 +634,13 @@ pub fn fit(a: &FitArgs) -> Result<()> {
     } else {
         let mut starts = vec![start.clone()];
         if a.starts > 0 {
-            let d: Vec<Distribution> = bounds.iter().map(|(lo, hi)| Distribution::Uniform { lower: *lo, upper: *hi }).collect();
+            let d: Vec<Distribution> = bounds
+                .iter()
+                .map(|(lo, hi)| Distribution::Uniform {
+                    lower: *lo,
+                    upper: *hi,
+                })
+                .collect();
             starts.extend(draw(Plan::LatinHypercube, &d, a.starts, a.seed).map_err(usage)?);
         }
         Checkpoint {
@@ -550,13 +666,23 @@ pub fn fit(a: &FitArgs) -> Result<()> {
         ..LmSettings::default()
     };
     stop_on_ctrl_c();
-    let stop_after: Option<usize> = std::env::var("ORCA_OPT_TEST_STOP_AFTER_ITERATION").ok().and_then(|v| v.parse().ok());
+    let stop_after: Option<usize> = std::env::var("ORCA_OPT_TEST_STOP_AFTER_ITERATION")
+        .ok()
+        .and_then(|v| v.parse().ok());
     let write_checkpoint = |cp: &Checkpoint| -> Result<()> {
-        orca_optimiser::run::write_atomic(&checkpoint_path, serde_json::to_string_pretty(cp)?.as_bytes()).map_err(out_err)
+        orca_optimiser::run::write_atomic(
+            &checkpoint_path,
+            serde_json::to_string_pretty(cp)?.as_bytes(),
+        )
+        .map_err(out_err)
     };
-    let mut iterations_total: usize = cp.done.iter().map(|s| s.iterations).sum::<usize>() + cp.current.as_ref().map_or(0, |s| s.iterations);
+    let mut iterations_total: usize = cp.done.iter().map(|s| s.iterations).sum::<usize>()
+        + cp.current.as_ref().map_or(0, |s| s.iterations);
     while cp.done.len() < cp.starts.len() {
-        let mut state = cp.current.take().unwrap_or_else(|| LmState::new(cp.starts[cp.done.len()].clone()));
+        let mut state = cp
+            .current
+            .take()
+            .unwrap_or_else(|| LmState::new(cp.starts[cp.done.len()].clone()));
         let base_simulations = cp.simulations;
         let mut paused = false;
         {
@@ -566,7 +692,8 @@ pub fn fit(a: &FitArgs) -> Result<()> {
                 let mut c = cp.clone();
                 c.current = Some(s.clone());
                 let _ = write_checkpoint(&c);
-                let stop = orca_optimiser::run::stop_requested() || stop_after == Some(iterations_total);
+                let stop =
+                    orca_optimiser::run::stop_requested() || stop_after == Some(iterations_total);
                 paused = stop;
                 !stop
             };
@@ -601,14 +728,25 @@ pub fn fit(a: &FitArgs) -> Result<()> {
     let best = cp
         .done
         .iter()
-        .min_by(|x, y| x.ssr.unwrap_or(f64::INFINITY).total_cmp(&y.ssr.unwrap_or(f64::INFINITY)))
+        .min_by(|x, y| {
+            x.ssr
+                .unwrap_or(f64::INFINITY)
+                .total_cmp(&y.ssr.unwrap_or(f64::INFINITY))
+        })
         .cloned()
         .ok_or_else(|| anyhow!("no start finished"))?;
     let x = best.x.clone();
-    let r = sim.eval(std::slice::from_ref(&x), p).map_err(|e| anyhow!("{e}"))?.remove(0);
-    let r_start = sim.eval(std::slice::from_ref(&start), p).map_err(|e| anyhow!("{e}"))?.remove(0);
+    let r = sim
+        .eval(std::slice::from_ref(&x), p)
+        .map_err(|e| anyhow!("{e}"))?
+        .remove(0);
+    let r_start = sim
+        .eval(std::slice::from_ref(&start), p)
+        .map_err(|e| anyhow!("{e}"))?
+        .remove(0);
     let mut eval = |zs: &[Vec<f64>]| sim.eval(zs, p);
-    let j = fit::jacobian(&mut eval, &x, &r, &bounds, settings.fd_step).map_err(|e| anyhow!("{e}"))?;
+    let j =
+        fit::jacobian(&mut eval, &x, &r, &bounds, settings.fd_step).map_err(|e| anyhow!("{e}"))?;
     let stats = statistics(&j, &r, &x);
     let name_refs: Vec<&str> = names.iter().map(String::as_str).collect();
     let flags = determined(&stats, &bounds, &name_refs);
@@ -665,7 +803,11 @@ pub fn fit(a: &FitArgs) -> Result<()> {
         "starts": cp.done.iter().zip(&cp.starts).map(|(s, z)| json!({"from": z, "to": s.x, "loss": s.ssr, "iterations": s.iterations, "stopped": s.stopped})).collect::<Vec<_>>(),
         "seed": a.seed,
     });
-    orca_optimiser::run::write_atomic(&out.join("fit.json"), serde_json::to_string_pretty(&summary)?.as_bytes()).map_err(out_err)?;
+    orca_optimiser::run::write_atomic(
+        &out.join("fit.json"),
+        serde_json::to_string_pretty(&summary)?.as_bytes(),
+    )
+    .map_err(out_err)?;
     // parameters.csv
     let mut rows = Vec::new();
     for (k, n) in names.iter().enumerate() {
@@ -677,12 +819,26 @@ pub fn fit(a: &FitArgs) -> Result<()> {
             num(start[k]),
             num(bounds[k].0),
             num(bounds[k].1),
-            if k < p { flags[k].is_none().to_string() } else { String::new() },
+            if k < p {
+                flags[k].is_none().to_string()
+            } else {
+                String::new()
+            },
         ]);
     }
     report::write_csv(
         &out.join("parameters.csv"),
-        &["name", "value", "ci95_low", "ci95_high", "start", "lower", "upper", "determined"].map(String::from),
+        &[
+            "name",
+            "value",
+            "ci95_low",
+            "ci95_high",
+            "start",
+            "lower",
+            "upper",
+            "determined",
+        ]
+        .map(String::from),
         &rows,
     )
     .map_err(out_err)?;
@@ -698,9 +854,15 @@ pub fn fit(a: &FitArgs) -> Result<()> {
     }
     toml_text += &format!(
         "fixed = {{ {} }}\n",
-        file.parameter.iter().enumerate().map(|(k, q)| format!("\"{}\" = {}", q.name, num(x[k]))).collect::<Vec<_>>().join(", ")
+        file.parameter
+            .iter()
+            .enumerate()
+            .map(|(k, q)| format!("\"{}\" = {}", q.name, num(x[k])))
+            .collect::<Vec<_>>()
+            .join(", ")
     );
-    orca_optimiser::run::write_atomic(&out.join("fitted.toml"), toml_text.as_bytes()).map_err(out_err)?;
+    orca_optimiser::run::write_atomic(&out.join("fitted.toml"), toml_text.as_bytes())
+        .map_err(out_err)?;
     // jacobian.csv: every residual with its derivatives, for checking.
     let mut rows = Vec::new();
     let mut i = 0;
@@ -714,10 +876,20 @@ pub fn fit(a: &FitArgs) -> Result<()> {
             }
         }
     }
-    let mut header = vec!["log".to_string(), "column".into(), "time".into(), "residual".into()];
+    let mut header = vec![
+        "log".to_string(),
+        "column".into(),
+        "time".into(),
+        "residual".into(),
+    ];
     header.extend(names.iter().map(|n| format!("d/d {n}")));
     report::write_csv(&out.join("jacobian.csv"), &header, &rows).map_err(out_err)?;
-    write_report(&out, &file, &logs, &names, &x, &start, &stats, &flags, &sim, p)?;
+    let traces = sim
+        .traces(&[start[..p].to_vec(), x[..p].to_vec()])
+        .map_err(|e| anyhow!("{e}"))?;
+    write_report(
+        &out, &file, &logs, &names, &x, &start, &stats, &flags, &traces, p,
+    )?;
     let _ = std::fs::remove_file(&checkpoint_path);
     for (k, q) in file.parameter.iter().enumerate() {
         println!(
@@ -727,7 +899,10 @@ pub fn fit(a: &FitArgs) -> Result<()> {
             sig4(stats.ci95[k].0),
             sig4(stats.ci95[k].1),
             sig4(q.start),
-            flags[k].as_ref().map(|w| format!(": NOT DETERMINED, {w}")).unwrap_or_default()
+            flags[k]
+                .as_ref()
+                .map(|w| format!(": NOT DETERMINED, {w}"))
+                .unwrap_or_default()
         );
     }
     println!("{simulations} simulations; results in {}", out.display());
@@ -744,7 +919,7 @@ fn write_report(
     start: &[f64],
     stats: &fit::FitStatistics,
     flags: &[Option<String>],
-    sim: &Simulator,
+    traces: &[Arc<Vec<Trace>>],
     p: usize,
 ) -> Result<()> {
     let title = file.title.clone().unwrap_or_else(|| "parameter fit".into());
@@ -761,51 +936,103 @@ fn write_report(
                 format!("{} .. {}", sig4(stats.ci95[k].0), sig4(stats.ci95[k].1)),
                 sig4(start[k]),
                 if k < p {
-                    flags[k].as_ref().map_or("yes".to_string(), |w| format!("NO: {w}"))
+                    flags[k]
+                        .as_ref()
+                        .map_or("yes".to_string(), |w| format!("NO: {w}"))
                 } else {
                     "(time shift)".into()
                 },
             ]
         })
         .collect();
-    page.table(&["parameter".into(), "fitted".into(), "95 % interval".into(), "start".into(), "determined".into()], &rows);
+    page.table(
+        &[
+            "parameter".into(),
+            "fitted".into(),
+            "95 % interval".into(),
+            "start".into(),
+            "determined".into(),
+        ],
+        &rows,
+    );
     page.heading("Correlation of the estimates");
-    let z: Vec<Vec<f64>> = stats.correlation.iter().map(|r| r.iter().map(|v| if v.is_finite() { *v } else { 0.0 }).collect()).collect();
+    let z: Vec<Vec<f64>> = stats
+        .correlation
+        .iter()
+        .map(|r| {
+            r.iter()
+                .map(|v| if v.is_finite() { *v } else { 0.0 })
+                .collect()
+        })
+        .collect();
     let mut heat = plotly::Plot::new();
     heat.add_trace(
         plotly::HeatMap::new(names.to_vec(), names.to_vec(), z)
             .zmin(-1.0)
             .zmax(1.0)
-            .color_scale(plotly::common::ColorScale::Palette(plotly::common::ColorScalePalette::RdBu)),
+            .color_scale(plotly::common::ColorScale::Palette(
+                plotly::common::ColorScalePalette::RdBu,
+            )),
     );
-    heat.set_layout(plotly::Layout::new().title(plotly::common::Title::with_text("correlation")).height(420));
+    heat.set_layout(
+        plotly::Layout::new()
+            .title(plotly::common::Title::with_text("correlation"))
+            .height(420),
+    );
     page.plot(&heat);
-    let traces_start = sim.cache.get(&start[..p].iter().map(|v| v.to_bits()).collect::<Vec<_>>()).cloned();
-    let traces_fit = sim.cache.get(&x[..p].iter().map(|v| v.to_bits()).collect::<Vec<_>>()).cloned();
+    let traces_start = Some(traces[0].clone());
+    let traces_fit = Some(traces[1].clone());
     for (l, log) in logs.iter().enumerate() {
         page.heading(&format!("Log {}", esc(&log.name)));
         let shift_fit = log.shift.map_or(0.0, |k| x[p + k]);
         let shift_start = log.shift.map_or(0.0, |k| start[p + k]);
         page.raw("<div class=\"row\">");
         for c in &log.channels {
-            let logged: Vec<(f64, f64)> = log.times.iter().zip(&c.values).map(|(t, v)| (*t, *v)).collect();
-            let mut series: Vec<LineSeries> = vec![("logged".into(), "#444444".into(), false, logged.clone())];
+            let logged: Vec<(f64, f64)> = log
+                .times
+                .iter()
+                .zip(&c.values)
+                .map(|(t, v)| (*t, *v))
+                .collect();
+            let mut series: Vec<LineSeries> =
+                vec![("logged".into(), "#444444".into(), false, logged.clone())];
             let mut residual = Vec::new();
-            for (label, colour, traces, shift) in [("start", "#1f77b4", &traces_start, shift_start), ("fitted", "#d62728", &traces_fit, shift_fit)] {
+            for (label, colour, traces, shift) in [
+                ("start", "#1f77b4", &traces_start, shift_start),
+                ("fitted", "#d62728", &traces_fit, shift_fit),
+            ] {
                 if let Some(tr) = traces {
                     let (t, s) = &tr[l];
                     if let Some((_, y)) = s.iter().find(|(n, _)| *n == c.spec.output) {
-                        let pts: Vec<(f64, f64)> = log.times.iter().map(|tk| (*tk, interpolate(t, y, tk + shift))).collect();
+                        let pts: Vec<(f64, f64)> = log
+                            .times
+                            .iter()
+                            .map(|tk| (*tk, interpolate(t, y, tk + shift)))
+                            .collect();
                         if label == "fitted" {
-                            residual = pts.iter().zip(&logged).map(|(a, b)| (a.0, a.1 - b.1)).collect();
+                            residual = pts
+                                .iter()
+                                .zip(&logged)
+                                .map(|(a, b)| (a.0, a.1 - b.1))
+                                .collect();
                         }
                         series.push((label.into(), colour.into(), label == "start", pts));
                     }
                 }
             }
             page.raw("<div>");
-            page.plot(&line_plot(&format!("{} ({})", c.spec.column, c.spec.output), "log time [s]", &c.spec.output, series));
-            page.plot(&line_plot(&format!("residual {}: fitted - logged", c.spec.column), "log time [s]", &c.spec.output, vec![("residual".into(), "#d62728".into(), false, residual)]));
+            page.plot(&line_plot(
+                &format!("{} ({})", c.spec.column, c.spec.output),
+                "log time [s]",
+                &c.spec.output,
+                series,
+            ));
+            page.plot(&line_plot(
+                &format!("residual {}: fitted - logged", c.spec.column),
+                "log time [s]",
+                &c.spec.output,
+                vec![("residual".into(), "#d62728".into(), false, residual)],
+            ));
             page.raw("</div>");
         }
         page.raw("</div>");

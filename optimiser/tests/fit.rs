@@ -1,0 +1,409 @@
+//! `orca-opt fit` against logs the FMU itself made at known parameter values (2 % Gaussian
+//! noise, a 5 ms clock offset, 200 Hz, on the sample stage road): the truth is recovered
+//! within the reported intervals and 5 % (0.5 % without noise), the intervals hold the truth
+//! in about 95 % of seeded noise draws, a pair that acts only through its product is flagged,
+//! an interrupted fit resumes to the same answer, and bad input is refused by name.
+
+mod common;
+use common::{dir as tmp, err, json, run};
+use rand::{Rng, SeedableRng};
+use std::path::{Path, PathBuf};
+
+const TRUE: [(&str, f64, f64, f64, f64); 4] = [
+    // name, truth, lower, upper, start (the FMU's own value)
+    ("tyre.Ct", 1800.0, 600.0, 2500.0, 1236.45),
+    ("tyre.Kt", 430000.0, 300000.0, 700000.0, 480000.0),
+    ("spring.front.k_main", 92000.0, 50000.0, 130000.0, 80439.7),
+    ("spring.rear.k_main", 76000.0, 50000.0, 130000.0, 86627.4),
+];
+const SOLVER: &str = r#""solver.rtol" = 1e-9, "solver.atol_position" = 1e-9, "solver.atol_velocity" = 1e-8, "solver.atol_force" = 1e-5"#;
+const CHANNELS: [(&str, &str, f64); 3] = [
+    ("seat_az", "seat.az", 1.0),
+    ("pot_front", "suspension.front.stroke", 1000.0),
+    ("pot_rear", "suspension.rear.stroke", 1000.0),
+];
+const STOP: f64 = 4.0;
+
+fn road() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/data/stage-road.csv")
+}
+
+/// The FMU's run at the true values (1 ms), as the logger's source: time and channels in
+/// the log's units.
+fn truth_run(d: &Path) -> (Vec<f64>, Vec<Vec<f64>>) {
+    let out = d.join("truth");
+    let mut args: Vec<String> = [
+        "simulate",
+        "--scenario",
+        "hopa",
+        "--stop",
+        "4.05",
+        "--force",
+        "--out",
+    ]
+    .map(String::from)
+    .to_vec();
+    args.push(out.to_str().unwrap().into());
+    let mut sets = vec![
+        "road.profile=4".to_string(),
+        format!("road.file={}", road().display()),
+        "vehicle.v0=20".into(),
+        "solver.rtol=1e-9".into(),
+        "solver.atol_position=1e-9".into(),
+        "solver.atol_velocity=1e-8".into(),
+        "solver.atol_force=1e-5".into(),
+    ];
+    sets.extend(TRUE.iter().map(|(n, v, ..)| format!("{n}={v}")));
+    for s in sets {
+        args.push("--set".into());
+        args.push(s);
+    }
+    let refs: Vec<&str> = args.iter().map(String::as_str).collect();
+    let o = run(&refs);
+    assert!(o.status.success(), "{}", err(&o));
+    let rows = common::csv(&out.join("timeseries.csv"));
+    let col = |n: &str| rows[0].iter().position(|h| h == n).unwrap();
+    let t: Vec<f64> = rows[1..].iter().map(|r| r[0].parse().unwrap()).collect();
+    let ch = CHANNELS
+        .iter()
+        .map(|(_, o, scale)| {
+            rows[1..]
+                .iter()
+                .map(|r| scale * r[col(o)].parse::<f64>().unwrap())
+                .collect()
+        })
+        .collect();
+    (t, ch)
+}
+
+/// A log of the run: every 5th sample (200 Hz), the value at t + shift_ms, plus Gaussian
+/// noise of `noise` times each channel's standard deviation.
+fn write_log(path: &Path, t: &[f64], ch: &[Vec<f64>], noise: f64, shift_ms: usize, seed: u64) {
+    let n = t.iter().filter(|x| **x <= STOP + 1e-9).count();
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+    let mut gauss = || {
+        // Box-Muller.
+        let (u, v): (f64, f64) = (rng.random::<f64>().max(1e-300), rng.random());
+        (-2.0 * u.ln()).sqrt() * (2.0 * std::f64::consts::PI * v).cos()
+    };
+    let mut text = String::from("time,seat_az,pot_front,pot_rear\n");
+    let sd: Vec<f64> = ch
+        .iter()
+        .map(|y| {
+            let m = y[..n].iter().sum::<f64>() / n as f64;
+            (y[..n].iter().map(|v| (v - m).powi(2)).sum::<f64>() / n as f64).sqrt()
+        })
+        .collect();
+    for k in (0..n).step_by(5) {
+        text += &format!("{:.4}", t[k]);
+        for (c, y) in ch.iter().enumerate() {
+            text += &format!(",{}", y[k + shift_ms] + noise * sd[c] * gauss());
+        }
+        text += "\n";
+    }
+    std::fs::write(path, text).unwrap();
+}
+
+/// A fit file of the four parameters on `log`, with a shift interval when given.
+fn fit_file(path: &Path, log: &Path, shift: bool, params: &str) -> PathBuf {
+    let mut text = format!("title = \"test fit\"\nfixed = {{ {SOLVER} }}\n{params}");
+    text += &format!(
+        "[[log]]\nfile = \"{}\"\nstop = {STOP}\nset = {{ \"road.profile\" = 4, \"road.file\" = \"{}\", \"vehicle.v0\" = 20.0 }}\n",
+        log.display(),
+        road().display()
+    );
+    if shift {
+        text += "shift = [-0.02, 0.02]\n";
+    }
+    for (c, o, scale) in CHANNELS {
+        text += &format!(
+            "[[log.channel]]\ncolumn = \"{c}\"\noutput = \"{o}\"\nscale = {}\n",
+            1.0 / scale
+        );
+    }
+    std::fs::write(path, text).unwrap();
+    path.to_path_buf()
+}
+
+fn four() -> String {
+    TRUE.iter()
+        .map(|(n, _, lo, hi, s)| {
+            format!("[[parameter]]\nname = \"{n}\"\nlower = {lo}\nupper = {hi}\nstart = {s}\n")
+        })
+        .collect()
+}
+
+fn fit(problem: &Path, out: &Path, extra: &[&str]) -> serde_json::Value {
+    let o = run(&[
+        &[
+            "fit",
+            "--problem",
+            problem.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+            "--force",
+        ][..],
+        extra,
+    ]
+    .concat());
+    assert!(o.status.success(), "{}", err(&o));
+    json(&out.join("fit.json"))
+}
+
+#[test]
+fn recovers_four_parameters_with_noise_and_a_shift_and_without() {
+    let d = tmp("fit-recover");
+    let (t, ch) = truth_run(&d);
+    write_log(&d.join("noisy.csv"), &t, &ch, 0.02, 5, 1);
+    let j = fit(
+        &fit_file(&d.join("noisy.toml"), &d.join("noisy.csv"), true, &four()),
+        &d.join("noisy"),
+        &["--starts", "2"],
+    );
+    for (n, truth, ..) in TRUE {
+        let p = &j["parameters"][n];
+        let (v, lo, hi) = (
+            p["value"].as_f64().unwrap(),
+            p["ci95"][0].as_f64().unwrap(),
+            p["ci95"][1].as_f64().unwrap(),
+        );
+        eprintln!("{n}: {v} ({lo} .. {hi}), truth {truth}");
+        assert!(
+            lo <= truth && truth <= hi,
+            "{n}: truth {truth} outside {lo} .. {hi}"
+        );
+        assert!((v / truth - 1.0).abs() < 0.05, "{n}: {v}");
+        assert_eq!(p["determined"], true, "{n}");
+    }
+    let s = &j["shift"][d.join("noisy.csv").to_str().unwrap()];
+    let (lo, hi) = (
+        s["ci95"][0].as_f64().unwrap(),
+        s["ci95"][1].as_f64().unwrap(),
+    );
+    assert!(lo <= 0.005 && 0.005 <= hi, "shift {s}");
+    for c in j["channels"].as_array().unwrap() {
+        // Fitted: the residual is the noise, 2 % of the channel's deviation.
+        let (before, after) = (
+            c["nrms_start"].as_f64().unwrap(),
+            c["nrms_fitted"].as_f64().unwrap(),
+        );
+        assert!(after < before && (after - 0.02).abs() < 0.003, "{c}");
+    }
+    // fitted.toml is a problem-file fragment with the fitted values.
+    let fragment: toml::Value =
+        toml::from_str(&common::read(&d.join("noisy").join("fitted.toml"))).unwrap();
+    for (n, ..) in TRUE {
+        assert_eq!(
+            fragment["fixed"][n].as_float().unwrap(),
+            j["parameters"][n]["value"].as_f64().unwrap()
+        );
+    }
+    let rows = common::csv(&d.join("noisy").join("parameters.csv"));
+    assert_eq!(rows.len(), 1 + 4 + 1, "four parameters and the shift");
+    // Without noise or shift: within 0.5 %.
+    write_log(&d.join("clean.csv"), &t, &ch, 0.0, 0, 1);
+    let j = fit(
+        &fit_file(&d.join("clean.toml"), &d.join("clean.csv"), false, &four()),
+        &d.join("clean"),
+        &["--starts", "0"],
+    );
+    for (n, truth, ..) in TRUE {
+        let v = j["parameters"][n]["value"].as_f64().unwrap();
+        assert!((v / truth - 1.0).abs() < 0.005, "{n}: {v} against {truth}");
+    }
+    let _ = std::fs::remove_dir_all(&d);
+}
+
+#[test]
+fn the_intervals_hold_the_truth_in_about_95_percent_of_noise_draws() {
+    let d = tmp("fit-calibration");
+    let (t, ch) = truth_run(&d);
+    let draws = 20;
+    let mut inside = 0;
+    for seed in 0..draws {
+        let log = d.join(format!("log{seed}.csv"));
+        write_log(&log, &t, &ch, 0.02, 5, 100 + seed);
+        let j = fit(
+            &fit_file(&d.join(format!("fit{seed}.toml")), &log, true, &four()),
+            &d.join(format!("out{seed}")),
+            &["--starts", "0"],
+        );
+        for (n, truth, ..) in TRUE {
+            let ci = &j["parameters"][n]["ci95"];
+            inside +=
+                usize::from(ci[0].as_f64().unwrap() <= truth && truth <= ci[1].as_f64().unwrap());
+        }
+    }
+    eprintln!(
+        "the truth lies inside the 95 % interval in {inside} of {} cases",
+        draws * 4
+    );
+    // 95 % of 80 is 76; a binomial count below 69 has a probability under 1 %.
+    assert!(inside >= 69, "{inside} of {}", draws * 4);
+    let _ = std::fs::remove_dir_all(&d);
+}
+
+#[test]
+fn a_pair_that_acts_only_through_its_product_is_flagged() {
+    let d = tmp("fit-product");
+    let (t, ch) = truth_run(&d);
+    write_log(&d.join("log.csv"), &t, &ch, 0.02, 0, 3);
+    // The low-speed compression slope and its multiplier d1 enter the model only as their
+    // product; the rear spring is determined.
+    let params = "[[parameter]]\nname = \"damper.front.c_ls_comp\"\nlower = 6000.0\nupper = 26000.0\nstart = 12903.7\n\
+        [[parameter]]\nname = \"damper.front.d1\"\nlower = 0.5\nupper = 1.5\nstart = 1.0\n\
+        [[parameter]]\nname = \"spring.rear.k_main\"\nlower = 50000.0\nupper = 130000.0\nstart = 86627.4\n";
+    let mut text = common::read(&fit_file(
+        &d.join("fit.toml"),
+        &d.join("log.csv"),
+        false,
+        params,
+    ));
+    // The other parameters at the truth, so that the spring is fitted to its true value.
+    text = text.replace(
+        "fixed = { ",
+        "fixed = { \"tyre.Ct\" = 1800.0, \"tyre.Kt\" = 430000.0, \"spring.front.k_main\" = 92000.0, ",
+    );
+    std::fs::write(d.join("fit.toml"), text).unwrap();
+    let j = fit(&d.join("fit.toml"), &d.join("out"), &["--starts", "0"]);
+    for n in ["damper.front.c_ls_comp", "damper.front.d1"] {
+        let p = &j["parameters"][n];
+        assert_eq!(p["determined"], false, "{n}: {p}");
+        assert!(
+            p["why_not"].as_str().unwrap().contains("correlation"),
+            "{p}"
+        );
+    }
+    let rear = &j["parameters"]["spring.rear.k_main"];
+    assert_eq!(rear["determined"], true, "{rear}");
+    assert!(
+        (rear["value"].as_f64().unwrap() / 76000.0 - 1.0).abs() < 0.01,
+        "{rear}"
+    );
+    let _ = std::fs::remove_dir_all(&d);
+}
+
+#[test]
+fn an_interrupted_fit_resumes_to_the_same_answer() {
+    let d = tmp("fit-resume");
+    let (t, ch) = truth_run(&d);
+    write_log(&d.join("log.csv"), &t, &ch, 0.02, 5, 7);
+    let problem = fit_file(&d.join("fit.toml"), &d.join("log.csv"), true, &four());
+    let whole = fit(&problem, &d.join("whole"), &["--starts", "1"]);
+    let parts = d.join("parts");
+    let o = common::bin()
+        .args([
+            "fit",
+            "--problem",
+            problem.to_str().unwrap(),
+            "--out",
+            parts.to_str().unwrap(),
+            "--starts",
+            "1",
+        ])
+        .env("ORCA_OPT_TEST_STOP_AFTER_ITERATION", "4")
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(130), "{}", err(&o));
+    assert!(err(&o).contains("continue with --resume"), "{}", err(&o));
+    assert!(parts.join("checkpoint.json").exists() && !parts.join("fit.json").exists());
+    let o = run(&[
+        "fit",
+        "--problem",
+        problem.to_str().unwrap(),
+        "--out",
+        parts.to_str().unwrap(),
+        "--starts",
+        "1",
+        "--resume",
+    ]);
+    assert!(o.status.success(), "{}", err(&o));
+    let resumed = json(&parts.join("fit.json"));
+    assert_eq!(whole["parameters"], resumed["parameters"]);
+    assert_eq!(whole["starts"], resumed["starts"]);
+    // Another fit's checkpoint is refused.
+    let o = run(&[
+        "fit",
+        "--problem",
+        problem.to_str().unwrap(),
+        "--out",
+        parts.to_str().unwrap(),
+        "--starts",
+        "2",
+        "--resume",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    let _ = std::fs::remove_dir_all(&d);
+}
+
+#[test]
+fn bad_input_is_refused_naming_the_file_column_and_line() {
+    let d = tmp("fit-bad");
+    let good = "time,seat_az,pot_front,pot_rear\n0,0.1,1,2\n0.5,0.2,1,2\n1.0,0.1,1,3\n1.5,0.3,1,2\n2.0,0.1,2,2\n2.5,0.2,1,2\n3.0,0.1,1,3\n3.5,0.3,1,2\n4.0,0.1,2,2\n4.5,0.1,2,2\n";
+    let cases: Vec<(&str, String, &str, &str)> = vec![
+        (
+            "nocolumn.csv",
+            good.replace("pot_rear", "pot_back"),
+            "",
+            "line 1: no column \"pot_rear\"",
+        ),
+        (
+            "times.csv",
+            good.replace("1.5,0.3", "0.9,0.3"),
+            "",
+            "line 5, column \"time\": times must increase (0.9 after 1)",
+        ),
+        (
+            "nan.csv",
+            good.replace("2.0,0.1,2,2", "2.0,NaN,2,2"),
+            "",
+            "line 6, column \"seat_az\": \"NaN\" is not a finite number",
+        ),
+        (
+            "short.csv",
+            good.lines().take(6).map(|l| format!("{l}\n")).collect(),
+            "",
+            "covers t = 0 .. 2 s, not the run from 0 to its stop time 4 s",
+        ),
+        (
+            "output.csv",
+            good.to_string(),
+            "seat.accz",
+            "channel \"seat_az\": output \"seat.accz\" is not a variable of the FMU",
+        ),
+        (
+            "start.csv",
+            good.to_string(),
+            "start",
+            "parameter tyre.Ct: start 100 lies outside its bounds [600, 2500]",
+        ),
+    ];
+    for (name, log, what, needle) in cases {
+        let log_path = d.join(name);
+        std::fs::write(&log_path, log).unwrap();
+        let problem = fit_file(&d.join(format!("{name}.toml")), &log_path, false, &four());
+        let mut text = common::read(&problem);
+        if what == "seat.accz" {
+            text = text.replace("output = \"seat.az\"", "output = \"seat.accz\"");
+        }
+        if what == "start" {
+            text = text.replace("start = 1236.45", "start = 100.0");
+        }
+        std::fs::write(&problem, text).unwrap();
+        let o = run(&[
+            "fit",
+            "--problem",
+            problem.to_str().unwrap(),
+            "--out",
+            d.join("out").to_str().unwrap(),
+            "--force",
+        ]);
+        let e = err(&o);
+        assert_eq!(o.status.code(), Some(2), "{name}: {e}");
+        assert!(e.contains(needle), "{name}: {needle:?} missing in {e}");
+        if what.is_empty() {
+            assert!(e.contains(name), "{name}: the file is not named in {e}");
+        }
+    }
+    let _ = std::fs::remove_dir_all(&d);
+}
