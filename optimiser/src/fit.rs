@@ -5,6 +5,10 @@
 //! residual variance, the correlation matrix, and which parameters the data do not
 //! determine. `orca-opt fit` (commands/fit.rs) feeds it the residuals of logged runs.
 //!
+//! Jacobians are central differences of 1 % of each parameter's range: large enough to step
+//! over the roughness an adaptive solver leaves in a model's outputs, small enough that the
+//! truncation error stays near 0.1 %.
+//!
 //! The search works in scaled coordinates u = (x - lower) / (upper - lower) in [0, 1]: a
 //! step solves (J'J + lambda diag(J'J)) du = -J'r and is projected onto the bounds; it is
 //! taken when the sum of squares falls, lambda shrinking by 3, and otherwise tried again
@@ -18,7 +22,7 @@ use serde::{Deserialize, Serialize};
 pub struct LmSettings {
     /// Iterations (Jacobians) at most per start.
     pub max_iterations: usize,
-    /// Finite-difference step as a fraction of each parameter's range.
+    /// Finite-difference step as a fraction of each parameter's range (central differences).
     pub fd_step: f64,
     /// Stop when an accepted step lowers the sum of squares by less than this fraction.
     pub ftol: f64,
@@ -72,8 +76,10 @@ fn ssr(r: &[f64]) -> f64 {
     r.iter().map(|v| v * v).sum()
 }
 
-/// The forward-difference Jacobian dr/dx at `x` (physical units; backward next to the
-/// upper bound) with the residuals `r0` at `x`.
+/// The Jacobian dr/dx at `x` (physical units) by central differences, one-sided next to a
+/// bound, with the residuals `r0` at `x`. Central differences keep the truncation error
+/// at the step's square (a forward difference of 1 % of the range was measured 4 % off in
+/// one column against fmpy), at two residual vectors per parameter.
 pub fn jacobian(
     eval: &mut Residuals,
     x: &[f64],
@@ -82,27 +88,35 @@ pub fn jacobian(
     fd_step: f64,
 ) -> Result<DMatrix<f64>, String> {
     let p = x.len();
-    let mut points = Vec::with_capacity(p);
-    let mut steps = Vec::with_capacity(p);
+    let mut points = Vec::with_capacity(2 * p);
+    // Per parameter: the indices of its points in the batch (None: x itself) and the span.
+    let mut plan = Vec::with_capacity(p);
     for k in 0..p {
         let (lo, hi) = bounds[k];
-        let mut h = fd_step * (hi - lo);
-        if x[k] + h > hi {
-            h = -h;
-        }
-        let mut y = x.to_vec();
-        y[k] = (x[k] + h).clamp(lo, hi);
-        steps.push(y[k] - x[k]);
-        points.push(y);
+        let h = fd_step * (hi - lo);
+        let (up, down) = (x[k] + h <= hi, x[k] - h >= lo);
+        let mut at = |v: f64| {
+            let mut y = x.to_vec();
+            y[k] = v;
+            points.push(y);
+            Some(points.len() - 1)
+        };
+        plan.push(match (up, down) {
+            (true, true) => (at(x[k] + h), at(x[k] - h), 2.0 * h),
+            (true, false) => (at(x[k] + h), None, h),
+            _ => (None, at(x[k] - h), h),
+        });
     }
     let rs = eval(&points)?;
+    if rs.iter().any(|r| r.len() != r0.len()) {
+        return Err("the residual vector changed length".into());
+    }
     let mut j = DMatrix::zeros(r0.len(), p);
-    for k in 0..p {
-        if rs[k].len() != r0.len() {
-            return Err("the residual vector changed length".into());
-        }
+    for (k, (a, b, span)) in plan.into_iter().enumerate() {
+        let ra = a.map_or(r0, |i| &rs[i][..]);
+        let rb = b.map_or(r0, |i| &rs[i][..]);
         for i in 0..r0.len() {
-            j[(i, k)] = (rs[k][i] - r0[i]) / steps[k];
+            j[(i, k)] = (ra[i] - rb[i]) / span;
         }
     }
     Ok(j)
@@ -142,7 +156,7 @@ pub fn levenberg_marquardt(
             break;
         }
         let j = jacobian(eval, &state.x, &r, bounds, settings.fd_step)?;
-        state.evaluations += p;
+        state.evaluations += 2 * p;
         // Scaled coordinates: dr/du = dr/dx * range.
         let mut ju = j.clone();
         for k in 0..p {
@@ -284,7 +298,7 @@ pub fn statistics(j: &DMatrix<f64>, r: &[f64], x: &[f64]) -> FitStatistics {
             }
             continue;
         }
-        cov += (&col * col.transpose()) / s;
+        cov += (col * col.transpose()) / s;
     }
     for a in 0..p {
         for b in 0..p {
