@@ -19,4 +19,5 @@ pub mod robust;
 pub mod run;
 pub mod sensitivity;
 pub mod setup;
+pub mod ssp;
 pub mod web;

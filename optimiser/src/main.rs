@@ -81,6 +81,9 @@ enum Command {
     /// Estimate model parameters from logged runs (bounded least squares), with 95 %
     /// intervals, correlations and a fragment for problem files.
     Fit(commands::FitArgs),
+    /// Write designs as an SSP 1.0 archive (SystemStructure.ssd, the FMU, one .ssv parameter
+    /// set per design) for other co-simulation tools.
+    ExportSsp(commands::ExportSspArgs),
     /// Worker process of --isolate (internal).
     #[command(hide = true)]
     Worker {
@@ -193,6 +196,7 @@ fn main() -> ExitCode {
         Command::Sensitivity(a) => commands::sensitivity(a),
         Command::Robustness(a) => commands::robustness(&a),
         Command::Fit(a) => commands::fit(&a),
+        Command::ExportSsp(a) => commands::export_ssp(&a),
         Command::ExportFmu {
             out,
             fmi,

@@ -34,6 +34,7 @@ mod problem;
 mod robustness;
 mod sensitivity;
 mod simulate;
+mod ssp;
 mod study;
 
 pub use benchmark::{benchmark, BenchmarkArgs};
@@ -45,6 +46,7 @@ pub use problem::{problem, ProblemArgs};
 pub use robustness::{robustness, RobustnessArgs};
 pub use sensitivity::{sensitivity, SensitivityArgs};
 pub use simulate::{simulate, SimulateArgs};
+pub use ssp::{export_ssp, ExportSspArgs};
 pub use study::{study_paper, StudyArgs};
 
 pub(crate) fn usage(msg: impl Into<String>) -> anyhow::Error {

@@ -134,6 +134,23 @@ fn text_rows(rows: &[Vec<f64>]) -> Vec<Vec<String>> {
 
 pub fn simulate(mut a: SimulateArgs) -> Result<()> {
     a.out = free_folder(&a.out, a.force, holds_simulation, false, "");
+    // A parameter set (.ssv, or a set of an .ssp archive with its FMU): its values are set
+    // as --set items before the command line's own.
+    let mut _ssp_fmu = None;
+    if a.design.len() == 1 && super::ssp::is_parameter_set(&a.design[0]) {
+        let design = a.design.remove(0);
+        let (set, temp) = super::ssp::read_parameter_set(&design)?;
+        if a.fmu.is_none() {
+            a.fmu = temp.as_ref().map(|t| t.0.clone());
+        }
+        _ssp_fmu = temp;
+        let src = open_fmu(a.fmu.as_deref())?;
+        let mut sets = super::ssp::assignments(&set, &src.fmu.description, &design)?;
+        sets.append(&mut a.set);
+        a.set = sets;
+    } else if a.design.iter().any(|d| super::ssp::is_parameter_set(d)) {
+        return Err(usage("--design: a parameter set (.ssv, .ssp) is simulated on its own, not with other designs"));
+    }
     if !a.design.is_empty() {
         return reproduce(&a);
     }

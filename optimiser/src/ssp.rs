@@ -1,0 +1,436 @@
+//! SSP 1.0 (the Modelica Association's System Structure and Parameterization): setups that
+//! travel between tools. Writes an `.ssp` archive (a `SystemStructure.ssd` with the FMU as
+//! its one component, the FMU under `resources/`, one `.ssv` parameter set per design, the
+//! first bound as the default) and reads `.ssv` parameter sets and `.ssp` archives back.
+
+use crate::fmu::{Causality, ModelDescription, VarType};
+use quick_xml::events::Event;
+use quick_xml::Reader;
+use std::collections::{BTreeMap, BTreeSet};
+use std::io::{Read, Write};
+use std::path::Path;
+
+const SSD_NS: &str = "http://ssp-standard.org/SSP1/SystemStructureDescription";
+const SSC_NS: &str = "http://ssp-standard.org/SSP1/SystemStructureCommon";
+const SSV_NS: &str = "http://ssp-standard.org/SSP1/SystemStructureParameterValues";
+
+/// A parameter's value, by the SSV element it is written as.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Value {
+    Real(f64),
+    Integer(i64),
+    Boolean(bool),
+    String(String),
+}
+
+/// One parameter of a set: the FMU variable's name, its value and (for a Real) its unit.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Parameter {
+    pub name: String,
+    pub value: Value,
+    pub unit: Option<String>,
+}
+
+/// An SSV parameter set.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ParameterSet {
+    pub name: String,
+    pub parameters: Vec<Parameter>,
+}
+
+/// A unit of the FMU's `UnitDefinitions`: its name and SI base-unit exponents, factor and
+/// offset, as SSP's `ssc:Unit` takes them.
+#[derive(Clone, Debug, PartialEq)]
+pub struct UnitDef {
+    pub name: String,
+    pub base: Vec<(String, String)>,
+}
+
+fn esc(s: &str) -> String {
+    crate::web::esc(s).replace('\'', "&apos;")
+}
+
+/// A Real as XML writes it so that it reads back bit for bit (Rust's shortest round-trip
+/// form, which is a valid `xs:double`).
+fn real(x: f64) -> String {
+    if x.is_finite() {
+        format!("{x:?}")
+    } else if x.is_nan() {
+        "NaN".into()
+    } else if x > 0.0 {
+        "INF".into()
+    } else {
+        "-INF".into()
+    }
+}
+
+/// The unit definitions of an FMI model description's XML.
+pub fn unit_definitions(model_description_xml: &str) -> Vec<UnitDef> {
+    let mut r = Reader::from_str(model_description_xml);
+    let mut out = Vec::new();
+    let mut current: Option<String> = None;
+    loop {
+        match r.read_event() {
+            Ok(Event::Start(e)) | Ok(Event::Empty(e)) => {
+                let tag = e.local_name();
+                let attrs = || {
+                    e.attributes()
+                        .filter_map(|a| a.ok())
+                        .map(|a| {
+                            (
+                                a.key.local_name().as_ref().to_string(),
+                                a.normalized_value(quick_xml::XmlVersion::Implicit1_0)
+                                    .map(|v| v.into_owned())
+                                    .unwrap_or_default(),
+                            )
+                        })
+                        .collect::<Vec<_>>()
+                };
+                match tag.as_ref() {
+                    "Unit" => {
+                        current = attrs()
+                            .into_iter()
+                            .find(|(k, _)| k == "name")
+                            .map(|(_, v)| v);
+                        if let Some(n) = &current {
+                            out.push(UnitDef {
+                                name: n.clone(),
+                                base: Vec::new(),
+                            });
+                        }
+                    }
+                    "BaseUnit" if current.is_some() => {
+                        if let Some(u) = out.last_mut() {
+                            u.base = attrs();
+                        }
+                    }
+                    _ => {}
+                }
+            }
+            Ok(Event::End(e)) if e.local_name().as_ref() == "Unit" => current = None,
+            Ok(Event::Eof) | Err(_) => break,
+            _ => {}
+        }
+    }
+    out
+}
+
+/// `<prefix:Units>` with the definitions of the units used (those the FMU defines).
+fn units_xml(prefix: &str, units: &[UnitDef], used: &BTreeSet<String>, indent: &str) -> String {
+    let defs: Vec<&UnitDef> = units.iter().filter(|u| used.contains(&u.name)).collect();
+    if defs.is_empty() {
+        return String::new();
+    }
+    let mut s = format!("{indent}<{prefix}:Units>\n");
+    for u in defs {
+        let attrs: String = u
+            .base
+            .iter()
+            .map(|(k, v)| format!(" {k}=\"{}\"", esc(v)))
+            .collect();
+        s += &format!(
+            "{indent}  <ssc:Unit name=\"{}\">\n{indent}    <ssc:BaseUnit{attrs}/>\n{indent}  </ssc:Unit>\n",
+            esc(&u.name)
+        );
+    }
+    s + &format!("{indent}</{prefix}:Units>\n")
+}
+
+/// The text of an `.ssv` parameter set.
+///
+/// ```
+/// use orca_optimiser::ssp::{parse_ssv, ssv, Parameter, ParameterSet, Value};
+/// let set = ParameterSet { name: "set1".into(), parameters: vec![
+///     Parameter { name: "damper.front.d1".into(), value: Value::Real(0.7312), unit: None },
+///     Parameter { name: "road.profile".into(), value: Value::Integer(1), unit: None },
+///     Parameter { name: "damper.front.table".into(), value: Value::String("a & b.csv".into()), unit: None },
+/// ]};
+/// let text = ssv(&set, &[]);
+/// assert!(text.contains("<ssv:Real value=\"0.7312\"/>"));
+/// assert_eq!(parse_ssv(&text, "set1.ssv").unwrap(), set);
+/// ```
+pub fn ssv(set: &ParameterSet, units: &[UnitDef]) -> String {
+    let used: BTreeSet<String> = set
+        .parameters
+        .iter()
+        .filter_map(|p| p.unit.clone())
+        .collect();
+    let mut s = format!(
+        "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<ssv:ParameterSet xmlns:ssv=\"{SSV_NS}\" xmlns:ssc=\"{SSC_NS}\" version=\"1.0\" name=\"{}\">\n  <ssv:Parameters>\n",
+        esc(&set.name)
+    );
+    for p in &set.parameters {
+        let v = match &p.value {
+            Value::Real(x) => format!(
+                "<ssv:Real value=\"{}\"{}/>",
+                real(*x),
+                p.unit
+                    .as_ref()
+                    .map(|u| format!(" unit=\"{}\"", esc(u)))
+                    .unwrap_or_default()
+            ),
+            Value::Integer(i) => format!("<ssv:Integer value=\"{i}\"/>"),
+            Value::Boolean(b) => format!("<ssv:Boolean value=\"{b}\"/>"),
+            Value::String(t) => format!("<ssv:String value=\"{}\"/>", esc(t)),
+        };
+        s += &format!(
+            "    <ssv:Parameter name=\"{}\">\n      {v}\n    </ssv:Parameter>\n",
+            esc(&p.name)
+        );
+    }
+    s += "  </ssv:Parameters>\n";
+    s += &units_xml("ssv", units, &used, "  ");
+    s + "</ssv:ParameterSet>\n"
+}
+
+fn attr(e: &quick_xml::events::BytesStart, name: &str) -> Option<String> {
+    e.attributes()
+        .filter_map(|a| a.ok())
+        .find(|a| a.key.local_name().as_ref() == name)
+        .and_then(|a| {
+            a.normalized_value(quick_xml::XmlVersion::Implicit1_0)
+                .ok()
+                .map(|v| v.into_owned())
+        })
+}
+
+/// Reads an `.ssv` parameter set; errors name `source` and the parameter.
+pub fn parse_ssv(text: &str, source: &str) -> Result<ParameterSet, String> {
+    let mut r = Reader::from_str(text);
+    let mut set: Option<ParameterSet> = None;
+    let mut current: Option<String> = None;
+    loop {
+        let ev = r
+            .read_event()
+            .map_err(|e| format!("{source}: not well-formed XML: {e}"))?;
+        match ev {
+            Event::Start(e) | Event::Empty(e) => {
+                let tag = e.local_name().as_ref().to_string();
+                match tag.as_str() {
+                    "ParameterSet" => {
+                        set = Some(ParameterSet {
+                            name: attr(&e, "name")
+                                .ok_or(format!("{source}: the ParameterSet has no name"))?,
+                            parameters: Vec::new(),
+                        })
+                    }
+                    "Parameter" => {
+                        current = Some(
+                            attr(&e, "name").ok_or(format!("{source}: a Parameter has no name"))?,
+                        )
+                    }
+                    "Real" | "Integer" | "Boolean" | "String" if current.is_some() => {
+                        let name = current.clone().unwrap_or_default();
+                        let raw = attr(&e, "value")
+                            .ok_or(format!("{source}: parameter {name}: no value"))?;
+                        let bad = |what: &str| {
+                            format!("{source}: parameter {name}: \"{raw}\" is not {what}")
+                        };
+                        let value = match tag.as_str() {
+                            "Real" => Value::Real(match raw.trim() {
+                                "INF" => f64::INFINITY,
+                                "-INF" => f64::NEG_INFINITY,
+                                t => t.parse().map_err(|_| bad("a number"))?,
+                            }),
+                            "Integer" => Value::Integer(
+                                raw.trim().parse().map_err(|_| bad("a whole number"))?,
+                            ),
+                            "Boolean" => Value::Boolean(match raw.trim() {
+                                "true" | "1" => true,
+                                "false" | "0" => false,
+                                _ => return Err(bad("true or false")),
+                            }),
+                            _ => Value::String(raw.clone()),
+                        };
+                        let s = set
+                            .as_mut()
+                            .ok_or(format!("{source}: a Parameter outside a ParameterSet"))?;
+                        s.parameters.push(Parameter {
+                            name,
+                            value,
+                            unit: attr(&e, "unit"),
+                        });
+                    }
+                    _ => {}
+                }
+            }
+            Event::End(e) if e.local_name().as_ref() == "Parameter" => current = None,
+            Event::Eof => break,
+            _ => {}
+        }
+    }
+    set.ok_or_else(|| format!("{source}: no ssv:ParameterSet"))
+}
+
+/// The connector kind of a variable, when it is one (inputs, outputs, parameters).
+fn kind(c: &Causality) -> Option<&'static str> {
+    match c {
+        Causality::Input => Some("input"),
+        Causality::Output => Some("output"),
+        Causality::Parameter => Some("parameter"),
+        _ => None,
+    }
+}
+
+/// The `SystemStructure.ssd` of one system holding the FMU `fmu_source` as component
+/// `component`, its connectors from the model description (with units), parameter
+/// bindings to `bindings` (the first the default) and a default experiment.
+pub fn ssd(
+    md: &ModelDescription,
+    component: &str,
+    fmu_source: &str,
+    bindings: &[String],
+    units: &[UnitDef],
+    experiment: (f64, f64),
+) -> String {
+    let mut used = BTreeSet::new();
+    let mut connectors = String::new();
+    for v in &md.variables {
+        let (Some(k), true) = (kind(&v.causality), v.dimensions == 0) else {
+            continue;
+        };
+        let ty = match v.var_type {
+            VarType::Real => match &v.unit {
+                Some(u) if units.iter().any(|d| &d.name == u) => {
+                    used.insert(u.clone());
+                    format!("<ssc:Real unit=\"{}\"/>", esc(u))
+                }
+                _ => "<ssc:Real/>".into(),
+            },
+            VarType::Integer => "<ssc:Integer/>".into(),
+            VarType::Boolean => "<ssc:Boolean/>".into(),
+            VarType::String => "<ssc:String/>".into(),
+            _ => continue,
+        };
+        connectors += &format!(
+            "          <ssd:Connector name=\"{}\" kind=\"{k}\">{ty}</ssd:Connector>\n",
+            esc(&v.name)
+        );
+    }
+    let mut s = format!(
+        "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<ssd:SystemStructureDescription xmlns:ssd=\"{SSD_NS}\" xmlns:ssc=\"{SSC_NS}\" version=\"1.0\" name=\"{name}\" generationTool=\"orca-opt\">\n  <ssd:System name=\"{name}\">\n    <ssd:Elements>\n      <ssd:Component name=\"{c}\" type=\"application/x-fmu-sharedlibrary\" source=\"{src}\">\n        <ssd:Connectors>\n{connectors}        </ssd:Connectors>\n",
+        name = esc(&md.model_name),
+        c = esc(component),
+        src = esc(fmu_source),
+    );
+    if !bindings.is_empty() {
+        s += "        <ssd:ParameterBindings>\n";
+        for b in bindings {
+            s += &format!("          <ssd:ParameterBinding type=\"application/x-ssp-parameter-set\" source=\"{}\"/>\n", esc(b));
+        }
+        s += "        </ssd:ParameterBindings>\n";
+    }
+    s += "      </ssd:Component>\n    </ssd:Elements>\n  </ssd:System>\n";
+    s += &units_xml("ssd", units, &used, "  ");
+    s += &format!(
+        "  <ssd:DefaultExperiment startTime=\"{}\" stopTime=\"{}\"/>\n</ssd:SystemStructureDescription>\n",
+        real(experiment.0),
+        real(experiment.1)
+    );
+    s
+}
+
+/// What `parse_ssd` reads of an SSD: the components' FMU sources and their bindings.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SsdComponent {
+    pub name: String,
+    pub source: String,
+    pub bindings: Vec<String>,
+}
+
+/// Reads the components of an SSD (their sources and parameter-set bindings).
+pub fn parse_ssd(text: &str, source: &str) -> Result<Vec<SsdComponent>, String> {
+    let mut r = Reader::from_str(text);
+    let mut out: Vec<SsdComponent> = Vec::new();
+    let mut depth_in_component = false;
+    loop {
+        let ev = r
+            .read_event()
+            .map_err(|e| format!("{source}: not well-formed XML: {e}"))?;
+        match ev {
+            Event::Start(e) | Event::Empty(e) => match e.local_name().as_ref() {
+                "Component" => {
+                    out.push(SsdComponent {
+                        name: attr(&e, "name").unwrap_or_default(),
+                        source: attr(&e, "source")
+                            .ok_or(format!("{source}: a Component has no source"))?,
+                        bindings: Vec::new(),
+                    });
+                    depth_in_component = true;
+                }
+                "ParameterBinding" if depth_in_component => {
+                    if let (Some(c), Some(s)) = (out.last_mut(), attr(&e, "source")) {
+                        c.bindings.push(s);
+                    }
+                }
+                _ => {}
+            },
+            Event::End(e) if e.local_name().as_ref() == "Component" => depth_in_component = false,
+            Event::Eof => break,
+            _ => {}
+        }
+    }
+    if out.is_empty() {
+        return Err(format!("{source}: the SSD has no component"));
+    }
+    Ok(out)
+}
+
+/// Writes an `.ssp` archive: `SystemStructure.ssd` at the top, the other files by their
+/// archive paths.
+pub fn write_ssp(path: &Path, ssd: &str, files: &[(String, Vec<u8>)]) -> anyhow::Result<()> {
+    let mut buf = std::io::Cursor::new(Vec::new());
+    {
+        let mut zip = zip::ZipWriter::new(&mut buf);
+        let opts = zip::write::SimpleFileOptions::default()
+            .compression_method(zip::CompressionMethod::Deflated);
+        zip.start_file("SystemStructure.ssd", opts)?;
+        zip.write_all(ssd.as_bytes())?;
+        for (name, bytes) in files {
+            zip.start_file(name.as_str(), opts)?;
+            zip.write_all(bytes)?;
+        }
+        zip.finish()?;
+    }
+    crate::run::write_atomic(path, buf.get_ref())
+}
+
+/// The files of an `.ssp` archive by their paths (at most 2 GiB in all).
+pub fn read_ssp(path: &Path) -> Result<BTreeMap<String, Vec<u8>>, String> {
+    let file = std::fs::File::open(path)
+        .map_err(|e| format!("{}: cannot be read: {e}", path.display()))?;
+    let mut zip = zip::ZipArchive::new(file)
+        .map_err(|e| format!("{}: not an SSP archive (zip): {e}", path.display()))?;
+    let mut out = BTreeMap::new();
+    let mut total: u64 = 0;
+    for i in 0..zip.len() {
+        let mut f = zip
+            .by_index(i)
+            .map_err(|e| format!("{}: {e}", path.display()))?;
+        if f.is_dir() {
+            continue;
+        }
+        total += f.size();
+        if total > 2 << 30 {
+            return Err(format!(
+                "{}: the archive unpacks to more than 2 GiB",
+                path.display()
+            ));
+        }
+        let mut bytes = Vec::new();
+        f.read_to_end(&mut bytes)
+            .map_err(|e| format!("{}: {e}", path.display()))?;
+        let name = f
+            .name()
+            .map_err(|e| format!("{}: {e}", path.display()))?
+            .into_owned();
+        out.insert(name, bytes);
+    }
+    if !out.contains_key("SystemStructure.ssd") {
+        return Err(format!(
+            "{}: no SystemStructure.ssd at the top of the archive",
+            path.display()
+        ));
+    }
+    Ok(out)
+}
