@@ -34,7 +34,7 @@ mod problem;
 mod robustness;
 mod sensitivity;
 mod simulate;
-mod ssp;
+pub(crate) mod ssp;
 mod study;
 
 pub use benchmark::{benchmark, BenchmarkArgs};
@@ -112,7 +112,62 @@ pub(crate) fn read_problem_file(
     let at = |e: String| usage(format!("problem file {}: {e}", path.display()));
     let text = std::fs::read_to_string(path)
         .map_err(|e| usage(format!("cannot read problem file {}: {e}", path.display())))?;
-    let mut spec: ProblemSpec = toml::from_str(&text).map_err(|e| at(e.to_string()))?;
+    // `baseline_from` and `fixed_from` name .ssv parameter sets (SSP): the design
+    // variables' baselines, and fixed values for what the set holds besides them.
+    let mut table: toml::Table = toml::from_str(&text).map_err(|e| at(e.to_string()))?;
+    let folder = path.parent().unwrap_or(Path::new("."));
+    let mut take = |key: &str| -> Result<Option<(String, orca_optimiser::ssp::ParameterSet)>> {
+        let Some(v) = table.remove(key) else {
+            return Ok(None);
+        };
+        let file = v
+            .as_str()
+            .ok_or_else(|| at(format!("{key} must be the name of an .ssv file")))?
+            .to_string();
+        let full =
+            spec::resolve_file(&file, folder, true).map_err(|e| at(format!("{key} = {e}")))?;
+        let text =
+            std::fs::read_to_string(&full).map_err(|e| at(format!("{key} = \"{file}\": {e}")))?;
+        let set = orca_optimiser::ssp::parse_ssv(&text, &file).map_err(at)?;
+        ssp::assignments(&set, md, &file).map_err(|e| at(format!("{key}: {e:#}")))?;
+        Ok(Some((file, set)))
+    };
+    let baseline_from = take("baseline_from")?;
+    let fixed_from = take("fixed_from")?;
+    let mut spec: ProblemSpec = toml::Value::Table(table)
+        .try_into()
+        .map_err(|e: toml::de::Error| at(e.to_string()))?;
+    if let Some((_, set)) = &baseline_from {
+        for d in spec.design.iter_mut() {
+            if let Some(p) = set.parameters.iter().find(|p| p.name == d.name) {
+                d.baseline = Some(match &p.value {
+                    orca_optimiser::ssp::Value::Real(x) => *x,
+                    orca_optimiser::ssp::Value::Integer(i) => *i as f64,
+                    orca_optimiser::ssp::Value::Boolean(b) => f64::from(u8::from(*b)),
+                    orca_optimiser::ssp::Value::String(_) => {
+                        return Err(at(format!(
+                            "baseline_from: design variable {} is a String in the set",
+                            d.name
+                        )))
+                    }
+                });
+            }
+        }
+    }
+    if let Some((_, set)) = &fixed_from {
+        for p in &set.parameters {
+            if spec.design.iter().any(|d| d.name == p.name) || spec.fixed.contains_key(&p.name) {
+                continue;
+            }
+            let v = match &p.value {
+                orca_optimiser::ssp::Value::Real(x) => spec::SetValue::Real(*x),
+                orca_optimiser::ssp::Value::Integer(i) => spec::SetValue::Int(*i),
+                orca_optimiser::ssp::Value::Boolean(b) => spec::SetValue::Bool(*b),
+                orca_optimiser::ssp::Value::String(t) => spec::SetValue::Text(t.clone()),
+            };
+            spec.fixed.insert(p.name.clone(), v);
+        }
+    }
     spec::validate(&spec).map_err(at)?;
     spec::resolve_files(
         &mut spec,

@@ -45,6 +45,10 @@ pub struct OptimiseArgs {
     /// Continue from DIR/checkpoint.bin.
     #[arg(long, conflicts_with = "force")]
     pub resume: bool,
+    /// Do not write setups.ssp (the named setups as an SSP 1.0 archive with their .ssv
+    /// parameter sets, also written to DIR/ssv/).
+    #[arg(long)]
+    pub no_ssp: bool,
     /// Overwrite an earlier result in the output folder (without it a new run goes to the
     /// next free DIR-2, DIR-3, ... and the earlier result stays).
     #[arg(long)]
@@ -638,6 +642,7 @@ fn write_optimisation(
         &summary_text,
         in_process,
         &["pareto", "parallel", "hypervolume"],
+        !a.no_ssp,
     )?;
     Ok(())
 }

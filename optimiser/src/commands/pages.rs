@@ -596,6 +596,12 @@ fn setup_pages(
                 .collect::<String>()
         ));
         page.paragraph(&describe_setup(&s.name, &labels));
+        if problem_has_ssp(out) {
+            page.raw(&format!(
+                "<p>For other tools: <a href=\"ssv/{0}.ssv\">{0}.ssv</a> (an SSP 1.0 parameter set of this setup), and every named setup with the FMU in <a href=\"setups.ssp\">setups.ssp</a>.</p>",
+                super::ssp::file_label(&s.name)
+            ));
+        }
         page.heading("Objectives against set0");
         let mut rows = Vec::new();
         for (k, l) in labels.iter().enumerate() {
@@ -903,6 +909,11 @@ fn click_tables(
     page.raw("</div>");
 }
 
+/// Whether the run folder holds the named setups' SSP archive (written before the pages).
+fn problem_has_ssp(out: &Path) -> bool {
+    out.join("setups.ssp").is_file()
+}
+
 /// `setup-sheet.html`: one printable A4 page per named setup with what to dial per axle,
 /// the forces that result and the expected effect against set0.
 fn write_setup_sheet(
@@ -995,9 +1006,32 @@ pub fn write_optimise_report(
     summary: &str,
     simulate: bool,
     static_figures: &[&str],
+    ssp: bool,
 ) -> Result<()> {
     let md = &problem.fmu.description;
     let setups = named_setups(problem, front, baseline_raw);
+    // The named setups as an SSP archive and as .ssv files, for other tools.
+    if ssp {
+        let sets: Vec<(String, Vec<f64>)> = setups
+            .iter()
+            .map(|s| (s.name.clone(), s.x.clone()))
+            .collect();
+        let (ssd, files) = super::ssp::build_ssp(
+            &problem.fmu,
+            &problem.fmu.unpacked.source,
+            &problem.spec,
+            &sets,
+        )?;
+        orca_optimiser::ssp::write_ssp(&out.join("setups.ssp"), &ssd, &files).map_err(out_err)?;
+        let dir = out.join("ssv");
+        std::fs::create_dir_all(&dir)?;
+        for (name, bytes) in files.iter().filter(|(n, _)| n.ends_with(".ssv")) {
+            orca_optimiser::run::write_atomic(
+                &dir.join(name.trim_start_matches("resources/")),
+                bytes,
+            )?;
+        }
+    }
     let pages = setup_pages(out, problem, title, &setups, simulate)?;
     let labels = objective_labels(problem);
     let bounds = problem.bounds();
@@ -1111,6 +1145,13 @@ pub fn write_optimise_report(
             .collect();
         page.table(&header, &rows);
         page.raw("<p>Clicks from closed, with the change against set0 in brackets. <a href=\"setup-sheet.html\">The setup sheet</a> prints one A4 page per setup for the mechanic.</p>");
+    }
+    if problem_has_ssp(out) {
+        page.raw(&format!(
+            "<p>For other co-simulation tools: <a href=\"setups.ssp\">setups.ssp</a> (SSP 1.0: the FMU and every named setup as a parameter set, {} the default), and each setup's parameter set: {}.</p>",
+            setups[0].name,
+            setups.iter().map(|s| format!("<a href=\"ssv/{0}.ssv\">{0}.ssv</a>", super::ssp::file_label(&s.name))).collect::<Vec<_>>().join(", ")
+        ));
     }
     page.heading("Pareto front");
     page.raw("<div class=\"row\"><div><div class=\"plot\" id=\"pareto\"></div></div><div id=\"selected\"><p>Click a point or a table row.</p></div></div>");

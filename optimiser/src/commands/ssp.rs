@@ -22,7 +22,7 @@ pub struct ExportSspArgs {
 }
 
 /// A label as a file name: letters, digits, '-', '_' and '.' kept, anything else '-'.
-fn file_label(label: &str) -> String {
+pub(crate) fn file_label(label: &str) -> String {
     label
         .chars()
         .map(|c| {
@@ -66,15 +66,16 @@ fn parameter_set(
     })
 }
 
-pub fn export_ssp(a: &ExportSspArgs) -> Result<()> {
-    let (src, rec) = designs_run(&a.design, a.fmu.as_deref())?;
-    let md = &src.fmu.description;
-    let spec = rec.problem.clone();
-    let problem =
-        FmuProblem::new(src.fmu.clone(), spec.clone()).map_err(|e| usage(format!("{e:#}")))?;
-    let objectives: Vec<String> = spec.objective.iter().map(|o| o.name.clone()).collect();
-    let raw_names = problem.raw_names();
-    // What every set holds besides the design variables.
+/// The SSD and the files of an archive holding `fmu` (read from `fmu_path`) and one
+/// parameter set per `(label, design)`: the design variables of `spec`, its fixed values and
+/// its first scenario's settings. The first set is the default binding.
+pub(crate) fn build_ssp(
+    fmu: &Fmu,
+    fmu_path: &Path,
+    spec: &ProblemSpec,
+    sets: &[(String, Vec<f64>)],
+) -> Result<(String, Vec<(String, Vec<u8>)>)> {
+    let md = &fmu.description;
     let mut common: Vec<(String, SetValue)> = spec
         .fixed
         .iter()
@@ -86,8 +87,17 @@ pub fn export_ssp(a: &ExportSspArgs) -> Result<()> {
             common.push((k.clone(), v.clone()));
         }
     }
-    let design_values = |x: &[f64]| -> Vec<(String, SetValue)> {
-        let mut v: Vec<(String, SetValue)> = spec
+    let md_xml =
+        std::fs::read_to_string(fmu.unpacked.dir.join("modelDescription.xml")).unwrap_or_default();
+    let units = ssp::unit_definitions(&md_xml);
+    let fmu_name = format!("resources/{}.fmu", md.model_identifier);
+    let mut files = vec![(
+        fmu_name.clone(),
+        std::fs::read(fmu_path).with_context(|| format!("reading {}", fmu_path.display()))?,
+    )];
+    let mut bindings = Vec::new();
+    for (label, x) in sets {
+        let mut values: Vec<(String, SetValue)> = spec
             .design
             .iter()
             .zip(x)
@@ -102,15 +112,40 @@ pub fn export_ssp(a: &ExportSspArgs) -> Result<()> {
                 )
             })
             .collect();
-        v.extend(
+        values.extend(
             common
                 .iter()
                 .filter(|(n, _)| !spec.design.iter().any(|d| &d.name == n))
                 .cloned(),
         );
-        v
-    };
-    let mut sets: Vec<(String, Vec<(String, SetValue)>)> = Vec::new();
+        let set = parameter_set(md, label, &values)?;
+        let file = format!("resources/{}.ssv", file_label(label));
+        files.push((file.clone(), ssp::ssv(&set, &units).into_bytes()));
+        bindings.push(file);
+    }
+    let experiment = spec
+        .scenario
+        .first()
+        .map_or((0.0, 1.0), |s| (s.start, s.stop));
+    let ssd = ssp::ssd(
+        md,
+        &md.model_identifier,
+        &fmu_name,
+        &bindings,
+        &units,
+        experiment,
+    );
+    Ok((ssd, files))
+}
+
+pub fn export_ssp(a: &ExportSspArgs) -> Result<()> {
+    let (src, rec) = designs_run(&a.design, a.fmu.as_deref())?;
+    let spec = rec.problem.clone();
+    let problem =
+        FmuProblem::new(src.fmu.clone(), spec.clone()).map_err(|e| usage(format!("{e:#}")))?;
+    let objectives: Vec<String> = spec.objective.iter().map(|o| o.name.clone()).collect();
+    let raw_names = problem.raw_names();
+    let mut sets: Vec<(String, Vec<f64>)> = Vec::new();
     for d in &a.design {
         let sd = read_design(d, &objectives, &raw_names)?;
         let x: Vec<f64> = spec
@@ -131,38 +166,12 @@ pub fn export_ssp(a: &ExportSspArgs) -> Result<()> {
                 "--design {d}: a design labelled {label} is given twice"
             )));
         }
-        sets.push((label, design_values(&x)));
+        sets.push((label, x));
     }
     if !sets.iter().any(|(l, _)| l == "set0") {
-        sets.push(("set0".into(), design_values(&problem.baseline_design())));
+        sets.push(("set0".into(), problem.baseline_design()));
     }
-    let md_xml = std::fs::read_to_string(src.fmu.unpacked.dir.join("modelDescription.xml"))
-        .unwrap_or_default();
-    let units = ssp::unit_definitions(&md_xml);
-    let fmu_name = format!("resources/{}.fmu", md.model_identifier);
-    let mut files = vec![(
-        fmu_name.clone(),
-        std::fs::read(&src.path).with_context(|| format!("reading {}", src.path.display()))?,
-    )];
-    let mut bindings = Vec::new();
-    for (label, values) in &sets {
-        let set = parameter_set(md, label, values)?;
-        let file = format!("resources/{label}.ssv");
-        files.push((file.clone(), ssp::ssv(&set, &units).into_bytes()));
-        bindings.push(file);
-    }
-    let experiment = spec
-        .scenario
-        .first()
-        .map_or((0.0, 1.0), |s| (s.start, s.stop));
-    let ssd = ssp::ssd(
-        md,
-        &md.model_identifier,
-        &fmu_name,
-        &bindings,
-        &units,
-        experiment,
-    );
+    let (ssd, files) = build_ssp(&src.fmu, &src.path, &spec, &sets)?;
     if let Some(parent) = a.out.parent().filter(|p| !p.as_os_str().is_empty()) {
         create_dir(parent)?;
     }
@@ -176,7 +185,7 @@ pub fn export_ssp(a: &ExportSspArgs) -> Result<()> {
             .collect::<Vec<_>>()
             .join(", "),
         sets[0].0,
-        fmu_name
+        files[0].0
     );
     Ok(())
 }

@@ -64,6 +64,7 @@ mod paper {
         for (scenario, valves, paper) in PAPER {
             let out = a.out.join(format!("{scenario}-{valves}way"));
             let args = OptimiseArgs {
+                no_ssp: true,
                 operators: a.operators.clone(),
                 fmu: None,
                 scenario: Some(scenario.into()),
