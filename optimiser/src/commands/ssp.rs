@@ -66,6 +66,9 @@ fn parameter_set(
     })
 }
 
+/// The files of an archive besides its SSD: (path in the archive, bytes).
+pub(crate) type ArchiveFiles = Vec<(String, Vec<u8>)>;
+
 /// The SSD and the files of an archive holding `fmu` (read from `fmu_path`) and one
 /// parameter set per `(label, design)`: the design variables of `spec`, its fixed values and
 /// its first scenario's settings. The first set is the default binding.
@@ -74,7 +77,7 @@ pub(crate) fn build_ssp(
     fmu_path: &Path,
     spec: &ProblemSpec,
     sets: &[(String, Vec<f64>)],
-) -> Result<(String, Vec<(String, Vec<u8>)>)> {
+) -> Result<(String, ArchiveFiles)> {
     let md = &fmu.description;
     let mut common: Vec<(String, SetValue)> = spec
         .fixed

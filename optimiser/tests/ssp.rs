@@ -1,0 +1,442 @@
+//! SSP 1.0 archives and parameter sets: the structure of what `export-ssp` writes, checked
+//! element by element against the standard's text (namespaces, required elements and
+//! attributes, connector kinds and types against the FMU, units defined where used, the
+//! bindings); export, import and simulate give the same objectives bit for bit; problem
+//! files take baselines and fixed values from an `.ssv`; bad sets are refused by name.
+
+mod common;
+use common::{dir as tmp, err, json, run};
+use quick_xml::events::Event;
+use std::collections::{BTreeMap, BTreeSet};
+use std::io::Read;
+use std::path::Path;
+
+const SSD_NS: &str = "http://ssp-standard.org/SSP1/SystemStructureDescription";
+const SSC_NS: &str = "http://ssp-standard.org/SSP1/SystemStructureCommon";
+const SSV_NS: &str = "http://ssp-standard.org/SSP1/SystemStructureParameterValues";
+
+/// An element: its qualified name, attributes and children, in order.
+#[derive(Debug, Default)]
+struct El {
+    name: String,
+    attrs: BTreeMap<String, String>,
+    children: Vec<El>,
+}
+
+impl El {
+    fn all<'a>(&'a self, name: &'a str) -> impl Iterator<Item = &'a El> + 'a {
+        self.children.iter().filter(move |c| c.name == name)
+    }
+    fn one(&self, name: &str) -> &El {
+        let v: Vec<&El> = self.children.iter().filter(|c| c.name == name).collect();
+        assert_eq!(
+            v.len(),
+            1,
+            "{}: expected one {name}, found {}",
+            self.name,
+            v.len()
+        );
+        v[0]
+    }
+    fn attr(&self, a: &str) -> &str {
+        self.attrs
+            .get(a)
+            .unwrap_or_else(|| panic!("{} lacks the required attribute {a}", self.name))
+    }
+}
+
+fn parse(text: &str) -> El {
+    let mut r = quick_xml::Reader::from_str(text);
+    let mut stack: Vec<El> = vec![El::default()];
+    loop {
+        match r.read_event().unwrap() {
+            Event::Start(e) => {
+                let mut el = El {
+                    name: e.name().as_ref().to_string(),
+                    ..El::default()
+                };
+                for a in e.attributes().flatten() {
+                    el.attrs
+                        .insert(a.key.as_ref().to_string(), a.value.to_string());
+                }
+                stack.push(el);
+            }
+            Event::Empty(e) => {
+                let mut el = El {
+                    name: e.name().as_ref().to_string(),
+                    ..El::default()
+                };
+                for a in e.attributes().flatten() {
+                    el.attrs
+                        .insert(a.key.as_ref().to_string(), a.value.to_string());
+                }
+                stack.last_mut().unwrap().children.push(el);
+            }
+            Event::End(_) => {
+                let el = stack.pop().unwrap();
+                stack.last_mut().unwrap().children.push(el);
+            }
+            Event::Eof => break,
+            _ => {}
+        }
+    }
+    stack.pop().unwrap().children.remove(0)
+}
+
+fn archive(path: &Path) -> BTreeMap<String, Vec<u8>> {
+    let mut z = zip::ZipArchive::new(std::fs::File::open(path).unwrap()).unwrap();
+    (0..z.len())
+        .map(|i| {
+            let mut f = z.by_index(i).unwrap();
+            let mut b = Vec::new();
+            f.read_to_end(&mut b).unwrap();
+            (f.name().unwrap().to_string(), b)
+        })
+        .collect()
+}
+
+fn optimise(out: &Path) {
+    let o = run(&[
+        "optimise",
+        "--evals",
+        "300",
+        "--pop",
+        "20",
+        "--seed",
+        "5",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", err(&o));
+}
+
+fn objectives(o: &std::process::Output) -> Vec<String> {
+    assert!(o.status.success(), "{}", err(o));
+    String::from_utf8_lossy(&o.stdout)
+        .lines()
+        .filter(|l| l.starts_with("objective."))
+        .map(|l| l.split_whitespace().take(2).collect::<Vec<_>>().join(" "))
+        .collect()
+}
+
+#[test]
+fn the_archive_follows_the_standard_and_round_trips_bit_for_bit() {
+    let d = tmp("ssp-structure");
+    let out = d.join("run");
+    optimise(&out);
+    let summary = out.join("summary.json");
+    let ssp = d.join("car.ssp");
+    let o = run(&[
+        "export-ssp",
+        "--design",
+        &format!("{}:set2", summary.display()),
+        "--design",
+        &format!("{}:set1", summary.display()),
+        "--out",
+        ssp.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", err(&o));
+    let files = archive(&ssp);
+    // SSP 1.0 section 3: SystemStructure.ssd at the root, resources below.
+    assert!(
+        files.contains_key("SystemStructure.ssd"),
+        "{:?}",
+        files.keys()
+    );
+    let ssd = parse(std::str::from_utf8(&files["SystemStructure.ssd"]).unwrap());
+    assert_eq!(ssd.name, "ssd:SystemStructureDescription");
+    assert_eq!(ssd.attr("xmlns:ssd"), SSD_NS);
+    assert_eq!(ssd.attr("xmlns:ssc"), SSC_NS);
+    assert_eq!(ssd.attr("version"), "1.0");
+    assert!(!ssd.attr("name").is_empty());
+    // The children in the schema's order: System, then Units, then DefaultExperiment.
+    let order: Vec<&str> = ssd.children.iter().map(|c| c.name.as_str()).collect();
+    assert_eq!(order, ["ssd:System", "ssd:Units", "ssd:DefaultExperiment"]);
+    let system = ssd.one("ssd:System");
+    assert!(!system.attr("name").is_empty());
+    let component = system.one("ssd:Elements").one("ssd:Component");
+    assert_eq!(component.attr("type"), "application/x-fmu-sharedlibrary");
+    let fmu = component.attr("source");
+    assert!(
+        files.contains_key(fmu),
+        "the component's FMU {fmu} is in the archive"
+    );
+    // The FMU in the archive is an FMU: its description's variables are the connectors.
+    let mut z = zip::ZipArchive::new(std::io::Cursor::new(files[fmu].clone())).unwrap();
+    let mut md_text = String::new();
+    z.by_name("modelDescription.xml")
+        .unwrap()
+        .read_to_string(&mut md_text)
+        .unwrap();
+    let md = parse(&md_text);
+    let mut fmu_vars: BTreeMap<String, (String, String, Option<String>)> = BTreeMap::new();
+    for v in md.one("ModelVariables").all("ScalarVariable") {
+        let ty = v.children[0].name.clone();
+        let unit = v.children[0].attrs.get("unit").cloned();
+        fmu_vars.insert(
+            v.attr("name").into(),
+            (
+                v.attrs.get("causality").cloned().unwrap_or("local".into()),
+                ty,
+                unit,
+            ),
+        );
+    }
+    let units: BTreeSet<&str> = ssd
+        .one("ssd:Units")
+        .all("ssc:Unit")
+        .map(|u| {
+            assert_eq!(u.one("ssc:BaseUnit").name, "ssc:BaseUnit");
+            u.attr("name")
+        })
+        .collect();
+    let connectors: Vec<&El> = component
+        .one("ssd:Connectors")
+        .all("ssd:Connector")
+        .collect();
+    let expected = fmu_vars
+        .values()
+        .filter(|(c, ..)| ["input", "output", "parameter"].contains(&c.as_str()))
+        .count();
+    assert_eq!(connectors.len(), expected);
+    for c in &connectors {
+        let (causality, ty, unit) = &fmu_vars[c.attr("name")];
+        assert_eq!(c.attr("kind"), causality, "{}", c.attr("name"));
+        assert_eq!(c.children.len(), 1);
+        assert_eq!(
+            c.children[0].name,
+            format!("ssc:{ty}"),
+            "{}",
+            c.attr("name")
+        );
+        if let Some(u) = c.children[0].attrs.get("unit") {
+            assert_eq!(Some(u), unit.as_ref());
+            assert!(
+                units.contains(u.as_str()),
+                "unit {u} is defined in ssd:Units"
+            );
+        }
+    }
+    // The bindings: one parameter set per design (set0 added), the first given the default.
+    let bindings: Vec<&str> = component
+        .one("ssd:ParameterBindings")
+        .all("ssd:ParameterBinding")
+        .map(|b| b.attr("source"))
+        .collect();
+    assert_eq!(
+        bindings,
+        [
+            "resources/set2.ssv",
+            "resources/set1.ssv",
+            "resources/set0.ssv"
+        ]
+    );
+    let stored = json(&summary);
+    for b in &bindings {
+        let set = parse(std::str::from_utf8(&files[*b]).unwrap());
+        assert_eq!(set.name, "ssv:ParameterSet");
+        assert_eq!(set.attr("xmlns:ssv"), SSV_NS);
+        assert_eq!(set.attr("version"), "1.0");
+        let name = set.attr("name").to_string();
+        let params: Vec<&El> = set.one("ssv:Parameters").all("ssv:Parameter").collect();
+        let mut seen = BTreeMap::new();
+        for p in params {
+            let value = &p.children[0];
+            let (causality, ty, unit) = &fmu_vars[p.attr("name")];
+            assert!(causality == "parameter" || causality == "input");
+            assert_eq!(value.name, format!("ssv:{ty}"), "{}", p.attr("name"));
+            assert_eq!(
+                value.attrs.get("unit"),
+                unit.as_ref().filter(|_| ty == "Real")
+            );
+            seen.insert(p.attr("name").to_string(), value.attr("value").to_string());
+        }
+        // Every design variable, bit for bit as the run stored it.
+        for (k, v) in stored[name.as_str()]["design"].as_object().unwrap() {
+            let written: f64 = seen[k].parse().unwrap();
+            assert_eq!(
+                written.to_bits(),
+                v.as_f64().unwrap().to_bits(),
+                "{name} {k}"
+            );
+        }
+    }
+    // Round trip: the archive's set, an .ssv on its own, and the run's own record give the
+    // same objectives bit for bit.
+    let sims = |design: &str, dir: &str| {
+        objectives(&run(&[
+            "simulate",
+            "--design",
+            design,
+            "--force",
+            "--out",
+            d.join(dir).to_str().unwrap(),
+        ]))
+    };
+    let reference = sims(&format!("{}:set1", summary.display()), "a");
+    assert_eq!(sims(&format!("{}:set1", ssp.display()), "b"), reference);
+    std::fs::write(d.join("set1.ssv"), &files["resources/set1.ssv"]).unwrap();
+    assert_eq!(sims(d.join("set1.ssv").to_str().unwrap(), "c"), reference);
+    // Without a set name: the default binding, set2.
+    assert_eq!(
+        sims(ssp.to_str().unwrap(), "e"),
+        sims(&format!("{}:set2", summary.display()), "f")
+    );
+    // optimise wrote setups.ssp and ssv/ with every named setup.
+    let named = archive(&out.join("setups.ssp"));
+    for s in ["set0", "set1", "set2"] {
+        assert!(named.contains_key(&format!("resources/{s}.ssv")), "{s}");
+        assert!(out.join("ssv").join(format!("{s}.ssv")).is_file());
+    }
+    let _ = std::fs::remove_dir_all(&d);
+}
+
+#[test]
+fn problem_files_take_baselines_and_fixed_values_from_a_parameter_set() {
+    let d = tmp("ssp-problem");
+    let set = r#"<?xml version="1.0" encoding="UTF-8"?>
+<ssv:ParameterSet xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues" version="1.0" name="team">
+  <ssv:Parameters>
+    <ssv:Parameter name="damper.front.d4"><ssv:Real value="1.2"/></ssv:Parameter>
+    <ssv:Parameter name="tyre.Ct"><ssv:Real value="1500"/></ssv:Parameter>
+  </ssv:Parameters>
+</ssv:ParameterSet>
+"#;
+    std::fs::write(d.join("team.ssv"), set).unwrap();
+    let problem = r#"
+baseline_from = "team.ssv"
+fixed_from = "team.ssv"
+[[design]]
+name = "damper.front.d4"
+lower = 0.5
+upper = 1.5
+[[scenario]]
+name = "hopa"
+stop = 1.6
+[[objective]]
+name = "w1"
+output = "objective.peak_pitch"
+[[objective]]
+name = "w2"
+output = "objective.peak_az"
+"#;
+    std::fs::write(d.join("p.toml"), problem).unwrap();
+    let out = d.join("out");
+    let o = run(&[
+        "optimise",
+        "--problem",
+        d.join("p.toml").to_str().unwrap(),
+        "--evals",
+        "40",
+        "--pop",
+        "20",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", err(&o));
+    let s = json(&out.join("summary.json"));
+    assert_eq!(s["set0"]["design"]["damper.front.d4"], 1.2);
+    let record = json(&out.join("run.json"));
+    assert_eq!(
+        record["problem"]["fixed"]["tyre.Ct"], 1500.0,
+        "{}",
+        record["problem"]
+    );
+    // A set naming a variable the FMU lacks is refused by name.
+    std::fs::write(d.join("team.ssv"), set.replace("tyre.Ct", "tyre.Cx")).unwrap();
+    let o = run(&[
+        "optimise",
+        "--problem",
+        d.join("p.toml").to_str().unwrap(),
+        "--evals",
+        "40",
+        "--out",
+        d.join("out2").to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2), "{}", err(&o));
+    assert!(
+        err(&o).contains("parameter tyre.Cx: OrcaRallyCar has no such variable"),
+        "{}",
+        err(&o)
+    );
+    let _ = std::fs::remove_dir_all(&d);
+}
+
+#[test]
+fn bad_parameter_sets_and_archives_are_refused_by_name() {
+    let d = tmp("ssp-bad");
+    let head = r#"<?xml version="1.0"?><ssv:ParameterSet xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues" version="1.0" name="bad"><ssv:Parameters>"#;
+    let tail = "</ssv:Parameters></ssv:ParameterSet>";
+    let cases = [
+        (
+            "unknown.ssv",
+            r#"<ssv:Parameter name="damper.front.d9"><ssv:Real value="1"/></ssv:Parameter>"#,
+            "parameter damper.front.d9: OrcaRallyCar has no such variable",
+        ),
+        (
+            "type.ssv",
+            r#"<ssv:Parameter name="road.profile"><ssv:String value="hopa"/></ssv:Parameter>"#,
+            "parameter road.profile: the set gives a String, the FMU's variable is Integer",
+        ),
+        (
+            "range.ssv",
+            r#"<ssv:Parameter name="damper.front.d1"><ssv:Real value="50"/></ssv:Parameter>"#,
+            "parameter damper.front.d1: 50.0 lies outside the variable's range [0.05, 20]",
+        ),
+        (
+            "output.ssv",
+            r#"<ssv:Parameter name="seat.az"><ssv:Real value="1"/></ssv:Parameter>"#,
+            "parameter seat.az: the variable has causality output",
+        ),
+        (
+            "number.ssv",
+            r#"<ssv:Parameter name="damper.front.d1"><ssv:Real value="soft"/></ssv:Parameter>"#,
+            "parameter damper.front.d1: \"soft\" is not a number",
+        ),
+    ];
+    for (name, body, needle) in cases {
+        let p = d.join(name);
+        std::fs::write(&p, format!("{head}{body}{tail}")).unwrap();
+        let o = run(&[
+            "simulate",
+            "--design",
+            p.to_str().unwrap(),
+            "--out",
+            d.join("o").to_str().unwrap(),
+            "--force",
+        ]);
+        assert_eq!(o.status.code(), Some(2), "{name}: {}", err(&o));
+        assert!(
+            err(&o).contains(needle),
+            "{name}: {needle:?} missing in {}",
+            err(&o)
+        );
+        assert!(err(&o).contains(name), "{name} is named in {}", err(&o));
+    }
+    // An archive whose SSD names an FMU it does not hold.
+    let ssd = format!(
+        r#"<?xml version="1.0"?><ssd:SystemStructureDescription xmlns:ssd="{SSD_NS}" version="1.0" name="x"><ssd:System name="x"><ssd:Elements><ssd:Component name="car" source="resources/missing.fmu"/></ssd:Elements></ssd:System></ssd:SystemStructureDescription>"#
+    );
+    let p = d.join("missing.ssp");
+    {
+        let mut z = zip::ZipWriter::new(std::fs::File::create(&p).unwrap());
+        z.start_file(
+            "SystemStructure.ssd",
+            zip::write::SimpleFileOptions::default(),
+        )
+        .unwrap();
+        std::io::Write::write_all(&mut z, ssd.as_bytes()).unwrap();
+        z.finish().unwrap();
+    }
+    let o = run(&[
+        "simulate",
+        "--design",
+        p.to_str().unwrap(),
+        "--out",
+        d.join("o").to_str().unwrap(),
+        "--force",
+    ]);
+    assert_eq!(o.status.code(), Some(2), "{}", err(&o));
+    assert!(err(&o).contains("the SSD's component car names the FMU resources/missing.fmu, which the archive does not hold"), "{}", err(&o));
+    let _ = std::fs::remove_dir_all(&d);
+}
