@@ -49,6 +49,8 @@ dpkg -s libclang-dev >/dev/null 2>&1 || need_apt+=(libclang-dev)
 python3 -c "import venv, ensurepip" >/dev/null 2>&1 || need_apt+=(python3-venv)
 # The report pages are tested in Debian's headless Chromium (driven by Playwright).
 command -v chromium >/dev/null 2>&1 || need_apt+=(chromium)
+# ecospy, the second SSP importer of the Python tests, links Intel's TBB.
+dpkg -s libtbb12 >/dev/null 2>&1 || need_apt+=(libtbb12)
 if [ ${#need_apt[@]} -gt 0 ]; then
   apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${need_apt[@]}"
 fi

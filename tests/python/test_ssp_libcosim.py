@@ -1,7 +1,9 @@
-"""The SSP archives `orca-opt export-ssp` writes, loaded by a real SSP importer: libcosim's
-own SSP loader (libcosimpy's `CosimExecution.from_ssp_file`) runs each exported design, bound
-as the archive's default parameter set, and the objectives its FMU instance reports equal
-`orca-opt simulate`'s for that design at the same communication step (1 ms) to 1e-9."""
+"""The SSP archives `orca-opt` writes, loaded by two SSP importers it did not write:
+libcosim's own SSP loader (libcosimpy's `CosimExecution.from_ssp_file`) runs each exported
+design, bound as the archive's default parameter set, and ecospy (Ecos) runs every named
+setup of `optimise`'s `setups.ssp` by its parameter set's name; the objectives their FMU
+instances report equal `orca-opt simulate`'s for that design at the same communication step
+(1 ms) to 1e-9."""
 
 import json
 import os
@@ -9,6 +11,7 @@ import re
 import subprocess
 
 import pytest
+from ecospy import EcosSimulation
 from libcosimpy.CosimExecution import CosimExecution
 from libcosimpy.CosimObserver import CosimObserver
 
@@ -65,3 +68,18 @@ def test_libcosim_runs_each_design_as_orca_opt_simulates_it(run, name):
     theirs = libcosim(ssp, 1.6)
     for n in OBJECTIVES:
         assert abs(theirs[n] - mine[n]) <= 1e-9 * max(1.0, abs(mine[n])), (n, theirs[n], mine[n])
+
+
+def test_ecospy_runs_every_named_setup_of_setups_ssp(run):
+    with open(run / "run" / "summary.json") as f:
+        stored = json.load(f)
+    names = [n for n in ["set0", "set1", "set2", "knee"] if n in stored]
+    assert len(names) >= 3
+    for name in names:
+        mine = simulate(f"{run / 'run' / 'summary.json'}:{name}", run / f"eco-sim-{name}")
+        with EcosSimulation(1e-3, ssp_path=str(run / "run" / "setups.ssp")) as sim:
+            sim.init(parameter_set=name)
+            sim.step_until(1.6)
+            theirs = {n: sim.get_real(f"OrcaRallyCar::{n}") for n in OBJECTIVES}
+        for n in OBJECTIVES:
+            assert abs(theirs[n] - mine[n]) <= 1e-9 * max(1.0, abs(mine[n])), (name, n, theirs[n], mine[n])
