@@ -282,6 +282,24 @@ fn the_archive_follows_the_standard_and_round_trips_bit_for_bit() {
         sims(ssp.to_str().unwrap(), "e"),
         sims(&format!("{}:set2", summary.display()), "f")
     );
+    // --no-ssp: neither.
+    let quiet = d.join("quiet");
+    let o = run(&[
+        "optimise",
+        "--evals",
+        "40",
+        "--pop",
+        "20",
+        "--no-ssp",
+        "--out",
+        quiet.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", err(&o));
+    assert!(
+        quiet.join("summary.json").is_file()
+            && !quiet.join("setups.ssp").exists()
+            && !quiet.join("ssv").exists()
+    );
     // optimise wrote setups.ssp and ssv/ with every named setup.
     let named = archive(&out.join("setups.ssp"));
     for s in ["set0", "set1", "set2"] {
