@@ -491,9 +491,14 @@ fn response_figures(page: &mut Page, md: &ModelDescription, runs: &[(&str, &Trac
     page.raw("</div>");
 }
 
-/// One axle's damper force at the dyno velocities, compression (negative) and rebound, for
+/// One axle's damper force at `velocities`, compression (negative) and rebound, for
 /// the setup and set0 [N, axle total].
-fn dyno_rows(name: &str, d: &AxleDampers, d0: &AxleDampers) -> (Vec<String>, Vec<Vec<String>>) {
+fn dyno_rows(
+    name: &str,
+    d: &AxleDampers,
+    d0: &AxleDampers,
+    velocities: &[f64],
+) -> (Vec<String>, Vec<Vec<String>>) {
     let header = vec![
         "stroke velocity [m/s]".to_string(),
         format!("compression {name} [N]"),
@@ -501,7 +506,7 @@ fn dyno_rows(name: &str, d: &AxleDampers, d0: &AxleDampers) -> (Vec<String>, Vec
         format!("rebound {name} [N]"),
         "rebound set0 [N]".to_string(),
     ];
-    let rows = DYNO_VELOCITIES
+    let rows = velocities
         .iter()
         .map(|&v| {
             vec![
@@ -691,7 +696,7 @@ fn setup_pages(
             page.paragraph("Backbone force of each axle's dampers together (the model's per-axle value; divide by the dampers per axle for one damper on the dyno), compression negative, rebound positive.");
             page.raw("<div class=\"row\">");
             for ((axle, d), (_, d0)) in mine.iter().zip(&set0_dampers) {
-                let (header, rows) = dyno_rows(&s.name, d, d0);
+                let (header, rows) = dyno_rows(&s.name, d, d0, &DYNO_VELOCITIES);
                 page.raw("<div>");
                 page.subheading(&format!("{axle} axle"));
                 page.table(&header, &rows);
@@ -882,28 +887,8 @@ fn click_tables(
             ],
             &rows,
         );
-        let rows: Vec<Vec<String>> = CLICK_VELOCITIES
-            .iter()
-            .map(|&v| {
-                vec![
-                    format!("{v}"),
-                    format!("{:.0}", d.force(-v)),
-                    format!("{:.0}", d0.force(-v)),
-                    format!("{:.0}", d.force(v)),
-                    format!("{:.0}", d0.force(v)),
-                ]
-            })
-            .collect();
-        page.table(
-            &[
-                "stroke velocity [m/s]".into(),
-                format!("compression {name} [N]"),
-                "compression set0 [N]".into(),
-                format!("rebound {name} [N]"),
-                "rebound set0 [N]".into(),
-            ],
-            &rows,
-        );
+        let (header, rows) = dyno_rows(name, d, d0, &CLICK_VELOCITIES);
+        page.table(&header, &rows);
         page.raw("</div>");
     }
     page.raw("</div>");
