@@ -3,9 +3,9 @@
 //! the state is reachable), one function is called, and the result is checked against the
 //! table.
 
-use crate::fmi2::exports::resource_path_from_uri;
-use crate::fmi2::instance::{Instance, LogSink};
-use crate::fmi2::state::{is_legal, is_legal_for, Func, State};
+use crate::fmi::ffi::resource_path_from_uri;
+use crate::fmi::instance::{Instance, LogSink};
+use crate::fmi::state::{is_legal, is_legal_for, Func, State};
 use crate::fmi2::types::*;
 use crate::orca::fmi2_exports::*;
 use crate::orca::Orca;
@@ -131,7 +131,7 @@ fn call(f: Func, c: Fmi2Component) -> Option<i32> {
             }
             Func::SetTime => fmi2SetTime(c, 0.0),
             Func::SetContinuousStates => {
-                let x = match &inst(c).slave.sim {
+                let x = match &inst(c).model.sim {
                     Some(sim) => sim.y,
                     None => [0.0; 16],
                 };
@@ -268,7 +268,7 @@ fn model_exchange_calls_report_the_model() {
         assert_eq!(fmi2EnterContinuousTimeMode(c), 0);
         let mut x = [0.0; 16];
         assert_eq!(fmi2GetContinuousStates(c, x.as_mut_ptr(), 16), 0);
-        let sim = inst(c).slave.sim.clone().unwrap();
+        let sim = inst(c).model.sim.clone().unwrap();
         assert_eq!(x, sim.y, "the states are the static equilibrium");
         // Derivatives at a moved state equal the model's right-hand side there.
         x[7] += 0.5;
@@ -313,7 +313,7 @@ fn model_exchange_calls_report_the_model() {
         // A state the model cannot evaluate (the arm past its singular position) is a
         // fmi2Discard of the derivatives, as the standard advises, and the instance goes on.
         let c = reach_me(State::ContinuousTimeMode, &log);
-        let mut x = inst(c).slave.sim.as_ref().unwrap().y;
+        let mut x = inst(c).model.sim.as_ref().unwrap().y;
         x[5] = -5.0;
         assert_eq!(fmi2SetContinuousStates(c, x.as_ptr(), 16), 0);
         assert_eq!(
@@ -373,7 +373,7 @@ fn legal_calls_move_through_the_states() {
         assert_eq!(b, FMI2_TRUE);
         let vrs: Vec<u32> = variables::VARIABLES
             .iter()
-            .filter(|v| v.base == crate::fmi2::vars::BaseType::Real)
+            .filter(|v| v.base == crate::fmi::vars::BaseType::Real)
             .map(|v| v.vr)
             .collect();
         let mut out = vec![0.0; vrs.len()];

@@ -1,10 +1,10 @@
 //! The ORCA car as an FMI slave: joins the generated variable table and the plain-Rust
-//! simulation to the generic FMI layer through the `Slave` trait, and encodes the model's
+//! simulation to the generic FMI layer through the `FmuModel` trait, and encodes the model's
 //! state for FMU snapshots.
 
-use crate::fmi2::slave::{Slave, StepOutcome};
-use crate::fmi2::snapshot::{Reader, SnapshotError, Writer};
-use crate::fmi2::vars::{BaseType, Causality, VarInfo};
+use crate::fmi::model::{FmuModel, StepOutcome};
+use crate::fmi::snapshot::{Reader, SnapshotError, Writer};
+use crate::fmi::vars::{BaseType, Causality, VarInfo};
 use crate::model::objectives::{Comfort, Criteria, Objectives, Welford};
 use crate::model::params::{Params, ROAD_FILE};
 use crate::model::simulation::{tolerances, Simulation, MAX_TIME};
@@ -275,7 +275,7 @@ fn settable() -> impl Iterator<Item = &'static VarInfo> {
     variables::VARIABLES.iter().filter(|v| v.is_settable_kind())
 }
 
-impl Slave for Orca {
+impl FmuModel for Orca {
     const GUID: &'static str = variables::GUID;
     const LOG_CATEGORIES: &'static [&'static str] = variables::LOG_CATEGORIES;
     const VARIABLES: &'static [VarInfo] = variables::VARIABLES;

@@ -2,7 +2,7 @@
 //! build.rs generates from `modelDescription/variables.toml`: the variable table, value
 //! reference dispatch, start values and GUID.
 
-use crate::fmi2::vars::{BaseType, Causality, Initial, VarInfo, Variability};
+use crate::fmi::vars::{BaseType, Causality, Initial, VarInfo, Variability};
 use crate::model::params::Params;
 use crate::model::simulation::Outputs;
 

@@ -9,7 +9,7 @@
 mod common;
 
 use common::*;
-use orca_rally_car::fmi2::vars::{BaseType, Causality, VarInfo};
+use orca_rally_car::fmi::vars::{BaseType, Causality, VarInfo};
 use orca_rally_car::variables::VARIABLES;
 use quick_xml::events::Event;
 use quick_xml::Reader;

@@ -7,7 +7,7 @@
 mod common;
 
 use common::*;
-use orca_rally_car::fmi2::vars::{BaseType, Causality};
+use orca_rally_car::fmi::vars::{BaseType, Causality};
 use orca_rally_car::variables::VARIABLES;
 
 fn bad_values(min: f64, max: f64) -> Vec<f64> {

@@ -292,7 +292,7 @@ impl<'a> Fuzz<'a> {
                     rng.below(self.real_vrs().len() as u64) as u32
                 };
                 let info =
-                    orca_rally_car::variables::info(orca_rally_car::fmi2::vars::BaseType::Real, vr);
+                    orca_rally_car::variables::info(orca_rally_car::fmi::vars::BaseType::Real, vr);
                 let base = info.map(|i| i.start).unwrap_or(1.0);
                 let mut v = rng.pick(&[
                     base,

@@ -155,7 +155,7 @@ fn model_exchange_misuse_is_refused_and_a_legal_run_recovers() {
     let mut visits = std::collections::BTreeMap::<String, (u64, u64)>::new();
     let real_vrs: Vec<u32> = orca_rally_car::variables::VARIABLES
         .iter()
-        .filter(|v| v.base == orca_rally_car::fmi2::vars::BaseType::Real)
+        .filter(|v| v.base == orca_rally_car::fmi::vars::BaseType::Real)
         .map(|v| v.vr)
         .collect();
     let set_time = f!(fmu, "fmi2SetTime", SetTimeFn);

@@ -12,7 +12,7 @@ mod common;
 
 use common::answers::*;
 use common::*;
-use orca_rally_car::fmi2::vars::{BaseType, Causality};
+use orca_rally_car::fmi::vars::{BaseType, Causality};
 use orca_rally_car::variables::VARIABLES;
 
 fn write_baseline(fmu: &Fmu) {

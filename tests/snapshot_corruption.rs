@@ -28,8 +28,8 @@ fn real_outputs() -> Vec<u32> {
     orca_rally_car::variables::VARIABLES
         .iter()
         .filter(|v| {
-            v.base == orca_rally_car::fmi2::vars::BaseType::Real
-                && v.causality == orca_rally_car::fmi2::vars::Causality::Output
+            v.base == orca_rally_car::fmi::vars::BaseType::Real
+                && v.causality == orca_rally_car::fmi::vars::Causality::Output
         })
         .map(|v| v.vr)
         .collect()

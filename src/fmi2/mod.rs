@@ -1,12 +1,8 @@
-//! The generic FMI 2.0 layer (Co-Simulation and Model Exchange): C ABI types, the exported
-//! functions (generic over the model, made the library's symbols by `export_fmi2!`), the
-//! state machines, logging and snapshots. It names no model. All `unsafe` of the FMU lives
-//! here.
+//! FMI 2.0 (Co-Simulation and Model Exchange) over the version-neutral core in `fmi`: its C
+//! types, the calls only FMI 2.0 has (instantiation with its callback struct, the
+//! experiment set-up, status queries, the event-info struct) and `export_fmi2!`, the
+//! table of its 44 C functions, one line each.
 
 pub mod exports;
-pub mod instance;
-pub mod slave;
-pub mod snapshot;
-pub mod state;
+pub mod functions;
 pub mod types;
-pub mod vars;

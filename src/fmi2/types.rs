@@ -1,8 +1,7 @@
 //! The FMI 2.0 C ABI types under the names this FMU's code uses, all taken from `fmi-sys`
-//! (the one copy shared with the importer, the tests and the benches), plus the typed
-//! status the exports return.
+//! (the one copy shared with the importer, the tests and the benches).
 
-use fmi_sys::fmi2;
+pub use crate::fmi::status::Status;
 pub use fmi_sys::fmi2::{
     AllocateMemory, Boolean as Fmi2Boolean, Byte as Fmi2Byte, CallbackFunctions,
     Component as Fmi2Component, ComponentEnvironment as Fmi2ComponentEnvironment,
@@ -13,15 +12,3 @@ pub use fmi_sys::fmi2::{
     LAST_SUCCESSFUL_TIME as FMI2_LAST_SUCCESSFUL_TIME, MODEL_EXCHANGE as FMI2_MODEL_EXCHANGE,
     PENDING_STATUS as FMI2_PENDING_STATUS, TERMINATED as FMI2_TERMINATED, TRUE as FMI2_TRUE,
 };
-
-/// fmi2Status values, as the exports return them.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
-#[repr(i32)]
-pub enum Status {
-    Ok = fmi2::OK,
-    Warning = fmi2::WARNING,
-    Discard = fmi2::DISCARD,
-    Error = fmi2::ERROR,
-    Fatal = fmi2::FATAL,
-    Pending = fmi2::PENDING,
-}

@@ -3,7 +3,7 @@
 //! shared by `tests/same_answers.rs` and `benches/answer_resolution.rs`.
 
 use super::*;
-use orca_rally_car::fmi2::vars::{BaseType, Causality};
+use orca_rally_car::fmi::vars::{BaseType, Causality};
 use orca_rally_car::variables::VARIABLES;
 use std::path::PathBuf;
 

@@ -139,3 +139,37 @@ def test_a_wrong_instantiation_token_is_refused(tmp_path):
     with pytest.raises(Exception):
         fmu.instantiate(logMessage=lambda env, status, category, message: messages.append(message))
     assert any(b"wrong instantiationToken" in m for m in messages), messages
+
+
+def test_messages_name_fmi3_functions_and_value_references(tmp_path):
+    """Every message of an FMI 3.0 instance names the FMI 3.0 function that was called and
+    the variable's FMI 3.0 value reference (its position in the FMI 3.0 description, not
+    the FMI 2.0 one), and no message names an FMI 2.0 function."""
+    md, fmu = _open("cs", tmp_path)
+    md2 = read_model_description(FMU2)
+    messages = []
+    fmu.instantiate(loggingOn=True,
+                    logMessage=lambda env, status, category, message: messages.append(message.decode()))
+    vr3 = {v.name: v.valueReference for v in md.modelVariables}
+    vr2 = {v.name: v.valueReference for v in md2.modelVariables}
+    output = "objective.peak_pitch"
+    assert vr3[output] != vr2[output], "the test needs a variable whose references differ"
+    with pytest.raises(Exception):
+        fmu.setFloat64([vr3[output]], [1.0])
+    said = [m for m in messages if "cannot be set" in m]
+    assert said and said[-1].startswith("fmi3SetFloat64: "), messages
+    assert f'"{output}" (vr {vr3[output]})' in said[-1], said
+    fmu.reset()
+    with pytest.raises(Exception):
+        fmu.enterInitializationMode(startTime=1.0, stopTime=0.5)
+    assert any(m.startswith("fmi3EnterInitializationMode: stopTime = 0.5") for m in messages), messages
+    fmu.reset()
+    fmu.enterInitializationMode(startTime=0.0, stopTime=1.6)
+    fmu.exitInitializationMode()
+    with pytest.raises(Exception):
+        fmu.doStep(0.25, 0.1)
+    assert any(m.startswith("fmi3DoStep: currentCommunicationPoint = 0.25") for m in messages), messages
+    fmu.reset()
+    assert len(messages) >= 4
+    assert not [m for m in messages if "fmi2" in m], messages
+    fmu.freeInstance()

@@ -1,5 +1,5 @@
-//! The one small trait between the generic FMI 2.0 layer and a model: values by value
-//! reference, the initialization steps, one communication step (Co-Simulation) or the
+//! The one small trait between the FMI core (either standard, either interface) and a
+//! model: values by value reference, the initialization steps, one communication step (Co-Simulation) or the
 //! continuous states, derivatives, event indicators and events (Model Exchange), and a byte
 //! encoding of its state for snapshots. The layer owns everything FMI (states, checks,
 //! logging, snapshots).
@@ -18,7 +18,8 @@ pub enum StepOutcome {
     },
 }
 
-pub trait Slave: Clone + Send + Sized {
+/// A model the FMI core can run: what an FMU needs of it, and nothing of FMI itself.
+pub trait FmuModel: Clone + Send + Sized {
     const GUID: &'static str;
     const LOG_CATEGORIES: &'static [&'static str];
     /// All variables in ModelVariables order.

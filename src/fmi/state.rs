@@ -1,6 +1,6 @@
-//! The FMI 2.0 state machines as data: which call is legal in which state, one bitmask per
-//! function for Co-Simulation (the standard's table; checklist section 3) and one for
-//! Model Exchange (the standard's section 3.2.3).
+//! The state machines of both standards as data: which call is legal in which state, one
+//! bitmask per function for Co-Simulation (the standard's table; checklist section 3) and
+//! one for Model Exchange (the standard's section 3.2.3), and FMI 3.0's.
 
 /// Instance states (start/end have no instance).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -221,7 +221,7 @@ pub fn is_legal(f: Func, s: State) -> bool {
 /// Mode but the nominals not in Instantiated.
 ///
 /// ```
-/// use orca_rally_car::fmi2::state::{is_legal_fmi3, is_legal_for, Func, State};
+/// use orca_rally_car::fmi::state::{is_legal_fmi3, is_legal_for, Func, State};
 /// // fmi3GetFloat64 in Instantiated: allowed in FMI 3.0, not in FMI 2.0.
 /// assert!(is_legal_fmi3(false, Func::Get, State::Instantiated));
 /// assert!(!is_legal_for(false, Func::Get, State::Instantiated));

@@ -1,37 +1,20 @@
-//! One FMU instance as safe Rust: the state machine, argument and value checks, logging
-//! through the importer's callback, status escalation and FMU-state snapshots. The C exports
-//! in `exports.rs` only convert pointers and call these methods.
+//! One FMU instance as safe Rust, for either standard and either interface: the state
+//! machine, argument and value checks, logging through the importer's callback, status
+//! escalation and FMU-state snapshots. The C functions of `fmi2` and `fmi3` convert pointers
+//! and call these methods through `fmi::ffi::guard`, which records the name of the C call
+//! every message starts with.
 
-use super::slave::{Slave, StepOutcome};
-use super::snapshot::{read_header, write_header, Reader, SnapshotError, Writer};
+use super::fmu_state::{Experiment, Snapshot};
+use super::model::{FmuModel, StepOutcome};
 use super::state::{is_legal_fmi3, is_legal_for, Func, State};
-use super::types::{Fmi2ComponentEnvironment, Logger, Status};
+use super::status::Status;
 use super::vars::{BaseType, Causality, VarInfo};
+use fmi_sys::fmi2::{ComponentEnvironment, Logger};
 use std::collections::HashSet;
 use std::ffi::CString;
 
 /// Communication points closer than this (relative to max(1, |t|)) are the same point.
 pub const TIME_TOLERANCE: f64 = 1e-8;
-
-/// Experiment settings from fmi2SetupExperiment.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Experiment {
-    pub start_time: f64,
-    pub stop_time: Option<f64>,
-    pub done: bool,
-}
-
-/// What an FMU-state snapshot holds: the layer's part and the model's.
-#[derive(Clone, Debug)]
-pub struct Snapshot<S: Slave> {
-    pub state: State,
-    pub experiment: Experiment,
-    pub last_successful_time: f64,
-    pub terminated: bool,
-    /// The interface of the instance that took it (a snapshot restores only into the same).
-    pub model_exchange: bool,
-    pub slave: S,
-}
 
 /// What fmi2NewDiscreteStates reports.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -50,7 +33,7 @@ pub type RustLogger = Box<dyn FnMut(Status, &str, &str)>;
 pub enum LogSink {
     C {
         logger: Logger,
-        env: Fmi2ComponentEnvironment,
+        env: ComponentEnvironment,
     },
     Rust(RustLogger),
     /// A non-variadic C logger (environment, status, category, message): FMI 3.0's.
@@ -65,12 +48,12 @@ pub enum LogSink {
     },
 }
 
-pub struct Instance<S: Slave> {
+pub struct Instance<S: FmuModel> {
     pub name: CString,
     sink: LogSink,
     enabled: Vec<bool>,
     pub state: State,
-    pub slave: S,
+    pub model: S,
     pub experiment: Experiment,
     pub last_successful_time: f64,
     pub terminated: bool,
@@ -81,89 +64,10 @@ pub struct Instance<S: Slave> {
     pub resource_path: Option<std::path::PathBuf>,
     /// Instantiated for Model Exchange (the importer integrates) rather than Co-Simulation.
     pub model_exchange: bool,
-    /// Instantiated through FMI 3.0: its state machine and function names are FMI 3.0's.
+    /// Instantiated through FMI 3.0: its state machine and value references are FMI 3.0's.
     pub fmi3: bool,
-}
-
-/// FMI 2.0 names in a message and the FMI 3.0 names of the same calls and values, longest
-/// first (so that `fmi2GetReal` is not read as a prefix of another name).
-const FMI3_NAMES: [(&str, &str); 44] = [
-    (
-        "fmi2GetNominalsOfContinuousStates",
-        "fmi3GetNominalsOfContinuousStates",
-    ),
-    ("fmi2SerializedFMUstateSize", "fmi3SerializedFMUStateSize"),
-    ("fmi2EnterContinuousTimeMode", "fmi3EnterContinuousTimeMode"),
-    ("fmi2CompletedIntegratorStep", "fmi3CompletedIntegratorStep"),
-    ("fmi2EnterInitializationMode", "fmi3EnterInitializationMode"),
-    ("fmi2ExitInitializationMode", "fmi3ExitInitializationMode"),
-    (
-        "fmi2GetDirectionalDerivative",
-        "fmi3GetDirectionalDerivative",
-    ),
-    ("fmi2SetRealInputDerivatives", "fmi3SetInputDerivatives"),
-    ("fmi2GetRealOutputDerivatives", "fmi3GetOutputDerivatives"),
-    ("fmi2SetContinuousStates", "fmi3SetContinuousStates"),
-    ("fmi2GetContinuousStates", "fmi3GetContinuousStates"),
-    ("fmi2DeSerializeFMUstate", "fmi3DeserializeFMUState"),
-    ("fmi2SerializeFMUstate", "fmi3SerializeFMUState"),
-    ("fmi2GetEventIndicators", "fmi3GetEventIndicators"),
-    ("fmi2NewDiscreteStates", "fmi3UpdateDiscreteStates"),
-    ("fmi2SetupExperiment", "fmi3EnterInitializationMode"),
-    ("fmi2SetDebugLogging", "fmi3SetDebugLogging"),
-    ("fmi2GetDerivatives", "fmi3GetContinuousStateDerivatives"),
-    ("fmi2EnterEventMode", "fmi3EnterEventMode"),
-    ("fmi2FreeFMUstate", "fmi3FreeFMUState"),
-    ("fmi2GetFMUstate", "fmi3GetFMUState"),
-    ("fmi2SetFMUstate", "fmi3SetFMUState"),
-    ("fmi2FreeInstance", "fmi3FreeInstance"),
-    ("fmi2GetInteger", "fmi3GetInt32"),
-    ("fmi2SetInteger", "fmi3SetInt32"),
-    ("fmi2GetBoolean", "fmi3GetBoolean"),
-    ("fmi2SetBoolean", "fmi3SetBoolean"),
-    ("fmi2GetString", "fmi3GetString"),
-    ("fmi2SetString", "fmi3SetString"),
-    ("fmi2Terminated", "terminateSimulation"),
-    ("fmi2Terminate", "fmi3Terminate"),
-    ("fmi2GetReal", "fmi3GetFloat64"),
-    ("fmi2SetReal", "fmi3SetFloat64"),
-    ("fmi2SetTime", "fmi3SetTime"),
-    ("fmi2DoStep", "fmi3DoStep"),
-    ("fmi2Reset", "fmi3Reset"),
-    ("fmi2Discard", "fmi3Discard"),
-    ("fmi2Warning", "fmi3Warning"),
-    ("fmi2Error", "fmi3Error"),
-    ("fmi2Fatal", "fmi3Fatal"),
-    ("fmi2False", "fmi3False"),
-    ("fmi2True", "fmi3True"),
-    ("fmi2OK", "fmi3OK"),
-    ("fmi2Instantiate", "fmi3Instantiate"),
-];
-
-/// `message` with the FMI 3.0 names of the calls it names; the instantiation function is
-/// named for the interface (`me`: Model Exchange).
-///
-/// ```
-/// use orca_rally_car::fmi2::instance::fmi3_message;
-/// assert_eq!(
-///     fmi3_message("fmi2SetReal: value reference 3 is NaN", false),
-///     "fmi3SetFloat64: value reference 3 is NaN"
-/// );
-/// assert_eq!(fmi3_message("fmi2Instantiate: bad token", true), "fmi3InstantiateModelExchange: bad token");
-/// ```
-pub fn fmi3_message(message: &str, me: bool) -> String {
-    let mut out = message.to_string();
-    for (from, to) in FMI3_NAMES {
-        let to = match (from, me) {
-            ("fmi2Instantiate", true) => "fmi3InstantiateModelExchange",
-            ("fmi2Instantiate", false) => "fmi3InstantiateCoSimulation",
-            _ => to,
-        };
-        if out.contains(from) {
-            out = out.replace(from, to);
-        }
-    }
-    out
+    /// The C function being called (set by `guard`): every message of the call starts with it.
+    pub call: &'static str,
 }
 
 fn category_for(status: Status) -> &'static str {
@@ -176,14 +80,14 @@ fn category_for(status: Status) -> &'static str {
     }
 }
 
-impl<S: Slave> Instance<S> {
+impl<S: FmuModel> Instance<S> {
     pub fn new(name: CString, sink: LogSink, logging_on: bool) -> Self {
         let mut inst = Instance {
             name,
             sink,
             enabled: Vec::new(),
             state: State::Instantiated,
-            slave: S::new(),
+            model: S::new(),
             experiment: Experiment {
                 start_time: 0.0,
                 stop_time: None,
@@ -196,6 +100,7 @@ impl<S: Slave> Instance<S> {
             resource_path: None,
             model_exchange: false,
             fmi3: false,
+            call: "",
         };
         inst.enabled = S::LOG_CATEGORIES
             .iter()
@@ -207,7 +112,19 @@ impl<S: Slave> Instance<S> {
     /// Makes this a Model Exchange instance (right after instantiation).
     pub fn set_model_exchange(&mut self) {
         self.model_exchange = true;
-        self.slave.set_model_exchange(true);
+        self.model.set_model_exchange(true);
+    }
+
+    /// The value reference the importer knows a variable by: the model's own (per base type)
+    /// in FMI 2.0, its position in the variable table in FMI 3.0.
+    pub fn shown_vr(&self, base: BaseType, vr: u32) -> u32 {
+        if !self.fmi3 {
+            return vr;
+        }
+        S::VARIABLES
+            .iter()
+            .position(|v| v.base == base && v.vr == vr)
+            .map_or(vr, |k| k as u32)
     }
 
     fn on_by_default(category: &str) -> bool {
@@ -257,10 +174,8 @@ impl<S: Slave> Instance<S> {
             }
             LogSink::Rust(f) => f(status, category, &text),
             LogSink::Plain { logger, env } => {
-                // FMI 3.0 has no `#` references: the text goes as it is, with the FMI 3.0
-                // names of the calls.
-                let plain = fmi3_message(&message.replace('\0', " "), self.model_exchange);
-                let text = CString::new(plain).unwrap_or_default();
+                // FMI 3.0 has no `#` references: the text goes as it is.
+                let text = CString::new(message.replace('\0', " ")).unwrap_or_default();
                 let cat = CString::new(category).unwrap_or_default();
                 // SAFETY: the importer's callback, valid while the instance lives, with live
                 // NUL-terminated strings.
@@ -314,7 +229,8 @@ impl<S: Slave> Instance<S> {
                 Some(k) => self.enabled[k] = on,
                 None => {
                     let msg = format!(
-                        "fmi2SetDebugLogging: unknown log category \"{c}\" (declared: {})",
+                        "{}: unknown log category \"{c}\" (declared: {})",
+                        self.call,
                         S::LOG_CATEGORIES.join(", ")
                     );
                     return self.error(&msg);
@@ -326,13 +242,14 @@ impl<S: Slave> Instance<S> {
 
     pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Status {
         if !start.is_finite() {
-            return self.error(&format!(
-                "fmi2SetupExperiment: startTime = {start} is not finite"
-            ));
+            return self.error(&format!("{}: startTime = {start} is not finite", self.call));
         }
         if let Some(t) = stop {
             if !t.is_finite() || t < start {
-                return self.error(&format!("fmi2SetupExperiment: stopTime = {t} must be finite and not before startTime = {start}"));
+                return self.error(&format!(
+                    "{}: stopTime = {t} must be finite and not before startTime = {start}",
+                    self.call
+                ));
             }
         }
         self.experiment = Experiment {
@@ -340,29 +257,33 @@ impl<S: Slave> Instance<S> {
             stop_time: stop,
             done: true,
         };
-        self.slave.setup_experiment(start, stop);
+        self.model.setup_experiment(start, stop);
         Status::Ok
     }
 
     pub fn enter_initialization_mode(&mut self) -> Status {
         if !self.experiment.done {
-            self.log(Status::Ok, "fmi2EnterInitializationMode: fmi2SetupExperiment was not called; starting at t = 0 without a stop time");
+            let msg = format!(
+                "{}: the experiment was not set up; starting at t = 0 without a stop time",
+                self.call
+            );
+            self.log(Status::Ok, &msg);
             self.experiment = Experiment {
                 start_time: 0.0,
                 stop_time: None,
                 done: true,
             };
-            self.slave.setup_experiment(0.0, None);
+            self.model.setup_experiment(0.0, None);
         }
         self.state = State::InitializationMode;
         Status::Ok
     }
 
     pub fn exit_initialization_mode(&mut self) -> Status {
-        if let Err(msg) = self.slave.compute_initial_values() {
-            return self.error(&format!("fmi2ExitInitializationMode: {msg}"));
+        if let Err(msg) = self.model.compute_initial_values() {
+            return self.error(&format!("{}: {msg}", self.call));
         }
-        for note in self.slave.take_notes() {
+        for note in self.model.take_notes() {
             self.log(Status::Ok, &note);
         }
         self.state = if self.model_exchange {
@@ -370,28 +291,28 @@ impl<S: Slave> Instance<S> {
         } else {
             State::StepComplete
         };
-        self.last_successful_time = self.slave.time();
+        self.last_successful_time = self.model.time();
         self.log(
             Status::Ok,
-            &format!("initialised at t = {}", self.slave.time()),
+            &format!("initialised at t = {}", self.model.time()),
         );
         Status::Ok
     }
 
     pub fn terminate(&mut self) -> Status {
-        let stats = self.slave.statistics();
+        let stats = self.model.statistics();
         self.log(
             Status::Ok,
-            &format!("terminated at t = {}; {stats}", self.slave.time()),
+            &format!("terminated at t = {}; {stats}", self.model.time()),
         );
         self.state = State::Terminated;
         Status::Ok
     }
 
     pub fn reset(&mut self) -> Status {
-        self.slave = S::new();
-        self.slave.set_resource_location(self.resource_path.clone());
-        self.slave.set_model_exchange(self.model_exchange);
+        self.model = S::new();
+        self.model.set_resource_location(self.resource_path.clone());
+        self.model.set_model_exchange(self.model_exchange);
         self.state = State::Instantiated;
         self.experiment = Experiment {
             start_time: 0.0,
@@ -417,17 +338,17 @@ impl<S: Slave> Instance<S> {
     /// Common part of the getters: state check and initial values in initialization mode.
     fn begin_get(&mut self, fname: &str) -> Result<(), Status> {
         if self.state == State::InitializationMode {
-            if let Err(msg) = self.slave.compute_initial_values() {
+            if let Err(msg) = self.model.compute_initial_values() {
                 return Err(self.error(&format!(
                     "{fname}: initial values cannot be computed: {msg}"
                 )));
             }
         }
         if self.model_exchange {
-            if let Err(msg) = self.slave.prepare_outputs() {
+            if let Err(msg) = self.model.prepare_outputs() {
                 return Err(self.error(&format!(
                     "{fname}: the model cannot be evaluated at t = {}: {msg}",
-                    self.slave.time()
+                    self.model.time()
                 )));
             }
         }
@@ -450,10 +371,11 @@ impl<S: Slave> Instance<S> {
             if let Err(s) = self.lookup(base, vr, fname) {
                 return s;
             }
-            match read(&self.slave, vr) {
+            match read(&self.model, vr) {
                 Some(v) => out[k] = v,
                 None => {
-                    return self.error(&format!("{fname}: value reference {vr} cannot be read"))
+                    let shown = self.shown_vr(base, vr);
+                    return self.error(&format!("{fname}: value reference {shown} cannot be read"));
                 }
             }
         }
@@ -504,8 +426,9 @@ impl<S: Slave> Instance<S> {
                     ),
                 };
                 return self.error(&format!(
-                    "{fname}: variable \"{}\" (vr {vr}) cannot be set: {why}",
-                    info.name
+                    "{fname}: variable \"{}\" (vr {}) cannot be set: {why}",
+                    info.name,
+                    self.shown_vr(base, vr)
                 ));
             }
             let value = values[k];
@@ -520,7 +443,7 @@ impl<S: Slave> Instance<S> {
                 continue;
             }
             if base == BaseType::Integer {
-                if let Err(why) = self.slave.check_integer(vr, x as i32) {
+                if let Err(why) = self.model.check_integer(vr, x as i32) {
                     let msg = format!(
                         "{fname}: value {value} for \"{}\" rejected: {why}; the previous value is kept",
                         info.name
@@ -530,10 +453,11 @@ impl<S: Slave> Instance<S> {
                     continue;
                 }
             }
-            if !write(&mut self.slave, vr, value) {
+            if !write(&mut self.model, vr, value) {
                 return self.error(&format!(
-                    "{fname}: variable \"{}\" (vr {vr}) is not settable",
-                    info.name
+                    "{fname}: variable \"{}\" (vr {}) is not settable",
+                    info.name,
+                    self.shown_vr(base, vr)
                 ));
             }
         }
@@ -542,7 +466,7 @@ impl<S: Slave> Instance<S> {
 
     /// Reads String variables; the returned pointers stay valid until the next call.
     pub fn get_strings(&mut self, vrs: &[u32], out: &mut [*const std::ffi::c_char]) -> Status {
-        let fname = "fmi2GetString";
+        let fname = self.call;
         if let Err(s) = self.begin_get(fname) {
             return s;
         }
@@ -550,14 +474,15 @@ impl<S: Slave> Instance<S> {
             if let Err(s) = self.lookup(BaseType::String, vr, fname) {
                 return s;
             }
-            match self.slave.get_string(vr) {
+            match self.model.get_string(vr) {
                 Some(v) => {
                     let c = CString::new(v.replace('\0', " ")).unwrap_or_default();
                     out[k] = c.as_ptr();
                     self.string_cache.push(c);
                 }
                 None => {
-                    return self.error(&format!("{fname}: value reference {vr} cannot be read"))
+                    let shown = self.shown_vr(BaseType::String, vr);
+                    return self.error(&format!("{fname}: value reference {shown} cannot be read"));
                 }
             }
         }
@@ -566,7 +491,7 @@ impl<S: Slave> Instance<S> {
 
     /// Sets String variables (`None`: a NULL pointer, refused).
     pub fn set_strings(&mut self, vrs: &[u32], values: &[Option<String>]) -> Status {
-        let fname = "fmi2SetString";
+        let fname = self.call;
         for (&vr, value) in vrs.iter().zip(values) {
             let info = match self.lookup(BaseType::String, vr, fname) {
                 Ok(i) => i,
@@ -574,17 +499,20 @@ impl<S: Slave> Instance<S> {
             };
             if !self.settable_now(info) {
                 return self.error(&format!(
-                    "{fname}: variable \"{}\" (vr {vr}) cannot be set in state {:?}",
-                    info.name, self.state
+                    "{fname}: variable \"{}\" (vr {}) cannot be set in state {:?}",
+                    info.name,
+                    self.shown_vr(BaseType::String, vr),
+                    self.state
                 ));
             }
             let Some(v) = value else {
                 return self.error(&format!("{fname}: the value for \"{}\" is NULL", info.name));
             };
-            if !self.slave.set_string(vr, v) {
+            if !self.model.set_string(vr, v) {
                 return self.error(&format!(
-                    "{fname}: variable \"{}\" (vr {vr}) is not settable",
-                    info.name
+                    "{fname}: variable \"{}\" (vr {}) is not settable",
+                    info.name,
+                    self.shown_vr(BaseType::String, vr)
                 ));
             }
         }
@@ -593,26 +521,28 @@ impl<S: Slave> Instance<S> {
 
     pub fn do_step(&mut self, tc: f64, h: f64) -> Status {
         if h.is_nan() || h <= 0.0 || !h.is_finite() || !tc.is_finite() {
-            return self.error(&format!("fmi2DoStep: communicationStepSize = {h} must be positive and finite (currentCommunicationPoint = {tc})"));
+            return self.error(&format!("{}: communicationStepSize = {h} must be positive and finite (currentCommunicationPoint = {tc})", self.call));
         }
-        let t = self.slave.time();
+        let t = self.model.time();
         if (tc - t).abs() > TIME_TOLERANCE * t.abs().max(1.0) {
             return self.error(&format!(
-                "fmi2DoStep: currentCommunicationPoint = {tc} does not match the FMU's time {t}"
+                "{}: currentCommunicationPoint = {tc} does not match the FMU's time {t}",
+                self.call
             ));
         }
         let target = tc + h;
         if let Some(stop) = self.experiment.stop_time {
             if target > stop + TIME_TOLERANCE * stop.abs().max(1.0) {
                 return self.error(&format!(
-                    "fmi2DoStep: the step to {target} would pass the stop time {stop}"
+                    "{}: the step to {target} would pass the stop time {stop}",
+                    self.call
                 ));
             }
         }
-        let outcome = match self.slave.do_step(target) {
-            StepOutcome::Completed => match self.slave.first_non_finite_output() {
+        let outcome = match self.model.do_step(target) {
+            StepOutcome::Completed => match self.model.first_non_finite_output() {
                 Some(name) => StepOutcome::Failed {
-                    t_reached: self.slave.time(),
+                    t_reached: self.model.time(),
                     message: format!("output {name} became non-finite"),
                 },
                 None => StepOutcome::Completed,
@@ -630,7 +560,10 @@ impl<S: Slave> Instance<S> {
                 self.state = State::StepFailed;
                 self.log(
                     Status::Discard,
-                    &format!("fmi2DoStep: {message}; the model stands at t = {t_reached}"),
+                    &format!(
+                        "{}: {message}; the model stands at t = {t_reached}",
+                        self.call
+                    ),
                 );
                 Status::Discard
             }
@@ -643,7 +576,7 @@ impl<S: Slave> Instance<S> {
     }
 
     pub fn new_discrete_states(&mut self, info: &mut EventInfo) -> Status {
-        match self.slave.event_update() {
+        match self.model.event_update() {
             Ok(next) => {
                 *info = EventInfo {
                     next_event_time: next,
@@ -652,8 +585,9 @@ impl<S: Slave> Instance<S> {
                 Status::Ok
             }
             Err(msg) => self.error(&format!(
-                "fmi2NewDiscreteStates: the model cannot be evaluated at t = {}: {msg}",
-                self.slave.time()
+                "{}: the model cannot be evaluated at t = {}: {msg}",
+                self.call,
+                self.model.time()
             )),
         }
     }
@@ -666,17 +600,18 @@ impl<S: Slave> Instance<S> {
     /// fmi2CompletedIntegratorStep: no step events here (the model needs no call at all,
     /// `completedIntegratorStepNotNeeded`); reports (enterEventMode, terminateSimulation).
     pub fn completed_integrator_step(&mut self) -> (Status, bool, bool) {
-        self.last_successful_time = self.slave.time();
+        self.last_successful_time = self.model.time();
         (Status::Ok, false, false)
     }
 
     pub fn set_time(&mut self, t: f64) -> Status {
         if !t.is_finite() || t.abs() > 1e9 {
             return self.error(&format!(
-                "fmi2SetTime: time = {t} must be finite (|t| <= 1e9)"
+                "{}: time = {t} must be finite (|t| <= 1e9)",
+                self.call
             ));
         }
-        self.slave.set_time(t);
+        self.model.set_time(t);
         Status::Ok
     }
 
@@ -698,7 +633,7 @@ impl<S: Slave> Instance<S> {
     }
 
     pub fn set_continuous_states(&mut self, x: &[f64]) -> Status {
-        let fname = "fmi2SetContinuousStates";
+        let fname = self.call;
         if let Err(s) = self.check_len(fname, "nx", x.len(), S::N_STATES) {
             return s;
         }
@@ -709,28 +644,28 @@ impl<S: Slave> Instance<S> {
             );
             return self.error(&msg);
         }
-        self.slave.set_continuous_states(x);
+        self.model.set_continuous_states(x);
         Status::Ok
     }
 
     pub fn get_continuous_states(&mut self, x: &mut [f64]) -> Status {
-        let fname = "fmi2GetContinuousStates";
+        let fname = self.call;
         if let Err(s) = self.check_len(fname, "nx", x.len(), S::N_STATES) {
             return s;
         }
         if self.state == State::InitializationMode {
-            if let Err(msg) = self.slave.compute_initial_values() {
+            if let Err(msg) = self.model.compute_initial_values() {
                 return self.error(&format!(
                     "{fname}: initial values cannot be computed: {msg}"
                 ));
             }
         }
-        self.slave.continuous_states(x);
+        self.model.continuous_states(x);
         Status::Ok
     }
 
     pub fn get_nominals(&mut self, x: &mut [f64]) -> Status {
-        let fname = "fmi2GetNominalsOfContinuousStates";
+        let fname = self.call;
         if let Err(s) = self.check_len(fname, "nx", x.len(), S::N_STATES) {
             return s;
         }
@@ -752,16 +687,16 @@ impl<S: Slave> Instance<S> {
             return s;
         }
         if self.state == State::InitializationMode {
-            if let Err(msg) = self.slave.compute_initial_values() {
+            if let Err(msg) = self.model.compute_initial_values() {
                 return self.error(&format!(
                     "{fname}: initial values cannot be computed: {msg}"
                 ));
             }
         }
-        match eval(&mut self.slave, out) {
+        match eval(&mut self.model, out) {
             Ok(()) if out.iter().all(|v| v.is_finite()) => Status::Ok,
             Ok(()) => {
-                let t = self.slave.time();
+                let t = self.model.time();
                 self.log(
                     Status::Discard,
                     &format!("{fname}: a value is not finite at t = {t}"),
@@ -769,7 +704,7 @@ impl<S: Slave> Instance<S> {
                 Status::Discard
             }
             Err(msg) => {
-                let t = self.slave.time();
+                let t = self.model.time();
                 self.log(Status::Discard, &format!("{fname}: at t = {t}: {msg}"));
                 Status::Discard
             }
@@ -777,19 +712,13 @@ impl<S: Slave> Instance<S> {
     }
 
     pub fn get_derivatives(&mut self, dx: &mut [f64]) -> Status {
-        self.model_values("fmi2GetDerivatives", "nx", dx, S::N_STATES, |s, o| {
-            s.derivatives(o)
-        })
+        self.model_values(self.call, "nx", dx, S::N_STATES, |s, o| s.derivatives(o))
     }
 
     pub fn get_event_indicators(&mut self, z: &mut [f64]) -> Status {
-        self.model_values(
-            "fmi2GetEventIndicators",
-            "ni",
-            z,
-            S::N_EVENT_INDICATORS,
-            |s, o| s.event_indicators(o),
-        )
+        self.model_values(self.call, "ni", z, S::N_EVENT_INDICATORS, |s, o| {
+            s.event_indicators(o)
+        })
     }
 
     pub fn take_snapshot(&self) -> Snapshot<S> {
@@ -799,7 +728,7 @@ impl<S: Slave> Instance<S> {
             last_successful_time: self.last_successful_time,
             terminated: self.terminated,
             model_exchange: self.model_exchange,
-            slave: self.slave.clone(),
+            model: self.model.clone(),
         }
     }
 
@@ -809,9 +738,9 @@ impl<S: Slave> Instance<S> {
         self.experiment = s.experiment;
         self.last_successful_time = s.last_successful_time;
         self.terminated = s.terminated;
-        self.slave = s.slave.clone();
-        self.slave.set_resource_location(self.resource_path.clone());
-        self.slave.set_model_exchange(self.model_exchange);
+        self.model = s.model.clone();
+        self.model.set_resource_location(self.resource_path.clone());
+        self.model.set_model_exchange(self.model_exchange);
     }
 
     /// Registers a snapshot handed out to the importer.
@@ -834,89 +763,4 @@ impl<S: Slave> Instance<S> {
             .map(|a| a as *mut Snapshot<S>)
             .collect()
     }
-}
-
-/// Serialises a snapshot: header, the layer's fields, the model's encoding.
-pub fn serialize<S: Slave>(s: &Snapshot<S>) -> Vec<u8> {
-    let mut w = Writer::default();
-    write_header(&mut w, S::GUID);
-    w.u8(s.state as u8);
-    w.bool(s.experiment.done);
-    w.f64(s.experiment.start_time);
-    w.bool(s.experiment.stop_time.is_some());
-    w.f64(s.experiment.stop_time.unwrap_or(0.0));
-    w.f64(s.last_successful_time);
-    w.bool(s.terminated);
-    w.bool(s.model_exchange);
-    s.slave.encode(&mut w);
-    // A CRC-32 of everything before it: any corruption of a stored state is detected.
-    let crc = crc32fast::hash(&w.buf);
-    w.u32(crc);
-    w.buf
-}
-
-pub fn deserialize<S: Slave>(bytes: &[u8]) -> Result<Snapshot<S>, SnapshotError> {
-    read_header(&mut Reader::new(bytes), S::GUID)?;
-    if bytes.len() < 4 {
-        return Err(SnapshotError::Truncated);
-    }
-    let (body, trailer) = bytes.split_at(bytes.len() - 4);
-    let stored = u32::from_le_bytes(trailer.try_into().expect("4 bytes"));
-    if crc32fast::hash(body) != stored {
-        return Err(SnapshotError::Checksum);
-    }
-    let mut r = Reader::new(body);
-    read_header(&mut r, S::GUID)?;
-    let state = State::from_u8(r.u8()?)
-        .ok_or_else(|| SnapshotError::Invalid("unknown instance state".into()))?;
-    let done = r.bool()?;
-    let start_time = r.f64()?;
-    let has_stop = r.bool()?;
-    let stop = r.f64()?;
-    let last_successful_time = r.f64()?;
-    let terminated = r.bool()?;
-    let model_exchange = r.bool()?;
-    let me_state = matches!(state, State::EventMode | State::ContinuousTimeMode);
-    let cs_state = matches!(
-        state,
-        State::StepComplete | State::StepInProgress | State::StepFailed | State::StepCanceled
-    );
-    if (model_exchange && cs_state) || (!model_exchange && me_state) {
-        return Err(SnapshotError::Invalid(format!(
-            "the state {state:?} does not belong to the stored interface"
-        )));
-    }
-    if matches!(
-        state,
-        State::StepInProgress | State::StepCanceled | State::Fatal
-    ) {
-        return Err(SnapshotError::Invalid(format!(
-            "a snapshot cannot hold the state {state:?}"
-        )));
-    }
-    if ![start_time, stop, last_successful_time]
-        .iter()
-        .all(|t| t.is_finite())
-        || (has_stop && stop < start_time)
-    {
-        return Err(SnapshotError::Invalid(
-            "the stored experiment times are invalid".into(),
-        ));
-    }
-    let slave = S::decode(&mut r)?;
-    if r.remaining() != 0 {
-        return Err(SnapshotError::TrailingBytes(r.remaining()));
-    }
-    Ok(Snapshot {
-        state,
-        experiment: Experiment {
-            start_time,
-            stop_time: has_stop.then_some(stop),
-            done,
-        },
-        last_successful_time,
-        terminated,
-        model_exchange,
-        slave,
-    })
 }

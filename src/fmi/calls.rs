@@ -1,0 +1,590 @@
+//! The C calls FMI 2.0 and FMI 3.0 make in the same way, written once over C pointers:
+//! lifecycle, typed getters and setters (FMI 3.0 translates its value references first),
+//! FMU states and the Model Exchange arrays. Each takes the C function's name last, which
+//! the export tables fill in, so every message names the function the importer called.
+
+use super::ffi::{cstr, guard, slice, slice_mut, FmiBool};
+use super::fmu_state::{deserialize, serialize, Snapshot};
+use super::instance::Instance;
+use super::model::FmuModel;
+use super::state::Func;
+use super::status::Status;
+use super::vars::BaseType;
+use std::ffi::{c_char, c_void};
+use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::ptr;
+
+type C = *mut c_void;
+
+/// # Safety
+/// `c` is NULL or a live instance; it must not be used afterwards.
+pub unsafe fn free_instance<S: FmuModel>(c: C, fname: &'static str) {
+    if c.is_null() {
+        return;
+    }
+    let _ = catch_unwind(AssertUnwindSafe(|| {
+        // SAFETY: `c` came from instantiation and ownership returns here.
+        let mut inst = unsafe { Box::from_raw(c as *mut Instance<S>) };
+        inst.call = fname;
+        let _ = inst.check(Func::FreeInstance, fname);
+        for s in inst.live_snapshots() {
+            // SAFETY: every tracked snapshot was created by Box::into_raw and not yet freed.
+            drop(unsafe { Box::from_raw(s) });
+        }
+    }));
+}
+
+/// # Safety
+/// `categories` holds `n` NUL-terminated strings when `n > 0`.
+pub unsafe fn set_debug_logging<S: FmuModel>(
+    c: C,
+    logging_on: impl FmiBool,
+    n: usize,
+    categories: *const *const c_char,
+    fname: &'static str,
+) -> i32 {
+    // SAFETY: see the function contract.
+    let names: Option<Vec<String>> = unsafe { slice(categories, n) }.map(|cs| {
+        cs.iter()
+            .map(|&p| unsafe { cstr(p) }.unwrap_or_else(|| "(NULL)".into()))
+            .collect()
+    });
+    unsafe {
+        guard::<S>(c, Func::SetDebugLogging, fname, |inst| match names {
+            Some(names) => inst.set_debug_logging(logging_on.truth(), &names),
+            None => inst.error(&format!("{fname}: categories is NULL but nCategories > 0")),
+        })
+    }
+}
+
+macro_rules! instance_calls {
+    ($($name:ident => $func:ident, $method:ident;)*) => {
+        $(
+            /// # Safety
+            /// `c` is a live instance.
+            pub unsafe fn $name<S: FmuModel>(c: C, fname: &'static str) -> i32 {
+                unsafe { guard::<S>(c, Func::$func, fname, |inst| inst.$method()) }
+            }
+        )*
+    };
+}
+
+instance_calls! {
+    enter_initialization_mode => EnterInitializationMode, enter_initialization_mode;
+    exit_initialization_mode => ExitInitializationMode, exit_initialization_mode;
+    terminate => Terminate, terminate;
+    reset => Reset, reset;
+    enter_event_mode => EnterEventMode, enter_event_mode;
+    enter_continuous_time_mode => EnterContinuousTimeMode, enter_continuous_time_mode;
+}
+
+fn null_arrays<S: FmuModel>(inst: &mut Instance<S>, fname: &str) -> Status {
+    inst.error(&format!("{fname}: vr or value is NULL with nvr > 0"))
+}
+
+/// # Safety
+/// `vr` and `value` hold `nvr` elements.
+pub unsafe fn get_real<S: FmuModel>(
+    c: C,
+    vr: *const u32,
+    nvr: usize,
+    value: *mut f64,
+    fname: &'static str,
+) -> i32 {
+    unsafe {
+        guard::<S>(c, Func::Get, fname, |inst| {
+            let (Some(v), Some(out)) = (slice(vr, nvr), slice_mut(value, nvr)) else {
+                return null_arrays(inst, fname);
+            };
+            let status = inst.get_values(BaseType::Real, v, out, fname, |s, r| s.get_real(r));
+            // A non-finite value is never reported with OK.
+            match out.iter().position(|x| !x.is_finite()) {
+                Some(k) if status == Status::Ok => {
+                    let name = S::info(BaseType::Real, v[k]).map_or("?", |i| i.name);
+                    let shown = inst.shown_vr(BaseType::Real, v[k]);
+                    inst.error(&format!(
+                        "{fname}: \"{name}\" (vr {shown}) is {}; the model state is invalid",
+                        out[k]
+                    ))
+                }
+                _ => status,
+            }
+        })
+    }
+}
+
+/// # Safety
+/// `vr` and `value` hold `nvr` elements.
+pub unsafe fn get_integer<S: FmuModel>(
+    c: C,
+    vr: *const u32,
+    nvr: usize,
+    value: *mut i32,
+    fname: &'static str,
+) -> i32 {
+    unsafe {
+        guard::<S>(c, Func::Get, fname, |inst| {
+            match (slice(vr, nvr), slice_mut(value, nvr)) {
+                (Some(v), Some(out)) => {
+                    inst.get_values(BaseType::Integer, v, out, fname, |s, r| s.get_integer(r))
+                }
+                _ => null_arrays(inst, fname),
+            }
+        })
+    }
+}
+
+/// # Safety
+/// `vr` and `value` hold `nvr` elements.
+pub unsafe fn get_boolean<S: FmuModel>(
+    c: C,
+    vr: *const u32,
+    nvr: usize,
+    value: *mut impl FmiBool,
+    fname: &'static str,
+) -> i32 {
+    unsafe {
+        guard::<S>(c, Func::Get, fname, |inst| {
+            match (slice(vr, nvr), slice_mut(value, nvr)) {
+                (Some(v), Some(out)) => {
+                    inst.get_values(BaseType::Boolean, v, out, fname, |s, r| {
+                        s.get_boolean(r).map(FmiBool::of)
+                    })
+                }
+                _ => null_arrays(inst, fname),
+            }
+        })
+    }
+}
+
+/// String variables (the file names of measured tables); the pointers stay valid until the
+/// next call on the instance.
+///
+/// # Safety
+/// `vr` and `value` hold `nvr` elements.
+pub unsafe fn get_string<S: FmuModel>(
+    c: C,
+    vr: *const u32,
+    nvr: usize,
+    value: *mut *const c_char,
+    fname: &'static str,
+) -> i32 {
+    unsafe {
+        guard::<S>(c, Func::Get, fname, |inst| {
+            match (slice(vr, nvr), slice_mut(value, nvr)) {
+                (Some(v), Some(out)) => inst.get_strings(v, out),
+                _ => null_arrays(inst, fname),
+            }
+        })
+    }
+}
+
+/// # Safety
+/// `vr` and `value` hold `nvr` elements.
+pub unsafe fn set_real<S: FmuModel>(
+    c: C,
+    vr: *const u32,
+    nvr: usize,
+    value: *const f64,
+    fname: &'static str,
+) -> i32 {
+    unsafe {
+        guard::<S>(c, Func::Set, fname, |inst| {
+            match (slice(vr, nvr), slice(value, nvr)) {
+                (Some(v), Some(x)) => inst.set_values(
+                    BaseType::Real,
+                    v,
+                    x,
+                    fname,
+                    |x| x,
+                    |s, r, x| s.set_real(r, x),
+                ),
+                _ => null_arrays(inst, fname),
+            }
+        })
+    }
+}
+
+/// # Safety
+/// `vr` and `value` hold `nvr` elements.
+pub unsafe fn set_integer<S: FmuModel>(
+    c: C,
+    vr: *const u32,
+    nvr: usize,
+    value: *const i32,
+    fname: &'static str,
+) -> i32 {
+    unsafe {
+        guard::<S>(c, Func::Set, fname, |inst| {
+            match (slice(vr, nvr), slice(value, nvr)) {
+                (Some(v), Some(x)) => {
+                    inst.set_values(BaseType::Integer, v, x, fname, f64::from, |s, r, x| {
+                        s.set_integer(r, x)
+                    })
+                }
+                _ => null_arrays(inst, fname),
+            }
+        })
+    }
+}
+
+/// # Safety
+/// `vr` and `value` hold `nvr` elements.
+pub unsafe fn set_boolean<S: FmuModel>(
+    c: C,
+    vr: *const u32,
+    nvr: usize,
+    value: *const impl FmiBool,
+    fname: &'static str,
+) -> i32 {
+    unsafe {
+        guard::<S>(c, Func::Set, fname, |inst| {
+            match (slice(vr, nvr), slice(value, nvr)) {
+                (Some(v), Some(x)) => {
+                    let x: Vec<i32> = x.iter().map(|b| i32::from(b.truth())).collect();
+                    inst.set_values(
+                        BaseType::Boolean,
+                        v,
+                        &x,
+                        fname,
+                        |_| 0.0,
+                        |s, r, x| s.set_boolean(r, x != 0),
+                    )
+                }
+                _ => null_arrays(inst, fname),
+            }
+        })
+    }
+}
+
+/// # Safety
+/// `vr` and `value` hold `nvr` elements.
+pub unsafe fn set_string<S: FmuModel>(
+    c: C,
+    vr: *const u32,
+    nvr: usize,
+    value: *const *const c_char,
+    fname: &'static str,
+) -> i32 {
+    unsafe {
+        guard::<S>(c, Func::Set, fname, |inst| {
+            match (slice(vr, nvr), slice(value, nvr)) {
+                (Some(v), Some(x)) => {
+                    // SAFETY: each element is NULL or NUL-terminated.
+                    let values: Vec<Option<String>> = x.iter().map(|p| cstr(*p)).collect();
+                    inst.set_strings(v, &values)
+                }
+                _ => null_arrays(inst, fname),
+            }
+        })
+    }
+}
+
+/// # Safety
+/// `state` points to NULL or to a snapshot of this instance.
+pub unsafe fn get_fmu_state<S: FmuModel>(c: C, state: *mut C, fname: &'static str) -> i32 {
+    unsafe {
+        guard::<S>(c, Func::GetFmuState, fname, |inst| {
+            if state.is_null() {
+                return inst.error(&format!("{fname}: FMUstate pointer is NULL"));
+            }
+            let existing = *state as *mut Snapshot<S>;
+            let snap = inst.take_snapshot();
+            if !existing.is_null() {
+                if !inst.owns(existing) {
+                    return inst.error(&format!(
+                        "{fname}: *FMUstate is not a live snapshot of this instance"
+                    ));
+                }
+                // SAFETY: tracked snapshots are live boxes owned by this instance.
+                *existing = snap;
+            } else {
+                let p = Box::into_raw(Box::new(snap));
+                inst.track(p);
+                *state = p as C;
+            }
+            Status::Ok
+        })
+    }
+}
+
+fn check_snapshot<S: FmuModel>(
+    inst: &mut Instance<S>,
+    s: C,
+    fname: &str,
+) -> Result<*mut Snapshot<S>, Status> {
+    let p = s as *mut Snapshot<S>;
+    if p.is_null() || !inst.owns(p) {
+        return Err(inst.error(&format!(
+            "{fname}: FMUstate is NULL or not a live snapshot of this instance"
+        )));
+    }
+    Ok(p)
+}
+
+/// # Safety
+/// `state` is a snapshot of this instance.
+pub unsafe fn set_fmu_state<S: FmuModel>(c: C, state: C, fname: &'static str) -> i32 {
+    unsafe {
+        guard::<S>(c, Func::FmuStateOther, fname, |inst| {
+            match check_snapshot(inst, state, fname) {
+                Ok(p) => {
+                    // SAFETY: tracked, live.
+                    let snap = (*p).clone();
+                    inst.restore(&snap);
+                    Status::Ok
+                }
+                Err(s) => s,
+            }
+        })
+    }
+}
+
+/// # Safety
+/// `state` points to NULL or to a snapshot of this instance.
+pub unsafe fn free_fmu_state<S: FmuModel>(c: C, state: *mut C, fname: &'static str) -> i32 {
+    unsafe {
+        guard::<S>(c, Func::FmuStateOther, fname, |inst| {
+            if state.is_null() || (*state).is_null() {
+                return Status::Ok;
+            }
+            let p = *state as *mut Snapshot<S>;
+            if !inst.untrack(p) {
+                return inst.error(&format!("{fname}: not a live snapshot of this instance"));
+            }
+            // SAFETY: it was tracked, so it is a live box of ours.
+            drop(Box::from_raw(p));
+            *state = ptr::null_mut();
+            Status::Ok
+        })
+    }
+}
+
+/// # Safety
+/// `state` is a snapshot of this instance and `size` is writable.
+pub unsafe fn serialized_fmu_state_size<S: FmuModel>(
+    c: C,
+    state: C,
+    size: *mut usize,
+    fname: &'static str,
+) -> i32 {
+    unsafe {
+        guard::<S>(c, Func::FmuStateOther, fname, |inst| {
+            let p = match check_snapshot(inst, state, fname) {
+                Ok(p) => p,
+                Err(s) => return s,
+            };
+            if size.is_null() {
+                return inst.error(&format!("{fname}: size is NULL"));
+            }
+            *size = serialize(&*p).len();
+            Status::Ok
+        })
+    }
+}
+
+/// # Safety
+/// `bytes` holds `size` writable bytes (of either standard's byte type).
+pub unsafe fn serialize_fmu_state<S: FmuModel>(
+    c: C,
+    state: C,
+    bytes: *mut impl Sized,
+    size: usize,
+    fname: &'static str,
+) -> i32 {
+    unsafe {
+        guard::<S>(c, Func::FmuStateOther, fname, |inst| {
+            let p = match check_snapshot(inst, state, fname) {
+                Ok(p) => p,
+                Err(s) => return s,
+            };
+            let data = serialize(&*p);
+            if data.len() != size || bytes.is_null() {
+                return inst.error(&format!(
+                    "{fname}: buffer of {size} bytes given, {} needed",
+                    data.len()
+                ));
+            }
+            ptr::copy_nonoverlapping(data.as_ptr(), bytes as *mut u8, size);
+            Status::Ok
+        })
+    }
+}
+
+/// # Safety
+/// `bytes` holds `size` readable bytes; `state` points to NULL or to a snapshot of this instance.
+pub unsafe fn deserialize_fmu_state<S: FmuModel>(
+    c: C,
+    bytes: *const impl Sized,
+    size: usize,
+    state: *mut C,
+    fname: &'static str,
+) -> i32 {
+    unsafe {
+        guard::<S>(c, Func::FmuStateOther, fname, |inst| {
+            if state.is_null() || (bytes.is_null() && size > 0) {
+                return inst.error(&format!("{fname}: NULL argument"));
+            }
+            let data = slice(bytes as *const u8, size).unwrap_or(&[]);
+            let snap = match deserialize::<S>(data) {
+                Ok(s) if s.model_exchange == inst.model_exchange => s,
+                Ok(s) => {
+                    let kind = |me: bool| {
+                        if me {
+                            "Model Exchange"
+                        } else {
+                            "Co-Simulation"
+                        }
+                    };
+                    return inst.error(&format!(
+                        "{fname}: the state is of a {} instance; this one is {}",
+                        kind(s.model_exchange),
+                        kind(inst.model_exchange)
+                    ));
+                }
+                Err(e) => return inst.error(&format!("{fname}: {e}")),
+            };
+            let existing = *state as *mut Snapshot<S>;
+            if !existing.is_null() && inst.owns(existing) {
+                *existing = snap;
+            } else {
+                let p = Box::into_raw(Box::new(snap));
+                inst.track(p);
+                *state = p as C;
+            }
+            Status::Ok
+        })
+    }
+}
+
+/// # Safety
+/// The two flags point to writable booleans of the standard.
+pub unsafe fn completed_integrator_step<S: FmuModel>(
+    c: C,
+    _no_set_prior: impl FmiBool,
+    enter_event_mode: *mut impl FmiBool,
+    terminate_simulation: *mut impl FmiBool,
+    fname: &'static str,
+) -> i32 {
+    unsafe {
+        guard::<S>(c, Func::CompletedIntegratorStep, fname, |inst| {
+            if enter_event_mode.is_null() || terminate_simulation.is_null() {
+                return inst.error(&format!(
+                    "{fname}: enterEventMode or terminateSimulation is NULL"
+                ));
+            }
+            let (status, event, terminate) = inst.completed_integrator_step();
+            if status == Status::Ok {
+                *enter_event_mode = FmiBool::of(event);
+                *terminate_simulation = FmiBool::of(terminate);
+            }
+            status
+        })
+    }
+}
+
+/// # Safety
+/// `c` is a live instance.
+pub unsafe fn set_time<S: FmuModel>(c: C, time: f64, fname: &'static str) -> i32 {
+    unsafe { guard::<S>(c, Func::SetTime, fname, |inst| inst.set_time(time)) }
+}
+
+/// # Safety
+/// `x` holds `nx` elements.
+pub unsafe fn set_continuous_states<S: FmuModel>(
+    c: C,
+    x: *const f64,
+    nx: usize,
+    fname: &'static str,
+) -> i32 {
+    unsafe {
+        guard::<S>(c, Func::SetContinuousStates, fname, |inst| {
+            match slice(x, nx) {
+                Some(x) => inst.set_continuous_states(x),
+                None => inst.error(&format!("{fname}: x is NULL with nx > 0")),
+            }
+        })
+    }
+}
+
+/// A Model Exchange array the model writes: NULL is allowed only for length 0.
+unsafe fn me_array<S: FmuModel>(
+    c: C,
+    func: Func,
+    p: *mut f64,
+    n: usize,
+    fname: &'static str,
+    f: impl FnOnce(&mut Instance<S>, &mut [f64]) -> Status,
+) -> i32 {
+    unsafe {
+        guard::<S>(c, func, fname, |inst| match slice_mut(p, n) {
+            Some(x) => f(inst, x),
+            None => inst.error(&format!("{fname}: the array is NULL with a length of {n}")),
+        })
+    }
+}
+
+/// # Safety
+/// `x` holds `nx` writable elements.
+pub unsafe fn get_continuous_states<S: FmuModel>(
+    c: C,
+    x: *mut f64,
+    nx: usize,
+    fname: &'static str,
+) -> i32 {
+    unsafe {
+        me_array::<S>(c, Func::GetEventIndicators, x, nx, fname, |i, x| {
+            i.get_continuous_states(x)
+        })
+    }
+}
+
+/// # Safety
+/// `dx` holds `nx` writable elements.
+pub unsafe fn get_derivatives<S: FmuModel>(
+    c: C,
+    dx: *mut f64,
+    nx: usize,
+    fname: &'static str,
+) -> i32 {
+    unsafe {
+        me_array::<S>(c, Func::GetDerivatives, dx, nx, fname, |i, x| {
+            i.get_derivatives(x)
+        })
+    }
+}
+
+/// # Safety
+/// `z` holds `ni` writable elements.
+pub unsafe fn get_event_indicators<S: FmuModel>(
+    c: C,
+    z: *mut f64,
+    ni: usize,
+    fname: &'static str,
+) -> i32 {
+    unsafe {
+        me_array::<S>(c, Func::GetEventIndicators, z, ni, fname, |i, z| {
+            i.get_event_indicators(z)
+        })
+    }
+}
+
+/// # Safety
+/// `x` holds `nx` writable elements.
+pub unsafe fn get_nominals_of_continuous_states<S: FmuModel>(
+    c: C,
+    x: *mut f64,
+    nx: usize,
+    fname: &'static str,
+) -> i32 {
+    unsafe {
+        me_array::<S>(
+            c,
+            Func::GetNominalsOfContinuousStates,
+            x,
+            nx,
+            fname,
+            |i, x| i.get_nominals(x),
+        )
+    }
+}
