@@ -4,6 +4,19 @@
 //! description's content) and the variable table of `documentation/index.html`. All output
 //! goes to OUT_DIR; a test compares it with the checked-in copies.
 
+#[path = "build/documentation.rs"]
+mod documentation;
+#[path = "build/fmi2.rs"]
+mod fmi2;
+#[path = "build/fmi3.rs"]
+mod fmi3;
+#[path = "build/rust_glue.rs"]
+mod rust_glue;
+
+use documentation::documentation;
+use fmi2::model_description;
+use fmi3::model_description3;
+use rust_glue::rust_glue;
 use serde::Deserialize;
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
@@ -158,6 +171,7 @@ fn main() {
     println!("cargo:rerun-if-changed={}", table_path.display());
     println!("cargo:rerun-if-changed={}", template_path.display());
     println!("cargo:rerun-if-changed=build.rs");
+    println!("cargo:rerun-if-changed=build");
     let text = std::fs::read_to_string(table_path).expect("read modelDescription/variables.toml");
     let table: Table =
         toml::from_str(&text).unwrap_or_else(|e| panic!("modelDescription/variables.toml: {e}"));
@@ -307,606 +321,75 @@ fn write_units_categories_experiment(x: &mut String, m: &Model, vars: &[Assigned
     .unwrap();
 }
 
-fn model_description(t: &Table, vars: &[Assigned], guid: &str) -> String {
-    let m = &t.model;
-    let mut x = String::new();
-    writeln!(x, r#"<?xml version="1.0" encoding="UTF-8"?>"#).unwrap();
-    writeln!(
-        x,
-        r#"<fmiModelDescription fmiVersion="2.0" modelName="{}" guid="{}" description="{}" author="{}" version="{}" copyright="{}" license="{}" generationTool="{}" generationDateAndTime="{}" variableNamingConvention="structured" numberOfEventIndicators="{}">"#,
-        esc(&m.name),
-        guid,
-        esc(&m.description),
-        esc(&m.author),
-        esc(&m.version),
-        esc(&m.copyright),
-        esc(&m.license),
-        esc(&m.generation_tool),
-        m.generation_date,
-        m.event_indicators
-    )
-    .unwrap();
-    writeln!(
-        x,
-        r#"  <ModelExchange modelIdentifier="{}" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>"#,
-        m.model_identifier
-    )
-    .unwrap();
-    writeln!(
-        x,
-        r#"  <CoSimulation modelIdentifier="{}" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>"#,
-        m.model_identifier
-    )
-    .unwrap();
-    write_units_categories_experiment(&mut x, m, vars);
-    writeln!(x, "  <ModelVariables>").unwrap();
-    for a in vars {
-        let v = a.var;
-        writeln!(x, "    <!-- index {} -->", a.index).unwrap();
-        let mut attrs = format!(
-            r#"name="{}" valueReference="{}" description="{}" causality="{}" variability="{}""#,
-            esc(&v.name),
-            a.vr,
-            esc(&v.desc),
-            v.causality,
-            v.variability
-        );
-        if let Some(i) = &v.initial {
-            write!(attrs, r#" initial="{i}""#).unwrap();
-        }
-        let mut inner = String::new();
-        if let Some(of) = &v.derivative {
-            let state = vars
-                .iter()
-                .find(|b| &b.var.name == of && b.var.state)
-                .unwrap_or_else(|| panic!("{}: {of} is not a state", v.name));
-            write!(inner, r#" derivative="{}""#, state.index).unwrap();
-        }
-        if let Some(u) = &v.unit {
-            write!(inner, r#" unit="{}""#, esc(u)).unwrap();
-        }
-        if let Some(d) = &v.display {
-            write!(inner, r#" displayUnit="{}""#, esc(d)).unwrap();
-        }
-        let fmt_val = |val: &toml::Value| match v.base.as_str() {
-            "Real" => real(num(val)),
-            "Integer" => format!("{}", num(val) as i64),
-            "String" => esc(&text(val)),
-            _ => (if num(val) != 0.0 { "true" } else { "false" }).to_string(),
-        };
-        if v.base != "Boolean" && v.base != "String" {
-            if let Some(mn) = &v.min {
-                write!(inner, r#" min="{}""#, fmt_val(mn)).unwrap();
-            }
-            if let Some(mx) = &v.max {
-                write!(inner, r#" max="{}""#, fmt_val(mx)).unwrap();
-            }
-        }
-        let init = initial_of(v);
-        let needs_start = init == "exact" || init == "approx" || v.causality == "input";
-        match (&v.start, needs_start) {
-            (Some(s), true) => write!(inner, r#" start="{}""#, fmt_val(s)).unwrap(),
-            (None, true) => panic!("{}: a start value is required", v.name),
-            (Some(_), false) => panic!(
-                "{}: a start value is not allowed (initial = {init})",
-                v.name
-            ),
-            (None, false) => {}
-        }
-        writeln!(x, "    <ScalarVariable {attrs}>").unwrap();
-        writeln!(x, "      <{}{inner}/>", v.base).unwrap();
-        writeln!(x, "    </ScalarVariable>").unwrap();
+/// A value of the variable's type as the descriptions write it.
+fn value_text(v: &Var, val: &toml::Value) -> String {
+    match v.base.as_str() {
+        "Real" => real(num(val)),
+        "Integer" => format!("{}", num(val) as i64),
+        "String" => esc(&text(val)),
+        _ => (if num(val) != 0.0 { "true" } else { "false" }).to_string(),
     }
-    writeln!(x, "  </ModelVariables>").unwrap();
-    writeln!(x, "  <ModelStructure>").unwrap();
-    // Outputs list the states and inputs they depend on (declared in the table); the
-    // dependencies of Derivatives are not declared (the attribute is absent: every known;
-    // the accelerations depend on nearly every state); InitialUnknowns declare theirs
-    // (below).
-    writeln!(x, "    <Outputs>").unwrap();
-    for a in vars.iter().filter(|a| a.var.causality == "output") {
-        let deps: Vec<String> = output_dependencies(m, vars, a)
-            .iter()
-            .map(|k| k.index.to_string())
-            .collect();
-        writeln!(
-            x,
-            r#"      <Unknown index="{}" dependencies="{}"/>"#,
-            a.index,
-            deps.join(" ")
-        )
-        .unwrap();
+}
+
+/// The value attributes both versions write, in this order: `derivative` (the state's
+/// reference in the version's numbering), `unit`, `displayUnit`, `min`, `max` (of Real and
+/// Integer variables).
+fn value_attributes(v: &Var, derivative: Option<usize>) -> String {
+    let mut a = String::new();
+    if let Some(d) = derivative {
+        write!(a, r#" derivative="{d}""#).unwrap();
     }
-    writeln!(x, "    </Outputs>").unwrap();
-    let states: Vec<&Assigned> = vars.iter().filter(|a| a.var.state).collect();
-    let derivatives: Vec<&Assigned> = states
-        .iter()
+    if let Some(u) = &v.unit {
+        write!(a, r#" unit="{}""#, esc(u)).unwrap();
+    }
+    if let Some(d) = &v.display {
+        write!(a, r#" displayUnit="{}""#, esc(d)).unwrap();
+    }
+    if v.base == "Real" || v.base == "Integer" {
+        if let Some(mn) = &v.min {
+            write!(a, r#" min="{}""#, value_text(v, mn)).unwrap();
+        }
+        if let Some(mx) = &v.max {
+            write!(a, r#" max="{}""#, value_text(v, mx)).unwrap();
+        }
+    }
+    a
+}
+
+/// The start value, which the variable has exactly when its `initial` (exact or approx) or
+/// its causality (input) requires one; the table is refused otherwise.
+fn start_value(v: &Var) -> Option<String> {
+    let init = initial_of(v);
+    let needs_start = init == "exact" || init == "approx" || v.causality == "input";
+    match (&v.start, needs_start) {
+        (Some(s), true) => Some(value_text(v, s)),
+        (None, true) => panic!("{}: a start value is required", v.name),
+        (Some(_), false) => panic!(
+            "{}: a start value is not allowed (initial = {init})",
+            v.name
+        ),
+        (None, false) => None,
+    }
+}
+
+/// The state derivatives, in the order of the states.
+fn derivatives<'a>(vars: &'a [Assigned<'a>]) -> Vec<&'a Assigned<'a>> {
+    vars.iter()
+        .filter(|a| a.var.state)
         .map(|st| {
             vars.iter()
                 .find(|a| a.var.derivative.as_deref() == Some(st.var.name.as_str()))
                 .unwrap_or_else(|| panic!("state {} has no derivative variable", st.var.name))
         })
-        .collect();
-    if !derivatives.is_empty() {
-        writeln!(x, "    <Derivatives>").unwrap();
-        for a in &derivatives {
-            writeln!(x, r#"      <Unknown index="{}"/>"#, a.index).unwrap();
-        }
-        writeln!(x, "    </Derivatives>").unwrap();
-    }
-    // InitialUnknowns (FMI 2.0, 3.2.2): outputs and states and state derivatives with
-    // initial = approx or calculated, and every calculated parameter; in index order.
-    let initial_unknowns: Vec<&Assigned> = vars
-        .iter()
-        .filter(|a| {
-            let init = initial_of(a.var);
-            let continuous_state = a.var.state || derivatives.iter().any(|d| d.index == a.index);
-            ((a.var.causality == "output" || continuous_state)
-                && (init == "approx" || init == "calculated"))
-                || a.var.causality == "calculatedParameter"
-        })
-        .collect();
-    // Their dependencies: the knowns of Initialization Mode (parameters and inputs, all with
-    // initial = exact here) that match the declared patterns.
-    let knowns: Vec<&Assigned> = vars
-        .iter()
-        .filter(|a| {
-            matches!(a.var.causality.as_str(), "parameter" | "input")
-                && initial_of(a.var) == "exact"
-                || a.var.causality == "input"
-        })
-        .collect();
-    let matches = |pattern: &str, name: &str| match pattern.strip_suffix(".*") {
-        Some(prefix) => name.starts_with(prefix) && name[prefix.len()..].starts_with('.'),
-        None => name == pattern,
-    };
-    if !initial_unknowns.is_empty() {
-        writeln!(x, "    <InitialUnknowns>").unwrap();
-        for a in initial_unknowns {
-            let patterns = a.var.depends.as_ref().unwrap_or(&m.initial_depends);
-            for p in patterns {
-                assert!(
-                    knowns.iter().any(|k| matches(p, &k.var.name)),
-                    "{}: the dependency pattern {p} matches no parameter or input",
-                    a.var.name
-                );
-            }
-            let deps: Vec<String> = knowns
-                .iter()
-                .filter(|k| patterns.iter().any(|p| matches(p, &k.var.name)))
-                .map(|k| k.index.to_string())
-                .collect();
-            writeln!(
-                x,
-                r#"      <Unknown index="{}" dependencies="{}"/>"#,
-                a.index,
-                deps.join(" ")
-            )
-            .unwrap();
-        }
-        writeln!(x, "    </InitialUnknowns>").unwrap();
-    }
-    writeln!(x, "  </ModelStructure>").unwrap();
-    writeln!(x, "</fmiModelDescription>").unwrap();
-    x
+        .collect()
 }
 
-/// The FMI 3.0 description of the same model from the same table: value references are the
-/// variables' positions (unique across types, as FMI 3.0 requires), the instantiation token
-/// is the FMI 2.0 GUID, and the event indicators are declared as Float64 variables after the
-/// table's own.
-fn model_description3(t: &Table, vars: &[Assigned], guid: &str) -> String {
-    let m = &t.model;
-    assert_eq!(
-        2 * m.event_indicator_names.len(),
-        m.event_indicators,
-        "event_indicator_names must name the event indicators of one axle"
-    );
-    let vr3 = |a: &Assigned| a.index - 1;
-    let mut x = String::new();
-    writeln!(x, r#"<?xml version="1.0" encoding="UTF-8"?>"#).unwrap();
-    writeln!(
-        x,
-        r#"<fmiModelDescription fmiVersion="3.0" modelName="{}" instantiationToken="{}" description="{}" author="{}" version="{}" copyright="{}" license="{}" generationTool="{}" generationDateAndTime="{}" variableNamingConvention="structured">"#,
-        esc(&m.name),
-        guid,
-        esc(&m.description),
-        esc(&m.author),
-        esc(&m.version),
-        esc(&m.copyright),
-        esc(&m.license),
-        esc(&m.generation_tool),
-        m.generation_date
-    )
-    .unwrap();
-    writeln!(
-        x,
-        r#"  <ModelExchange modelIdentifier="{}" needsCompletedIntegratorStep="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false"/>"#,
-        m.model_identifier
-    )
-    .unwrap();
-    writeln!(
-        x,
-        r#"  <CoSimulation modelIdentifier="{}" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" hasEventMode="false" maxOutputDerivativeOrder="0"/>"#,
-        m.model_identifier
-    )
-    .unwrap();
-    write_units_categories_experiment(&mut x, m, vars);
-    writeln!(x, "  <ModelVariables>").unwrap();
-    for a in vars {
-        let v = a.var;
-        let element = match v.base.as_str() {
-            "Real" => "Float64",
-            "Integer" => "Int32",
-            other => other,
-        };
-        let mut attrs = format!(
-            r#"name="{}" valueReference="{}" description="{}" causality="{}" variability="{}""#,
-            esc(&v.name),
-            vr3(a),
-            esc(&v.desc),
-            v.causality,
-            v.variability
-        );
-        if let Some(i) = &v.initial {
-            write!(attrs, r#" initial="{i}""#).unwrap();
-        }
-        if let Some(of) = &v.derivative {
-            let state = vars.iter().find(|b| &b.var.name == of).expect("state");
-            write!(attrs, r#" derivative="{}""#, vr3(state)).unwrap();
-        }
-        if let Some(u) = &v.unit {
-            write!(attrs, r#" unit="{}""#, esc(u)).unwrap();
-        }
-        if let Some(d) = &v.display {
-            write!(attrs, r#" displayUnit="{}""#, esc(d)).unwrap();
-        }
-        let fmt_val = |val: &toml::Value| match v.base.as_str() {
-            "Real" => real(num(val)),
-            "Integer" => format!("{}", num(val) as i64),
-            "String" => esc(&text(val)),
-            _ => (if num(val) != 0.0 { "true" } else { "false" }).to_string(),
-        };
-        if v.base == "Real" || v.base == "Integer" {
-            if let Some(mn) = &v.min {
-                write!(attrs, r#" min="{}""#, fmt_val(mn)).unwrap();
-            }
-            if let Some(mx) = &v.max {
-                write!(attrs, r#" max="{}""#, fmt_val(mx)).unwrap();
-            }
-        }
-        let init = initial_of(v);
-        let needs_start = init == "exact" || init == "approx" || v.causality == "input";
-        match (&v.start, needs_start, v.base.as_str()) {
-            (Some(s), true, "String") => writeln!(
-                x,
-                r#"    <String {attrs}><Start value="{}"/></String>"#,
-                fmt_val(s)
-            )
-            .unwrap(),
-            (Some(s), true, _) => {
-                writeln!(x, r#"    <{element} {attrs} start="{}"/>"#, fmt_val(s)).unwrap()
-            }
-            _ => writeln!(x, "    <{element} {attrs}/>").unwrap(),
-        }
-    }
-    let first_indicator = vars.len();
-    for (k, (axle, name)) in ["front", "rear"]
-        .iter()
-        .flat_map(|a| m.event_indicator_names.iter().map(move |n| (a, n)))
-        .enumerate()
-    {
-        writeln!(
-            x,
-            r#"    <Float64 name="event_indicator.{axle}.{name}" valueReference="{}" description="Event indicator {} of {}: a switch of the right-hand side at its zero crossings" causality="local" variability="continuous"/>"#,
-            first_indicator + k,
-            k + 1,
-            m.event_indicators
-        )
-        .unwrap();
-    }
-    writeln!(x, "  </ModelVariables>").unwrap();
-    writeln!(x, "  <ModelStructure>").unwrap();
-    for a in vars.iter().filter(|a| a.var.causality == "output") {
-        let deps: Vec<String> = output_dependencies(m, vars, a)
-            .iter()
-            .map(|k| vr3(k).to_string())
-            .collect();
-        writeln!(
-            x,
-            r#"    <Output valueReference="{}" dependencies="{}"/>"#,
-            vr3(a),
-            deps.join(" ")
-        )
-        .unwrap();
-    }
-    let states: Vec<&Assigned> = vars.iter().filter(|a| a.var.state).collect();
-    let derivatives: Vec<&Assigned> = states
-        .iter()
-        .map(|st| {
-            vars.iter()
-                .find(|a| a.var.derivative.as_deref() == Some(st.var.name.as_str()))
-                .expect("derivative")
-        })
-        .collect();
-    for d in &derivatives {
-        writeln!(
-            x,
-            r#"    <ContinuousStateDerivative valueReference="{}"/>"#,
-            vr3(d)
-        )
-        .unwrap();
-    }
-    let knowns: Vec<&Assigned> = vars
-        .iter()
-        .filter(|a| matches!(a.var.causality.as_str(), "parameter" | "input"))
-        .collect();
-    let matches = |pattern: &str, name: &str| match pattern.strip_suffix(".*") {
-        Some(prefix) => name.starts_with(prefix) && name[prefix.len()..].starts_with('.'),
-        None => name == pattern,
-    };
-    for a in vars.iter().filter(|a| {
-        let init = initial_of(a.var);
-        let continuous_state = a.var.state || derivatives.iter().any(|d| d.index == a.index);
-        ((a.var.causality == "output" || continuous_state)
-            && (init == "approx" || init == "calculated"))
-            || a.var.causality == "calculatedParameter"
-    }) {
-        let patterns = a.var.depends.as_ref().unwrap_or(&m.initial_depends);
-        let deps: Vec<String> = knowns
-            .iter()
-            .filter(|k| patterns.iter().any(|p| matches(p, &k.var.name)))
-            .map(|k| vr3(k).to_string())
-            .collect();
-        writeln!(
-            x,
-            r#"    <InitialUnknown valueReference="{}" dependencies="{}"/>"#,
-            vr3(a),
-            deps.join(" ")
-        )
-        .unwrap();
-    }
-    for k in 0..m.event_indicators {
-        writeln!(
-            x,
-            r#"    <EventIndicator valueReference="{}"/>"#,
-            first_indicator + k
-        )
-        .unwrap();
-    }
-    writeln!(x, "  </ModelStructure>").unwrap();
-    writeln!(x, "</fmiModelDescription>").unwrap();
-    x
-}
-
-fn rust_glue(t: &Table, vars: &[Assigned], guid: &str) -> String {
-    let mut r = String::new();
-    writeln!(
-        r,
-        "// Generated by build.rs from modelDescription/variables.toml. Do not edit."
-    )
-    .unwrap();
-    writeln!(r, "pub const GUID: &str = {guid:?};").unwrap();
-    writeln!(
-        r,
-        "/// Number of event indicators of Model Exchange.\npub const N_EVENT_INDICATORS: usize = {};",
-        t.model.event_indicators
-    )
-    .unwrap();
-    writeln!(
-        r,
-        "/// Number of continuous states of Model Exchange.\npub const N_CONTINUOUS_STATES: usize = {};",
-        vars.iter().filter(|a| a.var.state).count()
-    )
-    .unwrap();
-    writeln!(
-        r,
-        "pub const MODEL_IDENTIFIER: &str = {:?};",
-        t.model.model_identifier
-    )
-    .unwrap();
-    writeln!(
-        r,
-        "pub const DEFAULT_STOP_TIME: f64 = {};",
-        real(t.model.stop_time)
-    )
-    .unwrap();
-    let cats: Vec<String> = t
-        .model
-        .log_categories
-        .iter()
-        .map(|c| format!("{:?}", c.name))
-        .collect();
-    writeln!(
-        r,
-        "pub const LOG_CATEGORIES: &[&str] = &[{}];",
-        cats.join(", ")
-    )
-    .unwrap();
-    writeln!(r, "pub static VARIABLES: &[VarInfo] = &[").unwrap();
-    for a in vars {
-        let v = a.var;
-        let base = &v.base;
-        let caus = match v.causality.as_str() {
-            "parameter" => "Parameter",
-            "calculatedParameter" => "CalculatedParameter",
-            "input" => "Input",
-            "output" => "Output",
-            "local" => "Local",
-            "independent" => "Independent",
-            o => panic!("{}: unknown causality {o}", v.name),
-        };
-        let vari = match v.variability.as_str() {
-            "constant" => "Constant",
-            "fixed" => "Fixed",
-            "tunable" => "Tunable",
-            "discrete" => "Discrete",
-            "continuous" => "Continuous",
-            o => panic!("{}: unknown variability {o}", v.name),
-        };
-        let init = match initial_of(v) {
-            "exact" => "Exact",
-            "approx" => "Approx",
-            "calculated" => "Calculated",
-            _ => "None",
-        };
-        let min = v
-            .min
-            .as_ref()
-            .map(|x| real(num(x)))
-            .unwrap_or_else(|| "f64::NEG_INFINITY".into());
-        let max = v
-            .max
-            .as_ref()
-            .map(|x| real(num(x)))
-            .unwrap_or_else(|| "f64::INFINITY".into());
-        let start = v
-            .start
-            .as_ref()
-            .filter(|_| v.base != "String")
-            .map(|x| real(num(x)))
-            .unwrap_or_else(|| "0.0".into());
-        writeln!(
-            r,
-            "    VarInfo {{ name: {:?}, vr: {}, index: {}, base: BaseType::{base}, causality: Causality::{caus}, variability: Variability::{vari}, initial: Initial::{init}, min: {min}, max: {max}, start: {start}, unit: {:?} }},",
-            v.name,
-            a.vr,
-            a.index,
-            v.unit.clone().unwrap_or_default()
-        )
-        .unwrap();
-    }
-    writeln!(r, "];").unwrap();
-    writeln!(r, "pub const STRING_VR_BASE: u32 = {STRING_VR_BASE};").unwrap();
-    for base in ["Real", "Integer", "Boolean", "String"] {
-        let idx: Vec<String> = vars
-            .iter()
-            .filter(|a| a.var.base == base)
-            .map(|a| (a.index - 1).to_string())
-            .collect();
-        writeln!(
-            r,
-            "pub static {}_BY_VR: &[usize] = &[{}];",
-            base.to_uppercase(),
-            idx.join(", ")
-        )
-        .unwrap();
-    }
-    // Getters and setters.
-    for (base, ty, conv_get, conv_set) in [
-        ("Real", "f64", "", ""),
-        ("Integer", "i32", "", ""),
-        ("Boolean", "bool", "", ""),
-    ] {
-        let lower = base.to_lowercase();
-        writeln!(r, "#[allow(clippy::match_single_binding)]\npub fn get_{lower}(v: &Variables, vr: u32) -> Option<{ty}> {{\n    match vr {{").unwrap();
-        for a in vars.iter().filter(|a| a.var.base == base) {
-            writeln!(r, "        {} => Some({conv_get}v.{}),", a.vr, a.var.field).unwrap();
-        }
-        writeln!(r, "        _ => None,\n    }}\n}}").unwrap();
-        writeln!(r, "#[allow(clippy::match_single_binding, unused_variables)]\npub fn set_{lower}(v: &mut Variables, vr: u32, x: {ty}) -> bool {{\n    match vr {{").unwrap();
-        for a in vars.iter().filter(|a| {
-            a.var.base == base && (a.var.causality == "parameter" || a.var.causality == "input")
-        }) {
-            writeln!(
-                r,
-                "        {} => {{ v.{} = {conv_set}x; true }}",
-                a.vr, a.var.field
-            )
-            .unwrap();
-        }
-        writeln!(r, "        _ => false,\n    }}\n}}").unwrap();
-    }
-    writeln!(r, "/// The first Real output that is not finite (checked field by field, cheaply).\npub fn first_non_finite_output(v: &Variables) -> Option<&'static str> {{").unwrap();
-    for a in vars
-        .iter()
-        .filter(|a| a.var.base == "Real" && a.var.causality == "output")
-    {
-        writeln!(
-            r,
-            "    if !v.{}.is_finite() {{ return Some({:?}); }}",
-            a.var.field, a.var.name
-        )
-        .unwrap();
-    }
-    writeln!(r, "    None\n}}").unwrap();
-    writeln!(r, "#[allow(clippy::match_single_binding)]\npub fn get_string(v: &Variables, vr: u32) -> Option<&str> {{\n    match vr {{").unwrap();
-    for a in vars.iter().filter(|a| a.var.base == "String") {
-        writeln!(r, "        {} => Some(v.{}.as_str()),", a.vr, a.var.field).unwrap();
-    }
-    writeln!(r, "        _ => None,\n    }}\n}}").unwrap();
-    writeln!(r, "#[allow(clippy::match_single_binding, unused_variables)]\npub fn set_string(v: &mut Variables, vr: u32, x: &str) -> bool {{\n    match vr {{").unwrap();
-    for a in vars.iter().filter(|a| {
-        a.var.base == "String" && (a.var.causality == "parameter" || a.var.causality == "input")
-    }) {
-        writeln!(
-            r,
-            "        {} => {{ v.{} = x.to_string(); true }}",
-            a.vr, a.var.field
-        )
-        .unwrap();
-    }
-    writeln!(r, "        _ => false,\n    }}\n}}").unwrap();
-    writeln!(
-        r,
-        "/// Sets every parameter and input to its start value (set0 and the hopa scenario)."
-    )
-    .unwrap();
-    writeln!(r, "pub fn apply_start_values(v: &mut Variables) {{").unwrap();
-    for a in vars
-        .iter()
-        .filter(|a| a.var.causality == "parameter" || a.var.causality == "input")
-    {
-        let s = a.var.start.as_ref().expect("start");
-        let lit = match a.var.base.as_str() {
-            "Real" => real(num(s)),
-            "Integer" => format!("{}", num(s) as i64),
-            "String" => format!("{:?}.to_string()", text(s)),
-            _ => format!("{}", num(s) != 0.0),
-        };
-        writeln!(r, "    v.{} = {lit};", a.var.field).unwrap();
-    }
-    writeln!(r, "}}").unwrap();
-    r
-}
-
-fn documentation(template: &str, t: &Table, vars: &[Assigned], guid: &str) -> String {
-    let mut rows = String::new();
-    for a in vars {
-        let v = a.var;
-        let val = |x: &Option<toml::Value>| {
-            x.as_ref()
-                .map(|x| {
-                    if v.base == "Real" {
-                        real(num(x))
-                    } else if v.base == "String" {
-                        format!("\"{}\"", text(x))
-                    } else {
-                        format!("{}", x)
-                    }
-                })
-                .unwrap_or_default()
-        };
-        writeln!(
-            rows,
-            "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
-            esc(&v.name),
-            v.base,
-            a.vr,
-            v.causality,
-            v.variability,
-            esc(v.unit.as_deref().unwrap_or("")),
-            esc(&val(&v.start)),
-            esc(&val(&v.min)),
-            esc(&val(&v.max)),
-            esc(&v.desc),
-            esc(v.src.as_deref().unwrap_or(""))
-        )
-        .unwrap();
-    }
-    template
-        .replace("{{VARIABLE_ROWS}}", &rows)
-        .replace("{{GUID}}", guid)
-        .replace("{{MODEL_NAME}}", &esc(&t.model.name))
-        .replace("{{VERSION}}", &esc(&t.model.version))
+/// InitialUnknowns (FMI 2.0, 3.2.2; FMI 3.0 alike): outputs, states and state derivatives
+/// with initial = approx or calculated, and every calculated parameter.
+fn is_initial_unknown(a: &Assigned, derivatives: &[&Assigned]) -> bool {
+    let init = initial_of(a.var);
+    let continuous_state = a.var.state || derivatives.iter().any(|d| d.index == a.index);
+    ((a.var.causality == "output" || continuous_state)
+        && (init == "approx" || init == "calculated"))
+        || a.var.causality == "calculatedParameter"
 }

@@ -2,7 +2,7 @@
 //! RAII instance over it (each C call in one line, its status turned into a `Result` that
 //! carries the FMU's last log message; `Drop` frees the instance).
 
-use crate::instance::{check, log_sink_env, tail, LogBuffer};
+use crate::library::{check, cstring, log_sink_env, open_library, resolve, tail, LogBuffer};
 use crate::{FmuError, ModelDescription};
 use fmi_sys::fmi2 as c;
 use std::ffi::{c_char, c_void, CString};
@@ -45,46 +45,6 @@ pub struct Library {
     /// Keeps the code mapped while the function pointers above are in use.
     _lib: libloading::Library,
 }
-
-/// Loads a shared library and checks that it exports every name in `required`.
-pub(crate) fn open_library(
-    path: &Path,
-    required: &[&str],
-) -> Result<libloading::Library, FmuError> {
-    let shown = path.display().to_string();
-    if !path.exists() {
-        return Err(FmuError::MissingBinary(shown));
-    }
-    // SAFETY: loading a shared library runs its initialisers; that is what importing an FMU
-    // means. The library stays loaded as long as the returned value lives.
-    let lib = unsafe { libloading::Library::new(path) }.map_err(|source| FmuError::Load {
-        path: shown.clone(),
-        source,
-    })?;
-    for name in required {
-        // SAFETY: only checks that the symbol exists.
-        if unsafe { lib.get::<*const c_void>(name.as_bytes()) }.is_err() {
-            return Err(FmuError::MissingFunction {
-                path: shown,
-                name: name.to_string(),
-            });
-        }
-    }
-    Ok(lib)
-}
-
-/// Resolves one function of a library whose symbols were checked by `open_library`.
-macro_rules! resolve {
-    ($lib:expr, $path:expr, $name:literal) => {
-        // SAFETY: the symbol exists (checked on opening) and has the standard's signature,
-        // which the field's type states.
-        *unsafe { $lib.get($name.as_bytes()) }.map_err(|_| FmuError::MissingFunction {
-            path: $path.display().to_string(),
-            name: $name.into(),
-        })?
-    };
-}
-pub(crate) use resolve;
 
 impl Library {
     /// Loads the library at `path`; every one of the 34 functions must be there.
@@ -132,10 +92,6 @@ impl Drop for Instance {
         // SAFETY: comp came from fmi2Instantiate and is freed exactly once.
         unsafe { (self.lib.free_instance)(self.comp) };
     }
-}
-
-fn cstring(s: &str) -> CString {
-    CString::new(s.split('\0').next().unwrap_or_default()).unwrap_or_default()
 }
 
 impl Instance {
@@ -329,7 +285,7 @@ impl Instance {
         let raw =
             unsafe { (self.lib.get_string)(self.comp, vrs.as_ptr(), vrs.len(), ptrs.as_mut_ptr()) };
         check("fmi2GetString", raw, &self.log)?;
-        Ok(ptrs.into_iter().map(crate::instance::text).collect())
+        Ok(ptrs.into_iter().map(crate::library::text).collect())
     }
 
     /// One communication step (`noSetFMUStatePriorToCurrentPoint` true).

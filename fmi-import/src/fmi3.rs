@@ -2,8 +2,7 @@
 //! instance over it. FMI 3.0's logger is an ordinary C function, so no shim is needed; the
 //! instance's log buffer is the instance environment.
 
-use crate::fmi2::{open_library, resolve};
-use crate::instance::{check, log_sink_env, tail, text, LogBuffer};
+use crate::library::{check, cstring, log_sink_env, open_library, resolve, tail, text, LogBuffer};
 use crate::{FmuError, ModelDescription};
 use fmi_sys::fmi3 as c;
 use std::ffi::{c_char, CString};
@@ -100,13 +99,7 @@ unsafe extern "C" fn log_message(
 ) {
     // SAFETY: env is the LogBuffer registered at instantiation; strings are NULL or
     // NUL-terminated.
-    unsafe {
-        crate::instance::fmi_import_log_sink(env, std::ptr::null(), status, category, message)
-    }
-}
-
-fn cstring(s: &str) -> CString {
-    CString::new(s.split('\0').next().unwrap_or_default()).unwrap_or_default()
+    unsafe { crate::library::fmi_import_log_sink(env, std::ptr::null(), status, category, message) }
 }
 
 impl Instance {

@@ -32,6 +32,7 @@ mod error;
 pub mod fmi2;
 pub mod fmi3;
 pub mod instance;
+mod library;
 pub mod testing;
 
 pub use archive::{unpack, unpack_with, Limits, UnpackedFmu};

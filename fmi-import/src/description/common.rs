@@ -1,0 +1,191 @@
+//! The raw parts both versions' model descriptions share, as serde reads them: unit
+//! definitions, the CoSimulation and ModelExchange elements, type attributes, and the
+//! typing of one variable from its common attributes.
+
+use super::validation::{invalid, parse_num};
+use super::*;
+
+#[derive(Debug, Deserialize)]
+pub(super) struct UnitDefinitions {
+    #[serde(rename = "Unit", default)]
+    pub(super) units: Vec<RawUnit>,
+}
+
+#[derive(Debug, Deserialize)]
+pub(super) struct RawUnit {
+    #[serde(rename = "@name")]
+    pub(super) name: String,
+    #[serde(rename = "DisplayUnit", default)]
+    pub(super) display: Vec<RawDisplayUnit>,
+}
+
+#[derive(Debug, Deserialize)]
+pub(super) struct RawDisplayUnit {
+    #[serde(rename = "@name")]
+    pub(super) name: String,
+    #[serde(rename = "@factor")]
+    pub(super) factor: Option<f64>,
+    #[serde(rename = "@offset")]
+    pub(super) offset: Option<f64>,
+}
+
+#[derive(Debug, Deserialize)]
+pub(super) struct CoSim {
+    #[serde(rename = "@modelIdentifier")]
+    pub(super) model_identifier: String,
+    #[serde(rename = "@canHandleVariableCommunicationStepSize", default)]
+    pub(super) can_handle_variable_step: Option<String>,
+    #[serde(rename = "@canGetAndSetFMUstate", default)]
+    pub(super) can_get_and_set_state: Option<String>,
+    #[serde(rename = "@canGetAndSetFMUState", default)]
+    pub(super) can_get_and_set_state3: Option<String>,
+}
+
+#[derive(Debug, Deserialize)]
+pub(super) struct MeAttrs {
+    #[serde(rename = "@modelIdentifier")]
+    pub(super) model_identifier: String,
+}
+
+/// Type attributes, in FMI 2.0's type element or FMI 3.0's variable element, and in the
+/// type definitions of both.
+#[derive(Debug, Default, Clone, Deserialize)]
+pub(super) struct TypeAttrs {
+    #[serde(rename = "@declaredType")]
+    pub(super) declared_type: Option<String>,
+    #[serde(rename = "@start")]
+    pub(super) start: Option<String>,
+    #[serde(rename = "@min")]
+    pub(super) min: Option<String>,
+    #[serde(rename = "@max")]
+    pub(super) max: Option<String>,
+    #[serde(rename = "@unit")]
+    pub(super) unit: Option<String>,
+    #[serde(rename = "@displayUnit")]
+    pub(super) display_unit: Option<String>,
+}
+
+impl TypeAttrs {
+    /// Fills what the variable leaves out from its declared type.
+    pub(super) fn inherit(mut self, declared: Option<&TypeAttrs>) -> TypeAttrs {
+        if let Some(d) = declared {
+            self.min = self.min.or_else(|| d.min.clone());
+            self.max = self.max.or_else(|| d.max.clone());
+            self.unit = self.unit.or_else(|| d.unit.clone());
+            self.display_unit = self.display_unit.or_else(|| d.display_unit.clone());
+        }
+        self
+    }
+}
+
+/// The variable attributes common to both versions, before typing.
+pub(super) struct Common {
+    pub(super) name: String,
+    pub(super) value_reference: u32,
+    pub(super) causality: Option<String>,
+    pub(super) variability: Option<String>,
+    pub(super) initial: Option<String>,
+    pub(super) description: Option<String>,
+}
+
+pub(super) fn build_variable(
+    c: Common,
+    var_type: VarType,
+    attrs: TypeAttrs,
+    start_text: Option<String>,
+    dimensions: usize,
+) -> Result<ScalarVariable, FmuError> {
+    if c.name.is_empty() {
+        return Err(invalid("a variable has an empty name".into()));
+    }
+    let causality = match c.causality.as_deref() {
+        None => Causality::Local,
+        Some(t) => Causality::parse(t).ok_or_else(|| {
+            invalid(format!(
+                "variable {}: causality=\"{t}\" is not defined by FMI",
+                c.name
+            ))
+        })?,
+    };
+    let variability = match c.variability.as_deref() {
+        None => Variability::Continuous,
+        Some(t) => Variability::parse(t).ok_or_else(|| {
+            invalid(format!(
+                "variable {}: variability=\"{t}\" is not defined by FMI",
+                c.name
+            ))
+        })?,
+    };
+    let initial = match c.initial.as_deref() {
+        None => None,
+        Some(t) => Some(Initial::parse(t).ok_or_else(|| {
+            invalid(format!(
+                "variable {}: initial=\"{t}\" is not defined by FMI",
+                c.name
+            ))
+        })?),
+    };
+    let numeric = !matches!(var_type, VarType::String | VarType::Binary) && dimensions == 0;
+    let (start, min, max) = if numeric {
+        (
+            parse_num(&attrs.start, "start", &c.name)?,
+            parse_num(&attrs.min, "min", &c.name)?,
+            parse_num(&attrs.max, "max", &c.name)?,
+        )
+    } else {
+        (None, None, None)
+    };
+    Ok(ScalarVariable {
+        name: c.name,
+        value_reference: c.value_reference,
+        var_type,
+        causality,
+        variability,
+        initial,
+        description: c.description.unwrap_or_default(),
+        start,
+        start_text,
+        min,
+        max,
+        unit: attrs.unit,
+        display_unit: attrs.display_unit,
+        declared_type: attrs.declared_type,
+        dimensions,
+    })
+}
+
+pub(super) fn parse_dependencies(
+    text: &Option<String>,
+    what: &str,
+    resolve: &dyn Fn(u64) -> Option<usize>,
+) -> Result<Option<Vec<usize>>, FmuError> {
+    let Some(t) = text else { return Ok(None) };
+    t.split_whitespace()
+        .map(|w| {
+            w.parse::<u64>().ok().and_then(resolve).ok_or_else(|| {
+                invalid(format!("ModelStructure: {what} names no variable: \"{w}\""))
+            })
+        })
+        .collect::<Result<Vec<_>, _>>()
+        .map(Some)
+}
+
+/// Display units by (unit, display unit): factor and offset.
+pub type DisplayUnits = HashMap<(String, String), (f64, f64)>;
+
+pub(super) fn display_units(defs: Option<UnitDefinitions>) -> Result<DisplayUnits, FmuError> {
+    let mut out = HashMap::new();
+    for u in defs.map(|d| d.units).unwrap_or_default() {
+        for d in u.display {
+            let (factor, offset) = (d.factor.unwrap_or(1.0), d.offset.unwrap_or(0.0));
+            if !factor.is_finite() || factor == 0.0 || !offset.is_finite() {
+                return Err(invalid(format!(
+                    "display unit {} of {}: factor {factor} and offset {offset} must be finite, the factor non-zero",
+                    d.name, u.name
+                )));
+            }
+            out.insert((u.name.clone(), d.name), (factor, offset));
+        }
+    }
+    Ok(out)
+}

@@ -1,0 +1,156 @@
+//! What both versions' libraries and instances use: loading a shared library with its
+//! required symbols checked, resolving functions, and the log buffer the FMU's messages go
+//! to (through the C shim's `fmi_import_log_sink`), whose last line every error carries.
+
+use crate::{FmiStatus, FmuError};
+use std::ffi::{c_char, c_void, CStr, CString};
+use std::path::Path;
+use std::sync::Mutex;
+
+/// Messages the FMU logged for one instance (the last few, for error reports).
+#[derive(Default)]
+pub struct LogBuffer {
+    lines: Mutex<Vec<String>>,
+    echo: bool,
+}
+
+const KEEP_LINES: usize = 20;
+
+impl LogBuffer {
+    pub(crate) fn new(echo: bool) -> LogBuffer {
+        LogBuffer {
+            lines: Mutex::new(Vec::new()),
+            echo,
+        }
+    }
+
+    pub(crate) fn lines(&self) -> Vec<String> {
+        self.lines.lock().map(|l| l.clone()).unwrap_or_default()
+    }
+}
+
+/// The environment pointer handed to the FMU for `log`.
+pub(crate) fn log_sink_env(log: &LogBuffer) -> *mut c_void {
+    log as *const LogBuffer as *mut c_void
+}
+
+/// A C string copied into Rust ("" for NULL).
+pub(crate) fn text(p: *const c_char) -> String {
+    if p.is_null() {
+        String::new()
+    } else {
+        // SAFETY: the FMU hands NUL-terminated strings.
+        unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()
+    }
+}
+
+/// Called by the FMI 2.0 C shim with the formatted text, and by the FMI 3.0 callback.
+///
+/// # Safety
+/// `env` is the `LogBuffer` registered at instantiation; strings are NULL or NUL-terminated.
+#[no_mangle]
+pub unsafe extern "C" fn fmi_import_log_sink(
+    env: *mut c_void,
+    instance: *const c_char,
+    status: i32,
+    category: *const c_char,
+    message: *const c_char,
+) {
+    let _ = std::panic::catch_unwind(|| {
+        if env.is_null() {
+            return;
+        }
+        // SAFETY: env points to the LogBuffer owned by the live instance.
+        let buf = unsafe { &*(env as *const LogBuffer) };
+        let who = text(instance);
+        let line = if who.is_empty() {
+            format!(
+                "{:?} {}: {}",
+                FmiStatus::from_raw(status),
+                text(category),
+                text(message)
+            )
+        } else {
+            format!(
+                "[{who}] {:?} {}: {}",
+                FmiStatus::from_raw(status),
+                text(category),
+                text(message)
+            )
+        };
+        if buf.echo {
+            eprintln!("{line}");
+        }
+        if let Ok(mut l) = buf.lines.lock() {
+            if l.len() >= KEEP_LINES {
+                l.remove(0);
+            }
+            l.push(line);
+        }
+    });
+}
+
+/// Turns a status into `Ok` (OK, Warning) or an error carrying the last log line.
+pub(crate) fn check(call: &'static str, raw: i32, log: &LogBuffer) -> Result<(), FmuError> {
+    let status = FmiStatus::from_raw(raw);
+    match status {
+        FmiStatus::Ok | FmiStatus::Warning => Ok(()),
+        _ => Err(FmuError::Call {
+            call,
+            status,
+            log: tail(log),
+        }),
+    }
+}
+
+pub(crate) fn tail(log: &LogBuffer) -> String {
+    match log.lines().last() {
+        Some(last) => format!(": {last}"),
+        None => String::new(),
+    }
+}
+
+/// Loads a shared library and checks that it exports every name in `required`.
+pub(crate) fn open_library(
+    path: &Path,
+    required: &[&str],
+) -> Result<libloading::Library, FmuError> {
+    let shown = path.display().to_string();
+    if !path.exists() {
+        return Err(FmuError::MissingBinary(shown));
+    }
+    // SAFETY: loading a shared library runs its initialisers; that is what importing an FMU
+    // means. The library stays loaded as long as the returned value lives.
+    let lib = unsafe { libloading::Library::new(path) }.map_err(|source| FmuError::Load {
+        path: shown.clone(),
+        source,
+    })?;
+    for name in required {
+        // SAFETY: only checks that the symbol exists.
+        if unsafe { lib.get::<*const c_void>(name.as_bytes()) }.is_err() {
+            return Err(FmuError::MissingFunction {
+                path: shown,
+                name: name.to_string(),
+            });
+        }
+    }
+    Ok(lib)
+}
+
+/// Resolves one function of a library whose symbols were checked by `open_library`.
+macro_rules! resolve {
+    ($lib:expr, $path:expr, $name:literal) => {
+        // SAFETY: the symbol exists (checked on opening) and has the standard's signature,
+        // which the field's type states.
+        *unsafe { $lib.get($name.as_bytes()) }.map_err(|_| FmuError::MissingFunction {
+            path: $path.display().to_string(),
+            name: $name.into(),
+        })?
+    };
+}
+pub(crate) use resolve;
+
+/// A C string of `s` up to its first NUL.
+pub(crate) fn cstring(s: &str) -> CString {
+    CString::new(s.split('\0').next().unwrap_or_default()).unwrap_or_default()
+}
