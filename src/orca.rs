@@ -275,6 +275,9 @@ fn settable() -> impl Iterator<Item = &'static VarInfo> {
     variables::VARIABLES.iter().filter(|v| v.is_settable_kind())
 }
 
+// The variable table declares as many event indicators as the physics has.
+const _: () = assert!(crate::model::vehicle::N_EVENT_INDICATORS == variables::N_EVENT_INDICATORS);
+
 impl FmuModel for Orca {
     const GUID: &'static str = variables::GUID;
     const LOG_CATEGORIES: &'static [&'static str] = variables::LOG_CATEGORIES;
@@ -448,7 +451,7 @@ impl FmuModel for Orca {
     }
 
     const N_STATES: usize = variables::N_CONTINUOUS_STATES;
-    const N_EVENT_INDICATORS: usize = variables::N_EVENT_INDICATORS;
+    const N_EVENT_INDICATORS: usize = crate::model::vehicle::N_EVENT_INDICATORS;
 
     fn set_model_exchange(&mut self, on: bool) {
         self.model_exchange = on;

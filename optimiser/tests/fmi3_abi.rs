@@ -763,18 +763,11 @@ fn reference_run(i: &I) -> Vec<u64> {
     v.iter().map(|x| x.to_bits()).collect()
 }
 
-/// SplitMix64, for the fuzzer's choices.
-struct Rng(u64);
+/// SplitMix64 (car-data's generator), for the fuzzer's choices.
+struct Rng(orca_car_data::SplitMix);
 impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
     fn below(&mut self, n: usize) -> usize {
-        (self.next() % n as u64) as usize
+        (self.0.next_u64() % n as u64) as usize
     }
 }
 
@@ -803,7 +796,7 @@ fn seeded_fuzzing_of_the_fmi3_calls_never_breaks_the_instance() {
         1e300,
         -1e-300,
     ];
-    let mut rng = Rng(2026);
+    let mut rng = Rng(orca_car_data::SplitMix(2026));
     let mut calls = 0;
     for case in 0..300 {
         let i = I::new(Kind::Cs);

@@ -15,6 +15,9 @@ use crate::solver::dopri5::OdeSystem;
 
 /// Number of states.
 pub const N_STATES: usize = 16;
+/// Switches of the right-hand side the model indicates (18 per axle; see
+/// [`Vehicle::event_indicators`]).
+pub const N_EVENT_INDICATORS: usize = 36;
 pub type State = [f64; N_STATES];
 
 /// Indices into the state vector.
@@ -430,11 +433,11 @@ impl Vehicle {
         &self,
         t: f64,
         y: &State,
-    ) -> Result<[f64; crate::variables::N_EVENT_INDICATORS], RhsError> {
+    ) -> Result<[f64; N_EVENT_INDICATORS], RhsError> {
         let ev = self.evaluate(t, y)?;
         let p = &self.p;
         let st = &p.stop;
-        let mut z = [0.0; crate::variables::N_EVENT_INDICATORS];
+        let mut z = [0.0; N_EVENT_INDICATORS];
         for i in 0..2 {
             let s = y[ix::S_F + i];
             let sd = y[ix::VEL + ix::S_F + i];

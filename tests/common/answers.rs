@@ -48,13 +48,11 @@ pub fn data(name: &str) -> PathBuf {
         .join(name)
 }
 
-/// SplitMix64: a fixed, documented sequence (no crate needed for 160 numbers).
+/// SplitMix64 (car-data's generator): a fixed, documented sequence, in [0, 1).
 pub fn splitmix(state: &mut u64) -> f64 {
-    *state = state.wrapping_add(0x9E37_79B9_7F4A_7C15);
-    let mut z = *state;
-    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-    z ^= z >> 31;
+    let mut g = orca_car_data::SplitMix(*state);
+    let z = g.next_u64();
+    *state = g.0;
     (z >> 11) as f64 / (1u64 << 53) as f64
 }
 
