@@ -19,13 +19,6 @@ fn data(axle: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("optimiser/examples/data/{axle}-clicks.csv"))
 }
 
-fn tmp(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("orca-clicks-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
-
 /// The map's curves as read here, independently of the FMU: setting -> (velocity, force).
 fn curves(file: &Path) -> BTreeMap<[i32; 4], Vec<(f64, f64)>> {
     let mut out: BTreeMap<[i32; 4], Vec<(f64, f64)>> = BTreeMap::new();
@@ -87,7 +80,7 @@ fn largest_deviation(a: &[f64], b: &[f64]) -> f64 {
 #[test]
 fn every_measured_setting_is_its_curve_given_as_a_table() {
     let fmu = Fmu::load();
-    let d = tmp("tables");
+    let d = scratch("clicks-tables");
     let maps = AXLES.map(|a| curves(&data(a)));
     assert_eq!(
         maps[0].len(),
@@ -230,26 +223,10 @@ fn the_map_is_the_parametric_model_at_its_multipliers() {
     );
 }
 
-fn refused_at_init(fmu: &Fmu, prepare: impl Fn(&Inst), needles: &[&str]) {
-    let i = Inst::new(fmu, None);
-    prepare(&i);
-    assert_eq!(i.setup(Some(1.6)), OK);
-    assert_eq!(i.call("fmi2EnterInitializationMode"), OK);
-    assert_eq!(i.call("fmi2ExitInitializationMode"), ERROR, "{needles:?}");
-    let messages = i.messages().join("\n");
-    for n in needles {
-        assert!(messages.contains(n), "{n:?} missing in {messages}");
-    }
-    // Usable after fmi2Reset: the defaults run.
-    assert_eq!(i.call("fmi2Reset"), OK);
-    i.init(Some(1.6));
-    assert_eq!(i.step(0.0, 1.6), OK);
-}
-
 #[test]
 fn bad_maps_are_refused_with_the_file_line_and_reason() {
     let fmu = Fmu::load();
-    let d = tmp("bad");
+    let d = scratch("clicks-bad");
     let good = std::fs::read_to_string(data("front")).unwrap();
     let line_of =
         |text: &str, needle: &str| text.lines().position(|l| l.starts_with(needle)).unwrap() + 1;

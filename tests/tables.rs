@@ -11,14 +11,7 @@ use common::*;
 use orca_rally_car::model::damper::Backbone;
 use orca_rally_car::model::objectives::wk_sections;
 use orca_rally_car::model::params::Params;
-use std::path::{Path, PathBuf};
-
-fn tmp(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("orca-tables-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
+use std::path::Path;
 
 const CRITERIA: [&str; 6] = [
     "objective.peak_pitch",
@@ -85,7 +78,7 @@ fn sampled_backbone(axle: usize) -> String {
 #[test]
 fn a_table_sampled_from_set0_reproduces_set0() {
     let fmu = Fmu::load();
-    let d = tmp("backbone");
+    let d = scratch("tables-backbone");
     for axle in [0, 1] {
         std::fs::write(d.join(format!("axle{axle}.csv")), sampled_backbone(axle)).unwrap();
     }
@@ -121,7 +114,7 @@ fn a_table_sampled_from_set0_reproduces_set0() {
 #[test]
 fn a_road_file_sampled_from_the_bump_reproduces_hopa() {
     let fmu = Fmu::load();
-    let d = tmp("road");
+    let d = scratch("tables-road");
     let p = Params::set0();
     let (x0, h, l) = (p.road.start, p.road.height, p.road.length);
     let mut text = String::from("distance [m],height [m]\n");
@@ -220,29 +213,20 @@ fn comfort_outputs_do_not_depend_on_the_step() {
 }
 
 fn refused(fmu: &Fmu, name: &str, file: &Path, needles: &[&str]) {
-    let i = Inst::new(fmu, None);
-    if name == "road.file" {
-        assert_eq!(i.set_int("road.profile", 4), OK);
-    }
-    assert_eq!(i.set_str(name, file.to_str().unwrap()), OK);
-    assert_eq!(i.setup(Some(1.6)), OK);
-    assert_eq!(i.call("fmi2EnterInitializationMode"), OK);
-    assert_eq!(i.call("fmi2ExitInitializationMode"), ERROR, "{name}");
-    let messages = i.messages().join("\n");
-    for n in needles {
-        assert!(messages.contains(n), "{name}: {n:?} missing in {messages}");
-    }
-    // Usable after fmi2Reset: the defaults run.
-    assert_eq!(i.call("fmi2Reset"), OK);
-    i.init(Some(1.6));
-    assert_eq!(i.step(0.0, 1.6), OK);
+    let prepare = |i: &Inst| {
+        if name == "road.file" {
+            assert_eq!(i.set_int("road.profile", 4), OK);
+        }
+        assert_eq!(i.set_str(name, file.to_str().unwrap()), OK);
+    };
+    let i = refused_at_init(fmu, prepare, needles);
     assert!(i.get("objective.peak_pitch") > 0.1);
 }
 
 #[test]
 fn bad_files_are_refused_with_the_file_and_the_line() {
     let fmu = Fmu::load();
-    let d = tmp("bad");
+    let d = scratch("tables-bad");
     let write = |name: &str, text: &str| {
         let p = d.join(name);
         std::fs::write(&p, text).unwrap();

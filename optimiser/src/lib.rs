@@ -1,15 +1,17 @@
 //! orca-optimiser: imports FMI 2.0 and FMI 3.0 Co-Simulation FMUs through the C ABI (never
-//! linking a model's code) and searches for Pareto-optimal designs with NSGA-II, NSGA-III,
-//! the paper's gamultiobj settings or EGO, in parallel, with checkpoints and a run record
-//! that reproduces any design.
+//! linking a model's code) and searches for Pareto-optimal designs of N objectives with
+//! NSGA-II, NSGA-III, the paper's gamultiobj settings or EGO, on continuous, stepped and
+//! click variables, nominally or robustly over sampled uncertainties, in parallel, on MPI
+//! ranks or in isolated workers, with checkpoints and a run record that reproduces any
+//! design; plus sensitivity, parameter estimation from logged runs (`fit`) and SSP 1.0
+//! parameter sets (`ssp`).
 
 pub mod algorithm;
-pub mod calibrate;
 pub mod distributed;
-pub mod embedded;
 pub mod fit;
 pub mod fmu;
 pub mod isolate;
+pub mod orca;
 pub mod pareto;
 pub mod platforms;
 pub mod problem;
@@ -18,6 +20,5 @@ pub mod report;
 pub mod robust;
 pub mod run;
 pub mod sensitivity;
-pub mod setup;
 pub mod ssp;
 pub mod web;

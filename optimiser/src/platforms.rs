@@ -40,7 +40,7 @@ pub const PLATFORMS: [(&str, BinaryFormat, Architecture, &str); 7] = [
 ///
 /// ```
 /// use orca_optimiser::platforms::check_library;
-/// let so = orca_optimiser::embedded::SHARED_LIBRARY;
+/// let so = orca_optimiser::orca::embedded::SHARED_LIBRARY;
 /// assert_eq!(check_library("linux64", so, "OrcaRallyCar").unwrap(),
 ///            "binaries/linux64/OrcaRallyCar.so");
 /// let e = check_library("win64", so, "OrcaRallyCar").unwrap_err();

@@ -70,7 +70,7 @@ impl RunRecord {
     /// Reads a record from JSON text; `path` names it in errors.
     ///
     /// ```
-    /// use orca_optimiser::problem::spec::paper_problem;
+    /// use orca_optimiser::orca::paper::paper_problem;
     /// use orca_optimiser::record::{FmuRef, RunRecord};
     /// let fmu = FmuRef {
     ///     bundled: true,

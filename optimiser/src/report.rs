@@ -32,7 +32,7 @@ pub fn write_csv(path: &Path, header: &[String], rows: &[Vec<String>]) -> Result
 ///
 /// ```
 /// use orca_optimiser::fmu::ModelDescription;
-/// let md = ModelDescription::parse(orca_optimiser::embedded::MODEL_DESCRIPTION).unwrap();
+/// let md = ModelDescription::parse(orca_optimiser::orca::embedded::MODEL_DESCRIPTION).unwrap();
 /// let dir = std::env::temp_dir().join(format!("orca-units-doc-{}", std::process::id()));
 /// std::fs::create_dir_all(&dir).unwrap();
 /// let cols = ["time".to_string(), "body.pitch".to_string(), "w1".to_string()];

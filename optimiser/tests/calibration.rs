@@ -56,7 +56,7 @@ fn a_verified_candidate_reports_every_target_with_the_fmus_own_figures() {
     // The first calibration changes nothing: every parameter keeps docs/MODEL.md §14's value.
     let params = csv(&d.join("parameters.csv"));
     assert_eq!(params[0], ["parameter", "first_calibration", "calibrated"]);
-    let mut touched: Vec<&str> = orca_optimiser::calibrate::KNOBS
+    let mut touched: Vec<&str> = orca_optimiser::orca::calibrate::KNOBS
         .iter()
         .flat_map(|k| k.parameters.iter().map(|p| p.0))
         .collect();
@@ -195,7 +195,7 @@ fn a_short_search_resumes_to_the_same_candidates() {
     assert_eq!(whole.len(), 1 + 8);
     assert_eq!(whole, parts);
     // The first candidate is the first calibration itself: every multiplier 1.
-    assert!(whole[1][..orca_optimiser::calibrate::KNOBS.len()]
+    assert!(whole[1][..orca_optimiser::orca::calibrate::KNOBS.len()]
         .iter()
         .all(|v| v.parse::<f64>().unwrap() == 1.0));
     // Each candidate's misses are the sums of its figures' squared misses in tolerances,
@@ -232,7 +232,7 @@ fn a_short_search_resumes_to_the_same_candidates() {
 
 #[test]
 fn bad_candidates_are_refused_by_name() {
-    use orca_optimiser::calibrate::KNOBS;
+    use orca_optimiser::orca::calibrate::KNOBS;
     let d = tmp("bad");
     let n = KNOBS.len();
     let k_h = KNOBS

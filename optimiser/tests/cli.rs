@@ -35,12 +35,12 @@ fn exported_fmu_imports_and_simulates() {
     assert_eq!(fmu.description.model_identifier, "OrcaRallyCar");
     assert_eq!(
         Some(fmu.description.guid.clone()),
-        orca_optimiser::embedded::guid()
+        orca_optimiser::orca::embedded::guid()
     );
     let out = d.join("sim");
     // The prototype's parameters (the first calibration), so that its 11.90 deg holds
     // whatever the start values are.
-    let set: Vec<String> = orca_optimiser::calibrate::first_calibration_values()
+    let set: Vec<String> = orca_optimiser::orca::calibrate::first_calibration_values()
         .into_iter()
         .flat_map(|(n, v)| ["--set".to_string(), format!("{n}={v}")])
         .collect();

@@ -285,7 +285,7 @@ fn info_describes_the_fmu_as_its_model_description_does() {
     let o = run(&["info"]);
     assert!(o.status.success(), "{}", err(&o));
     let text = String::from_utf8_lossy(&o.stdout);
-    let guid = orca_optimiser::embedded::guid().unwrap();
+    let guid = orca_optimiser::orca::embedded::guid().unwrap();
     assert!(text.contains(&format!("GUID             {guid}")), "{text}");
     assert!(text.contains("platforms        linux64"));
     assert!(text.contains("default run      start 0 s, stop 1.6 s, tolerance 1e-6, step 1e-3 s"));

@@ -111,7 +111,7 @@ fn lib() -> &'static Lib {
         let dir = std::env::temp_dir().join(format!("orca-fmi3-abi-{}", std::process::id()));
         std::fs::create_dir_all(&dir).unwrap();
         let fmu = dir.join("OrcaRallyCar-fmi3.fmu");
-        orca_optimiser::embedded::write_fmu3(&fmu).unwrap();
+        orca_optimiser::orca::embedded::write_fmu3(&fmu).unwrap();
         let unpacked = fmi_import::unpack(&fmu).unwrap();
         let _ = std::fs::remove_dir_all(&dir);
         let md = ModelDescription::parse(

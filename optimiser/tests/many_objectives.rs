@@ -170,7 +170,7 @@ fn nsga3_does_not_depend_on_threads_and_resumes_after_sigkill() {
 
 #[test]
 fn each_objective_comes_from_its_own_scenarios() {
-    let tmp = orca_optimiser::embedded::temporary_fmu().unwrap();
+    let tmp = orca_optimiser::orca::embedded::temporary_fmu().unwrap();
     let fmu = Arc::new(Fmu::open(tmp.path()).unwrap());
     let spec: ProblemSpec = toml::from_str(&std::fs::read_to_string(example()).unwrap()).unwrap();
     let raw = |spec: ProblemSpec, x: &[f64]| {

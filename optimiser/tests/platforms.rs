@@ -14,7 +14,7 @@ use std::process::Command;
 fn foreign_libraries_are_checked_before_packing() {
     let d = common::dir("platforms");
     let own = d.join("OrcaRallyCar.so");
-    std::fs::write(&own, orca_optimiser::embedded::SHARED_LIBRARY).unwrap();
+    std::fs::write(&own, orca_optimiser::orca::embedded::SHARED_LIBRARY).unwrap();
     let out = d.join("multi.fmu");
     // Under another platform's name: refused for its format or architecture.
     for (platform, needle) in [
@@ -83,7 +83,7 @@ fn foreign_libraries_are_checked_before_packing() {
         .unwrap()
         .read_to_end(&mut bytes)
         .unwrap();
-    assert_eq!(bytes, orca_optimiser::embedded::SHARED_LIBRARY);
+    assert_eq!(bytes, orca_optimiser::orca::embedded::SHARED_LIBRARY);
     let o = run(&["info", "--fmu", out.to_str().unwrap()]);
     assert!(o.status.success(), "{}", err(&o));
 }

@@ -18,8 +18,11 @@ fn example() -> ProblemSpec {
     toml::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
 }
 
-fn fmu() -> (orca_optimiser::embedded::tempfile_path::TempFmu, Arc<Fmu>) {
-    let tmp = orca_optimiser::embedded::temporary_fmu().unwrap();
+fn fmu() -> (
+    orca_optimiser::orca::embedded::tempfile_path::TempFmu,
+    Arc<Fmu>,
+) {
+    let tmp = orca_optimiser::orca::embedded::temporary_fmu().unwrap();
     let fmu = Arc::new(Fmu::open(tmp.path()).unwrap());
     (tmp, fmu)
 }

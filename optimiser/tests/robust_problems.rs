@@ -20,8 +20,11 @@ fn example(name: &str) -> PathBuf {
         .join(name)
 }
 
-fn fmu() -> (orca_optimiser::embedded::tempfile_path::TempFmu, Arc<Fmu>) {
-    let tmp = orca_optimiser::embedded::temporary_fmu().unwrap();
+fn fmu() -> (
+    orca_optimiser::orca::embedded::tempfile_path::TempFmu,
+    Arc<Fmu>,
+) {
+    let tmp = orca_optimiser::orca::embedded::temporary_fmu().unwrap();
     let fmu = Arc::new(Fmu::open(tmp.path()).unwrap());
     (tmp, fmu)
 }

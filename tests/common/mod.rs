@@ -382,3 +382,30 @@ impl Rng {
         v[self.below(v.len() as u64) as usize]
     }
 }
+
+/// A fresh scratch folder `name` for this test binary (its process id in the name), empty.
+pub fn scratch(name: &str) -> std::path::PathBuf {
+    let d = std::env::temp_dir().join(format!("orca-fmu-test-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+/// Initialisation of an instance `prepare`d with bad data is refused with fmi2Error and
+/// messages that contain every needle; the instance is usable after fmi2Reset (the defaults
+/// run to 1.6 s), and is returned after that run.
+pub fn refused_at_init<'a>(fmu: &'a Fmu, prepare: impl Fn(&Inst), needles: &[&str]) -> Inst<'a> {
+    let i = Inst::new(fmu, None);
+    prepare(&i);
+    assert_eq!(i.setup(Some(1.6)), OK);
+    assert_eq!(i.call("fmi2EnterInitializationMode"), OK);
+    assert_eq!(i.call("fmi2ExitInitializationMode"), ERROR, "{needles:?}");
+    let messages = i.messages().join("\n");
+    for n in needles {
+        assert!(messages.contains(n), "{n:?} missing in {messages}");
+    }
+    assert_eq!(i.call("fmi2Reset"), OK);
+    i.init(Some(1.6));
+    assert_eq!(i.step(0.0, 1.6), OK);
+    i
+}

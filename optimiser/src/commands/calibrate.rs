@@ -3,7 +3,7 @@
 //! settings, and its report.
 
 use super::*;
-use orca_optimiser::calibrate::{
+use orca_optimiser::orca::calibrate::{
     self, figures, first_calibration, CalibrationProblem, Figures, Goal, Inner, Part, FIGURES,
     KNOBS, TARGETS,
 };

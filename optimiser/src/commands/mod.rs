@@ -7,9 +7,9 @@ use anyhow::{anyhow, Context, Result};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
 use orca_optimiser::distributed::Cluster;
-use orca_optimiser::embedded;
 use orca_optimiser::fmu::{Causality, Fmu, FmuError, StepOutcome, VarType};
 use orca_optimiser::isolate::IsolatedProblem;
+use orca_optimiser::orca::{embedded, paper};
 use orca_optimiser::pareto::{hypervolume, igd_n, Individual};
 use orca_optimiser::problem::fmu_problem::FmuProblem;
 use orca_optimiser::problem::spec::{self, ProblemSpec};
@@ -268,10 +268,10 @@ pub(crate) fn stop_on_ctrl_c() {
 }
 
 pub(crate) fn check_scenario(name: &str) -> Result<()> {
-    if spec::paper_scenario(name).is_none() {
+    if paper::paper_scenario(name).is_none() {
         return Err(usage(format!(
             "unknown scenario \"{name}\" (choose one of: {})",
-            spec::SCENARIOS.join(", ")
+            paper::SCENARIOS.join(", ")
         )));
     }
     Ok(())

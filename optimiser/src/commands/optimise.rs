@@ -113,7 +113,7 @@ pub(crate) fn run_record(src: &FmuSource, spec: &ProblemSpec) -> RunRecord {
 /// Warnings for measured damper tables far from set0's parametric forces (a factor of 2 or
 /// more at 1 m/s), per table file named in the problem.
 fn table_warnings(problem: &FmuProblem) -> Vec<String> {
-    use orca_optimiser::setup::{table_forces_at_1, table_scale_warning, DamperAxle, AXLES};
+    use orca_optimiser::orca::setup::{table_forces_at_1, table_scale_warning, DamperAxle, AXLES};
     let mut out = Vec::new();
     let base = problem.baseline_design();
     for (k, _) in problem.spec.scenario.iter().enumerate() {
@@ -193,7 +193,7 @@ fn load_problem_file(
             let scenario = a.scenario.as_deref().unwrap_or("hopa");
             let valves = a.valves.unwrap_or(4);
             check_scenario(scenario)?;
-            spec::paper_problem(scenario, valves)
+            paper::paper_problem(scenario, valves)
                 .ok_or_else(|| usage(format!("--valves must be 1, 2, 3 or 4, got {valves}")))
         }
     }

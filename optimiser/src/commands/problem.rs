@@ -142,7 +142,7 @@ pub fn template(spec: &ProblemSpec, scenario: &str, valves: u8) -> String {
 
 pub fn problem(a: ProblemArgs) -> Result<()> {
     check_scenario(&a.scenario)?;
-    let spec = spec::paper_problem(&a.scenario, a.valves)
+    let spec = paper::paper_problem(&a.scenario, a.valves)
         .ok_or_else(|| usage(format!("--valves must be 1, 2, 3 or 4, got {}", a.valves)))?;
     print!("{}", template(&spec, &a.scenario, a.valves));
     Ok(())
@@ -154,9 +154,9 @@ mod tests {
 
     #[test]
     fn every_template_reads_back_as_its_problem() {
-        for scenario in spec::SCENARIOS {
+        for scenario in paper::SCENARIOS {
             for valves in 1..=4 {
-                let spec = spec::paper_problem(scenario, valves).unwrap();
+                let spec = paper::paper_problem(scenario, valves).unwrap();
                 let text = template(&spec, scenario, valves);
                 let back: ProblemSpec = toml::from_str(&text).unwrap();
                 assert_eq!(back, spec, "{scenario} {valves}-way:\n{text}");

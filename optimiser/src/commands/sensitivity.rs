@@ -100,7 +100,7 @@ fn criteria_problem(
         }
         None => {
             check_scenario(&a.scenario)?;
-            let mut spec = spec::paper_problem(&a.scenario, a.valves)
+            let mut spec = paper::paper_problem(&a.scenario, a.valves)
                 .ok_or_else(|| usage(format!("--valves must be 1, 2, 3 or 4, got {}", a.valves)))?;
             spec.objective = PAPER_CRITERIA
                 .iter()

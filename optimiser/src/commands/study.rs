@@ -142,7 +142,7 @@ mod paper {
             html.svg(&stem.with_extension("svg"));
             // The axes name this scenario's objectives (hopa: peak pitch and seat a_z; wavy:
             // the std of seat a_z and the larger axle's std of F_z).
-            let outputs = spec::paper_problem(scenario, 4)
+            let outputs = orca_optimiser::orca::paper::paper_problem(scenario, 4)
                 .expect("a paper scenario")
                 .objective;
             html.plot(&pages::scatter_plot(
@@ -249,7 +249,7 @@ mod paper {
                 .unwrap_or_else(|| "1".into())
         };
         for r in &rows {
-            let outputs = spec::paper_problem(&r[0], 4)
+            let outputs = orca_optimiser::orca::paper::paper_problem(&r[0], 4)
                 .expect("a paper scenario")
                 .objective;
             let set0 = r[2]
@@ -287,7 +287,7 @@ mod paper {
     /// set0's time-response figures (hopa and wavy) against the paper's, one row each, in
     /// the columns of `comparison-numbers.csv`; the targets are the calibration's.
     fn set0_comparison(src: &FmuSource) -> Result<Vec<Vec<String>>> {
-        use orca_optimiser::calibrate::{set0_figures, Goal, FIGURES, TARGETS};
+        use orca_optimiser::orca::calibrate::{set0_figures, Goal, FIGURES, TARGETS};
         let f = set0_figures(&src.fmu, &Default::default())?;
         Ok(TARGETS
             .iter()
@@ -453,7 +453,7 @@ mod paper {
     ) -> Result<()> {
         let fmu = &src.fmu;
         let md = &fmu.description;
-        let sc = spec::paper_scenario(scenario).expect("known");
+        let sc = orca_optimiser::orca::paper::paper_scenario(scenario).expect("known");
         let names = [
             "body.pitch",
             "seat.az",

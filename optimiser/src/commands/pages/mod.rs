@@ -4,9 +4,9 @@
 
 use super::*;
 use orca_optimiser::fmu::ModelDescription;
+use orca_optimiser::orca::setup::{on_bounds, AxleDampers, AXLES, DYNO_VELOCITIES};
 use orca_optimiser::problem::fmu_problem::{column_variable, Trace};
 use orca_optimiser::report::css_colour;
-use orca_optimiser::setup::{on_bounds, AxleDampers, AXLES, DYNO_VELOCITIES};
 use orca_optimiser::web::{esc, sig4, Page, REPORT_JS};
 use plotly::common::{DashType, Line, Mode, Title};
 use plotly::layout::{Axis, Layout};
@@ -631,7 +631,7 @@ pub fn write_optimise_report(
             "index": s.index.map_or(-1, |i| i as i64), "page": p,
         })).collect::<Vec<_>>(),
         "front_colour": css_colour("Pareto front", 0),
-        "bound_tolerance": orca_optimiser::setup::BOUND_TOLERANCE,
+        "bound_tolerance": orca_optimiser::orca::setup::BOUND_TOLERANCE,
     });
     let mut page = Page::new(title);
     page.raw(&format!(
@@ -796,7 +796,7 @@ pub fn write_optimise_report(
     if !set0_dampers.is_empty() {
         let dir = out.join("dyno");
         std::fs::create_dir_all(&dir)?;
-        let factor = orca_optimiser::setup::AXLE_OVER_DAMPER;
+        let factor = orca_optimiser::orca::setup::AXLE_OVER_DAMPER;
         for s in setups {
             for (axle, d) in dampers(problem, &s.x) {
                 let mut text = format!(

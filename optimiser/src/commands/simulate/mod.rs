@@ -174,7 +174,7 @@ pub fn simulate(mut a: SimulateArgs) -> Result<()> {
     let scenario = if car {
         let name = a.scenario.clone().unwrap_or_else(|| "hopa".into());
         check_scenario(&name)?;
-        let sc = spec::paper_scenario(&name).expect("checked");
+        let sc = paper::paper_scenario(&name).expect("checked");
         stop = sc.stop;
         scenario_assignments.extend(sc.set.iter().map(|(k, v)| (k.clone(), v.as_f64())));
         Some(name)

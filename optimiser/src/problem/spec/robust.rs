@@ -222,7 +222,8 @@ pub fn uncertain_dimensions(spec: &ProblemSpec) -> Result<Vec<Dimension>, String
 /// samples) and title: what a design is evaluated in at one point, off its design point.
 ///
 /// ```
-/// use orca_optimiser::problem::spec::{paper_problem, without_samples};
+/// use orca_optimiser::orca::paper::paper_problem;
+/// use orca_optimiser::problem::spec::without_samples;
 /// let p = paper_problem("hopa", 4).unwrap();
 /// let mut q = p.clone();
 /// q.title = None;

@@ -32,7 +32,7 @@ impl DamperAxle {
     /// without these dampers simply has no damper table.
     ///
     /// ```
-    /// use orca_optimiser::setup::DamperAxle;
+    /// use orca_optimiser::orca::setup::DamperAxle;
     /// let get = |n: &str| match n {
     ///     "damper.front.c_ls_comp" => Some(15400.0),
     ///     "damper.front.c_hs_comp" => Some(2440.0),
@@ -66,7 +66,7 @@ impl DamperAxle {
     ///
     /// The spec's set0 dyno table (per damper, the axle's total divided by 4):
     /// ```
-    /// use orca_optimiser::setup::DamperAxle;
+    /// use orca_optimiser::orca::setup::DamperAxle;
     /// let front = DamperAxle { c_ls_comp: 15400.0, c_hs_comp: 2440.0, c_ls_reb: 90000.0,
     ///     c_hs_reb: 8400.0, v_knee_comp: 0.12, v_knee_reb: 0.10 };
     /// assert_eq!((front.force(1.0) / 4.0).round(), 3863.0);
@@ -150,7 +150,7 @@ impl AxleDampers {
     /// be read as a damper curve.
     ///
     /// ```
-    /// use orca_optimiser::setup::AxleDampers;
+    /// use orca_optimiser::orca::setup::AxleDampers;
     /// let dir = std::env::temp_dir().join(format!("axle-dampers-{}", std::process::id()));
     /// std::fs::create_dir_all(&dir).unwrap();
     /// let file = dir.join("front.csv");
@@ -179,7 +179,7 @@ impl AxleDampers {
     /// (`damper.AXLE.lsc` .. `hsr`), as the FMU makes it.
     ///
     /// ```
-    /// use orca_optimiser::setup::AxleDampers;
+    /// use orca_optimiser::orca::setup::AxleDampers;
     /// let map = concat!(env!("CARGO_MANIFEST_DIR"), "/examples/data/front-clicks.csv");
     /// let get = |n: &str| match n {
     ///     "damper.v_knee_comp" => Some(0.12),
@@ -250,7 +250,7 @@ impl AxleDampers {
 /// of the variable's range: `(index, "lower" | "upper")`.
 ///
 /// ```
-/// use orca_optimiser::setup::on_bounds;
+/// use orca_optimiser::orca::setup::on_bounds;
 /// let bounds = [(0.5, 1.5), (0.5, 1.5), (0.5, 1.5), (0.5, 1.5)];
 /// assert_eq!(on_bounds(&[0.5017, 1.0, 1.5, 0.52], &bounds), [(0, "lower"), (2, "upper")]);
 /// ```
@@ -279,7 +279,7 @@ pub const AXLE_OVER_DAMPER: f64 = 4.0;
 /// spans them: rows of velocity [m/s] and force [N], header and comment lines skipped.
 ///
 /// ```
-/// use orca_optimiser::setup::table_forces_at_1;
+/// use orca_optimiser::orca::setup::table_forces_at_1;
 /// let t = "v,F\n-2,-1800\n-0.5,-500\n0,0\n0.5,1500\n2,4000\n";
 /// assert_eq!(table_forces_at_1(t), Some((-1800.0 + 1300.0 / 1.5, 1500.0 + 2500.0 / 3.0)));
 /// assert_eq!(table_forces_at_1("v,F\n0,0\n0.5,100\n"), None);

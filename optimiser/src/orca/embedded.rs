@@ -17,7 +17,7 @@ pub static SHARED_LIBRARY_FMI3: &[u8] =
 pub static MODEL_DESCRIPTION_FMI3: &str =
     include_str!(concat!(env!("OUT_DIR"), "/modelDescription3.xml"));
 pub static DOCUMENTATION: &str = include_str!(concat!(env!("OUT_DIR"), "/index.html"));
-pub static LICENSE: &str = include_str!("../../LICENSE");
+pub static LICENSE: &str = include_str!("../../../LICENSE");
 
 /// The GUID of the embedded FMU.
 pub fn guid() -> Option<String> {

@@ -9,11 +9,12 @@
 //! the waves (the wavy studies and set0's wavy snapshot). A miss is the sum over its
 //! [`TARGETS`] of (deviation / tolerance)², so a target inside its tolerance adds less than 1.
 
+use super::paper;
 use crate::algorithm::default_operators;
 use crate::fmu::Fmu;
 use crate::pareto::Individual;
 use crate::problem::fmu_problem::FmuProblem;
-use crate::problem::spec::{self, SetValue};
+use crate::problem::spec::SetValue;
 use crate::problem::{Evaluation, Problem};
 use crate::report;
 use crate::run::{self, Evaluator, RunSettings, RunState};
@@ -52,7 +53,7 @@ const REBOUND: &[(&str, f64)] = &[
 /// stay relative to the calibrated set0.
 ///
 /// ```
-/// use orca_optimiser::calibrate::KNOBS;
+/// use orca_optimiser::orca::calibrate::KNOBS;
 /// assert!(KNOBS.iter().all(|k| k.lower < 1.0 && 1.0 < k.upper));
 /// assert!(KNOBS.iter().any(|k| k.name == "hysteresis_stiffness"));
 /// ```
@@ -153,7 +154,7 @@ pub const KNOBS: &[Knob] = &[
 /// after its result has become the FMU's defaults.
 ///
 /// ```
-/// use orca_optimiser::calibrate::{first_calibration, KNOBS};
+/// use orca_optimiser::orca::calibrate::{first_calibration, KNOBS};
 /// assert!(KNOBS.iter().flat_map(|k| k.parameters).all(|(n, _)| first_calibration(n).is_some()));
 /// assert_eq!(first_calibration("damper.k_h"), Some(2.0e6));
 /// ```
@@ -167,7 +168,7 @@ pub fn first_calibration(name: &str) -> Option<f64> {
 /// Every (name, value) of the first calibration, in the file's order.
 ///
 /// ```
-/// let v = orca_optimiser::calibrate::first_calibration_values();
+/// let v = orca_optimiser::orca::calibrate::first_calibration_values();
 /// assert!(v.contains(&("seat.x", -0.63)));
 /// ```
 pub fn first_calibration_values() -> Vec<(&'static str, f64)> {
@@ -182,7 +183,7 @@ pub fn first_calibration_values() -> Vec<(&'static str, f64)> {
 }
 
 /// `modelDescription/first-calibration.csv`: name, value, source.
-const FIRST_CALIBRATION: &str = include_str!("../../modelDescription/first-calibration.csv");
+const FIRST_CALIBRATION: &str = include_str!("../../../modelDescription/first-calibration.csv");
 
 /// Per-damper backbone forces of set0 at 1 m/s (docs/MODEL.md §14's dyno table): front
 /// compression, rear compression, front rebound, rear rebound [N].
@@ -225,7 +226,7 @@ impl Target {
     /// The miss in tolerances (0 when the goal holds; signed: positive above).
     ///
     /// ```
-    /// use orca_optimiser::calibrate::{Goal, Part, Target};
+    /// use orca_optimiser::orca::calibrate::{Goal, Part, Target};
     /// let t = Target { figure: "x", goal: Goal::Near(0.82), tolerance: 0.02, part: Part::Jump, source: "" };
     /// assert!((t.miss(0.86) - 2.0).abs() < 1e-12);
     /// let at_most = Target { goal: Goal::AtMost(1.0), ..t };
@@ -247,7 +248,7 @@ impl Target {
     /// (`AtMost`, `AtLeast`) holds strictly, its tolerance only scales the miss.
     ///
     /// ```
-    /// use orca_optimiser::calibrate::{Goal, Part, Target};
+    /// use orca_optimiser::orca::calibrate::{Goal, Part, Target};
     /// let t = Target { figure: "x", goal: Goal::AtMost(0.0), tolerance: 0.02, part: Part::Waves, source: "" };
     /// assert!(t.met(0.0) && !t.met(0.001));
     /// ```
@@ -262,7 +263,7 @@ impl Target {
 /// The figures a candidate is measured by, in [`Figures::values`] order.
 ///
 /// ```
-/// assert_eq!(orca_optimiser::calibrate::FIGURES.len(), 22);
+/// assert_eq!(orca_optimiser::orca::calibrate::FIGURES.len(), 22);
 /// ```
 pub const FIGURES: [&str; 22] = [
     "hopa set0 peak pitch [deg]",
@@ -292,7 +293,7 @@ pub const FIGURES: [&str; 22] = [
 /// The paper's targets (docs/MODEL.md §13, §15, §17).
 ///
 /// ```
-/// use orca_optimiser::calibrate::{FIGURES, TARGETS};
+/// use orca_optimiser::orca::calibrate::{FIGURES, TARGETS};
 /// assert!(TARGETS.iter().all(|t| FIGURES.contains(&t.figure)));
 /// ```
 pub const TARGETS: &[Target] = &[
@@ -444,7 +445,7 @@ impl Figures {
     /// The two misses, jump and waves: Σ (miss / tolerance)² over each part's targets.
     ///
     /// ```
-    /// use orca_optimiser::calibrate::{Figures, FIGURES, TARGETS, Goal};
+    /// use orca_optimiser::orca::calibrate::{Figures, FIGURES, TARGETS, Goal};
     /// // A candidate exactly on every target misses nothing.
     /// let values = FIGURES.iter().map(|f| {
     ///     TARGETS.iter().find(|t| t.figure == *f).map_or(0.0, |t| match t.goal {
@@ -476,7 +477,7 @@ pub struct Inner {
 /// the product of its knobs' multipliers (raised to their exponents).
 ///
 /// ```
-/// use orca_optimiser::calibrate::{parameter_values, KNOBS};
+/// use orca_optimiser::orca::calibrate::{parameter_values, KNOBS};
 /// let start = |name: &str| if name == "damper.k_h" { Some(2.0e6) } else { Some(1.0) };
 /// let mut m = vec![1.0; KNOBS.len()];
 /// m[KNOBS.iter().position(|k| k.name == "hysteresis_stiffness").unwrap()] = 0.5;
@@ -552,7 +553,7 @@ fn study(
     valves: u8,
     inner: &Inner,
 ) -> Result<[Individual; 2]> {
-    let mut spec = spec::paper_problem(scenario, valves)
+    let mut spec = paper::paper_problem(scenario, valves)
         .ok_or_else(|| anyhow!("no paper problem {scenario} {valves}-way"))?;
     spec.fixed = fixed.clone();
     let mut p = FmuProblem::new(fmu.clone(), spec)?;
@@ -595,15 +596,15 @@ fn study(
 /// RR stroke and stroke velocity minima) and wavy (RR and FR loads near 0.40 s).
 ///
 /// ```
-/// use orca_optimiser::calibrate::set0_figures;
-/// let temp = orca_optimiser::embedded::temporary_fmu().unwrap();
+/// use orca_optimiser::orca::calibrate::set0_figures;
+/// let temp = orca_optimiser::orca::embedded::temporary_fmu().unwrap();
 /// let fmu = std::sync::Arc::new(orca_optimiser::fmu::open(temp.path()).unwrap());
 /// let f = set0_figures(&fmu, &Default::default()).unwrap();
 /// assert!(f[0] > 5.0 && f[0] < 20.0, "peak pitch {} deg", f[0]);
 /// ```
 pub fn set0_figures(fmu: &Arc<Fmu>, fixed: &BTreeMap<String, SetValue>) -> Result<[f64; 8]> {
     let trace = |scenario: &str, names: &[&str]| -> Result<(Vec<f64>, Vec<Vec<f64>>)> {
-        let mut spec = spec::paper_problem(scenario, 4).ok_or_else(|| anyhow!("no {scenario}"))?;
+        let mut spec = paper::paper_problem(scenario, 4).ok_or_else(|| anyhow!("no {scenario}"))?;
         spec.fixed = fixed.clone();
         let p = FmuProblem::new(fmu.clone(), spec)?;
         let (t, series) = p.trace(&p.baseline_design(), 0, names, 1e-3)?;
