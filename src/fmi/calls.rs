@@ -113,48 +113,46 @@ pub unsafe fn get_real<S: FmuModel>(
     }
 }
 
-/// # Safety
-/// `vr` and `value` hold `nvr` elements.
-pub unsafe fn get_integer<S: FmuModel>(
-    c: C,
-    vr: *const u32,
-    nvr: usize,
-    value: *mut i32,
-    fname: &'static str,
-) -> i32 {
-    unsafe {
-        guard::<S>(c, Func::Get, fname, |inst| {
-            match (slice(vr, nvr), slice_mut(value, nvr)) {
-                (Some(v), Some(out)) => {
-                    inst.get_values(BaseType::Integer, v, out, fname, |s, r| s.get_integer(r))
-                }
-                _ => null_arrays(inst, fname),
-            }
-        })
-    }
-}
-
-/// # Safety
-/// `vr` and `value` hold `nvr` elements.
-pub unsafe fn get_boolean<S: FmuModel>(
-    c: C,
-    vr: *const u32,
-    nvr: usize,
-    value: *mut impl FmiBool,
-    fname: &'static str,
-) -> i32 {
-    unsafe {
-        guard::<S>(c, Func::Get, fname, |inst| {
-            match (slice(vr, nvr), slice_mut(value, nvr)) {
-                (Some(v), Some(out)) => {
-                    inst.get_values(BaseType::Boolean, v, out, fname, |s, r| {
-                        s.get_boolean(r).map(FmiBool::of)
+/// Getters and setters of one base type: the value-reference and value arrays (NULL only
+/// when empty), then the instance's typed read or write.
+macro_rules! typed_calls {
+    ($($name:ident($t:ty) => $func:ident, $slice:ident, |$inst:ident, $v:ident, $x:ident| $body:expr;)*) => {
+        $(
+            /// # Safety
+            /// `vr` and `value` hold `nvr` elements.
+            pub unsafe fn $name<S: FmuModel>(
+                c: C,
+                vr: *const u32,
+                nvr: usize,
+                value: $t,
+                fname: &'static str,
+            ) -> i32 {
+                unsafe {
+                    guard::<S>(c, Func::$func, fname, |$inst| {
+                        match (slice(vr, nvr), $slice(value, nvr)) {
+                            (Some($v), Some($x)) => $body,
+                            _ => null_arrays($inst, fname),
+                        }
                     })
                 }
-                _ => null_arrays(inst, fname),
             }
-        })
-    }
+        )*
+    };
+}
+
+typed_calls! {
+    get_integer(*mut i32) => Get, slice_mut, |inst, v, out| {
+        inst.get_values(BaseType::Integer, v, out, inst.call, |s, r| s.get_integer(r))
+    };
+    get_boolean(*mut impl FmiBool) => Get, slice_mut, |inst, v, out| {
+        inst.get_values(BaseType::Boolean, v, out, inst.call, |s, r| s.get_boolean(r).map(FmiBool::of))
+    };
+    set_real(*const f64) => Set, slice, |inst, v, x| {
+        inst.set_values(BaseType::Real, v, x, inst.call, |x| x, |s, r, x| s.set_real(r, x))
+    };
+    set_integer(*const i32) => Set, slice, |inst, v, x| {
+        inst.set_values(BaseType::Integer, v, x, inst.call, f64::from, |s, r, x| s.set_integer(r, x))
+    };
 }
 
 /// String variables (the file names of measured tables); the pointers stay valid until the
@@ -173,55 +171,6 @@ pub unsafe fn get_string<S: FmuModel>(
         guard::<S>(c, Func::Get, fname, |inst| {
             match (slice(vr, nvr), slice_mut(value, nvr)) {
                 (Some(v), Some(out)) => inst.get_strings(v, out),
-                _ => null_arrays(inst, fname),
-            }
-        })
-    }
-}
-
-/// # Safety
-/// `vr` and `value` hold `nvr` elements.
-pub unsafe fn set_real<S: FmuModel>(
-    c: C,
-    vr: *const u32,
-    nvr: usize,
-    value: *const f64,
-    fname: &'static str,
-) -> i32 {
-    unsafe {
-        guard::<S>(c, Func::Set, fname, |inst| {
-            match (slice(vr, nvr), slice(value, nvr)) {
-                (Some(v), Some(x)) => inst.set_values(
-                    BaseType::Real,
-                    v,
-                    x,
-                    fname,
-                    |x| x,
-                    |s, r, x| s.set_real(r, x),
-                ),
-                _ => null_arrays(inst, fname),
-            }
-        })
-    }
-}
-
-/// # Safety
-/// `vr` and `value` hold `nvr` elements.
-pub unsafe fn set_integer<S: FmuModel>(
-    c: C,
-    vr: *const u32,
-    nvr: usize,
-    value: *const i32,
-    fname: &'static str,
-) -> i32 {
-    unsafe {
-        guard::<S>(c, Func::Set, fname, |inst| {
-            match (slice(vr, nvr), slice(value, nvr)) {
-                (Some(v), Some(x)) => {
-                    inst.set_values(BaseType::Integer, v, x, fname, f64::from, |s, r, x| {
-                        s.set_integer(r, x)
-                    })
-                }
                 _ => null_arrays(inst, fname),
             }
         })
@@ -507,84 +456,27 @@ pub unsafe fn set_continuous_states<S: FmuModel>(
     }
 }
 
-/// A Model Exchange array the model writes: NULL is allowed only for length 0.
-unsafe fn me_array<S: FmuModel>(
-    c: C,
-    func: Func,
-    p: *mut f64,
-    n: usize,
-    fname: &'static str,
-    f: impl FnOnce(&mut Instance<S>, &mut [f64]) -> Status,
-) -> i32 {
-    unsafe {
-        guard::<S>(c, func, fname, |inst| match slice_mut(p, n) {
-            Some(x) => f(inst, x),
-            None => inst.error(&format!("{fname}: the array is NULL with a length of {n}")),
-        })
-    }
+/// The Model Exchange arrays the model writes (NULL only when empty), each of its length.
+macro_rules! model_arrays {
+    ($($name:ident => $func:ident, $method:ident;)*) => {
+        $(
+            /// # Safety
+            /// The array holds `n` writable elements.
+            pub unsafe fn $name<S: FmuModel>(c: C, x: *mut f64, n: usize, fname: &'static str) -> i32 {
+                unsafe {
+                    guard::<S>(c, Func::$func, fname, |inst| match slice_mut(x, n) {
+                        Some(x) => inst.$method(x),
+                        None => inst.error(&format!("{fname}: the array is NULL with a length of {n}")),
+                    })
+                }
+            }
+        )*
+    };
 }
 
-/// # Safety
-/// `x` holds `nx` writable elements.
-pub unsafe fn get_continuous_states<S: FmuModel>(
-    c: C,
-    x: *mut f64,
-    nx: usize,
-    fname: &'static str,
-) -> i32 {
-    unsafe {
-        me_array::<S>(c, Func::GetEventIndicators, x, nx, fname, |i, x| {
-            i.get_continuous_states(x)
-        })
-    }
-}
-
-/// # Safety
-/// `dx` holds `nx` writable elements.
-pub unsafe fn get_derivatives<S: FmuModel>(
-    c: C,
-    dx: *mut f64,
-    nx: usize,
-    fname: &'static str,
-) -> i32 {
-    unsafe {
-        me_array::<S>(c, Func::GetDerivatives, dx, nx, fname, |i, x| {
-            i.get_derivatives(x)
-        })
-    }
-}
-
-/// # Safety
-/// `z` holds `ni` writable elements.
-pub unsafe fn get_event_indicators<S: FmuModel>(
-    c: C,
-    z: *mut f64,
-    ni: usize,
-    fname: &'static str,
-) -> i32 {
-    unsafe {
-        me_array::<S>(c, Func::GetEventIndicators, z, ni, fname, |i, z| {
-            i.get_event_indicators(z)
-        })
-    }
-}
-
-/// # Safety
-/// `x` holds `nx` writable elements.
-pub unsafe fn get_nominals_of_continuous_states<S: FmuModel>(
-    c: C,
-    x: *mut f64,
-    nx: usize,
-    fname: &'static str,
-) -> i32 {
-    unsafe {
-        me_array::<S>(
-            c,
-            Func::GetNominalsOfContinuousStates,
-            x,
-            nx,
-            fname,
-            |i, x| i.get_nominals(x),
-        )
-    }
+model_arrays! {
+    get_continuous_states => GetEventIndicators, get_continuous_states;
+    get_derivatives => GetDerivatives, get_derivatives;
+    get_event_indicators => GetEventIndicators, get_event_indicators;
+    get_nominals_of_continuous_states => GetNominalsOfContinuousStates, get_nominals;
 }

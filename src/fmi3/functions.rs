@@ -352,82 +352,34 @@ unsafe fn no_such_type<S: FmuModel>(c: Inst3, func: Func, fname: &'static str, n
     }
 }
 
-/// # Safety
-/// The arrays hold their counts of elements.
-pub unsafe fn get_no_values<S: FmuModel>(
-    c: Inst3,
-    _vr: *const ValueReference,
-    nvr: usize,
-    _values: *mut impl Sized,
-    _nvalues: usize,
-    fname: &'static str,
-) -> St {
-    unsafe { no_such_type::<S>(c, Func::Get, fname, nvr) }
+/// The getters and setters of the types without variables, from their arguments after the
+/// value references.
+macro_rules! no_values {
+    ($($name:ident($($arg:ident: $t:ty),*) => $func:ident;)*) => {
+        $(
+            /// # Safety
+            /// The arrays hold their counts of elements.
+            pub unsafe fn $name<S: FmuModel>(
+                c: Inst3,
+                _vr: *const ValueReference,
+                nvr: usize,
+                $($arg: $t,)*
+                fname: &'static str,
+            ) -> St {
+                $(let _ = $arg;)*
+                unsafe { no_such_type::<S>(c, Func::$func, fname, nvr) }
+            }
+        )*
+    };
 }
 
-/// # Safety
-/// The arrays hold their counts of elements.
-pub unsafe fn set_no_values<S: FmuModel>(
-    c: Inst3,
-    _vr: *const ValueReference,
-    nvr: usize,
-    _values: *const impl Sized,
-    _nvalues: usize,
-    fname: &'static str,
-) -> St {
-    unsafe { no_such_type::<S>(c, Func::Set, fname, nvr) }
-}
-
-/// # Safety
-/// The arrays hold `nvr` elements.
-pub unsafe fn get_no_binaries<S: FmuModel>(
-    c: Inst3,
-    _vr: *const ValueReference,
-    nvr: usize,
-    _sizes: *mut usize,
-    _values: *mut impl Sized,
-    _nvalues: usize,
-    fname: &'static str,
-) -> St {
-    unsafe { no_such_type::<S>(c, Func::Get, fname, nvr) }
-}
-
-/// # Safety
-/// The arrays hold `nvr` elements.
-pub unsafe fn set_no_binaries<S: FmuModel>(
-    c: Inst3,
-    _vr: *const ValueReference,
-    nvr: usize,
-    _sizes: *const usize,
-    _values: *const impl Sized,
-    _nvalues: usize,
-    fname: &'static str,
-) -> St {
-    unsafe { no_such_type::<S>(c, Func::Set, fname, nvr) }
-}
-
-/// # Safety
-/// The arrays hold `nvr` elements.
-pub unsafe fn get_no_clocks<S: FmuModel>(
-    c: Inst3,
-    _vr: *const ValueReference,
-    nvr: usize,
-    _values: *mut Boolean,
-    fname: &'static str,
-) -> St {
-    unsafe { no_such_type::<S>(c, Func::Get, fname, nvr) }
-}
-
-/// # Safety
-/// The arrays hold `nvr` elements.
-pub unsafe fn set_no_clocks<S: FmuModel>(
-    c: Inst3,
-    _vr: *const ValueReference,
-    nvr: usize,
-    _values: *const Boolean,
-    fname: &'static str,
-) -> St {
-    unsafe { no_such_type::<S>(c, Func::Set, fname, nvr) }
+no_values! {
+    get_no_values(values: *mut impl Sized, nvalues: usize) => Get;
+    set_no_values(values: *const impl Sized, nvalues: usize) => Set;
+    get_no_binaries(sizes: *mut usize, values: *mut impl Sized, nvalues: usize) => Get;
+    set_no_binaries(sizes: *const usize, values: *const impl Sized, nvalues: usize) => Set;
+    get_no_clocks(values: *mut Boolean) => Get;
+    set_no_clocks(values: *const Boolean) => Set;
 }
 
 /// # Safety
