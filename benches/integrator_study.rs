@@ -4,7 +4,7 @@
 //! relaxations implicit (scalar Newton solves), on the jump and the waves, of the first
 //! calibration and the calibrated set0. Error: the largest tolerance-scaled RMS deviation
 //! (scale atol + 1e-6 |y|, the FMU's default) from a DOPRI5 reference at rtol 1e-11, at
-//! 0.1 s checkpoints. Run: `cargo run --release -p orca-rally-car --example integrator_study`.
+//! 0.1 s checkpoints. Run: `cargo bench -p orca-rally-car --bench integrator_study`.
 
 use orca_rally_car::model::params::Params;
 use orca_rally_car::model::simulation::{tolerances, Simulation};
