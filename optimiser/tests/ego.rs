@@ -5,7 +5,7 @@
 
 mod common;
 
-use common::{build, dir, err, read, run, OSCILLATOR_PROBLEM as OSCILLATOR, PROBLEM};
+use common::{build, dir, err, read, run, says, OSCILLATOR_PROBLEM as OSCILLATOR, PROBLEM};
 use fmi_import::testing::oscillator_fmu;
 use fmi_import::FmiVersion;
 use std::path::Path;
@@ -108,12 +108,7 @@ fn a_resumed_ego_run_equals_an_uninterrupted_one() {
         "parts",
         &["--evals", "50", "--batch", "3", "--resume"],
     );
-    assert_eq!(wrong.status.code(), Some(2), "{}", err(&wrong));
-    assert!(
-        err(&wrong).contains("--batch: checkpoint 4, now 3"),
-        "{}",
-        err(&wrong)
-    );
+    says(&wrong, 2, &["--batch: checkpoint 4, now 3"]);
     let rest = ego(&d, OSCILLATOR, "parts", &["--evals", "50", "--resume"]);
     assert!(rest.status.success(), "{}", err(&rest));
     assert!(

@@ -5,7 +5,7 @@
 //! an interrupted fit resumes to the same answer, and bad input is refused by name.
 
 mod common;
-use common::{dir as tmp, err, json, run};
+use common::{dir as tmp, err, json, run, says};
 use rand::{Rng, SeedableRng};
 use std::path::{Path, PathBuf};
 
@@ -304,8 +304,7 @@ fn an_interrupted_fit_resumes_to_the_same_answer() {
         .env("ORCA_OPT_TEST_STOP_AFTER_ITERATION", "4")
         .output()
         .unwrap();
-    assert_eq!(o.status.code(), Some(130), "{}", err(&o));
-    assert!(err(&o).contains("continue with --resume"), "{}", err(&o));
+    says(&o, 130, &["continue with --resume"]);
     assert!(parts.join("checkpoint.json").exists() && !parts.join("fit.json").exists());
     let o = run(&[
         "fit",

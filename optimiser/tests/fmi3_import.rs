@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::{dir as tmp, err, run, OSCILLATOR_PROBLEM};
+use common::{dir as tmp, err, run, says, OSCILLATOR_PROBLEM};
 use fmi_import::testing::{oscillator_fmu, oscillator_library, write_fmu, OSCILLATOR_FMI3_XML};
 use fmi_import::FmiVersion;
 use std::path::{Path, PathBuf};
@@ -265,12 +265,7 @@ fn unsupported_fmi3_types_are_refused_by_name() {
     let lacking = d.join("lacking.fmu");
     write_fmu(&lacking, FmiVersion::V3, OSCILLATOR_FMI3_XML, &libm).unwrap();
     let o = run(&["info", "--fmu", lacking.to_str().unwrap()]);
-    assert_eq!(o.status.code(), Some(3), "{}", err(&o));
-    assert!(
-        err(&o).contains("required function fmi3GetVersion is missing"),
-        "{}",
-        err(&o)
-    );
+    says(&o, 3, &["required function fmi3GetVersion is missing"]);
 }
 
 /// The workspace's own car as an FMI 3.0 FMU (`export-fmu --fmi 3`), imported by orca-opt:

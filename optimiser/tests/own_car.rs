@@ -5,7 +5,7 @@
 
 mod common;
 
-use common::{dir as tmp, err, run};
+use common::{dir as tmp, err, run, says};
 
 use std::path::{Path, PathBuf};
 
@@ -88,8 +88,7 @@ fn string_parameters_reach_the_fmu() {
         d.join("bad").to_str().unwrap(),
     ]);
     // Checked before any simulation: exit 2, the name as written.
-    assert_eq!(o.status.code(), Some(2), "{}", err(&o));
-    assert!(err(&o).contains("/nonexistent/curve.csv"), "{}", err(&o));
+    says(&o, 2, &["/nonexistent/curve.csv"]);
     // Problem files: a relative file beside the problem file; kinds must match.
     std::fs::copy(&table, d.join("front.csv")).unwrap();
     let problem = |fixed: &str| {

@@ -7,7 +7,7 @@
 mod common;
 use common::OutputWithin;
 
-use common::{csv, dir as tmp, err, json};
+use common::{csv, dir as tmp, err, json, says};
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
@@ -201,12 +201,7 @@ fn the_paper_problem_reproduces_from_every_design_file() {
             "x",
         ],
     );
-    assert_eq!(o.status.code(), Some(2), "{}", err(&o));
-    assert!(
-        err(&o).contains("--scenario wavy: the run's scenarios are hopa"),
-        "{}",
-        err(&o)
-    );
+    says(&o, 2, &["--scenario wavy: the run's scenarios are hopa"]);
     // --set changes the car: said, and no claim of reproduction.
     let o = run_in(
         &d,
@@ -339,8 +334,7 @@ fn measured_dampers_reproduce_with_their_tables_and_every_scenario() {
     // Without its run record a design file is refused, never simulated on defaults.
     std::fs::rename(run.join("run.json"), d.join("kept.json")).unwrap();
     let o = run_in(&d, &["simulate", "--design", &designs[0], "--out", "no"]);
-    assert_eq!(o.status.code(), Some(2), "{}", err(&o));
-    assert!(err(&o).contains("run.json is missing"), "{}", err(&o));
+    says(&o, 2, &["run.json is missing"]);
     assert!(!d.join("no").exists(), "nothing simulated");
     std::fs::rename(d.join("kept.json"), run.join("run.json")).unwrap();
     // Designs of two runs are not overlaid on one car.
@@ -361,8 +355,7 @@ fn measured_dampers_reproduce_with_their_tables_and_every_scenario() {
             "mixed",
         ],
     );
-    assert_eq!(o.status.code(), Some(2), "{}", err(&o));
-    assert!(err(&o).contains("comes from another run"), "{}", err(&o));
+    says(&o, 2, &["comes from another run"]);
     // A record for another build of the FMU is refused.
     let path = run.join("run.json");
     let text = common::read(&path);
@@ -373,12 +366,7 @@ fn measured_dampers_reproduce_with_their_tables_and_every_scenario() {
     )
     .unwrap();
     let o = run_in(&d, &["simulate", "--design", &designs[0], "--out", "guid"]);
-    assert_eq!(o.status.code(), Some(2), "{}", err(&o));
-    assert!(
-        err(&o).contains("with GUID {00000000-0000-0000-0000-000000000000}"),
-        "{}",
-        err(&o)
-    );
+    says(&o, 2, &["with GUID {00000000-0000-0000-0000-000000000000}"]);
 }
 
 #[test]
@@ -473,11 +461,10 @@ fn file_names_resolve_where_they_were_written_and_are_checked_first() {
             "missing",
         ],
     );
-    assert_eq!(o.status.code(), Some(2), "{}", err(&o));
-    assert!(
-        err(&o).contains("--set damper.front.table=\"front.csv\": no such file"),
-        "{}",
-        err(&o)
+    says(
+        &o,
+        2,
+        &["--set damper.front.table=\"front.csv\": no such file"],
     );
     assert!(!d.join("missing").exists());
     // A problem file named without a folder resolves its data files against its own folder.
@@ -629,12 +616,7 @@ fn a_run_too_long_to_sample_is_refused_before_it_starts() {
     // 1e8 s in 1 ms steps (as the Roberts Reference FMU's stopTime would ask): refused with
     // the count, never an allocation abort.
     let o = run_in(&d, &["simulate", "--stop", "1e8", "--out", "huge"]);
-    assert_eq!(o.status.code(), Some(2), "{}", err(&o));
-    assert!(
-        err(&o).contains("gives 100000000000 samples"),
-        "{}",
-        err(&o)
-    );
+    says(&o, 2, &["gives 100000000000 samples"]);
     assert!(!d.join("huge").exists());
     // The same in a problem file's scenario.
     let problem = d.join("long.toml");
@@ -653,11 +635,10 @@ fn a_run_too_long_to_sample_is_refused_before_it_starts() {
             "long",
         ],
     );
-    assert_eq!(o.status.code(), Some(2), "{}", err(&o));
-    assert!(
-        err(&o).contains("communication points, more than the limit of 10000000"),
-        "{}",
-        err(&o)
+    says(
+        &o,
+        2,
+        &["communication points, more than the limit of 10000000"],
     );
 }
 

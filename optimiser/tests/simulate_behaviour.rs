@@ -6,7 +6,7 @@
 
 mod common;
 
-use common::{err, run};
+use common::{err, run, says};
 
 use std::path::Path;
 
@@ -79,8 +79,7 @@ fn a_third_party_fmu_runs_on_its_default_experiment() {
         "--out",
         out.to_str().unwrap(),
     ]);
-    assert_eq!(o.status.code(), Some(2), "{}", err(&o));
-    assert!(err(&o).contains("--scenario hopa: scenarios set the road and speed of the bundled car model; Tiny has none"), "{}", err(&o));
+    says(&o, 2, &["--scenario hopa: scenarios set the road and speed of the bundled car model; Tiny has none"]);
 }
 
 #[test]
@@ -134,11 +133,10 @@ fn an_fmu_that_ends_the_simulation_keeps_its_last_sample() {
         "--out",
         out.to_str().unwrap(),
     ]);
-    assert_eq!(o.status.code(), Some(0), "{}", err(&o));
-    assert!(
-        err(&o).contains("the FMU ended the simulation at t = 0.5 (fmi2Terminated)"),
-        "{}",
-        err(&o)
+    says(
+        &o,
+        0,
+        &["the FMU ended the simulation at t = 0.5 (fmi2Terminated)"],
     );
     // 0, 0.2, 0.4, then the step to 0.6 is cut at 0.5 by the FMU: its sample is kept.
     let t = times(&out.join("timeseries.csv"));
@@ -155,12 +153,7 @@ fn an_fmu_that_ends_the_simulation_keeps_its_last_sample() {
         "--out",
         d.join("bad").to_str().unwrap(),
     ]);
-    assert_eq!(o.status.code(), Some(1), "{}", err(&o));
-    assert!(
-        err(&o).contains("the simulation stopped at t = 0"),
-        "{}",
-        err(&o)
-    );
+    says(&o, 1, &["the simulation stopped at t = 0"]);
     // And a plain Discard (mode 6: fmi2Discard with fmi2Terminated false) is a failure too,
     // not an end of the simulation.
     let discard = common::build_with(6, &d, &with_step("0.2"));
@@ -173,12 +166,7 @@ fn an_fmu_that_ends_the_simulation_keeps_its_last_sample() {
         "--out",
         d.join("discard").to_str().unwrap(),
     ]);
-    assert_eq!(o.status.code(), Some(1), "{}", err(&o));
-    assert!(
-        err(&o).contains("the simulation stopped at t = 0"),
-        "{}",
-        err(&o)
-    );
+    says(&o, 1, &["the simulation stopped at t = 0"]);
     assert!(!err(&o).contains("ended the simulation"), "{}", err(&o));
 }
 
@@ -310,6 +298,5 @@ fn several_designs_overlay_with_set0() {
         "--out",
         out.to_str().unwrap(),
     ]);
-    assert_eq!(o.status.code(), Some(2), "{}", err(&o));
-    assert!(err(&o).contains("set1 is given twice"), "{}", err(&o));
+    says(&o, 2, &["set1 is given twice"]);
 }

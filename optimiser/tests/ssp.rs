@@ -5,7 +5,7 @@
 //! files take baselines and fixed values from an `.ssv`; bad sets are refused by name.
 
 mod common;
-use common::{dir as tmp, err, json, run};
+use common::{dir as tmp, err, json, run, says};
 use quick_xml::events::Event;
 use std::collections::{BTreeMap, BTreeSet};
 use std::io::Read;
@@ -371,11 +371,10 @@ output = "objective.peak_az"
         "--out",
         d.join("out2").to_str().unwrap(),
     ]);
-    assert_eq!(o.status.code(), Some(2), "{}", err(&o));
-    assert!(
-        err(&o).contains("parameter tyre.Cx: OrcaRallyCar has no such variable"),
-        "{}",
-        err(&o)
+    says(
+        &o,
+        2,
+        &["parameter tyre.Cx: OrcaRallyCar has no such variable"],
     );
     let _ = std::fs::remove_dir_all(&d);
 }
@@ -454,7 +453,6 @@ fn bad_parameter_sets_and_archives_are_refused_by_name() {
         d.join("o").to_str().unwrap(),
         "--force",
     ]);
-    assert_eq!(o.status.code(), Some(2), "{}", err(&o));
-    assert!(err(&o).contains("the SSD's component car names the FMU resources/missing.fmu, which the archive does not hold"), "{}", err(&o));
+    says(&o, 2, &["the SSD's component car names the FMU resources/missing.fmu, which the archive does not hold"]);
     let _ = std::fs::remove_dir_all(&d);
 }

@@ -145,6 +145,14 @@ output = "iae"
 "#;
 
 /// Reads a file as text, naming it when it cannot.
+/// The command ended with exit `code` and its standard error says each of `needles`.
+pub fn says(o: &Output, code: i32, needles: &[&str]) {
+    assert_eq!(o.status.code(), Some(code), "{}", err(o));
+    for n in needles {
+        assert!(err(o).contains(n), "{n:?} missing in {}", err(o));
+    }
+}
+
 pub fn read(p: &Path) -> String {
     std::fs::read_to_string(p).unwrap_or_else(|e| panic!("{}: {e}", p.display()))
 }
