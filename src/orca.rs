@@ -1,5 +1,5 @@
-//! The ORCA car as an FMI slave: joins the generated variable table and the plain-Rust
-//! simulation to the generic FMI layer through the `FmuModel` trait, and encodes the model's
+//! The ORCA car as an FMU model: joins the generated variable table and the plain-Rust
+//! simulation to the FMI core through the `FmuModel` trait, and encodes the model's
 //! state for FMU snapshots.
 
 use crate::fmi::model::{FmuModel, StepOutcome};

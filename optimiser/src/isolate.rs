@@ -117,7 +117,7 @@ impl IsolatedProblem {
 
     /// Simulates the baseline in a worker and normalises by it. A worker that cannot even
     /// start (the FMU cannot be loaded or instantiated) is an error about the FMU.
-    pub fn calibrate(&mut self) -> Result<Vec<f64>> {
+    pub fn normalise_by_baseline(&mut self) -> Result<Vec<f64>> {
         let mut w = ProcessWorker {
             running: Some(self.spawn().map_err(|e| match e {
                 Spawn::Refused(msg) => anyhow::Error::new(WorkerRefused(msg)),

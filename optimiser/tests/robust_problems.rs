@@ -182,7 +182,7 @@ fn summaries_over_samples_equal_the_nominal_problem_at_each_sample() {
         let spec: ProblemSpec = toml::from_str(&text).unwrap();
         let mut p = FmuProblem::new(fmu.clone(), spec).unwrap();
         assert_eq!(p.sample_count(), 4);
-        p.calibrate().unwrap();
+        p.normalise_by_baseline().unwrap();
         let mut w = p.make_worker().unwrap();
         let e = p.evaluate(&mut w, &x);
         let (e1, e2) = expected();
@@ -215,7 +215,7 @@ fn relative_tolerances_scale_the_design_and_set0_alike() {
     );
     let spec: ProblemSpec = toml::from_str(&text).unwrap();
     let mut p = FmuProblem::new(fmu.clone(), spec).unwrap();
-    p.calibrate().unwrap();
+    p.normalise_by_baseline().unwrap();
     let mut w = p.make_worker().unwrap();
     let e = p.evaluate(&mut w, &x);
     let factors = [[0.1, 0.0, -0.04, 0.02], [-0.04, 0.05, 0.0, 0.1]];

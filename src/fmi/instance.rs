@@ -200,7 +200,7 @@ impl<S: FmuModel> Instance<S> {
     }
 
     /// Checks that `func` is legal in the current state: the one place the state table is
-    /// consulted (the exports' `guard` calls it before any method below, which therefore
+    /// consulted (`fmi::ffi::guard` calls it before any method below, which therefore
     /// assume a legal call).
     pub fn check(&mut self, func: Func, fname: &str) -> Result<(), Status> {
         let legal = if self.fmi3 {

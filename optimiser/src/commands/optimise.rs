@@ -272,7 +272,7 @@ pub fn optimise_with(
             src.path.clone(),
             Duration::from_secs_f64(a.timeout),
         )?;
-        let baseline = iso.calibrate()?;
+        let baseline = iso.normalise_by_baseline()?;
         let (state, wall, threads) = drive(a, &iso, &title, quiet, cluster)?;
         write_optimisation(
             a, &iso.inner, &state, &baseline, wall, threads, &title, false, &record,
@@ -281,7 +281,7 @@ pub fn optimise_with(
         (state, baseline, wall)
     } else {
         let mut problem = problem;
-        let baseline = problem.calibrate()?;
+        let baseline = problem.normalise_by_baseline()?;
         let (state, wall, threads) = drive(a, &problem, &title, quiet, cluster)?;
         write_optimisation(
             a, &problem, &state, &baseline, wall, threads, &title, true, &record,

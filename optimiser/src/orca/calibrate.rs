@@ -557,7 +557,7 @@ fn study(
         .ok_or_else(|| anyhow!("no paper problem {scenario} {valves}-way"))?;
     spec.fixed = fixed.clone();
     let mut p = FmuProblem::new(fmu.clone(), spec)?;
-    p.calibrate()
+    p.normalise_by_baseline()
         .with_context(|| format!("{scenario} set0 of the candidate"))?;
     let (evaluations, population) = if valves == 4 {
         (inner.evaluations, inner.population)

@@ -247,7 +247,7 @@ pub(super) fn reproduce(a: &SimulateArgs) -> Result<()> {
     }
     // The objectives as the run computed them: set0 first (the normaliser), then each design.
     problem
-        .calibrate()
+        .normalise_by_baseline()
         .map_err(|e| anyhow::anyhow!("set0 on the run's car: {e:#}"))?;
     let mut worker = problem.make_worker()?;
     let changed = !a.set.is_empty();

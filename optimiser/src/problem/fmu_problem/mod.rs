@@ -546,7 +546,7 @@ impl FmuProblem {
 
     /// Simulates the baseline and uses its objective values to normalise (paper eq. 5, 6);
     /// returns its raw values (objectives, then constraint quantities).
-    pub fn calibrate(&mut self) -> Result<Vec<f64>> {
+    pub fn normalise_by_baseline(&mut self) -> Result<Vec<f64>> {
         let mut w = self.make_worker()?;
         let raw = self
             .raw_all(&mut w, &self.baseline_design())
