@@ -77,6 +77,42 @@ pub fn oscillator_fmu(version: FmiVersion) -> std::io::Result<PathBuf> {
     Ok(out)
 }
 
+/// An entry added to an archive by [`with_entries`]: its name, its bytes, and whether it is
+/// a symbolic link (whose target the bytes are).
+pub type Entry<'a> = (&'a str, Vec<u8>, bool);
+
+/// The archive at `base` with every one of its entries followed by `extra`, as zip bytes:
+/// hostile archives (escaping names, links, bombs) for tests of an importer's limits.
+///
+/// ```
+/// let base = fmi_import::testing::oscillator_fmu(fmi_import::FmiVersion::V2).unwrap();
+/// let bytes = fmi_import::testing::with_entries(&base, &[("extra.txt", b"x".to_vec(), false)]).unwrap();
+/// let z = zip::ZipArchive::new(std::io::Cursor::new(bytes)).unwrap();
+/// assert!(z.file_names().any(|n| n.is_ok_and(|n| n == "extra.txt")) && z.len() == 3);
+/// ```
+pub fn with_entries(base: &Path, extra: &[Entry]) -> zip::result::ZipResult<Vec<u8>> {
+    let mut src = zip::ZipArchive::new(std::fs::File::open(base)?)?;
+    let mut z = zip::ZipWriter::new(std::io::Cursor::new(Vec::new()));
+    let o = zip::write::SimpleFileOptions::default()
+        .compression_method(zip::CompressionMethod::Deflated);
+    for i in 0..src.len() {
+        let mut e = src.by_index(i)?;
+        let mut bytes = Vec::new();
+        std::io::Read::read_to_end(&mut e, &mut bytes)?;
+        z.start_file(e.name()?.to_string(), o)?;
+        z.write_all(&bytes)?;
+    }
+    for (n, bytes, link) in extra {
+        if *link {
+            z.add_symlink(*n, String::from_utf8_lossy(bytes).into_owned(), o)?;
+        } else {
+            z.start_file(*n, o)?;
+            z.write_all(bytes)?;
+        }
+    }
+    Ok(z.finish()?.into_inner())
+}
+
 /// A seeded random-mutation engine for fuzzing importers: one to four random edits per case
 /// (flip a bit, insert, delete, duplicate a range, truncate, or splice in an XML fragment).
 ///

@@ -6,7 +6,6 @@
 
 use fmi_import::archive::{unpack_watched, Limits, UnpackEvent};
 use fmi_import::{FmiVersion, FmuError};
-use std::io::{Read, Write};
 use std::path::{Path, PathBuf};
 
 fn tmp(name: &str) -> PathBuf {
@@ -19,27 +18,7 @@ fn tmp(name: &str) -> PathBuf {
 /// The oscillator FMU's entries followed by `extra` (name, bytes, link), as zip bytes.
 fn archive(extra: &[(&str, Vec<u8>, bool)]) -> Vec<u8> {
     let base = fmi_import::testing::oscillator_fmu(FmiVersion::V2).unwrap();
-    let mut src = zip::ZipArchive::new(std::fs::File::open(base).unwrap()).unwrap();
-    let mut z = zip::ZipWriter::new(std::io::Cursor::new(Vec::new()));
-    let o = zip::write::SimpleFileOptions::default()
-        .compression_method(zip::CompressionMethod::Deflated);
-    for i in 0..src.len() {
-        let mut e = src.by_index(i).unwrap();
-        let mut bytes = Vec::new();
-        e.read_to_end(&mut bytes).unwrap();
-        z.start_file(e.name().unwrap().to_string(), o).unwrap();
-        z.write_all(&bytes).unwrap();
-    }
-    for (n, bytes, link) in extra {
-        if *link {
-            z.add_symlink(*n, String::from_utf8(bytes.clone()).unwrap(), o)
-                .unwrap();
-        } else {
-            z.start_file(*n, o).unwrap();
-            z.write_all(bytes).unwrap();
-        }
-    }
-    z.finish().unwrap().into_inner()
+    fmi_import::testing::with_entries(&base, extra).unwrap()
 }
 
 /// Every position of `needle` in `bytes`.

@@ -7,7 +7,6 @@ mod common;
 
 use common::{err, run};
 
-use std::io::{Read, Write};
 use std::path::{Path, PathBuf};
 use std::process::Output;
 use std::time::Instant;
@@ -15,28 +14,12 @@ use std::time::Instant;
 /// The tiny FMU with extra entries: (name, bytes, symlink target).
 fn with_entries(d: &Path, name: &str, extra: &[(&str, Vec<u8>, bool)]) -> PathBuf {
     let base = common::build(0, d);
-    let mut src = zip::ZipArchive::new(std::fs::File::open(&base).unwrap()).unwrap();
     let path = d.join(name);
-    let mut z = zip::ZipWriter::new(std::fs::File::create(&path).unwrap());
-    let o = zip::write::SimpleFileOptions::default()
-        .compression_method(zip::CompressionMethod::Deflated);
-    for i in 0..src.len() {
-        let mut e = src.by_index(i).unwrap();
-        let mut bytes = Vec::new();
-        e.read_to_end(&mut bytes).unwrap();
-        z.start_file(e.name().unwrap().to_string(), o).unwrap();
-        z.write_all(&bytes).unwrap();
-    }
-    for (n, bytes, link) in extra {
-        if *link {
-            z.add_symlink(*n, String::from_utf8(bytes.clone()).unwrap(), o)
-                .unwrap();
-        } else {
-            z.start_file(*n, o).unwrap();
-            z.write_all(bytes).unwrap();
-        }
-    }
-    z.finish().unwrap();
+    std::fs::write(
+        &path,
+        fmi_import::testing::with_entries(&base, extra).unwrap(),
+    )
+    .unwrap();
     path
 }
 
