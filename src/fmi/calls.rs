@@ -153,80 +153,17 @@ typed_calls! {
     set_integer(*const i32) => Set, slice, |inst, v, x| {
         inst.set_values(BaseType::Integer, v, x, inst.call, f64::from, |s, r, x| s.set_integer(r, x))
     };
-}
-
-/// String variables (the file names of measured tables); the pointers stay valid until the
-/// next call on the instance.
-///
-/// # Safety
-/// `vr` and `value` hold `nvr` elements.
-pub unsafe fn get_string<S: FmuModel>(
-    c: C,
-    vr: *const u32,
-    nvr: usize,
-    value: *mut *const c_char,
-    fname: &'static str,
-) -> i32 {
-    unsafe {
-        guard::<S>(c, Func::Get, fname, |inst| {
-            match (slice(vr, nvr), slice_mut(value, nvr)) {
-                (Some(v), Some(out)) => inst.get_strings(v, out),
-                _ => null_arrays(inst, fname),
-            }
-        })
-    }
-}
-
-/// # Safety
-/// `vr` and `value` hold `nvr` elements.
-pub unsafe fn set_boolean<S: FmuModel>(
-    c: C,
-    vr: *const u32,
-    nvr: usize,
-    value: *const impl FmiBool,
-    fname: &'static str,
-) -> i32 {
-    unsafe {
-        guard::<S>(c, Func::Set, fname, |inst| {
-            match (slice(vr, nvr), slice(value, nvr)) {
-                (Some(v), Some(x)) => {
-                    let x: Vec<i32> = x.iter().map(|b| i32::from(b.truth())).collect();
-                    inst.set_values(
-                        BaseType::Boolean,
-                        v,
-                        &x,
-                        fname,
-                        |_| 0.0,
-                        |s, r, x| s.set_boolean(r, x != 0),
-                    )
-                }
-                _ => null_arrays(inst, fname),
-            }
-        })
-    }
-}
-
-/// # Safety
-/// `vr` and `value` hold `nvr` elements.
-pub unsafe fn set_string<S: FmuModel>(
-    c: C,
-    vr: *const u32,
-    nvr: usize,
-    value: *const *const c_char,
-    fname: &'static str,
-) -> i32 {
-    unsafe {
-        guard::<S>(c, Func::Set, fname, |inst| {
-            match (slice(vr, nvr), slice(value, nvr)) {
-                (Some(v), Some(x)) => {
-                    // SAFETY: each element is NULL or NUL-terminated.
-                    let values: Vec<Option<String>> = x.iter().map(|p| cstr(*p)).collect();
-                    inst.set_strings(v, &values)
-                }
-                _ => null_arrays(inst, fname),
-            }
-        })
-    }
+    set_boolean(*const impl FmiBool) => Set, slice, |inst, v, x| {
+        inst.set_values(BaseType::Boolean, v, x, inst.call, |_| 0.0, |s, r, x| s.set_boolean(r, x.truth()))
+    };
+    // String variables (the file names of measured tables); the pointers read stay valid
+    // until the next call on the instance.
+    get_string(*mut *const c_char) => Get, slice_mut, |inst, v, out| inst.get_strings(v, out);
+    set_string(*const *const c_char) => Set, slice, |inst, v, x| {
+        // SAFETY: each element is NULL or NUL-terminated.
+        let values: Vec<Option<String>> = x.iter().map(|p| cstr(*p)).collect();
+        inst.set_strings(v, &values)
+    };
 }
 
 /// # Safety

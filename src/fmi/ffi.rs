@@ -126,7 +126,7 @@ pub unsafe fn cstr(p: *const c_char) -> Option<String> {
 }
 
 /// The two standards' booleans: `fmi2Boolean` is an int, `fmi3Boolean` a C `bool`.
-pub trait FmiBool: Copy {
+pub trait FmiBool: Copy + std::fmt::Display {
     fn truth(self) -> bool;
     fn of(b: bool) -> Self;
 }
