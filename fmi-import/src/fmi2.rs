@@ -2,7 +2,9 @@
 //! RAII instance over it (each C call in one line, its status turned into a `Result` that
 //! carries the FMU's last log message; `Drop` frees the instance).
 
-use crate::library::{check, cstring, log_sink_env, open_library, resolve, tail, LogBuffer};
+use crate::library::{
+    check, cstring, log_sink_env, open_library, resolve, scalar_access, tail, LogBuffer,
+};
 use crate::{FmuError, ModelDescription};
 use fmi_sys::fmi2 as c;
 use std::ffi::{c_char, c_void, CString};
@@ -209,20 +211,9 @@ impl Instance {
         )
     }
 
-    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), FmuError> {
-        assert_eq!(vrs.len(), values.len());
-        // SAFETY: arrays of equal length.
-        let raw =
-            unsafe { (self.lib.set_real)(self.comp, vrs.as_ptr(), vrs.len(), values.as_ptr()) };
-        check("fmi2SetReal", raw, &self.log)
-    }
-
-    pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), FmuError> {
-        assert_eq!(vrs.len(), values.len());
-        // SAFETY: arrays of equal length.
-        let raw =
-            unsafe { (self.lib.set_integer)(self.comp, vrs.as_ptr(), vrs.len(), values.as_ptr()) };
-        check("fmi2SetInteger", raw, &self.log)
+    scalar_access! { fmi2 comp;
+        set_real, get_real: f64, "fmi2SetReal", "fmi2GetReal";
+        set_integer, get_integer: i32, "fmi2SetInteger", "fmi2GetInteger";
     }
 
     pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Result<(), FmuError> {
@@ -246,22 +237,6 @@ impl Instance {
         let raw =
             unsafe { (self.lib.set_string)(self.comp, vrs.as_ptr(), vrs.len(), ptrs.as_ptr()) };
         check("fmi2SetString", raw, &self.log)
-    }
-
-    pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), FmuError> {
-        assert_eq!(vrs.len(), out.len());
-        // SAFETY: arrays of equal length.
-        let raw =
-            unsafe { (self.lib.get_real)(self.comp, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
-        check("fmi2GetReal", raw, &self.log)
-    }
-
-    pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Result<(), FmuError> {
-        assert_eq!(vrs.len(), out.len());
-        // SAFETY: arrays of equal length.
-        let raw =
-            unsafe { (self.lib.get_integer)(self.comp, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
-        check("fmi2GetInteger", raw, &self.log)
     }
 
     pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [bool]) -> Result<(), FmuError> {

@@ -2,7 +2,9 @@
 //! instance over it. FMI 3.0's logger is an ordinary C function, so no shim is needed; the
 //! instance's log buffer is the instance environment.
 
-use crate::library::{check, cstring, log_sink_env, open_library, resolve, tail, text, LogBuffer};
+use crate::library::{
+    check, cstring, log_sink_env, open_library, resolve, scalar_access, tail, text, LogBuffer,
+};
 use crate::{FmuError, ModelDescription};
 use fmi_sys::fmi3 as c;
 use std::ffi::{c_char, CString};
@@ -214,94 +216,10 @@ impl Instance {
         )
     }
 
-    pub fn set_float64(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), FmuError> {
-        assert_eq!(vrs.len(), values.len());
-        // SAFETY: arrays of equal length (scalars: one value per reference).
-        let raw = unsafe {
-            (self.lib.set_float64)(
-                self.inst,
-                vrs.as_ptr(),
-                vrs.len(),
-                values.as_ptr(),
-                values.len(),
-            )
-        };
-        check("fmi3SetFloat64", raw, &self.log)
-    }
-
-    pub fn get_float64(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), FmuError> {
-        assert_eq!(vrs.len(), out.len());
-        // SAFETY: arrays of equal length.
-        let raw = unsafe {
-            (self.lib.get_float64)(
-                self.inst,
-                vrs.as_ptr(),
-                vrs.len(),
-                out.as_mut_ptr(),
-                out.len(),
-            )
-        };
-        check("fmi3GetFloat64", raw, &self.log)
-    }
-
-    pub fn set_int32(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), FmuError> {
-        assert_eq!(vrs.len(), values.len());
-        // SAFETY: arrays of equal length.
-        let raw = unsafe {
-            (self.lib.set_int32)(
-                self.inst,
-                vrs.as_ptr(),
-                vrs.len(),
-                values.as_ptr(),
-                values.len(),
-            )
-        };
-        check("fmi3SetInt32", raw, &self.log)
-    }
-
-    pub fn get_int32(&mut self, vrs: &[u32], out: &mut [i32]) -> Result<(), FmuError> {
-        assert_eq!(vrs.len(), out.len());
-        // SAFETY: arrays of equal length.
-        let raw = unsafe {
-            (self.lib.get_int32)(
-                self.inst,
-                vrs.as_ptr(),
-                vrs.len(),
-                out.as_mut_ptr(),
-                out.len(),
-            )
-        };
-        check("fmi3GetInt32", raw, &self.log)
-    }
-
-    pub fn set_int64(&mut self, vrs: &[u32], values: &[i64]) -> Result<(), FmuError> {
-        assert_eq!(vrs.len(), values.len());
-        // SAFETY: arrays of equal length.
-        let raw = unsafe {
-            (self.lib.set_int64)(
-                self.inst,
-                vrs.as_ptr(),
-                vrs.len(),
-                values.as_ptr(),
-                values.len(),
-            )
-        };
-        check("fmi3SetInt64", raw, &self.log)
-    }
-
-    pub fn get_int64(&mut self, vrs: &[u32], out: &mut [i64]) -> Result<(), FmuError> {
-        assert_eq!(vrs.len(), out.len());
-        // SAFETY: arrays of equal length.
-        let raw = unsafe {
-            (self.lib.get_int64)(
-                self.inst,
-                vrs.as_ptr(),
-                vrs.len(),
-                out.as_mut_ptr(),
-                out.len(),
-            )
-        };
-        check("fmi3GetInt64", raw, &self.log)
+    scalar_access! { fmi3 inst;
+        set_float64, get_float64: f64, "fmi3SetFloat64", "fmi3GetFloat64";
+        set_int32, get_int32: i32, "fmi3SetInt32", "fmi3GetInt32";
+        set_int64, get_int64: i64, "fmi3SetInt64", "fmi3GetInt64";
     }
 
     pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Result<(), FmuError> {

@@ -150,6 +150,39 @@ macro_rules! resolve {
 }
 pub(crate) use resolve;
 
+/// The getters and setters of one value per reference of the numeric types, a line each:
+/// the methods (named as the library's fields), the Rust type, and the functions' names in
+/// the standard for the messages. An instance's handle is `$handle`; FMI 3.0's functions
+/// take the count of values after the values, FMI 2.0's do not.
+macro_rules! scalar_access {
+    (fmi2 $handle:ident; $($set:ident, $get:ident: $t:ty, $set_name:literal, $get_name:literal;)*) => {
+        $(scalar_access!(@pair $handle, [], $set, $get, $t, $set_name, $get_name);)*
+    };
+    (fmi3 $handle:ident; $($set:ident, $get:ident: $t:ty, $set_name:literal, $get_name:literal;)*) => {
+        $(scalar_access!(@pair $handle, [len], $set, $get, $t, $set_name, $get_name);)*
+    };
+    (@pair $handle:ident, [$($count:ident)?], $set:ident, $get:ident, $t:ty, $set_name:literal, $get_name:literal) => {
+        pub fn $set(&mut self, vrs: &[u32], values: &[$t]) -> Result<(), FmuError> {
+            assert_eq!(vrs.len(), values.len());
+            // SAFETY: a live instance; arrays of equal length, one value per reference.
+            let raw = unsafe {
+                (self.lib.$set)(self.$handle, vrs.as_ptr(), vrs.len(), values.as_ptr() $(, values.$count())?)
+            };
+            check($set_name, raw, &self.log)
+        }
+
+        pub fn $get(&mut self, vrs: &[u32], out: &mut [$t]) -> Result<(), FmuError> {
+            assert_eq!(vrs.len(), out.len());
+            // SAFETY: a live instance; arrays of equal length, one value per reference.
+            let raw = unsafe {
+                (self.lib.$get)(self.$handle, vrs.as_ptr(), vrs.len(), out.as_mut_ptr() $(, out.$count())?)
+            };
+            check($get_name, raw, &self.log)
+        }
+    };
+}
+pub(crate) use scalar_access;
+
 /// A C string of `s` up to its first NUL.
 pub(crate) fn cstring(s: &str) -> CString {
     CString::new(s.split('\0').next().unwrap_or_default()).unwrap_or_default()

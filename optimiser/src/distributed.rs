@@ -5,7 +5,7 @@
 //! order and finished (normalised) on rank 0, so they equal a single-process run bit for bit.
 //! Without the feature, `Cluster` cannot be constructed and `--mpi` is refused.
 
-use crate::problem::RawSource;
+use crate::problem::Problem;
 use crate::run::Evaluate;
 use anyhow::Result;
 
@@ -90,7 +90,7 @@ mod imp {
         }
 
         /// Rank 0's evaluator: learns each worker's thread count, then hands out designs.
-        pub fn evaluator<'a, R: RawSource>(&'a self, source: &'a R) -> Box<dyn Evaluate + 'a> {
+        pub fn evaluator<'a, R: Problem>(&'a self, source: &'a R) -> Box<dyn Evaluate + 'a> {
             let mut slots = vec![0usize; self.size() as usize];
             for _ in 1..self.size() {
                 let (msg, status): (Vec<u64>, Status) =
@@ -106,7 +106,7 @@ mod imp {
         }
 
         /// A worker rank: evaluates what rank 0 sends until it says stop.
-        pub fn serve<R: RawSource>(&self, source: &R, threads: usize) -> Result<()> {
+        pub fn serve<R: Problem>(&self, source: &R, threads: usize) -> Result<()> {
             let root = self.world.process_at_rank(0);
             // Two designs per thread in flight, so no thread waits for the next one to arrive.
             root.send_with_tag(&[2 * threads.max(1) as u64][..], TAG_HELLO);
@@ -116,11 +116,11 @@ mod imp {
             std::thread::scope(|s| -> Result<()> {
                 for _ in 0..threads.max(1) {
                     let (job_rx, res_tx) = (job_rx.clone(), res_tx.clone());
-                    let mut worker = source.new_worker()?;
+                    let mut worker = source.make_worker()?;
                     s.spawn(move || loop {
                         let job = job_rx.lock().expect("job queue").recv();
                         let Ok((index, part, x)) = job else { break };
-                        let raw = source.raw_part(&mut worker, &x, part);
+                        let raw = source.evaluate_part(&mut worker, &x, part);
                         if res_tx.send((index, raw)).is_err() {
                             break;
                         }
@@ -160,17 +160,17 @@ mod imp {
         }
     }
 
-    struct MpiEvaluator<'a, R: RawSource> {
+    struct MpiEvaluator<'a, R: Problem> {
         cluster: &'a Cluster,
         source: &'a R,
         slots: Vec<usize>,
     }
 
-    impl<R: RawSource> Evaluate for MpiEvaluator<'_, R> {
+    impl<R: Problem> Evaluate for MpiEvaluator<'_, R> {
         fn evaluate(&mut self, designs: &[Vec<f64>]) -> Vec<Evaluation> {
             let world = &self.cluster.world;
             // The jobs are (design, part) pairs: job i is part i % parts of design i / parts.
-            let parts = self.source.raw_parts().max(1);
+            let parts = self.source.parts().max(1);
             let jobs = designs.len() * parts;
             let send = |rank: i32, i: usize| {
                 let x = &designs[i / parts];
@@ -216,15 +216,7 @@ mod imp {
             }
             let mut raw = results.into_iter().map(|r| r.expect("every job answered"));
             (0..designs.len())
-                .map(|_| {
-                    let p: Vec<_> = raw.by_ref().take(parts).collect();
-                    if parts == 1 {
-                        self.source
-                            .finish_raw(p.into_iter().next().expect("one part"))
-                    } else {
-                        self.source.finish_parts(p)
-                    }
-                })
+                .map(|_| self.source.combine(raw.by_ref().take(parts).collect()))
                 .collect()
         }
     }
@@ -252,10 +244,10 @@ mod imp {
         pub fn abort(&self, _code: i32) -> ! {
             match self.never {}
         }
-        pub fn evaluator<'a, R: RawSource>(&'a self, _source: &'a R) -> Box<dyn Evaluate + 'a> {
+        pub fn evaluator<'a, R: Problem>(&'a self, _source: &'a R) -> Box<dyn Evaluate + 'a> {
             match self.never {}
         }
-        pub fn serve<R: RawSource>(&self, _source: &R, _threads: usize) -> Result<()> {
+        pub fn serve<R: Problem>(&self, _source: &R, _threads: usize) -> Result<()> {
             match self.never {}
         }
         pub fn stop_workers(&self) {

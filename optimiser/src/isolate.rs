@@ -5,7 +5,7 @@
 //! bits and the parent normalises them, so results are bit-identical with isolation on or off.
 
 use crate::problem::fmu_problem::FmuProblem;
-use crate::problem::{Evaluation, PartResult, Problem, RawSource};
+use crate::problem::{PartResult, Problem, Wraps};
 use anyhow::{anyhow, Context, Result};
 use std::io::{BufRead, BufReader, Write};
 use std::path::PathBuf;
@@ -277,66 +277,19 @@ fn unique() -> u128 {
         .unwrap_or(0)
 }
 
-impl Problem for IsolatedProblem {
+impl Wraps for IsolatedProblem {
+    type Inner = FmuProblem;
     type Worker = ProcessWorker;
 
-    fn variable_names(&self) -> Vec<String> {
-        self.inner.variable_names()
-    }
-    fn bounds(&self) -> Vec<(f64, f64)> {
-        self.inner.bounds()
-    }
-    fn objective_names(&self) -> Vec<String> {
-        self.inner.objective_names()
-    }
-    fn raw_names(&self) -> Vec<String> {
-        self.inner.raw_names()
-    }
-    fn fingerprint_details(&self) -> Vec<(String, String)> {
-        self.inner.fingerprint_details()
-    }
-    fn simulations_per_evaluation(&self) -> usize {
-        self.inner.simulations_per_design()
-    }
-    fn steps(&self) -> Vec<Option<f64>> {
-        self.inner.steps()
-    }
-    fn parts(&self) -> usize {
-        self.inner.split_parts()
-    }
-    fn evaluate_part(&self, w: &mut ProcessWorker, x: &[f64], part: usize) -> PartResult {
-        self.ask_worker(w, x, Some(part))
-    }
-    fn combine(&self, parts: Vec<PartResult>) -> Evaluation {
-        self.inner.finish_parts(parts)
+    fn inner(&self) -> &FmuProblem {
+        &self.inner
     }
     fn make_worker(&self) -> Result<ProcessWorker> {
         Ok(ProcessWorker::default())
     }
-    fn evaluate(&self, w: &mut ProcessWorker, x: &[f64]) -> Evaluation {
-        self.inner.finish(self.raw_in_worker(w, x))
-    }
-    fn seed_designs(&self) -> Vec<Vec<f64>> {
-        self.inner.seed_designs()
-    }
-}
-
-impl RawSource for IsolatedProblem {
-    type W = ProcessWorker;
-    fn new_worker(&self) -> Result<ProcessWorker> {
-        Ok(ProcessWorker::default())
-    }
-    fn raw(&self, w: &mut ProcessWorker, x: &[f64]) -> Result<Vec<f64>, String> {
-        self.raw_in_worker(w, x)
-    }
-    fn finish_raw(&self, raw: Result<Vec<f64>, String>) -> Evaluation {
-        self.inner.finish(raw)
-    }
-    fn raw_parts(&self) -> usize {
-        self.inner.split_parts()
-    }
     fn raw_part(&self, w: &mut ProcessWorker, x: &[f64], part: usize) -> PartResult {
-        self.ask_worker(w, x, Some(part))
+        let part = (self.inner.split_parts() > 1).then_some(part);
+        self.ask_worker(w, x, part)
     }
 }
 
@@ -344,7 +297,7 @@ impl RawSource for IsolatedProblem {
 /// instantiated), then reads designs from stdin and answers with raw values on stdout.
 pub fn serve(problem: &FmuProblem) -> Result<()> {
     let mut out = std::io::stdout().lock();
-    let mut worker = match problem.make_worker() {
+    let mut worker = match problem.new_worker() {
         Ok(w) => w,
         Err(e) => {
             writeln!(out, "fail {}", format!("{e:#}").replace(['\n', '\r'], " "))?;

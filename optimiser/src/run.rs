@@ -12,7 +12,7 @@ use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 use std::collections::HashMap;
 use std::io::Write;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Mutex;
 
@@ -403,8 +403,9 @@ impl<'p, P: Problem> Evaluator<'p, P> {
     }
 
     /// Runs jobs 0..n on the workers, each taking the next job as it is free; the results
-    /// in job order.
-    fn share<T: Send + Clone>(
+    /// in job order (what the batches are evaluated by, and other work spread over the
+    /// workers, such as a robustness check's (design, sample) pairs).
+    pub fn share<T: Send + Clone>(
         &mut self,
         n: usize,
         job: impl Fn(&P, &mut P::Worker, usize) -> T + Sync,
@@ -447,7 +448,7 @@ impl<P: Problem> Evaluate for Evaluator<'_, P> {
 
 static STOP: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
 
-/// Asks every running [`run`] to stop after the generation under way (its checkpoint is
+/// Asks every running [`Driver`] to stop after the generation under way (its checkpoint is
 /// written first): what a Ctrl-C handler calls.
 pub fn request_stop() {
     STOP.store(true, Ordering::SeqCst);
@@ -511,14 +512,144 @@ fn design_key(x: &[f64]) -> Vec<u64> {
     x.iter().map(|v| v.to_bits()).collect()
 }
 
+/// A run from its settings to its end, the one driver of every command that searches: the
+/// run state (new, or resumed from a checkpoint that must belong to the same problem and
+/// settings), the evaluator (threads in this process unless another is given, such as an
+/// MPI job's), the generations with a checkpoint after each, and the wall time.
+///
+/// ```
+/// use orca_optimiser::problem::test_problems::{Benchmark, TestProblem};
+/// use orca_optimiser::run::{Driver, RunSettings};
+///
+/// let problem = Benchmark::new(TestProblem::Zdt1);
+/// let settings = RunSettings {
+///     algorithm: "nsga2".into(),
+///     evaluations: 200,
+///     population: 20,
+///     seed: 1,
+///     reference: vec![1.1, 1.1],
+///     operators: Default::default(),
+///     partitions: None,
+/// };
+/// let done = Driver::new(&problem, settings, None, 2).unwrap().run(&mut |_| {}).unwrap();
+/// assert_eq!(done.state.evaluations, 200);
+/// assert!(done.state.done());
+/// ```
+pub struct Driver<'p, P: Problem> {
+    problem: &'p P,
+    state: RunState,
+    threads: usize,
+    checkpoint: Option<PathBuf>,
+    evaluator: Option<Box<dyn Evaluate + 'p>>,
+}
+
+/// What a [`Driver`] leaves: the run's state and its wall time, that of the runs it
+/// resumed included.
+pub struct Finished {
+    pub state: RunState,
+    pub wall: f64,
+}
+
+impl Finished {
+    /// Whether the run stopped before its budget was spent (a requested stop).
+    pub fn interrupted(&self) -> bool {
+        !self.state.done()
+    }
+}
+
+impl<'p, P: Problem> Driver<'p, P> {
+    /// A new run of `problem` (which must be [`Problem::ready`]) on `threads` threads; a
+    /// batch algorithm asks for `batch` designs at a time (None: its own default).
+    pub fn new(
+        problem: &'p P,
+        settings: RunSettings,
+        batch: Option<usize>,
+        threads: usize,
+    ) -> Result<Self> {
+        problem.ready()?;
+        let state = RunState::with_batch(problem, settings, batch)?;
+        Ok(Driver {
+            problem,
+            state,
+            threads,
+            checkpoint: None,
+            evaluator: None,
+        })
+    }
+
+    /// The run whose checkpoint is at `checkpoint`, resumed: refused unless it belongs to
+    /// `problem` and `settings` (the budget may change); it goes on checkpointing there.
+    pub fn resume(
+        problem: &'p P,
+        settings: RunSettings,
+        checkpoint: &Path,
+        threads: usize,
+    ) -> Result<Self> {
+        problem.ready()?;
+        let state = load_checkpoint(checkpoint, problem, &settings)?;
+        Ok(Driver {
+            problem,
+            state,
+            threads,
+            checkpoint: Some(checkpoint.to_path_buf()),
+            evaluator: None,
+        })
+    }
+
+    /// Writes a checkpoint to `path` after every generation and at the end; a run with one
+    /// stops after the generation under way when a stop is requested.
+    pub fn checkpointed(mut self, path: &Path) -> Self {
+        self.checkpoint = Some(path.to_path_buf());
+        self
+    }
+
+    /// Evaluates on `evaluator` (an MPI job's, say) instead of threads in this process.
+    pub fn evaluating_on(mut self, evaluator: Box<dyn Evaluate + 'p>) -> Self {
+        self.evaluator = Some(evaluator);
+        self
+    }
+
+    /// The state the run starts from (after a resume, what the checkpoint held).
+    pub fn state(&self) -> &RunState {
+        &self.state
+    }
+
+    /// Runs until the budget is spent or a stop is requested, `progress` told after each
+    /// generation.
+    pub fn run(mut self, progress: &mut Progress) -> Result<Finished> {
+        let mut evaluator = match self.evaluator.take() {
+            Some(e) => e,
+            None => Box::new(Evaluator::new(self.problem, self.threads)?),
+        };
+        let started = std::time::Instant::now();
+        let checkpoint = self.checkpoint.as_deref();
+        run(
+            self.problem,
+            &mut self.state,
+            evaluator.as_mut(),
+            checkpoint,
+            progress,
+        )?;
+        let wall = self.state.elapsed_before + started.elapsed().as_secs_f64();
+        self.state.elapsed_before = wall;
+        if let Some(path) = checkpoint {
+            save_checkpoint(path, &self.state)?;
+        }
+        Ok(Finished {
+            state: self.state,
+            wall,
+        })
+    }
+}
+
 /// Progress callback: called after each generation.
 pub type Progress<'a> = dyn FnMut(&RunState) + 'a;
 
-/// Runs generations until the budget is spent, checkpointing after each. A run with a
-/// checkpoint stops after the generation under way when a stop is requested (Ctrl-C); one
+/// Runs generations until the budget is spent, checkpointing after each ([`Driver::run`]).
+/// A run with a checkpoint stops after the generation under way when a stop is requested (Ctrl-C); one
 /// without (an inner run, such as a calibration candidate's study) cannot be resumed and so
 /// always runs to its end, lest a half-run result be recorded as a whole one.
-pub fn run<P: Problem>(
+fn run<P: Problem>(
     problem: &P,
     state: &mut RunState,
     evaluator: &mut dyn Evaluate,

@@ -5,7 +5,7 @@
 
 mod common;
 
-use common::{err, run};
+use common::{cli, err};
 
 use std::path::{Path, PathBuf};
 use std::process::Output;
@@ -83,7 +83,7 @@ fn hostile_archives_are_refused_before_anything_is_written() {
     assert!(std::fs::metadata(&bomb).unwrap().len() < 1 << 20);
     let before = unpacked_bytes();
     let t = Instant::now();
-    let o = run(&["info", "--fmu", bomb.to_str().unwrap()]);
+    let o = cli("info --fmu {}", &[&bomb]);
     refused(&o, "entry resources/zeros.bin expands");
     eprintln!("the bomb was refused in {:?}", t.elapsed());
     assert!(
@@ -100,21 +100,9 @@ fn hostile_archives_are_refused_before_anything_is_written() {
             ("resources/b.bin", noise(600_000, 2), false),
         ],
     );
-    let o = run(&[
-        "info",
-        "--max-unpacked",
-        "1000000",
-        "--fmu",
-        big.to_str().unwrap(),
-    ]);
+    let o = cli("info --max-unpacked 1000000 --fmu {}", &[&big]);
     refused(&o, "more than 1000000 bytes uncompressed");
-    let o = run(&[
-        "info",
-        "--max-unpacked",
-        "5000000",
-        "--fmu",
-        big.to_str().unwrap(),
-    ]);
+    let o = cli("info --max-unpacked 5000000 --fmu {}", &[&big]);
     assert!(o.status.success(), "{}", err(&o));
     // Too many entries.
     let many: Vec<(String, Vec<u8>, bool)> = (0..10_001)
@@ -126,7 +114,7 @@ fn hostile_archives_are_refused_before_anything_is_written() {
         .collect();
     let crowded = with_entries(&d, "many.fmu", &many_ref);
     refused(
-        &run(&["info", "--fmu", crowded.to_str().unwrap()]),
+        &cli("info --fmu {}", &[&crowded]),
         "entries, more than the limit of 10000",
     );
     // A symbolic link.
@@ -135,16 +123,13 @@ fn hostile_archives_are_refused_before_anything_is_written() {
         "link.fmu",
         &[("resources/passwd", b"/etc/passwd".to_vec(), true)],
     );
-    refused(
-        &run(&["info", "--fmu", link.to_str().unwrap()]),
-        "a link or special file",
-    );
+    refused(&cli("info --fmu {}", &[&link]), "a link or special file");
     // Documentation is not extracted: a bomb there does not matter.
     let docs = with_entries(
         &d,
         "docs.fmu",
         &[("documentation/zeros.txt", vec![b' '; 100 << 20], false)],
     );
-    let o = run(&["info", "--fmu", docs.to_str().unwrap()]);
+    let o = cli("info --fmu {}", &[&docs]);
     assert!(o.status.success(), "{}", err(&o));
 }

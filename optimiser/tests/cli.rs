@@ -3,7 +3,7 @@
 //! exit codes for bad arguments, broken FMUs and unwritable output.
 
 mod common;
-use common::{bin, dir as tmp, err as stderr, run, OutputWithin};
+use common::{bin, cli, dir as tmp, err as stderr, run, OutputWithin};
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::Output;
@@ -22,7 +22,7 @@ fn assert_exit(o: &Output, code: i32, needle: &str) {
 
 fn export(dir: &Path) -> PathBuf {
     let fmu = dir.join("OrcaRallyCar.fmu");
-    let o = run(&["export-fmu", "--out", fmu.to_str().unwrap()]);
+    let o = cli("export-fmu --out {}", &[&fmu]);
     assert!(o.status.success(), "{}", stderr(&o));
     fmu
 }
@@ -225,17 +225,10 @@ fn problem_files_with_scenarios_and_constraints_run() {
     let example = Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("examples")
         .join("two-bumps.toml");
-    let o = run(&[
-        "optimise",
-        "--problem",
-        example.to_str().unwrap(),
-        "--evals",
-        "60",
-        "--pop",
-        "12",
-        "--out",
-        d.to_str().unwrap(),
-    ]);
+    let o = cli(
+        "optimise --problem {} --evals 60 --pop 12 --out {}",
+        &[&example, &d],
+    );
     assert!(o.status.success(), "{}", stderr(&o));
     let pareto = std::fs::read_to_string(d.join("pareto.csv")).unwrap();
     // The constraint's quantity and margin follow the raw objectives.
@@ -289,19 +282,10 @@ fn problem_files_with_scenarios_and_constraints_run() {
         page.contains(">Constraints</h2>") && page.contains("set0 margin"),
         "setup page"
     );
-    let o = run(&[
-        "optimise",
-        "--algorithm",
-        "gamultiobj",
-        "--valves",
-        "2",
-        "--evals",
-        "200",
-        "--pop",
-        "20",
-        "--out",
-        d.join("ga").to_str().unwrap(),
-    ]);
+    let o = cli(
+        "optimise --algorithm gamultiobj --valves 2 --evals 200 --pop 20 --out {}",
+        &[&d.join("ga")],
+    );
     assert!(o.status.success(), "{}", stderr(&o));
 }
 
@@ -310,43 +294,39 @@ fn bad_arguments_exit_2_with_one_line() {
     let d = tmp("args");
     let out = d.to_str().unwrap();
     assert_exit(
-        &run(&["optimise", "--scenario", "moon", "--out", out]),
+        &cli("optimise --scenario moon --out {}", &[&out]),
         2,
         "unknown scenario \"moon\"",
     );
     assert_exit(
-        &run(&["optimise", "--evals", "0", "--out", out]),
+        &cli("optimise --evals 0 --out {}", &[&out]),
         2,
         "--evals must be positive",
     );
     assert_exit(
-        &run(&["optimise", "--evals", "-5", "--out", out]),
+        &cli("optimise --evals -5 --out {}", &[&out]),
         2,
         "--evals must be positive",
     );
+    assert_exit(&cli("optimise --valves 7 --out {}", &[&out]), 2, "--valves");
+    assert_exit(&cli("optimise --pop 2 --out {}", &[&out]), 2, "--pop");
     assert_exit(
-        &run(&["optimise", "--valves", "7", "--out", out]),
-        2,
-        "--valves",
-    );
-    assert_exit(&run(&["optimise", "--pop", "2", "--out", out]), 2, "--pop");
-    assert_exit(
-        &run(&["optimise", "--problem", "/nonexistent/p.toml", "--out", out]),
+        &cli("optimise --problem /nonexistent/p.toml --out {}", &[&out]),
         2,
         "cannot read problem file",
     );
     assert_exit(
-        &run(&["simulate", "--set", "damper.frnt.d4=1.2", "--out", out]),
+        &cli("simulate --set damper.frnt.d4=1.2 --out {}", &[&out]),
         2,
         "did you mean: damper.front.d4",
     );
     assert_exit(
-        &run(&["simulate", "--set", "body.pitch=1", "--out", out]),
+        &cli("simulate --set body.pitch=1 --out {}", &[&out]),
         2,
         "cannot be set",
     );
     assert_exit(
-        &run(&["simulate", "--fmu", "/nonexistent.fmu", "--out", out]),
+        &cli("simulate --fmu /nonexistent.fmu --out {}", &[&out]),
         2,
         "does not exist",
     );
@@ -357,41 +337,33 @@ fn bad_arguments_exit_2_with_one_line() {
     };
     let inverted = write("inverted.toml", "[[design]]\nname = \"damper.rear.d2\"\nlower = 1.5\nupper = 0.5\n[[scenario]]\nname = \"s\"\nstop = 1.0\n[[objective]]\nname = \"a\"\noutput = \"seat.az\"\n[[objective]]\nname = \"b\"\noutput = \"body.pitch\"\n");
     assert_exit(
-        &run(&["optimise", "--problem", &inverted, "--out", out]),
+        &cli("optimise --problem {} --out {}", &[&inverted, &out]),
         2,
         "inverted or empty bounds",
     );
     let unknown = write("unknown.toml", "[[design]]\nname = \"damper.rear.d2\"\nlower = 0.5\nupper = 1.5\n[[scenario]]\nname = \"s\"\nstop = 1.0\n[[objective]]\nname = \"a\"\noutput = \"seat.ax\"\n[[objective]]\nname = \"b\"\noutput = \"body.pitch\"\n");
     assert_exit(
-        &run(&["optimise", "--problem", &unknown, "--out", out]),
+        &cli("optimise --problem {} --out {}", &[&unknown, &out]),
         2,
         "did you mean: seat.az",
     );
     let garbage = write("garbage.toml", "[[design]\nname = ");
     assert_exit(
-        &run(&["optimise", "--problem", &garbage, "--out", out]),
+        &cli("optimise --problem {} --out {}", &[&garbage, &out]),
         2,
         "problem file",
     );
     assert_exit(
-        &run(&["optimise", "--p-mutation", "2", "--out", out]),
+        &cli("optimise --p-mutation 2 --out {}", &[&out]),
         2,
         "--p-mutation must lie in [0, 1]",
     );
     assert_exit(
-        &run(&[
-            "benchmark",
-            "--problem",
-            "zdt1",
-            "--eta-m",
-            "NaN",
-            "--out",
-            out,
-        ]),
+        &cli("benchmark --problem zdt1 --eta-m NaN --out {}", &[&out]),
         2,
         "--eta-m must be a finite number",
     );
-    let o = run(&["optimise", "--bogus"]);
+    let o = cli("optimise --bogus", &[]);
     assert_eq!(o.status.code(), Some(2));
 }
 
@@ -400,17 +372,12 @@ fn unwritable_output_exits_4() {
     let d = tmp("ro");
     let file = d.join("a-file");
     std::fs::write(&file, "x").unwrap();
-    let o = run(&[
-        "optimise",
-        "--evals",
-        "20",
-        "--pop",
-        "10",
-        "--out",
-        file.join("sub").to_str().unwrap(),
-    ]);
+    let o = cli(
+        "optimise --evals 20 --pop 10 --out {}",
+        &[&file.join("sub")],
+    );
     assert_exit(&o, 4, "cannot create output folder");
-    let o = run(&["export-fmu", "--out", file.join("x.fmu").to_str().unwrap()]);
+    let o = cli("export-fmu --out {}", &[&file.join("x.fmu")]);
     assert_exit(&o, 4, "cannot write");
 }
 
@@ -516,27 +483,16 @@ fn broken_fmus_exit_3_with_the_reason() {
             .map(|(n, v)| (n.as_str(), v.as_slice()))
             .collect();
         zip_with(&path, &refs);
-        let o = run(&[
-            "optimise",
-            "--fmu",
-            path.to_str().unwrap(),
-            "--evals",
-            "10",
-            "--out",
-            d.join("o").to_str().unwrap(),
-        ]);
+        let o = cli(
+            "optimise --fmu {} --evals 10 --out {}",
+            &[&path, &d.join("o")],
+        );
         assert_exit(&o, 3, needle);
     }
     let not_zip = d.join("plain.fmu");
     std::fs::write(&not_zip, b"this is not a zip").unwrap();
     assert_exit(
-        &run(&[
-            "simulate",
-            "--fmu",
-            not_zip.to_str().unwrap(),
-            "--out",
-            d.join("o").to_str().unwrap(),
-        ]),
+        &cli("simulate --fmu {} --out {}", &[&not_zip, &d.join("o")]),
         3,
         "not a zip archive",
     );

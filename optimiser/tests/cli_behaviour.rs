@@ -5,7 +5,7 @@
 //! documented rule.
 
 mod common;
-use common::{bin, dir as tmp, err, run, OutputWithin};
+use common::{bin, cli, dir as tmp, err, run, OutputWithin};
 use std::path::Path;
 use std::process::Output;
 
@@ -24,45 +24,40 @@ fn impossible_values_name_the_flag_and_the_reason() {
     let d = tmp("flags");
     let out = d.to_str().unwrap();
     assert_usage(
-        &run(&["simulate", "--step", "-0.001", "--out", out]),
+        &cli("simulate --step -0.001 --out {}", &[&out]),
         &["--step", "must be a positive number of seconds, got -0.001"],
     );
     assert_usage(
-        &run(&["simulate", "--stop", "-1", "--out", out]),
+        &cli("simulate --stop -1 --out {}", &[&out]),
         &["--stop", "must be a positive number of seconds, got -1"],
     );
     assert_usage(
-        &run(&["optimise", "--seed", "-1", "--out", out]),
+        &cli("optimise --seed -1 --out {}", &[&out]),
         &["--seed", "must be a whole number >= 0, got -1"],
     );
     assert_usage(
-        &run(&["optimise", "--step", "0", "--out", out]),
+        &cli("optimise --step 0 --out {}", &[&out]),
         &["--step", "must be a positive number of seconds, got 0"],
     );
     assert_usage(
-        &run(&["optimise", "--timeout", "-3", "--out", out]),
+        &cli("optimise --timeout -3 --out {}", &[&out]),
         &["--timeout", "must be a positive number of seconds"],
     );
     // --set outside the variable's declared range: exit 2 with the range.
     assert_usage(
-        &run(&["simulate", "--set", "damper.front.d4=25", "--out", out]),
+        &cli("simulate --set damper.front.d4=25 --out {}", &[&out]),
         &["--set damper.front.d4=25: outside the variable's range [0.05, 20]"],
     );
     let example = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/two-bumps.toml");
     assert_usage(
-        &run(&[
-            "optimise",
-            "--problem",
-            example.to_str().unwrap(),
-            "--scenario",
-            "wavy",
-            "--out",
-            out,
-        ]),
+        &cli(
+            "optimise --problem {} --scenario wavy --out {}",
+            &[&example, &out],
+        ),
         &["--problem conflicts with --scenario and --valves"],
     );
     assert_usage(
-        &run(&["sensitivity", "--seed", "x", "--out", out]),
+        &cli("sensitivity --seed x --out {}", &[&out]),
         &["--seed", "must be a whole number >= 0"],
     );
 }
@@ -93,7 +88,7 @@ fn objectives_must_be_results_and_distinct() {
         &(obj("a", "damper.rear.d2", "") + &obj("b", "seat.az", "reduce = \"max_abs\"\n")),
     );
     assert_usage(
-        &run(&["optimise", "--problem", &parameter, "--out", out]),
+        &cli("optimise --problem {} --out {}", &[&parameter, &out]),
         &["\"damper.rear.d2\" is a parameter, not a result of the simulation"],
     );
     let input = problem_with(
@@ -102,7 +97,7 @@ fn objectives_must_be_results_and_distinct() {
         &(obj("a", "driver.torque_front", "") + &obj("b", "seat.az", "reduce = \"max_abs\"\n")),
     );
     assert_usage(
-        &run(&["optimise", "--problem", &input, "--out", out]),
+        &cli("optimise --problem {} --out {}", &[&input, &out]),
         &["\"driver.torque_front\" is an input, not a result of the simulation"],
     );
     let twice = problem_with(
@@ -112,7 +107,7 @@ fn objectives_must_be_results_and_distinct() {
             + &obj("b", "seat.az", "reduce = \"max_abs\"\n")),
     );
     assert_usage(
-        &run(&["optimise", "--problem", &twice, "--out", out]),
+        &cli("optimise --problem {} --out {}", &[&twice, &out]),
         &["objectives \"a\" and \"b\" are the same criterion"],
     );
     let same_name = problem_with(
@@ -121,7 +116,7 @@ fn objectives_must_be_results_and_distinct() {
         &(obj("a", "seat.az", "reduce = \"max_abs\"\n") + &obj("a", "objective.peak_pitch", "")),
     );
     assert_usage(
-        &run(&["optimise", "--problem", &same_name, "--out", out]),
+        &cli("optimise --problem {} --out {}", &[&same_name, &out]),
         &["two objectives are named \"a\""],
     );
 }
@@ -138,17 +133,10 @@ fn a_negative_baseline_still_means_no_worse_than_set0_at_one() {
         "[[objective]]\nname = \"w1\"\noutput = \"suspension.rear.stroke\"\nreduce = \"min\"\n[[objective]]\nname = \"w2\"\noutput = \"objective.peak_pitch\"\n",
     );
     let out = d.join("o");
-    let o = run(&[
-        "optimise",
-        "--problem",
-        &p,
-        "--evals",
-        "36",
-        "--pop",
-        "12",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+    let o = cli(
+        "optimise --problem {} --evals 36 --pop 12 --out {}",
+        &[&p, &out],
+    );
     assert!(o.status.success(), "{}", err(&o));
     let s: serde_json::Value =
         serde_json::from_slice(&std::fs::read(out.join("summary.json")).unwrap()).unwrap();
@@ -282,7 +270,7 @@ fn ctrl_c_keeps_the_front_and_resume_finishes_the_run() {
 
 #[test]
 fn info_describes_the_fmu_as_its_model_description_does() {
-    let o = run(&["info"]);
+    let o = cli("info", &[]);
     assert!(o.status.success(), "{}", err(&o));
     let text = String::from_utf8_lossy(&o.stdout);
     let guid = orca_optimiser::orca::embedded::guid().unwrap();
@@ -296,7 +284,7 @@ fn info_describes_the_fmu_as_its_model_description_does() {
     for field in ["parameter", "fixed", "Real", "1", "0.05", "20"] {
         assert!(line.split_whitespace().any(|w| w == field), "{line}");
     }
-    let o = run(&["info", "--json"]);
+    let o = cli("info --json", &[]);
     let doc: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     // Against the checked-in modelDescription.xml, read here as text.
     let xml = std::fs::read_to_string(
@@ -317,15 +305,7 @@ fn info_describes_the_fmu_as_its_model_description_does() {
 fn simulate_takes_a_design_from_the_optimiser_and_overlays_set0() {
     let d = tmp("design");
     let out = d.join("opt");
-    let o = run(&[
-        "optimise",
-        "--evals",
-        "80",
-        "--pop",
-        "20",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+    let o = cli("optimise --evals 80 --pop 20 --out {}", &[&out]);
     assert!(o.status.success(), "{}", err(&o));
     let s: serde_json::Value =
         serde_json::from_slice(&std::fs::read(out.join("summary.json")).unwrap()).unwrap();
@@ -342,13 +322,7 @@ fn simulate_takes_a_design_from_the_optimiser_and_overlays_set0() {
     };
     let spec = format!("{}:set1", out.join("summary.json").display());
     let sim = d.join("sim");
-    let o = run(&[
-        "simulate",
-        "--design",
-        &spec,
-        "--out",
-        sim.to_str().unwrap(),
-    ]);
+    let o = cli("simulate --design {} --out {}", &[&spec, &sim]);
     assert!(o.status.success(), "{}", err(&o));
     // The optimiser's raw value of set1 (one communication step) is what a 1 ms simulation
     // of the same parameters reports.
@@ -371,34 +345,22 @@ fn simulate_takes_a_design_from_the_optimiser_and_overlays_set0() {
         .map(|c| c.parse().unwrap())
         .collect();
     let spec = format!("{}:2", out.join("pareto.csv").display());
-    let o = run(&[
-        "simulate",
-        "--design",
-        &spec,
-        "--out",
-        d.join("row").to_str().unwrap(),
-    ]);
+    let o = cli("simulate --design {} --out {}", &[&spec, &d.join("row")]);
     assert!(o.status.success(), "{}", err(&o));
     let base = s["baseline"]["raw"][0].as_f64().unwrap();
     assert!((peak(&o) / base - row2[8]).abs() < 1e-9, "w1 of row 2");
     assert_usage(
-        &run(&[
-            "simulate",
-            "--design",
-            &format!("{}:set7", out.join("summary.json").display()),
-            "--out",
-            d.to_str().unwrap(),
-        ]),
+        &cli(
+            "simulate --design {} --out {}",
+            &[&format!("{}:set7", out.join("summary.json").display()), &d],
+        ),
         &["has no design \"set7\" (it has: knee, set0, set1, set2)"],
     );
     assert_usage(
-        &run(&[
-            "simulate",
-            "--design",
-            &format!("{}:0", out.join("pareto.csv").display()),
-            "--out",
-            d.to_str().unwrap(),
-        ]),
+        &cli(
+            "simulate --design {} --out {}",
+            &[&format!("{}:0", out.join("pareto.csv").display()), &d],
+        ),
         &["ROW must be a row number from 1, got 0"],
     );
 }

@@ -4,7 +4,7 @@
 //! the thread count, and bad declarations are refused naming the variable.
 
 mod common;
-use common::{csv, dir as tmp, err, json, run};
+use common::{cli, csv, dir as tmp, err, json, run};
 use std::collections::HashMap;
 use std::path::Path;
 
@@ -141,15 +141,10 @@ fn bad_discrete_declarations_are_refused_naming_the_variable() {
         assert_ne!(text, STEPS, "{needle}");
         let f = d.join("bad.toml");
         std::fs::write(&f, text).unwrap();
-        let o = run(&[
-            "optimise",
-            "--problem",
-            f.to_str().unwrap(),
-            "--evals",
-            "40",
-            "--out",
-            d.join("out").to_str().unwrap(),
-        ]);
+        let o = cli(
+            "optimise --problem {} --evals 40 --out {}",
+            &[&f, &d.join("out")],
+        );
         assert_eq!(o.status.code(), Some(2), "{needle}: {}", err(&o));
         assert!(
             err(&o).contains(needle),

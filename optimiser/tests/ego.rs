@@ -5,7 +5,7 @@
 
 mod common;
 
-use common::{build, dir, err, read, run, says, OSCILLATOR_PROBLEM as OSCILLATOR, PROBLEM};
+use common::{build, cli, dir, err, read, run, says, OSCILLATOR_PROBLEM as OSCILLATOR, PROBLEM};
 use fmi_import::testing::oscillator_fmu;
 use fmi_import::FmiVersion;
 use std::path::Path;
@@ -178,23 +178,10 @@ fn failed_evaluations_are_known_bad_points() {
     let p = d.join("tiny.toml");
     std::fs::write(&p, PROBLEM).unwrap();
     let out = d.join("out");
-    let o = run(&[
-        "optimise",
-        "--fmu",
-        fmu.to_str().unwrap(),
-        "--problem",
-        p.to_str().unwrap(),
-        "--algorithm",
-        "ego",
-        "--evals",
-        "40",
-        "--pop",
-        "10",
-        "--batch",
-        "3",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+    let o = cli(
+        "optimise --fmu {} --problem {} --algorithm ego --evals 40 --pop 10 --batch 3 --out {}",
+        &[&fmu, &p, &out],
+    );
     assert!(o.status.success(), "{}", err(&o));
     let s = json(&out.join("summary.json"));
     let failures = s["failures"].as_u64().unwrap();
@@ -303,17 +290,10 @@ fn the_batch_is_a_setting_of_benchmark_and_optimise() {
     assert_eq!(s["batch"], 8);
     assert_eq!(s["surrogate"]["iterations"], 5, "(60 - 20) / 8 iterations");
     // Zero designs per iteration is refused by name, exit 2.
-    let o = run(&[
-        "benchmark",
-        "--problem",
-        "zdt1",
-        "--algorithm",
-        "ego",
-        "--batch",
-        "0",
-        "--out",
-        d.join("z").to_str().unwrap(),
-    ]);
+    let o = cli(
+        "benchmark --problem zdt1 --algorithm ego --batch 0 --out {}",
+        &[&d.join("z")],
+    );
     assert_eq!(o.status.code(), Some(2));
     assert!(
         err(&o).contains("--batch must be at least 1"),

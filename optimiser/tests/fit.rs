@@ -5,7 +5,7 @@
 //! an interrupted fit resumes to the same answer, and bad input is refused by name.
 
 mod common;
-use common::{dir as tmp, err, json, run, says};
+use common::{cli, dir as tmp, err, json, run, says};
 use rand::{Rng, SeedableRng};
 use std::path::{Path, PathBuf};
 
@@ -306,31 +306,19 @@ fn an_interrupted_fit_resumes_to_the_same_answer() {
         .unwrap();
     says(&o, 130, &["continue with --resume"]);
     assert!(parts.join("checkpoint.json").exists() && !parts.join("fit.json").exists());
-    let o = run(&[
-        "fit",
-        "--problem",
-        problem.to_str().unwrap(),
-        "--out",
-        parts.to_str().unwrap(),
-        "--starts",
-        "1",
-        "--resume",
-    ]);
+    let o = cli(
+        "fit --problem {} --out {} --starts 1 --resume",
+        &[&problem, &parts],
+    );
     assert!(o.status.success(), "{}", err(&o));
     let resumed = json(&parts.join("fit.json"));
     assert_eq!(whole["parameters"], resumed["parameters"]);
     assert_eq!(whole["starts"], resumed["starts"]);
     // Another fit's checkpoint is refused.
-    let o = run(&[
-        "fit",
-        "--problem",
-        problem.to_str().unwrap(),
-        "--out",
-        parts.to_str().unwrap(),
-        "--starts",
-        "2",
-        "--resume",
-    ]);
+    let o = cli(
+        "fit --problem {} --out {} --starts 2 --resume",
+        &[&problem, &parts],
+    );
     assert_eq!(o.status.code(), Some(2));
     let _ = std::fs::remove_dir_all(&d);
 }
@@ -389,14 +377,10 @@ fn bad_input_is_refused_naming_the_file_column_and_line() {
             text = text.replace("start = 1236.45", "start = 100.0");
         }
         std::fs::write(&problem, text).unwrap();
-        let o = run(&[
-            "fit",
-            "--problem",
-            problem.to_str().unwrap(),
-            "--out",
-            d.join("out").to_str().unwrap(),
-            "--force",
-        ]);
+        let o = cli(
+            "fit --problem {} --out {} --force",
+            &[&problem, &d.join("out")],
+        );
         let e = err(&o);
         assert_eq!(o.status.code(), Some(2), "{name}: {e}");
         assert!(e.contains(needle), "{name}: {needle:?} missing in {e}");

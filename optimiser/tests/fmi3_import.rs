@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::{dir as tmp, err, run, says, OSCILLATOR_PROBLEM};
+use common::{cli, dir as tmp, err, run, says, OSCILLATOR_PROBLEM};
 use fmi_import::testing::{oscillator_fmu, oscillator_library, write_fmu, OSCILLATOR_FMI3_XML};
 use fmi_import::FmiVersion;
 use std::path::{Path, PathBuf};
@@ -25,7 +25,7 @@ fn csv(path: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
 
 #[test]
 fn info_describes_an_fmi3_fmu() {
-    let o = run(&["info", "--fmu", &fmu(FmiVersion::V3), "--json"]);
+    let o = cli("info --fmu {} --json", &[&fmu(FmiVersion::V3)]);
     assert!(o.status.success(), "{}", err(&o));
     let doc: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     assert_eq!(doc["fmi_version"], "3.0");
@@ -44,7 +44,7 @@ fn info_describes_an_fmi3_fmu() {
         (&x["unit"], &x["display_unit"]),
         (&"m".into(), &"mm".into())
     );
-    let text = run(&["info", "--fmu", &fmu(FmiVersion::V3)]);
+    let text = cli("info --fmu {}", &[&fmu(FmiVersion::V3)]);
     assert!(String::from_utf8_lossy(&text.stdout).contains("FMI version      3.0 (CoSimulation)"));
 }
 
@@ -54,25 +54,7 @@ fn simulate_matches_the_closed_form_and_the_fmi2_packing() {
     let mut results = Vec::new();
     for v in [FmiVersion::V2, FmiVersion::V3] {
         let out = tmp(&format!("sim{v}"));
-        let o = run(&[
-            "simulate",
-            "--fmu",
-            &fmu(v),
-            "--set",
-            &format!("k={k}"),
-            "--set",
-            &format!("c={c}"),
-            "--set",
-            "n_sub=20",
-            "--set",
-            "damped=true",
-            "--set",
-            "label=from orca-opt",
-            "--stop",
-            "2",
-            "--out",
-            out.to_str().unwrap(),
-        ]);
+        let o = cli("simulate --fmu {} --set {} --set {} --set n_sub=20 --set damped=true --set {} --stop 2 --out {}", &[&fmu(v), &format!("k={k}"), &format!("c={c}"), &"label=from orca-opt", &out]);
         assert!(o.status.success(), "{v}: {}", err(&o));
         results.push(csv(&out.join("timeseries.csv")));
     }
@@ -97,15 +79,10 @@ fn simulate_matches_the_closed_form_and_the_fmi2_packing() {
 #[test]
 fn an_fmi3_fmu_that_ends_itself_keeps_its_last_sample() {
     let out = tmp("term");
-    let o = run(&[
-        "simulate",
-        "--fmu",
-        &fmu(FmiVersion::V3),
-        "--set",
-        "terminate_at=0.5",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+    let o = cli(
+        "simulate --fmu {} --set terminate_at=0.5 --out {}",
+        &[&fmu(FmiVersion::V3), &out],
+    );
     assert!(o.status.success(), "{}", err(&o));
     assert!(
         err(&o).contains("the FMU ended the simulation at t = 0.5 (terminateSimulation)"),
@@ -128,22 +105,10 @@ fn optimise_an_fmi3_fmu_as_its_fmi2_twin() {
         let out = tmp(&format!("opt{v}"));
         let problem = out.join("problem.toml");
         std::fs::write(&problem, oscillator_problem()).unwrap();
-        let o = run(&[
-            "optimise",
-            "--fmu",
-            &fmu(v),
-            "--problem",
-            problem.to_str().unwrap(),
-            "--evals",
-            "600",
-            "--pop",
-            "40",
-            "--threads",
-            "2",
-            "--no-isolate",
-            "--out",
-            out.join("run").to_str().unwrap(),
-        ]);
+        let o = cli(
+            "optimise --fmu {} --problem {} --evals 600 --pop 40 --threads 2 --no-isolate --out {}",
+            &[&fmu(v), &problem, &out.join("run")],
+        );
         assert!(o.status.success(), "{v}: {}", err(&o));
         fronts.push(std::fs::read_to_string(out.join("run/pareto.csv")).unwrap());
     }
@@ -239,17 +204,10 @@ fn unsupported_fmi3_types_are_refused_by_name() {
     write_fmu(&path, FmiVersion::V3, &xml, &oscillator_library()).unwrap();
     let problem = d.join("problem.toml");
     std::fs::write(&problem, oscillator_problem()).unwrap();
-    let o = run(&[
-        "optimise",
-        "--fmu",
-        path.to_str().unwrap(),
-        "--problem",
-        problem.to_str().unwrap(),
-        "--evals",
-        "100",
-        "--out",
-        d.join("run").to_str().unwrap(),
-    ]);
+    let o = cli(
+        "optimise --fmu {} --problem {} --evals 100 --out {}",
+        &[&path, &problem, &d.join("run")],
+    );
     assert!(!o.status.success());
     let e = err(&o);
     assert!(e.contains("variable \"k\" is of type Float32"), "{e}");
@@ -264,7 +222,7 @@ fn unsupported_fmi3_types_are_refused_by_name() {
     .unwrap();
     let lacking = d.join("lacking.fmu");
     write_fmu(&lacking, FmiVersion::V3, OSCILLATOR_FMI3_XML, &libm).unwrap();
-    let o = run(&["info", "--fmu", lacking.to_str().unwrap()]);
+    let o = cli("info --fmu {}", &[&lacking]);
     says(&o, 3, &["required function fmi3GetVersion is missing"]);
 }
 
@@ -274,10 +232,10 @@ fn unsupported_fmi3_types_are_refused_by_name() {
 fn the_cars_fmi3_fmu_gives_the_fmi2_objectives() {
     let d = tmp("car3");
     let fmu3 = d.join("OrcaRallyCar-fmi3.fmu");
-    let o = run(&["export-fmu", "--fmi", "3", "--out", fmu3.to_str().unwrap()]);
+    let o = cli("export-fmu --fmi 3 --out {}", &[&fmu3]);
     assert!(o.status.success(), "{}", err(&o));
     assert!(String::from_utf8_lossy(&o.stdout).contains("FMI 3.0"));
-    let o = run(&["info", "--fmu", fmu3.to_str().unwrap(), "--json"]);
+    let o = cli("info --fmu {} --json", &[&fmu3]);
     assert!(o.status.success(), "{}", err(&o));
     let doc: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     assert_eq!(doc["fmi_version"], "3.0");

@@ -6,7 +6,7 @@
 
 mod common;
 
-use common::run;
+use common::cli;
 
 use orca_optimiser::fmu::testing::Mutator;
 use orca_optimiser::fmu::{unpack, ModelDescription};
@@ -106,7 +106,7 @@ fn xml_tricks_are_refused_with_exit_3_and_one_line() {
     ] {
         let path = fmu_with(&d, name, &xml);
         let t = Instant::now();
-        let o = run(&["info", "--fmu", path.to_str().unwrap()]);
+        let o = cli("info --fmu {}", &[&path]);
         let e = String::from_utf8_lossy(&o.stderr).into_owned();
         assert_eq!(o.status.code(), Some(3), "{name}: {e}");
         assert!(e.contains(needle), "{name}: {e}");

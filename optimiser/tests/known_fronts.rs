@@ -4,7 +4,7 @@
 
 use orca_optimiser::pareto::{hypervolume, igd_n};
 use orca_optimiser::problem::test_problems::{Benchmark, TestProblem};
-use orca_optimiser::run::{run, Evaluator, RunSettings, RunState};
+use orca_optimiser::run::{Driver, RunSettings};
 
 fn solve(kind: TestProblem, algorithm: &str, seed: u64, threads: usize) -> Vec<Vec<f64>> {
     let problem = Benchmark::new(kind);
@@ -17,9 +17,11 @@ fn solve(kind: TestProblem, algorithm: &str, seed: u64, threads: usize) -> Vec<V
         operators: Default::default(),
         partitions: None,
     };
-    let mut state = RunState::new(&problem, settings).unwrap();
-    let mut ev = Evaluator::new(&problem, threads).unwrap();
-    run(&problem, &mut state, &mut ev, None, &mut |_| {}).unwrap();
+    let state = Driver::new(&problem, settings, None, threads)
+        .unwrap()
+        .run(&mut |_| {})
+        .unwrap()
+        .state;
     assert_eq!(state.evaluations, 6000);
     state.archive.sorted().iter().map(|d| d.f.clone()).collect()
 }
@@ -131,9 +133,11 @@ fn nsga3_reaches_and_covers_the_three_objective_dtlz2_front() {
             operators: orca_optimiser::algorithm::default_operators("nsga3"),
             partitions: Some(12),
         };
-        let mut state = RunState::new(&problem, settings).unwrap();
-        let mut ev = Evaluator::new(&problem, 2).unwrap();
-        run(&problem, &mut state, &mut ev, None, &mut |_| {}).unwrap();
+        let state = Driver::new(&problem, settings, None, 2)
+            .unwrap()
+            .run(&mut |_| {})
+            .unwrap()
+            .state;
         let pop: Vec<Vec<f64>> = state
             .algorithm
             .population()

@@ -5,7 +5,7 @@
 
 mod common;
 
-use common::{dir as tmp, err, run, says};
+use common::{cli, dir as tmp, err, says};
 
 use std::path::{Path, PathBuf};
 
@@ -34,18 +34,10 @@ fn the_own_car_examples_run() {
         ("chassis.toml", vec!["pitch", "comfort", "grip"]),
     ] {
         let out = tmp(example);
-        let o = run(&[
-            "optimise",
-            "--problem",
-            examples().join(example).to_str().unwrap(),
-            "--evals",
-            "80",
-            "--pop",
-            "20",
-            "--force",
-            "--out",
-            out.to_str().unwrap(),
-        ]);
+        let o = cli(
+            "optimise --problem {} --evals 80 --pop 20 --force --out {}",
+            &[&examples().join(example), &out],
+        );
         assert!(o.status.success(), "{example}: {}", err(&o));
         let s: serde_json::Value =
             serde_json::from_slice(&std::fs::read(out.join("summary.json")).unwrap()).unwrap();
@@ -63,16 +55,13 @@ fn string_parameters_reach_the_fmu() {
     // A measured front curve by --set changes the simulation against the parametric one.
     let table = examples().join("data/front-damper.csv");
     let base = d.join("base");
-    let o = run(&["simulate", "--out", base.to_str().unwrap()]);
+    let o = cli("simulate --out {}", &[&base]);
     assert!(o.status.success(), "{}", err(&o));
     let with = d.join("with");
-    let o = run(&[
-        "simulate",
-        "--set",
-        &format!("damper.front.table={}", table.display()),
-        "--out",
-        with.to_str().unwrap(),
-    ]);
+    let o = cli(
+        "simulate --set {} --out {}",
+        &[&format!("damper.front.table={}", table.display()), &with],
+    );
     assert!(o.status.success(), "{}", err(&o));
     let (a, b) = (
         last_value(&base.join("timeseries.csv"), "objective.peak_pitch"),
@@ -80,13 +69,10 @@ fn string_parameters_reach_the_fmu() {
     );
     assert!((a - b).abs() > 1e-3 * a, "{a} {b}");
     // A missing file is named in the error.
-    let o = run(&[
-        "simulate",
-        "--set",
-        "damper.front.table=/nonexistent/curve.csv",
-        "--out",
-        d.join("bad").to_str().unwrap(),
-    ]);
+    let o = cli(
+        "simulate --set damper.front.table=/nonexistent/curve.csv --out {}",
+        &[&d.join("bad")],
+    );
     // Checked before any simulation: exit 2, the name as written.
     says(&o, 2, &["/nonexistent/curve.csv"]);
     // Problem files: a relative file beside the problem file; kinds must match.
@@ -102,17 +88,10 @@ fn string_parameters_reach_the_fmu() {
     };
     let p = problem("\"damper.front.table\" = \"front.csv\"");
     let out = d.join("opt");
-    let o = run(&[
-        "optimise",
-        "--problem",
-        p.to_str().unwrap(),
-        "--evals",
-        "40",
-        "--pop",
-        "20",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+    let o = cli(
+        "optimise --problem {} --evals 40 --pop 20 --out {}",
+        &[&p, &out],
+    );
     assert!(o.status.success(), "{}", err(&o));
     let s: serde_json::Value =
         serde_json::from_slice(&std::fs::read(out.join("summary.json")).unwrap()).unwrap();
@@ -127,18 +106,10 @@ fn string_parameters_reach_the_fmu() {
         ("\"vehicle.v0\" = \"fast\"", "is numeric, not a String"),
     ] {
         let p = problem(fixed);
-        let o = run(&[
-            "optimise",
-            "--problem",
-            p.to_str().unwrap(),
-            "--evals",
-            "40",
-            "--pop",
-            "20",
-            "--force",
-            "--out",
-            out.to_str().unwrap(),
-        ]);
+        let o = cli(
+            "optimise --problem {} --evals 40 --pop 20 --force --out {}",
+            &[&p, &out],
+        );
         assert_eq!(o.status.code(), Some(2), "{fixed}: {}", err(&o));
         assert!(err(&o).contains(needle), "{fixed}: {}", err(&o));
     }

@@ -5,7 +5,7 @@
 
 mod common;
 
-use common::{err, run};
+use common::{cli, err};
 
 use std::io::Read;
 use std::process::Command;
@@ -25,13 +25,10 @@ fn foreign_libraries_are_checked_before_packing() {
         ("darwin64", "darwin64 needs Mach-O x86_64"),
         ("aarch64-linux", "aarch64-linux needs ELF aarch64"),
     ] {
-        let o = run(&[
-            "export-fmu",
-            "--out",
-            out.to_str().unwrap(),
-            "--add-binaries",
-            &format!("{platform}={}", own.display()),
-        ]);
+        let o = cli(
+            "export-fmu --out {} --add-binaries {}",
+            &[&out, &format!("{platform}={}", own.display())],
+        );
         assert_eq!(o.status.code(), Some(2), "{platform}: {}", err(&o));
         assert!(err(&o).contains(needle), "{platform}: {}", err(&o));
         assert!(
@@ -54,13 +51,10 @@ fn foreign_libraries_are_checked_before_packing() {
         .status()
         .unwrap()
         .success());
-    let o = run(&[
-        "export-fmu",
-        "--out",
-        out.to_str().unwrap(),
-        "--add-binaries",
-        &format!("linux64={}", so.display()),
-    ]);
+    let o = cli(
+        "export-fmu --out {} --add-binaries {}",
+        &[&out, &format!("linux64={}", so.display())],
+    );
     assert_eq!(o.status.code(), Some(2), "{}", err(&o));
     let e = err(&o);
     assert!(
@@ -69,13 +63,10 @@ fn foreign_libraries_are_checked_before_packing() {
         "{e}"
     );
     // A good library for linux64 replaces the built-in one.
-    let o = run(&[
-        "export-fmu",
-        "--out",
-        out.to_str().unwrap(),
-        "--add-binaries",
-        &format!("linux64={}", own.display()),
-    ]);
+    let o = cli(
+        "export-fmu --out {} --add-binaries {}",
+        &[&out, &format!("linux64={}", own.display())],
+    );
     assert!(o.status.success(), "{}", err(&o));
     let mut z = zip::ZipArchive::new(std::fs::File::open(&out).unwrap()).unwrap();
     let mut bytes = Vec::new();
@@ -84,6 +75,6 @@ fn foreign_libraries_are_checked_before_packing() {
         .read_to_end(&mut bytes)
         .unwrap();
     assert_eq!(bytes, orca_optimiser::orca::embedded::SHARED_LIBRARY);
-    let o = run(&["info", "--fmu", out.to_str().unwrap()]);
+    let o = cli("info --fmu {}", &[&out]);
     assert!(o.status.success(), "{}", err(&o));
 }

@@ -9,6 +9,7 @@ use orca_optimiser::fmu::Fmu;
 use orca_optimiser::problem::fmu_problem::FmuProblem;
 use orca_optimiser::problem::spec::{Aggregate, ProblemSpec};
 use orca_optimiser::problem::Problem;
+use orca_optimiser::run::{Driver, RunSettings};
 use std::path::Path;
 use std::process::Command;
 use std::sync::Arc;
@@ -182,4 +183,41 @@ fn objectives_are_raw_over_baseline_and_the_front_meets_the_constraint() {
             "Pareto design {x} violates the constraint"
         );
     }
+}
+
+/// A problem whose objectives are relative to set0 is not run before set0 is simulated:
+/// the run driver refuses it and says why (it would otherwise report raw values as
+/// ratios); normalised, it runs, and set0 (seeded) scores 1 on every objective.
+#[test]
+fn a_problem_relative_to_set0_is_not_run_before_set0_is_simulated() {
+    let (_tmp, fmu) = fmu();
+    let spec = example();
+    assert!(spec.objective.iter().any(|o| o.normalise));
+    let mut p = FmuProblem::new(fmu, spec).unwrap();
+    let settings = RunSettings {
+        algorithm: "nsga2".into(),
+        evaluations: 8,
+        population: 4,
+        seed: 1,
+        reference: vec![1.1, 1.1],
+        operators: Default::default(),
+        partitions: None,
+    };
+    let refused = Driver::new(&p, settings.clone(), None, 1)
+        .err()
+        .expect("refused");
+    assert!(format!("{refused:#}").contains("set0"), "{refused:#}");
+    p.normalise_by_baseline().unwrap();
+    let done = Driver::new(&p, settings, None, 1)
+        .unwrap()
+        .run(&mut |_| {})
+        .unwrap();
+    assert_eq!(done.state.evaluations, 8);
+    let set0 = &done.state.history[0];
+    assert_eq!(set0.x, p.baseline_design());
+    assert!(
+        set0.f.iter().all(|w| (w - 1.0).abs() < 1e-12),
+        "{:?}",
+        set0.f
+    );
 }

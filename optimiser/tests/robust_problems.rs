@@ -5,7 +5,7 @@
 
 mod common;
 
-use common::{bin, dir as tmp, err, json, read, run, OutputWithin};
+use common::{bin, cli, dir as tmp, err, json, read, run, OutputWithin};
 use orca_optimiser::fmu::Fmu;
 use orca_optimiser::problem::fmu_problem::FmuProblem;
 use orca_optimiser::problem::spec::{ProblemSpec, SetValue};
@@ -50,19 +50,10 @@ fn one_nominal_sample_gives_the_nominal_result_bit_for_bit() {
     std::fs::write(d.join("robust.toml"), robust).unwrap();
     std::fs::write(d.join("nominal.toml"), &nominal).unwrap();
     for name in ["nominal", "robust"] {
-        let o = run(&[
-            "optimise",
-            "--problem",
-            d.join(format!("{name}.toml")).to_str().unwrap(),
-            "--evals",
-            "240",
-            "--pop",
-            "24",
-            "--seed",
-            "4",
-            "--out",
-            d.join(name).to_str().unwrap(),
-        ]);
+        let o = cli(
+            "optimise --problem {} --evals 240 --pop 24 --seed 4 --out {}",
+            &[&d.join(format!("{name}.toml")), &d.join(name)],
+        );
         assert!(o.status.success(), "{name}: {}", err(&o));
     }
     for file in ["pareto.csv", "archive.csv"] {
@@ -308,32 +299,23 @@ fn a_robust_run_keeps_its_samples_reproduces_and_resumes_after_sigkill() {
     );
     // Another seed, other samples.
     let other = d.join("seed6");
-    let o = run(&[
-        "optimise",
-        "--problem",
-        problem.to_str().unwrap(),
-        "--evals",
-        "80",
-        "--pop",
-        "40",
-        "--seed",
-        "6",
-        "--out",
-        other.to_str().unwrap(),
-    ]);
+    let o = cli(
+        "optimise --problem {} --evals 80 --pop 40 --seed 6 --out {}",
+        &[&problem, &other],
+    );
     assert!(o.status.success(), "{}", err(&o));
     assert_ne!(
         json(&other.join("summary.json"))["robust"]["sample_set"],
         s["robust"]["sample_set"]
     );
     // Reproduction of the robust set1 from its record, bit for bit.
-    let o = run(&[
-        "simulate",
-        "--design",
-        &format!("{}:set1", reference.join("summary.json").display()),
-        "--out",
-        d.join("sim").to_str().unwrap(),
-    ]);
+    let o = cli(
+        "simulate --design {} --out {}",
+        &[
+            &format!("{}:set1", reference.join("summary.json").display()),
+            &d.join("sim"),
+        ],
+    );
     assert!(o.status.success(), "{}", err(&o));
     let said = String::from_utf8_lossy(&o.stdout);
     assert!(said.contains("reproduced bit for bit"), "{said}");
@@ -344,20 +326,10 @@ fn a_robust_run_keeps_its_samples_reproduces_and_resumes_after_sigkill() {
         read(&problem).replace("upper = 30.0", "upper = 29.0"),
     )
     .unwrap();
-    let o = run(&[
-        "optimise",
-        "--resume",
-        "--problem",
-        narrower.to_str().unwrap(),
-        "--evals",
-        "400",
-        "--pop",
-        "40",
-        "--seed",
-        "5",
-        "--out",
-        reference.to_str().unwrap(),
-    ]);
+    let o = cli(
+        "optimise --resume --problem {} --evals 400 --pop 40 --seed 5 --out {}",
+        &[&narrower, &reference],
+    );
     assert_refused(&o, "uncertain settings");
     // Two threads: the same front.
     let two = d.join("two");
@@ -492,15 +464,10 @@ fn bad_robust_input_is_refused_naming_the_entry() {
     for (k, (text, needle)) in cases.iter().enumerate() {
         let f = d.join(format!("bad{k}.toml"));
         std::fs::write(&f, text).unwrap();
-        let o = run(&[
-            "optimise",
-            "--problem",
-            f.to_str().unwrap(),
-            "--evals",
-            "40",
-            "--out",
-            d.join(format!("out{k}")).to_str().unwrap(),
-        ]);
+        let o = cli(
+            "optimise --problem {} --evals 40 --out {}",
+            &[&f, &d.join(format!("out{k}"))],
+        );
         assert_refused(&o, needle);
         assert!(
             !d.join(format!("out{k}")).exists(),
@@ -545,28 +512,19 @@ fn bad_robust_input_is_refused_naming_the_entry() {
 fn robustness_sweeps_compare_with_set0_at_each_point() {
     let d = tmp("sweep");
     let run_dir = d.join("nominal");
-    let o = run(&[
-        "optimise",
-        "--evals",
-        "200",
-        "--pop",
-        "20",
-        "--seed",
-        "2",
-        "--out",
-        run_dir.to_str().unwrap(),
-    ]);
+    let o = cli(
+        "optimise --evals 200 --pop 20 --seed 2 --out {}",
+        &[&run_dir],
+    );
     assert!(o.status.success(), "{}", err(&o));
     let out = d.join("rob");
-    let o = run(&[
-        "robustness",
-        "--design",
-        &format!("{}:knee", run_dir.join("summary.json").display()),
-        "--vary",
-        "vehicle.v0=22..28:4",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+    let o = cli(
+        "robustness --design {} --vary vehicle.v0=22..28:4 --out {}",
+        &[
+            &format!("{}:knee", run_dir.join("summary.json").display()),
+            &out,
+        ],
+    );
     assert!(o.status.success(), "{}", err(&o));
     let rows = common::csv(&out.join("robustness.csv"));
     assert_eq!(
@@ -628,21 +586,10 @@ fn every_algorithm_runs_robust_problems() {
     let problem = example("robust-hopa.toml");
     for algorithm in ["nsga3", "gamultiobj", "ego"] {
         let out = d.join(algorithm);
-        let o = run(&[
-            "optimise",
-            "--problem",
-            problem.to_str().unwrap(),
-            "--algorithm",
-            algorithm,
-            "--evals",
-            "120",
-            "--pop",
-            "20",
-            "--seed",
-            "2",
-            "--out",
-            out.to_str().unwrap(),
-        ]);
+        let o = cli(
+            "optimise --problem {} --algorithm {} --evals 120 --pop 20 --seed 2 --out {}",
+            &[&problem, &algorithm, &out],
+        );
         assert!(o.status.success(), "{algorithm}: {}", err(&o));
         let s = json(&out.join("summary.json"));
         assert_eq!(s["evaluations"], 120, "{algorithm}");
@@ -651,13 +598,13 @@ fn every_algorithm_runs_robust_problems() {
             8 * (120 - s["cache_hits"].as_u64().unwrap()),
             "{algorithm}"
         );
-        let o = run(&[
-            "simulate",
-            "--design",
-            &format!("{}:knee", out.join("summary.json").display()),
-            "--out",
-            d.join(format!("{algorithm}-sim")).to_str().unwrap(),
-        ]);
+        let o = cli(
+            "simulate --design {} --out {}",
+            &[
+                &format!("{}:knee", out.join("summary.json").display()),
+                &d.join(format!("{algorithm}-sim")),
+            ],
+        );
         assert!(o.status.success(), "{algorithm}: {}", err(&o));
         assert!(
             String::from_utf8_lossy(&o.stdout).contains("reproduced bit for bit"),

@@ -6,7 +6,7 @@
 
 mod common;
 
-use common::{err, run, says};
+use common::{cli, err, run, says};
 
 use std::path::Path;
 
@@ -34,13 +34,7 @@ fn a_third_party_fmu_runs_on_its_default_experiment() {
     assert!(xml.contains("stepSize=\"0.125\""));
     let fmu = common::build_with(0, &d, &xml);
     let out = d.join("out");
-    let o = run(&[
-        "simulate",
-        "--fmu",
-        fmu.to_str().unwrap(),
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+    let o = cli("simulate --fmu {} --out {}", &[&fmu, &out]);
     assert!(o.status.success(), "{}", err(&o));
     let t = times(&out.join("timeseries.csv"));
     assert_eq!(t, (0..=8).map(|k| k as f64 * 0.125).collect::<Vec<_>>());
@@ -58,27 +52,13 @@ fn a_third_party_fmu_runs_on_its_default_experiment() {
     let html = std::fs::read_to_string(out.join("report.html")).unwrap();
     assert!(html.contains("Outputs at the stop time") && html.contains("Plotly.newPlot"));
     // --step still overrides; --scenario is the car's and is refused.
-    let o = run(&[
-        "simulate",
-        "--fmu",
-        fmu.to_str().unwrap(),
-        "--step",
-        "0.5",
-        "--out",
-        out.to_str().unwrap(),
-        "--force",
-    ]);
+    let o = cli(
+        "simulate --fmu {} --step 0.5 --out {} --force",
+        &[&fmu, &out],
+    );
     assert!(o.status.success(), "{}", err(&o));
     assert_eq!(times(&out.join("timeseries.csv")), [0.0, 0.5, 1.0]);
-    let o = run(&[
-        "simulate",
-        "--fmu",
-        fmu.to_str().unwrap(),
-        "--scenario",
-        "hopa",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+    let o = cli("simulate --fmu {} --scenario hopa --out {}", &[&fmu, &out]);
     says(&o, 2, &["--scenario hopa: scenarios set the road and speed of the bundled car model; Tiny has none"]);
 }
 
@@ -126,13 +106,7 @@ fn an_fmu_that_ends_the_simulation_keeps_its_last_sample() {
     let d = common::dir("sim-terminated");
     let fmu = common::build_with(5, &d, &with_step("0.2"));
     let out = d.join("out");
-    let o = run(&[
-        "simulate",
-        "--fmu",
-        fmu.to_str().unwrap(),
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+    let o = cli("simulate --fmu {} --out {}", &[&fmu, &out]);
     says(
         &o,
         0,
@@ -144,28 +118,18 @@ fn an_fmu_that_ends_the_simulation_keeps_its_last_sample() {
     assert!((t[3] - 0.5).abs() < 1e-12, "{t:?}");
     // A plain Discard without fmi2Terminated is still a failure (mode 1 returns Error).
     let bad = common::build_with(1, &d, &with_step("0.2"));
-    let o = run(&[
-        "simulate",
-        "--fmu",
-        bad.to_str().unwrap(),
-        "--set",
-        "x=0.9",
-        "--out",
-        d.join("bad").to_str().unwrap(),
-    ]);
+    let o = cli(
+        "simulate --fmu {} --set x=0.9 --out {}",
+        &[&bad, &d.join("bad")],
+    );
     says(&o, 1, &["the simulation stopped at t = 0"]);
     // And a plain Discard (mode 6: fmi2Discard with fmi2Terminated false) is a failure too,
     // not an end of the simulation.
     let discard = common::build_with(6, &d, &with_step("0.2"));
-    let o = run(&[
-        "simulate",
-        "--fmu",
-        discard.to_str().unwrap(),
-        "--set",
-        "x=0.9",
-        "--out",
-        d.join("discard").to_str().unwrap(),
-    ]);
+    let o = cli(
+        "simulate --fmu {} --set x=0.9 --out {}",
+        &[&discard, &d.join("discard")],
+    );
     says(&o, 1, &["the simulation stopped at t = 0"]);
     assert!(!err(&o).contains("ended the simulation"), "{}", err(&o));
 }
@@ -175,15 +139,7 @@ fn nan_outputs_are_reported() {
     let d = common::dir("sim-nan");
     let fmu = common::build_with(2, &d, &with_step("0.25"));
     let out = d.join("out");
-    let o = run(&[
-        "simulate",
-        "--fmu",
-        fmu.to_str().unwrap(),
-        "--set",
-        "x=0.8",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+    let o = cli("simulate --fmu {} --set x=0.8 --out {}", &[&fmu, &out]);
     let e = err(&o);
     assert!(e.contains("warning: output f1 is NaN from t = 0.25"), "{e}");
     assert!(e.contains("warning: output f2 is NaN from t = 0.25"), "{e}");
@@ -195,28 +151,19 @@ fn nan_outputs_are_reported() {
 fn several_designs_overlay_with_set0() {
     let d = common::dir("sim-designs");
     let opt = d.join("opt");
-    let o = run(&[
-        "optimise",
-        "--evals",
-        "120",
-        "--pop",
-        "20",
-        "--out",
-        opt.to_str().unwrap(),
-    ]);
+    let o = cli("optimise --evals 120 --pop 20 --out {}", &[&opt]);
     assert!(o.status.success(), "{}", err(&o));
     let summary = opt.join("summary.json");
     let pareto = opt.join("pareto.csv");
     let out = d.join("sim");
-    let o = run(&[
-        "simulate",
-        "--design",
-        &format!("{}:set1", summary.display()),
-        "--design",
-        &format!("{}:3", pareto.display()),
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+    let o = cli(
+        "simulate --design {} --design {} --out {}",
+        &[
+            &format!("{}:set1", summary.display()),
+            &format!("{}:3", pareto.display()),
+            &out,
+        ],
+    );
     assert!(o.status.success(), "{}", err(&o));
     for f in [
         "timeseries.csv",
@@ -289,14 +236,13 @@ fn several_designs_overlay_with_set0() {
         "{line}"
     );
     // The same design twice is refused.
-    let o = run(&[
-        "simulate",
-        "--design",
-        &format!("{}:set1", summary.display()),
-        "--design",
-        &format!("{}:set1", summary.display()),
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+    let o = cli(
+        "simulate --design {} --design {} --out {}",
+        &[
+            &format!("{}:set1", summary.display()),
+            &format!("{}:set1", summary.display()),
+            &out,
+        ],
+    );
     says(&o, 2, &["set1 is given twice"]);
 }

@@ -5,7 +5,7 @@
 //! files take baselines and fixed values from an `.ssv`; bad sets are refused by name.
 
 mod common;
-use common::{dir as tmp, err, json, run, says};
+use common::{cli, dir as tmp, err, json, says};
 use quick_xml::events::Event;
 use std::collections::{BTreeMap, BTreeSet};
 use std::io::Read;
@@ -96,17 +96,7 @@ fn archive(path: &Path) -> BTreeMap<String, Vec<u8>> {
 }
 
 fn optimise(out: &Path) {
-    let o = run(&[
-        "optimise",
-        "--evals",
-        "300",
-        "--pop",
-        "20",
-        "--seed",
-        "5",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+    let o = cli("optimise --evals 300 --pop 20 --seed 5 --out {}", &[&out]);
     assert!(o.status.success(), "{}", err(&o));
 }
 
@@ -126,15 +116,14 @@ fn the_archive_follows_the_standard_and_round_trips_bit_for_bit() {
     optimise(&out);
     let summary = out.join("summary.json");
     let ssp = d.join("car.ssp");
-    let o = run(&[
-        "export-ssp",
-        "--design",
-        &format!("{}:set2", summary.display()),
-        "--design",
-        &format!("{}:set1", summary.display()),
-        "--out",
-        ssp.to_str().unwrap(),
-    ]);
+    let o = cli(
+        "export-ssp --design {} --design {} --out {}",
+        &[
+            &format!("{}:set2", summary.display()),
+            &format!("{}:set1", summary.display()),
+            &ssp,
+        ],
+    );
     assert!(o.status.success(), "{}", err(&o));
     let files = archive(&ssp);
     // SSP 1.0 section 3: SystemStructure.ssd at the root, resources below.
@@ -264,14 +253,10 @@ fn the_archive_follows_the_standard_and_round_trips_bit_for_bit() {
     // Round trip: the archive's set, an .ssv on its own, and the run's own record give the
     // same objectives bit for bit.
     let sims = |design: &str, dir: &str| {
-        objectives(&run(&[
-            "simulate",
-            "--design",
-            design,
-            "--force",
-            "--out",
-            d.join(dir).to_str().unwrap(),
-        ]))
+        objectives(&cli(
+            "simulate --design {} --force --out {}",
+            &[&design, &d.join(dir)],
+        ))
     };
     let reference = sims(&format!("{}:set1", summary.display()), "a");
     assert_eq!(sims(&format!("{}:set1", ssp.display()), "b"), reference);
@@ -284,16 +269,7 @@ fn the_archive_follows_the_standard_and_round_trips_bit_for_bit() {
     );
     // --no-ssp: neither.
     let quiet = d.join("quiet");
-    let o = run(&[
-        "optimise",
-        "--evals",
-        "40",
-        "--pop",
-        "20",
-        "--no-ssp",
-        "--out",
-        quiet.to_str().unwrap(),
-    ]);
+    let o = cli("optimise --evals 40 --pop 20 --no-ssp --out {}", &[&quiet]);
     assert!(o.status.success(), "{}", err(&o));
     assert!(
         quiet.join("summary.json").is_file()
@@ -340,17 +316,10 @@ output = "objective.peak_az"
 "#;
     std::fs::write(d.join("p.toml"), problem).unwrap();
     let out = d.join("out");
-    let o = run(&[
-        "optimise",
-        "--problem",
-        d.join("p.toml").to_str().unwrap(),
-        "--evals",
-        "40",
-        "--pop",
-        "20",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+    let o = cli(
+        "optimise --problem {} --evals 40 --pop 20 --out {}",
+        &[&d.join("p.toml"), &out],
+    );
     assert!(o.status.success(), "{}", err(&o));
     let s = json(&out.join("summary.json"));
     assert_eq!(s["set0"]["design"]["damper.front.d4"], 1.2);
@@ -362,15 +331,10 @@ output = "objective.peak_az"
     );
     // A set naming a variable the FMU lacks is refused by name.
     std::fs::write(d.join("team.ssv"), set.replace("tyre.Ct", "tyre.Cx")).unwrap();
-    let o = run(&[
-        "optimise",
-        "--problem",
-        d.join("p.toml").to_str().unwrap(),
-        "--evals",
-        "40",
-        "--out",
-        d.join("out2").to_str().unwrap(),
-    ]);
+    let o = cli(
+        "optimise --problem {} --evals 40 --out {}",
+        &[&d.join("p.toml"), &d.join("out2")],
+    );
     says(
         &o,
         2,
@@ -414,14 +378,7 @@ fn bad_parameter_sets_and_archives_are_refused_by_name() {
     for (name, body, needle) in cases {
         let p = d.join(name);
         std::fs::write(&p, format!("{head}{body}{tail}")).unwrap();
-        let o = run(&[
-            "simulate",
-            "--design",
-            p.to_str().unwrap(),
-            "--out",
-            d.join("o").to_str().unwrap(),
-            "--force",
-        ]);
+        let o = cli("simulate --design {} --out {} --force", &[&p, &d.join("o")]);
         assert_eq!(o.status.code(), Some(2), "{name}: {}", err(&o));
         assert!(
             err(&o).contains(needle),
@@ -445,14 +402,7 @@ fn bad_parameter_sets_and_archives_are_refused_by_name() {
         std::io::Write::write_all(&mut z, ssd.as_bytes()).unwrap();
         z.finish().unwrap();
     }
-    let o = run(&[
-        "simulate",
-        "--design",
-        p.to_str().unwrap(),
-        "--out",
-        d.join("o").to_str().unwrap(),
-        "--force",
-    ]);
+    let o = cli("simulate --design {} --out {} --force", &[&p, &d.join("o")]);
     says(&o, 2, &["the SSD's component car names the FMU resources/missing.fmu, which the archive does not hold"]);
     let _ = std::fs::remove_dir_all(&d);
 }

@@ -82,12 +82,9 @@ pub fn benchmark(a: BenchmarkArgs) -> Result<()> {
     if a.batch == Some(0) {
         return Err(usage("--batch must be at least 1"));
     }
-    let mut state =
-        RunState::with_batch(&problem, settings, a.batch).map_err(|e| usage(format!("{e:#}")))?;
-    let mut evaluator = Evaluator::new(&problem, a.threads)?;
-    let t0 = Instant::now();
-    run::run(&problem, &mut state, &mut evaluator, None, &mut |_| {})?;
-    let wall = t0.elapsed().as_secs_f64();
+    let Finished { state, wall } = Driver::new(&problem, settings, a.batch, a.threads)
+        .map_err(|e| usage(format!("{e:#}")))?
+        .run(&mut |_| {})?;
     let front: Vec<Vec<f64>> = state.archive.sorted().iter().map(|d| d.f.clone()).collect();
     let reference = RunSettings::reference_for(a.objectives);
     let hv = hypervolume(&front, &reference);

@@ -255,14 +255,18 @@ fn search(
         partitions: None,
     };
     let checkpoint = a.out.join("checkpoint.bin");
-    let mut state = if a.resume && checkpoint.exists() {
-        run::load_checkpoint(&checkpoint, problem, &settings)
-            .map_err(|e| usage(format!("{e:#}")))?
+    let driver = if a.resume && checkpoint.exists() {
+        Driver::resume(problem, settings, &checkpoint, threads)
     } else {
-        RunState::with_batch(problem, settings, Some(a.batch.unwrap_or(2 * threads)))
-            .map_err(|e| usage(format!("{e:#}")))?
-    };
-    let mut evaluator = Evaluator::new(problem, threads)?;
+        Driver::new(
+            problem,
+            settings,
+            Some(a.batch.unwrap_or(2 * threads)),
+            threads,
+        )
+        .map(|d| d.checkpointed(&checkpoint))
+    }
+    .map_err(|e| usage(format!("{e:#}")))?;
     let t0 = Instant::now();
     let mut progress = |s: &RunState| {
         let best = s
@@ -284,13 +288,7 @@ fn search(
             best.2
         );
     };
-    run::run(
-        problem,
-        &mut state,
-        &mut evaluator,
-        Some(&checkpoint),
-        &mut progress,
-    )?;
+    let state = driver.run(&mut progress)?.state;
     if !state.done() && run::stop_requested() {
         return Err(crate::InterruptedError(format!(
             "interrupted after {} candidates; continue with --resume",

@@ -319,7 +319,7 @@ pub fn optimise_with(
 
 /// Runs (or resumes) the search on `problem`; returns the final state, the wall time and the
 /// thread count.
-fn drive<P: Problem + RawSource>(
+fn drive<P: Problem>(
     a: &OptimiseArgs,
     problem: &P,
     title: &str,
@@ -336,15 +336,17 @@ fn drive<P: Problem + RawSource>(
         partitions: a.operators.partitions,
     };
     let checkpoint = a.out.join("checkpoint.bin");
-    let mut state = if a.resume {
+    let threads = a.threads.unwrap_or_else(default_threads);
+    let driver = if a.resume {
         if !checkpoint.exists() {
             return Err(usage(format!(
                 "--resume: no checkpoint at {}",
                 checkpoint.display()
             )));
         }
-        let state = run::load_checkpoint(&checkpoint, problem, &settings)
+        let driver = Driver::resume(problem, settings, &checkpoint, threads)
             .map_err(|e| usage(format!("{e:#}")))?;
+        let state = driver.state();
         if let (Some(asked), Some(kept)) = (a.batch, state.algorithm.batch()) {
             if asked != kept {
                 return Err(usage(format!(
@@ -361,17 +363,18 @@ fn drive<P: Problem + RawSource>(
                 state.settings.evaluations - state.evaluations
             );
         }
-        state
+        driver
     } else {
-        let threads = a.threads.unwrap_or_else(default_threads);
         let batch = a.batch.unwrap_or(2 * threads);
-        RunState::with_batch(problem, settings, Some(batch)).map_err(|e| usage(format!("{e:#}")))?
+        Driver::new(problem, settings, Some(batch), threads)
+            .map_err(|e| usage(format!("{e:#}")))?
+            .checkpointed(&checkpoint)
     };
-    let threads = a.threads.unwrap_or_else(default_threads);
-    let mut evaluator: Box<dyn Evaluate + '_> = match cluster {
-        Some(c) if c.size() > 1 => c.evaluator(problem),
-        _ => Box::new(Evaluator::new(problem, threads)?),
+    let driver = match cluster {
+        Some(c) if c.size() > 1 => driver.evaluating_on(c.evaluator(problem)),
+        _ => driver,
     };
+    let state = driver.state();
     let (bar, started) = progress_reporter(state.settings.evaluations, title);
     if let Some(b) = &bar {
         b.set_position(state.evaluations);
@@ -420,20 +423,10 @@ fn drive<P: Problem + RawSource>(
             None => {}
         }
     };
-    run::run(
-        problem,
-        &mut state,
-        evaluator.as_mut(),
-        Some(&checkpoint),
-        &mut progress,
-    )
-    .map_err(out_err)?;
+    let Finished { state, wall } = driver.run(&mut progress).map_err(out_err)?;
     if let Some(b) = bar {
         b.finish_and_clear();
     }
-    let wall = state.elapsed_before + started.elapsed().as_secs_f64();
-    state.elapsed_before = wall;
-    run::save_checkpoint(&checkpoint, &state).map_err(out_err)?;
     Ok((state, wall, threads))
 }
 

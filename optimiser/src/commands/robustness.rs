@@ -470,31 +470,11 @@ fn run_jobs(
     jobs: &[(usize, usize)],
     threads: usize,
 ) -> Result<Vec<Result<Vec<f64>, String>>> {
-    use std::sync::atomic::{AtomicUsize, Ordering};
-    use std::sync::Mutex;
-    let next = AtomicUsize::new(0);
-    type Slot = Option<Result<Vec<f64>, String>>;
-    let results: Mutex<Vec<Slot>> = Mutex::new(vec![None; jobs.len()]);
-    let mut workers = (0..threads.max(1).min(jobs.len().max(1)))
-        .map(|_| problem.make_worker())
-        .collect::<Result<Vec<_>>>()?;
-    std::thread::scope(|s| {
-        for w in workers.iter_mut() {
-            let (next, results) = (&next, &results);
-            s.spawn(move || loop {
-                let i = next.fetch_add(1, Ordering::Relaxed);
-                let Some(&(d, j)) = jobs.get(i) else { break };
-                let r = problem.raw_sample(w, &designs[d].1, j);
-                results.lock().expect("results")[i] = Some(r);
-            });
-        }
-    });
-    Ok(results
-        .into_inner()
-        .expect("results")
-        .into_iter()
-        .map(|r| r.unwrap_or_else(|| Err("not simulated".into())))
-        .collect())
+    let mut pool = Evaluator::new(problem, threads.max(1).min(jobs.len().max(1)))?;
+    Ok(pool.share(jobs.len(), |p, w, i| {
+        let (d, j) = jobs[i];
+        p.raw_sample(w, &designs[d].1, j)
+    }))
 }
 
 #[allow(clippy::too_many_arguments)]

@@ -17,7 +17,7 @@ use crate::problem::fmu_problem::FmuProblem;
 use crate::problem::spec::SetValue;
 use crate::problem::{Evaluation, Problem};
 use crate::report;
-use crate::run::{self, Evaluator, RunSettings, RunState};
+use crate::run::{Driver, RunSettings};
 use anyhow::{anyhow, Context, Result};
 use std::collections::BTreeMap;
 use std::sync::Arc;
@@ -576,9 +576,7 @@ fn study(
         operators: default_operators("nsga2"),
         partitions: None,
     };
-    let mut state = RunState::new(&p, settings)?;
-    let mut ev = Evaluator::new(&p, 1)?;
-    run::run(&p, &mut state, &mut ev, None, &mut |_| {})?;
+    let state = Driver::new(&p, settings, None, 1)?.run(&mut |_| {})?.state;
     let sets = report::pick_sets(&state.archive.sorted());
     match (
         sets.first().cloned().flatten(),

@@ -2,6 +2,7 @@
 //! modes, compiled and packed on the fly, and its problem file.
 #![allow(dead_code)]
 
+use std::ffi::{OsStr, OsString};
 use std::io::{Read, Write};
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Output, Stdio};
@@ -79,6 +80,31 @@ pub fn bin() -> Command {
 /// Runs orca-opt with `args`.
 pub fn run(args: &[&str]) -> Output {
     bin().args(args).output_within()
+}
+
+/// Runs orca-opt with the words of `line`, each `{}` standing for the next of `values` (a
+/// path, say), which goes as one argument whatever it holds:
+/// `cli("optimise --problem {} --out {}", &[&problem, &out])`.
+pub fn cli(line: &str, values: &[&dyn AsRef<OsStr>]) -> Output {
+    bin().args(words(line, values)).output_within()
+}
+
+/// The arguments `line` and `values` stand for (see [`cli`]).
+pub fn words(line: &str, values: &[&dyn AsRef<OsStr>]) -> Vec<OsString> {
+    let mut values = values.iter();
+    let args: Vec<OsString> = line
+        .split_whitespace()
+        .map(|w| match w {
+            "{}" => values
+                .next()
+                .unwrap_or_else(|| panic!("{line:?}: more {{}} than values"))
+                .as_ref()
+                .to_os_string(),
+            w => w.into(),
+        })
+        .collect();
+    assert!(values.next().is_none(), "{line:?}: more values than {{}}");
+    args
 }
 
 /// What a run wrote to stderr.

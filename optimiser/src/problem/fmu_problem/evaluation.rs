@@ -91,6 +91,19 @@ impl FmuProblem {
         }
     }
 
+    /// The evaluation from the parts' raw values in part order (see [`Problem::parts`]):
+    /// the first failure, or their values one after the other, finished.
+    pub fn finish_parts(&self, parts: Vec<PartResult>) -> Evaluation {
+        let mut all = Vec::new();
+        for p in parts {
+            match p {
+                Ok(v) => all.extend(v),
+                Err(e) => return self.finish(Err(e)),
+            }
+        }
+        self.finish(Ok(all))
+    }
+
     /// Uses the given baseline values (as [`FmuProblem::raw_all`] gives them) to normalise
     /// (when the baseline was simulated elsewhere).
     pub fn set_normalisers(&mut self, raw_baseline: &[f64]) -> Result<()> {
@@ -106,6 +119,8 @@ impl FmuProblem {
         }
         self.normalisers = vec![1.0; n_obj * s];
         self.offsets = vec![0.0; n_obj * s];
+        // Set before the checks below: a failed check leaves the problem not ready.
+        self.awaits_baseline = true;
         let overall = matches!(&self.robust, Some(r) if r.normalise == SampleNormalise::Overall);
         for (k, o) in self.spec.objective.iter().enumerate() {
             if !o.normalise {
@@ -137,6 +152,7 @@ impl FmuProblem {
                 self.offsets[j * n_obj + k] = if v < 0.0 { 2.0 } else { 0.0 };
             }
         }
+        self.awaits_baseline = false;
         Ok(())
     }
 }

@@ -3,7 +3,7 @@
 //! aggregated over scenarios and normalised by the baseline design.
 
 use super::spec::{Aggregate, ProblemSpec, Reduction, SampleNormalise, ScenarioSpec, SetValue};
-use super::{Evaluation, Problem, RawSource};
+use super::{Evaluation, PartResult, Problem};
 use crate::fmu::{
     Causality, FmiVersion, Fmu, FmuError, FmuInstance, ScalarVariable, StepOutcome, VarType,
 };
@@ -104,6 +104,9 @@ pub struct FmuProblem {
     /// Added after dividing: 0, or 2 where the baseline value is negative, so that
     /// w = 1 + (v - v0) / |v0| and set0 keeps w = 1 with smaller still better.
     offsets: Vec<f64>,
+    /// Whether an objective is relative to set0 whose values are not yet known: the
+    /// problem is not [`Problem::ready`] until they are.
+    awaits_baseline: bool,
     /// Output value references read at every communication point.
     watched: Vec<u32>,
     /// Per objective then constraint, per scenario: whether the scenario counts for it.
@@ -387,6 +390,7 @@ impl FmuProblem {
                 normalise: r.normalise,
             });
         }
+        let awaits_baseline = spec.objective.iter().any(|o| o.normalise);
         Ok(FmuProblem {
             fmu,
             applies,
@@ -401,6 +405,7 @@ impl FmuProblem {
             constraints,
             normalisers: vec![1.0; n],
             offsets: vec![0.0; n],
+            awaits_baseline,
             watched,
         })
     }
@@ -544,10 +549,18 @@ impl FmuProblem {
         ))
     }
 
+    /// A worker of its own: an instance of the FMU. It gives raw values whether or not the
+    /// problem is normalised yet (worker processes and MPI ranks compute only those).
+    pub fn new_worker(&self) -> Result<FmuWorker> {
+        Ok(FmuWorker {
+            instance: Some(self.fmu.instantiate("orca-opt", false)?),
+        })
+    }
+
     /// Simulates the baseline and uses its objective values to normalise (paper eq. 5, 6);
     /// returns its raw values (objectives, then constraint quantities).
     pub fn normalise_by_baseline(&mut self) -> Result<Vec<f64>> {
-        let mut w = self.make_worker()?;
+        let mut w = self.new_worker()?;
         let raw = self
             .raw_all(&mut w, &self.baseline_design())
             .map_err(|e| anyhow!("the baseline design (set0) failed to simulate: {e}"))?;
@@ -730,16 +743,26 @@ impl Problem for FmuProblem {
     fn parts(&self) -> usize {
         self.split_parts()
     }
-    fn evaluate_part(&self, w: &mut FmuWorker, x: &[f64], part: usize) -> super::PartResult {
-        self.raw_sample(w, x, part)
+    fn evaluate_part(&self, w: &mut FmuWorker, x: &[f64], part: usize) -> PartResult {
+        if self.split_parts() == 1 && part == 0 {
+            self.raw_all(w, x)
+        } else {
+            self.raw_sample(w, x, part)
+        }
     }
-    fn combine(&self, parts: Vec<super::PartResult>) -> Evaluation {
+    fn combine(&self, parts: Vec<PartResult>) -> Evaluation {
         self.finish_parts(parts)
     }
     fn make_worker(&self) -> Result<FmuWorker> {
-        Ok(FmuWorker {
-            instance: Some(self.fmu.instantiate("orca-opt", false)?),
-        })
+        self.new_worker()
+    }
+    fn ready(&self) -> Result<()> {
+        if self.awaits_baseline {
+            anyhow::bail!(
+                "the objectives are relative to set0, which has not been simulated: normalise the problem by its baseline before evaluating it"
+            );
+        }
+        Ok(())
     }
     fn evaluate(&self, w: &mut FmuWorker, x: &[f64]) -> Evaluation {
         self.finish(self.raw_all(w, x))
@@ -750,25 +773,6 @@ impl Problem for FmuProblem {
         } else {
             Vec::new()
         }
-    }
-}
-
-impl RawSource for FmuProblem {
-    type W = FmuWorker;
-    fn new_worker(&self) -> Result<FmuWorker> {
-        self.make_worker()
-    }
-    fn raw(&self, w: &mut FmuWorker, x: &[f64]) -> Result<Vec<f64>, String> {
-        self.raw_all(w, x)
-    }
-    fn finish_raw(&self, raw: Result<Vec<f64>, String>) -> Evaluation {
-        self.finish(raw)
-    }
-    fn raw_parts(&self) -> usize {
-        self.split_parts()
-    }
-    fn raw_part(&self, w: &mut FmuWorker, x: &[f64], part: usize) -> super::PartResult {
-        self.raw_sample(w, x, part)
     }
 }
 
