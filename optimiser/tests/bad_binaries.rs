@@ -5,12 +5,11 @@
 //! process.
 
 use std::path::Path;
-use std::process::Command;
 
 mod common;
 use common::OutputWithin;
 
-use common::{build, dir, PROBLEM};
+use common::{build, dir, words, PROBLEM};
 
 fn optimise(fmu: &Path, d: &Path, extra: &[&str]) -> (std::process::Output, serde_json::Value) {
     optimise_in(fmu, d, extra, &std::env::temp_dir())
@@ -26,23 +25,12 @@ fn optimise_in(
     let problem = d.join("tiny.toml");
     std::fs::write(&problem, PROBLEM).unwrap();
     let out = d.join("out");
-    let o = Command::new(env!("CARGO_BIN_EXE_orca-opt"))
+    let o = common::bin()
         .env("TMPDIR", tmp)
-        .args([
-            "optimise",
-            "--fmu",
-            fmu.to_str().unwrap(),
-            "--problem",
-            problem.to_str().unwrap(),
-            "--evals",
-            "40",
-            "--pop",
-            "8",
-            "--threads",
-            "2",
-            "--out",
-            out.to_str().unwrap(),
-        ])
+        .args(words(
+            "optimise --fmu {} --problem {} --evals 40 --pop 8 --threads 2 --out {}",
+            &[&fmu, &problem, &out],
+        ))
         .args(extra)
         .output_within();
     let summary = std::fs::read(out.join("summary.json"))
@@ -203,18 +191,13 @@ fn a_full_disk_is_a_clear_error_and_the_last_checkpoint_survives() {
         "--seed",
         "5",
     ];
-    let run = |extra: &[&str]| {
-        Command::new(env!("CARGO_BIN_EXE_orca-opt"))
-            .args(args)
-            .args(extra)
-            .output_within()
-    };
+    let run = |extra: &[&str]| common::bin().args(args).args(extra).output_within();
     let reference = d.join("reference");
     assert!(run(&["--out", reference.to_str().unwrap()])
         .status
         .success());
     let out = d.join("limited");
-    let mut cmd = Command::new(env!("CARGO_BIN_EXE_orca-opt"));
+    let mut cmd = common::bin();
     cmd.args(args).args(["--out", out.to_str().unwrap()]);
     // Files may not grow beyond 60 kB: the checkpoint outgrows that part-way through the run,
     // exactly as on a full disk (the write fails with EFBIG instead of ENOSPC).

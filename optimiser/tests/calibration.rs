@@ -5,12 +5,12 @@
 mod common;
 use common::OutputWithin;
 
-use common::{csv, dir as tmp, json};
+use common::{csv, dir as tmp, json, words};
 use std::path::Path;
 use std::process::Command;
 
 fn orca() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_orca-opt"))
+    common::bin()
 }
 
 /// The FMU's own objective `name` of `scenario` with the parameters `set`.
@@ -35,21 +35,7 @@ fn objective(scenario: &str, set: &[(String, String)], name: &str, out: &Path) -
 fn a_verified_candidate_reports_every_target_with_the_fmus_own_figures() {
     let d = tmp("first");
     let o = orca()
-        .args([
-            "study",
-            "calibrate",
-            "--candidate",
-            "first",
-            "--verify-seeds",
-            "1,2",
-            "--verify-evals",
-            "200",
-            "--verify-pop",
-            "20",
-            "--threads",
-            "2",
-            "--out",
-        ])
+        .args(words("study calibrate --candidate first --verify-seeds 1,2 --verify-evals 200 --verify-pop 20 --threads 2 --out", &[]))
         .arg(&d)
         .output_within();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
@@ -149,25 +135,7 @@ fn a_short_search_resumes_to_the_same_candidates() {
     // `stop`: interrupted by SIGINT (as Ctrl-C) after the first generation of 4 candidates.
     let search = |out: &Path, evals: &str, resume: bool, stop: bool| {
         let mut c = orca();
-        c.args([
-            "study",
-            "calibrate",
-            "--evals",
-            evals,
-            "--pop",
-            "4",
-            "--algorithm",
-            "nsga2",
-            "--inner-evals",
-            "100",
-            "--inner-pop",
-            "8",
-            "--verify-seeds",
-            "",
-            "--threads",
-            "2",
-            "--out",
-        ])
+        c.args(words("study calibrate --evals {} --pop 4 --algorithm nsga2 --inner-evals 100 --inner-pop 8 --verify-seeds {} --threads 2 --out", &[&evals, &""]))
         .arg(out);
         if resume {
             c.arg("--resume");
@@ -270,9 +238,10 @@ fn bad_candidates_are_refused_by_name() {
 fn the_calibrated_set0_and_its_study_are_pinned() {
     let d = tmp("pinned");
     let o = orca()
-        .args([
-            "study", "paper", "--evals", "1500", "--pop", "40", "--seed", "1", "--out",
-        ])
+        .args(words(
+            "study paper --evals 1500 --pop 40 --seed 1 --out",
+            &[],
+        ))
         .arg(&d)
         .output_within();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));

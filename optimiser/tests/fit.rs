@@ -5,7 +5,7 @@
 //! an interrupted fit resumes to the same answer, and bad input is refused by name.
 
 mod common;
-use common::{cli, dir as tmp, err, json, run, says};
+use common::{cli, dir as tmp, err, json, run, says, words};
 use rand::{Rng, SeedableRng};
 use std::path::{Path, PathBuf};
 
@@ -292,15 +292,10 @@ fn an_interrupted_fit_resumes_to_the_same_answer() {
     let whole = fit(&problem, &d.join("whole"), &["--starts", "1"]);
     let parts = d.join("parts");
     let o = common::bin()
-        .args([
-            "fit",
-            "--problem",
-            problem.to_str().unwrap(),
-            "--out",
-            parts.to_str().unwrap(),
-            "--starts",
-            "1",
-        ])
+        .args(words(
+            "fit --problem {} --out {} --starts 1",
+            &[&problem, &parts],
+        ))
         .env("ORCA_OPT_TEST_STOP_AFTER_ITERATION", "4")
         .output()
         .unwrap();

@@ -4,13 +4,13 @@
 //! against each scenario simulated alone.
 
 mod common;
-use common::{dir as tmp, OutputWithin};
+use common::{dir as tmp, words, OutputWithin};
 use orca_optimiser::fmu::Fmu;
 use orca_optimiser::problem::fmu_problem::FmuProblem;
 use orca_optimiser::problem::spec::ProblemSpec;
 use orca_optimiser::problem::Problem;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::Output;
 use std::sync::Arc;
 
 fn example() -> PathBuf {
@@ -18,9 +18,9 @@ fn example() -> PathBuf {
 }
 
 fn optimise(out: &Path, extra: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_orca-opt"))
+    common::bin()
         .args(["optimise", "--problem", example().to_str().unwrap()])
-        .args(["--evals", "240", "--pop", "24", "--seed", "4"])
+        .args(words("--evals 240 --pop 24 --seed 4", &[]))
         .args(["--out", out.to_str().unwrap()])
         .args(extra)
         .output_within()
@@ -130,18 +130,9 @@ fn nsga3_does_not_depend_on_threads_and_resumes_after_sigkill() {
     // Killed (SIGKILL) in generation 5 of 10, after generation 4's checkpoint, then resumed.
     let out = d.join("killed");
     std::fs::create_dir_all(&out).unwrap();
-    let o = Command::new(env!("CARGO_BIN_EXE_orca-opt"))
+    let o = common::bin()
         .args(["optimise", "--problem", example().to_str().unwrap()])
-        .args([
-            "--evals",
-            "240",
-            "--pop",
-            "24",
-            "--seed",
-            "4",
-            "--threads",
-            "1",
-        ])
+        .args(words("--evals 240 --pop 24 --seed 4 --threads 1", &[]))
         .args(["--algorithm", "nsga3", "--out", out.to_str().unwrap()])
         .env("ORCA_OPT_TEST_KILL_IN_GENERATION", "5")
         .output_within();

@@ -4,14 +4,13 @@
 //! scenarios as their names say, against each scenario simulated on its own.
 
 mod common;
-use common::{dir as tmp, OutputWithin};
+use common::{dir as tmp, words, OutputWithin};
 use orca_optimiser::fmu::Fmu;
 use orca_optimiser::problem::fmu_problem::FmuProblem;
 use orca_optimiser::problem::spec::{Aggregate, ProblemSpec};
 use orca_optimiser::problem::Problem;
 use orca_optimiser::run::{Driver, RunSettings};
 use std::path::Path;
-use std::process::Command;
 use std::sync::Arc;
 
 fn example() -> ProblemSpec {
@@ -112,18 +111,9 @@ fn objectives_are_raw_over_baseline_and_the_front_meets_the_constraint() {
     let problem = d.join("p.toml");
     std::fs::write(&problem, toml::to_string(&spec).unwrap()).unwrap();
     let out = d.join("out");
-    let o = Command::new(env!("CARGO_BIN_EXE_orca-opt"))
+    let o = common::bin()
         .args(["optimise", "--problem", problem.to_str().unwrap()])
-        .args([
-            "--evals",
-            "48",
-            "--pop",
-            "12",
-            "--threads",
-            "2",
-            "--seed",
-            "2",
-        ])
+        .args(words("--evals 48 --pop 12 --threads 2 --seed 2", &[]))
         .args(["--out", out.to_str().unwrap()])
         .output_within();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));

@@ -7,9 +7,9 @@
 mod common;
 use common::OutputWithin;
 
-use common::{csv, dir as tmp, err, json, says};
+use common::{csv, dir as tmp, err, json, says, words};
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::Output;
 
 fn repo() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -19,11 +19,8 @@ fn repo() -> PathBuf {
 }
 
 /// Runs orca-opt with `args` in the folder `cwd`.
-fn run_in(cwd: &Path, args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_orca-opt"))
-        .args(args)
-        .current_dir(cwd)
-        .output_within()
+fn run_in(cwd: &Path, args: &[impl AsRef<std::ffi::OsStr>]) -> Output {
+    common::bin().args(args).current_dir(cwd).output_within()
 }
 
 /// The row of `file` (1 = first data row) as a map of column name to cell text.
@@ -122,7 +119,7 @@ fn assert_reproduced(run: &Path, designs: &[String], extra: &[&str], out: &Path)
     o
 }
 
-fn optimise(cwd: &Path, args: &[&str]) {
+fn optimise(cwd: &Path, args: &[impl AsRef<std::ffi::OsStr>]) {
     let o = run_in(cwd, args);
     assert!(o.status.success(), "{}", err(&o));
 }
@@ -133,17 +130,7 @@ fn the_paper_problem_reproduces_from_every_design_file() {
     let run = d.join("run");
     optimise(
         &d,
-        &[
-            "optimise",
-            "--evals",
-            "100",
-            "--pop",
-            "20",
-            "--out",
-            "run",
-            "--threads",
-            "2",
-        ],
+        &words("optimise --evals 100 --pop 20 --out run --threads 2", &[]),
     );
     let rec = json(&run.join("run.json"));
     assert_eq!(rec["format"], "orca-opt run record");
@@ -228,17 +215,10 @@ fn measured_dampers_reproduce_with_their_tables_and_every_scenario() {
     let run = d.join("run");
     optimise(
         &d,
-        &[
-            "optimise",
-            "--problem",
-            problem.to_str().unwrap(),
-            "--evals",
-            "60",
-            "--pop",
-            "20",
-            "--out",
-            "run",
-        ],
+        &words(
+            "optimise --problem {} --evals 60 --pop 20 --out run",
+            &[&problem],
+        ),
     );
     let rec = json(&run.join("run.json"));
     let table = rec["problem"]["fixed"]["damper.front.table"]
@@ -339,10 +319,7 @@ fn measured_dampers_reproduce_with_their_tables_and_every_scenario() {
     std::fs::rename(d.join("kept.json"), run.join("run.json")).unwrap();
     // Designs of two runs are not overlaid on one car.
     let other = d.join("other");
-    optimise(
-        &d,
-        &["optimise", "--evals", "40", "--pop", "20", "--out", "other"],
-    );
+    optimise(&d, &words("optimise --evals 40 --pop 20 --out other", &[]));
     let o = run_in(
         &d,
         &[
@@ -376,17 +353,10 @@ fn the_chassis_problem_reproduces() {
     let run = d.join("run");
     optimise(
         &d,
-        &[
-            "optimise",
-            "--problem",
-            problem.to_str().unwrap(),
-            "--evals",
-            "40",
-            "--pop",
-            "20",
-            "--out",
-            "run",
-        ],
+        &words(
+            "optimise --problem {} --evals 40 --pop 20 --out run",
+            &[&problem],
+        ),
     );
     let designs = [format!("{}:1", run.join("pareto.csv").display())];
     assert_reproduced(&run, &designs, &["--scenario", "wavy"], &d.join("sim"));
@@ -408,19 +378,10 @@ fn a_third_party_fmu_reproduces_with_its_fixed_values() {
     let run = d.join("run");
     optimise(
         &d,
-        &[
-            "optimise",
-            "--fmu",
-            fmu.to_str().unwrap(),
-            "--problem",
-            problem.to_str().unwrap(),
-            "--evals",
-            "80",
-            "--pop",
-            "20",
-            "--out",
-            "run",
-        ],
+        &words(
+            "optimise --fmu {} --problem {} --evals 80 --pop 20 --out run",
+            &[&fmu, &problem],
+        ),
     );
     let rec = json(&run.join("run.json"));
     assert_eq!(rec["fmu"]["bundled"], false);
@@ -439,15 +400,7 @@ fn file_names_resolve_where_they_were_written_and_are_checked_first() {
     // --set with a name relative to the current folder (the README's command).
     let o = run_in(
         &repo(),
-        &[
-            "simulate",
-            "--set",
-            "road.profile=4",
-            "--set",
-            "road.file=optimiser/examples/data/stage-road.csv",
-            "--out",
-            d.join("road").to_str().unwrap(),
-        ],
+        &words("simulate --set road.profile=4 --set road.file=optimiser/examples/data/stage-road.csv --out {}", &[&d.join("road")]),
     );
     assert!(o.status.success(), "{}", err(&o));
     // A missing file: exit 2 before any simulation, the name as written.
@@ -471,17 +424,10 @@ fn file_names_resolve_where_they_were_written_and_are_checked_first() {
     let examples = repo().join("optimiser/examples");
     let o = run_in(
         &examples,
-        &[
-            "optimise",
-            "--problem",
-            "measured-dampers.toml",
-            "--evals",
-            "20",
-            "--pop",
-            "20",
-            "--out",
-            d.join("bare").to_str().unwrap(),
-        ],
+        &words(
+            "optimise --problem measured-dampers.toml --evals 20 --pop 20 --out {}",
+            &[&d.join("bare")],
+        ),
     );
     assert!(o.status.success(), "{}", err(&o));
     let bad = d.join("bad.toml");
@@ -497,15 +443,7 @@ fn file_names_resolve_where_they_were_written_and_are_checked_first() {
     .unwrap();
     let o = run_in(
         &d,
-        &[
-            "optimise",
-            "--problem",
-            "bad.toml",
-            "--evals",
-            "20",
-            "--out",
-            "bad",
-        ],
+        &words("optimise --problem bad.toml --evals 20 --out bad", &[]),
     );
     assert_eq!(o.status.code(), Some(2), "{}", err(&o));
     assert!(

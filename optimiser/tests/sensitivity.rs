@@ -3,9 +3,8 @@
 //! the criteria columns), with the paper's criteria and with a problem file.
 
 mod common;
-use common::{dir as tmp, OutputWithin};
+use common::{dir as tmp, words, OutputWithin};
 use std::path::Path;
-use std::process::Command;
 
 fn table(path: &Path) -> (Vec<String>, Vec<Vec<String>>) {
     let text = std::fs::read_to_string(path).unwrap();
@@ -22,16 +21,11 @@ fn table(path: &Path) -> (Vec<String>, Vec<Vec<String>>) {
 #[test]
 fn paper_criteria_effects_and_correlations_recompute_from_the_samples() {
     let d = tmp("paper");
-    let o = Command::new(env!("CARGO_BIN_EXE_orca-opt"))
-        .args([
-            "sensitivity",
-            "--scenario",
-            "hopa",
-            "--valves",
-            "2",
-            "--samples",
-            "8",
-        ])
+    let o = common::bin()
+        .args(words(
+            "sensitivity --scenario hopa --valves 2 --samples 8",
+            &[],
+        ))
         .args(["--seed", "3", "--out", d.to_str().unwrap()])
         .output_within();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
@@ -140,7 +134,7 @@ fn paper_criteria_effects_and_correlations_recompute_from_the_samples() {
 fn a_problem_file_supplies_variables_and_criteria() {
     let d = tmp("problem");
     let example = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/two-bumps.toml");
-    let o = Command::new(env!("CARGO_BIN_EXE_orca-opt"))
+    let o = common::bin()
         .args([
             "sensitivity",
             "--problem",
@@ -155,7 +149,7 @@ fn a_problem_file_supplies_variables_and_criteria() {
     let names: Vec<&str> = rows.iter().map(|r| r[0].as_str()).collect();
     assert_eq!(names, ["w1", "w2", "constraint suspension.rear.stroke"]);
     assert!(rows.iter().all(|r| r[1] == "damper.rear.d2" && r[5] == "4"));
-    let bad = Command::new(env!("CARGO_BIN_EXE_orca-opt"))
+    let bad = common::bin()
         .args([
             "sensitivity",
             "--samples",

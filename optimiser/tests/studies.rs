@@ -5,9 +5,8 @@
 mod common;
 use common::OutputWithin;
 
-use common::{csv, dir as tmp, json};
+use common::{csv, dir as tmp, json, words};
 use std::path::Path;
-use std::process::Command;
 
 fn pair(cell: &str) -> (f64, f64) {
     let (a, b) = cell.split_once(" / ").unwrap_or_else(|| panic!("{cell:?}"));
@@ -17,10 +16,8 @@ fn pair(cell: &str) -> (f64, f64) {
 #[test]
 fn study_paper_writes_its_table_figures_and_report() {
     let d = tmp("study");
-    let o = Command::new(env!("CARGO_BIN_EXE_orca-opt"))
-        .args([
-            "study", "paper", "--evals", "40", "--pop", "20", "--seed", "2",
-        ])
+    let o = common::bin()
+        .args(words("study paper --evals 40 --pop 20 --seed 2", &[]))
         .args(["--out", d.to_str().unwrap()])
         .output_within();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
@@ -138,16 +135,8 @@ fn study_paper_writes_its_table_figures_and_report() {
 #[test]
 fn benchmark_writes_a_front_that_respects_zdt1() {
     let d = tmp("bench");
-    let o = Command::new(env!("CARGO_BIN_EXE_orca-opt"))
-        .args([
-            "benchmark",
-            "--problem",
-            "zdt1",
-            "--evals",
-            "3000",
-            "--pop",
-            "40",
-        ])
+    let o = common::bin()
+        .args(words("benchmark --problem zdt1 --evals 3000 --pop 40", &[]))
         .args(["--seed", "3", "--out", d.to_str().unwrap()])
         .output_within();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
@@ -188,11 +177,9 @@ fn benchmark_writes_a_front_that_respects_zdt1() {
 fn study_compares_the_headline_numbers_and_resumes_after_a_kill() {
     let d = tmp("resume");
     let study = |out: &Path, resume: bool| {
-        let mut c = Command::new(env!("CARGO_BIN_EXE_orca-opt"));
-        c.args([
-            "study", "paper", "--evals", "600", "--pop", "20", "--seed", "4",
-        ])
-        .args(["--out", out.to_str().unwrap()]);
+        let mut c = common::bin();
+        c.args(words("study paper --evals 600 --pop 20 --seed 4", &[]))
+            .args(["--out", out.to_str().unwrap()]);
         if resume {
             c.arg("--resume");
         }
