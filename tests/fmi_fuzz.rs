@@ -14,16 +14,6 @@ use std::collections::VecDeque;
 use std::ffi::{c_char, c_void, CString};
 use std::ptr;
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-enum St {
-    I,
-    Im,
-    Sc,
-    Sf,
-    T,
-    E,
-}
-
 /// The standard's table for the states reachable here (I IM SC SF T E), one row per group.
 const TABLE: StateTable<St> = StateTable {
     states: &[St::I, St::Im, St::Sc, St::Sf, St::T, St::E],
@@ -40,10 +30,6 @@ const TABLE: StateTable<St> = StateTable {
         (&["status"], "..xxx."),
     ],
 };
-
-fn legal(op: &str, s: St) -> bool {
-    TABLE.legal(op, &s)
-}
 
 struct Fuzz<'a> {
     fmu: &'a Fmu,
@@ -114,7 +100,7 @@ impl<'a> Fuzz<'a> {
         if !(0..=4).contains(&status) {
             self.fail("status out of range");
         }
-        let was_legal = legal(op, self.state);
+        let was_legal = TABLE.legal(op, &self.state);
         if std::mem::take(&mut self.well_formed) && was_legal && status == ERROR {
             self.fail(&format!(
                 "legal, well-formed {op} in {:?} returned fmi2Error: {}",
@@ -413,7 +399,7 @@ impl<'a> Fuzz<'a> {
                 let junk = choice < 2 || self.snapshots.is_empty();
                 self.well_formed = !junk;
                 let s = unsafe { sym::<SetStateFn>(fmu, "fmi2SetFMUstate")(c, p) };
-                if junk && legal("state", self.state) && s != ERROR {
+                if junk && TABLE.legal("state", &self.state) && s != ERROR {
                     self.fail(&format!(
                         "set_fmu_state({p:?}) accepted a junk pointer: {s}"
                     ));

@@ -13,16 +13,6 @@ mod common;
 use common::*;
 use std::collections::VecDeque;
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-enum St {
-    I,
-    Im,
-    Em,
-    Ct,
-    T,
-    E,
-}
-
 /// The standard's Model Exchange table (FMI 2.0 section 3.2.3) for I IM EM CT T E.
 const TABLE: StateTable<St> = StateTable {
     states: &[St::I, St::Im, St::Em, St::Ct, St::T, St::E],
@@ -40,10 +30,6 @@ const TABLE: StateTable<St> = StateTable {
         (&["nominals"], "x.xxxx"),
     ],
 };
-
-fn legal(op: &str, s: St) -> bool {
-    TABLE.legal(op, &s)
-}
 
 /// A random real of the kinds that break things: small, signed, NaN, infinite, huge, zero.
 fn real(rng: &mut Rng) -> f64 {
@@ -288,7 +274,7 @@ fn model_exchange_misuse_is_refused_and_a_legal_run_recovers() {
             .last()
             .map(|l| l.4.clone())
             .unwrap_or_default();
-        let was_legal = legal(op, state);
+        let was_legal = TABLE.legal(op, &state);
         let v = visits.entry(format!("{state:?}")).or_default();
         v.0 += 1;
         v.1 += u64::from(was_legal && status != ERROR);

@@ -186,3 +186,24 @@ impl Mutator {
         v
     }
 }
+
+/// `n` bytes that deflate cannot shrink (xorshift from `seed`), for archives whose packed
+/// size must stay close to their unpacked size.
+///
+/// ```
+/// let a = fmi_import::testing::noise(1000, 1);
+/// assert_eq!(a.len(), 1000);
+/// assert_eq!(a, fmi_import::testing::noise(1000, 1));
+/// assert_ne!(a, fmi_import::testing::noise(1000, 2));
+/// ```
+pub fn noise(n: usize, seed: u64) -> Vec<u8> {
+    let mut x = seed | 1;
+    (0..n)
+        .map(|_| {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            (x >> 24) as u8
+        })
+        .collect()
+}

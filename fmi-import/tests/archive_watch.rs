@@ -67,19 +67,6 @@ fn watch(d: &Path, name: &str, bytes: &[u8], limits: &Limits) -> (FmuError, Vec<
     (e, events)
 }
 
-/// Bytes that deflate cannot shrink.
-fn noise(n: usize, seed: u64) -> Vec<u8> {
-    let mut x = seed | 1;
-    (0..n)
-        .map(|_| {
-            x ^= x << 13;
-            x ^= x >> 7;
-            x ^= x << 17;
-            (x >> 24) as u8
-        })
-        .collect()
-}
-
 #[test]
 fn archives_refused_on_their_directory_write_nothing() {
     let d = tmp("directory");
@@ -119,7 +106,11 @@ fn archives_refused_on_their_directory_write_nothing() {
         ),
         (
             "total.fmu",
-            archive(&[("resources/n.bin", noise(300_000, 1), false)]),
+            archive(&[(
+                "resources/n.bin",
+                fmi_import::testing::noise(300_000, 1),
+                false,
+            )]),
             Limits {
                 max_total: 200_000,
                 ..Limits::default()
@@ -160,7 +151,11 @@ fn archives_refused_on_their_directory_write_nothing() {
 fn an_entry_that_understates_its_size_stops_at_its_declared_size_while_written() {
     let d = tmp("liar");
     let limit = 1_000_000u64;
-    let mut bytes = archive(&[("resources/liar.bin", noise(5_000_000, 7), false)]);
+    let mut bytes = archive(&[(
+        "resources/liar.bin",
+        fmi_import::testing::noise(5_000_000, 7),
+        false,
+    )]);
     // The directory says 1,000 bytes; the entry inflates to 5 MB.
     understate(&mut bytes, "resources/liar.bin", 1_000);
     let limits = Limits {

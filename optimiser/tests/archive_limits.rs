@@ -23,19 +23,6 @@ fn with_entries(d: &Path, name: &str, extra: &[(&str, Vec<u8>, bool)]) -> PathBu
     path
 }
 
-/// Bytes that deflate cannot shrink (a simple generator).
-fn noise(n: usize, seed: u64) -> Vec<u8> {
-    let mut x = seed | 1;
-    (0..n)
-        .map(|_| {
-            x ^= x << 13;
-            x ^= x >> 7;
-            x ^= x << 17;
-            (x >> 24) as u8
-        })
-        .collect()
-}
-
 fn refused(o: &Output, needle: &str) {
     let e = err(o);
     assert_eq!(o.status.code(), Some(3), "{e}");
@@ -96,8 +83,16 @@ fn hostile_archives_are_refused_before_anything_is_written() {
         &d,
         "big.fmu",
         &[
-            ("resources/a.bin", noise(600_000, 1), false),
-            ("resources/b.bin", noise(600_000, 2), false),
+            (
+                "resources/a.bin",
+                fmi_import::testing::noise(600_000, 1),
+                false,
+            ),
+            (
+                "resources/b.bin",
+                fmi_import::testing::noise(600_000, 2),
+                false,
+            ),
         ],
     );
     let o = cli("info --max-unpacked 1000000 --fmu {}", &[&big]);

@@ -176,29 +176,18 @@ fn a_full_disk_is_a_clear_error_and_the_last_checkpoint_survives() {
     let fmu = build(0, &d);
     let problem = d.join("tiny.toml");
     std::fs::write(&problem, PROBLEM).unwrap();
-    let args = [
-        "optimise",
-        "--fmu",
-        fmu.to_str().unwrap(),
-        "--problem",
-        problem.to_str().unwrap(),
-        "--evals",
-        "3000",
-        "--pop",
-        "30",
-        "--threads",
-        "1",
-        "--seed",
-        "5",
-    ];
-    let run = |extra: &[&str]| common::bin().args(args).args(extra).output_within();
+    let args = words(
+        "optimise --fmu {} --problem {} --evals 3000 --pop 30 --threads 1 --seed 5",
+        &[&fmu, &problem],
+    );
+    let run = |extra: &[&str]| common::bin().args(&args).args(extra).output_within();
     let reference = d.join("reference");
     assert!(run(&["--out", reference.to_str().unwrap()])
         .status
         .success());
     let out = d.join("limited");
     let mut cmd = common::bin();
-    cmd.args(args).args(["--out", out.to_str().unwrap()]);
+    cmd.args(&args).args(["--out", out.to_str().unwrap()]);
     // Files may not grow beyond 60 kB: the checkpoint outgrows that part-way through the run,
     // exactly as on a full disk (the write fails with EFBIG instead of ENOSPC).
     unsafe {

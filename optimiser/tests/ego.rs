@@ -5,7 +5,8 @@
 
 mod common;
 
-use common::{build, cli, dir, err, read, run, says, OSCILLATOR_PROBLEM as OSCILLATOR, PROBLEM};
+use common::{bin, build, cli, dir, err, read, says, words, OutputWithin};
+use common::{OSCILLATOR_PROBLEM as OSCILLATOR, PROBLEM};
 use fmi_import::testing::oscillator_fmu;
 use fmi_import::FmiVersion;
 use std::path::Path;
@@ -18,23 +19,12 @@ fn ego(d: &Path, problem: &str, out: &str, extra: &[&str]) -> std::process::Outp
     let p = d.join("problem.toml");
     std::fs::write(&p, problem).unwrap();
     let fmu = oscillator_fmu(FmiVersion::V3).unwrap();
-    let mut args = vec![
-        "optimise",
-        "--fmu",
-        fmu.to_str().unwrap(),
-        "--problem",
-        p.to_str().unwrap(),
-        "--algorithm",
-        "ego",
-        "--pop",
-        "10",
-        "--no-isolate",
-        "--out",
-    ];
     let out = d.join(out);
-    args.push(out.to_str().unwrap());
-    args.extend_from_slice(extra);
-    run(&args)
+    let line = "optimise --fmu {} --problem {} --algorithm ego --pop 10 --no-isolate --out {}";
+    bin()
+        .args(words(line, &[&fmu, &p, &out]))
+        .args(extra)
+        .output_within()
 }
 
 #[test]
@@ -207,17 +197,13 @@ fn failed_evaluations_are_known_bad_points() {
     }
 }
 
-fn benchmark(d: &Path, alg: &str, extra: &[&str]) -> serde_json::Value {
+/// `orca-opt benchmark --algorithm ALG` with the arguments `line`; its summary.
+fn benchmark(d: &Path, alg: &str, line: &str) -> serde_json::Value {
     let out = d.join(alg);
-    let mut args = vec![
-        "benchmark",
-        "--algorithm",
-        alg,
-        "--out",
-        out.to_str().unwrap(),
-    ];
-    args.extend_from_slice(extra);
-    let o = run(&args);
+    let o = cli(
+        &format!("benchmark --algorithm {alg} --out {{}} {line}"),
+        &[&out],
+    );
     assert!(o.status.success(), "{}", err(&o));
     json(&out.join("summary.json"))
 }
@@ -226,18 +212,9 @@ fn benchmark(d: &Path, alg: &str, extra: &[&str]) -> serde_json::Value {
 fn ego_needs_fewer_evaluations_with_two_and_three_objectives() {
     // Two objectives (exact EHVI): ZDT1 with 6 variables after 120 evaluations.
     let d = dir("ego-zdt1");
-    let args = [
-        "--problem",
-        "zdt1",
-        "--vars",
-        "6",
-        "--evals",
-        "120",
-        "--pop",
-        "30",
-    ];
-    let ego = benchmark(&d, "ego", &args);
-    let nsga2 = benchmark(&d, "nsga2", &args);
+    let args = "--problem zdt1 --vars 6 --evals 120 --pop 30";
+    let ego = benchmark(&d, "ego", args);
+    let nsga2 = benchmark(&d, "nsga2", args);
     let (e, n) = (
         ego["hypervolume"].as_f64().unwrap(),
         nsga2["hypervolume"].as_f64().unwrap(),
@@ -247,20 +224,9 @@ fn ego_needs_fewer_evaluations_with_two_and_three_objectives() {
     assert!(e > 0.80 && e < 0.8767, "{e}");
     // Three objectives (Monte Carlo ParEGO): DTLZ2 with 6 variables.
     let d = dir("ego-dtlz2");
-    let args = [
-        "--problem",
-        "dtlz2",
-        "--objectives",
-        "3",
-        "--vars",
-        "6",
-        "--evals",
-        "120",
-        "--pop",
-        "30",
-    ];
-    let ego = benchmark(&d, "ego", &args);
-    let nsga2 = benchmark(&d, "nsga2", &args);
+    let args = "--problem dtlz2 --objectives 3 --vars 6 --evals 120 --pop 30";
+    let ego = benchmark(&d, "ego", args);
+    let nsga2 = benchmark(&d, "nsga2", args);
     let (e, n) = (
         ego["hypervolume"].as_f64().unwrap(),
         nsga2["hypervolume"].as_f64().unwrap(),
@@ -273,19 +239,8 @@ fn ego_needs_fewer_evaluations_with_two_and_three_objectives() {
 #[test]
 fn the_batch_is_a_setting_of_benchmark_and_optimise() {
     let d = dir("ego-batch");
-    let args = [
-        "--problem",
-        "zdt1",
-        "--vars",
-        "4",
-        "--evals",
-        "60",
-        "--pop",
-        "20",
-        "--batch",
-        "8",
-    ];
-    let s = benchmark(&d, "ego", &args);
+    let args = "--problem zdt1 --vars 4 --evals 60 --pop 20 --batch 8";
+    let s = benchmark(&d, "ego", args);
     assert_eq!(s["evaluations"], 60);
     assert_eq!(s["batch"], 8);
     assert_eq!(s["surrogate"]["iterations"], 5, "(60 - 20) / 8 iterations");

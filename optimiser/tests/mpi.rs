@@ -6,7 +6,8 @@
 #![cfg(feature = "mpi")]
 
 mod common;
-use common::OutputWithin;
+use common::{words, OutputWithin};
+use std::ffi::{OsStr, OsString};
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
@@ -15,14 +16,14 @@ fn opt() -> &'static str {
     env!("CARGO_BIN_EXE_orca-opt")
 }
 
-fn mpiexec(n: u32, args: &[&str]) -> Output {
+fn mpiexec(n: u32, args: &[impl AsRef<OsStr>]) -> Output {
     Command::new("mpiexec.mpich")
         .args(["-iface", "lo", "-n", &n.to_string(), opt()])
         .args(args)
         .output_within()
 }
 
-fn single(args: &[&str]) -> Output {
+fn single(args: &[impl AsRef<OsStr>]) -> Output {
     Command::new(opt()).args(args).output_within()
 }
 
@@ -30,32 +31,22 @@ fn read(p: &Path) -> Vec<u8> {
     std::fs::read(p).unwrap_or_else(|e| panic!("{}: {e}", p.display()))
 }
 
-fn with_out<'a>(args: &[&'a str], out: &'a Path) -> Vec<&'a str> {
+fn with_out(args: &[OsString], out: &Path) -> Vec<OsString> {
     let mut v = args.to_vec();
-    v.extend(["--out", out.to_str().unwrap()]);
+    v.extend(["--out".into(), out.into()]);
     v
 }
 
 #[test]
 fn ranks_give_the_single_process_result() {
     let d = common::dir("mpi-same");
-    let args = [
-        "optimise",
-        "--evals",
-        "500",
-        "--pop",
-        "25",
-        "--seed",
-        "4",
-        "--threads",
-        "2",
-    ];
+    let args = words("optimise --evals 500 --pop 25 --seed 4 --threads 2", &[]);
     let reference = d.join("single");
     assert!(single(&with_out(&args, &reference)).status.success());
     for n in [3, 1] {
         let out = d.join(format!("ranks{n}"));
         let mut a = with_out(&args, &out);
-        a.push("--mpi");
+        a.push("--mpi".into());
         let o = mpiexec(n, &a);
         assert!(
             o.status.success(),
@@ -81,24 +72,15 @@ fn ranks_share_the_samples_of_a_robust_problem() {
     // result, with the design put together from its samples in order.
     let d = common::dir("mpi-robust");
     let problem = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/robust-hopa.toml");
-    let args = [
-        "optimise",
-        "--problem",
-        problem.to_str().unwrap(),
-        "--evals",
-        "120",
-        "--pop",
-        "20",
-        "--seed",
-        "4",
-        "--threads",
-        "1",
-    ];
+    let args = words(
+        "optimise --problem {} --evals 120 --pop 20 --seed 4 --threads 1",
+        &[&problem],
+    );
     let reference = d.join("single");
     assert!(single(&with_out(&args, &reference)).status.success());
     let out = d.join("ranks3");
     let mut a = with_out(&args, &out);
-    a.push("--mpi");
+    a.push("--mpi".into());
     let o = mpiexec(3, &a);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     for f in ["pareto.csv", "archive.csv"] {
@@ -115,22 +97,10 @@ fn a_crashing_fmu_costs_evaluations_not_the_job() {
     let out = d.join("out");
     let o = mpiexec(
         3,
-        &[
-            "optimise",
-            "--mpi",
-            "--fmu",
-            fmu.to_str().unwrap(),
-            "--problem",
-            problem.to_str().unwrap(),
-            "--evals",
-            "40",
-            "--pop",
-            "8",
-            "--threads",
-            "1",
-            "--out",
-            out.to_str().unwrap(),
-        ],
+        &words(
+            "optimise --mpi --fmu {} --problem {} --evals 40 --pop 8 --threads 1 --out {}",
+            &[&fmu, &problem, &out],
+        ),
     );
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let summary: serde_json::Value =
@@ -169,22 +139,12 @@ extern "C" {
 #[test]
 fn a_lost_rank_aborts_the_job_and_resume_finishes_it() {
     let d = common::dir("mpi-lost");
-    let args = [
-        "optimise",
-        "--evals",
-        "3000",
-        "--pop",
-        "40",
-        "--seed",
-        "6",
-        "--threads",
-        "1",
-    ];
+    let args = words("optimise --evals 3000 --pop 40 --seed 6 --threads 1", &[]);
     let reference = d.join("single");
     assert!(single(&with_out(&args, &reference)).status.success());
     let out: PathBuf = d.join("job");
     let mut a = with_out(&args, &out);
-    a.push("--mpi");
+    a.push("--mpi".into());
     let job = Command::new("mpiexec.mpich")
         .args(["-iface", "lo", "-n", "3", opt()])
         .args(&a)
@@ -217,7 +177,7 @@ fn a_lost_rank_aborts_the_job_and_resume_finishes_it() {
     assert!(text.contains("BAD TERMINATION"), "{text}");
     let saved = orca_optimiser::run::read_checkpoint(&checkpoint).unwrap();
     assert!(saved.evaluations >= 120 && saved.evaluations < 3000);
-    let r = single(&[&args[..], &["--resume", "--out", out.to_str().unwrap()]].concat());
+    let r = single(&[&args[..], &words("--resume --out {}", &[&out])].concat());
     assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
     common::assert_resumed(&String::from_utf8_lossy(&r.stderr), &saved, 3000);
     assert_eq!(

@@ -5,26 +5,12 @@
 
 mod common;
 
-use common::{cli, dir as tmp, err, says};
+use common::{cli, dir as tmp, err, last_value, says};
 
 use std::path::{Path, PathBuf};
 
 fn examples() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("examples")
-}
-
-fn last_value(csv: &Path, column: &str) -> f64 {
-    let text = std::fs::read_to_string(csv).unwrap();
-    let header: Vec<&str> = text.lines().next().unwrap().split(',').collect();
-    let k = header.iter().position(|h| *h == column).unwrap();
-    text.lines()
-        .last()
-        .unwrap()
-        .split(',')
-        .nth(k)
-        .unwrap()
-        .parse()
-        .unwrap()
 }
 
 #[test]

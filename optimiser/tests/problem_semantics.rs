@@ -18,15 +18,6 @@ fn example() -> ProblemSpec {
     toml::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
 }
 
-fn fmu() -> (
-    orca_optimiser::orca::embedded::tempfile_path::TempFmu,
-    Arc<Fmu>,
-) {
-    let tmp = orca_optimiser::orca::embedded::temporary_fmu().unwrap();
-    let fmu = Arc::new(Fmu::open(tmp.path()).unwrap());
-    (tmp, fmu)
-}
-
 /// Raw values (objectives, then constraints) of design `x` under `spec`.
 fn raw(fmu: &Arc<Fmu>, spec: ProblemSpec, x: f64) -> Vec<f64> {
     let p = FmuProblem::new(fmu.clone(), spec).unwrap();
@@ -36,7 +27,7 @@ fn raw(fmu: &Arc<Fmu>, spec: ProblemSpec, x: f64) -> Vec<f64> {
 
 #[test]
 fn worst_and_mean_aggregate_the_scenarios_simulated_alone() {
-    let (_tmp, fmu) = fmu();
+    let (_tmp, fmu) = common::bundled_fmu();
     let spec = example();
     assert_eq!(spec.scenario.len(), 2);
     for x in [0.6, 1.0, 1.4] {
@@ -94,7 +85,7 @@ fn rows(path: &Path) -> (Vec<String>, Vec<Vec<String>>) {
 
 #[test]
 fn objectives_are_raw_over_baseline_and_the_front_meets_the_constraint() {
-    let (_tmp, fmu) = fmu();
+    let (_tmp, fmu) = common::bundled_fmu();
     // The example's constraint (rear stroke >= -0.16 m) with a bound between the strokes
     // of the softest and the stiffest rear compression, so that it really cuts the space.
     let original = example();
@@ -180,7 +171,7 @@ fn objectives_are_raw_over_baseline_and_the_front_meets_the_constraint() {
 /// ratios); normalised, it runs, and set0 (seeded) scores 1 on every objective.
 #[test]
 fn a_problem_relative_to_set0_is_not_run_before_set0_is_simulated() {
-    let (_tmp, fmu) = fmu();
+    let (_tmp, fmu) = common::bundled_fmu();
     let spec = example();
     assert!(spec.objective.iter().any(|o| o.normalise));
     let mut p = FmuProblem::new(fmu, spec).unwrap();

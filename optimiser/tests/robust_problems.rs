@@ -5,7 +5,7 @@
 
 mod common;
 
-use common::{bin, cli, dir as tmp, err, json, read, run, OutputWithin};
+use common::{bin, cli, dir as tmp, err, json, read, words, OutputWithin};
 use orca_optimiser::fmu::Fmu;
 use orca_optimiser::problem::fmu_problem::FmuProblem;
 use orca_optimiser::problem::spec::{ProblemSpec, SetValue};
@@ -18,15 +18,6 @@ fn example(name: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("examples")
         .join(name)
-}
-
-fn fmu() -> (
-    orca_optimiser::orca::embedded::tempfile_path::TempFmu,
-    Arc<Fmu>,
-) {
-    let tmp = orca_optimiser::orca::embedded::temporary_fmu().unwrap();
-    let fmu = Arc::new(Fmu::open(tmp.path()).unwrap());
-    (tmp, fmu)
 }
 
 /// The robust hopa problem with its [robust] table and [[uncertain]] entries replaced by
@@ -97,7 +88,7 @@ fn ratios(fmu: &Arc<Fmu>, p: ProblemSpec, x: &[f64]) -> (Vec<f64>, Vec<f64>) {
 
 #[test]
 fn summaries_over_samples_equal_the_nominal_problem_at_each_sample() {
-    let (_t, fmu) = fmu();
+    let (_t, fmu) = common::bundled_fmu();
     let speeds = [20.0, 23.5, 25.0, 30.0];
     let x = [1.3, 1.2, 0.6, 0.7, 0.6, 0.9, 0.6, 1.4];
     let per: Vec<(Vec<f64>, Vec<f64>)> = speeds
@@ -198,7 +189,7 @@ fn summaries_over_samples_equal_the_nominal_problem_at_each_sample() {
 
 #[test]
 fn relative_tolerances_scale_the_design_and_set0_alike() {
-    let (_t, fmu) = fmu();
+    let (_t, fmu) = common::bundled_fmu();
     let x = [1.3, 1.2, 0.6, 0.7, 0.6, 0.9, 0.6, 1.4];
     // damper.front.* at +10 % and -4 %: two of the four front adjusters per sample.
     let text = hopa_with(
@@ -244,28 +235,12 @@ fn relative_tolerances_scale_the_design_and_set0_alike() {
 fn a_robust_run_keeps_its_samples_reproduces_and_resumes_after_sigkill() {
     let d = tmp("run");
     let problem = example("robust-hopa.toml");
-    let args = [
-        "--problem",
-        problem.to_str().unwrap(),
-        "--evals",
-        "400",
-        "--pop",
-        "40",
-        "--seed",
-        "5",
-    ];
+    let args = words("--problem {} --evals 400 --pop 40 --seed 5", &[&problem]);
     let go = |out: &Path, threads: &str| {
-        run(&[
-            &[
-                "optimise",
-                "--out",
-                out.to_str().unwrap(),
-                "--threads",
-                threads,
-            ][..],
-            &args[..],
-        ]
-        .concat())
+        bin()
+            .args(words("optimise --out {} --threads {}", &[&out, &threads]))
+            .args(&args)
+            .output_within()
     };
     let reference = d.join("reference");
     let o = go(&reference, "1");
@@ -338,18 +313,13 @@ fn a_robust_run_keeps_its_samples_reproduces_and_resumes_after_sigkill() {
     assert_eq!(read(&two.join("pareto.csv")), expected, "threads");
     // Worker processes (each asked for one sample of a design at a time): the same front.
     let isolated = d.join("isolated");
-    let o = run(&[
-        &[
-            "optimise",
-            "--out",
-            isolated.to_str().unwrap(),
-            "--threads",
-            "2",
-            "--isolate",
-        ][..],
-        &args[..],
-    ]
-    .concat());
+    let o = bin()
+        .args(words(
+            "optimise --out {} --threads 2 --isolate",
+            &[&isolated],
+        ))
+        .args(&args)
+        .output_within();
     assert!(o.status.success(), "{}", err(&o));
     assert_eq!(
         read(&isolated.join("pareto.csv")),
@@ -363,13 +333,8 @@ fn a_robust_run_keeps_its_samples_reproduces_and_resumes_after_sigkill() {
         let private_tmp = d.join(format!("tmp{k}"));
         std::fs::create_dir_all(&private_tmp).unwrap();
         let o = bin()
-            .args(
-                [
-                    &["optimise", "--out", out.to_str().unwrap(), "--threads", "1"][..],
-                    &args[..],
-                ]
-                .concat(),
-            )
+            .args(words("optimise --out {} --threads 1", &[&out]))
+            .args(&args)
             .env("TMPDIR", &private_tmp)
             .env("ORCA_OPT_TEST_KILL_IN_GENERATION", (k + 1).to_string())
             .output_within();
@@ -381,18 +346,10 @@ fn a_robust_run_keeps_its_samples_reproduces_and_resumes_after_sigkill() {
         );
         let saved = orca_optimiser::run::read_checkpoint(&out.join("checkpoint.bin")).unwrap();
         assert_eq!(saved.evaluations, 40 * k);
-        let o = run(&[
-            &[
-                "optimise",
-                "--resume",
-                "--out",
-                out.to_str().unwrap(),
-                "--threads",
-                "1",
-            ][..],
-            &args[..],
-        ]
-        .concat());
+        let o = bin()
+            .args(words("optimise --resume --out {} --threads 1", &[&out]))
+            .args(&args)
+            .output_within();
         assert!(o.status.success(), "{}", err(&o));
         common::assert_resumed(&err(&o), &saved, 400);
         assert_eq!(
@@ -492,17 +449,13 @@ fn bad_robust_input_is_refused_naming_the_entry() {
             "--tolerance needs --samples",
         ),
     ] {
-        let o = run(&[
-            &[
-                "robustness",
-                "--design",
-                &format!("{}:set1", fake.display()),
-                "--out",
-                d.join("r").to_str().unwrap(),
-            ][..],
-            &args[..],
-        ]
-        .concat());
+        let o = bin()
+            .args(words(
+                "robustness --design {} --out {}",
+                &[&format!("{}:set1", fake.display()), &d.join("r")],
+            ))
+            .args(&args)
+            .output_within();
         assert_refused(&o, needle);
     }
     let _ = std::fs::remove_dir_all(&d);
@@ -540,21 +493,15 @@ fn robustness_sweeps_compare_with_set0_at_each_point() {
         ]
     );
     assert_eq!(rows.len(), 1 + 2 * 4);
-    let (_t, fmu) = fmu();
+    let (_t, fmu) = common::bundled_fmu();
     let s = json(&run_dir.join("summary.json"));
-    let names = [
-        "damper.front.d1",
-        "damper.front.d2",
-        "damper.front.d3",
-        "damper.front.d4",
-        "damper.rear.d1",
-        "damper.rear.d2",
-        "damper.rear.d3",
-        "damper.rear.d4",
-    ];
+    let names: Vec<String> = ["front", "rear"]
+        .iter()
+        .flat_map(|axle| (1..=4).map(move |k| format!("damper.{axle}.d{k}")))
+        .collect();
     let x: Vec<f64> = names
         .iter()
-        .map(|n| s["knee"]["design"][n].as_f64().unwrap())
+        .map(|n| s["knee"]["design"][n.as_str()].as_f64().unwrap())
         .collect();
     for (j, v) in [22.0, 24.0, 26.0, 28.0].iter().enumerate() {
         // The nominal problem at that speed, simulated on its own.

@@ -173,22 +173,8 @@ fn several_designs_overlay_with_set0() {
         assert_eq!(times(&out.join(f)).len(), 1601, "{f}");
     }
     // Row 3's parameters give its pareto.csv objectives: w1 = peak pitch / set0's.
-    let peak = |f: &str| -> f64 {
-        let text = std::fs::read_to_string(out.join(f)).unwrap();
-        let header: Vec<&str> = text.lines().next().unwrap().split(',').collect();
-        let k = header
-            .iter()
-            .position(|h| *h == "objective.peak_pitch")
-            .unwrap();
-        text.lines()
-            .last()
-            .unwrap()
-            .split(',')
-            .nth(k)
-            .unwrap()
-            .parse()
-            .unwrap()
-    };
+    let peak = |f: &str| common::last_value(&out.join(f), "objective.peak_pitch");
+
     let row3: Vec<f64> = std::fs::read_to_string(&pareto)
         .unwrap()
         .lines()

@@ -49,8 +49,9 @@ fn parse(text: &str) -> El {
     let mut r = quick_xml::Reader::from_str(text);
     let mut stack: Vec<El> = vec![El::default()];
     loop {
-        match r.read_event().unwrap() {
-            Event::Start(e) => {
+        let event = r.read_event().unwrap();
+        match event {
+            Event::Start(ref e) | Event::Empty(ref e) => {
                 let mut el = El {
                     name: e.name().as_ref().to_string(),
                     ..El::default()
@@ -59,18 +60,10 @@ fn parse(text: &str) -> El {
                     el.attrs
                         .insert(a.key.as_ref().to_string(), a.value.to_string());
                 }
-                stack.push(el);
-            }
-            Event::Empty(e) => {
-                let mut el = El {
-                    name: e.name().as_ref().to_string(),
-                    ..El::default()
-                };
-                for a in e.attributes().flatten() {
-                    el.attrs
-                        .insert(a.key.as_ref().to_string(), a.value.to_string());
+                match event {
+                    Event::Start(_) => stack.push(el),
+                    _ => stack.last_mut().unwrap().children.push(el),
                 }
-                stack.last_mut().unwrap().children.push(el);
             }
             Event::End(_) => {
                 let el = stack.pop().unwrap();

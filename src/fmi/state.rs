@@ -116,34 +116,31 @@ impl Func {
 
     /// Every group a Model Exchange instance is asked about (the Co-Simulation-only
     /// functions included: they are illegal in every state there).
-    pub const MODEL_EXCHANGE: [Func; 26] = [
-        Func::SetDebugLogging,
-        Func::FreeInstance,
-        Func::SetupExperiment,
-        Func::EnterInitializationMode,
-        Func::ExitInitializationMode,
-        Func::Terminate,
-        Func::Reset,
-        Func::Get,
-        Func::Set,
-        Func::GetFmuState,
-        Func::FmuStateOther,
-        Func::GetDirectionalDerivative,
-        Func::SetRealInputDerivatives,
-        Func::GetRealOutputDerivatives,
-        Func::DoStep,
-        Func::CancelStep,
-        Func::GetStatus,
-        Func::EnterEventMode,
-        Func::NewDiscreteStates,
-        Func::EnterContinuousTimeMode,
-        Func::CompletedIntegratorStep,
-        Func::SetTime,
-        Func::SetContinuousStates,
-        Func::GetEventIndicators,
-        Func::GetDerivatives,
-        Func::GetNominalsOfContinuousStates,
-    ];
+    pub const MODEL_EXCHANGE: [Func; 26] = {
+        let only = [
+            Func::EnterEventMode,
+            Func::NewDiscreteStates,
+            Func::EnterContinuousTimeMode,
+            Func::CompletedIntegratorStep,
+            Func::SetTime,
+            Func::SetContinuousStates,
+            Func::GetEventIndicators,
+            Func::GetDerivatives,
+            Func::GetNominalsOfContinuousStates,
+        ];
+        // ALL, then Model Exchange's own.
+        let mut out = [Func::SetDebugLogging; 26];
+        let mut k = 0;
+        while k < out.len() {
+            out[k] = if k < Func::ALL.len() {
+                Func::ALL[k]
+            } else {
+                only[k - Func::ALL.len()]
+            };
+            k += 1;
+        }
+        out
+    };
 }
 
 const I: u16 = State::Instantiated.bit();

@@ -7,6 +7,21 @@
 
 pub mod answers;
 
+/// The FMI 2.0 states the fuzzers' models reach (Co-Simulation and Model Exchange, the
+/// standard's sections 4.2.4 and 3.2.3): instantiated, initialisation mode, step complete,
+/// step failed, event mode, continuous-time mode, terminated, error.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum St {
+    I,
+    Im,
+    Sc,
+    Sf,
+    Em,
+    Ct,
+    T,
+    E,
+}
+
 /// A standard's state table as data, for the fuzzers' models of it: the states in column
 /// order and, per group of calls, a row with `x` where those calls are legal.
 pub struct StateTable<S: 'static> {

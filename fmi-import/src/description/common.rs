@@ -41,6 +41,42 @@ pub(super) struct CoSim {
     pub(super) can_get_and_set_state3: Option<String>,
 }
 
+/// The root element of either standard, over its own variables, type definitions and
+/// model structure; the instance's identity is FMI 2.0's `guid` or FMI 3.0's
+/// `instantiationToken`, the one its version requires.
+#[derive(Debug, Deserialize)]
+pub(super) struct Root<V, T, S> {
+    #[serde(rename = "@modelName")]
+    pub(super) model_name: String,
+    #[serde(rename = "@guid")]
+    pub(super) guid: Option<String>,
+    #[serde(rename = "@instantiationToken")]
+    pub(super) instantiation_token: Option<String>,
+    #[serde(rename = "@description")]
+    pub(super) description: Option<String>,
+    #[serde(rename = "@generationTool")]
+    pub(super) generation_tool: Option<String>,
+    #[serde(rename = "CoSimulation")]
+    pub(super) co_simulation: Option<CoSim>,
+    #[serde(rename = "ModelExchange")]
+    pub(super) model_exchange: Option<MeAttrs>,
+    #[serde(rename = "DefaultExperiment")]
+    pub(super) default_experiment: Option<DefaultExperiment>,
+    #[serde(rename = "ModelVariables")]
+    pub(super) model_variables: V,
+    #[serde(rename = "UnitDefinitions")]
+    pub(super) unit_definitions: Option<UnitDefinitions>,
+    #[serde(rename = "TypeDefinitions")]
+    pub(super) type_definitions: Option<T>,
+    #[serde(rename = "ModelStructure")]
+    pub(super) model_structure: Option<S>,
+}
+
+/// The value of the attribute `name`, which the standard requires.
+pub(super) fn required(name: &str, value: Option<String>) -> Result<String, FmuError> {
+    value.ok_or_else(|| FmuError::MalformedXml(format!("missing field `{name}`")))
+}
+
 #[derive(Debug, Deserialize)]
 pub(super) struct MeAttrs {
     #[serde(rename = "@modelIdentifier")]

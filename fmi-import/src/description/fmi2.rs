@@ -5,31 +5,8 @@ use super::common::*;
 use super::validation::*;
 use super::*;
 
-#[derive(Debug, Deserialize)]
-pub(super) struct Root2 {
-    #[serde(rename = "@modelName")]
-    pub(super) model_name: String,
-    #[serde(rename = "@guid")]
-    pub(super) guid: String,
-    #[serde(rename = "@description")]
-    pub(super) description: Option<String>,
-    #[serde(rename = "@generationTool")]
-    pub(super) generation_tool: Option<String>,
-    #[serde(rename = "CoSimulation")]
-    pub(super) co_simulation: Option<CoSim>,
-    #[serde(rename = "ModelExchange")]
-    pub(super) model_exchange: Option<MeAttrs>,
-    #[serde(rename = "DefaultExperiment")]
-    pub(super) default_experiment: Option<DefaultExperiment>,
-    #[serde(rename = "ModelVariables")]
-    pub(super) model_variables: ModelVariables2,
-    #[serde(rename = "UnitDefinitions")]
-    pub(super) unit_definitions: Option<UnitDefinitions>,
-    #[serde(rename = "TypeDefinitions")]
-    pub(super) type_definitions: Option<TypeDefinitions2>,
-    #[serde(rename = "ModelStructure")]
-    pub(super) model_structure: Option<ModelStructure2>,
-}
+/// The FMI 2.0 root element.
+pub(super) type Root2 = Root<ModelVariables2, TypeDefinitions2, ModelStructure2>;
 
 #[derive(Debug, Deserialize)]
 pub(super) struct TypeDefinitions2 {
@@ -193,7 +170,7 @@ pub(super) fn parse2(xml: &str, fmi_version: String) -> Result<ModelDescription,
         model_name: root.model_name,
         description: root.description,
         generation_tool: root.generation_tool,
-        guid: root.guid,
+        guid: required("@guid", root.guid)?,
         cs,
         model_exchange: root.model_exchange.map(|m| m.model_identifier),
         default_experiment: root.default_experiment,

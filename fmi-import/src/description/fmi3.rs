@@ -6,31 +6,8 @@ use super::common::*;
 use super::validation::*;
 use super::*;
 
-#[derive(Debug, Deserialize)]
-pub(super) struct Root3 {
-    #[serde(rename = "@modelName")]
-    pub(super) model_name: String,
-    #[serde(rename = "@instantiationToken")]
-    pub(super) instantiation_token: String,
-    #[serde(rename = "@description")]
-    pub(super) description: Option<String>,
-    #[serde(rename = "@generationTool")]
-    pub(super) generation_tool: Option<String>,
-    #[serde(rename = "CoSimulation")]
-    pub(super) co_simulation: Option<CoSim>,
-    #[serde(rename = "ModelExchange")]
-    pub(super) model_exchange: Option<MeAttrs>,
-    #[serde(rename = "DefaultExperiment")]
-    pub(super) default_experiment: Option<DefaultExperiment>,
-    #[serde(rename = "ModelVariables")]
-    pub(super) model_variables: ModelVariables3,
-    #[serde(rename = "UnitDefinitions")]
-    pub(super) unit_definitions: Option<UnitDefinitions>,
-    #[serde(rename = "TypeDefinitions")]
-    pub(super) type_definitions: Option<TypeDefinitions3>,
-    #[serde(rename = "ModelStructure")]
-    pub(super) model_structure: Option<ModelStructure3>,
-}
+/// The FMI 3.0 root element.
+pub(super) type Root3 = Root<ModelVariables3, TypeDefinitions3, ModelStructure3>;
 
 #[derive(Debug, Deserialize, Default)]
 pub(super) struct TypeDefinitions3 {
@@ -271,7 +248,7 @@ pub(super) fn parse3(xml: &str, fmi_version: String) -> Result<ModelDescription,
         model_name: root.model_name,
         description: root.description,
         generation_tool: root.generation_tool,
-        guid: root.instantiation_token,
+        guid: required("@instantiationToken", root.instantiation_token)?,
         cs,
         model_exchange: root.model_exchange.map(|m| m.model_identifier),
         default_experiment: root.default_experiment,

@@ -15,19 +15,8 @@ pub struct BenchmarkArgs {
     /// Number of objectives (DTLZ2 only; ZDT problems have two).
     #[arg(long, default_value_t = 2)]
     objectives: usize,
-    /// Evaluation budget.
-    #[arg(long, default_value_t = 6000, allow_negative_numbers = true)]
-    evals: i64,
-    /// Population size.
-    #[arg(long, default_value_t = 100, allow_negative_numbers = true)]
-    pop: i64,
-    /// Seed of the random numbers (a whole number >= 0).
-    #[arg(long, default_value_t = 1, value_parser = parse_seed, allow_negative_numbers = true)]
-    seed: u64,
     #[command(flatten)]
-    pub operators: OperatorArgs,
-    #[arg(long, default_value = "nsga2", value_parser = algorithm_parser(), help = algorithm_help())]
-    algorithm: String,
+    pub search: SearchArgs,
     /// Worker threads (the result does not depend on them).
     #[arg(long, default_value_t = 1)]
     threads: usize,
@@ -46,8 +35,11 @@ pub fn benchmark(a: BenchmarkArgs) -> Result<()> {
     if n_var < 2 {
         return Err(usage("--vars must be at least 2"));
     }
-    if a.evals <= 0 {
-        return Err(usage(format!("--evals must be positive, got {}", a.evals)));
+    if a.search.evals <= 0 {
+        return Err(usage(format!(
+            "--evals must be positive, got {}",
+            a.search.evals
+        )));
     }
     if a.threads == 0 {
         return Err(usage("--threads must be at least 1"));
@@ -70,15 +62,7 @@ pub fn benchmark(a: BenchmarkArgs) -> Result<()> {
         n_var,
         n_obj: a.objectives,
     };
-    let settings = RunSettings {
-        algorithm: a.algorithm.clone(),
-        evaluations: a.evals as u64,
-        population: a.pop.max(0) as usize,
-        seed: a.seed,
-        reference: RunSettings::reference_for(a.objectives),
-        operators: a.operators.to_operators(&a.algorithm)?,
-        partitions: a.operators.partitions,
-    };
+    let settings = a.search.settings(a.objectives)?;
     if a.batch == Some(0) {
         return Err(usage("--batch must be at least 1"));
     }
@@ -114,8 +98,8 @@ pub fn benchmark(a: BenchmarkArgs) -> Result<()> {
         .collect();
     report::write_csv(&a.out.join("designs.csv"), &design_header, &design_rows).map_err(out_err)?;
     let summary = json!({
-        "problem": a.problem, "variables": n_var, "objectives": a.objectives, "algorithm": a.algorithm, "evaluations": state.evaluations,
-        "population": a.pop, "seed": a.seed, "hypervolume": hv, "hypervolume_reference": reference, "igd": igd_v,
+        "problem": a.problem, "variables": n_var, "objectives": a.objectives, "algorithm": a.search.algorithm, "evaluations": state.evaluations,
+        "population": a.search.pop, "seed": a.search.seed, "hypervolume": hv, "hypervolume_reference": reference, "igd": igd_v,
         "population_hypervolume": population_hv,
         "front_size": front.len(), "wall_time_s": wall, "cache_hits": state.cache_hits(),
         "batch": state.algorithm.batch(), "surrogate": state.algorithm.surrogate_cost(),
@@ -129,7 +113,7 @@ pub fn benchmark(a: BenchmarkArgs) -> Result<()> {
         "{} ({} vars), {}: hypervolume {hv:.6}, IGD {igd_v:.6}, {} points, {wall:.2} s",
         a.problem,
         n_var,
-        a.algorithm,
+        a.search.algorithm,
         front.len()
     );
     Ok(())

@@ -337,6 +337,40 @@ pub fn export_fmu(out: &Path, fmi: &str, add_binaries: &[String]) -> Result<()> 
     Ok(())
 }
 
+/// The flags of every command that runs a search of its own: the algorithm, its budget,
+/// population and seed, and its operators.
+#[derive(clap::Args, Clone, Debug)]
+pub struct SearchArgs {
+    #[arg(long, default_value = "nsga2", value_parser = algorithm_parser(), help = algorithm_help())]
+    pub algorithm: String,
+    /// Evaluation budget (simulations; may be raised on --resume).
+    #[arg(long, default_value_t = 6000, allow_negative_numbers = true)]
+    pub evals: i64,
+    /// Population size.
+    #[arg(long, default_value_t = 100, allow_negative_numbers = true)]
+    pub pop: i64,
+    /// Seed of the random numbers (a whole number >= 0): one seed, one result.
+    #[arg(long, default_value_t = 1, value_parser = parse_seed, allow_negative_numbers = true)]
+    pub seed: u64,
+    #[command(flatten)]
+    pub operators: OperatorArgs,
+}
+
+impl SearchArgs {
+    /// The run settings for a problem of `objectives` objectives.
+    pub fn settings(&self, objectives: usize) -> Result<RunSettings> {
+        Ok(RunSettings {
+            algorithm: self.algorithm.clone(),
+            evaluations: self.evals.max(0) as u64,
+            population: self.pop.max(0) as usize,
+            seed: self.seed,
+            reference: RunSettings::reference_for(objectives),
+            operators: self.operators.to_operators(&self.algorithm)?,
+            partitions: self.operators.partitions,
+        })
+    }
+}
+
 /// The variation operators of NSGA-II and NSGA-III on the command line; unset, each takes
 /// the algorithm's default (`algorithm::default_operators`).
 #[derive(clap::Args, Clone, Debug)]

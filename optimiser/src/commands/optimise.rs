@@ -16,15 +16,6 @@ pub struct OptimiseArgs {
     /// Valve system: 1, 2, 3 or 4-way adjustable dampers [default: 4]; not with --problem.
     #[arg(long)]
     pub valves: Option<u8>,
-    /// Evaluation budget (simulations; may be raised on --resume).
-    #[arg(long, default_value_t = 6000, allow_negative_numbers = true)]
-    pub evals: i64,
-    /// Population size.
-    #[arg(long, default_value_t = 100, allow_negative_numbers = true)]
-    pub pop: i64,
-    /// Seed of the random numbers (a whole number >= 0): one seed, one result.
-    #[arg(long, default_value_t = 1, value_parser = parse_seed, allow_negative_numbers = true)]
-    pub seed: u64,
     /// Worker threads (default: all cores).
     #[arg(long)]
     pub threads: Option<usize>,
@@ -33,9 +24,7 @@ pub struct OptimiseArgs {
     #[arg(long)]
     pub batch: Option<usize>,
     #[command(flatten)]
-    pub operators: OperatorArgs,
-    #[arg(long, default_value = "nsga2", value_parser = algorithm_parser(), help = algorithm_help())]
-    pub algorithm: String,
+    pub search: SearchArgs,
     /// TOML problem file: design variables, scenarios, objectives, constraints.
     #[arg(long)]
     pub problem: Option<PathBuf>,
@@ -176,7 +165,7 @@ fn load_problem(
     }
     // A robust problem's samples come from the run's seed (unless its [robust] gives one),
     // alike on every MPI rank, and go with the problem into the records.
-    spec::draw_sample_set(&mut spec, a.seed).map_err(usage)?;
+    spec::draw_sample_set(&mut spec, a.search.seed).map_err(usage)?;
     Ok(spec)
 }
 
@@ -223,11 +212,17 @@ pub fn optimise_with(
     let mut a = a.clone();
     a.out = output_folder(&a, quiet);
     let a = &a;
-    if a.evals <= 0 {
-        return Err(usage(format!("--evals must be positive, got {}", a.evals)));
+    if a.search.evals <= 0 {
+        return Err(usage(format!(
+            "--evals must be positive, got {}",
+            a.search.evals
+        )));
     }
-    if a.pop < 4 {
-        return Err(usage(format!("--pop must be at least 4, got {}", a.pop)));
+    if a.search.pop < 4 {
+        return Err(usage(format!(
+            "--pop must be at least 4, got {}",
+            a.search.pop
+        )));
     }
     if a.batch == Some(0) {
         return Err(usage("--batch must be at least 1"));
@@ -326,15 +321,7 @@ fn drive<P: Problem>(
     quiet: bool,
     cluster: Option<&Cluster>,
 ) -> Result<(RunState, f64, usize)> {
-    let settings = RunSettings {
-        algorithm: a.algorithm.clone(),
-        evaluations: a.evals as u64,
-        population: a.pop as usize,
-        seed: a.seed,
-        reference: RunSettings::reference_for(problem.objective_names().len()),
-        operators: a.operators.to_operators(&a.algorithm)?,
-        partitions: a.operators.partitions,
-    };
+    let settings = a.search.settings(problem.objective_names().len())?;
     let checkpoint = a.out.join("checkpoint.bin");
     let threads = a.threads.unwrap_or_else(default_threads);
     let driver = if a.resume {

@@ -5,22 +5,11 @@ use super::*;
 
 #[derive(Args)]
 pub struct StudyArgs {
-    /// Evaluation budget of each optimisation (simulations; the paper used 6000).
-    #[arg(long, default_value_t = 6000, allow_negative_numbers = true)]
-    evals: i64,
-    /// Population size of each optimisation (the paper used 100).
-    #[arg(long, default_value_t = 100, allow_negative_numbers = true)]
-    pop: i64,
-    /// Seed of the random numbers (a whole number >= 0).
-    #[arg(long, default_value_t = 1, value_parser = parse_seed, allow_negative_numbers = true)]
-    seed: u64,
     /// Worker threads (default: all cores; the result does not depend on them).
     #[arg(long)]
     threads: Option<usize>,
     #[command(flatten)]
-    operators: OperatorArgs,
-    #[arg(long, default_value = "nsga2", value_parser = algorithm_parser(), help = algorithm_help())]
-    algorithm: String,
+    pub search: SearchArgs,
     /// Output folder (a folder per case, comparison.csv, comparison-numbers.csv, report).
     #[arg(long, default_value = "out/study")]
     out: PathBuf,
@@ -65,16 +54,12 @@ mod paper {
             let out = a.out.join(format!("{scenario}-{valves}way"));
             let args = OptimiseArgs {
                 no_ssp: true,
-                operators: a.operators.clone(),
+                search: a.search.clone(),
                 fmu: None,
                 scenario: Some(scenario.into()),
                 valves: Some(valves),
-                evals: a.evals,
-                pop: a.pop,
-                seed: a.seed,
                 threads: a.threads,
                 batch: None,
-                algorithm: a.algorithm.clone(),
                 problem: None,
                 out: out.clone(),
                 resume: a.resume && out.join("checkpoint.bin").exists(),

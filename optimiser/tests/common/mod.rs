@@ -72,13 +72,24 @@ impl OutputWithin for Command {
     }
 }
 
+/// The bundled FMU, written to a temporary file (removed when the first value is dropped)
+/// and opened.
+pub fn bundled_fmu() -> (
+    orca_optimiser::orca::embedded::tempfile_path::TempFmu,
+    std::sync::Arc<orca_optimiser::fmu::Fmu>,
+) {
+    let tmp = orca_optimiser::orca::embedded::temporary_fmu().unwrap();
+    let fmu = std::sync::Arc::new(orca_optimiser::fmu::Fmu::open(tmp.path()).unwrap());
+    (tmp, fmu)
+}
+
 /// orca-opt, to be given its arguments.
 pub fn bin() -> Command {
     Command::new(env!("CARGO_BIN_EXE_orca-opt"))
 }
 
 /// Runs orca-opt with `args`.
-pub fn run(args: &[&str]) -> Output {
+pub fn run(args: &[impl AsRef<OsStr>]) -> Output {
     bin().args(args).output_within()
 }
 
@@ -186,6 +197,16 @@ pub fn read(p: &Path) -> String {
 /// A JSON file, parsed.
 pub fn json(path: &Path) -> serde_json::Value {
     serde_json::from_slice(&std::fs::read(path).unwrap()).unwrap()
+}
+
+/// The number in column `column` of the last row of a CSV file (a time series' final value).
+pub fn last_value(path: &Path, column: &str) -> f64 {
+    let rows = csv(path);
+    let k = rows[0]
+        .iter()
+        .position(|h| h == column)
+        .unwrap_or_else(|| panic!("{}: no column {column}", path.display()));
+    rows.last().unwrap()[k].parse().unwrap()
 }
 
 /// A CSV file whose cells hold no commas (but may be quoted), as rows of cells.
