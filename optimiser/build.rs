@@ -2,21 +2,27 @@
 //! and FMI 3.0 (release builds of the root crate and of fmi3-fmu, made by a nested cargo
 //! in a separate target folder), its modelDescription.xml and its documentation — so that
 //! `orca-opt export-fmu` and the default study need nothing else on a fresh clone.
+//!
+//! The generated files are taken from the folder cargo names for the root crate's build
+//! script (its `build-script-executed` message), not looked for among earlier builds.
 
 use std::path::{Path, PathBuf};
-use std::process::Command;
+use std::process::{Command, Stdio};
 
-fn newest(dir: &Path, file: &str) -> Option<PathBuf> {
-    let mut best: Option<(std::time::SystemTime, PathBuf)> = None;
-    for e in std::fs::read_dir(dir).ok()?.flatten() {
-        let p = e.path().join("out").join(file);
-        if let Ok(m) = std::fs::metadata(&p).and_then(|m| m.modified()) {
-            if best.as_ref().is_none_or(|(t, _)| m > *t) {
-                best = Some((m, p));
-            }
+/// The `out_dir` of package `package`'s build script, from cargo's JSON messages: the
+/// folder `build/<package>-<hash>/out` (the package id's spelling varies with the folder the
+/// workspace is in; the folder's name does not).
+fn build_script_out_dir(messages: &str, package: &str) -> Option<PathBuf> {
+    messages.lines().find_map(|line| {
+        let m: serde_json::Value = serde_json::from_str(line).ok()?;
+        if m["reason"] != "build-script-executed" {
+            return None;
         }
-    }
-    best.map(|(_, p)| p)
+        let dir = PathBuf::from(m["out_dir"].as_str()?);
+        let unit = dir.parent()?.file_name()?.to_str()?;
+        let hash = unit.strip_prefix(package)?.strip_prefix('-')?;
+        hash.chars().all(|c| c.is_ascii_hexdigit()).then_some(dir)
+    })
 }
 
 fn main() {
@@ -25,6 +31,7 @@ fn main() {
     for p in [
         "src",
         "build.rs",
+        "build",
         "Cargo.toml",
         "modelDescription",
         "fmi3-fmu",
@@ -40,37 +47,48 @@ fn main() {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     // Two invocations: built together, the FMI 3.0 library would get the FMI 2.0 exports
     // too (cargo unifies the model crate's features).
+    let mut generated: Option<PathBuf> = None;
     for package in ["orca-rally-car", "orca-rally-car-fmi3"] {
         let mut cmd = Command::new(&cargo);
         cmd.current_dir(&root)
             .args(["build", "--release", "-p", package, "--lib", "--target-dir"])
             .arg(&fmu_target)
+            .args(["--message-format", "json-render-diagnostics"])
+            .stdout(Stdio::piped())
             .env_remove("RUSTC_WORKSPACE_WRAPPER")
             .env_remove("RUSTC_WRAPPER")
             .env_remove("CARGO_TARGET_DIR")
             .env_remove("CARGO_BUILD_TARGET_DIR")
             .env_remove("CARGO_ENCODED_RUSTFLAGS")
             .env_remove("RUSTFLAGS");
-        let status = cmd
-            .status()
+        let run = cmd
+            .output()
             .expect("run the nested cargo build of the FMU crate");
         assert!(
-            status.success(),
+            run.status.success(),
             "building the FMU crate ({package}) failed"
         );
+        if package == "orca-rally-car" {
+            generated =
+                build_script_out_dir(&String::from_utf8_lossy(&run.stdout), "orca-rally-car");
+        }
     }
-    let so3 = fmu_target.join("release").join("liborca_rally_car_fmi3.so");
-    assert!(so3.exists(), "{} was not produced", so3.display());
-    std::fs::copy(&so3, out.join("OrcaRallyCar-fmi3.so")).unwrap();
-    let so = fmu_target.join("release").join("liborca_rally_car.so");
-    assert!(so.exists(), "{} was not produced", so.display());
-    std::fs::copy(&so, out.join("OrcaRallyCar.so")).unwrap();
-    let build_dir = fmu_target.join("release").join("build");
-    let xml = newest(&build_dir, "modelDescription.xml").expect("generated modelDescription.xml");
-    let xml3 =
-        newest(&build_dir, "modelDescription3.xml").expect("generated modelDescription3.xml");
-    std::fs::copy(xml3, out.join("modelDescription3.xml")).unwrap();
-    let html = newest(&build_dir, "index.html").expect("generated index.html");
-    std::fs::copy(xml, out.join("modelDescription.xml")).unwrap();
-    std::fs::copy(html, out.join("index.html")).unwrap();
+    let generated = generated.expect("cargo named the FMU crate's build-script folder");
+    let copy = |from: &Path, to: &str| {
+        assert!(from.exists(), "{} was not produced", from.display());
+        std::fs::copy(from, out.join(to)).unwrap();
+    };
+    let release = fmu_target.join("release");
+    copy(
+        &release.join("liborca_rally_car_fmi3.so"),
+        "OrcaRallyCar-fmi3.so",
+    );
+    copy(&release.join("liborca_rally_car.so"), "OrcaRallyCar.so");
+    for file in [
+        "modelDescription.xml",
+        "modelDescription3.xml",
+        "index.html",
+    ] {
+        copy(&generated.join(file), file);
+    }
 }

@@ -582,14 +582,8 @@ impl<'a> Fuzz<'a> {
 
 #[test]
 fn random_call_sequences_never_break_the_fmu() {
-    let calls: u64 = std::env::var("ORCA_FUZZ_CALLS")
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(100_000);
-    let seed: u64 = std::env::var("ORCA_FUZZ_SEED")
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(20_261_212);
+    let calls: u64 = env_or("ORCA_FUZZ_CALLS", 100_000);
+    let seed: u64 = env_or("ORCA_FUZZ_SEED", 20_261_212);
     let fmu = Fmu::load();
     let reference = {
         let r = Inst::new(&fmu, None);

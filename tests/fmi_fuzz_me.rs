@@ -118,14 +118,8 @@ fn legal_run(i: &Inst) -> (f64, f64, f64) {
 
 #[test]
 fn model_exchange_misuse_is_refused_and_a_legal_run_recovers() {
-    let calls: u64 = std::env::var("ORCA_FUZZ_ME_CALLS")
-        .ok()
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(50_000);
-    let seed: u64 = std::env::var("ORCA_FUZZ_SEED")
-        .ok()
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(0x05ee_d0fe);
+    let calls: u64 = env_or("ORCA_FUZZ_ME_CALLS", 50_000);
+    let seed: u64 = env_or("ORCA_FUZZ_SEED", 0x05ee_d0fe);
     let fmu = Fmu::load();
     let reference = legal_run(&Inst::model_exchange(&fmu));
     assert_eq!(

@@ -33,10 +33,7 @@ fn cycle(fmu: &Fmu) -> u64 {
 
 #[test]
 fn lifecycle_cycles() {
-    let cycles: usize = std::env::var("ORCA_MEMORY_CYCLES")
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(500);
+    let cycles: usize = env_or("ORCA_MEMORY_CYCLES", 500);
     let fmu = Fmu::load();
     let reference = cycle(&fmu);
     let f = &fmu;

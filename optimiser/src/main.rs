@@ -134,39 +134,42 @@ pub(crate) fn exit_code(err: &anyhow::Error) -> u8 {
     if err.downcast_ref::<InterruptedError>().is_some() {
         return exit::INTERRUPTED;
     }
-    if err.downcast_ref::<UsageError>().is_some() {
-        return exit::USAGE;
+    marked(err)
+        .or_else(|| err.chain().find_map(marked))
+        .unwrap_or(exit::FAILURE)
+}
+
+/// An error, or a layer of one, that may be one of the markers.
+trait Marker {
+    fn find<T: std::error::Error + Send + Sync + 'static>(&self) -> Option<&T>;
+}
+
+impl Marker for anyhow::Error {
+    fn find<T: std::error::Error + Send + Sync + 'static>(&self) -> Option<&T> {
+        self.downcast_ref::<T>()
     }
-    if err.downcast_ref::<OutputError>().is_some() {
-        return exit::OUTPUT;
+}
+
+impl Marker for dyn std::error::Error + 'static {
+    fn find<T: std::error::Error + Send + Sync + 'static>(&self) -> Option<&T> {
+        self.downcast_ref::<T>()
     }
-    if let Some(f) = err.downcast_ref::<orca_optimiser::fmu::FmuError>() {
-        return fmu_code(f);
+}
+
+/// The exit code of the first marker `e` is, in the order they decide: usage, output, the
+/// FMU, a worker refused.
+fn marked<E: Marker + ?Sized>(e: &E) -> Option<u8> {
+    use orca_optimiser::fmu::FmuError;
+    use orca_optimiser::isolate::WorkerRefused;
+    if e.find::<UsageError>().is_some() {
+        Some(exit::USAGE)
+    } else if e.find::<OutputError>().is_some() {
+        Some(exit::OUTPUT)
+    } else if let Some(f) = e.find::<FmuError>() {
+        Some(fmu_code(f))
+    } else {
+        e.find::<WorkerRefused>().map(|_| exit::FMU)
     }
-    if err
-        .downcast_ref::<orca_optimiser::isolate::WorkerRefused>()
-        .is_some()
-    {
-        return exit::FMU;
-    }
-    for cause in err.chain() {
-        if cause.downcast_ref::<UsageError>().is_some() {
-            return exit::USAGE;
-        }
-        if cause.downcast_ref::<OutputError>().is_some() {
-            return exit::OUTPUT;
-        }
-        if let Some(f) = cause.downcast_ref::<orca_optimiser::fmu::FmuError>() {
-            return fmu_code(f);
-        }
-        if cause
-            .downcast_ref::<orca_optimiser::isolate::WorkerRefused>()
-            .is_some()
-        {
-            return exit::FMU;
-        }
-    }
-    exit::FAILURE
 }
 
 fn main() -> ExitCode {

@@ -7,6 +7,15 @@
 
 pub mod answers;
 
+/// The number in environment variable `name` (a test's size, a fuzzer's seed), or `default`
+/// when it is unset or not a number of that type.
+pub fn env_or<T: std::str::FromStr>(name: &str, default: T) -> T {
+    std::env::var(name)
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(default)
+}
+
 /// The FMI 2.0 states the fuzzers' models reach (Co-Simulation and Model Exchange, the
 /// standard's sections 4.2.4 and 3.2.3): instantiated, initialisation mode, step complete,
 /// step failed, event mode, continuous-time mode, terminated, error.

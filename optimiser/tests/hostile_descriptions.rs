@@ -1,57 +1,15 @@
-//! The importer against hostile input: a seeded random-mutation fuzzer over model-description
-//! bytes (95,000 cases) and over the bytes of a whole `.fmu` archive (5,000 cases) — no
-//! panic, no case over 1 s — and the named tricks, each refused by `orca-opt info` with
-//! exit 3 and one line: deep nesting, a DOCTYPE with entities (the "billion laughs"),
-//! invalid UTF-8, an oversized description.
+//! Hostile model descriptions through the command line: the named tricks, each refused by
+//! `orca-opt info` with exit 3 and one line: deep nesting, a DOCTYPE with entities (the
+//! "billion laughs"), invalid UTF-8, an oversized description. The importer's own fuzzer
+//! over random mutations is in fmi-import's tests (`description_fuzz.rs`).
 
 mod common;
 
 use common::cli;
 
-use orca_optimiser::fmu::testing::Mutator;
-use orca_optimiser::fmu::{unpack, ModelDescription};
+use orca_optimiser::fmu::ModelDescription;
 use std::io::Write;
-use std::panic::{catch_unwind, AssertUnwindSafe};
-use std::time::{Duration, Instant};
-
-#[test]
-fn mutated_model_descriptions_and_archives_never_panic() {
-    let mut rng = Mutator::new(16);
-    let base = common::XML.as_bytes();
-    let mut slowest = Duration::ZERO;
-    let mut refused = 0;
-    for case in 0..95_000 {
-        let bytes = rng.mutate(base);
-        let text = String::from_utf8_lossy(&bytes);
-        let t = Instant::now();
-        let r = catch_unwind(AssertUnwindSafe(|| ModelDescription::parse(&text)));
-        slowest = slowest.max(t.elapsed());
-        match r {
-            Ok(Err(_)) => refused += 1,
-            Ok(Ok(_)) => {}
-            Err(_) => panic!("case {case} panicked: {text}"),
-        }
-    }
-    assert!(refused > 50_000, "{refused} refused");
-    // Whole archives: the tiny FMU's bytes, mutated, opened as an FMU.
-    let d = common::dir("fuzz-zip");
-    let fmu = std::fs::read(common::build(0, &d)).unwrap();
-    let path = d.join("m.fmu");
-    for case in 0..5_000 {
-        let bytes = rng.mutate(&fmu);
-        std::fs::File::create(&path)
-            .unwrap()
-            .write_all(&bytes)
-            .unwrap();
-        let t = Instant::now();
-        let r = catch_unwind(AssertUnwindSafe(|| unpack(&path).map(|u| u.dir.clone())));
-        slowest = slowest.max(t.elapsed());
-        assert!(r.is_ok(), "archive case {case} panicked");
-    }
-    // Bounded by the case count, not by wall time: the slowest case is reported, never
-    // asserted (a slow machine must not fail the test).
-    eprintln!("100000 cases; slowest {slowest:?}");
-}
+use std::time::Instant;
 
 /// The tiny FMU with `xml` (bytes) as its model description.
 fn fmu_with(d: &std::path::Path, name: &str, xml: &[u8]) -> std::path::PathBuf {
