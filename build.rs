@@ -237,6 +237,38 @@ fn main() {
 }
 
 /// Whether a dependency pattern ("prefix.*" or a name) covers a variable name.
+/// The attributes of `<fmiModelDescription>` both standards write, from `fmiVersion` to
+/// `variableNamingConvention`; `identity` is FMI 2.0's `guid` or FMI 3.0's
+/// `instantiationToken`.
+fn root_attributes(m: &Model, version: &str, identity: &str, guid: &str) -> String {
+    format!(
+        r#"fmiVersion="{version}" modelName="{}" {identity}="{guid}" description="{}" author="{}" version="{}" copyright="{}" license="{}" generationTool="{}" generationDateAndTime="{}" variableNamingConvention="structured""#,
+        esc(&m.name),
+        esc(&m.description),
+        esc(&m.author),
+        esc(&m.version),
+        esc(&m.copyright),
+        esc(&m.license),
+        esc(&m.generation_tool),
+        m.generation_date
+    )
+}
+
+/// One `<Unknown>` of FMI 2.0's model structure with its dependencies (by index).
+fn unknown_with_dependencies<'a>(
+    x: &mut String,
+    index: usize,
+    dependencies: impl Iterator<Item = &'a Assigned<'a>>,
+) {
+    let deps: Vec<String> = dependencies.map(|k| k.index.to_string()).collect();
+    writeln!(
+        x,
+        r#"      <Unknown index="{index}" dependencies="{}"/>"#,
+        deps.join(" ")
+    )
+    .unwrap();
+}
+
 fn pattern_matches(pattern: &str, name: &str) -> bool {
     match pattern.strip_suffix(".*") {
         Some(prefix) => name.starts_with(prefix) && name[prefix.len()..].starts_with('.'),

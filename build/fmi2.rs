@@ -10,16 +10,8 @@ pub(crate) fn model_description(t: &Table, vars: &[Assigned], guid: &str) -> Str
     writeln!(x, r#"<?xml version="1.0" encoding="UTF-8"?>"#).unwrap();
     writeln!(
         x,
-        r#"<fmiModelDescription fmiVersion="2.0" modelName="{}" guid="{}" description="{}" author="{}" version="{}" copyright="{}" license="{}" generationTool="{}" generationDateAndTime="{}" variableNamingConvention="structured" numberOfEventIndicators="{}">"#,
-        esc(&m.name),
-        guid,
-        esc(&m.description),
-        esc(&m.author),
-        esc(&m.version),
-        esc(&m.copyright),
-        esc(&m.license),
-        esc(&m.generation_tool),
-        m.generation_date,
+        r#"<fmiModelDescription {} numberOfEventIndicators="{}">"#,
+        root_attributes(m, "2.0", "guid", guid),
         m.event_indicators
     )
     .unwrap();
@@ -73,17 +65,7 @@ pub(crate) fn model_description(t: &Table, vars: &[Assigned], guid: &str) -> Str
     // (below).
     writeln!(x, "    <Outputs>").unwrap();
     for a in vars.iter().filter(|a| a.var.causality == "output") {
-        let deps: Vec<String> = output_dependencies(m, vars, a)
-            .iter()
-            .map(|k| k.index.to_string())
-            .collect();
-        writeln!(
-            x,
-            r#"      <Unknown index="{}" dependencies="{}"/>"#,
-            a.index,
-            deps.join(" ")
-        )
-        .unwrap();
+        unknown_with_dependencies(&mut x, a.index, output_dependencies(m, vars, a).into_iter());
     }
     writeln!(x, "    </Outputs>").unwrap();
     let derivatives = derivatives(vars);
@@ -121,18 +103,10 @@ pub(crate) fn model_description(t: &Table, vars: &[Assigned], guid: &str) -> Str
                     a.var.name
                 );
             }
-            let deps: Vec<String> = knowns
+            let deps = knowns
                 .iter()
-                .filter(|k| patterns.iter().any(|p| pattern_matches(p, &k.var.name)))
-                .map(|k| k.index.to_string())
-                .collect();
-            writeln!(
-                x,
-                r#"      <Unknown index="{}" dependencies="{}"/>"#,
-                a.index,
-                deps.join(" ")
-            )
-            .unwrap();
+                .filter(|k| patterns.iter().any(|p| pattern_matches(p, &k.var.name)));
+            unknown_with_dependencies(&mut x, a.index, deps.copied());
         }
         writeln!(x, "    </InitialUnknowns>").unwrap();
     }

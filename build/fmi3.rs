@@ -17,16 +17,8 @@ pub(crate) fn model_description3(t: &Table, vars: &[Assigned], guid: &str) -> St
     writeln!(x, r#"<?xml version="1.0" encoding="UTF-8"?>"#).unwrap();
     writeln!(
         x,
-        r#"<fmiModelDescription fmiVersion="3.0" modelName="{}" instantiationToken="{}" description="{}" author="{}" version="{}" copyright="{}" license="{}" generationTool="{}" generationDateAndTime="{}" variableNamingConvention="structured">"#,
-        esc(&m.name),
-        guid,
-        esc(&m.description),
-        esc(&m.author),
-        esc(&m.version),
-        esc(&m.copyright),
-        esc(&m.license),
-        esc(&m.generation_tool),
-        m.generation_date
+        r#"<fmiModelDescription {}>"#,
+        root_attributes(m, "3.0", "instantiationToken", guid)
     )
     .unwrap();
     writeln!(

@@ -55,6 +55,7 @@ fn main() {
             .arg(&fmu_target)
             .args(["--message-format", "json-render-diagnostics"])
             .stdout(Stdio::piped())
+            .stderr(Stdio::inherit())
             .env_remove("RUSTC_WORKSPACE_WRAPPER")
             .env_remove("RUSTC_WRAPPER")
             .env_remove("CARGO_TARGET_DIR")

@@ -4,12 +4,14 @@
 //! `--algorithm`) is refused with exit 2 and a message naming what differs, and is left as
 //! it was; the unchanged problem resumes.
 
+#[macro_use]
 mod common;
 
 use common::{err, run};
 use std::path::Path;
 
-const PROBLEM: &str = r#"
+const PROBLEM: &str = concat!(
+    r#"
 fixed = { "solver.rtol" = 1e-6 }
 
 [[design]]
@@ -24,23 +26,16 @@ lower = 0.5
 upper = 1.5
 baseline = 1.0
 
-[[scenario]]
-name = "hopa"
-stop = 1.6
-set = { "road.profile" = 1, "road.height" = 0.14, "road.length" = 2.5, "road.start" = 1.5, "vehicle.v0" = 25.0 }
-
-[[objective]]
-name = "w1"
-output = "objective.peak_pitch"
-
-[[objective]]
-name = "w2"
-output = "objective.peak_az"
-
+"#,
+    hopa_scenario!(),
+    "\n",
+    two_objectives!(),
+    r#"
 [[constraint]]
 output = "objective.max_compression_front"
 upper = 0.2
-"#;
+"#
+);
 
 fn optimise(dir: &Path, problem: &str, extra: &[&str]) -> std::process::Output {
     let file = dir.join("problem.toml");

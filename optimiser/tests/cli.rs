@@ -3,7 +3,7 @@
 //! exit codes for bad arguments, broken FMUs and unwritable output.
 
 mod common;
-use common::{bin, cli, dir as tmp, err as stderr, run, OutputWithin};
+use common::{bin, cli, dir as tmp, err as stderr, run, words, OutputWithin};
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::Output;
@@ -148,21 +148,8 @@ fn results_do_not_depend_on_the_thread_count() {
 fn resume_after_sigkill_gives_the_same_front() {
     let d = tmp("kill");
     let reference = d.join("reference");
-    let args = [
-        "--evals",
-        "1200",
-        "--pop",
-        "40",
-        "--threads",
-        "1",
-        "--seed",
-        "3",
-    ];
-    let o = run(&[
-        &["optimise", "--out", reference.to_str().unwrap()][..],
-        &args[..],
-    ]
-    .concat());
+    let args = "--evals 1200 --pop 40 --threads 1 --seed 3";
+    let o = cli(&format!("optimise --out {{}} {args}"), &[&reference]);
     assert!(o.status.success(), "{}", stderr(&o));
     let expected = std::fs::read(reference.join("pareto.csv")).unwrap();
     // 1200 evaluations of 40 are 30 generations: the run kills itself with SIGKILL in
@@ -176,7 +163,7 @@ fn resume_after_sigkill_gives_the_same_front() {
         let private_tmp = d.join(format!("tmp{k}"));
         std::fs::create_dir_all(&private_tmp).unwrap();
         let o = bin()
-            .args([&["optimise", "--out", out.to_str().unwrap()][..], &args[..]].concat())
+            .args(words(&format!("optimise --out {{}} {args}"), &[&out]))
             .env("TMPDIR", &private_tmp)
             .env("ORCA_OPT_TEST_KILL_IN_GENERATION", (k + 1).to_string())
             .output_within();
@@ -190,11 +177,7 @@ fn resume_after_sigkill_gives_the_same_front() {
         let saved = orca_optimiser::run::read_checkpoint(&checkpoint).unwrap();
         assert_eq!(saved.generation, k);
         assert_eq!(saved.evaluations, 40 * k);
-        let resumed = run(&[
-            &["optimise", "--resume", "--out", out.to_str().unwrap()][..],
-            &args[..],
-        ]
-        .concat());
+        let resumed = cli(&format!("optimise --resume --out {{}} {args}"), &[&out]);
         assert!(resumed.status.success(), "{}", stderr(&resumed));
         let said = format!(
             "resuming after {} evaluations (generation {}); {} remaining",
@@ -520,11 +503,10 @@ fn resume_refuses_checkpoints_that_do_not_belong_and_says_why() {
         "--threads",
         "1",
     ];
-    let o = run(&[
-        &["optimise", "--out", base.to_str().unwrap()][..],
-        &args[..],
-    ]
-    .concat());
+    let o = bin()
+        .args(words("optimise --out {}", &[&base]))
+        .args(args)
+        .output_within();
     assert!(o.status.success(), "{}", stderr(&o));
     let good = std::fs::read(base.join("checkpoint.bin")).unwrap();
     let state = orca_optimiser::run::decode_checkpoint(&good).unwrap();

@@ -165,18 +165,10 @@ fn a_negative_baseline_still_means_no_worse_than_set0_at_one() {
 fn an_earlier_result_is_kept_and_force_overwrites() {
     let d = tmp("twice");
     let out = d.join("out");
-    let args = [
-        "optimise",
-        "--evals",
-        "40",
-        "--pop",
-        "20",
-        "--out",
-        out.to_str().unwrap(),
-    ];
-    assert!(run(&args).status.success());
+    let args = "optimise --evals 40 --pop 20 --out {}";
+    assert!(cli(args, &[&out]).status.success());
     let first = std::fs::read(out.join("summary.json")).unwrap();
-    let o = run(&[&args[..], &["--seed", "2"]].concat());
+    let o = cli(&format!("{args} --seed 2"), &[&out]);
     assert!(o.status.success(), "{}", err(&o));
     assert!(
         err(&o).contains("holds an earlier result; writing this run to"),
@@ -193,7 +185,7 @@ fn an_earlier_result_is_kept_and_force_overwrites() {
         serde_json::from_slice(&std::fs::read(d.join("out-2").join("summary.json")).unwrap())
             .unwrap();
     assert_eq!(second["seed"], 2);
-    let o = run(&[&args[..], &["--seed", "3", "--force"]].concat());
+    let o = cli(&format!("{args} --seed 3 --force"), &[&out]);
     assert!(o.status.success());
     let forced: serde_json::Value =
         serde_json::from_slice(&std::fs::read(out.join("summary.json")).unwrap()).unwrap();

@@ -3,12 +3,14 @@
 //! cache (counted, and exactly the values of its first evaluation), results do not depend on
 //! the thread count, and bad declarations are refused naming the variable.
 
+#[macro_use]
 mod common;
 use common::{cli, csv, dir as tmp, err, json, run};
 use std::collections::HashMap;
 use std::path::Path;
 
-const STEPS: &str = r#"
+const STEPS: &str = concat!(
+    r#"
 title = "two adjusters in steps of 0.1"
 [[design]]
 name = "damper.front.d2"
@@ -22,17 +24,10 @@ lower = 0.5
 upper = 1.5
 baseline = 1.0
 step = 0.1
-[[scenario]]
-name = "hopa"
-stop = 1.6
-set = { "road.profile" = 1, "road.height" = 0.14, "road.length" = 2.5, "road.start" = 1.5, "vehicle.v0" = 25.0 }
-[[objective]]
-name = "w1"
-output = "objective.peak_pitch"
-[[objective]]
-name = "w2"
-output = "objective.peak_az"
-"#;
+"#,
+    hopa_scenario!(),
+    two_objectives!()
+);
 
 fn optimise(problem: &Path, out: &Path, extra: &[&str]) {
     let o = run(&[

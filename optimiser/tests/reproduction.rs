@@ -119,6 +119,15 @@ fn assert_reproduced(run: &Path, designs: &[String], extra: &[&str], out: &Path)
     o
 }
 
+/// Optimises the example problem `name` (optimiser/examples) in `d` with `evals`
+/// evaluations of a population of 20; its run folder, `d/run`.
+fn optimise_example(d: &Path, name: &str, evals: u32) -> PathBuf {
+    let problem = repo().join("optimiser/examples").join(name);
+    let line = format!("optimise --problem {{}} --evals {evals} --pop 20 --out run");
+    optimise(d, &words(&line, &[&problem]));
+    d.join("run")
+}
+
 fn optimise(cwd: &Path, args: &[impl AsRef<std::ffi::OsStr>]) {
     let o = run_in(cwd, args);
     assert!(o.status.success(), "{}", err(&o));
@@ -211,15 +220,7 @@ fn the_paper_problem_reproduces_from_every_design_file() {
 #[test]
 fn measured_dampers_reproduce_with_their_tables_and_every_scenario() {
     let d = tmp("measured");
-    let problem = repo().join("optimiser/examples/measured-dampers.toml");
-    let run = d.join("run");
-    optimise(
-        &d,
-        &words(
-            "optimise --problem {} --evals 60 --pop 20 --out run",
-            &[&problem],
-        ),
-    );
+    let run = optimise_example(&d, "measured-dampers.toml", 60);
     let rec = json(&run.join("run.json"));
     let table = rec["problem"]["fixed"]["damper.front.table"]
         .as_str()
@@ -349,15 +350,7 @@ fn measured_dampers_reproduce_with_their_tables_and_every_scenario() {
 #[test]
 fn the_chassis_problem_reproduces() {
     let d = tmp("chassis");
-    let problem = repo().join("optimiser/examples/chassis.toml");
-    let run = d.join("run");
-    optimise(
-        &d,
-        &words(
-            "optimise --problem {} --evals 40 --pop 20 --out run",
-            &[&problem],
-        ),
-    );
+    let run = optimise_example(&d, "chassis.toml", 40);
     let designs = [format!("{}:1", run.join("pareto.csv").display())];
     assert_reproduced(&run, &designs, &["--scenario", "wavy"], &d.join("sim"));
 }

@@ -4,6 +4,7 @@
 //! bindings); export, import and simulate give the same objectives bit for bit; problem
 //! files take baselines and fixed values from an `.ssv`; bad sets are refused by name.
 
+#[macro_use]
 mod common;
 use common::{cli, dir as tmp, err, json, says};
 use quick_xml::events::Event;
@@ -290,7 +291,8 @@ fn problem_files_take_baselines_and_fixed_values_from_a_parameter_set() {
 </ssv:ParameterSet>
 "#;
     std::fs::write(d.join("team.ssv"), set).unwrap();
-    let problem = r#"
+    let problem = concat!(
+        r#"
 baseline_from = "team.ssv"
 fixed_from = "team.ssv"
 [[design]]
@@ -300,13 +302,9 @@ upper = 1.5
 [[scenario]]
 name = "hopa"
 stop = 1.6
-[[objective]]
-name = "w1"
-output = "objective.peak_pitch"
-[[objective]]
-name = "w2"
-output = "objective.peak_az"
-"#;
+"#,
+        two_objectives!()
+    );
     std::fs::write(d.join("p.toml"), problem).unwrap();
     let out = d.join("out");
     let o = cli(

@@ -123,6 +123,33 @@ pub fn err(o: &Output) -> String {
     String::from_utf8_lossy(&o.stderr).into_owned()
 }
 
+/// The paper's jump (hopa at 25 m/s) as a problem file's scenario, for `concat!`.
+#[macro_export]
+macro_rules! hopa_scenario {
+    () => {
+        r#"[[scenario]]
+name = "hopa"
+stop = 1.6
+set = { "road.profile" = 1, "road.height" = 0.14, "road.length" = 2.5, "road.start" = 1.5, "vehicle.v0" = 25.0 }
+"#
+    };
+}
+
+/// The paper's two objectives (peak pitch, peak seat acceleration, each relative to set0)
+/// as a problem file's entries, for `concat!`.
+#[macro_export]
+macro_rules! two_objectives {
+    () => {
+        r#"[[objective]]
+name = "w1"
+output = "objective.peak_pitch"
+[[objective]]
+name = "w2"
+output = "objective.peak_az"
+"#
+    };
+}
+
 pub const XML: &str = r#"<?xml version="1.0" encoding="UTF-8"?>
 <fmiModelDescription fmiVersion="2.0" modelName="Tiny" guid="{tiny-fmu-0001}">
   <CoSimulation modelIdentifier="Tiny" canHandleVariableCommunicationStepSize="true"/>
