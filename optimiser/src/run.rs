@@ -405,34 +405,54 @@ impl<'p, P: Problem> Evaluator<'p, P> {
     /// Runs jobs 0..n on the workers, each taking the next job as it is free; the results
     /// in job order (what the batches are evaluated by, and other work spread over the
     /// workers, such as a robustness check's (design, sample) pairs).
-    pub fn share<T: Send + Clone>(
+    pub fn share<T: Send>(
         &mut self,
         n: usize,
         job: impl Fn(&P, &mut P::Worker, usize) -> T + Sync,
     ) -> Vec<T> {
-        let next = AtomicUsize::new(0);
-        let results: Mutex<Vec<Option<T>>> = Mutex::new(vec![None; n]);
         let problem = self.problem;
-        std::thread::scope(|s| {
-            for w in self.workers.iter_mut() {
-                let (next, results, job) = (&next, &results, &job);
-                s.spawn(move || loop {
-                    let k = next.fetch_add(1, Ordering::Relaxed);
-                    if k >= n {
-                        break;
-                    }
-                    let e = job(problem, w, k);
-                    results.lock().expect("results lock")[k] = Some(e);
-                });
-            }
-        });
-        results
-            .into_inner()
-            .expect("results lock")
-            .into_iter()
-            .map(|e| e.expect("every job done"))
-            .collect()
+        share_out(&mut self.workers, n, |w, k| job(problem, w, k))
     }
+}
+
+/// Jobs 0..n shared among `workers`, one thread each, every worker taking the next job as
+/// it is free; the results in job order, whatever the number of workers.
+///
+/// ```
+/// let mut workers = vec![0u64; 3];
+/// let squares = orca_optimiser::run::share_out(&mut workers, 10, |count, k| {
+///     *count += 1;
+///     k * k
+/// });
+/// assert_eq!(squares, (0..10).map(|k| k * k).collect::<Vec<_>>());
+/// assert_eq!(workers.iter().sum::<u64>(), 10);
+/// ```
+pub fn share_out<W: Send, T: Send>(
+    workers: &mut [W],
+    n: usize,
+    job: impl Fn(&mut W, usize) -> T + Sync,
+) -> Vec<T> {
+    let next = AtomicUsize::new(0);
+    let results: Mutex<Vec<Option<T>>> = Mutex::new((0..n).map(|_| None).collect());
+    std::thread::scope(|s| {
+        for w in workers.iter_mut() {
+            let (next, results, job) = (&next, &results, &job);
+            s.spawn(move || loop {
+                let k = next.fetch_add(1, Ordering::Relaxed);
+                if k >= n {
+                    break;
+                }
+                let e = job(w, k);
+                results.lock().expect("results lock")[k] = Some(e);
+            });
+        }
+    });
+    results
+        .into_inner()
+        .expect("results lock")
+        .into_iter()
+        .map(|e| e.expect("every job done"))
+        .collect()
 }
 
 /// Evaluates a batch of designs, returning the results in design order.

@@ -5,7 +5,7 @@
 
 mod common;
 
-use common::{cli, err};
+use common::{cli, cli_ok, err};
 
 use std::path::{Path, PathBuf};
 use std::process::Output;
@@ -97,8 +97,7 @@ fn hostile_archives_are_refused_before_anything_is_written() {
     );
     let o = cli("info --max-unpacked 1000000 --fmu {}", &[&big]);
     refused(&o, "more than 1000000 bytes uncompressed");
-    let o = cli("info --max-unpacked 5000000 --fmu {}", &[&big]);
-    assert!(o.status.success(), "{}", err(&o));
+    cli_ok("info --max-unpacked 5000000 --fmu {}", &[&big]);
     // Too many entries.
     let many: Vec<(String, Vec<u8>, bool)> = (0..10_001)
         .map(|k| (format!("resources/f{k}.txt"), b"x".to_vec(), false))
@@ -125,6 +124,5 @@ fn hostile_archives_are_refused_before_anything_is_written() {
         "docs.fmu",
         &[("documentation/zeros.txt", vec![b' '; 100 << 20], false)],
     );
-    let o = cli("info --fmu {}", &[&docs]);
-    assert!(o.status.success(), "{}", err(&o));
+    cli_ok("info --fmu {}", &[&docs]);
 }

@@ -3,7 +3,7 @@
 //! exit codes for bad arguments, broken FMUs and unwritable output.
 
 mod common;
-use common::{bin, cli, dir as tmp, err as stderr, run, words, OutputWithin};
+use common::{bin, cli, cli_ok, dir as tmp, err as stderr, run, words, OutputWithin};
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::Output;
@@ -22,8 +22,7 @@ fn assert_exit(o: &Output, code: i32, needle: &str) {
 
 fn export(dir: &Path) -> PathBuf {
     let fmu = dir.join("OrcaRallyCar.fmu");
-    let o = cli("export-fmu --out {}", &[&fmu]);
-    assert!(o.status.success(), "{}", stderr(&o));
+    cli_ok("export-fmu --out {}", &[&fmu]);
     fmu
 }
 
@@ -137,8 +136,7 @@ fn results_do_not_depend_on_the_thread_count() {
         header,
         "damper.front.d1,damper.front.d2,damper.front.d3,damper.front.d4,damper.rear.d1,damper.rear.d2,damper.rear.d3,damper.rear.d4,w1,w2,objective.peak_pitch,objective.peak_az"
     );
-    let summary: serde_json::Value =
-        serde_json::from_slice(&std::fs::read(d.join("1").join("summary.json")).unwrap()).unwrap();
+    let summary: serde_json::Value = common::json(&d.join("1").join("summary.json"));
     assert_eq!(summary["evaluations"], 240);
     assert!(summary["hypervolume"].as_f64().unwrap() > 0.0);
     assert!(summary["set1"]["w"][0].as_f64().unwrap() < 1.0);
@@ -149,8 +147,7 @@ fn resume_after_sigkill_gives_the_same_front() {
     let d = tmp("kill");
     let reference = d.join("reference");
     let args = "--evals 1200 --pop 40 --threads 1 --seed 3";
-    let o = cli(&format!("optimise --out {{}} {args}"), &[&reference]);
-    assert!(o.status.success(), "{}", stderr(&o));
+    cli_ok(&format!("optimise --out {{}} {args}"), &[&reference]);
     let expected = std::fs::read(reference.join("pareto.csv")).unwrap();
     // 1200 evaluations of 40 are 30 generations: the run kills itself with SIGKILL in
     // generation k + 1, once its designs are evaluated and before they are recorded (a test
@@ -190,8 +187,7 @@ fn resume_after_sigkill_gives_the_same_front() {
             "generation {k}: expected {said:?} in {}",
             stderr(&resumed)
         );
-        let summary: serde_json::Value =
-            serde_json::from_slice(&std::fs::read(out.join("summary.json")).unwrap()).unwrap();
+        let summary: serde_json::Value = common::json(&out.join("summary.json"));
         assert_eq!(summary["evaluations"], 1200);
         assert_eq!(
             std::fs::read(out.join("pareto.csv")).unwrap(),
@@ -208,11 +204,10 @@ fn problem_files_with_scenarios_and_constraints_run() {
     let example = Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("examples")
         .join("two-bumps.toml");
-    let o = cli(
+    cli_ok(
         "optimise --problem {} --evals 60 --pop 12 --out {}",
         &[&example, &d],
     );
-    assert!(o.status.success(), "{}", stderr(&o));
     let pareto = std::fs::read_to_string(d.join("pareto.csv")).unwrap();
     // The constraint's quantity and margin follow the raw objectives.
     assert!(
@@ -265,11 +260,10 @@ fn problem_files_with_scenarios_and_constraints_run() {
         page.contains(">Constraints</h2>") && page.contains("set0 margin"),
         "setup page"
     );
-    let o = cli(
+    cli_ok(
         "optimise --algorithm gamultiobj --valves 2 --evals 200 --pop 20 --out {}",
         &[&d.join("ga")],
     );
-    assert!(o.status.success(), "{}", stderr(&o));
 }
 
 #[test]

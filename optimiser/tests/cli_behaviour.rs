@@ -5,7 +5,7 @@
 //! documented rule.
 
 mod common;
-use common::{bin, cli, dir as tmp, err, run, OutputWithin};
+use common::{bin, cli, cli_ok, dir as tmp, err, run, OutputWithin};
 use std::path::Path;
 use std::process::Output;
 
@@ -133,13 +133,11 @@ fn a_negative_baseline_still_means_no_worse_than_set0_at_one() {
         "[[objective]]\nname = \"w1\"\noutput = \"suspension.rear.stroke\"\nreduce = \"min\"\n[[objective]]\nname = \"w2\"\noutput = \"objective.peak_pitch\"\n",
     );
     let out = d.join("o");
-    let o = cli(
+    cli_ok(
         "optimise --problem {} --evals 36 --pop 12 --out {}",
         &[&p, &out],
     );
-    assert!(o.status.success(), "{}", err(&o));
-    let s: serde_json::Value =
-        serde_json::from_slice(&std::fs::read(out.join("summary.json")).unwrap()).unwrap();
+    let s: serde_json::Value = common::json(&out.join("summary.json"));
     let v0 = s["baseline"]["raw"][0].as_f64().unwrap();
     assert!(v0 < 0.0);
     assert_eq!(s["set0"]["w"], serde_json::json!([1.0, 1.0]));
@@ -168,8 +166,7 @@ fn an_earlier_result_is_kept_and_force_overwrites() {
     let args = "optimise --evals 40 --pop 20 --out {}";
     assert!(cli(args, &[&out]).status.success());
     let first = std::fs::read(out.join("summary.json")).unwrap();
-    let o = cli(&format!("{args} --seed 2"), &[&out]);
-    assert!(o.status.success(), "{}", err(&o));
+    let o = cli_ok(&format!("{args} --seed 2"), &[&out]);
     assert!(
         err(&o).contains("holds an earlier result; writing this run to"),
         "{}",
@@ -181,14 +178,11 @@ fn an_earlier_result_is_kept_and_force_overwrites() {
         first,
         "kept"
     );
-    let second: serde_json::Value =
-        serde_json::from_slice(&std::fs::read(d.join("out-2").join("summary.json")).unwrap())
-            .unwrap();
+    let second: serde_json::Value = common::json(&d.join("out-2").join("summary.json"));
     assert_eq!(second["seed"], 2);
     let o = cli(&format!("{args} --seed 3 --force"), &[&out]);
     assert!(o.status.success());
-    let forced: serde_json::Value =
-        serde_json::from_slice(&std::fs::read(out.join("summary.json")).unwrap()).unwrap();
+    let forced: serde_json::Value = common::json(&out.join("summary.json"));
     assert_eq!(forced["seed"], 3);
     assert!(!d.join("out-3").exists());
 }
@@ -234,8 +228,7 @@ fn ctrl_c_keeps_the_front_and_resume_finishes_the_run() {
     let saved = orca_optimiser::run::read_checkpoint(&checkpoint).unwrap();
     assert!(saved.evaluations < 1200, "stopped early");
     // The front found so far is written, consistent with the checkpoint.
-    let s: serde_json::Value =
-        serde_json::from_slice(&std::fs::read(out.join("summary.json")).unwrap()).unwrap();
+    let s: serde_json::Value = common::json(&out.join("summary.json"));
     assert_eq!(s["evaluations"], saved.evaluations);
     assert!(out.join("pareto.csv").exists() && out.join("report.html").exists());
     // Resume with a smaller budget (still above what was spent): the same front as an
@@ -262,8 +255,7 @@ fn ctrl_c_keeps_the_front_and_resume_finishes_the_run() {
 
 #[test]
 fn info_describes_the_fmu_as_its_model_description_does() {
-    let o = cli("info", &[]);
-    assert!(o.status.success(), "{}", err(&o));
+    let o = cli_ok("info", &[]);
     let text = String::from_utf8_lossy(&o.stdout);
     let guid = orca_optimiser::orca::embedded::guid().unwrap();
     assert!(text.contains(&format!("GUID             {guid}")), "{text}");
@@ -297,10 +289,8 @@ fn info_describes_the_fmu_as_its_model_description_does() {
 fn simulate_takes_a_design_from_the_optimiser_and_overlays_set0() {
     let d = tmp("design");
     let out = d.join("opt");
-    let o = cli("optimise --evals 80 --pop 20 --out {}", &[&out]);
-    assert!(o.status.success(), "{}", err(&o));
-    let s: serde_json::Value =
-        serde_json::from_slice(&std::fs::read(out.join("summary.json")).unwrap()).unwrap();
+    cli_ok("optimise --evals 80 --pop 20 --out {}", &[&out]);
+    let s: serde_json::Value = common::json(&out.join("summary.json"));
     let peak = |o: &Output| -> f64 {
         String::from_utf8_lossy(&o.stdout)
             .lines()
@@ -314,8 +304,7 @@ fn simulate_takes_a_design_from_the_optimiser_and_overlays_set0() {
     };
     let spec = format!("{}:set1", out.join("summary.json").display());
     let sim = d.join("sim");
-    let o = cli("simulate --design {} --out {}", &[&spec, &sim]);
-    assert!(o.status.success(), "{}", err(&o));
+    let o = cli_ok("simulate --design {} --out {}", &[&spec, &sim]);
     // The optimiser's raw value of set1 (one communication step) is what a 1 ms simulation
     // of the same parameters reports.
     let expect = s["set1"]["raw"][0].as_f64().unwrap();
@@ -337,8 +326,7 @@ fn simulate_takes_a_design_from_the_optimiser_and_overlays_set0() {
         .map(|c| c.parse().unwrap())
         .collect();
     let spec = format!("{}:2", out.join("pareto.csv").display());
-    let o = cli("simulate --design {} --out {}", &[&spec, &d.join("row")]);
-    assert!(o.status.success(), "{}", err(&o));
+    let o = cli_ok("simulate --design {} --out {}", &[&spec, &d.join("row")]);
     let base = s["baseline"]["raw"][0].as_f64().unwrap();
     assert!((peak(&o) / base - row2[8]).abs() < 1e-9, "w1 of row 2");
     assert_usage(

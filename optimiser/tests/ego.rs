@@ -5,7 +5,7 @@
 
 mod common;
 
-use common::{bin, build, cli, dir, err, read, says, words, OutputWithin};
+use common::{bin, build, cli, cli_ok, dir, err, read, says, words, OutputWithin};
 use common::{OSCILLATOR_PROBLEM as OSCILLATOR, PROBLEM};
 use fmi_import::testing::oscillator_fmu;
 use fmi_import::FmiVersion;
@@ -168,11 +168,10 @@ fn failed_evaluations_are_known_bad_points() {
     let p = d.join("tiny.toml");
     std::fs::write(&p, PROBLEM).unwrap();
     let out = d.join("out");
-    let o = cli(
+    cli_ok(
         "optimise --fmu {} --problem {} --algorithm ego --evals 40 --pop 10 --batch 3 --out {}",
         &[&fmu, &p, &out],
     );
-    assert!(o.status.success(), "{}", err(&o));
     let s = json(&out.join("summary.json"));
     let failures = s["failures"].as_u64().unwrap();
     assert!(
@@ -200,11 +199,10 @@ fn failed_evaluations_are_known_bad_points() {
 /// `orca-opt benchmark --algorithm ALG` with the arguments `line`; its summary.
 fn benchmark(d: &Path, alg: &str, line: &str) -> serde_json::Value {
     let out = d.join(alg);
-    let o = cli(
+    cli_ok(
         &format!("benchmark --algorithm {alg} --out {{}} {line}"),
         &[&out],
     );
-    assert!(o.status.success(), "{}", err(&o));
     json(&out.join("summary.json"))
 }
 

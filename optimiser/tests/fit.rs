@@ -5,7 +5,7 @@
 //! an interrupted fit resumes to the same answer, and bad input is refused by name.
 
 mod common;
-use common::{cli, dir as tmp, err, json, run, says, words};
+use common::{cli, cli_ok, dir as tmp, err, json, run, says, words};
 use rand::{Rng, SeedableRng};
 use std::path::{Path, PathBuf};
 
@@ -301,11 +301,10 @@ fn an_interrupted_fit_resumes_to_the_same_answer() {
         .unwrap();
     says(&o, 130, &["continue with --resume"]);
     assert!(parts.join("checkpoint.json").exists() && !parts.join("fit.json").exists());
-    let o = cli(
+    cli_ok(
         "fit --problem {} --out {} --starts 1 --resume",
         &[&problem, &parts],
     );
-    assert!(o.status.success(), "{}", err(&o));
     let resumed = json(&parts.join("fit.json"));
     assert_eq!(whole["parameters"], resumed["parameters"]);
     assert_eq!(whole["starts"], resumed["starts"]);

@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::{cli, dir as tmp, err, run, says, OSCILLATOR_PROBLEM};
+use common::{cli, cli_ok, dir as tmp, err, run, says, OSCILLATOR_PROBLEM};
 use fmi_import::testing::{oscillator_fmu, oscillator_library, write_fmu, OSCILLATOR_FMI3_XML};
 use fmi_import::FmiVersion;
 use std::path::{Path, PathBuf};
@@ -25,8 +25,7 @@ fn csv(path: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
 
 #[test]
 fn info_describes_an_fmi3_fmu() {
-    let o = cli("info --fmu {} --json", &[&fmu(FmiVersion::V3)]);
-    assert!(o.status.success(), "{}", err(&o));
+    let o = cli_ok("info --fmu {} --json", &[&fmu(FmiVersion::V3)]);
     let doc: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     assert_eq!(doc["fmi_version"], "3.0");
     assert_eq!(doc["guid"], "{8c4e810f-3df3-4a00-8276-176fa3c8a0e0}");
@@ -79,11 +78,10 @@ fn simulate_matches_the_closed_form_and_the_fmi2_packing() {
 #[test]
 fn an_fmi3_fmu_that_ends_itself_keeps_its_last_sample() {
     let out = tmp("term");
-    let o = cli(
+    let o = cli_ok(
         "simulate --fmu {} --set terminate_at=0.5 --out {}",
         &[&fmu(FmiVersion::V3), &out],
     );
-    assert!(o.status.success(), "{}", err(&o));
     assert!(
         err(&o).contains("the FMU ended the simulation at t = 0.5 (terminateSimulation)"),
         "{}",
@@ -232,11 +230,9 @@ fn unsupported_fmi3_types_are_refused_by_name() {
 fn the_cars_fmi3_fmu_gives_the_fmi2_objectives() {
     let d = tmp("car3");
     let fmu3 = d.join("OrcaRallyCar-fmi3.fmu");
-    let o = cli("export-fmu --fmi 3 --out {}", &[&fmu3]);
-    assert!(o.status.success(), "{}", err(&o));
+    let o = cli_ok("export-fmu --fmi 3 --out {}", &[&fmu3]);
     assert!(String::from_utf8_lossy(&o.stdout).contains("FMI 3.0"));
-    let o = cli("info --fmu {} --json", &[&fmu3]);
-    assert!(o.status.success(), "{}", err(&o));
+    let o = cli_ok("info --fmu {} --json", &[&fmu3]);
     let doc: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     assert_eq!(doc["fmi_version"], "3.0");
     assert_eq!(doc["platforms"][0], "x86_64-linux");

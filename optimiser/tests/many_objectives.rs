@@ -54,20 +54,14 @@ fn three_criteria_run_with_both_algorithms_and_report_every_objective() {
                 "objective.max_std_Fz"
             ]
         );
-        let s: serde_json::Value =
-            serde_json::from_slice(&std::fs::read(out.join("summary.json")).unwrap()).unwrap();
+        let s: serde_json::Value = common::json(&out.join("summary.json"));
         assert_eq!(s["objectives"], serde_json::json!(["w1", "w2", "w3"]));
         assert_eq!(
             s["hypervolume_reference"],
             serde_json::json!([1.1, 1.1, 1.1])
         );
         assert!(s["hypervolume"].as_f64().unwrap() > 0.0);
-        let base: Vec<f64> = s["baseline"]["raw"]
-            .as_array()
-            .unwrap()
-            .iter()
-            .map(|v| v.as_f64().unwrap())
-            .collect();
+        let base: Vec<f64> = common::numbers(&s["baseline"]["raw"]);
         // Every Pareto row: w_k = raw_k / set0's raw_k, and no row dominates another.
         let rows: Vec<Vec<f64>> = pareto
             .lines()

@@ -5,7 +5,7 @@
 
 mod common;
 
-use common::{cli, dir as tmp, err, last_value, says};
+use common::{cli, cli_ok, dir as tmp, err, last_value, says};
 
 use std::path::{Path, PathBuf};
 
@@ -25,8 +25,7 @@ fn the_own_car_examples_run() {
             &[&examples().join(example), &out],
         );
         assert!(o.status.success(), "{example}: {}", err(&o));
-        let s: serde_json::Value =
-            serde_json::from_slice(&std::fs::read(out.join("summary.json")).unwrap()).unwrap();
+        let s: serde_json::Value = common::json(&out.join("summary.json"));
         assert_eq!(s["objectives"], serde_json::json!(objectives), "{example}");
         assert_eq!(s["failures"], 0, "{example}");
         // set0 normalises every objective to 1; the front holds designs better than set0.
@@ -41,14 +40,12 @@ fn string_parameters_reach_the_fmu() {
     // A measured front curve by --set changes the simulation against the parametric one.
     let table = examples().join("data/front-damper.csv");
     let base = d.join("base");
-    let o = cli("simulate --out {}", &[&base]);
-    assert!(o.status.success(), "{}", err(&o));
+    cli_ok("simulate --out {}", &[&base]);
     let with = d.join("with");
-    let o = cli(
+    cli_ok(
         "simulate --set {} --out {}",
         &[&format!("damper.front.table={}", table.display()), &with],
     );
-    assert!(o.status.success(), "{}", err(&o));
     let (a, b) = (
         last_value(&base.join("timeseries.csv"), "objective.peak_pitch"),
         last_value(&with.join("timeseries.csv"), "objective.peak_pitch"),
@@ -74,13 +71,11 @@ fn string_parameters_reach_the_fmu() {
     };
     let p = problem("\"damper.front.table\" = \"front.csv\"");
     let out = d.join("opt");
-    let o = cli(
+    cli_ok(
         "optimise --problem {} --evals 40 --pop 20 --out {}",
         &[&p, &out],
     );
-    assert!(o.status.success(), "{}", err(&o));
-    let s: serde_json::Value =
-        serde_json::from_slice(&std::fs::read(out.join("summary.json")).unwrap()).unwrap();
+    let s: serde_json::Value = common::json(&out.join("summary.json"));
     // set0's raw peak pitch is the measured-curve run's, not the parametric one's.
     let raw = s["set0"]["raw"][0].as_f64().unwrap();
     assert!((raw - b).abs() <= 1e-9 * b, "{raw} vs {b}");

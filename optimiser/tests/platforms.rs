@@ -5,7 +5,7 @@
 
 mod common;
 
-use common::{cli, err};
+use common::{cli, cli_ok, err};
 
 use std::io::Read;
 use std::process::Command;
@@ -63,11 +63,10 @@ fn foreign_libraries_are_checked_before_packing() {
         "{e}"
     );
     // A good library for linux64 replaces the built-in one.
-    let o = cli(
+    cli_ok(
         "export-fmu --out {} --add-binaries {}",
         &[&out, &format!("linux64={}", own.display())],
     );
-    assert!(o.status.success(), "{}", err(&o));
     let mut z = zip::ZipArchive::new(std::fs::File::open(&out).unwrap()).unwrap();
     let mut bytes = Vec::new();
     z.by_name("binaries/linux64/OrcaRallyCar.so")
@@ -75,6 +74,5 @@ fn foreign_libraries_are_checked_before_packing() {
         .read_to_end(&mut bytes)
         .unwrap();
     assert_eq!(bytes, orca_optimiser::orca::embedded::SHARED_LIBRARY);
-    let o = cli("info --fmu {}", &[&out]);
-    assert!(o.status.success(), "{}", err(&o));
+    cli_ok("info --fmu {}", &[&out]);
 }

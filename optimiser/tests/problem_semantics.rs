@@ -108,14 +108,8 @@ fn objectives_are_raw_over_baseline_and_the_front_meets_the_constraint() {
         .args(["--out", out.to_str().unwrap()])
         .output_within();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let summary: serde_json::Value =
-        serde_json::from_slice(&std::fs::read(out.join("summary.json")).unwrap()).unwrap();
-    let base: Vec<f64> = summary["baseline"]["raw"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|v| v.as_f64().unwrap())
-        .collect();
+    let summary: serde_json::Value = common::json(&out.join("summary.json"));
+    let base: Vec<f64> = common::numbers(&summary["baseline"]["raw"]);
     // The baseline's raw values are the baseline design simulated here: the objectives'
     // and the constraint's quantity.
     let here = raw(&fmu, spec.clone(), 1.0);

@@ -5,7 +5,7 @@
 
 mod common;
 
-use common::{bin, cli, dir as tmp, err, json, read, words, OutputWithin};
+use common::{bin, cli, cli_ok, dir as tmp, err, json, read, words, OutputWithin};
 use orca_optimiser::fmu::Fmu;
 use orca_optimiser::problem::fmu_problem::FmuProblem;
 use orca_optimiser::problem::spec::{ProblemSpec, SetValue};
@@ -274,24 +274,22 @@ fn a_robust_run_keeps_its_samples_reproduces_and_resumes_after_sigkill() {
     );
     // Another seed, other samples.
     let other = d.join("seed6");
-    let o = cli(
+    cli_ok(
         "optimise --problem {} --evals 80 --pop 40 --seed 6 --out {}",
         &[&problem, &other],
     );
-    assert!(o.status.success(), "{}", err(&o));
     assert_ne!(
         json(&other.join("summary.json"))["robust"]["sample_set"],
         s["robust"]["sample_set"]
     );
     // Reproduction of the robust set1 from its record, bit for bit.
-    let o = cli(
+    let o = cli_ok(
         "simulate --design {} --out {}",
         &[
             &format!("{}:set1", reference.join("summary.json").display()),
             &d.join("sim"),
         ],
     );
-    assert!(o.status.success(), "{}", err(&o));
     let said = String::from_utf8_lossy(&o.stdout);
     assert!(said.contains("reproduced bit for bit"), "{said}");
     // A checkpoint of other samples is not resumed: the speed range changed.
@@ -465,20 +463,18 @@ fn bad_robust_input_is_refused_naming_the_entry() {
 fn robustness_sweeps_compare_with_set0_at_each_point() {
     let d = tmp("sweep");
     let run_dir = d.join("nominal");
-    let o = cli(
+    cli_ok(
         "optimise --evals 200 --pop 20 --seed 2 --out {}",
         &[&run_dir],
     );
-    assert!(o.status.success(), "{}", err(&o));
     let out = d.join("rob");
-    let o = cli(
+    cli_ok(
         "robustness --design {} --vary vehicle.v0=22..28:4 --out {}",
         &[
             &format!("{}:knee", run_dir.join("summary.json").display()),
             &out,
         ],
     );
-    assert!(o.status.success(), "{}", err(&o));
     let rows = common::csv(&out.join("robustness.csv"));
     assert_eq!(
         rows[0][..7],

@@ -6,7 +6,7 @@
 
 mod common;
 
-use common::{cli, err, run, says};
+use common::{cli, cli_ok, err, run, says};
 
 use std::path::Path;
 
@@ -34,8 +34,7 @@ fn a_third_party_fmu_runs_on_its_default_experiment() {
     assert!(xml.contains("stepSize=\"0.125\""));
     let fmu = common::build_with(0, &d, &xml);
     let out = d.join("out");
-    let o = cli("simulate --fmu {} --out {}", &[&fmu, &out]);
-    assert!(o.status.success(), "{}", err(&o));
+    cli_ok("simulate --fmu {} --out {}", &[&fmu, &out]);
     let t = times(&out.join("timeseries.csv"));
     assert_eq!(t, (0..=8).map(|k| k as f64 * 0.125).collect::<Vec<_>>());
     // A plot of every output, static and interactive.
@@ -52,11 +51,10 @@ fn a_third_party_fmu_runs_on_its_default_experiment() {
     let html = std::fs::read_to_string(out.join("report.html")).unwrap();
     assert!(html.contains("Outputs at the stop time") && html.contains("Plotly.newPlot"));
     // --step still overrides; --scenario is the car's and is refused.
-    let o = cli(
+    cli_ok(
         "simulate --fmu {} --step 0.5 --out {} --force",
         &[&fmu, &out],
     );
-    assert!(o.status.success(), "{}", err(&o));
     assert_eq!(times(&out.join("timeseries.csv")), [0.0, 0.5, 1.0]);
     let o = cli("simulate --fmu {} --scenario hopa --out {}", &[&fmu, &out]);
     says(&o, 2, &["--scenario hopa: scenarios set the road and speed of the bundled car model; Tiny has none"]);
@@ -151,12 +149,11 @@ fn nan_outputs_are_reported() {
 fn several_designs_overlay_with_set0() {
     let d = common::dir("sim-designs");
     let opt = d.join("opt");
-    let o = cli("optimise --evals 120 --pop 20 --out {}", &[&opt]);
-    assert!(o.status.success(), "{}", err(&o));
+    cli_ok("optimise --evals 120 --pop 20 --out {}", &[&opt]);
     let summary = opt.join("summary.json");
     let pareto = opt.join("pareto.csv");
     let out = d.join("sim");
-    let o = cli(
+    let o = cli_ok(
         "simulate --design {} --design {} --out {}",
         &[
             &format!("{}:set1", summary.display()),
@@ -164,7 +161,6 @@ fn several_designs_overlay_with_set0() {
             &out,
         ],
     );
-    assert!(o.status.success(), "{}", err(&o));
     for f in [
         "timeseries.csv",
         "timeseries-row-3.csv",

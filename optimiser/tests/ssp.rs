@@ -6,7 +6,7 @@
 
 #[macro_use]
 mod common;
-use common::{cli, dir as tmp, err, json, says};
+use common::{cli, cli_ok, dir as tmp, err, json, says};
 use quick_xml::events::Event;
 use std::collections::{BTreeMap, BTreeSet};
 use std::io::Read;
@@ -90,8 +90,7 @@ fn archive(path: &Path) -> BTreeMap<String, Vec<u8>> {
 }
 
 fn optimise(out: &Path) {
-    let o = cli("optimise --evals 300 --pop 20 --seed 5 --out {}", &[&out]);
-    assert!(o.status.success(), "{}", err(&o));
+    cli_ok("optimise --evals 300 --pop 20 --seed 5 --out {}", &[&out]);
 }
 
 fn objectives(o: &std::process::Output) -> Vec<String> {
@@ -110,7 +109,7 @@ fn the_archive_follows_the_standard_and_round_trips_bit_for_bit() {
     optimise(&out);
     let summary = out.join("summary.json");
     let ssp = d.join("car.ssp");
-    let o = cli(
+    cli_ok(
         "export-ssp --design {} --design {} --out {}",
         &[
             &format!("{}:set2", summary.display()),
@@ -118,7 +117,6 @@ fn the_archive_follows_the_standard_and_round_trips_bit_for_bit() {
             &ssp,
         ],
     );
-    assert!(o.status.success(), "{}", err(&o));
     let files = archive(&ssp);
     // SSP 1.0 section 3: SystemStructure.ssd at the root, resources below.
     assert!(
@@ -263,8 +261,7 @@ fn the_archive_follows_the_standard_and_round_trips_bit_for_bit() {
     );
     // --no-ssp: neither.
     let quiet = d.join("quiet");
-    let o = cli("optimise --evals 40 --pop 20 --no-ssp --out {}", &[&quiet]);
-    assert!(o.status.success(), "{}", err(&o));
+    cli_ok("optimise --evals 40 --pop 20 --no-ssp --out {}", &[&quiet]);
     assert!(
         quiet.join("summary.json").is_file()
             && !quiet.join("setups.ssp").exists()
@@ -307,11 +304,10 @@ stop = 1.6
     );
     std::fs::write(d.join("p.toml"), problem).unwrap();
     let out = d.join("out");
-    let o = cli(
+    cli_ok(
         "optimise --problem {} --evals 40 --pop 20 --out {}",
         &[&d.join("p.toml"), &out],
     );
-    assert!(o.status.success(), "{}", err(&o));
     let s = json(&out.join("summary.json"));
     assert_eq!(s["set0"]["design"]["damper.front.d4"], 1.2);
     let record = json(&out.join("run.json"));

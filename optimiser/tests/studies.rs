@@ -70,12 +70,7 @@ fn study_paper_writes_its_table_figures_and_report() {
         assert_eq!(s["evaluations"], 40);
         // set0 is the baseline: w = 1 by definition, its raw values those in the table.
         assert_eq!(s["set0"]["w"], serde_json::json!([1.0, 1.0]));
-        let raw: Vec<f64> = s["set0"]["raw"]
-            .as_array()
-            .unwrap()
-            .iter()
-            .map(|v| v.as_f64().unwrap())
-            .collect();
+        let raw: Vec<f64> = common::numbers(&s["set0"]["raw"]);
         let (r1, r2) = pair(&row[2]);
         assert!(
             (r1 - raw[0]).abs() <= 5e-5 && (r2 - raw[1]).abs() <= 5e-5,

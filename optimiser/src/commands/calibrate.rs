@@ -395,26 +395,8 @@ fn rerank(
 
 /// `f(0..n)` on `threads` threads, results in order.
 fn in_parallel<T: Send>(threads: usize, n: usize, f: impl Fn(usize) -> T + Sync) -> Vec<T> {
-    let next = std::sync::atomic::AtomicUsize::new(0);
-    let results = std::sync::Mutex::new((0..n).map(|_| None).collect::<Vec<Option<T>>>());
-    std::thread::scope(|s| {
-        for _ in 0..threads.max(1).min(n.max(1)) {
-            s.spawn(|| loop {
-                let k = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-                if k >= n {
-                    break;
-                }
-                let r = f(k);
-                results.lock().expect("results")[k] = Some(r);
-            });
-        }
-    });
-    results
-        .into_inner()
-        .expect("results")
-        .into_iter()
-        .map(|r| r.expect("every task run"))
-        .collect()
+    let mut workers = vec![(); threads.max(1).min(n.max(1))];
+    run::share_out(&mut workers, n, |_, k| f(k))
 }
 
 /// The chosen candidate rerun with the paper's study settings, one inner seed per thread:

@@ -100,6 +100,13 @@ pub fn cli(line: &str, values: &[&dyn AsRef<OsStr>]) -> Output {
     bin().args(words(line, values)).output_within()
 }
 
+/// [`cli`], which must succeed (else the test fails with what it printed).
+pub fn cli_ok(line: &str, values: &[&dyn AsRef<OsStr>]) -> Output {
+    let o = cli(line, values);
+    assert!(o.status.success(), "{line}: {}", err(&o));
+    o
+}
+
 /// The arguments `line` and `values` stand for (see [`cli`]).
 pub fn words(line: &str, values: &[&dyn AsRef<OsStr>]) -> Vec<OsString> {
     let mut values = values.iter();
@@ -219,6 +226,15 @@ pub fn says(o: &Output, code: i32, needles: &[&str]) {
 
 pub fn read(p: &Path) -> String {
     std::fs::read_to_string(p).unwrap_or_else(|e| panic!("{}: {e}", p.display()))
+}
+
+/// A JSON array of numbers (a summary's raw values, say) as numbers.
+pub fn numbers(v: &serde_json::Value) -> Vec<f64> {
+    v.as_array()
+        .unwrap_or_else(|| panic!("not an array: {v}"))
+        .iter()
+        .map(|x| x.as_f64().unwrap_or_else(|| panic!("not a number: {x}")))
+        .collect()
 }
 
 /// A JSON file, parsed.
