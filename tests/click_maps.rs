@@ -35,23 +35,6 @@ fn curves(file: &Path) -> BTreeMap<[i32; 4], Vec<(f64, f64)>> {
     out
 }
 
-const CRITERIA: [&str; 6] = [
-    "objective.peak_pitch",
-    "objective.peak_az",
-    "objective.std_az",
-    "objective.max_std_Fz",
-    "objective.az_wk_rms",
-    "objective.vdv",
-];
-
-fn run(fmu: &Fmu, prepare: impl Fn(&Inst)) -> [f64; 6] {
-    let i = Inst::new(fmu, None);
-    prepare(&i);
-    i.init(Some(1.6));
-    assert_eq!(i.step(0.0, 1.6), OK, "{:?}", i.messages());
-    CRITERIA.map(|n| i.get(n))
-}
-
 fn with_clicks(i: &Inst, s: [i32; 4]) {
     for axle in AXLES {
         let map = data(axle);
@@ -68,13 +51,6 @@ fn with_clicks(i: &Inst, s: [i32; 4]) {
             );
         }
     }
-}
-
-fn largest_deviation(a: &[f64], b: &[f64]) -> f64 {
-    a.iter()
-        .zip(b)
-        .map(|(x, y)| (x - y).abs() / y.abs())
-        .fold(0.0, f64::max)
 }
 
 #[test]
@@ -102,8 +78,8 @@ fn every_measured_setting_is_its_curve_given_as_a_table() {
                 p
             })
             .collect();
-        let map = run(&fmu, |i| with_clicks(i, *s));
-        let table = run(&fmu, |i| {
+        let map = run(&fmu, None, |i| with_clicks(i, *s));
+        let table = run(&fmu, None, |i| {
             for (k, axle) in AXLES.iter().enumerate() {
                 let name = format!("damper.{axle}.table");
                 assert_eq!(i.set_str(&name, tables[k].to_str().unwrap()), OK);
@@ -155,7 +131,10 @@ fn the_map_is_the_parametric_model_at_its_multipliers() {
         [12, 12, 12, 0],
         [24, 24, 12, 12],
     ] {
-        let dev = largest_deviation(&run(&fmu, |i| with_clicks(i, s)), &parametric(&fmu, s));
+        let dev = largest_deviation(
+            &run(&fmu, None, |i| with_clicks(i, s)),
+            &parametric(&fmu, s),
+        );
         worst = worst.max(dev);
         assert!(dev <= 5e-3, "{s:?}: {dev}");
     }
@@ -213,7 +192,10 @@ fn the_map_is_the_parametric_model_at_its_multipliers() {
         [7, 17, 5, 14],
         [23, 1, 1, 23],
     ] {
-        let dev = largest_deviation(&run(&fmu, |i| with_clicks(i, s)), &parametric(&fmu, s));
+        let dev = largest_deviation(
+            &run(&fmu, None, |i| with_clicks(i, s)),
+            &parametric(&fmu, s),
+        );
         worst_objective = worst_objective.max(dev);
         assert!(dev <= 0.01, "{s:?}: {dev}");
     }
@@ -318,7 +300,7 @@ fn bad_click_settings_are_refused_naming_the_parameter_and_the_range() {
     assert_eq!(i.set_int("damper.front.lsc", 25), DISCARD);
     assert_eq!(i.call("fmi2ExitInitializationMode"), OK);
     assert_eq!(i.step(0.0, 1.6), OK);
-    let reference = run(&fmu, |i| with_clicks(i, [12; 4]));
+    let reference = run(&fmu, None, |i| with_clicks(i, [12; 4]));
     assert!(
         (i.get("objective.peak_pitch") - reference[0]).abs() > 1e-6,
         "lsc = 20 is used"

@@ -13,15 +13,6 @@ use orca_rally_car::model::objectives::wk_sections;
 use orca_rally_car::model::params::Params;
 use std::path::Path;
 
-const CRITERIA: [&str; 6] = [
-    "objective.peak_pitch",
-    "objective.peak_az",
-    "objective.std_az",
-    "objective.max_std_Fz",
-    "objective.az_wk_rms",
-    "objective.vdv",
-];
-
 fn scenario(i: &Inst, wavy: bool) {
     if wavy {
         assert_eq!(i.set_int("road.profile", 2), OK);
@@ -32,21 +23,8 @@ fn scenario(i: &Inst, wavy: bool) {
     }
 }
 
-/// Runs 1.6 s in one step after `prepare`; the criteria.
-fn run(fmu: &Fmu, resources: Option<&str>, prepare: impl Fn(&Inst)) -> [f64; 6] {
-    let i = Inst::new(fmu, resources);
-    prepare(&i);
-    i.init(Some(1.6));
-    assert_eq!(i.step(0.0, 1.6), OK, "{:?}", i.messages());
-    CRITERIA.map(|n| i.get(n))
-}
-
 fn close(a: &[f64], b: &[f64], rel: f64, what: &str) {
-    let worst = a
-        .iter()
-        .zip(b)
-        .map(|(x, y)| (x - y).abs() / y.abs())
-        .fold(0.0, f64::max);
+    let worst = largest_deviation(a, b);
     eprintln!("{what}: largest relative deviation {worst:.2e}");
     for (k, (x, y)) in a.iter().zip(b).enumerate() {
         assert!(

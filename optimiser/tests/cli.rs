@@ -70,16 +70,7 @@ fn exported_fmu_imports_and_simulates() {
     ] {
         assert!(out.join(f).exists(), "{f}");
     }
-    let stdout = String::from_utf8_lossy(&o.stdout);
-    let pitch: f64 = stdout
-        .lines()
-        .find(|l| l.starts_with("objective.peak_pitch"))
-        .unwrap()
-        .split_whitespace()
-        .nth(1)
-        .unwrap()
-        .parse()
-        .unwrap();
+    let pitch = common::printed(&o, "objective.peak_pitch");
     assert!((pitch.to_degrees() - 11.90).abs() < 0.12, "{pitch}");
 }
 
@@ -270,43 +261,26 @@ fn problem_files_with_scenarios_and_constraints_run() {
 fn bad_arguments_exit_2_with_one_line() {
     let d = tmp("args");
     let out = d.to_str().unwrap();
-    assert_exit(
-        &cli("optimise --scenario moon --out {}", &[&out]),
-        2,
-        "unknown scenario \"moon\"",
-    );
-    assert_exit(
-        &cli("optimise --evals 0 --out {}", &[&out]),
-        2,
-        "--evals must be positive",
-    );
-    assert_exit(
-        &cli("optimise --evals -5 --out {}", &[&out]),
-        2,
-        "--evals must be positive",
-    );
-    assert_exit(&cli("optimise --valves 7 --out {}", &[&out]), 2, "--valves");
-    assert_exit(&cli("optimise --pop 2 --out {}", &[&out]), 2, "--pop");
-    assert_exit(
-        &cli("optimise --problem /nonexistent/p.toml --out {}", &[&out]),
-        2,
-        "cannot read problem file",
-    );
-    assert_exit(
-        &cli("simulate --set damper.frnt.d4=1.2 --out {}", &[&out]),
-        2,
-        "did you mean: damper.front.d4",
-    );
-    assert_exit(
-        &cli("simulate --set body.pitch=1 --out {}", &[&out]),
-        2,
-        "cannot be set",
-    );
-    assert_exit(
-        &cli("simulate --fmu /nonexistent.fmu --out {}", &[&out]),
-        2,
-        "does not exist",
-    );
+    for (line, needle) in [
+        ("optimise --scenario moon", "unknown scenario \"moon\""),
+        ("optimise --evals 0", "--evals must be positive"),
+        ("optimise --evals -5", "--evals must be positive"),
+        ("optimise --valves 7", "--valves"),
+        ("optimise --pop 2", "--pop"),
+        (
+            "optimise --problem /nonexistent/p.toml",
+            "cannot read problem file",
+        ),
+        (
+            "simulate --set damper.frnt.d4=1.2",
+            "did you mean: damper.front.d4",
+        ),
+        ("simulate --set body.pitch=1", "cannot be set"),
+        ("simulate --fmu /nonexistent.fmu", "does not exist"),
+    ] {
+        let o = cli(&format!("{line} --out {{}}"), &[&out]);
+        assert_exit(&o, 2, needle);
+    }
     let write = |name: &str, text: &str| {
         let p = d.join(name);
         std::fs::write(&p, text).unwrap();

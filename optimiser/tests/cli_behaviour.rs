@@ -23,26 +23,30 @@ fn assert_usage(o: &Output, needles: &[&str]) {
 fn impossible_values_name_the_flag_and_the_reason() {
     let d = tmp("flags");
     let out = d.to_str().unwrap();
-    assert_usage(
-        &cli("simulate --step -0.001 --out {}", &[&out]),
-        &["--step", "must be a positive number of seconds, got -0.001"],
-    );
-    assert_usage(
-        &cli("simulate --stop -1 --out {}", &[&out]),
-        &["--stop", "must be a positive number of seconds, got -1"],
-    );
-    assert_usage(
-        &cli("optimise --seed -1 --out {}", &[&out]),
-        &["--seed", "must be a whole number >= 0, got -1"],
-    );
-    assert_usage(
-        &cli("optimise --step 0 --out {}", &[&out]),
-        &["--step", "must be a positive number of seconds, got 0"],
-    );
-    assert_usage(
-        &cli("optimise --timeout -3 --out {}", &[&out]),
-        &["--timeout", "must be a positive number of seconds"],
-    );
+    for (line, needles) in [
+        (
+            "simulate --step -0.001",
+            &["--step", "must be a positive number of seconds, got -0.001"][..],
+        ),
+        (
+            "simulate --stop -1",
+            &["--stop", "must be a positive number of seconds, got -1"][..],
+        ),
+        (
+            "optimise --seed -1",
+            &["--seed", "must be a whole number >= 0, got -1"][..],
+        ),
+        (
+            "optimise --step 0",
+            &["--step", "must be a positive number of seconds, got 0"][..],
+        ),
+        (
+            "optimise --timeout -3",
+            &["--timeout", "must be a positive number of seconds"][..],
+        ),
+    ] {
+        assert_usage(&cli(&format!("{line} --out {{}}"), &[&out]), needles);
+    }
     // --set outside the variable's declared range: exit 2 with the range.
     assert_usage(
         &cli("simulate --set damper.front.d4=25 --out {}", &[&out]),
@@ -291,17 +295,7 @@ fn simulate_takes_a_design_from_the_optimiser_and_overlays_set0() {
     let out = d.join("opt");
     cli_ok("optimise --evals 80 --pop 20 --out {}", &[&out]);
     let s: serde_json::Value = common::json(&out.join("summary.json"));
-    let peak = |o: &Output| -> f64 {
-        String::from_utf8_lossy(&o.stdout)
-            .lines()
-            .find(|l| l.starts_with("objective.peak_pitch"))
-            .unwrap()
-            .split_whitespace()
-            .nth(1)
-            .unwrap()
-            .parse()
-            .unwrap()
-    };
+    let peak = |o: &Output| common::printed(o, "objective.peak_pitch");
     let spec = format!("{}:set1", out.join("summary.json").display());
     let sim = d.join("sim");
     let o = cli_ok("simulate --design {} --out {}", &[&spec, &sim]);

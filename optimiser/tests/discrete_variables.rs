@@ -48,6 +48,18 @@ fn optimise(problem: &Path, out: &Path, extra: &[&str]) {
     assert!(o.status.success(), "{}", err(&o));
 }
 
+/// The columns of a header that hold an adjuster's clicks (its name ends in lsc, hsc, lsr
+/// or hsr).
+fn adjuster_columns(header: &[String]) -> Vec<usize> {
+    (0..header.len())
+        .filter(|&k| {
+            ["lsc", "hsc", "lsr", "hsr"]
+                .iter()
+                .any(|a| header[k].ends_with(a))
+        })
+        .collect()
+}
+
 #[test]
 fn every_algorithm_evaluates_only_discrete_values_and_the_cache_saves_repeats() {
     let d = tmp("steps");
@@ -161,13 +173,7 @@ fn the_click_example_dials_only_valid_clicks() {
     let out = d.join("out");
     optimise(&problem, &out, &["--evals", "2000"]);
     let rows = csv(&out.join("archive.csv"));
-    let adjusters: Vec<usize> = (0..rows[0].len())
-        .filter(|&k| {
-            ["lsc", "hsc", "lsr", "hsr"]
-                .iter()
-                .any(|a| rows[0][k].ends_with(a))
-        })
-        .collect();
+    let adjusters = adjuster_columns(&rows[0]);
     assert_eq!(adjusters.len(), 8, "{:?}", rows[0]);
     for r in &rows[1..] {
         for &k in &adjusters {
@@ -182,13 +188,7 @@ fn the_click_example_dials_only_valid_clicks() {
     assert!(s["cache_hits"].as_u64().unwrap() > 0, "{}", s["cache_hits"]);
     // setups.csv: the change in clicks against set0 (12 everywhere) is the setting less 12.
     let setups = csv(&out.join("setups.csv"));
-    let adjusters: Vec<usize> = (0..setups[0].len())
-        .filter(|&k| {
-            ["lsc", "hsc", "lsr", "hsr"]
-                .iter()
-                .any(|a| setups[0][k].ends_with(a))
-        })
-        .collect();
+    let adjusters = adjuster_columns(&setups[0]);
     assert_eq!(adjusters.len(), 8, "{:?}", setups[0]);
     for r in &setups[1..] {
         for (j, &k) in adjusters.iter().enumerate() {

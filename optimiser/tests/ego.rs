@@ -15,7 +15,8 @@ fn json(p: &Path) -> serde_json::Value {
     serde_json::from_str(&read(p)).unwrap()
 }
 
-fn ego(d: &Path, problem: &str, out: &str, extra: &[&str]) -> std::process::Output {
+/// An EGO run on the oscillator FMU with `problem`, into `d/out`, with the arguments `extra`.
+fn ego(d: &Path, problem: &str, out: &str, extra: &str) -> std::process::Output {
     let p = d.join("problem.toml");
     std::fs::write(&p, problem).unwrap();
     let fmu = oscillator_fmu(FmiVersion::V3).unwrap();
@@ -23,26 +24,16 @@ fn ego(d: &Path, problem: &str, out: &str, extra: &[&str]) -> std::process::Outp
     let line = "optimise --fmu {} --problem {} --algorithm ego --pop 10 --no-isolate --out {}";
     bin()
         .args(words(line, &[&fmu, &p, &out]))
-        .args(extra)
+        .args(extra.split_whitespace())
         .output_within()
 }
 
 #[test]
 fn ego_is_deterministic_for_a_seed_and_a_batch_whatever_the_threads() {
     let d = dir("ego-det");
-    let a = ego(
-        &d,
-        OSCILLATOR,
-        "a",
-        &["--evals", "42", "--batch", "4", "--threads", "1"],
-    );
+    let a = ego(&d, OSCILLATOR, "a", "--evals 42 --batch 4 --threads 1");
     assert!(a.status.success(), "{}", err(&a));
-    let b = ego(
-        &d,
-        OSCILLATOR,
-        "b",
-        &["--evals", "42", "--batch", "4", "--threads", "2"],
-    );
+    let b = ego(&d, OSCILLATOR, "b", "--evals 42 --batch 4 --threads 2");
     assert!(b.status.success(), "{}", err(&b));
     assert_eq!(
         read(&d.join("a/archive.csv")),
@@ -72,12 +63,7 @@ fn ego_is_deterministic_for_a_seed_and_a_batch_whatever_the_threads() {
     // The progress line names the models' cost.
     assert!(err(&a).contains("acquisition"), "{}", err(&a));
     // Another batch is another search.
-    let c = ego(
-        &d,
-        OSCILLATOR,
-        "c",
-        &["--evals", "42", "--batch", "2", "--threads", "2"],
-    );
+    let c = ego(&d, OSCILLATOR, "c", "--evals 42 --batch 2 --threads 2");
     assert!(c.status.success(), "{}", err(&c));
     assert_ne!(
         read(&d.join("a/archive.csv")),
@@ -88,18 +74,13 @@ fn ego_is_deterministic_for_a_seed_and_a_batch_whatever_the_threads() {
 #[test]
 fn a_resumed_ego_run_equals_an_uninterrupted_one() {
     let d = dir("ego-resume");
-    let whole = ego(&d, OSCILLATOR, "whole", &["--evals", "50", "--batch", "4"]);
+    let whole = ego(&d, OSCILLATOR, "whole", "--evals 50 --batch 4");
     assert!(whole.status.success(), "{}", err(&whole));
-    let first = ego(&d, OSCILLATOR, "parts", &["--evals", "30", "--batch", "4"]);
+    let first = ego(&d, OSCILLATOR, "parts", "--evals 30 --batch 4");
     assert!(first.status.success(), "{}", err(&first));
-    let wrong = ego(
-        &d,
-        OSCILLATOR,
-        "parts",
-        &["--evals", "50", "--batch", "3", "--resume"],
-    );
+    let wrong = ego(&d, OSCILLATOR, "parts", "--evals 50 --batch 3 --resume");
     says(&wrong, 2, &["--batch: checkpoint 4, now 3"]);
-    let rest = ego(&d, OSCILLATOR, "parts", &["--evals", "50", "--resume"]);
+    let rest = ego(&d, OSCILLATOR, "parts", "--evals 50 --resume");
     assert!(rest.status.success(), "{}", err(&rest));
     assert!(
         err(&rest).contains("resuming after 30 evaluations"),
@@ -121,7 +102,7 @@ fn ego_respects_constraints() {
     let d = dir("ego-constraint");
     // No overshoot beyond 10 %: c / (2 sqrt k) must stay above about 0.59.
     let problem = format!("{OSCILLATOR}\n[[constraint]]\noutput = \"peak\"\nupper = 1.1\n");
-    let o = ego(&d, &problem, "out", &["--evals", "50", "--batch", "4"]);
+    let o = ego(&d, &problem, "out", "--evals 50 --batch 4");
     assert!(o.status.success(), "{}", err(&o));
     let text = read(&d.join("out/pareto.csv"));
     let mut lines = text.lines();
@@ -253,7 +234,7 @@ fn the_batch_is_a_setting_of_benchmark_and_optimise() {
         "{}",
         err(&o)
     );
-    let o = ego(&d, OSCILLATOR, "zero", &["--evals", "20", "--batch", "0"]);
+    let o = ego(&d, OSCILLATOR, "zero", "--evals 20 --batch 0");
     assert_eq!(o.status.code(), Some(2));
     assert!(
         err(&o).contains("--batch must be at least 1"),

@@ -177,12 +177,14 @@ pub fn maxwell_rate(backbone: &Backbone, k_h: f64, stroke_rate: f64, force: f64)
 mod tests {
     use super::*;
 
-    fn front() -> Backbone {
+    /// The set0 backbone of an axle of slopes `c` (low- and high-speed compression, then
+    /// rebound), every multiplier 1.
+    fn set0([c_ls_comp, c_hs_comp, c_ls_reb, c_hs_reb]: [f64; 4]) -> Backbone {
         let p = DamperAxleParams {
-            c_ls_comp: 15400.0,
-            c_hs_comp: 2440.0,
-            c_ls_reb: 90000.0,
-            c_hs_reb: 8400.0,
+            c_ls_comp,
+            c_hs_comp,
+            c_ls_reb,
+            c_hs_reb,
             d1: 1.0,
             d2: 1.0,
             d3: 1.0,
@@ -192,19 +194,12 @@ mod tests {
         Backbone::new(&p, 0.12, 0.10)
     }
 
+    fn front() -> Backbone {
+        set0([15400.0, 2440.0, 90000.0, 8400.0])
+    }
+
     fn rear() -> Backbone {
-        let p = DamperAxleParams {
-            c_ls_comp: 10800.0,
-            c_hs_comp: 4700.0,
-            c_ls_reb: 45000.0,
-            c_hs_reb: 10400.0,
-            d1: 1.0,
-            d2: 1.0,
-            d3: 1.0,
-            d4: 1.0,
-            ..Default::default()
-        };
-        Backbone::new(&p, 0.12, 0.10)
+        set0([10800.0, 4700.0, 45000.0, 10400.0])
     }
 
     #[test]

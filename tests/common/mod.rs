@@ -7,6 +7,34 @@
 
 pub mod answers;
 
+/// The six criteria the FMU reports, in the order of its objective outputs.
+pub const CRITERIA: [&str; 6] = [
+    "objective.peak_pitch",
+    "objective.peak_az",
+    "objective.std_az",
+    "objective.max_std_Fz",
+    "objective.az_wk_rms",
+    "objective.vdv",
+];
+
+/// Runs 1.6 s in one step after `prepare` (with `resources` as the resource folder); the
+/// criteria.
+pub fn run(fmu: &Fmu, resources: Option<&str>, prepare: impl Fn(&Inst)) -> [f64; 6] {
+    let i = Inst::new(fmu, resources);
+    prepare(&i);
+    i.init(Some(1.6));
+    assert_eq!(i.step(0.0, 1.6), 0, "{:?}", i.messages());
+    CRITERIA.map(|n| i.get(n))
+}
+
+/// The largest relative deviation of `a` from `b`.
+pub fn largest_deviation(a: &[f64], b: &[f64]) -> f64 {
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (x - y).abs() / y.abs())
+        .fold(0.0, f64::max)
+}
+
 /// The number in environment variable `name` (a test's size, a fuzzer's seed), or `default`
 /// when it is unset or not a number of that type.
 pub fn env_or<T: std::str::FromStr>(name: &str, default: T) -> T {

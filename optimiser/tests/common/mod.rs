@@ -228,6 +228,19 @@ pub fn read(p: &Path) -> String {
     std::fs::read_to_string(p).unwrap_or_else(|e| panic!("{}: {e}", p.display()))
 }
 
+/// The value `simulate` printed for output `name` (its line "name value ...").
+pub fn printed(o: &Output, name: &str) -> f64 {
+    String::from_utf8_lossy(&o.stdout)
+        .lines()
+        .find(|l| l.split_whitespace().next() == Some(name))
+        .unwrap_or_else(|| panic!("no line for {name}"))
+        .split_whitespace()
+        .nth(1)
+        .unwrap()
+        .parse()
+        .unwrap()
+}
+
 /// A JSON array of numbers (a summary's raw values, say) as numbers.
 pub fn numbers(v: &serde_json::Value) -> Vec<f64> {
     v.as_array()
