@@ -78,8 +78,8 @@ fn every_measured_setting_is_its_curve_given_as_a_table() {
                 p
             })
             .collect();
-        let map = run(&fmu, None, |i| with_clicks(i, *s));
-        let table = run(&fmu, None, |i| {
+        let map = criteria_after(&fmu, None, |i| with_clicks(i, *s));
+        let table = criteria_after(&fmu, None, |i| {
             for (k, axle) in AXLES.iter().enumerate() {
                 let name = format!("damper.{axle}.table");
                 assert_eq!(i.set_str(&name, tables[k].to_str().unwrap()), OK);
@@ -108,7 +108,7 @@ fn every_measured_setting_is_its_curve_given_as_a_table() {
 
 /// The parametric model's objectives with the multipliers of a click setting.
 fn parametric(fmu: &Fmu, s: [i32; 4]) -> [f64; 6] {
-    run(fmu, |i| {
+    criteria_after(fmu, None, |i| {
         for axle in AXLES {
             for k in 0..4 {
                 let name = format!("damper.{axle}.d{}", k + 1);
@@ -132,7 +132,7 @@ fn the_map_is_the_parametric_model_at_its_multipliers() {
         [24, 24, 12, 12],
     ] {
         let dev = largest_deviation(
-            &run(&fmu, None, |i| with_clicks(i, s)),
+            &criteria_after(&fmu, None, |i| with_clicks(i, s)),
             &parametric(&fmu, s),
         );
         worst = worst.max(dev);
@@ -193,7 +193,7 @@ fn the_map_is_the_parametric_model_at_its_multipliers() {
         [23, 1, 1, 23],
     ] {
         let dev = largest_deviation(
-            &run(&fmu, None, |i| with_clicks(i, s)),
+            &criteria_after(&fmu, None, |i| with_clicks(i, s)),
             &parametric(&fmu, s),
         );
         worst_objective = worst_objective.max(dev);
@@ -300,7 +300,7 @@ fn bad_click_settings_are_refused_naming_the_parameter_and_the_range() {
     assert_eq!(i.set_int("damper.front.lsc", 25), DISCARD);
     assert_eq!(i.call("fmi2ExitInitializationMode"), OK);
     assert_eq!(i.step(0.0, 1.6), OK);
-    let reference = run(&fmu, None, |i| with_clicks(i, [12; 4]));
+    let reference = criteria_after(&fmu, None, |i| with_clicks(i, [12; 4]));
     assert!(
         (i.get("objective.peak_pitch") - reference[0]).abs() > 1e-6,
         "lsc = 20 is used"

@@ -61,8 +61,8 @@ fn a_table_sampled_from_set0_reproduces_set0() {
         std::fs::write(d.join(format!("axle{axle}.csv")), sampled_backbone(axle)).unwrap();
     }
     for wavy in [false, true] {
-        let reference = run(&fmu, None, |i| scenario(i, wavy));
-        let with_tables = run(&fmu, None, |i| {
+        let reference = criteria_after(&fmu, None, |i| scenario(i, wavy));
+        let with_tables = criteria_after(&fmu, None, |i| {
             scenario(i, wavy);
             for (axle, name) in ["damper.front.table", "damper.rear.table"]
                 .iter()
@@ -79,7 +79,7 @@ fn a_table_sampled_from_set0_reproduces_set0() {
             if wavy { "wavy" } else { "hopa" },
         );
         // The table is really used: moving the adjusters moves the result.
-        let adjusted = run(&fmu, None, |i| {
+        let adjusted = criteria_after(&fmu, None, |i| {
             scenario(i, wavy);
             let path = d.join("axle0.csv");
             assert_eq!(i.set_str("damper.front.table", path.to_str().unwrap()), OK);
@@ -109,8 +109,8 @@ fn a_road_file_sampled_from_the_bump_reproduces_hopa() {
     // A relative path resolves against the resources folder the importer gives.
     std::fs::write(d.join("bump.csv"), text).unwrap();
     let uri = format!("file://{}/", d.display());
-    let reference = run(&fmu, None, |_| {});
-    let from_file = run(&fmu, Some(&uri), |i| {
+    let reference = criteria_after(&fmu, None, |_| {});
+    let from_file = criteria_after(&fmu, Some(&uri), |i| {
         assert_eq!(i.set_int("road.profile", 4), OK);
         assert_eq!(i.set_str("road.file", "bump.csv"), OK);
     });
@@ -173,7 +173,7 @@ fn iso_roads_are_reproducible_also_after_a_restore() {
 #[test]
 fn comfort_outputs_do_not_depend_on_the_step() {
     let fmu = Fmu::load();
-    let one = run(&fmu, None, |_| {});
+    let one = criteria_after(&fmu, None, |_| {});
     let i = Inst::new(&fmu, None);
     i.init(Some(1.6));
     i.run(0.0032, 1.6);

@@ -19,7 +19,7 @@ pub const CRITERIA: [&str; 6] = [
 
 /// Runs 1.6 s in one step after `prepare` (with `resources` as the resource folder); the
 /// criteria.
-pub fn run(fmu: &Fmu, resources: Option<&str>, prepare: impl Fn(&Inst)) -> [f64; 6] {
+pub fn criteria_after(fmu: &Fmu, resources: Option<&str>, prepare: impl Fn(&Inst)) -> [f64; 6] {
     let i = Inst::new(fmu, resources);
     prepare(&i);
     i.init(Some(1.6));
