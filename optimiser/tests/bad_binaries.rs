@@ -173,9 +173,7 @@ const SIG_IGN: usize = 1;
 fn a_full_disk_is_a_clear_error_and_the_last_checkpoint_survives() {
     use std::os::unix::process::CommandExt;
     let d = dir("full");
-    let fmu = build(0, &d);
-    let problem = d.join("tiny.toml");
-    std::fs::write(&problem, PROBLEM).unwrap();
+    let (fmu, problem) = common::tiny(0, &d);
     let args = words(
         "optimise --fmu {} --problem {} --evals 3000 --pop 30 --threads 1 --seed 5",
         &[&fmu, &problem],

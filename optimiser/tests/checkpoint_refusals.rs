@@ -6,6 +6,7 @@
 
 #[macro_use]
 mod common;
+use common::says;
 
 use common::{err, run};
 use std::path::Path;
@@ -140,11 +141,10 @@ fn every_listed_change_is_refused_and_the_checkpoint_kept() {
     }
     // The unchanged problem and settings resume.
     let o = optimise(&d, PROBLEM, &["--evals", "80", "--resume"]);
-    assert!(o.status.success(), "{}", err(&o));
-    assert!(
-        err(&o).contains("resuming after 40 evaluations (generation 2); 40 remaining"),
-        "{}",
-        err(&o)
+    says(
+        &o,
+        0,
+        &["resuming after 40 evaluations (generation 2); 40 remaining"],
     );
     let _ = std::fs::remove_dir_all(&d);
 }

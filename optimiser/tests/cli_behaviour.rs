@@ -86,43 +86,35 @@ fn objectives_must_be_results_and_distinct() {
     let obj = |name: &str, output: &str, extra: &str| {
         format!("[[objective]]\nname = \"{name}\"\noutput = \"{output}\"\n{extra}")
     };
-    let parameter = problem_with(
-        &d,
-        "param.toml",
-        &(obj("a", "damper.rear.d2", "") + &obj("b", "seat.az", "reduce = \"max_abs\"\n")),
-    );
-    assert_usage(
-        &cli("optimise --problem {} --out {}", &[&parameter, &out]),
-        &["\"damper.rear.d2\" is a parameter, not a result of the simulation"],
-    );
-    let input = problem_with(
-        &d,
-        "input.toml",
-        &(obj("a", "driver.torque_front", "") + &obj("b", "seat.az", "reduce = \"max_abs\"\n")),
-    );
-    assert_usage(
-        &cli("optimise --problem {} --out {}", &[&input, &out]),
-        &["\"driver.torque_front\" is an input, not a result of the simulation"],
-    );
-    let twice = problem_with(
-        &d,
-        "twice.toml",
-        &(obj("a", "seat.az", "reduce = \"max_abs\"\n")
-            + &obj("b", "seat.az", "reduce = \"max_abs\"\n")),
-    );
-    assert_usage(
-        &cli("optimise --problem {} --out {}", &[&twice, &out]),
-        &["objectives \"a\" and \"b\" are the same criterion"],
-    );
-    let same_name = problem_with(
-        &d,
-        "name.toml",
-        &(obj("a", "seat.az", "reduce = \"max_abs\"\n") + &obj("a", "objective.peak_pitch", "")),
-    );
-    assert_usage(
-        &cli("optimise --problem {} --out {}", &[&same_name, &out]),
-        &["two objectives are named \"a\""],
-    );
+    let max_abs = "reduce = \"max_abs\"\n";
+    for (file, objectives, needle) in [
+        (
+            "param.toml",
+            obj("a", "damper.rear.d2", "") + &obj("b", "seat.az", max_abs),
+            "\"damper.rear.d2\" is a parameter, not a result of the simulation",
+        ),
+        (
+            "input.toml",
+            obj("a", "driver.torque_front", "") + &obj("b", "seat.az", max_abs),
+            "\"driver.torque_front\" is an input, not a result of the simulation",
+        ),
+        (
+            "twice.toml",
+            obj("a", "seat.az", max_abs) + &obj("b", "seat.az", max_abs),
+            "objectives \"a\" and \"b\" are the same criterion",
+        ),
+        (
+            "name.toml",
+            obj("a", "seat.az", max_abs) + &obj("a", "objective.peak_pitch", ""),
+            "two objectives are named \"a\"",
+        ),
+    ] {
+        let p = problem_with(&d, file, &objectives);
+        assert_usage(
+            &cli("optimise --problem {} --out {}", &[&p, &out]),
+            &[needle],
+        );
+    }
 }
 
 #[test]

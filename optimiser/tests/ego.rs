@@ -5,8 +5,8 @@
 
 mod common;
 
-use common::{bin, build, cli, cli_ok, dir, err, read, says, words, OutputWithin};
-use common::{OSCILLATOR_PROBLEM as OSCILLATOR, PROBLEM};
+use common::OSCILLATOR_PROBLEM as OSCILLATOR;
+use common::{bin, cli, cli_ok, dir, err, read, says, words, OutputWithin};
 use fmi_import::testing::oscillator_fmu;
 use fmi_import::FmiVersion;
 use std::path::Path;
@@ -81,12 +81,7 @@ fn a_resumed_ego_run_equals_an_uninterrupted_one() {
     let wrong = ego(&d, OSCILLATOR, "parts", "--evals 50 --batch 3 --resume");
     says(&wrong, 2, &["--batch: checkpoint 4, now 3"]);
     let rest = ego(&d, OSCILLATOR, "parts", "--evals 50 --resume");
-    assert!(rest.status.success(), "{}", err(&rest));
-    assert!(
-        err(&rest).contains("resuming after 30 evaluations"),
-        "{}",
-        err(&rest)
-    );
+    says(&rest, 0, &["resuming after 30 evaluations"]);
     assert_eq!(
         read(&d.join("whole/pareto.csv")),
         read(&d.join("parts/pareto.csv"))
@@ -145,9 +140,7 @@ fn ego_respects_constraints() {
 fn failed_evaluations_are_known_bad_points() {
     let d = dir("ego-fail");
     // The tiny FMU fails (fmi2DoStep returns fmi2Error) for x > 0.7.
-    let fmu = build(1, &d);
-    let p = d.join("tiny.toml");
-    std::fs::write(&p, PROBLEM).unwrap();
+    let (fmu, p) = common::tiny(1, &d);
     let out = d.join("out");
     cli_ok(
         "optimise --fmu {} --problem {} --algorithm ego --evals 40 --pop 10 --batch 3 --out {}",

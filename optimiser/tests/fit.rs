@@ -105,6 +105,13 @@ fn write_log(path: &Path, t: &[f64], ch: &[Vec<f64>], noise: f64, shift_ms: usiz
 }
 
 /// A fit file of the four parameters on `log`, with a shift interval when given.
+/// The truth run in `d`, logged to `d/log.csv` with `noise`, `shift_ms` and `seed` (see
+/// [`write_log`]).
+fn truth_log(d: &Path, noise: f64, shift_ms: usize, seed: u64) {
+    let (t, ch) = truth_run(d);
+    write_log(&d.join("log.csv"), &t, &ch, noise, shift_ms, seed);
+}
+
 fn fit_file(path: &Path, log: &Path, shift: bool, params: &str) -> PathBuf {
     let mut text = format!("title = \"test fit\"\nfixed = {{ {SOLVER} }}\n{params}");
     text += &format!(
@@ -246,8 +253,7 @@ fn the_intervals_hold_the_truth_in_about_95_percent_of_noise_draws() {
 #[test]
 fn a_pair_that_acts_only_through_its_product_is_flagged() {
     let d = tmp("fit-product");
-    let (t, ch) = truth_run(&d);
-    write_log(&d.join("log.csv"), &t, &ch, 0.02, 0, 3);
+    truth_log(&d, 0.02, 0, 3);
     // The low-speed compression slope and its multiplier d1 enter the model only as their
     // product; the rear spring is determined.
     let params = "[[parameter]]\nname = \"damper.front.c_ls_comp\"\nlower = 6000.0\nupper = 26000.0\nstart = 12903.7\n\
@@ -286,8 +292,7 @@ fn a_pair_that_acts_only_through_its_product_is_flagged() {
 #[test]
 fn an_interrupted_fit_resumes_to_the_same_answer() {
     let d = tmp("fit-resume");
-    let (t, ch) = truth_run(&d);
-    write_log(&d.join("log.csv"), &t, &ch, 0.02, 5, 7);
+    truth_log(&d, 0.02, 5, 7);
     let problem = fit_file(&d.join("fit.toml"), &d.join("log.csv"), true, &four());
     let whole = fit(&problem, &d.join("whole"), &["--starts", "1"]);
     let parts = d.join("parts");

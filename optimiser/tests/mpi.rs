@@ -91,9 +91,7 @@ fn ranks_share_the_samples_of_a_robust_problem() {
 #[test]
 fn a_crashing_fmu_costs_evaluations_not_the_job() {
     let d = common::dir("mpi-crash");
-    let fmu = common::build(3, &d);
-    let problem = d.join("tiny.toml");
-    std::fs::write(&problem, common::PROBLEM).unwrap();
+    let (fmu, problem) = common::tiny(3, &d);
     let out = d.join("out");
     let o = mpiexec(
         3,

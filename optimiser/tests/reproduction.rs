@@ -629,15 +629,14 @@ fn a_measured_table_far_from_set0_is_warned_about() {
                 ),
             )
     };
-    let args = ["--evals", "20", "--pop", "20"];
+    let args = "--evals 20 --pop 20";
     std::fs::write(d.join("quarter.toml"), problem("one-damper.csv")).unwrap();
     let o = run_in(
         &d,
-        &[
-            &["optimise", "--problem", "quarter.toml", "--out", "q"][..],
-            &args,
-        ]
-        .concat(),
+        &words(
+            &format!("optimise --problem quarter.toml --out q {args}"),
+            &[],
+        ),
     );
     assert!(o.status.success(), "{}", err(&o));
     assert!(
@@ -652,11 +651,7 @@ fn a_measured_table_far_from_set0_is_warned_about() {
     std::fs::write(d.join("own.toml"), problem(&own)).unwrap();
     let o = run_in(
         &d,
-        &[
-            &["optimise", "--problem", "own.toml", "--out", "o"][..],
-            &args,
-        ]
-        .concat(),
+        &words(&format!("optimise --problem own.toml --out o {args}"), &[]),
     );
     assert!(o.status.success(), "{}", err(&o));
     assert!(!err(&o).contains("warning: damper."), "{}", err(&o));

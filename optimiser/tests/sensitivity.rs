@@ -3,6 +3,7 @@
 //! the criteria columns), with the paper's criteria and with a problem file.
 
 mod common;
+use common::has_all;
 use common::{dir as tmp, words, OutputWithin};
 use std::path::Path;
 
@@ -121,13 +122,14 @@ fn paper_criteria_effects_and_correlations_recompute_from_the_samples() {
         }
     }
     let html = std::fs::read_to_string(d.join("report.html")).unwrap();
-    for needle in [
-        "Which variable moves which criterion",
-        "Which criteria move together",
-        "<svg",
-    ] {
-        assert!(html.contains(needle), "{needle}");
-    }
+    has_all(
+        &html,
+        &[
+            "Which variable moves which criterion",
+            "Which criteria move together",
+            "<svg",
+        ],
+    );
 }
 
 #[test]

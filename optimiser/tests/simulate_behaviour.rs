@@ -5,6 +5,7 @@
 //! simulation's folder is kept unless --force.
 
 mod common;
+use common::has_all;
 
 use common::{cli, cli_ok, err, run, says};
 
@@ -191,22 +192,24 @@ fn several_designs_overlay_with_set0() {
         .map(|l| l.split(',').next().unwrap())
         .collect();
     assert_eq!(listed, columns);
-    for needle in [
-        "\nbody.pitch,rad,deg,",
-        "\nseat.az,m/s2,g,",
-        "\ntyre.rear.Fz,N,kN,1e-3,0\n",
-        "\nsuspension.rear.stroke,m,m,1,0\n",
-    ] {
-        assert!(units.contains(needle), "{needle}");
-    }
+    has_all(
+        &units,
+        &[
+            "\nbody.pitch,rad,deg,",
+            "\nseat.az,m/s2,g,",
+            "\ntyre.rear.Fz,N,kN,1e-3,0\n",
+            "\nsuspension.rear.stroke,m,m,1,0\n",
+        ],
+    );
     let svg = std::fs::read_to_string(out.join("pitch.svg")).unwrap();
-    for label in [
-        "body.pitch (set1)",
-        "body.pitch (row 3)",
-        "body.pitch (set0)",
-    ] {
-        assert!(svg.contains(label), "{label}");
-    }
+    has_all(
+        &svg,
+        &[
+            "body.pitch (set1)",
+            "body.pitch (row 3)",
+            "body.pitch (set0)",
+        ],
+    );
     // The terminal shows the display unit beside the SI value.
     let stdout = String::from_utf8_lossy(&o.stdout);
     let line = stdout

@@ -217,6 +217,13 @@ output = "iae"
 
 /// Reads a file as text, naming it when it cannot.
 /// The command ended with exit `code` and its standard error says each of `needles`.
+/// Asserts that `text` (a page, a file, a message) holds every one of `needles`.
+pub fn has_all(text: &str, needles: &[&str]) {
+    for n in needles {
+        assert!(text.contains(n), "{n:?} missing");
+    }
+}
+
 pub fn says(o: &Output, code: i32, needles: &[&str]) {
     assert_eq!(o.status.code(), Some(code), "{}", err(o));
     for n in needles {
@@ -286,6 +293,14 @@ pub fn dir(name: &str) -> PathBuf {
 }
 
 /// Compiles the tiny FMU in `mode` and packs it.
+/// The tiny FMU of `mode` built in `d` and its problem file written there
+/// (`d/tiny.toml`): (the FMU, the problem file).
+pub fn tiny(mode: u32, d: &Path) -> (PathBuf, PathBuf) {
+    let problem = d.join("tiny.toml");
+    std::fs::write(&problem, PROBLEM).unwrap();
+    (build(mode, d), problem)
+}
+
 pub fn build(mode: u32, d: &Path) -> PathBuf {
     build_with(mode, d, XML)
 }
