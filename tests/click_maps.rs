@@ -53,6 +53,15 @@ fn with_clicks(i: &Inst, s: [i32; 4]) {
     }
 }
 
+/// The criteria's largest relative deviation, at click setting `s`, between the sample map
+/// and the parametric model at the map's multipliers.
+fn map_against_parametric(fmu: &Fmu, s: [i32; 4]) -> f64 {
+    largest_deviation(
+        &criteria_after(fmu, None, |i| with_clicks(i, s)),
+        &parametric(fmu, s),
+    )
+}
+
 #[test]
 fn every_measured_setting_is_its_curve_given_as_a_table() {
     let fmu = Fmu::load();
@@ -131,10 +140,7 @@ fn the_map_is_the_parametric_model_at_its_multipliers() {
         [12, 12, 12, 0],
         [24, 24, 12, 12],
     ] {
-        let dev = largest_deviation(
-            &criteria_after(&fmu, None, |i| with_clicks(i, s)),
-            &parametric(&fmu, s),
-        );
+        let dev = map_against_parametric(&fmu, s);
         worst = worst.max(dev);
         assert!(dev <= 5e-3, "{s:?}: {dev}");
     }
@@ -192,10 +198,7 @@ fn the_map_is_the_parametric_model_at_its_multipliers() {
         [7, 17, 5, 14],
         [23, 1, 1, 23],
     ] {
-        let dev = largest_deviation(
-            &criteria_after(&fmu, None, |i| with_clicks(i, s)),
-            &parametric(&fmu, s),
-        );
+        let dev = map_against_parametric(&fmu, s);
         worst_objective = worst_objective.max(dev);
         assert!(dev <= 0.01, "{s:?}: {dev}");
     }
