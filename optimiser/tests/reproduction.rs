@@ -399,13 +399,10 @@ fn file_names_resolve_where_they_were_written_and_are_checked_first() {
     // A missing file: exit 2 before any simulation, the name as written.
     let o = run_in(
         &d,
-        &[
-            "simulate",
-            "--set",
-            "damper.front.table=front.csv",
-            "--out",
-            "missing",
-        ],
+        &words(
+            "simulate --set damper.front.table=front.csv --out missing",
+            &[],
+        ),
     );
     says(
         &o,
@@ -495,41 +492,33 @@ fn a_rest_point_with_a_residue_force_is_read_as_zero() {
 fn the_problem_template_runs_to_the_built_in_result() {
     let d = tmp("template");
     for (scenario, valves) in [("hopa", "2"), ("wavy", "4")] {
-        let o = run_in(&d, &["problem", "--scenario", scenario, "--valves", valves]);
+        let o = run_in(
+            &d,
+            &words("problem --scenario {} --valves {}", &[&scenario, &valves]),
+        );
         assert!(o.status.success(), "{}", err(&o));
         let file = d.join(format!("{scenario}.toml"));
         std::fs::write(&file, &o.stdout).unwrap();
         assert!(String::from_utf8_lossy(&o.stdout).starts_with("# The paper's"));
-        let common = ["--evals", "60", "--pop", "20", "--seed", "5"];
+        let common = words("--evals 60 --pop 20 --seed 5", &[]);
         let built_in = format!("builtin-{scenario}");
         let from_file = format!("file-{scenario}");
         optimise(
             &d,
             &[
-                &[
-                    "optimise",
-                    "--scenario",
-                    scenario,
-                    "--valves",
-                    valves,
-                    "--out",
-                    &built_in,
-                ][..],
-                &common,
+                &words(
+                    "optimise --scenario {} --valves {} --out {}",
+                    &[&scenario, &valves, &built_in],
+                )[..],
+                &common[..],
             ]
             .concat(),
         );
         optimise(
             &d,
             &[
-                &[
-                    "optimise",
-                    "--problem",
-                    file.to_str().unwrap(),
-                    "--out",
-                    &from_file,
-                ][..],
-                &common,
+                &words("optimise --problem {} --out {}", &[&file, &from_file])[..],
+                &common[..],
             ]
             .concat(),
         );
@@ -546,7 +535,7 @@ fn a_run_too_long_to_sample_is_refused_before_it_starts() {
     let d = tmp("huge");
     // 1e8 s in 1 ms steps (as the Roberts Reference FMU's stopTime would ask): refused with
     // the count, never an allocation abort.
-    let o = run_in(&d, &["simulate", "--stop", "1e8", "--out", "huge"]);
+    let o = run_in(&d, &words("simulate --stop 1e8 --out huge", &[]));
     says(&o, 2, &["gives 100000000000 samples"]);
     assert!(!d.join("huge").exists());
     // The same in a problem file's scenario.
@@ -556,16 +545,7 @@ fn a_run_too_long_to_sample_is_refused_before_it_starts() {
         common::PROBLEM.replace("stop = 1.0\nstep = 0.25", "stop = 1e8\nstep = 1e-3"),
     )
     .unwrap();
-    let o = run_in(
-        &d,
-        &[
-            "optimise",
-            "--problem",
-            problem.to_str().unwrap(),
-            "--out",
-            "long",
-        ],
-    );
+    let o = run_in(&d, &words("optimise --problem {} --out long", &[&problem]));
     says(
         &o,
         2,
@@ -583,16 +563,7 @@ fn a_scenario_value_out_of_range_is_refused_up_front() {
             .replace("\"road.iso_class\" = 4", "\"road.iso_class\" = 9"),
     )
     .unwrap();
-    let o = run_in(
-        &d,
-        &[
-            "optimise",
-            "--problem",
-            problem.to_str().unwrap(),
-            "--out",
-            "iso9",
-        ],
-    );
+    let o = run_in(&d, &words("optimise --problem {} --out iso9", &[&problem]));
     assert_eq!(o.status.code(), Some(2), "{}", err(&o));
     assert!(
         err(&o).contains(
@@ -638,12 +609,13 @@ fn a_measured_table_far_from_set0_is_warned_about() {
             &[],
         ),
     );
-    assert!(o.status.success(), "{}", err(&o));
-    assert!(
-        err(&o).contains("warning: damper.front.table (")
-            && err(&o).contains("about 1/4 of set0's: one damper's dyno forces?"),
-        "{}",
-        err(&o)
+    says(
+        &o,
+        0,
+        &[
+            "warning: damper.front.table (",
+            "about 1/4 of set0's: one damper's dyno forces?",
+        ],
     );
     assert!(!err(&o).contains("damper.rear.table ("), "{}", err(&o));
     // The example's own tables are the axle's: no warning.

@@ -81,12 +81,10 @@ fn an_earlier_simulation_is_never_overwritten_silently() {
     let first = std::fs::read(out.join("timeseries.csv")).unwrap();
     // A second simulation into the same folder goes to out-2 and says so.
     let o = sim(&["--step", "0.5"]);
-    assert!(o.status.success(), "{}", err(&o));
-    assert!(
-        err(&o).contains("holds an earlier result; writing this run to")
-            && err(&o).contains("out-2"),
-        "{}",
-        err(&o)
+    says(
+        &o,
+        0,
+        &["holds an earlier result; writing this run to", "out-2"],
     );
     assert_eq!(std::fs::read(out.join("timeseries.csv")).unwrap(), first);
     assert_eq!(
