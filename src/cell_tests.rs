@@ -37,23 +37,34 @@ fn vr(name: &str) -> u32 {
     variables::by_name(name).unwrap().vr
 }
 
+/// Takes a new instance through initialization, stopping early (true) when `state` is
+/// Instantiated or Initialization Mode.
+unsafe fn stops_before_leaving_initialization(c: Fmi2Component, state: State) -> bool {
+    if state == State::Instantiated {
+        return true;
+    }
+    unsafe {
+        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 1, 1.6), 0);
+        assert_eq!(fmi2EnterInitializationMode(c), 0);
+        if state == State::InitializationMode {
+            return true;
+        }
+        assert_eq!(fmi2ExitInitializationMode(c), 0);
+    }
+    false
+}
+
 /// Brings a new instance into `state`.
 fn reach(state: State, log: &Log) -> Fmi2Component {
     let c = instance(log);
     unsafe {
-        if state == State::Instantiated {
-            return c;
-        }
         if state == State::StepFailed {
             // A step-size floor the hopa impact cannot meet ends a step in fmi2Discard.
             assert_eq!(fmi2SetReal(c, &vr("solver.h_min"), 1, &1e-3), 0);
         }
-        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 1, 1.6), 0);
-        assert_eq!(fmi2EnterInitializationMode(c), 0);
-        if state == State::InitializationMode {
+        if stops_before_leaving_initialization(c, state) {
             return c;
         }
-        assert_eq!(fmi2ExitInitializationMode(c), 0);
         match state {
             State::StepComplete => {}
             State::StepInProgress | State::StepCanceled | State::Fatal => inst(c).state = state,
@@ -216,15 +227,9 @@ fn reach_me(state: State, log: &Log) -> Fmi2Component {
     let c = instance(log);
     inst(c).set_model_exchange();
     unsafe {
-        if state == State::Instantiated {
+        if stops_before_leaving_initialization(c, state) {
             return c;
         }
-        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 1, 1.6), 0);
-        assert_eq!(fmi2EnterInitializationMode(c), 0);
-        if state == State::InitializationMode {
-            return c;
-        }
-        assert_eq!(fmi2ExitInitializationMode(c), 0);
         match state {
             State::EventMode => {}
             State::ContinuousTimeMode => assert_eq!(fmi2EnterContinuousTimeMode(c), 0),

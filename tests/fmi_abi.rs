@@ -173,10 +173,7 @@ fn steps_land_exactly_and_time_is_checked() {
 fn two_threads_give_bit_identical_results() {
     let fmu = Fmu::load();
     let one = |d4: f64| {
-        let i = Inst::new(&fmu, None);
-        assert_eq!(i.set("damper.front.d4", d4), OK);
-        i.init(Some(1.6));
-        i.run(1e-3, 1.6);
+        let i = Inst::running(&fmu, ("damper.front.d4", d4), 1e-3, 1.6);
         i.objectives().map(f64::to_bits)
     };
     let serial = [one(0.7), one(1.3)];
@@ -205,10 +202,7 @@ fn two_threads_give_bit_identical_results() {
 #[test]
 fn reset_restores_a_fresh_instance() {
     let fmu = Fmu::load();
-    let i = Inst::new(&fmu, None);
-    assert_eq!(i.set("vehicle.v0", 20.0), OK);
-    i.init(Some(1.6));
-    i.run(0.01, 1.6);
+    let i = Inst::running(&fmu, ("vehicle.v0", 20.0), 0.01, 1.6);
     assert_eq!(i.call("fmi2Reset"), OK);
     assert_eq!(
         i.call("fmi2Terminate"),
@@ -249,10 +243,7 @@ fn finish_run(i: &Inst) {
 #[test]
 fn snapshots_restore_exactly() {
     let fmu = Fmu::load();
-    let i = Inst::new(&fmu, None);
-    assert_eq!(i.set("damper.rear.d2", 1.2), OK);
-    i.init(Some(1.6));
-    i.run(0.01, 0.3);
+    let i = Inst::running(&fmu, ("damper.rear.d2", 1.2), 0.01, 0.3);
     let s = i.get_state();
     let bytes = i.serialize(s);
     finish_run(&i);

@@ -3,7 +3,7 @@
 //! carries the FMU's last log message; `Drop` frees the instance).
 
 use crate::library::{
-    check, cstring, log_sink_env, open_library, resolve, scalar_access, tail, LogBuffer,
+    check, cstring, instance_calls, library, log_sink_env, scalar_access, tail, LogBuffer,
 };
 use crate::{FmuError, ModelDescription};
 use fmi_sys::fmi2 as c;
@@ -23,58 +23,27 @@ extern "C" {
     );
 }
 
-/// A loaded FMI 2.0 library with its function table.
-pub struct Library {
-    pub instantiate: c::InstantiateFn,
-    pub free_instance: c::FreeInstanceFn,
-    pub setup_experiment: c::SetupExperimentFn,
-    pub enter_initialization_mode: c::ComponentFn,
-    pub exit_initialization_mode: c::ComponentFn,
-    pub terminate: c::ComponentFn,
-    pub reset: c::ComponentFn,
-    pub get_real: c::GetRealFn,
-    pub set_real: c::SetRealFn,
-    pub get_integer: c::GetIntegerFn,
-    pub set_integer: c::SetIntegerFn,
-    pub get_boolean: c::GetIntegerFn,
-    pub set_boolean: c::SetIntegerFn,
-    pub get_string: c::GetStringFn,
-    pub set_string: c::SetStringFn,
-    pub do_step: c::DoStepFn,
-    pub get_real_status: c::GetRealStatusFn,
-    pub get_boolean_status: c::GetBooleanStatusFn,
-    pub set_debug_logging: c::SetDebugLoggingFn,
-    /// Keeps the code mapped while the function pointers above are in use.
-    _lib: libloading::Library,
-}
-
-impl Library {
-    /// Loads the library at `path`; every one of the 34 functions must be there.
-    pub fn load(path: &Path) -> Result<Library, FmuError> {
-        let lib = open_library(path, &c::REQUIRED_CO_SIMULATION)?;
-        Ok(Library {
-            instantiate: resolve!(lib, path, "fmi2Instantiate"),
-            free_instance: resolve!(lib, path, "fmi2FreeInstance"),
-            setup_experiment: resolve!(lib, path, "fmi2SetupExperiment"),
-            enter_initialization_mode: resolve!(lib, path, "fmi2EnterInitializationMode"),
-            exit_initialization_mode: resolve!(lib, path, "fmi2ExitInitializationMode"),
-            terminate: resolve!(lib, path, "fmi2Terminate"),
-            reset: resolve!(lib, path, "fmi2Reset"),
-            get_real: resolve!(lib, path, "fmi2GetReal"),
-            set_real: resolve!(lib, path, "fmi2SetReal"),
-            get_integer: resolve!(lib, path, "fmi2GetInteger"),
-            set_integer: resolve!(lib, path, "fmi2SetInteger"),
-            get_boolean: resolve!(lib, path, "fmi2GetBoolean"),
-            set_boolean: resolve!(lib, path, "fmi2SetBoolean"),
-            get_string: resolve!(lib, path, "fmi2GetString"),
-            set_string: resolve!(lib, path, "fmi2SetString"),
-            do_step: resolve!(lib, path, "fmi2DoStep"),
-            get_real_status: resolve!(lib, path, "fmi2GetRealStatus"),
-            get_boolean_status: resolve!(lib, path, "fmi2GetBooleanStatus"),
-            set_debug_logging: resolve!(lib, path, "fmi2SetDebugLogging"),
-            _lib: lib,
-        })
-    }
+library! {
+    /// A loaded FMI 2.0 library with its function table.
+    instantiate: c::InstantiateFn = "fmi2Instantiate",
+    free_instance: c::FreeInstanceFn = "fmi2FreeInstance",
+    setup_experiment: c::SetupExperimentFn = "fmi2SetupExperiment",
+    enter_initialization_mode: c::ComponentFn = "fmi2EnterInitializationMode",
+    exit_initialization_mode: c::ComponentFn = "fmi2ExitInitializationMode",
+    terminate: c::ComponentFn = "fmi2Terminate",
+    reset: c::ComponentFn = "fmi2Reset",
+    get_real: c::GetRealFn = "fmi2GetReal",
+    set_real: c::SetRealFn = "fmi2SetReal",
+    get_integer: c::GetIntegerFn = "fmi2GetInteger",
+    set_integer: c::SetIntegerFn = "fmi2SetInteger",
+    get_boolean: c::GetIntegerFn = "fmi2GetBoolean",
+    set_boolean: c::SetIntegerFn = "fmi2SetBoolean",
+    get_string: c::GetStringFn = "fmi2GetString",
+    set_string: c::SetStringFn = "fmi2SetString",
+    do_step: c::DoStepFn = "fmi2DoStep",
+    get_real_status: c::GetRealStatusFn = "fmi2GetRealStatus",
+    get_boolean_status: c::GetBooleanStatusFn = "fmi2GetBooleanStatus",
+    set_debug_logging: c::SetDebugLoggingFn = "fmi2SetDebugLogging",
 }
 
 /// One FMI 2.0 Co-Simulation instance.
@@ -161,13 +130,11 @@ impl Instance {
         self.log.lines()
     }
 
-    pub fn reset(&mut self) -> Result<(), FmuError> {
-        // SAFETY: live instance.
-        check(
-            "fmi2Reset",
-            unsafe { (self.lib.reset)(self.comp) },
-            &self.log,
-        )
+    instance_calls! { comp;
+        reset, "fmi2Reset";
+        enter_initialization_mode, "fmi2EnterInitializationMode";
+        exit_initialization_mode, "fmi2ExitInitializationMode";
+        terminate, "fmi2Terminate";
     }
 
     pub fn setup_experiment(
@@ -190,30 +157,10 @@ impl Instance {
         check("fmi2SetupExperiment", raw, &self.log)
     }
 
-    pub fn enter_initialization_mode(&mut self) -> Result<(), FmuError> {
-        // SAFETY: live instance.
-        let raw = unsafe { (self.lib.enter_initialization_mode)(self.comp) };
-        check("fmi2EnterInitializationMode", raw, &self.log)
-    }
-
-    pub fn exit_initialization_mode(&mut self) -> Result<(), FmuError> {
-        // SAFETY: live instance.
-        let raw = unsafe { (self.lib.exit_initialization_mode)(self.comp) };
-        check("fmi2ExitInitializationMode", raw, &self.log)
-    }
-
-    pub fn terminate(&mut self) -> Result<(), FmuError> {
-        // SAFETY: live instance.
-        check(
-            "fmi2Terminate",
-            unsafe { (self.lib.terminate)(self.comp) },
-            &self.log,
-        )
-    }
-
     scalar_access! { fmi2 comp;
         set_real, get_real: f64, "fmi2SetReal", "fmi2GetReal";
         set_integer, get_integer: i32, "fmi2SetInteger", "fmi2GetInteger";
+        @strings "fmi2SetString", "fmi2GetString";
     }
 
     pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Result<(), FmuError> {
@@ -228,17 +175,6 @@ impl Instance {
         check("fmi2SetBoolean", raw, &self.log)
     }
 
-    /// Sets String variables (a NUL in a value ends it, as C reads it).
-    pub fn set_string(&mut self, vrs: &[u32], values: &[&str]) -> Result<(), FmuError> {
-        assert_eq!(vrs.len(), values.len());
-        let owned: Vec<CString> = values.iter().map(|v| cstring(v)).collect();
-        let ptrs: Vec<*const c_char> = owned.iter().map(|c| c.as_ptr()).collect();
-        // SAFETY: arrays of equal length; the strings live until the call returns.
-        let raw =
-            unsafe { (self.lib.set_string)(self.comp, vrs.as_ptr(), vrs.len(), ptrs.as_ptr()) };
-        check("fmi2SetString", raw, &self.log)
-    }
-
     pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [bool]) -> Result<(), FmuError> {
         assert_eq!(vrs.len(), out.len());
         let mut ints = vec![c::FALSE; vrs.len()];
@@ -251,16 +187,6 @@ impl Instance {
             *o = i != c::FALSE;
         }
         Ok(())
-    }
-
-    /// Reads String variables (copied out before the FMU may reuse its buffers).
-    pub fn get_string(&mut self, vrs: &[u32]) -> Result<Vec<String>, FmuError> {
-        let mut ptrs: Vec<*const c_char> = vec![std::ptr::null(); vrs.len()];
-        // SAFETY: arrays of equal length.
-        let raw =
-            unsafe { (self.lib.get_string)(self.comp, vrs.as_ptr(), vrs.len(), ptrs.as_mut_ptr()) };
-        check("fmi2GetString", raw, &self.log)?;
-        Ok(ptrs.into_iter().map(crate::library::text).collect())
     }
 
     /// One communication step (`noSetFMUStatePriorToCurrentPoint` true).

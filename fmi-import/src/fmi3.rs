@@ -3,7 +3,7 @@
 //! instance's log buffer is the instance environment.
 
 use crate::library::{
-    check, cstring, log_sink_env, open_library, resolve, scalar_access, tail, text, LogBuffer,
+    check, cstring, instance_calls, library, log_sink_env, scalar_access, tail, LogBuffer,
 };
 use crate::{FmuError, ModelDescription};
 use fmi_sys::fmi3 as c;
@@ -11,56 +11,26 @@ use std::ffi::{c_char, CString};
 use std::path::Path;
 use std::sync::Arc;
 
-/// A loaded FMI 3.0 library with its function table.
-pub struct Library {
-    pub instantiate_co_simulation: c::InstantiateCoSimulationFn,
-    pub free_instance: c::FreeInstanceFn,
-    pub enter_initialization_mode: c::EnterInitializationModeFn,
-    pub exit_initialization_mode: c::InstanceFn,
-    pub terminate: c::InstanceFn,
-    pub reset: c::InstanceFn,
-    pub get_float64: c::GetFloat64Fn,
-    pub set_float64: c::SetFloat64Fn,
-    pub get_int32: c::GetInt32Fn,
-    pub set_int32: c::SetInt32Fn,
-    pub get_int64: c::GetInt64Fn,
-    pub set_int64: c::SetInt64Fn,
-    pub get_boolean: c::GetBooleanFn,
-    pub set_boolean: c::SetBooleanFn,
-    pub get_string: c::GetStringFn,
-    pub set_string: c::SetStringFn,
-    pub do_step: c::DoStepFn,
-    pub set_debug_logging: c::SetDebugLoggingFn,
-    _lib: libloading::Library,
-}
-
-impl Library {
-    /// Loads the library at `path`; every function of
-    /// [`fmi_sys::fmi3::REQUIRED_CO_SIMULATION`] must be there.
-    pub fn load(path: &Path) -> Result<Library, FmuError> {
-        let lib = open_library(path, &c::REQUIRED_CO_SIMULATION)?;
-        Ok(Library {
-            instantiate_co_simulation: resolve!(lib, path, "fmi3InstantiateCoSimulation"),
-            free_instance: resolve!(lib, path, "fmi3FreeInstance"),
-            enter_initialization_mode: resolve!(lib, path, "fmi3EnterInitializationMode"),
-            exit_initialization_mode: resolve!(lib, path, "fmi3ExitInitializationMode"),
-            terminate: resolve!(lib, path, "fmi3Terminate"),
-            reset: resolve!(lib, path, "fmi3Reset"),
-            get_float64: resolve!(lib, path, "fmi3GetFloat64"),
-            set_float64: resolve!(lib, path, "fmi3SetFloat64"),
-            get_int32: resolve!(lib, path, "fmi3GetInt32"),
-            set_int32: resolve!(lib, path, "fmi3SetInt32"),
-            get_int64: resolve!(lib, path, "fmi3GetInt64"),
-            set_int64: resolve!(lib, path, "fmi3SetInt64"),
-            get_boolean: resolve!(lib, path, "fmi3GetBoolean"),
-            set_boolean: resolve!(lib, path, "fmi3SetBoolean"),
-            get_string: resolve!(lib, path, "fmi3GetString"),
-            set_string: resolve!(lib, path, "fmi3SetString"),
-            do_step: resolve!(lib, path, "fmi3DoStep"),
-            set_debug_logging: resolve!(lib, path, "fmi3SetDebugLogging"),
-            _lib: lib,
-        })
-    }
+library! {
+    /// A loaded FMI 3.0 library with its function table.
+    instantiate_co_simulation: c::InstantiateCoSimulationFn = "fmi3InstantiateCoSimulation",
+    free_instance: c::FreeInstanceFn = "fmi3FreeInstance",
+    enter_initialization_mode: c::EnterInitializationModeFn = "fmi3EnterInitializationMode",
+    exit_initialization_mode: c::InstanceFn = "fmi3ExitInitializationMode",
+    terminate: c::InstanceFn = "fmi3Terminate",
+    reset: c::InstanceFn = "fmi3Reset",
+    get_float64: c::GetFloat64Fn = "fmi3GetFloat64",
+    set_float64: c::SetFloat64Fn = "fmi3SetFloat64",
+    get_int32: c::GetInt32Fn = "fmi3GetInt32",
+    set_int32: c::SetInt32Fn = "fmi3SetInt32",
+    get_int64: c::GetInt64Fn = "fmi3GetInt64",
+    set_int64: c::SetInt64Fn = "fmi3SetInt64",
+    get_boolean: c::GetBooleanFn = "fmi3GetBoolean",
+    set_boolean: c::SetBooleanFn = "fmi3SetBoolean",
+    get_string: c::GetStringFn = "fmi3GetString",
+    set_string: c::SetStringFn = "fmi3SetString",
+    do_step: c::DoStepFn = "fmi3DoStep",
+    set_debug_logging: c::SetDebugLoggingFn = "fmi3SetDebugLogging",
 }
 
 /// What fmi3DoStep reported besides its status.
@@ -200,26 +170,17 @@ impl Instance {
         check("fmi3EnterInitializationMode", raw, &self.log)
     }
 
-    /// fmi3ExitInitializationMode; without event mode the instance is then in Step Mode.
-    pub fn exit_initialization_mode(&mut self) -> Result<(), FmuError> {
-        // SAFETY: live instance.
-        let raw = unsafe { (self.lib.exit_initialization_mode)(self.inst) };
-        check("fmi3ExitInitializationMode", raw, &self.log)
-    }
-
-    pub fn terminate(&mut self) -> Result<(), FmuError> {
-        // SAFETY: live instance.
-        check(
-            "fmi3Terminate",
-            unsafe { (self.lib.terminate)(self.inst) },
-            &self.log,
-        )
+    instance_calls! { inst;
+        /// fmi3ExitInitializationMode; without event mode the instance is then in Step Mode.
+        exit_initialization_mode, "fmi3ExitInitializationMode";
+        terminate, "fmi3Terminate";
     }
 
     scalar_access! { fmi3 inst;
         set_float64, get_float64: f64, "fmi3SetFloat64", "fmi3GetFloat64";
         set_int32, get_int32: i32, "fmi3SetInt32", "fmi3GetInt32";
         set_int64, get_int64: i64, "fmi3SetInt64", "fmi3GetInt64";
+        @strings "fmi3SetString", "fmi3GetString";
     }
 
     pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Result<(), FmuError> {
@@ -257,41 +218,6 @@ impl Instance {
             *o = b != 0;
         }
         Ok(())
-    }
-
-    /// Sets String variables (a NUL in a value ends it, as C reads it).
-    pub fn set_string(&mut self, vrs: &[u32], values: &[&str]) -> Result<(), FmuError> {
-        assert_eq!(vrs.len(), values.len());
-        let owned: Vec<CString> = values.iter().map(|v| cstring(v)).collect();
-        let ptrs: Vec<*const c_char> = owned.iter().map(|c| c.as_ptr()).collect();
-        // SAFETY: arrays of equal length; the strings live until the call returns.
-        let raw = unsafe {
-            (self.lib.set_string)(
-                self.inst,
-                vrs.as_ptr(),
-                vrs.len(),
-                ptrs.as_ptr(),
-                ptrs.len(),
-            )
-        };
-        check("fmi3SetString", raw, &self.log)
-    }
-
-    /// Reads String variables (copied out before the FMU may reuse its buffers).
-    pub fn get_string(&mut self, vrs: &[u32]) -> Result<Vec<String>, FmuError> {
-        let mut ptrs: Vec<*const c_char> = vec![std::ptr::null(); vrs.len()];
-        // SAFETY: arrays of equal length.
-        let raw = unsafe {
-            (self.lib.get_string)(
-                self.inst,
-                vrs.as_ptr(),
-                vrs.len(),
-                ptrs.as_mut_ptr(),
-                ptrs.len(),
-            )
-        };
-        check("fmi3GetString", raw, &self.log)?;
-        Ok(ptrs.into_iter().map(text).collect())
     }
 
     /// One communication step (`noSetFMUStatePriorToCurrentPoint` true).

@@ -102,11 +102,23 @@ impl Instance {
         }
     }
 
-    pub fn reset(&mut self) -> Result<(), FmuError> {
-        match &mut self.inner {
-            Inner::V2(i) => i.reset(),
-            Inner::V3(i) => i.reset(),
-        }
+    either! {
+        fn reset(&mut self) -> Result<(), FmuError> => reset / reset;
+        fn exit_initialization_mode(&mut self) -> Result<(), FmuError> => exit_initialization_mode / exit_initialization_mode;
+        fn terminate(&mut self) -> Result<(), FmuError> => terminate / terminate;
+        /// Sets Real (FMI 3.0: Float64) variables.
+        fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), FmuError> => set_real / set_float64;
+        /// Reads Real (FMI 3.0: Float64) variables.
+        fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), FmuError> => get_real / get_float64;
+        /// Sets Integer (FMI 3.0: Int32) variables.
+        fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), FmuError> => set_integer / set_int32;
+        /// Reads Integer (FMI 3.0: Int32) variables.
+        fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Result<(), FmuError> => get_integer / get_int32;
+        fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Result<(), FmuError> => set_boolean / set_boolean;
+        fn get_boolean(&mut self, vrs: &[u32], out: &mut [bool]) -> Result<(), FmuError> => get_boolean / get_boolean;
+        /// Sets String variables (a NUL in a value ends it, as C reads it).
+        fn set_string(&mut self, vrs: &[u32], values: &[&str]) -> Result<(), FmuError> => set_string / set_string;
+        fn get_string(&mut self, vrs: &[u32]) -> Result<Vec<String>, FmuError> => get_string / get_string;
     }
 
     /// The experiment: FMI 2.0 calls fmi2SetupExperiment now, FMI 3.0 passes it to
@@ -129,52 +141,6 @@ impl Instance {
         match &mut self.inner {
             Inner::V2(i) => i.enter_initialization_mode(),
             Inner::V3(i) => i.enter_initialization_mode(tol, start, stop),
-        }
-    }
-
-    pub fn exit_initialization_mode(&mut self) -> Result<(), FmuError> {
-        match &mut self.inner {
-            Inner::V2(i) => i.exit_initialization_mode(),
-            Inner::V3(i) => i.exit_initialization_mode(),
-        }
-    }
-
-    pub fn terminate(&mut self) -> Result<(), FmuError> {
-        match &mut self.inner {
-            Inner::V2(i) => i.terminate(),
-            Inner::V3(i) => i.terminate(),
-        }
-    }
-
-    /// Sets Real (FMI 3.0: Float64) variables.
-    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), FmuError> {
-        match &mut self.inner {
-            Inner::V2(i) => i.set_real(vrs, values),
-            Inner::V3(i) => i.set_float64(vrs, values),
-        }
-    }
-
-    /// Reads Real (FMI 3.0: Float64) variables.
-    pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), FmuError> {
-        match &mut self.inner {
-            Inner::V2(i) => i.get_real(vrs, out),
-            Inner::V3(i) => i.get_float64(vrs, out),
-        }
-    }
-
-    /// Sets Integer (FMI 3.0: Int32) variables.
-    pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), FmuError> {
-        match &mut self.inner {
-            Inner::V2(i) => i.set_integer(vrs, values),
-            Inner::V3(i) => i.set_int32(vrs, values),
-        }
-    }
-
-    /// Reads Integer (FMI 3.0: Int32) variables.
-    pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Result<(), FmuError> {
-        match &mut self.inner {
-            Inner::V2(i) => i.get_integer(vrs, out),
-            Inner::V3(i) => i.get_int32(vrs, out),
         }
     }
 
@@ -204,35 +170,6 @@ impl Instance {
                 Ok(())
             }
             Inner::V3(i) => i.get_int64(vrs, out),
-        }
-    }
-
-    pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Result<(), FmuError> {
-        match &mut self.inner {
-            Inner::V2(i) => i.set_boolean(vrs, values),
-            Inner::V3(i) => i.set_boolean(vrs, values),
-        }
-    }
-
-    pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [bool]) -> Result<(), FmuError> {
-        match &mut self.inner {
-            Inner::V2(i) => i.get_boolean(vrs, out),
-            Inner::V3(i) => i.get_boolean(vrs, out),
-        }
-    }
-
-    /// Sets String variables (a NUL in a value ends it, as C reads it).
-    pub fn set_string(&mut self, vrs: &[u32], values: &[&str]) -> Result<(), FmuError> {
-        match &mut self.inner {
-            Inner::V2(i) => i.set_string(vrs, values),
-            Inner::V3(i) => i.set_string(vrs, values),
-        }
-    }
-
-    pub fn get_string(&mut self, vrs: &[u32]) -> Result<Vec<String>, FmuError> {
-        match &mut self.inner {
-            Inner::V2(i) => i.get_string(vrs),
-            Inner::V3(i) => i.get_string(vrs),
         }
     }
 
@@ -286,3 +223,18 @@ impl Instance {
         }
     }
 }
+
+/// Methods that call the same-purpose function of either standard, a line each: the
+/// signature, then the FMI 2.0 and the FMI 3.0 instance's method.
+macro_rules! either {
+    ($($(#[$doc:meta])* fn $name:ident(&mut self $(, $arg:ident: $t:ty)*) -> $ret:ty => $v2:ident / $v3:ident;)*) => {$(
+        $(#[$doc])*
+        pub fn $name(&mut self $(, $arg: $t)*) -> $ret {
+            match &mut self.inner {
+                Inner::V2(i) => i.$v2($($arg),*),
+                Inner::V3(i) => i.$v3($($arg),*),
+            }
+        }
+    )*};
+}
+use either;

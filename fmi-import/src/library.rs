@@ -150,16 +150,71 @@ macro_rules! resolve {
 }
 pub(crate) use resolve;
 
+/// A standard's `Library`: its function table, a line per function (the field, its C type
+/// and the function's name), and `load`, which opens the library after checking that every
+/// function of the standard's `REQUIRED_CO_SIMULATION` is there and resolves each one.
+macro_rules! library {
+    ($(#[$doc:meta])* $($field:ident: $t:ty = $name:literal,)*) => {
+        $(#[$doc])*
+        pub struct Library {
+            $(pub $field: $t,)*
+            /// Keeps the code mapped while the function pointers above are in use.
+            _lib: libloading::Library,
+        }
+
+        impl Library {
+            /// Loads the library at `path`; every function of the standard's
+            /// `REQUIRED_CO_SIMULATION` must be there.
+            pub fn load(path: &Path) -> Result<Library, FmuError> {
+                let lib = crate::library::open_library(path, &c::REQUIRED_CO_SIMULATION)?;
+                Ok(Library {
+                    $($field: crate::library::resolve!(lib, path, $name),)*
+                    _lib: lib,
+                })
+            }
+        }
+    };
+}
+pub(crate) use library;
+
 /// The getters and setters of one value per reference of the numeric types, a line each:
 /// the methods (named as the library's fields), the Rust type, and the functions' names in
 /// the standard for the messages. An instance's handle is `$handle`; FMI 3.0's functions
 /// take the count of values after the values, FMI 2.0's do not.
 macro_rules! scalar_access {
-    (fmi2 $handle:ident; $($set:ident, $get:ident: $t:ty, $set_name:literal, $get_name:literal;)*) => {
+    (fmi2 $handle:ident; $($set:ident, $get:ident: $t:ty, $set_name:literal, $get_name:literal;)*
+     @strings $set_s:literal, $get_s:literal;) => {
         $(scalar_access!(@pair $handle, [], $set, $get, $t, $set_name, $get_name);)*
+        scalar_access!(@strings $handle, [], $set_s, $get_s);
     };
-    (fmi3 $handle:ident; $($set:ident, $get:ident: $t:ty, $set_name:literal, $get_name:literal;)*) => {
+    (fmi3 $handle:ident; $($set:ident, $get:ident: $t:ty, $set_name:literal, $get_name:literal;)*
+     @strings $set_s:literal, $get_s:literal;) => {
         $(scalar_access!(@pair $handle, [len], $set, $get, $t, $set_name, $get_name);)*
+        scalar_access!(@strings $handle, [len], $set_s, $get_s);
+    };
+    (@strings $handle:ident, [$($count:ident)?], $set_name:literal, $get_name:literal) => {
+        /// Sets String variables (a NUL in a value ends it, as C reads it).
+        pub fn set_string(&mut self, vrs: &[u32], values: &[&str]) -> Result<(), FmuError> {
+            assert_eq!(vrs.len(), values.len());
+            let owned: Vec<CString> = values.iter().map(|v| cstring(v)).collect();
+            let ptrs: Vec<*const c_char> = owned.iter().map(|c| c.as_ptr()).collect();
+            // SAFETY: arrays of equal length; the strings live until the call returns.
+            let raw = unsafe {
+                (self.lib.set_string)(self.$handle, vrs.as_ptr(), vrs.len(), ptrs.as_ptr() $(, ptrs.$count())?)
+            };
+            check($set_name, raw, &self.log)
+        }
+
+        /// Reads String variables (copied out before the FMU may reuse its buffers).
+        pub fn get_string(&mut self, vrs: &[u32]) -> Result<Vec<String>, FmuError> {
+            let mut ptrs: Vec<*const c_char> = vec![std::ptr::null(); vrs.len()];
+            // SAFETY: arrays of equal length.
+            let raw = unsafe {
+                (self.lib.get_string)(self.$handle, vrs.as_ptr(), vrs.len(), ptrs.as_mut_ptr() $(, ptrs.$count())?)
+            };
+            check($get_name, raw, &self.log)?;
+            Ok(ptrs.into_iter().map(crate::library::text).collect())
+        }
     };
     (@pair $handle:ident, [$($count:ident)?], $set:ident, $get:ident, $t:ty, $set_name:literal, $get_name:literal) => {
         pub fn $set(&mut self, vrs: &[u32], values: &[$t]) -> Result<(), FmuError> {
@@ -182,6 +237,20 @@ macro_rules! scalar_access {
     };
 }
 pub(crate) use scalar_access;
+
+/// The calls that take only the instance, a line each: the method (named as the library's
+/// field) and the function's name in the standard for the messages.
+macro_rules! instance_calls {
+    ($handle:ident; $($(#[$doc:meta])* $method:ident, $name:literal;)*) => {$(
+        $(#[$doc])*
+        pub fn $method(&mut self) -> Result<(), FmuError> {
+            // SAFETY: a live instance, the function's only argument.
+            let raw = unsafe { (self.lib.$method)(self.$handle) };
+            check($name, raw, &self.log)
+        }
+    )*};
+}
+pub(crate) use instance_calls;
 
 /// A C string of `s` up to its first NUL.
 pub(crate) fn cstring(s: &str) -> CString {

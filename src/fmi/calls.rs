@@ -194,34 +194,39 @@ pub unsafe fn get_fmu_state<S: FmuModel>(c: C, state: *mut C, fname: &'static st
     }
 }
 
-fn check_snapshot<S: FmuModel>(
-    inst: &mut Instance<S>,
+/// Calls `f` with the instance and the snapshot `s`, once `s` is known to be a live
+/// snapshot of this instance; an error names the call otherwise.
+///
+/// # Safety
+/// `c` came from instantiation.
+unsafe fn with_snapshot<S: FmuModel>(
+    c: C,
     s: C,
-    fname: &str,
-) -> Result<*mut Snapshot<S>, Status> {
-    let p = s as *mut Snapshot<S>;
-    if p.is_null() || !inst.owns(p) {
-        return Err(inst.error(&format!(
-            "{fname}: FMUstate is NULL or not a live snapshot of this instance"
-        )));
+    fname: &'static str,
+    f: impl FnOnce(&mut Instance<S>, &Snapshot<S>) -> Status,
+) -> i32 {
+    unsafe {
+        guard::<S>(c, Func::FmuStateOther, fname, |inst| {
+            let p = s as *mut Snapshot<S>;
+            if p.is_null() || !inst.owns(p) {
+                return inst.error(&format!(
+                    "{fname}: FMUstate is NULL or not a live snapshot of this instance"
+                ));
+            }
+            // SAFETY: tracked snapshots are live boxes of this instance, apart from it.
+            f(inst, &*p)
+        })
     }
-    Ok(p)
 }
 
 /// # Safety
 /// `state` is a snapshot of this instance.
 pub unsafe fn set_fmu_state<S: FmuModel>(c: C, state: C, fname: &'static str) -> i32 {
     unsafe {
-        guard::<S>(c, Func::FmuStateOther, fname, |inst| {
-            match check_snapshot(inst, state, fname) {
-                Ok(p) => {
-                    // SAFETY: tracked, live.
-                    let snap = (*p).clone();
-                    inst.restore(&snap);
-                    Status::Ok
-                }
-                Err(s) => s,
-            }
+        with_snapshot::<S>(c, state, fname, |inst, snap| {
+            let snap = snap.clone();
+            inst.restore(&snap);
+            Status::Ok
         })
     }
 }
@@ -255,15 +260,11 @@ pub unsafe fn serialized_fmu_state_size<S: FmuModel>(
     fname: &'static str,
 ) -> i32 {
     unsafe {
-        guard::<S>(c, Func::FmuStateOther, fname, |inst| {
-            let p = match check_snapshot(inst, state, fname) {
-                Ok(p) => p,
-                Err(s) => return s,
-            };
+        with_snapshot::<S>(c, state, fname, |inst, p| {
             if size.is_null() {
                 return inst.error(&format!("{fname}: size is NULL"));
             }
-            *size = serialize(&*p).len();
+            *size = serialize(p).len();
             Status::Ok
         })
     }
@@ -279,12 +280,8 @@ pub unsafe fn serialize_fmu_state<S: FmuModel>(
     fname: &'static str,
 ) -> i32 {
     unsafe {
-        guard::<S>(c, Func::FmuStateOther, fname, |inst| {
-            let p = match check_snapshot(inst, state, fname) {
-                Ok(p) => p,
-                Err(s) => return s,
-            };
-            let data = serialize(&*p);
+        with_snapshot::<S>(c, state, fname, |inst, p| {
+            let data = serialize(p);
             if data.len() != size || bytes.is_null() {
                 return inst.error(&format!(
                     "{fname}: buffer of {size} bytes given, {} needed",

@@ -227,26 +227,41 @@ pub fn is_legal(f: Func, s: State) -> bool {
 pub fn is_legal_fmi3(me: bool, f: Func, s: State) -> bool {
     use State::*;
     let bits = |states: &[State]| states.iter().fold(0u16, |m, s| m | s.bit());
-    let mask = if me {
-        let any = bits(&[
+    let any = if me {
+        bits(&[
             Instantiated,
             InitializationMode,
             EventMode,
             ContinuousTimeMode,
             Terminated,
             Error,
-        ]);
+        ])
+    } else {
+        bits(&[
+            Instantiated,
+            InitializationMode,
+            StepComplete,
+            StepFailed,
+            Terminated,
+            Error,
+        ])
+    };
+    // The functions of both interfaces, in the states each interface has.
+    let both = match f {
+        Func::SetDebugLogging
+        | Func::FreeInstance
+        | Func::Reset
+        | Func::GetFmuState
+        | Func::FmuStateOther
+        | Func::Get => any,
+        Func::SetupExperiment | Func::EnterInitializationMode => bits(&[Instantiated]),
+        Func::ExitInitializationMode => bits(&[InitializationMode]),
+        _ => 0,
+    };
+    let own = if me {
         match f {
-            Func::SetDebugLogging
-            | Func::FreeInstance
-            | Func::Reset
-            | Func::GetFmuState
-            | Func::FmuStateOther
-            | Func::GetNumberOf => any,
-            Func::SetupExperiment | Func::EnterInitializationMode => bits(&[Instantiated]),
-            Func::ExitInitializationMode => bits(&[InitializationMode]),
+            Func::GetNumberOf => any,
             Func::Terminate => bits(&[EventMode, ContinuousTimeMode]),
-            Func::Get => any,
             Func::Set => bits(&[
                 Instantiated,
                 InitializationMode,
@@ -270,29 +285,14 @@ pub fn is_legal_fmi3(me: bool, f: Func, s: State) -> bool {
             _ => 0,
         }
     } else {
-        let any = bits(&[
-            Instantiated,
-            InitializationMode,
-            StepComplete,
-            StepFailed,
-            Terminated,
-            Error,
-        ]);
         match f {
-            Func::SetDebugLogging
-            | Func::FreeInstance
-            | Func::Reset
-            | Func::GetFmuState
-            | Func::FmuStateOther => any,
-            Func::SetupExperiment | Func::EnterInitializationMode => bits(&[Instantiated]),
-            Func::ExitInitializationMode => bits(&[InitializationMode]),
             Func::Terminate => bits(&[StepComplete, StepFailed]),
-            Func::Get => any,
             Func::Set => bits(&[Instantiated, InitializationMode, StepComplete]),
             Func::DoStep => bits(&[StepComplete]),
             _ => 0,
         }
     };
+    let mask = both | own;
     mask & s.bit() != 0
 }
 

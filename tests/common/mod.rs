@@ -225,6 +225,16 @@ impl<'a> Inst<'a> {
         Inst::of_type(fmu, resource, 1)
     }
 
+    /// An instance with the parameter `name` set to `value`, initialised for 1.6 s and
+    /// run to `until` in steps of `h`.
+    pub fn running(fmu: &'a Fmu, (name, value): (&str, f64), h: f64, until: f64) -> Inst<'a> {
+        let i = Inst::new(fmu, None);
+        assert_eq!(i.set(name, value), OK);
+        i.init(Some(1.6));
+        i.run(h, until);
+        i
+    }
+
     /// A Model Exchange instance.
     pub fn model_exchange(fmu: &'a Fmu) -> Inst<'a> {
         Inst::of_type(fmu, None, 0)

@@ -114,14 +114,34 @@ impl TypeAttrs {
     }
 }
 
-/// The variable attributes common to both versions, before typing.
+/// The variable attributes common to both versions, before typing; read flattened into
+/// each version's variable element.
+#[derive(Debug, Deserialize)]
 pub(super) struct Common {
+    #[serde(rename = "@name")]
     pub(super) name: String,
+    #[serde(rename = "@valueReference", deserialize_with = "from_text")]
     pub(super) value_reference: u32,
+    #[serde(rename = "@causality", default)]
     pub(super) causality: Option<String>,
+    #[serde(rename = "@variability", default)]
     pub(super) variability: Option<String>,
+    #[serde(rename = "@initial", default)]
     pub(super) initial: Option<String>,
+    #[serde(rename = "@description", default)]
     pub(super) description: Option<String>,
+}
+
+/// A number read from an attribute's text: a flattened struct sees its attributes as
+/// text, so the number is parsed here rather than by the XML reader.
+fn from_text<'de, D: serde::Deserializer<'de>, N: std::str::FromStr>(d: D) -> Result<N, D::Error>
+where
+    N::Err: std::fmt::Display,
+{
+    let text = String::deserialize(d)?;
+    text.trim()
+        .parse()
+        .map_err(|e| serde::de::Error::custom(format!("\"{text}\" is not a valid number: {e}")))
 }
 
 pub(super) fn build_variable(

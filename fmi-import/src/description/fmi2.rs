@@ -34,18 +34,8 @@ pub(super) struct ModelVariables2 {
 
 #[derive(Debug, Deserialize)]
 pub(super) struct RawVariable2 {
-    #[serde(rename = "@name")]
-    pub(super) name: String,
-    #[serde(rename = "@valueReference")]
-    pub(super) value_reference: u32,
-    #[serde(rename = "@causality", default)]
-    pub(super) causality: Option<String>,
-    #[serde(rename = "@variability", default)]
-    pub(super) variability: Option<String>,
-    #[serde(rename = "@initial", default)]
-    pub(super) initial: Option<String>,
-    #[serde(rename = "@description", default)]
-    pub(super) description: Option<String>,
+    #[serde(flatten)]
+    pub(super) common: Common,
     #[serde(rename = "Real")]
     pub(super) real: Option<TypeAttrs>,
     #[serde(rename = "Integer")]
@@ -113,7 +103,7 @@ pub(super) fn parse2(xml: &str, fmi_version: String) -> Result<ModelDescription,
             _ => {
                 return Err(invalid(format!(
                     "variable {} must have exactly one type element",
-                    raw.name
+                    raw.common.name
                 )))
             }
         };
@@ -122,20 +112,7 @@ pub(super) fn parse2(xml: &str, fmi_version: String) -> Result<ModelDescription,
         let start_text = (var_type == VarType::String)
             .then(|| attrs.start.clone())
             .flatten();
-        variables.push(build_variable(
-            Common {
-                name: raw.name,
-                value_reference: raw.value_reference,
-                causality: raw.causality,
-                variability: raw.variability,
-                initial: raw.initial,
-                description: raw.description,
-            },
-            var_type,
-            attrs,
-            start_text,
-            0,
-        )?);
+        variables.push(build_variable(raw.common, var_type, attrs, start_text, 0)?);
     }
     let n = variables.len();
     // FMI 2.0 names variables by their 1-based index in ModelVariables.

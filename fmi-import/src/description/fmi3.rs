@@ -58,30 +58,10 @@ pub(super) struct StartValue3 {
 
 #[derive(Debug, Deserialize)]
 pub(super) struct RawVariable3 {
-    #[serde(rename = "@name")]
-    pub(super) name: String,
-    #[serde(rename = "@valueReference")]
-    pub(super) value_reference: u32,
-    #[serde(rename = "@causality", default)]
-    pub(super) causality: Option<String>,
-    #[serde(rename = "@variability", default)]
-    pub(super) variability: Option<String>,
-    #[serde(rename = "@initial", default)]
-    pub(super) initial: Option<String>,
-    #[serde(rename = "@description", default)]
-    pub(super) description: Option<String>,
-    #[serde(rename = "@declaredType")]
-    pub(super) declared_type: Option<String>,
-    #[serde(rename = "@start")]
-    pub(super) start: Option<String>,
-    #[serde(rename = "@min")]
-    pub(super) min: Option<String>,
-    #[serde(rename = "@max")]
-    pub(super) max: Option<String>,
-    #[serde(rename = "@unit")]
-    pub(super) unit: Option<String>,
-    #[serde(rename = "@displayUnit")]
-    pub(super) display_unit: Option<String>,
+    #[serde(flatten)]
+    pub(super) common: Common,
+    #[serde(flatten)]
+    pub(super) attrs: TypeAttrs,
     #[serde(rename = "Dimension", default)]
     pub(super) dimensions: Vec<IgnoredAny>,
     #[serde(rename = "Start", default)]
@@ -176,35 +156,29 @@ pub(super) fn parse3(xml: &str, fmi_version: String) -> Result<ModelDescription,
             Var3::Enumeration(r) => (VarType::Int64, r),
             Var3::Clock(r) => (VarType::Clock, r),
         };
-        let attrs = TypeAttrs {
-            declared_type: raw.declared_type,
-            start: raw.start,
-            min: raw.min,
-            max: raw.max,
-            unit: raw.unit,
-            display_unit: raw.display_unit,
-        };
+        let RawVariable3 {
+            common,
+            attrs,
+            dimensions,
+            start_elements,
+        } = raw;
         let inherited = attrs.declared_type.as_ref().and_then(|d| declared.get(d));
         let attrs = attrs.inherit(inherited);
         let start_text = (var_type == VarType::String)
-            .then(|| raw.start_elements.first().map(|s| s.value.clone()))
+            .then(|| start_elements.first().map(|s| s.value.clone()))
             .flatten();
         variables.push(build_variable(
             Common {
-                name: raw.name,
-                value_reference: raw.value_reference,
-                causality: raw.causality,
-                variability: raw.variability.or_else(|| {
+                variability: common.variability.or_else(|| {
                     (!matches!(var_type, VarType::Real | VarType::Float32))
                         .then(|| "discrete".to_string())
                 }),
-                initial: raw.initial,
-                description: raw.description,
+                ..common
             },
             var_type,
             attrs,
             start_text,
-            raw.dimensions.len(),
+            dimensions.len(),
         )?);
     }
     let mut by_vr = HashMap::new();

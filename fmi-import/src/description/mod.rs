@@ -446,4 +446,29 @@ mod tests {
             Err(FmuError::InvalidDescription(_))
         ));
     }
+
+    #[test]
+    fn a_value_reference_that_is_not_a_number_or_is_missing_is_named() {
+        let text = XML.replace(
+            r#"name="k" valueReference="1""#,
+            r#"name="k" valueReference="one""#,
+        );
+        let err = ModelDescription::parse(&text).unwrap_err().to_string();
+        assert!(err.contains("\"one\" is not a valid number"), "{err}");
+        let none = XML.replace(r#"name="k" valueReference="1""#, r#"name="k""#);
+        let err = ModelDescription::parse(&none).unwrap_err().to_string();
+        assert!(err.contains("valueReference"), "{err}");
+        let three = r#"<fmiModelDescription fmiVersion="3.0" modelName="M" instantiationToken="{1}">
+  <CoSimulation modelIdentifier="M_1"/>
+  <ModelVariables><Float64 name="k" valueReference="-1" causality="parameter" variability="fixed" start="1" unit="N"/></ModelVariables>
+</fmiModelDescription>"#;
+        let err = ModelDescription::parse(three).unwrap_err().to_string();
+        assert!(err.contains("\"-1\" is not a valid number"), "{err}");
+        let fine = ModelDescription::parse(&three.replace("\"-1\"", "\"4\"")).unwrap();
+        let k = fine.variable("k").unwrap();
+        assert_eq!(
+            (k.value_reference, k.start, k.unit.as_deref()),
+            (4, Some(1.0), Some("N"))
+        );
+    }
 }

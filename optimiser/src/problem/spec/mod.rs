@@ -87,6 +87,7 @@ fn default_true() -> bool {
     true
 }
 
+#[serde_with::skip_serializing_none]
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ObjectiveSpec {
@@ -101,16 +102,12 @@ pub struct ObjectiveSpec {
     #[serde(default = "default_true")]
     pub normalise: bool,
     /// The scenarios (by name) this objective is taken from; all when absent.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub scenarios: Option<Vec<String>>,
     /// In a robust problem, how the values over the samples are summed up (default: mean).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub over_samples: Option<OverKind>,
     /// The quantile of `over_samples = "quantile"`, in (0, 1).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub q: Option<f64>,
     /// The factor of `over_samples = "mean_plus_std"`.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub k: Option<f64>,
 }
 
@@ -211,6 +208,7 @@ fn final_reduction() -> Reduction {
     Reduction::Final
 }
 
+#[serde_with::skip_serializing_none]
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ConstraintSpec {
@@ -220,19 +218,17 @@ pub struct ConstraintSpec {
     #[serde(default)]
     pub aggregate: Aggregate,
     #[serde(default)]
+    #[serialize_always]
     pub lower: Option<f64>,
     #[serde(default)]
+    #[serialize_always]
     pub upper: Option<f64>,
     /// The scenarios (by name) this constraint applies in; all when absent.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub scenarios: Option<Vec<String>>,
     /// In a robust problem, how the constraint values g over the samples are summed up
     /// (default: worst, the constraint holds at every sample).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub over_samples: Option<OverKind>,
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub q: Option<f64>,
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub k: Option<f64>,
 }
 

@@ -22,6 +22,7 @@ pub(super) fn latin_hypercube() -> Plan {
 
 /// The `[robust]` table of a problem file: how many samples, how they are placed, how
 /// objectives are normalised; and, once drawn, the sample set itself.
+#[serde_with::skip_serializing_none]
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RobustSpec {
@@ -31,12 +32,10 @@ pub struct RobustSpec {
     #[serde(default)]
     pub normalise: SampleNormalise,
     /// The seed the sample set is drawn from; the run's `--seed` when absent.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub seed: Option<u64>,
     /// The sample set: one row per sample, one value per uncertain setting (in the order of
     /// [`uncertain_dimensions`]). Drawn when a run starts and kept in its records; given in a
     /// problem file, it is used as it is.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub sample_set: Option<Vec<Vec<f64>>>,
 }
 
@@ -52,28 +51,22 @@ pub enum DistKind {
 
 /// One `[[uncertain]]` entry: an FMU parameter or input (or, with `relative = true`, a
 /// pattern of design variables such as `damper.*`) and how it varies.
+#[serde_with::skip_serializing_none]
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct UncertainSpec {
     pub name: String,
     pub distribution: DistKind,
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub lower: Option<f64>,
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub upper: Option<f64>,
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub mean: Option<f64>,
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub sd: Option<f64>,
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub points: Option<usize>,
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub values: Option<Vec<f64>>,
     /// The drawn value is a fraction: the setting becomes its value times (1 + drawn).
     #[serde(default, skip_serializing_if = "std::ops::Not::not")]
     pub relative: bool,
     /// The scenarios (by name) it applies in; all when absent.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub scenarios: Option<Vec<String>>,
 }
 
