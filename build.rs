@@ -302,7 +302,7 @@ fn output_dependencies<'a>(
 }
 
 /// UnitDefinitions (the units the variables use), LogCategories and DefaultExperiment, which
-/// FMI 2.0 and 3.0 write alike.
+/// FMI 2.0 and 3.0 write alike, and the opening of ModelVariables.
 fn write_units_categories_experiment(x: &mut String, m: &Model, vars: &[Assigned]) {
     let used: std::collections::HashSet<&str> =
         vars.iter().filter_map(|a| a.var.unit.as_deref()).collect();
@@ -351,6 +351,7 @@ fn write_units_categories_experiment(x: &mut String, m: &Model, vars: &[Assigned
         real(m.step_size)
     )
     .unwrap();
+    writeln!(x, "  <ModelVariables>").unwrap();
 }
 
 /// A value of the variable's type as the descriptions write it.

@@ -28,7 +28,6 @@ pub(crate) fn model_description(t: &Table, vars: &[Assigned], guid: &str) -> Str
     )
     .unwrap();
     write_units_categories_experiment(&mut x, m, vars);
-    writeln!(x, "  <ModelVariables>").unwrap();
     for a in vars {
         let v = a.var;
         writeln!(x, "    <!-- index {} -->", a.index).unwrap();

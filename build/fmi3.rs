@@ -34,7 +34,6 @@ pub(crate) fn model_description3(t: &Table, vars: &[Assigned], guid: &str) -> St
     )
     .unwrap();
     write_units_categories_experiment(&mut x, m, vars);
-    writeln!(x, "  <ModelVariables>").unwrap();
     for a in vars {
         let v = a.var;
         let element = match v.base.as_str() {

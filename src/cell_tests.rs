@@ -33,6 +33,15 @@ fn inst(c: Fmi2Component) -> &'static mut Instance<Orca> {
     unsafe { &mut *(c as *mut Instance<Orca>) }
 }
 
+/// The call returned fmi2Error and logged a message that says `says`.
+fn refused(status: i32, log: &Log, says: &str) {
+    assert_eq!(status, Status::Error as i32, "{says}");
+    assert!(
+        log.borrow().iter().any(|m| m.contains(says)),
+        "{says} not logged"
+    );
+}
+
 fn vr(name: &str) -> u32 {
     variables::by_name(name).unwrap().vr
 }
@@ -295,25 +304,13 @@ fn model_exchange_calls_report_the_model() {
         assert_eq!(fmi2GetReal(c, &vr("der(state.body_x)"), 1, &mut v), 0);
         assert_eq!(v, x[7]);
         // Wrong lengths and non-finite states are refused, nothing changes.
-        assert_eq!(
-            fmi2GetDerivatives(c, dx.as_mut_ptr(), 15),
-            Status::Error as i32
-        );
-        assert!(log
-            .borrow()
-            .iter()
-            .any(|m| m.contains("nx = 15, but the model has 16")));
+        let status = fmi2GetDerivatives(c, dx.as_mut_ptr(), 15);
+        refused(status, &log, "nx = 15, but the model has 16");
         let c = reach_me(State::ContinuousTimeMode, &log);
         let mut bad = x;
         bad[3] = f64::NAN;
-        assert_eq!(
-            fmi2SetContinuousStates(c, bad.as_ptr(), 16),
-            Status::Error as i32
-        );
-        assert!(log
-            .borrow()
-            .iter()
-            .any(|m| m.contains("state 3 = NaN is not finite")));
+        let status = fmi2SetContinuousStates(c, bad.as_ptr(), 16);
+        refused(status, &log, "state 3 = NaN is not finite");
         fmi2FreeInstance(c);
         // A state the model cannot evaluate (the arm past its singular position) is a
         // fmi2Discard of the derivatives, as the standard advises, and the instance goes on.
@@ -334,11 +331,11 @@ fn model_exchange_calls_report_the_model() {
     unsafe {
         assert_eq!(fmi2SetTime(c, 5e3), 0);
         let mut e = EventInfoC::default();
-        assert_eq!(fmi2NewDiscreteStates(c, &mut e), Status::Error as i32);
-        assert!(log
-            .borrow()
-            .iter()
-            .any(|m| m.contains("passed the time events")));
+        refused(
+            fmi2NewDiscreteStates(c, &mut e),
+            &log,
+            "passed the time events",
+        );
         fmi2FreeInstance(c);
     }
 }

@@ -127,23 +127,31 @@ fn parametric(fmu: &Fmu, s: [i32; 4]) -> [f64; 6] {
     })
 }
 
+/// The largest relative objective deviation of the map from the parametric model over
+/// `settings`, each of which must be within `bound`.
+fn largest_deviation_within(fmu: &Fmu, settings: &[[i32; 4]], bound: f64) -> f64 {
+    let mut worst = 0.0_f64;
+    for &s in settings {
+        let dev = map_against_parametric(fmu, s);
+        worst = worst.max(dev);
+        assert!(dev <= bound, "{s:?}: {dev}");
+    }
+    worst
+}
+
 #[test]
 fn the_map_is_the_parametric_model_at_its_multipliers() {
     let fmu = Fmu::load();
     // Measured settings: the map's points are the parametric forces, so the objectives
     // differ only by the interpolant between the 24 velocities.
-    let mut worst = 0.0_f64;
-    for s in [
-        [12, 12, 12, 12],
+    let measured = [
+        [12; 4],
         [0, 12, 12, 12],
         [12, 24, 12, 12],
         [12, 12, 12, 0],
         [24, 24, 12, 12],
-    ] {
-        let dev = map_against_parametric(&fmu, s);
-        worst = worst.max(dev);
-        assert!(dev <= 5e-3, "{s:?}: {dev}");
-    }
+    ];
+    let worst = largest_deviation_within(&fmu, &measured, 5e-3);
     eprintln!(
         "measured settings: largest objective deviation from the parametric model {worst:.2e}"
     );
@@ -191,17 +199,13 @@ fn the_map_is_the_parametric_model_at_its_multipliers() {
             }
         }
     }
-    let mut worst_objective = 0.0_f64;
-    for s in [
+    let spread = [
         [2, 6, 10, 22],
         [18, 3, 21, 9],
         [7, 17, 5, 14],
         [23, 1, 1, 23],
-    ] {
-        let dev = map_against_parametric(&fmu, s);
-        worst_objective = worst_objective.max(dev);
-        assert!(dev <= 0.01, "{s:?}: {dev}");
-    }
+    ];
+    let worst_objective = largest_deviation_within(&fmu, &spread, 0.01);
     eprintln!(
         "between measured settings: largest force deviation {:.2e} ({}), objective {worst_objective:.2e}",
         worst_force.0, worst_force.1

@@ -9,6 +9,7 @@ Run: bash benches/speed/run.sh"""
 
 import json
 import os
+import pathlib
 import random
 import subprocess
 import sys
@@ -69,11 +70,11 @@ def main():
             lines.append(f"| {label} | orca-opt, {threads} thread(s) | {rate:.0f} | {wall:.2f} | - |")
         ok &= results[-1][2] <= 10
     text = "\n".join(lines) + "\n"
-    with open(os.path.join(os.path.dirname(os.path.abspath(__file__)), "results.md"), "w") as f:
-        f.write(text)
+    # The table goes beside this script, and to the terminal.
+    pathlib.Path(__file__).resolve().with_name("results.md").write_text(text)
     print(text)
-    sys.exit(0 if ok else 1)
+    return 0 if ok else 1
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

@@ -62,6 +62,21 @@ fn error(file: &str, line: usize, reason: String) -> TableError {
     }
 }
 
+/// A `range:` or `reference:` line, which may come once and before the header: `misplaced`
+/// says it came again or after the header.
+fn once_before_header(
+    file: &str,
+    line: usize,
+    what: &str,
+    misplaced: bool,
+) -> Result<(), TableError> {
+    if misplaced {
+        let reason = format!("the {what}: line must come once, before the header");
+        return Err(error(file, line, reason));
+    }
+    Ok(())
+}
+
 /// Parses `name=VALUE` pairs of the four adjusters from a `range:` or `reference:` line.
 fn adjuster_values<T>(
     file: &str,
@@ -211,13 +226,7 @@ impl ClickMap {
             }
             let lower = t.to_ascii_lowercase();
             if let Some(rest) = lower.strip_prefix("range:") {
-                if columns.is_some() || range.is_some() {
-                    return Err(error(
-                        file,
-                        line,
-                        "the range: line must come once, before the header".into(),
-                    ));
-                }
+                once_before_header(file, line, "range", columns.is_some() || range.is_some())?;
                 let r = adjuster_values(
                     file,
                     line,
@@ -234,13 +243,12 @@ impl ClickMap {
                 continue;
             }
             if let Some(rest) = lower.strip_prefix("reference:") {
-                if columns.is_some() || reference.is_some() {
-                    return Err(error(
-                        file,
-                        line,
-                        "the reference: line must come once, before the header".into(),
-                    ));
-                }
+                once_before_header(
+                    file,
+                    line,
+                    "reference",
+                    columns.is_some() || reference.is_some(),
+                )?;
                 reference = Some(adjuster_values(
                     file,
                     line,

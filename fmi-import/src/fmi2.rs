@@ -2,6 +2,7 @@
 //! RAII instance over it (each C call in one line, its status turned into a `Result` that
 //! carries the FMU's last log message; `Drop` frees the instance).
 
+use crate::instance::Experiment;
 use crate::library::{
     check, cstring, instance_calls, library, log_sink_env, scalar_access, tail, LogBuffer,
 };
@@ -137,12 +138,9 @@ impl Instance {
         terminate, "fmi2Terminate";
     }
 
-    pub fn setup_experiment(
-        &mut self,
-        tolerance: Option<f64>,
-        start: f64,
-        stop: Option<f64>,
-    ) -> Result<(), FmuError> {
+    /// fmi2SetupExperiment with the experiment's tolerance, start and stop time.
+    pub fn setup_experiment(&mut self, experiment: Experiment) -> Result<(), FmuError> {
+        let (tolerance, start, stop) = experiment;
         // SAFETY: live instance.
         let raw = unsafe {
             (self.lib.setup_experiment)(

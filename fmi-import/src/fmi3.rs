@@ -2,6 +2,7 @@
 //! instance over it. FMI 3.0's logger is an ordinary C function, so no shim is needed; the
 //! instance's log buffer is the instance environment.
 
+use crate::instance::Experiment;
 use crate::library::{
     check, cstring, instance_calls, library, log_sink_env, scalar_access, tail, LogBuffer,
 };
@@ -150,12 +151,8 @@ impl Instance {
     }
 
     /// fmi3EnterInitializationMode with the experiment's tolerance, start and stop time.
-    pub fn enter_initialization_mode(
-        &mut self,
-        tolerance: Option<f64>,
-        start: f64,
-        stop: Option<f64>,
-    ) -> Result<(), FmuError> {
+    pub fn enter_initialization_mode(&mut self, experiment: Experiment) -> Result<(), FmuError> {
+        let (tolerance, start, stop) = experiment;
         // SAFETY: live instance.
         let raw = unsafe {
             (self.lib.enter_initialization_mode)(

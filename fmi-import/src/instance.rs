@@ -6,6 +6,9 @@ use crate::{fmi2, fmi3, FmiStatus, FmiVersion, FmuError, ModelDescription, Unpac
 use std::path::Path;
 use std::sync::Arc;
 
+/// An experiment: the tolerance, the start time and the stop time.
+pub type Experiment = (Option<f64>, f64, Option<f64>);
+
 /// A loaded FMU library of either version.
 #[derive(Clone)]
 pub enum Library {
@@ -52,7 +55,7 @@ pub struct Instance {
     inner: Inner,
     /// The experiment given to `setup_experiment`, which FMI 3.0 takes on entering
     /// initialization.
-    experiment: (Option<f64>, f64, Option<f64>),
+    experiment: Experiment,
 }
 
 impl Instance {
@@ -131,16 +134,15 @@ impl Instance {
     ) -> Result<(), FmuError> {
         self.experiment = (tolerance, start, stop);
         match &mut self.inner {
-            Inner::V2(i) => i.setup_experiment(tolerance, start, stop),
+            Inner::V2(i) => i.setup_experiment(self.experiment),
             Inner::V3(_) => Ok(()),
         }
     }
 
     pub fn enter_initialization_mode(&mut self) -> Result<(), FmuError> {
-        let (tol, start, stop) = self.experiment;
         match &mut self.inner {
             Inner::V2(i) => i.enter_initialization_mode(),
-            Inner::V3(i) => i.enter_initialization_mode(tol, start, stop),
+            Inner::V3(i) => i.enter_initialization_mode(self.experiment),
         }
     }
 

@@ -3,6 +3,8 @@
 //! its FMI 2.0 or FMI 3.0 model description.
 
 use crate::FmiVersion;
+use rand_core::{RngCore, SeedableRng};
+use rand_xoshiro::SplitMix64;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
@@ -121,22 +123,20 @@ pub fn with_entries(base: &Path, extra: &[Entry]) -> zip::result::ZipResult<Vec<
 /// let a = m.mutate(b"<fmiModelDescription/>");
 /// let mut again = fmi_import::testing::Mutator::new(1);
 /// assert_eq!(a, again.mutate(b"<fmiModelDescription/>"));
+/// // SplitMix64's published first output for the state 0.
+/// assert_eq!(fmi_import::testing::Mutator::new(0).next_u64(), 0xE220_A839_7B1D_CDAF);
 /// ```
-pub struct Mutator(u64);
+pub struct Mutator(SplitMix64);
 
 impl Mutator {
-    /// A mutator with its seed.
+    /// A mutator with its seed (SplitMix64's state).
     pub fn new(seed: u64) -> Mutator {
-        Mutator(seed)
+        Mutator(SplitMix64::from_seed(seed.to_le_bytes()))
     }
 
     /// The next SplitMix64 number.
     pub fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
+        self.0.next_u64()
     }
 
     fn below(&mut self, n: usize) -> usize {

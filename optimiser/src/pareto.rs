@@ -438,13 +438,9 @@ mod tests {
     fn hypervolume_agrees_with_inclusion_exclusion_in_3_and_4_dimensions() {
         // Random sets, against the union volume by inclusion-exclusion over all subsets: an
         // independent computation of the same measure (the 3-D sweep and WFG in 4-D).
-        let mut state = 12345u64;
-        let mut next = || {
-            state = state
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            (state >> 11) as f64 / (1u64 << 53) as f64
-        };
+        use rand::{Rng, SeedableRng};
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(12345);
+        let mut next = || rng.random::<f64>();
         for dims in [3, 4] {
             for n in [1, 2, 5, 9, 12] {
                 let pts: Vec<Vec<f64>> = (0..n)

@@ -234,46 +234,32 @@ fn render(stem: &Path, size: (u32, u32), panels: &[Panel]) -> Result<()> {
     )
 }
 
-/// Line chart written to `stem`.svg and `stem`.png.
-pub fn lines(
-    stem: &Path,
-    title: &str,
-    xlabel: &str,
-    ylabel: &str,
-    series: &[Series],
-) -> Result<()> {
-    render(
-        stem,
-        (800, 450),
-        &[Panel {
-            title,
-            xlabel,
-            ylabel,
-            series,
-            points: false,
-        }],
-    )
+/// What a one-panel chart draws its series as.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Chart {
+    /// Lines (time series, convergence).
+    Lines,
+    /// Points (Pareto fronts).
+    Scatter,
 }
 
-/// Scatter chart (Pareto fronts).
-pub fn scatter(
+/// A one-panel chart written to `stem`.svg and `stem`.png.
+pub fn chart(
     stem: &Path,
-    title: &str,
-    xlabel: &str,
-    ylabel: &str,
+    kind: Chart,
+    (title, xlabel, ylabel): (&str, &str, &str),
     series: &[Series],
 ) -> Result<()> {
-    render(
-        stem,
-        (700, 550),
-        &[Panel {
-            title,
-            xlabel,
-            ylabel,
-            series,
-            points: true,
-        }],
-    )
+    let points = kind == Chart::Scatter;
+    let size = if points { (700, 550) } else { (800, 450) };
+    let panel = Panel {
+        title,
+        xlabel,
+        ylabel,
+        series,
+        points,
+    };
+    render(stem, size, &[panel])
 }
 
 /// Stacked line charts sharing the x label; the title goes on the first.

@@ -5,6 +5,15 @@ use crate::pareto::Individual;
 use anyhow::{Context, Result};
 use std::path::Path;
 
+/// A CSV header from its columns written in one line, separated by commas.
+///
+/// ```
+/// assert_eq!(orca_optimiser::report::columns("a,b c"), ["a", "b c"]);
+/// ```
+pub fn columns(text: &str) -> Vec<String> {
+    text.split(',').map(str::to_string).collect()
+}
+
 /// Writes a CSV file with a header row.
 pub fn write_csv(path: &Path, header: &[String], rows: &[Vec<String>]) -> Result<()> {
     let mut s = String::new();

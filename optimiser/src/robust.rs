@@ -67,16 +67,14 @@ impl Distribution {
         };
         match self {
             Distribution::Uniform { lower, upper } => ordered(*lower, *upper),
+            Distribution::Normal { mean, sd, .. } if !(*sd > 0.0) || !sd.is_finite() => {
+                finite(*mean, "mean")?;
+                Err(format!("sd = {sd} must be positive"))
+            }
             Distribution::Normal {
-                mean,
-                sd,
-                lower,
-                upper,
+                mean, lower, upper, ..
             } => {
                 finite(*mean, "mean")?;
-                if !(*sd > 0.0) || !sd.is_finite() {
-                    return Err(format!("sd = {sd} must be positive"));
-                }
                 ordered(lower.unwrap_or(f64::MIN), upper.unwrap_or(f64::MAX))
             }
             Distribution::Grid {

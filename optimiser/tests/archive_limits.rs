@@ -99,12 +99,10 @@ fn hostile_archives_are_refused_before_anything_is_written() {
     refused(&o, "more than 1000000 bytes uncompressed");
     cli_ok("info --max-unpacked 5000000 --fmu {}", &[&big]);
     // Too many entries.
-    let many: Vec<(String, Vec<u8>, bool)> = (0..10_001)
-        .map(|k| (format!("resources/f{k}.txt"), b"x".to_vec(), false))
-        .collect();
-    let many_ref: Vec<(&str, Vec<u8>, bool)> = many
+    let names: Vec<String> = (0..10_001).map(|k| format!("resources/f{k}.txt")).collect();
+    let many_ref: Vec<(&str, Vec<u8>, bool)> = names
         .iter()
-        .map(|(n, b, l)| (n.as_str(), b.clone(), *l))
+        .map(|n| (n.as_str(), b"x".to_vec(), false))
         .collect();
     let crowded = with_entries(&d, "many.fmu", &many_ref);
     refused(

@@ -161,12 +161,13 @@ fn fit(problem: &Path, out: &Path, extra: &[&str]) -> serde_json::Value {
 fn recovers_four_parameters_with_noise_and_a_shift_and_without() {
     let d = tmp("fit-recover");
     let (t, ch) = truth_run(&d);
-    write_log(&d.join("noisy.csv"), &t, &ch, 0.02, 5, 1);
-    let j = fit(
-        &fit_file(&d.join("noisy.toml"), &d.join("noisy.csv"), true, &four()),
-        &d.join("noisy"),
-        &["--starts", "2"],
-    );
+    let fit_log = |name: &str, (noise, shift): (f64, usize), starts: &str| {
+        let log = d.join(format!("{name}.csv"));
+        write_log(&log, &t, &ch, noise, shift, 1);
+        let file = fit_file(&d.join(format!("{name}.toml")), &log, shift > 0, &four());
+        fit(&file, &d.join(name), &["--starts", starts])
+    };
+    let j = fit_log("noisy", (0.02, 5), "2");
     for (n, truth, ..) in TRUE {
         let p = &j["parameters"][n];
         let (v, lo, hi) = (
@@ -208,12 +209,7 @@ fn recovers_four_parameters_with_noise_and_a_shift_and_without() {
     let rows = common::csv(&d.join("noisy").join("parameters.csv"));
     assert_eq!(rows.len(), 1 + 4 + 1, "four parameters and the shift");
     // Without noise or shift: within 0.5 %.
-    write_log(&d.join("clean.csv"), &t, &ch, 0.0, 0, 1);
-    let j = fit(
-        &fit_file(&d.join("clean.toml"), &d.join("clean.csv"), false, &four()),
-        &d.join("clean"),
-        &["--starts", "0"],
-    );
+    let j = fit_log("clean", (0.0, 0), "0");
     for (n, truth, ..) in TRUE {
         let v = j["parameters"][n]["value"].as_f64().unwrap();
         assert!((v / truth - 1.0).abs() < 0.005, "{n}: {v} against {truth}");

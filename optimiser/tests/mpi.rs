@@ -31,6 +31,13 @@ fn read(p: &Path) -> Vec<u8> {
     std::fs::read(p).unwrap_or_else(|e| panic!("{}: {e}", p.display()))
 }
 
+/// The single-process run of `args` in `d`/single, which must succeed; its folder.
+fn single_run(d: &Path, args: &[OsString]) -> PathBuf {
+    let reference = d.join("single");
+    assert!(single(&with_out(args, &reference)).status.success());
+    reference
+}
+
 fn with_out(args: &[OsString], out: &Path) -> Vec<OsString> {
     let mut v = args.to_vec();
     v.extend(["--out".into(), out.into()]);
@@ -41,8 +48,7 @@ fn with_out(args: &[OsString], out: &Path) -> Vec<OsString> {
 fn ranks_give_the_single_process_result() {
     let d = common::dir("mpi-same");
     let args = words("optimise --evals 500 --pop 25 --seed 4 --threads 2", &[]);
-    let reference = d.join("single");
-    assert!(single(&with_out(&args, &reference)).status.success());
+    let reference = single_run(&d, &args);
     for n in [3, 1] {
         let out = d.join(format!("ranks{n}"));
         let mut a = with_out(&args, &out);
@@ -76,8 +82,7 @@ fn ranks_share_the_samples_of_a_robust_problem() {
         "optimise --problem {} --evals 120 --pop 20 --seed 4 --threads 1",
         &[&problem],
     );
-    let reference = d.join("single");
-    assert!(single(&with_out(&args, &reference)).status.success());
+    let reference = single_run(&d, &args);
     let out = d.join("ranks3");
     let mut a = with_out(&args, &out);
     a.push("--mpi".into());
@@ -138,8 +143,7 @@ extern "C" {
 fn a_lost_rank_aborts_the_job_and_resume_finishes_it() {
     let d = common::dir("mpi-lost");
     let args = words("optimise --evals 3000 --pop 40 --seed 6 --threads 1", &[]);
-    let reference = d.join("single");
-    assert!(single(&with_out(&args, &reference)).status.success());
+    let reference = single_run(&d, &args);
     let out: PathBuf = d.join("job");
     let mut a = with_out(&args, &out);
     a.push("--mpi".into());

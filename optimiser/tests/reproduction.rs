@@ -435,14 +435,7 @@ fn file_names_resolve_where_they_were_written_and_are_checked_first() {
         &d,
         &words("optimise --problem bad.toml --evals 20 --out bad", &[]),
     );
-    assert_eq!(o.status.code(), Some(2), "{}", err(&o));
-    assert!(
-        err(&o).contains(
-            "problem file bad.toml: fixed value damper.rear.table = \"data/no-such.csv\": no such file"
-        ),
-        "{}",
-        err(&o)
-    );
+    says(&o, 2, &["problem file bad.toml: fixed value damper.rear.table = \"data/no-such.csv\": no such file"]);
     assert!(!d.join("bad").exists(), "refused before any simulation");
 }
 
@@ -564,13 +557,10 @@ fn a_scenario_value_out_of_range_is_refused_up_front() {
     )
     .unwrap();
     let o = run_in(&d, &words("optimise --problem {} --out iso9", &[&problem]));
-    assert_eq!(o.status.code(), Some(2), "{}", err(&o));
-    assert!(
-        err(&o).contains(
-            "scenario ISO D, 15 m/s: road.iso_class = 9 is outside the variable's range [1, 8]"
-        ),
-        "{}",
-        err(&o)
+    says(
+        &o,
+        2,
+        &["scenario ISO D, 15 m/s: road.iso_class = 9 is outside the variable's range [1, 8]"],
     );
     assert!(!d.join("iso9").join("archive.csv").exists());
 }

@@ -71,18 +71,8 @@ fn paper_criteria_effects_and_correlations_recompute_from_the_samples() {
         }
     }
     let (h, rows) = table(&d.join("sensitivity.csv"));
-    assert_eq!(
-        h,
-        [
-            "criterion",
-            "variable",
-            "mu",
-            "mu_star",
-            "sigma",
-            "effects",
-            "mu_star_per_std"
-        ]
-    );
+    let columns = "criterion variable mu mu_star sigma effects mu_star_per_std";
+    assert_eq!(h.join(" "), columns);
     assert_eq!(rows.len(), criteria.len() * k);
     for r in &rows {
         let c = criteria.iter().position(|n| n == &r[0]).unwrap();

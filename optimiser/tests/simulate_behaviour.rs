@@ -9,7 +9,7 @@ use common::has_all;
 
 use common::{cli, cli_ok, err, run, says};
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 /// The time column of a timeseries.csv.
 fn times(path: &Path) -> Vec<f64> {
@@ -19,6 +19,15 @@ fn times(path: &Path) -> Vec<f64> {
         .skip(1)
         .map(|l| l.split(',').next().unwrap().parse().unwrap())
         .collect()
+}
+
+/// A folder `name` with the mock FMU of `mode` at the default step `step`, and the path of
+/// the output folder in it.
+fn fmu_in(name: &str, mode: u32, step: &str) -> (PathBuf, PathBuf, PathBuf) {
+    let d = common::dir(name);
+    let fmu = common::build_with(mode, &d, &with_step(step));
+    let out = d.join("out");
+    (d, fmu, out)
 }
 
 fn with_step(step: &str) -> String {
@@ -63,9 +72,7 @@ fn a_third_party_fmu_runs_on_its_default_experiment() {
 
 #[test]
 fn an_earlier_simulation_is_never_overwritten_silently() {
-    let d = common::dir("sim-keep");
-    let fmu = common::build_with(0, &d, &with_step("0.125"));
-    let out = d.join("out");
+    let (d, fmu, out) = fmu_in("sim-keep", 0, "0.125");
     let sim = |extra: &[&str]| {
         let mut args = vec![
             "simulate",
@@ -100,9 +107,7 @@ fn an_earlier_simulation_is_never_overwritten_silently() {
 
 #[test]
 fn an_fmu_that_ends_the_simulation_keeps_its_last_sample() {
-    let d = common::dir("sim-terminated");
-    let fmu = common::build_with(5, &d, &with_step("0.2"));
-    let out = d.join("out");
+    let (d, fmu, out) = fmu_in("sim-terminated", 5, "0.2");
     let o = cli("simulate --fmu {} --out {}", &[&fmu, &out]);
     says(
         &o,
@@ -133,9 +138,7 @@ fn an_fmu_that_ends_the_simulation_keeps_its_last_sample() {
 
 #[test]
 fn nan_outputs_are_reported() {
-    let d = common::dir("sim-nan");
-    let fmu = common::build_with(2, &d, &with_step("0.25"));
-    let out = d.join("out");
+    let (_, fmu, out) = fmu_in("sim-nan", 2, "0.25");
     let o = cli("simulate --fmu {} --set x=0.8 --out {}", &[&fmu, &out]);
     let e = err(&o);
     assert!(e.contains("warning: output f1 is NaN from t = 0.25"), "{e}");

@@ -632,11 +632,16 @@ impl<S: FmuModel> Instance<S> {
         }
     }
 
+    /// `nx`, the length of a state vector the importer passes, is the model's.
+    fn check_nx(&mut self, nx: usize) -> Result<(), Status> {
+        self.check_len(self.call, "nx", nx, S::N_STATES)
+    }
+
     pub fn set_continuous_states(&mut self, x: &[f64]) -> Status {
-        let fname = self.call;
-        if let Err(s) = self.check_len(fname, "nx", x.len(), S::N_STATES) {
+        if let Err(s) = self.check_nx(x.len()) {
             return s;
         }
+        let fname = self.call;
         if let Some(k) = x.iter().position(|v| !v.is_finite()) {
             let msg = format!(
                 "{fname}: state {k} = {} is not finite; the previous states are kept",
@@ -649,10 +654,10 @@ impl<S: FmuModel> Instance<S> {
     }
 
     pub fn get_continuous_states(&mut self, x: &mut [f64]) -> Status {
-        let fname = self.call;
-        if let Err(s) = self.check_len(fname, "nx", x.len(), S::N_STATES) {
+        if let Err(s) = self.check_nx(x.len()) {
             return s;
         }
+        let fname = self.call;
         if self.state == State::InitializationMode {
             if let Err(msg) = self.model.compute_initial_values() {
                 return self.error(&format!(
@@ -665,12 +670,13 @@ impl<S: FmuModel> Instance<S> {
     }
 
     pub fn get_nominals(&mut self, x: &mut [f64]) -> Status {
-        let fname = self.call;
-        if let Err(s) = self.check_len(fname, "nx", x.len(), S::N_STATES) {
-            return s;
-        }
-        x.iter_mut().for_each(|v| *v = 1.0);
-        Status::Ok
+        self.check_nx(x.len()).map_or_else(
+            |s| s,
+            |()| {
+                x.fill(1.0);
+                Status::Ok
+            },
+        )
     }
 
     /// Derivatives or event indicators: a model that cannot be evaluated at the importer's

@@ -48,9 +48,9 @@ macro_rules! export_fmi2 {
                 fmi2DeSerializeFMUstate(c: Fmi2Component, bytes: *const Fmi2Byte, size: usize, state: *mut Fmi2FmuState) -> Fmi2Status = fmi::calls::deserialize_fmu_state;
                 fmi2DoStep(c: Fmi2Component, tc: Fmi2Real, h: Fmi2Real, no_set_prior: Fmi2Boolean) -> Fmi2Status = fmi2::functions::do_step;
                 fmi2GetStatus(c: Fmi2Component, kind: i32, value: *mut Fmi2Status) -> Fmi2Status = fmi2::functions::get_status;
-                fmi2GetRealStatus(c: Fmi2Component, kind: i32, value: *mut Fmi2Real) -> Fmi2Status = fmi2::functions::get_real_status;
+                fmi2GetRealStatus(c: Fmi2Component, kind: i32, value: *mut Fmi2Real) -> Fmi2Status = fmi2::functions::get_value_status;
                 fmi2GetIntegerStatus(c: Fmi2Component, kind: i32, value: *mut Fmi2Integer) -> Fmi2Status = fmi2::functions::get_status;
-                fmi2GetBooleanStatus(c: Fmi2Component, kind: i32, value: *mut Fmi2Boolean) -> Fmi2Status = fmi2::functions::get_boolean_status;
+                fmi2GetBooleanStatus(c: Fmi2Component, kind: i32, value: *mut Fmi2Boolean) -> Fmi2Status = fmi2::functions::get_value_status;
                 fmi2GetStringStatus(c: Fmi2Component, kind: i32, value: *mut Fmi2String) -> Fmi2Status = fmi2::functions::get_status;
                 fmi2EnterEventMode(c: Fmi2Component) -> Fmi2Status = fmi::calls::enter_event_mode;
                 fmi2NewDiscreteStates(c: Fmi2Component, info: *mut EventInfoC) -> Fmi2Status = fmi2::functions::new_discrete_states;

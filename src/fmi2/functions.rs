@@ -159,43 +159,55 @@ pub unsafe fn get_status<S: FmuModel>(
     unsafe { status_query::<S>(c, fname, |_| None) }
 }
 
-/// # Safety
-/// `value` is writable.
-pub unsafe fn get_real_status<S: FmuModel>(
-    c: Fmi2Component,
-    kind: i32,
-    value: *mut Fmi2Real,
-    fname: &'static str,
-) -> Fmi2Status {
-    unsafe {
-        status_query::<S>(c, fname, |inst| {
-            if kind != FMI2_LAST_SUCCESSFUL_TIME || value.is_null() {
-                return None;
-            }
-            *value = inst.last_successful_time;
-            Some(())
-        })
+/// A status this FMU answers, by the type of its value: fmi2GetRealStatus's
+/// fmi2LastSuccessfulTime and fmi2GetBooleanStatus's fmi2Terminated.
+pub trait StatusValue: Sized {
+    /// The status kind the value answers.
+    const KIND: i32;
+    /// The value, read from the instance.
+    fn of<S: FmuModel>(inst: &Instance<S>) -> Self;
+}
+
+impl StatusValue for Fmi2Real {
+    const KIND: i32 = FMI2_LAST_SUCCESSFUL_TIME;
+    fn of<S: FmuModel>(inst: &Instance<S>) -> Fmi2Real {
+        inst.last_successful_time
     }
 }
 
+impl StatusValue for Fmi2Boolean {
+    const KIND: i32 = FMI2_TERMINATED;
+    fn of<S: FmuModel>(inst: &Instance<S>) -> Fmi2Boolean {
+        if inst.terminated {
+            FMI2_TRUE
+        } else {
+            FMI2_FALSE
+        }
+    }
+}
+
+/// The status kind a value of this type answers.
+fn kind_of<T: StatusValue>(_: *mut T) -> i32 {
+    T::KIND
+}
+
+/// fmi2GetRealStatus and fmi2GetBooleanStatus: the one kind each answers, fmi2Discard for
+/// the others.
+///
 /// # Safety
 /// `value` is writable.
-pub unsafe fn get_boolean_status<S: FmuModel>(
+pub unsafe fn get_value_status<S: FmuModel>(
     c: Fmi2Component,
     kind: i32,
-    value: *mut Fmi2Boolean,
+    value: *mut impl StatusValue,
     fname: &'static str,
 ) -> Fmi2Status {
     unsafe {
         status_query::<S>(c, fname, |inst| {
-            if kind != FMI2_TERMINATED || value.is_null() {
+            if value.is_null() || kind != kind_of(value) {
                 return None;
             }
-            *value = if inst.terminated {
-                FMI2_TRUE
-            } else {
-                FMI2_FALSE
-            };
+            *value = StatusValue::of(inst);
             Some(())
         })
     }

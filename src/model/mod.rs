@@ -13,3 +13,16 @@ pub use orca_car_data as tables;
 pub mod trig;
 pub mod tyre;
 pub mod vehicle;
+
+/// Uniform numbers in [0, 1) from a 64-bit linear congruential generator (Knuth's MMIX
+/// constants), for the model's randomised tests: a fixed sequence for a seed.
+#[cfg(test)]
+pub(crate) fn uniform(seed: u64) -> impl FnMut() -> f64 {
+    let mut state = seed;
+    move || {
+        state = state
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (state >> 11) as f64 / (1u64 << 53) as f64
+    }
+}

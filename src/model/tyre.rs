@@ -270,13 +270,7 @@ mod tests {
     /// ends: the phase path, or its fallback, finds the general search's contact.
     #[test]
     fn cosine_search_matches_the_general_search_on_random_roads() {
-        let mut seed = 11u64;
-        let mut rnd = || {
-            seed = seed
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            (seed >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut rnd = crate::model::uniform(11);
         let radius = 0.36;
         let mut compared = 0;
         while compared < 20_000 {

@@ -677,13 +677,8 @@ mod tests {
     /// model's structure (strokes coupled to the body only).
     #[test]
     fn block_solve_matches_a_general_cholesky() {
-        let mut seed = 7u64;
-        let mut rnd = || {
-            seed = seed
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
-        };
+        let mut u = crate::model::uniform(7);
+        let mut rnd = || u() - 0.5;
         for _ in 0..1000 {
             let arm = [
                 [rnd() * 40.0, rnd() * 40.0, rnd() * 40.0],

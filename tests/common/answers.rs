@@ -104,21 +104,19 @@ pub fn objective_names() -> Vec<&'static str> {
         .collect()
 }
 
-pub fn run(
-    fmu: &Fmu,
-    params: &[(String, f64, BaseType)],
-    scenario: &str,
-    d: &[f64; 8],
-    h: f64,
-) -> Vec<f64> {
+/// The objectives of design `d` in `scenario` with the frozen `params`, in steps of `h`.
+pub fn run(fmu: &Fmu, params: &[Frozen], scenario: &str, d: &[f64; 8], h: f64) -> Vec<f64> {
     run_with(fmu, params, scenario, d, h, &[]).0
 }
+
+/// A frozen parameter: its name, value and type.
+pub type Frozen = (String, f64, BaseType);
 
 /// [`run`] with `extra` settings after the frozen parameters (the solver's tolerances, say);
 /// also returns the run's right-hand-side evaluation count.
 pub fn run_with(
     fmu: &Fmu,
-    params: &[(String, f64, BaseType)],
+    params: &[Frozen],
     scenario: &str,
     d: &[f64; 8],
     h: f64,

@@ -171,14 +171,7 @@ impl GaMultiObj {
         let mut emigrants = Vec::new();
         for s in 0..subs {
             let pop = &self.subpopulations[s];
-            let (rank, crowd) = rank_and_crowd(pop);
-            let mut order: Vec<usize> = (0..pop.len()).collect();
-            order.sort_by(|&a, &b| {
-                rank[a]
-                    .cmp(&rank[b])
-                    .then(crowd[b].total_cmp(&crowd[a]))
-                    .then(a.cmp(&b))
-            });
+            let order = by_rank_and_crowding(pop, false);
             emigrants.push(
                 order
                     .iter()
@@ -190,19 +183,29 @@ impl GaMultiObj {
         for s in 0..subs {
             let to = (s + 1) % subs;
             let pop = &mut self.subpopulations[to];
-            let (rank, crowd) = rank_and_crowd(pop);
-            let mut order: Vec<usize> = (0..pop.len()).collect();
-            order.sort_by(|&a, &b| {
-                rank[b]
-                    .cmp(&rank[a])
-                    .then(crowd[a].total_cmp(&crowd[b]))
-                    .then(a.cmp(&b))
-            });
+            let order = by_rank_and_crowding(pop, true);
             for (slot, ind) in order.into_iter().zip(emigrants[s].iter()) {
                 pop[slot] = ind.clone();
             }
         }
     }
+}
+
+/// The members' indices best first (lower rank, then the larger crowding distance), or
+/// worst first; ties go to the lower index either way.
+fn by_rank_and_crowding(pop: &[Individual], worst_first: bool) -> Vec<usize> {
+    let (rank, crowd) = rank_and_crowd(pop);
+    let mut order: Vec<usize> = (0..pop.len()).collect();
+    order.sort_by(|&a, &b| {
+        let better = rank[a].cmp(&rank[b]).then(crowd[b].total_cmp(&crowd[a]));
+        let key = if worst_first {
+            better.reverse()
+        } else {
+            better
+        };
+        key.then(a.cmp(&b))
+    });
+    order
 }
 
 impl Optimiser for GaMultiObj {

@@ -1,7 +1,7 @@
 //! The subcommands of orca-opt, one file each; this file holds what they share: opening
 //! the FMU (a given file or the bundled one), output folders and error classes.
 
-use crate::plot::{self, Series};
+use crate::plot::{self, Chart, Series};
 use crate::{OutputError, UsageError};
 use anyhow::{anyhow, Context, Result};
 use clap::Args;

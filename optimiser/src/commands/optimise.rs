@@ -560,13 +560,8 @@ fn write_optimisation(
                 points: vec![(d.f[0], d.f[1])],
             });
         }
-        plot::scatter(
-            &a.out.join("pareto"),
-            title,
-            &labels[0],
-            &labels[1],
-            &series,
-        )?;
+        let axes = (title, labels[0].as_str(), labels[1].as_str());
+        plot::chart(&a.out.join("pareto"), Chart::Scatter, axes, &series)?;
     } else {
         let mut series = vec![
             (
@@ -594,11 +589,10 @@ fn write_optimisation(
         .enumerate()
         .map(|(k, h)| ((k + 1) as f64, *h))
         .collect();
-    plot::lines(
+    plot::chart(
         &a.out.join("hypervolume"),
-        "hypervolume by generation",
-        "generation",
-        "hypervolume",
+        Chart::Lines,
+        ("hypervolume by generation", "generation", "hypervolume"),
         &[Series {
             label: "hv".into(),
             points: hv,

@@ -114,31 +114,26 @@ pub fn template(spec: &ProblemSpec, scenario: &str, valves: u8) -> String {
             line(&mut t, &format!("scenarios = {list:?}"));
         }
     }
-    line(&mut t, "");
-    line(
-        &mut t,
-        "# [[constraint]]           # a bound on a result, e.g. the front suspension's travel",
-    );
-    line(&mut t, "# output = \"objective.max_compression_front\"");
-    line(&mut t, "# upper = 0.2");
-    line(&mut t, "");
-    line(
-        &mut t,
-        "# Robust: every design simulated at samples of uncertain settings (docs/robust.md).",
-    );
-    line(&mut t, "# [robust]");
-    line(
-        &mut t,
-        "# samples = 8              # plan = \"latin_hypercube\" (default) | \"sobol\" | \"grid\"",
-    );
-    line(&mut t, "# [[uncertain]]            # distribution: uniform | normal (mean, sd) | grid (points) | choice (values)");
-    line(&mut t, "# name = \"vehicle.v0\"");
-    line(&mut t, "# distribution = \"uniform\"");
-    line(&mut t, "# lower = 20.0");
-    line(&mut t, "# upper = 30.0");
-    line(&mut t, "# and in each [[objective]]: over_samples = \"mean\" (default) | \"worst\" | \"quantile\" (q) | \"mean_plus_std\" (k)");
+    t.push_str(COMMENTED_OUT);
     t
 }
+
+/// The template's closing part: a constraint and a robust problem, commented out.
+const COMMENTED_OUT: &str = r#"
+# [[constraint]]           # a bound on a result, e.g. the front suspension's travel
+# output = "objective.max_compression_front"
+# upper = 0.2
+
+# Robust: every design simulated at samples of uncertain settings (docs/robust.md).
+# [robust]
+# samples = 8              # plan = "latin_hypercube" (default) | "sobol" | "grid"
+# [[uncertain]]            # distribution: uniform | normal (mean, sd) | grid (points) | choice (values)
+# name = "vehicle.v0"
+# distribution = "uniform"
+# lower = 20.0
+# upper = 30.0
+# and in each [[objective]]: over_samples = "mean" (default) | "worst" | "quantile" (q) | "mean_plus_std" (k)
+"#;
 
 pub fn problem(a: ProblemArgs) -> Result<()> {
     check_scenario(&a.scenario)?;

@@ -567,16 +567,24 @@ fn write_report(
     if !sweep_only {
         page.heading("Distributions over the samples");
         for (k, name) in objectives.iter().enumerate() {
-            let boxes: Vec<Value> = designs
+            // Each design's finite values of this objective, with its label and colour.
+            let per_design: Vec<(&String, Vec<f64>, Value)> = designs
                 .iter()
                 .enumerate()
                 .skip(1)
                 .map(|(d, (label, _))| {
-                    json!({
-                        "type": "box", "name": label, "boxpoints": "all", "jitter": 0.4,
-                        "y": w_of[d].iter().map(|w| w[k]).filter(|v| v.is_finite()).collect::<Vec<_>>(),
-                        "marker": { "color": colour(label, d) },
-                    })
+                    let values = w_of[d].iter().map(|w| w[k]).filter(|v| v.is_finite());
+                    (
+                        label,
+                        values.collect(),
+                        json!({ "color": colour(label, d) }),
+                    )
+                })
+                .collect();
+            let boxes: Vec<Value> = per_design
+                .iter()
+                .map(|(label, y, marker)| {
+                    json!({ "type": "box", "name": label, "boxpoints": "all", "jitter": 0.4, "y": y, "marker": marker })
                 })
                 .collect();
             page.subheading(&format!("{name} relative to set0"));
@@ -588,16 +596,10 @@ fn write_report(
                     "margin": { "t": 30 }, "height": 360, "showlegend": false,
                 }),
             );
-            let hists: Vec<Value> = designs
+            let hists: Vec<Value> = per_design
                 .iter()
-                .enumerate()
-                .skip(1)
-                .map(|(d, (label, _))| {
-                    json!({
-                        "type": "histogram", "name": label, "opacity": 0.6,
-                        "x": w_of[d].iter().map(|w| w[k]).filter(|v| v.is_finite()).collect::<Vec<_>>(),
-                        "marker": { "color": colour(label, d) },
-                    })
+                .map(|(label, x, marker)| {
+                    json!({ "type": "histogram", "name": label, "opacity": 0.6, "x": x, "marker": marker })
                 })
                 .collect();
             page.figure(

@@ -202,18 +202,8 @@ pub fn sensitivity(a: SensitivityArgs) -> Result<()> {
             ]);
         }
     }
-    let header: Vec<String> = [
-        "criterion",
-        "variable",
-        "mu",
-        "mu_star",
-        "sigma",
-        "effects",
-        "mu_star_per_std",
-    ]
-    .iter()
-    .map(|s| s.to_string())
-    .collect();
+    let header: Vec<String> =
+        report::columns("criterion,variable,mu,mu_star,sigma,effects,mu_star_per_std");
     report::write_csv(&a.out.join("sensitivity.csv"), &header, &rows).map_err(out_err)?;
     let corr = correlation(&ok_rows);
     let mut corr_header = vec!["criterion".to_string()];

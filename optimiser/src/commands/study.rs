@@ -116,14 +116,8 @@ mod paper {
                 }))
                 .collect();
             let stem = a.out.join(format!("fronts-{scenario}"));
-            plot::scatter(
-                &stem,
-                &format!("{scenario}: Pareto fronts ({fig})"),
-                "w1",
-                "w2",
-                &series,
-            )
-            .map_err(out_err)?;
+            let title = format!("{scenario}: Pareto fronts ({fig})");
+            plot::chart(&stem, Chart::Scatter, (&title, "w1", "w2"), &series).map_err(out_err)?;
             html.svg(&stem.with_extension("svg"));
             // The axes name this scenario's objectives (hopa: peak pitch and seat a_z; wavy:
             // the std of seat a_z and the larger axle's std of F_z).
@@ -137,32 +131,13 @@ mod paper {
                 &series,
             ));
         }
-        let header: Vec<String> = [
-            "scenario",
-            "valves",
-            "set0 W1 / W2 (raw)",
-            "set1 w1 / w2",
-            "set2 w1 / w2",
-            "Pareto size",
-            "paper",
-        ]
-        .iter()
-        .map(|s| s.to_string())
-        .collect();
+        let header: Vec<String> = report::columns(
+            "scenario,valves,set0 W1 / W2 (raw),set1 w1 / w2,set2 w1 / w2,Pareto size,paper",
+        );
         report::write_csv(&a.out.join("comparison.csv"), &header, &rows).map_err(out_err)?;
         let numbers = headline(&outcomes);
-        let num_header: Vec<String> = [
-            "case",
-            "quantity",
-            "paper",
-            "ours",
-            "difference",
-            "tolerance",
-            "verdict",
-        ]
-        .iter()
-        .map(|s| s.to_string())
-        .collect();
+        let num_header: Vec<String> =
+            report::columns("case,quantity,paper,ours,difference,tolerance,verdict");
         let num_rows: Vec<Vec<String>> = numbers
             .iter()
             .map(|h| {

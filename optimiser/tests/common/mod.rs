@@ -193,30 +193,14 @@ normalise = false
 /// A problem on fmi-import's oscillator test FMU: the spring and damper rates against the
 /// overshoot (the peak of x) and the integral of |x - u| of a 4 s step response.
 pub const OSCILLATOR_PROBLEM: &str = r#"
-[[design]]
-name = "k"
-lower = 1.0
-upper = 20.0
-baseline = 4.0
-[[design]]
-name = "c"
-lower = 0.2
-upper = 6.0
-baseline = 0.8
-[[scenario]]
-name = "step"
-stop = 4.0
-step = 0.02
-[[objective]]
-name = "overshoot"
-output = "peak"
-[[objective]]
-name = "error"
-output = "iae"
+design = [
+    { name = "k", lower = 1.0, upper = 20.0, baseline = 4.0 },
+    { name = "c", lower = 0.2, upper = 6.0, baseline = 0.8 },
+]
+scenario = [{ name = "step", stop = 4.0, step = 0.02 }]
+objective = [{ name = "overshoot", output = "peak" }, { name = "error", output = "iae" }]
 "#;
 
-/// Reads a file as text, naming it when it cannot.
-/// The command ended with exit `code` and its standard error says each of `needles`.
 /// Asserts that `text` (a page, a file, a message) holds every one of `needles`.
 pub fn has_all(text: &str, needles: &[&str]) {
     for n in needles {

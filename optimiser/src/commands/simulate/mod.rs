@@ -383,7 +383,13 @@ fn write_runs(
             continue;
         }
         let stem_path = out.join(stem);
-        plot::lines(&stem_path, title, "time [s]", ylabel, &series).map_err(out_err)?;
+        plot::chart(
+            &stem_path,
+            Chart::Lines,
+            (title, "time [s]", ylabel),
+            &series,
+        )
+        .map_err(out_err)?;
         figures.push(stem_path.with_extension("svg"));
         page.plot(&pages::series_plot(title, "time [s]", ylabel, &series));
     }

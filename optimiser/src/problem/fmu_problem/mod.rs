@@ -374,17 +374,13 @@ impl FmuProblem {
                 }
                 samples.push(o);
             }
+            let objectives = spec.objective.iter().map(|o| o.over());
+            let constraints = spec.constraint.iter().map(|c| c.over());
             robust = Some(RobustParts {
-                objectives: spec
-                    .objective
-                    .iter()
-                    .map(|o| o.over())
+                objectives: objectives
                     .collect::<Result<_, _>>()
                     .map_err(|e| anyhow!(e))?,
-                constraints: spec
-                    .constraint
-                    .iter()
-                    .map(|c| c.over())
+                constraints: constraints
                     .collect::<Result<_, _>>()
                     .map_err(|e| anyhow!(e))?,
                 normalise: r.normalise,

@@ -388,6 +388,16 @@ pub struct ProblemSpec {
     pub robust: Option<RobustSpec>,
 }
 
+/// A step (of a design variable or of a scenario's output grid), which must be positive
+/// and finite; `what` names its owner in the message.
+fn positive_step(h: f64, what: impl Fn() -> String) -> Result<(), String> {
+    if h > 0.0 && h.is_finite() {
+        Ok(())
+    } else {
+        Err(format!("{}: step must be positive, got {h}", what()))
+    }
+}
+
 /// Structural checks that need no FMU: bounds, counts, names.
 pub fn validate(spec: &ProblemSpec) -> Result<(), String> {
     if spec.design.is_empty() {
@@ -407,12 +417,7 @@ pub fn validate(spec: &ProblemSpec) -> Result<(), String> {
             ));
         }
         if let Some(h) = d.step {
-            if !(h > 0.0) || !h.is_finite() {
-                return Err(format!(
-                    "design variable {}: step must be positive, got {h}",
-                    d.name
-                ));
-            }
+            positive_step(h, || format!("design variable {}", d.name))?;
             if d.integer && h.fract() != 0.0 {
                 return Err(format!("design variable {}: an integer variable's step must be a whole number, got {h}", d.name));
             }
@@ -499,12 +504,7 @@ pub fn validate(spec: &ProblemSpec) -> Result<(), String> {
             ));
         }
         if let Some(h) = s.step {
-            if !(h > 0.0) || !h.is_finite() {
-                return Err(format!(
-                    "scenario {}: step must be positive, got {h}",
-                    s.name
-                ));
-            }
+            positive_step(h, || format!("scenario {}", s.name))?;
             let n = super::fmu_problem::point_count(s.start, s.stop, h);
             if n > super::fmu_problem::MAX_COMMUNICATION_POINTS {
                 return Err(format!(
