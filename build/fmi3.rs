@@ -12,7 +12,6 @@ pub(crate) fn model_description3(t: &Table, vars: &[Assigned], guid: &str) -> St
         m.event_indicators,
         "event_indicator_names must name the event indicators of one axle"
     );
-    let vr3 = |a: &Assigned| a.index - 1;
     let mut x = String::new();
     writeln!(x, r#"<?xml version="1.0" encoding="UTF-8"?>"#).unwrap();
     writeln!(
@@ -83,17 +82,7 @@ pub(crate) fn model_description3(t: &Table, vars: &[Assigned], guid: &str) -> St
     writeln!(x, "  </ModelVariables>").unwrap();
     writeln!(x, "  <ModelStructure>").unwrap();
     for a in vars.iter().filter(|a| a.var.causality == "output") {
-        let deps: Vec<String> = output_dependencies(m, vars, a)
-            .iter()
-            .map(|k| vr3(k).to_string())
-            .collect();
-        writeln!(
-            x,
-            r#"    <Output valueReference="{}" dependencies="{}"/>"#,
-            vr3(a),
-            deps.join(" ")
-        )
-        .unwrap();
+        unknown3(&mut x, "Output", a, &output_dependencies(m, vars, a));
     }
     let derivatives = derivatives(vars);
     for d in &derivatives {
@@ -110,18 +99,12 @@ pub(crate) fn model_description3(t: &Table, vars: &[Assigned], guid: &str) -> St
         .collect();
     for a in vars.iter().filter(|a| is_initial_unknown(a, &derivatives)) {
         let patterns = a.var.depends.as_ref().unwrap_or(&m.initial_depends);
-        let deps: Vec<String> = knowns
+        let deps: Vec<&Assigned> = knowns
             .iter()
+            .copied()
             .filter(|k| patterns.iter().any(|p| pattern_matches(p, &k.var.name)))
-            .map(|k| vr3(k).to_string())
             .collect();
-        writeln!(
-            x,
-            r#"    <InitialUnknown valueReference="{}" dependencies="{}"/>"#,
-            vr3(a),
-            deps.join(" ")
-        )
-        .unwrap();
+        unknown3(&mut x, "InitialUnknown", a, &deps);
     }
     for k in 0..m.event_indicators {
         writeln!(
@@ -134,4 +117,22 @@ pub(crate) fn model_description3(t: &Table, vars: &[Assigned], guid: &str) -> St
     writeln!(x, "  </ModelStructure>").unwrap();
     writeln!(x, "</fmiModelDescription>").unwrap();
     x
+}
+
+/// One ModelStructure entry of FMI 3.0 (`Output` or `InitialUnknown`) with its
+/// dependencies by value reference.
+fn unknown3(x: &mut String, element: &str, a: &Assigned, deps: &[&Assigned]) {
+    let deps: Vec<String> = deps.iter().map(|k| vr3(k).to_string()).collect();
+    writeln!(
+        x,
+        r#"    <{element} valueReference="{}" dependencies="{}"/>"#,
+        vr3(a),
+        deps.join(" ")
+    )
+    .unwrap();
+}
+
+/// A variable's FMI 3.0 value reference: its 0-based index (unique across types).
+fn vr3(a: &Assigned) -> usize {
+    a.index - 1
 }

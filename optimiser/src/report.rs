@@ -297,12 +297,11 @@ mod tests {
 
     #[test]
     fn sets_follow_the_paper_rule() {
-        let front = vec![
-            ind([0.7, 1.3], 0),
-            ind([0.82, 0.99], 1),
-            ind([0.95, 0.9], 2),
-            ind([1.05, 0.85], 3),
-        ];
+        let front: Vec<Individual> = [[0.7, 1.3], [0.82, 0.99], [0.95, 0.9], [1.05, 0.85]]
+            .into_iter()
+            .zip(0..)
+            .map(|(f, id)| ind(f, id))
+            .collect();
         let sets = pick_sets(&front);
         assert_eq!(sets.len(), 2);
         assert_eq!(sets[0].as_ref().unwrap().id, 1);

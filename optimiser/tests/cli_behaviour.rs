@@ -129,11 +129,8 @@ fn a_negative_baseline_still_means_no_worse_than_set0_at_one() {
         "[[objective]]\nname = \"w1\"\noutput = \"suspension.rear.stroke\"\nreduce = \"min\"\n[[objective]]\nname = \"w2\"\noutput = \"objective.peak_pitch\"\n",
     );
     let out = d.join("o");
-    cli_ok(
-        "optimise --problem {} --evals 36 --pop 12 --out {}",
-        &[&p, &out],
-    );
-    let s: serde_json::Value = common::json(&out.join("summary.json"));
+    let line = "optimise --problem {} --evals 36 --pop 12 --out {}";
+    let s = common::optimised(line, &[&p, &out], &out);
     let v0 = s["baseline"]["raw"][0].as_f64().unwrap();
     assert!(v0 < 0.0);
     assert_eq!(s["set0"]["w"], serde_json::json!([1.0, 1.0]));

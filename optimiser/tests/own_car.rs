@@ -71,11 +71,11 @@ fn string_parameters_reach_the_fmu() {
     };
     let p = problem("\"damper.front.table\" = \"front.csv\"");
     let out = d.join("opt");
-    cli_ok(
+    let s = common::optimised(
         "optimise --problem {} --evals 40 --pop 20 --out {}",
         &[&p, &out],
+        &out,
     );
-    let s: serde_json::Value = common::json(&out.join("summary.json"));
     // set0's raw peak pitch is the measured-curve run's, not the parametric one's.
     let raw = s["set0"]["raw"][0].as_f64().unwrap();
     assert!((raw - b).abs() <= 1e-9 * b, "{raw} vs {b}");

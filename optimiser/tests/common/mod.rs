@@ -107,6 +107,12 @@ pub fn cli_ok(line: &str, values: &[&dyn AsRef<OsStr>]) -> Output {
     o
 }
 
+/// Runs an `optimise` line that must succeed and writes to `out`; its summary.json.
+pub fn optimised(line: &str, values: &[&dyn AsRef<OsStr>], out: &Path) -> serde_json::Value {
+    cli_ok(line, values);
+    json(&out.join("summary.json"))
+}
+
 /// The arguments `line` and `values` stand for (see [`cli`]).
 pub fn words(line: &str, values: &[&dyn AsRef<OsStr>]) -> Vec<OsString> {
     let mut values = values.iter();
