@@ -60,6 +60,29 @@ fn ego_is_deterministic_for_a_seed_and_a_batch_whatever_the_threads() {
         "fit {fit} + acquisition {acq} > wall {wall}"
     );
     assert!(cost["hyperparameter_searches"].as_u64().unwrap() >= 1);
+    // Each iteration's cost: one record per iteration, after 10 + 4 k evaluations, on that
+    // many training points; per batch design, the acquisition search predicts at its 48
+    // candidates in its initial population and in each of its 30 generations, and the
+    // Kriging believer at the chosen design.
+    let per = cost["per_iteration"].as_array().unwrap();
+    assert_eq!(per.len(), 8);
+    let number = |r: &serde_json::Value, key: &str| r[key].as_f64().unwrap();
+    for (k, r) in per.iter().enumerate() {
+        assert_eq!(r["evaluations"], 10 + 4 * k, "{r}");
+        assert_eq!(r["training_points"], 10 + 4 * k, "{r}");
+        assert_eq!(r["predictions"], 4 * (48 * 31 + 1), "{r}");
+    }
+    assert_eq!(cost["predictions"], 8 * 4 * (48 * 31 + 1));
+    let searched = per.iter().filter(|r| r["hyperparameter_search"] == true);
+    assert_eq!(
+        searched.count() as u64,
+        cost["hyperparameter_searches"].as_u64().unwrap()
+    );
+    assert_eq!(per[0]["hyperparameter_search"], true);
+    let fit_sum: f64 = per.iter().map(|r| number(r, "fit_seconds")).sum();
+    assert!((fit_sum - fit).abs() <= 1e-9 * fit, "{fit_sum} vs {fit}");
+    let acq_sum: f64 = per.iter().map(|r| number(r, "acquisition_seconds")).sum();
+    assert!((acq_sum - acq).abs() <= 1e-9 * acq, "{acq_sum} vs {acq}");
     // The progress line names the models' cost.
     assert!(err(&a).contains("acquisition"), "{}", err(&a));
     // Another batch is another search.

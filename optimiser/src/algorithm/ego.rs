@@ -58,6 +58,26 @@ pub struct SurrogateCost {
     pub training_points: usize,
     /// Hyperparameter searches so far (the other iterations reused them).
     pub hyperparameter_searches: u64,
+    /// Designs the models were asked to predict at (each prediction is every objective's
+    /// mean and variance, and the violation's), over all iterations.
+    pub predictions: u64,
+    /// Each iteration's cost, in order.
+    pub per_iteration: Vec<IterationCost>,
+}
+
+/// What one EGO iteration spent on its models.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct IterationCost {
+    /// Evaluations before the iteration asked for its batch.
+    pub evaluations: usize,
+    /// Training points of its models.
+    pub training_points: usize,
+    /// Whether it searched the hyperparameters (else it reused them).
+    pub hyperparameter_search: bool,
+    pub fit_seconds: f64,
+    pub acquisition_seconds: f64,
+    /// Designs predicted at: the acquisition search's candidates and the believer's.
+    pub predictions: u64,
 }
 
 /// The EGO state: the settings and every evaluated design (the models are refitted from it
@@ -206,12 +226,15 @@ struct Parego<'a> {
 struct Models {
     objectives: Vec<Gp>,
     violation: Option<Gp>,
+    /// Designs predicted at so far (carried over when the believer refits).
+    predicted: std::cell::Cell<u64>,
 }
 
 impl Models {
     /// Means and standard deviations of every objective, then the probability of
     /// feasibility, at each row of `x`.
     fn predict(&self, x: &Array2<f64>) -> Option<Prediction> {
+        self.predicted.set(self.predicted.get() + x.nrows() as u64);
         let mut mus = Vec::new();
         let mut sds = Vec::new();
         for gp in &self.objectives {
@@ -399,6 +422,7 @@ impl Ego {
         Some(Models {
             objectives: gps,
             violation,
+            predicted: std::cell::Cell::new(0),
         })
     }
 
@@ -551,7 +575,7 @@ impl Ego {
             let out = (0..b)
                 .map(|_| self.design_of(&(0..d).map(|_| rng.random::<f64>()).collect::<Vec<_>>()))
                 .collect();
-            self.record(t_fit, t1.elapsed().as_secs_f64(), xs.len());
+            self.record(t_fit, t1.elapsed().as_secs_f64(), xs.len(), search, 0);
             return out;
         };
         // Objectives normalised by the feasible data's ideal and nadir points.
@@ -654,17 +678,26 @@ impl Ego {
                     vs.iter().copied().fold(0.0, f64::max)
                 });
                 if let Some(refit) = self.fit_models(&xs, &fs, &vs, false) {
+                    refit.predicted.set(models.predicted.get());
                     models = refit;
                 }
             }
             taken.push(u.clone());
             out.push(self.design_of(&u));
         }
-        self.record(t_fit, t1.elapsed().as_secs_f64(), xs.len() - b);
+        let predicted = models.predicted.get();
+        self.record(
+            t_fit,
+            t1.elapsed().as_secs_f64(),
+            xs.len() - b,
+            search,
+            predicted,
+        );
         out
     }
 
-    fn record(&mut self, fit: f64, acquisition: f64, points: usize) {
+    fn record(&mut self, fit: f64, acquisition: f64, points: usize, search: bool, predicted: u64) {
+        let evaluations = self.evaluated.len();
         let c = &mut self.cost;
         c.iterations += 1;
         c.fit_seconds += fit;
@@ -672,6 +705,15 @@ impl Ego {
         c.acquisition_seconds += acquisition;
         c.last_acquisition_seconds = acquisition;
         c.training_points = points;
+        c.predictions += predicted;
+        c.per_iteration.push(IterationCost {
+            evaluations,
+            training_points: points,
+            hyperparameter_search: search,
+            fit_seconds: fit,
+            acquisition_seconds: acquisition,
+            predictions: predicted,
+        });
     }
 }
 

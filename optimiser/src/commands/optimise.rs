@@ -499,6 +499,8 @@ fn write_optimisation(
             "training_points": c.training_points,
             "max_training_points": orca_optimiser::algorithm::ego::MAX_TRAIN,
             "hyperparameter_searches": c.hyperparameter_searches,
+            "predictions": c.predictions,
+            "per_iteration": c.per_iteration,
         })),
         "wall_time_s": wall,
         "evaluations_per_s": state.evaluations as f64 / wall.max(1e-9),
