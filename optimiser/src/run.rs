@@ -641,6 +641,7 @@ impl<'p, P: Problem> Driver<'p, P> {
             Some(e) => e,
             None => Box::new(Evaluator::new(self.problem, self.threads)?),
         };
+        self.state.algorithm.set_threads(self.threads);
         let started = std::time::Instant::now();
         let checkpoint = self.checkpoint.as_deref();
         run(

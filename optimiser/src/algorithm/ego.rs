@@ -21,6 +21,7 @@ use ndarray::{Array1, Array2};
 use rand::{Rng, RngCore};
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
+use std::sync::atomic::{AtomicU64, Ordering};
 use std::time::Instant;
 
 pub const REGISTRATION: Registration = Registration {
@@ -37,6 +38,9 @@ pub const MAX_TRAIN: usize = 250;
 /// Candidate designs per generation and generations of the search on the models.
 const SEARCH_POPULATION: usize = 48;
 const SEARCH_GENERATIONS: usize = 30;
+/// Candidates per share of the acquisition's work (fixed, so that the values are the same
+/// on any number of threads).
+const ACQUISITION_CHUNK: usize = 12;
 /// The share of the models' standard deviation the exploiting half of a batch uses.
 const EXPLOIT_SD: f64 = 0.1;
 /// Standard-normal draws of the Monte Carlo ParEGO criterion.
@@ -121,6 +125,9 @@ pub struct Ego {
     /// Data count at the last hyperparameter search.
     searched_at: usize,
     pub cost: SurrogateCost,
+    /// Threads the acquisition may use (not saved; the result does not depend on them).
+    #[serde(skip)]
+    threads: usize,
 }
 
 /// Standard normal density and distribution.
@@ -227,14 +234,15 @@ struct Models {
     objectives: Vec<Gp>,
     violation: Option<Gp>,
     /// Designs predicted at so far (carried over when the believer refits).
-    predicted: std::cell::Cell<u64>,
+    predicted: AtomicU64,
 }
 
 impl Models {
     /// Means and standard deviations of every objective, then the probability of
     /// feasibility, at each row of `x`.
     fn predict(&self, x: &Array2<f64>) -> Option<Prediction> {
-        self.predicted.set(self.predicted.get() + x.nrows() as u64);
+        self.predicted
+            .fetch_add(x.nrows() as u64, Ordering::Relaxed);
         let mut mus = Vec::new();
         let mut sds = Vec::new();
         for gp in &self.objectives {
@@ -291,6 +299,7 @@ impl Ego {
             theta: Vec::new(),
             searched_at: 0,
             cost: SurrogateCost::default(),
+            threads: 1,
         }
     }
 
@@ -422,13 +431,60 @@ impl Ego {
         Some(Models {
             objectives: gps,
             violation,
-            predicted: std::cell::Cell::new(0),
+            predicted: AtomicU64::new(0),
         })
     }
 
     /// The acquisition value of each row of `x` against the current `front` (normalised
     /// objectives) or, with `weights`, ParEGO's criterion.
     fn acquisition(
+        &self,
+        models: &Models,
+        x: &Array2<f64>,
+        front: &[Vec<f64>],
+        reference: &[f64],
+        parego: Option<Parego>,
+        sd_scale: f64,
+    ) -> Vec<f64> {
+        // Rows in chunks of a fixed size, so that the values do not depend on the threads
+        // the chunks are shared out to.
+        let n = x.nrows();
+        let chunks: Vec<(usize, usize)> = (0..n)
+            .step_by(ACQUISITION_CHUNK)
+            .map(|a| (a, (a + ACQUISITION_CHUNK).min(n)))
+            .collect();
+        let value_of = |&(a, b): &(usize, usize)| {
+            let rows = x.slice(ndarray::s![a..b, ..]).to_owned();
+            self.chunk_acquisition(models, &rows, front, reference, parego, sd_scale)
+        };
+        let threads = self.threads.clamp(1, chunks.len().max(1));
+        if threads == 1 {
+            return chunks.iter().flat_map(value_of).collect();
+        }
+        let parts = std::thread::scope(|scope| {
+            let handles: Vec<_> = (0..threads)
+                .map(|t| {
+                    let (chunks, value_of) = (&chunks, &value_of);
+                    scope.spawn(move || {
+                        let mine = chunks.iter().enumerate().filter(|(k, _)| k % threads == t);
+                        mine.map(|(k, c)| (k, value_of(c))).collect::<Vec<_>>()
+                    })
+                })
+                .collect();
+            let mut parts = vec![Vec::new(); chunks.len()];
+            for h in handles {
+                let done = h.join().unwrap_or_else(|e| std::panic::resume_unwind(e));
+                for (k, values) in done {
+                    parts[k] = values;
+                }
+            }
+            parts
+        });
+        parts.concat()
+    }
+
+    /// [`Ego::acquisition`] of one chunk of rows.
+    fn chunk_acquisition(
         &self,
         models: &Models,
         x: &Array2<f64>,
@@ -678,14 +734,15 @@ impl Ego {
                     vs.iter().copied().fold(0.0, f64::max)
                 });
                 if let Some(refit) = self.fit_models(&xs, &fs, &vs, false) {
-                    refit.predicted.set(models.predicted.get());
+                    let so_far = models.predicted.load(Ordering::Relaxed);
+                    refit.predicted.store(so_far, Ordering::Relaxed);
                     models = refit;
                 }
             }
             taken.push(u.clone());
             out.push(self.design_of(&u));
         }
-        let predicted = models.predicted.get();
+        let predicted = models.predicted.load(Ordering::Relaxed);
         self.record(
             t_fit,
             t1.elapsed().as_secs_f64(),
@@ -766,6 +823,10 @@ impl Optimiser for Ego {
 
     fn batch(&self) -> Option<usize> {
         Some(self.batch)
+    }
+
+    fn set_threads(&mut self, threads: usize) {
+        self.threads = threads;
     }
 }
 

@@ -36,6 +36,9 @@ pub trait Optimiser: Send {
     fn batch(&self) -> Option<usize> {
         None
     }
+    /// The threads its own computation (a surrogate's) may use; its results must not depend
+    /// on them. Not part of the saved state: a resumed run may have other threads.
+    fn set_threads(&mut self, _threads: usize) {}
 }
 
 /// SBX crossover and polynomial mutation settings (NSGA-II and NSGA-III; gamultiobj keeps
@@ -204,6 +207,11 @@ impl Algorithm {
     /// Designs per iteration of a batch algorithm.
     pub fn batch(&self) -> Option<usize> {
         self.0.batch()
+    }
+
+    /// The threads the algorithm's own computation may use ([`Optimiser::set_threads`]).
+    pub fn set_threads(&mut self, threads: usize) {
+        self.0.set_threads(threads)
     }
 }
 
