@@ -229,6 +229,17 @@ struct Parego<'a> {
     draws: &'a [Vec<f64>],
 }
 
+/// What the acquisition scores a design by: its expected hypervolume improvement over
+/// `front` (normalised objectives) up to `reference` or, with `parego`, ParEGO's
+/// criterion, with `sd_scale` of the models' uncertainty.
+#[derive(Clone, Copy)]
+struct Criterion<'a> {
+    front: &'a [Vec<f64>],
+    reference: &'a [f64],
+    parego: Option<Parego<'a>>,
+    sd_scale: f64,
+}
+
 /// The models of one iteration.
 struct Models {
     objectives: Vec<Gp>,
@@ -435,17 +446,8 @@ impl Ego {
         })
     }
 
-    /// The acquisition value of each row of `x` against the current `front` (normalised
-    /// objectives) or, with `weights`, ParEGO's criterion.
-    fn acquisition(
-        &self,
-        models: &Models,
-        x: &Array2<f64>,
-        front: &[Vec<f64>],
-        reference: &[f64],
-        parego: Option<Parego>,
-        sd_scale: f64,
-    ) -> Vec<f64> {
+    /// The acquisition value of each row of `x` against the criterion.
+    fn acquisition(&self, models: &Models, x: &Array2<f64>, criterion: Criterion) -> Vec<f64> {
         // Rows in chunks of a fixed size, so that the values do not depend on the threads
         // the chunks are shared out to.
         let n = x.nrows();
@@ -455,7 +457,7 @@ impl Ego {
             .collect();
         let value_of = |&(a, b): &(usize, usize)| {
             let rows = x.slice(ndarray::s![a..b, ..]).to_owned();
-            self.chunk_acquisition(models, &rows, front, reference, parego, sd_scale)
+            self.chunk_acquisition(models, &rows, criterion)
         };
         let threads = self.threads.clamp(1, chunks.len().max(1));
         if threads == 1 {
@@ -484,15 +486,13 @@ impl Ego {
     }
 
     /// [`Ego::acquisition`] of one chunk of rows.
-    fn chunk_acquisition(
-        &self,
-        models: &Models,
-        x: &Array2<f64>,
-        front: &[Vec<f64>],
-        reference: &[f64],
-        parego: Option<Parego>,
-        sd_scale: f64,
-    ) -> Vec<f64> {
+    fn chunk_acquisition(&self, models: &Models, x: &Array2<f64>, c: Criterion) -> Vec<f64> {
+        let Criterion {
+            front,
+            reference,
+            parego,
+            sd_scale,
+        } = c;
         let Some(Prediction {
             mean: mus,
             sd: sds,
@@ -558,9 +558,15 @@ impl Ego {
                 }
             })
             .collect();
+        let criterion = Criterion {
+            front,
+            reference,
+            parego,
+            sd_scale,
+        };
         let eval = |pop: &[Vec<f64>]| {
             let x = Array2::from_shape_fn((pop.len(), d), |(i, j)| pop[i][j]);
-            self.acquisition(models, &x, front, reference, parego, sd_scale)
+            self.acquisition(models, &x, criterion)
         };
         let mut fit = eval(&pop);
         for g in 0..SEARCH_GENERATIONS {
