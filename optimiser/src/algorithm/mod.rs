@@ -152,7 +152,9 @@ pub fn encode<T: Serialize>(state: &T) -> Result<Vec<u8>> {
 
 /// Decodes what [`encode`] wrote.
 pub fn decode<T: for<'de> Deserialize<'de>>(bytes: &[u8]) -> Result<T> {
-    postcard::from_bytes(bytes).map_err(|e| anyhow!("decoding the algorithm's state: {e}"))
+    postcard::from_bytes(bytes).map_err(|e| {
+        anyhow!("decoding the algorithm's state: {e} (a state saved by another version of orca-opt reads so; start the run again without --resume)")
+    })
 }
 
 /// A running algorithm, as the run and its checkpoints hold it (serialised as its name and
