@@ -179,7 +179,8 @@ pub(crate) use library;
 
 /// The getters and setters of one value per reference of the numeric types, a line each:
 /// the methods (named as the library's fields), the Rust type, and the functions' names in
-/// the standard for the messages. An instance's handle is `$handle`; FMI 3.0's functions
+/// the standard for the messages, then a last line `@strings SET, GET;` with the names of
+/// the String setter and getter. An instance's handle is `$handle`; FMI 3.0's functions
 /// take the count of values after the values, FMI 2.0's do not.
 macro_rules! scalar_access {
     (fmi2 $handle:ident; $($set:ident, $get:ident: $t:ty, $set_name:literal, $get_name:literal;)*
