@@ -167,6 +167,10 @@ mod imp {
     }
 
     impl<R: Problem> Evaluate for MpiEvaluator<'_, R> {
+        fn parallelism(&self) -> usize {
+            self.slots.iter().skip(1).sum::<usize>().max(1)
+        }
+
         fn evaluate(&mut self, designs: &[Vec<f64>]) -> Vec<Evaluation> {
             let world = &self.cluster.world;
             // The jobs are (design, part) pairs: job i is part i % parts of design i / parts.

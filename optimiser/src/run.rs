@@ -458,11 +458,18 @@ pub fn share_out<W: Send, T: Send>(
 /// Evaluates a batch of designs, returning the results in design order.
 pub trait Evaluate {
     fn evaluate(&mut self, designs: &[Vec<f64>]) -> Vec<crate::problem::Evaluation>;
+    /// How many designs it evaluates at once (threads, worker processes or ranks).
+    fn parallelism(&self) -> usize {
+        1
+    }
 }
 
 impl<P: Problem> Evaluate for Evaluator<'_, P> {
     fn evaluate(&mut self, designs: &[Vec<f64>]) -> Vec<crate::problem::Evaluation> {
         self.evaluate_batch(designs)
+    }
+    fn parallelism(&self) -> usize {
+        self.threads()
     }
 }
 
@@ -561,6 +568,7 @@ pub struct Driver<'p, P: Problem> {
     threads: usize,
     checkpoint: Option<PathBuf>,
     evaluator: Option<Box<dyn Evaluate + 'p>>,
+    cost_ratio: Option<f64>,
 }
 
 /// What a [`Driver`] leaves: the run's state and its wall time, that of the runs it
@@ -594,6 +602,7 @@ impl<'p, P: Problem> Driver<'p, P> {
             threads,
             checkpoint: None,
             evaluator: None,
+            cost_ratio: None,
         })
     }
 
@@ -613,6 +622,7 @@ impl<'p, P: Problem> Driver<'p, P> {
             threads,
             checkpoint: Some(checkpoint.to_path_buf()),
             evaluator: None,
+            cost_ratio: None,
         })
     }
 
@@ -629,6 +639,14 @@ impl<'p, P: Problem> Driver<'p, P> {
         self
     }
 
+    /// Gives an algorithm that weighs evaluations against its own work (`auto`) the cost of
+    /// an evaluation in model predictions, instead of timing the first batch; a resumed run
+    /// keeps the ratio its checkpoint holds.
+    pub fn with_cost_ratio(mut self, ratio: Option<f64>) -> Self {
+        self.cost_ratio = ratio;
+        self
+    }
+
     /// The state the run starts from (after a resume, what the checkpoint held).
     pub fn state(&self) -> &RunState {
         &self.state
@@ -642,6 +660,14 @@ impl<'p, P: Problem> Driver<'p, P> {
             None => Box::new(Evaluator::new(self.problem, self.threads)?),
         };
         self.state.algorithm.set_threads(self.threads);
+        if let Some(r) = self
+            .cost_ratio
+            .filter(|_| self.state.algorithm.wants_costs())
+        {
+            self.state
+                .algorithm
+                .set_costs(crate::algorithm::Costs::Ratio(r));
+        }
         let started = std::time::Instant::now();
         let checkpoint = self.checkpoint.as_deref();
         run(
@@ -712,7 +738,19 @@ fn run<P: Problem>(
             }
         }
         let to_run: Vec<Vec<f64>> = fresh.iter().map(|&k| designs[k].clone()).collect();
+        let timed = std::time::Instant::now();
         let results = evaluator.evaluate(&to_run);
+        // An algorithm that weighs evaluations against its own work is told, once, what one
+        // took on one thread (the batch's wall time times the designs run at once).
+        if state.algorithm.wants_costs() && !to_run.is_empty() {
+            let at_once = evaluator.parallelism().clamp(1, to_run.len());
+            let seconds = timed.elapsed().as_secs_f64() * at_once as f64 / to_run.len() as f64;
+            state
+                .algorithm
+                .set_costs(crate::algorithm::Costs::Measured {
+                    evaluation_seconds: seconds,
+                });
+        }
         injected::in_generation(state.generation + 1);
         let mut evaluated = Vec::with_capacity(designs.len());
         for (x, key) in designs.into_iter().zip(&keys) {

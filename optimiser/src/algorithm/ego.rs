@@ -36,8 +36,8 @@ pub const REGISTRATION: Registration = Registration {
 /// a seeded random choice of the rest are used.
 pub const MAX_TRAIN: usize = 250;
 /// Candidate designs per generation and generations of the search on the models.
-const SEARCH_POPULATION: usize = 48;
-const SEARCH_GENERATIONS: usize = 30;
+pub const SEARCH_POPULATION: usize = 48;
+pub const SEARCH_GENERATIONS: usize = 30;
 /// Candidates per share of the acquisition's work (fixed, so that the values are the same
 /// on any number of threads).
 const ACQUISITION_CHUNK: usize = 12;
@@ -122,9 +122,17 @@ pub struct Ego {
     pub evaluated: Vec<Individual>,
     /// Hyperparameters per model (objectives, then the violation), from the last search.
     theta: Vec<Vec<f64>>,
-    /// Data count at the last hyperparameter search.
+    /// Designs told at the last hyperparameter search.
     searched_at: usize,
+    /// Designs told so far (all of `evaluated` unless [`Ego::keep_at_most`] dropped some).
+    told: usize,
+    /// The factor the data grows by before the hyperparameters are searched again (1.25;
+    /// `auto`, whose evolutionary search adds a generation at a time, 2).
+    pub regrow: f64,
     pub cost: SurrogateCost,
+    /// Generations of the acquisition's search on the models per batch design
+    /// ([`SEARCH_GENERATIONS`] unless `--algorithm auto` set fewer).
+    pub generations: usize,
     /// Threads the acquisition may use (not saved; the result does not depend on them).
     #[serde(skip)]
     threads: usize,
@@ -309,7 +317,10 @@ impl Ego {
             evaluated: Vec::new(),
             theta: Vec::new(),
             searched_at: 0,
+            told: 0,
+            regrow: 1.25,
             cost: SurrogateCost::default(),
+            generations: SEARCH_GENERATIONS,
             threads: 1,
         }
     }
@@ -569,8 +580,9 @@ impl Ego {
             self.acquisition(models, &x, criterion)
         };
         let mut fit = eval(&pop);
-        for g in 0..SEARCH_GENERATIONS {
-            let sigma = 0.2 * (0.05f64).powf(g as f64 / SEARCH_GENERATIONS as f64);
+        let generations = self.generations.max(1);
+        for g in 0..generations {
+            let sigma = 0.2 * (0.05f64).powf(g as f64 / generations as f64);
             let children: Vec<Vec<f64>> = (0..SEARCH_POPULATION)
                 .map(|_| {
                     let pick = |rng: &mut ChaCha8Rng| {
@@ -620,13 +632,82 @@ impl Ego {
             .unwrap_or_else(|| (0..d).map(|_| rng.random::<f64>()).collect())
     }
 
-    fn next_batch(&mut self, rng: &mut ChaCha8Rng, b: usize) -> Vec<Vec<f64>> {
+    /// Whether the next iteration searches the hyperparameters (none yet, or the data grew
+    /// by [`Ego::regrow`] since the last search and `may_search`).
+    pub fn will_search(&self, may_search: bool) -> bool {
+        self.theta.is_empty()
+            || (may_search && self.told as f64 >= self.searched_at as f64 * self.regrow + 1.0)
+    }
+
+    /// The models this iteration fits: one per objective, and the violation's when a
+    /// design evaluated so far violates a constraint.
+    pub fn models(&self) -> usize {
+        self.objectives + usize::from(self.evaluated.iter().any(|i| i.violation > 0.0))
+    }
+
+    /// Designs predicted at per iteration of `b` designs: per batch design the search's
+    /// initial population and each generation's children, and the believer's one.
+    pub fn predictions_per_iteration(&self, b: usize) -> u64 {
+        (b * (SEARCH_POPULATION * (self.generations.max(1) + 1) + 1)) as u64
+    }
+
+    /// Keeps at most `limit` evaluated designs: the three quarters best by
+    /// feasibility-first non-domination depth and the most recent of the others (for a
+    /// caller that tells it more designs than its models could use).
+    pub fn keep_at_most(&mut self, limit: usize) {
+        let n = self.evaluated.len();
+        if n <= limit {
+            return;
+        }
+        let bad = |i: &Individual| i.failure.is_some() || i.f.iter().any(|v| !v.is_finite());
+        let key = |i: &Individual| {
+            if bad(i) {
+                f64::INFINITY
+            } else {
+                i.violation.max(0.0)
+            }
+        };
+        let e = &self.evaluated;
+        let depth: Vec<usize> = (0..n)
+            .map(|a| {
+                (0..n)
+                    .filter(|&b| {
+                        let (va, vb) = (key(&e[a]), key(&e[b]));
+                        vb < va || (vb == va && !bad(&e[a]) && dominates(&e[b].f, &e[a].f))
+                    })
+                    .count()
+            })
+            .collect();
+        let mut order: Vec<usize> = (0..n).collect();
+        order.sort_by_key(|&k| (depth[k], k));
+        let best = limit * 3 / 4;
+        let mut keep: Vec<usize> = order[..best].to_vec();
+        let mut rest: Vec<usize> = order[best..].to_vec();
+        rest.sort_unstable_by(|a, b| b.cmp(a));
+        keep.extend(rest.into_iter().take(limit - best));
+        keep.sort_unstable();
+        self.evaluated = keep.into_iter().map(|k| e[k].clone()).collect();
+    }
+
+    /// The Latin-hypercube initial design of `k` designs (seeds first).
+    pub fn initial(&self, rng: &mut ChaCha8Rng, k: usize, seeds: &[Vec<f64>]) -> Vec<Vec<f64>> {
+        self.initial_design(rng, k, seeds)
+    }
+
+    /// The next batch of `b` designs chosen on the models; the hyperparameters are searched
+    /// again only if `may_search` (else reused, unless there are none yet).
+    pub fn next_batch(
+        &mut self,
+        rng: &mut ChaCha8Rng,
+        b: usize,
+        may_search: bool,
+    ) -> Vec<Vec<f64>> {
         let t0 = Instant::now();
         let (mut xs, mut fs, mut vs) = self.training(rng);
-        let search = self.theta.is_empty() || self.evaluated.len() * 4 >= self.searched_at * 5 + 4;
+        let search = self.will_search(may_search);
         let models = self.fit_models(&xs, &fs, &vs, search);
         if search {
-            self.searched_at = self.evaluated.len();
+            self.searched_at = self.told;
             self.cost.hyperparameter_searches += 1;
         }
         let t_fit = t0.elapsed().as_secs_f64();
@@ -760,7 +841,7 @@ impl Ego {
     }
 
     fn record(&mut self, fit: f64, acquisition: f64, points: usize, search: bool, predicted: u64) {
-        let evaluations = self.evaluated.len();
+        let evaluations = self.told;
         let c = &mut self.cost;
         c.iterations += 1;
         c.fit_seconds += fit;
@@ -778,6 +859,41 @@ impl Ego {
             predictions: predicted,
         });
     }
+}
+
+/// Training points of the model [`prediction_seconds`] times.
+pub const UNIT_POINTS: usize = 128;
+
+/// Seconds one model of [`UNIT_POINTS`] training points in `d` variables takes to predict
+/// the mean and variance at one design, on this thread: the unit of `--algorithm auto`'s
+/// cost model. Timed on a fixed data set (the best of three passes over 128 designs).
+///
+/// ```
+/// let s = orca_optimiser::algorithm::ego::prediction_seconds(8);
+/// assert!(s > 0.0 && s < 0.1);
+/// ```
+pub fn prediction_seconds(d: usize) -> f64 {
+    let d = d.max(1);
+    let mut rng = <ChaCha8Rng as rand::SeedableRng>::seed_from_u64(7);
+    let n = UNIT_POINTS;
+    let x = Array2::from_shape_fn((n, d), |_| rng.random::<f64>());
+    let y = Array1::from_iter(
+        x.rows()
+            .into_iter()
+            .map(|r| r.iter().map(|v| (3.0 * v).sin()).sum::<f64>()),
+    );
+    let at = Array2::from_shape_fn((n, d), |_| rng.random::<f64>());
+    let Some(gp) = fit(&x, &y, Some(&vec![1.0; d]), false) else {
+        return 1e-4;
+    };
+    (0..3)
+        .map(|_| {
+            let t = Instant::now();
+            let _ = gp.predict_valvar(&at);
+            t.elapsed().as_secs_f64() / n as f64
+        })
+        .fold(f64::INFINITY, f64::min)
+        .max(1e-9)
 }
 
 /// Augmented Tchebycheff scalarisation (ParEGO, rho = 0.05) of normalised-weight `w`.
@@ -804,10 +920,11 @@ impl Optimiser for Ego {
             return self.initial_design(rng, self.initial.min(n), seeds);
         }
         let b = self.batch.min(n);
-        self.next_batch(rng, b)
+        self.next_batch(rng, b, true)
     }
 
     fn tell(&mut self, evaluated: Vec<Individual>) {
+        self.told += evaluated.len();
         self.evaluated.extend(evaluated);
     }
 

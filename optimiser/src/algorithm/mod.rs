@@ -3,6 +3,7 @@
 //! implements [`Optimiser`] and a [`Registration`] listed in [`ALGORITHMS`]; the command
 //! line, checkpoints and reports find it there by name.
 
+pub mod auto;
 pub mod ego;
 pub mod gamultiobj;
 pub mod nsga2;
@@ -39,6 +40,28 @@ pub trait Optimiser: Send {
     /// The threads its own computation (a surrogate's) may use; its results must not depend
     /// on them. Not part of the saved state: a resumed run may have other threads.
     fn set_threads(&mut self, _threads: usize) {}
+    /// Whether it still needs its cost model ([`Optimiser::set_costs`]): `auto` until the
+    /// run's first batch was timed or a cost ratio given.
+    fn wants_costs(&self) -> bool {
+        false
+    }
+    /// What one evaluation costs, for an algorithm that weighs it against its own work.
+    fn set_costs(&mut self, _costs: Costs) {}
+    /// How `auto` shared the run out (None for the others).
+    fn portfolio(&self) -> Option<auto::Portfolio> {
+        None
+    }
+}
+
+/// What an evaluation costs, as the run driver tells an algorithm that asks
+/// ([`Optimiser::wants_costs`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Costs {
+    /// Seconds one evaluation takes on one thread, timed on the run's first batch.
+    Measured { evaluation_seconds: f64 },
+    /// An evaluation's cost in model predictions, given (`--cost-ratio`): the run then
+    /// takes the same decisions on any machine.
+    Ratio(f64),
 }
 
 /// SBX crossover and polynomial mutation settings (NSGA-II and NSGA-III; gamultiobj keeps
@@ -121,6 +144,7 @@ pub struct Registration {
 
 /// Every algorithm on offer.
 pub const ALGORITHMS: &[Registration] = &[
+    auto::REGISTRATION,
     nsga2::REGISTRATION,
     nsga3::REGISTRATION,
     gamultiobj::REGISTRATION,
@@ -130,7 +154,10 @@ pub const ALGORITHMS: &[Registration] = &[
 /// The registered names, for the command line.
 ///
 /// ```
-/// assert_eq!(orca_optimiser::algorithm::names(), ["nsga2", "nsga3", "gamultiobj", "ego"]);
+/// assert_eq!(
+///     orca_optimiser::algorithm::names(),
+///     ["auto", "nsga2", "nsga3", "gamultiobj", "ego"]
+/// );
 /// ```
 pub fn names() -> Vec<&'static str> {
     ALGORITHMS.iter().map(|r| r.name).collect()
@@ -214,6 +241,21 @@ impl Algorithm {
     /// The threads the algorithm's own computation may use ([`Optimiser::set_threads`]).
     pub fn set_threads(&mut self, threads: usize) {
         self.0.set_threads(threads)
+    }
+
+    /// Whether it still needs its cost model ([`Optimiser::wants_costs`]).
+    pub fn wants_costs(&self) -> bool {
+        self.0.wants_costs()
+    }
+
+    /// Tells it what an evaluation costs ([`Optimiser::set_costs`]).
+    pub fn set_costs(&mut self, costs: Costs) {
+        self.0.set_costs(costs)
+    }
+
+    /// How `auto` shared the run out.
+    pub fn portfolio(&self) -> Option<auto::Portfolio> {
+        self.0.portfolio()
     }
 }
 

@@ -62,13 +62,23 @@ pub fn benchmark(a: BenchmarkArgs) -> Result<()> {
         n_var,
         n_obj: a.objectives,
     };
-    let settings = a.search.settings(a.objectives)?;
+    let settings = a.search.settings(a.objectives, "nsga2")?;
+    let algorithm = settings.algorithm.clone();
+    let cost_ratio = a.search.cost_ratio()?;
     if a.batch == Some(0) {
         return Err(usage("--batch must be at least 1"));
     }
+    // The archive's hypervolume after each generation and when it was reached, for the
+    // time to quality.
+    let started = std::time::Instant::now();
+    let mut trace: Vec<(u64, f64, f64)> = Vec::new();
     let Finished { state, wall } = Driver::new(&problem, settings, a.batch, a.threads)
         .map_err(|e| usage(format!("{e:#}")))?
-        .run(&mut |_| {})?;
+        .with_cost_ratio(cost_ratio)
+        .run(&mut |s: &RunState| {
+            let hv = s.hypervolume.last().copied().unwrap_or(0.0);
+            trace.push((s.evaluations, started.elapsed().as_secs_f64(), hv));
+        })?;
     let front: Vec<Vec<f64>> = state.archive.sorted().iter().map(|d| d.f.clone()).collect();
     let reference = RunSettings::reference_for(a.objectives);
     let hv = hypervolume(&front, &reference);
@@ -98,11 +108,13 @@ pub fn benchmark(a: BenchmarkArgs) -> Result<()> {
         .collect();
     report::write_csv(&a.out.join("designs.csv"), &design_header, &design_rows).map_err(out_err)?;
     let summary = json!({
-        "problem": a.problem, "variables": n_var, "objectives": a.objectives, "algorithm": a.search.algorithm, "evaluations": state.evaluations,
+        "problem": a.problem, "variables": n_var, "objectives": a.objectives, "algorithm": algorithm, "evaluations": state.evaluations,
         "population": a.search.pop, "seed": a.search.seed, "hypervolume": hv, "hypervolume_reference": reference, "igd": igd_v,
         "population_hypervolume": population_hv,
         "front_size": front.len(), "wall_time_s": wall, "cache_hits": state.cache_hits(),
         "batch": state.algorithm.batch(), "surrogate": state.algorithm.surrogate_cost(),
+        "portfolio": state.algorithm.portfolio(),
+        "trace": trace.iter().map(|(e, t, h)| json!({"evaluations": e, "seconds": t, "hypervolume": h})).collect::<Vec<_>>(),
     });
     run::write_atomic(
         &a.out.join("summary.json"),
@@ -113,7 +125,7 @@ pub fn benchmark(a: BenchmarkArgs) -> Result<()> {
         "{} ({} vars), {}: hypervolume {hv:.6}, IGD {igd_v:.6}, {} points, {wall:.2} s",
         a.problem,
         n_var,
-        a.search.algorithm,
+        algorithm,
         front.len()
     );
     Ok(())

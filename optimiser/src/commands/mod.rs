@@ -341,8 +341,8 @@ pub fn export_fmu(out: &Path, fmi: &str, add_binaries: &[String]) -> Result<()> 
 /// population and seed, and its operators.
 #[derive(clap::Args, Clone, Debug)]
 pub struct SearchArgs {
-    #[arg(long, default_value = "nsga2", value_parser = algorithm_parser(), help = algorithm_help())]
-    pub algorithm: String,
+    #[arg(long, value_parser = algorithm_parser(), help = algorithm_help())]
+    pub algorithm: Option<String>,
     /// Evaluation budget (simulations; may be raised on --resume).
     #[arg(long, default_value_t = 6000, allow_negative_numbers = true)]
     pub evals: i64,
@@ -352,20 +352,44 @@ pub struct SearchArgs {
     /// Seed of the random numbers (a whole number >= 0): one seed, one result.
     #[arg(long, default_value_t = 1, value_parser = parse_seed, allow_negative_numbers = true)]
     pub seed: u64,
+    /// `--algorithm auto`: an evaluation's cost in model predictions, instead of timing
+    /// the first batch (summary.json's `portfolio.cost_ratio`; with it a run takes the same
+    /// decisions on any machine).
+    #[arg(long)]
+    pub cost_ratio: Option<f64>,
     #[command(flatten)]
     pub operators: OperatorArgs,
 }
 
 impl SearchArgs {
-    /// The run settings for a problem of `objectives` objectives.
-    pub fn settings(&self, objectives: usize) -> Result<RunSettings> {
+    /// The algorithm asked for, or the command's `default`.
+    pub fn algorithm_or(&self, default: &str) -> String {
+        self.algorithm
+            .clone()
+            .unwrap_or_else(|| default.to_string())
+    }
+
+    /// `--cost-ratio`, checked.
+    pub fn cost_ratio(&self) -> Result<Option<f64>> {
+        match self.cost_ratio {
+            Some(r) if !(r > 0.0 && r.is_finite()) => Err(usage(format!(
+                "--cost-ratio must be a positive number, got {r}"
+            ))),
+            r => Ok(r),
+        }
+    }
+
+    /// The run settings for a problem of `objectives` objectives, with `default` the
+    /// command's algorithm when none is asked for.
+    pub fn settings(&self, objectives: usize, default: &str) -> Result<RunSettings> {
+        let algorithm = self.algorithm_or(default);
         Ok(RunSettings {
-            algorithm: self.algorithm.clone(),
+            operators: self.operators.to_operators(&algorithm)?,
+            algorithm,
             evaluations: self.evals.max(0) as u64,
             population: self.pop.max(0) as usize,
             seed: self.seed,
             reference: RunSettings::reference_for(objectives),
-            operators: self.operators.to_operators(&self.algorithm)?,
             partitions: self.operators.partitions,
         })
     }
@@ -399,7 +423,10 @@ pub(crate) fn algorithm_help() -> String {
         .iter()
         .map(|r| format!("{}: {}", r.name, r.summary))
         .collect();
-    format!("Algorithm: {}", list.join("; "))
+    format!(
+        "Algorithm [default: auto for optimise and study, nsga2 for benchmark]: {}",
+        list.join("; ")
+    )
 }
 
 /// Accepts the registered algorithm names.

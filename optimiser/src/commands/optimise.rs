@@ -321,7 +321,8 @@ fn drive<P: Problem>(
     quiet: bool,
     cluster: Option<&Cluster>,
 ) -> Result<(RunState, f64, usize)> {
-    let settings = a.search.settings(problem.objective_names().len())?;
+    let settings = a.search.settings(problem.objective_names().len(), "auto")?;
+    let cost_ratio = a.search.cost_ratio()?;
     let checkpoint = a.out.join("checkpoint.bin");
     let threads = a.threads.unwrap_or_else(default_threads);
     let driver = if a.resume {
@@ -352,7 +353,12 @@ fn drive<P: Problem>(
         }
         driver
     } else {
-        let batch = a.batch.unwrap_or(2 * threads);
+        // EGO's batch follows the threads; auto's does not, so that its result does not.
+        let batch = a.batch.unwrap_or(if settings.algorithm == "auto" {
+            4
+        } else {
+            2 * threads
+        });
         Driver::new(problem, settings, Some(batch), threads)
             .map_err(|e| usage(format!("{e:#}")))?
             .checkpointed(&checkpoint)
@@ -361,6 +367,7 @@ fn drive<P: Problem>(
         Some(c) if c.size() > 1 => driver.evaluating_on(c.evaluator(problem)),
         _ => driver,
     };
+    let driver = driver.with_cost_ratio(cost_ratio);
     let state = driver.state();
     let (bar, started) = progress_reporter(state.settings.evaluations, title);
     if let Some(b) = &bar {
@@ -502,6 +509,7 @@ fn write_optimisation(
             "predictions": c.predictions,
             "per_iteration": c.per_iteration,
         })),
+        "portfolio": state.algorithm.portfolio(),
         "wall_time_s": wall,
         "evaluations_per_s": state.evaluations as f64 / wall.max(1e-9),
         "pareto_size": front.len(),
