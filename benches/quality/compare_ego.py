@@ -152,7 +152,7 @@ def main():
         for seed in SEEDS:
             with tempfile.TemporaryDirectory() as d:
                 if kind == "fmu":
-                    base = ["optimise", "--scenario", name, "--valves", "4", "--pop", "100", "--seed", str(seed), "--threads", "1"]
+                    base = ["optimise", "--algorithm", "nsga2", "--scenario", name, "--valves", "4", "--pop", "100", "--seed", str(seed), "--threads", "1"]
                     pe, ae, _ = orca(base + ["--algorithm", "ego", "--batch", "4", "--evals", "1000"], os.path.join(d, "ego"))
                     p1, _, _ = orca(base + ["--evals", "1000"], os.path.join(d, "n1"))
                     p6, a6, _ = orca(base + ["--evals", "6000"], os.path.join(d, "n6"))

@@ -44,7 +44,7 @@ def fmpy_rate(step, n, tuned=True):
 
 def orca_rate(threads, step):
     with tempfile.TemporaryDirectory() as out:
-        cmd = [OPT, "optimise", "--scenario", "hopa", "--valves", "4", "--evals", "6000", "--pop", "100", "--threads", str(threads), "--out", out]
+        cmd = [OPT, "optimise", "--algorithm", "nsga2", "--scenario", "hopa", "--valves", "4", "--evals", "6000", "--pop", "100", "--threads", str(threads), "--out", out]
         if step is not None:
             cmd += ["--step", str(step)]
         subprocess.run(cmd, check=True, capture_output=True)

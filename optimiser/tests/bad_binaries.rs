@@ -28,7 +28,7 @@ fn optimise_in(
     let o = common::bin()
         .env("TMPDIR", tmp)
         .args(words(
-            "optimise --fmu {} --problem {} --evals 40 --pop 8 --threads 2 --out {}",
+            "optimise --algorithm nsga2 --fmu {} --problem {} --evals 40 --pop 8 --threads 2 --out {}",
             &[&fmu, &problem, &out],
         ))
         .args(extra)
@@ -175,7 +175,7 @@ fn a_full_disk_is_a_clear_error_and_the_last_checkpoint_survives() {
     let d = dir("full");
     let (fmu, problem) = common::tiny(0, &d);
     let args = words(
-        "optimise --fmu {} --problem {} --evals 3000 --pop 30 --threads 1 --seed 5",
+        "optimise --algorithm nsga2 --fmu {} --problem {} --evals 3000 --pop 30 --threads 1 --seed 5",
         &[&fmu, &problem],
     );
     let run = |extra: &[&str]| common::bin().args(&args).args(extra).output_within();

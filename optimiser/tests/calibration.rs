@@ -239,7 +239,7 @@ fn the_calibrated_set0_and_its_study_are_pinned() {
     let d = tmp("pinned");
     let o = orca()
         .args(words(
-            "study paper --evals 1500 --pop 40 --seed 1 --out",
+            "study paper --algorithm nsga2 --evals 1500 --pop 40 --seed 1 --out",
             &[],
         ))
         .arg(&d)

@@ -42,7 +42,13 @@ fn optimise(dir: &Path, problem: &str, extra: &[&str]) -> std::process::Output {
     let file = dir.join("problem.toml");
     std::fs::write(&file, problem).unwrap();
     let out = dir.join("run");
-    let mut args = vec!["optimise", "--problem", file.to_str().unwrap()];
+    let mut args = vec![
+        "optimise",
+        "--algorithm",
+        "nsga2",
+        "--problem",
+        file.to_str().unwrap(),
+    ];
     if !extra.contains(&"--pop") {
         args.extend_from_slice(&["--pop", "20"]);
     }

@@ -77,6 +77,8 @@ fn exported_fmu_imports_and_simulates() {
 fn optimise(out: &Path, extra: &[&str]) -> Output {
     let mut args = vec![
         "optimise",
+        "--algorithm",
+        "nsga2",
         "--evals",
         "240",
         "--pop",
@@ -138,7 +140,10 @@ fn resume_after_sigkill_gives_the_same_front() {
     let d = tmp("kill");
     let reference = d.join("reference");
     let args = "--evals 1200 --pop 40 --threads 1 --seed 3";
-    cli_ok(&format!("optimise --out {{}} {args}"), &[&reference]);
+    cli_ok(
+        &format!("optimise --algorithm nsga2 --out {{}} {args}"),
+        &[&reference],
+    );
     let expected = std::fs::read(reference.join("pareto.csv")).unwrap();
     // 1200 evaluations of 40 are 30 generations: the run kills itself with SIGKILL in
     // generation k + 1, once its designs are evaluated and before they are recorded (a test
@@ -151,7 +156,10 @@ fn resume_after_sigkill_gives_the_same_front() {
         let private_tmp = d.join(format!("tmp{k}"));
         std::fs::create_dir_all(&private_tmp).unwrap();
         let o = bin()
-            .args(words(&format!("optimise --out {{}} {args}"), &[&out]))
+            .args(words(
+                &format!("optimise --algorithm nsga2 --out {{}} {args}"),
+                &[&out],
+            ))
             .env("TMPDIR", &private_tmp)
             .env("ORCA_OPT_TEST_KILL_IN_GENERATION", (k + 1).to_string())
             .output_within();
@@ -165,7 +173,10 @@ fn resume_after_sigkill_gives_the_same_front() {
         let saved = orca_optimiser::run::read_checkpoint(&checkpoint).unwrap();
         assert_eq!(saved.generation, k);
         assert_eq!(saved.evaluations, 40 * k);
-        let resumed = cli(&format!("optimise --resume --out {{}} {args}"), &[&out]);
+        let resumed = cli(
+            &format!("optimise --algorithm nsga2 --resume --out {{}} {args}"),
+            &[&out],
+        );
         assert!(resumed.status.success(), "{}", stderr(&resumed));
         let said = format!(
             "resuming after {} evaluations (generation {}); {} remaining",
@@ -196,7 +207,7 @@ fn problem_files_with_scenarios_and_constraints_run() {
         .join("examples")
         .join("two-bumps.toml");
     cli_ok(
-        "optimise --problem {} --evals 60 --pop 12 --out {}",
+        "optimise --algorithm nsga2 --problem {} --evals 60 --pop 12 --out {}",
         &[&example, &d],
     );
     let pareto = std::fs::read_to_string(d.join("pareto.csv")).unwrap();
@@ -262,13 +273,22 @@ fn bad_arguments_exit_2_with_one_line() {
     let d = tmp("args");
     let out = d.to_str().unwrap();
     for (line, needle) in [
-        ("optimise --scenario moon", "unknown scenario \"moon\""),
-        ("optimise --evals 0", "--evals must be positive"),
-        ("optimise --evals -5", "--evals must be positive"),
-        ("optimise --valves 7", "--valves"),
-        ("optimise --pop 2", "--pop"),
         (
-            "optimise --problem /nonexistent/p.toml",
+            "optimise --algorithm nsga2 --scenario moon",
+            "unknown scenario \"moon\"",
+        ),
+        (
+            "optimise --algorithm nsga2 --evals 0",
+            "--evals must be positive",
+        ),
+        (
+            "optimise --algorithm nsga2 --evals -5",
+            "--evals must be positive",
+        ),
+        ("optimise --algorithm nsga2 --valves 7", "--valves"),
+        ("optimise --algorithm nsga2 --pop 2", "--pop"),
+        (
+            "optimise --algorithm nsga2 --problem /nonexistent/p.toml",
             "cannot read problem file",
         ),
         (
@@ -288,24 +308,36 @@ fn bad_arguments_exit_2_with_one_line() {
     };
     let inverted = write("inverted.toml", "[[design]]\nname = \"damper.rear.d2\"\nlower = 1.5\nupper = 0.5\n[[scenario]]\nname = \"s\"\nstop = 1.0\n[[objective]]\nname = \"a\"\noutput = \"seat.az\"\n[[objective]]\nname = \"b\"\noutput = \"body.pitch\"\n");
     assert_exit(
-        &cli("optimise --problem {} --out {}", &[&inverted, &out]),
+        &cli(
+            "optimise --algorithm nsga2 --problem {} --out {}",
+            &[&inverted, &out],
+        ),
         2,
         "inverted or empty bounds",
     );
     let unknown = write("unknown.toml", "[[design]]\nname = \"damper.rear.d2\"\nlower = 0.5\nupper = 1.5\n[[scenario]]\nname = \"s\"\nstop = 1.0\n[[objective]]\nname = \"a\"\noutput = \"seat.ax\"\n[[objective]]\nname = \"b\"\noutput = \"body.pitch\"\n");
     assert_exit(
-        &cli("optimise --problem {} --out {}", &[&unknown, &out]),
+        &cli(
+            "optimise --algorithm nsga2 --problem {} --out {}",
+            &[&unknown, &out],
+        ),
         2,
         "did you mean: seat.az",
     );
     let garbage = write("garbage.toml", "[[design]\nname = ");
     assert_exit(
-        &cli("optimise --problem {} --out {}", &[&garbage, &out]),
+        &cli(
+            "optimise --algorithm nsga2 --problem {} --out {}",
+            &[&garbage, &out],
+        ),
         2,
         "problem file",
     );
     assert_exit(
-        &cli("optimise --p-mutation 2 --out {}", &[&out]),
+        &cli(
+            "optimise --algorithm nsga2 --p-mutation 2 --out {}",
+            &[&out],
+        ),
         2,
         "--p-mutation must lie in [0, 1]",
     );
@@ -314,7 +346,7 @@ fn bad_arguments_exit_2_with_one_line() {
         2,
         "--eta-m must be a finite number",
     );
-    let o = cli("optimise --bogus", &[]);
+    let o = cli("optimise --algorithm nsga2 --bogus", &[]);
     assert_eq!(o.status.code(), Some(2));
 }
 
@@ -324,7 +356,7 @@ fn unwritable_output_exits_4() {
     let file = d.join("a-file");
     std::fs::write(&file, "x").unwrap();
     let o = cli(
-        "optimise --evals 20 --pop 10 --out {}",
+        "optimise --algorithm nsga2 --evals 20 --pop 10 --out {}",
         &[&file.join("sub")],
     );
     assert_exit(&o, 4, "cannot create output folder");
@@ -435,7 +467,7 @@ fn broken_fmus_exit_3_with_the_reason() {
             .collect();
         zip_with(&path, &refs);
         let o = cli(
-            "optimise --fmu {} --evals 10 --out {}",
+            "optimise --algorithm nsga2 --fmu {} --evals 10 --out {}",
             &[&path, &d.join("o")],
         );
         assert_exit(&o, 3, needle);
@@ -472,7 +504,7 @@ fn resume_refuses_checkpoints_that_do_not_belong_and_says_why() {
         "1",
     ];
     let o = bin()
-        .args(words("optimise --out {}", &[&base]))
+        .args(words("optimise --algorithm nsga2 --out {}", &[&base]))
         .args(args)
         .output_within();
     assert!(o.status.success(), "{}", stderr(&o));
@@ -489,7 +521,14 @@ fn resume_refuses_checkpoints_that_do_not_belong_and_says_why() {
         let out = d.join(name);
         std::fs::create_dir_all(&out).unwrap();
         std::fs::write(out.join("checkpoint.bin"), bytes).unwrap();
-        let mut a = vec!["optimise", "--resume", "--out", out.to_str().unwrap()];
+        let mut a = vec![
+            "optimise",
+            "--algorithm",
+            "nsga2",
+            "--resume",
+            "--out",
+            out.to_str().unwrap(),
+        ];
         // The run's own arguments, less those that `extra` gives anew.
         for pair in args.chunks(2) {
             if !extra.contains(&pair[0]) {

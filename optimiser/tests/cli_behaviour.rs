@@ -33,15 +33,15 @@ fn impossible_values_name_the_flag_and_the_reason() {
             &["--stop", "must be a positive number of seconds, got -1"][..],
         ),
         (
-            "optimise --seed -1",
+            "optimise --algorithm nsga2 --seed -1",
             &["--seed", "must be a whole number >= 0, got -1"][..],
         ),
         (
-            "optimise --step 0",
+            "optimise --algorithm nsga2 --step 0",
             &["--step", "must be a positive number of seconds, got 0"][..],
         ),
         (
-            "optimise --timeout -3",
+            "optimise --algorithm nsga2 --timeout -3",
             &["--timeout", "must be a positive number of seconds"][..],
         ),
     ] {
@@ -55,7 +55,7 @@ fn impossible_values_name_the_flag_and_the_reason() {
     let example = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/two-bumps.toml");
     assert_usage(
         &cli(
-            "optimise --problem {} --scenario wavy --out {}",
+            "optimise --algorithm nsga2 --problem {} --scenario wavy --out {}",
             &[&example, &out],
         ),
         &["--problem conflicts with --scenario and --valves"],
@@ -111,7 +111,10 @@ fn objectives_must_be_results_and_distinct() {
     ] {
         let p = problem_with(&d, file, &objectives);
         assert_usage(
-            &cli("optimise --problem {} --out {}", &[&p, &out]),
+            &cli(
+                "optimise --algorithm nsga2 --problem {} --out {}",
+                &[&p, &out],
+            ),
             &[needle],
         );
     }
@@ -129,7 +132,7 @@ fn a_negative_baseline_still_means_no_worse_than_set0_at_one() {
         "[[objective]]\nname = \"w1\"\noutput = \"suspension.rear.stroke\"\nreduce = \"min\"\n[[objective]]\nname = \"w2\"\noutput = \"objective.peak_pitch\"\n",
     );
     let out = d.join("o");
-    let line = "optimise --problem {} --evals 36 --pop 12 --out {}";
+    let line = "optimise --algorithm nsga2 --problem {} --evals 36 --pop 12 --out {}";
     let s = common::optimised(line, &[&p, &out], &out);
     let v0 = s["baseline"]["raw"][0].as_f64().unwrap();
     assert!(v0 < 0.0);
@@ -156,7 +159,7 @@ fn a_negative_baseline_still_means_no_worse_than_set0_at_one() {
 fn an_earlier_result_is_kept_and_force_overwrites() {
     let d = tmp("twice");
     let out = d.join("out");
-    let args = "optimise --evals 40 --pop 20 --out {}";
+    let args = "optimise --algorithm nsga2 --evals 40 --pop 20 --out {}";
     assert!(cli(args, &[&out]).status.success());
     let first = std::fs::read(out.join("summary.json")).unwrap();
     let o = cli_ok(&format!("{args} --seed 2"), &[&out]);
@@ -188,6 +191,8 @@ fn ctrl_c_keeps_the_front_and_resume_finishes_the_run() {
     let o = run(&[
         &[
             "optimise",
+            "--algorithm",
+            "nsga2",
             "--evals",
             "1200",
             "--out",
@@ -203,6 +208,8 @@ fn ctrl_c_keeps_the_front_and_resume_finishes_the_run() {
     let o = bin()
         .args([
             "optimise",
+            "--algorithm",
+            "nsga2",
             "--evals",
             "6000",
             "--out",
@@ -229,6 +236,8 @@ fn ctrl_c_keeps_the_front_and_resume_finishes_the_run() {
     let o = run(&[
         &[
             "optimise",
+            "--algorithm",
+            "nsga2",
             "--resume",
             "--evals",
             "1200",
@@ -282,7 +291,10 @@ fn info_describes_the_fmu_as_its_model_description_does() {
 fn simulate_takes_a_design_from_the_optimiser_and_overlays_set0() {
     let d = tmp("design");
     let out = d.join("opt");
-    cli_ok("optimise --evals 80 --pop 20 --out {}", &[&out]);
+    cli_ok(
+        "optimise --algorithm nsga2 --evals 80 --pop 20 --out {}",
+        &[&out],
+    );
     let s: serde_json::Value = common::json(&out.join("summary.json"));
     let peak = |o: &Output| common::printed(o, "objective.peak_pitch");
     let spec = format!("{}:set1", out.join("summary.json").display());

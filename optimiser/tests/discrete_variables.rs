@@ -33,6 +33,8 @@ fn optimise(problem: &Path, out: &Path, extra: &[&str]) {
     let o = run(&[
         &[
             "optimise",
+            "--algorithm",
+            "nsga2",
             "--problem",
             problem.to_str().unwrap(),
             "--pop",
@@ -149,7 +151,7 @@ fn bad_discrete_declarations_are_refused_naming_the_variable() {
         let f = d.join("bad.toml");
         std::fs::write(&f, text).unwrap();
         let o = cli(
-            "optimise --problem {} --evals 40 --out {}",
+            "optimise --algorithm nsga2 --problem {} --evals 40 --out {}",
             &[&f, &d.join("out")],
         );
         assert_eq!(o.status.code(), Some(2), "{needle}: {}", err(&o));

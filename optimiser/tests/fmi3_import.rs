@@ -104,7 +104,7 @@ fn optimise_an_fmi3_fmu_as_its_fmi2_twin() {
         let problem = out.join("problem.toml");
         std::fs::write(&problem, oscillator_problem()).unwrap();
         let o = cli(
-            "optimise --fmu {} --problem {} --evals 600 --pop 40 --threads 2 --no-isolate --out {}",
+            "optimise --algorithm nsga2 --fmu {} --problem {} --evals 600 --pop 40 --threads 2 --no-isolate --out {}",
             &[&fmu(v), &problem, &out.join("run")],
         );
         assert!(o.status.success(), "{v}: {}", err(&o));
@@ -203,7 +203,7 @@ fn unsupported_fmi3_types_are_refused_by_name() {
     let problem = d.join("problem.toml");
     std::fs::write(&problem, oscillator_problem()).unwrap();
     let o = cli(
-        "optimise --fmu {} --problem {} --evals 100 --out {}",
+        "optimise --algorithm nsga2 --fmu {} --problem {} --evals 100 --out {}",
         &[&path, &problem, &d.join("run")],
     );
     assert!(!o.status.success());

@@ -19,7 +19,13 @@ fn example() -> PathBuf {
 
 fn optimise(out: &Path, extra: &[&str]) -> Output {
     common::bin()
-        .args(["optimise", "--problem", example().to_str().unwrap()])
+        .args([
+            "optimise",
+            "--algorithm",
+            "nsga2",
+            "--problem",
+            example().to_str().unwrap(),
+        ])
         .args(words("--evals 240 --pop 24 --seed 4", &[]))
         .args(["--out", out.to_str().unwrap()])
         .args(extra)
@@ -125,7 +131,13 @@ fn nsga3_does_not_depend_on_threads_and_resumes_after_sigkill() {
     let out = d.join("killed");
     std::fs::create_dir_all(&out).unwrap();
     let o = common::bin()
-        .args(["optimise", "--problem", example().to_str().unwrap()])
+        .args([
+            "optimise",
+            "--algorithm",
+            "nsga2",
+            "--problem",
+            example().to_str().unwrap(),
+        ])
         .args(words("--evals 240 --pop 24 --seed 4 --threads 1", &[]))
         .args(["--algorithm", "nsga3", "--out", out.to_str().unwrap()])
         .env("ORCA_OPT_TEST_KILL_IN_GENERATION", "5")

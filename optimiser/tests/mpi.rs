@@ -47,7 +47,10 @@ fn with_out(args: &[OsString], out: &Path) -> Vec<OsString> {
 #[test]
 fn ranks_give_the_single_process_result() {
     let d = common::dir("mpi-same");
-    let args = words("optimise --evals 500 --pop 25 --seed 4 --threads 2", &[]);
+    let args = words(
+        "optimise --algorithm nsga2 --evals 500 --pop 25 --seed 4 --threads 2",
+        &[],
+    );
     let reference = single_run(&d, &args);
     for n in [3, 1] {
         let out = d.join(format!("ranks{n}"));
@@ -79,7 +82,7 @@ fn ranks_share_the_samples_of_a_robust_problem() {
     let d = common::dir("mpi-robust");
     let problem = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/robust-hopa.toml");
     let args = words(
-        "optimise --problem {} --evals 120 --pop 20 --seed 4 --threads 1",
+        "optimise --algorithm nsga2 --problem {} --evals 120 --pop 20 --seed 4 --threads 1",
         &[&problem],
     );
     let reference = single_run(&d, &args);
@@ -101,7 +104,7 @@ fn a_crashing_fmu_costs_evaluations_not_the_job() {
     let o = mpiexec(
         3,
         &words(
-            "optimise --mpi --fmu {} --problem {} --evals 40 --pop 8 --threads 1 --out {}",
+            "optimise --algorithm nsga2 --mpi --fmu {} --problem {} --evals 40 --pop 8 --threads 1 --out {}",
             &[&fmu, &problem, &out],
         ),
     );
@@ -142,7 +145,10 @@ extern "C" {
 #[test]
 fn a_lost_rank_aborts_the_job_and_resume_finishes_it() {
     let d = common::dir("mpi-lost");
-    let args = words("optimise --evals 3000 --pop 40 --seed 6 --threads 1", &[]);
+    let args = words(
+        "optimise --algorithm nsga2 --evals 3000 --pop 40 --seed 6 --threads 1",
+        &[],
+    );
     let reference = single_run(&d, &args);
     let out: PathBuf = d.join("job");
     let mut a = with_out(&args, &out);

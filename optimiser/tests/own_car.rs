@@ -21,7 +21,7 @@ fn the_own_car_examples_run() {
     ] {
         let out = tmp(example);
         let o = cli(
-            "optimise --problem {} --evals 80 --pop 20 --force --out {}",
+            "optimise --algorithm nsga2 --problem {} --evals 80 --pop 20 --force --out {}",
             &[&examples().join(example), &out],
         );
         assert!(o.status.success(), "{example}: {}", err(&o));
@@ -72,7 +72,7 @@ fn string_parameters_reach_the_fmu() {
     let p = problem("\"damper.front.table\" = \"front.csv\"");
     let out = d.join("opt");
     let s = common::optimised(
-        "optimise --problem {} --evals 40 --pop 20 --out {}",
+        "optimise --algorithm nsga2 --problem {} --evals 40 --pop 20 --out {}",
         &[&p, &out],
         &out,
     );
@@ -88,7 +88,7 @@ fn string_parameters_reach_the_fmu() {
     ] {
         let p = problem(fixed);
         let o = cli(
-            "optimise --problem {} --evals 40 --pop 20 --force --out {}",
+            "optimise --algorithm nsga2 --problem {} --evals 40 --pop 20 --force --out {}",
             &[&p, &out],
         );
         assert_eq!(o.status.code(), Some(2), "{fixed}: {}", err(&o));

@@ -103,7 +103,13 @@ fn objectives_are_raw_over_baseline_and_the_front_meets_the_constraint() {
     std::fs::write(&problem, toml::to_string(&spec).unwrap()).unwrap();
     let out = d.join("out");
     let o = common::bin()
-        .args(["optimise", "--problem", problem.to_str().unwrap()])
+        .args([
+            "optimise",
+            "--algorithm",
+            "nsga2",
+            "--problem",
+            problem.to_str().unwrap(),
+        ])
         .args(words("--evals 48 --pop 12 --threads 2 --seed 2", &[]))
         .args(["--out", out.to_str().unwrap()])
         .output_within();

@@ -123,7 +123,8 @@ fn assert_reproduced(run: &Path, designs: &[String], extra: &[&str], out: &Path)
 /// evaluations of a population of 20; its run folder, `d/run`.
 fn optimise_example(d: &Path, name: &str, evals: u32) -> PathBuf {
     let problem = repo().join("optimiser/examples").join(name);
-    let line = format!("optimise --problem {{}} --evals {evals} --pop 20 --out run");
+    let line =
+        format!("optimise --algorithm nsga2 --problem {{}} --evals {evals} --pop 20 --out run");
     optimise(d, &words(&line, &[&problem]));
     d.join("run")
 }
@@ -139,7 +140,10 @@ fn the_paper_problem_reproduces_from_every_design_file() {
     let run = d.join("run");
     optimise(
         &d,
-        &words("optimise --evals 100 --pop 20 --out run --threads 2", &[]),
+        &words(
+            "optimise --algorithm nsga2 --evals 100 --pop 20 --out run --threads 2",
+            &[],
+        ),
     );
     let rec = json(&run.join("run.json"));
     assert_eq!(rec["format"], "orca-opt run record");
@@ -320,7 +324,13 @@ fn measured_dampers_reproduce_with_their_tables_and_every_scenario() {
     std::fs::rename(d.join("kept.json"), run.join("run.json")).unwrap();
     // Designs of two runs are not overlaid on one car.
     let other = d.join("other");
-    optimise(&d, &words("optimise --evals 40 --pop 20 --out other", &[]));
+    optimise(
+        &d,
+        &words(
+            "optimise --algorithm nsga2 --evals 40 --pop 20 --out other",
+            &[],
+        ),
+    );
     let o = run_in(
         &d,
         &[
@@ -372,7 +382,7 @@ fn a_third_party_fmu_reproduces_with_its_fixed_values() {
     optimise(
         &d,
         &words(
-            "optimise --fmu {} --problem {} --evals 80 --pop 20 --out run",
+            "optimise --algorithm nsga2 --fmu {} --problem {} --evals 80 --pop 20 --out run",
             &[&fmu, &problem],
         ),
     );
@@ -415,7 +425,7 @@ fn file_names_resolve_where_they_were_written_and_are_checked_first() {
     let o = run_in(
         &examples,
         &words(
-            "optimise --problem measured-dampers.toml --evals 20 --pop 20 --out {}",
+            "optimise --algorithm nsga2 --problem measured-dampers.toml --evals 20 --pop 20 --out {}",
             &[&d.join("bare")],
         ),
     );
@@ -433,7 +443,10 @@ fn file_names_resolve_where_they_were_written_and_are_checked_first() {
     .unwrap();
     let o = run_in(
         &d,
-        &words("optimise --problem bad.toml --evals 20 --out bad", &[]),
+        &words(
+            "optimise --algorithm nsga2 --problem bad.toml --evals 20 --out bad",
+            &[],
+        ),
     );
     says(&o, 2, &["problem file bad.toml: fixed value damper.rear.table = \"data/no-such.csv\": no such file"]);
     assert!(!d.join("bad").exists(), "refused before any simulation");
@@ -500,7 +513,7 @@ fn the_problem_template_runs_to_the_built_in_result() {
             &d,
             &[
                 &words(
-                    "optimise --scenario {} --valves {} --out {}",
+                    "optimise --algorithm nsga2 --scenario {} --valves {} --out {}",
                     &[&scenario, &valves, &built_in],
                 )[..],
                 &common[..],
@@ -510,7 +523,10 @@ fn the_problem_template_runs_to_the_built_in_result() {
         optimise(
             &d,
             &[
-                &words("optimise --problem {} --out {}", &[&file, &from_file])[..],
+                &words(
+                    "optimise --algorithm nsga2 --problem {} --out {}",
+                    &[&file, &from_file],
+                )[..],
                 &common[..],
             ]
             .concat(),
@@ -538,7 +554,13 @@ fn a_run_too_long_to_sample_is_refused_before_it_starts() {
         common::PROBLEM.replace("stop = 1.0\nstep = 0.25", "stop = 1e8\nstep = 1e-3"),
     )
     .unwrap();
-    let o = run_in(&d, &words("optimise --problem {} --out long", &[&problem]));
+    let o = run_in(
+        &d,
+        &words(
+            "optimise --algorithm nsga2 --problem {} --out long",
+            &[&problem],
+        ),
+    );
     says(
         &o,
         2,
@@ -556,7 +578,13 @@ fn a_scenario_value_out_of_range_is_refused_up_front() {
             .replace("\"road.iso_class\" = 4", "\"road.iso_class\" = 9"),
     )
     .unwrap();
-    let o = run_in(&d, &words("optimise --problem {} --out iso9", &[&problem]));
+    let o = run_in(
+        &d,
+        &words(
+            "optimise --algorithm nsga2 --problem {} --out iso9",
+            &[&problem],
+        ),
+    );
     says(
         &o,
         2,
@@ -595,7 +623,7 @@ fn a_measured_table_far_from_set0_is_warned_about() {
     let o = run_in(
         &d,
         &words(
-            &format!("optimise --problem quarter.toml --out q {args}"),
+            &format!("optimise --algorithm nsga2 --problem quarter.toml --out q {args}"),
             &[],
         ),
     );
@@ -613,7 +641,10 @@ fn a_measured_table_far_from_set0_is_warned_about() {
     std::fs::write(d.join("own.toml"), problem(&own)).unwrap();
     let o = run_in(
         &d,
-        &words(&format!("optimise --problem own.toml --out o {args}"), &[]),
+        &words(
+            &format!("optimise --algorithm nsga2 --problem own.toml --out o {args}"),
+            &[],
+        ),
     );
     assert!(o.status.success(), "{}", err(&o));
     assert!(!err(&o).contains("warning: damper."), "{}", err(&o));

@@ -42,7 +42,7 @@ fn one_nominal_sample_gives_the_nominal_result_bit_for_bit() {
     std::fs::write(d.join("nominal.toml"), &nominal).unwrap();
     for name in ["nominal", "robust"] {
         let o = cli(
-            "optimise --problem {} --evals 240 --pop 24 --seed 4 --out {}",
+            "optimise --algorithm nsga2 --problem {} --evals 240 --pop 24 --seed 4 --out {}",
             &[&d.join(format!("{name}.toml")), &d.join(name)],
         );
         assert!(o.status.success(), "{name}: {}", err(&o));
@@ -238,7 +238,10 @@ fn a_robust_run_keeps_its_samples_reproduces_and_resumes_after_sigkill() {
     let args = words("--problem {} --evals 400 --pop 40 --seed 5", &[&problem]);
     let go = |out: &Path, threads: &str| {
         bin()
-            .args(words("optimise --out {} --threads {}", &[&out, &threads]))
+            .args(words(
+                "optimise --algorithm nsga2 --out {} --threads {}",
+                &[&out, &threads],
+            ))
             .args(&args)
             .output_within()
     };
@@ -275,7 +278,7 @@ fn a_robust_run_keeps_its_samples_reproduces_and_resumes_after_sigkill() {
     // Another seed, other samples.
     let other = d.join("seed6");
     cli_ok(
-        "optimise --problem {} --evals 80 --pop 40 --seed 6 --out {}",
+        "optimise --algorithm nsga2 --problem {} --evals 80 --pop 40 --seed 6 --out {}",
         &[&problem, &other],
     );
     assert_ne!(
@@ -300,7 +303,7 @@ fn a_robust_run_keeps_its_samples_reproduces_and_resumes_after_sigkill() {
     )
     .unwrap();
     let o = cli(
-        "optimise --resume --problem {} --evals 400 --pop 40 --seed 5 --out {}",
+        "optimise --algorithm nsga2 --resume --problem {} --evals 400 --pop 40 --seed 5 --out {}",
         &[&narrower, &reference],
     );
     assert_refused(&o, "uncertain settings");
@@ -313,7 +316,7 @@ fn a_robust_run_keeps_its_samples_reproduces_and_resumes_after_sigkill() {
     let isolated = d.join("isolated");
     let o = bin()
         .args(words(
-            "optimise --out {} --threads 2 --isolate",
+            "optimise --algorithm nsga2 --out {} --threads 2 --isolate",
             &[&isolated],
         ))
         .args(&args)
@@ -331,7 +334,10 @@ fn a_robust_run_keeps_its_samples_reproduces_and_resumes_after_sigkill() {
         let private_tmp = d.join(format!("tmp{k}"));
         std::fs::create_dir_all(&private_tmp).unwrap();
         let o = bin()
-            .args(words("optimise --out {} --threads 1", &[&out]))
+            .args(words(
+                "optimise --algorithm nsga2 --out {} --threads 1",
+                &[&out],
+            ))
             .args(&args)
             .env("TMPDIR", &private_tmp)
             .env("ORCA_OPT_TEST_KILL_IN_GENERATION", (k + 1).to_string())
@@ -345,7 +351,10 @@ fn a_robust_run_keeps_its_samples_reproduces_and_resumes_after_sigkill() {
         let saved = orca_optimiser::run::read_checkpoint(&out.join("checkpoint.bin")).unwrap();
         assert_eq!(saved.evaluations, 40 * k);
         let o = bin()
-            .args(words("optimise --resume --out {} --threads 1", &[&out]))
+            .args(words(
+                "optimise --algorithm nsga2 --resume --out {} --threads 1",
+                &[&out],
+            ))
             .args(&args)
             .output_within();
         assert!(o.status.success(), "{}", err(&o));
@@ -420,7 +429,7 @@ fn bad_robust_input_is_refused_naming_the_entry() {
         let f = d.join(format!("bad{k}.toml"));
         std::fs::write(&f, text).unwrap();
         let o = cli(
-            "optimise --problem {} --evals 40 --out {}",
+            "optimise --algorithm nsga2 --problem {} --evals 40 --out {}",
             &[&f, &d.join(format!("out{k}"))],
         );
         assert_refused(&o, needle);
@@ -464,7 +473,7 @@ fn robustness_sweeps_compare_with_set0_at_each_point() {
     let d = tmp("sweep");
     let run_dir = d.join("nominal");
     cli_ok(
-        "optimise --evals 200 --pop 20 --seed 2 --out {}",
+        "optimise --algorithm nsga2 --evals 200 --pop 20 --seed 2 --out {}",
         &[&run_dir],
     );
     let out = d.join("rob");

@@ -151,7 +151,10 @@ fn nan_outputs_are_reported() {
 fn several_designs_overlay_with_set0() {
     let d = common::dir("sim-designs");
     let opt = d.join("opt");
-    cli_ok("optimise --evals 120 --pop 20 --out {}", &[&opt]);
+    cli_ok(
+        "optimise --algorithm nsga2 --evals 120 --pop 20 --out {}",
+        &[&opt],
+    );
     let summary = opt.join("summary.json");
     let pareto = opt.join("pareto.csv");
     let out = d.join("sim");

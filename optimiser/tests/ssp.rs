@@ -90,7 +90,10 @@ fn archive(path: &Path) -> BTreeMap<String, Vec<u8>> {
 }
 
 fn optimise(out: &Path) {
-    cli_ok("optimise --evals 300 --pop 20 --seed 5 --out {}", &[&out]);
+    cli_ok(
+        "optimise --algorithm nsga2 --evals 300 --pop 20 --seed 5 --out {}",
+        &[&out],
+    );
 }
 
 fn objectives(o: &std::process::Output) -> Vec<String> {
@@ -261,7 +264,10 @@ fn the_archive_follows_the_standard_and_round_trips_bit_for_bit() {
     );
     // --no-ssp: neither.
     let quiet = d.join("quiet");
-    cli_ok("optimise --evals 40 --pop 20 --no-ssp --out {}", &[&quiet]);
+    cli_ok(
+        "optimise --algorithm nsga2 --evals 40 --pop 20 --no-ssp --out {}",
+        &[&quiet],
+    );
     assert!(
         quiet.join("summary.json").is_file()
             && !quiet.join("setups.ssp").exists()
@@ -305,7 +311,7 @@ stop = 1.6
     std::fs::write(d.join("p.toml"), problem).unwrap();
     let out = d.join("out");
     cli_ok(
-        "optimise --problem {} --evals 40 --pop 20 --out {}",
+        "optimise --algorithm nsga2 --problem {} --evals 40 --pop 20 --out {}",
         &[&d.join("p.toml"), &out],
     );
     let s = json(&out.join("summary.json"));
@@ -319,7 +325,7 @@ stop = 1.6
     // A set naming a variable the FMU lacks is refused by name.
     std::fs::write(d.join("team.ssv"), set.replace("tyre.Ct", "tyre.Cx")).unwrap();
     let o = cli(
-        "optimise --problem {} --evals 40 --out {}",
+        "optimise --algorithm nsga2 --problem {} --evals 40 --out {}",
         &[&d.join("p.toml"), &d.join("out2")],
     );
     says(

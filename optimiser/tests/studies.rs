@@ -17,7 +17,10 @@ fn pair(cell: &str) -> (f64, f64) {
 fn study_paper_writes_its_table_figures_and_report() {
     let d = tmp("study");
     let o = common::bin()
-        .args(words("study paper --evals 40 --pop 20 --seed 2", &[]))
+        .args(words(
+            "study paper --algorithm nsga2 --evals 40 --pop 20 --seed 2",
+            &[],
+        ))
         .args(["--out", d.to_str().unwrap()])
         .output_within();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
@@ -173,8 +176,11 @@ fn study_compares_the_headline_numbers_and_resumes_after_a_kill() {
     let d = tmp("resume");
     let study = |out: &Path, resume: bool| {
         let mut c = common::bin();
-        c.args(words("study paper --evals 600 --pop 20 --seed 4", &[]))
-            .args(["--out", out.to_str().unwrap()]);
+        c.args(words(
+            "study paper --algorithm nsga2 --evals 600 --pop 20 --seed 4",
+            &[],
+        ))
+        .args(["--out", out.to_str().unwrap()]);
         if resume {
             c.arg("--resume");
         }

@@ -34,7 +34,7 @@ SPEC_DYNO = {
 
 
 def optimise(out, *extra):
-    subprocess.run([OPT, "optimise", "--evals", "800", "--pop", "40", "--seed", "2", "--force",
+    subprocess.run([OPT, "optimise", "--algorithm", "nsga2", "--evals", "800", "--pop", "40", "--seed", "2", "--force",
                     "--out", str(out), *extra], check=True, capture_output=True)
     with open(out / "pareto.csv") as f:
         rows = list(csv.reader(f))
@@ -232,7 +232,7 @@ def test_simulate_study_and_sensitivity_reports_render(browser, tmp_path):
     assert page.locator(".js-plotly-plot").count() == 5
     page.close()
     study = tmp_path / "study"
-    subprocess.run([OPT, "study", "paper", "--evals", "40", "--pop", "20", "--out", str(study)],
+    subprocess.run([OPT, "study", "paper", "--algorithm", "nsga2", "--evals", "40", "--pop", "20", "--out", str(study)],
                    check=True, capture_output=True)
     page, errors, _ = open_page(browser, study / "report.html")
     assert errors == []
@@ -279,7 +279,7 @@ def test_the_fmu_documentation_renders(browser):
 
 def test_setup_sheet_prints_one_a4_page_per_setup_with_its_clicks(browser, tmp_path):
     out = tmp_path / "clicks"
-    subprocess.run([OPT, "optimise", "--problem", os.path.join(ROOT, "optimiser", "examples", "clicks.toml"),
+    subprocess.run([OPT, "optimise", "--algorithm", "nsga2", "--problem", os.path.join(ROOT, "optimiser", "examples", "clicks.toml"),
                     "--evals", "400", "--pop", "40", "--seed", "2", "--force", "--out", str(out)],
                    check=True, capture_output=True)
     with open(out / "setups.csv") as f:

@@ -38,7 +38,7 @@ def grid_problem(tmp_path):
 
 def test_a_robust_set1_equals_its_sweep_summed_up_here(tmp_path):
     run = tmp_path / "run"
-    subprocess.run([OPT, "optimise", "--problem", str(grid_problem(tmp_path)), "--evals", "400",
+    subprocess.run([OPT, "optimise", "--algorithm", "nsga2", "--problem", str(grid_problem(tmp_path)), "--evals", "400",
                     "--pop", "40", "--seed", "3", "--out", str(run)], check=True, capture_output=True)
     summary = json.load(open(run / "summary.json"))
     assert [s[0] for s in summary["robust"]["sample_set"]] == [20.0, 22.5, 25.0, 27.5, 30.0]
@@ -76,7 +76,7 @@ def test_a_robust_set1_equals_its_sweep_summed_up_here(tmp_path):
 
 def test_monte_carlo_tolerances_and_the_report(browser, tmp_path):
     run = tmp_path / "run"
-    subprocess.run([OPT, "optimise", "--evals", "200", "--pop", "20", "--seed", "2", "--out", str(run)],
+    subprocess.run([OPT, "optimise", "--algorithm", "nsga2", "--evals", "200", "--pop", "20", "--seed", "2", "--out", str(run)],
                    check=True, capture_output=True)
     out = tmp_path / "mc"
     subprocess.run([OPT, "robustness", "--design", f"{run}/summary.json:set1", "--samples", "12",

@@ -24,7 +24,7 @@ OBJECTIVES = ["objective.peak_pitch", "objective.peak_az", "objective.std_az", "
 @pytest.fixture(scope="module")
 def run(tmp_path_factory):
     d = tmp_path_factory.mktemp("ssp")
-    subprocess.run([OPT, "optimise", "--evals", "600", "--pop", "40", "--seed", "3", "--out", str(d / "run")],
+    subprocess.run([OPT, "optimise", "--algorithm", "nsga2", "--evals", "600", "--pop", "40", "--seed", "3", "--out", str(d / "run")],
                    check=True, capture_output=True)
     return d
 

@@ -341,7 +341,7 @@ pub fn export_fmu(out: &Path, fmi: &str, add_binaries: &[String]) -> Result<()> 
 /// population and seed, and its operators.
 #[derive(clap::Args, Clone, Debug)]
 pub struct SearchArgs {
-    #[arg(long, value_parser = algorithm_parser(), help = algorithm_help())]
+    #[arg(long, value_parser = algorithm_parser(), help = algorithm_help(), overrides_with = "algorithm")]
     pub algorithm: Option<String>,
     /// Evaluation budget (simulations; may be raised on --resume).
     #[arg(long, default_value_t = 6000, allow_negative_numbers = true)]
@@ -424,7 +424,7 @@ pub(crate) fn algorithm_help() -> String {
         .map(|r| format!("{}: {}", r.name, r.summary))
         .collect();
     format!(
-        "Algorithm [default: auto for optimise and study, nsga2 for benchmark]: {}",
+        "Algorithm [default: auto for optimise, nsga2 for study and benchmark]: {}",
         list.join("; ")
     )
 }

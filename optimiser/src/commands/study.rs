@@ -54,7 +54,12 @@ mod paper {
             let out = a.out.join(format!("{scenario}-{valves}way"));
             let args = OptimiseArgs {
                 no_ssp: true,
-                search: a.search.clone(),
+                // The paper's studies are documented with NSGA-II (docs/paper-study.md), so
+                // that stays their default.
+                search: SearchArgs {
+                    algorithm: Some(a.search.algorithm_or("nsga2")),
+                    ..a.search.clone()
+                },
                 fmu: None,
                 scenario: Some(scenario.into()),
                 valves: Some(valves),
