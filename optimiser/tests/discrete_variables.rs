@@ -67,7 +67,7 @@ fn every_algorithm_evaluates_only_discrete_values_and_the_cache_saves_repeats() 
     let d = tmp("steps");
     let problem = d.join("steps.toml");
     std::fs::write(&problem, STEPS).unwrap();
-    for algorithm in ["nsga2", "nsga3", "gamultiobj", "ego"] {
+    for algorithm in ["nsga2", "nsga3", "gamultiobj", "ego", "auto"] {
         let out = d.join(algorithm);
         let evals = if algorithm == "ego" { "60" } else { "300" };
         optimise(

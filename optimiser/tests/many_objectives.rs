@@ -35,7 +35,7 @@ fn optimise(out: &Path, extra: &[&str]) -> Output {
 #[test]
 fn three_criteria_run_with_both_algorithms_and_report_every_objective() {
     let d = tmp("three");
-    for alg in ["nsga2", "nsga3"] {
+    for alg in ["nsga2", "nsga3", "auto"] {
         let out = d.join(alg);
         let o = optimise(&out, &["--algorithm", alg, "--threads", "2"]);
         assert!(

@@ -47,31 +47,43 @@ fn with_out(args: &[OsString], out: &Path) -> Vec<OsString> {
 #[test]
 fn ranks_give_the_single_process_result() {
     let d = common::dir("mpi-same");
-    let args = words(
-        "optimise --algorithm nsga2 --evals 500 --pop 25 --seed 4 --threads 2",
-        &[],
-    );
-    let reference = single_run(&d, &args);
-    for n in [3, 1] {
-        let out = d.join(format!("ranks{n}"));
-        let mut a = with_out(&args, &out);
-        a.push("--mpi".into());
-        let o = mpiexec(n, &a);
-        assert!(
-            o.status.success(),
-            "{n} ranks: {}",
-            String::from_utf8_lossy(&o.stderr)
-        );
-        assert_eq!(
-            read(&out.join("pareto.csv")),
-            read(&reference.join("pareto.csv")),
-            "{n} ranks"
-        );
-        assert_eq!(
-            read(&out.join("archive.csv")),
-            read(&reference.join("archive.csv")),
-            "{n} ranks"
-        );
+    // NSGA-II, and auto with a given cost ratio (the surrogate's iterations among the
+    // generations).
+    for (name, line) in [
+        (
+            "nsga2",
+            "optimise --algorithm nsga2 --evals 500 --pop 25 --seed 4 --threads 2",
+        ),
+        (
+            "auto",
+            "optimise --evals 200 --pop 20 --seed 4 --threads 2 --cost-ratio 256",
+        ),
+    ] {
+        let d = d.join(name);
+        std::fs::create_dir_all(&d).unwrap();
+        let args = words(line, &[]);
+        let reference = single_run(&d, &args);
+        for n in [3, 1] {
+            let out = d.join(format!("ranks{n}"));
+            let mut a = with_out(&args, &out);
+            a.push("--mpi".into());
+            let o = mpiexec(n, &a);
+            assert!(
+                o.status.success(),
+                "{n} ranks: {}",
+                String::from_utf8_lossy(&o.stderr)
+            );
+            assert_eq!(
+                read(&out.join("pareto.csv")),
+                read(&reference.join("pareto.csv")),
+                "{name}, {n} ranks"
+            );
+            assert_eq!(
+                read(&out.join("archive.csv")),
+                read(&reference.join("archive.csv")),
+                "{name}, {n} ranks"
+            );
+        }
     }
 }
 

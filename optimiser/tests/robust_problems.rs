@@ -536,7 +536,7 @@ fn every_algorithm_runs_robust_problems() {
     // for bit from the run record, so each search saw the robust objectives.
     let d = tmp("algorithms");
     let problem = example("robust-hopa.toml");
-    for algorithm in ["nsga3", "gamultiobj", "ego"] {
+    for algorithm in ["nsga3", "gamultiobj", "ego", "auto"] {
         let out = d.join(algorithm);
         let o = cli(
             "optimise --problem {} --algorithm {} --evals 120 --pop 20 --seed 2 --out {}",

@@ -478,8 +478,9 @@ mod tests {
     #[test]
     fn the_ratio_is_a_power_of_two_and_sets_the_search_effort() {
         let mut a = Auto::new(&config());
+        // The nearest power of two on a log scale: 2^11.55 -> 2^12.
         a.set_costs(Costs::Ratio(3000.0));
-        assert_eq!(a.record.cost_ratio, Some(2048.0));
+        assert_eq!(a.record.cost_ratio, Some(4096.0));
         assert_eq!(a.ego.generations, 30);
         a.set_costs(Costs::Ratio(40.0));
         assert_eq!(a.record.cost_ratio, Some(32.0));
