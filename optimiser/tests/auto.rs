@@ -123,7 +123,7 @@ fn a_measured_ratio_is_recorded_and_a_resumed_run_equals_an_uninterrupted_one() 
     }
     // Killed in generation k + 1 and resumed: the same archive as the run never stopped.
     let whole = optimise(&d, "whole", "--threads 1 --cost-ratio 512");
-    for k in [2u64, 5] {
+    for k in [3u64, 12, 25] {
         let out = d.join(format!("gen{k}"));
         let line = "optimise --evals 240 --pop 20 --seed 3 --threads 1 --cost-ratio 512 --out {}";
         let o = bin()
@@ -172,9 +172,18 @@ fn a_cheap_test_problem_is_left_to_the_evolutionary_search() {
     assert!(p["prediction_seconds"].is_null());
     assert_eq!(p["surrogate_allowed"], false);
     assert_eq!(p["surrogate_designs"], 0);
-    // And it converges as NSGA-II does (its docs/benchmarks.md figure at this budget is
-    // above 0.6; the exact front's hypervolume is 0.8767).
-    assert!(number(&s["hypervolume"]) > 0.6, "{s}");
+    // And it converges as NSGA-II does: within 10 % of its hypervolume beside it.
+    let nsga2 = d.join("nsga2");
+    cli_ok(
+        "benchmark --problem zdt1 --algorithm nsga2 --evals 2000 --pop 50 --out {}",
+        &[&nsga2],
+    );
+    let reference = number(&json(&nsga2.join("summary.json"))["hypervolume"]);
+    let hv = number(&s["hypervolume"]);
+    assert!(
+        (hv - reference).abs() <= 0.1 * reference,
+        "{hv} against {reference}"
+    );
     let trace = s["trace"].as_array().unwrap();
     assert_eq!(trace.last().unwrap()["evaluations"], 2000);
 }

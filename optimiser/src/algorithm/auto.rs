@@ -137,7 +137,7 @@ struct Open {
 ///         raw: vec![],
 ///         violation: 0.0,
 ///         failure: None,
-///         id,
+///         id: id as u64,
 ///     });
 ///     auto.tell(told.collect());
 /// }
@@ -171,6 +171,7 @@ impl Auto {
     pub fn new(c: &Config) -> Auto {
         let mut ego = Ego::new(c);
         ego.regrow = 2.0;
+        ego.optimised_initial = false;
         let objectives = c.objectives;
         Auto {
             nsga: Nsga2::new(c.population, c.bounds.clone(), &c.operators),
@@ -337,8 +338,9 @@ impl Optimiser for Auto {
 
     fn ask(&mut self, rng: &mut ChaCha8Rng, n: usize, seeds: &[Vec<f64>]) -> Vec<Vec<f64>> {
         if self.told == 0 {
-            // The initial design, EGO's: a Latin hypercube of --pop designs, at most 10 per
-            // variable, seeds first, that both searches start from.
+            // The initial design, EGO's size: a Latin hypercube of --pop designs, at most 10
+            // per variable, seeds first, that both searches start from (a classic one: the
+            // optimised one costs more than a whole run of a cheap problem).
             self.asked = None;
             return self.ego.initial(rng, self.ego.initial.min(n), seeds);
         }

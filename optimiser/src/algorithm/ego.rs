@@ -12,7 +12,7 @@
 use super::{decode, encode, Config, Optimiser, Registration};
 use crate::pareto::{dominates, Individual};
 use anyhow::Result;
-use egobox_doe::{Lhs, SamplingMethod};
+use egobox_doe::{Lhs, LhsKind, SamplingMethod};
 use egobox_gp::correlation_models::Matern52Corr;
 use egobox_gp::mean_models::ConstantMean;
 use egobox_gp::{GaussianProcess, ThetaTuning};
@@ -126,6 +126,9 @@ pub struct Ego {
     searched_at: usize,
     /// Designs told so far (all of `evaluated` unless [`Ego::keep_at_most`] dropped some).
     told: usize,
+    /// Whether the initial Latin hypercube is optimised (ESE; 0.3 s for 80 designs in 8
+    /// variables) or classic (`auto`, which cannot know yet whether that would pay).
+    pub optimised_initial: bool,
     /// The factor the data grows by before the hyperparameters are searched again (1.25;
     /// `auto`, whose evolutionary search adds a generation at a time, 2).
     pub regrow: f64,
@@ -319,6 +322,7 @@ impl Ego {
             searched_at: 0,
             told: 0,
             regrow: 1.25,
+            optimised_initial: true,
             cost: SurrogateCost::default(),
             generations: SEARCH_GENERATIONS,
             threads: 1,
@@ -343,7 +347,13 @@ impl Ego {
     fn initial_design(&self, rng: &mut ChaCha8Rng, k: usize, seeds: &[Vec<f64>]) -> Vec<Vec<f64>> {
         let d = self.bounds.len();
         let limits = Array2::from_shape_fn((d, 2), |(_, j)| j as f64);
+        let kind = if self.optimised_initial {
+            LhsKind::Optimized
+        } else {
+            LhsKind::Classic
+        };
         let lhs = Lhs::new(&limits)
+            .kind(kind)
             .with_rng(<rand_xoshiro::Xoshiro256Plus as rand_xoshiro::rand_core::SeedableRng>::seed_from_u64(rng.next_u64()))
             .sample(k);
         let mut out: Vec<Vec<f64>> = seeds.iter().take(k).cloned().collect();
