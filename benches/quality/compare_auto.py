@@ -8,7 +8,7 @@ Rows: the paper's hopa and wavy problems (4-way dampers, 8 variables; pymoo driv
 FMU through fmpy, one process, the instance reused, one DoStep per run); ZDT1, ZDT2, ZDT3 and
 DTLZ2 with 8 variables (`orca-opt benchmark`, its summary's trace; pymoo on its own
 vectorised problems); and the slow case, hopa with tolerances 10,000 times tighter
-(benches/quality/slow-hopa.toml, about 20 times the cost of a run; pymoo sets the same
+(benches/quality/slow-hopa.toml, about 17 times the cost of a run; pymoo sets the same
 tolerances through fmpy). Then `orca-opt optimise` as a user runs it (hopa, 6,000
 evaluations, all cores): auto against nsga2, wall time until pymoo's median hypervolume.
 Writes benches/quality/auto-results.md.
@@ -37,7 +37,7 @@ import compare_ego as ce  # noqa: E402
 OPT, ROOT = ce.OPT, ce.ROOT
 SEEDS = [int(s) for s in os.environ.get("AUTO_SEEDS", "1 2 3").split()]
 SLOW = os.path.join(ROOT, "benches", "quality", "slow-hopa.toml")
-SLOW_FIXED = {"solver.rtol": 1e-10, "solver.atol_position": 1e-12, "solver.atol_velocity": 1e-10, "solver.atol_force": 1e-6}
+SLOW_FIXED = {"solver.rtol": 1e-10, "solver.atol_position": 1e-12, "solver.atol_velocity": 1e-10, "solver.atol_force": 1e-6, "solver.h_max": 1e-4}
 # Budgets: orca-opt per algorithm, and pymoo's (which sets the target).
 FMU_BUDGET = {"auto": 3000, "nsga2": 6000, "ego": 500}
 TEST_BUDGET = {"auto": 6000, "nsga2": 6000, "ego": 300}
