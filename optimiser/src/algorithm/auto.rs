@@ -344,6 +344,11 @@ impl Optimiser for Auto {
             self.asked = None;
             return self.ego.initial(rng, self.ego.initial.min(n), seeds);
         }
+        if let Some(ratio) = self.ratio().filter(|_| !self.record.surrogate_allowed) {
+            let designs = self.nsga.ask(rng, n, seeds);
+            self.asked = Some((Arm::Evolution, designs.len() as f64 * ratio));
+            return designs;
+        }
         if !self.continues() {
             self.close();
             let (arm, probe) = self.choose();
@@ -383,6 +388,15 @@ impl Optimiser for Auto {
 
     fn tell(&mut self, evaluated: Vec<Individual>) {
         self.told += evaluated.len();
+        if self.ratio().is_some() && !self.record.surrogate_allowed {
+            // NSGA-II alone, to the end: nothing to weigh, and no models to feed.
+            if let Some((_, cost)) = self.asked.take() {
+                self.record.evolution_designs += evaluated.len();
+                self.record.evolution_cost += cost;
+            }
+            self.nsga.tell(evaluated);
+            return;
+        }
         let gain = self.update_front(&evaluated);
         self.nsga.tell(evaluated.clone());
         Optimiser::tell(&mut self.ego, evaluated.clone());
