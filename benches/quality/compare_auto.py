@@ -39,7 +39,10 @@ SEEDS = [int(s) for s in os.environ.get("AUTO_SEEDS", "1 2 3").split()]
 SLOW = os.path.join(ROOT, "benches", "quality", "slow-hopa.toml")
 SLOW_FIXED = {"solver.rtol": 1e-10, "solver.atol_position": 1e-12, "solver.atol_velocity": 1e-10, "solver.atol_force": 1e-6, "solver.h_max": 1e-4}
 # Budgets: orca-opt per algorithm, and pymoo's (which sets the target).
-FMU_BUDGET = {"auto": 3000, "nsga2": 6000, "ego": 500}
+FMU_BUDGET = {"auto": 6000, "nsga2": 6000, "ego": 500}
+# On the waves the models lead the whole run, at about 0.1 s an iteration of 4: auto's
+# budget there is cut to what the time to quality needs (it reaches the target in about 100).
+AUTO_BUDGET = {"wavy": 1000}
 TEST_BUDGET = {"auto": 6000, "nsga2": 6000, "ego": 300}
 SLOW_BUDGET = {"auto": 1000, "nsga2": 3000, "ego": 500}
 PYMOO_EVALS = {"fmu": 6000, "test": 6000, "slow": 3000}
@@ -141,7 +144,8 @@ def main():
                     base += ["--pop", "100", "--seed", str(seed), "--threads", "1"]
                     got = {}
                     for alg in ("auto", "nsga2", "ego"):
-                        hv, at, s = orca_fmu(base, os.path.join(d, alg), alg, budget[alg])
+                        evals = AUTO_BUDGET.get(name, budget[alg]) if alg == "auto" else budget[alg]
+                        hv, at, s = orca_fmu(base, os.path.join(d, alg), alg, evals)
                         got[alg] = (hv, at)
                         runs[alg].append(s)
                     prob = SlowProblem() if kind == "slow" else ce.FmuProblem(name)
@@ -177,7 +181,7 @@ def main():
     lines = []
     if rows:
         lines += [
-            f"Time to quality: wall time [s] until the archive reaches 99 % of pymoo's median hypervolume after {PYMOO_EVALS['fmu']:,} evaluations ({PYMOO_EVALS['slow']:,} on the slow case), median over seeds {SEEDS} that reach it (how many did); every orca-opt run on one thread, population 100, EGO and auto `--batch 4`. Budgets: auto {FMU_BUDGET['auto']}, nsga2 {FMU_BUDGET['nsga2']}, ego {FMU_BUDGET['ego']} evaluations on hopa and wavy; {TEST_BUDGET['auto']}, {TEST_BUDGET['nsga2']}, {TEST_BUDGET['ego']} on the test problems; {SLOW_BUDGET['auto']}, {SLOW_BUDGET['nsga2']}, {SLOW_BUDGET['ego']} on the slow case.",
+            f"Time to quality: wall time [s] until the archive reaches 99 % of pymoo's median hypervolume after {PYMOO_EVALS['fmu']:,} evaluations ({PYMOO_EVALS['slow']:,} on the slow case), median over seeds {SEEDS} that reach it (how many did); every orca-opt run on one thread, population 100, EGO and auto `--batch 4`. Budgets: auto {FMU_BUDGET['auto']} (wavy {AUTO_BUDGET['wavy']}), nsga2 {FMU_BUDGET['nsga2']}, ego {FMU_BUDGET['ego']} evaluations on hopa and wavy; {TEST_BUDGET['auto']}, {TEST_BUDGET['nsga2']}, {TEST_BUDGET['ego']} on the test problems; {SLOW_BUDGET['auto']}, {SLOW_BUDGET['nsga2']}, {SLOW_BUDGET['ego']} on the slow case.",
             "",
             "| problem | target HV | auto | nsga2 | ego | pymoo (+ fmpy) | auto / faster of nsga2, ego | auto's surrogate share |",
             "|---|---|---|---|---|---|---|---|",

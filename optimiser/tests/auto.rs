@@ -47,14 +47,22 @@ fn auto_is_the_default_and_its_result_does_not_depend_on_the_threads() {
     // The initial design is EGO's Latin hypercube of --pop (at most 10 per variable).
     assert_eq!(ev + su + 20, 240, "{p}");
     assert!(ev > 0 && su > 0, "both searches tried: {p}");
-    // The rounds: the surrogate first, then a generation, each a trial; every round's
+    // The rounds: the surrogate leads from the start, and the first generation is a trial
+    // after six generations' worth of its cost (6 x 20 x 256 predictions); every round's
     // evaluations follow from the one before.
     let rounds = p["rounds"].as_array().unwrap();
     assert_eq!(rounds[0]["arm"], "surrogate");
     assert_eq!(rounds[0]["evaluations"], 20);
-    assert_eq!(rounds[1]["arm"], "evolution");
-    assert_eq!(rounds[1]["designs"], 20);
-    assert!(rounds[0]["probe"] == true && rounds[1]["probe"] == true);
+    assert_eq!(rounds[0]["probe"], false);
+    let trial = rounds.iter().position(|r| r["arm"] == "evolution").unwrap();
+    assert_eq!(rounds[trial]["probe"], true);
+    assert_eq!(rounds[trial]["designs"], 20);
+    let before: f64 = rounds[..trial].iter().map(|r| number(&r["cost"])).sum();
+    let last = number(&rounds[trial - 1]["cost"]);
+    assert!(
+        before >= 6.0 * 20.0 * 256.0 && before - last < 6.0 * 20.0 * 256.0,
+        "{before} {last}"
+    );
     for w in rounds.windows(2) {
         assert_eq!(
             w[1]["evaluations"].as_u64().unwrap(),
@@ -88,9 +96,8 @@ fn the_share_follows_the_cost_ratio() {
     assert_eq!(p["surrogate_designs"], 0);
     assert_eq!(p["evolution_designs"], 220);
     assert_eq!(cheap["surrogate"]["iterations"], 0);
-    // A million predictions per evaluation: after the two trials the surrogate leads, and
-    // the generations come only as trials, each after six generations' worth of the
-    // surrogate's cost.
+    // A million predictions per evaluation: the surrogate leads, and the generations come
+    // only as trials, each after six generations' worth of the surrogate's cost.
     let dear = optimise(&d, "dear", "--cost-ratio 1048576");
     let p = &dear["portfolio"];
     let (ev, su) = (
@@ -102,7 +109,6 @@ fn the_share_follows_the_cost_ratio() {
     assert!(
         rounds
             .iter()
-            .skip(2)
             .all(|r| r["arm"] == "surrogate" || r["probe"] == true),
         "{p}"
     );

@@ -214,6 +214,8 @@ impl Auto {
         self.ego.generations = generations as usize;
         self.record.search_generations = self.ego.generations;
         self.probe_after = PROBE_EVERY * self.generation_cost();
+        // The models lead first: they are cheapest, and gain most, while the data is small.
+        self.leader = self.record.surrogate_allowed.then_some(Arm::Surrogate);
     }
 
     /// A generation's modelled cost [predictions].
@@ -267,11 +269,10 @@ impl Auto {
         if self.ratio().is_none() || !self.record.surrogate_allowed {
             return (Arm::Evolution, false);
         }
-        // Each search once (the models first: they are cheapest while the data is small),
-        // then the leader, the other tried again after the leader spent `probe_after`.
+        // The surrogate leads from the start; the other is tried after the leader spent
+        // `probe_after`.
         match self.leader {
-            None if self.rate(Arm::Surrogate).is_none() => (Arm::Surrogate, true),
-            None => (Arm::Evolution, true),
+            None => (Arm::Evolution, false),
             Some(leader) if self.since_probe >= self.probe_after => (leader.other(), true),
             Some(leader) => (leader, false),
         }
@@ -300,7 +301,7 @@ impl Auto {
             return;
         }
         let Some(other) = before else {
-            // The first search's first round: the other is tried next.
+            // Nothing to compare with (a trial before the leader ran cannot happen).
             return;
         };
         let rate = o.gain / o.cost.max(1e-300);
