@@ -183,7 +183,7 @@ def main():
         lines += [
             f"Time to quality: wall time [s] until the archive reaches 99 % of pymoo's median hypervolume after {PYMOO_EVALS['fmu']:,} evaluations ({PYMOO_EVALS['slow']:,} on the slow case), median over seeds {SEEDS} that reach it (how many did); every orca-opt run on one thread, population 100, EGO and auto `--batch 4`. Budgets: auto {FMU_BUDGET['auto']} (wavy {AUTO_BUDGET['wavy']}), nsga2 {FMU_BUDGET['nsga2']}, ego {FMU_BUDGET['ego']} evaluations on hopa and wavy; {TEST_BUDGET['auto']}, {TEST_BUDGET['nsga2']}, {TEST_BUDGET['ego']} on the test problems; {SLOW_BUDGET['auto']}, {SLOW_BUDGET['nsga2']}, {SLOW_BUDGET['ego']} on the slow case.",
             "",
-            "| problem | target HV | auto | nsga2 | ego | pymoo (+ fmpy) | auto / faster of nsga2, ego | auto's surrogate share |",
+            "| problem | target HV | auto | nsga2 | ego | pymoo (+ fmpy) | auto / faster of nsga2, ego | auto's designs from the surrogate |",
             "|---|---|---|---|---|---|---|---|",
         ]
         for name, target, times, sh in rows:
