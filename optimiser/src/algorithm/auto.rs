@@ -209,7 +209,7 @@ impl Auto {
         self.record.cost_ratio = Some(ratio);
         self.record.surrogate_allowed = ratio >= MIN_RATIO;
         // The acquisition searches harder the more an evaluation costs: 10 generations per
-        // batch design at a ratio of 64 or less, the full 30 from a ratio of 1,280.
+        // batch design and one more per 64 of the ratio, the full 30 from a ratio of 1,280.
         let generations = (10.0 + ratio / 64.0).clamp(10.0, super::ego::SEARCH_GENERATIONS as f64);
         self.ego.generations = generations as usize;
         self.record.search_generations = self.ego.generations;
