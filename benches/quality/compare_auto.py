@@ -46,6 +46,10 @@ AUTO_BUDGET = {"wavy": 1000}
 TEST_BUDGET = {"auto": 6000, "nsga2": 6000, "ego": 300}
 SLOW_BUDGET = {"auto": 1000, "nsga2": 3000, "ego": 500}
 PYMOO_EVALS = {"fmu": 6000, "test": 6000, "slow": 3000}
+# The test problems' runs take tens of milliseconds, the machine's jitter as much: each
+# auto, nsga2 and pymoo run there is repeated and its median time taken (evaluation counts
+# and hypervolumes are the same in every repetition).
+REPEAT = int(os.environ.get("AUTO_REPEAT", "7"))
 
 
 class SlowProblem(ce.FmuProblem):
@@ -114,6 +118,11 @@ def first(trace, target):
     return next((t for e, t, h in trace if h >= target), None)
 
 
+def median_of(times):
+    """The median of repeated runs' times; None where they do not reach the target."""
+    return None if any(t is None for t in times) else statistics.median(times)
+
+
 def cell(v):
     got = [t for t in v if t is not None]
     return f"{statistics.median(got):.2f} ({len(got)}/{len(v)})" if got else f"not reached (0/{len(v)})"
@@ -155,25 +164,27 @@ def main():
                 else:
                     got = {}
                     for alg in ("auto", "nsga2", "ego"):
-                        trace, s = orca_test(name, alg, TEST_BUDGET[alg], seed, os.path.join(d, alg))
-                        got[alg] = trace
+                        got[alg] = []
+                        for r in range(1 if alg == "ego" else REPEAT):
+                            trace, s = orca_test(name, alg, TEST_BUDGET[alg], seed, os.path.join(d, f"{alg}{r}"))
+                            got[alg].append(trace)
                         runs[alg].append(s)
-                    got["pymoo"] = pymoo_test(name, seed)
+                    got["pymoo"] = [pymoo_test(name, seed) for _ in range(REPEAT)]
                     traces.append(got)
-                    final = got["pymoo"][0][-1]
+                    final = got["pymoo"][0][0][-1]
                 print(name, seed, "pymoo", round(final, 5), flush=True)
-        target = 0.99 * statistics.median(g["pymoo"][0][-1] for g in traces)
+        reps = lambda g: g["pymoo"] if isinstance(g["pymoo"], list) else [g["pymoo"]]
+        target = 0.99 * statistics.median(reps(g)[0][0][-1] for g in traces)
         for got in traces:
-            hv, at = got["pymoo"]
-            times["pymoo"].append(ce.time_to(hv, target, at))
+            times["pymoo"].append(median_of([ce.time_to(hv, target, at) for hv, at in reps(got)]))
             for alg in ("auto", "nsga2", "ego"):
                 if name in ("hopa", "wavy", "slow"):
                     hv, at = got[alg]
                     times[alg].append(ce.time_to(hv, target, at))
                     k = next((i + 1 for i, h in enumerate(hv) if h >= target), None)
                 else:
-                    times[alg].append(first(got[alg], target))
-                    k = next((e for e, t, h in got[alg] if h >= target), None)
+                    times[alg].append(median_of([first(t, target) for t in got[alg]]))
+                    k = next((e for e, t, h in got[alg][0] if h >= target), None)
                 evals_to[alg].append(k)
         print(name, target, {k: cell(v) for k, v in times.items()}, flush=True)
         rows.append((name, target, times, share(runs["auto"])))
@@ -181,7 +192,7 @@ def main():
     lines = []
     if rows:
         lines += [
-            f"Time to quality: wall time [s] until the archive reaches 99 % of pymoo's median hypervolume after {PYMOO_EVALS['fmu']:,} evaluations ({PYMOO_EVALS['slow']:,} on the slow case), median over seeds {SEEDS} that reach it (how many did); every orca-opt run on one thread, population 100, EGO and auto `--batch 4`. Budgets: auto {FMU_BUDGET['auto']} (wavy {AUTO_BUDGET['wavy']}), nsga2 {FMU_BUDGET['nsga2']}, ego {FMU_BUDGET['ego']} evaluations on hopa and wavy; {TEST_BUDGET['auto']}, {TEST_BUDGET['nsga2']}, {TEST_BUDGET['ego']} on the test problems; {SLOW_BUDGET['auto']}, {SLOW_BUDGET['nsga2']}, {SLOW_BUDGET['ego']} on the slow case.",
+            f"Time to quality: wall time [s] until the archive reaches 99 % of pymoo's median hypervolume after {PYMOO_EVALS['fmu']:,} evaluations ({PYMOO_EVALS['slow']:,} on the slow case), median over seeds {SEEDS} that reach it (how many did; on the test problems each seed's time is the median of {REPEAT} repetitions of the auto, nsga2 and pymoo runs); every orca-opt run on one thread, population 100, EGO and auto `--batch 4`. Budgets: auto {FMU_BUDGET['auto']} (wavy {AUTO_BUDGET['wavy']}), nsga2 {FMU_BUDGET['nsga2']}, ego {FMU_BUDGET['ego']} evaluations on hopa and wavy; {TEST_BUDGET['auto']}, {TEST_BUDGET['nsga2']}, {TEST_BUDGET['ego']} on the test problems; {SLOW_BUDGET['auto']}, {SLOW_BUDGET['nsga2']}, {SLOW_BUDGET['ego']} on the slow case.",
             "",
             "| problem | target HV | auto | nsga2 | ego | pymoo (+ fmpy) | auto / faster of nsga2, ego | auto's designs from the surrogate |",
             "|---|---|---|---|---|---|---|---|",

@@ -225,19 +225,20 @@ impl Auto {
 
     /// An EGO iteration's modelled cost [predictions] for `b` designs: the evaluations,
     /// the acquisition's predictions (a prediction grows as the training points to the
-    /// power 1.2), a hyperparameter search (as their square) and the believer's refits (as
-    /// their cube); the factors are docs/auto.md's measurements.
+    /// power 1.2), a hyperparameter search (as their square) and the fits with the
+    /// hyperparameters as they are, the iteration's own and the believer's (as their
+    /// power 2.4); the factors are docs/auto.md's measurements.
     fn iteration_cost(&self, b: usize, may_search: bool) -> f64 {
         let ratio = self.ratio().unwrap_or(1.0);
         let n = self.told.min(MAX_TRAIN) as f64 / UNIT_POINTS as f64;
         let models = self.ego.models() as f64;
         let predictions = self.ego.predictions_per_iteration(b) as f64 * models * n.powf(1.2);
         let search = if self.ego.will_search(may_search) {
-            6400.0 * models * n * n
+            32_000.0 * models * n * n
         } else {
             0.0
         };
-        let refits = b as f64 * models * 9.0 * n.powi(3);
+        let refits = (b + 1) as f64 * models * 145.0 * n.powf(2.4);
         b as f64 * ratio + predictions + search + refits
     }
 
@@ -460,8 +461,8 @@ impl Optimiser for Auto {
                 self.record.evaluation_seconds = Some(e);
                 if e < CHEAP_EVALUATION {
                     // Not worth timing the models: the ratio is taken against a typical
-                    // prediction of 30 us, and below MIN_RATIO whatever it is.
-                    self.fix_ratio((e / 3e-5).min(MIN_RATIO / 2.0));
+                    // prediction of 6 us, and below MIN_RATIO whatever it is.
+                    self.fix_ratio((e / 6e-6).min(MIN_RATIO / 2.0));
                 } else {
                     let p = super::ego::prediction_seconds(self.ego.bounds.len());
                     self.record.prediction_seconds = Some(p);

@@ -9,13 +9,14 @@
 //! crash. The model's own cost is bounded: at most [`MAX_TRAIN`] training points, and the
 //! hyperparameters re-optimised only when the data grew by a quarter (else reused).
 
+use super::kriging::Kriging;
 use super::{decode, encode, Config, Optimiser, Registration};
 use crate::pareto::{dominates, Individual};
 use anyhow::Result;
 use egobox_doe::{Lhs, LhsKind, SamplingMethod};
 use egobox_gp::correlation_models::Matern52Corr;
 use egobox_gp::mean_models::ConstantMean;
-use egobox_gp::{GaussianProcess, ThetaTuning};
+use egobox_gp::GaussianProcess;
 use linfa::prelude::*;
 use ndarray::{Array1, Array2};
 use rand::{Rng, RngCore};
@@ -253,8 +254,8 @@ struct Criterion<'a> {
 
 /// The models of one iteration.
 struct Models {
-    objectives: Vec<Gp>,
-    violation: Option<Gp>,
+    objectives: Vec<Kriging>,
+    violation: Option<Kriging>,
     /// Designs predicted at so far (carried over when the believer refits).
     predicted: AtomicU64,
 }
@@ -265,17 +266,18 @@ impl Models {
     fn predict(&self, x: &Array2<f64>) -> Option<Prediction> {
         self.predicted
             .fetch_add(x.nrows() as u64, Ordering::Relaxed);
+        let x = x.view();
         let mut mus = Vec::new();
         let mut sds = Vec::new();
         for gp in &self.objectives {
-            let (m, v) = gp.predict_valvar(x).ok()?;
+            let (m, v) = gp.predict(&x);
             mus.push(m.to_vec());
             sds.push(v.iter().map(|v| v.max(0.0).sqrt()).collect());
         }
         let pof = match &self.violation {
             None => vec![1.0; x.nrows()],
             Some(gp) => {
-                let (m, v) = gp.predict_valvar(x).ok()?;
+                let (m, v) = gp.predict(&x);
                 m.iter()
                     .zip(v.iter())
                     .map(|(m, v)| {
@@ -297,16 +299,31 @@ impl Models {
     }
 }
 
-fn fit(x: &Array2<f64>, y: &Array1<f64>, theta: Option<&[f64]>, search: bool) -> Option<Gp> {
+/// The correlation matrix's nugget, egobox's fits and ours.
+const NUGGET: f64 = 1e-8;
+
+/// egobox-gp's fit, for its hyperparameter search (from `theta`, or from its default with
+/// none).
+fn search_fit(x: &Array2<f64>, y: &Array1<f64>, theta: Option<&[f64]>) -> Option<Gp> {
     let params = Gp::params(ConstantMean::default(), Matern52Corr::default())
         .n_start(2)
-        .nugget(1e-8);
-    let params = match (theta, search) {
-        (Some(t), false) => params.theta_tuning(ThetaTuning::Fixed(Array1::from_vec(t.to_vec()))),
-        (Some(t), true) => params.theta_init(Array1::from_vec(t.to_vec())),
-        (None, _) => params,
+        .nugget(NUGGET);
+    let params = match theta {
+        Some(t) => params.theta_init(Array1::from_vec(t.to_vec())),
+        None => params,
     };
     params.fit(&Dataset::new(x.clone(), y.clone())).ok()
+}
+
+/// The model of `y`: with the hyperparameters `theta` as they are unless `search`, else
+/// searched from them by egobox (from its default where that fails).
+fn fit(x: &Array2<f64>, y: &Array1<f64>, theta: Option<&[f64]>, search: bool) -> Option<Kriging> {
+    let kriging = |gp: Gp| Kriging::fit(x, y, gp.theta().as_slice()?, NUGGET);
+    match (theta, search) {
+        (Some(t), false) => Kriging::fit(x, y, t, NUGGET),
+        (t, _) => search_fit(x, y, t).and_then(kriging),
+    }
+    .or_else(|| search_fit(x, y, None).and_then(kriging))
 }
 
 impl Ego {
@@ -451,8 +468,7 @@ impl Ego {
         let mut theta = Vec::new();
         for (k, y) in ys.iter().enumerate() {
             let previous = self.theta.get(k).map(|t| t.as_slice());
-            let gp = fit(&x, y, previous, search || previous.is_none())
-                .or_else(|| fit(&x, y, None, true))?;
+            let gp = fit(&x, y, previous, search || previous.is_none())?;
             theta.push(gp.theta().to_vec());
             gps.push(gp);
         }
@@ -876,7 +892,8 @@ pub const UNIT_POINTS: usize = 128;
 
 /// Seconds one model of [`UNIT_POINTS`] training points in `d` variables takes to predict
 /// the mean and variance at one design, on this thread: the unit of `--algorithm auto`'s
-/// cost model. Timed on a fixed data set (the best of three passes over 128 designs).
+/// cost model. Timed on a fixed data set (the best of three passes over 128 designs, in the
+/// acquisition's blocks).
 ///
 /// ```
 /// let s = orca_optimiser::algorithm::ego::prediction_seconds(8);
@@ -899,7 +916,10 @@ pub fn prediction_seconds(d: usize) -> f64 {
     (0..3)
         .map(|_| {
             let t = Instant::now();
-            let _ = gp.predict_valvar(&at);
+            for a in (0..n).step_by(ACQUISITION_CHUNK) {
+                let rows = at.slice(ndarray::s![a..(a + ACQUISITION_CHUNK).min(n), ..]);
+                std::hint::black_box(gp.predict(&rows));
+            }
             t.elapsed().as_secs_f64() / n as f64
         })
         .fold(f64::INFINITY, f64::min)

@@ -6,6 +6,7 @@
 pub mod auto;
 pub mod ego;
 pub mod gamultiobj;
+pub mod kriging;
 pub mod nsga2;
 pub mod nsga3;
 pub mod operators;
