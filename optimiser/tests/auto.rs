@@ -161,6 +161,38 @@ fn a_measured_ratio_is_recorded_and_a_resumed_run_equals_an_uninterrupted_one() 
         let again = json(&out.join("summary.json"));
         assert_eq!(again["portfolio"], whole["portfolio"]);
     }
+    // Another ratio on resume is refused, naming both, before anything is written; the
+    // kept one (as given, or a number that rounds to it) is taken.
+    let line = "optimise --evals 260 --pop 20 --seed 3 --threads 1 --out {} --resume";
+    let whole_dir = d.join("whole");
+    let before = read(&whole_dir.join("archive.csv"));
+    let o = bin()
+        .args(words(&format!("{line} --cost-ratio 4096"), &[&whole_dir]))
+        .output_within();
+    assert_eq!(o.status.code(), Some(2), "{}", err(&o));
+    assert!(
+        err(&o).contains("--cost-ratio: checkpoint 512, now 4096"),
+        "{}",
+        err(&o)
+    );
+    assert_eq!(read(&whole_dir.join("archive.csv")), before);
+    let o = bin()
+        .args(words(&format!("{line} --cost-ratio 500"), &[&whole_dir]))
+        .output_within();
+    assert!(o.status.success(), "{}", err(&o));
+    // And a ratio for an algorithm without a cost model is refused.
+    let o = bin()
+        .args(words(
+            "benchmark --problem zdt1 --algorithm nsga2 --cost-ratio 8 --evals 200 --out {}",
+            &[&d.join("nsga2")],
+        ))
+        .output_within();
+    assert_eq!(o.status.code(), Some(2), "{}", err(&o));
+    assert!(
+        err(&o).contains("--cost-ratio applies to --algorithm auto only"),
+        "{}",
+        err(&o)
+    );
 }
 
 #[test]

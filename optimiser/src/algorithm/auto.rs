@@ -40,6 +40,23 @@ const PROBE_EVERY: f64 = 6.0;
 /// Rounds of a search its rate is measured over.
 const WINDOW: usize = 3;
 
+/// A cost ratio as a run keeps it: the nearest power of two on a log scale (1 for anything
+/// not a positive number).
+///
+/// ```
+/// use orca_optimiser::algorithm::auto::rounded_ratio;
+/// assert_eq!(rounded_ratio(3000.0), 4096.0);
+/// assert_eq!(rounded_ratio(40.0), 32.0);
+/// assert_eq!(rounded_ratio(f64::NAN), 1.0);
+/// ```
+pub fn rounded_ratio(ratio: f64) -> f64 {
+    if ratio.is_finite() && ratio > 0.0 {
+        2f64.powi(ratio.log2().round().clamp(-60.0, 60.0) as i32)
+    } else {
+        1.0
+    }
+}
+
 /// The two searches `auto` shares the run between.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
@@ -201,11 +218,7 @@ impl Auto {
     }
 
     fn fix_ratio(&mut self, ratio: f64) {
-        let ratio = if ratio.is_finite() && ratio > 0.0 {
-            2f64.powi(ratio.log2().round().clamp(-60.0, 60.0) as i32)
-        } else {
-            1.0
-        };
+        let ratio = rounded_ratio(ratio);
         self.record.cost_ratio = Some(ratio);
         self.record.surrogate_allowed = ratio >= MIN_RATIO;
         // The acquisition searches harder the more an evaluation costs: 10 generations per

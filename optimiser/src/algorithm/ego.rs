@@ -415,16 +415,9 @@ impl Ego {
             // The best half by feasibility-first non-domination depth, then a seeded random
             // choice of the others.
             let n = rows.len();
-            let mut depth = vec![0usize; n];
-            for a in 0..n {
-                depth[a] = (0..n)
-                    .filter(|&b| {
-                        let (fa, va) = (&rows[a].1, rows[a].2);
-                        let (fb, vb) = (&rows[b].1, rows[b].2);
-                        (vb < va) || (vb == va && dominates(fb, fa))
-                    })
-                    .count();
-            }
+            let keys: Vec<f64> = rows.iter().map(|r| r.2).collect();
+            let fs: Vec<&[f64]> = rows.iter().map(|r| r.1.as_slice()).collect();
+            let depth = depths(&keys, &fs, |_| true);
             let mut order: Vec<usize> = (0..n).collect();
             order.sort_by_key(|&k| (depth[k], k));
             let best = MAX_TRAIN * 3 / 4;
@@ -694,16 +687,9 @@ impl Ego {
             }
         };
         let e = &self.evaluated;
-        let depth: Vec<usize> = (0..n)
-            .map(|a| {
-                (0..n)
-                    .filter(|&b| {
-                        let (va, vb) = (key(&e[a]), key(&e[b]));
-                        vb < va || (vb == va && !bad(&e[a]) && dominates(&e[b].f, &e[a].f))
-                    })
-                    .count()
-            })
-            .collect();
+        let keys: Vec<f64> = e.iter().map(key).collect();
+        let fs: Vec<&[f64]> = e.iter().map(|i| i.f.as_slice()).collect();
+        let depth = depths(&keys, &fs, |a| !bad(&e[a]));
         let mut order: Vec<usize> = (0..n).collect();
         order.sort_by_key(|&k| (depth[k], k));
         let best = limit * 3 / 4;
@@ -885,6 +871,22 @@ impl Ego {
             predictions: predicted,
         });
     }
+}
+
+/// Feasibility-first non-domination depth: for each design, how many others are better,
+/// by a lower `keys` (violation) or, at an equal one, by dominating `fs` where `ranked(a)`.
+fn depths(keys: &[f64], fs: &[&[f64]], ranked: impl Fn(usize) -> bool) -> Vec<usize> {
+    let n = keys.len();
+    (0..n)
+        .map(|a| {
+            (0..n)
+                .filter(|&b| {
+                    keys[b] < keys[a]
+                        || (keys[b] == keys[a] && ranked(a) && dominates(fs[b], fs[a]))
+                })
+                .count()
+        })
+        .collect()
 }
 
 /// Training points of the model [`prediction_seconds`] times.

@@ -379,6 +379,16 @@ impl SearchArgs {
         }
     }
 
+    /// `--cost-ratio`, checked, for a run of `algorithm`: only `auto` has a cost model.
+    pub fn cost_ratio_for(&self, algorithm: &str) -> Result<Option<f64>> {
+        match self.cost_ratio()? {
+            Some(_) if algorithm != "auto" => Err(usage(format!(
+                "--cost-ratio applies to --algorithm auto only, not to --algorithm {algorithm}"
+            ))),
+            r => Ok(r),
+        }
+    }
+
     /// The run settings for a problem of `objectives` objectives, with `default` the
     /// command's algorithm when none is asked for.
     pub fn settings(&self, objectives: usize, default: &str) -> Result<RunSettings> {
