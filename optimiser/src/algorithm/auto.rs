@@ -28,9 +28,9 @@ pub const REGISTRATION: Registration = Registration {
     restore: |b: &[u8]| Ok(Box::new(decode::<Auto>(b)?)),
 };
 
-/// An evaluation faster than this [s] is never worth a model: the cheapest EGO proposal
-/// (hundreds of predictions) costs thousands of such evaluations. The models are then not
-/// even timed.
+/// An evaluation faster than this [s] is never worth a model: the cheapest EGO iteration
+/// (4 designs, about 4,000 predictions of two models at 5 us) costs about a hundred such
+/// evaluations. The models are then not even timed.
 pub const CHEAP_EVALUATION: f64 = 2e-4;
 /// Below this cost ratio (an evaluation's cost in predictions) the surrogate is not tried.
 pub const MIN_RATIO: f64 = 4.0;

@@ -18,8 +18,9 @@ pub struct Kriging {
     x_mean: Vec<f64>,
     y_mean: f64,
     y_std: f64,
-    /// sqrt(5) theta_j times the normalised training inputs, n x d.
-    scaled: Array2<f64>,
+    /// sqrt(5) theta_j times the normalised training inputs, row after row (n x d).
+    scaled: Vec<f64>,
+    d: usize,
     /// sqrt(5) theta_j / x_std_j: a design's scale on the way in.
     scale: Vec<f64>,
     theta: Vec<f64>,
@@ -87,14 +88,15 @@ impl Kriging {
         let (y_mean, y_std) = normalisation(std::iter::once(y.to_vec()));
         let (y_mean, y_std) = (y_mean[0], y_std[0]);
         let scale: Vec<f64> = (0..d).map(|j| SQRT5 * theta[j] / x_std[j]).collect();
-        let scaled = Array2::from_shape_fn((n, d), |(i, j)| (x[[i, j]] - x_mean[j]) * scale[j]);
+        let scaled: Vec<f64> = (0..n * d)
+            .map(|k| (x[[k / d, k % d]] - x_mean[k % d]) * scale[k % d])
+            .collect();
+        let rows: Vec<&[f64]> = scaled.chunks_exact(d).collect();
         let mut r = DMatrix::<f64>::zeros(n, n);
         for i in 0..n {
             r[(i, i)] = 1.0 + nugget;
-            let a = scaled.row(i);
-            let a = a.as_slice()?;
             for k in 0..i {
-                let c = correlation(a, scaled.row(k).as_slice()?);
+                let c = correlation(rows[i], rows[k]);
                 r[(i, k)] = c;
                 r[(k, i)] = c;
             }
@@ -120,6 +122,7 @@ impl Kriging {
             y_mean,
             y_std,
             scaled,
+            d,
             scale,
             theta: theta.to_vec(),
             beta,
@@ -138,28 +141,30 @@ impl Kriging {
 
     /// Training points.
     pub fn points(&self) -> usize {
-        self.scaled.nrows()
+        self.scaled.len() / self.d
     }
 
     /// Correlations of each row of `x` (design units) with the training points, m x n.
     fn correlations(&self, x: &ArrayView2<f64>) -> Array2<f64> {
-        let (m, d) = x.dim();
-        let n = self.points();
-        let mut c = Array2::zeros((m, n));
+        let d = self.d;
+        let mut c = Array2::zeros((x.nrows(), self.points()));
         let mut point = vec![0.0; d];
         for (i, mut row) in c.axis_iter_mut(Axis(0)).enumerate() {
             for j in 0..d {
                 point[j] = (x[[i, j]] - self.x_mean[j]) * self.scale[j];
             }
-            for (k, v) in row.iter_mut().enumerate() {
-                let t = self.scaled.row(k);
-                *v = correlation(&point, t.as_slice().unwrap_or(&[]));
+            for (v, t) in row.iter_mut().zip(self.scaled.chunks_exact(d)) {
+                *v = correlation(&point, t);
             }
         }
         c
     }
 
     /// The mean at each row of `x`.
+    ///
+    /// # Panics
+    /// If `x` has fewer columns than the training inputs, as a matrix product of the wrong
+    /// shape does.
     pub fn predict_mean(&self, x: &ArrayView2<f64>) -> Array1<f64> {
         let c = self.correlations(x);
         c.dot(&self.gamma)
@@ -168,6 +173,9 @@ impl Kriging {
 
     /// The mean and the variance (at least zero) at each row of `x`: egobox-gp's
     /// `predict_valvar` of the same model.
+    ///
+    /// # Panics
+    /// If `x` has fewer columns than the training inputs.
     pub fn predict(&self, x: &ArrayView2<f64>) -> (Array1<f64>, Array1<f64>) {
         let c = self.correlations(x);
         let mean = c
