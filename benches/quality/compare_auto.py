@@ -225,13 +225,19 @@ def main():
                     args = ["optimise", "--algorithm", alg, "--evals", "6000", "--seed", str(seed)]
                     pts, at, wall = ce.orca(args, os.path.join(d, "o"))
                     hv = ce.running_hv(pts)
-                    res[alg].append((ce.time_to(hv, target, at), hv[-1], wall))
-            print("default", seed, res["auto"][-1], res["nsga2"][-1], flush=True)
-        lines += ["", f"`orca-opt optimise --evals 6000 --seed S` (hopa, all cores), auto against `--algorithm nsga2`: wall time [s] until pymoo's median hypervolume after 6,000 evaluations ({target:.4f}), the final hypervolume, and the whole run's wall time, per seed.", "",
-                  "| seed | auto: to target | auto: final HV | auto: wall | nsga2: to target | nsga2: final HV | nsga2: wall |", "|---|---|---|---|---|---|---|"]
+                    res[alg].append((ce.time_to(hv, target, at), hv[-1], wall, hv, at))
+            # auto's archive when NSGA-II's whole run has ended: the hypervolume of the
+            # designs auto had evaluated by that wall time.
+            _, _, _, hv_a, at_a = res["auto"][-1]
+            n_wall = res["nsga2"][-1][2]
+            done = [k for k in range(len(hv_a)) if at_a(k + 1) <= n_wall]
+            res["auto"][-1] += (hv_a[done[-1]] if done else 0.0,)
+            print("default", seed, [res["auto"][-1][i] for i in (0, 1, 2, 5)], [res["nsga2"][-1][i] for i in (0, 1, 2)], flush=True)
+        lines += ["", f"`orca-opt optimise --evals 6000 --seed S` (hopa, all cores), auto against `--algorithm nsga2`: wall time [s] until pymoo's median hypervolume after 6,000 evaluations ({target:.4f}), the final hypervolume, the whole run's wall time, and auto's hypervolume at the wall time NSGA-II's whole run took, per seed.", "",
+                  "| seed | auto: to target | auto: final HV | auto: wall | nsga2: to target | nsga2: final HV | nsga2: wall | auto: HV at nsga2's wall |", "|---|---|---|---|---|---|---|---|"]
         fmt = lambda v: "not reached" if v is None else f"{v:.2f}"
         for seed, a, n in zip(SEEDS, res["auto"], res["nsga2"]):
-            lines.append(f"| {seed} | {fmt(a[0])} | {a[1]:.4f} | {a[2]:.1f} | {fmt(n[0])} | {n[1]:.4f} | {n[2]:.1f} |")
+            lines.append(f"| {seed} | {fmt(a[0])} | {a[1]:.4f} | {a[2]:.1f} | {fmt(n[0])} | {n[1]:.4f} | {n[2]:.1f} | {a[5]:.4f} |")
     text = "\n".join(lines) + "\n"
     name = os.environ.get("AUTO_OUT", "auto-results.md")
     with open(os.path.join(os.path.dirname(os.path.abspath(__file__)), name), "w") as f:

@@ -144,7 +144,19 @@ pub struct Ego {
 
 /// Standard normal density and distribution.
 fn phi(z: f64) -> f64 {
-    (-0.5 * z * z).exp() / (2.0 * std::f64::consts::PI).sqrt()
+    exp_or_zero(-0.5 * z * z) / (2.0 * std::f64::consts::PI).sqrt()
+}
+
+/// `a.exp()`, with the zero it rounds to below -745.2 given without calling it: the
+/// library's underflow path (it sets errno) cost a tenth of the acquisition's time where
+/// most strips of the EHVI lie many deviations away. The same value either way.
+#[inline]
+pub(crate) fn exp_or_zero(a: f64) -> f64 {
+    if a < -745.2 {
+        0.0
+    } else {
+        a.exp()
+    }
 }
 
 fn big_phi(z: f64) -> f64 {
@@ -155,8 +167,8 @@ fn big_phi(z: f64) -> f64 {
 fn libm_erfc(x: f64) -> f64 {
     let z = x.abs();
     let t = 1.0 / (1.0 + 0.5 * z);
-    let r = t
-        * (-z * z - 1.265_512_23
+    let r = t * exp_or_zero(
+        -z * z - 1.265_512_23
             + t * (1.000_023_68
                 + t * (0.374_091_96
                     + t * (0.096_784_18
@@ -164,8 +176,8 @@ fn libm_erfc(x: f64) -> f64 {
                             + t * (0.278_868_07
                                 + t * (-1.135_203_98
                                     + t * (1.488_515_87
-                                        + t * (-0.822_152_23 + t * 0.170_872_77)))))))))
-            .exp();
+                                        + t * (-0.822_152_23 + t * 0.170_872_77)))))))),
+    );
     if x >= 0.0 {
         r
     } else {
@@ -198,24 +210,33 @@ fn expected_shortfall(a: f64, mu: f64, s: f64) -> f64 {
 /// assert!((e - (0.75 * 0.75 - 0.5 * 0.5)).abs() < 1e-12);
 /// ```
 pub fn ehvi_2d(front: &[[f64; 2]], r: [f64; 2], mu: [f64; 2], s: [f64; 2]) -> f64 {
-    let mut pts: Vec<[f64; 2]> = front
-        .iter()
-        .copied()
-        .filter(|p| p[0] < r[0] && p[1] < r[1])
-        .collect();
+    ehvi_strips(&strips(front.iter().copied(), r), r, mu, s)
+}
+
+/// The front's points below the reference point in `r`'s strips' order (by the first
+/// objective), the reference's corner last: what [`ehvi_2d`] cuts the region by, the same
+/// for every design an acquisition's search scores.
+fn strips(front: impl Iterator<Item = [f64; 2]>, r: [f64; 2]) -> Vec<[f64; 2]> {
+    let mut pts: Vec<[f64; 2]> = front.filter(|p| p[0] < r[0] && p[1] < r[1]).collect();
     pts.sort_by(|a, b| a[0].total_cmp(&b[0]));
+    pts.push([r[0], f64::NEG_INFINITY]);
+    pts
+}
+
+/// [`ehvi_2d`] over the [`strips`] of a front; each strip's left edge is the last one's
+/// right, so its shortfall is carried over rather than computed again.
+fn ehvi_strips(pts: &[[f64; 2]], r: [f64; 2], mu: [f64; 2], s: [f64; 2]) -> f64 {
     let mut total = 0.0;
     let mut lower = f64::NEG_INFINITY;
+    let mut at_lower = expected_shortfall(lower, mu[0], s[0]);
     let mut height = r[1];
-    for p in pts
-        .iter()
-        .chain(std::iter::once(&[r[0], f64::NEG_INFINITY]))
-    {
+    for p in pts {
         let upper = p[0];
         if upper > lower {
-            let width =
-                expected_shortfall(upper, mu[0], s[0]) - expected_shortfall(lower, mu[0], s[0]);
+            let at_upper = expected_shortfall(upper, mu[0], s[0]);
+            let width = at_upper - at_lower;
             total += width.max(0.0) * expected_shortfall(height, mu[1], s[1]);
+            at_lower = at_upper;
         }
         lower = upper;
         height = height.min(p[1]);
@@ -246,7 +267,8 @@ struct Parego<'a> {
 /// criterion, with `sd_scale` of the models' uncertainty.
 #[derive(Clone, Copy)]
 struct Criterion<'a> {
-    front: &'a [Vec<f64>],
+    /// The front's [`strips`] (two objectives).
+    strips: &'a [[f64; 2]],
     reference: &'a [f64],
     parego: Option<Parego<'a>>,
     sd_scale: f64,
@@ -518,7 +540,7 @@ impl Ego {
     /// [`Ego::acquisition`] of one chunk of rows.
     fn chunk_acquisition(&self, models: &Models, x: &Array2<f64>, c: Criterion) -> Vec<f64> {
         let Criterion {
-            front,
+            strips,
             reference,
             parego,
             sd_scale,
@@ -536,15 +558,12 @@ impl Ego {
                 let mu: Vec<f64> = mus.iter().map(|m| m[i]).collect();
                 let sd: Vec<f64> = sds.iter().map(|s| sd_scale * s[i]).collect();
                 let value = match parego {
-                    None => {
-                        let f2: Vec<[f64; 2]> = front.iter().map(|p| [p[0], p[1]]).collect();
-                        ehvi_2d(
-                            &f2,
-                            [reference[0], reference[1]],
-                            [mu[0], mu[1]],
-                            [sd[0], sd[1]],
-                        )
-                    }
+                    None => ehvi_strips(
+                        strips,
+                        [reference[0], reference[1]],
+                        [mu[0], mu[1]],
+                        [sd[0], sd[1]],
+                    ),
                     Some(p) => {
                         let mut ei = 0.0;
                         for z in p.draws {
@@ -588,8 +607,18 @@ impl Ego {
                 }
             })
             .collect();
+        // The strips are cut once a search, not once a design (ParEGO's criterion, for
+        // three objectives and more, needs none).
+        let front_strips = if parego.is_none() {
+            strips(
+                front.iter().map(|p| [p[0], p[1]]),
+                [reference[0], reference[1]],
+            )
+        } else {
+            Vec::new()
+        };
         let criterion = Criterion {
-            front,
+            strips: &front_strips,
             reference,
             parego,
             sd_scale,
@@ -1013,6 +1042,22 @@ mod tests {
         let mc = sum / n as f64;
         let exact = ehvi_2d(&front, r, mu, s);
         assert!((mc - exact).abs() < 3e-4, "{mc} against {exact}");
+    }
+
+    #[test]
+    fn the_exponential_shortcut_gives_the_exponential() {
+        // Every argument from -800 to -700 in steps of 0.01, and the edges themselves.
+        let args = (0..=10_000).map(|k| -800.0 + 0.01 * k as f64).chain([
+            -745.2,
+            -745.133_219_101_941_2,
+            -745.13,
+            -f64::MAX,
+            0.0,
+            1.0,
+        ]);
+        for a in args {
+            assert_eq!(exp_or_zero(a).to_bits(), a.exp().to_bits(), "at {a}");
+        }
     }
 
     #[test]

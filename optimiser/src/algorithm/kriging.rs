@@ -61,7 +61,7 @@ fn correlation(a: &[f64], b: &[f64]) -> f64 {
         product *= 1.0 + u + u * u / 3.0;
         sum += u;
     }
-    product * (-sum).exp()
+    product * super::ego::exp_or_zero(-sum)
 }
 
 impl Kriging {
