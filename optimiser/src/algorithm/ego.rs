@@ -148,8 +148,8 @@ fn phi(z: f64) -> f64 {
 }
 
 /// `a.exp()`, with the zero it rounds to below -745.2 given without calling it: the
-/// library's underflow path (it sets errno) cost a tenth of the acquisition's time where
-/// most strips of the EHVI lie many deviations away. The same value either way.
+/// library's underflow path (it sets errno) took about 6 % of an EGO run on zdt1, where
+/// most strips of the EHVI lie many deviations away. The same value either way (tested).
 #[inline]
 pub(crate) fn exp_or_zero(a: f64) -> f64 {
     if a < -745.2 {
