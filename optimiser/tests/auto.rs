@@ -5,7 +5,7 @@
 
 mod common;
 
-use common::{bin, cli_ok, dir, err, json, read, words, OutputWithin};
+use common::{bin, cli_ok, dir, err, json, read, says, words, OutputWithin};
 use std::path::Path;
 
 /// `optimise` on hopa with `extra`, into `d/out` (no --algorithm: the default).
@@ -169,12 +169,7 @@ fn a_measured_ratio_is_recorded_and_a_resumed_run_equals_an_uninterrupted_one() 
     let o = bin()
         .args(words(&format!("{line} --cost-ratio 4096"), &[&whole_dir]))
         .output_within();
-    assert_eq!(o.status.code(), Some(2), "{}", err(&o));
-    assert!(
-        err(&o).contains("--cost-ratio: checkpoint 512, now 4096"),
-        "{}",
-        err(&o)
-    );
+    says(&o, 2, &["--cost-ratio: checkpoint 512, now 4096"]);
     assert_eq!(read(&whole_dir.join("archive.csv")), before);
     let o = bin()
         .args(words(&format!("{line} --cost-ratio 500"), &[&whole_dir]))
@@ -187,12 +182,7 @@ fn a_measured_ratio_is_recorded_and_a_resumed_run_equals_an_uninterrupted_one() 
             &[&d.join("nsga2")],
         ))
         .output_within();
-    assert_eq!(o.status.code(), Some(2), "{}", err(&o));
-    assert!(
-        err(&o).contains("--cost-ratio applies to --algorithm auto only"),
-        "{}",
-        err(&o)
-    );
+    says(&o, 2, &["--cost-ratio applies to --algorithm auto only"]);
 }
 
 #[test]
