@@ -63,25 +63,26 @@ TEST_TMP=$(mktemp -d "${TMPDIR:-/tmp}/orca-tests.XXXXXX")
 export TMPDIR="$TEST_TMP"
 trap 'status=$?; stage_table "$status"; if [ "$status" -eq 0 ]; then rm -rf "$TEST_TMP"; else echo "the tests scratch folders are kept in $TEST_TMP" >&2; fi' EXIT
 
+# One build for every stage: the optimiser with its optional MPI feature (against MPICH),
+# so that the MPI tests (mpiexec.mpich -iface lo -n 3 and -n 1) run among the others
+# instead of rebuilding the workspace in a target folder of their own.
+export MPICC=mpicc.mpich
+MPI=(--features orca-optimiser/mpi)
 stage "cargo fmt --check"
 cargo fmt --all -- --check
-stage "cargo clippy"
-cargo clippy --workspace --all-targets --release -- -D warnings
-stage "cargo test"
-cargo test --workspace --release
+stage "cargo clippy (with and without the mpi feature)"
+cargo clippy --workspace --all-targets --release "${MPI[@]}" -- -D warnings
+cargo clippy --release -q -p orca-optimiser --lib --bins -- -D warnings
+stage "cargo test (MPI tests included)"
+cargo test --workspace --release "${MPI[@]}"
 stage "memcheck: 1000 FMU life cycles on 2 threads under valgrind"
 CARGO_TARGET_X86_64_UNKNOWN_LINUX_GNU_RUNNER="valgrind -q --error-exitcode=9 --leak-check=full --show-leak-kinds=definite,indirect --errors-for-leak-kinds=definite,indirect" \
   cargo test --release -q -p orca-rally-car --test memory_cycles -- --test-threads 1 --nocapture
 stage "memcheck: 60 FMI 3.0 life cycles (Co-Simulation and Model Exchange) under valgrind"
 FMI3_CYCLES=60 CARGO_TARGET_X86_64_UNKNOWN_LINUX_GNU_RUNNER="valgrind -q --error-exitcode=9 --leak-check=full --show-leak-kinds=definite,indirect --errors-for-leak-kinds=definite,indirect" \
-  cargo test --release -q --workspace --test fmi3_abi life_cycles -- --test-threads 1 --nocapture
+  cargo test --release -q --workspace "${MPI[@]}" --test fmi3_abi life_cycles -- --test-threads 1 --nocapture
 stage "package the FMU"
-cargo run --release -q -- export-fmu
-stage "MPI: feature mpi against MPICH, mpiexec.mpich -iface lo -n 3 and -n 1"
-export MPICC=mpicc.mpich
-cargo clippy --release -q -p orca-optimiser --features mpi --all-targets --target-dir target/mpi -- -D warnings
-cargo test --release -p orca-optimiser --features mpi --target-dir target/mpi --test mpi
-unset MPICC
+cargo run --release -q "${MPI[@]}" -- export-fmu
 stage "fmpy and browser tests"
 if [ ! -x .venv/bin/python ]; then
   python3 -m venv .venv

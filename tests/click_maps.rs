@@ -307,9 +307,22 @@ fn bad_click_settings_are_refused_naming_the_parameter_and_the_range() {
     assert_eq!(i.set_int("damper.front.lsc", 25), DISCARD);
     assert_eq!(i.call("fmi2ExitInitializationMode"), OK);
     assert_eq!(i.step(0.0, 1.6), OK);
-    let reference = criteria_after(&fmu, None, |i| with_clicks(i, [12; 4]));
-    assert!(
-        (i.get("objective.peak_pitch") - reference[0]).abs() > 1e-6,
-        "lsc = 20 is used"
-    );
+    // lsc = 20 is what ran: the same as an instance given the front map and lsc = 20 alone,
+    // bit for bit, and not what the map's other settings give (issue 42 item 18: compared
+    // with an instance whose rear map differed too).
+    let run: Vec<u64> = common::CRITERIA
+        .iter()
+        .map(|n| i.get(n).to_bits())
+        .collect();
+    let with_lsc = |lsc: i32| -> Vec<u64> {
+        criteria_after(&fmu, None, |j| {
+            assert_eq!(j.set_str("damper.front.clicks", front), OK);
+            assert_eq!(j.set_int("damper.front.lsc", lsc), OK);
+        })
+        .iter()
+        .map(|v| v.to_bits())
+        .collect()
+    };
+    assert_eq!(run, with_lsc(20), "lsc = 20 is used");
+    assert_ne!(run, with_lsc(12), "lsc = 20 is not the reference setting");
 }

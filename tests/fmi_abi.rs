@@ -380,6 +380,11 @@ fn snapshot_restores_in_another_process() {
 fn bad_values_are_rejected_and_the_old_value_kept() {
     let fmu = Fmu::load();
     let i = Inst::new(&fmu, None);
+    let (mass, height, profile) = (
+        i.get("vehicle.mass_body"),
+        i.get("road.height"),
+        i.get_int("road.profile"),
+    );
     for bad in [
         f64::NAN,
         f64::INFINITY,
@@ -397,6 +402,10 @@ fn bad_values_are_rejected_and_the_old_value_kept() {
     }
     assert_eq!(i.set("road.height", 0.6), DISCARD, "just above max");
     assert_eq!(i.set_int("road.profile", 5), DISCARD);
+    // Each rejected value left the one before it (read back from the same instance).
+    assert_eq!(i.get("vehicle.mass_body").to_bits(), mass.to_bits());
+    assert_eq!(i.get("road.height").to_bits(), height.to_bits());
+    assert_eq!(i.get_int("road.profile"), profile);
     assert_eq!(i.set("vehicle.mass_body", 1200.0), OK);
     assert_eq!(i.setup(Some(1.6)), OK);
     assert_eq!(i.call("fmi2EnterInitializationMode"), OK);

@@ -21,6 +21,8 @@ pub mod exit {
     pub const OUTPUT: u8 = 4;
     /// Interrupted (Ctrl-C) after writing the results so far; `--resume` continues.
     pub const INTERRUPTED: u8 = 130;
+    /// Standard output's reader closed the pipe (as a tool stopped by SIGPIPE: 128 + 13).
+    pub const CLOSED_PIPE: u8 = 141;
 }
 
 /// A bad argument (exit code 2).
@@ -172,6 +174,30 @@ fn marked<E: Marker + ?Sized>(e: &E) -> Option<u8> {
     }
 }
 
+/// Set when printing to standard output failed because its reader closed the pipe.
+static STDOUT_CLOSED: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+
+/// `println!` panics when standard output is a closed pipe (SIGPIPE is ignored in Rust
+/// programs, and must stay so: the isolated workers' pipes need EPIPE, not a signal). That
+/// panic is not a bug: it is kept from printing a backtrace, and `main` exits with the
+/// status of a tool stopped by SIGPIPE. Every other panic goes to the default hook.
+fn quiet_on_closed_stdout() {
+    let default = std::panic::take_hook();
+    std::panic::set_hook(Box::new(move |info| {
+        let message = info
+            .payload()
+            .downcast_ref::<String>()
+            .map(String::as_str)
+            .or_else(|| info.payload().downcast_ref::<&str>().copied())
+            .unwrap_or("");
+        if message.starts_with("failed printing to stdout") && message.contains("Broken pipe") {
+            STDOUT_CLOSED.store(true, std::sync::atomic::Ordering::SeqCst);
+        } else {
+            default(info);
+        }
+    }));
+}
+
 fn main() -> ExitCode {
     let cli = match Cli::try_parse() {
         Ok(c) => c,
@@ -184,6 +210,7 @@ fn main() -> ExitCode {
         // SAFETY: set before any other thread starts; worker processes inherit it.
         unsafe { std::env::set_var("ORCA_MAX_UNPACKED", n.to_string()) };
     }
+    quiet_on_closed_stdout();
     let result = std::panic::catch_unwind(|| match cli.command {
         Command::Info(a) => commands::info(a),
         Command::Simulate(a) => commands::simulate(a),
@@ -215,6 +242,12 @@ fn main() -> ExitCode {
                 eprintln!("  caused by: {cause}");
             }
             ExitCode::from(exit_code(&err))
+        }
+        Err(_) if STDOUT_CLOSED.load(std::sync::atomic::Ordering::SeqCst) => {
+            // The reader of standard output went away (`orca-opt info | head -2`): exit as a
+            // command-line tool killed by SIGPIPE does, quietly, once the run's folders are
+            // cleaned up by the unwinding.
+            ExitCode::from(exit::CLOSED_PIPE)
         }
         Err(_) => {
             eprintln!("error: internal error (a bug in orca-opt); please report it with the command line used");

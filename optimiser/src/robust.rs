@@ -306,6 +306,9 @@ fn sobol_points(dims: usize, n: usize) -> Vec<Vec<f64>> {
     out
 }
 
+/// The most samples a sample set may have (a grid's product of points included).
+pub const MAX_SAMPLES: usize = 100_000;
+
 /// Draws the sample set of `settings`: `samples` points (for [`Plan::Grid`], every
 /// combination; `samples` is then ignored), each one value per setting, from `seed`. The
 /// same seed gives the same set.
@@ -332,6 +335,29 @@ pub fn draw(
     }
     if plan != Plan::Grid && samples == 0 {
         return Err("samples = 0: a robust problem needs at least one sample".into());
+    }
+    // Sizes are checked before anything is allocated: each sample is a simulation of every
+    // design, so a set past MAX_SAMPLES is a mistake, not a plan.
+    if plan != Plan::Grid && samples > MAX_SAMPLES {
+        return Err(format!(
+            "samples = {samples}: at most {MAX_SAMPLES} samples (each one a simulation of every design)"
+        ));
+    }
+    if plan == Plan::Grid {
+        let mut product: usize = 1;
+        for (k, d) in settings.iter().enumerate() {
+            let n = match d {
+                Distribution::Grid { points, .. } => *points,
+                Distribution::Choice { values } => values.len(),
+                _ => 1,
+            };
+            product = product.checked_mul(n).filter(|&p| p <= MAX_SAMPLES).ok_or_else(|| {
+                format!(
+                    "uncertain setting {}: the full grid would have more than {MAX_SAMPLES} samples (each one a simulation of every design)",
+                    k + 1
+                )
+            })?;
+        }
     }
     let unit: Vec<Vec<f64>> = match plan {
         Plan::LatinHypercube => {
@@ -471,6 +497,44 @@ impl OverSamples {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Sizes no machine can hold are refused before anything is allocated (issue 43: a
+    /// capacity-overflow panic, an abort at 8 GB, a minute's silence).
+    #[test]
+    fn sample_sets_too_large_are_refused_before_allocation() {
+        let speed = Distribution::Uniform {
+            lower: 20.0,
+            upper: 30.0,
+        };
+        for n in [usize::MAX, 1_000_000_000, MAX_SAMPLES + 1] {
+            for plan in [Plan::LatinHypercube, Plan::Sobol] {
+                let e = draw(plan, std::slice::from_ref(&speed), n, 1).unwrap_err();
+                assert!(e.contains(&format!("samples = {n}: at most 100000")), "{e}");
+            }
+        }
+        let grid = |points| Distribution::Grid {
+            lower: 0.0,
+            upper: 1.0,
+            points,
+        };
+        let e = draw(Plan::Grid, &[grid(usize::MAX)], 0, 1).unwrap_err();
+        assert!(e.contains("more than 100000 samples"), "{e}");
+        let e = draw(Plan::Grid, &[grid(1000), grid(1000)], 0, 1).unwrap_err();
+        assert!(e.starts_with("uncertain setting 2: the full grid"), "{e}");
+        // At the limit, the set is drawn.
+        assert_eq!(
+            draw(Plan::Grid, &[grid(1000), grid(100)], 0, 1)
+                .unwrap()
+                .len(),
+            MAX_SAMPLES
+        );
+        assert_eq!(
+            draw(Plan::LatinHypercube, &[speed], MAX_SAMPLES, 1)
+                .unwrap()
+                .len(),
+            MAX_SAMPLES
+        );
+    }
 
     #[test]
     fn summaries_over_samples_equal_numpys() {

@@ -498,7 +498,7 @@ pub fn stop_requested() -> bool {
 mod injected {
     use std::sync::atomic::{AtomicU64, Ordering};
 
-    static SEEN: [AtomicU64; 2] = [AtomicU64::new(0), AtomicU64::new(0)];
+    static SEEN: [AtomicU64; 3] = [AtomicU64::new(0), AtomicU64::new(0), AtomicU64::new(0)];
 
     fn at(which: usize, name: &str, generation: u64) -> bool {
         let Ok(v) = std::env::var(name) else {
@@ -529,6 +529,13 @@ mod injected {
                     break;
                 }
                 std::thread::sleep(std::time::Duration::from_millis(1));
+            }
+        }
+        if at(2, "ORCA_OPT_TEST_PAUSE_AFTER_GENERATION", generation) {
+            // Holds the run after this generation's checkpoint (for ten minutes at most),
+            // so that a test can kill a process of the job while it certainly runs.
+            for _ in 0..6_000 {
+                std::thread::sleep(std::time::Duration::from_millis(100));
             }
         }
     }

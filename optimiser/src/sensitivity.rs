@@ -174,6 +174,54 @@ pub fn correlation(rows: &[Vec<f64>]) -> Vec<Vec<f64>> {
         .collect()
 }
 
+/// What a strong correlation between two criteria means for the choice of objectives, one
+/// sentence per pair with |r| of at least 0.9, from a correlation matrix such as
+/// [`correlation`]'s. Positive: minimising one minimises the other, so one of them is enough
+/// as an objective. Negative: minimising one worsens the other, a trade-off, so both belong
+/// among the objectives.
+///
+/// ```
+/// use orca_optimiser::sensitivity::correlation_findings;
+/// let names = ["a".to_string(), "b".to_string(), "c".to_string()];
+/// let corr = vec![
+///     vec![1.0, 0.95, -0.92],
+///     vec![0.95, 1.0, 0.1],
+///     vec![-0.92, 0.1, 1.0],
+/// ];
+/// let f = correlation_findings(&names, &corr, |r| format!("{r}"));
+/// assert_eq!(f.len(), 2);
+/// assert!(f[0].starts_with("a and b move together (r = 0.95)"));
+/// assert!(f[1].starts_with("a and c trade off against each other (r = -0.92)"));
+/// ```
+pub fn correlation_findings(
+    names: &[String],
+    corr: &[Vec<f64>],
+    show: impl Fn(f64) -> String,
+) -> Vec<String> {
+    let mut out = Vec::new();
+    for i in 0..names.len() {
+        for j in i + 1..names.len() {
+            let r = corr[i][j];
+            if r >= 0.9 {
+                out.push(format!(
+                    "{} and {} move together (r = {}): one of them is enough as an objective",
+                    names[i],
+                    names[j],
+                    show(r)
+                ));
+            } else if r <= -0.9 {
+                out.push(format!(
+                    "{} and {} trade off against each other (r = {}): minimising one worsens the other, so both belong among the objectives",
+                    names[i],
+                    names[j],
+                    show(r)
+                ));
+            }
+        }
+    }
+    out
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -104,6 +104,48 @@ pub fn sig4(x: f64) -> String {
     format!("{rounded:.decimals$}")
 }
 
+/// A design variable's value as the pages show it: a variable with discrete values (clicks,
+/// `step` given) as the whole number or multiple of its step it is, any other with four
+/// significant digits ([`sig4`]).
+///
+/// ```
+/// use orca_optimiser::web::value_text;
+/// assert_eq!(value_text(2.0, Some(1.0)), "2");
+/// assert_eq!(value_text(24.0, Some(1.0)), "24");
+/// assert_eq!(value_text(0.5, Some(0.25)), "0.5");
+/// assert_eq!(value_text(1.491523, None), "1.492");
+/// assert_eq!(value_text(24.0, None), "24.00");
+/// ```
+pub fn value_text(x: f64, step: Option<f64>) -> String {
+    match step {
+        Some(h) if h > 0.0 && x.is_finite() && ((x / h).round() * h - x).abs() <= 1e-9 * h => {
+            // The shortest decimal that reads back as the value, never an exponent.
+            let text = format!("{x}");
+            if text.contains('e') {
+                sig4(x)
+            } else {
+                text
+            }
+        }
+        _ => sig4(x),
+    }
+}
+
+/// The first clause of a variable's description, as a table's "meaning" column shows it
+/// (up to the first comma, semicolon or parenthesis).
+///
+/// ```
+/// use orca_optimiser::web::brief;
+/// assert_eq!(brief("Front adjuster d1: low-speed compression multiplier"), "Front adjuster d1: low-speed compression multiplier");
+/// assert_eq!(brief("Rear lsc adjuster of the map, clicks from closed (-1: reference)"), "Rear lsc adjuster of the map");
+/// ```
+pub fn brief(description: &str) -> &str {
+    let end = description
+        .find([',', ';', '('])
+        .unwrap_or(description.len());
+    description[..end].trim_end()
+}
+
 /// One HTML page of a report: headings, text, tables, static figures and plotly figures.
 ///
 /// ```

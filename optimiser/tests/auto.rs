@@ -22,6 +22,47 @@ fn number(v: &serde_json::Value) -> f64 {
     v.as_f64().unwrap_or_else(|| panic!("not a number: {v}"))
 }
 
+/// The default search as a user runs it (no --cost-ratio) takes its cost ratio from the
+/// problem, never from a clock: one thread on an idle machine and eight threads on two
+/// cores kept busy give the same bytes (issue 42 item 1: the timed ratio was 512 with one
+/// thread and 4096 with eight, and moved with the machine's load).
+#[test]
+fn the_default_search_gives_one_result_whatever_the_threads_and_the_load() {
+    let d = dir("auto-default");
+    let idle = optimise(&d, "idle", "--threads 1");
+    let stop = std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false));
+    let busy: Vec<_> = (0..4)
+        .map(|_| {
+            let stop = stop.clone();
+            std::thread::spawn(move || {
+                let mut x = 0u64;
+                while !stop.load(std::sync::atomic::Ordering::Relaxed) {
+                    x = x.wrapping_mul(6364136223846793005).wrapping_add(1);
+                }
+                x
+            })
+        })
+        .collect();
+    let loaded = optimise(&d, "loaded", "--threads 8");
+    stop.store(true, std::sync::atomic::Ordering::Relaxed);
+    for b in busy {
+        b.join().unwrap();
+    }
+    for f in ["archive.csv", "pareto.csv"] {
+        assert_eq!(
+            read(&d.join("idle").join(f)),
+            read(&d.join("loaded").join(f)),
+            "{f}"
+        );
+    }
+    assert_eq!(idle["portfolio"], loaded["portfolio"]);
+    let p = &idle["portfolio"];
+    // 512 model predictions per simulation of the bundled car, one simulation a design.
+    assert_eq!(p["cost_ratio"], 512.0, "{p}");
+    assert!(p["evaluation_seconds"].is_null() && p["prediction_seconds"].is_null());
+    assert!(number(&p["surrogate_designs"]) > 0.0, "{p}");
+}
+
 #[test]
 fn auto_is_the_default_and_its_result_does_not_depend_on_the_threads() {
     let d = dir("auto-threads");
@@ -118,7 +159,7 @@ fn the_share_follows_the_cost_ratio() {
 #[test]
 fn a_measured_ratio_is_recorded_and_a_resumed_run_equals_an_uninterrupted_one() {
     let d = dir("auto-resume");
-    let measured = optimise(&d, "measured", "--threads 1");
+    let measured = optimise(&d, "measured", "--threads 1 --cost-ratio measure");
     let p = &measured["portfolio"];
     let (e, r) = (number(&p["evaluation_seconds"]), number(&p["cost_ratio"]));
     assert!(e > 0.0 && e < 1.0, "{p}");
@@ -195,9 +236,10 @@ fn a_cheap_test_problem_is_left_to_the_evolutionary_search() {
     );
     let s = json(&out.join("summary.json"));
     let p = &s["portfolio"];
-    // ZDT1 costs microseconds: the models are not even timed.
-    assert!(number(&p["evaluation_seconds"]) < 2e-4, "{p}");
-    assert!(p["prediction_seconds"].is_null());
+    // A test problem's modelled cost is that of a prediction: the models are never timed
+    // (issue 42 item 16: this asserted the first batch's wall time, clock-dependent).
+    assert_eq!(p["cost_ratio"], 1.0, "{p}");
+    assert!(p["evaluation_seconds"].is_null() && p["prediction_seconds"].is_null());
     assert_eq!(p["surrogate_allowed"], false);
     assert_eq!(p["surrogate_designs"], 0);
     // And it converges as NSGA-II does: within 10 % of its hypervolume beside it.

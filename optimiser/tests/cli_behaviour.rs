@@ -339,3 +339,38 @@ fn simulate_takes_a_design_from_the_optimiser_and_overlays_set0() {
         &["ROW must be a row number from 1, got 0"],
     );
 }
+
+/// Standard output closed by its reader (`orca-opt info | head -2`): the command stops
+/// quietly with the status of a tool stopped by SIGPIPE, without a panic message or the
+/// "internal error" line (issue 42 item 3: it printed "panicked at ... Broken pipe").
+#[test]
+fn a_closed_standard_output_ends_the_command_quietly() {
+    let d = tmp("closed-pipe");
+    let sim = d.join("sim");
+    for args in [
+        vec!["info".to_string()],
+        vec![
+            "simulate".into(),
+            "--scenario".into(),
+            "hopa".into(),
+            "--out".into(),
+            sim.to_str().unwrap().into(),
+        ],
+    ] {
+        let mut child = bin()
+            .args(&args)
+            .stdout(std::process::Stdio::piped())
+            .stderr(std::process::Stdio::piped())
+            .spawn()
+            .unwrap();
+        // The reader goes away before the command prints its first line.
+        drop(child.stdout.take());
+        let o = common::wait_within(child, std::time::Duration::from_secs(120));
+        let e = err(&o);
+        assert_eq!(o.status.code(), Some(141), "{args:?}: {e}");
+        assert!(
+            !e.contains("panicked") && !e.contains("internal error"),
+            "{args:?}: {e}"
+        );
+    }
+}

@@ -5,7 +5,7 @@
 //! an interrupted fit resumes to the same answer, and bad input is refused by name.
 
 mod common;
-use common::{cli, cli_ok, dir as tmp, err, json, run, says, words};
+use common::{cli, cli_ok, dir as tmp, err, json, read, run, says, words};
 use rand::{Rng, SeedableRng};
 use std::path::{Path, PathBuf};
 
@@ -302,6 +302,42 @@ fn an_interrupted_fit_resumes_to_the_same_answer() {
         .unwrap();
     says(&o, 130, &["continue with --resume"]);
     assert!(parts.join("checkpoint.json").exists() && !parts.join("fit.json").exists());
+    // An edited checkpoint is refused by what is wrong and left as it is (issue 43: a
+    // short point panicked "range end index 4 out of range").
+    let original = read(&parts.join("checkpoint.json"));
+    let cp: serde_json::Value = serde_json::from_str(&original).unwrap();
+    let n = cp["starts"][0].as_array().unwrap().len();
+    let mut short = cp.clone();
+    short["starts"][0].as_array_mut().unwrap().pop();
+    let mut far = cp.clone();
+    far["starts"][0][0] = serde_json::json!(1e300);
+    let mut nan_lambda = cp.clone();
+    nan_lambda["done"] = serde_json::json!([]);
+    nan_lambda["current"] = serde_json::json!({"x": cp["starts"][0], "ssr": null, "lambda": -1.0, "iterations": 0, "evaluations": 0, "stopped": null});
+    for (edited, needle) in [
+        (
+            short,
+            format!("start 1 has {} values, the fit estimates {n}", n - 1),
+        ),
+        (
+            far,
+            "start 1: value 1 is 1e300, outside its bounds".to_string(),
+        ),
+        (
+            nan_lambda,
+            "the search under way: its damping -1 is not a positive number".to_string(),
+        ),
+    ] {
+        let text = serde_json::to_string(&edited).unwrap();
+        std::fs::write(parts.join("checkpoint.json"), &text).unwrap();
+        let o = cli(
+            "fit --problem {} --out {} --starts 1 --resume",
+            &[&problem, &parts],
+        );
+        says(&o, 2, &[&needle, "the checkpoint is left as it is"]);
+        assert_eq!(read(&parts.join("checkpoint.json")), text);
+    }
+    std::fs::write(parts.join("checkpoint.json"), &original).unwrap();
     cli_ok(
         "fit --problem {} --out {} --starts 1 --resume",
         &[&problem, &parts],

@@ -722,13 +722,10 @@ fn bad_values_are_refused_and_change_nothing() {
                 "{name} = {x}: {}",
                 i.last_log()
             );
-            // Nothing changed: a new instance of the same state reads the same value.
-            let fresh = I::in_state(Kind::Cs, St::Instantiated);
-            assert_eq!(
-                fresh.get_f64(&[*v]).1[0].to_bits(),
-                before[0].to_bits(),
-                "{name}"
-            );
+            // Nothing changed: the same instance reads the value it had before.
+            let (status, after) = i.get_f64(&[*v]);
+            assert_eq!(status, OK, "{name}: {}", i.last_log());
+            assert_eq!(after[0].to_bits(), before[0].to_bits(), "{name}");
             refused += 1;
         }
     }

@@ -47,8 +47,8 @@ fn with_out(args: &[OsString], out: &Path) -> Vec<OsString> {
 #[test]
 fn ranks_give_the_single_process_result() {
     let d = common::dir("mpi-same");
-    // NSGA-II, and auto with a given cost ratio (the surrogate's iterations among the
-    // generations).
+    // NSGA-II, auto with a given cost ratio (the surrogate's iterations among the
+    // generations), and the default.
     for (name, line) in [
         (
             "nsga2",
@@ -57,6 +57,12 @@ fn ranks_give_the_single_process_result() {
         (
             "auto",
             "optimise --evals 200 --pop 20 --seed 4 --threads 2 --cost-ratio 256",
+        ),
+        // The default search as a user runs it: its cost ratio is the problem's, never
+        // timed, so ranks and one process take the same decisions (issue 42 item 1).
+        (
+            "default",
+            "optimise --evals 200 --pop 20 --seed 4 --threads 2",
         ),
     ] {
         let d = d.join(name);
@@ -165,22 +171,25 @@ fn a_lost_rank_aborts_the_job_and_resume_finishes_it() {
     let out: PathBuf = d.join("job");
     let mut a = with_out(&args, &out);
     a.push("--mpi".into());
+    // The leader holds the run after generation 3's checkpoint, so the job cannot end
+    // before the kill whatever the machine's speed.
     let job = Command::new("mpiexec.mpich")
         .args(["-iface", "lo", "-n", "3", opt()])
         .args(&a)
+        .env("ORCA_OPT_TEST_PAUSE_AFTER_GENERATION", "3")
         .stdout(std::process::Stdio::piped())
         .stderr(std::process::Stdio::piped())
         .spawn()
         .unwrap();
     let t0 = std::time::Instant::now();
-    // Kill when the checkpoint reports generation 3 of 75 (polled: no fixed delay).
+    // Kill when the checkpoint reports generation 3 of 75.
     let checkpoint = out.join("checkpoint.bin");
     while orca_optimiser::run::read_checkpoint(&checkpoint).map_or(0, |s| s.generation) < 3 {
         assert!(
             t0.elapsed().as_secs() < 120,
             "no checkpoint of generation 3"
         );
-        std::thread::sleep(std::time::Duration::from_millis(2));
+        std::thread::sleep(std::time::Duration::from_millis(20));
     }
     let victims = rank_pids(1, &out);
     assert!(!victims.is_empty(), "rank 1 not found");
@@ -196,6 +205,7 @@ fn a_lost_rank_aborts_the_job_and_resume_finishes_it() {
         String::from_utf8_lossy(&o.stdout).into_owned() + &String::from_utf8_lossy(&o.stderr);
     assert!(text.contains("BAD TERMINATION"), "{text}");
     let saved = orca_optimiser::run::read_checkpoint(&checkpoint).unwrap();
+    assert_eq!(saved.generation, 3);
     assert!(saved.evaluations >= 120 && saved.evaluations < 3000);
     let r = single(&[&args[..], &words("--resume --out {}", &[&out])].concat());
     assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));

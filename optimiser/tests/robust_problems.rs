@@ -14,6 +14,40 @@ use std::path::{Path, PathBuf};
 use std::process::Output;
 use std::sync::Arc;
 
+/// Checks, independently of the tool's own "bit for bit" sentence and "equal" column, that
+/// the simulation in `sim` of design `which` of the run in `run` reproduced every stored
+/// objective and raw value of summary.json exactly.
+fn assert_reproduced_exactly(run: &Path, which: &str, sim: &Path) {
+    let summary = json(&run.join("summary.json"));
+    let e = &summary[which];
+    let stored: Vec<f64> = e["w"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .chain(e["raw"].as_array().unwrap())
+        .map(|v| v.as_f64().unwrap())
+        .collect();
+    let table = common::csv(&sim.join("reproduction.csv"));
+    assert_eq!(
+        table[0],
+        ["design", "quantity", "stored", "reproduced", "equal"]
+    );
+    assert_eq!(
+        table.len() - 1,
+        stored.len(),
+        "{which}: rows of reproduction.csv"
+    );
+    for (r, want) in table[1..].iter().zip(&stored) {
+        let got: f64 = r[3].parse().unwrap();
+        assert_eq!(
+            got.to_bits(),
+            want.to_bits(),
+            "{which} {}: {got} against {want}",
+            r[1]
+        );
+    }
+}
+
 fn example(name: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("examples")
@@ -198,6 +232,9 @@ fn relative_tolerances_scale_the_design_and_set0_alike() {
     let spec: ProblemSpec = toml::from_str(&text).unwrap();
     let mut p = FmuProblem::new(fmu.clone(), spec).unwrap();
     p.normalise_by_baseline().unwrap();
+    // A tolerance on the design changes every sample's simulation, though no scenario
+    // setting is sampled: two simulations a design (issue 42 item 4: counted as one).
+    assert_eq!(p.simulations_per_design(), 2);
     let mut w = p.make_worker().unwrap();
     let e = p.evaluate(&mut w, &x);
     let factors = [[0.1, 0.0, -0.04, 0.02], [-0.04, 0.05, 0.0, 0.1]];
@@ -295,6 +332,7 @@ fn a_robust_run_keeps_its_samples_reproduces_and_resumes_after_sigkill() {
     );
     let said = String::from_utf8_lossy(&o.stdout);
     assert!(said.contains("reproduced bit for bit"), "{said}");
+    assert_reproduced_exactly(&reference, "set1", &d.join("sim"));
     // A checkpoint of other samples is not resumed: the speed range changed.
     let narrower = d.join("narrower.toml");
     std::fs::write(
@@ -498,6 +536,23 @@ fn robustness_sweeps_compare_with_set0_at_each_point() {
         ]
     );
     assert_eq!(rows.len(), 1 + 2 * 4);
+    // A tolerance on the dampers: the count printed is the simulations made, one per row
+    // of robustness.csv (issue 42 item 4: "2 simulations" for 128 rows).
+    let tol = d.join("tol");
+    let o = cli_ok(
+        "robustness --design {} --samples 6 --tolerance damper.*=5 --out {}",
+        &[
+            &format!("{}:knee", run_dir.join("summary.json").display()),
+            &tol,
+        ],
+    );
+    let tol_rows = common::csv(&tol.join("robustness.csv")).len() - 1;
+    assert_eq!(tol_rows, 2 * 6);
+    assert!(
+        err(&o).contains(&format!(": {tol_rows} simulations on")),
+        "{}",
+        err(&o)
+    );
     let (_t, fmu) = common::bundled_fmu();
     let s = json(&run_dir.join("summary.json"));
     let names: Vec<String> = ["front", "rear"]
@@ -563,6 +618,7 @@ fn every_algorithm_runs_robust_problems() {
             "{algorithm}: {}",
             String::from_utf8_lossy(&o.stdout)
         );
+        assert_reproduced_exactly(&out, "knee", &d.join(format!("{algorithm}-sim")));
     }
     let _ = std::fs::remove_dir_all(&d);
 }

@@ -153,3 +153,84 @@ fn a_problem_file_supplies_variables_and_criteria() {
     assert_eq!(bad.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&bad.stderr).contains("--samples must be at least 2"));
 }
+
+/// The advice for strongly correlated criteria follows the sign of r: every pair with
+/// |r| >= 0.9 in correlation.csv gets one line, "move together" only for r > 0 and "trade
+/// off" only for r < 0 (issue 42 item 2: r = -0.90 was called redundant).
+#[test]
+fn strongly_correlated_criteria_get_advice_by_the_sign_of_r() {
+    let d = tmp("advice");
+    let o = common::bin()
+        .args(words(
+            "sensitivity --scenario hopa --valves 4 --samples 10 --out {}",
+            &[&d],
+        ))
+        .output_within();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let out = String::from_utf8_lossy(&o.stdout).to_string();
+    let (header, rows) = table(&d.join("correlation.csv"));
+    let names = &header[1..];
+    let mut strong = 0;
+    for (i, row) in rows.iter().enumerate() {
+        for j in i + 1..names.len() {
+            let r: f64 = row[j + 1].parse().unwrap();
+            let together = format!("{} and {} move together", names[i], names[j]);
+            let trade = format!("{} and {} trade off against each other", names[i], names[j]);
+            if r >= 0.9 {
+                strong += 1;
+                assert!(
+                    out.contains(&together) && !out.contains(&trade),
+                    "{r}: {out}"
+                );
+            } else if r <= -0.9 {
+                strong += 1;
+                assert!(
+                    out.contains(&trade) && !out.contains(&together),
+                    "{r}: {out}"
+                );
+            } else {
+                assert!(
+                    !out.contains(&trade) && !out.contains(&together),
+                    "{r}: {out}"
+                );
+            }
+        }
+    }
+    // The sample has negatively correlated pairs (peak pitch and rear compression, r about
+    // -0.9), so the test sees both kinds of advice.
+    assert!(out.contains("trade off against each other"), "{out}");
+    assert!(strong >= 2, "{out}");
+}
+
+/// The report's effects count is the whole number it is ("10", not "10.00": issue 42
+/// item 5), every other number four significant digits.
+#[test]
+fn the_report_shows_the_effects_count_as_a_whole_number() {
+    let d = tmp("counts");
+    let o = common::bin()
+        .args(words(
+            "sensitivity --scenario hopa --valves 1 --samples 3 --out {}",
+            &[&d],
+        ))
+        .output_within();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let html = std::fs::read_to_string(d.join("report.html")).unwrap();
+    let (header, rows) = table(&d.join("sensitivity.csv"));
+    let effects = header.iter().position(|h| h == "effects").unwrap();
+    let n = &rows[0][effects];
+    assert_eq!(n, "3");
+    // The row of the first criterion and variable, as the page shows it.
+    let row = format!("<td>{}</td><td>{}</td>", rows[0][0], rows[0][1]);
+    let at = html
+        .find(&row)
+        .unwrap_or_else(|| panic!("{row} not in the page"));
+    let cells: Vec<&str> = html[at..]
+        .split("</tr>")
+        .next()
+        .unwrap()
+        .split("<td>")
+        .skip(1)
+        .map(|c| c.trim_end_matches("</td>"))
+        .collect();
+    assert_eq!(cells[effects], "3", "{cells:?}");
+}

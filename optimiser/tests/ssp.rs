@@ -96,13 +96,21 @@ fn optimise(out: &Path) {
     );
 }
 
+/// The `objective.NAME VALUE` lines `simulate` printed: never none, so that two runs that
+/// print no objectives do not compare equal.
 fn objectives(o: &std::process::Output) -> Vec<String> {
     assert!(o.status.success(), "{}", err(o));
-    String::from_utf8_lossy(&o.stdout)
+    let lines: Vec<String> = String::from_utf8_lossy(&o.stdout)
         .lines()
         .filter(|l| l.starts_with("objective."))
         .map(|l| l.split_whitespace().take(2).collect::<Vec<_>>().join(" "))
-        .collect()
+        .collect();
+    assert!(
+        lines.len() >= 2,
+        "no objective lines: {}",
+        String::from_utf8_lossy(&o.stdout)
+    );
+    lines
 }
 
 #[test]

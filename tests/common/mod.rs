@@ -27,11 +27,26 @@ pub fn criteria_after(fmu: &Fmu, resources: Option<&str>, prepare: impl Fn(&Inst
     CRITERIA.map(|n| i.get(n))
 }
 
-/// The largest relative deviation of `a` from `b`.
+/// The largest relative deviation of `a` from `b`: infinite where either is not a finite
+/// number or the lengths differ, so that a NaN never passes as no deviation.
 pub fn largest_deviation(a: &[f64], b: &[f64]) -> f64 {
+    if a.len() != b.len() {
+        return f64::INFINITY;
+    }
     a.iter()
         .zip(b)
-        .map(|(x, y)| (x - y).abs() / y.abs())
+        .map(|(x, y)| {
+            if x.is_finite() && y.is_finite() {
+                let d = (x - y).abs() / y.abs();
+                if d.is_nan() {
+                    0.0 // both zero
+                } else {
+                    d
+                }
+            } else {
+                f64::INFINITY
+            }
+        })
         .fold(0.0, f64::max)
 }
 

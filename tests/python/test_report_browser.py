@@ -313,3 +313,44 @@ def test_setup_sheet_prints_one_a4_page_per_setup_with_its_clicks(browser, tmp_p
         text = " ".join(printed.extract_text().split())
         assert f"Setup {row[0]}" in text
         assert re.findall(r"(?:compression|rebound)\) (\d+) ", text) == [row[k] for k in adjusters], (row[0], text)
+
+
+def test_clicks_show_as_whole_numbers_and_adjusters_say_what_they_are(browser, tmp_path):
+    """Issue 42 items 5 and 6: a clicks run's report panel and setup page's Adjusters table
+    show clicks as whole numbers ("2", not "2.000"; range "0 .. 24"), and every adjuster
+    with what it means (the FMU's description)."""
+    out = tmp_path / "clicks-pages"
+    subprocess.run([OPT, "optimise", "--algorithm", "nsga2", "--problem", os.path.join(ROOT, "optimiser", "examples", "clicks.toml"),
+                    "--evals", "200", "--pop", "20", "--seed", "3", "--force", "--out", str(out)],
+                   check=True, capture_output=True)
+    with open(out / "setups.csv") as f:
+        rows = list(csv.reader(f))
+    header = rows[0]
+    set1 = next(r for r in rows[1:] if r[0] == "set1")
+    clicks = {h: set1[k] for k, h in enumerate(header) if re.fullmatch(r"damper\.(front|rear)\.(lsc|hsc|lsr|hsr)", h)}
+    assert len(clicks) == 8 and all(re.fullmatch(r"\d+", v) for v in clicks.values()), clicks
+    page, errors, _ = open_page(browser, out / "setup-set1.html")
+    assert errors == []
+    table = page.locator("h2:text-is('Adjusters') + .tablewrap table")
+    assert table.count() == 1
+    seen = {}
+    for tr in table.locator("tbody tr").all():
+        cells = [c.inner_text() for c in tr.locator("td").all()]
+        seen[cells[0]] = cells
+    for name, value in clicks.items():
+        cells = seen[name]
+        # variable, meaning, set1, set0, range, bound
+        assert cells[1], cells
+        assert cells[2] == value, cells
+        assert re.fullmatch(r"\d+", cells[3]), cells
+        assert re.fullmatch(r"\d+ \.\. \d+", cells[4]), cells
+    page.close()
+    page, errors, _ = open_page(browser, out / "report.html")
+    assert errors == []
+    page.evaluate("window.orcaReport.select(-1, 'set1')")
+    panel = page.inner_text("#selected")
+    for name, value in clicks.items():
+        line = next(l for l in panel.splitlines() if l.startswith(name))
+        assert line.split("\t")[1] == value, line
+        assert "(" in line.split("\t")[0], line
+    page.close()

@@ -64,7 +64,7 @@ pub fn benchmark(a: BenchmarkArgs) -> Result<()> {
     };
     let settings = a.search.settings(a.objectives, "nsga2")?;
     let algorithm = settings.algorithm.clone();
-    let cost_ratio = a.search.cost_ratio_for(&algorithm)?;
+    let cost_ratio = a.search.cost_ratio_for(&algorithm, &problem)?;
     if a.batch == Some(0) {
         return Err(usage("--batch must be at least 1"));
     }

@@ -232,6 +232,27 @@ pub(crate) fn file_parameters(
     }
 }
 
+/// `--cost-ratio`: a positive number, or `measure`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum CostRatio {
+    /// An evaluation's cost in model predictions, as given.
+    Given(f64),
+    /// Timed on the run's first batch.
+    Measure,
+}
+
+pub(crate) fn parse_cost_ratio(s: &str) -> std::result::Result<CostRatio, String> {
+    match s.trim() {
+        "measure" => Ok(CostRatio::Measure),
+        t => match t.parse::<f64>() {
+            Ok(r) if r > 0.0 && r.is_finite() => Ok(CostRatio::Given(r)),
+            _ => Err(format!(
+                "must be a positive number or \"measure\", got {s:?}"
+            )),
+        },
+    }
+}
+
 /// `--seed`: a whole number >= 0, with the reason when not.
 pub(crate) fn parse_seed(s: &str) -> std::result::Result<u64, String> {
     s.trim()
@@ -343,7 +364,9 @@ pub fn export_fmu(out: &Path, fmi: &str, add_binaries: &[String]) -> Result<()> 
 pub struct SearchArgs {
     #[arg(long, value_parser = algorithm_parser(), help = algorithm_help(), overrides_with = "algorithm")]
     pub algorithm: Option<String>,
-    /// Evaluation budget (simulations; may be raised on --resume).
+    /// Evaluation budget: designs evaluated (one simulation each per scenario, and per
+    /// sample in a robust problem; summary.json counts the simulations); may be raised on
+    /// --resume.
     #[arg(long, default_value_t = 6000, allow_negative_numbers = true)]
     pub evals: i64,
     /// Population size.
@@ -352,11 +375,12 @@ pub struct SearchArgs {
     /// Seed of the random numbers (a whole number >= 0): one seed, one result.
     #[arg(long, default_value_t = 1, value_parser = parse_seed, allow_negative_numbers = true)]
     pub seed: u64,
-    /// `--algorithm auto`: an evaluation's cost in model predictions, instead of timing
-    /// the first batch (summary.json's `portfolio.cost_ratio`; with it a run takes the same
-    /// decisions on any machine).
-    #[arg(long)]
-    pub cost_ratio: Option<f64>,
+    /// `--algorithm auto`: an evaluation's cost in model predictions (default: the
+    /// problem's own, 512 per simulation of an FMU, 1 for a test problem, so that a seed
+    /// gives one result on any machine), or `measure` to time the first batch (the result
+    /// then depends on the machine and its load).
+    #[arg(long, value_parser = parse_cost_ratio)]
+    pub cost_ratio: Option<CostRatio>,
     #[command(flatten)]
     pub operators: OperatorArgs,
 }
@@ -369,23 +393,25 @@ impl SearchArgs {
             .unwrap_or_else(|| default.to_string())
     }
 
-    /// `--cost-ratio`, checked.
-    pub fn cost_ratio(&self) -> Result<Option<f64>> {
+    /// `--cost-ratio` for a run of `algorithm` (only `auto` has a cost model): what the
+    /// run driver is given, the problem's modelled ratio unless the flag says otherwise
+    /// (`None`: time the first batch).
+    pub fn cost_ratio_for<P: Problem>(&self, algorithm: &str, problem: &P) -> Result<Option<f64>> {
         match self.cost_ratio {
-            Some(r) if !(r > 0.0 && r.is_finite()) => Err(usage(format!(
-                "--cost-ratio must be a positive number, got {r}"
-            ))),
-            r => Ok(r),
-        }
-    }
-
-    /// `--cost-ratio`, checked, for a run of `algorithm`: only `auto` has a cost model.
-    pub fn cost_ratio_for(&self, algorithm: &str) -> Result<Option<f64>> {
-        match self.cost_ratio()? {
             Some(_) if algorithm != "auto" => Err(usage(format!(
                 "--cost-ratio applies to --algorithm auto only, not to --algorithm {algorithm}"
             ))),
-            r => Ok(r),
+            Some(CostRatio::Given(r)) => Ok(Some(r)),
+            Some(CostRatio::Measure) => Ok(None),
+            None => Ok(Some(problem.cost_ratio())),
+        }
+    }
+
+    /// The ratio `--cost-ratio` gives as a number, if it does.
+    pub fn given_cost_ratio(&self) -> Option<f64> {
+        match self.cost_ratio {
+            Some(CostRatio::Given(r)) => Some(r),
+            _ => None,
         }
     }
 

@@ -322,7 +322,7 @@ fn drive<P: Problem>(
     cluster: Option<&Cluster>,
 ) -> Result<(RunState, f64, usize)> {
     let settings = a.search.settings(problem.objective_names().len(), "auto")?;
-    let cost_ratio = a.search.cost_ratio_for(&settings.algorithm)?;
+    let cost_ratio = a.search.cost_ratio_for(&settings.algorithm, problem)?;
     let checkpoint = a.out.join("checkpoint.bin");
     let threads = a.threads.unwrap_or_else(default_threads);
     let driver = if a.resume {
@@ -345,7 +345,7 @@ fn drive<P: Problem>(
         }
         // The ratio a run timed or was given is part of its result: another is refused.
         let kept = state.algorithm.portfolio().and_then(|p| p.cost_ratio);
-        if let (Some(asked), Some(kept)) = (cost_ratio, kept) {
+        if let (Some(asked), Some(kept)) = (a.search.given_cost_ratio(), kept) {
             let rounded = orca_optimiser::algorithm::auto::rounded_ratio(asked);
             if rounded != kept {
                 return Err(usage(format!(

@@ -340,7 +340,8 @@ pub fn robustness(a: &RobustnessArgs) -> Result<()> {
         "robustness: {} design(s) and set0 at {} sample(s): {} simulations on {threads} thread(s)",
         designs.len() - 1,
         set.len(),
-        jobs.len() * problem.simulations_per_design() / set.len().max(1)
+        // Each (design, sample) pair simulates every scenario.
+        jobs.len() * problem.scenario_count()
     );
     let results = run_jobs(&problem, &designs, &jobs, threads)?;
     // Per design: the raw values of every sample (NaN where a sample failed) and why.

@@ -4,7 +4,9 @@
 
 use super::*;
 use orca_optimiser::problem::spec::{Aggregate, ObjectiveSpec, Reduction};
-use orca_optimiser::sensitivity::{correlation, effects, trajectories, Effect};
+use orca_optimiser::sensitivity::{
+    correlation, correlation_findings, effects, trajectories, Effect,
+};
 use rand::SeedableRng;
 
 /// The paper's jump criteria as FMU outputs, with the wavy road's two criteria and the ISO
@@ -282,6 +284,8 @@ pub fn sensitivity(a: SensitivityArgs) -> Result<()> {
                 r.iter()
                     .enumerate()
                     .map(|(k, c)| match c.parse::<f64>() {
+                        // A count (the effects column) stays the whole number it is.
+                        Ok(_) if c.parse::<u64>().is_ok() => c.clone(),
                         Ok(v) if k >= from && v.abs() < 1e-9 * (1.0 + v.abs()) => "0".into(),
                         Ok(v) if k >= from => orca_optimiser::web::sig4(v),
                         _ => c.clone(),
@@ -294,7 +298,7 @@ pub fn sensitivity(a: SensitivityArgs) -> Result<()> {
     html.svg(&a.out.join("effects.svg"));
     html.table(&header, &shown(&rows, 2));
     html.heading("Which criteria move together");
-    html.paragraph("Criteria with |r| near 1 carry the same information: one of each such group is enough as an objective, the others can become constraints.");
+    html.paragraph("Criteria with r near +1 carry the same information: one of each such group is enough as an objective, the others can become constraints. Criteria with r near -1 trade off against each other: minimising one worsens the other, so both belong among the objectives.");
     html.svg(&a.out.join("correlation.svg"));
     html.table(&corr_header, &shown(&corr_rows, 1));
     html.write(&a.out, "report.html").map_err(out_err)?;
@@ -313,17 +317,8 @@ pub fn sensitivity(a: SensitivityArgs) -> Result<()> {
             );
         }
     }
-    for i in 0..names.len() {
-        for j in i + 1..names.len() {
-            if corr[i][j].abs() >= 0.9 {
-                println!(
-                    "{} and {} move together (r = {}): one of them is enough as an objective",
-                    names[i],
-                    names[j],
-                    orca_optimiser::web::sig4(corr[i][j])
-                );
-            }
-        }
+    for line in correlation_findings(&names, &corr, orca_optimiser::web::sig4) {
+        println!("{line}");
     }
     println!(
         "{} simulations ({failures} failed) in {wall:.2} s; {} criteria, {} variables; results in {}",

@@ -92,6 +92,14 @@ pub trait Problem: Sync {
     fn simulations_per_evaluation(&self) -> usize {
         1
     }
+    /// An evaluation's modelled cost in model predictions: the cost ratio `--algorithm auto`
+    /// decides by when `--cost-ratio` gives none. It follows from the problem alone (never
+    /// from a clock), so that a seed gives one result on any machine, at any load and with
+    /// any number of threads or ranks. 1 (an evaluation as cheap as a prediction) unless
+    /// the problem says otherwise.
+    fn cost_ratio(&self) -> f64 {
+        1.0
+    }
     /// Into how many parts one evaluation splits (a robust problem's samples), so that the
     /// evaluators share (design, part) pairs among threads, worker processes and ranks; 1
     /// unless the problem says otherwise.
@@ -169,6 +177,9 @@ impl<T: Wraps> Problem for T {
     }
     fn simulations_per_evaluation(&self) -> usize {
         self.inner().simulations_per_evaluation()
+    }
+    fn cost_ratio(&self) -> f64 {
+        self.inner().cost_ratio()
     }
     fn parts(&self) -> usize {
         self.inner().parts()

@@ -15,6 +15,14 @@
     if (m >= 4) return String(Number(v.toPrecision(4)));
     return v.toFixed(Math.max(0, 3 - m));
   }
+  // A design variable's value: a discrete one (clicks) as the multiple of its step it is.
+  function varText(k, v) {
+    const h = R.variables[k].step;
+    if (h && Number.isFinite(v) && Math.abs(Math.round(v / h) * h - v) <= 1e-9 * h) return String(Number(v.toPrecision(12)));
+    return sig4(v);
+  }
+  // A variable's name with what it means, where the FMU says.
+  const varLabel = k => R.variables[k].name + (R.variables[k].description ? ' (' + R.variables[k].description + ')' : '');
   function esc(s) {
     return String(s).replace(/[&<>"]/g, c => ({'&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;'}[c]));
   }
@@ -32,7 +40,7 @@
     const lines = [];
     R.objectives.forEach((o, k) => lines.push('<b>' + esc(o.name) + ' = ' + sig4(d.f[k]) + '</b>'));
     R.raw.forEach((r, k) => lines.push(esc(rawLabel(k)) + ' = ' + sig4(shownRaw(k, d.raw[k]))));
-    R.variables.forEach((v, k) => lines.push(esc(v.name) + ' = ' + sig4(d.x[k])));
+    R.variables.forEach((v, k) => lines.push(esc(v.name) + ' = ' + varText(k, d.x[k])));
     return lines.join('<br>');
   }
 
@@ -170,7 +178,8 @@
           setupByName(n).colour + '">' + esc(n) + '</span>').join('') + '</td>';
         const v = c.value(d, i);
         const onBound = c.variable !== undefined && boundOf(c.variable, v) !== '';
-        return '<td' + (onBound ? ' class="bound" title="on a bound"' : '') + '>' + (c.numeric && k > 0 ? sig4(v) : esc(v)) + '</td>';
+        const text = c.variable !== undefined ? varText(c.variable, v) : sig4(v);
+        return '<td' + (onBound ? ' class="bound" title="on a bound"' : '') + '>' + (c.numeric && k > 0 ? text : esc(v)) + '</td>';
       });
       return '<tr data-i="' + i + '" class="' + cls + '">' + cells.join('') + '</tr>';
     }).join('');
@@ -219,7 +228,7 @@
     R.raw.forEach((r, k) => { html += '<tr><td>' + esc(rawLabel(k)) + '</td><td>' + sig4(shownRaw(k, d.raw[k])) + '</td><td></td></tr>'; });
     R.variables.forEach((v, k) => {
       const b = boundOf(k, d.x[k]);
-      html += '<tr><td>' + esc(v.name) + '</td><td>' + sig4(d.x[k]) + '</td><td class="bound">' + b + '</td></tr>';
+      html += '<tr><td>' + esc(varLabel(k)) + '</td><td>' + varText(k, d.x[k]) + '</td><td class="bound">' + b + '</td></tr>';
     });
     panel.innerHTML = html + '</tbody></table>';
     renderTable();

@@ -435,6 +435,7 @@ pub fn write_optimise_report(
     let pages = setup_pages(out, problem, title, &setups, simulate)?;
     let labels = objective_labels(problem);
     let bounds = problem.bounds();
+    let steps = problem.steps();
     let raw: Vec<serde_json::Value> = problem
         .raw_names()
         .iter()
@@ -446,7 +447,12 @@ pub fn write_optimise_report(
     let data = json!({
         "folder": out.display().to_string(),
         "objectives": problem.objective_names().iter().zip(&labels).map(|(n, l)| json!({"name": n, "label": l})).collect::<Vec<_>>(),
-        "variables": problem.variable_names().iter().zip(&bounds).map(|(n, b)| json!({"name": n, "lower": b.0, "upper": b.1})).collect::<Vec<_>>(),
+        "variables": problem.variable_names().iter().zip(&bounds).enumerate().map(|(k, (n, b))| json!({
+            "name": n, "lower": b.0, "upper": b.1,
+            // Clicks and other discrete values: the spacing, so that they show as whole numbers.
+            "step": steps.get(k).copied().flatten(),
+            "description": md.variable(n).map(|v| orca_optimiser::web::brief(&v.description).to_string()).unwrap_or_default(),
+        })).collect::<Vec<_>>(),
         "raw": raw,
         "designs": front.iter().map(|d| json!({"id": d.id, "x": d.x, "f": d.f, "raw": d.raw})).collect::<Vec<_>>(),
         "setups": setups.iter().zip(&pages).map(|(s, p)| json!({

@@ -73,6 +73,7 @@ pub(super) fn setup_pages(
         constraints_table(&mut page, problem, &s.name, &s.raw, &set0.raw);
         page.heading("Adjusters");
         let flags = on_bounds(&s.x, &bounds);
+        let steps = problem.steps();
         let rows: Vec<Vec<String>> = names
             .iter()
             .enumerate()
@@ -82,11 +83,19 @@ pub(super) fn setup_pages(
                     .find(|(j, _)| *j == k)
                     .map(|(_, b)| format!("on the {b} bound"))
                     .unwrap_or_default();
+                // Clicks as whole numbers, every other value to four digits.
+                let step = steps.get(k).copied().flatten();
+                let shown = |v: f64| orca_optimiser::web::value_text(v, step);
+                let meaning = md
+                    .variable(n)
+                    .map(|v| orca_optimiser::web::brief(&v.description).to_string())
+                    .unwrap_or_default();
                 vec![
                     n.clone(),
-                    sig4(s.x[k]),
-                    sig4(set0.x[k]),
-                    format!("{} .. {}", sig4(bounds[k].0), sig4(bounds[k].1)),
+                    meaning,
+                    shown(s.x[k]),
+                    shown(set0.x[k]),
+                    format!("{} .. {}", shown(bounds[k].0), shown(bounds[k].1)),
                     flag,
                 ]
             })
@@ -94,6 +103,7 @@ pub(super) fn setup_pages(
         page.table(
             &[
                 "variable".into(),
+                "meaning".into(),
                 s.name.clone(),
                 "set0".into(),
                 "range".into(),

@@ -74,6 +74,13 @@ pub fn communication_points(start: f64, stop: f64, h: f64) -> Vec<f64> {
 
 /// The most communication points one simulation may have (a run sampled beyond it is refused
 /// before it starts, never left to exhaust the memory).
+/// A simulation's modelled cost in model predictions, `--algorithm auto`'s cost ratio per
+/// simulation unless `--cost-ratio` says otherwise: the bundled car's hopa and wavy runs,
+/// timed on the first batch, come to this power of two (docs/auto.md). A fixed figure
+/// rather than a clock's, so that a seed gives one result on any machine and at any load;
+/// an FMU much dearer or cheaper than the car is given its own with `--cost-ratio R`, or
+/// `--cost-ratio measure`.
+pub const SIMULATION_COST_RATIO: f64 = 512.0;
 pub const MAX_COMMUNICATION_POINTS: u64 = 10_000_000;
 
 /// How many communication points `communication_points(start, stop, h)` gives, without
@@ -424,6 +431,11 @@ impl FmuProblem {
         }
     }
 
+    /// How many scenarios a design is simulated in.
+    pub fn scenario_count(&self) -> usize {
+        self.scenarios.len()
+    }
+
     /// How many samples each design is simulated at (1 for a nominal problem).
     pub fn sample_count(&self) -> usize {
         self.samples.len()
@@ -431,10 +443,21 @@ impl FmuProblem {
 
     /// How many simulations one design costs: every sampled scenario at every sample, the
     /// others once.
+    ///
+    /// A scenario no sample's settings change is simulated anew at every sample that scales
+    /// a design variable (a tolerance on the design), and once for all the samples that do
+    /// not, as the evaluation does (`raw_at` in `run.rs`).
     pub fn simulations_per_design(&self) -> usize {
+        let n = self.samples.len();
+        let scaling = self
+            .samples
+            .iter()
+            .filter(|o| !o.factors.is_empty())
+            .count();
+        let unsampled = scaling + usize::from(scaling < n);
         self.sampled
             .iter()
-            .map(|&s| if s { self.samples.len() } else { 1 })
+            .map(|&s| if s { n } else { unsampled })
             .sum()
     }
 
@@ -729,6 +752,9 @@ impl Problem for FmuProblem {
     }
     fn simulations_per_evaluation(&self) -> usize {
         self.simulations_per_design()
+    }
+    fn cost_ratio(&self) -> f64 {
+        SIMULATION_COST_RATIO * self.simulations_per_design() as f64
     }
     fn steps(&self) -> Vec<Option<f64>> {
         if self.spec.design.iter().all(|d| d.spacing().is_none()) {
