@@ -96,7 +96,8 @@ fn every_measured_setting_is_its_curve_given_as_a_table() {
         });
         let dev = largest_deviation(&map, &table);
         worst = worst.max(dev);
-        assert!(dev <= 5e-3, "{s:?}: map {map:?} against table {table:?}");
+        // Measured: at most 1.24e-4 over the 29 settings (docs/own-car.md: 0.012 %).
+        assert!(dev <= 2.5e-4, "{s:?}: map {map:?} against table {table:?}");
         // The forces the FMU integrates (the curve the map gives at the setting, through the
         // same interpolant as a table) are the map's at its measured velocities.
         for (k, axle) in AXLES.iter().enumerate() {
@@ -151,7 +152,8 @@ fn the_map_is_the_parametric_model_at_its_multipliers() {
         [12, 12, 12, 0],
         [24, 24, 12, 12],
     ];
-    let worst = largest_deviation_within(&fmu, &measured, 5e-3);
+    // Measured: at most 1.28e-3 (docs/own-car.md: 0.13 %).
+    let worst = largest_deviation_within(&fmu, &measured, 2.5e-3);
     eprintln!(
         "measured settings: largest objective deviation from the parametric model {worst:.2e}"
     );

@@ -380,11 +380,12 @@ fn snapshot_restores_in_another_process() {
 fn bad_values_are_rejected_and_the_old_value_kept() {
     let fmu = Fmu::load();
     let i = Inst::new(&fmu, None);
-    let (mass, height, profile) = (
-        i.get("vehicle.mass_body"),
-        i.get("road.height"),
-        i.get_int("road.profile"),
-    );
+    // Values accepted first (none of them a start value), then bad ones refused: each
+    // variable must keep the value accepted before (issue 42 item 13: read after a good set
+    // only, and road.height and road.profile never read back).
+    assert_eq!(i.set("vehicle.mass_body", 1200.0), OK);
+    assert_eq!(i.set("road.height", 0.12), OK);
+    assert_eq!(i.set_int("road.profile", 2), OK);
     for bad in [
         f64::NAN,
         f64::INFINITY,
@@ -402,18 +403,16 @@ fn bad_values_are_rejected_and_the_old_value_kept() {
     }
     assert_eq!(i.set("road.height", 0.6), DISCARD, "just above max");
     assert_eq!(i.set_int("road.profile", 5), DISCARD);
-    // Each rejected value left the one before it (read back from the same instance).
-    assert_eq!(i.get("vehicle.mass_body").to_bits(), mass.to_bits());
-    assert_eq!(i.get("road.height").to_bits(), height.to_bits());
-    assert_eq!(i.get_int("road.profile"), profile);
-    assert_eq!(i.set("vehicle.mass_body", 1200.0), OK);
     assert_eq!(i.setup(Some(1.6)), OK);
     assert_eq!(i.call("fmi2EnterInitializationMode"), OK);
+    // Read back from the same instance (values can be read from initialisation on).
     assert_eq!(
         i.get("vehicle.mass_body"),
         1200.0,
         "old value kept after each rejection"
     );
+    assert_eq!(i.get("road.height"), 0.12, "old value kept");
+    assert_eq!(i.get_int("road.profile"), 2, "old value kept");
     assert_eq!(i.call("fmi2ExitInitializationMode"), OK);
     // In step mode: outputs, parameters and time cannot be set; inputs can.
     assert_eq!(i.set("driver.torque_front", 100.0), OK);

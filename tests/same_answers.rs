@@ -58,6 +58,11 @@ fn objectives_stay_within_a_tenth_of_a_percent_of_the_baseline() {
         "the baseline's data lines against the cases"
     );
     let mut worst = (0.0f64, String::new());
+    // The event-type criteria's largest absolute deviations, printed with the others.
+    let mut event_worst: Vec<(String, f64)> = EVENT_CRITERIA
+        .iter()
+        .map(|(n, _)| (n.to_string(), 0.0))
+        .collect();
     let mut failures = Vec::new();
     for ((label, scenario, d), line) in cases.iter().zip(lines) {
         let mut cells = line.split(',');
@@ -78,6 +83,9 @@ fn objectives_stay_within_a_tenth_of_a_percent_of_the_baseline() {
                     Some((_, None)) => rel <= 5e-3,
                     Some((_, Some(abs))) => (g - e).abs() <= *abs,
                 };
+                if let Some(w) = event_worst.iter_mut().find(|(n, _)| n == name) {
+                    w.1 = w.1.max((g - e).abs());
+                }
                 if !EVENT_CRITERIA.iter().any(|(n, _)| n == name) && rel > worst.0 {
                     worst = (rel, format!("{label} {name} (h = {h})"));
                 }
@@ -94,5 +102,6 @@ fn objectives_stay_within_a_tenth_of_a_percent_of_the_baseline() {
         "largest relative difference of the 0.1 % objectives {:.2e} at {}",
         worst.0, worst.1
     );
+    eprintln!("largest absolute differences of the event-type criteria: {event_worst:?}");
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }

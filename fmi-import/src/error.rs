@@ -41,7 +41,7 @@ impl FmiStatus {
 /// Everything that can go wrong while importing or driving an FMU.
 #[derive(Debug, Error)]
 pub enum FmuError {
-    #[error("{path}: not a zip archive ({source})")]
+    #[error("{path}: not a zip archive")]
     NotZip {
         path: String,
         source: zip::result::ZipError,

@@ -10,6 +10,7 @@ pub mod algorithm;
 pub mod distributed;
 pub mod fit;
 pub mod fmu;
+pub mod input;
 pub mod isolate;
 pub mod orca;
 pub mod pareto;

@@ -54,6 +54,11 @@ struct Cli {
     /// refused before anything is written, exit 3.
     #[arg(long, global = true, value_name = "BYTES")]
     max_unpacked: Option<u64>,
+    /// Largest input file read whole [bytes] [default: 268435456, 256 MiB]: problem and fit
+    /// files, logs, parameter sets (.ssv); a file over it, or one that is not a regular file
+    /// (a folder, a FIFO, /dev/zero), is refused before it is read, exit 2.
+    #[arg(long, global = true, value_name = "BYTES")]
+    max_input: Option<u64>,
 }
 
 #[derive(Subcommand)]
@@ -206,6 +211,10 @@ fn main() -> ExitCode {
             return ExitCode::from(if e.use_stderr() { exit::USAGE } else { 0 });
         }
     };
+    if let Some(n) = cli.max_input {
+        // SAFETY: set before any other thread starts; worker processes inherit it.
+        unsafe { std::env::set_var(orca_optimiser::input::MAX_INPUT_VAR, n.to_string()) };
+    }
     if let Some(n) = cli.max_unpacked {
         // SAFETY: set before any other thread starts; worker processes inherit it.
         unsafe { std::env::set_var("ORCA_MAX_UNPACKED", n.to_string()) };

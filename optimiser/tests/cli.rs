@@ -479,6 +479,15 @@ fn broken_fmus_exit_3_with_the_reason() {
         3,
         "not a zip archive",
     );
+    // The cause once, in the cause chain (issue 42 item 8: it was repeated in the message).
+    let o = cli("info --fmu {}", &[&not_zip]);
+    assert_exit(&o, 3, "not a zip archive");
+    assert_eq!(
+        stderr(&o).matches("invalid Zip archive").count(),
+        1,
+        "{}",
+        stderr(&o)
+    );
     assert!(
         !std::env::temp_dir().join("evil.txt").exists()
             || std::fs::read(std::env::temp_dir().join("evil.txt")).unwrap() != b"x"

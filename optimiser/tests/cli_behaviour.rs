@@ -374,3 +374,55 @@ fn a_closed_standard_output_ends_the_command_quietly() {
         );
     }
 }
+
+/// Input files are hostile until read (issue 43): a FIFO, /dev/zero and a file over
+/// --max-input are refused at once, naming the file and the limit, never read or waited on.
+#[test]
+fn input_files_that_are_not_regular_or_too_large_are_refused_at_once() {
+    let d = tmp("hostile-input");
+    let fifo = d.join("log.fifo");
+    let set = d.join("set.ssv");
+    for f in [&fifo, &set] {
+        let c = std::ffi::CString::new(f.to_str().unwrap()).unwrap();
+        // SAFETY: mkfifo(3) with a valid path and mode.
+        assert_eq!(unsafe { libc::mkfifo(c.as_ptr(), 0o600) }, 0);
+    }
+    let big = d.join("big.toml");
+    std::fs::write(&big, "title = \"x\"\n".repeat(100)).unwrap();
+    for (args, needle) in [
+        (
+            vec!["optimise", "--problem", fifo.to_str().unwrap()],
+            "is not a regular file",
+        ),
+        (
+            vec!["optimise", "--problem", "/dev/zero"],
+            "is not a regular file",
+        ),
+        (
+            vec![
+                "--max-input",
+                "100",
+                "optimise",
+                "--problem",
+                big.to_str().unwrap(),
+            ],
+            "1200 bytes, more than the limit of 100 bytes (raise it with --max-input BYTES)",
+        ),
+        (
+            vec!["simulate", "--design", set.to_str().unwrap()],
+            "is not a regular file",
+        ),
+    ] {
+        let mut full = args.clone();
+        let out = d.join("o");
+        full.extend(["--out", out.to_str().unwrap()]);
+        let t0 = std::time::Instant::now();
+        let o = run(&full);
+        assert_usage(&o, &[needle]);
+        assert!(
+            t0.elapsed().as_secs() < 20,
+            "{args:?} took {:?}",
+            t0.elapsed()
+        );
+    }
+}

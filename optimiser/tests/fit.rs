@@ -154,7 +154,29 @@ fn fit(problem: &Path, out: &Path, extra: &[&str]) -> serde_json::Value {
     ]
     .concat());
     assert!(o.status.success(), "{}", err(&o));
-    json(&out.join("fit.json"))
+    let j = json(&out.join("fit.json"));
+    // What it prints: each parameter's estimate, in its unit where it has one, and each
+    // estimated time shift in seconds (issue 42 item 8: no units, no shift).
+    let said = String::from_utf8_lossy(&o.stdout).to_string();
+    for (name, _) in j["parameters"].as_object().unwrap() {
+        assert!(
+            said.lines().any(|l| l.starts_with(&format!("{name} = "))),
+            "{said}"
+        );
+    }
+    // tyre.Ct's unit in the model description is N.s/m.
+    if let Some(line) = said.lines().find(|l| l.starts_with("tyre.Ct = ")) {
+        assert!(
+            line.contains(" N.s/m (95 % ") && line.contains(" N.s/m; start"),
+            "{line}"
+        );
+    }
+    let shifts = j["shift"].as_object().map_or(0, |m| m.len());
+    assert_eq!(said.matches("time shift of log ").count(), shifts, "{said}");
+    if shifts > 0 {
+        assert!(said.contains(" s (95 % "), "{said}");
+    }
+    j
 }
 
 #[test]
@@ -164,6 +186,16 @@ fn recovers_four_parameters_with_noise_and_a_shift_and_without() {
     let fit_log = |name: &str, (noise, shift): (f64, usize), starts: &str| {
         let log = d.join(format!("{name}.csv"));
         write_log(&log, &t, &ch, noise, shift, 1);
+        if name == "clean" {
+            // A log whose first sample is at 5 ms, not 0 (a logger clock ahead, an
+            // excerpt): the samples inside the run are used (issue 42 item 12).
+            let text = common::read(&log);
+            let mut lines: Vec<&str> = text.lines().collect();
+            let first = lines.iter().position(|l| l.starts_with("0.0000,")).unwrap();
+            lines.remove(first);
+            assert!(lines[first].starts_with("0.0050,"), "{}", lines[first]);
+            std::fs::write(&log, lines.join("\n") + "\n").unwrap();
+        }
         let file = fit_file(&d.join(format!("{name}.toml")), &log, shift > 0, &four());
         fit(&file, &d.join(name), &["--starts", starts])
     };
@@ -208,7 +240,7 @@ fn recovers_four_parameters_with_noise_and_a_shift_and_without() {
     }
     let rows = common::csv(&d.join("noisy").join("parameters.csv"));
     assert_eq!(rows.len(), 1 + 4 + 1, "four parameters and the shift");
-    // Without noise or shift: within 0.5 %.
+    // Without noise or shift, the log starting at 5 ms: within 0.5 %.
     let j = fit_log("clean", (0.0, 0), "0");
     for (n, truth, ..) in TRUE {
         let v = j["parameters"][n]["value"].as_f64().unwrap();
@@ -372,16 +404,29 @@ fn bad_input_is_refused_naming_the_file_column_and_line() {
             "line 5, column \"time\": times must increase (0.9 after 1)",
         ),
         (
+            // With a UTF-8 byte-order mark before the header, as spreadsheet programs
+            // write it: the header is still read (issue 43).
             "nan.csv",
-            good.replace("2.0,0.1,2,2", "2.0,NaN,2,2"),
+            format!("\u{feff}{}", good.replace("2.0,0.1,2,2", "2.0,NaN,2,2")),
             "",
             "line 6, column \"seat_az\": \"NaN\" is not a finite number",
+        ),
+        // A file that is not a log is described, never echoed (issue 43: the first line of
+        // /etc/passwd was printed).
+        (
+            "passwd.csv",
+            "root:x:0:0:root:/root:/bin/bash\ndaemon:x:1:1:daemon:/usr/sbin:/usr/sbin/nologin\n"
+                .to_string(),
+            "",
+            "its first line is not a header of column names (1 cell)",
         ),
         (
             "short.csv",
             good.lines().take(6).map(|l| format!("{l}\n")).collect(),
             "",
-            "covers t = 0 .. 2 s, not the run from 0 to its stop time 4 s",
+            // Issue 42 item 12: a log that covers part of the run is used where it covers
+            // it; refused when too little is left there.
+            "only 5 samples between 0 and 4 s, where the run is compared (the log covers t = 0 .. 2 s; at least 10 are needed)",
         ),
         (
             "output.csv",
@@ -389,11 +434,39 @@ fn bad_input_is_refused_naming_the_file_column_and_line() {
             "seat.accz",
             "channel \"seat_az\": output \"seat.accz\" is not a variable of the FMU",
         ),
+        // A near miss is answered with the names it may mean (issue 42 item 8).
+        (
+            "output-near.csv",
+            good.to_string(),
+            "seat.accz",
+            "is not a variable of the FMU; did you mean: seat.az",
+        ),
         (
             "start.csv",
             good.to_string(),
             "start",
             "parameter tyre.Ct: start 100 lies outside its bounds [600, 2500]",
+        ),
+        // Weights positive and bounded; a parameter once (issue 43: weight 0 everywhere
+        // gave weight 1's result, 1e308 a loss of inf with exit 0, a duplicate an invalid
+        // fitted.toml).
+        (
+            "weight0.csv",
+            good.to_string(),
+            "weight = 0",
+            "channel \"seat_az\": weight 0 must be a positive number of at most 1e6",
+        ),
+        (
+            "weightbig.csv",
+            good.to_string(),
+            "weight = 1e308",
+            "channel \"seat_az\": weight 1e308 must be a positive number of at most 1e6",
+        ),
+        (
+            "twice.csv",
+            good.to_string(),
+            "twice",
+            "parameter tyre.Ct is given twice",
         ),
     ];
     for (name, log, what, needle) in cases {
@@ -407,6 +480,20 @@ fn bad_input_is_refused_naming_the_file_column_and_line() {
         if what == "start" {
             text = text.replace("start = 1236.45", "start = 100.0");
         }
+        if let Some(w) = what.strip_prefix("weight = ") {
+            text = text.replacen(
+                "column = \"seat_az\"\n",
+                &format!("column = \"seat_az\"\nweight = {w}\n"),
+                1,
+            );
+        }
+        if what == "twice" {
+            text = text.replacen(
+                "[[log]]",
+                "[[parameter]]\nname = \"tyre.Ct\"\nlower = 600.0\nupper = 2500.0\nstart = 1236.45\n[[log]]",
+                1,
+            );
+        }
         std::fs::write(&problem, text).unwrap();
         let o = cli(
             "fit --problem {} --out {} --force",
@@ -418,6 +505,10 @@ fn bad_input_is_refused_naming_the_file_column_and_line() {
         if what.is_empty() {
             assert!(e.contains(name), "{name}: the file is not named in {e}");
         }
+        assert!(
+            !e.contains("root:x"),
+            "{name}: the file's content is echoed: {e}"
+        );
     }
     let _ = std::fs::remove_dir_all(&d);
 }

@@ -98,6 +98,12 @@ fn an_earlier_simulation_is_never_overwritten_silently() {
         times(&d.join("out-2").join("timeseries.csv")),
         [0.0, 0.5, 1.0]
     );
+    // A run that fails names no folder it would have written, and writes none (issue 42
+    // item 8: it said "writing this run to .../out-3").
+    let o = sim(&["--set", "no.such.variable=1"]);
+    assert_eq!(o.status.code(), Some(2), "{}", err(&o));
+    assert!(!err(&o).contains("writing this run to"), "{}", err(&o));
+    assert!(!d.join("out-3").exists());
     // A third goes to out-3; --force overwrites the folder named.
     assert!(sim(&["--step", "0.25"]).status.success());
     assert_eq!(times(&d.join("out-3").join("timeseries.csv")).len(), 5);

@@ -6,7 +6,7 @@
 
 #[macro_use]
 mod common;
-use common::{cli, cli_ok, dir as tmp, err, json, says};
+use common::{cli, cli_ok, dir as tmp, err, json, read, says};
 use quick_xml::events::Event;
 use std::collections::{BTreeMap, BTreeSet};
 use std::io::Read;
@@ -128,6 +128,21 @@ fn the_archive_follows_the_standard_and_round_trips_bit_for_bit() {
             &ssp,
         ],
     );
+    // An existing archive is never overwritten without --force (issue 42 item 8).
+    let before = std::fs::read(&ssp).unwrap();
+    let again = |force: &str| {
+        cli(
+            &format!("export-ssp --design {{}} --out {{}} {force}"),
+            &[&format!("{}:knee", summary.display()), &ssp],
+        )
+    };
+    let o = again("");
+    says(&o, 2, &["it exists; give --force to overwrite it"]);
+    assert_eq!(std::fs::read(&ssp).unwrap(), before);
+    let o = again("--force");
+    assert!(o.status.success(), "{}", err(&o));
+    assert_ne!(std::fs::read(&ssp).unwrap(), before);
+    std::fs::write(&ssp, &before).unwrap();
     let files = archive(&ssp);
     // SSP 1.0 section 3: SystemStructure.ssd at the root, resources below.
     assert!(
@@ -263,6 +278,30 @@ fn the_archive_follows_the_standard_and_round_trips_bit_for_bit() {
     };
     let reference = sims(&format!("{}:set1", summary.display()), "a");
     assert_eq!(sims(&format!("{}:set1", ssp.display()), "b"), reference);
+    // A parameter set on the bundled car is overlaid on set0, as --help says, and the page
+    // names the set (issue 42 item 8).
+    let set0 = common::csv(&d.join("b/timeseries-set0.csv"));
+    let set1 = common::csv(&d.join("b/timeseries.csv"));
+    assert_eq!(set0[0], set1[0]);
+    assert_eq!(set0.len(), set1.len());
+    assert_ne!(set0, set1);
+    assert!(read(&d.join("b/report.html")).contains("set1, hopa scenario"));
+    // A set the archive does not have: one error line that lists those it has.
+    let o = cli(
+        "simulate --design {} --out {}",
+        &[&format!("{}:set9", ssp.display()), &d.join("set9")],
+    );
+    assert_eq!(o.status.code(), Some(2));
+    let e = err(&o);
+    assert!(
+        e.starts_with("error: ") && e.contains("no parameter set set9 (it has "),
+        "{e}"
+    );
+    assert!(
+        ["set0", "set1", "set2"].iter().all(|n| e.contains(n)),
+        "{e}"
+    );
+    assert_eq!(e.lines().count(), 1, "{e}");
     std::fs::write(d.join("set1.ssv"), &files["resources/set1.ssv"]).unwrap();
     assert_eq!(sims(d.join("set1.ssv").to_str().unwrap(), "c"), reference);
     // Without a set name: the default binding, set2.
@@ -375,6 +414,13 @@ fn bad_parameter_sets_and_archives_are_refused_by_name() {
             r#"<ssv:Parameter name="damper.front.d1"><ssv:Real value="soft"/></ssv:Parameter>"#,
             "parameter damper.front.d1: \"soft\" is not a number",
         ),
+        // A unit the FMU cannot convert is refused, never read as the variable's own
+        // (issue 43: 50 km/h ran as 50 m/s).
+        (
+            "kmh.ssv",
+            r#"<ssv:Parameter name="vehicle.v0"><ssv:Real value="50" unit="km/h"/></ssv:Parameter>"#,
+            "parameter vehicle.v0: the set gives unit \"km/h\", which is neither the variable's unit m/s nor one of the FMU's display units of it; give the value in m/s",
+        ),
     ];
     for (name, body, needle) in cases {
         let p = d.join(name);
@@ -387,6 +433,40 @@ fn bad_parameter_sets_and_archives_are_refused_by_name() {
             err(&o)
         );
         assert!(err(&o).contains(name), "{name} is named in {}", err(&o));
+    }
+    // A display unit of the variable is converted: 9 deg of arm angle is 0.157 rad, the
+    // FMU's start value, so the run equals one with no set at all.
+    let deg = d.join("deg.ssv");
+    std::fs::write(
+        &deg,
+        format!(r#"{head}<ssv:Parameter name="vehicle.arm_angle"><ssv:Real value="9" unit="deg"/></ssv:Parameter>{tail}"#),
+    )
+    .unwrap();
+    let o = cli(
+        "simulate --design {} --out {} --force",
+        &[&deg, &d.join("deg")],
+    );
+    assert!(o.status.success(), "{}", err(&o));
+    let plain = cli_ok("simulate --out {} --force", &[&d.join("plain")]);
+    let objectives = |o: &std::process::Output| -> Vec<String> {
+        String::from_utf8_lossy(&o.stdout)
+            .lines()
+            .filter(|l| l.starts_with("objective."))
+            .map(|l| l.split_whitespace().take(2).collect::<Vec<_>>().join(" "))
+            .collect()
+    };
+    let (a, b) = (objectives(&o), objectives(&plain));
+    assert!(!a.is_empty());
+    // Within rounding of the conversion (9 / 57.29577951308232 against pi / 20).
+    for (x, y) in a.iter().zip(&b) {
+        let (x, y): (f64, f64) = (
+            x.split(' ').nth(1).unwrap().parse().unwrap(),
+            y.split(' ').nth(1).unwrap().parse().unwrap(),
+        );
+        assert!(
+            (x - y).abs() <= 1e-9 * y.abs().max(1e-12),
+            "{x} against {y}"
+        );
     }
     // An archive whose SSD names an FMU it does not hold.
     let ssd = format!(

@@ -16,14 +16,18 @@ pub const REL_TOL: f64 = 1e-3;
 /// the model at its default tolerance: a 0.01 % change of `solver.rtol` alone moves them by
 /// (largest over these 42 cases) 0.08 % (coil force peaks, spikes of the stiff stops),
 /// one sample (settling time), 5 % and 85 % (jump length and height: on the wavy road a
-/// "jump" is a few milliseconds with both tyres unloaded, and appears or vanishes).
+/// "jump" is a few milliseconds with both tyres unloaded, and appears or vanishes), so they
+/// are compared to absolute tolerances: at the baseline's own tolerances today's model
+/// differs from it by at most 6.8e-7 m in jump length and 1.9e-5 m in jump height (printed by
+/// `same_answers`), and the bounds are 1e-5 m and 1e-4 m (they were infinite, so the test
+/// could not fail on them).
 /// `None`: compared to 0.5 %; `Some(abs)`: compared to an absolute tolerance.
 pub const EVENT_CRITERIA: [(&str, Option<f64>); 5] = [
     ("objective.max_coil_force_front", None),
     ("objective.max_coil_force_rear", None),
     ("objective.settling_time", Some(1.0001e-3)),
-    ("objective.jump_length", Some(f64::INFINITY)),
-    ("objective.jump_height", Some(f64::INFINITY)),
+    ("objective.jump_length", Some(1e-5)),
+    ("objective.jump_height", Some(1e-4)),
 ];
 
 pub const WAVY: &[(&str, f64)] = &[

@@ -23,3 +23,21 @@ def _run_with_deadline(*args, **kwargs):
 @pytest.fixture(autouse=True)
 def child_processes_have_a_deadline(monkeypatch):
     monkeypatch.setattr(subprocess, "run", _run_with_deadline)
+
+
+# A skipped test checks nothing, and pytest's skip does not fail the suite: every skip fails
+# it unless its reason is listed here with why it may be skipped. (None are: each test's
+# inputs are made by the suite itself.)
+ALLOWED_SKIPS: dict[str, str] = {}
+
+
+@pytest.hookimpl(hookwrapper=True)
+def pytest_runtest_makereport(item, call):
+    outcome = yield
+    report = outcome.get_result()
+    if report.skipped and not hasattr(report, "wasxfail"):
+        reason = report.longrepr[2] if isinstance(report.longrepr, tuple) else str(report.longrepr)
+        if not any(allowed in reason for allowed in ALLOWED_SKIPS):
+            report.outcome = "failed"
+            report.longrepr = ("skipped without a listed reason (tests/python/conftest.py "
+                               f"ALLOWED_SKIPS): {reason}")

@@ -95,6 +95,14 @@ def test_monte_carlo_tolerances_and_the_report(browser, tmp_path):
     # A box plot and a histogram per objective; no line plots (no sweep).
     kinds = page.evaluate("[...document.querySelectorAll('.js-plotly-plot')].map(d => d.data[0].type)")
     assert kinds == ["box", "histogram", "box", "histogram"], kinds
+    # The boxes fill their axis: the drawn y range is within twice the values' spread of
+    # them (issue 42 item 9: the axis was forced to include set0's 1 and squashed the
+    # boxes to a line).
+    boxes = page.evaluate("[...document.querySelectorAll('.js-plotly-plot')].filter(d => d.data[0].type === 'box')"
+                          ".map(d => [d._fullLayout.yaxis.range, d.data.flatMap(t => t.y)])")
+    for (lo, hi), ys in boxes:
+        spread = max(ys) - min(ys)
+        assert spread > 0 and (hi - lo) <= 4 * spread, (lo, hi, min(ys), max(ys))
     assert page.locator("th", has_text="worst at").count() == 1
     fits_1400(page, ["Summary"])
     page.close()

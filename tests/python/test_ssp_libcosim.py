@@ -56,8 +56,9 @@ def libcosim(ssp, stop):
 def test_libcosim_runs_each_design_as_orca_opt_simulates_it(run, name):
     summary = run / "run" / "summary.json"
     with open(summary) as f:
-        if name not in json.load(f):
-            pytest.skip(f"the run has no {name}")
+        # The run is the suite's own: it has every one of these setups, and a missing one
+        # is a failure, never a skip.
+        assert name in json.load(f), f"the run has no {name}"
     ssp = run / f"{name}.ssp"
     subprocess.run([OPT, "export-ssp", "--design", f"{summary}:{name}", "--out", str(ssp)],
                    check=True, capture_output=True)

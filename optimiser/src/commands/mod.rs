@@ -109,8 +109,12 @@ pub(crate) fn read_problem_file(
     md: &orca_optimiser::fmu::ModelDescription,
 ) -> Result<ProblemSpec> {
     let at = |e: String| usage(format!("problem file {}: {e}", path.display()));
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| usage(format!("cannot read problem file {}: {e}", path.display())))?;
+    let text = orca_optimiser::input::read_text(
+        path,
+        &format!("cannot read problem file {}", path.display()),
+        orca_optimiser::input::max_input(),
+    )
+    .map_err(usage)?;
     // `baseline_from` and `fixed_from` name .ssv parameter sets (SSP): the design
     // variables' baselines, and fixed values for what the set holds besides them.
     let mut table: toml::Table = toml::from_str(&text).map_err(|e| at(e.to_string()))?;
@@ -125,8 +129,12 @@ pub(crate) fn read_problem_file(
             .to_string();
         let full =
             spec::resolve_file(&file, folder, true).map_err(|e| at(format!("{key} = {e}")))?;
-        let text =
-            std::fs::read_to_string(&full).map_err(|e| at(format!("{key} = \"{file}\": {e}")))?;
+        let text = orca_optimiser::input::read_text(
+            Path::new(&full),
+            &format!("{key} = \"{file}\""),
+            orca_optimiser::input::max_input(),
+        )
+        .map_err(at)?;
         let set = orca_optimiser::ssp::parse_ssv(&text, &file).map_err(at)?;
         ssp::assignments(&set, md, &file).map_err(|e| at(format!("{key}: {e:#}")))?;
         Ok(Some((file, set)))

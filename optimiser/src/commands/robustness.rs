@@ -589,11 +589,34 @@ fn write_report(
                 })
                 .collect();
             page.subheading(&format!("{name} relative to set0"));
+            // set0's level (1) as a dotted line, where it lies near the values: a line far
+            // from them would stretch the axis and squash the boxes into a line.
+            let (lo, hi) = per_design
+                .iter()
+                .flat_map(|(_, y, _)| y.iter().copied())
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+                    (a.min(v), b.max(v))
+                });
+            let spread = (hi - lo).max(1e-12);
+            let near = lo.is_finite() && 1.0 >= lo - spread && 1.0 <= hi + spread;
+            let shapes = if near {
+                json!([{ "type": "line", "xref": "paper", "x0": 0, "x1": 1, "y0": 1, "y1": 1, "line": { "dash": "dot", "color": "#888" } }])
+            } else {
+                json!([])
+            };
+            let axis = if near {
+                format!("{name} / set0's")
+            } else {
+                format!(
+                    "{name} / set0's (set0's 1 is {} the values)",
+                    if 1.0 > hi { "above" } else { "below" }
+                )
+            };
             page.figure(
                 &json!(boxes),
                 &json!({
-                    "yaxis": { "title": { "text": format!("{name} / set0's") } },
-                    "shapes": [{ "type": "line", "xref": "paper", "x0": 0, "x1": 1, "y0": 1, "y1": 1, "line": { "dash": "dot", "color": "#888" } }],
+                    "yaxis": { "title": { "text": axis } },
+                    "shapes": shapes,
                     "margin": { "t": 30 }, "height": 360, "showlegend": false,
                 }),
             );

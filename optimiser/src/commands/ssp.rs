@@ -19,6 +19,9 @@ pub struct ExportSspArgs {
     /// The archive to write.
     #[arg(long, default_value = "out/setups.ssp")]
     out: PathBuf,
+    /// Overwrite an existing archive (without it, one is never overwritten).
+    #[arg(long)]
+    force: bool,
 }
 
 /// A label as a file name: letters, digits, '-', '_' and '.' kept, anything else '-'.
@@ -142,6 +145,12 @@ pub(crate) fn build_ssp(
 }
 
 pub fn export_ssp(a: &ExportSspArgs) -> Result<()> {
+    if !a.force && std::fs::symlink_metadata(&a.out).is_ok() {
+        return Err(usage(format!(
+            "--out {}: it exists; give --force to overwrite it, or another --out",
+            a.out.display()
+        )));
+    }
     let (src, rec) = designs_run(&a.design, a.fmu.as_deref())?;
     let spec = rec.problem.clone();
     let problem =
@@ -203,12 +212,12 @@ pub(crate) fn is_parameter_set(design: &str) -> bool {
 }
 
 /// An FMU taken out of an `.ssp` archive into a temporary file, removed when dropped.
-pub(crate) struct TempFmu(pub PathBuf);
-
-impl Drop for TempFmu {
-    fn drop(&mut self) {
-        let _ = std::fs::remove_file(&self.0);
-    }
+/// The FMU of an `.ssp` archive, unpacked into a private temporary folder (a random name,
+/// created exclusively, mode 0700, so another user cannot plant a file or a link there),
+/// removed with the folder when dropped.
+pub(crate) struct TempFmu {
+    _dir: tempfile::TempDir,
+    pub path: PathBuf,
 }
 
 /// Reads the parameter set `design` names: an `.ssv` file, or a set of an `.ssp` archive
@@ -220,8 +229,12 @@ pub(crate) fn read_parameter_set(design: &str) -> Result<(ParameterSet, Option<T
         _ => (design, None),
     };
     if file.ends_with(".ssv") {
-        let text = std::fs::read_to_string(file)
-            .map_err(|e| usage(format!("--design {file}: cannot be read: {e}")))?;
+        let text = orca_optimiser::input::read_text(
+            Path::new(file),
+            &format!("--design {file}"),
+            orca_optimiser::input::max_input(),
+        )
+        .map_err(usage)?;
         return Ok((ssp::parse_ssv(&text, file).map_err(usage)?, None));
     }
     let files = ssp::read_ssp(Path::new(file)).map_err(usage)?;
@@ -252,30 +265,78 @@ pub(crate) fn read_parameter_set(design: &str) -> Result<(ParameterSet, Option<T
         None => sets.into_iter().next().map(|(_, s)| s),
         Some(w) => {
             let names: Vec<String> = sets.iter().map(|(_, s)| s.name.clone()).collect();
-            sets.into_iter()
+            let found = sets
+                .into_iter()
                 .find(|(b, s)| {
                     s.name == w
                         || b.rsplit('/').next().map(|n| n.trim_end_matches(".ssv")) == Some(w)
                 })
-                .map(|(_, s)| s)
-                .or_else(|| {
-                    eprintln!("{file}: no parameter set {w} (it has {})", names.join(", "));
-                    None
-                })
+                .map(|(_, s)| s);
+            if found.is_none() {
+                return Err(usage(format!(
+                    "--design {design}: the archive has no parameter set {w} (it has {})",
+                    names.join(", ")
+                )));
+            }
+            found
         }
     }
     .ok_or_else(|| {
         usage(format!(
-            "--design {design}: the archive has no such parameter set"
+            "--design {design}: the archive has no parameter set"
         ))
     })?;
-    let temp = std::env::temp_dir().join(format!(
-        "orca-ssp-{}-{}",
-        std::process::id(),
-        c.source.rsplit('/').next().unwrap_or("model.fmu")
-    ));
-    std::fs::write(&temp, fmu_bytes).map_err(|e| out_err(e.into()))?;
-    Ok((set, Some(TempFmu(temp))))
+    let dir = tempfile::Builder::new()
+        .prefix("orca-ssp-")
+        .tempdir()
+        .map_err(|e| out_err(e.into()))?;
+    let name = file_label(c.source.rsplit('/').next().unwrap_or("model.fmu"));
+    let path = dir.path().join(if name.trim_matches('.').is_empty() {
+        "model.fmu".to_string()
+    } else {
+        name
+    });
+    std::fs::OpenOptions::new()
+        .write(true)
+        .create_new(true)
+        .open(&path)
+        .and_then(|mut f| std::io::Write::write_all(&mut f, fmu_bytes))
+        .map_err(|e| out_err(e.into()))?;
+    Ok((set, Some(TempFmu { _dir: dir, path })))
+}
+
+/// A Real parameter's value in the FMU variable's own unit: as given when the set names no
+/// unit or that unit, converted when it names one of the FMU's display units of it
+/// (display = factor x value + offset), refused otherwise, so that 50 km/h is never run as
+/// 50 m/s.
+fn in_variable_unit(
+    x: f64,
+    unit: Option<&str>,
+    v: &orca_optimiser::fmu::ScalarVariable,
+    md: &orca_optimiser::fmu::ModelDescription,
+) -> std::result::Result<f64, String> {
+    let own = v.unit.as_deref().unwrap_or("");
+    match unit {
+        None => Ok(x),
+        Some(u) if u == own || (own.is_empty() && u == "1") => Ok(x),
+        Some(u) => match md.display_units.get(&(own.to_string(), u.to_string())) {
+            Some(&(factor, offset)) if factor != 0.0 => {
+                let value = (x - offset) / factor;
+                if value.is_finite() {
+                    Ok(value)
+                } else {
+                    Err(format!("{x} {u} is not a finite value in {own}"))
+                }
+            }
+            _ => Err(if own.is_empty() {
+                format!("the set gives unit \"{u}\", but the variable has none")
+            } else {
+                format!(
+                    "the set gives unit \"{u}\", which is neither the variable's unit {own} nor one of the FMU's display units of it; give the value in {own}"
+                )
+            }),
+        },
+    }
 }
 
 /// The parameter set as `--set NAME=VALUE` items, each checked against the FMU: the
@@ -298,7 +359,10 @@ pub(crate) fn assignments(
             )));
         }
         let (text, x) = match (&p.value, v.var_type) {
-            (Value::Real(x), VarType::Real) => (format!("{x:?}"), Some(*x)),
+            (Value::Real(x), VarType::Real) => {
+                let x = in_variable_unit(*x, p.unit.as_deref(), v, md).map_err(at)?;
+                (format!("{x:?}"), Some(x))
+            }
             (Value::Integer(i), VarType::Integer) => (i.to_string(), Some(*i as f64)),
             (Value::Boolean(b), VarType::Boolean) => (b.to_string(), None),
             (Value::String(t), VarType::String) => (t.clone(), None),

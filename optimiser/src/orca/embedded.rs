@@ -122,33 +122,25 @@ pub mod tempfile_path {
     use anyhow::Result;
     use std::path::{Path, PathBuf};
 
+    /// The folder is private: a random name, created exclusively with mode 0700, so that
+    /// another user cannot plant a file or a link where the FMU is written.
     pub struct TempFmu {
-        dir: PathBuf,
+        _dir: tempfile::TempDir,
         path: PathBuf,
     }
 
     impl TempFmu {
         pub fn new() -> Result<TempFmu> {
-            let nanos = std::time::SystemTime::now()
-                .duration_since(std::time::UNIX_EPOCH)
-                .map(|d| d.as_nanos())
-                .unwrap_or(0);
-            let dir =
-                std::env::temp_dir().join(format!("orca-embedded-{}-{nanos}", std::process::id()));
-            std::fs::create_dir_all(&dir)?;
-            let path = dir.join(format!("{}.fmu", super::MODEL_IDENTIFIER));
+            let dir = tempfile::Builder::new()
+                .prefix("orca-embedded-")
+                .tempdir()?;
+            let path = dir.path().join(format!("{}.fmu", super::MODEL_IDENTIFIER));
             super::write_fmu(&path)?;
-            Ok(TempFmu { dir, path })
+            Ok(TempFmu { _dir: dir, path })
         }
 
         pub fn path(&self) -> &Path {
             &self.path
-        }
-    }
-
-    impl Drop for TempFmu {
-        fn drop(&mut self) {
-            let _ = std::fs::remove_dir_all(&self.dir);
         }
     }
 }

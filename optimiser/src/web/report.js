@@ -116,9 +116,12 @@
   let brushed = designs.map(() => true);
   if (parDiv) {
     Plotly.newPlot(parDiv, [{
-      type: 'parcoords', dimensions: parDims.map(d => ({label: d.label, values: d.values, range: d.range})),
+      // The axes keep the left 88 % of the plot; the colour bar stands in the rest, clear of
+      // the last axis and its labels.
+      type: 'parcoords', domain: {x: [0, 0.88]},
+      dimensions: parDims.map(d => ({label: d.label, values: d.values, range: d.range})),
       line: {color: designs.map(d => d.f[0]), colorscale: 'Viridis', showscale: true,
-             colorbar: {title: {text: R.objectives[0].name}}},
+             colorbar: {title: {text: R.objectives[0].name, side: 'right'}, x: 0.95, xanchor: 'left'}},
     }], {title: {text: 'Design variables and objectives of the Pareto-optimal designs: drag along an axis to filter'},
          height: 460, margin: {l: 70, r: 70, t: 90}}, {responsive: true, displaylogo: false});
     parDiv.on('plotly_restyle', () => {

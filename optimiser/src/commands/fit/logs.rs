@@ -5,11 +5,15 @@
 use super::*;
 
 /// Reads a logged run: a header naming the columns, then rows of numbers; the time column
-/// increasing, every used cell a finite number, the log reaching the stop time.
+/// increasing, every used cell a finite number.
 pub(super) fn read_log(path: &Path, spec: &LogSpec) -> Result<(Vec<f64>, Vec<Vec<f64>>)> {
     let file = path.display().to_string();
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| usage(format!("log {file}: cannot be read: {e}")))?;
+    let text = orca_optimiser::input::read_text(
+        path,
+        &format!("log {file}"),
+        orca_optimiser::input::max_input(),
+    )
+    .map_err(usage)?;
     let mut header: Option<Vec<String>> = None;
     let mut cols = Vec::new();
     let mut times = Vec::new();
@@ -24,13 +28,17 @@ pub(super) fn read_log(path: &Path, spec: &LogSpec) -> Result<(Vec<f64>, Vec<Vec
         let Some(h) = &header else {
             let names: Vec<String> = cells
                 .iter()
-                .map(|c| c.trim_matches('"').to_string())
+                .map(|c| {
+                    c.trim_start_matches('\u{feff}')
+                        .trim_matches('"')
+                        .to_string()
+                })
                 .collect();
             let find = |c: &str| -> Result<usize> {
                 names.iter().position(|n| n == c).ok_or_else(|| {
                     usage(format!(
-                        "log {file}, line {line}: no column \"{c}\" (the columns are {})",
-                        names.join(", ")
+                        "log {file}, line {line}: no column \"{c}\" ({})",
+                        header_description(&names)
                     ))
                 })
             };
@@ -68,14 +76,30 @@ pub(super) fn read_log(path: &Path, spec: &LogSpec) -> Result<(Vec<f64>, Vec<Vec
     if header.is_none() || times.is_empty() {
         return Err(usage(format!("log {file}: no header and data rows")));
     }
-    let last = *times.last().unwrap_or(&0.0);
-    if last < spec.stop || times[0] > 0.0 {
-        return Err(usage(format!(
-            "log {file}: it covers t = {} .. {last} s, not the run from 0 to its stop time {} s",
-            times[0], spec.stop
-        )));
-    }
+    // The log need not cover the whole run: the samples inside the simulated window are
+    // used, and too few of them are refused where they are counted.
     Ok((times, data))
+}
+
+/// What a header line holds, for an error: its column names where they look like names,
+/// else only how many cells it has, so that a file that is not a log (`/etc/passwd`) is
+/// described without its content being echoed.
+fn header_description(names: &[String]) -> String {
+    let name_like = |n: &String| {
+        !n.is_empty()
+            && n.len() <= 64
+            && n.chars()
+                .all(|c| c.is_alphanumeric() || " _.-[]()/%+".contains(c))
+    };
+    if names.len() <= 200 && names.iter().all(name_like) {
+        format!("the columns are {}", names.join(", "))
+    } else {
+        format!(
+            "its first line is not a header of column names ({} cell{})",
+            names.len(),
+            if names.len() == 1 { "" } else { "s" }
+        )
+    }
 }
 
 /// Cubic Hermite interpolation in a sampled series with Catmull-Rom slopes (central

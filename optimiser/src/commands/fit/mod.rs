@@ -283,8 +283,11 @@ impl Checkpoint {
             for (k, (v, (lo, hi))) in x.iter().zip(bounds).enumerate() {
                 if !v.is_finite() || v < lo || v > hi {
                     return Err(format!(
-                        "{what}: value {} is {v}, outside its bounds {lo} .. {hi}",
-                        k + 1
+                        "{what}: value {} is {}, outside its bounds {} .. {}",
+                        k + 1,
+                        report::num(*v),
+                        report::num(*lo),
+                        report::num(*hi)
                     ));
                 }
             }
@@ -355,13 +358,21 @@ fn channel_rms(logs: &[Log], r: &[f64]) -> Vec<(f64, f64)> {
     out
 }
 
+/// The largest weight a channel may have (weights are relative; the loss sums squares of
+/// weighted residuals and must stay finite).
+const MAX_WEIGHT: f64 = 1e6;
+
 pub fn fit(a: &FitArgs) -> Result<()> {
     let src = open_fmu(a.fmu.as_deref())?;
     let md = &src.fmu.description;
     let path = &a.problem;
     let at = |e: String| usage(format!("fit file {}: {e}", path.display()));
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| usage(format!("cannot read fit file {}: {e}", path.display())))?;
+    let text = orca_optimiser::input::read_text(
+        path,
+        &format!("fit file {}", path.display()),
+        orca_optimiser::input::max_input(),
+    )
+    .map_err(usage)?;
     let file: FitFile = toml::from_str(&text).map_err(|e| at(e.to_string()))?;
     let folder = path.parent().unwrap_or(Path::new(".")).to_path_buf();
     if file.parameter.is_empty() || file.log.is_empty() {
@@ -369,7 +380,14 @@ pub fn fit(a: &FitArgs) -> Result<()> {
             "a fit needs at least one [[parameter]] and one [[log]]".into()
         ));
     }
-    for p in &file.parameter {
+    for (k, p) in file.parameter.iter().enumerate() {
+        if file.parameter[..k].iter().any(|q| q.name == p.name) {
+            return Err(at(format!(
+                "parameter {} is given twice ([[parameter]] {} and an earlier one)",
+                p.name,
+                k + 1
+            )));
+        }
         if !(p.lower < p.upper) || !p.lower.is_finite() || !p.upper.is_finite() {
             return Err(at(format!(
                 "parameter {}: lower {} must be below upper {}",
@@ -382,9 +400,16 @@ pub fn fit(a: &FitArgs) -> Result<()> {
                 p.name, p.start, p.lower, p.upper
             )));
         }
-        let v = md
-            .variable(&p.name)
-            .map_err(|_| at(format!("parameter {}: not a variable of the FMU", p.name)))?;
+        let v = md.variable(&p.name).map_err(|e| {
+            let hint = match e {
+                orca_optimiser::fmu::FmuError::UnknownVariable { hint, .. } => hint,
+                _ => String::new(),
+            };
+            at(format!(
+                "parameter {}: not a variable of the FMU{hint}",
+                p.name
+            ))
+        })?;
         if v.var_type != VarType::Real {
             return Err(at(format!(
                 "parameter {}: a Real parameter is needed, the FMU's is {:?}",
@@ -406,9 +431,13 @@ pub fn fit(a: &FitArgs) -> Result<()> {
             return Err(at(format!("{name}: stop must be positive, got {}", l.stop)));
         }
         for c in &l.channel {
-            let v = md.variable(&c.output).map_err(|_| {
+            let v = md.variable(&c.output).map_err(|e| {
+                let hint = match e {
+                    orca_optimiser::fmu::FmuError::UnknownVariable { hint, .. } => hint,
+                    _ => String::new(),
+                };
                 at(format!(
-                    "{name}, channel \"{}\": output \"{}\" is not a variable of the FMU",
+                    "{name}, channel \"{}\": output \"{}\" is not a variable of the FMU{hint}",
                     c.column, c.output
                 ))
             })?;
@@ -418,14 +447,22 @@ pub fn fit(a: &FitArgs) -> Result<()> {
                     c.column, c.output
                 )));
             }
-            if !(c.weight >= 0.0
-                && c.weight.is_finite()
-                && c.scale.is_finite()
-                && c.offset.is_finite())
-            {
+            // A weight is a channel's relative importance: positive, and at most
+            // MAX_WEIGHT so that the loss stays finite (weights of 1e308 made it inf).
+            if !(c.weight > 0.0 && c.weight <= MAX_WEIGHT) {
                 return Err(at(format!(
-                    "{name}, channel \"{}\": weight, scale and offset must be finite (weight >= 0)",
-                    c.column
+                    "{name}, channel \"{}\": weight {} must be a positive number of at most {}",
+                    c.column,
+                    report::num(c.weight),
+                    report::num(MAX_WEIGHT)
+                )));
+            }
+            if !(c.scale.is_finite() && c.scale != 0.0 && c.offset.is_finite()) {
+                return Err(at(format!(
+                    "{name}, channel \"{}\": scale {} and offset {} must be finite, the scale not 0",
+                    c.column,
+                    report::num(c.scale),
+                    report::num(c.offset)
                 )));
             }
         }
@@ -450,9 +487,12 @@ pub fn fit(a: &FitArgs) -> Result<()> {
             .collect();
         if used.len() < 2 * file.parameter.len() + 2 {
             return Err(usage(format!(
-                "log {}: only {} samples between {t_lo} and {t_hi} s",
+                "log {}: only {} samples between {t_lo} and {t_hi} s, where the run is compared (the log covers t = {} .. {} s; at least {} are needed)",
                 log_path.display(),
-                used.len()
+                used.len(),
+                report::num(times[0]),
+                report::num(times[times.len() - 1]),
+                2 * file.parameter.len() + 2
             )));
         }
         let n = used.len() as f64;
@@ -867,9 +907,18 @@ pub fn fit(a: &FitArgs) -> Result<()> {
         &out, &file, &logs, &names, &x, &start, &stats, &flags, &traces, p,
     )?;
     let _ = std::fs::remove_file(&checkpoint_path);
+    // Each estimate in its variable's unit (as the model description gives it), then each
+    // log's estimated time shift.
     for (k, q) in file.parameter.iter().enumerate() {
+        let unit = md
+            .variable(&q.name)
+            .ok()
+            .and_then(|v| v.unit.clone())
+            .filter(|u| !u.is_empty() && u != "1")
+            .map(|u| format!(" {u}"))
+            .unwrap_or_default();
         println!(
-            "{} = {} (95 % {} .. {}; start {}){}",
+            "{} = {}{unit} (95 % {} .. {}{unit}; start {}){}",
             q.name,
             sig4(x[k]),
             sig4(stats.ci95[k].0),
@@ -880,6 +929,18 @@ pub fn fit(a: &FitArgs) -> Result<()> {
                 .map(|w| format!(": NOT DETERMINED, {w}"))
                 .unwrap_or_default()
         );
+    }
+    for l in &logs {
+        if let Some(s) = l.shift {
+            let k = p + s;
+            println!(
+                "time shift of log {} = {} s (95 % {} .. {} s)",
+                l.name,
+                sig4(x[k]),
+                sig4(stats.ci95[k].0),
+                sig4(stats.ci95[k].1)
+            );
+        }
     }
     println!("{simulations} simulations; results in {}", out.display());
     Ok(())

@@ -136,15 +136,41 @@ fn text_rows(rows: &[Vec<f64>]) -> Vec<Vec<String>> {
 }
 
 pub fn simulate(mut a: SimulateArgs) -> Result<()> {
-    a.out = free_folder(&a.out, a.force, holds_simulation, false, "");
+    // Another folder when --out holds an earlier result: said once the run is written, so a
+    // run that fails never names a folder it did not write.
+    let asked = a.out.clone();
+    a.out = free_folder(&a.out, a.force, holds_simulation, true, "");
+    let out = a.out.clone();
+    simulate_into(a)?;
+    if out != asked {
+        eprintln!(
+            "{} holds an earlier result; writing this run to {} (--force overwrites it)",
+            asked.display(),
+            out.display()
+        );
+    }
+    Ok(())
+}
+
+fn simulate_into(mut a: SimulateArgs) -> Result<()> {
     // A parameter set (.ssv, or a set of an .ssp archive with its FMU): its values are set
     // as --set items before the command line's own.
     let mut _ssp_fmu = None;
+    // The parameter set's name, for the page and the set0 overlay.
+    let mut set_name: Option<String> = None;
     if a.design.len() == 1 && super::ssp::is_parameter_set(&a.design[0]) {
         let design = a.design.remove(0);
         let (set, temp) = super::ssp::read_parameter_set(&design)?;
+        set_name = Some(if set.name.is_empty() {
+            Path::new(design.rsplit_once(':').map_or(design.as_str(), |(f, _)| f))
+                .file_stem()
+                .map(|n| n.to_string_lossy().into_owned())
+                .unwrap_or_else(|| "set".into())
+        } else {
+            set.name.clone()
+        });
         if a.fmu.is_none() {
-            a.fmu = temp.as_ref().map(|t| t.0.clone());
+            a.fmu = temp.as_ref().map(|t| t.path.clone());
         }
         _ssp_fmu = temp;
         let src = open_fmu(a.fmu.as_deref())?;
@@ -190,11 +216,25 @@ pub fn simulate(mut a: SimulateArgs) -> Result<()> {
     let (extra, texts) = parse_assignments(fmu, &a.set)?;
     let mut assignments = scenario_assignments.clone();
     assignments.extend(extra.iter().cloned());
-    let runs = vec![RunSpec {
+    let mut runs = vec![RunSpec {
         label: None,
         assignments,
         texts,
     }];
+    // A parameter set on the car: set0 (the FMU's start values in the same scenario) is
+    // simulated too and overlaid, as for a run's designs.
+    let mut notes = Vec::new();
+    if let (Some(name), true) = (&set_name, car) {
+        if name != "set0" {
+            runs[0].label = Some(name.clone());
+            runs.push(RunSpec {
+                label: Some("set0".into()),
+                assignments: scenario_assignments.clone(),
+                texts: Vec::new(),
+            });
+            notes.push(format!("Parameter set {name}, overlaid on set0: the FMU's start values in the same scenario. The objectives are {name}'s."));
+        }
+    }
     let stop = a.stop.unwrap_or(stop);
     let start = md.default_experiment.start_time.unwrap_or(0.0);
     if !(stop > start) {
@@ -202,15 +242,13 @@ pub fn simulate(mut a: SimulateArgs) -> Result<()> {
             "--stop {stop} must be after the start time {start}"
         )));
     }
-    let title = match &scenario {
-        Some(s) => format!("{} — {s} scenario", md.model_name),
-        None => md.model_name.clone(),
+    let title = match (&scenario, &set_name) {
+        (Some(s), Some(n)) => format!("{} — {n}, {s} scenario", md.model_name),
+        (Some(s), None) => format!("{} — {s} scenario", md.model_name),
+        (None, Some(n)) => format!("{} — {n}", md.model_name),
+        (None, None) => md.model_name.clone(),
     };
-    let shown = Shown {
-        car,
-        title,
-        notes: Vec::new(),
-    };
+    let shown = Shown { car, title, notes };
     write_runs(fmu, &shown, &a.out, &runs, (start, stop, step), &mut |_| {})
 }
 

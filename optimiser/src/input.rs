@@ -1,0 +1,86 @@
+//! Input files are hostile until read: every file a command reads whole (problem and fit
+//! files, logs, parameter sets) is opened once, checked to be a regular file and read
+//! through a size cap, so that a FIFO, `/dev/zero` or a file of gigabytes is refused with
+//! its name, the limit and the flag that raises it, instead of hanging or exhausting memory.
+
+use std::io::Read;
+use std::path::Path;
+
+/// The environment variable carrying `orca-opt --max-input` [bytes] to worker processes.
+pub const MAX_INPUT_VAR: &str = "ORCA_MAX_INPUT";
+
+/// The default cap on one input file [bytes]: 256 MiB.
+pub const DEFAULT_MAX_INPUT: u64 = 256 << 20;
+
+/// The cap in force: `--max-input`, else [`DEFAULT_MAX_INPUT`].
+pub fn max_input() -> u64 {
+    std::env::var(MAX_INPUT_VAR)
+        .ok()
+        .and_then(|v| v.trim().parse().ok())
+        .unwrap_or(DEFAULT_MAX_INPUT)
+}
+
+/// Reads `path` whole as UTF-8 text (a leading byte-order mark removed) within `cap` bytes;
+/// `what` names the file in errors ("log run1.csv", "fit file f.toml").
+///
+/// ```
+/// use orca_optimiser::input::read_text;
+/// let d = std::env::temp_dir().join(format!("orca-input-doc-{}", std::process::id()));
+/// std::fs::create_dir_all(&d).unwrap();
+/// let f = d.join("a.csv");
+/// std::fs::write(&f, "\u{feff}time,x\n0,1\n").unwrap();
+/// assert_eq!(read_text(&f, "log a.csv", 1024).unwrap(), "time,x\n0,1\n");
+/// let e = read_text(&f, "log a.csv", 4).unwrap_err();
+/// assert!(e.contains("more than the limit of 4 bytes"), "{e}");
+/// let e = read_text(&d, "log d", 1024).unwrap_err();
+/// assert!(e.contains("is a folder, not a file"), "{e}");
+/// std::fs::remove_dir_all(&d).unwrap();
+/// ```
+pub fn read_text(path: &Path, what: &str, cap: u64) -> Result<String, String> {
+    // Opened without blocking, so that a FIFO with no writer is refused below instead of
+    // hanging the open (O_NONBLOCK changes nothing for a regular file's reads).
+    let file = {
+        use std::os::unix::fs::OpenOptionsExt;
+        std::fs::OpenOptions::new()
+            .read(true)
+            .custom_flags(libc::O_NONBLOCK)
+            .open(path)
+            .map_err(|e| format!("{what}: {e}"))?
+    };
+    let meta = file
+        .metadata()
+        .map_err(|e| format!("{what}: cannot be read: {e}"))?;
+    if meta.is_dir() {
+        return Err(format!("{what}: is a folder, not a file"));
+    }
+    if !meta.is_file() {
+        return Err(format!(
+            "{what}: is not a regular file (a device, FIFO or socket), so it is not read"
+        ));
+    }
+    if meta.len() > cap {
+        return Err(format!(
+            "{what}: {} bytes, more than the limit of {cap} bytes (raise it with --max-input BYTES)",
+            meta.len()
+        ));
+    }
+    let mut bytes = Vec::with_capacity(meta.len() as usize);
+    file.take(cap + 1)
+        .read_to_end(&mut bytes)
+        .map_err(|e| format!("{what}: cannot be read: {e}"))?;
+    if bytes.len() as u64 > cap {
+        return Err(format!(
+            "{what}: grew past the limit of {cap} bytes while it was read (raise it with --max-input BYTES)"
+        ));
+    }
+    let text = String::from_utf8(bytes).map_err(|e| {
+        format!(
+            "{what}: not UTF-8 text (invalid byte at offset {})",
+            e.utf8_error().valid_up_to()
+        )
+    })?;
+    Ok(match text.strip_prefix('\u{feff}') {
+        Some(rest) => rest.to_string(),
+        None => text,
+    })
+}
