@@ -82,7 +82,9 @@ stage "memcheck: 60 FMI 3.0 life cycles (Co-Simulation and Model Exchange) under
 FMI3_CYCLES=60 CARGO_TARGET_X86_64_UNKNOWN_LINUX_GNU_RUNNER="valgrind -q --error-exitcode=9 --leak-check=full --show-leak-kinds=definite,indirect --errors-for-leak-kinds=definite,indirect" \
   cargo test --release -q --workspace "${MPI[@]}" --test fmi3_abi life_cycles -- --test-threads 1 --nocapture
 stage "package the FMU"
-cargo run --release -q "${MPI[@]}" -- export-fmu
+# The orca-opt the tests ran (a `cargo run` of the optimiser alone would build it again, with
+# its dependencies' features unified for one package instead of the workspace).
+target/release/orca-opt export-fmu
 stage "fmpy and browser tests"
 if [ ! -x .venv/bin/python ]; then
   python3 -m venv .venv

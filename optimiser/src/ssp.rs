@@ -397,40 +397,84 @@ pub fn write_ssp(path: &Path, ssd: &str, files: &[(String, Vec<u8>)]) -> anyhow:
 
 /// The files of an `.ssp` archive by their paths (at most 2 GiB in all).
 pub fn read_ssp(path: &Path) -> Result<BTreeMap<String, Vec<u8>>, String> {
-    let file = std::fs::File::open(path)
-        .map_err(|e| format!("{}: cannot be read: {e}", path.display()))?;
-    let mut zip = zip::ZipArchive::new(file)
-        .map_err(|e| format!("{}: not an SSP archive (zip): {e}", path.display()))?;
-    let mut out = BTreeMap::new();
+    read_ssp_within(
+        path,
+        &crate::fmu::Limits::from_env(crate::fmu::MAX_UNPACKED_VAR),
+    )
+}
+
+/// [`read_ssp`] within `limits`: the entry count, the total unpacked size and each large
+/// entry's compression ratio are checked on the archive's directory before any entry is
+/// read (an archive of 4 MB unpacking to 2 GB is refused, not read), and each entry is read
+/// through its declared size. An entry name given twice is accepted when both hold the same
+/// bytes and refused, naming it, when they differ.
+pub fn read_ssp_within(
+    path: &Path,
+    limits: &crate::fmu::Limits,
+) -> Result<BTreeMap<String, Vec<u8>>, String> {
+    let at = |what: String| format!("{}: {what}", path.display());
+    let file = std::fs::File::open(path).map_err(|e| at(format!("cannot be read: {e}")))?;
+    let mut zip =
+        zip::ZipArchive::new(file).map_err(|e| at(format!("not an SSP archive (zip): {e}")))?;
+    if zip.len() > limits.max_entries {
+        return Err(at(format!(
+            "{} archive entries, more than the limit of {}",
+            zip.len(),
+            limits.max_entries
+        )));
+    }
     let mut total: u64 = 0;
     for i in 0..zip.len() {
-        let mut f = zip
-            .by_index(i)
-            .map_err(|e| format!("{}: {e}", path.display()))?;
+        let f = zip.by_index_raw(i).map_err(|e| at(e.to_string()))?;
+        let (size, packed) = (f.size(), f.compressed_size());
+        total = total.saturating_add(size);
+        if total > limits.max_total {
+            return Err(at(format!(
+                "the archive unpacks to more than the limit of {} bytes (raise it with --max-unpacked BYTES)",
+                limits.max_total
+            )));
+        }
+        if size > 64 << 10 && size as f64 > limits.max_ratio * packed.max(1) as f64 {
+            return Err(at(format!(
+                "archive entry {:?} expands {:.0}-fold ({packed} to {size} bytes), more than the limit of {:.0}",
+                f.name().map(|n| n.into_owned()).unwrap_or_default(),
+                size as f64 / packed.max(1) as f64,
+                limits.max_ratio
+            )));
+        }
+    }
+    let mut out: BTreeMap<String, Vec<u8>> = BTreeMap::new();
+    for i in 0..zip.len() {
+        let f = zip.by_index(i).map_err(|e| at(e.to_string()))?;
         if f.is_dir() {
             continue;
         }
-        total += f.size();
-        if total > 2 << 30 {
-            return Err(format!(
-                "{}: the archive unpacks to more than 2 GiB",
-                path.display()
-            ));
+        let name = f.name().map_err(|e| at(e.to_string()))?.into_owned();
+        let size = f.size();
+        let mut bytes = Vec::with_capacity(size.min(limits.max_total) as usize);
+        f.take(size.saturating_add(1))
+            .read_to_end(&mut bytes)
+            .map_err(|e| at(format!("archive entry {name:?}: {e}")))?;
+        if bytes.len() as u64 != size {
+            return Err(at(format!(
+                "archive entry {name:?} holds {} bytes where the archive's directory says {size}",
+                bytes.len()
+            )));
         }
-        let mut bytes = Vec::new();
-        f.read_to_end(&mut bytes)
-            .map_err(|e| format!("{}: {e}", path.display()))?;
-        let name = f
-            .name()
-            .map_err(|e| format!("{}: {e}", path.display()))?
-            .into_owned();
-        out.insert(name, bytes);
+        match out.get(&name) {
+            Some(earlier) if *earlier == bytes => {}
+            Some(_) => {
+                return Err(at(format!(
+                    "archive entry {name:?} is given twice with different contents; which one is meant is unclear"
+                )))
+            }
+            None => {
+                out.insert(name, bytes);
+            }
+        }
     }
     if !out.contains_key("SystemStructure.ssd") {
-        return Err(format!(
-            "{}: no SystemStructure.ssd at the top of the archive",
-            path.display()
-        ));
+        return Err(at("no SystemStructure.ssd at the top of the archive".into()));
     }
     Ok(out)
 }

@@ -370,6 +370,19 @@ fn an_interrupted_fit_resumes_to_the_same_answer() {
         assert_eq!(read(&parts.join("checkpoint.json")), text);
     }
     std::fs::write(parts.join("checkpoint.json"), &original).unwrap();
+    // Another fit's checkpoint is refused, saying why, and left as it is (issue 42 item 18:
+    // this was checked by exit code only, after the checkpoint was gone, so it passed on
+    // "no checkpoint").
+    let o = cli(
+        "fit --problem {} --out {} --starts 2 --resume",
+        &[&problem, &parts],
+    );
+    says(
+        &o,
+        2,
+        &["is of another fit (its fit file, logs, FMU or --starts"],
+    );
+    assert_eq!(read(&parts.join("checkpoint.json")), original);
     cli_ok(
         "fit --problem {} --out {} --starts 1 --resume",
         &[&problem, &parts],
@@ -377,12 +390,6 @@ fn an_interrupted_fit_resumes_to_the_same_answer() {
     let resumed = json(&parts.join("fit.json"));
     assert_eq!(whole["parameters"], resumed["parameters"]);
     assert_eq!(whole["starts"], resumed["starts"]);
-    // Another fit's checkpoint is refused.
-    let o = cli(
-        "fit --problem {} --out {} --starts 2 --resume",
-        &[&problem, &parts],
-    );
-    assert_eq!(o.status.code(), Some(2));
     let _ = std::fs::remove_dir_all(&d);
 }
 

@@ -567,8 +567,10 @@ fn every_cell_of_both_state_tables_follows_the_standard() {
                 let log = i.last_log();
                 let expect = allowed(kind, func, s);
                 cells += 1;
+                // An allowed call on a valid instance with valid arguments succeeds: OK, not
+                // merely "no Error" (issue 42 item 18: Warning and Discard passed).
                 let ok = if expect {
-                    status != ERROR && status != 4
+                    status == OK
                 } else {
                     status == ERROR && !log.is_empty()
                 };

@@ -446,17 +446,9 @@ fn bad_parameter_sets_and_archives_are_refused_by_name() {
         "simulate --design {} --out {} --force",
         &[&deg, &d.join("deg")],
     );
-    assert!(o.status.success(), "{}", err(&o));
     let plain = cli_ok("simulate --out {} --force", &[&d.join("plain")]);
-    let objectives = |o: &std::process::Output| -> Vec<String> {
-        String::from_utf8_lossy(&o.stdout)
-            .lines()
-            .filter(|l| l.starts_with("objective."))
-            .map(|l| l.split_whitespace().take(2).collect::<Vec<_>>().join(" "))
-            .collect()
-    };
     let (a, b) = (objectives(&o), objectives(&plain));
-    assert!(!a.is_empty());
+    assert_eq!(a.len(), b.len());
     // Within rounding of the conversion (9 / 57.29577951308232 against pi / 20).
     for (x, y) in a.iter().zip(&b) {
         let (x, y): (f64, f64) = (
@@ -485,5 +477,48 @@ fn bad_parameter_sets_and_archives_are_refused_by_name() {
     }
     let o = cli("simulate --design {} --out {} --force", &[&p, &d.join("o")]);
     says(&o, 2, &["the SSD's component car names the FMU resources/missing.fmu, which the archive does not hold"]);
+    // Bombs, generated here (issue 43: every entry was read into memory first, bounded only
+    // at 2 GiB; 200,000 entries were accepted; --max-unpacked was ignored): refused from the
+    // archive's directory, before an entry is read.
+    let bomb = |name: &str, entries: usize, zeros: usize| {
+        let p = d.join(name);
+        let mut z = zip::ZipWriter::new(std::fs::File::create(&p).unwrap());
+        let deflate = zip::write::SimpleFileOptions::default()
+            .compression_method(zip::CompressionMethod::Deflated);
+        z.start_file("SystemStructure.ssd", deflate).unwrap();
+        std::io::Write::write_all(&mut z, ssd.as_bytes()).unwrap();
+        for k in 0..entries {
+            z.start_file(format!("resources/{k}.bin"), deflate).unwrap();
+            std::io::Write::write_all(&mut z, &vec![0u8; zeros]).unwrap();
+        }
+        z.finish().unwrap();
+        p
+    };
+    for (p, extra, needle) in [
+        (bomb("ratio.ssp", 1, 20 << 20), "", "-fold ("),
+        (
+            bomb("entries.ssp", 10_001, 1),
+            "",
+            "10002 archive entries, more than the limit of 10000",
+        ),
+        (
+            bomb("total.ssp", 8, 60 << 10),
+            "--max-unpacked 100000",
+            "unpacks to more than the limit of 100000 bytes (raise it with --max-unpacked BYTES)",
+        ),
+    ] {
+        let t0 = std::time::Instant::now();
+        let o = cli(
+            &format!("{extra} simulate --design {{}} --out {{}} --force"),
+            &[&p, &d.join("o")],
+        );
+        says(&o, 2, &[needle]);
+        assert!(
+            t0.elapsed().as_secs() < 20,
+            "{}: {:?}",
+            p.display(),
+            t0.elapsed()
+        );
+    }
     let _ = std::fs::remove_dir_all(&d);
 }

@@ -358,6 +358,14 @@ fn channel_rms(logs: &[Log], r: &[f64]) -> Vec<(f64, f64)> {
     out
 }
 
+/// The "; did you mean: ...?" of an unknown name, or nothing.
+fn near_hint(e: orca_optimiser::fmu::FmuError) -> String {
+    match e {
+        orca_optimiser::fmu::FmuError::UnknownVariable { hint, .. } => hint,
+        _ => String::new(),
+    }
+}
+
 /// The largest weight a channel may have (weights are relative; the loss sums squares of
 /// weighted residuals and must stay finite).
 const MAX_WEIGHT: f64 = 1e6;
@@ -401,13 +409,10 @@ pub fn fit(a: &FitArgs) -> Result<()> {
             )));
         }
         let v = md.variable(&p.name).map_err(|e| {
-            let hint = match e {
-                orca_optimiser::fmu::FmuError::UnknownVariable { hint, .. } => hint,
-                _ => String::new(),
-            };
             at(format!(
-                "parameter {}: not a variable of the FMU{hint}",
-                p.name
+                "parameter {}: not a variable of the FMU{}",
+                p.name,
+                near_hint(e)
             ))
         })?;
         if v.var_type != VarType::Real {
@@ -432,13 +437,11 @@ pub fn fit(a: &FitArgs) -> Result<()> {
         }
         for c in &l.channel {
             let v = md.variable(&c.output).map_err(|e| {
-                let hint = match e {
-                    orca_optimiser::fmu::FmuError::UnknownVariable { hint, .. } => hint,
-                    _ => String::new(),
-                };
                 at(format!(
-                    "{name}, channel \"{}\": output \"{}\" is not a variable of the FMU{hint}",
-                    c.column, c.output
+                    "{name}, channel \"{}\": output \"{}\" is not a variable of the FMU{}",
+                    c.column,
+                    c.output,
+                    near_hint(e)
                 ))
             })?;
             if !matches!(v.var_type, VarType::Real | VarType::Integer) {
