@@ -57,8 +57,17 @@ use std::sync::Arc;
 /// assert_eq!(near, vec!["damper.front".to_string()]);
 /// ```
 pub fn near_matches<'a>(name: &str, candidates: impl Iterator<Item = &'a str>) -> Vec<String> {
+    // A distance costs the product of the two lengths: a name far longer than any candidate
+    // (a hostile file's megabyte name) is near none of them, and is not compared.
+    let lowered = name.to_lowercase();
+    let candidates: Vec<&str> = candidates.collect();
+    let longest = candidates.iter().map(|c| c.len()).max().unwrap_or(0);
+    if name.len() > 2 * longest + 16 {
+        return Vec::new();
+    }
     let mut scored: Vec<(usize, &str)> = candidates
-        .map(|c| (levenshtein(&name.to_lowercase(), &c.to_lowercase()), c))
+        .into_iter()
+        .map(|c| (levenshtein(&lowered, &c.to_lowercase()), c))
         .collect();
     scored.sort();
     let limit = (name.len() / 3).max(3);

@@ -315,12 +315,73 @@ pub fn decode_checkpoint(bytes: &[u8]) -> Result<RunState> {
     if stored != actual {
         bail!("it is corrupt: checksum {actual:08x} does not match the stored {stored:08x}");
     }
-    let state: RunState =
-        postcard::from_bytes(payload).map_err(|e| anyhow::anyhow!("it is corrupt: {e}"))?;
+    let (state, rest): (RunState, &[u8]) =
+        postcard::take_from_bytes(payload).map_err(|e| anyhow::anyhow!("it is corrupt: {e}"))?;
+    if !rest.is_empty() {
+        bail!("it is corrupt: {} bytes follow the run state", rest.len());
+    }
     if state.format != FORMAT {
         bail!("it is corrupt: the payload says format {}", state.format);
     }
     Ok(state)
+}
+
+/// Whether a decoded run state can be what a run of `problem` wrote: as many evaluations as
+/// designs in its history, every design of the history and the archive of the problem's
+/// size, finite and within its bounds, every objective vector of the problem's size. A
+/// checkpoint that passes its CRC is still checked (an edited one whose CRC was recomputed
+/// put designs of 2e303 into archive.csv).
+fn check_designs<P: Problem>(state: &RunState, problem: &P) -> Result<(), String> {
+    let bounds = problem.bounds();
+    let names = problem.variable_names();
+    let objectives = problem.objective_names().len();
+    if state.evaluations != state.history.len() as u64 {
+        return Err(format!(
+            "it counts {} evaluations but holds {} designs",
+            state.evaluations,
+            state.history.len()
+        ));
+    }
+    if state.failures > state.evaluations {
+        return Err(format!(
+            "it counts {} failures of {} evaluations",
+            state.failures, state.evaluations
+        ));
+    }
+    let members = state.archive.sorted();
+    let all = state
+        .history
+        .iter()
+        .map(|d| ("its history", d))
+        .chain(members.iter().map(|d| ("its archive", d)));
+    for (what, d) in all {
+        if d.x.len() != bounds.len() || d.f.len() != objectives {
+            return Err(format!(
+                "a design of {what} has {} values and {} objectives, the problem {} and {objectives}",
+                d.x.len(),
+                d.f.len(),
+                bounds.len()
+            ));
+        }
+        for ((v, (lo, hi)), name) in d.x.iter().zip(&bounds).zip(&names) {
+            if !(v.is_finite() && v >= lo && v <= hi) {
+                return Err(format!(
+                    "design {} of {what} has {name} = {}, outside its bounds [{}, {}]",
+                    d.id,
+                    crate::report::num(*v),
+                    crate::report::num(*lo),
+                    crate::report::num(*hi)
+                ));
+            }
+        }
+        if d.f.iter().any(|v| v.is_nan()) || d.violation.is_nan() {
+            return Err(format!(
+                "design {} of {what} has a NaN objective or violation",
+                d.id
+            ));
+        }
+    }
+    Ok(())
 }
 
 /// Reads a checkpoint without checking what it belongs to (to inspect a run's progress).
@@ -354,6 +415,8 @@ pub fn load_checkpoint<P: Problem>(
             diff.join("; ")
         );
     }
+    check_designs(&state, problem)
+        .map_err(|e| anyhow::anyhow!("checkpoint {} refused: {e}", path.display()))?;
     if settings.evaluations < state.evaluations {
         bail!(
             "checkpoint {} has already spent {} evaluations, more than --evals {}",
@@ -812,4 +875,68 @@ fn run<P: Problem>(
         }
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::problem::test_problems::{Benchmark, TestProblem};
+
+    /// A checkpoint whose CRC is right is still checked after decoding (issue 43: of 60
+    /// mutated checkpoints with the CRC recomputed, 38 resumed, nine putting designs such as
+    /// 2.08e303 into archive.csv; trailing bytes were accepted).
+    #[test]
+    fn a_decoded_checkpoint_is_checked_against_the_problem() {
+        let problem = Benchmark::new(TestProblem::Zdt1);
+        let settings = RunSettings {
+            algorithm: "nsga2".into(),
+            evaluations: 60,
+            population: 20,
+            seed: 1,
+            reference: vec![1.1, 1.1],
+            operators: Default::default(),
+            partitions: None,
+        };
+        let d = std::env::temp_dir().join(format!("orca-ckpt-unit-{}", std::process::id()));
+        std::fs::create_dir_all(&d).unwrap();
+        let path = d.join("checkpoint.bin");
+        let done = Driver::new(&problem, settings.clone(), None, 1)
+            .unwrap()
+            .checkpointed(&path)
+            .run(&mut |_| {})
+            .unwrap();
+        assert!(load_checkpoint(&path, &problem, &settings).is_ok());
+        let refused = |state: &RunState| -> String {
+            save_checkpoint(&path, state).unwrap();
+            format!(
+                "{:#}",
+                load_checkpoint(&path, &problem, &settings).unwrap_err()
+            )
+        };
+        let mut far = done.state.clone();
+        far.history[7].x[0] = 2.08e303;
+        let e = refused(&far);
+        assert!(
+            e.contains("design 7 of its history has x1 = 2.08e303, outside its bounds [0, 1]"),
+            "{e}"
+        );
+        let mut short = done.state.clone();
+        short.history[3].x.pop();
+        assert!(refused(&short).contains("has 29 values and 2 objectives, the problem 30 and 2"));
+        let mut count = done.state.clone();
+        count.evaluations += 5;
+        assert!(refused(&count).contains("it counts 65 evaluations but holds 60 designs"));
+        let mut nan = done.state.clone();
+        nan.history[0].f[1] = f64::NAN;
+        assert!(refused(&nan).contains("a NaN objective"));
+        // Trailing bytes after a valid payload (its CRC recomputed over both).
+        save_checkpoint(&path, &done.state).unwrap();
+        let mut bytes = std::fs::read(&path).unwrap();
+        bytes.extend_from_slice(&[0, 1, 2]);
+        let crc = crc32fast::hash(&bytes[HEADER..]);
+        bytes[MAGIC.len() + 4..MAGIC.len() + 8].copy_from_slice(&crc.to_le_bytes());
+        let e = format!("{:#}", decode_checkpoint(&bytes).unwrap_err());
+        assert!(e.contains("3 bytes follow the run state"), "{e}");
+        std::fs::remove_dir_all(&d).unwrap();
+    }
 }

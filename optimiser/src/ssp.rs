@@ -194,6 +194,9 @@ fn attr(e: &quick_xml::events::BytesStart, name: &str) -> Option<String> {
         })
 }
 
+/// The longest parameter name a parameter set may hold [characters].
+pub const MAX_NAME: usize = 1024;
+
 /// Reads an `.ssv` parameter set; errors name `source` and the parameter.
 pub fn parse_ssv(text: &str, source: &str) -> Result<ParameterSet, String> {
     let mut r = Reader::from_str(text);
@@ -215,9 +218,17 @@ pub fn parse_ssv(text: &str, source: &str) -> Result<ParameterSet, String> {
                         })
                     }
                     "Parameter" => {
-                        current = Some(
-                            attr(&e, "name").ok_or(format!("{source}: a Parameter has no name"))?,
-                        )
+                        let name =
+                            attr(&e, "name").ok_or(format!("{source}: a Parameter has no name"))?;
+                        // Names are echoed in messages and looked up: a hostile file's
+                        // megabyte name is refused by its length, not printed.
+                        if name.chars().count() > MAX_NAME {
+                            return Err(format!(
+                                "{source}: a Parameter's name has {} characters, more than the limit of {MAX_NAME}",
+                                name.chars().count()
+                            ));
+                        }
+                        current = Some(name)
                     }
                     "Real" | "Integer" | "Boolean" | "String" if current.is_some() => {
                         let name = current.clone().unwrap_or_default();

@@ -416,6 +416,17 @@ fn bad_parameter_sets_and_archives_are_refused_by_name() {
         ),
         // A unit the FMU cannot convert is refused, never read as the variable's own
         // (issue 43: 50 km/h ran as 50 m/s).
+        // A hostile name: refused by its length at once, never echoed (issue 43: 22 s for a
+        // megabyte name, printed whole).
+        (
+            "long.ssv",
+            &*format!(
+                r#"<ssv:Parameter name="{}"><ssv:Real value="1"/></ssv:Parameter>"#,
+                "d".repeat(1 << 20)
+            )
+            .leak(),
+            "a Parameter's name has 1048576 characters, more than the limit of 1024",
+        ),
         (
             "kmh.ssv",
             r#"<ssv:Parameter name="vehicle.v0"><ssv:Real value="50" unit="km/h"/></ssv:Parameter>"#,
@@ -433,6 +444,11 @@ fn bad_parameter_sets_and_archives_are_refused_by_name() {
             err(&o)
         );
         assert!(err(&o).contains(name), "{name} is named in {}", err(&o));
+        assert!(
+            err(&o).len() < 2000,
+            "{name}: {} bytes of error",
+            err(&o).len()
+        );
     }
     // A display unit of the variable is converted: 9 deg of arm angle is 0.157 rad, the
     // FMU's start value, so the run equals one with no set at all.
