@@ -23,8 +23,8 @@ fn number(v: &serde_json::Value) -> f64 {
 }
 
 /// The default search as a user runs it (no --cost-ratio) takes its cost ratio from the
-/// problem, never from a clock: one thread on an idle machine and eight threads on two
-/// cores kept busy give the same bytes (issue 42 item 1: the timed ratio was 512 with one
+/// problem, never from a clock: one thread on an idle machine, eight threads on two cores
+/// kept busy and worker processes (`--isolate`) give the same bytes (issue 42 item 1: the timed ratio was 512 with one
 /// thread and 4096 with eight, and moved with the machine's load).
 #[test]
 fn the_default_search_gives_one_result_whatever_the_threads_and_the_load() {
@@ -48,14 +48,19 @@ fn the_default_search_gives_one_result_whatever_the_threads_and_the_load() {
     for b in busy {
         b.join().unwrap();
     }
-    for f in ["archive.csv", "pareto.csv"] {
-        assert_eq!(
-            read(&d.join("idle").join(f)),
-            read(&d.join("loaded").join(f)),
-            "{f}"
-        );
+    // And with each evaluation in a worker process.
+    let isolated = optimise(&d, "isolated", "--threads 2 --isolate");
+    for other in ["loaded", "isolated"] {
+        for f in ["archive.csv", "pareto.csv"] {
+            assert_eq!(
+                read(&d.join("idle").join(f)),
+                read(&d.join(other).join(f)),
+                "{other}: {f}"
+            );
+        }
     }
     assert_eq!(idle["portfolio"], loaded["portfolio"]);
+    assert_eq!(idle["portfolio"], isolated["portfolio"]);
     let p = &idle["portfolio"];
     // 512 model predictions per simulation of the bundled car, one simulation a design.
     assert_eq!(p["cost_ratio"], 512.0, "{p}");
