@@ -141,6 +141,13 @@ def test_optimise_report_is_interactive(browser, tmp_path):
     fits_1400(page, ["Named setups"])
     clear_of_the_toolbar(page, "pareto")
     clear_of_the_toolbar(page, "parallel")
+    # The colour bar stands well clear of the last axis and its labels (issue 42 item 9: it
+    # sat 16 px from them at 1,400 px, and over them with longer names).
+    gap = page.evaluate("(() => { const p = document.getElementById('parallel');"
+                        " const cb = p.querySelector('.colorbar').getBoundingClientRect();"
+                        " const right = Math.max(...[...p.querySelectorAll('text')].filter(t => !t.closest('.colorbar'))"
+                        ".map(t => t.getBoundingClientRect().right)); return cb.left - right; })()")
+    assert gap >= 40, gap
     ends = page.evaluate("[...document.querySelectorAll('#parallel .axis-extent-top-text, #parallel .axis-extent-bottom-text')].map(t => t.textContent)")
     digits = lambda c: len(c.lstrip('-').split('e')[0].replace('.', '').strip('0'))
     assert ends and all(digits(c) <= 3 for c in ends), ends
