@@ -95,8 +95,18 @@ def pymoo_test(name, seed):
     return ce.running_hv(pts), (lambda e: times[min(e, len(times)) - 1])
 
 
+# auto's cost ratio: timed on the first batch ("measure", as the tables of docs/auto.md were
+# measured), or AUTO_COST_RATIO=default for the problem's modelled ratio (today's default,
+# 512 per simulation of an FMU), or a number.
+COST_RATIO = os.environ.get("AUTO_COST_RATIO", "measure")
+
+
+def cost_args(alg):
+    return ["--cost-ratio", COST_RATIO] if alg == "auto" and COST_RATIO != "default" else []
+
+
 def orca_fmu(args, d, alg, evals):
-    pts, at, wall = ce.orca(args + ["--algorithm", alg, "--evals", str(evals), "--batch", "4"], d)
+    pts, at, wall = ce.orca(args + ["--algorithm", alg, "--evals", str(evals), "--batch", "4"] + cost_args(alg), d)
     summary = json.load(open(os.path.join(d, "summary.json")))
     return ce.running_hv(pts), at, summary
 
@@ -105,7 +115,8 @@ def orca_test(name, alg, evals, seed, d):
     """`benchmark` run; the running hypervolume from its per-generation trace."""
     t0 = time.perf_counter()
     subprocess.run([OPT, "benchmark", "--problem", name, "--vars", "8", "--evals", str(evals), "--pop", "100",
-                    "--seed", str(seed), "--algorithm", alg, "--batch", "4", "--out", d], check=True, capture_output=True)
+                    "--seed", str(seed), "--algorithm", alg, "--batch", "4", "--out", d] + cost_args(alg),
+                   check=True, capture_output=True)
     wall = time.perf_counter() - t0
     s = json.load(open(os.path.join(d, "summary.json")))
     # The process's start-up counts: the trace's clock starts with the run.
@@ -222,7 +233,7 @@ def main():
         for seed in SEEDS:
             for alg in ("auto", "nsga2"):
                 with tempfile.TemporaryDirectory() as d:
-                    args = ["optimise", "--algorithm", alg, "--evals", "6000", "--seed", str(seed)]
+                    args = ["optimise", "--algorithm", alg, "--evals", "6000", "--seed", str(seed)] + cost_args(alg)
                     pts, at, wall = ce.orca(args, os.path.join(d, "o"))
                     hv = ce.running_hv(pts)
                     res[alg].append((ce.time_to(hv, target, at), hv[-1], wall, hv, at))
