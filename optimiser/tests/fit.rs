@@ -212,7 +212,9 @@ fn recovers_four_parameters_with_noise_and_a_shift_and_without() {
             lo <= truth && truth <= hi,
             "{n}: truth {truth} outside {lo} .. {hi}"
         );
-        assert!((v / truth - 1.0).abs() < 0.05, "{n}: {v}");
+        // docs/fit.md: within 0.2 % (measured: at most 0.056 %, tyre.Kt; issue 42 item 17:
+        // this allowed 5 %).
+        assert!((v / truth - 1.0).abs() < 0.002, "{n}: {v}");
         assert_eq!(p["determined"], true, "{n}");
     }
     let s = &j["shift"][d.join("noisy.csv").to_str().unwrap()];
@@ -240,11 +242,12 @@ fn recovers_four_parameters_with_noise_and_a_shift_and_without() {
     }
     let rows = common::csv(&d.join("noisy").join("parameters.csv"));
     assert_eq!(rows.len(), 1 + 4 + 1, "four parameters and the shift");
-    // Without noise or shift, the log starting at 5 ms: within 0.5 %.
+    // Without noise or shift, the log starting at 5 ms: within 0.01 % (measured: at most
+    // 7.7e-7 relative, tyre.Ct; it allowed 0.5 %).
     let j = fit_log("clean", (0.0, 0), "0");
     for (n, truth, ..) in TRUE {
         let v = j["parameters"][n]["value"].as_f64().unwrap();
-        assert!((v / truth - 1.0).abs() < 0.005, "{n}: {v} against {truth}");
+        assert!((v / truth - 1.0).abs() < 1e-4, "{n}: {v} against {truth}");
     }
     let _ = std::fs::remove_dir_all(&d);
 }
