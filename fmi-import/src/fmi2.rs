@@ -2,9 +2,9 @@
 //! RAII instance over it (each C call in one line, its status turned into a `Result` that
 //! carries the FMU's last log message; `Drop` frees the instance).
 
-use crate::instance::Experiment;
 use crate::library::{
-    check, cstring, instance_calls, library, log_sink_env, scalar_access, tail, LogBuffer,
+    check, cstring, instance_calls, library, log_sink_env, scalar_access, tail, Experiment,
+    LogBuffer,
 };
 use crate::{FmuError, ModelDescription};
 use fmi_sys::fmi2 as c;

@@ -2,9 +2,9 @@
 //! instance over it. FMI 3.0's logger is an ordinary C function, so no shim is needed; the
 //! instance's log buffer is the instance environment.
 
-use crate::instance::Experiment;
 use crate::library::{
-    check, cstring, instance_calls, library, log_sink_env, scalar_access, tail, LogBuffer,
+    check, cstring, instance_calls, library, log_sink_env, scalar_access, tail, Experiment,
+    LogBuffer,
 };
 use crate::{FmuError, ModelDescription};
 use fmi_sys::fmi3 as c;

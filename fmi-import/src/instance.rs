@@ -6,8 +6,7 @@ use crate::{fmi2, fmi3, FmiStatus, FmiVersion, FmuError, ModelDescription, Unpac
 use std::path::Path;
 use std::sync::Arc;
 
-/// An experiment: the tolerance, the start time and the stop time.
-pub type Experiment = (Option<f64>, f64, Option<f64>);
+pub use crate::library::Experiment;
 
 /// A loaded FMU library of either version.
 #[derive(Clone)]

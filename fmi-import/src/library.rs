@@ -14,6 +14,9 @@ pub struct LogBuffer {
     echo: bool,
 }
 
+/// An experiment: the tolerance, the start time and the stop time.
+pub type Experiment = (Option<f64>, f64, Option<f64>);
+
 const KEEP_LINES: usize = 20;
 
 impl LogBuffer {

@@ -8,7 +8,7 @@ use egobox_gp::mean_models::ConstantMean;
 use egobox_gp::{GaussianProcess, ThetaTuning};
 use linfa::prelude::*;
 use ndarray::{s, Array1, Array2};
-use orca_optimiser::algorithm::kriging::Kriging;
+use orca_optimiser::algorithm::ego::kriging::Kriging;
 use rand::{Rng, SeedableRng};
 use std::hint::black_box;
 use std::time::Instant;

@@ -8,6 +8,7 @@
 
 pub mod algorithm;
 pub mod distributed;
+pub mod files;
 pub mod fit;
 pub mod fmu;
 pub mod input;

@@ -29,7 +29,7 @@ pub fn write_csv(path: &Path, header: &[String], rows: &[Vec<String>]) -> Result
         s.push_str(&r.iter().map(|c| quote(c)).collect::<Vec<_>>().join(","));
         s.push('\n');
     }
-    crate::run::write_atomic(path, s.as_bytes())
+    crate::files::write_atomic(path, s.as_bytes())
         .with_context(|| format!("writing {}", path.display()))
 }
 

@@ -11,7 +11,6 @@ use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 use std::collections::HashMap;
-use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Mutex;
@@ -253,30 +252,6 @@ impl RunState {
     }
 }
 
-/// Writes `bytes` to `path` atomically: temporary file, fsync, rename, fsync of the folder.
-pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
-    let dir = path
-        .parent()
-        .filter(|d| !d.as_os_str().is_empty())
-        .unwrap_or(Path::new("."));
-    let tmp = dir.join(format!(
-        ".{}.tmp",
-        path.file_name().and_then(|n| n.to_str()).unwrap_or("file")
-    ));
-    let mut f =
-        std::fs::File::create(&tmp).with_context(|| format!("cannot write {}", tmp.display()))?;
-    f.write_all(bytes)
-        .with_context(|| format!("cannot write {} (disk full?)", tmp.display()))?;
-    f.sync_all()
-        .with_context(|| format!("cannot flush {}", tmp.display()))?;
-    drop(f);
-    std::fs::rename(&tmp, path).with_context(|| format!("cannot replace {}", path.display()))?;
-    if let Ok(d) = std::fs::File::open(dir) {
-        let _ = d.sync_all();
-    }
-    Ok(())
-}
-
 /// Checkpoints are postcard-encoded (binary, exact for every f64: infinite crowding
 /// distances and failed designs' objectives included, compact) behind a header with the
 /// format version and a CRC-32, so that a corrupt file is refused, never half-read.
@@ -291,7 +266,7 @@ pub fn encode_checkpoint(state: &RunState) -> Result<Vec<u8>> {
 }
 
 pub fn save_checkpoint(path: &Path, state: &RunState) -> Result<()> {
-    write_atomic(path, &encode_checkpoint(state)?)
+    crate::files::write_atomic(path, &encode_checkpoint(state)?)
 }
 
 /// Decodes a checkpoint file's bytes, checking the header, version and checksum.

@@ -403,7 +403,7 @@ pub fn write_ssp(path: &Path, ssd: &str, files: &[(String, Vec<u8>)]) -> anyhow:
         }
         zip.finish()?;
     }
-    crate::run::write_atomic(path, buf.get_ref())
+    crate::files::write_atomic(path, buf.get_ref())
 }
 
 /// The files of an `.ssp` archive by their paths (at most 2 GiB in all).

@@ -45,7 +45,7 @@ pub fn write_plotly(dir: &Path) -> Result<()> {
     if std::fs::metadata(&path).is_ok_and(|m| m.len() == js.len() as u64) {
         return Ok(());
     }
-    crate::run::write_atomic(&path, js.as_bytes())
+    crate::files::write_atomic(&path, js.as_bytes())
         .with_context(|| format!("writing {}", path.display()))
 }
 
@@ -282,7 +282,7 @@ impl Page {
             s = self.scripts,
         );
         let path = dir.join(file);
-        crate::run::write_atomic(&path, page.as_bytes())
+        crate::files::write_atomic(&path, page.as_bytes())
             .with_context(|| format!("writing {}", path.display()))
     }
 }

@@ -4,6 +4,9 @@
 //! other jump criteria (largest compression and coilover force per axle, crew horizontal
 //! acceleration, loss of speed, settling time after the jump, jump length and height).
 
+/// Sampling interval of the objectives [s] (spec section 13).
+pub const SAMPLE_DT: f64 = 1e-3;
+
 /// Running mean and population variance (Welford).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Welford {
@@ -117,7 +120,7 @@ pub struct Comfort {
 impl Default for Comfort {
     fn default() -> Self {
         Comfort {
-            filter: wk_sections(1.0 / super::simulation::SAMPLE_DT),
+            filter: wk_sections(1.0 / SAMPLE_DT),
             sum2: 0.0,
             sum4: 0.0,
         }
@@ -143,7 +146,7 @@ impl Comfort {
 
     /// Vibration dose value [m/s^1.75].
     pub fn vdv(&self) -> f64 {
-        (self.sum4 * super::simulation::SAMPLE_DT).sqrt().sqrt()
+        (self.sum4 * SAMPLE_DT).sqrt().sqrt()
     }
 
     /// The filter state and the sums, for snapshots.

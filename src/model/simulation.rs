@@ -3,14 +3,12 @@
 //! objective accumulators on their fixed 1 kHz grid, and the outputs at the current time.
 
 use super::equilibrium::{static_equilibrium, EquilibriumError};
+pub use super::objectives::SAMPLE_DT;
 use super::objectives::{Objectives, Sample};
 use super::params::{ParamError, Params};
 use super::vehicle::{ix, Evaluation, RhsError, State, Vehicle, N_STATES};
 use crate::solver::dopri5::{Dopri5, StepError, Tolerances};
 use std::fmt;
-
-/// Sampling interval of the objectives [s] (spec section 13).
-pub const SAMPLE_DT: f64 = 1e-3;
 
 /// Largest start or stop time [s]: beyond it the 1 kHz sampling grid loses its resolution.
 pub const MAX_TIME: f64 = 1e9;

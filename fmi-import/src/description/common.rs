@@ -2,7 +2,6 @@
 //! definitions, the CoSimulation and ModelExchange elements, type attributes, and the
 //! typing of one variable from its common attributes.
 
-use super::validation::{invalid, parse_num};
 use super::*;
 
 #[derive(Debug, Deserialize)]
@@ -244,4 +243,31 @@ pub(super) fn display_units(defs: Option<UnitDefinitions>) -> Result<DisplayUnit
         }
     }
     Ok(out)
+}
+
+pub(super) fn parse_num(
+    v: &Option<String>,
+    what: &str,
+    var: &str,
+) -> Result<Option<f64>, FmuError> {
+    match v {
+        None => Ok(None),
+        Some(s) => match s.trim() {
+            "true" => Ok(Some(1.0)),
+            "false" => Ok(Some(0.0)),
+            t => t.parse::<f64>().map(Some).map_err(|_| {
+                FmuError::InvalidDescription(format!(
+                    "variable {var}: {what}=\"{s}\" is not a number"
+                ))
+            }),
+        },
+    }
+}
+
+pub(super) fn invalid(msg: String) -> FmuError {
+    FmuError::InvalidDescription(msg)
+}
+
+pub(super) fn is_c_identifier(s: &str) -> bool {
+    !s.is_empty() && s.chars().all(|c| c.is_ascii_alphanumeric() || c == '_')
 }

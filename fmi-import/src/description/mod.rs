@@ -15,10 +15,11 @@ mod fmi2;
 mod fmi3;
 mod validation;
 
+use common::invalid;
 use fmi2::parse2;
 use fmi2::Root2;
 use fmi3::parse3;
-use validation::{invalid, screen};
+use validation::screen;
 pub use validation::{MAX_DEPTH, MAX_DESCRIPTION_BYTES};
 
 /// The FMI version of a model description.

@@ -2,7 +2,7 @@
 //! pass that refuses what could exhaust the reader, number and identifier checks, and the
 //! assembly that refuses duplicate names and dangling references.
 
-use super::common::CoSim;
+use super::common::{invalid, is_c_identifier, CoSim};
 use super::*;
 
 /// Largest model description read [bytes].
@@ -58,33 +58,6 @@ pub(super) fn screen(xml: &str) -> Result<Option<String>, FmuError> {
             Err(e) => return Err(FmuError::MalformedXml(e.to_string())),
         }
     }
-}
-
-pub(super) fn parse_num(
-    v: &Option<String>,
-    what: &str,
-    var: &str,
-) -> Result<Option<f64>, FmuError> {
-    match v {
-        None => Ok(None),
-        Some(s) => match s.trim() {
-            "true" => Ok(Some(1.0)),
-            "false" => Ok(Some(0.0)),
-            t => t.parse::<f64>().map(Some).map_err(|_| {
-                FmuError::InvalidDescription(format!(
-                    "variable {var}: {what}=\"{s}\" is not a number"
-                ))
-            }),
-        },
-    }
-}
-
-pub(super) fn invalid(msg: String) -> FmuError {
-    FmuError::InvalidDescription(msg)
-}
-
-pub(super) fn is_c_identifier(s: &str) -> bool {
-    !s.is_empty() && s.chars().all(|c| c.is_ascii_alphanumeric() || c == '_')
 }
 
 /// The CoSimulation element, which must be there and name a C identifier.

@@ -14,7 +14,7 @@
 
 use super::ego::{Ego, MAX_TRAIN, UNIT_POINTS};
 use super::nsga2::Nsga2;
-use super::{decode, encode, Config, Costs, Optimiser, Registration};
+use super::{decode, encode, Config, Costs, Diagnostics, Optimiser, Registration};
 use crate::pareto::{dominates, hypervolume, Individual};
 use anyhow::Result;
 use rand_chacha::ChaCha8Rng;
@@ -158,9 +158,9 @@ struct Open {
 ///     });
 ///     auto.tell(told.collect());
 /// }
-/// let p = auto.portfolio().unwrap();
-/// assert!(!p.surrogate_allowed);
-/// assert_eq!((p.evolution_designs, p.surrogate_designs), (40, 0));
+/// let p = &auto.diagnostics().summary["portfolio"];
+/// assert_eq!(p["surrogate_allowed"], false);
+/// assert_eq!((p["evolution_designs"].as_u64(), p["surrogate_designs"].as_u64()), (Some(40), Some(0)));
 /// ```
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct Auto {
@@ -450,8 +450,14 @@ impl Optimiser for Auto {
         encode(self)
     }
 
-    fn surrogate_cost(&self) -> Option<super::ego::SurrogateCost> {
-        Some(self.ego.cost.clone())
+    fn diagnostics(&self) -> Diagnostics {
+        let mut d = Optimiser::diagnostics(&self.ego);
+        d.summary.insert(
+            "portfolio".into(),
+            serde_json::to_value(&self.record).unwrap_or_default(),
+        );
+        d.cost_ratio = self.record.cost_ratio;
+        d
     }
 
     fn batch(&self) -> Option<usize> {
@@ -483,10 +489,6 @@ impl Optimiser for Auto {
                 }
             }
         }
-    }
-
-    fn portfolio(&self) -> Option<Portfolio> {
-        Some(self.record.clone())
     }
 }
 

@@ -6,7 +6,7 @@
 pub mod auto;
 pub mod ego;
 pub mod gamultiobj;
-pub mod kriging;
+
 pub mod nsga2;
 pub mod nsga3;
 pub mod operators;
@@ -30,9 +30,10 @@ pub trait Optimiser: Send {
     fn population(&self) -> Vec<Individual>;
     /// The whole state, encoded for a checkpoint; [`Registration::restore`] reads it back.
     fn save(&self) -> Result<Vec<u8>>;
-    /// What a surrogate-assisted algorithm spent on its models (None for the others).
-    fn surrogate_cost(&self) -> Option<ego::SurrogateCost> {
-        None
+    /// What it reports of its own work beside its population ([`Diagnostics`]; nothing by
+    /// default).
+    fn diagnostics(&self) -> Diagnostics {
+        Diagnostics::default()
     }
     /// Designs per iteration, for an algorithm that takes `--batch`.
     fn batch(&self) -> Option<usize> {
@@ -41,16 +42,65 @@ pub trait Optimiser: Send {
     /// The threads its own computation (a surrogate's) may use; its results must not depend
     /// on them. Not part of the saved state: a resumed run may have other threads.
     fn set_threads(&mut self, _threads: usize) {}
-    /// Whether it still needs its cost model ([`Optimiser::set_costs`]): `auto` until the
-    /// run's first batch was timed or a cost ratio given.
+    /// Whether it still needs to be told what an evaluation costs ([`Optimiser::set_costs`]):
+    /// an algorithm that weighs evaluations against its own work, until it knows.
     fn wants_costs(&self) -> bool {
         false
     }
     /// What one evaluation costs, for an algorithm that weighs it against its own work.
     fn set_costs(&mut self, _costs: Costs) {}
-    /// How `auto` shared the run out (None for the others).
-    fn portfolio(&self) -> Option<auto::Portfolio> {
-        None
+}
+
+/// Every section an algorithm's [`Diagnostics`] may hold; summary.json has each key, null
+/// where the run's algorithm reports none, so that its keys do not depend on the algorithm.
+pub const DIAGNOSTIC_SECTIONS: &[&str] = &["portfolio", "surrogate"];
+
+/// What an algorithm reports of its own work beside its population, in a form the run's
+/// writers and progress lines use without knowing the algorithm.
+///
+/// ```
+/// use orca_optimiser::algorithm::{Algorithm, Config, Operators, DIAGNOSTIC_SECTIONS};
+/// let config = Config {
+///     population: 8,
+///     bounds: vec![(0.0, 1.0); 2],
+///     objectives: 2,
+///     operators: Operators::default(),
+///     partitions: None,
+///     batch: Some(4),
+///     reference: None,
+/// };
+/// let ego = Algorithm::new("ego", &config).unwrap().diagnostics();
+/// assert_eq!(ego.summary["surrogate"]["batch"], 4);
+/// assert!(ego.summary.keys().all(|k| DIAGNOSTIC_SECTIONS.contains(&k.as_str())));
+/// assert!(Algorithm::new("nsga2", &config).unwrap().diagnostics().summary.is_empty());
+/// ```
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Diagnostics {
+    /// Sections of summary.json under their keys (one of [`DIAGNOSTIC_SECTIONS`]): what a
+    /// surrogate spent on its models, how a portfolio shared the run out.
+    pub summary: serde_json::Map<String, serde_json::Value>,
+    /// An evaluation's cost in model predictions, once the algorithm fixed the ratio its
+    /// decisions use: part of the run's result, so a resumed run must keep it.
+    pub cost_ratio: Option<f64>,
+    /// Its own work in the last iteration, for the progress line: brief (beside a bar) and
+    /// in full (a line of its own).
+    pub progress: Option<(String, String)>,
+}
+
+impl Diagnostics {
+    /// Sets every key of [`DIAGNOSTIC_SECTIONS`] in `summary` (a JSON object): its section,
+    /// or null.
+    ///
+    /// ```
+    /// use orca_optimiser::algorithm::Diagnostics;
+    /// let mut summary = serde_json::json!({"seed": 1});
+    /// Diagnostics::default().write_sections(&mut summary);
+    /// assert_eq!(summary, serde_json::json!({"seed": 1, "portfolio": null, "surrogate": null}));
+    /// ```
+    pub fn write_sections(&self, summary: &mut serde_json::Value) {
+        for key in DIAGNOSTIC_SECTIONS {
+            summary[*key] = self.summary.get(*key).cloned().unwrap_or_default();
+        }
     }
 }
 
@@ -229,9 +279,9 @@ impl Algorithm {
         self.0.name()
     }
 
-    /// What a surrogate-assisted algorithm spent on its models.
-    pub fn surrogate_cost(&self) -> Option<ego::SurrogateCost> {
-        self.0.surrogate_cost()
+    /// What it reports of its own work ([`Optimiser::diagnostics`]).
+    pub fn diagnostics(&self) -> Diagnostics {
+        self.0.diagnostics()
     }
 
     /// Designs per iteration of a batch algorithm.
@@ -252,11 +302,6 @@ impl Algorithm {
     /// Tells it what an evaluation costs ([`Optimiser::set_costs`]).
     pub fn set_costs(&mut self, costs: Costs) {
         self.0.set_costs(costs)
-    }
-
-    /// How `auto` shared the run out.
-    pub fn portfolio(&self) -> Option<auto::Portfolio> {
-        self.0.portfolio()
     }
 }
 

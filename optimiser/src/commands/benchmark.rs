@@ -107,16 +107,16 @@ pub fn benchmark(a: BenchmarkArgs) -> Result<()> {
         .map(|d| d.x.iter().chain(&d.f).map(|v| num(*v)).collect())
         .collect();
     report::write_csv(&a.out.join("designs.csv"), &design_header, &design_rows).map_err(out_err)?;
-    let summary = json!({
+    let mut summary = json!({
         "problem": a.problem, "variables": n_var, "objectives": a.objectives, "algorithm": algorithm, "evaluations": state.evaluations,
         "population": a.search.pop, "seed": a.search.seed, "hypervolume": hv, "hypervolume_reference": reference, "igd": igd_v,
         "population_hypervolume": population_hv,
         "front_size": front.len(), "wall_time_s": wall, "cache_hits": state.cache_hits(),
-        "batch": state.algorithm.batch(), "surrogate": state.algorithm.surrogate_cost(),
-        "portfolio": state.algorithm.portfolio(),
+        "batch": state.algorithm.batch(),
         "trace": trace.iter().map(|(e, t, h)| json!({"evaluations": e, "seconds": t, "hypervolume": h})).collect::<Vec<_>>(),
     });
-    run::write_atomic(
+    state.algorithm.diagnostics().write_sections(&mut summary);
+    orca_optimiser::files::write_atomic(
         &a.out.join("summary.json"),
         serde_json::to_string_pretty(&summary)?.as_bytes(),
     )

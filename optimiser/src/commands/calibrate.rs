@@ -615,7 +615,7 @@ fn write_report(
         "search_seconds": search_time,
         "verify_seconds": verify_time,
     });
-    run::write_atomic(
+    orca_optimiser::files::write_atomic(
         &a.out.join("summary.json"),
         serde_json::to_string_pretty(&summary)?.as_bytes(),
     )?;

@@ -344,7 +344,7 @@ fn drive<P: Problem>(
             }
         }
         // The ratio a run timed or was given is part of its result: another is refused.
-        let kept = state.algorithm.portfolio().and_then(|p| p.cost_ratio);
+        let kept = state.algorithm.diagnostics().cost_ratio;
         if let (Some(asked), Some(kept)) = (a.search.given_cost_ratio(), kept) {
             let rounded = orca_optimiser::algorithm::auto::rounded_ratio(asked);
             if rounded != kept {
@@ -392,12 +392,8 @@ fn drive<P: Problem>(
         match &bar {
             Some(b) => {
                 b.set_position(s.evaluations);
-                let model = s.algorithm.surrogate_cost().map_or(String::new(), |c| {
-                    format!(
-                        ", models {:.2} s + {:.2} s",
-                        c.last_fit_seconds, c.last_acquisition_seconds
-                    )
-                });
+                let model = s.algorithm.diagnostics().progress.unzip().0;
+                let model = model.unwrap_or_default();
                 let sims = if per_design > 1 {
                     format!(
                         ", {} simulations",
@@ -409,12 +405,8 @@ fn drive<P: Problem>(
                 b.set_message(format!("hv {hv:.5}, {} failed{sims}{model}", s.failures));
             }
             None if !quiet && (last_line.elapsed().as_secs_f64() > 1.0 || s.done()) => {
-                let model = s.algorithm.surrogate_cost().map_or(String::new(), |c| {
-                    format!(
-                        ", models {:.2} s + acquisition {:.2} s this iteration ({:.1} s + {:.1} s in all, {} training points)",
-                        c.last_fit_seconds, c.last_acquisition_seconds, c.fit_seconds, c.acquisition_seconds, c.training_points
-                    )
-                });
+                let model = s.algorithm.diagnostics().progress.unzip().1;
+                let model = model.unwrap_or_default();
                 let sims = if per_design > 1 {
                     let n = (s.evaluations - s.cache_hits()) * per_design;
                     let per_s = n as f64 / started.elapsed().as_secs_f64().max(1e-9);
@@ -448,7 +440,7 @@ fn write_optimisation(
     record: &RunRecord,
 ) -> Result<()> {
     // What was run, first: every design file below is reproduced from it.
-    run::write_atomic(&a.out.join(record::FILE), record.to_json().as_bytes())?;
+    orca_optimiser::files::write_atomic(&a.out.join(record::FILE), record.to_json().as_bytes())?;
     let front = &state.archive.sorted()[..];
     let sets = report::pick_sets(front);
     let knee = report::knee(front);
@@ -507,20 +499,6 @@ fn write_optimisation(
         "objectives": names,
         "hypervolume": state.current_hypervolume(),
         "hypervolume_reference": state.settings.reference,
-        "surrogate": state.algorithm.surrogate_cost().map(|c| json!({
-            "batch": state.algorithm.batch(),
-            "iterations": c.iterations,
-            "fit_seconds": c.fit_seconds,
-            "acquisition_seconds": c.acquisition_seconds,
-            "last_fit_seconds": c.last_fit_seconds,
-            "last_acquisition_seconds": c.last_acquisition_seconds,
-            "training_points": c.training_points,
-            "max_training_points": orca_optimiser::algorithm::ego::MAX_TRAIN,
-            "hyperparameter_searches": c.hyperparameter_searches,
-            "predictions": c.predictions,
-            "per_iteration": c.per_iteration,
-        })),
-        "portfolio": state.algorithm.portfolio(),
         "wall_time_s": wall,
         "evaluations_per_s": state.evaluations as f64 / wall.max(1e-9),
         "pareto_size": front.len(),
@@ -532,6 +510,7 @@ fn write_optimisation(
         },
         "knee": describe(&knee),
     });
+    state.algorithm.diagnostics().write_sections(&mut summary);
     // A robust run: its samples, and what the designs cost in simulations.
     if let Some(r) = &problem.spec.robust {
         let dims = spec::uncertain_dimensions(&problem.spec).unwrap_or_default();
@@ -552,7 +531,7 @@ fn write_optimisation(
     for (k, s) in sets.iter().enumerate() {
         summary[format!("set{}", k + 1)] = describe(s).unwrap_or(serde_json::Value::Null);
     }
-    run::write_atomic(
+    orca_optimiser::files::write_atomic(
         &a.out.join("summary.json"),
         serde_json::to_string_pretty(&summary)?.as_bytes(),
     )?;

@@ -616,7 +616,7 @@ pub fn fit(a: &FitArgs) -> Result<()> {
         .ok()
         .and_then(|v| v.parse().ok());
     let write_checkpoint = |cp: &Checkpoint| -> Result<()> {
-        orca_optimiser::run::write_atomic(
+        orca_optimiser::files::write_atomic(
             &checkpoint_path,
             serde_json::to_string_pretty(cp)?.as_bytes(),
         )
@@ -749,7 +749,7 @@ pub fn fit(a: &FitArgs) -> Result<()> {
         "starts": cp.done.iter().zip(&cp.starts).map(|(s, z)| json!({"from": z, "to": s.x, "loss": s.ssr, "iterations": s.iterations, "stopped": s.stopped})).collect::<Vec<_>>(),
         "seed": a.seed,
     });
-    orca_optimiser::run::write_atomic(
+    orca_optimiser::files::write_atomic(
         &out.join("fit.json"),
         serde_json::to_string_pretty(&summary)?.as_bytes(),
     )
@@ -807,7 +807,7 @@ pub fn fit(a: &FitArgs) -> Result<()> {
             .collect::<Vec<_>>()
             .join(", ")
     );
-    orca_optimiser::run::write_atomic(&out.join("fitted.toml"), toml_text.as_bytes())
+    orca_optimiser::files::write_atomic(&out.join("fitted.toml"), toml_text.as_bytes())
         .map_err(out_err)?;
     // jacobian.csv: every residual with its derivatives, for checking.
     let mut rows = Vec::new();

@@ -426,7 +426,7 @@ pub fn write_optimise_report(
         let dir = out.join("ssv");
         std::fs::create_dir_all(&dir)?;
         for (name, bytes) in files.iter().filter(|(n, _)| n.ends_with(".ssv")) {
-            orca_optimiser::run::write_atomic(
+            orca_optimiser::files::write_atomic(
                 &dir.join(name.trim_start_matches("resources/")),
                 bytes,
             )?;
@@ -639,7 +639,7 @@ pub fn write_optimise_report(
                 for v in DYNO_VELOCITIES {
                     text.push_str(&format!("{v},{:.1}\n", d.force(v) / factor));
                 }
-                orca_optimiser::run::write_atomic(
+                orca_optimiser::files::write_atomic(
                     &dir.join(format!("{}-{axle}.csv", s.name)),
                     text.as_bytes(),
                 )?;

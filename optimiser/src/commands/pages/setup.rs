@@ -408,7 +408,7 @@ pub(super) fn write_setup_sheet(
         "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>{t}: setup sheet</title>\n<style>{SHEET_STYLE}</style></head>\n<body>\n{body}<script>document.documentElement.dataset.scripts = \"done\";</script>\n</body></html>\n",
         t = esc(title)
     );
-    orca_optimiser::run::write_atomic(&out.join("setup-sheet.html"), html.as_bytes())?;
+    orca_optimiser::files::write_atomic(&out.join("setup-sheet.html"), html.as_bytes())?;
     Ok(true)
 }
 

@@ -61,7 +61,7 @@ fn correlation(a: &[f64], b: &[f64]) -> f64 {
         product *= 1.0 + u + u * u / 3.0;
         sum += u;
     }
-    product * super::ego::exp_or_zero(-sum)
+    product * super::improvement::exp_or_zero(-sum)
 }
 
 impl Kriging {
@@ -72,7 +72,7 @@ impl Kriging {
     ///
     /// ```
     /// use ndarray::{array, Array1};
-    /// use orca_optimiser::algorithm::kriging::Kriging;
+    /// use orca_optimiser::algorithm::ego::kriging::Kriging;
     /// let x = array![[0.0], [0.5], [1.0]];
     /// let y: Array1<f64> = array![0.0, 0.25, 1.0];
     /// let k = Kriging::fit(&x, &y, &[1.0], 1e-10).unwrap();
