@@ -9,9 +9,11 @@
 //! crash. The model's own cost is bounded: at most [`MAX_TRAIN`] training points, and the
 //! hyperparameters re-optimised only when the data grew by a quarter (else reused).
 
+mod cost;
 mod improvement;
 pub mod kriging;
 
+pub use cost::{prediction_seconds, IterationCost, SurrogateCost};
 pub use improvement::ehvi_2d;
 
 use super::{decode, encode, Config, Diagnostics, Optimiser, Registration};
@@ -54,42 +56,6 @@ const EXPLOIT_SD: f64 = 0.1;
 const DRAWS: usize = 32;
 
 type Gp = GaussianProcess<f64, ConstantMean, Matern52Corr>;
-
-/// The surrogate's own cost, for the summary and the progress line.
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
-pub struct SurrogateCost {
-    pub iterations: u64,
-    /// Model fitting (hyperparameter search or reuse) [s], in total and in the last iteration.
-    pub fit_seconds: f64,
-    pub last_fit_seconds: f64,
-    /// Acquisition (search on the models, believer refits) [s].
-    pub acquisition_seconds: f64,
-    pub last_acquisition_seconds: f64,
-    /// Training points of the last iteration's models.
-    pub training_points: usize,
-    /// Hyperparameter searches so far (the other iterations reused them).
-    pub hyperparameter_searches: u64,
-    /// Designs the models were asked to predict at (each prediction is every objective's
-    /// mean and variance, and the violation's), over all iterations.
-    pub predictions: u64,
-    /// Each iteration's cost, in order.
-    pub per_iteration: Vec<IterationCost>,
-}
-
-/// What one EGO iteration spent on its models.
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
-pub struct IterationCost {
-    /// Evaluations before the iteration asked for its batch.
-    pub evaluations: usize,
-    /// Training points of its models.
-    pub training_points: usize,
-    /// Whether it searched the hyperparameters (else it reused them).
-    pub hyperparameter_search: bool,
-    pub fit_seconds: f64,
-    pub acquisition_seconds: f64,
-    /// Designs predicted at: the acquisition search's candidates and the believer's.
-    pub predictions: u64,
-}
 
 /// The EGO state: the settings and every evaluated design (the models are refitted from it
 /// each iteration, with the hyperparameters kept here).
@@ -825,42 +791,6 @@ fn depths(keys: &[f64], fs: &[&[f64]], ranked: impl Fn(usize) -> bool) -> Vec<us
 /// Training points of the model [`prediction_seconds`] times.
 pub const UNIT_POINTS: usize = 128;
 
-/// Seconds one model of [`UNIT_POINTS`] training points in `d` variables takes to predict
-/// the mean and variance at one design, on this thread: the unit of `--algorithm auto`'s
-/// cost model. Timed on a fixed data set (the best of three passes over 128 designs, in the
-/// acquisition's blocks).
-///
-/// ```
-/// let s = orca_optimiser::algorithm::ego::prediction_seconds(8);
-/// assert!(s > 0.0 && s < 0.1);
-/// ```
-pub fn prediction_seconds(d: usize) -> f64 {
-    let d = d.max(1);
-    let mut rng = <ChaCha8Rng as rand::SeedableRng>::seed_from_u64(7);
-    let n = UNIT_POINTS;
-    let x = Array2::from_shape_fn((n, d), |_| rng.random::<f64>());
-    let y = Array1::from_iter(
-        x.rows()
-            .into_iter()
-            .map(|r| r.iter().map(|v| (3.0 * v).sin()).sum::<f64>()),
-    );
-    let at = Array2::from_shape_fn((n, d), |_| rng.random::<f64>());
-    let Some(gp) = fit(&x, &y, Some(&vec![1.0; d]), false) else {
-        return 1e-4;
-    };
-    (0..3)
-        .map(|_| {
-            let t = Instant::now();
-            for a in (0..n).step_by(ACQUISITION_CHUNK) {
-                let rows = at.slice(ndarray::s![a..(a + ACQUISITION_CHUNK).min(n), ..]);
-                std::hint::black_box(gp.predict(&rows));
-            }
-            t.elapsed().as_secs_f64() / n as f64
-        })
-        .fold(f64::INFINITY, f64::min)
-        .max(1e-9)
-}
-
 impl Optimiser for Ego {
     fn name(&self) -> &'static str {
         "ego"
@@ -892,37 +822,7 @@ impl Optimiser for Ego {
     }
 
     fn diagnostics(&self) -> Diagnostics {
-        let c = &self.cost;
-        let mut summary = serde_json::Map::new();
-        summary.insert(
-            "surrogate".into(),
-            serde_json::json!({
-                "batch": self.batch,
-                "iterations": c.iterations,
-                "fit_seconds": c.fit_seconds,
-                "acquisition_seconds": c.acquisition_seconds,
-                "last_fit_seconds": c.last_fit_seconds,
-                "last_acquisition_seconds": c.last_acquisition_seconds,
-                "training_points": c.training_points,
-                "max_training_points": MAX_TRAIN,
-                "hyperparameter_searches": c.hyperparameter_searches,
-                "predictions": c.predictions,
-                "per_iteration": c.per_iteration,
-            }),
-        );
-        let brief = format!(
-            ", models {:.2} s + {:.2} s",
-            c.last_fit_seconds, c.last_acquisition_seconds
-        );
-        let full = format!(
-            ", models {:.2} s + acquisition {:.2} s this iteration ({:.1} s + {:.1} s in all, {} training points)",
-            c.last_fit_seconds, c.last_acquisition_seconds, c.fit_seconds, c.acquisition_seconds, c.training_points
-        );
-        Diagnostics {
-            summary,
-            cost_ratio: None,
-            progress: Some((brief, full)),
-        }
+        cost::diagnostics(&self.cost, self.batch)
     }
 
     fn batch(&self) -> Option<usize> {
