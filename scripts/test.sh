@@ -72,7 +72,7 @@ stage "cargo fmt --check"
 cargo fmt --all -- --check
 stage "cargo clippy (with and without the mpi feature)"
 cargo clippy --workspace --all-targets --release "${MPI[@]}" -- -D warnings
-cargo clippy --release -q -p orca-optimiser --lib --bins -- -D warnings
+cargo clippy --release -q -p orca-optimiser -p orca-opt -- -D warnings
 stage "cargo test (MPI tests included)"
 cargo test --workspace --release "${MPI[@]}"
 stage "memcheck: 1000 FMU life cycles on 2 threads under valgrind"

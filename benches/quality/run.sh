@@ -6,7 +6,7 @@
 # to quality of --algorithm auto beside nsga2, ego and pymoo (benches/quality/auto-results.md).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-cargo build --release -q -p orca-optimiser
+cargo build --release -q -p orca-opt
 VENV=target/bench-venv
 [ -x "$VENV/bin/python" ] || python3 -m venv "$VENV"
 "$VENV/bin/python" -m pip install -q --disable-pip-version-check -r benches/quality/requirements.txt

@@ -3,7 +3,7 @@
 # benches/speed/results.md.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-cargo build --release -q -p orca-optimiser
+cargo build --release -q -p orca-opt
 cargo run --release -q -- export-fmu >/dev/null
 VENV=.venv
 [ -x "$VENV/bin/python" ] || python3 -m venv "$VENV"

@@ -237,7 +237,7 @@ mod imp {
 
     impl Cluster {
         pub fn init() -> Result<Cluster> {
-            anyhow::bail!("this orca-opt was built without MPI support; rebuild with `cargo build --release -p orca-optimiser --features mpi` (needs an MPI such as MPICH and libclang)")
+            anyhow::bail!("this orca-opt was built without MPI support; rebuild with `cargo build --release -p orca-opt --features mpi` (needs an MPI such as MPICH and libclang)")
         }
         pub fn rank(&self) -> i32 {
             match self.never {}

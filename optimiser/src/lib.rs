@@ -7,20 +7,26 @@
 //! parameter sets (`ssp`).
 
 pub mod algorithm;
+pub mod designs;
 pub mod distributed;
+pub mod error;
 pub mod files;
 pub mod fit;
 pub mod fmu;
 pub mod input;
 pub mod isolate;
 pub mod orca;
+pub mod pages;
 pub mod pareto;
 pub mod platforms;
+pub mod plot;
 pub mod problem;
 pub mod record;
 pub mod report;
+pub mod results;
 pub mod robust;
 pub mod run;
 pub mod sensitivity;
+pub mod source;
 pub mod ssp;
 pub mod web;

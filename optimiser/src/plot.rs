@@ -1,8 +1,8 @@
 //! Plots as SVG and PNG with plotters. Text is rendered with a font compiled into the
 //! binary (Ubuntu Light from epaint_default_fonts), so no system font package is needed.
 
+use crate::report::{colour_of, setup_of};
 use anyhow::{anyhow, Result};
-use orca_optimiser::report::{colour_of, setup_of};
 use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
 use plotters::prelude::*;

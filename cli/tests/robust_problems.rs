@@ -50,7 +50,7 @@ fn assert_reproduced_exactly(run: &Path, which: &str, sim: &Path) {
 
 fn example(name: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("examples")
+        .join("../optimiser/examples")
         .join(name)
 }
 

@@ -25,7 +25,7 @@ const CHANNELS: [(&str, &str, f64); 3] = [
 const STOP: f64 = 4.0;
 
 fn road() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/data/stage-road.csv")
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../optimiser/examples/data/stage-road.csv")
 }
 
 /// The FMU's run at the true values (1 ms), as the logger's source: time and channels in

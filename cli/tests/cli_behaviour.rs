@@ -52,7 +52,8 @@ fn impossible_values_name_the_flag_and_the_reason() {
         &cli("simulate --set damper.front.d4=25 --out {}", &[&out]),
         &["--set damper.front.d4=25: outside the variable's range [0.05, 20]"],
     );
-    let example = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/two-bumps.toml");
+    let example =
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../optimiser/examples/two-bumps.toml");
     assert_usage(
         &cli(
             "optimise --algorithm nsga2 --problem {} --scenario wavy --out {}",

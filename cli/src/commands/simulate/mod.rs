@@ -2,12 +2,10 @@
 
 use super::*;
 use orca_optimiser::fmu::FmiVersion;
-use orca_optimiser::record::RunRecord;
 use orca_optimiser::web::{sig4, Page};
-use std::collections::BTreeMap;
 
 mod designs;
-pub(crate) use designs::*;
+use designs::*;
 
 #[derive(Args)]
 pub struct SimulateArgs {
@@ -158,9 +156,9 @@ fn simulate_into(mut a: SimulateArgs) -> Result<()> {
     let mut _ssp_fmu = None;
     // The parameter set's name, for the page and the set0 overlay.
     let mut set_name: Option<String> = None;
-    if a.design.len() == 1 && super::ssp::is_parameter_set(&a.design[0]) {
+    if a.design.len() == 1 && is_parameter_set(&a.design[0]) {
         let design = a.design.remove(0);
-        let (set, temp) = super::ssp::read_parameter_set(&design)?;
+        let (set, temp) = read_parameter_set(&design)?;
         set_name = Some(if set.name.is_empty() {
             Path::new(design.rsplit_once(':').map_or(design.as_str(), |(f, _)| f))
                 .file_stem()
@@ -174,10 +172,10 @@ fn simulate_into(mut a: SimulateArgs) -> Result<()> {
         }
         _ssp_fmu = temp;
         let src = open_fmu(a.fmu.as_deref())?;
-        let mut sets = super::ssp::assignments(&set, &src.fmu.description, &design)?;
+        let mut sets = assignments(&set, &src.fmu.description, &design)?;
         sets.append(&mut a.set);
         a.set = sets;
-    } else if a.design.iter().any(|d| super::ssp::is_parameter_set(d)) {
+    } else if a.design.iter().any(|d| is_parameter_set(d)) {
         return Err(usage("--design: a parameter set (.ssv, .ssp) is simulated on its own, not with other designs"));
     }
     if !a.design.is_empty() {
@@ -609,14 +607,4 @@ fn run_once(
         sample(&mut inst, t)?;
     }
     Ok((rows, end))
-}
-
-/// One `--design FILE:ROW|FILE:SET`: its label, every numeric value the file gives it by
-/// column (or key) name, and the objectives and raw values stored for it.
-pub(crate) struct StoredDesign {
-    spec: String,
-    pub(crate) label: String,
-    pub(crate) values: BTreeMap<String, f64>,
-    stored_w: Vec<f64>,
-    stored_raw: Vec<f64>,
 }

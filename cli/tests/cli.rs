@@ -204,7 +204,7 @@ fn resume_after_sigkill_gives_the_same_front() {
 fn problem_files_with_scenarios_and_constraints_run() {
     let d = tmp("problem");
     let example = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("examples")
+        .join("../optimiser/examples")
         .join("two-bumps.toml");
     cli_ok(
         "optimise --algorithm nsga2 --problem {} --evals 60 --pop 12 --out {}",

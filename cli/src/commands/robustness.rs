@@ -3,7 +3,6 @@
 //! their distributions; each design against set0 at the same sample, in `robustness.csv`
 //! and an offline `report.html`.
 
-use super::simulate::{designs_runs, read_design};
 use super::*;
 use orca_optimiser::problem::spec::{DistKind, RobustSpec, SampleNormalise, UncertainSpec};
 use orca_optimiser::robust::{draw, Distribution, OverSamples, Plan};

@@ -171,7 +171,7 @@ fn bad_discrete_declarations_are_refused_naming_the_variable() {
 #[test]
 fn the_click_example_dials_only_valid_clicks() {
     let d = tmp("clicks");
-    let problem = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/clicks.toml");
+    let problem = Path::new(env!("CARGO_MANIFEST_DIR")).join("../optimiser/examples/clicks.toml");
     let out = d.join("out");
     optimise(&problem, &out, &["--evals", "2000"]);
     let rows = csv(&out.join("archive.csv"));

@@ -1,22 +1,30 @@
 //! The subcommands of orca-opt, one file each; this file holds what they share: opening
 //! the FMU (a given file or the bundled one), output folders and error classes.
 
-use crate::plot::{self, Chart, Series};
-use crate::{OutputError, UsageError};
 use anyhow::{anyhow, Context, Result};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
+pub(crate) use orca_optimiser::designs::{
+    designs_run, designs_runs, read_design, same_bits, StoredDesign,
+};
 use orca_optimiser::distributed::Cluster;
+pub(crate) use orca_optimiser::error::{out_err, usage, OutputError};
 use orca_optimiser::fmu::{Causality, Fmu, FmuError, StepOutcome, VarType};
 use orca_optimiser::isolate::IsolatedProblem;
 use orca_optimiser::orca::{embedded, paper};
 use orca_optimiser::pareto::{hypervolume, igd_n, Individual};
+use orca_optimiser::plot::{self, Chart, Series};
 use orca_optimiser::problem::fmu_problem::FmuProblem;
 use orca_optimiser::problem::spec::{self, ProblemSpec};
 use orca_optimiser::problem::test_problems::{Benchmark, TestProblem};
 use orca_optimiser::problem::Problem;
 use orca_optimiser::report::{self, num};
 use orca_optimiser::run::{self, Driver, Evaluate, Evaluator, Finished, RunSettings, RunState};
+pub(crate) use orca_optimiser::source::{file_parameters, open_fmu, read_problem_file, FmuSource};
+pub(crate) use orca_optimiser::ssp::archive::build_ssp;
+pub(crate) use orca_optimiser::ssp::sets::{
+    assignments, file_label, is_parameter_set, read_parameter_set,
+};
 use serde_json::json;
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
@@ -28,7 +36,7 @@ mod calibrate;
 mod fit;
 mod info;
 mod optimise;
-pub(crate) mod pages;
+pub(crate) use orca_optimiser::pages;
 mod problem;
 mod robustness;
 mod sensitivity;
@@ -47,10 +55,6 @@ pub use sensitivity::{sensitivity, SensitivityArgs};
 pub use simulate::{simulate, SimulateArgs};
 pub use ssp::{export_ssp, ExportSspArgs};
 pub use study::{study_paper, StudyArgs};
-
-pub(crate) fn usage(msg: impl Into<String>) -> anyhow::Error {
-    UsageError(msg.into()).into()
-}
 
 pub(crate) fn create_dir(dir: &Path) -> Result<()> {
     std::fs::create_dir_all(dir).map_err(|e| {
@@ -100,144 +104,6 @@ pub(crate) fn free_folder(
         );
     }
     next
-}
-
-/// Reads, checks and resolves a problem file: its TOML, its structure, and the data files it
-/// names (read from the problem file's folder, each checked now). Errors name the file.
-pub(crate) fn read_problem_file(
-    path: &Path,
-    md: &orca_optimiser::fmu::ModelDescription,
-) -> Result<ProblemSpec> {
-    let at = |e: String| usage(format!("problem file {}: {e}", path.display()));
-    let text = orca_optimiser::input::read_text(
-        path,
-        &format!("cannot read problem file {}", path.display()),
-        orca_optimiser::input::max_input(),
-    )
-    .map_err(usage)?;
-    // `baseline_from` and `fixed_from` name .ssv parameter sets (SSP): the design
-    // variables' baselines, and fixed values for what the set holds besides them.
-    let mut table: toml::Table = toml::from_str(&text).map_err(|e| at(e.to_string()))?;
-    let folder = path.parent().unwrap_or(Path::new("."));
-    let mut take = |key: &str| -> Result<Option<(String, orca_optimiser::ssp::ParameterSet)>> {
-        let Some(v) = table.remove(key) else {
-            return Ok(None);
-        };
-        let file = v
-            .as_str()
-            .ok_or_else(|| at(format!("{key} must be the name of an .ssv file")))?
-            .to_string();
-        let full =
-            spec::resolve_file(&file, folder, true).map_err(|e| at(format!("{key} = {e}")))?;
-        let text = orca_optimiser::input::read_text(
-            Path::new(&full),
-            &format!("{key} = \"{file}\""),
-            orca_optimiser::input::max_input(),
-        )
-        .map_err(at)?;
-        let set = orca_optimiser::ssp::parse_ssv(&text, &file).map_err(at)?;
-        ssp::assignments(&set, md, &file).map_err(|e| at(format!("{key}: {e:#}")))?;
-        Ok(Some((file, set)))
-    };
-    let baseline_from = take("baseline_from")?;
-    let fixed_from = take("fixed_from")?;
-    let mut spec: ProblemSpec = toml::Value::Table(table)
-        .try_into()
-        .map_err(|e: toml::de::Error| at(e.to_string()))?;
-    if let Some((_, set)) = &baseline_from {
-        for d in spec.design.iter_mut() {
-            if let Some(p) = set.parameters.iter().find(|p| p.name == d.name) {
-                d.baseline = Some(match &p.value {
-                    orca_optimiser::ssp::Value::Real(x) => *x,
-                    orca_optimiser::ssp::Value::Integer(i) => *i as f64,
-                    orca_optimiser::ssp::Value::Boolean(b) => f64::from(u8::from(*b)),
-                    orca_optimiser::ssp::Value::String(_) => {
-                        return Err(at(format!(
-                            "baseline_from: design variable {} is a String in the set",
-                            d.name
-                        )))
-                    }
-                });
-            }
-        }
-    }
-    if let Some((_, set)) = &fixed_from {
-        for p in &set.parameters {
-            if spec.design.iter().any(|d| d.name == p.name) || spec.fixed.contains_key(&p.name) {
-                continue;
-            }
-            let v = match &p.value {
-                orca_optimiser::ssp::Value::Real(x) => spec::SetValue::Real(*x),
-                orca_optimiser::ssp::Value::Integer(i) => spec::SetValue::Int(*i),
-                orca_optimiser::ssp::Value::Boolean(b) => spec::SetValue::Bool(*b),
-                orca_optimiser::ssp::Value::String(t) => spec::SetValue::Text(t.clone()),
-            };
-            spec.fixed.insert(p.name.clone(), v);
-        }
-    }
-    spec::validate(&spec).map_err(at)?;
-    spec::resolve_files(
-        &mut spec,
-        path.parent().unwrap_or(Path::new(".")),
-        &file_parameters(md),
-    )
-    .map_err(at)?;
-    Ok(spec)
-}
-
-pub(crate) fn out_err(e: anyhow::Error) -> anyhow::Error {
-    let msg = format!("{e:#}");
-    e.context(OutputError(format!("writing results failed: {msg}")))
-}
-
-/// The FMU to drive: a file given with --fmu, or the bundled one.
-pub struct FmuSource {
-    _temp: Option<embedded::tempfile_path::TempFmu>,
-    /// Where the .fmu file is (worker processes open it themselves).
-    pub path: PathBuf,
-    pub fmu: Arc<Fmu>,
-    pub bundled: bool,
-}
-
-pub fn open_fmu(path: Option<&Path>) -> Result<FmuSource> {
-    match path {
-        Some(p) => {
-            if !p.exists() {
-                return Err(usage(format!("FMU file {} does not exist", p.display())));
-            }
-            // The importer's errors name the file and the cause in one line.
-            let fmu = orca_optimiser::fmu::open(p)?;
-            Ok(FmuSource {
-                _temp: None,
-                path: p.to_path_buf(),
-                fmu: Arc::new(fmu),
-                bundled: false,
-            })
-        }
-        None => {
-            let temp = embedded::temporary_fmu().context("unpacking the bundled FMU")?;
-            let fmu = orca_optimiser::fmu::open(temp.path()).context("opening the bundled FMU")?;
-            Ok(FmuSource {
-                path: temp.path().to_path_buf(),
-                _temp: Some(temp),
-                fmu: Arc::new(fmu),
-                bundled: true,
-            })
-        }
-    }
-}
-
-/// The String parameters of `md` that name data files which must exist: every String
-/// parameter of the car model (its damper tables and road file).
-pub(crate) fn file_parameters(
-    md: &orca_optimiser::fmu::ModelDescription,
-) -> impl Fn(&str) -> bool + '_ {
-    let car = md.variable("road.profile").is_ok() && md.model_name == "OrcaRallyCar";
-    move |name: &str| {
-        car && md
-            .variable(name)
-            .is_ok_and(|v| v.var_type == VarType::String && v.causality == Causality::Parameter)
-    }
 }
 
 /// `--cost-ratio`: a positive number, or `measure`.

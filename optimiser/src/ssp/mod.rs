@@ -3,6 +3,9 @@
 //! its one component, the FMU under `resources/`, one `.ssv` parameter set per design, the
 //! first bound as the default) and reads `.ssv` parameter sets and `.ssp` archives back.
 
+pub mod archive;
+pub mod sets;
+
 use crate::fmu::{Causality, ModelDescription, VarType};
 use quick_xml::events::Event;
 use quick_xml::Reader;

@@ -125,7 +125,8 @@ fn paper_criteria_effects_and_correlations_recompute_from_the_samples() {
 #[test]
 fn a_problem_file_supplies_variables_and_criteria() {
     let d = tmp("problem");
-    let example = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/two-bumps.toml");
+    let example =
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../optimiser/examples/two-bumps.toml");
     let o = common::bin()
         .args([
             "sensitivity",

@@ -39,7 +39,7 @@ pub(super) fn setup_pages(
         if problem_has_ssp(out) {
             page.raw(&format!(
                 "<p>For other tools: <a href=\"ssv/{0}.ssv\">{0}.ssv</a> (an SSP 1.0 parameter set of this setup), and every named setup with the FMU in <a href=\"setups.ssp\">setups.ssp</a>.</p>",
-                super::ssp::file_label(&s.name)
+                file_label(&s.name)
             ));
         }
         page.heading("Objectives against set0");
@@ -85,10 +85,10 @@ pub(super) fn setup_pages(
                     .unwrap_or_default();
                 // Clicks as whole numbers, every other value to four digits.
                 let step = steps.get(k).copied().flatten();
-                let shown = |v: f64| orca_optimiser::web::value_text(v, step);
+                let shown = |v: f64| crate::web::value_text(v, step);
                 let meaning = md
                     .variable(n)
-                    .map(|v| orca_optimiser::web::brief(&v.description).to_string())
+                    .map(|v| crate::web::brief(&v.description).to_string())
                     .unwrap_or_default();
                 vec![
                     n.clone(),
@@ -408,7 +408,7 @@ pub(super) fn write_setup_sheet(
         "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>{t}: setup sheet</title>\n<style>{SHEET_STYLE}</style></head>\n<body>\n{body}<script>document.documentElement.dataset.scripts = \"done\";</script>\n</body></html>\n",
         t = esc(title)
     );
-    orca_optimiser::files::write_atomic(&out.join("setup-sheet.html"), html.as_bytes())?;
+    crate::files::write_atomic(&out.join("setup-sheet.html"), html.as_bytes())?;
     Ok(true)
 }
 

@@ -14,7 +14,7 @@ use std::path::Path;
 use std::sync::Arc;
 
 fn example() -> ProblemSpec {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/two-bumps.toml");
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../optimiser/examples/two-bumps.toml");
     toml::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
 }
 

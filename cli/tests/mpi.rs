@@ -98,7 +98,8 @@ fn ranks_share_the_samples_of_a_robust_problem() {
     // 8 speeds per design: the ranks get (design, sample) pairs and give the single-process
     // result, with the design put together from its samples in order.
     let d = common::dir("mpi-robust");
-    let problem = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/robust-hopa.toml");
+    let problem =
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../optimiser/examples/robust-hopa.toml");
     let args = words(
         "optimise --algorithm nsga2 --problem {} --evals 120 --pop 20 --seed 4 --threads 1",
         &[&problem],

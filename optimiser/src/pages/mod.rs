@@ -2,15 +2,26 @@
 //! an engineer can put on the car (adjusters, damper forces, curves and time responses
 //! against set0, simulated after the run through the same FMU).
 
-use super::*;
-use orca_optimiser::fmu::ModelDescription;
-use orca_optimiser::orca::setup::{on_bounds, AxleDampers, AXLES, DYNO_VELOCITIES};
-use orca_optimiser::problem::fmu_problem::{column_variable, Trace};
-use orca_optimiser::report::css_colour;
-use orca_optimiser::web::{esc, sig4, Page, REPORT_JS};
+use crate::error::out_err;
+use crate::fmu::{Causality, ModelDescription};
+use crate::orca::setup::{on_bounds, AxleDampers, AXLES, DYNO_VELOCITIES};
+use crate::pareto::Individual;
+use crate::plot::Series;
+use crate::problem::fmu_problem::FmuProblem;
+use crate::problem::fmu_problem::{column_variable, Trace};
+use crate::problem::spec;
+use crate::problem::Problem;
+use crate::report::css_colour;
+use crate::report::{self, num};
+use crate::ssp::archive::build_ssp;
+use crate::ssp::sets::file_label;
+use crate::web::{esc, sig4, Page, REPORT_JS};
+use anyhow::Result;
 use plotly::common::{DashType, Line, Mode, Title};
 use plotly::layout::{Axis, Layout};
 use plotly::{Plot, Scatter};
+use serde_json::json;
+use std::path::Path;
 
 mod setup;
 use setup::*;
@@ -167,7 +178,7 @@ type OffDesign = (String, Vec<f64>, Vec<String>, Vec<Vec<f64>>);
 /// Design `x` at speeds over +-20 % of each scenario's speed, against set0 at each; empty
 /// when the FMU has no settable `vehicle.v0` (another model) or a simulation fails.
 fn off_design(problem: &FmuProblem, x: &[f64], set0: &[f64]) -> Vec<OffDesign> {
-    use orca_optimiser::problem::spec::{DistKind, RobustSpec, SampleNormalise, UncertainSpec};
+    use crate::problem::spec::{DistKind, RobustSpec, SampleNormalise, UncertainSpec};
     let settable = problem
         .fmu
         .description
@@ -213,7 +224,7 @@ fn off_design(problem: &FmuProblem, x: &[f64], set0: &[f64]) -> Vec<OffDesign> {
         }];
         one.robust = Some(RobustSpec {
             samples: speeds.len(),
-            plan: orca_optimiser::robust::Plan::Grid,
+            plan: crate::robust::Plan::Grid,
             normalise: SampleNormalise::PerSample,
             seed: None,
             sample_set: Some(speeds.iter().map(|v| vec![*v]).collect()),
@@ -235,10 +246,10 @@ fn off_design(problem: &FmuProblem, x: &[f64], set0: &[f64]) -> Vec<OffDesign> {
 }
 
 /// One line of a figure: label, CSS colour, dashed, points.
-pub(crate) type LineSeries = (String, String, bool, Vec<(f64, f64)>);
+pub type LineSeries = (String, String, bool, Vec<(f64, f64)>);
 
 /// A line figure of `(label, colour, dash, points)` series.
-pub(crate) fn line_plot(title: &str, xlabel: &str, ylabel: &str, series: Vec<LineSeries>) -> Plot {
+pub fn line_plot(title: &str, xlabel: &str, ylabel: &str, series: Vec<LineSeries>) -> Plot {
     figure(title, xlabel, ylabel, series, false)
 }
 
@@ -293,7 +304,7 @@ fn styled_plot(title: &str, xlabel: &str, ylabel: &str, series: &[Series], marke
     let lines = series
         .iter()
         .map(|s| {
-            let setup = orca_optimiser::report::setup_of(&s.label);
+            let setup = crate::report::setup_of(&s.label);
             let colour = css_colour(&s.label, unnamed);
             if setup.is_none() {
                 unnamed += 1;
@@ -416,20 +427,17 @@ pub fn write_optimise_report(
             .iter()
             .map(|s| (s.name.clone(), s.x.clone()))
             .collect();
-        let (ssd, files) = super::ssp::build_ssp(
+        let (ssd, files) = build_ssp(
             &problem.fmu,
             &problem.fmu.unpacked.source,
             &problem.spec,
             &sets,
         )?;
-        orca_optimiser::ssp::write_ssp(&out.join("setups.ssp"), &ssd, &files).map_err(out_err)?;
+        crate::ssp::write_ssp(&out.join("setups.ssp"), &ssd, &files).map_err(out_err)?;
         let dir = out.join("ssv");
         std::fs::create_dir_all(&dir)?;
         for (name, bytes) in files.iter().filter(|(n, _)| n.ends_with(".ssv")) {
-            orca_optimiser::files::write_atomic(
-                &dir.join(name.trim_start_matches("resources/")),
-                bytes,
-            )?;
+            crate::files::write_atomic(&dir.join(name.trim_start_matches("resources/")), bytes)?;
         }
     }
     let pages = setup_pages(out, problem, title, &setups, simulate)?;
@@ -451,7 +459,7 @@ pub fn write_optimise_report(
             "name": n, "lower": b.0, "upper": b.1,
             // Clicks and other discrete values: the spacing, so that they show as whole numbers.
             "step": steps.get(k).copied().flatten(),
-            "description": md.variable(n).map(|v| orca_optimiser::web::brief(&v.description).to_string()).unwrap_or_default(),
+            "description": md.variable(n).map(|v| crate::web::brief(&v.description).to_string()).unwrap_or_default(),
         })).collect::<Vec<_>>(),
         "raw": raw,
         "designs": front.iter().map(|d| json!({"id": d.id, "x": d.x, "f": d.f, "raw": d.raw})).collect::<Vec<_>>(),
@@ -460,7 +468,7 @@ pub fn write_optimise_report(
             "index": s.index.map_or(-1, |i| i as i64), "page": p,
         })).collect::<Vec<_>>(),
         "front_colour": css_colour("Pareto front", 0),
-        "bound_tolerance": orca_optimiser::orca::setup::BOUND_TOLERANCE,
+        "bound_tolerance": crate::orca::setup::BOUND_TOLERANCE,
     });
     let mut page = Page::new(title);
     page.raw(&format!(
@@ -556,7 +564,7 @@ pub fn write_optimise_report(
         page.raw(&format!(
             "<p>For other co-simulation tools: <a href=\"setups.ssp\">setups.ssp</a> (SSP 1.0: the FMU and every named setup as a parameter set, {} the default), and each setup's parameter set: {}.</p>",
             setups[0].name,
-            setups.iter().map(|s| format!("<a href=\"ssv/{0}.ssv\">{0}.ssv</a>", super::ssp::file_label(&s.name))).collect::<Vec<_>>().join(", ")
+            setups.iter().map(|s| format!("<a href=\"ssv/{0}.ssv\">{0}.ssv</a>", file_label(&s.name))).collect::<Vec<_>>().join(", ")
         ));
     }
     page.heading("Pareto front");
@@ -625,7 +633,7 @@ pub fn write_optimise_report(
     if !set0_dampers.is_empty() {
         let dir = out.join("dyno");
         std::fs::create_dir_all(&dir)?;
-        let factor = orca_optimiser::orca::setup::AXLE_OVER_DAMPER;
+        let factor = crate::orca::setup::AXLE_OVER_DAMPER;
         for s in setups {
             for (axle, d) in dampers(problem, &s.x) {
                 let mut text = format!(
@@ -639,7 +647,7 @@ pub fn write_optimise_report(
                 for v in DYNO_VELOCITIES {
                     text.push_str(&format!("{v},{:.1}\n", d.force(v) / factor));
                 }
-                orca_optimiser::files::write_atomic(
+                crate::files::write_atomic(
                     &dir.join(format!("{}-{axle}.csv", s.name)),
                     text.as_bytes(),
                 )?;

@@ -5,9 +5,9 @@
 //! logs do not determine, the residual per channel before and after, a problem-file
 //! fragment for `optimise` and an offline report.
 
-use super::pages::{line_plot, LineSeries};
 use super::*;
 use orca_optimiser::fit::{self, determined, levenberg_marquardt, statistics, LmSettings, LmState};
+use orca_optimiser::pages::{line_plot, LineSeries};
 use orca_optimiser::problem::spec::{
     Aggregate, DesignVar, ObjectiveSpec, ProblemSpec, Reduction, ScenarioSpec, SetValue,
 };

@@ -10,7 +10,7 @@ use common::{cli, cli_ok, dir as tmp, err, last_value, says};
 use std::path::{Path, PathBuf};
 
 fn examples() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("examples")
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../optimiser/examples")
 }
 
 #[test]

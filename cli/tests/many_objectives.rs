@@ -14,7 +14,7 @@ use std::process::Output;
 use std::sync::Arc;
 
 fn example() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/three-criteria.toml")
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../optimiser/examples/three-criteria.toml")
 }
 
 fn optimise(out: &Path, extra: &[&str]) -> Output {

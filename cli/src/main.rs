@@ -3,7 +3,6 @@
 //! print their cause chain and exit with a documented code; a panic never reaches the user.
 
 mod commands;
-mod plot;
 
 use clap::{Parser, Subcommand};
 use std::path::PathBuf;
@@ -25,20 +24,7 @@ pub mod exit {
     pub const CLOSED_PIPE: u8 = 141;
 }
 
-/// A bad argument (exit code 2).
-#[derive(Debug, thiserror::Error)]
-#[error("{0}")]
-pub struct UsageError(pub String);
-
-/// The run was interrupted by Ctrl-C after writing what it had (exit code 130).
-#[derive(Debug, thiserror::Error)]
-#[error("{0}")]
-pub struct InterruptedError(pub String);
-
-/// Output could not be written (exit code 4).
-#[derive(Debug, thiserror::Error)]
-#[error("{0}")]
-pub struct OutputError(pub String);
+pub use orca_optimiser::error::{InterruptedError, OutputError, UsageError};
 
 #[derive(Parser)]
 #[command(
