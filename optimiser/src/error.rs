@@ -35,7 +35,7 @@ pub fn usage(msg: impl Into<String>) -> anyhow::Error {
 /// ```
 /// use orca_optimiser::error::{out_err, OutputError};
 /// let e = out_err(anyhow::anyhow!("disk full"));
-/// assert!(e.chain().any(|c| c.downcast_ref::<OutputError>().is_some()));
+/// assert!(e.downcast_ref::<OutputError>().is_some());
 /// assert_eq!(e.to_string(), "writing results failed: disk full");
 /// ```
 pub fn out_err(e: anyhow::Error) -> anyhow::Error {

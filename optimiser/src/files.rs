@@ -1,6 +1,7 @@
 //! Writing a result file so that a reader never sees it half-written, whatever stops the
 //! run: every output of the library goes through [`write_atomic`].
 
+use crate::error::OutputError;
 use anyhow::{Context, Result};
 use std::io::Write;
 use std::path::Path;
@@ -35,5 +36,31 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
     if let Ok(d) = std::fs::File::open(dir) {
         let _ = d.sync_all();
     }
+    Ok(())
+}
+
+/// Creates the output folder `dir` (and its parents) and checks that it is writable, so
+/// that a run fails before its work, not after; an [`OutputError`] otherwise.
+///
+/// ```
+/// let dir = tempfile::tempdir().unwrap();
+/// orca_optimiser::files::create_dir(&dir.path().join("a/b")).unwrap();
+/// assert!(dir.path().join("a/b").is_dir());
+/// ```
+pub fn create_dir(dir: &Path) -> Result<()> {
+    std::fs::create_dir_all(dir).map_err(|e| {
+        OutputError(format!(
+            "cannot create output folder {}: {e}",
+            dir.display()
+        ))
+    })?;
+    let probe = dir.join(".orca-write-test");
+    std::fs::write(&probe, b"x").map_err(|e| {
+        OutputError(format!(
+            "output folder {} is not writable: {e}",
+            dir.display()
+        ))
+    })?;
+    let _ = std::fs::remove_file(probe);
     Ok(())
 }

@@ -1,7 +1,7 @@
 //! The subcommands of orca-opt, one file each; this file holds what they share: opening
 //! the FMU (a given file or the bundled one), output folders and error classes.
 
-use anyhow::{anyhow, Context, Result};
+use anyhow::{Context, Result};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
 pub(crate) use orca_optimiser::designs::{
@@ -9,6 +9,7 @@ pub(crate) use orca_optimiser::designs::{
 };
 use orca_optimiser::distributed::Cluster;
 pub(crate) use orca_optimiser::error::{out_err, usage, OutputError};
+pub(crate) use orca_optimiser::files::create_dir;
 use orca_optimiser::fmu::{Causality, Fmu, FmuError, StepOutcome, VarType};
 use orca_optimiser::isolate::IsolatedProblem;
 use orca_optimiser::orca::{embedded, paper};
@@ -55,24 +56,6 @@ pub use sensitivity::{sensitivity, SensitivityArgs};
 pub use simulate::{simulate, SimulateArgs};
 pub use ssp::{export_ssp, ExportSspArgs};
 pub use study::{study_paper, StudyArgs};
-
-pub(crate) fn create_dir(dir: &Path) -> Result<()> {
-    std::fs::create_dir_all(dir).map_err(|e| {
-        OutputError(format!(
-            "cannot create output folder {}: {e}",
-            dir.display()
-        ))
-    })?;
-    let probe = dir.join(".orca-write-test");
-    std::fs::write(&probe, b"x").map_err(|e| {
-        OutputError(format!(
-            "output folder {} is not writable: {e}",
-            dir.display()
-        ))
-    })?;
-    let _ = std::fs::remove_file(probe);
-    Ok(())
-}
 
 /// The folder a new result goes to: `out` itself when `force` is given or `out` holds no
 /// earlier result (`holds`); else the first free `out-2`, `out-3`, ..., said on stderr

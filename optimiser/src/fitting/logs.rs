@@ -8,12 +8,8 @@ use super::*;
 /// increasing, every used cell a finite number.
 pub(super) fn read_log(path: &Path, spec: &LogSpec) -> Result<(Vec<f64>, Vec<Vec<f64>>)> {
     let file = path.display().to_string();
-    let text = orca_optimiser::input::read_text(
-        path,
-        &format!("log {file}"),
-        orca_optimiser::input::max_input(),
-    )
-    .map_err(usage)?;
+    let text = crate::input::read_text(path, &format!("log {file}"), crate::input::max_input())
+        .map_err(usage)?;
     let mut header: Option<Vec<String>> = None;
     let mut cols = Vec::new();
     let mut times = Vec::new();

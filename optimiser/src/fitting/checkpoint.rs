@@ -2,8 +2,8 @@
 //! `checkpoint.json` holds them, and the checks a decoded one must pass before a resume
 //! trusts it.
 
-use orca_optimiser::fit::LmState;
-use orca_optimiser::report;
+use crate::fit::LmState;
+use crate::report;
 
 impl Checkpoint {
     /// Whether a decoded checkpoint can be what a fit of these `bounds` wrote: every point
