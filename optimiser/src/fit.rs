@@ -3,7 +3,7 @@
 //! Jacobian run in parallel), resumable between iterations, and the statistics an engineer
 //! reads off the optimum: approximate 95 % confidence intervals from the Jacobian and the
 //! residual variance, the correlation matrix, and which parameters the data do not
-//! determine. `orca-opt fit` (commands/fit.rs) feeds it the residuals of logged runs.
+//! determine. `orca-opt fit` (the `fitting` module) feeds it the residuals of logged runs.
 //!
 //! Jacobians are central differences of 1 % of each parameter's range: large enough to step
 //! over the roughness an adaptive solver leaves in a model's outputs, small enough that the
@@ -78,8 +78,8 @@ fn ssr(r: &[f64]) -> f64 {
 
 /// The Jacobian dr/dx at `x` (physical units) by central differences, one-sided next to a
 /// bound, with the residuals `r0` at `x`. Central differences keep the truncation error
-/// at the step's square (a forward difference of 1 % of the range was measured 4 % off in
-/// one column against fmpy), at two residual vectors per parameter.
+/// at the step's square (docs/fit.md compares them with fmpy's), at two residual vectors per
+/// parameter.
 pub fn jacobian(
     eval: &mut Residuals,
     x: &[f64],

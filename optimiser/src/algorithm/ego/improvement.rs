@@ -11,9 +11,9 @@ pub(super) fn phi(z: f64) -> f64 {
     exp_or_zero(-0.5 * z * z) / (2.0 * std::f64::consts::PI).sqrt()
 }
 
-/// `a.exp()`, with the zero it rounds to below -745.2 given without calling it: the
-/// library's underflow path (it sets errno) took about 6 % of an EGO run on zdt1, where
-/// most strips of the EHVI lie many deviations away. The same value either way (tested).
+/// `a.exp()`, with the zero it rounds to below -745.2 given without calling it, so that
+/// the library's slow underflow path (it sets errno) is not taken where most EHVI strips lie
+/// many deviations away (docs/ego.md gives its cost). The same value either way (tested).
 #[inline]
 pub(super) fn exp_or_zero(a: f64) -> f64 {
     if a < -745.2 {
