@@ -1,6 +1,17 @@
 //! `orca-opt benchmark`: the algorithms on ZDT/DTLZ test problems with known fronts.
 
-use super::*;
+use super::SearchArgs;
+use anyhow::Result;
+use clap::Args;
+use orca_optimiser::error::{out_err, usage};
+use orca_optimiser::files::create_dir;
+use orca_optimiser::pareto::{hypervolume, igd_n};
+use orca_optimiser::problem::test_problems::{Benchmark, TestProblem};
+use orca_optimiser::problem::Problem;
+use orca_optimiser::report::{self, num};
+use orca_optimiser::run::{Driver, Finished, RunSettings, RunState};
+use serde_json::json;
+use std::path::PathBuf;
 
 #[derive(Args)]
 pub struct BenchmarkArgs {

@@ -2,13 +2,25 @@
 //! against the paper's figures, its verification with the paper's own study
 //! settings, and its report.
 
-use super::*;
+use super::{algorithm_help, algorithm_parser, default_threads, parse_seed, stop_on_ctrl_c};
+use anyhow::Result;
+use clap::Args;
+use orca_optimiser::error::{out_err, usage};
+use orca_optimiser::files::create_dir;
 use orca_optimiser::orca::calibrate::{
     self, figures, first_calibration, CalibrationProblem, Figures, Goal, Inner, Part, FIGURES,
     KNOBS, TARGETS,
 };
+use orca_optimiser::pareto::Individual;
+use orca_optimiser::report::{self, num};
+use orca_optimiser::run::{self, Driver, RunSettings, RunState};
+use orca_optimiser::source::open_fmu;
+use serde_json::json;
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+use std::time::Instant;
 
 #[derive(Args)]
 pub struct CalibrateArgs {

@@ -2,7 +2,13 @@
 //! model, FMI version, GUID, platforms, default experiment, and every variable with its
 //! causality, variability, type, start, bounds, units and description.
 
-use super::*;
+use anyhow::Result;
+use clap::Args;
+use orca_optimiser::fmu::VarType;
+use orca_optimiser::report::num;
+use orca_optimiser::source::open_fmu;
+use serde_json::json;
+use std::path::{Path, PathBuf};
 
 #[derive(Args)]
 pub struct InfoArgs {

@@ -1,43 +1,20 @@
 //! The subcommands of orca-opt, one file each; this file holds what they share: opening
 //! the FMU (a given file or the bundled one), output folders and error classes.
 
-use anyhow::{Context, Result};
-use clap::Args;
-use indicatif::{ProgressBar, ProgressStyle};
-pub(crate) use orca_optimiser::designs::{
-    designs_run, designs_runs, read_design, same_bits, StoredDesign,
-};
-use orca_optimiser::distributed::Cluster;
-pub(crate) use orca_optimiser::error::{out_err, usage, OutputError};
-pub(crate) use orca_optimiser::files::create_dir;
-use orca_optimiser::fmu::{Causality, Fmu, FmuError, StepOutcome, VarType};
-use orca_optimiser::isolate::IsolatedProblem;
+use anyhow::Result;
+pub(crate) use orca_optimiser::designs::designs_runs;
+pub(crate) use orca_optimiser::error::{usage, OutputError};
 use orca_optimiser::orca::{embedded, paper};
-use orca_optimiser::pareto::{hypervolume, igd_n, Individual};
-use orca_optimiser::plot::{self, Chart, Series};
-use orca_optimiser::problem::fmu_problem::FmuProblem;
-use orca_optimiser::problem::spec::{self, ProblemSpec};
-use orca_optimiser::problem::test_problems::{Benchmark, TestProblem};
 use orca_optimiser::problem::Problem;
-use orca_optimiser::report::{self, num};
-use orca_optimiser::run::{self, Driver, Evaluate, Evaluator, Finished, RunSettings, RunState};
-pub(crate) use orca_optimiser::source::{file_parameters, open_fmu, read_problem_file, FmuSource};
-pub(crate) use orca_optimiser::ssp::archive::build_ssp;
-pub(crate) use orca_optimiser::ssp::sets::{
-    assignments, file_label, is_parameter_set, read_parameter_set,
-};
-use serde_json::json;
-use std::io::IsTerminal;
+use orca_optimiser::run::RunSettings;
+pub(crate) use orca_optimiser::source::{open_fmu, read_problem_file};
 use std::path::{Path, PathBuf};
-use std::sync::Arc;
-use std::time::{Duration, Instant};
 
 mod benchmark;
 mod calibrate;
 mod fit;
 mod info;
 mod optimise;
-pub(crate) use orca_optimiser::pages;
 mod problem;
 mod robustness;
 mod sensitivity;

@@ -1,9 +1,31 @@
 //! `orca-opt optimise`: the search, in-process, in worker processes or over MPI, and the
 //! files it leaves (pareto.csv, archive.csv, summary.json, plots, report, checkpoint).
 
-use super::*;
+use super::{
+    check_scenario, default_threads, free_folder, parse_seconds, stop_on_ctrl_c, SearchArgs,
+};
+use anyhow::{Context, Result};
+use clap::Args;
+use indicatif::{ProgressBar, ProgressStyle};
+use orca_optimiser::distributed::Cluster;
+use orca_optimiser::error::{out_err, usage};
+use orca_optimiser::files::create_dir;
+use orca_optimiser::fmu::FmuError;
+use orca_optimiser::isolate::IsolatedProblem;
+use orca_optimiser::orca::paper;
+use orca_optimiser::pareto::Individual;
+use orca_optimiser::problem::fmu_problem::FmuProblem;
+use orca_optimiser::problem::spec::{self, ProblemSpec};
+use orca_optimiser::problem::Problem;
 use orca_optimiser::record::{FmuRef, RunRecord};
+use orca_optimiser::report::{self};
 use orca_optimiser::results::{write_results, Optimisation};
+use orca_optimiser::run::{Driver, Finished, RunState};
+use orca_optimiser::source::{open_fmu, read_problem_file, FmuSource};
+use std::io::IsTerminal;
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+use std::time::{Duration, Instant};
 
 #[derive(Args, Clone)]
 pub struct OptimiseArgs {

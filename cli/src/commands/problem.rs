@@ -1,7 +1,12 @@
 //! `orca-opt problem`: the built-in paper problem as a commented TOML problem file, the
 //! starting point for one's own (`optimise --problem` runs it to the same result).
 
-use super::*;
+use super::check_scenario;
+use anyhow::Result;
+use clap::Args;
+use orca_optimiser::error::usage;
+use orca_optimiser::orca::paper;
+use orca_optimiser::problem::spec::ProblemSpec;
 use orca_optimiser::problem::spec::{Aggregate, Reduction, SetValue};
 
 #[derive(Args)]
@@ -145,7 +150,7 @@ pub fn problem(a: ProblemArgs) -> Result<()> {
 
 #[cfg(test)]
 mod tests {
-    use super::*;
+    use super::{paper, template, ProblemSpec};
 
     #[test]
     fn every_template_reads_back_as_its_problem() {

@@ -2,12 +2,26 @@
 //! to the design variables, and the correlations between the criteria over the sample, so
 //! that the paper's choice of two primary criteria can be reproduced and questioned.
 
-use super::*;
+use super::{check_scenario, default_threads, parse_seed};
+use anyhow::Result;
+use clap::Args;
+use orca_optimiser::error::{out_err, usage};
+use orca_optimiser::files::create_dir;
+use orca_optimiser::orca::paper;
+use orca_optimiser::plot::{self};
+use orca_optimiser::problem::fmu_problem::FmuProblem;
+use orca_optimiser::problem::spec::ProblemSpec;
 use orca_optimiser::problem::spec::{Aggregate, ObjectiveSpec, Reduction};
+use orca_optimiser::problem::Problem;
+use orca_optimiser::report::{self, num};
+use orca_optimiser::run::{Evaluate, Evaluator};
 use orca_optimiser::sensitivity::{
     correlation, correlation_findings, effects, trajectories, Effect,
 };
+use orca_optimiser::source::{open_fmu, read_problem_file};
 use rand::SeedableRng;
+use std::path::PathBuf;
+use std::time::Instant;
 
 /// The paper's jump criteria as FMU outputs, with the wavy road's two criteria and the ISO
 /// 2631-1 comfort measures (W_k-weighted r.m.s. seat acceleration, vibration dose value).

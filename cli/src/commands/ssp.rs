@@ -2,8 +2,17 @@
 //! load (libcosim, OMSimulator, Dymola...), and parameter sets from `.ssv` files or `.ssp`
 //! archives as designs for `simulate`.
 
-use super::*;
+use anyhow::Result;
+use clap::Args;
+use orca_optimiser::designs::{designs_run, read_design};
+use orca_optimiser::error::{out_err, usage};
+use orca_optimiser::files::create_dir;
+use orca_optimiser::problem::fmu_problem::FmuProblem;
+use orca_optimiser::problem::Problem;
 use orca_optimiser::ssp;
+use orca_optimiser::ssp::archive::build_ssp;
+use orca_optimiser::ssp::sets::file_label;
+use std::path::PathBuf;
 
 #[derive(Args, Clone, Debug)]
 pub struct ExportSspArgs {

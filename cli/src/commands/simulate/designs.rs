@@ -1,7 +1,15 @@
 //! Designs from earlier results for `simulate`: a row of a CSV, a named setup, an SSP
 //! parameter set, or a whole run reproduced against what it stored, bit for bit.
 
-use super::*;
+use super::{parse_assignments, slug, write_runs, RunSpec, Shown, SimulateArgs};
+use anyhow::Result;
+use orca_optimiser::designs::{designs_run, read_design, same_bits, StoredDesign};
+use orca_optimiser::error::{out_err, usage};
+use orca_optimiser::files::create_dir;
+use orca_optimiser::problem::fmu_problem::FmuProblem;
+use orca_optimiser::problem::spec::{self};
+use orca_optimiser::problem::Problem;
+use orca_optimiser::report::{self, num};
 
 /// `simulate --design`: the designs on the car of the run that found them (its run record:
 /// FMU, fixed values, scenarios, step), the stored objectives reproduced as the run computed

@@ -1,11 +1,24 @@
 //! `orca-opt simulate`: one scenario, its time series, plots and objectives.
 
-use super::*;
+use super::{check_scenario, free_folder, parse_seconds};
+use anyhow::Result;
+use clap::Args;
+use orca_optimiser::error::{out_err, usage};
+use orca_optimiser::files::create_dir;
 use orca_optimiser::fmu::FmiVersion;
+use orca_optimiser::fmu::{Causality, Fmu, StepOutcome, VarType};
+use orca_optimiser::orca::paper;
+use orca_optimiser::pages;
+use orca_optimiser::plot::{self, Chart, Series};
+use orca_optimiser::problem::spec::{self};
+use orca_optimiser::report::{self, num};
+use orca_optimiser::source::{file_parameters, open_fmu};
+use orca_optimiser::ssp::sets::{assignments, is_parameter_set, read_parameter_set};
 use orca_optimiser::web::{sig4, Page};
+use std::path::{Path, PathBuf};
 
 mod designs;
-use designs::*;
+use designs::reproduce;
 
 #[derive(Args)]
 pub struct SimulateArgs {
