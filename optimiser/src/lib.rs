@@ -29,6 +29,7 @@ pub mod robust;
 pub mod robustness;
 pub mod run;
 pub mod sensitivity;
+pub mod simulation;
 pub mod source;
 pub mod ssp;
 pub mod web;

@@ -13,7 +13,7 @@ use crate::report::{self, num};
 use crate::run::RunState;
 use anyhow::Result;
 use serde_json::json;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 /// A finished optimisation, as [`write_results`] writes it.
 #[derive(Clone, Copy)]
@@ -30,6 +30,52 @@ pub struct Optimisation<'a> {
     /// setup pages simulate the setups again only then.
     pub in_process: bool,
     pub record: &'a RunRecord,
+}
+
+/// What an optimisation produced: the front, the named setups and the counts (the study's
+/// tables are built from it).
+pub struct OptimiseOutcome {
+    pub front: Vec<Individual>,
+    pub baseline_raw: Vec<f64>,
+    pub set1: Option<Individual>,
+    pub set2: Option<Individual>,
+    /// set_k for every objective k (set1, set2 above are the first two).
+    pub sets: Vec<Option<Individual>>,
+    pub knee: Option<Individual>,
+    pub objective_names: Vec<String>,
+    pub variable_names: Vec<String>,
+    pub evaluations: u64,
+    pub wall: f64,
+    /// Where the results went (the given folder, or DIR-k beside an earlier result).
+    pub out: PathBuf,
+}
+
+impl OptimiseOutcome {
+    /// The outcome of the finished run `state` of `spec`, whose results went to `out`.
+    pub fn of(
+        state: &RunState,
+        spec: &crate::problem::spec::ProblemSpec,
+        baseline_raw: Vec<f64>,
+        wall: f64,
+        out: &Path,
+    ) -> OptimiseOutcome {
+        let front = state.archive.sorted();
+        let sets = report::pick_sets(&front);
+        let knee = report::knee(&front);
+        OptimiseOutcome {
+            baseline_raw,
+            set1: sets.first().cloned().flatten(),
+            set2: sets.get(1).cloned().flatten(),
+            sets,
+            knee,
+            objective_names: spec.objective.iter().map(|o| o.name.clone()).collect(),
+            front,
+            variable_names: spec.design.iter().map(|d| d.name.clone()).collect(),
+            evaluations: state.evaluations,
+            wall,
+            out: out.to_path_buf(),
+        }
+    }
 }
 
 /// Writes every result of `run` into `out` (an existing folder); `with_ssp` adds the SSP

@@ -5,6 +5,7 @@ use crate::error::usage;
 use crate::fmu::{Causality, Fmu, VarType};
 use crate::orca::embedded;
 use crate::problem::spec::{self, ProblemSpec};
+use crate::record::{FmuRef, RunRecord};
 use anyhow::{Context, Result};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -16,6 +17,29 @@ pub struct FmuSource {
     pub path: PathBuf,
     pub fmu: Arc<Fmu>,
     pub bundled: bool,
+}
+
+impl FmuSource {
+    /// The record of a run of `spec` on `src`'s FMU (`run.json`).
+    pub fn record(&self, spec: &ProblemSpec) -> RunRecord {
+        let src = self;
+        let md = &src.fmu.description;
+        RunRecord::new(
+            FmuRef {
+                bundled: src.bundled,
+                path: (!src.bundled).then(|| {
+                    std::fs::canonicalize(&src.path)
+                        .unwrap_or_else(|_| src.path.clone())
+                        .display()
+                        .to_string()
+                }),
+                guid: md.guid.clone(),
+                model_name: md.model_name.clone(),
+                fmi_version: md.fmi_version.clone(),
+            },
+            spec.clone(),
+        )
+    }
 }
 
 pub fn open_fmu(path: Option<&Path>) -> Result<FmuSource> {

@@ -17,9 +17,7 @@ use orca_optimiser::pareto::Individual;
 use orca_optimiser::problem::fmu_problem::FmuProblem;
 use orca_optimiser::problem::spec::{self, ProblemSpec};
 use orca_optimiser::problem::Problem;
-use orca_optimiser::record::{FmuRef, RunRecord};
-use orca_optimiser::report::{self};
-use orca_optimiser::results::{write_results, Optimisation};
+use orca_optimiser::results::{write_results, Optimisation, OptimiseOutcome};
 use orca_optimiser::run::{Driver, Finished, RunState};
 use orca_optimiser::source::{open_fmu, read_problem_file, FmuSource};
 use std::io::IsTerminal;
@@ -83,76 +81,6 @@ pub struct OptimiseArgs {
     /// scenarios run in one step, as their objectives are computed inside the FMU).
     #[arg(long, value_parser = parse_seconds, allow_negative_numbers = true)]
     pub step: Option<f64>,
-}
-
-/// What an optimisation produced (for the study's tables).
-pub struct OptimiseOutcome {
-    pub front: Vec<Individual>,
-    pub baseline_raw: Vec<f64>,
-    pub set1: Option<Individual>,
-    pub set2: Option<Individual>,
-    /// set_k for every objective k (set1, set2 above are the first two).
-    pub sets: Vec<Option<Individual>>,
-    pub knee: Option<Individual>,
-    pub objective_names: Vec<String>,
-    pub variable_names: Vec<String>,
-    pub evaluations: u64,
-    pub wall: f64,
-    /// Where the results went (the given folder, or DIR-k beside an earlier result).
-    pub out: PathBuf,
-}
-
-/// The record of a run of `spec` on `src`'s FMU (`run.json`).
-pub(crate) fn run_record(src: &FmuSource, spec: &ProblemSpec) -> RunRecord {
-    let md = &src.fmu.description;
-    RunRecord::new(
-        FmuRef {
-            bundled: src.bundled,
-            path: (!src.bundled).then(|| {
-                std::fs::canonicalize(&src.path)
-                    .unwrap_or_else(|_| src.path.clone())
-                    .display()
-                    .to_string()
-            }),
-            guid: md.guid.clone(),
-            model_name: md.model_name.clone(),
-            fmi_version: md.fmi_version.clone(),
-        },
-        spec.clone(),
-    )
-}
-
-/// Warnings for measured damper tables far from set0's parametric forces (a factor of 2 or
-/// more at 1 m/s), per table file named in the problem.
-fn table_warnings(problem: &FmuProblem) -> Vec<String> {
-    use orca_optimiser::orca::setup::{table_forces_at_1, table_scale_warning, DamperAxle, AXLES};
-    let mut out = Vec::new();
-    let base = problem.baseline_design();
-    for (k, _) in problem.spec.scenario.iter().enumerate() {
-        for axle in AXLES {
-            let name = format!("damper.{axle}.table");
-            let Some(file) = problem.text_value(k, &name).filter(|f| !f.is_empty()) else {
-                continue;
-            };
-            let Some(set0) =
-                DamperAxle::from_lookup(axle, |n| problem.parameter_value(&base, k, n))
-            else {
-                continue;
-            };
-            let Some(forces) = std::fs::read_to_string(&file)
-                .ok()
-                .and_then(|t| table_forces_at_1(&t))
-            else {
-                continue;
-            };
-            if let Some(w) = table_scale_warning(&name, &file, forces, &set0) {
-                if !out.contains(&w) {
-                    out.push(w);
-                }
-            }
-        }
-    }
-    out
 }
 
 /// An earlier result in `dir`: a summary or a checkpoint.
@@ -261,7 +189,7 @@ pub fn optimise_with(
     }
     let spec = load_problem(a, &src.fmu.description)?;
     let title = spec.title.clone().unwrap_or_else(|| "optimisation".into());
-    let record = run_record(src, &spec);
+    let record = src.record(&spec);
     let problem = FmuProblem::new(src.fmu.clone(), spec.clone()).map_err(|e| {
         if e.downcast_ref::<FmuError>().is_some() {
             e
@@ -270,7 +198,7 @@ pub fn optimise_with(
         }
     })?;
     if !quiet {
-        for w in table_warnings(&problem) {
+        for w in orca_optimiser::orca::setup::table_warnings(&problem) {
             eprintln!("warning: {w}");
         }
     }
@@ -331,22 +259,13 @@ pub fn optimise_with(
         ))
         .into());
     }
-    let front = state.archive.sorted();
-    let sets = report::pick_sets(&front);
-    let knee = report::knee(&front);
-    Ok(OptimiseOutcome {
+    Ok(OptimiseOutcome::of(
+        &state,
+        &spec,
         baseline_raw,
-        set1: sets.first().cloned().flatten(),
-        set2: sets.get(1).cloned().flatten(),
-        sets,
-        knee,
-        objective_names: spec.objective.iter().map(|o| o.name.clone()).collect(),
-        front,
-        variable_names: spec.design.iter().map(|d| d.name.clone()).collect(),
-        evaluations: state.evaluations,
         wall,
-        out: a.out.clone(),
-    })
+        &a.out,
+    ))
 }
 
 /// Runs (or resumes) the search on `problem`; returns the final state, the wall time and the

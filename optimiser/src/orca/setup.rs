@@ -335,6 +335,38 @@ pub fn table_scale_warning(
     ))
 }
 
+/// Warnings for measured damper tables far from set0's parametric forces (a factor of 2 or
+/// more at 1 m/s), per table file named in the problem.
+pub fn table_warnings(problem: &crate::problem::fmu_problem::FmuProblem) -> Vec<String> {
+    let mut out = Vec::new();
+    let base = problem.baseline_design();
+    for (k, _) in problem.spec.scenario.iter().enumerate() {
+        for axle in AXLES {
+            let name = format!("damper.{axle}.table");
+            let Some(file) = problem.text_value(k, &name).filter(|f| !f.is_empty()) else {
+                continue;
+            };
+            let Some(set0) =
+                DamperAxle::from_lookup(axle, |n| problem.parameter_value(&base, k, n))
+            else {
+                continue;
+            };
+            let Some(forces) = std::fs::read_to_string(&file)
+                .ok()
+                .and_then(|t| table_forces_at_1(&t))
+            else {
+                continue;
+            };
+            if let Some(w) = table_scale_warning(&name, &file, forces, &set0) {
+                if !out.contains(&w) {
+                    out.push(w);
+                }
+            }
+        }
+    }
+    out
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -1,7 +1,7 @@
 //! Designs from earlier results for `simulate`: a row of a CSV, a named setup, an SSP
 //! parameter set, or a whole run reproduced against what it stored, bit for bit.
 
-use super::{parse_assignments, slug, write_runs, RunSpec, Shown, SimulateArgs};
+use super::SimulateArgs;
 use anyhow::Result;
 use orca_optimiser::designs::{designs_run, read_design, same_bits, StoredDesign};
 use orca_optimiser::error::{out_err, usage};
@@ -10,6 +10,7 @@ use orca_optimiser::problem::fmu_problem::FmuProblem;
 use orca_optimiser::problem::spec::{self};
 use orca_optimiser::problem::Problem;
 use orca_optimiser::report::{self, num};
+use orca_optimiser::simulation::{parse_assignments, slug, write_runs, RunSpec, Shown};
 
 /// `simulate --design`: the designs on the car of the run that found them (its run record:
 /// FMU, fixed values, scenarios, step), the stored objectives reproduced as the run computed
@@ -243,6 +244,7 @@ pub(super) fn reproduce(a: &SimulateArgs) -> Result<()> {
                 page.heading("Reproduction of the stored objectives");
                 page.table(&th, &table_rows);
             },
+            &mut |line| eprintln!("{line}"),
         )?;
     }
     Ok(())

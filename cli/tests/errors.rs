@@ -1,9 +1,11 @@
-//! orca-opt as its users run it: the exported FMU, simulate, optimise with a problem file,
-//! determinism across thread counts, resume after SIGKILL, and the documented errors and
-//! exit codes for bad arguments, broken FMUs and unwritable output.
+//! Bad input and broken things as orca-opt's users meet them: each refusal names the flag,
+//! the file or the reason in one line with its documented exit code (2 bad arguments and
+//! files, 3 unusable FMUs, 4 unwritable output), inputs that are not regular files or too
+//! large are refused at once, a checkpoint of another run is refused with why, and a closed
+//! standard output ends a command quietly.
 
 mod common;
-use common::{bin, cli, cli_ok, dir as tmp, err as stderr, run, words, OutputWithin};
+use common::{bin, cli, cli_ok, dir as tmp, err, err as stderr, run, words, OutputWithin};
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::Output;
@@ -24,248 +26,6 @@ fn export(dir: &Path) -> PathBuf {
     let fmu = dir.join("OrcaRallyCar.fmu");
     cli_ok("export-fmu --out {}", &[&fmu]);
     fmu
-}
-
-#[test]
-fn exported_fmu_imports_and_simulates() {
-    let d = tmp("export");
-    let fmu_path = export(&d);
-    let fmu = orca_optimiser::fmu::Fmu::open(&fmu_path).unwrap();
-    assert_eq!(fmu.description.model_identifier, "OrcaRallyCar");
-    assert_eq!(
-        Some(fmu.description.guid.clone()),
-        orca_optimiser::orca::embedded::guid()
-    );
-    let out = d.join("sim");
-    // The prototype's parameters (the first calibration), so that its 11.90 deg holds
-    // whatever the start values are.
-    let set: Vec<String> = orca_optimiser::orca::calibrate::first_calibration_values()
-        .into_iter()
-        .flat_map(|(n, v)| ["--set".to_string(), format!("{n}={v}")])
-        .collect();
-    let mut args = vec![
-        "simulate",
-        "--fmu",
-        fmu_path.to_str().unwrap(),
-        "--scenario",
-        "hopa",
-        "--out",
-        out.to_str().unwrap(),
-    ];
-    args.extend(set.iter().map(String::as_str));
-    let o = run(&args);
-    assert!(o.status.success(), "{}", stderr(&o));
-    let csv = std::fs::read_to_string(out.join("timeseries.csv")).unwrap();
-    let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
-    assert_eq!(header[0], "time");
-    assert!(header.contains(&"body.pitch") && header.contains(&"seat.az"));
-    assert_eq!(csv.lines().count(), 1 + 1601);
-    for f in [
-        "pitch.svg",
-        "pitch.png",
-        "seat_acceleration.png",
-        "strokes.svg",
-        "normal_loads.png",
-        "report.html",
-    ] {
-        assert!(out.join(f).exists(), "{f}");
-    }
-    let pitch = common::printed(&o, "objective.peak_pitch");
-    assert!((pitch.to_degrees() - 11.90).abs() < 0.12, "{pitch}");
-}
-
-fn optimise(out: &Path, extra: &[&str]) -> Output {
-    let mut args = vec![
-        "optimise",
-        "--algorithm",
-        "nsga2",
-        "--evals",
-        "240",
-        "--pop",
-        "24",
-        "--seed",
-        "7",
-        "--out",
-        out.to_str().unwrap(),
-    ];
-    args.extend_from_slice(extra);
-    run(&args)
-}
-
-#[test]
-fn results_do_not_depend_on_the_thread_count() {
-    let d = tmp("threads");
-    let mut pareto = Vec::new();
-    for threads in ["1", "2", "8"] {
-        let out = d.join(threads);
-        let o = optimise(&out, &["--threads", threads]);
-        assert!(o.status.success(), "{}", stderr(&o));
-        pareto.push((
-            std::fs::read(out.join("pareto.csv")).unwrap(),
-            std::fs::read(out.join("archive.csv")).unwrap(),
-        ));
-    }
-    for (name, flags) in [
-        ("iso1", ["--isolate", "--threads", "1"]),
-        ("iso8", ["--isolate", "--threads", "8"]),
-    ] {
-        let out = d.join(name);
-        let o = optimise(&out, &flags);
-        assert!(o.status.success(), "{}", stderr(&o));
-        pareto.push((
-            std::fs::read(out.join("pareto.csv")).unwrap(),
-            std::fs::read(out.join("archive.csv")).unwrap(),
-        ));
-    }
-    for k in 1..pareto.len() {
-        assert_eq!(
-            pareto[0], pareto[k],
-            "run {k} differs (threads 1, 2, 8; isolated 1, 8)"
-        );
-    }
-    let text = String::from_utf8(pareto[0].0.clone()).unwrap();
-    let header = text.lines().next().unwrap();
-    assert_eq!(
-        header,
-        "damper.front.d1,damper.front.d2,damper.front.d3,damper.front.d4,damper.rear.d1,damper.rear.d2,damper.rear.d3,damper.rear.d4,w1,w2,objective.peak_pitch,objective.peak_az"
-    );
-    let summary: serde_json::Value = common::json(&d.join("1").join("summary.json"));
-    assert_eq!(summary["evaluations"], 240);
-    assert!(summary["hypervolume"].as_f64().unwrap() > 0.0);
-    assert!(summary["set1"]["w"][0].as_f64().unwrap() < 1.0);
-}
-
-#[test]
-fn resume_after_sigkill_gives_the_same_front() {
-    let d = tmp("kill");
-    let reference = d.join("reference");
-    let args = "--evals 1200 --pop 40 --threads 1 --seed 3";
-    cli_ok(
-        &format!("optimise --algorithm nsga2 --out {{}} {args}"),
-        &[&reference],
-    );
-    let expected = std::fs::read(reference.join("pareto.csv")).unwrap();
-    // 1200 evaluations of 40 are 30 generations: the run kills itself with SIGKILL in
-    // generation k + 1, once its designs are evaluated and before they are recorded (a test
-    // hook: the moment does not depend on the machine's speed), then it is resumed.
-    for k in [1u64, 3, 6, 10, 15, 21] {
-        let out = d.join(format!("gen{k}"));
-        std::fs::create_dir_all(&out).unwrap();
-        // The killed run cannot remove its unpacked FMU: it goes in a temporary folder
-        // inside this test's, which is removed when the test passes.
-        let private_tmp = d.join(format!("tmp{k}"));
-        std::fs::create_dir_all(&private_tmp).unwrap();
-        let o = bin()
-            .args(words(
-                &format!("optimise --algorithm nsga2 --out {{}} {args}"),
-                &[&out],
-            ))
-            .env("TMPDIR", &private_tmp)
-            .env("ORCA_OPT_TEST_KILL_IN_GENERATION", (k + 1).to_string())
-            .output_within();
-        let checkpoint = out.join("checkpoint.bin");
-        assert_eq!(
-            std::os::unix::process::ExitStatusExt::signal(&o.status),
-            Some(9),
-            "generation {k}: the run must have been killed, not have finished: {}",
-            stderr(&o)
-        );
-        let saved = orca_optimiser::run::read_checkpoint(&checkpoint).unwrap();
-        assert_eq!(saved.generation, k);
-        assert_eq!(saved.evaluations, 40 * k);
-        let resumed = cli(
-            &format!("optimise --algorithm nsga2 --resume --out {{}} {args}"),
-            &[&out],
-        );
-        assert!(resumed.status.success(), "{}", stderr(&resumed));
-        let said = format!(
-            "resuming after {} evaluations (generation {}); {} remaining",
-            saved.evaluations,
-            saved.generation,
-            1200 - saved.evaluations
-        );
-        assert!(
-            stderr(&resumed).contains(&said),
-            "generation {k}: expected {said:?} in {}",
-            stderr(&resumed)
-        );
-        let summary: serde_json::Value = common::json(&out.join("summary.json"));
-        assert_eq!(summary["evaluations"], 1200);
-        assert_eq!(
-            std::fs::read(out.join("pareto.csv")).unwrap(),
-            expected,
-            "killed after generation {k}"
-        );
-    }
-    let _ = std::fs::remove_dir_all(&d);
-}
-
-#[test]
-fn problem_files_with_scenarios_and_constraints_run() {
-    let d = tmp("problem");
-    let example = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../optimiser/examples")
-        .join("two-bumps.toml");
-    cli_ok(
-        "optimise --algorithm nsga2 --problem {} --evals 60 --pop 12 --out {}",
-        &[&example, &d],
-    );
-    let pareto = std::fs::read_to_string(d.join("pareto.csv")).unwrap();
-    // The constraint's quantity and margin follow the raw objectives.
-    assert!(
-        pareto.starts_with("damper.rear.d2,w1,w2,objective.peak_pitch,seat.az,constraint suspension.rear.stroke,margin suspension.rear.stroke\n"),
-        "{pareto}"
-    );
-    assert!(pareto.lines().count() >= 2);
-    // The margin is the rear stroke's minimum above the bound (-0.16 m), and every design on
-    // the front meets it; the archive keeps the infeasible ones with negative margins.
-    let check = |file: &str, first: usize| {
-        let text = std::fs::read_to_string(d.join(file)).unwrap();
-        let header: Vec<&str> = text.lines().next().unwrap().split(',').collect();
-        let col = |n: &str| header.iter().position(|h| *h == n).unwrap();
-        let (v, m) = (
-            col("constraint suspension.rear.stroke"),
-            col("margin suspension.rear.stroke"),
-        );
-        let mut signs = [0, 0];
-        for line in text.lines().skip(1) {
-            let r: Vec<&str> = line.split(',').collect();
-            assert_eq!(r.len(), header.len(), "{file}: {line}");
-            let (v, m): (f64, f64) = (r[v].parse().unwrap(), r[m].parse().unwrap());
-            assert!((m - (v + 0.16)).abs() <= 1e-12, "{file}: {v} {m}");
-            signs[usize::from(m < 0.0)] += 1;
-            if first == 0 {
-                assert!(m >= 0.0, "{file}: a front design violates: {line}");
-            }
-        }
-        signs
-    };
-    let front = check("pareto.csv", 0);
-    let archive = check("archive.csv", 1);
-    assert!(
-        front[0] >= 1 && archive[0] >= front[0],
-        "{front:?} {archive:?}"
-    );
-    let setups = std::fs::read_to_string(d.join("setups.csv")).unwrap();
-    assert!(
-        setups
-            .lines()
-            .next()
-            .unwrap()
-            .contains(",constraint suspension.rear.stroke [m],margin suspension.rear.stroke [m],"),
-        "{setups}"
-    );
-    let report = std::fs::read_to_string(d.join("report.html")).unwrap();
-    assert!(report.contains("Constraints: min of suspension.rear.stroke &gt;= -0.16"));
-    let page = std::fs::read_to_string(d.join("setup-set0.html")).unwrap();
-    assert!(
-        page.contains(">Constraints</h2>") && page.contains("set0 margin"),
-        "setup page"
-    );
-    cli_ok(
-        "optimise --algorithm gamultiobj --valves 2 --evals 200 --pop 20 --out {}",
-        &[&d.join("ga")],
-    );
 }
 
 #[test]
@@ -608,4 +368,203 @@ fn resume_refuses_checkpoints_that_do_not_belong_and_says_why() {
         2,
         "already spent 80 evaluations, more than --evals 40",
     );
+}
+
+fn assert_usage(o: &Output, needles: &[&str]) {
+    let e = err(o);
+    assert_eq!(o.status.code(), Some(2), "{e}");
+    assert!(e.starts_with("error: "), "{e}");
+    for n in needles {
+        assert!(e.contains(n), "stderr lacks {n:?}: {e}");
+    }
+    assert!(!e.contains("panicked"));
+}
+
+#[test]
+fn impossible_values_name_the_flag_and_the_reason() {
+    let d = tmp("flags");
+    let out = d.to_str().unwrap();
+    for (line, needles) in [
+        (
+            "simulate --step -0.001",
+            &["--step", "must be a positive number of seconds, got -0.001"][..],
+        ),
+        (
+            "simulate --stop -1",
+            &["--stop", "must be a positive number of seconds, got -1"][..],
+        ),
+        (
+            "optimise --algorithm nsga2 --seed -1",
+            &["--seed", "must be a whole number >= 0, got -1"][..],
+        ),
+        (
+            "optimise --algorithm nsga2 --step 0",
+            &["--step", "must be a positive number of seconds, got 0"][..],
+        ),
+        (
+            "optimise --algorithm nsga2 --timeout -3",
+            &["--timeout", "must be a positive number of seconds"][..],
+        ),
+    ] {
+        assert_usage(&cli(&format!("{line} --out {{}}"), &[&out]), needles);
+    }
+    // --set outside the variable's declared range: exit 2 with the range.
+    assert_usage(
+        &cli("simulate --set damper.front.d4=25 --out {}", &[&out]),
+        &["--set damper.front.d4=25: outside the variable's range [0.05, 20]"],
+    );
+    let example =
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../optimiser/examples/two-bumps.toml");
+    assert_usage(
+        &cli(
+            "optimise --algorithm nsga2 --problem {} --scenario wavy --out {}",
+            &[&example, &out],
+        ),
+        &["--problem conflicts with --scenario and --valves"],
+    );
+    assert_usage(
+        &cli("sensitivity --seed x --out {}", &[&out]),
+        &["--seed", "must be a whole number >= 0"],
+    );
+}
+
+fn problem_with(d: &Path, name: &str, objectives: &str) -> String {
+    let p = d.join(name);
+    std::fs::write(
+        &p,
+        format!(
+            "[[design]]\nname = \"damper.rear.d2\"\nlower = 0.5\nupper = 1.5\nbaseline = 1.0\n[[scenario]]\nname = \"hopa\"\nstop = 1.6\nset = {{ \"road.profile\" = 1 }}\n{objectives}"
+        ),
+    )
+    .unwrap();
+    p.to_str().unwrap().to_string()
+}
+
+#[test]
+fn objectives_must_be_results_and_distinct() {
+    let d = tmp("objectives");
+    let out = d.join("o");
+    let out = out.to_str().unwrap();
+    let obj = |name: &str, output: &str, extra: &str| {
+        format!("[[objective]]\nname = \"{name}\"\noutput = \"{output}\"\n{extra}")
+    };
+    let max_abs = "reduce = \"max_abs\"\n";
+    for (file, objectives, needle) in [
+        (
+            "param.toml",
+            obj("a", "damper.rear.d2", "") + &obj("b", "seat.az", max_abs),
+            "\"damper.rear.d2\" is a parameter, not a result of the simulation",
+        ),
+        (
+            "input.toml",
+            obj("a", "driver.torque_front", "") + &obj("b", "seat.az", max_abs),
+            "\"driver.torque_front\" is an input, not a result of the simulation",
+        ),
+        (
+            "twice.toml",
+            obj("a", "seat.az", max_abs) + &obj("b", "seat.az", max_abs),
+            "objectives \"a\" and \"b\" are the same criterion",
+        ),
+        (
+            "name.toml",
+            obj("a", "seat.az", max_abs) + &obj("a", "objective.peak_pitch", ""),
+            "two objectives are named \"a\"",
+        ),
+    ] {
+        let p = problem_with(&d, file, &objectives);
+        assert_usage(
+            &cli(
+                "optimise --algorithm nsga2 --problem {} --out {}",
+                &[&p, &out],
+            ),
+            &[needle],
+        );
+    }
+}
+
+/// Standard output closed by its reader (`orca-opt info | head -2`): the command stops
+/// quietly with the status of a tool stopped by SIGPIPE, without a panic message or the
+/// "internal error" line (issue 42 item 3: it printed "panicked at ... Broken pipe").
+#[test]
+fn a_closed_standard_output_ends_the_command_quietly() {
+    let d = tmp("closed-pipe");
+    let sim = d.join("sim");
+    for args in [
+        vec!["info".to_string()],
+        vec![
+            "simulate".into(),
+            "--scenario".into(),
+            "hopa".into(),
+            "--out".into(),
+            sim.to_str().unwrap().into(),
+        ],
+    ] {
+        let mut child = bin()
+            .args(&args)
+            .stdout(std::process::Stdio::piped())
+            .stderr(std::process::Stdio::piped())
+            .spawn()
+            .unwrap();
+        // The reader goes away before the command prints its first line.
+        drop(child.stdout.take());
+        let o = common::wait_within(child, std::time::Duration::from_secs(120));
+        let e = err(&o);
+        assert_eq!(o.status.code(), Some(141), "{args:?}: {e}");
+        assert!(
+            !e.contains("panicked") && !e.contains("internal error"),
+            "{args:?}: {e}"
+        );
+    }
+}
+
+/// Input files are hostile until read (issue 43): a FIFO, /dev/zero and a file over
+/// --max-input are refused at once, naming the file and the limit, never read or waited on.
+#[test]
+fn input_files_that_are_not_regular_or_too_large_are_refused_at_once() {
+    let d = tmp("hostile-input");
+    let fifo = d.join("log.fifo");
+    let set = d.join("set.ssv");
+    for f in [&fifo, &set] {
+        let c = std::ffi::CString::new(f.to_str().unwrap()).unwrap();
+        // SAFETY: mkfifo(3) with a valid path and mode.
+        assert_eq!(unsafe { libc::mkfifo(c.as_ptr(), 0o600) }, 0);
+    }
+    let big = d.join("big.toml");
+    std::fs::write(&big, "title = \"x\"\n".repeat(100)).unwrap();
+    for (args, needle) in [
+        (
+            vec!["optimise", "--problem", fifo.to_str().unwrap()],
+            "is not a regular file",
+        ),
+        (
+            vec!["optimise", "--problem", "/dev/zero"],
+            "is not a regular file",
+        ),
+        (
+            vec![
+                "--max-input",
+                "100",
+                "optimise",
+                "--problem",
+                big.to_str().unwrap(),
+            ],
+            "1200 bytes, more than the limit of 100 bytes (raise it with --max-input BYTES)",
+        ),
+        (
+            vec!["simulate", "--design", set.to_str().unwrap()],
+            "is not a regular file",
+        ),
+    ] {
+        let mut full = args.clone();
+        let out = d.join("o");
+        full.extend(["--out", out.to_str().unwrap()]);
+        let t0 = std::time::Instant::now();
+        let o = run(&full);
+        assert_usage(&o, &[needle]);
+        assert!(
+            t0.elapsed().as_secs() < 20,
+            "{args:?} took {:?}",
+            t0.elapsed()
+        );
+    }
 }

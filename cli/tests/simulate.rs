@@ -1,15 +1,164 @@
-//! `orca-opt simulate` as an importer: a third-party FMU runs on its DefaultExperiment step,
-//! gets a plot of every output and refuses the car's scenarios; an FMU that ends the
-//! simulation itself (Discard with fmi2Terminated) ends the run with its last sample and
-//! exit 0; NaN outputs are reported; several designs overlay in one report; an earlier
-//! simulation's folder is kept unless --force.
+//! `orca-opt simulate`, `info` and `export-fmu`: the exported FMU imports and simulates;
+//! info describes an FMU as its model description does; a design from the optimiser is
+//! simulated over set0; a third-party FMU runs on its DefaultExperiment step, gets a plot of
+//! every output and refuses the car's scenarios; an FMU that ends the simulation itself
+//! (Discard with fmi2Terminated) ends the run with its last sample and exit 0; NaN outputs
+//! are reported; several designs overlay in one report; an earlier simulation is never
+//! overwritten silently.
 
 mod common;
-use common::has_all;
-
-use common::{cli, cli_ok, err, run, says};
-
+use common::{cli, cli_ok, dir as tmp, err, err as stderr, has_all, run, says};
 use std::path::{Path, PathBuf};
+use std::process::Output;
+
+fn export(dir: &Path) -> PathBuf {
+    let fmu = dir.join("OrcaRallyCar.fmu");
+    cli_ok("export-fmu --out {}", &[&fmu]);
+    fmu
+}
+
+#[test]
+fn exported_fmu_imports_and_simulates() {
+    let d = tmp("export");
+    let fmu_path = export(&d);
+    let fmu = orca_optimiser::fmu::Fmu::open(&fmu_path).unwrap();
+    assert_eq!(fmu.description.model_identifier, "OrcaRallyCar");
+    assert_eq!(
+        Some(fmu.description.guid.clone()),
+        orca_optimiser::orca::embedded::guid()
+    );
+    let out = d.join("sim");
+    // The prototype's parameters (the first calibration), so that its 11.90 deg holds
+    // whatever the start values are.
+    let set: Vec<String> = orca_optimiser::orca::calibrate::first_calibration_values()
+        .into_iter()
+        .flat_map(|(n, v)| ["--set".to_string(), format!("{n}={v}")])
+        .collect();
+    let mut args = vec![
+        "simulate",
+        "--fmu",
+        fmu_path.to_str().unwrap(),
+        "--scenario",
+        "hopa",
+        "--out",
+        out.to_str().unwrap(),
+    ];
+    args.extend(set.iter().map(String::as_str));
+    let o = run(&args);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let csv = std::fs::read_to_string(out.join("timeseries.csv")).unwrap();
+    let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
+    assert_eq!(header[0], "time");
+    assert!(header.contains(&"body.pitch") && header.contains(&"seat.az"));
+    assert_eq!(csv.lines().count(), 1 + 1601);
+    for f in [
+        "pitch.svg",
+        "pitch.png",
+        "seat_acceleration.png",
+        "strokes.svg",
+        "normal_loads.png",
+        "report.html",
+    ] {
+        assert!(out.join(f).exists(), "{f}");
+    }
+    let pitch = common::printed(&o, "objective.peak_pitch");
+    assert!((pitch.to_degrees() - 11.90).abs() < 0.12, "{pitch}");
+}
+
+fn assert_usage(o: &Output, needles: &[&str]) {
+    let e = err(o);
+    assert_eq!(o.status.code(), Some(2), "{e}");
+    assert!(e.starts_with("error: "), "{e}");
+    for n in needles {
+        assert!(e.contains(n), "stderr lacks {n:?}: {e}");
+    }
+    assert!(!e.contains("panicked"));
+}
+
+#[test]
+fn info_describes_the_fmu_as_its_model_description_does() {
+    let o = cli_ok("info", &[]);
+    let text = String::from_utf8_lossy(&o.stdout);
+    let guid = orca_optimiser::orca::embedded::guid().unwrap();
+    assert!(text.contains(&format!("GUID             {guid}")), "{text}");
+    assert!(text.contains("platforms        linux64"));
+    assert!(text.contains("default run      start 0 s, stop 1.6 s, tolerance 1e-6, step 1e-3 s"));
+    let line = text
+        .lines()
+        .find(|l| l.starts_with("damper.front.d4 "))
+        .unwrap();
+    for field in ["parameter", "fixed", "Real", "1", "0.05", "20"] {
+        assert!(line.split_whitespace().any(|w| w == field), "{line}");
+    }
+    let o = cli("info --json", &[]);
+    let doc: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    // Against the checked-in modelDescription.xml, read here as text.
+    let xml = std::fs::read_to_string(
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../modelDescription/modelDescription.xml"),
+    )
+    .unwrap();
+    let vars = doc["variables"].as_array().unwrap();
+    assert_eq!(vars.len(), xml.matches("<ScalarVariable ").count());
+    let pitch = vars.iter().find(|v| v["name"] == "body.pitch").unwrap();
+    assert_eq!(pitch["unit"], "rad");
+    assert_eq!(pitch["display_unit"], "deg");
+    assert_eq!(pitch["causality"], "output");
+    assert_eq!(doc["guid"], guid);
+    assert_eq!(doc["fmi_version"], "2.0");
+}
+
+#[test]
+fn simulate_takes_a_design_from_the_optimiser_and_overlays_set0() {
+    let d = tmp("design");
+    let out = d.join("opt");
+    cli_ok(
+        "optimise --algorithm nsga2 --evals 80 --pop 20 --out {}",
+        &[&out],
+    );
+    let s: serde_json::Value = common::json(&out.join("summary.json"));
+    let peak = |o: &Output| common::printed(o, "objective.peak_pitch");
+    let spec = format!("{}:set1", out.join("summary.json").display());
+    let sim = d.join("sim");
+    let o = cli_ok("simulate --design {} --out {}", &[&spec, &sim]);
+    // The optimiser's raw value of set1 (one communication step) is what a 1 ms simulation
+    // of the same parameters reports.
+    let expect = s["set1"]["raw"][0].as_f64().unwrap();
+    assert!(
+        (peak(&o) - expect).abs() <= 1e-9 * expect,
+        "{} vs {expect}",
+        peak(&o)
+    );
+    assert!(sim.join("timeseries-set0.csv").exists());
+    let svg = std::fs::read_to_string(sim.join("pitch.svg")).unwrap();
+    assert!(svg.contains("body.pitch (set1)") && svg.contains("body.pitch (set0)"));
+    // A Pareto row by number: its w1 is the simulated peak over set0's.
+    let pareto = std::fs::read_to_string(out.join("pareto.csv")).unwrap();
+    let row2: Vec<f64> = pareto
+        .lines()
+        .nth(2)
+        .unwrap()
+        .split(',')
+        .map(|c| c.parse().unwrap())
+        .collect();
+    let spec = format!("{}:2", out.join("pareto.csv").display());
+    let o = cli_ok("simulate --design {} --out {}", &[&spec, &d.join("row")]);
+    let base = s["baseline"]["raw"][0].as_f64().unwrap();
+    assert!((peak(&o) / base - row2[8]).abs() < 1e-9, "w1 of row 2");
+    assert_usage(
+        &cli(
+            "simulate --design {} --out {}",
+            &[&format!("{}:set7", out.join("summary.json").display()), &d],
+        ),
+        &["has no design \"set7\" (it has: knee, set0, set1, set2)"],
+    );
+    assert_usage(
+        &cli(
+            "simulate --design {} --out {}",
+            &[&format!("{}:0", out.join("pareto.csv").display()), &d],
+        ),
+        &["ROW must be a row number from 1, got 0"],
+    );
+}
 
 /// The time column of a timeseries.csv.
 fn times(path: &Path) -> Vec<f64> {

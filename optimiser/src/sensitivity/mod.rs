@@ -4,6 +4,8 @@
 //! criteria over the sampled designs. The paper kept two of its ten jump criteria after such
 //! a preliminary analysis; this reproduces and questions that step.
 
+pub mod analysis;
+
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
 
