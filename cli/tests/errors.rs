@@ -5,9 +5,12 @@
 //! standard output ends a command quietly.
 
 mod common;
-use common::{bin, cli, cli_ok, dir as tmp, err, err as stderr, run, words, OutputWithin};
+use common::{
+    assert_usage, bin, cli, dir as tmp, err, err as stderr, export, problem_with, run, words,
+    OutputWithin,
+};
 use std::io::Write;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::Output;
 
 fn assert_exit(o: &Output, code: i32, needle: &str) {
@@ -20,12 +23,6 @@ fn assert_exit(o: &Output, code: i32, needle: &str) {
     assert!(err.starts_with("error: "), "one-line error first: {err}");
     assert!(err.contains(needle), "stderr lacks {needle:?}: {err}");
     assert!(!err.contains("panicked"), "{err}");
-}
-
-fn export(dir: &Path) -> PathBuf {
-    let fmu = dir.join("OrcaRallyCar.fmu");
-    cli_ok("export-fmu --out {}", &[&fmu]);
-    fmu
 }
 
 #[test]
@@ -370,16 +367,6 @@ fn resume_refuses_checkpoints_that_do_not_belong_and_says_why() {
     );
 }
 
-fn assert_usage(o: &Output, needles: &[&str]) {
-    let e = err(o);
-    assert_eq!(o.status.code(), Some(2), "{e}");
-    assert!(e.starts_with("error: "), "{e}");
-    for n in needles {
-        assert!(e.contains(n), "stderr lacks {n:?}: {e}");
-    }
-    assert!(!e.contains("panicked"));
-}
-
 #[test]
 fn impossible_values_name_the_flag_and_the_reason() {
     let d = tmp("flags");
@@ -426,18 +413,6 @@ fn impossible_values_name_the_flag_and_the_reason() {
         &cli("sensitivity --seed x --out {}", &[&out]),
         &["--seed", "must be a whole number >= 0"],
     );
-}
-
-fn problem_with(d: &Path, name: &str, objectives: &str) -> String {
-    let p = d.join(name);
-    std::fs::write(
-        &p,
-        format!(
-            "[[design]]\nname = \"damper.rear.d2\"\nlower = 0.5\nupper = 1.5\nbaseline = 1.0\n[[scenario]]\nname = \"hopa\"\nstop = 1.6\nset = {{ \"road.profile\" = 1 }}\n{objectives}"
-        ),
-    )
-    .unwrap();
-    p.to_str().unwrap().to_string()
 }
 
 #[test]

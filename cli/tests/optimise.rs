@@ -4,7 +4,9 @@
 //! and an earlier result that is never overwritten without --force.
 
 mod common;
-use common::{bin, cli, cli_ok, dir as tmp, err, err as stderr, run, words, OutputWithin};
+use common::{
+    bin, cli, cli_ok, dir as tmp, err, err as stderr, problem_with, run, words, OutputWithin,
+};
 use std::path::Path;
 use std::process::Output;
 
@@ -200,18 +202,6 @@ fn problem_files_with_scenarios_and_constraints_run() {
         "optimise --algorithm gamultiobj --valves 2 --evals 200 --pop 20 --out {}",
         &[&d.join("ga")],
     );
-}
-
-fn problem_with(d: &Path, name: &str, objectives: &str) -> String {
-    let p = d.join(name);
-    std::fs::write(
-        &p,
-        format!(
-            "[[design]]\nname = \"damper.rear.d2\"\nlower = 0.5\nupper = 1.5\nbaseline = 1.0\n[[scenario]]\nname = \"hopa\"\nstop = 1.6\nset = {{ \"road.profile\" = 1 }}\n{objectives}"
-        ),
-    )
-    .unwrap();
-    p.to_str().unwrap().to_string()
 }
 
 #[test]

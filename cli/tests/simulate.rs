@@ -7,15 +7,11 @@
 //! overwritten silently.
 
 mod common;
-use common::{cli, cli_ok, dir as tmp, err, err as stderr, has_all, run, says};
+use common::{
+    assert_usage, cli, cli_ok, dir as tmp, err, err as stderr, export, has_all, run, says,
+};
 use std::path::{Path, PathBuf};
 use std::process::Output;
-
-fn export(dir: &Path) -> PathBuf {
-    let fmu = dir.join("OrcaRallyCar.fmu");
-    cli_ok("export-fmu --out {}", &[&fmu]);
-    fmu
-}
 
 #[test]
 fn exported_fmu_imports_and_simulates() {
@@ -63,16 +59,6 @@ fn exported_fmu_imports_and_simulates() {
     }
     let pitch = common::printed(&o, "objective.peak_pitch");
     assert!((pitch.to_degrees() - 11.90).abs() < 0.12, "{pitch}");
-}
-
-fn assert_usage(o: &Output, needles: &[&str]) {
-    let e = err(o);
-    assert_eq!(o.status.code(), Some(2), "{e}");
-    assert!(e.starts_with("error: "), "{e}");
-    for n in needles {
-        assert!(e.contains(n), "stderr lacks {n:?}: {e}");
-    }
-    assert!(!e.contains("panicked"));
 }
 
 #[test]

@@ -81,22 +81,40 @@ impl OptimiseOutcome {
 /// Writes every result of `run` into `out` (an existing folder); `with_ssp` adds the SSP
 /// archive of the named setups.
 ///
-/// ```no_run
-/// # fn main() -> anyhow::Result<()> {
+/// ```
+/// use orca_optimiser::problem::fmu_problem::FmuProblem;
 /// use orca_optimiser::results::{write_results, Optimisation};
-/// # let (problem, state, record): (orca_optimiser::problem::fmu_problem::FmuProblem, orca_optimiser::run::RunState, orca_optimiser::record::RunRecord) = todo!();
+/// use orca_optimiser::run::{Driver, RunSettings};
+/// let src = orca_optimiser::source::open_fmu(None).unwrap();
+/// let spec = orca_optimiser::orca::paper::paper_problem("hopa", 1).unwrap();
+/// let record = src.record(&spec);
+/// let mut problem = FmuProblem::new(src.fmu.clone(), spec).unwrap();
+/// let baseline = problem.normalise_by_baseline().unwrap();
+/// let settings = RunSettings {
+///     algorithm: "nsga2".into(),
+///     evaluations: 40,
+///     population: 8,
+///     seed: 1,
+///     reference: vec![1.1, 1.1],
+///     operators: Default::default(),
+///     partitions: None,
+/// };
+/// let done = Driver::new(&problem, settings, None, 2).unwrap().run(&mut |_| {}).unwrap();
+/// let out = tempfile::tempdir().unwrap();
 /// let run = Optimisation {
 ///     problem: &problem,
-///     state: &state,
-///     baseline_raw: &[1.0, 1.0],
+///     state: &done.state,
+///     baseline_raw: &baseline,
 ///     wall: 1.0,
-///     threads: 1,
+///     threads: 2,
 ///     title: "hopa",
 ///     in_process: true,
 ///     record: &record,
 /// };
-/// write_results(std::path::Path::new("out"), &run, true)?;
-/// # Ok(()) }
+/// write_results(out.path(), &run, false).unwrap();
+/// for f in ["run.json", "pareto.csv", "archive.csv", "summary.json", "report.html"] {
+///     assert!(out.path().join(f).is_file(), "{f}");
+/// }
 /// ```
 pub fn write_results(out: &Path, run: &Optimisation, with_ssp: bool) -> Result<()> {
     let Optimisation {

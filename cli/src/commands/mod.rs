@@ -3,7 +3,7 @@
 
 use anyhow::Result;
 pub(crate) use orca_optimiser::designs::designs_runs;
-pub(crate) use orca_optimiser::error::{usage, OutputError};
+pub(crate) use orca_optimiser::error::usage;
 use orca_optimiser::orca::{embedded, paper};
 use orca_optimiser::problem::Problem;
 use orca_optimiser::run::RunSettings;
@@ -132,64 +132,12 @@ pub(crate) fn check_scenario(name: &str) -> Result<()> {
     Ok(())
 }
 
+/// `orca-opt export-fmu`: the bundled FMU written as `out` (the engine's
+/// [`orca_optimiser::orca::embedded::export`]), a line per archive.
 pub fn export_fmu(out: &Path, fmi: &str, add_binaries: &[String]) -> Result<()> {
-    if fmi == "3" && !add_binaries.is_empty() {
-        return Err(usage(
-            "--add-binaries takes FMI 2.0 libraries: use it with --fmi 2 or both".to_string(),
-        ));
+    for line in embedded::export(out, fmi, add_binaries)? {
+        println!("{line}");
     }
-    let out3 = match fmi {
-        "3" => Some(out.to_path_buf()),
-        "both" => Some(out.with_file_name(format!(
-            "{}-fmi3.fmu",
-            out.file_stem().and_then(|s| s.to_str()).unwrap_or("OrcaRallyCar")
-        ))),
-        _ => None,
-    };
-    let mut extra: Vec<(String, Vec<u8>)> = Vec::new();
-    for item in add_binaries {
-        let Some((platform, file)) = item.split_once('=') else {
-            return Err(usage(format!(
-                "--add-binaries {item}: expected PLATFORM=FILE"
-            )));
-        };
-        let bytes = std::fs::read(file)
-            .map_err(|e| usage(format!("--add-binaries {item}: cannot read {file}: {e}")))?;
-        let name =
-            orca_optimiser::platforms::check_library(platform, &bytes, embedded::MODEL_IDENTIFIER)
-                .map_err(|e| usage(format!("--add-binaries {item}: {file} is refused: {e}")))?;
-        if extra.iter().any(|(n, _)| *n == name) {
-            return Err(usage(format!("--add-binaries: {platform} is given twice")));
-        }
-        extra.push((name, bytes));
-    }
-    if let Some(out3) = &out3 {
-        embedded::write_fmu3(out3)
-            .map_err(|e| e.context(OutputError(format!("cannot write {}", out3.display()))))?;
-        println!(
-            "wrote {} (FMI 3.0, instantiation token {}; platform x86_64-linux)",
-            out3.display(),
-            embedded::guid().unwrap_or_default()
-        );
-    }
-    if fmi == "3" {
-        return Ok(());
-    }
-    embedded::write_fmu_with(out, &extra)
-        .map_err(|e| e.context(OutputError(format!("cannot write {}", out.display()))))?;
-    let mut platforms = vec!["linux64"];
-    platforms.extend(
-        extra
-            .iter()
-            .filter_map(|(n, _)| n.split('/').nth(1))
-            .filter(|p| *p != "linux64"),
-    );
-    println!(
-        "wrote {} (GUID {}; platforms {})",
-        out.display(),
-        embedded::guid().unwrap_or_default(),
-        platforms.join(", ")
-    );
     Ok(())
 }
 

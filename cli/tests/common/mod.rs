@@ -330,3 +330,36 @@ pub fn assert_resumed(stderr: &str, saved: &orca_optimiser::run::RunState, total
     );
     assert!(stderr.contains(&said), "expected {said:?}: {stderr}");
 }
+
+/// The bundled FMU exported into `dir` by `orca-opt export-fmu`; its path.
+pub fn export(dir: &Path) -> PathBuf {
+    let fmu = dir.join("OrcaRallyCar.fmu");
+    cli_ok("export-fmu --out {}", &[&fmu]);
+    fmu
+}
+
+/// `o` is a usage error: exit 2, one `error:` message holding every one of `needles`, no
+/// panic.
+pub fn assert_usage(o: &Output, needles: &[&str]) {
+    let e = err(o);
+    assert_eq!(o.status.code(), Some(2), "{e}");
+    assert!(e.starts_with("error: "), "{e}");
+    for n in needles {
+        assert!(e.contains(n), "stderr lacks {n:?}: {e}");
+    }
+    assert!(!e.contains("panicked"));
+}
+
+/// A problem file `name` in `d` with one design variable (damper.rear.d2) and the hopa
+/// scenario, then the `objectives` text; its path.
+pub fn problem_with(d: &Path, name: &str, objectives: &str) -> String {
+    let p = d.join(name);
+    std::fs::write(
+        &p,
+        format!(
+            "[[design]]\nname = \"damper.rear.d2\"\nlower = 0.5\nupper = 1.5\nbaseline = 1.0\n[[scenario]]\nname = \"hopa\"\nstop = 1.6\nset = {{ \"road.profile\" = 1 }}\n{objectives}"
+        ),
+    )
+    .unwrap();
+    p.to_str().unwrap().to_string()
+}

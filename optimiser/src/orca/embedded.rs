@@ -3,6 +3,7 @@
 //! and documentation/index.html (+ licence); for FMI 3.0 the same with its own description
 //! and binaries/x86_64-linux/OrcaRallyCar.so.
 
+use crate::error::{usage, OutputError};
 use anyhow::{Context, Result};
 use std::io::Write;
 use std::path::Path;
@@ -109,6 +110,79 @@ fn write_archive(
     std::fs::rename(&tmp, path)
         .with_context(|| format!("moving {} to {}", tmp.display(), path.display()))?;
     Ok(())
+}
+
+/// Writes the bundled FMU as `out`: FMI 2.0 (`fmi` "2", with the extra platforms'
+/// libraries `add_binaries`, each `PLATFORM=FILE` and checked), FMI 3.0 ("3") or both
+/// ("both", the FMI 3.0 archive beside it as `NAME-fmi3.fmu`). A line per archive written.
+///
+/// ```
+/// let dir = tempfile::tempdir().unwrap();
+/// let out = dir.path().join("car.fmu");
+/// let said = orca_optimiser::orca::embedded::export(&out, "both", &[]).unwrap();
+/// assert_eq!(said.len(), 2);
+/// assert!(out.is_file() && dir.path().join("car-fmi3.fmu").is_file());
+/// assert!(orca_optimiser::orca::embedded::export(&out, "3", &["linux64=x.so".into()]).is_err());
+/// ```
+pub fn export(out: &Path, fmi: &str, add_binaries: &[String]) -> Result<Vec<String>> {
+    let mut said = Vec::new();
+    if fmi == "3" && !add_binaries.is_empty() {
+        return Err(usage(
+            "--add-binaries takes FMI 2.0 libraries: use it with --fmi 2 or both".to_string(),
+        ));
+    }
+    let out3 = match fmi {
+        "3" => Some(out.to_path_buf()),
+        "both" => Some(out.with_file_name(format!(
+            "{}-fmi3.fmu",
+            out.file_stem().and_then(|s| s.to_str()).unwrap_or("OrcaRallyCar")
+        ))),
+        _ => None,
+    };
+    let mut extra: Vec<(String, Vec<u8>)> = Vec::new();
+    for item in add_binaries {
+        let Some((platform, file)) = item.split_once('=') else {
+            return Err(usage(format!(
+                "--add-binaries {item}: expected PLATFORM=FILE"
+            )));
+        };
+        let bytes = std::fs::read(file)
+            .map_err(|e| usage(format!("--add-binaries {item}: cannot read {file}: {e}")))?;
+        let name = crate::platforms::check_library(platform, &bytes, MODEL_IDENTIFIER)
+            .map_err(|e| usage(format!("--add-binaries {item}: {file} is refused: {e}")))?;
+        if extra.iter().any(|(n, _)| *n == name) {
+            return Err(usage(format!("--add-binaries: {platform} is given twice")));
+        }
+        extra.push((name, bytes));
+    }
+    if let Some(out3) = &out3 {
+        write_fmu3(out3)
+            .map_err(|e| e.context(OutputError(format!("cannot write {}", out3.display()))))?;
+        said.push(format!(
+            "wrote {} (FMI 3.0, instantiation token {}; platform x86_64-linux)",
+            out3.display(),
+            guid().unwrap_or_default()
+        ));
+    }
+    if fmi == "3" {
+        return Ok(said);
+    }
+    write_fmu_with(out, &extra)
+        .map_err(|e| e.context(OutputError(format!("cannot write {}", out.display()))))?;
+    let mut platforms = vec!["linux64"];
+    platforms.extend(
+        extra
+            .iter()
+            .filter_map(|(n, _)| n.split('/').nth(1))
+            .filter(|p| *p != "linux64"),
+    );
+    said.push(format!(
+        "wrote {} (GUID {}; platforms {})",
+        out.display(),
+        guid().unwrap_or_default(),
+        platforms.join(", ")
+    ));
+    Ok(said)
 }
 
 /// Writes the embedded FMU to a private temporary file and returns its path (for runs
