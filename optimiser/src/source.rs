@@ -42,6 +42,19 @@ impl FmuSource {
     }
 }
 
+/// Opens the FMU file `path`, or the bundled car without one (unpacked into a private
+/// temporary folder that lives as long as the source).
+///
+/// ```
+/// let car = orca_optimiser::source::open_fmu(None).unwrap();
+/// assert!(car.bundled && car.path.is_file());
+/// assert_eq!(car.fmu.description.model_name, "OrcaRallyCar");
+/// let again = orca_optimiser::source::open_fmu(Some(&car.path)).unwrap();
+/// assert!(!again.bundled);
+/// let spec = orca_optimiser::orca::paper::paper_problem("hopa", 1).unwrap();
+/// assert_eq!(again.record(&spec).fmu.guid, car.fmu.description.guid);
+/// assert!(orca_optimiser::source::open_fmu(Some(std::path::Path::new("no.fmu"))).is_err());
+/// ```
 pub fn open_fmu(path: Option<&Path>) -> Result<FmuSource> {
     match path {
         Some(p) => {
@@ -72,6 +85,12 @@ pub fn open_fmu(path: Option<&Path>) -> Result<FmuSource> {
 
 /// The String parameters of `md` that name data files which must exist: every String
 /// parameter of the car model (its damper tables and road file).
+///
+/// ```
+/// let car = orca_optimiser::source::open_fmu(None).unwrap();
+/// let is_file = orca_optimiser::source::file_parameters(&car.fmu.description);
+/// assert!(is_file("damper.front.table") && !is_file("damper.front.d1"));
+/// ```
 pub fn file_parameters(md: &crate::fmu::ModelDescription) -> impl Fn(&str) -> bool + '_ {
     let car = md.variable("road.profile").is_ok() && md.model_name == "OrcaRallyCar";
     move |name: &str| {
@@ -83,6 +102,15 @@ pub fn file_parameters(md: &crate::fmu::ModelDescription) -> impl Fn(&str) -> bo
 
 /// Reads, checks and resolves a problem file: its TOML, its structure, and the data files it
 /// names (read from the problem file's folder, each checked now). Errors name the file.
+///
+/// ```
+/// let car = orca_optimiser::source::open_fmu(None).unwrap();
+/// let md = &car.fmu.description;
+/// let spec = orca_optimiser::source::read_problem_file(std::path::Path::new("examples/two-bumps.toml"), md).unwrap();
+/// assert_eq!(spec.scenario.len(), 2);
+/// let e = orca_optimiser::source::read_problem_file(std::path::Path::new("examples/none.toml"), md).unwrap_err();
+/// assert!(e.to_string().contains("examples/none.toml"), "{e}");
+/// ```
 pub fn read_problem_file(path: &Path, md: &crate::fmu::ModelDescription) -> Result<ProblemSpec> {
     let at = |e: String| usage(format!("problem file {}: {e}", path.display()));
     let text = crate::input::read_text(
