@@ -179,8 +179,7 @@ impl ClickMap {
     pub fn read(path: &str, resources: Option<&Path>) -> Result<ClickMap, TableError> {
         let full = resolve(path, resources);
         let file = full.display().to_string();
-        let text = std::fs::read_to_string(&full)
-            .map_err(|e| error(&file, 0, format!("cannot be read: {e}")))?;
+        let text = crate::read_file(&full)?;
         ClickMap::parse(&text, &file)
     }
 
@@ -218,6 +217,8 @@ impl ClickMap {
         let mut curves: BTreeMap<[i32; 4], Table> = BTreeMap::new();
         let mut order: Vec<[i32; 4]> = Vec::new();
         let mut seen: HashSet<([i32; 4], u64)> = HashSet::new();
+        let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+        let mut rows = 0usize;
         for (k, raw) in text.lines().enumerate() {
             let line = k + 1;
             let t = raw.trim();
@@ -294,14 +295,30 @@ impl ClickMap {
                 return Err(error(
                     file,
                     line,
-                    format!("expected 6 columns, found {}", cells.len()),
+                    format!(
+                        "expected 6 columns, found {}{}",
+                        cells.len(),
+                        crate::comma_hint(t)
+                    ),
+                ));
+            }
+            rows += 1;
+            if rows > crate::MAX_ROWS {
+                return Err(error(
+                    file,
+                    line,
+                    format!("more than the limit of {} data rows", crate::MAX_ROWS),
                 ));
             }
             let number = |j: usize| -> Result<f64, TableError> {
                 let c = cells[cols[j]];
                 match c.parse::<f64>() {
                     Ok(x) if x.is_finite() => Ok(x),
-                    _ => Err(error(file, line, format!("\"{c}\" is not a finite number"))),
+                    _ => Err(error(
+                        file,
+                        line,
+                        format!("\"{}\" is not a finite number", crate::shown(c)),
+                    )),
                 }
             };
             let mut setting = [0; 4];
@@ -312,7 +329,11 @@ impl ClickMap {
                     error(
                         file,
                         line,
-                        format!("{} \"{c}\" is not a whole number of clicks", ADJUSTERS[a]),
+                        format!(
+                            "{} \"{}\" is not a whole number of clicks",
+                            ADJUSTERS[a],
+                            crate::shown(c)
+                        ),
                     )
                 })?;
                 let (lo, hi) = declared[a];

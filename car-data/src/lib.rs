@@ -59,6 +59,97 @@ impl fmt::Display for TableError {
     }
 }
 
+/// The environment variable that raises the cap on one data file [bytes] (orca-opt's
+/// `--max-input` sets it for the FMUs it runs).
+pub const MAX_INPUT_VAR: &str = "ORCA_MAX_INPUT";
+
+/// The default cap on one data file [bytes]: 256 MiB.
+pub const DEFAULT_MAX_INPUT: u64 = 256 << 20;
+
+/// The most data rows a table or click map may hold: a road profile of 10 km at 1 cm.
+pub const MAX_ROWS: usize = 1_000_000;
+
+/// A cell of a file as a message shows it: at most 40 characters.
+pub fn shown(cell: &str) -> String {
+    if cell.chars().count() <= 40 {
+        cell.to_string()
+    } else {
+        format!("{}...", cell.chars().take(40).collect::<String>())
+    }
+}
+
+/// Reads a data file whole as text, the one way every table, road and click map is read:
+/// only a regular file (a FIFO or device is refused without being opened for long, so
+/// nothing hangs), within the size cap ([`MAX_INPUT_VAR`], default [`DEFAULT_MAX_INPUT`]),
+/// UTF-8, a leading byte-order mark removed. Errors name the file, and the cap's variable.
+///
+/// ```
+/// let e = orca_car_data::read_file(std::path::Path::new("/dev/zero")).unwrap_err();
+/// assert!(e.reason.contains("not a regular file"), "{e}");
+/// let e = orca_car_data::read_file(std::path::Path::new("/no/such.csv")).unwrap_err();
+/// assert!(e.reason.contains("cannot be read"), "{e}");
+/// ```
+pub fn read_file(full: &Path) -> Result<String, TableError> {
+    use std::io::Read;
+    let err = |reason: String| TableError {
+        file: full.display().to_string(),
+        line: 0,
+        reason,
+    };
+    let cap = std::env::var(MAX_INPUT_VAR)
+        .ok()
+        .and_then(|v| v.trim().parse().ok())
+        .unwrap_or(DEFAULT_MAX_INPUT);
+    let file = {
+        let mut o = std::fs::OpenOptions::new();
+        o.read(true);
+        #[cfg(unix)]
+        {
+            // Without blocking, so that a FIFO with no writer cannot hang the open.
+            use std::os::unix::fs::OpenOptionsExt;
+            o.custom_flags(libc::O_NONBLOCK);
+        }
+        o.open(full)
+            .map_err(|e| err(format!("cannot be read: {e}")))?
+    };
+    let meta = file
+        .metadata()
+        .map_err(|e| err(format!("cannot be read: {e}")))?;
+    if meta.is_dir() {
+        return Err(err("is a folder, not a file".into()));
+    }
+    if !meta.is_file() {
+        return Err(err(
+            "is not a regular file (a device, FIFO or socket), so it is not read".into(),
+        ));
+    }
+    if meta.len() > cap {
+        return Err(err(format!(
+            "{} bytes, more than the limit of {cap} bytes (raise it with orca-opt --max-input BYTES, or {MAX_INPUT_VAR})",
+            meta.len()
+        )));
+    }
+    let mut bytes = Vec::with_capacity(meta.len() as usize);
+    file.take(cap + 1)
+        .read_to_end(&mut bytes)
+        .map_err(|e| err(format!("cannot be read: {e}")))?;
+    if bytes.len() as u64 > cap {
+        return Err(err(format!(
+            "grew past the limit of {cap} bytes while it was read"
+        )));
+    }
+    let text = String::from_utf8(bytes).map_err(|e| {
+        err(format!(
+            "not UTF-8 text (invalid byte at offset {})",
+            e.utf8_error().valid_up_to()
+        ))
+    })?;
+    Ok(match text.strip_prefix('\u{feff}') {
+        Some(rest) => rest.to_string(),
+        None => text,
+    })
+}
+
 /// Resolves `path` against the FMU's resources folder when relative.
 pub fn resolve(path: &str, resources: Option<&Path>) -> PathBuf {
     let p = Path::new(path);
@@ -78,8 +169,7 @@ pub fn read_table(path: &str, resources: Option<&Path>) -> Result<Table, TableEr
         line,
         reason,
     };
-    let text =
-        std::fs::read_to_string(&full).map_err(|e| err(0, format!("cannot be read: {e}")))?;
+    let text = read_file(&full)?;
     parse_table(&text)
         .map_err(|(line, reason)| err(line, reason))
         .map(|(x, y, lines)| Table {
@@ -88,6 +178,16 @@ pub fn read_table(path: &str, resources: Option<&Path>) -> Result<Table, TableEr
             y,
             lines,
         })
+}
+
+/// A hint for a row whose cells do not count up: decimal commas where the row also holds
+/// semicolons or spaces.
+pub fn comma_hint(line: &str) -> &'static str {
+    if line.contains(',') && (line.contains(';') || line.contains('\t') || line.contains(' ')) {
+        " (decimal commas? write numbers with a decimal point)"
+    } else {
+        ""
+    }
 }
 
 /// The columns of a table and the file line of each row.
@@ -99,6 +199,7 @@ pub fn parse_table(text: &str) -> Result<Columns, (usize, String)> {
     let mut y = Vec::new();
     let mut lines = Vec::new();
     let mut header = false;
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     for (k, raw) in text.lines().enumerate() {
         let line = raw.trim();
         if line.is_empty() || line.starts_with('#') {
@@ -119,13 +220,26 @@ pub fn parse_table(text: &str) -> Result<Columns, (usize, String)> {
             ));
         }
         if cells.len() != 2 {
-            return Err((k + 1, format!("expected 2 columns, found {}", cells.len())));
+            return Err((
+                k + 1,
+                format!(
+                    "expected 2 columns, found {}{}",
+                    cells.len(),
+                    comma_hint(line)
+                ),
+            ));
+        }
+        if x.len() == MAX_ROWS {
+            return Err((
+                k + 1,
+                format!("more than the limit of {MAX_ROWS} data rows"),
+            ));
         }
         let mut v = [0.0; 2];
         for (j, c) in cells.iter().enumerate() {
             v[j] = c
                 .parse::<f64>()
-                .map_err(|_| (k + 1, format!("\"{c}\" is not a number")))?;
+                .map_err(|_| (k + 1, format!("\"{}\" is not a number", shown(c))))?;
             if !v[j].is_finite() {
                 return Err((k + 1, format!("{c} is not a finite number")));
             }

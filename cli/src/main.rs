@@ -197,6 +197,8 @@ fn main() -> ExitCode {
             return ExitCode::from(if e.use_stderr() { exit::USAGE } else { 0 });
         }
     };
+    let _temp = commands::private_temp_folder();
+    commands::handle_signals();
     if let Some(n) = cli.max_input {
         // SAFETY: set before any other thread starts; worker processes inherit it.
         unsafe { std::env::set_var(orca_optimiser::input::MAX_INPUT_VAR, n.to_string()) };

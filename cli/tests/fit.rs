@@ -340,7 +340,25 @@ fn an_interrupted_fit_resumes_to_the_same_answer() {
     // An edited checkpoint is refused by what is wrong and left as it is (issue 43: a
     // short point panicked "range end index 4 out of range").
     let original = read(&parts.join("checkpoint.json"));
-    let cp: serde_json::Value = serde_json::from_str(&original).unwrap();
+    let stored: serde_json::Value = serde_json::from_str(&original).unwrap();
+    let cp = stored["checkpoint"].clone();
+    // The file is {"crc32", "checkpoint"}: the CRC-32 of the checkpoint's compact JSON,
+    // keys sorted. An edit with the checksum left is refused by it; edits with the checksum
+    // recomputed are refused by what is wrong in them.
+    let seal = |c: &serde_json::Value| {
+        let crc = format!(
+            "{:08x}",
+            crc32fast::hash(serde_json::to_string(c).unwrap().as_bytes())
+        );
+        serde_json::json!({"crc32": crc, "checkpoint": c})
+    };
+    assert_eq!(
+        seal(&cp),
+        stored,
+        "the checksum is recomputed as documented"
+    );
+    let mut unsealed = stored.clone();
+    unsealed["checkpoint"]["simulations"] = serde_json::json!(1);
     let n = cp["starts"][0].as_array().unwrap().len();
     let mut short = cp.clone();
     short["starts"][0].as_array_mut().unwrap().pop();
@@ -350,16 +368,17 @@ fn an_interrupted_fit_resumes_to_the_same_answer() {
     nan_lambda["done"] = serde_json::json!([]);
     nan_lambda["current"] = serde_json::json!({"x": cp["starts"][0], "ssr": null, "lambda": -1.0, "iterations": 0, "evaluations": 0, "stopped": null});
     for (edited, needle) in [
+        (unsealed, "the file is damaged or was edited".to_string()),
         (
-            short,
+            seal(&short),
             format!("start 1 has {} values, the fit estimates {n}", n - 1),
         ),
         (
-            far,
+            seal(&far),
             "start 1: value 1 is 1e300, outside its bounds".to_string(),
         ),
         (
-            nan_lambda,
+            seal(&nan_lambda),
             "the search under way: its damping -1 is not a positive number".to_string(),
         ),
     ] {

@@ -179,11 +179,62 @@ fn unique_dir() -> PathBuf {
     std::env::temp_dir().join(format!("orca-fmu-{}-{nanos}-{n}", std::process::id()))
 }
 
+/// Opens an archive if it is a regular file: without blocking (a FIFO with no writer would
+/// hang a plain open), then refused unless the opened file is a regular one.
+fn open_regular(path: &Path) -> io::Result<fs::File> {
+    let mut o = fs::OpenOptions::new();
+    o.read(true);
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::OpenOptionsExt;
+        o.custom_flags(libc::O_NONBLOCK);
+    }
+    let file = o.open(path)?;
+    let meta = file.metadata()?;
+    if meta.is_dir() {
+        return Err(io::Error::other("is a folder, not an FMU archive"));
+    }
+    if !meta.is_file() {
+        return Err(io::Error::other(
+            "is not a regular file (a device, FIFO or socket), so it is not read",
+        ));
+    }
+    Ok(file)
+}
+
+/// An entry as the central directory lists it: its name and what says where its stored
+/// bytes are and what they hold.
+struct Listed {
+    name: Vec<u8>,
+    /// CRC-32, method, compressed and uncompressed size, as the directory gives them.
+    stored: (u32, usize, u32, u32),
+    /// Where its local header starts.
+    offset: u64,
+}
+
+impl Listed {
+    /// The entry's bytes as stored (compressed), read after its local header.
+    fn raw(&self, file: &mut fs::File) -> Option<Vec<u8>> {
+        let mut head = [0u8; 30];
+        file.seek(SeekFrom::Start(self.offset)).ok()?;
+        file.read_exact(&mut head).ok()?;
+        if head[..4] != [0x50, 0x4b, 0x03, 0x04] {
+            return None;
+        }
+        let skip = u16::from_le_bytes([head[26], head[27]]) as i64
+            + u16::from_le_bytes([head[28], head[29]]) as i64;
+        file.seek(SeekFrom::Current(skip)).ok()?;
+        let mut bytes = vec![0; self.stored.2 as usize];
+        file.read_exact(&mut bytes).ok()?;
+        Some(bytes)
+    }
+}
+
 /// The entry names as the central directory lists them, duplicates included: the zip reader
-/// keeps one entry per name, so a second entry of a name would otherwise go unseen (and which
-/// of the two is extracted would be the reader's choice). `None` when the directory cannot
-/// be read this simply (ZIP64, data before the archive), which leaves names to the reader.
-fn listed_names(file: &mut fs::File) -> Option<Vec<Vec<u8>>> {
+/// keeps one entry per name (the last), so a second entry of a name would otherwise go
+/// unseen. `None` when the directory cannot be read this simply (ZIP64, data before the
+/// archive), which leaves names to the reader.
+fn listed_names(file: &mut fs::File) -> Option<Vec<Listed>> {
     let u16at = |b: &[u8], i: usize| u16::from_le_bytes([b[i], b[i + 1]]) as usize;
     let u32at = |b: &[u8], i: usize| u32::from_le_bytes([b[i], b[i + 1], b[i + 2], b[i + 3]]);
     let len = file.seek(SeekFrom::End(0)).ok()?;
@@ -213,7 +264,16 @@ fn listed_names(file: &mut fs::File) -> Option<Vec<Vec<u8>>> {
             u16at(&dir, p + 30),
             u16at(&dir, p + 32),
         );
-        names.push(dir.get(p + 46..p + 46 + n)?.to_vec());
+        names.push(Listed {
+            name: dir.get(p + 46..p + 46 + n)?.to_vec(),
+            stored: (
+                u32at(&dir, p + 16),
+                u16at(&dir, p + 10),
+                u32at(&dir, p + 20),
+                u32at(&dir, p + 24),
+            ),
+            offset: u32at(&dir, p + 42) as u64,
+        });
         p += 46 + n + extra + comment;
     }
     Some(names)
@@ -279,22 +339,39 @@ pub fn unpack_watched(
     watch: &mut dyn FnMut(UnpackEvent),
 ) -> Result<UnpackedFmu, FmuError> {
     let shown = path.display().to_string();
-    let mut file = fs::File::open(path).map_err(|source| FmuError::Io {
+    let mut file = open_regular(path).map_err(|source| FmuError::Io {
         path: shown.clone(),
         source,
     })?;
     let listed = listed_names(&mut file);
     let _ = file.seek(SeekFrom::Start(0));
     if let Some(listed) = &listed {
-        let mut seen = std::collections::HashSet::new();
-        if let Some(twice) = listed.iter().find(|n| !seen.insert(n.as_slice())) {
-            return Err(FmuError::UnsafeEntry {
-                path: shown,
-                entry: format!(
-                    "{} (a second entry of that name)",
-                    String::from_utf8_lossy(twice)
-                ),
-            });
+        // A name given twice is accepted when both entries hold the same bytes as stored
+        // (the Reference FMUs' CMake build packs `extra/` twice; the reader extracts the
+        // last), and refused, naming both, when they differ.
+        let mut seen: std::collections::HashMap<&[u8], usize> = Default::default();
+        for (k, entry) in listed.iter().enumerate() {
+            let Some(&first) = seen.get(entry.name.as_slice()) else {
+                seen.insert(&entry.name, k);
+                continue;
+            };
+            let a = &listed[first];
+            let same = a.stored == entry.stored
+                && a.stored.2 as u64 <= limits.max_total
+                && a.raw(&mut file)
+                    .is_some_and(|x| entry.raw(&mut file) == Some(x));
+            if !same {
+                return Err(FmuError::RefusedEntry {
+                    path: shown,
+                    entry: String::from_utf8_lossy(&entry.name).into_owned(),
+                    why: "a second entry of that name".into(),
+                    detail: format!(
+                        ": entries {} and {} of the archive hold different contents, so which one is meant is unclear",
+                        first + 1,
+                        k + 1
+                    ),
+                });
+            }
         }
     }
     let mut zip = zip::ZipArchive::new(file).map_err(|source| FmuError::NotZip {
@@ -328,16 +405,20 @@ pub fn unpack_watched(
             });
         };
         if !names.insert(rel.clone()) {
-            return Err(FmuError::UnsafeEntry {
+            return Err(FmuError::RefusedEntry {
                 path: shown,
-                entry: format!("{name} (a second entry of that name)"),
+                entry: name,
+                why: "a second entry of that name".into(),
+                detail: String::new(),
             });
         }
         let kind = e.unix_mode().map(|m| m & 0o170000);
         if kind.is_some_and(|k| k != 0 && k != 0o100000 && k != 0o040000) || e.is_symlink() {
-            return Err(FmuError::UnsafeEntry {
+            return Err(FmuError::RefusedEntry {
                 path: shown,
-                entry: format!("{name} (a link or special file)"),
+                entry: name,
+                why: "a link or special file".into(),
+                detail: ", which is not extracted".into(),
             });
         }
         if !needed(&rel) {

@@ -48,6 +48,15 @@ pub enum FmuError {
     },
     #[error("{path}: archive entry {entry:?} would be extracted outside the target folder")]
     UnsafeEntry { path: String, entry: String },
+    /// An entry that is not extracted for another reason than its path: a link or special
+    /// file, or a second entry of a name with other contents.
+    #[error("{path}: archive entry {entry} ({why}){detail}")]
+    RefusedEntry {
+        path: String,
+        entry: String,
+        why: String,
+        detail: String,
+    },
     #[error("{path}: refused, {what}")]
     TooLarge { path: String, what: String },
     #[error("{path}: no modelDescription.xml at the archive root")]

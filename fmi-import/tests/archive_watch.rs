@@ -195,3 +195,36 @@ fn an_entry_that_understates_its_size_stops_at_its_declared_size_while_written()
     assert!(!folder.exists(), "{} left behind", folder.display());
     let _ = std::fs::remove_dir_all(&d);
 }
+
+/// Issue 43: the Reference FMUs' CMake build packs `extra/` twice. A name given twice with
+/// the same bytes is accepted (and unpacked once); with other bytes it is refused, naming
+/// both entries.
+#[test]
+fn identical_duplicate_entries_are_accepted_and_differing_ones_named() {
+    let d = tmp("duplicates");
+    let mut same = archive(&[
+        ("resources/a.bin", b"same bytes".to_vec(), false),
+        ("resources/b.bin", b"same bytes".to_vec(), false),
+    ]);
+    rename(&mut same, "resources/b.bin", "resources/a.bin");
+    let path = d.join("same.fmu");
+    std::fs::write(&path, &same).unwrap();
+    let unpacked = unpack_watched(&path, &Limits::default(), &mut |_| {})
+        .unwrap_or_else(|e| panic!("identical duplicates refused: {e}"));
+    assert_eq!(
+        std::fs::read(unpacked.dir.join("resources/a.bin")).unwrap(),
+        b"same bytes"
+    );
+    let mut other = archive(&[
+        ("resources/a.bin", b"same bytes".to_vec(), false),
+        ("resources/b.bin", b"SAME BYTES".to_vec(), false),
+    ]);
+    rename(&mut other, "resources/b.bin", "resources/a.bin");
+    let (e, _) = watch(&d, "other.fmu", &other, &Limits::default());
+    let e = e.to_string();
+    assert!(
+        e.contains("resources/a.bin (a second entry of that name): entries 3 and 4 of the archive hold different contents"),
+        "{e}"
+    );
+    let _ = std::fs::remove_dir_all(&d);
+}

@@ -30,8 +30,12 @@ pub fn read_design(
             "--design {spec}: expected FILE:ROW (pareto.csv, archive.csv) or FILE:SET (summary.json)"
         )));
     };
-    let text = std::fs::read_to_string(file)
-        .map_err(|e| usage(format!("--design: cannot read {file}: {e}")))?;
+    let text = crate::input::read_text(
+        Path::new(file),
+        &format!("--design {file}"),
+        crate::input::max_input(),
+    )
+    .map_err(usage)?;
     let name = Path::new(file)
         .file_name()
         .map(|n| n.to_string_lossy().into_owned())

@@ -37,8 +37,32 @@ pub fn max_input() -> u64 {
 /// std::fs::remove_dir_all(&d).unwrap();
 /// ```
 pub fn read_text(path: &Path, what: &str, cap: u64) -> Result<String, String> {
-    // Opened without blocking, so that a FIFO with no writer is refused below instead of
-    // hanging the open (O_NONBLOCK changes nothing for a regular file's reads).
+    let bytes = read_bytes(path, what, cap)?;
+    let text = String::from_utf8(bytes).map_err(|e| {
+        format!(
+            "{what}: not UTF-8 text (invalid byte at offset {})",
+            e.utf8_error().valid_up_to()
+        )
+    })?;
+    Ok(match text.strip_prefix('\u{feff}') {
+        Some(rest) => rest.to_string(),
+        None => text,
+    })
+}
+
+/// Opens `path` for reading if it is a regular file, without blocking (a FIFO with no
+/// writer is refused instead of hanging the open); returns the file and its size. `what`
+/// names it in errors.
+///
+/// ```
+/// use orca_optimiser::input::open_regular;
+/// let e = open_regular(std::path::Path::new("/dev/zero"), "checkpoint").unwrap_err();
+/// assert!(e.contains("not a regular file"), "{e}");
+/// let (_, size) = open_regular(std::path::Path::new("Cargo.toml"), "the manifest").unwrap();
+/// assert!(size > 0);
+/// ```
+pub fn open_regular(path: &Path, what: &str) -> Result<(std::fs::File, u64), String> {
+    // O_NONBLOCK changes nothing for a regular file's reads.
     let file = {
         use std::os::unix::fs::OpenOptionsExt;
         std::fs::OpenOptions::new()
@@ -58,13 +82,26 @@ pub fn read_text(path: &Path, what: &str, cap: u64) -> Result<String, String> {
             "{what}: is not a regular file (a device, FIFO or socket), so it is not read"
         ));
     }
-    if meta.len() > cap {
+    Ok((file, meta.len()))
+}
+
+/// Reads `path` whole as bytes within `cap` bytes, if it is a regular file; `what` names it
+/// in errors, which name the limit and the flag that raises it.
+///
+/// ```
+/// use orca_optimiser::input::read_bytes;
+/// let e = read_bytes(std::path::Path::new("Cargo.toml"), "checkpoint.bin", 8).unwrap_err();
+/// assert!(e.contains("more than the limit of 8 bytes (raise it with --max-input BYTES)"), "{e}");
+/// assert!(read_bytes(std::path::Path::new("Cargo.toml"), "the manifest", 1 << 20).is_ok());
+/// ```
+pub fn read_bytes(path: &Path, what: &str, cap: u64) -> Result<Vec<u8>, String> {
+    let (file, len) = open_regular(path, what)?;
+    if len > cap {
         return Err(format!(
-            "{what}: {} bytes, more than the limit of {cap} bytes (raise it with --max-input BYTES)",
-            meta.len()
+            "{what}: {len} bytes, more than the limit of {cap} bytes (raise it with --max-input BYTES)"
         ));
     }
-    let mut bytes = Vec::with_capacity(meta.len() as usize);
+    let mut bytes = Vec::with_capacity(len as usize);
     file.take(cap + 1)
         .read_to_end(&mut bytes)
         .map_err(|e| format!("{what}: cannot be read: {e}"))?;
@@ -73,14 +110,5 @@ pub fn read_text(path: &Path, what: &str, cap: u64) -> Result<String, String> {
             "{what}: grew past the limit of {cap} bytes while it was read (raise it with --max-input BYTES)"
         ));
     }
-    let text = String::from_utf8(bytes).map_err(|e| {
-        format!(
-            "{what}: not UTF-8 text (invalid byte at offset {})",
-            e.utf8_error().valid_up_to()
-        )
-    })?;
-    Ok(match text.strip_prefix('\u{feff}') {
-        Some(rest) => rest.to_string(),
-        None => text,
-    })
+    Ok(bytes)
 }

@@ -45,8 +45,8 @@ pub struct RunRecord {
 pub enum RecordError {
     #[error("{0} is missing: the run that wrote the design file left no record of the car it simulated (FMU, fixed values, scenarios, step), so its designs cannot be reproduced; run the optimisation again with this version of orca-opt")]
     Missing(PathBuf),
-    #[error("{0}: cannot be read: {1}")]
-    Unreadable(PathBuf, std::io::Error),
+    #[error("{1}")]
+    Unreadable(PathBuf, String),
     #[error("{0}: not a run record of this version of orca-opt: {1}")]
     Invalid(PathBuf, String),
 }
@@ -107,13 +107,15 @@ impl RunRecord {
             .filter(|d| !d.as_os_str().is_empty())
             .unwrap_or(Path::new("."));
         let path = dir.join(FILE);
-        let text = match std::fs::read_to_string(&path) {
-            Ok(t) => t,
-            Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
-                return Err(RecordError::Missing(path))
-            }
-            Err(e) => return Err(RecordError::Unreadable(path, e)),
-        };
+        if !path.exists() {
+            return Err(RecordError::Missing(path));
+        }
+        let text = crate::input::read_text(
+            &path,
+            &path.display().to_string(),
+            crate::input::max_input(),
+        )
+        .map_err(|e| RecordError::Unreadable(path.clone(), e))?;
         RunRecord::from_json(&text, &path)
     }
 }

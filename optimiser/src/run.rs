@@ -185,10 +185,22 @@ impl RunState {
         if settings.evaluations == 0 {
             bail!("the evaluation budget must be positive");
         }
+        if settings.evaluations > MAX_EVALUATIONS {
+            bail!(
+                "the evaluation budget {} is more than the limit of {MAX_EVALUATIONS} (the archive keeps every evaluation in memory)",
+                settings.evaluations
+            );
+        }
         if settings.population < 4 {
             bail!(
                 "the population must have at least 4 members, got {}",
                 settings.population
+            );
+        }
+        if settings.population > MAX_POPULATION || batch.is_some_and(|b| b > MAX_POPULATION) {
+            bail!(
+                "a population or batch of {} is more than the limit of {MAX_POPULATION}",
+                settings.population.max(batch.unwrap_or(0))
             );
         }
         let objectives = problem.objective_names().len();
@@ -359,10 +371,20 @@ fn check_designs<P: Problem>(state: &RunState, problem: &P) -> Result<(), String
     Ok(())
 }
 
+/// The largest population or batch a run takes (sized before anything is allocated).
+pub const MAX_POPULATION: usize = 100_000;
+
+/// The largest evaluation budget a run takes: the archive keeps every evaluation.
+pub const MAX_EVALUATIONS: u64 = 10_000_000;
+
 /// Reads a checkpoint without checking what it belongs to (to inspect a run's progress).
 pub fn read_checkpoint(path: &Path) -> Result<RunState> {
-    let bytes = std::fs::read(path)
-        .with_context(|| format!("cannot read checkpoint {}", path.display()))?;
+    let bytes = crate::input::read_bytes(
+        path,
+        &format!("checkpoint {}", path.display()),
+        crate::input::max_input(),
+    )
+    .map_err(anyhow::Error::msg)?;
     decode_checkpoint(&bytes).with_context(|| format!("checkpoint {} refused", path.display()))
 }
 

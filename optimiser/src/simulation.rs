@@ -65,7 +65,9 @@ pub fn parse_assignments(fmu: &Fmu, list: &[String]) -> Result<Assignments> {
         );
         if !x.is_finite() || x < lo || x > hi {
             return Err(usage(format!(
-                "--set {name}={value}: outside the variable's range [{lo}, {hi}]{}",
+                "--set {name}={value}: outside the variable's range [{}, {}]{}",
+                crate::report::num(lo),
+                crate::report::num(hi),
                 v.unit.as_ref().map(|u| format!(" {u}")).unwrap_or_default()
             )));
         }

@@ -203,8 +203,12 @@ pub fn study_calibrate(a: CalibrateArgs) -> Result<()> {
 /// The non-dominated feasible candidates of an earlier search (its candidates.csv), each
 /// knob read by name and clamped into today's range (1 where the file lacks it).
 fn earlier_front(path: &Path) -> Result<Vec<Vec<f64>>> {
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| usage(format!("--from: cannot read {}: {e}", path.display())))?;
+    let text = orca_optimiser::input::read_text(
+        path,
+        &format!("--from {}", path.display()),
+        orca_optimiser::input::max_input(),
+    )
+    .map_err(usage)?;
     let mut lines = text.lines();
     let header: Vec<&str> = lines.next().unwrap_or("").split(',').collect();
     let col = |name: &str| header.iter().position(|h| *h == name);

@@ -111,15 +111,49 @@ pub(crate) fn default_threads() -> usize {
         .unwrap_or(1)
 }
 
-/// Ctrl-C: the generation under way finishes, its checkpoint and the results so far are
-/// written, and the command exits 130; a second Ctrl-C has the default effect.
-pub(crate) fn stop_on_ctrl_c() {
+/// Whether the command under way stops at its next checkpoint on Ctrl-C ([`stop_on_ctrl_c`]).
+static GRACEFUL: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+
+/// The process's private temporary folder, removed by the signal handler.
+static TEMP_ROOT: std::sync::OnceLock<PathBuf> = std::sync::OnceLock::new();
+
+/// Every temporary file of this process (unpacked FMUs, an `.ssp`'s FMU, scratch files of
+/// the workers it starts) goes into one private folder (a random name, mode 0700), made the
+/// process's `TMPDIR`, so that one removal cleans up after a signal. Must be called before
+/// any other thread starts; the folder goes when the returned guard drops.
+pub(crate) fn private_temp_folder() -> Option<tempfile::TempDir> {
+    let root = tempfile::Builder::new()
+        .prefix(&format!("orca-opt-{}-", std::process::id()))
+        .tempdir()
+        .ok()?;
+    // SAFETY: called first in main, before any other thread starts; worker processes
+    // inherit it and put their own folders inside it.
+    unsafe { std::env::set_var("TMPDIR", root.path()) };
+    let _ = TEMP_ROOT.set(root.path().to_path_buf());
+    Some(root)
+}
+
+/// Ctrl-C, SIGTERM and SIGHUP: in a command that checkpoints ([`stop_on_ctrl_c`]) the
+/// generation under way finishes, its checkpoint and the results so far are written, and
+/// the command exits 130 (its temporary files removed as it unwinds); otherwise, and at a
+/// second signal, the private temporary folder is removed and the process exits 130.
+pub(crate) fn handle_signals() {
     let _ = ctrlc::set_handler(|| {
-        if orca_optimiser::run::stop_requested() {
-            std::process::exit(130);
+        use std::sync::atomic::Ordering;
+        if GRACEFUL.load(Ordering::SeqCst) && !orca_optimiser::run::stop_requested() {
+            orca_optimiser::run::request_stop();
+            return;
         }
-        orca_optimiser::run::request_stop();
+        if let Some(root) = TEMP_ROOT.get() {
+            let _ = std::fs::remove_dir_all(root);
+        }
+        std::process::exit(130);
     });
+}
+
+/// Makes the signals of [`handle_signals`] stop the command at its next checkpoint.
+pub(crate) fn stop_on_ctrl_c() {
+    GRACEFUL.store(true, std::sync::atomic::Ordering::SeqCst);
 }
 
 pub(crate) fn check_scenario(name: &str) -> Result<()> {

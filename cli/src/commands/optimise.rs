@@ -19,6 +19,7 @@ use orca_optimiser::problem::spec::{self, ProblemSpec};
 use orca_optimiser::problem::Problem;
 use orca_optimiser::results::{write_results, Optimisation, OptimiseOutcome};
 use orca_optimiser::run::{Driver, Finished, RunState};
+use orca_optimiser::run::{MAX_EVALUATIONS, MAX_POPULATION};
 use orca_optimiser::source::{open_fmu, read_problem_file, FmuSource};
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
@@ -173,6 +174,18 @@ pub fn optimise_with(
         return Err(usage(format!(
             "--pop must be at least 4, got {}",
             a.search.pop
+        )));
+    }
+    if a.search.pop > MAX_POPULATION as i64 || a.batch.is_some_and(|b| b > MAX_POPULATION) {
+        return Err(usage(format!(
+            "--pop and --batch take at most {MAX_POPULATION}, got {}",
+            a.search.pop.max(a.batch.unwrap_or(0) as i64)
+        )));
+    }
+    if a.search.evals > MAX_EVALUATIONS as i64 {
+        return Err(usage(format!(
+            "--evals takes at most {MAX_EVALUATIONS} (the archive keeps every evaluation in memory), got {}",
+            a.search.evals
         )));
     }
     if a.batch == Some(0) {

@@ -80,3 +80,74 @@ pub(super) struct Checkpoint {
     pub(super) current: Option<LmState>,
     pub(super) simulations: usize,
 }
+
+/// `checkpoint.json` as written: the checkpoint with the CRC-32 of its compact JSON, so
+/// that a damaged or edited file is refused by its checksum before its values are looked at.
+#[derive(serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Stored {
+    crc32: String,
+    checkpoint: Checkpoint,
+}
+
+fn crc_of(c: &Checkpoint) -> String {
+    // Of the compact JSON with its keys sorted (a JSON value's order), so that another
+    // program can recompute it; serde_json writes each f64 in its shortest round-trip form,
+    // so a decoded checkpoint encodes to the same text.
+    let body = serde_json::to_value(c)
+        .and_then(|v| serde_json::to_string(&v))
+        .unwrap_or_default();
+    format!("{:08x}", crc32fast::hash(body.as_bytes()))
+}
+
+impl Checkpoint {
+    /// The text of `checkpoint.json`.
+    pub(super) fn encode(&self) -> serde_json::Result<String> {
+        serde_json::to_string_pretty(&Stored {
+            crc32: crc_of(self),
+            checkpoint: self.clone(),
+        })
+    }
+
+    /// A checkpoint from the text of `checkpoint.json`, refused when it is not one or its
+    /// checksum does not match.
+    pub(super) fn decode(text: &str) -> std::result::Result<Checkpoint, String> {
+        let stored: Stored = serde_json::from_str(text)
+            .map_err(|e| format!("not a checkpoint of this version of orca-opt ({e})"))?;
+        let crc = crc_of(&stored.checkpoint);
+        if crc != stored.crc32 {
+            return Err(format!(
+                "its checksum is {}, its content's {crc}: the file is damaged or was edited",
+                stored.crc32
+            ));
+        }
+        Ok(stored.checkpoint)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn sample() -> Checkpoint {
+        Checkpoint {
+            fingerprint: "f".into(),
+            starts: vec![vec![0.1, 2.0 / 3.0]],
+            done: vec![],
+            current: None,
+            simulations: 3,
+        }
+    }
+
+    #[test]
+    fn a_checkpoint_reads_back_and_an_edited_one_is_refused() {
+        let text = sample().encode().unwrap();
+        let back = Checkpoint::decode(&text).unwrap();
+        assert_eq!(back.starts, sample().starts);
+        let edited = text.replace("0.1", "0.2");
+        let e = Checkpoint::decode(&edited).unwrap_err();
+        assert!(e.contains("damaged or was edited"), "{e}");
+        let e = Checkpoint::decode("{\"fingerprint\": \"f\"}").unwrap_err();
+        assert!(e.contains("not a checkpoint"), "{e}");
+    }
+}

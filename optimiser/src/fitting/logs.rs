@@ -4,13 +4,19 @@
 
 use super::*;
 
-/// Reads a logged run: a header naming the columns, then rows of numbers; the time column
-/// increasing, every used cell a finite number.
+/// The most data rows a log may hold: a 200 Hz logger for 83 minutes (a fit compares the
+/// samples within one simulated run, which is seconds to minutes long).
+pub const MAX_LOG_ROWS: usize = 1_000_000;
+
+/// Reads a logged run: a header naming the columns, then rows of numbers, each row as many
+/// cells as the header; the time column increasing, every used cell a finite number with a
+/// decimal point; at most [`MAX_LOG_ROWS`] rows.
 pub(super) fn read_log(path: &Path, spec: &LogSpec) -> Result<(Vec<f64>, Vec<Vec<f64>>)> {
     let file = path.display().to_string();
     let text = crate::input::read_text(path, &format!("log {file}"), crate::input::max_input())
         .map_err(usage)?;
     let mut header: Option<Vec<String>> = None;
+    let mut separator: Option<char> = None;
     let mut cols = Vec::new();
     let mut times = Vec::new();
     let mut data: Vec<Vec<f64>> = vec![Vec::new(); spec.channel.len()];
@@ -20,7 +26,15 @@ pub(super) fn read_log(path: &Path, spec: &LogSpec) -> Result<(Vec<f64>, Vec<Vec
         if t.is_empty() || t.starts_with('#') {
             continue;
         }
-        let cells: Vec<&str> = t.split([',', ';', '\t']).map(str::trim).collect();
+        // The separator is the header's: a comma, else a semicolon or a tab, so that in a
+        // file separated by semicolons a decimal comma is refused, not split in two.
+        let sep = *separator.get_or_insert_with(|| {
+            [',', ';', '\t']
+                .into_iter()
+                .find(|c| t.contains(*c))
+                .unwrap_or(',')
+        });
+        let cells: Vec<&str> = t.split(sep).map(str::trim).collect();
         let Some(h) = &header else {
             let names: Vec<String> = cells
                 .iter()
@@ -48,13 +62,36 @@ pub(super) fn read_log(path: &Path, spec: &LogSpec) -> Result<(Vec<f64>, Vec<Vec
         let value = |j: usize| -> Result<f64> {
             let name = &h[cols[j]];
             let c = cells.get(cols[j]).copied().unwrap_or("");
+            let shown: String = c.chars().take(40).collect();
             match c.parse::<f64>() {
                 Ok(v) if v.is_finite() => Ok(v),
+                Err(_) if c.contains(',') && c.replace(',', ".").parse::<f64>().is_ok() => {
+                    Err(usage(format!(
+                        "log {file}, line {line}, column \"{name}\": \"{shown}\" has a decimal comma; write numbers with a decimal point"
+                    )))
+                }
                 _ => Err(usage(format!(
-                    "log {file}, line {line}, column \"{name}\": \"{c}\" is not a finite number"
+                    "log {file}, line {line}, column \"{name}\": \"{shown}\" is not a finite number"
                 ))),
             }
         };
+        if cells.len() != h.len() {
+            return Err(usage(format!(
+                "log {file}, line {line}: {} cells where the header has {}{}",
+                cells.len(),
+                h.len(),
+                if sep == ',' && cells.len() > h.len() {
+                    " (decimal commas in a file separated by commas?)"
+                } else {
+                    ""
+                }
+            )));
+        }
+        if times.len() == MAX_LOG_ROWS {
+            return Err(usage(format!(
+                "log {file}: more than the limit of {MAX_LOG_ROWS} data rows; give the fit the part of the log the run covers, or resample it"
+            )));
+        }
         let time = value(0)?;
         if let Some(&prev) = times.last() {
             if !(time > prev) {
@@ -121,4 +158,62 @@ pub(super) fn interpolate(t: &[f64], y: &[f64], at: f64) -> f64 {
         + (u3 - 2.0 * u2 + u) * h * slope(k)
         + (-2.0 * u3 + 3.0 * u2) * y[k + 1]
         + (u3 - u2) * h * slope(k + 1)
+}
+
+/// At most about `max` points of a plotted series: the smallest and the largest value of
+/// each of `max / 2` equal runs of samples, in time order, so that a long log's peaks stay
+/// in the plot while the page stays small. Shorter series are returned whole.
+pub(super) fn decimate(points: Vec<(f64, f64)>, max: usize) -> Vec<(f64, f64)> {
+    let buckets = (max / 2).max(1);
+    if points.len() <= max {
+        return points;
+    }
+    let size = points.len().div_ceil(buckets);
+    let mut out = Vec::with_capacity(2 * buckets);
+    for run in points.chunks(size) {
+        let lo = run
+            .iter()
+            .enumerate()
+            .min_by(|a, b| a.1 .1.total_cmp(&b.1 .1));
+        let hi = run
+            .iter()
+            .enumerate()
+            .max_by(|a, b| a.1 .1.total_cmp(&b.1 .1));
+        if let (Some((i, a)), Some((j, b))) = (lo, hi) {
+            match i.cmp(&j) {
+                std::cmp::Ordering::Less => out.extend([*a, *b]),
+                std::cmp::Ordering::Greater => out.extend([*b, *a]),
+                std::cmp::Ordering::Equal => out.push(*a),
+            }
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::decimate;
+
+    #[test]
+    fn decimation_keeps_the_peaks_and_the_order() {
+        let pts: Vec<(f64, f64)> = (0..100_000)
+            .map(|i| {
+                (
+                    i as f64,
+                    if i == 43_210 {
+                        9.0
+                    } else if i == 77 {
+                        -5.0
+                    } else {
+                        (i % 7) as f64
+                    },
+                )
+            })
+            .collect();
+        let d = decimate(pts.clone(), 1000);
+        assert!(d.len() <= 1000, "{}", d.len());
+        assert!(d.contains(&(43_210.0, 9.0)) && d.contains(&(77.0, -5.0)));
+        assert!(d.windows(2).all(|w| w[0].0 < w[1].0));
+        assert_eq!(decimate(pts[..500].to_vec(), 1000), pts[..500].to_vec());
+    }
 }

@@ -263,6 +263,7 @@ pub fn read(path: &Path, src: &FmuSource, settings: &FitSettings) -> Result<FitJ
     // per log.
     let mut logs = Vec::new();
     let mut shift_bounds = Vec::new();
+    let mut residuals = 0usize;
     for (k, l) in file.log.iter().enumerate() {
         let name = format!("log {} ({})", k + 1, l.file);
         if l.channel.is_empty() {
@@ -332,6 +333,13 @@ pub fn read(path: &Path, src: &FmuSource, settings: &FitSettings) -> Result<FitJ
                 report::num(times[0]),
                 report::num(times[times.len() - 1]),
                 2 * file.parameter.len() + 2
+            )));
+        }
+        residuals += used.len() * l.channel.len();
+        if residuals > MAX_RESIDUALS {
+            return Err(usage(format!(
+                "log {}: the logs give more than the limit of {MAX_RESIDUALS} residuals (samples compared times channels), which the fit's Jacobian holds in memory; resample the logs to a lower rate",
+                log_path.display()
             )));
         }
         let n = used.len() as f64;
@@ -441,7 +449,10 @@ pub fn read(path: &Path, src: &FmuSource, settings: &FitSettings) -> Result<FitJ
     let mut crc = crc32fast::Hasher::new();
     crc.update(text.as_bytes());
     for l in &file.log {
-        crc.update(&std::fs::read(folder.join(&l.file)).unwrap_or_default());
+        crc.update(
+            &crate::input::read_bytes(&folder.join(&l.file), &l.file, crate::input::max_input())
+                .unwrap_or_default(),
+        );
     }
     crc.update(md.guid.as_bytes());
     let fingerprint = format!(
@@ -465,6 +476,13 @@ pub fn read(path: &Path, src: &FmuSource, settings: &FitSettings) -> Result<FitJ
         path: path.to_path_buf(),
     })
 }
+
+/// The most space-filling starts a fit takes.
+pub const MAX_STARTS: usize = 10_000;
+
+/// The most residuals (compared samples times channels, over all logs) a fit takes: its
+/// Jacobian holds them times the estimated values in memory.
+pub const MAX_RESIDUALS: usize = 1_000_000;
 
 /// Runs the fit `job` (or resumes it from the checkpoint in `out` with `resume`) and writes
 /// its results into `out`: fit.json, parameters.csv, fitted.toml, jacobian.csv and
@@ -510,14 +528,24 @@ pub fn run(
     create_dir(&out)?;
     let checkpoint_path = out.join("checkpoint.json");
     let mut cp = if resume {
-        let text = std::fs::read_to_string(&checkpoint_path).map_err(|e| {
-            usage(format!(
-                "--resume: no checkpoint in {} ({e})",
+        if !checkpoint_path.exists() {
+            return Err(usage(format!(
+                "--resume: no checkpoint in {}",
                 out.display()
+            )));
+        }
+        let text = crate::input::read_text(
+            &checkpoint_path,
+            &format!("--resume: {}", checkpoint_path.display()),
+            crate::input::max_input(),
+        )
+        .map_err(usage)?;
+        let cp = Checkpoint::decode(&text).map_err(|e| {
+            usage(format!(
+                "--resume: {}: {e}; the checkpoint is left as it is",
+                checkpoint_path.display()
             ))
         })?;
-        let cp: Checkpoint = serde_json::from_str(&text)
-            .map_err(|e| usage(format!("--resume: {}: {e}", checkpoint_path.display())))?;
         if cp.fingerprint != *fingerprint {
             return Err(usage(format!(
                 "--resume: the checkpoint in {} is of another fit (its fit file, logs, FMU or --starts, --seed, --max-iterations differ)",
@@ -533,6 +561,12 @@ pub fn run(
         cp
     } else {
         let mut starts = vec![start.clone()];
+        if search.starts > MAX_STARTS {
+            return Err(usage(format!(
+                "--starts {}: at most {MAX_STARTS} starts (each one a search of its own)",
+                search.starts
+            )));
+        }
         if search.starts > 0 {
             let d: Vec<Distribution> = bounds
                 .iter()
@@ -570,11 +604,7 @@ pub fn run(
         .ok()
         .and_then(|v| v.parse().ok());
     let write_checkpoint = |cp: &Checkpoint| -> Result<()> {
-        crate::files::write_atomic(
-            &checkpoint_path,
-            serde_json::to_string_pretty(cp)?.as_bytes(),
-        )
-        .map_err(out_err)
+        crate::files::write_atomic(&checkpoint_path, cp.encode()?.as_bytes()).map_err(out_err)
     };
     let mut iterations_total: usize = cp.done.iter().map(|s| s.iterations).sum::<usize>()
         + cp.current.as_ref().map_or(0, |s| s.iterations);

@@ -4,6 +4,9 @@
 
 use super::*;
 
+/// The most points of a plotted series.
+const PLOTTED_POINTS: usize = 4000;
+
 #[allow(clippy::too_many_arguments)]
 pub(super) fn write_report(
     out: &Path,
@@ -115,6 +118,12 @@ pub(super) fn write_report(
                     }
                 }
             }
+            // A long log is drawn decimated (its peaks kept); the fit used every sample.
+            let series = series
+                .into_iter()
+                .map(|(n, c, d, pts)| (n, c, d, decimate(pts, PLOTTED_POINTS)))
+                .collect();
+            let residual = decimate(residual, PLOTTED_POINTS);
             page.raw("<div>");
             page.plot(&line_plot(
                 &format!("{} ({})", c.spec.column, c.spec.output),

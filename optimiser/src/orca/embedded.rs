@@ -146,8 +146,12 @@ pub fn export(out: &Path, fmi: &str, add_binaries: &[String]) -> Result<Vec<Stri
                 "--add-binaries {item}: expected PLATFORM=FILE"
             )));
         };
-        let bytes = std::fs::read(file)
-            .map_err(|e| usage(format!("--add-binaries {item}: cannot read {file}: {e}")))?;
+        let bytes = crate::input::read_bytes(
+            std::path::Path::new(file),
+            &format!("--add-binaries {item}"),
+            crate::input::max_input(),
+        )
+        .map_err(usage)?;
         let name = crate::platforms::check_library(platform, &bytes, MODEL_IDENTIFIER)
             .map_err(|e| usage(format!("--add-binaries {item}: {file} is refused: {e}")))?;
         if extra.iter().any(|(n, _)| *n == name) {

@@ -351,10 +351,13 @@ pub fn table_warnings(problem: &crate::problem::fmu_problem::FmuProblem) -> Vec<
             else {
                 continue;
             };
-            let Some(forces) = std::fs::read_to_string(&file)
-                .ok()
-                .and_then(|t| table_forces_at_1(&t))
-            else {
+            let Some(forces) = crate::input::read_text(
+                std::path::Path::new(&file),
+                &name,
+                crate::input::max_input(),
+            )
+            .ok()
+            .and_then(|t| table_forces_at_1(&t)) else {
                 continue;
             };
             if let Some(w) = table_scale_warning(&name, &file, forces, &set0) {

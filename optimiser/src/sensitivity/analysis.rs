@@ -33,6 +33,9 @@ pub struct Analysis {
     pub wall: f64,
 }
 
+/// The most trajectories [`evaluate`] takes (sized before anything is allocated).
+pub const MAX_TRAJECTORIES: usize = 100_000;
+
 /// Simulates `samples` Morris trajectories (drawn with `seed`) through the design space of
 /// `problem` on `threads` workers; fails when fewer than three designs simulate.
 ///
@@ -54,6 +57,11 @@ pub fn evaluate(
     seed: u64,
     threads: usize,
 ) -> Result<Analysis> {
+    if samples > MAX_TRAJECTORIES {
+        return Err(crate::error::usage(format!(
+            "--samples {samples}: at most {MAX_TRAJECTORIES} trajectories (each one a simulation per design variable and one more)"
+        )));
+    }
     let names = problem.objective_names();
     let vars = problem.variable_names();
     let bounds = problem.bounds();

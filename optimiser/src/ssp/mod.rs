@@ -186,94 +186,174 @@ pub fn ssv(set: &ParameterSet, units: &[UnitDef]) -> String {
     s + "</ssv:ParameterSet>\n"
 }
 
-fn attr(e: &quick_xml::events::BytesStart, name: &str) -> Option<String> {
-    e.attributes()
-        .filter_map(|a| a.ok())
-        .find(|a| a.key.local_name().as_ref() == name)
-        .and_then(|a| {
-            a.normalized_value(quick_xml::XmlVersion::Implicit1_0)
-                .ok()
-                .map(|v| v.into_owned())
-        })
+fn attr(e: &quick_xml::events::BytesStart, name: &str) -> Result<Option<String>, String> {
+    for a in e.attributes() {
+        let a = a.map_err(|e| format!("a malformed attribute: {e}"))?;
+        if a.key.local_name().as_ref() == name {
+            return a
+                .normalized_value(quick_xml::XmlVersion::Implicit1_0)
+                .map(|v| Some(v.into_owned()))
+                .map_err(|e| format!("attribute {name}: {e}"));
+        }
+    }
+    Ok(None)
 }
 
 /// The longest parameter name a parameter set may hold [characters].
 pub const MAX_NAME: usize = 1024;
 
-/// Reads an `.ssv` parameter set; errors name `source` and the parameter.
+/// The most parameters one parameter set may hold.
+pub const MAX_PARAMETERS: usize = 100_000;
+
+/// Reads an `.ssv` parameter set; errors name `source` and the parameter. Strict in
+/// meaning: one ParameterSet, each parameter once and with exactly one typed value,
+/// attributes well-formed (an undefined entity is named as such, not read as a missing
+/// value).
+///
+/// ```
+/// use orca_optimiser::ssp::{parse_ssv, Value};
+/// let ssv = |body: &str| format!(
+///     "<ssv:ParameterSet xmlns:ssv=\"http://ssp-standard.org/SSP1/SystemStructureParameterValues\" \
+///      version=\"1.0\" name=\"s\"><ssv:Parameters>{body}</ssv:Parameters></ssv:ParameterSet>");
+/// let one = "<ssv:Parameter name=\"a\"><ssv:Real value=\"2.5\"/></ssv:Parameter>";
+/// let set = parse_ssv(&ssv(one), "s.ssv").unwrap();
+/// assert_eq!(set.parameters[0].value, Value::Real(2.5));
+/// let twice = parse_ssv(&ssv(&format!("{one}{one}")), "s.ssv").unwrap_err();
+/// assert!(twice.contains("parameter a is given twice"), "{twice}");
+/// let none = parse_ssv(&ssv("<ssv:Parameter name=\"a\"/>"), "s.ssv").unwrap_err();
+/// assert!(none.contains("parameter a has no value"), "{none}");
+/// ```
 pub fn parse_ssv(text: &str, source: &str) -> Result<ParameterSet, String> {
     let mut r = Reader::from_str(text);
     let mut set: Option<ParameterSet> = None;
-    let mut current: Option<String> = None;
+    // The parameter being read, and whether it has had its value.
+    let mut current: Option<(String, bool)> = None;
+    let mut seen: BTreeSet<String> = BTreeSet::new();
+    let at = |e: String| format!("{source}: {e}");
     loop {
         let ev = r
             .read_event()
-            .map_err(|e| format!("{source}: not well-formed XML: {e}"))?;
-        match ev {
-            Event::Start(e) | Event::Empty(e) => {
-                let tag = e.local_name().as_ref().to_string();
-                match tag.as_str() {
-                    "ParameterSet" => {
-                        set = Some(ParameterSet {
-                            name: attr(&e, "name")
-                                .ok_or(format!("{source}: the ParameterSet has no name"))?,
-                            parameters: Vec::new(),
-                        })
-                    }
-                    "Parameter" => {
-                        let name =
-                            attr(&e, "name").ok_or(format!("{source}: a Parameter has no name"))?;
-                        // Names are echoed in messages and looked up: a hostile file's
-                        // megabyte name is refused by its length, not printed.
-                        if name.chars().count() > MAX_NAME {
-                            return Err(format!(
-                                "{source}: a Parameter's name has {} characters, more than the limit of {MAX_NAME}",
-                                name.chars().count()
-                            ));
-                        }
-                        current = Some(name)
-                    }
-                    "Real" | "Integer" | "Boolean" | "String" if current.is_some() => {
-                        let name = current.clone().unwrap_or_default();
-                        let raw = attr(&e, "value")
-                            .ok_or(format!("{source}: parameter {name}: no value"))?;
-                        let bad = |what: &str| {
-                            format!("{source}: parameter {name}: \"{raw}\" is not {what}")
-                        };
-                        let value = match tag.as_str() {
-                            "Real" => Value::Real(match raw.trim() {
-                                "INF" => f64::INFINITY,
-                                "-INF" => f64::NEG_INFINITY,
-                                t => t.parse().map_err(|_| bad("a number"))?,
-                            }),
-                            "Integer" => Value::Integer(
-                                raw.trim().parse().map_err(|_| bad("a whole number"))?,
-                            ),
-                            "Boolean" => Value::Boolean(match raw.trim() {
-                                "true" | "1" => true,
-                                "false" | "0" => false,
-                                _ => return Err(bad("true or false")),
-                            }),
-                            _ => Value::String(raw.clone()),
-                        };
-                        let s = set
-                            .as_mut()
-                            .ok_or(format!("{source}: a Parameter outside a ParameterSet"))?;
-                        s.parameters.push(Parameter {
-                            name,
-                            value,
-                            unit: attr(&e, "unit"),
-                        });
-                    }
-                    _ => {}
+            .map_err(|e| at(format!("not well-formed XML: {e}")))?;
+        let (e, empty) = match ev {
+            Event::Start(e) => (e, false),
+            Event::Empty(e) => (e, true),
+            Event::End(e) if e.local_name().as_ref() == "Parameter" => {
+                if let Some((name, false)) = current.take() {
+                    return Err(at(format!("parameter {name} has no value")));
                 }
+                continue;
             }
-            Event::End(e) if e.local_name().as_ref() == "Parameter" => current = None,
             Event::Eof => break,
+            _ => continue,
+        };
+        let tag = e.local_name().as_ref().to_string();
+        match tag.as_str() {
+            "ParameterSet" => {
+                if set.is_some() {
+                    return Err(at(
+                        "a second ParameterSet: an .ssv file holds one parameter set".into(),
+                    ));
+                }
+                set = Some(ParameterSet {
+                    name: attr(&e, "name")
+                        .map_err(|e| at(format!("the ParameterSet's {e}")))?
+                        .ok_or(at("the ParameterSet has no name".into()))?,
+                    parameters: Vec::new(),
+                })
+            }
+            "Parameter" => {
+                if let Some((name, _)) = &current {
+                    return Err(at(format!("parameter {name}: a Parameter inside it")));
+                }
+                let name = attr(&e, "name")
+                    .map_err(|e| at(format!("a Parameter's {e}")))?
+                    .ok_or(at("a Parameter has no name".into()))?;
+                // Names are echoed in messages and looked up: a hostile file's megabyte
+                // name is refused by its length, not printed.
+                if name.chars().count() > MAX_NAME {
+                    return Err(at(format!(
+                        "a Parameter's name has {} characters, more than the limit of {MAX_NAME}",
+                        name.chars().count()
+                    )));
+                }
+                if !seen.insert(name.clone()) {
+                    return Err(at(format!(
+                        "parameter {name} is given twice; which value is meant is unclear"
+                    )));
+                }
+                if seen.len() > MAX_PARAMETERS {
+                    return Err(at(format!(
+                        "more than the limit of {MAX_PARAMETERS} parameters"
+                    )));
+                }
+                if empty {
+                    return Err(at(format!("parameter {name} has no value")));
+                }
+                current = Some((name, false));
+            }
+            "Real" | "Integer" | "Boolean" | "String" | "Enumeration" | "Binary"
+                if current.is_some() =>
+            {
+                let Some((name, had)) = current.as_mut() else {
+                    continue;
+                };
+                if *had {
+                    return Err(at(format!(
+                        "parameter {name} has a second value; which one is meant is unclear"
+                    )));
+                }
+                *had = true;
+                let name = name.clone();
+                let raw = attr(&e, "value")
+                    .map_err(|e| at(format!("parameter {name}: {e}")))?
+                    .ok_or(at(format!("parameter {name} has no value")))?;
+                let bad = |what: &str| {
+                    at(format!(
+                        "parameter {name}: \"{}\" is not {what}",
+                        shown(&raw)
+                    ))
+                };
+                let value = match tag.as_str() {
+                    "Real" => Value::Real(match raw.trim() {
+                        "INF" => f64::INFINITY,
+                        "-INF" => f64::NEG_INFINITY,
+                        t if t.contains(',') => return Err(bad("a number (a decimal comma? XML numbers take a point)")),
+                        t => t.parse().map_err(|_| bad("a number"))?,
+                    }),
+                    "Integer" => {
+                        Value::Integer(raw.trim().parse().map_err(|_| bad("a whole number"))?)
+                    }
+                    "Boolean" => Value::Boolean(match raw.trim() {
+                        "true" | "1" => true,
+                        "false" | "0" => false,
+                        _ => return Err(bad("true or false")),
+                    }),
+                    "String" => Value::String(raw.clone()),
+                    other => {
+                        return Err(at(format!(
+                            "parameter {name}: {other} values are not supported (Real, Integer, Boolean, String)"
+                        )))
+                    }
+                };
+                let unit = attr(&e, "unit").map_err(|e| at(format!("parameter {name}: {e}")))?;
+                let s = set
+                    .as_mut()
+                    .ok_or(at("a Parameter outside a ParameterSet".into()))?;
+                s.parameters.push(Parameter { name, value, unit });
+            }
             _ => {}
         }
     }
-    set.ok_or_else(|| format!("{source}: no ssv:ParameterSet"))
+    set.ok_or_else(|| at("no ssv:ParameterSet".into()))
+}
+
+/// A value for a message: at most 40 characters of it.
+fn shown(raw: &str) -> String {
+    if raw.chars().count() <= 40 {
+        raw.to_string()
+    } else {
+        format!("{}...", raw.chars().take(40).collect::<String>())
+    }
 }
 
 /// The connector kind of a variable, when it is one (inputs, outputs, parameters).
@@ -364,16 +444,22 @@ pub fn parse_ssd(text: &str, source: &str) -> Result<Vec<SsdComponent>, String> 
         match ev {
             Event::Start(e) | Event::Empty(e) => match e.local_name().as_ref() {
                 "Component" => {
+                    let name = attr(&e, "name")
+                        .map_err(|e| format!("{source}: a Component's {e}"))?
+                        .unwrap_or_default();
                     out.push(SsdComponent {
-                        name: attr(&e, "name").unwrap_or_default(),
                         source: attr(&e, "source")
-                            .ok_or(format!("{source}: a Component has no source"))?,
+                            .map_err(|e| format!("{source}: Component {name}: {e}"))?
+                            .ok_or(format!("{source}: Component {name} has no source"))?,
+                        name,
                         bindings: Vec::new(),
                     });
                     depth_in_component = true;
                 }
                 "ParameterBinding" if depth_in_component => {
-                    if let (Some(c), Some(s)) = (out.last_mut(), attr(&e, "source")) {
+                    let bound = attr(&e, "source")
+                        .map_err(|e| format!("{source}: a ParameterBinding's {e}"))?;
+                    if let (Some(c), Some(s)) = (out.last_mut(), bound) {
                         c.bindings.push(s);
                     }
                 }
@@ -427,7 +513,7 @@ pub fn read_ssp_within(
     limits: &crate::fmu::Limits,
 ) -> Result<BTreeMap<String, Vec<u8>>, String> {
     let at = |what: String| format!("{}: {what}", path.display());
-    let file = std::fs::File::open(path).map_err(|e| at(format!("cannot be read: {e}")))?;
+    let (file, _) = crate::input::open_regular(path, &path.display().to_string())?;
     let mut zip =
         zip::ZipArchive::new(file).map_err(|e| at(format!("not an SSP archive (zip): {e}")))?;
     if zip.len() > limits.max_entries {

@@ -58,7 +58,17 @@ pub fn read_parameter_set(design: &str) -> Result<(ParameterSet, Option<TempFmu>
         return Ok((parse_ssv(&text, file).map_err(usage)?, None));
     }
     let files = read_ssp(Path::new(file)).map_err(usage)?;
-    let ssd_text = String::from_utf8_lossy(&files["SystemStructure.ssd"]).into_owned();
+    let utf8 = |name: &str, bytes: &[u8]| -> Result<String> {
+        String::from_utf8(bytes.to_vec())
+            .map(|t| t.trim_start_matches('\u{feff}').to_string())
+            .map_err(|e| {
+                usage(format!(
+                    "{file}: {name}: not UTF-8 text (invalid byte at offset {})",
+                    e.utf8_error().valid_up_to()
+                ))
+            })
+    };
+    let ssd_text = utf8("SystemStructure.ssd", &files["SystemStructure.ssd"])?;
     let components =
         parse_ssd(&ssd_text, &format!("{file}: SystemStructure.ssd")).map_err(usage)?;
     let c = &components[0];
@@ -77,7 +87,7 @@ pub fn read_parameter_set(design: &str) -> Result<(ParameterSet, Option<TempFmu>
         })?;
         sets.push((
             b.clone(),
-            parse_ssv(&String::from_utf8_lossy(bytes), &format!("{file}: {b}")).map_err(usage)?,
+            parse_ssv(&utf8(b, bytes)?, &format!("{file}: {b}")).map_err(usage)?,
         ));
     }
     let set = match which {
@@ -197,6 +207,14 @@ pub fn assignments(
                 )));
             }
         };
+        if let Some(x) = x.filter(|x| !x.is_finite()) {
+            let what = if x.is_nan() {
+                "NaN, not a number"
+            } else {
+                "infinite"
+            };
+            return Err(at(format!("the value is {what}")));
+        }
         if let Some(x) = x {
             let (lo, hi) = (
                 v.min.unwrap_or(f64::NEG_INFINITY),
@@ -204,7 +222,9 @@ pub fn assignments(
             );
             if !(x >= lo && x <= hi) {
                 return Err(at(format!(
-                    "{text} lies outside the variable's range [{lo}, {hi}]"
+                    "{text} lies outside the variable's range [{}, {}]",
+                    crate::report::num(lo),
+                    crate::report::num(hi)
                 )));
             }
         }

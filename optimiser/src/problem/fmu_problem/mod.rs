@@ -200,7 +200,10 @@ impl FmuProblem {
                     );
                     if !x.is_finite() || x < lo || x > hi {
                         bail!(
-                            "{name} = {x} is outside the variable's range [{lo}, {hi}]{}",
+                            "{name} = {} is outside the variable's range [{}, {}]{}",
+                            crate::report::num(x),
+                            crate::report::num(lo),
+                            crate::report::num(hi),
                             sv.unit
                                 .as_ref()
                                 .map(|u| format!(" {u}"))
