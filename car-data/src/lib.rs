@@ -150,6 +150,25 @@ pub fn read_file(full: &Path) -> Result<String, TableError> {
     })
 }
 
+/// Reads the data file `path` as the FMU reads the String parameter `variable` (a click map
+/// for `*.clicks`, a two-column table for `*.table` and `road.file`), so that a tool setting
+/// it can refuse a bad file before the FMU is started, with the FMU's own message.
+///
+/// ```
+/// let e = orca_car_data::check_file("damper.front.table", "/dev/null").unwrap_err();
+/// assert!(e.reason.contains("no data rows"), "{e}");
+/// assert!(orca_car_data::check_file("vehicle.name", "/dev/null").is_ok());
+/// ```
+pub fn check_file(variable: &str, path: &str) -> Result<(), TableError> {
+    if variable.ends_with(".clicks") {
+        clicks::ClickMap::read(path, None).map(|_| ())
+    } else if variable.ends_with(".table") || variable == "road.file" {
+        read_table(path, None).map(|_| ())
+    } else {
+        Ok(())
+    }
+}
+
 /// Resolves `path` against the FMU's resources folder when relative.
 pub fn resolve(path: &str, resources: Option<&Path>) -> PathBuf {
     let p = Path::new(path);

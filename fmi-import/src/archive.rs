@@ -202,6 +202,46 @@ fn open_regular(path: &Path) -> io::Result<fs::File> {
     Ok(file)
 }
 
+/// The first name a zip archive lists twice with other contents (or too large to compare
+/// within `max_bytes`), with the positions (1-based) of its two entries; `None` when every
+/// name is listed once or its repeats hold the same bytes as stored. Zip readers keep one
+/// entry per name (this one the last), so a second entry would otherwise go unseen. Leaves
+/// `file` at its start.
+///
+/// ```
+/// use fmi_import::archive::differing_duplicate;
+/// let fmu = fmi_import::testing::oscillator_fmu(fmi_import::FmiVersion::V2).unwrap();
+/// let mut file = std::fs::File::open(fmu).unwrap();
+/// assert_eq!(differing_duplicate(&mut file, 1 << 30), None);
+/// ```
+pub fn differing_duplicate(file: &mut fs::File, max_bytes: u64) -> Option<(String, usize, usize)> {
+    let listed = listed_names(file);
+    let mut found = None;
+    if let Some(listed) = &listed {
+        let mut seen: std::collections::HashMap<&[u8], usize> = Default::default();
+        for (k, entry) in listed.iter().enumerate() {
+            let Some(&first) = seen.get(entry.name.as_slice()) else {
+                seen.insert(&entry.name, k);
+                continue;
+            };
+            let a = &listed[first];
+            let same = a.stored == entry.stored
+                && a.stored.2 as u64 <= max_bytes
+                && a.raw(file).is_some_and(|x| entry.raw(file) == Some(x));
+            if !same {
+                found = Some((
+                    String::from_utf8_lossy(&entry.name).into_owned(),
+                    first + 1,
+                    k + 1,
+                ));
+                break;
+            }
+        }
+    }
+    let _ = file.seek(SeekFrom::Start(0));
+    found
+}
+
 /// An entry as the central directory lists it: its name and what says where its stored
 /// bytes are and what they hold.
 struct Listed {
@@ -343,36 +383,15 @@ pub fn unpack_watched(
         path: shown.clone(),
         source,
     })?;
-    let listed = listed_names(&mut file);
-    let _ = file.seek(SeekFrom::Start(0));
-    if let Some(listed) = &listed {
-        // A name given twice is accepted when both entries hold the same bytes as stored
-        // (the Reference FMUs' CMake build packs `extra/` twice; the reader extracts the
-        // last), and refused, naming both, when they differ.
-        let mut seen: std::collections::HashMap<&[u8], usize> = Default::default();
-        for (k, entry) in listed.iter().enumerate() {
-            let Some(&first) = seen.get(entry.name.as_slice()) else {
-                seen.insert(&entry.name, k);
-                continue;
-            };
-            let a = &listed[first];
-            let same = a.stored == entry.stored
-                && a.stored.2 as u64 <= limits.max_total
-                && a.raw(&mut file)
-                    .is_some_and(|x| entry.raw(&mut file) == Some(x));
-            if !same {
-                return Err(FmuError::RefusedEntry {
-                    path: shown,
-                    entry: String::from_utf8_lossy(&entry.name).into_owned(),
-                    why: "a second entry of that name".into(),
-                    detail: format!(
-                        ": entries {} and {} of the archive hold different contents, so which one is meant is unclear",
-                        first + 1,
-                        k + 1
-                    ),
-                });
-            }
-        }
+    if let Some((entry, first, second)) = differing_duplicate(&mut file, limits.max_total) {
+        return Err(FmuError::RefusedEntry {
+            path: shown,
+            entry,
+            why: "a second entry of that name".into(),
+            detail: format!(
+                ": entries {first} and {second} of the archive hold different contents, so which one is meant is unclear"
+            ),
+        });
     }
     let mut zip = zip::ZipArchive::new(file).map_err(|source| FmuError::NotZip {
         path: shown.clone(),

@@ -140,8 +140,15 @@ pub fn designs_runs(
                 "--design {d}: expected FILE:ROW (pareto.csv, archive.csv) or FILE:SET (summary.json)"
             ))
         })?;
-        if !Path::new(file).is_file() {
-            return Err(usage(format!("--design: cannot read {file}: no such file")));
+        match std::fs::metadata(file) {
+            Err(_) => {
+                return Err(usage(format!("--design: cannot read {file}: no such file")));
+            }
+            Ok(m) if !m.is_file() => {
+                crate::input::open_regular(Path::new(file), &format!("--design {file}"))
+                    .map_err(usage)?;
+            }
+            Ok(_) => {}
         }
         let rec =
             RunRecord::beside(Path::new(file)).map_err(|e| usage(format!("--design {d}: {e}")))?;

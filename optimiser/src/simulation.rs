@@ -49,6 +49,10 @@ pub fn parse_assignments(fmu: &Fmu, list: &[String]) -> Result<Assignments> {
             let must = file_parameters(&fmu.description)(name);
             let file = spec::resolve_file(value, Path::new("."), must)
                 .map_err(|e| usage(format!("--set {name}={e}")))?;
+            if must && !file.is_empty() {
+                orca_car_data::check_file(name, &file)
+                    .map_err(|e| usage(format!("--set {name}: {e}")))?;
+            }
             texts.push((name.to_string(), file));
             continue;
         }

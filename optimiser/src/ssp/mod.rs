@@ -229,6 +229,7 @@ pub fn parse_ssv(text: &str, source: &str) -> Result<ParameterSet, String> {
     // The parameter being read, and whether it has had its value.
     let mut current: Option<(String, bool)> = None;
     let mut seen: BTreeSet<String> = BTreeSet::new();
+    let mut closed = false;
     let at = |e: String| format!("{source}: {e}");
     loop {
         let ev = r
@@ -241,6 +242,10 @@ pub fn parse_ssv(text: &str, source: &str) -> Result<ParameterSet, String> {
                 if let Some((name, false)) = current.take() {
                     return Err(at(format!("parameter {name} has no value")));
                 }
+                continue;
+            }
+            Event::End(e) if e.local_name().as_ref() == "ParameterSet" => {
+                closed = true;
                 continue;
             }
             Event::Eof => break,
@@ -343,6 +348,9 @@ pub fn parse_ssv(text: &str, source: &str) -> Result<ParameterSet, String> {
             }
             _ => {}
         }
+    }
+    if set.is_some() && !closed {
+        return Err(at("the file ends before its ParameterSet closes".into()));
     }
     set.ok_or_else(|| at("no ssv:ParameterSet".into()))
 }
@@ -513,7 +521,14 @@ pub fn read_ssp_within(
     limits: &crate::fmu::Limits,
 ) -> Result<BTreeMap<String, Vec<u8>>, String> {
     let at = |what: String| format!("{}: {what}", path.display());
-    let (file, _) = crate::input::open_regular(path, &path.display().to_string())?;
+    let (mut file, _) = crate::input::open_regular(path, &path.display().to_string())?;
+    if let Some((name, first, second)) =
+        fmi_import::archive::differing_duplicate(&mut file, limits.max_total)
+    {
+        return Err(at(format!(
+            "archive entry {name:?} is given twice with different contents (entries {first} and {second} of the archive); which one is meant is unclear"
+        )));
+    }
     let mut zip =
         zip::ZipArchive::new(file).map_err(|e| at(format!("not an SSP archive (zip): {e}")))?;
     if zip.len() > limits.max_entries {

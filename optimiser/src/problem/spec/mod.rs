@@ -310,7 +310,10 @@ pub fn resolve_file(name: &str, folder: &Path, must_exist: bool) -> Result<Strin
             }
             Ok(full.display().to_string())
         }
-        Ok(_) if must_exist => Err(format!("\"{name}\": is a folder, not a file")),
+        Ok(m) if must_exist && m.is_dir() => Err(format!("\"{name}\": is a folder, not a file")),
+        Ok(_) if must_exist => Err(format!(
+            "\"{name}\": is not a regular file (a device, FIFO or socket), so it is not read"
+        )),
         Err(_) if must_exist => Err(format!(
             "\"{name}\": no such file{}",
             if p.is_relative() {
@@ -336,8 +339,11 @@ pub fn resolve_files(
 ) -> Result<(), String> {
     let fix = |what: &str, name: &str, v: &mut SetValue| -> Result<(), String> {
         if let SetValue::Text(t) = v {
-            *t = resolve_file(t, folder, must_exist(name))
-                .map_err(|e| format!("{what} {name} = {e}"))?;
+            let must = must_exist(name);
+            *t = resolve_file(t, folder, must).map_err(|e| format!("{what} {name} = {e}"))?;
+            if must && !t.is_empty() {
+                orca_car_data::check_file(name, t).map_err(|e| format!("{what} {name}: {e}"))?;
+            }
         }
         Ok(())
     };
