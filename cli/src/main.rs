@@ -234,9 +234,11 @@ fn main() -> ExitCode {
     match result {
         Ok(Ok(())) => ExitCode::SUCCESS,
         Ok(Err(err)) => {
-            eprintln!("error: {err}");
+            // Clipped: no message quotes a megabyte line of a hostile file.
+            let clip = orca_optimiser::input::clip;
+            eprintln!("error: {}", clip(&err.to_string()));
             for cause in err.chain().skip(1) {
-                eprintln!("  caused by: {cause}");
+                eprintln!("  caused by: {}", clip(&cause.to_string()));
             }
             ExitCode::from(exit_code(&err))
         }

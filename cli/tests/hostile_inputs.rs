@@ -548,8 +548,8 @@ fn a_planted_link_at_a_predictable_name_is_not_followed() {
         let o = wait_within(child, HANG);
         assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
         assert_eq!(
-            std::fs::read_to_string(&victim).unwrap(),
-            "untouched",
+            std::fs::read(&victim).unwrap(),
+            b"untouched",
             "the link was followed"
         );
         let left: Vec<_> = std::fs::read_dir(&tmp)

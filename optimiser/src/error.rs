@@ -27,7 +27,9 @@ pub struct OutputError(pub String);
 /// assert!(e.downcast_ref::<UsageError>().is_some());
 /// ```
 pub fn usage(msg: impl Into<String>) -> anyhow::Error {
-    UsageError(msg.into()).into()
+    // Clipped: a message that quotes a hostile file (a name, a unit, a parser's snippet)
+    // never carries a megabyte line.
+    UsageError(crate::input::clip(&msg.into())).into()
 }
 
 /// `e`, marked as failed output ([`OutputError`]) with its causes in one line.

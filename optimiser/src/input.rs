@@ -112,3 +112,35 @@ pub fn read_bytes(path: &Path, what: &str, cap: u64) -> Result<Vec<u8>, String> 
     }
     Ok(bytes)
 }
+
+/// The longest line of a message that quotes a file (a parser's error with its snippet)
+/// [characters]; longer ones are cut, so that a hostile file's megabyte line is never echoed.
+pub const MAX_MESSAGE_LINE: usize = 600;
+
+/// `message` with every line over [`MAX_MESSAGE_LINE`] characters cut to it, saying how long
+/// it was.
+///
+/// ```
+/// use orca_optimiser::input::clip;
+/// let long = format!("line 3: {}", "n".repeat(5000));
+/// let c = clip(&format!("TOML parse error\n{long}\nexpected `=`"));
+/// assert!(c.len() < 700 && c.contains("(5008 characters)") && c.ends_with("expected `=`"), "{c}");
+/// assert_eq!(clip("short"), "short");
+/// ```
+pub fn clip(message: &str) -> String {
+    message
+        .split('\n')
+        .map(|line| {
+            let n = line.chars().count();
+            if n <= MAX_MESSAGE_LINE {
+                line.to_string()
+            } else {
+                format!(
+                    "{}... ({n} characters)",
+                    line.chars().take(MAX_MESSAGE_LINE - 40).collect::<String>()
+                )
+            }
+        })
+        .collect::<Vec<_>>()
+        .join("\n")
+}

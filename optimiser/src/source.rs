@@ -121,7 +121,8 @@ pub fn read_problem_file(path: &Path, md: &crate::fmu::ModelDescription) -> Resu
     .map_err(usage)?;
     // `baseline_from` and `fixed_from` name .ssv parameter sets (SSP): the design
     // variables' baselines, and fixed values for what the set holds besides them.
-    let mut table: toml::Table = toml::from_str(&text).map_err(|e| at(e.to_string()))?;
+    let mut table: toml::Table =
+        toml::from_str(&text).map_err(|e| at(crate::input::clip(&e.to_string())))?;
     let folder = path.parent().unwrap_or(Path::new("."));
     let mut take = |key: &str| -> Result<Option<(String, crate::ssp::ParameterSet)>> {
         let Some(v) = table.remove(key) else {

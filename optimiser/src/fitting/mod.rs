@@ -217,7 +217,8 @@ pub fn read(path: &Path, src: &FmuSource, settings: &FitSettings) -> Result<FitJ
         crate::input::max_input(),
     )
     .map_err(usage)?;
-    let file: FitFile = toml::from_str(&text).map_err(|e| at(e.to_string()))?;
+    let file: FitFile =
+        toml::from_str(&text).map_err(|e| at(crate::input::clip(&e.to_string())))?;
     let folder = path.parent().unwrap_or(Path::new(".")).to_path_buf();
     if file.parameter.is_empty() || file.log.is_empty() {
         return Err(at(

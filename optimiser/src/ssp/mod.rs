@@ -230,11 +230,11 @@ pub fn parse_ssv(text: &str, source: &str) -> Result<ParameterSet, String> {
     let mut current: Option<(String, bool)> = None;
     let mut seen: BTreeSet<String> = BTreeSet::new();
     let mut closed = false;
-    let at = |e: String| format!("{source}: {e}");
+    let at = |e: String| crate::input::clip(&format!("{source}: {e}"));
     loop {
         let ev = r
             .read_event()
-            .map_err(|e| at(format!("not well-formed XML: {e}")))?;
+            .map_err(|e| at(crate::input::clip(&format!("not well-formed XML: {e}"))))?;
         let (e, empty) = match ev {
             Event::Start(e) => (e, false),
             Event::Empty(e) => (e, true),
@@ -448,7 +448,7 @@ pub fn parse_ssd(text: &str, source: &str) -> Result<Vec<SsdComponent>, String> 
     loop {
         let ev = r
             .read_event()
-            .map_err(|e| format!("{source}: not well-formed XML: {e}"))?;
+            .map_err(|e| crate::input::clip(&format!("{source}: not well-formed XML: {e}")))?;
         match ev {
             Event::Start(e) | Event::Empty(e) => match e.local_name().as_ref() {
                 "Component" => {
