@@ -41,7 +41,8 @@ struct Cli {
     #[arg(long, global = true, value_name = "BYTES")]
     max_unpacked: Option<u64>,
     /// Largest input file read whole [bytes] [default: 268435456, 256 MiB]: problem and fit
-    /// files, logs, parameter sets (.ssv); a file over it, or one that is not a regular file
+    /// files, logs, parameter sets (.ssv), design files, checkpoints, and the FMU's damper
+    /// tables, click maps and road files; a file over it, or one that is not a regular file
     /// (a folder, a FIFO, /dev/zero), is refused before it is read, exit 2.
     #[arg(long, global = true, value_name = "BYTES")]
     max_input: Option<u64>,
