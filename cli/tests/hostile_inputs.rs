@@ -567,3 +567,85 @@ fn a_planted_link_at_a_predictable_name_is_not_followed() {
     assert!(covered, "no run's process id fell among the planted names");
     let _ = std::fs::remove_dir_all(&d);
 }
+
+/// Issue 43: temporary folders (the unpacked FMU, 9.5 MB) stayed behind after SIGTERM.
+/// Now an optimisation stops at its next generation on SIGTERM (its checkpoint saved, exit
+/// 130) and a command without checkpoints exits 130 at once; both leave the temporary
+/// folder they were given empty.
+#[test]
+fn sigterm_leaves_no_temporary_files() {
+    let d = dir("sigterm");
+    for (what, args, graceful) in [
+        (
+            "optimise",
+            "optimise --algorithm nsga2 --evals 200000 --pop 8 --threads 1 --out {out}",
+            true,
+        ),
+        (
+            "sensitivity",
+            "sensitivity --samples 20000 --threads 1 --out {out}",
+            false,
+        ),
+    ] {
+        let out = d.join(what);
+        let tmp = d.join(format!("tmp-{what}"));
+        std::fs::create_dir_all(&tmp).unwrap();
+        let args: Vec<String> = args
+            .replace("{out}", &out.display().to_string())
+            .split_whitespace()
+            .map(String::from)
+            .collect();
+        let child = Command::new(env!("CARGO_BIN_EXE_orca-opt"))
+            .args(&args)
+            .env("TMPDIR", &tmp)
+            .stdin(Stdio::null())
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap();
+        // Wait until the run is under way: its checkpoint written, or its FMU unpacked.
+        let t = Instant::now();
+        let started = |tmp: &Path| {
+            if graceful {
+                out.join("checkpoint.bin").exists()
+            } else {
+                walk(tmp)
+                    .iter()
+                    .any(|p| p.extension().is_some_and(|e| e == "xml"))
+            }
+        };
+        while !started(&tmp) {
+            assert!(t.elapsed() < HANG, "{what}: never got under way");
+            std::thread::sleep(Duration::from_millis(20));
+        }
+        assert!(
+            !walk(&tmp).is_empty(),
+            "{what}: nothing in the temporary folder to clean"
+        );
+        // SAFETY: kill(2) on the child's process id.
+        unsafe { libc::kill(child.id() as i32, libc::SIGTERM) };
+        let o = wait_within(child, HANG);
+        let e = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(130), "{what}: {e}");
+        if graceful {
+            assert!(e.contains("continue with --resume"), "{what}: {e}");
+        }
+        let left = walk(&tmp);
+        assert!(left.is_empty(), "{what}: left behind {left:?}");
+    }
+    let _ = std::fs::remove_dir_all(&d);
+}
+
+/// Every file and folder under `p`.
+fn walk(p: &Path) -> Vec<PathBuf> {
+    let mut out = Vec::new();
+    if let Ok(rd) = std::fs::read_dir(p) {
+        for e in rd.flatten() {
+            out.push(e.path());
+            if e.path().is_dir() {
+                out.extend(walk(&e.path()));
+            }
+        }
+    }
+    out
+}

@@ -38,6 +38,8 @@ pub fn is_parameter_set(design: &str) -> bool {
 pub struct TempFmu {
     _dir: tempfile::TempDir,
     pub path: PathBuf,
+    /// Where it came from, for messages: `car.ssp: resources/OrcaRallyCar.fmu`.
+    pub shown: String,
 }
 
 /// Reads the parameter set `design` names: an `.ssv` file, or a set of an `.ssp` archive
@@ -131,7 +133,15 @@ pub fn read_parameter_set(design: &str) -> Result<(ParameterSet, Option<TempFmu>
         .open(&path)
         .and_then(|mut f| std::io::Write::write_all(&mut f, fmu_bytes))
         .map_err(|e| out_err(e.into()))?;
-    Ok((set, Some(TempFmu { _dir: dir, path })))
+    let shown = format!("{file}: {}", c.source);
+    Ok((
+        set,
+        Some(TempFmu {
+            _dir: dir,
+            path,
+            shown,
+        }),
+    ))
 }
 
 /// A Real parameter's value in the FMU variable's own unit: as given when the set names no

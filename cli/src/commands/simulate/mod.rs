@@ -91,11 +91,19 @@ fn simulate_into(mut a: SimulateArgs) -> Result<()> {
         } else {
             set.name.clone()
         });
+        let from_archive = match (&a.fmu, &temp) {
+            (None, Some(t)) => Some(t.shown.clone()),
+            _ => None,
+        };
         if a.fmu.is_none() {
             a.fmu = temp.as_ref().map(|t| t.path.clone());
         }
         _ssp_fmu = temp;
-        let src = open_fmu(a.fmu.as_deref())?;
+        // A bad FMU inside the archive is the archive's fault, not the temporary copy's.
+        let src = open_fmu(a.fmu.as_deref()).map_err(|e| match &from_archive {
+            Some(shown) => e.context(format!("{shown}: the archive's FMU cannot be used")),
+            None => e,
+        })?;
         let mut sets = assignments(&set, &src.fmu.description, &design)?;
         sets.append(&mut a.set);
         a.set = sets;
