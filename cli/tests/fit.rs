@@ -541,3 +541,33 @@ fn bad_input_is_refused_naming_the_file_column_and_line() {
     }
     let _ = std::fs::remove_dir_all(&d);
 }
+
+/// docs/fit.md: "the same files, seed and options give the same result, whatever
+/// `--threads`" (issue 42 item 19: this was never tested). A fit of the example with a
+/// space-filling start, on 1 and on 3 threads: every file it writes but the report, byte
+/// for byte.
+#[test]
+fn a_fit_gives_the_same_files_whatever_the_threads() {
+    let d = tmp("fit-threads");
+    let example = Path::new(env!("CARGO_MANIFEST_DIR")).join("../optimiser/examples/fit/fit.toml");
+    for threads in ["1", "3"] {
+        fit(
+            &example,
+            &d.join(threads),
+            &[
+                "--starts",
+                "1",
+                "--max-iterations",
+                "3",
+                "--threads",
+                threads,
+            ],
+        );
+    }
+    for file in ["fit.json", "parameters.csv", "jacobian.csv", "fitted.toml"] {
+        let (a, b) = (read(&d.join("1").join(file)), read(&d.join("3").join(file)));
+        assert!(!a.is_empty(), "{file} is empty");
+        assert!(a == b, "{file} differs between 1 and 3 threads");
+    }
+    let _ = std::fs::remove_dir_all(&d);
+}

@@ -114,17 +114,19 @@ pub fn read_bytes(path: &Path, what: &str, cap: u64) -> Result<Vec<u8>, String> 
 }
 
 /// The longest line of a message that quotes a file (a parser's error with its snippet)
-/// [characters]; longer ones are cut, so that a hostile file's megabyte line is never echoed.
-pub const MAX_MESSAGE_LINE: usize = 600;
+/// [characters]; longer ones are cut, so that a hostile file's megabyte line is never echoed
+/// (the longest message orca-opt composes itself, a list of missing FMI functions, is
+/// under it).
+pub const MAX_MESSAGE_LINE: usize = 4000;
 
 /// `message` with every line over [`MAX_MESSAGE_LINE`] characters cut to it, saying how long
 /// it was.
 ///
 /// ```
 /// use orca_optimiser::input::clip;
-/// let long = format!("line 3: {}", "n".repeat(5000));
+/// let long = format!("line 3: {}", "n".repeat(1 << 20));
 /// let c = clip(&format!("TOML parse error\n{long}\nexpected `=`"));
-/// assert!(c.len() < 700 && c.contains("(5008 characters)") && c.ends_with("expected `=`"), "{c}");
+/// assert!(c.len() < 4100 && c.contains("(1048584 characters)") && c.ends_with("expected `=`"), "{c}");
 /// assert_eq!(clip("short"), "short");
 /// ```
 pub fn clip(message: &str) -> String {

@@ -9,6 +9,7 @@ import csv
 import json
 import os
 import shutil
+import re
 import subprocess
 
 import numpy as np
@@ -71,6 +72,30 @@ def residuals(values, shift):
         spline = CubicHermiteSpline(t, sim[output], np.gradient(sim[output], t))
         out.append(np.sqrt(1.0 / len(y)) * (spline(t_log + shift) - y) / y.std())
     return np.concatenate(out)
+
+
+def true_values():
+    """The values the synthetic log was made at, from its own header (written by
+    scripts/make-fit-example.py), and the logger's clock offset [s]."""
+    with open(os.path.join(EXAMPLE, "run1.csv")) as f:
+        header = "".join(line[1:] for line in f if line.startswith("#"))
+    values = {m.group(1): float(m.group(2)) for m in re.finditer(r"([A-Za-z_][A-Za-z_.]*) = ([0-9.]+)", header)}
+    ahead = float(re.search(r"clock (\d+) ms ahead", header).group(1)) / 1000
+    return values, ahead
+
+
+def test_the_example_recovers_the_values_its_log_was_made_at(fitted):
+    """docs/fit.md's worked example: every parameter within 0.2 % of the value the log was
+    made at, the logger's 5 ms clock offset within 0.02 ms (issue 42 item 17: this was
+    never compared with the truth)."""
+    _, summary, _, _ = fitted
+    truth, ahead = true_values()
+    assert set(truth) == set(summary["parameters"]), (truth, summary["parameters"].keys())
+    for name, true in truth.items():
+        got = summary["parameters"][name]["value"]
+        assert abs(got / true - 1) < 2e-3, f"{name}: {got} against {true}"
+    shift = summary["shift"]["run1.csv"]["value"]
+    assert abs(shift - ahead) < 2e-5, f"shift {shift} against {ahead}"
 
 
 def test_residuals_and_jacobian_agree_with_fmpy(fitted):
