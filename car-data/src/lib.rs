@@ -155,9 +155,12 @@ pub fn read_file(full: &Path) -> Result<String, TableError> {
 /// it can refuse a bad file before the FMU is started, with the FMU's own message.
 ///
 /// ```
-/// let e = orca_car_data::check_file("damper.front.table", "/dev/null").unwrap_err();
+/// let f = std::env::temp_dir().join(format!("orca-check-file-{}.csv", std::process::id()));
+/// std::fs::write(&f, "v,F\n").unwrap();
+/// let e = orca_car_data::check_file("damper.front.table", f.to_str().unwrap()).unwrap_err();
 /// assert!(e.reason.contains("no data rows"), "{e}");
-/// assert!(orca_car_data::check_file("vehicle.name", "/dev/null").is_ok());
+/// assert!(orca_car_data::check_file("vehicle.name", f.to_str().unwrap()).is_ok());
+/// std::fs::remove_file(&f).unwrap();
 /// ```
 pub fn check_file(variable: &str, path: &str) -> Result<(), TableError> {
     if variable.ends_with(".clicks") {

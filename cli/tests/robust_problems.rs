@@ -622,3 +622,44 @@ fn every_algorithm_runs_robust_problems() {
     }
     let _ = std::fs::remove_dir_all(&d);
 }
+
+/// docs/robust.md: designs of several runs on the same car and problem (a robust run's
+/// samples aside) are compared in one `robustness`, told apart by their run folders; a run
+/// of another problem is refused, naming both (issue 42 item 19: this was never tested).
+#[test]
+fn designs_of_several_runs_are_compared_side_by_side() {
+    let d = tmp("several-runs");
+    let (nominal, robust, other) = (d.join("m-nom"), d.join("m-rob"), d.join("m-two"));
+    let examples = Path::new(env!("CARGO_MANIFEST_DIR")).join("../optimiser/examples");
+    cli_ok(
+        "optimise --algorithm nsga2 --evals 40 --pop 8 --out {}",
+        &[&nominal],
+    );
+    cli_ok(
+        "optimise --problem {} --algorithm nsga2 --evals 16 --pop 8 --out {}",
+        &[&examples.join("robust-hopa.toml"), &robust],
+    );
+    cli_ok(
+        "optimise --problem {} --algorithm nsga2 --evals 16 --pop 8 --out {}",
+        &[&examples.join("two-bumps.toml"), &other],
+    );
+    let set1 = |run: &Path| format!("{}:set1", run.join("summary.json").display());
+    let out = d.join("compared");
+    cli_ok(
+        "robustness --design {} --design {} --samples 4 --tolerance damper.*=5 --out {}",
+        &[&set1(&nominal), &set1(&robust), &out],
+    );
+    let rows = common::csv(&out.join("robustness.csv"));
+    let count = |label: &str| rows.iter().filter(|r| r[0] == label).count();
+    assert_eq!(
+        (count("set0"), count("m-nom/set1"), count("m-rob/set1")),
+        (4, 4, 4),
+        "{rows:?}"
+    );
+    let o = cli(
+        "robustness --design {} --design {} --samples 4 --tolerance damper.*=5 --out {}",
+        &[&set1(&nominal), &set1(&other), &d.join("refused")],
+    );
+    common::says(&o, 2, &["comes from another run than --design", "m-two"]);
+    let _ = std::fs::remove_dir_all(&d);
+}

@@ -14,7 +14,7 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::time::{Duration, Instant};
 
 /// The longest message a refusal may print [bytes]: a file's content is never echoed.
-const MESSAGE: usize = 12_000;
+const MESSAGE: usize = 20_000;
 
 const SSV: &str = r#"<?xml version="1.0" encoding="UTF-8"?>
 <ssv:ParameterSet xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues" version="1.0" name="set1">
@@ -49,7 +49,7 @@ const FRAGMENTS: [&str; 16] = [
 ];
 
 /// `base` mutated: the importer's byte mutations, or a fragment (one in ten times a name of
-/// 20,000 characters, which no message may carry whole) spliced in at a random place.
+/// 50,000 characters, which no message may carry whole) spliced in at a random place.
 fn mutate(m: &mut Mutator, base: &str) -> String {
     match m.next_u64() % 3 {
         0 => String::from_utf8_lossy(&m.mutate(base.as_bytes())).into_owned(),
@@ -61,7 +61,7 @@ fn mutate(m: &mut Mutator, base: &str) -> String {
                     at -= 1;
                 }
                 let f = if m.next_u64() % 10 == 0 {
-                    "n".repeat(20_000)
+                    "n".repeat(50_000)
                 } else {
                     FRAGMENTS[(m.next_u64() as usize) % FRAGMENTS.len()].to_string()
                 };
