@@ -136,6 +136,62 @@ fn resume_after_sigkill_gives_the_same_front() {
     let _ = std::fs::remove_dir_all(&d);
 }
 
+/// docs/reliability.md: a kill during the checkpoint's write loses nothing (issue 42 item 18:
+/// this kill was described, never made). The run kills itself halfway through writing
+/// generation 7's checkpoint: the temporary file holds half of it, `checkpoint.bin` is still
+/// generation 6's and reads back, and the resumed run ends with the uninterrupted run's
+/// front, byte for byte.
+#[test]
+fn a_kill_during_the_checkpoint_write_loses_nothing() {
+    let d = tmp("kill-in-write");
+    let args = "--evals 400 --pop 20 --threads 1 --seed 5";
+    let reference = d.join("reference");
+    cli_ok(
+        &format!("optimise --algorithm nsga2 --out {{}} {args}"),
+        &[&reference],
+    );
+    let out = d.join("killed");
+    std::fs::create_dir_all(&out).unwrap();
+    let private_tmp = d.join("tmp");
+    std::fs::create_dir_all(&private_tmp).unwrap();
+    let o = bin()
+        .args(words(
+            &format!("optimise --algorithm nsga2 --out {{}} {args}"),
+            &[&out],
+        ))
+        .env("TMPDIR", &private_tmp)
+        .env("ORCA_OPT_TEST_KILL_IN_CHECKPOINT_WRITE", "7")
+        .output_within();
+    assert_eq!(
+        std::os::unix::process::ExitStatusExt::signal(&o.status),
+        Some(9),
+        "the run must have been killed: {}",
+        stderr(&o)
+    );
+    let partial = out.join(".checkpoint.bin.tmp");
+    assert!(partial.exists(), "no half-written checkpoint");
+    assert!(
+        orca_optimiser::run::read_checkpoint(&partial).is_err(),
+        "half a checkpoint reads"
+    );
+    let saved = orca_optimiser::run::read_checkpoint(&out.join("checkpoint.bin")).unwrap();
+    assert_eq!(saved.generation, 6);
+    let resumed = cli(
+        &format!("optimise --algorithm nsga2 --resume --out {{}} {args}"),
+        &[&out],
+    );
+    assert!(resumed.status.success(), "{}", stderr(&resumed));
+    assert_eq!(
+        std::fs::read(out.join("pareto.csv")).unwrap(),
+        std::fs::read(reference.join("pareto.csv")).unwrap()
+    );
+    assert!(
+        !partial.exists(),
+        "the temporary file is left after the resumed run"
+    );
+    let _ = std::fs::remove_dir_all(&d);
+}
+
 #[test]
 fn problem_files_with_scenarios_and_constraints_run() {
     let d = tmp("problem");

@@ -21,12 +21,15 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
         .parent()
         .filter(|d| !d.as_os_str().is_empty())
         .unwrap_or(Path::new("."));
-    let tmp = dir.join(format!(
-        ".{}.tmp",
-        path.file_name().and_then(|n| n.to_str()).unwrap_or("file")
-    ));
+    let tmp = temporary_name(path);
     let mut f =
         std::fs::File::create(&tmp).with_context(|| format!("cannot write {}", tmp.display()))?;
+    if KILL_HALFWAY.swap(false, std::sync::atomic::Ordering::SeqCst) {
+        let _ = f.write_all(&bytes[..bytes.len() / 2]);
+        let _ = f.sync_all();
+        // SAFETY: kill(2) on this process with a valid signal number.
+        unsafe { libc::kill(libc::getpid(), libc::SIGKILL) };
+    }
     f.write_all(bytes)
         .with_context(|| format!("cannot write {} (disk full?)", tmp.display()))?;
     f.sync_all()
@@ -37,6 +40,33 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
         let _ = d.sync_all();
     }
     Ok(())
+}
+
+static KILL_HALFWAY: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+
+/// A test hook (the run driver's `ORCA_OPT_TEST_KILL_IN_CHECKPOINT_WRITE`): the next
+/// [`write_atomic`] writes half its bytes, then the process kills itself with SIGKILL.
+#[doc(hidden)]
+pub fn kill_halfway_through_next_write() {
+    KILL_HALFWAY.store(true, std::sync::atomic::Ordering::SeqCst);
+}
+
+/// The file [`write_atomic`] writes before it renames it to `path`: `.NAME.tmp` beside it.
+///
+/// ```
+/// use std::path::Path;
+/// let t = orca_optimiser::files::temporary_name(Path::new("out/checkpoint.bin"));
+/// assert_eq!(t, Path::new("out/.checkpoint.bin.tmp"));
+/// ```
+pub fn temporary_name(path: &Path) -> std::path::PathBuf {
+    let dir = path
+        .parent()
+        .filter(|d| !d.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
+    dir.join(format!(
+        ".{}.tmp",
+        path.file_name().and_then(|n| n.to_str()).unwrap_or("file")
+    ))
 }
 
 /// Creates the output folder `dir` (and its parents) and checks that it is writable, so

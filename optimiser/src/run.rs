@@ -551,14 +551,22 @@ pub fn stop_requested() -> bool {
 /// - `ORCA_OPT_TEST_KILL_IN_GENERATION=G`: SIGKILL once generation G's designs are
 ///   evaluated, before they are recorded (the last checkpoint is generation G - 1's);
 /// - `ORCA_OPT_TEST_SIGINT_AFTER_GENERATION=G`: SIGINT, as Ctrl-C sends it, once generation
-///   G's checkpoint is written.
+///   G's checkpoint is written;
+/// - `ORCA_OPT_TEST_KILL_IN_CHECKPOINT_WRITE=G`: SIGKILL halfway through writing generation
+///   G's checkpoint: half its bytes are in the temporary file, not yet renamed over the last
+///   checkpoint (generation G - 1's).
 ///
 /// `G:K` instead of `G` picks the K-th run of the process that reaches generation G (a study
 /// runs its cases one after another).
 mod injected {
     use std::sync::atomic::{AtomicU64, Ordering};
 
-    static SEEN: [AtomicU64; 3] = [AtomicU64::new(0), AtomicU64::new(0), AtomicU64::new(0)];
+    static SEEN: [AtomicU64; 4] = [
+        AtomicU64::new(0),
+        AtomicU64::new(0),
+        AtomicU64::new(0),
+        AtomicU64::new(0),
+    ];
 
     fn at(which: usize, name: &str, generation: u64) -> bool {
         let Ok(v) = std::env::var(name) else {
@@ -575,6 +583,12 @@ mod injected {
         if at(0, "ORCA_OPT_TEST_KILL_IN_GENERATION", generation) {
             // SAFETY: kill(2) on this process with a valid signal number.
             unsafe { libc::kill(libc::getpid(), libc::SIGKILL) };
+        }
+    }
+
+    pub fn in_checkpoint_write(generation: u64) {
+        if at(3, "ORCA_OPT_TEST_KILL_IN_CHECKPOINT_WRITE", generation) {
+            crate::files::kill_halfway_through_next_write();
         }
     }
 
@@ -863,6 +877,7 @@ fn run<P: Problem>(
         let hv = state.current_hypervolume();
         state.hypervolume.push(hv);
         if let Some(path) = checkpoint {
+            injected::in_checkpoint_write(state.generation);
             save_checkpoint(path, state)?;
             injected::after_checkpoint(state.generation);
         }
